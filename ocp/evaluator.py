@@ -1,0 +1,109 @@
+"""The independent judge of costs: J(u) of SPEC §1.2 in plain NumPy.
+
+Written for clarity, not speed, and sharing no code with the solver kernels: the states come
+from each model's own `step` (the paper's equations written out), the mission and obstacle
+terms straight from SPEC §1.3-§1.4. The verification suite judges every solver's `u` with it.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .scenario import Obstacle, Scenario
+
+
+def simulate(scenario: Scenario, u) -> np.ndarray:
+    """States from controls by (2): x(k+1) = f(x(k), u(k)).
+
+    Parameters
+    ----------
+    u : array_like, shape (K, m)
+
+    Returns
+    -------
+    x : ndarray, shape (K+1, n), with ``x[0] = x(0)``.
+    """
+    u = np.asarray(u, dtype=float)
+    K = scenario.horizon
+    x = np.empty((K + 1, scenario.state_dim))
+    x[0] = scenario.initial_state
+    for k in range(K):
+        x[k + 1] = scenario.model.step(x[k], u[k], scenario.dt)
+    return x
+
+
+def obstacle_center(obstacle: Obstacle, k: int, dt: float) -> np.ndarray:
+    """c_j(k) = c_j(0) + w_j k T, the constant-speed extrapolation (15)."""
+    return np.asarray(obstacle.center) + np.asarray(obstacle.velocity) * k * dt
+
+
+def obstacle_gamma(obstacle: Obstacle, position: np.ndarray, k: int, dt: float) -> float:
+    """gamma_j(k) of SPEC §1.3 (<= 0 means collision), at a position at time k T."""
+    if obstacle.is_wall:
+        return float((np.dot(obstacle.normal, position) - obstacle.offset) / obstacle.scale)
+    r = position - obstacle_center(obstacle, k, dt)
+    return float(np.sum((r / np.asarray(obstacle.radii)) ** 2) - 1.0)
+
+
+def gamma_table(scenario: Scenario, x: np.ndarray) -> np.ndarray:
+    """gamma_j(k) for k = 0…K and every obstacle j, shape (K+1, N)."""
+    p = scenario.p
+    return np.array([[obstacle_gamma(o, x[k, :p], k, scenario.dt) for o in scenario.obstacles]
+                     for k in range(scenario.horizon + 1)]).reshape(scenario.horizon + 1, len(scenario.obstacles))
+
+
+def _vehicle_speed(scenario: Scenario, x: np.ndarray, u: np.ndarray, k: int) -> np.ndarray:
+    """The vehicle speed at time k: the control (single integrator) or the speed state."""
+    p = scenario.p
+    return u[k] if scenario.model.speed_in_control else x[k, p:2 * p]
+
+
+def _mission_speed_term(scenario: Scenario, position: np.ndarray, speed: np.ndarray) -> float:
+    """The speed part of Mission 1 (10) or Mission 3 (14); 0 for Mission 2."""
+    m = scenario.mission
+    if m.type == "move_along_axis":
+        a = m.axis_weights(scenario.p)
+        desired = np.zeros(scenario.p)
+        desired[0] = m.desired_speed
+        return float(np.sum(a * (speed - desired) ** 2))  # (10)
+    if m.type == "reach_point":
+        to_target = np.asarray(m.target) - position
+        v_desired = m.desired_speed * to_target / np.sqrt(to_target @ to_target + m.smoothing ** 2)  # (13)
+        return float(m.weights[0] * np.sum((speed - v_desired) ** 2))  # (14)
+    return 0.0
+
+
+def _trajectory_term(scenario: Scenario, position: np.ndarray, k: int) -> float:
+    """Mission 2 (12): a1 ||x(k) - x_d(k)||² + a2 d[x(k)]² along axis 1."""
+    m = scenario.mission
+    desired = np.zeros(scenario.p)
+    desired[0] = scenario.vehicle.x0[0] + m.desired_speed * k * scenario.dt
+    distance_sq = float(np.sum(position[1:] ** 2))  # d[x]²: squared distance to axis 1
+    return float(m.weights[0] * np.sum((position - desired) ** 2) + m.weights[1] * distance_sq)
+
+
+def cost_terms(scenario: Scenario, u) -> dict[str, float]:
+    """J(u) split into its parts: ``mission``, ``control_effort``, ``obstacles`` and ``total``."""
+    u = np.asarray(u, dtype=float)
+    K, p = scenario.horizon, scenario.p
+    if u.shape != (K, scenario.control_dim):
+        raise ValueError(f"u has shape {u.shape}; expected (K, m) = ({K}, {scenario.control_dim})")
+    x = simulate(scenario, u)
+    mission = effort = obstacles = 0.0
+    speed_terms_at = range(K) if scenario.model.speed_in_control else range(1, K + 1)
+    for k in speed_terms_at:
+        mission += _mission_speed_term(scenario, x[k, :p], _vehicle_speed(scenario, x, u, k))
+    for k in range(1, K + 1):
+        if scenario.mission.type == "follow_trajectory":
+            mission += _trajectory_term(scenario, x[k, :p], k)
+        for o in scenario.obstacles:
+            obstacles += float(np.exp(-obstacle_gamma(o, x[k, :p], k, scenario.dt)))  # psi = exp(-gamma)
+    a_u = scenario.mission.control_weight
+    if a_u:
+        effort = float(a_u * np.sum(u ** 2))
+    return {"mission": mission, "control_effort": effort, "obstacles": obstacles,
+            "total": mission + effort + obstacles}
+
+
+def evaluate_cost(scenario: Scenario, u) -> float:
+    """J(u) exactly as SPEC §1.2 defines it (the value every report uses)."""
+    return cost_terms(scenario, u)["total"]

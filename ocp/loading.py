@@ -1,0 +1,138 @@
+"""Scenario files (TOML, SPEC §5) to `Scenario`, with errors that name the key and the file.
+
+This module checks key names and value types; the numbers themselves are validated by the
+dataclasses of `ocp.scenario`, whose errors are re-raised here with the file attached.
+"""
+from __future__ import annotations
+
+import math
+import tomllib
+from pathlib import Path
+
+from .errors import ScenarioError
+from .scenario import Mission, MotionChange, Obstacle, Scenario, Vehicle
+
+# Allowed keys per table and the kind of value each takes.
+_TOP = {"name": "str", "horizon": "int", "dt": "num", "vehicle": "table", "mission": "table",
+        "obstacles": "tables"}
+_VEHICLE = {"model": "str", "x0": "vec", "v0": "vec", "u_min": "vec", "u_max": "vec"}
+_MISSION = {"type": "str", "desired_speed": "num", "weights": "vec", "target": "vec",
+            "smoothing": "num", "control_weight": "num"}
+_OBSTACLE = {"shape": "str", "center": "vec", "velocity": "vec", "radii": "vec", "radius": "num",
+             "normal": "vec", "offset": "num", "scale": "num", "motion": "tables"}
+_MOTION = {"step": "int", "velocity": "vec"}
+_REQUIRED = {"": ("horizon", "dt", "vehicle", "mission"), "vehicle": ("model", "x0", "u_min", "u_max"),
+             "mission": ("type", "desired_speed", "weights"), "obstacle": ("shape",),
+             "motion": ("step", "velocity")}
+_MAX_VECTOR = 3     # p <= 3: no vector key holds more numbers
+_MAX_OBSTACLES = 1000
+_MAX_HORIZON = 100_000
+
+
+def _is_number(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _check_value(key: str, kind: str, value) -> None:
+    if kind == "str" and not isinstance(value, str):
+        raise ScenarioError(key, f"must be a string, got {type(value).__name__} {value!r}")
+    if kind == "int" and (not isinstance(value, int) or isinstance(value, bool)):
+        raise ScenarioError(key, f"must be an integer, got {type(value).__name__} {value!r}")
+    if kind == "num":
+        if not _is_number(value):
+            raise ScenarioError(key, f"must be a number, got {type(value).__name__} {value!r}")
+        if not math.isfinite(value):
+            raise ScenarioError(key, f"is {value}; must be finite")
+    if kind == "vec":
+        if not isinstance(value, list) or not all(_is_number(v) for v in value):
+            raise ScenarioError(key, f"must be a list of numbers, got {value!r}")
+        if not 1 <= len(value) <= _MAX_VECTOR:
+            raise ScenarioError(key, f"must hold 1 to {_MAX_VECTOR} numbers, got {len(value)}")
+        for i, v in enumerate(value):
+            if not math.isfinite(v):
+                raise ScenarioError(key, f"element {i} is {v}; every number must be finite")
+    if kind == "table" and not isinstance(value, dict):
+        raise ScenarioError(key, f"must be a table, got {type(value).__name__}")
+    if kind == "tables" and (not isinstance(value, list) or not all(isinstance(t, dict) for t in value)):
+        raise ScenarioError(key, "must be an array of tables")
+
+
+def _checked(table: dict, schema: dict, prefix: str, required: tuple) -> dict:
+    """`table` with unknown keys, wrong types and missing required keys rejected."""
+    for k, v in table.items():
+        key = f"{prefix}.{k}" if prefix else k
+        if k not in schema:
+            raise ScenarioError(key, f"unknown key; allowed here: {sorted(schema)}")
+        _check_value(key, schema[k], v)
+    for k in required:
+        if k not in table:
+            raise ScenarioError(f"{prefix}.{k}" if prefix else k, "is required")
+    return table
+
+
+def _obstacle(table: dict, key: str) -> Obstacle:
+    t = dict(_checked(table, _OBSTACLE, key, _REQUIRED["obstacle"]))
+    if "radius" in t:
+        if "radii" in t:
+            raise ScenarioError(f"{key}.radius", "give either radius or radii, not both")
+        if t.get("shape") not in ("disc", "sphere"):
+            raise ScenarioError(f"{key}.radius", f"is for disc and sphere; {t.get('shape')!r} takes radii")
+        p = 2 if t["shape"] == "disc" else 3
+        t["radii"] = [t.pop("radius")] * p
+    elif t.get("shape") in ("disc", "sphere") and "radii" in t and len(set(t["radii"])) > 1:
+        raise ScenarioError(f"{key}.radii", f"a {t['shape']} has equal radii, got {t['radii']}")
+    motion = tuple(
+        MotionChange(**_checked(m, _MOTION, f"{key}.motion[{i}]", _REQUIRED["motion"]))
+        for i, m in enumerate(t.pop("motion", []))
+    )
+    return Obstacle(motion=motion, **t)
+
+
+def scenario_from_dict(data: dict, *, default_name: str = "scenario") -> Scenario:
+    """Build a validated `Scenario` from the parsed contents of a scenario file.
+
+    Raises
+    ------
+    ScenarioError
+        Naming the offending key (no file attached; `load_scenario` adds it).
+    """
+    data = _checked(data, _TOP, "", _REQUIRED[""])
+    if data["horizon"] > _MAX_HORIZON:
+        raise ScenarioError("horizon", f"is {data['horizon']}; at most {_MAX_HORIZON} is supported")
+    obstacles_raw = data.get("obstacles", [])
+    if len(obstacles_raw) > _MAX_OBSTACLES:
+        raise ScenarioError("obstacles", f"{len(obstacles_raw)} obstacles; at most {_MAX_OBSTACLES} are supported")
+    vehicle = Vehicle(**_checked(data["vehicle"], _VEHICLE, "vehicle", _REQUIRED["vehicle"]))
+    mission = Mission(**_checked(data["mission"], _MISSION, "mission", _REQUIRED["mission"]))
+    obstacles = tuple(_obstacle(o, f"obstacles[{j}]") for j, o in enumerate(obstacles_raw))
+    return Scenario(name=data.get("name", default_name), horizon=data["horizon"], dt=data["dt"],
+                    vehicle=vehicle, mission=mission, obstacles=obstacles)
+
+
+def load_scenario(path) -> Scenario:
+    """Read and validate one scenario file.
+
+    Parameters
+    ----------
+    path : str or Path
+        A TOML file per SPEC §5.
+
+    Raises
+    ------
+    ScenarioError
+        One line naming the file and the key for any unknown key, wrong type, non-finite number,
+        out-of-range value, dimension mismatch or TOML syntax error.
+    """
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ScenarioError("<file>", f"cannot read: {exc}", str(path)) from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ScenarioError("<toml>", f"not valid TOML: {exc}", str(path)) from None
+    try:
+        return scenario_from_dict(data, default_name=path.stem)
+    except ScenarioError as exc:
+        raise exc.in_file(str(path)) from None

@@ -1,0 +1,352 @@
+"""The frozen, validated `Scenario`: one whole OCP of SPEC §1 (plus closed-loop obstacle motion).
+
+All validation happens here, at construction, and raises `ScenarioError` naming the key as it is
+written in a scenario file (``vehicle.u_min``, ``obstacles[2].radii``). The loader only maps TOML
+onto these classes and checks key names and types.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from .errors import ScenarioError
+from .models import MODELS, VehicleModel, get_model
+
+MISSIONS = ("move_along_axis", "follow_trajectory", "reach_point")
+SHAPES = ("ellipse", "disc", "ellipsoid", "sphere", "wall")
+_SHAPE_DIM = {"ellipse": 2, "disc": 2, "ellipsoid": 3, "sphere": 3}
+
+
+def _finite_vector(key: str, value, length: int | None = None) -> tuple[float, ...]:
+    vec = tuple(float(v) for v in value)
+    if length is not None and len(vec) != length:
+        raise ScenarioError(key, f"expected {length} numbers (the space dimension), got {len(vec)}: {list(vec)}")
+    for i, v in enumerate(vec):
+        if not math.isfinite(v):
+            raise ScenarioError(key, f"element {i} is {v}; every number must be finite")
+    return vec
+
+
+def _finite_scalar(key: str, value) -> float:
+    v = float(value)
+    if not math.isfinite(v):
+        raise ScenarioError(key, f"is {v}; must be finite")
+    return v
+
+
+@dataclass(frozen=True)
+class Vehicle:
+    """Vehicle model, initial state and control box.
+
+    Attributes
+    ----------
+    model : str
+        A name in `ocp.models.MODELS`.
+    x0 : tuple of float, length p
+        Initial position x(0); its length sets the space dimension p (2 or 3).
+    u_min, u_max : tuple of float, length p
+        Componentwise control bounds (speed for the single, acceleration for the double integrator).
+    v0 : tuple of float or None
+        Initial speed, double integrator only.
+    """
+
+    model: str
+    x0: tuple[float, ...]
+    u_min: tuple[float, ...]
+    u_max: tuple[float, ...]
+    v0: tuple[float, ...] | None = None
+
+    def __post_init__(self):
+        if self.model not in MODELS:
+            raise ScenarioError("vehicle.model", f"unknown model {self.model!r}; expected one of {sorted(MODELS)}")
+        x0 = _finite_vector("vehicle.x0", self.x0)
+        if len(x0) not in (2, 3):
+            raise ScenarioError("vehicle.x0", f"must have 2 or 3 numbers (space dimension p), got {len(x0)}")
+        p = len(x0)
+        u_min = _finite_vector("vehicle.u_min", self.u_min, p)
+        u_max = _finite_vector("vehicle.u_max", self.u_max, p)
+        for i, (lo, hi) in enumerate(zip(u_min, u_max)):
+            if lo > hi:
+                raise ScenarioError("vehicle.u_min", f"u_min[{i}] = {lo} > u_max[{i}] = {hi}")
+        spec = get_model(self.model)
+        v0 = self.v0
+        if spec.needs_initial_speed:
+            v0 = _finite_vector("vehicle.v0", v0 if v0 is not None else (0.0,) * p, p)
+        elif v0 is not None:
+            raise ScenarioError("vehicle.v0", f"is only for models with a speed state, not {self.model!r}")
+        for name, val in (("x0", x0), ("u_min", u_min), ("u_max", u_max), ("v0", v0)):
+            object.__setattr__(self, name, val)
+
+    @property
+    def p(self) -> int:
+        """Space dimension."""
+        return len(self.x0)
+
+    @property
+    def spec(self) -> VehicleModel:
+        return get_model(self.model)
+
+
+@dataclass(frozen=True)
+class Mission:
+    """The vehicle mission (SPEC §1.4): Mission 1 (10), 2 (12) or 3 (13)-(14).
+
+    Attributes
+    ----------
+    type : str
+        ``move_along_axis`` | ``follow_trajectory`` | ``reach_point``.
+    desired_speed : float
+        v_d: along axis 1 (Missions 1-2) or scalar speed towards the target (Mission 3).
+    weights : tuple of float
+        Mission 1: ``[a1, a2]`` (a2 for every transverse axis) or one per axis; Mission 2:
+        ``[a1, a2]`` of (12); Mission 3: ``[a]`` of (14). All > 0.
+    target : tuple of float or None
+        x_f of Mission 3.
+    smoothing : float or None
+        ε of SPEC §1.4 (Mission 3); default ``desired_speed * dt`` (set by `Scenario`).
+    control_weight : float
+        a_u ≥ 0, double integrator only: ``a_u ||a(k)||²`` at k = 0…K-1.
+    """
+
+    type: str
+    desired_speed: float
+    weights: tuple[float, ...]
+    target: tuple[float, ...] | None = None
+    smoothing: float | None = None
+    control_weight: float = 0.0
+
+    def __post_init__(self):
+        if self.type not in MISSIONS:
+            raise ScenarioError("mission.type", f"unknown mission {self.type!r}; expected one of {list(MISSIONS)}")
+        object.__setattr__(self, "desired_speed", _finite_scalar("mission.desired_speed", self.desired_speed))
+        weights = _finite_vector("mission.weights", self.weights)
+        for i, w in enumerate(weights):
+            if w <= 0:
+                raise ScenarioError("mission.weights", f"weights[{i}] = {w}; every weight must be > 0")
+        object.__setattr__(self, "weights", weights)
+        if self.smoothing is not None:
+            eps = _finite_scalar("mission.smoothing", self.smoothing)
+            if eps <= 0:
+                raise ScenarioError("mission.smoothing", f"is {eps}; must be > 0")
+            object.__setattr__(self, "smoothing", eps)
+        a_u = _finite_scalar("mission.control_weight", self.control_weight)
+        if a_u < 0:
+            raise ScenarioError("mission.control_weight", f"is {a_u}; must be >= 0")
+        object.__setattr__(self, "control_weight", a_u)
+        if self.target is not None:
+            object.__setattr__(self, "target", _finite_vector("mission.target", self.target))
+
+    def axis_weights(self, p: int) -> np.ndarray:
+        """Mission 1 weights a_1 … a_p of (10)."""
+        w = np.asarray(self.weights)
+        return w if len(w) == p else np.concatenate([w[:1], np.full(p - 1, w[1])])
+
+
+@dataclass(frozen=True)
+class MotionChange:
+    """From step `step` on, the true obstacle moves with `velocity` (closed loop only)."""
+
+    step: int
+    velocity: tuple[float, ...]
+
+
+@dataclass(frozen=True)
+class Obstacle:
+    """One obstacle (SPEC §1.3), its size already augmented by the vehicle's.
+
+    Attributes
+    ----------
+    shape : str
+        ``ellipse`` | ``disc`` | ``ellipsoid`` | ``sphere`` | ``wall``.
+    center : tuple of float or None
+        Measured reference position c_j(0) (not for walls).
+    velocity : tuple of float
+        Measured speed w_j, extrapolated as constant by (15); zero for walls.
+    radii : tuple of float or None
+        Axis-aligned radii rho_i > 0 (a disc/sphere has them all equal).
+    normal, offset, scale
+        Wall only: unit normal n into the free side, offset b, length scale l > 0.
+    motion : tuple of MotionChange
+        How the true obstacle's speed changes, unknown to the controller (closed loop only).
+    """
+
+    shape: str
+    center: tuple[float, ...] | None = None
+    velocity: tuple[float, ...] | None = None
+    radii: tuple[float, ...] | None = None
+    normal: tuple[float, ...] | None = None
+    offset: float | None = None
+    scale: float = 1.0
+    motion: tuple[MotionChange, ...] = ()
+
+    @property
+    def is_wall(self) -> bool:
+        return self.shape == "wall"
+
+    def validated(self, key: str, p: int) -> "Obstacle":
+        """This obstacle checked against space dimension `p`; `key` is e.g. ``obstacles[0]``."""
+        if self.shape not in SHAPES:
+            raise ScenarioError(f"{key}.shape", f"unknown shape {self.shape!r}; expected one of {list(SHAPES)}")
+        if self.shape in _SHAPE_DIM and _SHAPE_DIM[self.shape] != p:
+            raise ScenarioError(f"{key}.shape", f"{self.shape!r} is for p = {_SHAPE_DIM[self.shape]}, but vehicle.x0 has p = {p}")
+        motion = tuple(
+            MotionChange(int(m.step), _finite_vector(f"{key}.motion[{i}].velocity", m.velocity, p))
+            for i, m in enumerate(self.motion)
+        )
+        for i, m in enumerate(motion):
+            if m.step < 0:
+                raise ScenarioError(f"{key}.motion[{i}].step", f"is {m.step}; must be >= 0")
+        if self.is_wall:
+            return self._validated_wall(key, p, motion)
+        for name in ("normal", "offset"):
+            if getattr(self, name) is not None:
+                raise ScenarioError(f"{key}.{name}", f"is only for walls, not {self.shape!r}")
+        if self.center is None:
+            raise ScenarioError(f"{key}.center", "is required")
+        if self.radii is None:
+            raise ScenarioError(f"{key}.radii", "is required (disc/sphere: radius)")
+        center = _finite_vector(f"{key}.center", self.center, p)
+        velocity = _finite_vector(f"{key}.velocity", self.velocity if self.velocity is not None else (0.0,) * p, p)
+        radii = _finite_vector(f"{key}.radii", self.radii, p)
+        for i, r in enumerate(radii):
+            if r <= 0:
+                raise ScenarioError(f"{key}.radii", f"radii[{i}] = {r}; every radius must be > 0")
+        return replace(self, center=center, velocity=velocity, radii=radii, motion=motion)
+
+    def _validated_wall(self, key: str, p: int, motion) -> "Obstacle":
+        for name in ("center", "radii"):
+            if getattr(self, name) is not None:
+                raise ScenarioError(f"{key}.{name}", "is not a wall parameter (walls take normal, offset, scale)")
+        if self.velocity is not None and any(v != 0 for v in self.velocity):
+            raise ScenarioError(f"{key}.velocity", "walls are immobile; velocity must be absent or zero")
+        if motion:
+            raise ScenarioError(f"{key}.motion", "walls are immobile")
+        if self.normal is None:
+            raise ScenarioError(f"{key}.normal", "is required for a wall")
+        if self.offset is None:
+            raise ScenarioError(f"{key}.offset", "is required for a wall")
+        normal = np.asarray(_finite_vector(f"{key}.normal", self.normal, p))
+        norm = float(np.linalg.norm(normal))
+        if abs(norm - 1.0) > 1e-6:
+            raise ScenarioError(f"{key}.normal", f"must be a unit vector; its norm is {norm}")
+        offset = _finite_scalar(f"{key}.offset", self.offset)
+        scale = _finite_scalar(f"{key}.scale", self.scale)
+        if scale <= 0:
+            raise ScenarioError(f"{key}.scale", f"is {scale}; must be > 0")
+        return replace(self, normal=tuple(normal / norm), offset=offset, scale=scale,
+                       velocity=(0.0,) * p, motion=())
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """One whole OCP of SPEC §1: J(u) over horizon K with sample time T.
+
+    Attributes
+    ----------
+    name : str
+    horizon : int
+        K >= 1.
+    dt : float
+        Sample time T > 0.
+    vehicle : Vehicle
+    mission : Mission
+    obstacles : tuple of Obstacle
+    """
+
+    name: str
+    horizon: int
+    dt: float
+    vehicle: Vehicle
+    mission: Mission
+    obstacles: tuple[Obstacle, ...] = field(default_factory=tuple)
+
+    def __post_init__(self):
+        if isinstance(self.horizon, bool) or int(self.horizon) != self.horizon:
+            raise ScenarioError("horizon", f"is {self.horizon!r}; must be an integer")
+        if self.horizon < 1:
+            raise ScenarioError("horizon", f"is {self.horizon}; K must be >= 1")
+        object.__setattr__(self, "horizon", int(self.horizon))
+        dt = _finite_scalar("dt", self.dt)
+        if dt <= 0:
+            raise ScenarioError("dt", f"is {dt}; T must be > 0")
+        object.__setattr__(self, "dt", dt)
+        p = self.vehicle.p
+        obstacles = tuple(o.validated(f"obstacles[{j}]", p) for j, o in enumerate(self.obstacles))
+        object.__setattr__(self, "obstacles", obstacles)
+        object.__setattr__(self, "mission", self._validated_mission(p))
+
+    def _validated_mission(self, p: int) -> Mission:
+        m = self.mission
+        n_weights = {"move_along_axis": (2, p), "follow_trajectory": (2,), "reach_point": (1,)}[m.type]
+        if len(m.weights) not in n_weights:
+            expected = " or ".join(str(n) for n in sorted(set(n_weights)))
+            raise ScenarioError("mission.weights", f"{m.type} takes {expected} weights, got {len(m.weights)}")
+        if m.type == "reach_point":
+            if m.target is None:
+                raise ScenarioError("mission.target", "is required for reach_point")
+            if len(m.target) != p:
+                raise ScenarioError("mission.target", f"expected {p} numbers (the space dimension), got {len(m.target)}")
+            if m.desired_speed <= 0:
+                raise ScenarioError("mission.desired_speed", f"is {m.desired_speed}; reach_point needs a speed > 0")
+            if m.smoothing is None:
+                m = replace(m, smoothing=m.desired_speed * self.dt)
+        else:
+            for name in ("target", "smoothing"):
+                if getattr(m, name) is not None:
+                    raise ScenarioError(f"mission.{name}", f"is only for reach_point, not {m.type}")
+        if m.control_weight != 0 and self.vehicle.spec.speed_in_control:
+            raise ScenarioError("mission.control_weight", f"is only for models with an acceleration control, not {self.vehicle.model!r}")
+        return m
+
+    # Derived quantities, all computed from the fields above.
+    @property
+    def p(self) -> int:
+        """Space dimension."""
+        return self.vehicle.p
+
+    @property
+    def model(self) -> VehicleModel:
+        return self.vehicle.spec
+
+    @property
+    def state_dim(self) -> int:
+        """n: dimension of x(k)."""
+        return self.model.state_dim(self.p)
+
+    @property
+    def control_dim(self) -> int:
+        """m: dimension of u(k) (= p for both models)."""
+        return self.p
+
+    @property
+    def initial_state(self) -> np.ndarray:
+        """x(0), shape (n,): position, then speed for the double integrator."""
+        v0 = self.vehicle.v0 or ()
+        return np.array(self.vehicle.x0 + v0, dtype=float)
+
+    @property
+    def u_lower(self) -> np.ndarray:
+        """Lower control bounds broadcast over the horizon, shape (K, m)."""
+        return np.tile(np.array(self.vehicle.u_min), (self.horizon, 1))
+
+    @property
+    def u_upper(self) -> np.ndarray:
+        """Upper control bounds broadcast over the horizon, shape (K, m)."""
+        return np.tile(np.array(self.vehicle.u_max), (self.horizon, 1))
+
+    @property
+    def structure(self) -> tuple:
+        """What fixes the shape of the OCP: model, mission, K, p and the obstacle shapes."""
+        shapes = tuple("wall" if o.is_wall else "ellipsoid" for o in self.obstacles)
+        return (self.vehicle.model, self.mission.type, self.horizon, self.p, shapes)
+
+    @property
+    def is_convex(self) -> bool:
+        """The OCP is a convex QP: no obstacles and a Mission 1 or 2 (SPEC §3)."""
+        return not self.obstacles and self.mission.type in ("move_along_axis", "follow_trajectory")
+
+    def replace(self, **changes) -> "Scenario":
+        """A copy with `changes` applied (re-validated)."""
+        return replace(self, **changes)

@@ -1,0 +1,5 @@
+"""The paper's solver (Papageorgiou & Steinkogler 1994, Sec. III): single shooting, costates for
+the gradient, projected conjugate gradients with the Sec. III-D line search, compiled with numba."""
+from .solver import PaperSolverOptions, compile_kernels, gradient, solve
+
+__all__ = ["solve", "PaperSolverOptions", "compile_kernels", "gradient"]
