@@ -1,0 +1,106 @@
+"""The numbers of a scenario as one flat parameter vector, laid out per problem structure.
+
+Every CasADi function of this package is built once per `Scenario.structure` (model, mission,
+K, p, obstacle shape kinds) with all numbers of the OCP as symbolic parameters: x(0), T, the
+mission weights, v_d, x_f, ε, a_u and each obstacle's centre, velocity, radii (ellipsoids) or
+normal, offset, scale (walls). `ParameterLayout` names the slices of that vector;
+`parameter_values` fills it from a scenario, so a family of scenarios of one structure re-solves
+without rebuilding anything.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ocp import Scenario
+
+_STATE_DIM = {"single_integrator": 1, "double_integrator": 2}  # n = factor * p (SPEC §1.1)
+
+
+def state_dim(model: str, p: int) -> int:
+    """n for `model` in space dimension `p`, from the model name (SPEC §1.1)."""
+    try:
+        return _STATE_DIM[model] * p
+    except KeyError:
+        raise ValueError(f"nlp_reference has no dynamics for vehicle model {model!r}; "
+                         f"known: {sorted(_STATE_DIM)}") from None
+
+
+@dataclass(frozen=True)
+class ParameterLayout:
+    """Names and sizes of the parameter vector of one problem structure.
+
+    Attributes
+    ----------
+    structure : tuple
+        `Scenario.structure`: ``(model, mission type, K, p, obstacle shape kinds)``.
+    entries : tuple of (str, int)
+        ``(name, size)`` in vector order; names are ``x0``, ``dt``, ``weights``,
+        ``desired_speed``, ``target``, ``smoothing``, ``control_weight`` and
+        ``obstacles[j].center`` … as applicable.
+    """
+
+    structure: tuple
+    entries: tuple[tuple[str, int], ...]
+
+    @property
+    def size(self) -> int:
+        """Length of the parameter vector."""
+        return sum(size for _, size in self.entries)
+
+    def slices(self) -> dict[str, slice]:
+        """Each entry's slice of the parameter vector."""
+        out, start = {}, 0
+        for name, size in self.entries:
+            out[name] = slice(start, start + size)
+            start += size
+        return out
+
+    def unpack(self, vector) -> dict:
+        """Split `vector` (CasADi symbol or ndarray, length `size`) into named pieces."""
+        return {name: vector[sl] for name, sl in self.slices().items()}
+
+
+def parameter_layout(structure: tuple) -> ParameterLayout:
+    """The layout of the parameter vector for `structure` (see `ParameterLayout`)."""
+    model, mission, _K, p, shapes = structure
+    n = state_dim(model, p)
+    entries = [("x0", n), ("dt", 1)]
+    entries.append(("weights", {"move_along_axis": p, "follow_trajectory": 2, "reach_point": 1}[mission]))
+    entries.append(("desired_speed", 1))
+    if mission == "reach_point":
+        entries += [("target", p), ("smoothing", 1)]
+    if model == "double_integrator":
+        entries.append(("control_weight", 1))
+    for j, kind in enumerate(shapes):
+        key = f"obstacles[{j}]"
+        if kind == "wall":
+            entries += [(f"{key}.normal", p), (f"{key}.offset", 1), (f"{key}.scale", 1)]
+        else:
+            entries += [(f"{key}.center", p), (f"{key}.velocity", p), (f"{key}.radii", p)]
+    return ParameterLayout(structure=structure, entries=tuple(entries))
+
+
+def parameter_values(scenario: Scenario) -> np.ndarray:
+    """The parameter vector of `scenario`, shape (layout.size,), in `parameter_layout` order."""
+    m = scenario.mission
+    p = scenario.p
+    values = {"x0": scenario.initial_state, "dt": scenario.dt, "desired_speed": m.desired_speed}
+    # Mission 1 (10) has one weight per axis; Missions 2 (12) and 3 (14) use theirs as given.
+    values["weights"] = m.axis_weights(p) if m.type == "move_along_axis" else m.weights
+    if m.type == "reach_point":
+        values["target"] = m.target
+        values["smoothing"] = m.smoothing
+    values["control_weight"] = m.control_weight
+    for j, o in enumerate(scenario.obstacles):
+        key = f"obstacles[{j}]"
+        if o.is_wall:
+            values.update({f"{key}.normal": o.normal, f"{key}.offset": o.offset, f"{key}.scale": o.scale})
+        else:
+            values.update({f"{key}.center": o.center, f"{key}.velocity": o.velocity, f"{key}.radii": o.radii})
+    layout = parameter_layout(scenario.structure)
+    out = np.empty(layout.size)
+    for name, sl in layout.slices().items():
+        out[sl] = np.asarray(values[name], dtype=float).reshape(-1)
+    return out

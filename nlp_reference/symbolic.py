@@ -1,0 +1,250 @@
+"""The OCP of SPEC §1 in CasADi symbols, written from the scenario's names, not from `ocp.models`.
+
+This is the reference's own model of the problem: the dynamics (7)-(9) come from the vehicle
+model's name, the mission terms (10), (12), (13)-(14) and the obstacle penalties (4)-(6), (11),
+(15) straight from SPEC §1.2-§1.4. Nothing here is shared with the paper solver, so a modelling
+mistake in one is caught by the other. Two users:
+
+- the multiple-shooting NLP (`nlp_reference.ipopt`), through `step` and `cost_expression`;
+- `single_shooting(scenario)`: J(u) with x simulated from u, and its exact gradient and Hessian
+  by CasADi AD, an independent check of the paper solver's gradient (16) and of second order.
+
+All functions are built once per problem structure and cached; the numbers enter as the
+parameter vector of `nlp_reference.parameters`.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import casadi as ca
+import numpy as np
+
+from ocp import Scenario
+
+from .parameters import ParameterLayout, parameter_layout, parameter_values, state_dim
+
+# Distance to a bound below which (19) treats a control as at that bound: an interior-point
+# solution sits about mu/lambda inside an active bound, not exactly on it.
+ACTIVE_BOUND_TOL = 1e-7
+
+
+# ---------------------------------------------------------------- dynamics (7)-(9)
+def _single_integrator_step(x, u, dt, p):
+    return x + u * dt  # (7): x(k+1) = x(k) + v(k) T, the control is the speed v(k)
+
+
+def _double_integrator_step(x, u, dt, p):
+    pos, speed = x[:p], x[p:2 * p]
+    # (7): x(k+1) = x(k) + v(k) T ;  (9): v(k+1) = v(k) + a(k) T, the control is a(k)
+    return ca.vertcat(pos + speed * dt, speed + u * dt)
+
+
+_STEPS = {"single_integrator": _single_integrator_step, "double_integrator": _double_integrator_step}
+_SPEED_IN_CONTROL = {"single_integrator": True, "double_integrator": False}
+
+
+def step(model: str, x, u, dt, p: int):
+    """x(k+1) = f(x(k), u(k)) for `model`, as CasADi expressions (shapes (n,1), (p,1))."""
+    try:
+        return _STEPS[model](x, u, dt, p)
+    except KeyError:
+        raise ValueError(f"nlp_reference has no dynamics for vehicle model {model!r}; "
+                         f"known: {sorted(_STEPS)}") from None
+
+
+# ---------------------------------------------------------------- cost J of SPEC §1.2
+def _obstacle_penalty(kind: str, par: dict, key: str, pos, k: int):
+    """psi_j(k) = exp(-gamma_j(k)) of SPEC §1.3 (Sec. V form of (11))."""
+    if kind == "wall":
+        gamma = (ca.dot(par[f"{key}.normal"], pos) - par[f"{key}.offset"]) / par[f"{key}.scale"]
+    else:
+        center = par[f"{key}.center"] + par[f"{key}.velocity"] * (k * par["dt"])  # (15)
+        r = (pos - center) / par[f"{key}.radii"]
+        gamma = ca.sumsqr(r) - 1  # (4)-(6): ellipse/ellipsoid, disc/sphere with equal radii
+    return ca.exp(-gamma)
+
+
+def _speed_term(mission: str, par: dict, p: int, pos, speed):
+    """The speed part of Mission 1 (10) or Mission 3 (13)-(14); None for Mission 2."""
+    if mission == "move_along_axis":
+        desired = ca.vertcat(par["desired_speed"], ca.DM.zeros(p - 1))
+        return ca.dot(par["weights"], (speed - desired) ** 2)  # (10)
+    if mission == "reach_point":
+        to_target = par["target"] - pos
+        v_desired = par["desired_speed"] * to_target / ca.sqrt(ca.sumsqr(to_target) + par["smoothing"] ** 2)  # (13)
+        return par["weights"][0] * ca.sumsqr(speed - v_desired)  # (14)
+    return None
+
+
+def _trajectory_term(par: dict, p: int, pos, k: int):
+    """Mission 2 (12): a1 ||x(k) - x_d(k)||² + a2 d[x(k)]², x_d(k) = [x_1(0) + v_d k T, 0, …]."""
+    x_desired = ca.vertcat(par["x0"][0] + par["desired_speed"] * k * par["dt"], ca.DM.zeros(p - 1))
+    distance_sq = ca.sumsqr(pos[1:p])  # d[x]²: squared distance to axis 1
+    return par["weights"][0] * ca.sumsqr(pos - x_desired) + par["weights"][1] * distance_sq
+
+
+def cost_expression(structure: tuple, states: list, controls: list, par: dict):
+    """J of SPEC §1.2 as a CasADi expression.
+
+    Parameters
+    ----------
+    structure : tuple
+        `Scenario.structure`.
+    states : list of K+1 CasADi column vectors (n, 1)
+        x(0) … x(K); x(0) is normally ``par["x0"]``.
+    controls : list of K CasADi column vectors (m, 1)
+        u(0) … u(K-1).
+    par : dict
+        The named parameter pieces (`ParameterLayout.unpack`).
+
+    Returns
+    -------
+    J : CasADi scalar
+        Control-dependent terms at k = 0…K-1 plus state-only terms at k = 1…K.
+    """
+    model, mission, K, p, shapes = structure
+    terms = []
+    if _SPEED_IN_CONTROL[model]:
+        # Single integrator: the speed is u(k), a control term at k = 0…K-1.
+        speed_at = [(k, states[k][:p], controls[k]) for k in range(K)]
+    else:
+        # Double integrator: the speed is the state v(k), a state term at k = 1…K (SPEC §1.4).
+        speed_at = [(k, states[k][:p], states[k][p:2 * p]) for k in range(1, K + 1)]
+        terms += [par["control_weight"] * ca.sumsqr(controls[k]) for k in range(K)]
+    for _k, pos, speed in speed_at:
+        term = _speed_term(mission, par, p, pos, speed)
+        if term is not None:
+            terms.append(term)
+    for k in range(1, K + 1):
+        pos = states[k][:p]
+        if mission == "follow_trajectory":
+            terms.append(_trajectory_term(par, p, pos, k))
+        terms += [_obstacle_penalty(kind, par, f"obstacles[{j}]", pos, k) for j, kind in enumerate(shapes)]
+    return ca.sum1(ca.vertcat(*terms)) if terms else ca.SX(0)
+
+
+def rollout(structure: tuple, u_flat, par: dict) -> list:
+    """x(0) … x(K) simulated from the flat controls by (2); list of K+1 CasADi columns."""
+    model, _mission, K, p, _shapes = structure
+    states = [par["x0"]]
+    for k in range(K):
+        states.append(step(model, states[k], u_flat[k * p:(k + 1) * p], par["dt"], p))
+    return states
+
+
+# ---------------------------------------------------------------- single shooting J(u)
+@dataclass
+class _ShootingFunctions:
+    """The CasADi functions of one structure (the Hessian built on first use)."""
+
+    layout: ParameterLayout
+    cost: ca.Function          # (u_flat, par) -> J
+    cost_gradient: ca.Function  # (u_flat, par) -> (J, dJ/du)
+    states: ca.Function        # (u_flat, par) -> X, shape (n, K+1)
+    u: ca.SX = field(repr=False)
+    par: ca.SX = field(repr=False)
+    J: ca.SX = field(repr=False)
+    hessian: ca.Function | None = None
+
+    def get_hessian(self) -> ca.Function:
+        if self.hessian is None:
+            H, _ = ca.hessian(self.J, self.u)
+            self.hessian = ca.Function("hess_J", [self.u, self.par], [H])
+        return self.hessian
+
+
+_SHOOTING_CACHE: dict[tuple, _ShootingFunctions] = {}
+
+
+def _shooting_functions(structure: tuple) -> _ShootingFunctions:
+    if structure in _SHOOTING_CACHE:
+        return _SHOOTING_CACHE[structure]
+    _model, _mission, K, p, _shapes = structure
+    layout = parameter_layout(structure)
+    u = ca.SX.sym("u", K * p)
+    P = ca.SX.sym("par", layout.size)
+    par = layout.unpack(P)
+    states = rollout(structure, u, par)
+    controls = [u[k * p:(k + 1) * p] for k in range(K)]
+    J = cost_expression(structure, states, controls, par)
+    fns = _ShootingFunctions(
+        layout=layout,
+        cost=ca.Function("J", [u, P], [J]),
+        cost_gradient=ca.Function("J_grad", [u, P], [J, ca.gradient(J, u)]),
+        states=ca.Function("rollout", [u, P], [ca.horzcat(*states)]),
+        u=u, par=P, J=J,
+    )
+    _SHOOTING_CACHE[structure] = fns
+    return fns
+
+
+def clear_shooting_cache() -> None:
+    """Forget every cached single-shooting function (the next call rebuilds)."""
+    _SHOOTING_CACHE.clear()
+
+
+class SingleShooting:
+    """J(u) of one scenario, x simulated from x(0), with exact AD derivatives.
+
+    Controls are accepted as shape (K, m) or flattened row-major, shape (K*m,)
+    (``u.reshape(-1)``: u(0) first).
+    """
+
+    def __init__(self, scenario: Scenario, params: np.ndarray | None = None):
+        self.scenario = scenario
+        self._fns = _shooting_functions(scenario.structure)
+        self._par = parameter_values(scenario) if params is None else np.asarray(params, dtype=float)
+        self._shape = (scenario.horizon, scenario.control_dim)
+
+    def _flat(self, u) -> np.ndarray:
+        u = np.asarray(u, dtype=float)
+        K, m = self._shape
+        if u.shape not in ((K, m), (K * m,)):
+            raise ValueError(f"u has shape {u.shape}; expected (K, m) = ({K}, {m}) or ({K * m},)")
+        return u.reshape(-1)
+
+    def cost(self, u) -> float:
+        """J(u) of SPEC §1.2."""
+        return float(self._fns.cost(self._flat(u), self._par))
+
+    def gradient(self, u) -> np.ndarray:
+        """dJ/du, shape (K, m): the gradient (16) by reverse-mode AD."""
+        _, g = self._fns.cost_gradient(self._flat(u), self._par)
+        return np.asarray(g).reshape(self._shape)
+
+    def hessian(self, u) -> np.ndarray:
+        """d²J/du², shape (K*m, K*m), rows and columns in ``u.reshape(-1)`` order."""
+        return np.asarray(self._fns.get_hessian()(self._flat(u), self._par))
+
+    def states(self, u) -> np.ndarray:
+        """x(0) … x(K) simulated by (2) from u, shape (K+1, n)."""
+        return np.asarray(self._fns.states(self._flat(u), self._par)).T.copy()
+
+    def projected_gradient(self, u, active_tol: float = ACTIVE_BOUND_TOL) -> np.ndarray:
+        """The projected gradient (19), shape (K, m).
+
+        A component is zero where u_i(k) is within `active_tol` of its upper bound and
+        g_i(k) < 0, or of its lower bound and g_i(k) > 0; otherwise it is g_i(k).
+        """
+        u = self._flat(u).reshape(self._shape)
+        g = self.gradient(u)
+        at_upper = (u >= self.scenario.u_upper - active_tol) & (g < 0)
+        at_lower = (u <= self.scenario.u_lower + active_tol) & (g > 0)
+        return np.where(at_upper | at_lower, 0.0, g)
+
+
+def single_shooting(scenario: Scenario) -> SingleShooting:
+    """The single-shooting cost J(u) of `scenario` with its AD gradient and Hessian.
+
+    The CasADi functions are built once per `scenario.structure` and cached; each call only
+    assembles the scenario's parameter vector.
+
+    Returns
+    -------
+    SingleShooting
+        ``cost(u) -> float``, ``gradient(u) -> ndarray (K, m)``,
+        ``hessian(u) -> ndarray (K*m, K*m)``, ``states(u) -> ndarray (K+1, n)``,
+        ``projected_gradient(u) -> ndarray (K, m)``.
+    """
+    state_dim(scenario.vehicle.model, scenario.p)  # a model without dynamics here: clear error
+    return SingleShooting(scenario)
