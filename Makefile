@@ -18,7 +18,7 @@ test: $(STAMP)
 	$(PY) -m pytest
 
 verify: $(STAMP)
-	$(VENV)/bin/ocp-verify verify --out reports
+	$(VENV)/bin/ocp-verify run --out reports
 
 bench: $(STAMP)
 	$(PY) benchmarks/bench_paper_solver.py

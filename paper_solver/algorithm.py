@@ -143,11 +143,12 @@ def _slope(g, u, direction, lower, upper):
 
 @njit(**_JIT)
 def iterate(d, u, method, eps, max_iter, restart_b, restart_every, ls_max_evals, ls_ftol,
-            initial_step, deadline, history_J, history_pg):
+            initial_step, deadline, history_J, history_pg, history_u):
     """Steps 2-6 of Sec. III-B from the admissible u (modified in place to the final iterate).
 
     Returns (exit code, iterations, cost evaluations, gradient evaluations, restarts, J, <gamma,gamma>,
-    ||gamma||_inf). history_J / history_pg (length max_iter + 1) receive J and ||gamma||_inf per iterate.
+    ||gamma||_inf). history_J / history_pg (length max_iter + 1) receive J and ||gamma||_inf per iterate,
+    history_u (max_iter + 1, K, m) every iterate when it has that many rows (else it is left alone).
     """
     K, m = u.shape
     n = d.A.shape[0]
@@ -165,7 +166,10 @@ def iterate(d, u, method, eps, max_iter, restart_b, restart_every, ls_max_evals,
     J = cost_and_gradient(d, u, x, g, lam)                   # ... costates (17)-(18), gradient (16)
     gg, ginf = project_gradient(g, u, d.lower, d.upper, gamma)  # Step 3: (19), <gamma,gamma> (20)
     nfev, njev, restarts = 1, 1, 0
+    keep_u = history_u.shape[0] > max_iter
     history_J[0], history_pg[0] = J, ginf
+    if keep_u:
+        history_u[0, :, :] = u
     it = 0
     since_restart = 0
     gg_prev = 1.0
@@ -229,10 +233,13 @@ def iterate(d, u, method, eps, max_iter, restart_b, restart_every, ls_max_evals,
         if not (J_new < J) or slope >= 0.0:
             if restart:                                       # no descent even along -gamma
                 code = EXIT_LINE_SEARCH_FAILED
-                history_J[it], history_pg[it] = J, ginf
-                break
-            force_restart = True
+            else:
+                force_restart = True
             history_J[it], history_pg[it] = J, ginf
+            if keep_u:
+                history_u[it, :, :] = u
+            if restart:
+                break
             continue
         force_restart = False
         alpha_prev = alpha
@@ -249,4 +256,6 @@ def iterate(d, u, method, eps, max_iter, restart_b, restart_every, ls_max_evals,
         njev += 1
         since_restart += 1
         history_J[it], history_pg[it] = J, ginf
+        if keep_u:
+            history_u[it, :, :] = u
     return code, it, nfev, njev, restarts, J, gg, ginf

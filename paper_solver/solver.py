@@ -50,7 +50,7 @@ class PaperSolverOptions:
         First trial step of the first line search, as the largest control change max|alpha p|
         (default 0.1, in control units); later line searches start from the previous step.
     record_history : bool
-        Keep (J, ||gamma||_inf) of every iterate in ``result.extra["history"]``.
+        Keep J, ||gamma||_inf and u of every iterate in ``result.extra["history"]``.
     """
 
     direction: str = "fletcher_reeves"
@@ -125,15 +125,18 @@ def _run(scenario: Scenario, options: PaperSolverOptions, warm_start) -> SolveRe
     restart_every = options.restart_every or m * K
     hist_J = np.empty(options.max_iter + 1)
     hist_pg = np.empty(options.max_iter + 1)
+    hist_u = np.empty((options.max_iter + 1 if options.record_history else 0, K, m))
     code, nit, nfev, njev, restarts, J, gg, ginf = alg.iterate(
         data, u, _DIRECTIONS[options.direction], options.eps, options.max_iter, options.restart_b,
-        restart_every, options.ls_max_evals, options.ls_ftol, options.initial_step, deadline, hist_J, hist_pg)
+        restart_every, options.ls_max_evals, options.ls_ftol, options.initial_step, deadline, hist_J, hist_pg,
+        hist_u)
     x = np.empty((K + 1, scenario.state_dim))
     simulate(data, u, x)
     elapsed = time.perf_counter() - t0
     extra = {"pg_inner": gg, "restarts": restarts}
     if options.record_history:
-        extra["history"] = {"cost": hist_J[: nit + 1].copy(), "projected_gradient_inf": hist_pg[: nit + 1].copy()}
+        extra["history"] = {"cost": hist_J[: nit + 1].copy(), "projected_gradient_inf": hist_pg[: nit + 1].copy(),
+                            "u": hist_u[: nit + 1].copy()}
     return SolveResult(solver="paper", status=_EXIT_STATUS[code], u=u, x=x, cost=J, nit=nit, nfev=nfev,
                        njev=njev, solve_time_s=elapsed, message=f"exit after {nit} iterations",
                        projected_gradient_inf=ginf, extra=extra)

@@ -1,0 +1,97 @@
+"""Seeded random scenarios of every model, mission, dimension and obstacle shape.
+
+Used by the tests (gradient and agreement sweeps) and by the verification suite's random
+families. The same seed always gives the same scenario.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .scenario import MISSIONS, Mission, Obstacle, Scenario, Vehicle
+
+MODEL_NAMES = ("single_integrator", "double_integrator")
+
+
+def _obstacle_along_path(rng: np.random.Generator, p: int, start: np.ndarray, heading: np.ndarray,
+                         speed: float, K: int, dt: float, shape: str | None) -> Obstacle:
+    """An ellipse/disc (p = 2) or ellipsoid/sphere (p = 3) near the nominal path, moving."""
+    if shape is None:
+        shape = rng.choice(["ellipse", "disc"] if p == 2 else ["ellipsoid", "sphere"])
+    s = rng.uniform(0.2, 0.9) * speed * K * dt
+    offset = rng.normal(0.0, 2.0, p)
+    offset -= heading * (offset @ heading)  # sideways from the path
+    center = start + heading * s + offset
+    velocity = rng.normal(0.0, 0.6, p)
+    if shape in ("disc", "sphere"):
+        radii = np.full(p, rng.uniform(0.8, 2.0))
+    else:
+        radii = rng.uniform(0.8, 2.2, p)
+    return Obstacle(shape, center=tuple(center), velocity=tuple(velocity), radii=tuple(radii))
+
+
+def _wall(rng: np.random.Generator, p: int, start: np.ndarray) -> Obstacle:
+    """An immobile wall parallel to axis 1, a few units beside the start."""
+    side = rng.choice([-1.0, 1.0])
+    normal = np.zeros(p)
+    normal[1] = -side
+    distance = rng.uniform(4.0, 7.0)
+    return Obstacle("wall", normal=tuple(normal), offset=float(-side * start[1] - distance),
+                    scale=float(rng.uniform(0.5, 1.5)))
+
+
+def random_scenario(seed: int, *, model: str | None = None, mission: str | None = None,
+                    p: int | None = None, n_obstacles: int | None = None, horizon: int | None = None,
+                    walls: bool | None = None, name: str | None = None) -> Scenario:
+    """A random but well-posed OCP; every argument left None is drawn from the seed.
+
+    Parameters
+    ----------
+    seed : int
+    model : str, optional
+        ``single_integrator`` or ``double_integrator``.
+    mission : str, optional
+        One of `ocp.scenario.MISSIONS`.
+    p : int, optional
+        Space dimension, 2 or 3.
+    n_obstacles : int, optional
+        Moving obstacles (walls come on top when `walls`).
+    horizon : int, optional
+        K (default drawn from 5…25).
+    walls : bool, optional
+        Add one wall beside the path.
+    """
+    rng = np.random.default_rng(seed)
+    model = model or str(rng.choice(MODEL_NAMES))
+    mission = mission or str(rng.choice(MISSIONS))
+    p = p or int(rng.choice([2, 3]))
+    K = horizon or int(rng.integers(5, 26))
+    dt = float(rng.choice([0.5, 1.0, 1.0, 1.5]))
+    n_obstacles = int(rng.integers(0, 4)) if n_obstacles is None else n_obstacles
+    walls = bool(rng.random() < 0.3) if walls is None else walls
+    x0 = rng.normal(0.0, 1.0, p)
+    x0[1] = rng.uniform(-1.0, 1.0)
+    v_d = float(rng.uniform(1.0, 2.5))
+    if model == "single_integrator":
+        bound = float(rng.uniform(1.2, 1.1 * v_d + 0.6))
+        vehicle = Vehicle(model, tuple(x0), tuple([-bound] * p), tuple([bound] * p))
+    else:
+        bound = float(rng.uniform(0.4, 1.5))
+        v0 = rng.normal(0.0, 0.5, p)
+        vehicle = Vehicle(model, tuple(x0), tuple([-bound] * p), tuple([bound] * p), v0=tuple(v0))
+    heading = np.zeros(p)
+    heading[0] = 1.0
+    control_weight = float(rng.uniform(0.0, 0.05)) if model == "double_integrator" else 0.0
+    if mission == "reach_point":
+        direction = rng.normal(0.0, 0.3, p)
+        direction[0] = 1.0
+        heading = direction / np.linalg.norm(direction)
+        target = x0 + heading * v_d * K * dt * rng.uniform(0.5, 1.1)
+        m = Mission(mission, v_d, (float(rng.uniform(0.01, 0.1)),), target=tuple(target),
+                    control_weight=control_weight)
+    else:
+        weights = tuple(float(w) for w in rng.uniform(0.01, 0.1, 2))
+        m = Mission(mission, v_d, weights, control_weight=control_weight)
+    obstacles = [_obstacle_along_path(rng, p, x0, heading, v_d, K, dt, None) for _ in range(n_obstacles)]
+    if walls:
+        obstacles.append(_wall(rng, p, x0))
+    return Scenario(name or f"random-{seed}", K, dt, vehicle, m, tuple(obstacles))

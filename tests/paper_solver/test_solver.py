@@ -1,0 +1,149 @@
+"""The paper solver (Sec. III): known answers, feasibility and monotonicity of every iterate,
+convergence on the paper's scenarios, options, limits and warm starts."""
+import numpy as np
+import pytest
+
+from ocp import Mission, Scenario, Vehicle, bundled_scenarios, evaluate_cost, load_bundled
+from ocp.random_scenarios import random_scenario
+from paper_solver import PaperSolverOptions, solve
+
+PG_TOL = 1e-5        # issue 2: converged means ||gamma||_inf <= 1e-5
+U_ATOL = 1e-6
+COST_RTOL = 1e-12
+
+
+def si_mission1(v_d, u_max=2.1, K=10):
+    vehicle = Vehicle("single_integrator", (0.0, 0.0), (-u_max, -u_max), (u_max, u_max))
+    return Scenario("m1", K, 1.0, vehicle, Mission("move_along_axis", v_d, (0.02, 0.02)))
+
+
+def test_mission1_without_obstacles_returns_the_desired_speed():
+    r = solve(si_mission1(2.0))
+    assert r.status == "converged" and r.success
+    np.testing.assert_allclose(r.u, np.tile([2.0, 0.0], (10, 1)), atol=1e-14)
+    assert r.cost == 0.0
+
+
+def test_desired_speed_above_the_bound_sits_at_the_bound():
+    s = si_mission1(3.0, u_max=2.1)
+    r = solve(s, warm_start=np.zeros((10, 2)))
+    assert r.status == "converged"
+    np.testing.assert_allclose(r.u[:, 0], 2.1, atol=0)      # exactly at the bound (sat)
+    np.testing.assert_allclose(r.u[:, 1], 0.0, atol=U_ATOL)
+    assert r.projected_gradient_inf <= 1e-8
+    assert r.cost == pytest.approx(10 * 0.02 * 0.9 ** 2, rel=1e-9)
+
+
+def test_quadratic_case_has_its_closed_form_optimum():
+    # Double integrator, Mission 1, no obstacles, bounds inactive: a linear least-squares problem.
+    K, T, a1, a2, a_u = 12, 0.5, 0.04, 0.03, 0.01
+    v0 = np.array([0.3, -0.4])
+    vehicle = Vehicle("double_integrator", (0.0, 0.0), (-50.0, -50.0), (50.0, 50.0), v0=tuple(v0))
+    s = Scenario("q", K, T, vehicle, Mission("move_along_axis", 2.0, (a1, a2), control_weight=a_u))
+    L = T * np.tril(np.ones((K, K)))           # v(k) = v0 + T sum_{i<k} a(i), k = 1..K
+    expected = np.empty((K, 2))
+    for axis, (a, target) in enumerate([(a1, 2.0), (a2, 0.0)]):
+        lhs = a * L.T @ L + a_u * np.eye(K)
+        expected[:, axis] = np.linalg.solve(lhs, a * L.T @ (target - v0[axis] * np.ones(K)))
+    r = solve(s)
+    assert r.status == "converged"
+    np.testing.assert_allclose(r.u, expected, atol=1e-5)
+    assert r.cost == pytest.approx(evaluate_cost(s, expected), rel=1e-9)
+
+
+@pytest.mark.parametrize("name", bundled_scenarios())
+def test_converges_on_every_bundled_paper_scenario(name):
+    s = load_bundled(name)
+    r = solve(s)
+    assert r.status == "converged", r.message
+    assert r.projected_gradient_inf <= PG_TOL
+    np.testing.assert_allclose(r.cost, evaluate_cost(s, r.u), rtol=COST_RTOL)
+    assert r.u.shape == (s.horizon, 2) and r.x.shape == (s.horizon + 1, 2)
+
+
+@pytest.mark.parametrize("direction", ["fletcher_reeves", "polak_ribiere", "steepest_descent"])
+@pytest.mark.parametrize("seed", range(12))
+def test_every_iterate_is_feasible_and_the_cost_never_increases(direction, seed):
+    s = random_scenario(seed)
+    r = solve(s, options=PaperSolverOptions(direction=direction, record_history=True, max_iter=300))
+    h = r.extra["history"]
+    assert len(h["cost"]) == r.nit + 1
+    assert np.all(np.diff(h["cost"]) <= 0.0)
+    lo, hi = s.u_lower, s.u_upper
+    assert np.all(h["u"] >= lo) and np.all(h["u"] <= hi)
+    costs = [evaluate_cost(s, u) for u in h["u"]]
+    np.testing.assert_allclose(costs, h["cost"], rtol=1e-11)
+
+
+def test_directions_reach_the_same_optimum():
+    s = load_bundled("table1-complex-2")
+    costs = {d: solve(s, options=PaperSolverOptions(direction=d, max_iter=20000)).cost
+             for d in ("fletcher_reeves", "polak_ribiere", "steepest_descent")}
+    assert max(costs.values()) - min(costs.values()) <= 1e-8 * max(costs.values())
+
+
+def test_conjugate_gradients_need_fewer_iterations_than_steepest_descent():
+    s = load_bundled("fig1")
+    cg = solve(s)
+    sd = solve(s, options=PaperSolverOptions(direction="steepest_descent", max_iter=20000))
+    assert cg.nit < sd.nit
+
+
+def test_iteration_limit_returns_the_iterate_with_status():
+    s = load_bundled("fig1")
+    r = solve(s, options=PaperSolverOptions(max_iter=3))
+    assert r.status == "max_iter" and r.nit == 3 and not r.success
+    assert np.all(r.u <= s.u_upper) and np.all(r.u >= s.u_lower)
+    assert r.cost == pytest.approx(evaluate_cost(s, r.u), rel=COST_RTOL)
+
+
+def test_time_limit_returns_a_feasible_best_iterate():
+    s = random_scenario(7)   # a slow, ill-conditioned case (double integrator, Mission 2)
+    r = solve(s, options=PaperSolverOptions(time_limit_s=1e-4, max_iter=100000))
+    assert r.status == "time_limit"
+    assert np.all(r.u <= s.u_upper) and np.all(r.u >= s.u_lower)
+    start = solve(s, options=PaperSolverOptions(max_iter=0))
+    assert r.cost <= start.cost
+
+
+def test_warm_start_at_the_optimum_stays_there():
+    s = load_bundled("fig3")
+    first = solve(s)
+    again = solve(s, warm_start=first.u)
+    assert again.nit <= 1
+    np.testing.assert_allclose(again.u, first.u, atol=1e-6)
+
+
+def test_infeasible_warm_start_is_projected_and_bad_shapes_refused():
+    s = si_mission1(2.0)
+    r = solve(s, warm_start=np.full((10, 2), 9.0))
+    assert np.all(r.u <= 2.1)
+    with pytest.raises(ValueError, match="warm_start has shape"):
+        solve(s, warm_start=np.zeros((9, 2)))
+    with pytest.raises(ValueError, match="non-finite"):
+        solve(s, warm_start=np.full((10, 2), np.nan))
+
+
+@pytest.mark.parametrize("field,value", [("direction", "newton"), ("eps", 0.0), ("max_iter", -1),
+                                         ("restart_b", 1.5), ("ls_max_evals", 1), ("time_limit_s", -1.0),
+                                         ("restart_every", 0)])
+def test_bad_options_name_the_field(field, value):
+    with pytest.raises(ValueError, match=field):
+        PaperSolverOptions(**{field: value})
+
+
+def test_unknown_option_is_an_error():
+    with pytest.raises(TypeError):
+        PaperSolverOptions(tolerance=1e-3)
+
+
+def test_result_has_every_field():
+    s = load_bundled("fig3")
+    r = solve(s)
+    for name in ("u", "x", "cost", "status", "success", "nit", "nfev", "njev", "solve_time_s",
+                 "setup_time_s", "projected_gradient_inf", "message"):
+        assert hasattr(r, name)
+    d = r.to_json_dict()
+    assert {"solver", "status", "success", "cost", "u", "x", "iterations", "solve_time_s",
+            "projected_gradient_inf"} <= set(d)
+    assert np.asarray(d["x"]).shape == (s.horizon + 1, 2)

@@ -1,0 +1,1 @@
+"""Verification of the paper solver against the reference: checks, suites, reports, the CLI."""

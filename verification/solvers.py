@@ -1,0 +1,112 @@
+"""The solver registry: the names the CLI and the suites accept, and the plugin point of SPEC §7.
+
+A built-in name (``paper``, ``ipopt``, ``clarabel``) or ``MODULE:ATTR`` for a solver to audit.
+Every entry is a callable ``(scenario, warm_start=None) -> SolveResult``. A plugin's own report
+is never trusted: states and cost are recomputed from its ``u`` by the independent evaluator.
+"""
+from __future__ import annotations
+
+import importlib
+import math
+import time
+from typing import Callable
+
+import numpy as np
+
+from ocp import Scenario, SolveResult, evaluate_cost, simulate
+from ocp import results as st
+
+BUILTIN = ("paper", "ipopt", "clarabel")
+
+
+class SolverSpecError(ValueError):
+    """A solver name that is neither built in nor an importable ``MODULE:ATTR``."""
+
+
+def _paper(scenario, warm_start=None):
+    from paper_solver import solve
+    return solve(scenario, warm_start=warm_start)
+
+
+def _ipopt(scenario, warm_start=None):
+    from nlp_reference import solve_ipopt
+    return solve_ipopt(scenario, warm_start=warm_start)
+
+
+def _clarabel(scenario, warm_start=None):
+    from nlp_reference import solve_convex
+    return solve_convex(scenario)
+
+
+def load_plugin(spec: str) -> Callable:
+    """The callable named by ``MODULE:ATTR`` (SolverSpecError naming what is wrong)."""
+    module_name, sep, attr = spec.partition(":")
+    if not sep or not module_name or not attr:
+        raise SolverSpecError(f"solver {spec!r}: expected one of {list(BUILTIN)} or MODULE:ATTR")
+    try:
+        module = importlib.import_module(module_name)
+    except Exception as exc:  # any import failure of user code is a usage error here
+        raise SolverSpecError(f"solver {spec!r}: cannot import module {module_name!r}: {exc}") from None
+    try:
+        fn = getattr(module, attr)
+    except AttributeError:
+        raise SolverSpecError(f"solver {spec!r}: module {module_name!r} has no attribute {attr!r}") from None
+    if not callable(fn):
+        raise SolverSpecError(f"solver {spec!r}: {attr!r} is not callable")
+    return fn
+
+
+def plugin_result(name: str, scenario: Scenario, returned, elapsed: float) -> SolveResult:
+    """Turn what a plugin returned into a SolveResult, recomputing x and J from its u.
+
+    A missing or malformed ``u`` or ``status`` becomes an ``error`` result with the reason.
+    """
+    K, m = scenario.horizon, scenario.control_dim
+    nan_u = np.full((K, m), np.nan)
+    nan_x = np.full((K + 1, scenario.state_dim), np.nan)
+
+    def failed(reason):
+        return SolveResult(solver=name, status=st.ERROR, u=nan_u, x=nan_x, cost=math.nan,
+                           solve_time_s=elapsed, message=reason)
+
+    status = getattr(returned, "status", None)
+    u = getattr(returned, "u", None)
+    if u is None or status is None:
+        return failed("the plugin's result lacks 'u' or 'status'")
+    try:
+        u = np.asarray(u, dtype=float)
+    except (TypeError, ValueError) as exc:
+        return failed(f"'u' is not numeric: {exc}")
+    if u.shape != (K, m):
+        return failed(f"'u' has shape {u.shape}; expected (K, m) = ({K}, {m})")
+    if not np.all(np.isfinite(u)):
+        return failed("'u' contains NaN or Inf")
+    status = str(status)
+    mapped = status if status in st.STATUSES else st.ERROR
+    message = "" if mapped == status else f"plugin status {status!r} is not in the vocabulary {st.STATUSES}"
+    result = SolveResult(solver=name, status=mapped, u=u, x=simulate(scenario, u),
+                         cost=evaluate_cost(scenario, u), nit=int(getattr(returned, "nit", 0) or 0),
+                         solve_time_s=elapsed, message=message)
+    result.extra["reported_cost"] = getattr(returned, "cost", None)
+    result.extra["reported_x"] = getattr(returned, "x", None)
+    return result
+
+
+def get_solver(spec: str) -> Callable[..., SolveResult]:
+    """A callable ``(scenario, warm_start=None) -> SolveResult`` for a solver name."""
+    builtin = {"paper": _paper, "ipopt": _ipopt, "clarabel": _clarabel}
+    if spec in builtin:
+        return builtin[spec]
+    fn = load_plugin(spec)
+
+    def run_plugin(scenario, warm_start=None):
+        t0 = time.perf_counter()
+        try:
+            returned = fn(scenario)
+        except Exception as exc:  # a crashing plugin is a failed result, not a crashed suite
+            result = plugin_result(spec, scenario, None, time.perf_counter() - t0)
+            result.message = f"the plugin raised {type(exc).__name__}: {exc}"
+            return result
+        return plugin_result(spec, scenario, returned, time.perf_counter() - t0)
+
+    return run_plugin
