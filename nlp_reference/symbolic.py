@@ -24,8 +24,9 @@ from ocp import Scenario
 from .parameters import ParameterLayout, parameter_layout, parameter_values, state_dim
 
 # Distance to a bound below which (19) treats a control as at that bound: an interior-point
-# solution sits about mu/lambda inside an active bound, not exactly on it.
-ACTIVE_BOUND_TOL = 1e-7
+# solution sits about mu/lambda inside an active bound, not exactly on it. Treating a control
+# within this distance as at its bound hides at most a decrease of ACTIVE_BOUND_TOL·|g| in J.
+ACTIVE_BOUND_TOL = 1e-6
 
 
 # ---------------------------------------------------------------- dynamics (7)-(9)

@@ -1,0 +1,60 @@
+"""The cold-start initial guess of the IPOPT reference: the desired motion, ignoring obstacles.
+
+SPEC §2 step 1 (Sec. III-B): the vehicle moves at the mission's desired speed, projected onto
+the control box. Single integrator: u(k) = clip(v_des(k)); double integrator: the acceleration
+that reaches v_des(k) in one step, u(k) = clip((v_des(k) - v(k)) / T). v_des is (v_d, 0, …) for
+Missions 1-2 and the direction (13) towards x_f for Mission 3, evaluated along the simulated
+states. Built once per structure as a CasADi function of the parameters and the bounds.
+"""
+from __future__ import annotations
+
+import casadi as ca
+import numpy as np
+
+from ocp import Scenario
+
+from .parameters import parameter_layout
+from .symbolic import step
+
+_GUESS_CACHE: dict[tuple, ca.Function] = {}
+
+
+def _desired_speed(mission: str, par: dict, p: int, pos):
+    if mission == "reach_point":
+        to_target = par["target"] - pos
+        return par["desired_speed"] * to_target / ca.sqrt(ca.sumsqr(to_target) + par["smoothing"] ** 2)  # (13)
+    return ca.vertcat(par["desired_speed"], ca.DM.zeros(p - 1))  # (10), (12): along axis 1
+
+
+def _guess_function(structure: tuple) -> ca.Function:
+    if structure in _GUESS_CACHE:
+        return _GUESS_CACHE[structure]
+    model, mission, K, p, _shapes = structure
+    layout = parameter_layout(structure)
+    P = ca.SX.sym("par", layout.size)
+    lower = ca.SX.sym("lower", p, K)
+    upper = ca.SX.sym("upper", p, K)
+    par = layout.unpack(P)
+    x, controls, states = par["x0"], [], [par["x0"]]
+    for k in range(K):
+        v_des = _desired_speed(mission, par, p, x[:p])
+        raw = v_des if model == "single_integrator" else (v_des - x[p:2 * p]) / par["dt"]
+        u = ca.fmin(ca.fmax(raw, lower[:, k]), upper[:, k])
+        x = step(model, x, u, par["dt"], p)
+        controls.append(u)
+        states.append(x)
+    fn = ca.Function("desired_motion", [P, lower, upper], [ca.horzcat(*controls), ca.horzcat(*states)])
+    _GUESS_CACHE[structure] = fn
+    return fn
+
+
+def desired_motion(scenario: Scenario, params: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The desired-motion guess of `scenario` with parameter vector `params`.
+
+    Returns
+    -------
+    u : ndarray, shape (K, m)
+    x : ndarray, shape (K+1, n), ``x[0] = x(0)``
+    """
+    U, X = _guess_function(scenario.structure)(params, scenario.u_lower.T, scenario.u_upper.T)
+    return np.asarray(U).T.copy(), np.asarray(X).T.copy()

@@ -1,0 +1,264 @@
+"""The reference solver of SPEC §3: CasADi multiple shooting + IPOPT.
+
+Decision variables w = [x(1) … x(K), u(0) … u(K-1)] (each block stacked by time step),
+equality constraints g_k = x(k+1) - f(x(k), u(k)) = 0 for k = 0…K-1 with x(0) a parameter,
+the control box as bounds on w (the states are free), and the cost J of SPEC §1.2, all from
+`nlp_reference.symbolic`. One `nlpsol` is built per (problem structure, options, cold/warm)
+with every number of the scenario as a parameter and cached at module level; a call then only
+assembles the parameter vector, the bounds and the initial point.
+
+Multipliers follow CasADi's convention: the Lagrangian is L = J + lam_gᵀ g + lam_xᵀ w, so at a
+KKT point ∇J + J_gᵀ lam_g + lam_x = 0, with lam_x > 0 at an active upper bound and < 0 at an
+active lower one. For these dynamics lam_g[k] = -λ(k+1), the paper's costate (17)-(18), and the
+u-part of lam_x is -g(k), minus the gradient (16), wherever the bound is active.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from ocp import Scenario, SolveResult
+from ocp import results as R
+
+from .guess import _guess_function, desired_motion
+from .options import IpoptOptions
+from .parameters import ParameterLayout, parameter_layout, parameter_values, state_dim
+from .symbolic import SingleShooting, _shooting_functions, cost_expression, step
+
+# IPOPT's return_status (as CasADi reports it) -> the project's status vocabulary.
+IPOPT_STATUS = {
+    "Solve_Succeeded": R.CONVERGED,
+    "Solved_To_Acceptable_Level": R.INACCURATE,
+    "Maximum_Iterations_Exceeded": R.MAX_ITER,
+    "Maximum_WallTime_Exceeded": R.TIME_LIMIT,
+    "Maximum_CpuTime_Exceeded": R.TIME_LIMIT,
+    "Infeasible_Problem_Detected": R.INFEASIBLE,
+    "Restoration_Failed": R.NUMERICAL_ERROR,
+    "Error_In_Step_Computation": R.NUMERICAL_ERROR,
+    "Invalid_Number_Detected": R.NUMERICAL_ERROR,
+    "Not_Enough_Degrees_Of_Freedom": R.NUMERICAL_ERROR,
+    "Search_Direction_Becomes_Too_Small": R.NUMERICAL_ERROR,  # not a verified optimum
+    "Diverging_Iterates": R.NUMERICAL_ERROR,
+    "Feasible_Point_Found": R.ERROR,          # only for square problems; not ours
+    "User_Requested_Stop": R.ERROR,
+    "Invalid_Problem_Definition": R.ERROR,
+    "Invalid_Option": R.ERROR,
+    "Unrecoverable_Exception": R.ERROR,
+    "NonIpopt_Exception_Thrown": R.ERROR,
+    "Insufficient_Memory": R.ERROR,
+    "Internal_Error": R.ERROR,
+}
+
+
+def map_status(return_status: str) -> str:
+    """The project's status for IPOPT's `return_status`; unknown strings map to ``error``."""
+    return IPOPT_STATUS.get(return_status, R.ERROR)
+
+
+@dataclass(frozen=True)
+class _Nlp:
+    """One built IPOPT solver for one (structure, options, warm) key."""
+
+    structure: tuple
+    layout: ParameterLayout
+    solver: ca.Function
+    n: int
+    m: int
+    build_time_s: float
+
+
+_NLP_CACHE: dict[tuple, _Nlp] = {}
+
+
+def clear_cache() -> None:
+    """Forget every cached NLP (the next solve of each structure rebuilds it)."""
+    _NLP_CACHE.clear()
+
+
+def cache_size() -> int:
+    """How many built IPOPT solvers the cache holds."""
+    return len(_NLP_CACHE)
+
+
+def _build(structure: tuple, options: IpoptOptions, warm: bool) -> _Nlp:
+    t0 = time.perf_counter()
+    model, _mission, K, p, _shapes = structure
+    n, m = state_dim(model, p), p
+    layout = parameter_layout(structure)
+    X = ca.SX.sym("x", n, K)  # column k is x(k+1)
+    U = ca.SX.sym("u", m, K)  # column k is u(k)
+    P = ca.SX.sym("par", layout.size)
+    par = layout.unpack(P)
+    states = [par["x0"]] + [X[:, k] for k in range(K)]
+    controls = [U[:, k] for k in range(K)]
+    # (2) as constraints: x(k+1) - f(x(k), u(k)) = 0, k = 0…K-1
+    g = ca.vertcat(*[states[k + 1] - step(model, states[k], controls[k], par["dt"], p) for k in range(K)])
+    J = cost_expression(structure, states, controls, par)
+    nlp = {"x": ca.vertcat(ca.vec(X), ca.vec(U)), "p": P, "f": J, "g": g}
+    try:
+        solver = ca.nlpsol("ocp_ipopt", "ipopt", nlp, options.nlpsol_options(warm))
+    except RuntimeError as exc:
+        if "No such IPOPT option" in str(exc) or "type mismatch" in str(exc):
+            raise ValueError(f"IpoptOptions.extra: IPOPT rejects an option: {exc}") from None
+        raise
+    # The helpers a solve uses, so their one-off build counts as setup, not solve time.
+    _shooting_functions(structure)
+    _guess_function(structure)
+    return _Nlp(structure, layout, solver, n, m, time.perf_counter() - t0)
+
+
+def _get_nlp(structure: tuple, options: IpoptOptions, warm: bool) -> tuple[_Nlp, float]:
+    """The cached NLP for the key, and the time this call spent building it (0 if cached)."""
+    key = (structure, options, warm)
+    if key in _NLP_CACHE:
+        return _NLP_CACHE[key], 0.0
+    nlp = _build(structure, options, warm)
+    _NLP_CACHE[key] = nlp
+    return nlp, nlp.build_time_s
+
+
+def _initial_point(scenario: Scenario, params: np.ndarray, warm_start):
+    """(w0, lam_x0, lam_g0) from `warm_start`; the multipliers are None for a primal start."""
+    K, m, n = scenario.horizon, scenario.control_dim, scenario.state_dim
+    if isinstance(warm_start, SolveResult):
+        ex = warm_start.extra
+        if warm_start.solver == "ipopt" and all(k in ex for k in ("w", "lam_x_full", "lam_g_full")):
+            w, lx, lg = (np.asarray(ex[k], dtype=float).reshape(-1) for k in ("w", "lam_x_full", "lam_g_full"))
+            expected = (K * (n + m), K * (n + m), K * n)
+            if (w.size, lx.size, lg.size) != expected:
+                raise ValueError(f"warm_start: an IPOPT result of sizes (w, lam_x, lam_g) = "
+                                 f"{(w.size, lx.size, lg.size)}, expected {expected} for scenario {scenario.name!r}")
+            return w, lx, lg
+        warm_start = warm_start.u  # another solver's result: its controls, a primal start
+    if warm_start is None:
+        u, x = desired_motion(scenario, params)
+    else:
+        u = np.asarray(warm_start, dtype=float)
+        if u.shape != (K, m):
+            raise ValueError(f"warm_start has shape {u.shape}; expected (K, m) = ({K}, {m}) for scenario {scenario.name!r}")
+        if not np.all(np.isfinite(u)):
+            raise ValueError("warm_start contains non-finite numbers")
+        x = SingleShooting(scenario, params).states(u)
+    return np.concatenate([x[1:].reshape(-1), u.reshape(-1)]), None, None
+
+
+def solve_ipopt(scenario: Scenario, *, options: IpoptOptions | None = None, warm_start=None) -> SolveResult:
+    """Solve the OCP of `scenario` by multiple shooting with IPOPT (SPEC §3).
+
+    Parameters
+    ----------
+    scenario : ocp.Scenario
+    options : IpoptOptions or None
+        Default ``IpoptOptions()``.
+    warm_start : None, array_like of shape (K, m), or SolveResult
+        None: start from the desired motion (`nlp_reference.guess`). An array u: start from u
+        and the states simulated from it. A `SolveResult` of `solve_ipopt` (of a scenario of the
+        same structure): start from its primal w and multipliers with IPOPT's
+        ``warm_start_init_point``; a `SolveResult` of another solver: from its u.
+
+    Returns
+    -------
+    SolveResult
+        ``solver="ipopt"``; ``u`` (K, m) and ``x`` (K+1, n) are IPOPT's primal (``x[0] = x(0)``);
+        ``cost`` is J(u) by the single-shooting function; ``nit`` IPOPT's iterations; ``nfev``,
+        ``njev`` its cost and cost-gradient evaluations; ``solve_time_s`` the solver call only;
+        ``setup_time_s`` the NLP build when this call built it, else 0;
+        ``projected_gradient_inf`` ‖(19)‖∞ by the AD gradient of J(u). ``extra``:
+        ``return_status`` (IPOPT's string), ``lam_g`` (K, n) (row k: constraint
+        x(k+1) - f(x(k), u(k)) = 0), ``lam_x`` (K, m) (the u bounds), ``lam_x_states`` (K, n)
+        (zero: the states are unbounded), ``lam_x_full``, ``lam_g_full``, ``w`` (flat, for a warm
+        start), ``nlp_objective`` (IPOPT's J(x, u)) and ``dynamics_residual_inf``. Failures,
+        including exceptions inside CasADi during the solve, are results with a failure status.
+
+    Raises
+    ------
+    TypeError
+        `options` is not an `IpoptOptions`.
+    ValueError
+        A warm start of the wrong shape, or an IPOPT option IPOPT does not know.
+    """
+    if options is None:
+        options = IpoptOptions()
+    elif not isinstance(options, IpoptOptions):
+        raise TypeError(f"options must be an IpoptOptions, got {type(options).__name__}")
+    return _solve(scenario, parameter_values(scenario), options, warm_start)
+
+
+def _solve(scenario: Scenario, params: np.ndarray, options: IpoptOptions, warm_start) -> SolveResult:
+    """`solve_ipopt` with the parameter vector given (tests pass corrupted ones)."""
+    K, m, n = scenario.horizon, scenario.control_dim, scenario.state_dim
+    w0, lam_x0, lam_g0 = _initial_point(scenario, params, warm_start)
+    nlp, setup_time = _get_nlp(scenario.structure, options, warm=lam_x0 is not None)
+    lbx = np.concatenate([np.full(K * n, -np.inf), scenario.u_lower.reshape(-1)])
+    ubx = np.concatenate([np.full(K * n, np.inf), scenario.u_upper.reshape(-1)])
+    args = {"x0": w0, "p": params, "lbx": lbx, "ubx": ubx, "lbg": 0.0, "ubg": 0.0}
+    if lam_x0 is not None:
+        args.update(lam_x0=lam_x0, lam_g0=lam_g0)
+    t0 = time.perf_counter()
+    try:
+        sol = nlp.solver(**args)
+        stats = nlp.solver.stats()
+        failure = None
+    except Exception as exc:  # a broken solve is a result, never an exception (STYLE 2)
+        sol, stats, failure = None, {}, exc
+    solve_time = time.perf_counter() - t0
+    if failure is not None:
+        return _failed_result(scenario, params, w0, failure, solve_time, setup_time)
+    return _result(scenario, params, sol, stats, solve_time, setup_time)
+
+
+def _split(w: np.ndarray, K: int, n: int, m: int) -> tuple[np.ndarray, np.ndarray]:
+    return w[:K * n].reshape(K, n), w[K * n:].reshape(K, m)
+
+
+def _result(scenario, params, sol, stats, solve_time, setup_time) -> SolveResult:
+    K, m, n = scenario.horizon, scenario.control_dim, scenario.state_dim
+    w = np.asarray(sol["x"]).reshape(-1)
+    lam_x = np.asarray(sol["lam_x"]).reshape(-1)
+    lam_g = np.asarray(sol["lam_g"]).reshape(-1)
+    x_free, u = _split(w, K, n, m)
+    x = np.vstack([scenario.initial_state, x_free])
+    lam_x_states, lam_x_u = _split(lam_x, K, n, m)
+    return_status = str(stats.get("return_status", "unknown"))
+    shooting = SingleShooting(scenario, params)
+    residual = x_free - shooting.states(u)[1:] if np.all(np.isfinite(u)) else np.full_like(x_free, np.nan)
+    return SolveResult(
+        solver="ipopt",
+        status=map_status(return_status),
+        u=u,
+        x=x,
+        cost=shooting.cost(u),
+        nit=int(stats.get("iter_count", 0)),
+        nfev=int(stats.get("n_call_nlp_f", 0)),
+        njev=int(stats.get("n_call_nlp_grad_f", 0)),
+        solve_time_s=solve_time,
+        setup_time_s=setup_time,
+        message=return_status,
+        projected_gradient_inf=float(np.max(np.abs(shooting.projected_gradient(u)), initial=0.0)),
+        extra={
+            "return_status": return_status,
+            "lam_g": lam_g.reshape(K, n),
+            "lam_x": lam_x_u.copy(),
+            "lam_x_states": lam_x_states.copy(),
+            "lam_x_full": lam_x,
+            "lam_g_full": lam_g,
+            "w": w,
+            "nlp_objective": float(sol["f"]),
+            "dynamics_residual_inf": float(np.max(np.abs(residual), initial=0.0)),
+        },
+    )
+
+
+def _failed_result(scenario, params, w0, exc, solve_time, setup_time) -> SolveResult:
+    """An exception inside CasADi/IPOPT: status ``error``, the initial point as the iterate."""
+    K, m, n = scenario.horizon, scenario.control_dim, scenario.state_dim
+    x_free, u = _split(w0, K, n, m)
+    return SolveResult(
+        solver="ipopt", status=R.ERROR, u=u.copy(), x=np.vstack([scenario.initial_state, x_free]),
+        cost=float("nan"), solve_time_s=solve_time, setup_time_s=setup_time,
+        message=f"{type(exc).__name__} during the IPOPT solve: {exc}",
+        extra={"return_status": "exception", "exception": repr(exc)},
+    )
