@@ -6,7 +6,9 @@ written again here, in cvxpy, from the same equations (not from `nlp_reference.s
 it checks the CasADi model too.
 
 Duals follow cvxpy's convention: ``lam_lower``, ``lam_upper`` (K, m) are >= 0 for
-u >= u_min and u <= u_max; ``lam_dynamics`` (K, n) belongs to x(k+1) - f(x(k), u(k)) = 0, row k.
+u >= u_min and u <= u_max, so ``lam_upper - lam_lower`` is IPOPT's ``lam_x`` of the controls;
+``lam_dynamics`` (K, n) belongs to x(k+1) - f(x(k), u(k)) = 0, row k, with the same sign as
+IPOPT's ``lam_g`` (Lagrangian J + lamᵀ(x(k+1) - f)).
 """
 from __future__ import annotations
 
@@ -28,8 +30,9 @@ CVXPY_STATUS = {
     cp.INFEASIBLE_INACCURATE: R.INFEASIBLE,
 }
 
-# Clarabel's tolerances, far tighter than its 1e-8 defaults: this is the certified reference, and
-# a gap of 1e-10 still leaves u uncertain to ~1e-5 where the Hessian is weak (Mission 2, T < 1).
+# Clarabel's tolerances, far tighter than its 1e-8 defaults: this is the certified reference whose
+# u other solvers are compared with, and u converges only like the square root of the gap where
+# the Hessian is weak or a bound is weakly active.
 CLARABEL_SETTINGS = {"tol_gap_abs": 1e-12, "tol_gap_rel": 1e-12, "tol_feas": 1e-12, "max_iter": 200}
 
 

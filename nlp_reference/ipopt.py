@@ -101,8 +101,10 @@ def _build(structure: tuple, options: IpoptOptions, warm: bool) -> _Nlp:
     try:
         solver = ca.nlpsol("ocp_ipopt", "ipopt", nlp, options.nlpsol_options(warm))
     except RuntimeError as exc:
-        if "No such IPOPT option" in str(exc) or "type mismatch" in str(exc):
-            raise ValueError(f"IpoptOptions.extra: IPOPT rejects an option: {exc}") from None
+        text = str(exc)
+        if "No such IPOPT option" in text or "type mismatch" in text:
+            reason = text.strip().splitlines()[-1].split(": ", 1)[-1]  # CasADi's last line says which
+            raise ValueError(f"IpoptOptions.extra: IPOPT rejects an option of {dict(options.extra)}: {reason}") from None
         raise
     # The helpers a solve uses, so their one-off build counts as setup, not solve time.
     _shooting_functions(structure)
