@@ -30,8 +30,8 @@ class PaperSolverOptions:
     direction : str
         ``"fletcher_reeves"`` (default, (22)-(24)), ``"polak_ribiere"`` or ``"steepest_descent"``.
     eps : float
-        Stop test of Step 6: ``<gamma, gamma> < eps`` with the scalar product (20). Default 1e-12,
-        i.e. ||gamma||_2 < 1e-6.
+        Stop test of Step 6: ``<gamma, gamma> < eps`` with the scalar product (20). Default 1e-10,
+        i.e. ||gamma||_2 < 1e-5, so "converged" implies ||gamma||_inf < 1e-5.
     max_iter : int
         Iteration limit (default 2000); the iterate reached is returned with status ``max_iter``.
     time_limit_s : float
@@ -54,7 +54,7 @@ class PaperSolverOptions:
     """
 
     direction: str = "fletcher_reeves"
-    eps: float = 1e-12
+    eps: float = 1e-10
     max_iter: int = 2000
     time_limit_s: float = math.inf
     restart_b: float = 0.1

@@ -64,3 +64,18 @@ def test_projected_gradient_zeroes_only_outward_components_at_bounds():
     # (19): zero exactly where the gradient points out of the box
     assert gamma[0, 0] == (0.0 if g[0, 0] < 0 else g[0, 0])
     assert gamma[1, 1] == (0.0 if g[1, 1] > 0 else g[1, 1])
+
+
+@pytest.mark.parametrize("model,mission,p,seed", CASES)
+def test_gradient_matches_casadi_automatic_differentiation(model, mission, p, seed):
+    # The reference writes the same cost in CasADi symbols, independently of the kernels.
+    from nlp_reference.symbolic import single_shooting
+    s = random_scenario(2000 + seed, model=model, mission=mission, p=p, n_obstacles=1 + 2 * seed,
+                        horizon=5 + 3 * seed, walls=seed != 0)
+    u = random_controls(s, np.random.default_rng(100 + seed))
+    J, g, _ = gradient(s, u)
+    ad = single_shooting(s)
+    np.testing.assert_allclose(J, ad.cost(u), rtol=COST_RTOL)
+    g_ad = ad.gradient(u)
+    err = np.linalg.norm(g - g_ad) / max(np.linalg.norm(g_ad), 1e-12)
+    assert err <= GRAD_RTOL, f"relative gradient error {err:.3e} against CasADi AD on {s.structure}"

@@ -1,0 +1,104 @@
+"""The agreement and global_convex checks of SPEC §4: are the two solvers' optima the same?
+
+Both costs are judged by the independent evaluator of `ocp`. Classes:
+- ``agree``: |dJ| <= agree_cost_rtol * max(1, |J|) and the state trajectories within agree_state_atol;
+- ``distinct_local_minima``: both solutions pass KKT and second order, and cross warm starts
+  confirm each: IPOPT started at the audited u stays there, and the paper solver started at
+  IPOPT's u stays there (skipped for a plugin, which takes no warm start);
+- ``paper_failed`` / ``ipopt_failed``: that solution fails its status, KKT or second-order check,
+  or the other solver, started there, leaves it for a lower cost (it was no minimum);
+- ``both_failed``.
+The check passes for ``agree`` and ``distinct_local_minima``: two valid local minima are a finding
+to report (which is lower, by how much), not a defect of either solver.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ocp import Scenario, SolveResult, evaluate_cost, simulate
+
+from .checks import CheckOutcome
+from .tolerances import Tolerances
+
+PASSING_CLASSES = ("agree", "distinct_local_minima")
+
+
+def _judged(scenario: Scenario, result: SolveResult) -> tuple[float, np.ndarray | None]:
+    u = np.asarray(result.u, dtype=float)
+    if u.shape != (scenario.horizon, scenario.control_dim) or not np.all(np.isfinite(u)):
+        return math.nan, None
+    return evaluate_cost(scenario, u), simulate(scenario, u)
+
+
+def _stays(scenario: Scenario, start_cost: float, result: SolveResult, tol: Tolerances) -> tuple[bool, float]:
+    """Whether a solve warm-started at a solution of cost `start_cost` stayed there; and its
+    relative cost change (negative: it found a lower cost)."""
+    cost, _ = _judged(scenario, result)
+    change = (cost - start_cost) / max(1.0, abs(start_cost))
+    return bool(abs(change) <= tol.stay_cost_rtol), float(change)
+
+
+def agreement(scenario: Scenario, audited: SolveResult, ref: SolveResult, audited_ok: bool, ref_ok: bool,
+              tol: Tolerances, *, paper_restart: bool, solve) -> CheckOutcome:
+    """Classify the audited solution against IPOPT's (module docstring).
+
+    Parameters
+    ----------
+    audited_ok, ref_ok : bool
+        Each solution passed its status, KKT and second-order checks.
+    paper_restart : bool
+        The audited solver is the paper solver and can be warm-started at IPOPT's u.
+    solve : callable
+        ``solve(name, scenario, warm_start=...) -> SolveResult`` that never raises.
+    """
+    out = CheckOutcome("agreement", "both")
+    J_a, x_a = _judged(scenario, audited)
+    J_r, x_r = _judged(scenario, ref)
+    audited_ok = audited_ok and audited.status == "converged" and x_a is not None
+    ref_ok = ref_ok and ref.status == "converged" and x_r is not None
+    gap = J_a - J_r
+    state_gap = float(np.max(np.abs(x_a - x_r))) if x_a is not None and x_r is not None else math.nan
+    cost_tol = tol.agree_cost_rtol * max(1.0, abs(J_r) if math.isfinite(J_r) else 1.0)
+    if not audited_ok and not ref_ok:
+        cls = "both_failed"
+    elif not audited_ok:
+        cls = "paper_failed"
+    elif not ref_ok:
+        cls = "ipopt_failed"
+    elif abs(gap) <= cost_tol and state_gap <= tol.agree_state_atol:
+        cls = "agree"
+    else:
+        cls = "distinct_local_minima"
+        ipopt_stays, change_i = _stays(scenario, J_a, solve("ipopt", scenario, warm_start=audited.u), tol)
+        out.add("cross_ipopt_from_audited", change_i, tol.stay_cost_rtol, passed=ipopt_stays,
+                detail="relative cost change of IPOPT started at the audited u")
+        if not ipopt_stays:
+            cls = "paper_failed" if change_i < 0 else "ipopt_failed"
+        if paper_restart:
+            paper_stays, change_p = _stays(scenario, J_r, solve("paper", scenario, warm_start=ref.u), tol)
+            out.add("cross_paper_from_ipopt", change_p, tol.stay_cost_rtol, passed=paper_stays,
+                    detail="relative cost change of the paper solver started at IPOPT's u")
+            if not paper_stays and cls == "distinct_local_minima":
+                cls = "ipopt_failed" if change_p < 0 else "paper_failed"
+    passed = cls in PASSING_CLASSES
+    lower = "" if not math.isfinite(gap) or gap == 0 else ("audited lower" if gap < 0 else "ipopt lower")
+    out.add("class", 0.0 if passed else 1.0, 0.0, passed=passed, detail=cls)
+    out.add("cost_gap", gap, cost_tol, passed=passed, detail=f"J_audited - J_ipopt; {lower}".rstrip("; "))
+    out.add("state_gap", state_gap, tol.agree_state_atol, passed=passed, detail="max |x_audited - x_ipopt|")
+    return out
+
+
+def global_convex(scenario: Scenario, result: SolveResult, convex: SolveResult, tol: Tolerances) -> CheckOutcome:
+    """On a convex scenario, `result` matches Clarabel's certified optimum in J and u."""
+    out = CheckOutcome("global_convex", result.solver)
+    J, _ = _judged(scenario, result)
+    J_star, _ = _judged(scenario, convex)
+    if convex.status != "converged" or not math.isfinite(J_star):
+        return out.add("clarabel_status", math.nan, 0.0, detail=f"Clarabel: {convex.status} {convex.message}")
+    out.add("cost_error", abs(J - J_star) / max(1.0, abs(J_star)) if math.isfinite(J) else math.inf,
+            tol.convex_cost_rtol)
+    u_err = float(np.max(np.abs(np.asarray(result.u) - np.asarray(convex.u)))) if math.isfinite(J) else math.inf
+    out.add("u_error", u_err, tol.convex_u_atol)
+    return out

@@ -1,0 +1,180 @@
+"""The checks of SPEC §4 on one solution: consistency, kkt_paper, kkt_ipopt, second_order.
+
+Every quantity is recomputed here from the returned u (and, for IPOPT, x and the multipliers):
+costs by the independent evaluator of `ocp`, derivatives by CasADi AD of the OCP written in
+`nlp_reference.symbolic`. Nothing a solver reports about its own quality is trusted.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import casadi as ca
+import numpy as np
+
+from ocp import Scenario, evaluate_cost, simulate
+from nlp_reference.parameters import parameter_layout, parameter_values
+from nlp_reference.symbolic import cost_expression, single_shooting, step
+
+from .tolerances import Tolerances
+
+
+@dataclass
+class Measurement:
+    """One quantity of a check against its named tolerance."""
+
+    quantity: str
+    value: float
+    tolerance: float
+    passed: bool
+    detail: str = ""
+
+
+@dataclass
+class CheckOutcome:
+    """The measurements of one check for one solver."""
+
+    check: str
+    solver: str
+    measurements: list[Measurement] = field(default_factory=list)
+
+    @property
+    def passed(self) -> bool:
+        return bool(self.measurements) and all(m.passed for m in self.measurements)
+
+    def add(self, quantity: str, value: float, tolerance: float, passed: bool | None = None, detail: str = ""):
+        """Record a quantity; by default it passes when value <= tolerance (NaN fails)."""
+        value = float(value)
+        ok = (value <= tolerance) if passed is None else passed
+        self.measurements.append(Measurement(quantity, value, float(tolerance), bool(ok and not math.isnan(value)), detail))
+        return self
+
+
+def _bound_violation(scenario: Scenario, u: np.ndarray) -> float:
+    return float(max(0.0, np.max(u - scenario.u_upper), np.max(scenario.u_lower - u)))
+
+
+def _finite(u) -> bool:
+    return u is not None and np.asarray(u).shape != () and bool(np.all(np.isfinite(u)))
+
+
+def consistency(scenario: Scenario, solver: str, u, reported_cost, reported_x, tol: Tolerances) -> CheckOutcome:
+    """What the solver reported against the recomputation from its u: cost and states."""
+    out = CheckOutcome("consistency", solver)
+    if not _finite(u):
+        return out.add("finite_u", math.nan, 0.0, detail="u is missing or not finite")
+    J = evaluate_cost(scenario, u)
+    if reported_cost is not None and np.ndim(reported_cost) == 0:
+        err = abs(float(reported_cost) - J) / max(1.0, abs(J))
+        out.add("cost_error", err if math.isfinite(err) else math.inf, tol.cost_rtol)
+    if reported_x is not None:
+        x = np.asarray(reported_x, dtype=float)
+        expected = simulate(scenario, u)
+        err = float(np.max(np.abs(x - expected))) if x.shape == expected.shape else math.inf
+        out.add("state_error", err if math.isfinite(err) else math.inf, tol.state_atol,
+                detail="" if x.shape == expected.shape else f"x has shape {x.shape}, expected {expected.shape}")
+    if not out.measurements:
+        out.add("cost_error", 0.0, tol.cost_rtol, detail="nothing reported to compare")
+    return out
+
+
+def kkt_paper(scenario: Scenario, solver: str, u, status: str, tol: Tolerances) -> CheckOutcome:
+    """First-order conditions (21) of a single-shooting solution: feasible and ||gamma||_inf small,
+    gamma (19) recomputed by CasADi AD; plus whether the solver claimed convergence."""
+    out = CheckOutcome("kkt_paper", solver)
+    out.add("converged_status", 0.0 if status == "converged" else 1.0, 0.0, detail=status)
+    if not _finite(u):
+        return out.add("pg_inf", math.nan, tol.pg_inf, detail="u is missing or not finite")
+    u = np.asarray(u, dtype=float)
+    out.add("bound_violation", _bound_violation(scenario, u), tol.bound)
+    gamma = single_shooting(scenario).projected_gradient(u, active_tol=tol.active)
+    out.add("pg_inf", float(np.max(np.abs(gamma))), tol.pg_inf)
+    return out
+
+
+def second_order(scenario: Scenario, solver: str, u, tol: Tolerances) -> CheckOutcome:
+    """The reduced Hessian of J(u) on the controls not at a bound is positive semidefinite
+    (a minimum, not a saddle): lambda_min >= -tol * max(1, ||H||_2)."""
+    out = CheckOutcome("second_order", solver)
+    if not _finite(u):
+        return out.add("min_eig_rel", math.nan, tol.hessian, detail="u is missing or not finite")
+    u = np.asarray(u, dtype=float)
+    H = single_shooting(scenario).hessian(u)
+    H = 0.5 * (H + H.T)
+    free = ((u > scenario.u_lower + tol.active) & (u < scenario.u_upper - tol.active)).reshape(-1)
+    scale = max(1.0, float(np.max(np.abs(np.linalg.eigvalsh(H)))))
+    if not free.any():
+        return out.add("min_eig_rel", 0.0, tol.hessian, passed=True, detail="every control at a bound")
+    lam_min = float(np.linalg.eigvalsh(H[np.ix_(free, free)])[0])
+    # value is -lambda_min / scale, so that "value <= tolerance" is the pass rule
+    return out.add("neg_min_eig_rel", -lam_min / scale, tol.hessian, detail=f"{int(free.sum())} free controls")
+
+
+class _MultipleShootingPartials:
+    """dJ/dx(k), dJ/du(k) and the dynamics Jacobians of one structure, by CasADi AD."""
+
+    _cache: dict[tuple, "_MultipleShootingPartials"] = {}
+
+    def __init__(self, structure: tuple, n: int):
+        model, _mission, K, p, _shapes = structure
+        layout = parameter_layout(structure)
+        X = ca.SX.sym("x", n, K)        # x(1) … x(K)
+        U = ca.SX.sym("u", p, K)        # u(0) … u(K-1)
+        P = ca.SX.sym("par", layout.size)
+        par = layout.unpack(P)
+        states = [par["x0"]] + [X[:, k] for k in range(K)]
+        controls = [U[:, k] for k in range(K)]
+        J = cost_expression(structure, states, controls, par)
+        residual = ca.horzcat(*[states[k + 1] - step(model, states[k], controls[k], par["dt"], p) for k in range(K)])
+        self.layout = layout
+        self.partials = ca.Function("partials", [X, U, P], [ca.gradient(J, X), ca.gradient(J, U)])
+        self.residual = ca.Function("residual", [X, U, P], [residual])
+        # (g_k)^T lam_k summed: its gradient gives J_g^T lam_g in one reverse sweep
+        L = ca.SX.sym("lam", n, K)
+        lagrange_term = ca.sum1(ca.sum2(residual * L))
+        self.jg_t_lam = ca.Function("jg_t_lam", [X, U, P, L],
+                                    [ca.gradient(lagrange_term, X), ca.gradient(lagrange_term, U)])
+
+    @classmethod
+    def get(cls, scenario: Scenario) -> "_MultipleShootingPartials":
+        key = scenario.structure
+        if key not in cls._cache:
+            cls._cache[key] = cls(key, scenario.state_dim)
+        return cls._cache[key]
+
+
+def kkt_ipopt(scenario: Scenario, solver: str, u, x, lam_g, lam_x, status: str, tol: Tolerances) -> CheckOutcome:
+    """KKT conditions of the multiple-shooting NLP from x, u, lam_g, lam_x, recomputed unscaled
+    (CasADi convention L = J + lam_g^T g + lam_x^T w, g_k = x(k+1) - f(x(k), u(k))):
+    stationarity, primal feasibility (dynamics, bounds), complementarity and multiplier signs."""
+    out = CheckOutcome("kkt_ipopt", solver)
+    out.add("converged_status", 0.0 if status == "converged" else 1.0, 0.0, detail=status)
+    K, n, m = scenario.horizon, scenario.state_dim, scenario.control_dim
+    arrays = [np.asarray(a, dtype=float) if a is not None else None for a in (u, x, lam_g, lam_x)]
+    shapes = [(K, m), (K + 1, n), (K, n), (K, m)]
+    if any(a is None or a.shape != s or not np.all(np.isfinite(a)) for a, s in zip(arrays, shapes)):
+        return out.add("stationarity", math.nan, tol.stationarity, detail="u, x or multipliers missing, mis-shaped or not finite")
+    u, x, lam_g, lam_x = arrays
+    fns = _MultipleShootingPartials.get(scenario)
+    P = parameter_values(scenario)
+    X, U, Lg = x[1:].T, u.T, lam_g.T
+    dJdx, dJdu = (np.asarray(a) for a in fns.partials(X, U, P))
+    jx, ju = (np.asarray(a) for a in fns.jg_t_lam(X, U, P, Lg))
+    grad_x = dJdx + jx
+    grad_u = dJdu + ju + lam_x.T
+    out.add("stationarity", float(max(np.max(np.abs(grad_x)), np.max(np.abs(grad_u)))), tol.stationarity)
+    residual = np.asarray(fns.residual(X, U, P))
+    x0_error = float(np.max(np.abs(x[0] - scenario.initial_state)))
+    out.add("dynamics_residual", max(float(np.max(np.abs(residual))), x0_error), tol.feasibility)
+    out.add("bound_violation", _bound_violation(scenario, u), tol.bound)
+    to_upper = scenario.u_upper - u
+    to_lower = u - scenario.u_lower
+    slack = np.where(lam_x > 0, to_upper, to_lower)
+    out.add("complementarity", float(np.max(np.abs(lam_x) * np.maximum(slack, 0.0))), tol.complementarity)
+    # A positive multiplier belongs to the upper bound, a negative one to the lower bound; an
+    # interior-point solution sits a little inside an active bound, so "wrong" means the
+    # multiplier's sign points at the farther bound (multipliers of inactive bounds are caught
+    # by complementarity above).
+    wrong = ((lam_x > 0) & (to_upper > to_lower)) | ((lam_x < 0) & (to_lower > to_upper))
+    out.add("multiplier_sign", float(np.max(np.where(wrong, np.abs(lam_x), 0.0))), tol.multiplier_sign)
+    return out

@@ -1,0 +1,114 @@
+"""Scenario families and suites (issue 4): seeded, reproducible generators of `Scenario`s.
+
+A family is a name and a generator ``(size, seed) -> list[Scenario]``; a suite is a named set of
+(family, size). The same suite and seed always give the same scenarios.
+"""
+from __future__ import annotations
+
+from dataclasses import replace
+from typing import Callable
+
+import numpy as np
+
+from ocp import Scenario, bundled_scenarios, load_bundled
+from ocp.random_scenarios import random_scenario
+
+PAPER_ORDER = ["fig1", "fig2a", "fig2b", "fig3"] + [f"table1-{s}-{n}" for s in ("easy", "complex") for n in range(1, 6)]
+
+
+def _paper(size: int, seed: int) -> list[Scenario]:
+    names = [n for n in PAPER_ORDER if n in bundled_scenarios()]
+    return [load_bundled(n) for n in names[:size]]
+
+
+def _convex(size: int, seed: int) -> list[Scenario]:
+    """No obstacles, Missions 1-2, both models, p = 2, 3; every other one with v_d above the
+    bound so the optimum has active bounds."""
+    out = []
+    models = ("single_integrator", "double_integrator")
+    missions = ("move_along_axis", "follow_trajectory")
+    for i in range(size):
+        s = random_scenario(seed * 100_003 + i, model=models[i % 2], mission=missions[(i // 2) % 2],
+                            p=2 + (i // 4) % 2, n_obstacles=0, walls=False, horizon=15,
+                            name=f"convex-{i:03d}")
+        if i % 8 >= 4 and s.model.speed_in_control:   # active speed bounds
+            bound = 0.8 * s.mission.desired_speed
+            s = replace(s, vehicle=replace(s.vehicle, u_min=(-bound,) * s.p, u_max=(bound,) * s.p))
+        out.append(s)
+    return out
+
+
+def _random_mission(mission: str, tag: str) -> Callable[[int, int], list[Scenario]]:
+    def family(size: int, seed: int) -> list[Scenario]:
+        return [random_scenario(seed * 100_003 + 17 * i + len(tag), model="single_integrator", mission=mission,
+                                p=2, n_obstacles=1 + i % 5, walls=i % 3 == 2, horizon=20,
+                                name=f"{tag}-{i:03d}") for i in range(size)]
+    return family
+
+
+def _double_integrator(size: int, seed: int) -> list[Scenario]:
+    missions = ("move_along_axis", "reach_point", "follow_trajectory")
+    return [random_scenario(seed * 100_003 + 31 * i + 5, model="double_integrator", mission=missions[i % 3],
+                            p=2, n_obstacles=i % 4, walls=False, horizon=15, name=f"di-{i:03d}")
+            for i in range(size)]
+
+
+def _three_d(size: int, seed: int) -> list[Scenario]:
+    models = ("single_integrator", "double_integrator")
+    missions = ("move_along_axis", "reach_point", "follow_trajectory")
+    return [random_scenario(seed * 100_003 + 37 * i + 7, model=models[i % 2], mission=missions[i % 3], p=3,
+                            n_obstacles=1 + i % 3, walls=i % 4 == 3, horizon=15, name=f"3d-{i:03d}")
+            for i in range(size)]
+
+
+def _stress(size: int, seed: int) -> list[Scenario]:
+    """Many obstacles and long horizons: N up to 20, K up to 100."""
+    rng = np.random.default_rng(seed + 99)
+    out = []
+    for i in range(size):
+        K = int([40, 60, 80, 100][i % 4])
+        N = int(rng.integers(8, 21))
+        out.append(random_scenario(seed * 100_003 + 41 * i + 11, model="single_integrator",
+                                   mission=("move_along_axis", "reach_point")[i % 2], p=2, n_obstacles=N,
+                                   walls=False, horizon=K, name=f"stress-{i:03d}"))
+    return out
+
+
+FAMILIES: dict[str, Callable[[int, int], list[Scenario]]] = {
+    "paper": _paper,
+    "convex": _convex,
+    "random_m1": _random_mission("move_along_axis", "m1"),
+    "random_m2": _random_mission("follow_trajectory", "m2"),
+    "random_m3": _random_mission("reach_point", "m3"),
+    "double_integrator": _double_integrator,
+    "3d": _three_d,
+    "stress": _stress,
+}
+
+SUITES: dict[str, dict[str, int]] = {
+    # the CI gate: every family, >= 150 scenarios, within 60 s on 2 cores
+    "default": {"paper": 14, "convex": 24, "random_m1": 24, "random_m2": 24, "random_m3": 24,
+                "double_integrator": 20, "3d": 20, "stress": 4},
+    "paper": {"paper": 14},
+    "full": {"paper": 14, "convex": 200, "random_m1": 300, "random_m2": 300, "random_m3": 300,
+             "double_integrator": 200, "3d": 200, "stress": 20},
+}
+
+
+def suite_scenarios(suite: str, seed: int = 0, families: list[str] | None = None) -> list[tuple[str, Scenario]]:
+    """(family, scenario) pairs of a suite, optionally restricted to some families.
+
+    Raises
+    ------
+    KeyError
+        For an unknown suite or family, listing the known ones.
+    """
+    if suite not in SUITES:
+        raise KeyError(f"unknown suite {suite!r}; known: {sorted(SUITES)}")
+    sizes = SUITES[suite]
+    if families:
+        unknown = [f for f in families if f not in FAMILIES]
+        if unknown:
+            raise KeyError(f"unknown families {unknown}; known: {sorted(FAMILIES)}")
+        sizes = {f: sizes.get(f, SUITES["default"][f]) for f in families}
+    return [(family, s) for family, size in sizes.items() for s in FAMILIES[family](size, seed)]

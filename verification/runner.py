@@ -1,0 +1,177 @@
+"""The runner: solve every scenario of a suite with the audited solver and IPOPT (and Clarabel
+where convex), run every check, and return one flat row per measurement.
+
+Scenarios run in a process pool (both cores by default). A failed or crashing solve becomes rows
+with its status and reason, never an aborted run; progress goes to stderr as scenarios finish.
+"""
+from __future__ import annotations
+
+import math
+import os
+import platform
+import subprocess
+import sys
+import time
+import traceback
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass
+from importlib import metadata
+from multiprocessing import get_context
+from pathlib import Path
+
+import numpy as np
+
+from ocp import Scenario, SolveResult, evaluate_cost
+from ocp import results as st
+
+from . import checks
+from .agreement import agreement, global_convex
+from .rows import make_row
+from .solvers import get_solver
+from .tolerances import Config
+
+
+@dataclass(frozen=True)
+class Task:
+    """One scenario to verify."""
+
+    index: int
+    family: str
+    scenario: Scenario
+    audited: str          # "paper" or a plugin MODULE:ATTR
+    config: Config
+    suite: str
+    provenance: tuple     # (git_rev, versions, machine)
+
+
+def provenance() -> tuple[str, str, str]:
+    """(git revision, package versions, machine) of this run."""
+    here = Path(__file__).resolve().parent.parent
+    try:
+        rev = subprocess.run(["git", "rev-parse", "--short=12", "HEAD"], cwd=here, capture_output=True,
+                             text=True, timeout=10).stdout.strip() or "unknown"
+    except (OSError, subprocess.SubprocessError):
+        rev = "unknown"
+    versions = [f"python={platform.python_version()}"]
+    for package in ("numpy", "scipy", "numba", "casadi", "cvxpy", "clarabel"):
+        try:
+            versions.append(f"{package}={metadata.version(package)}")
+        except metadata.PackageNotFoundError:
+            versions.append(f"{package}=absent")
+    machine = f"{platform.machine()} {platform.processor() or platform.system()} cores={os.cpu_count()}"
+    return rev, " ".join(versions), machine
+
+
+def _failed_result(solver: str, scenario: Scenario, reason: str) -> SolveResult:
+    K, m = scenario.horizon, scenario.control_dim
+    return SolveResult(solver=solver, status=st.ERROR, u=np.full((K, m), np.nan),
+                       x=np.full((K + 1, scenario.state_dim), np.nan), cost=math.nan, message=reason)
+
+
+def _safe_solve(solver: str, scenario: Scenario, **kwargs) -> SolveResult:
+    """A solve that never raises: an exception becomes an ``error`` result with the reason."""
+    try:
+        return get_solver(solver)(scenario, **kwargs)
+    except Exception as exc:  # the suite records a crashing solver, it does not crash with it
+        return _failed_result(solver, scenario, f"{type(exc).__name__}: {exc}")
+
+
+def _timing(task: Task, name: str, solve) -> checks.CheckOutcome:
+    """Median and p95 of the solve time over repeats after a warm-up (setup time excluded)."""
+    out = checks.CheckOutcome("timing", name)
+    solve()  # warm-up: compilation and NLP construction stay out of the samples
+    samples = np.array([solve().solve_time_s for _ in range(task.config.timing_repeats)])
+    budget = task.config.tolerances.realtime_factor * task.scenario.dt
+    out.add("median_s", float(np.median(samples)), budget)
+    out.add("p95_s", float(np.percentile(samples, 95)), math.inf, passed=True, detail="informational")
+    return out
+
+
+def _rows(task: Task, outcome: checks.CheckOutcome, result: SolveResult | None) -> list[dict]:
+    s = task.scenario
+    info = dict(suite=task.suite, family=task.family, scenario=s.name, index=task.index,
+                model=s.vehicle.model, mission=s.mission.type, p=s.p, K=s.horizon,
+                n_obstacles=len(s.obstacles), git_rev=task.provenance[0], versions=task.provenance[1],
+                machine=task.provenance[2])
+    extra = {}
+    if result is not None:
+        extra = dict(status=result.status, cost=evaluate_cost(s, result.u) if np.all(np.isfinite(result.u)) else math.nan,
+                     nit=result.nit, solve_time_s=result.solve_time_s, setup_time_s=result.setup_time_s)
+    return [make_row(info, solver=outcome.solver, check=outcome.check, quantity=m.quantity, value=m.value,
+                     tolerance=m.tolerance, passed=m.passed, detail=m.detail, **extra)
+            for m in outcome.measurements]
+
+
+def evaluate(task: Task) -> list[dict]:
+    """Every check on one scenario, as rows. Never raises."""
+    s, tol, name = task.scenario, task.config.tolerances, task.audited
+    try:
+        audited = _safe_solve(name, s)
+        ref = _safe_solve("ipopt", s)
+        reported_cost = audited.extra.get("reported_cost", audited.cost) if name != "paper" else audited.cost
+        reported_x = audited.extra.get("reported_x", audited.x) if name != "paper" else audited.x
+        outcomes = [
+            (checks.consistency(s, name, audited.u, reported_cost, reported_x, tol), audited),
+            (checks.consistency(s, "ipopt", ref.u, ref.cost, ref.x, tol), ref),
+            (checks.kkt_paper(s, name, audited.u, audited.status, tol), audited),
+            (checks.kkt_ipopt(s, "ipopt", ref.u, ref.x, ref.extra.get("lam_g"), ref.extra.get("lam_x"),
+                              ref.status, tol), ref),
+            (checks.second_order(s, name, audited.u, tol), audited),
+            (checks.second_order(s, "ipopt", ref.u, tol), ref),
+        ]
+        by_check = {(o.check, o.solver): o for o, _ in outcomes}
+        audited_ok = all(by_check[(c, name)].passed for c in ("kkt_paper", "second_order"))
+        ref_ok = all(by_check[(c, "ipopt")].passed for c in ("kkt_ipopt", "second_order"))
+        outcomes.append((agreement(s, audited, ref, audited_ok, ref_ok, tol,
+                                   paper_restart=name == "paper", solve=_safe_solve), None))
+        if s.is_convex:
+            convex = _safe_solve("clarabel", s)
+            for result in (audited, ref):
+                outcomes.append((global_convex(s, result, convex, tol), result))
+        outcomes.append((_timing(task, name, lambda: _safe_solve(name, s)), None))
+        outcomes.append((_timing(task, "ipopt", lambda: _safe_solve("ipopt", s)), None))
+        rows = [row for outcome, result in outcomes for row in _rows(task, outcome, result)]
+    except Exception as exc:  # a bug in a check must not lose the run: record it as a failed row
+        failed = checks.CheckOutcome("consistency", name).add(
+            "evaluation_error", math.nan, 0.0, detail=f"{type(exc).__name__}: {exc} | {traceback.format_exc(limit=3)}")
+        rows = _rows(task, failed, None)
+    return rows
+
+
+def _init_worker() -> None:
+    from paper_solver import compile_kernels
+    compile_kernels()
+
+
+def run_tasks(tasks: list[Task], jobs: int = 2, progress=True) -> list[dict]:
+    """Evaluate `tasks` on `jobs` processes (1: in this process); rows in task order."""
+    results: dict[int, list[dict]] = {}
+    t0 = time.perf_counter()
+
+    def report(task, rows):
+        results[task.index] = rows
+        if progress:
+            failed = sorted({r["check"] for r in rows if not r["passed"]})
+            cls = next((r["detail"] for r in rows if r["check"] == "agreement" and r["quantity"] == "class"), "?")
+            print(f"[{len(results):4d}/{len(tasks)}] {time.perf_counter() - t0:6.1f}s {task.family:18s} "
+                  f"{task.scenario.name:18s} {cls:22s} {'FAIL ' + ','.join(failed) if failed else 'ok'}",
+                  file=sys.stderr, flush=True)
+
+    if jobs <= 1:
+        _init_worker()
+        for task in tasks:
+            report(task, evaluate(task))
+    else:
+        context = get_context("fork") if sys.platform.startswith("linux") else get_context("spawn")
+        with ProcessPoolExecutor(max_workers=jobs, mp_context=context, initializer=_init_worker) as pool:
+            futures = {pool.submit(evaluate, task): task for task in tasks}
+            for future in as_completed(futures):
+                task = futures[future]
+                try:
+                    rows = future.result()
+                except Exception as exc:  # a worker that died: the scenario becomes a failed row
+                    failed = checks.CheckOutcome("consistency", task.audited).add(
+                        "evaluation_error", math.nan, 0.0, detail=f"worker failed: {type(exc).__name__}: {exc}")
+                    rows = _rows(task, failed, None)
+                report(task, rows)
+    return [row for index in sorted(results) for row in results[index]]
