@@ -10,6 +10,7 @@ import numbers
 from dataclasses import dataclass, fields
 
 LINEAR_SOLVERS = ("mumps", "ma27", "ma57", "ma77", "ma86", "ma97", "pardiso", "spral")
+SCALING_METHODS = ("none", "gradient-based", "equilibration-based")
 
 
 def _positive(name: str, value, *, allow_inf: bool = False) -> float:
@@ -52,6 +53,12 @@ class IpoptOptions:
         silenced too.
     linear_solver : str
         IPOPT ``linear_solver``; only ``mumps`` (default) ships with CasADi's wheels.
+    nlp_scaling_method : str
+        IPOPT ``nlp_scaling_method``. Default ``none``, not IPOPT's ``gradient-based``: that one
+        scales J by the gradient at the initial point, which is huge when the initial guess runs
+        through an obstacle, and ``tol`` then holds only for the scaled problem (seen: a
+        ``Solve_Succeeded`` point with a projected gradient of 6e-3). Unscaled, ``tol`` bounds the
+        KKT residual of J itself, whatever the start.
     bound_relax_factor : float
         IPOPT ``bound_relax_factor`` (>= 0). Default 0, not IPOPT's 1e-8: with a relaxation the
         returned u may lie up to 1e-8·max(1, |bound|) outside the box, and clipping it would
@@ -78,6 +85,7 @@ class IpoptOptions:
     max_wall_time: float = math.inf
     print_level: int = 0
     linear_solver: str = "mumps"
+    nlp_scaling_method: str = "none"
     bound_relax_factor: float = 0.0
     warm_start_push: float = 1e-9
     warm_start_mu_init: float = 1e-8
@@ -96,6 +104,8 @@ class IpoptOptions:
         object.__setattr__(self, "bound_relax_factor", float(brf))
         if self.linear_solver not in LINEAR_SOLVERS:
             raise ValueError(f"IpoptOptions.linear_solver must be one of {LINEAR_SOLVERS}, got {self.linear_solver!r}")
+        if self.nlp_scaling_method not in SCALING_METHODS:
+            raise ValueError(f"IpoptOptions.nlp_scaling_method must be one of {SCALING_METHODS}, got {self.nlp_scaling_method!r}")
         if not isinstance(self.jit, bool):
             raise ValueError(f"IpoptOptions.jit must be True or False, got {self.jit!r}")
         object.__setattr__(self, "extra", self._validated_extra(self.extra))
@@ -127,6 +137,7 @@ class IpoptOptions:
             "max_iter": self.max_iter,
             "print_level": self.print_level,
             "linear_solver": self.linear_solver,
+            "nlp_scaling_method": self.nlp_scaling_method,
             "bound_relax_factor": self.bound_relax_factor,
         }
         if math.isfinite(self.max_wall_time):

@@ -11,7 +11,7 @@ from nlp_reference import IpoptOptions, clear_cache, single_shooting, solve_conv
 from nlp_reference import ipopt as ipopt_module
 from nlp_reference.parameters import parameter_layout, parameter_values
 
-from .conftest import convex_scenario
+from .conftest import SWEEP, convex_scenario, sweep_scenario
 
 COST_RTOL = 1e-9        # IPOPT's J vs the independent evaluator at IPOPT's u
 STATE_ATOL = 1e-8       # IPOPT's x vs simulating its u: the dynamics residual
@@ -48,6 +48,18 @@ def test_bound_multipliers_are_minus_the_gradient(bundled_results, name):
     at_lower = r.extra["lam_x"] < -MULTIPLIER_ATOL
     np.testing.assert_allclose(r.u[at_upper], s.u_upper[at_upper], atol=1e-6)
     np.testing.assert_allclose(r.u[at_lower], s.u_lower[at_lower], atol=1e-6)
+
+
+@pytest.mark.parametrize("model,mission,p", SWEEP)
+def test_random_scenarios_with_every_shape_are_solved_to_tolerance(model, mission, p):
+    """Seed 0 starts through an obstacle: with IPOPT's gradient-based scaling its tol held only
+    for the scaled problem and (19) was 6e-3 at Solve_Succeeded (see IpoptOptions)."""
+    s = sweep_scenario(0, model, mission, p, horizon=12)
+    r = solve_ipopt(s)
+    assert r.status == "converged"
+    assert r.projected_gradient_inf <= PG_TOL
+    np.testing.assert_allclose(r.extra["lam_x"], -single_shooting(s).gradient(r.u), rtol=0, atol=MULTIPLIER_ATOL)
+    np.testing.assert_allclose(r.x, simulate(s, r.u), rtol=0, atol=STATE_ATOL)
 
 
 def test_dynamics_multipliers_are_minus_the_costate():
@@ -190,6 +202,7 @@ def test_status_map_uses_the_project_vocabulary():
 @pytest.mark.parametrize("field,value", [
     ("tol", 0.0), ("tol", float("nan")), ("acceptable_tol", -1.0), ("max_iter", -1), ("max_iter", 2.5),
     ("max_wall_time", 0.0), ("print_level", 13), ("linear_solver", "umfpack"), ("jit", "yes"),
+    ("nlp_scaling_method", "user-scaling"),
     ("bound_relax_factor", -1e-8), ("warm_start_push", 0.0), ("extra", (("tol", 1e-3),)),
     ("extra", (("mu_strategy",),)), ("extra", "mu_strategy"),
 ])
