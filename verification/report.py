@@ -1,0 +1,414 @@
+"""Report writers of the verification suite (issue 4, item 4): the tables of a run.
+
+Every table is a pure function of the flat rows (`verification.rows`, STYLE habit 7) returning a
+DataFrame, so that rebuilding the reports from a saved ``results.csv`` gives the same tables.
+`build_reports` renders them into ``summary.md``, ``summary.html`` (the same content, one
+self-contained page) and ``table1.md`` (the paper's Table I beside our timings), and asks
+`verification.plots` for the PNG figures the summary links to.
+"""
+from __future__ import annotations
+
+import html
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .rows import AGREEMENT_CLASSES, CHECKS, COLUMNS
+
+# Display order of the suite's families; families not listed follow, sorted by name.
+FAMILY_ORDER = ["paper", "convex", "random_m1", "random_m2", "random_m3", "double_integrator", "3d", "stress"]
+SCENARIO_KEY = ["family", "scenario"]
+# Table I of the paper: solve times in s on a 20 MHz 80386, for N = 1..5 obstacles (SPEC §6).
+PAPER_1994_S = {"easy": (0.04, 0.05, 0.05, 0.06, 0.07), "complex": (1.1, 1.22, 1.97, 2.71, 3.26)}
+TABLE1_NAME = re.compile(r"^table1-(easy|complex)-(\d+)$")
+NO_DATA = "no data"
+_STRING_COLUMNS = ["suite", "family", "scenario", "model", "mission", "solver", "check", "quantity",
+                   "status", "detail", "git_rev", "versions", "machine"]
+_FLOAT_COLUMNS = ["value", "tolerance", "cost", "solve_time_s", "setup_time_s"]
+
+
+def normalize(frame: pd.DataFrame) -> pd.DataFrame:
+    """The rows with every column of `rows.COLUMNS` and one dtype per column.
+
+    A frame made in memory and the same frame read back from CSV differ in how empty strings and
+    missing columns appear; every table starts from this form so both give equal tables.
+
+    Parameters
+    ----------
+    frame : DataFrame
+        Rows with (a subset of) the columns of `rows.COLUMNS`.
+
+    Returns
+    -------
+    DataFrame
+        A copy with all of `rows.COLUMNS` (missing ones empty), strings without NaN, floats as
+        float64 and ``passed`` as bool, in the original row order with a fresh index.
+    """
+    f = frame.copy().reset_index(drop=True)
+    for col in COLUMNS:
+        if col not in f.columns:
+            f[col] = "" if col in _STRING_COLUMNS else np.nan
+    for col in _STRING_COLUMNS:
+        f[col] = f[col].fillna("").astype(str)
+    for col in _FLOAT_COLUMNS:
+        f[col] = pd.to_numeric(f[col], errors="coerce").astype(float)
+    f["n_obstacles"] = pd.to_numeric(f["n_obstacles"], errors="coerce")
+    f["passed"] = f["passed"].fillna(False).astype(bool)
+    return f[COLUMNS + [c for c in f.columns if c not in COLUMNS]]
+
+
+def _rank(values: pd.Series, known: list[str]) -> pd.Series:
+    """Sort key: the position in `known`, unknown values after them by name."""
+    extra = sorted(set(values) - set(known))
+    position = {v: i for i, v in enumerate(list(known) + extra)}
+    return values.map(position)
+
+
+def _sorted(table: pd.DataFrame, **known: list[str]) -> pd.DataFrame:
+    """`table` sorted by the columns named in `known` (in that order), each by `_rank`."""
+    keys = [f"_rank_{col}" for col in known]
+    ranked = table.assign(**{f"_rank_{col}": _rank(table[col], order) for col, order in known.items()})
+    return ranked.sort_values(keys, kind="mergesort").drop(columns=keys).reset_index(drop=True)
+
+
+def provenance(frame: pd.DataFrame) -> dict[str, object]:
+    """Run provenance: git_rev, versions and machine from the first row, and the run's size.
+
+    Returns
+    -------
+    dict
+        Keys ``git_rev, versions, machine, suites, scenarios, rows, failing_rows``; the first three
+        are `NO_DATA` when there are no rows.
+    """
+    f = normalize(frame)
+    first = f.iloc[0] if len(f) else None
+    info = {key: (first[key] if first is not None and first[key] else NO_DATA)
+            for key in ("git_rev", "versions", "machine")}
+    info["suites"] = ", ".join(sorted(set(f["suite"]) - {""})) or NO_DATA
+    info["scenarios"] = int(len(f.drop_duplicates(SCENARIO_KEY)))
+    info["rows"] = int(len(f))
+    info["failing_rows"] = int((~f["passed"]).sum())
+    return info
+
+
+def pass_counts(frame: pd.DataFrame) -> pd.DataFrame:
+    """Passed and total (scenario, solver) pairs per family and check.
+
+    A (scenario, solver) passes a check when all its rows of that check pass.
+
+    Returns
+    -------
+    DataFrame
+        Columns ``family, check, passed, total`` (ints), families in `FAMILY_ORDER`, checks in
+        `rows.CHECKS` order.
+    """
+    f = normalize(frame)
+    if f.empty:
+        return pd.DataFrame({"family": [], "check": [], "passed": [], "total": []}).astype(
+            {"passed": int, "total": int})
+    units = f.groupby(["family", "check", "scenario", "solver"], sort=False)["passed"].all().reset_index()
+    counts = units.groupby(["family", "check"], sort=False)["passed"].agg(["sum", "size"]).reset_index()
+    counts = counts.rename(columns={"sum": "passed", "size": "total"}).astype({"passed": int, "total": int})
+    return _sorted(counts, family=FAMILY_ORDER, check=CHECKS)
+
+
+def agreement_counts(frame: pd.DataFrame) -> pd.DataFrame:
+    """How many scenarios of each family fall in each agreement class (SPEC §4).
+
+    Returns
+    -------
+    DataFrame
+        Columns ``family``, one per class of `rows.AGREEMENT_CLASSES` (then any other class found)
+        and ``total``; one row per family with agreement rows.
+    """
+    f = normalize(frame)
+    classes = f[(f["check"] == "agreement") & (f["quantity"] == "class")]
+    columns = AGREEMENT_CLASSES + sorted(set(classes["detail"]) - set(AGREEMENT_CLASSES))
+    if classes.empty:
+        return pd.DataFrame({c: [] for c in ["family"] + columns + ["total"]}).astype(
+            {c: int for c in columns + ["total"]})
+    counts = classes.groupby(["family", "detail"]).size().unstack(fill_value=0)
+    counts = counts.reindex(columns=columns, fill_value=0).astype(int)
+    counts["total"] = counts.sum(axis=1)
+    counts.columns.name = None
+    return _sorted(counts.reset_index(), family=FAMILY_ORDER)
+
+
+def _ratio(value: pd.Series, tolerance: pd.Series) -> pd.Series:
+    """|value| / tolerance; a zero tolerance gives inf (0 for a zero value), NaN stays NaN."""
+    magnitude = value.abs()
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = magnitude / tolerance
+    zero_tol = tolerance == 0
+    ratio[zero_tol] = np.where(magnitude[zero_tol] > 0, np.inf, 0.0)
+    return ratio
+
+
+def worst_cases(frame: pd.DataFrame, n: int = 10) -> pd.DataFrame:
+    """The `n` rows with the largest |value|/tolerance among failing rows (all rows if none fail).
+
+    Rows whose ratio is undefined (NaN value or tolerance) come last, in row order.
+
+    Returns
+    -------
+    DataFrame
+        Columns ``family, scenario, solver, check, quantity, value, tolerance, ratio, passed,
+        status, detail``.
+    """
+    f = normalize(frame)
+    failing = f[~f["passed"]]
+    pool = failing if len(failing) else f
+    pool = pool.assign(ratio=_ratio(pool["value"], pool["tolerance"]))
+    pool = pool.sort_values("ratio", ascending=False, na_position="last", kind="mergesort")
+    columns = ["family", "scenario", "solver", "check", "quantity", "value", "tolerance", "ratio",
+               "passed", "status", "detail"]
+    return pool.head(n)[columns].reset_index(drop=True)
+
+
+def disagreements(frame: pd.DataFrame) -> pd.DataFrame:
+    """Every agreement row whose class is not ``agree``, with its cost gap J_paper − J_ipopt.
+
+    Returns
+    -------
+    DataFrame
+        Columns ``family, scenario, class, cost_gap, lower`` where ``lower`` names the solver with
+        the lower cost (``paper``, ``ipopt``, ``equal``, or empty without a gap).
+    """
+    f = normalize(frame)
+    agreement = f[f["check"] == "agreement"]
+    classes = agreement[(agreement["quantity"] == "class") & (agreement["detail"] != "agree")]
+    gaps = agreement[agreement["quantity"] == "cost_gap"].drop_duplicates(SCENARIO_KEY + ["solver"])
+    table = classes[SCENARIO_KEY + ["solver", "detail"]].merge(
+        gaps[SCENARIO_KEY + ["solver", "value"]], on=SCENARIO_KEY + ["solver"], how="left")
+    table = table.rename(columns={"detail": "class", "value": "cost_gap"}).drop(columns="solver")
+    gap = table["cost_gap"].astype(float)
+    table["lower"] = np.select([gap < 0, gap > 0, gap == 0], ["paper", "ipopt", "equal"], default="")
+    return _sorted(table, family=FAMILY_ORDER)
+
+
+def scenario_timing(frame: pd.DataFrame, quantity: str = "median_s") -> pd.DataFrame:
+    """One timing value (s) per scenario and solver, from the ``timing`` rows of `quantity`.
+
+    Repeated rows of one (scenario, solver), e.g. from two suites, are reduced by their median.
+
+    Returns
+    -------
+    DataFrame
+        Columns ``family, scenario, n_obstacles, solver, seconds``.
+    """
+    f = normalize(frame)
+    rows = f[(f["check"] == "timing") & (f["quantity"] == quantity) & np.isfinite(f["value"])]
+    table = rows.groupby(SCENARIO_KEY + ["solver"], sort=False).agg(
+        n_obstacles=("n_obstacles", "first"), seconds=("value", "median")).reset_index()
+    return table[["family", "scenario", "n_obstacles", "solver", "seconds"]]
+
+
+def _median_ms(times: pd.DataFrame, solver: str) -> float:
+    seconds = times.loc[times["solver"] == solver, "seconds"]
+    return float(seconds.median() * 1e3) if len(seconds) else math.nan
+
+
+def _div(a: float, b: float) -> float:
+    """a / b, NaN where b is zero or NaN (a ratio of times that does not exist)."""
+    return a / b if b and not math.isnan(b) else math.nan
+
+
+def timing_table(frame: pd.DataFrame) -> pd.DataFrame:
+    """Paper solver vs IPOPT per family: median over the family's scenarios of each median_s.
+
+    Returns
+    -------
+    DataFrame
+        Columns ``family, n_scenarios, paper_ms, ipopt_ms, ipopt_over_paper``; a last row
+        ``all`` pools every scenario. Empty without timing rows of the two solvers.
+    """
+    times = scenario_timing(frame)
+    times = times[times["solver"].isin(["paper", "ipopt"])]
+    records = []
+    groups = [(family, times[times["family"] == family]) for family in times["family"].unique()]
+    for family, group in groups + ([("all", times)] if len(times) else []):
+        paper, ipopt = _median_ms(group, "paper"), _median_ms(group, "ipopt")
+        records.append({"family": family, "n_scenarios": int(len(group.drop_duplicates(SCENARIO_KEY))),
+                        "paper_ms": paper, "ipopt_ms": ipopt, "ipopt_over_paper": _div(ipopt, paper)})
+    columns = ["family", "n_scenarios", "paper_ms", "ipopt_ms", "ipopt_over_paper"]
+    table = pd.DataFrame(records, columns=columns).astype({"n_scenarios": int})
+    return _sorted(table, family=FAMILY_ORDER + ["all"])
+
+
+def table1(frame: pd.DataFrame) -> pd.DataFrame:
+    """The paper's Table I beside our median solve times of the ``table1-*`` scenarios.
+
+    Returns
+    -------
+    DataFrame
+        Ten rows (easy then complex, N = 1..5), columns ``case, N, scenario, paper_1994_s,
+        paper_ms, ipopt_ms, speedup_vs_1994`` (the 1994 time over ours) and ``ipopt_over_paper``.
+        Our times are NaN where the run has no timing row for them.
+    """
+    times = scenario_timing(frame)
+    times = times[times["scenario"].str.match(TABLE1_NAME)]
+    records = []
+    for case, seconds_1994 in PAPER_1994_S.items():
+        for n, t_1994 in enumerate(seconds_1994, start=1):
+            name = f"table1-{case}-{n}"
+            ours = times[times["scenario"] == name]
+            paper, ipopt = _median_ms(ours, "paper"), _median_ms(ours, "ipopt")
+            records.append({"case": case, "N": n, "scenario": name, "paper_1994_s": t_1994,
+                            "paper_ms": paper, "ipopt_ms": ipopt,
+                            "speedup_vs_1994": _div(t_1994 * 1e3, paper),
+                            "ipopt_over_paper": _div(ipopt, paper)})
+    return pd.DataFrame(records)
+
+
+# --- rendering: one list of blocks, written as Markdown and as HTML, so both hold the same content
+
+def _cell(value) -> str:
+    """One table cell as text: floats with 4 significant digits, NaN as a dash."""
+    if isinstance(value, (bool, np.bool_)):
+        return "yes" if value else "no"
+    if isinstance(value, (float, np.floating)):
+        if math.isnan(value):
+            return "—"
+        return ("inf" if value > 0 else "-inf") if math.isinf(value) else f"{value:.4g}"
+    return str(value)
+
+
+def _pass_display(counts: pd.DataFrame) -> pd.DataFrame:
+    """`pass_counts` as a family × check grid of ``passed/total`` with an ``all`` row."""
+    if counts.empty:
+        return counts
+    totals = counts.groupby("check", sort=False)[["passed", "total"]].sum().reset_index().assign(family="all")
+    both = pd.concat([counts, totals], ignore_index=True)
+    both["cell"] = both["passed"].astype(str) + "/" + both["total"].astype(str)
+    grid = both.pivot(index="family", columns="check", values="cell").fillna("—")
+    checks = [c for c in CHECKS if c in grid.columns] + sorted(set(grid.columns) - set(CHECKS))
+    families = list(dict.fromkeys(both["family"]))
+    grid = grid.reindex(index=families, columns=checks)
+    grid.columns.name = None
+    return grid.reset_index()
+
+
+def _blocks(frame: pd.DataFrame, plot_files: list[str]) -> list[tuple]:
+    """The summary as blocks: ("h1"|"h2"|"p", text), ("table", DataFrame), ("img", alt, src)."""
+    info = provenance(frame)
+    prov = pd.DataFrame({"item": list(info), "value": [str(v) for v in info.values()]})
+    worst = worst_cases(frame)
+    any_failing = info["failing_rows"] > 0
+    blocks = [("h1", "Verification report"), ("h2", "Run provenance"), ("table", prov),
+              ("h2", "Pass counts per family and check"),
+              ("p", "Cells are passed/total (scenario, solver) pairs; a pair passes a check when all "
+                    "its rows pass."), ("table", _pass_display(pass_counts(frame))),
+              ("h2", "Agreement classes per family"), ("table", agreement_counts(frame)),
+              ("h2", "Worst cases"),
+              ("p", f"The {len(worst)} {'failing rows' if any_failing else 'rows (none fails)'} with "
+                    "the largest |value|/tolerance."), ("table", worst),
+              ("h2", "Disagreements"),
+              ("p", "Every agreement row whose class is not 'agree'; cost_gap = J_paper − J_ipopt, "
+                    "both by the independent evaluator."), ("table", disagreements(frame)),
+              ("h2", "Timing: paper solver vs IPOPT"),
+              ("p", "Median over each family's scenarios of the per-scenario median solve time (ms)."),
+              ("table", timing_table(frame)),
+              ("h2", "Table I (paper, 1994) beside this run"), ("p", "Also in table1.md."),
+              ("table", _table1_or_empty(frame)), ("h2", "Plots")]
+    blocks += [("img", Path(src).stem, src) for src in plot_files] or [("p", NO_DATA)]
+    return blocks
+
+
+def _table1_or_empty(frame: pd.DataFrame) -> pd.DataFrame:
+    """`table1` when the run timed any Table I scenario, else an empty table ("no data")."""
+    table = table1(frame)
+    return table if _measured(table) else table.iloc[:0]
+
+
+def _measured(table: pd.DataFrame) -> bool:
+    return bool(table[["paper_ms", "ipopt_ms"]].notna().to_numpy().any())
+
+
+def _markdown_table(table: pd.DataFrame) -> str:
+    if table.empty:
+        return NO_DATA
+    escape = lambda text: text.replace("|", "\\|").replace("\n", " ")  # noqa: E731 - a cell stays one line
+    lines = ["| " + " | ".join(escape(str(c)) for c in table.columns) + " |",
+             "|" + "---|" * len(table.columns)]
+    lines += ["| " + " | ".join(escape(_cell(v)) for v in row) + " |" for row in table.itertuples(index=False)]
+    return "\n".join(lines)
+
+
+def render_markdown(blocks: list[tuple]) -> str:
+    """Markdown text of `blocks` (see `_blocks`)."""
+    render = {"h1": lambda b: "# " + b[1], "h2": lambda b: "## " + b[1], "p": lambda b: b[1],
+              "table": lambda b: _markdown_table(b[1]), "img": lambda b: f"![{b[1]}]({b[2]})"}
+    return "\n\n".join(render[block[0]](block) for block in blocks) + "\n"
+
+
+_CSS = ("body{font-family:sans-serif;max-width:75em;margin:2em auto;color:#222}"
+        "table{border-collapse:collapse;margin:0.5em 0}th,td{border:1px solid #bbb;padding:2px 8px;"
+        "text-align:right}th{background:#eee}td:first-child{text-align:left}img{max-width:100%}")
+
+
+def _html_table(table: pd.DataFrame) -> str:
+    if table.empty:
+        return f"<p>{NO_DATA}</p>"
+    head = "".join(f"<th>{html.escape(str(c))}</th>" for c in table.columns)
+    body = "".join("<tr>" + "".join(f"<td>{html.escape(_cell(v))}</td>" for v in row) + "</tr>"
+                   for row in table.itertuples(index=False))
+    return f"<table><tr>{head}</tr>{body}</table>"
+
+
+def render_html(blocks: list[tuple], title: str = "Verification report") -> str:
+    """One self-contained HTML page of `blocks`; images are relative links."""
+    text = lambda b: f"<{b[0]}>{html.escape(b[1])}</{b[0]}>"  # noqa: E731
+    render = {"h1": text, "h2": text, "p": text, "table": lambda b: _html_table(b[1]),
+              "img": lambda b: f'<p><img src="{html.escape(b[2])}" alt="{html.escape(b[1])}"></p>'}
+    body = "\n".join(render[block[0]](block) for block in blocks)
+    return (f"<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{html.escape(title)}</title>"
+            f"<style>{_CSS}</style></head>\n<body>\n{body}\n</body></html>\n")
+
+
+def summary_markdown(frame: pd.DataFrame, plot_files: list[str] = ()) -> str:
+    """The text of summary.md; `plot_files` are PNG paths relative to the report folder."""
+    return render_markdown(_blocks(frame, list(plot_files)))
+
+
+def table1_markdown(frame: pd.DataFrame) -> str:
+    """The text of table1.md: the paper's Table I beside our medians, or a "no data" note."""
+    table = table1(frame)
+    note = ("Our times: median over repeats of the solve time (ms) of the paper solver and of IPOPT on "
+            "the reconstructed scenarios (SPEC §6); speedup_vs_1994 = 1994 time / our paper-solver time."
+            if _measured(table) else f"{NO_DATA}: this run has no timing rows of the table1-* scenarios.")
+    return render_markdown([("h1", "Table I: solve times, paper (20 MHz 80386, s) and this run (ms)"),
+                            ("p", note), ("table", table)])
+
+
+def build_reports(frame: pd.DataFrame, out_dir: Path, trajectories: dict | None = None) -> list[Path]:
+    """Write summary.md, summary.html, table1.md and the PNG plots of a run into `out_dir`.
+
+    Parameters
+    ----------
+    frame : DataFrame
+        The run's rows (`rows.COLUMNS`).
+    out_dir : Path
+        Report folder; created if missing. Plots go to ``out_dir / "plots"``.
+    trajectories : dict, optional
+        ``{scenario: {solver: {"x": K+1 state rows}}}`` for the path figures of the paper scenarios.
+
+    Returns
+    -------
+    list of Path
+        Every file written: the three tables first, then the plots.
+    """
+    from . import plots  # imported here: plots builds on this module's tables
+
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    pngs = plots.write_plots(frame, out_dir / "plots", trajectories)
+    relative = [png.relative_to(out_dir).as_posix() for png in pngs]
+    blocks = _blocks(frame, relative)
+    written = [out_dir / "summary.md", out_dir / "summary.html", out_dir / "table1.md"]
+    written[0].write_text(render_markdown(blocks), encoding="utf-8")
+    written[1].write_text(render_html(blocks), encoding="utf-8")
+    written[2].write_text(table1_markdown(frame), encoding="utf-8")
+    return written + pngs
