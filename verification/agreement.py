@@ -40,6 +40,31 @@ def _stays(scenario: Scenario, start_cost: float, result: SolveResult, tol: Tole
     return bool(abs(change) <= tol.stay_cost_rtol), float(change)
 
 
+def primal_dual_start(scenario: Scenario, u: np.ndarray) -> SolveResult:
+    """An IPOPT warm start (primal and multipliers) at a single-shooting solution u.
+
+    The multipliers are the ones a KKT point at u would have: lam_g[k] = -lambda(k+1), the
+    costates (17)-(18), and lam_x = -g(k) on the controls, so that IPOPT starts with a small
+    barrier parameter at u and, if u is a local minimum, stays there.
+    """
+    from .checks import _MultipleShootingPartials  # the same AD partials the KKT check uses
+    from nlp_reference.parameters import parameter_values
+    K, n = scenario.horizon, scenario.state_dim
+    x = simulate(scenario, u)
+    fns = _MultipleShootingPartials.get(scenario)
+    dJdx, dJdu = (np.asarray(a).T for a in fns.partials(x[1:].T, np.asarray(u).T, parameter_values(scenario)))
+    A, B = scenario.model.matrices(scenario.p, scenario.dt)
+    lam_g = np.zeros((K, n))
+    lam_g[K - 1] = -dJdx[K - 1]
+    for k in range(K - 2, -1, -1):   # stationarity in x(k+1): dJ/dx + lam_g[k] - A^T lam_g[k+1] = 0
+        lam_g[k] = -dJdx[k] + A.T @ lam_g[k + 1]
+    lam_u = -dJdu + lam_g @ B          # stationarity in u(k): dJ/du - B^T lam_g[k] + lam_x = 0
+    w = np.concatenate([x[1:].reshape(-1), np.asarray(u).reshape(-1)])
+    lam_x = np.concatenate([np.zeros(K * n), lam_u.reshape(-1)])
+    return SolveResult(solver="ipopt", status="converged", u=np.asarray(u), x=x, cost=evaluate_cost(scenario, u),
+                       extra={"w": w, "lam_x_full": lam_x, "lam_g_full": lam_g.reshape(-1)})
+
+
 def agreement(scenario: Scenario, audited: SolveResult, ref: SolveResult, audited_ok: bool, ref_ok: bool,
               tol: Tolerances, *, paper_restart: bool, solve) -> CheckOutcome:
     """Classify the audited solution against IPOPT's (module docstring).
@@ -71,7 +96,8 @@ def agreement(scenario: Scenario, audited: SolveResult, ref: SolveResult, audite
         cls = "agree"
     else:
         cls = "distinct_local_minima"
-        ipopt_stays, change_i = _stays(scenario, J_a, solve("ipopt", scenario, warm_start=audited.u), tol)
+        ipopt_stays, change_i = _stays(scenario, J_a, solve("ipopt", scenario,
+                                                                    warm_start=primal_dual_start(scenario, audited.u)), tol)
         out.add("cross_ipopt_from_audited", change_i, tol.stay_cost_rtol, passed=ipopt_stays,
                 detail="relative cost change of IPOPT started at the audited u")
         if not ipopt_stays:

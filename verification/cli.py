@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
+import time
 from pathlib import Path
 
 from ocp import ScenarioError, bundled_path, bundled_scenarios, load_scenario
@@ -49,26 +51,101 @@ def cmd_solve(args) -> int:
     return EXIT_OK if result.success else EXIT_FAILED
 
 
+def _suite_frame(args, audited: str):
+    """Run the suite the arguments name; returns (rows frame, trajectories, seconds)."""
+    from .families import suite_scenarios
+    from .rows import to_frame
+    from .runner import Task, provenance, run_tasks
+    from .tolerances import Config, load_config
+    config = load_config(args.config) if args.config else Config()
+    try:
+        scenarios = suite_scenarios(args.suite, seed=args.seed, families=args.family)
+    except KeyError as exc:
+        raise UsageError(exc.args[0]) from None
+    if args.jobs < 1:
+        raise UsageError(f"--jobs must be >= 1, got {args.jobs}")
+    prov = provenance()
+    tasks = [Task(i, family, s, audited, config, args.suite, prov) for i, (family, s) in enumerate(scenarios)]
+    print(f"ocp-verify: {len(tasks)} scenarios of suite {args.suite!r}, audited solver {audited!r}, "
+          f"{args.jobs} jobs", file=sys.stderr, flush=True)
+    t0 = time.perf_counter()
+    rows, trajectories = run_tasks(tasks, jobs=args.jobs)
+    return to_frame(rows), trajectories, time.perf_counter() - t0
+
+
+def _write_outputs(frame, trajectories, out: Path) -> None:
+    from .report import build_reports
+    from .rows import write_rows
+    write_rows(frame, out)
+    (out / "trajectories.json").write_text(json.dumps(trajectories))
+    build_reports(frame, out, trajectories)
+
+
+def _print_summary(frame, seconds: float) -> None:
+    checks = frame.groupby(["scenario", "solver", "check"], sort=False)["passed"].all()
+    classes = frame[(frame["check"] == "agreement") & (frame["quantity"] == "class")]["detail"].value_counts()
+    print(f"{len(frame['scenario'].unique())} scenarios, {len(checks)} checks: {int(checks.sum())} passed, "
+          f"{int((~checks).sum())} failed, in {seconds:.1f} s")
+    print("agreement: " + ", ".join(f"{k} {v}" for k, v in classes.items()))
+    for (scenario, solver, check), ok in checks.items():
+        if not ok:
+            print(f"  FAILED {check}[{solver}] on {scenario}")
+
+
 def cmd_run(args) -> int:
-    """Solve the bundled paper scenarios and write a table (the verification suite replaces this)."""
-    import csv
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    solver = get_solver("paper")
-    rows = []
-    for name in bundled_scenarios():
-        r = solver(load_scenario(bundled_path(name)))
-        rows.append({"scenario": name, "solver": r.solver, "status": r.status, "cost": r.cost,
-                     "iterations": r.nit, "projected_gradient_inf": r.projected_gradient_inf,
-                     "solve_time_s": r.solve_time_s})
-        print(f"{name:18s} {r.status:10s} J={r.cost:<14.8g} nit={r.nit:<4d} "
-              f"|gamma|={r.projected_gradient_inf:.1e} {r.solve_time_s * 1e3:7.2f} ms", flush=True)
-    with open(out / "paper_scenarios.csv", "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)
-    print(f"wrote {out / 'paper_scenarios.csv'}")
-    return EXIT_OK if all(r["status"] == "converged" for r in rows) else EXIT_FAILED
+    frame, trajectories, seconds = _suite_frame(args, "paper")
+    _write_outputs(frame, trajectories, Path(args.out))
+    _print_summary(frame, seconds)
+    print(f"reports in {args.out}/")
+    return EXIT_OK
+
+
+def _gate(args, audited: str) -> int:
+    from .junit import write_junit
+    frame, trajectories, seconds = _suite_frame(args, audited)
+    _write_outputs(frame, trajectories, Path(args.out))
+    junit = Path(args.junit) if args.junit else Path(args.out) / "junit.xml"
+    write_junit(frame, junit)
+    _print_summary(frame, seconds)
+    passed = bool(frame["passed"].all())
+    print(f"gate: {'PASS' if passed else 'FAIL'} (JUnit XML in {junit})")
+    return EXIT_OK if passed else EXIT_FAILED
+
+
+def cmd_gate(args) -> int:
+    return _gate(args, "paper")
+
+
+def cmd_audit(args) -> int:
+    try:
+        get_solver(args.solver)  # a bad name is a usage error before any work starts
+    except SolverSpecError as exc:
+        raise UsageError(str(exc)) from None
+    return _gate(args, args.solver)
+
+
+def cmd_report(args) -> int:
+    from .report import build_reports
+    from .rows import read_rows
+    folder = Path(args.dir)
+    try:
+        frame = read_rows(folder)
+    except (FileNotFoundError, ValueError) as exc:
+        raise UsageError(str(exc)) from None
+    traj_file = folder / "trajectories.json"
+    trajectories = json.loads(traj_file.read_text()) if traj_file.is_file() else None
+    written = build_reports(frame, Path(args.out or folder), trajectories)
+    print(f"rebuilt {len(written)} report files in {args.out or folder}/")
+    return EXIT_OK
+
+
+def _suite_arguments(p) -> None:
+    p.add_argument("--suite", default="default", help="default | paper | full")
+    p.add_argument("--family", action="append", help="restrict to these families (repeatable)")
+    p.add_argument("--out", default="reports", help="output folder (default reports/)")
+    p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="worker processes (default: all cores)")
+    p.add_argument("--config", help="TOML file overriding tolerances ([tolerances]) and [timing] repeats")
+    p.add_argument("--seed", type=int, default=0, help="seed of the random families (default 0)")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -80,9 +157,22 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--solver", default="paper", help=f"one of {', '.join(BUILTIN)} or MODULE:ATTR")
     p.add_argument("--json", action="store_true", help="print the result as one JSON object")
     p.set_defaults(func=cmd_solve)
-    p = sub.add_parser("run", help="solve the bundled scenarios and write reports")
-    p.add_argument("--out", default="reports")
+    p = sub.add_parser("run", help="run a verification suite and write reports")
+    _suite_arguments(p)
     p.set_defaults(func=cmd_run)
+    p = sub.add_parser("gate", help="run a suite; exit 0 only when every check passes (1 otherwise)")
+    _suite_arguments(p)
+    p.add_argument("--junit", help="JUnit XML file (default OUT/junit.xml)")
+    p.set_defaults(func=cmd_gate)
+    p = sub.add_parser("audit", help="check a solver of your own (MODULE:ATTR) against the reference")
+    p.add_argument("--solver", required=True, help="MODULE:ATTR: a callable (scenario) -> object with u, status")
+    _suite_arguments(p)
+    p.add_argument("--junit", help="JUnit XML file (default OUT/junit.xml)")
+    p.set_defaults(func=cmd_audit)
+    p = sub.add_parser("report", help="rebuild the reports from saved rows")
+    p.add_argument("dir", help="folder holding results.csv (and trajectories.json)")
+    p.add_argument("--out", help="write the reports here instead of DIR")
+    p.set_defaults(func=cmd_report)
     return parser
 
 

@@ -102,8 +102,9 @@ def _rows(task: Task, outcome: checks.CheckOutcome, result: SolveResult | None) 
             for m in outcome.measurements]
 
 
-def evaluate(task: Task) -> list[dict]:
-    """Every check on one scenario, as rows. Never raises."""
+def evaluate(task: Task) -> tuple[list[dict], dict | None]:
+    """Every check on one scenario, as rows, and for paper scenarios the solvers' trajectories
+    (``{solver: {"x": …, "u": …}}``, for the figures). Never raises."""
     s, tol, name = task.scenario, task.config.tolerances, task.audited
     try:
         audited = _safe_solve(name, s)
@@ -131,11 +132,13 @@ def evaluate(task: Task) -> list[dict]:
         outcomes.append((_timing(task, name, lambda: _safe_solve(name, s)), None))
         outcomes.append((_timing(task, "ipopt", lambda: _safe_solve("ipopt", s)), None))
         rows = [row for outcome, result in outcomes for row in _rows(task, outcome, result)]
+        trajectory = {r.solver: {"x": np.asarray(r.x).tolist(), "u": np.asarray(r.u).tolist()}
+                      for r in (audited, ref)} if task.family == "paper" else None
     except Exception as exc:  # a bug in a check must not lose the run: record it as a failed row
         failed = checks.CheckOutcome("consistency", name).add(
             "evaluation_error", math.nan, 0.0, detail=f"{type(exc).__name__}: {exc} | {traceback.format_exc(limit=3)}")
-        rows = _rows(task, failed, None)
-    return rows
+        rows, trajectory = _rows(task, failed, None), None
+    return rows, trajectory
 
 
 def _init_worker() -> None:
@@ -143,13 +146,25 @@ def _init_worker() -> None:
     compile_kernels()
 
 
-def run_tasks(tasks: list[Task], jobs: int = 2, progress=True) -> list[dict]:
-    """Evaluate `tasks` on `jobs` processes (1: in this process); rows in task order."""
+def run_tasks(tasks: list[Task], jobs: int = 2, progress=True) -> tuple[list[dict], dict]:
+    """Evaluate `tasks` on `jobs` processes (1: in this process).
+
+    Returns
+    -------
+    rows : list of dict
+        In task order.
+    trajectories : dict
+        ``{scenario name: {solver: {"x", "u"}}}`` for the paper family.
+    """
     results: dict[int, list[dict]] = {}
+    trajectories: dict[str, dict] = {}
     t0 = time.perf_counter()
 
-    def report(task, rows):
+    def report(task, outcome):
+        rows, trajectory = outcome
         results[task.index] = rows
+        if trajectory is not None:
+            trajectories[task.scenario.name] = trajectory
         if progress:
             failed = sorted({r["check"] for r in rows if not r["passed"]})
             cls = next((r["detail"] for r in rows if r["check"] == "agreement" and r["quantity"] == "class"), "?")
@@ -168,10 +183,10 @@ def run_tasks(tasks: list[Task], jobs: int = 2, progress=True) -> list[dict]:
             for future in as_completed(futures):
                 task = futures[future]
                 try:
-                    rows = future.result()
+                    outcome = future.result()
                 except Exception as exc:  # a worker that died: the scenario becomes a failed row
                     failed = checks.CheckOutcome("consistency", task.audited).add(
                         "evaluation_error", math.nan, 0.0, detail=f"worker failed: {type(exc).__name__}: {exc}")
-                    rows = _rows(task, failed, None)
-                report(task, rows)
-    return [row for index in sorted(results) for row in results[index]]
+                    outcome = (_rows(task, failed, None), None)
+                report(task, outcome)
+    return [row for index in sorted(results) for row in results[index]], trajectories
