@@ -14,7 +14,7 @@ import numpy as np
 from ocp import Scenario
 
 from .parameters import parameter_layout
-from .symbolic import step
+from .symbolic import speed_in_control, step
 
 _GUESS_CACHE: dict[tuple, ca.Function] = {}
 
@@ -38,7 +38,7 @@ def _guess_function(structure: tuple) -> ca.Function:
     x, controls, states = par["x0"], [], [par["x0"]]
     for k in range(K):
         v_des = _desired_speed(mission, par, p, x[:p])
-        raw = v_des if model == "single_integrator" else (v_des - x[p:2 * p]) / par["dt"]
+        raw = v_des if speed_in_control(model) else (v_des - x[p:2 * p]) / par["dt"]
         u = ca.fmin(ca.fmax(raw, lower[:, k]), upper[:, k])
         x = step(model, x, u, par["dt"], p)
         controls.append(u)

@@ -122,13 +122,22 @@ def _get_nlp(structure: tuple, options: IpoptOptions, warm: bool) -> tuple[_Nlp,
     return nlp, nlp.build_time_s
 
 
+_WARM_KEYS = ("w", "lam_x_full", "lam_g_full")
+
+
+def _is_primal_dual(warm_start) -> bool:
+    """Whether `warm_start` carries IPOPT's primal and multipliers (a warm-start solver is used)."""
+    return (isinstance(warm_start, SolveResult) and warm_start.solver == "ipopt"
+            and all(k in warm_start.extra for k in _WARM_KEYS))
+
+
 def _initial_point(scenario: Scenario, params: np.ndarray, warm_start):
     """(w0, lam_x0, lam_g0) from `warm_start`; the multipliers are None for a primal start."""
     K, m, n = scenario.horizon, scenario.control_dim, scenario.state_dim
     if isinstance(warm_start, SolveResult):
         ex = warm_start.extra
-        if warm_start.solver == "ipopt" and all(k in ex for k in ("w", "lam_x_full", "lam_g_full")):
-            w, lx, lg = (np.asarray(ex[k], dtype=float).reshape(-1) for k in ("w", "lam_x_full", "lam_g_full"))
+        if _is_primal_dual(warm_start):
+            w, lx, lg = (np.asarray(ex[k], dtype=float).reshape(-1) for k in _WARM_KEYS)
             expected = (K * (n + m), K * (n + m), K * n)
             if (w.size, lx.size, lg.size) != expected:
                 raise ValueError(f"warm_start: an IPOPT result of sizes (w, lam_x, lam_g) = "
@@ -192,8 +201,8 @@ def solve_ipopt(scenario: Scenario, *, options: IpoptOptions | None = None, warm
 def _solve(scenario: Scenario, params: np.ndarray, options: IpoptOptions, warm_start) -> SolveResult:
     """`solve_ipopt` with the parameter vector given (tests pass corrupted ones)."""
     K, m, n = scenario.horizon, scenario.control_dim, scenario.state_dim
+    nlp, setup_time = _get_nlp(scenario.structure, options, warm=_is_primal_dual(warm_start))
     w0, lam_x0, lam_g0 = _initial_point(scenario, params, warm_start)
-    nlp, setup_time = _get_nlp(scenario.structure, options, warm=lam_x0 is not None)
     lbx = np.concatenate([np.full(K * n, -np.inf), scenario.u_lower.reshape(-1)])
     ubx = np.concatenate([np.full(K * n, np.inf), scenario.u_upper.reshape(-1)])
     args = {"x0": w0, "p": params, "lbx": lbx, "ubx": ubx, "lbg": 0.0, "ubg": 0.0}

@@ -44,6 +44,11 @@ _STEPS = {"single_integrator": _single_integrator_step, "double_integrator": _do
 _SPEED_IN_CONTROL = {"single_integrator": True, "double_integrator": False}
 
 
+def speed_in_control(model: str) -> bool:
+    """Whether the vehicle speed is the control (single integrator) or the state slice x[p:2p]."""
+    return _SPEED_IN_CONTROL[model]
+
+
 def step(model: str, x, u, dt, p: int):
     """x(k+1) = f(x(k), u(k)) for `model`, as CasADi expressions (shapes (n,1), (p,1))."""
     try:

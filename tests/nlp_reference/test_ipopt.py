@@ -228,3 +228,23 @@ def test_extra_option_reaches_ipopt():
     assert monotone.status == "converged"
     assert monotone.nit != default.nit
     np.testing.assert_allclose(monotone.cost, default.cost, rtol=WARM_RTOL)
+
+
+def test_cold_start_is_the_desired_motion_projected_on_the_box():
+    from nlp_reference.guess import desired_motion
+    s = convex_scenario("single_integrator", "move_along_axis", 2, 3.0)  # v_d above u_max = 1.5
+    u, x = desired_motion(s, parameter_values(s))
+    np.testing.assert_array_equal(u, np.tile([1.5, 0.0], (s.horizon, 1)))
+    np.testing.assert_allclose(x, simulate(s, u), rtol=0, atol=1e-14)
+    s = load_bundled("fig3")  # Mission 3: towards x_f along axis 1 at v_d (13), slowing near it
+    u, _ = desired_motion(s, parameter_values(s))
+    position = -10.0
+    for k in range(s.horizon):
+        gap = 16.0 - position
+        np.testing.assert_allclose(u[k, 0], 2.0 * gap / np.hypot(gap, s.mission.smoothing), rtol=1e-12)
+        position += u[k, 0] * s.dt
+    np.testing.assert_array_equal(u[:, 1], 0.0)
+    d = convex_scenario("double_integrator", "move_along_axis", 2, 1.0)  # a = (v_des - v) / T, clipped
+    u, x = desired_motion(d, parameter_values(d))
+    np.testing.assert_allclose(u[0], np.clip((np.array([1.0, 0.0]) - d.initial_state[2:]) / d.dt, -1.0, 1.5))
+    np.testing.assert_allclose(x[1:, 2:], np.tile([1.0, 0.0], (d.horizon, 1)), atol=1e-14)
