@@ -39,7 +39,7 @@ class IpoptOptions:
     Attributes
     ----------
     tol : float
-        IPOPT ``tol``: the (scaled) NLP error at which it reports ``Solve_Succeeded``. Default
+        IPOPT ``tol``: the NLP error (IPOPT's optimality measure) for ``Solve_Succeeded``. Default
         1e-10, far tighter than IPOPT's 1e-8, as befits a reference.
     acceptable_tol : float
         IPOPT ``acceptable_tol`` (default 1e-6, IPOPT's own): the looser level behind
