@@ -117,7 +117,14 @@ def agreement(scenario: Scenario, audited: SolveResult, ref: SolveResult, audite
 
 
 def global_convex(scenario: Scenario, result: SolveResult, convex: SolveResult, tol: Tolerances) -> CheckOutcome:
-    """On a convex scenario, `result` matches Clarabel's certified optimum in J and u."""
+    """On a convex scenario, `result` matches Clarabel's certified optimum.
+
+    The cost must agree to convex_cost_rtol. The controls must agree to
+    convex_u_atol + ||gamma(u)||_2 / mu: on a QP whose reduced Hessian has smallest eigenvalue
+    mu > 0, a point with projected gradient gamma (19) lies within ||gamma|| / mu of the optimum,
+    so a solver stopped by a gradient test is held to exactly what its test implies.
+    """
+    from nlp_reference.symbolic import single_shooting
     out = CheckOutcome("global_convex", result.solver)
     J, _ = _judged(scenario, result)
     J_star, _ = _judged(scenario, convex)
@@ -125,6 +132,14 @@ def global_convex(scenario: Scenario, result: SolveResult, convex: SolveResult, 
         return out.add("clarabel_status", math.nan, 0.0, detail=f"Clarabel: {convex.status} {convex.message}")
     out.add("cost_error", abs(J - J_star) / max(1.0, abs(J_star)) if math.isfinite(J) else math.inf,
             tol.convex_cost_rtol)
-    u_err = float(np.max(np.abs(np.asarray(result.u) - np.asarray(convex.u)))) if math.isfinite(J) else math.inf
-    out.add("u_error", u_err, tol.convex_u_atol)
-    return out
+    if not math.isfinite(J):
+        return out.add("u_error", math.inf, tol.convex_u_atol)
+    u, u_star = np.asarray(result.u, dtype=float), np.asarray(convex.u, dtype=float)
+    shooting = single_shooting(scenario)
+    free = ((u_star > scenario.u_lower + tol.active) & (u_star < scenario.u_upper - tol.active)).reshape(-1)
+    H = shooting.hessian(u_star)
+    mu = float(np.linalg.eigvalsh(H[np.ix_(free, free)])[0]) if free.any() else math.inf
+    gamma = float(np.linalg.norm(shooting.projected_gradient(u, active_tol=tol.active)))
+    allowed = tol.convex_u_atol + (gamma / mu if mu > 0 else math.inf)
+    return out.add("u_error", float(np.max(np.abs(u - u_star))), allowed,
+                   detail=f"allowed = {tol.convex_u_atol:.0e} + ||gamma|| {gamma:.2e} / mu {mu:.2e}")

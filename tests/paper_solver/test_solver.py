@@ -45,8 +45,9 @@ def test_quadratic_case_has_its_closed_form_optimum():
     for axis, (a, target) in enumerate([(a1, 2.0), (a2, 0.0)]):
         lhs = a * L.T @ L + a_u * np.eye(K)
         expected[:, axis] = np.linalg.solve(lhs, a * L.T @ (target - v0[axis] * np.ones(K)))
-    r = solve(s)
-    assert r.status == "converged"
+    r = solve(s, options=PaperSolverOptions(eps=1e-16))   # tight: u is compared at 1e-5
+    assert r.status in ("converged", "line_search_failed")  # 1e-16 may be below what J resolves
+    assert r.projected_gradient_inf <= 1e-7
     np.testing.assert_allclose(r.u, expected, atol=1e-5)
     assert r.cost == pytest.approx(evaluate_cost(s, expected), rel=1e-9)
 

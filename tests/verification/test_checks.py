@@ -1,0 +1,149 @@
+"""Each check fails when it should, on deliberately wrong solutions, with the number that caused
+it; and the agreement classes on constructed cases of each class."""
+import numpy as np
+import pytest
+
+from ocp import Mission, Obstacle, Scenario, Vehicle, load_bundled
+from nlp_reference import IpoptOptions, solve_ipopt
+from paper_solver import PaperSolverOptions, solve
+from verification import checks
+from verification.agreement import agreement, global_convex
+from verification.runner import _safe_solve
+from verification.tolerances import Tolerances
+
+TOL = Tolerances()
+
+
+def measurement(outcome, quantity):
+    return next(m for m in outcome.measurements if m.quantity == quantity)
+
+
+@pytest.fixture(scope="module")
+def fig3():
+    s = load_bundled("fig3")
+    return s, solve(s), solve_ipopt(s)
+
+
+def test_correct_solutions_pass_every_check(fig3):
+    s, p, r = fig3
+    assert checks.consistency(s, "paper", p.u, p.cost, p.x, TOL).passed
+    assert checks.kkt_paper(s, "paper", p.u, p.status, TOL).passed
+    assert checks.kkt_ipopt(s, "ipopt", r.u, r.x, r.extra["lam_g"], r.extra["lam_x"], r.status, TOL).passed
+    assert checks.second_order(s, "paper", p.u, TOL).passed
+    assert checks.second_order(s, "ipopt", r.u, TOL).passed
+
+
+def test_non_stationary_u_fails_kkt_paper(fig3):
+    s, p, _ = fig3
+    u = p.u.copy()
+    u[5, 1] += 0.3
+    out = checks.kkt_paper(s, "paper", u, "converged", TOL)
+    assert not out.passed
+    assert measurement(out, "pg_inf").value > 100 * TOL.pg_inf
+
+
+def test_bound_violated_by_1e_3_fails(fig3):
+    s, p, r = fig3
+    u = p.u.copy()
+    u[0, 0] = s.vehicle.u_max[0] + 1e-3
+    out = checks.kkt_paper(s, "paper", u, "converged", TOL)
+    assert not out.passed
+    assert measurement(out, "bound_violation").value == pytest.approx(1e-3, rel=1e-6)
+    u = r.u.copy()
+    u[0, 0] = s.vehicle.u_max[0] + 1e-3
+    out = checks.kkt_ipopt(s, "ipopt", u, r.x, r.extra["lam_g"], r.extra["lam_x"], r.status, TOL)
+    assert measurement(out, "bound_violation").value == pytest.approx(1e-3, rel=1e-6) and not out.passed
+
+
+def test_wrong_multiplier_signs_fail_kkt_ipopt():
+    s = Scenario("bounded", 8, 1.0, Vehicle("single_integrator", (0.0, 0.0), (-2.1, -2.1), (2.1, 2.1)),
+                 Mission("move_along_axis", 3.0, (0.02, 0.02)))   # v_d above the bound: u_1 at u_max
+    r = solve_ipopt(s)
+    lam_x = r.extra["lam_x"]
+    assert np.all(lam_x[:, 0] > 1e-3)                            # active upper bounds: positive
+    out = checks.kkt_ipopt(s, "ipopt", r.u, r.x, r.extra["lam_g"], -lam_x, r.status, TOL)
+    assert not out.passed
+    assert measurement(out, "multiplier_sign").value == pytest.approx(np.max(lam_x[:, 0]), rel=1e-9)
+    assert measurement(out, "stationarity").value > 1e-3
+
+
+def symmetric_obstacle(offset=0.0):
+    """An obstacle straight ahead on axis 1: the straight path is a saddle; with an offset the
+    two ways round are distinct local minima."""
+    vehicle = Vehicle("single_integrator", (0.0, 0.0), (-2.1, -2.1), (2.1, 2.1))
+    o = Obstacle("disc", center=(12.0, offset), velocity=(0.0, 0.0), radii=(2.0, 2.0))
+    return Scenario("saddle", 15, 1.0, vehicle, Mission("move_along_axis", 2.0, (0.02, 0.02)), (o,))
+
+
+def test_saddle_point_fails_second_order_only():
+    s = symmetric_obstacle()
+    p = solve(s)                       # from the straight desired motion, symmetry keeps u_2 = 0
+    assert p.status == "converged" and np.max(np.abs(p.u[:, 1])) == 0.0
+    assert checks.kkt_paper(s, "paper", p.u, p.status, TOL).passed
+    out = checks.second_order(s, "paper", p.u, TOL)
+    assert not out.passed
+    assert measurement(out, "neg_min_eig_rel").value > 1e-3
+
+
+def test_cost_reported_wrongly_and_inconsistent_states_fail_consistency(fig3):
+    s, p, _ = fig3
+    out = checks.consistency(s, "paper", p.u, p.cost * 1.01, p.x, TOL)
+    assert not out.passed
+    assert measurement(out, "cost_error").value == pytest.approx(0.01 * p.cost / max(1, p.cost), rel=1e-6)
+    x = p.x.copy()
+    x[7, 0] += 0.05
+    out = checks.consistency(s, "paper", p.u, p.cost, x, TOL)
+    assert not out.passed
+    assert measurement(out, "state_error").value == pytest.approx(0.05, rel=1e-9)
+
+
+def classify(s, a, r):
+    ok_a = checks.kkt_paper(s, "paper", a.u, a.status, TOL).passed and checks.second_order(s, "paper", a.u, TOL).passed
+    ok_r = (checks.kkt_ipopt(s, "ipopt", r.u, r.x, r.extra.get("lam_g"), r.extra.get("lam_x"), r.status, TOL).passed
+            and checks.second_order(s, "ipopt", r.u, TOL).passed)
+    return agreement(s, a, r, ok_a, ok_r, TOL, paper_restart=True, solve=_safe_solve)
+
+
+def cls(outcome):
+    return measurement(outcome, "class").detail
+
+
+def test_agreement_classes(fig3):
+    s, p, r = fig3
+    assert cls(classify(s, p, r)) == "agree"
+    bad_p = solve(s, options=PaperSolverOptions(max_iter=2))
+    bad_r = solve_ipopt(s, options=IpoptOptions(max_iter=1))
+    assert cls(classify(s, bad_p, r)) == "paper_failed"
+    assert cls(classify(s, p, bad_r)) == "ipopt_failed"
+    out = classify(s, bad_p, bad_r)
+    assert cls(out) == "both_failed" and not out.passed
+
+
+def test_two_genuine_distinct_local_minima_left_and_right():
+    s = symmetric_obstacle(offset=0.3)
+    above = np.tile([2.0, 0.4], (15, 1))
+    below = np.tile([2.0, -0.4], (15, 1))
+    p = solve(s, warm_start=below)
+    r = solve_ipopt(s, warm_start=above)
+    assert p.x[8, 1] < 0 < r.x[8, 1]                           # passed on opposite sides
+    out = classify(s, p, r)
+    assert cls(out) == "distinct_local_minima" and out.passed
+    gap = measurement(out, "cost_gap")
+    # the obstacle sits above the axis: passing below (the paper solver's side) deviates less
+    assert gap.value < 0 and "audited lower" in gap.detail
+    assert measurement(out, "cross_ipopt_from_audited").passed
+    assert measurement(out, "cross_paper_from_ipopt").passed
+
+
+def test_global_convex_holds_each_solver_to_what_its_gradient_test_implies():
+    from nlp_reference import solve_convex
+    s = Scenario("qp", 12, 1.0, Vehicle("double_integrator", (0.0, 0.0), (-1.0, -1.0), (1.0, 1.0), v0=(0.5, 0.2)),
+                 Mission("move_along_axis", 2.0, (0.03, 0.05), control_weight=0.01))
+    c = solve_convex(s)
+    p = solve(s)
+    assert global_convex(s, p, c, TOL).passed
+    wrong = p.u.copy()
+    wrong[3, 0] += 1e-3                      # off the optimum by more than its gradient allows
+    fake = type(p)(solver="paper", status="converged", u=wrong, x=p.x, cost=p.cost)
+    out = global_convex(s, fake, c, TOL)
+    assert not measurement(out, "u_error").passed or not measurement(out, "cost_error").passed
