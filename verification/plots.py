@@ -186,12 +186,13 @@ def plot_performance_profile(frame: pd.DataFrame, path: Path, solvers=PROFILE_SO
 
 
 def _positions(entry) -> np.ndarray | None:
-    """The (K+1, 2) positions of one solver's ``{"x": rows}`` entry, or None if unusable."""
+    """The (K+1, 2) positions of one solver's ``{"x": rows}`` entry, or None if unusable or not finite."""
     try:
         x = np.asarray(entry["x"], dtype=float)
     except (KeyError, TypeError, ValueError):
         return None
-    return x[:, :2] if x.ndim == 2 and x.shape[1] >= 2 and len(x) else None
+    usable = x.ndim == 2 and x.shape[1] >= 2 and len(x) and np.all(np.isfinite(x[:, :2]))
+    return x[:, :2] if usable else None  # a failed solve (NaN states) draws no path
 
 
 def _draw_wall(ax, normal, offset: float, box: tuple) -> None:

@@ -64,8 +64,11 @@ def read_rows(path: Path) -> pd.DataFrame:
         path = path / "results.csv"
     if not path.is_file():
         raise FileNotFoundError(f"no saved rows at {path}")
-    frame = pd.read_parquet(path) if path.suffix == ".parquet" else pd.read_csv(path, keep_default_na=False,
-                                                                                na_values=[""])
+    if path.suffix == ".parquet":
+        frame = pd.read_parquet(path)
+    else:  # text columns stay text even when every cell is empty
+        frame = pd.read_csv(path, keep_default_na=False, na_values=[""],
+                            dtype={"status": str, "detail": str, "check": str, "solver": str})
     missing = [c for c in COLUMNS if c not in frame.columns]
     if missing:
         raise ValueError(f"{path}: not a results file, columns missing: {missing}")

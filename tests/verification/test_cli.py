@@ -1,0 +1,102 @@
+"""The CLI: gate and audit exit codes, JUnit XML parsed back, reports rebuilt from saved rows,
+and one-line errors for bad input."""
+import json
+import xml.etree.ElementTree as ET
+
+import pytest
+
+from verification.cli import main
+from verification.rows import read_rows
+
+
+@pytest.fixture(scope="module")
+def fast_config(tmp_path_factory):
+    path = tmp_path_factory.mktemp("cfg") / "fast.toml"
+    path.write_text("[timing]\nrepeats = 1\n")
+    return str(path)
+
+
+def junit_cases(path):
+    root = ET.parse(path).getroot()
+    return [(c.get("classname"), c.get("name"), c.find("failure")) for c in root.iter("testcase")]
+
+
+@pytest.fixture(scope="module")
+def passing_gate(tmp_path_factory, fast_config):
+    out = tmp_path_factory.mktemp("gate")
+    code = main(["gate", "--suite", "paper", "--out", str(out), "--jobs", "1", "--config", fast_config])
+    return code, out
+
+
+def test_gate_passes_on_the_paper_suite_and_writes_junit(passing_gate):
+    code, out = passing_gate
+    assert code == 0
+    cases = junit_cases(out / "junit.xml")
+    frame = read_rows(out)
+    expected = len(frame.groupby(["family", "scenario", "solver", "check"]))
+    assert len(cases) == expected and expected >= 14 * 8
+    assert all(failure is None for _, _, failure in cases)
+    assert {"kkt_paper[paper]", "kkt_ipopt[ipopt]", "agreement[both]", "timing[paper]"} <= {n for _, n, _ in cases}
+    for name in ("summary.md", "summary.html", "table1.md", "results.csv", "trajectories.json"):
+        assert (out / name).is_file()
+
+
+def test_report_rebuilds_the_same_tables_from_saved_rows(passing_gate, tmp_path):
+    _, out = passing_gate
+    assert main(["report", str(out), "--out", str(tmp_path)]) == 0
+    assert (tmp_path / "summary.md").read_text() == (out / "summary.md").read_text()
+    assert (tmp_path / "table1.md").read_text() == (out / "table1.md").read_text()
+
+
+def test_audit_of_a_wrong_solver_fails_with_the_catching_checks(tmp_path, fast_config):
+    junit = tmp_path / "audit.xml"
+    code = main(["audit", "--solver", "tests.verification.plugins:standing_still", "--suite", "paper",
+                 "--out", str(tmp_path), "--jobs", "1", "--config", fast_config, "--junit", str(junit)])
+    assert code == 1
+    failed = {name for _, name, failure in junit_cases(junit) if failure is not None}
+    solver = "tests.verification.plugins:standing_still"
+    assert f"kkt_paper[{solver}]" in failed and f"consistency[{solver}]" in failed
+    assert "kkt_ipopt[ipopt]" not in failed
+
+
+def test_audit_of_a_correct_plugin_passes(tmp_path, fast_config):
+    code = main(["audit", "--solver", "tests.verification.plugins:correct", "--suite", "paper", "--family", "paper",
+                 "--out", str(tmp_path), "--jobs", "1", "--config", fast_config])
+    assert code == 0
+
+
+def test_a_crashing_plugin_is_a_failed_row_not_a_crash(tmp_path, fast_config):
+    code = main(["audit", "--solver", "tests.verification.plugins:raises", "--suite", "paper",
+                 "--out", str(tmp_path), "--jobs", "1", "--config", fast_config])
+    assert code == 1
+    frame = read_rows(tmp_path)
+    raised = frame[(frame["solver"] == "tests.verification.plugins:raises") & (frame["check"] == "kkt_paper")]
+    assert len(raised) and set(raised["status"]) == {"error"}
+
+
+@pytest.mark.parametrize("argv,words", [
+    (["gate", "--suite", "nonexistent"], "unknown suite"),
+    (["run", "--family", "nope"], "unknown families"),
+    (["audit", "--solver", "no_such_module:f"], "cannot import"),
+    (["audit", "--solver", "json"], "MODULE:ATTR"),
+    (["solve", "missing.toml"], "cannot read"),
+    (["report", "/nonexistent/folder"], "no saved rows"),
+])
+def test_usage_errors_exit_2_with_one_line(argv, words, capsys, tmp_path):
+    assert main(argv + (["--out", str(tmp_path)] if argv[0] in ("gate", "run", "audit") else [])) == 2
+    err = capsys.readouterr().err.strip()
+    assert words in err and "\n" not in err and "Traceback" not in err
+
+
+def test_bad_config_names_the_key(tmp_path):
+    cfg = tmp_path / "bad.toml"
+    cfg.write_text("[tolerances]\npg_inf = -1.0\n")
+    assert main(["gate", "--suite", "paper", "--config", str(cfg), "--out", str(tmp_path)]) == 2
+
+
+def test_solve_json_has_the_fixed_keys(capsys):
+    assert main(["solve", "fig3", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert {"solver", "status", "success", "cost", "u", "x", "iterations", "solve_time_s",
+            "projected_gradient_inf"} <= set(out)
+    assert len(out["x"]) == 26 and len(out["u"]) == 25
