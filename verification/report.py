@@ -137,9 +137,15 @@ def agreement_counts(frame: pd.DataFrame) -> pd.DataFrame:
     return _sorted(counts.reset_index(), family=FAMILY_ORDER)
 
 
-def _ratio(value: pd.Series, tolerance: pd.Series) -> pd.Series:
-    """|value| / tolerance; a zero tolerance gives inf (0 for a zero value), NaN stays NaN."""
-    magnitude = value.abs()
+# Quantities judged by their size either way; every other quantity passes when value <= tolerance,
+# so a negative value (e.g. -lambda_min of a positive definite Hessian) is far from failing.
+TWO_SIDED = ("cost_gap", "cross_ipopt_from_audited", "cross_paper_from_ipopt")
+
+
+def _ratio(value: pd.Series, tolerance: pd.Series, quantity: pd.Series | None = None) -> pd.Series:
+    """value / tolerance (|value| for two-sided quantities); a zero tolerance gives inf (0 for a
+    zero value), NaN stays NaN."""
+    magnitude = value.abs() if quantity is None else value.where(~quantity.isin(TWO_SIDED), value.abs())
     with np.errstate(divide="ignore", invalid="ignore"):
         ratio = magnitude / tolerance
     zero_tol = tolerance == 0
@@ -148,7 +154,8 @@ def _ratio(value: pd.Series, tolerance: pd.Series) -> pd.Series:
 
 
 def worst_cases(frame: pd.DataFrame, n: int = 10) -> pd.DataFrame:
-    """The `n` rows with the largest |value|/tolerance among failing rows (all rows if none fail).
+    """The `n` rows with the largest value/tolerance (closest to failing, or failing worst) among
+    failing rows (all rows if none fail).
 
     Rows whose ratio is undefined (NaN value or tolerance) come last, in row order.
 
@@ -160,8 +167,9 @@ def worst_cases(frame: pd.DataFrame, n: int = 10) -> pd.DataFrame:
     """
     f = normalize(frame)
     failing = f[~f["passed"]]
-    pool = failing if len(failing) else f
-    pool = pool.assign(ratio=_ratio(pool["value"], pool["tolerance"]))
+    # passing agreement rows are listed under Disagreements: their cost gaps are findings, not margins
+    pool = failing if len(failing) else f[f["check"] != "agreement"]
+    pool = pool.assign(ratio=_ratio(pool["value"], pool["tolerance"], pool["quantity"]))
     pool = pool.sort_values("ratio", ascending=False, na_position="last", kind="mergesort")
     columns = ["family", "scenario", "solver", "check", "quantity", "value", "tolerance", "ratio",
                "passed", "status", "detail"]
@@ -304,7 +312,7 @@ def _blocks(frame: pd.DataFrame, plot_files: list[str]) -> list[tuple]:
               ("h2", "Agreement classes per family"), ("table", agreement_counts(frame)),
               ("h2", "Worst cases"),
               ("p", f"The {len(worst)} {'failing rows' if any_failing else 'rows (none fails)'} with "
-                    "the largest |value|/tolerance."), ("table", worst),
+                    "the largest value/tolerance."), ("table", worst),
               ("h2", "Disagreements"),
               ("p", "Every agreement row whose class is not 'agree'; cost_gap = J_paper − J_ipopt, "
                     "both by the independent evaluator."), ("table", disagreements(frame)),
