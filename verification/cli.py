@@ -41,6 +41,9 @@ def cmd_solve(args) -> int:
         solver = get_solver(args.solver)
     except SolverSpecError as exc:
         raise UsageError(str(exc)) from None
+    if args.solver == "clarabel" and not scenario.is_convex:
+        raise UsageError(f"{args.file}: scenario {scenario.name!r} is not a convex QP (obstacles or reach_point); "
+                         "the clarabel reference takes only obstacle-free Missions 1-2")
     result = solver(scenario)
     if args.json:
         print(json.dumps(result.to_json_dict()))

@@ -81,6 +81,7 @@ def test_a_crashing_plugin_is_a_failed_row_not_a_crash(tmp_path, fast_config):
     (["audit", "--solver", "json"], "MODULE:ATTR"),
     (["solve", "missing.toml"], "cannot read"),
     (["report", "/nonexistent/folder"], "no saved rows"),
+    (["solve", "fig3", "--solver", "clarabel"], "not a convex QP"),
 ])
 def test_usage_errors_exit_2_with_one_line(argv, words, capsys, tmp_path):
     assert main(argv + (["--out", str(tmp_path)] if argv[0] in ("gate", "run", "audit") else [])) == 2
@@ -100,3 +101,24 @@ def test_solve_json_has_the_fixed_keys(capsys):
     assert {"solver", "status", "success", "cost", "u", "x", "iterations", "solve_time_s",
             "projected_gradient_inf"} <= set(out)
     assert len(out["x"]) == 26 and len(out["u"]) == 25
+
+
+@pytest.mark.parametrize("solver", ["ipopt", "clarabel", "tests.verification.plugins:correct"])
+def test_solve_with_every_solver_kind(solver, capsys, tmp_path):
+    path = tmp_path / "qp.toml"
+    path.write_text("""horizon = 6
+dt = 1.0
+[vehicle]
+model = "single_integrator"
+x0 = [0.0, 0.5]
+u_min = [-2.1, -2.1]
+u_max = [2.1, 2.1]
+[mission]
+type = "follow_trajectory"
+desired_speed = 2.0
+weights = [0.02, 0.02]
+""")
+    assert main(["solve", str(path), "--solver", solver, "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["status"] == "converged" and out["solver"] == solver
+    assert out["cost"] == pytest.approx(0.0, abs=1e-8)   # x(1) can reach the trajectory at once
