@@ -87,6 +87,8 @@ def plugin_result(name: str, scenario: Scenario, returned, elapsed: float) -> So
     result = SolveResult(solver=name, status=mapped, u=u, x=simulate(scenario, u),
                          cost=evaluate_cost(scenario, u), nit=int(getattr(returned, "nit", 0) or 0),
                          solve_time_s=elapsed, message=message)
+    from nlp_reference import single_shooting  # the independent AD gradient, never the plugin's word
+    result.projected_gradient_inf = float(np.max(np.abs(single_shooting(scenario).projected_gradient(u))))
     result.extra["reported_cost"] = getattr(returned, "cost", None)
     result.extra["reported_x"] = getattr(returned, "x", None)
     return result

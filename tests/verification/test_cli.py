@@ -122,3 +122,4 @@ weights = [0.02, 0.02]
     out = json.loads(capsys.readouterr().out)
     assert out["status"] == "converged" and out["solver"] == solver
     assert out["cost"] == pytest.approx(0.0, abs=1e-8)   # x(1) can reach the trajectory at once
+    assert out["projected_gradient_inf"] is not None and out["projected_gradient_inf"] <= 1e-5
