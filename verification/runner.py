@@ -87,7 +87,12 @@ def _timing(task: Task, name: str, solve) -> checks.CheckOutcome:
     return out
 
 
-def _rows(task: Task, outcome: checks.CheckOutcome, result: SolveResult | None) -> list[dict]:
+def _judged_cost(scenario: Scenario, result: SolveResult) -> float:
+    """J of the result's u by the independent evaluator (NaN for a u that is not finite)."""
+    return evaluate_cost(scenario, result.u) if np.all(np.isfinite(result.u)) else math.nan
+
+
+def _rows(task: Task, outcome: checks.CheckOutcome, result: SolveResult | None, cost: float = math.nan) -> list[dict]:
     s = task.scenario
     info = dict(suite=task.suite, family=task.family, scenario=s.name, index=task.index,
                 model=s.vehicle.model, mission=s.mission.type, p=s.p, K=s.horizon,
@@ -95,8 +100,8 @@ def _rows(task: Task, outcome: checks.CheckOutcome, result: SolveResult | None) 
                 machine=task.provenance[2])
     extra = {}
     if result is not None:
-        extra = dict(status=result.status, cost=evaluate_cost(s, result.u) if np.all(np.isfinite(result.u)) else math.nan,
-                     nit=result.nit, solve_time_s=result.solve_time_s, setup_time_s=result.setup_time_s)
+        extra = dict(status=result.status, cost=cost, nit=result.nit, solve_time_s=result.solve_time_s,
+                     setup_time_s=result.setup_time_s)
     return [make_row(info, solver=outcome.solver, check=outcome.check, quantity=m.quantity, value=m.value,
                      tolerance=m.tolerance, passed=m.passed, detail=m.detail, **extra)
             for m in outcome.measurements]
@@ -131,7 +136,9 @@ def evaluate(task: Task) -> tuple[list[dict], dict | None]:
                 outcomes.append((global_convex(s, result, convex, tol), result))
         outcomes.append((_timing(task, name, lambda: _safe_solve(name, s)), None))
         outcomes.append((_timing(task, "ipopt", lambda: _safe_solve("ipopt", s)), None))
-        rows = [row for outcome, result in outcomes for row in _rows(task, outcome, result)]
+        costs = {id(r): _judged_cost(s, r) for _, r in outcomes if r is not None}  # once per result
+        rows = [row for outcome, result in outcomes
+                for row in _rows(task, outcome, result, costs.get(id(result), math.nan))]
         trajectory = {r.solver: {"x": np.asarray(r.x).tolist(), "u": np.asarray(r.u).tolist()}
                       for r in (audited, ref)} if task.family == "paper" else None
     except Exception as exc:  # a bug in a check must not lose the run: record it as a failed row
