@@ -73,7 +73,7 @@ def _objective(scenario: Scenario, X, U):
     else:
         k = np.arange(1, K + 1)
         x_desired = np.zeros((K, p))
-        x_desired[:, 0] = scenario.vehicle.x0[0] + m.desired_speed * k * T
+        x_desired[:, 0] = m.trajectory_start + m.desired_speed * k * T
         pos = X[:, :p]
         terms.append(m.weights[0] * cp.sum_squares(pos - x_desired))  # (12): a1 ||x - x_d||²
         terms.append(m.weights[1] * cp.sum_squares(pos[:, 1:]))      # (12): a2 d[x]²

@@ -37,7 +37,7 @@ class ParameterLayout:
         `Scenario.structure`: ``(model, mission type, K, p, obstacle shape kinds)``.
     entries : tuple of (str, int)
         ``(name, size)`` in vector order; names are ``x0``, ``dt``, ``weights``,
-        ``desired_speed``, ``target``, ``smoothing``, ``control_weight`` and
+        ``desired_speed``, ``target``, ``smoothing``, ``trajectory_start``, ``control_weight`` and
         ``obstacles[j].center`` … as applicable.
     """
 
@@ -71,6 +71,8 @@ def parameter_layout(structure: tuple) -> ParameterLayout:
     entries.append(("desired_speed", 1))
     if mission == "reach_point":
         entries += [("target", p), ("smoothing", 1)]
+    if mission == "follow_trajectory":
+        entries.append(("trajectory_start", 1))
     if model == "double_integrator":
         entries.append(("control_weight", 1))
     for j, kind in enumerate(shapes):
@@ -92,6 +94,8 @@ def parameter_values(scenario: Scenario) -> np.ndarray:
     if m.type == "reach_point":
         values["target"] = m.target
         values["smoothing"] = m.smoothing
+    if m.type == "follow_trajectory":
+        values["trajectory_start"] = m.trajectory_start
     values["control_weight"] = m.control_weight
     for j, o in enumerate(scenario.obstacles):
         key = f"obstacles[{j}]"

@@ -83,8 +83,8 @@ def _speed_term(mission: str, par: dict, p: int, pos, speed):
 
 
 def _trajectory_term(par: dict, p: int, pos, k: int):
-    """Mission 2 (12): a1 ||x(k) - x_d(k)||² + a2 d[x(k)]², x_d(k) = [x_1(0) + v_d k T, 0, …]."""
-    x_desired = ca.vertcat(par["x0"][0] + par["desired_speed"] * k * par["dt"], ca.DM.zeros(p - 1))
+    """Mission 2 (12): a1 ||x(k) - x_d(k)||² + a2 d[x(k)]², x_d(k) = [start + v_d k T, 0, …]."""
+    x_desired = ca.vertcat(par["trajectory_start"] + par["desired_speed"] * k * par["dt"], ca.DM.zeros(p - 1))
     distance_sq = ca.sumsqr(pos[1:p])  # d[x]²: squared distance to axis 1
     return par["weights"][0] * ca.sumsqr(pos - x_desired) + par["weights"][1] * distance_sq
 

@@ -76,7 +76,7 @@ def _trajectory_term(scenario: Scenario, position: np.ndarray, k: int) -> float:
     """Mission 2 (12): a1 ||x(k) - x_d(k)||² + a2 d[x(k)]² along axis 1."""
     m = scenario.mission
     desired = np.zeros(scenario.p)
-    desired[0] = scenario.vehicle.x0[0] + m.desired_speed * k * scenario.dt
+    desired[0] = m.trajectory_start + m.desired_speed * k * scenario.dt
     distance_sq = float(np.sum(position[1:] ** 2))  # d[x]²: squared distance to axis 1
     return float(m.weights[0] * np.sum((position - desired) ** 2) + m.weights[1] * distance_sq)
 

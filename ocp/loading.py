@@ -10,20 +10,21 @@ import tomllib
 from pathlib import Path
 
 from .errors import ScenarioError
-from .scenario import Mission, MotionChange, Obstacle, Scenario, Vehicle
+from .scenario import ClosedLoop, Mission, MotionChange, Obstacle, Scenario, Vehicle
 
 # Allowed keys per table and the kind of value each takes.
 _TOP = {"name": "str", "horizon": "int", "dt": "num", "vehicle": "table", "mission": "table",
-        "obstacles": "tables"}
+        "obstacles": "tables", "closed_loop": "table"}
 _VEHICLE = {"model": "str", "x0": "vec", "v0": "vec", "u_min": "vec", "u_max": "vec"}
 _MISSION = {"type": "str", "desired_speed": "num", "weights": "vec", "target": "vec",
-            "smoothing": "num", "control_weight": "num"}
+            "smoothing": "num", "control_weight": "num", "trajectory_start": "num"}
 _OBSTACLE = {"shape": "str", "center": "vec", "velocity": "vec", "radii": "vec", "radius": "num",
-             "normal": "vec", "offset": "num", "scale": "num", "motion": "tables"}
+             "normal": "vec", "offset": "num", "scale": "num", "motion": "tables", "appear": "int"}
 _MOTION = {"step": "int", "velocity": "vec"}
+_CLOSED_LOOP = {"steps": "int", "replan_every": "int"}
 _REQUIRED = {"": ("horizon", "dt", "vehicle", "mission"), "vehicle": ("model", "x0", "u_min", "u_max"),
              "mission": ("type", "desired_speed", "weights"), "obstacle": ("shape",),
-             "motion": ("step", "velocity")}
+             "motion": ("step", "velocity"), "closed_loop": ()}
 _MAX_VECTOR = 3     # p <= 3: no vector key holds more numbers
 _MAX_OBSTACLES = 1000
 _MAX_HORIZON = 100_000
@@ -105,8 +106,10 @@ def scenario_from_dict(data: dict, *, default_name: str = "scenario") -> Scenari
     vehicle = Vehicle(**_checked(data["vehicle"], _VEHICLE, "vehicle", _REQUIRED["vehicle"]))
     mission = Mission(**_checked(data["mission"], _MISSION, "mission", _REQUIRED["mission"]))
     obstacles = tuple(_obstacle(o, f"obstacles[{j}]") for j, o in enumerate(obstacles_raw))
+    closed_loop = ClosedLoop(**_checked(data.get("closed_loop", {}), _CLOSED_LOOP, "closed_loop",
+                                        _REQUIRED["closed_loop"]))
     return Scenario(name=data.get("name", default_name), horizon=data["horizon"], dt=data["dt"],
-                    vehicle=vehicle, mission=mission, obstacles=obstacles)
+                    vehicle=vehicle, mission=mission, obstacles=obstacles, closed_loop=closed_loop)
 
 
 def load_scenario(path) -> Scenario:

@@ -108,6 +108,10 @@ class Mission:
         ε of SPEC §1.4 (Mission 3); default ``desired_speed * dt`` (set by `Scenario`).
     control_weight : float
         a_u ≥ 0, double integrator only: ``a_u ||a(k)||²`` at k = 0…K-1.
+    trajectory_start : float or None
+        Mission 2 only: the axis-1 coordinate of x_d(0), so that x_d(k) = [start + v_d k T, 0, …];
+        default x_1(0) (set by `Scenario`). The rolling horizon sets it to keep the reference a
+        function of absolute time when it re-plans from a later state.
     """
 
     type: str
@@ -116,6 +120,7 @@ class Mission:
     target: tuple[float, ...] | None = None
     smoothing: float | None = None
     control_weight: float = 0.0
+    trajectory_start: float | None = None
 
     def __post_init__(self):
         if self.type not in MISSIONS:
@@ -137,6 +142,9 @@ class Mission:
         object.__setattr__(self, "control_weight", a_u)
         if self.target is not None:
             object.__setattr__(self, "target", _finite_vector("mission.target", self.target))
+        if self.trajectory_start is not None:
+            object.__setattr__(self, "trajectory_start",
+                               _finite_scalar("mission.trajectory_start", self.trajectory_start))
 
     def axis_weights(self, p: int) -> np.ndarray:
         """Mission 1 weights a_1 … a_p of (10)."""
@@ -170,6 +178,10 @@ class Obstacle:
         Wall only: unit normal n into the free side, offset b, length scale l > 0.
     motion : tuple of MotionChange
         How the true obstacle's speed changes, unknown to the controller (closed loop only).
+    appear : int
+        Closed loop only: the step at which the obstacle shows up, at `center` with `velocity`;
+        before it, it is neither measured nor there to collide with (default 0). The open-loop
+        OCP of a file sees every obstacle as written.
     """
 
     shape: str
@@ -180,6 +192,7 @@ class Obstacle:
     offset: float | None = None
     scale: float = 1.0
     motion: tuple[MotionChange, ...] = ()
+    appear: int = 0
 
     @property
     def is_wall(self) -> bool:
@@ -198,6 +211,8 @@ class Obstacle:
         for i, m in enumerate(motion):
             if m.step < 0:
                 raise ScenarioError(f"{key}.motion[{i}].step", f"is {m.step}; must be >= 0")
+        if isinstance(self.appear, bool) or int(self.appear) != self.appear or self.appear < 0:
+            raise ScenarioError(f"{key}.appear", f"is {self.appear!r}; must be an integer step >= 0")
         if self.is_wall:
             return self._validated_wall(key, p, motion)
         for name in ("normal", "offset"):
@@ -213,7 +228,8 @@ class Obstacle:
         for i, r in enumerate(radii):
             if r <= 0:
                 raise ScenarioError(f"{key}.radii", f"radii[{i}] = {r}; every radius must be > 0")
-        return replace(self, center=center, velocity=velocity, radii=radii, motion=motion)
+        return replace(self, center=center, velocity=velocity, radii=radii, motion=motion,
+                       appear=int(self.appear))
 
     def _validated_wall(self, key: str, p: int, motion) -> "Obstacle":
         for name in ("center", "radii"):
@@ -236,7 +252,33 @@ class Obstacle:
         if scale <= 0:
             raise ScenarioError(f"{key}.scale", f"is {scale}; must be > 0")
         return replace(self, normal=tuple(normal / norm), offset=offset, scale=scale,
-                       velocity=(0.0,) * p, motion=())
+                       velocity=(0.0,) * p, motion=(), appear=int(self.appear))
+
+
+@dataclass(frozen=True)
+class ClosedLoop:
+    """How a scenario runs in closed loop (Sec. IV); the OCP itself does not use it.
+
+    Attributes
+    ----------
+    steps : int or None
+        Sample steps to simulate; default the horizon K (set by `Scenario`).
+    replan_every : int
+        kappa of Sec. IV: re-plan every kappa steps and apply u(0…kappa-1) (default 1).
+    """
+
+    steps: int | None = None
+    replan_every: int = 1
+
+    def validated(self, horizon: int) -> "ClosedLoop":
+        steps = horizon if self.steps is None else self.steps
+        for key, value in (("closed_loop.steps", steps), ("closed_loop.replan_every", self.replan_every)):
+            if isinstance(value, bool) or int(value) != value or value < 1:
+                raise ScenarioError(key, f"is {value!r}; must be an integer >= 1")
+        if self.replan_every > horizon:
+            raise ScenarioError("closed_loop.replan_every",
+                                f"is {self.replan_every}; kappa cannot exceed the horizon K = {horizon}")
+        return ClosedLoop(steps=int(steps), replan_every=int(self.replan_every))
 
 
 @dataclass(frozen=True)
@@ -253,6 +295,8 @@ class Scenario:
     vehicle : Vehicle
     mission : Mission
     obstacles : tuple of Obstacle
+    closed_loop : ClosedLoop
+        Closed-loop run settings (steps, kappa); not part of the OCP.
     """
 
     name: str
@@ -261,6 +305,7 @@ class Scenario:
     vehicle: Vehicle
     mission: Mission
     obstacles: tuple[Obstacle, ...] = field(default_factory=tuple)
+    closed_loop: ClosedLoop = field(default_factory=ClosedLoop)
 
     def __post_init__(self):
         if isinstance(self.horizon, bool) or int(self.horizon) != self.horizon:
@@ -276,6 +321,7 @@ class Scenario:
         obstacles = tuple(o.validated(f"obstacles[{j}]", p) for j, o in enumerate(self.obstacles))
         object.__setattr__(self, "obstacles", obstacles)
         object.__setattr__(self, "mission", self._validated_mission(p))
+        object.__setattr__(self, "closed_loop", self.closed_loop.validated(self.horizon))
 
     def _validated_mission(self, p: int) -> Mission:
         m = self.mission
@@ -296,6 +342,11 @@ class Scenario:
             for name in ("target", "smoothing"):
                 if getattr(m, name) is not None:
                     raise ScenarioError(f"mission.{name}", f"is only for reach_point, not {m.type}")
+        if m.type == "follow_trajectory":
+            if m.trajectory_start is None:
+                m = replace(m, trajectory_start=float(self.vehicle.x0[0]))
+        elif m.trajectory_start is not None:
+            raise ScenarioError("mission.trajectory_start", f"is only for follow_trajectory, not {m.type}")
         if m.control_weight != 0 and self.vehicle.spec.speed_in_control:
             raise ScenarioError("mission.control_weight", f"is only for models with an acceleration control, not {self.vehicle.model!r}")
         return m

@@ -77,7 +77,7 @@ def pack(scenario: Scenario) -> ProblemData:
         lower=scenario.u_lower, upper=scenario.u_upper,
         speed_in_control=scenario.model.speed_in_control, mission=MISSION_CODES[m.type],
         desired_speed=m.desired_speed, weights=np.ascontiguousarray(weights, dtype=float),
-        start_axis1=float(scenario.vehicle.x0[0]),
+        start_axis1=float(m.trajectory_start if m.trajectory_start is not None else scenario.vehicle.x0[0]),
         target=np.asarray(m.target if m.target is not None else np.zeros(p), dtype=float),
         smoothing=float(m.smoothing or 1.0), control_weight=m.control_weight,
         obs_kind=kind, obs_center=center, obs_velocity=velocity, obs_inv_radii=inv_radii,

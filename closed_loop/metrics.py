@@ -1,0 +1,185 @@
+"""Closed-loop metrics of one run: clearance, collisions, accumulated cost, mission deviation,
+time to target and per-step solve time against the sample time."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.optimize import brentq
+
+from ocp import Scenario, cost_terms
+from ocp.evaluator import obstacle_gamma
+
+from .controller import ClosedLoopRun
+
+REACH_TOLERANCE = 0.5     # Mission 3: "reached" once within this distance of the target
+SUBSTEPS = 10             # points per sample interval for the between-samples clearance
+
+
+def ellipsoid_distance(r: np.ndarray, radii: np.ndarray) -> float:
+    """Signed Euclidean distance from relative position r to an axis-aligned ellipsoid's surface
+    (negative inside). The nearest surface point is y_i = rho_i² r_i / (rho_i² + t), with t the
+    root of sum (rho_i r_i / (rho_i² + t))² = 1 that is largest (t > 0 outside, in (-min rho², 0)
+    inside)."""
+    r, rho2 = np.abs(np.asarray(r, float)), np.asarray(radii, float) ** 2
+    if np.allclose(rho2, rho2[0]):
+        return float(np.linalg.norm(r) - math.sqrt(rho2[0]))   # a disc or sphere
+    level = float(np.sum(r ** 2 / rho2))
+    if level == 1.0:
+        return 0.0
+
+    def surface(t):
+        return float(np.sum(rho2 * r ** 2 / (rho2 + t) ** 2)) - 1.0
+
+    if level > 1.0:
+        hi = 1.0
+        while surface(hi) > 0:
+            hi *= 2.0
+        t = brentq(surface, 0.0, hi, xtol=1e-14)
+    else:
+        lo = -rho2.min()
+        if np.all(r[rho2 == rho2.min()] == 0):   # the root sits at the pole: nearest is the short axis
+            return -float(math.sqrt(rho2.min()) - np.linalg.norm(r[rho2 == rho2.min()]))
+        t = brentq(surface, lo * (1 - 1e-15) + 1e-300, 0.0, xtol=1e-14)
+    y = rho2 * r / (rho2 + t)
+    distance = float(np.linalg.norm(r - y))
+    return distance if level > 1.0 else -distance
+
+
+def _distance(obstacle, position, center) -> float:
+    if obstacle.is_wall:
+        return float(np.dot(obstacle.normal, position) - obstacle.offset)
+    return ellipsoid_distance(position - center, np.asarray(obstacle.radii))
+
+
+def _gamma_at(obstacle, position, center) -> float:
+    if obstacle.is_wall:
+        return obstacle_gamma(obstacle, position, 0, 1.0)
+    r = position - center
+    return float(np.sum((r / np.asarray(obstacle.radii)) ** 2) - 1.0)
+
+
+def clearance(run: ClosedLoopRun) -> list[dict]:
+    """Per obstacle: min gamma and min signed distance over the sample times k = 1…S, and the
+    smallest gamma on straight-line motion between samples (both vehicle and obstacle move
+    linearly over each interval)."""
+    s, world, p = run.scenario, run.world, run.scenario.p
+    out = []
+    for j, o in enumerate(s.obstacles):
+        gammas, distances, between = [], [], math.inf
+        for k in range(1, run.steps + 1):
+            if o.appear > k:
+                continue
+            c = None if o.is_wall else world.positions[k, j]
+            pos = run.x[k, :p]
+            gammas.append((_gamma_at(o, pos, c), k))
+            distances.append(_distance(o, pos, c))
+            if o.appear <= k - 1:
+                c0 = None if o.is_wall else world.positions[k - 1, j]
+                for a in np.linspace(0.0, 1.0, SUBSTEPS + 1)[1:-1]:
+                    ca = None if o.is_wall else (1 - a) * c0 + a * c
+                    between = min(between, _gamma_at(o, (1 - a) * run.x[k - 1, :p] + a * pos, ca))
+        if not gammas:
+            out.append({"obstacle": j, "shape": o.shape, "min_gamma": math.nan, "min_gamma_step": -1,
+                        "min_distance": math.nan, "min_gamma_between_samples": math.nan})
+            continue
+        g, k_min = min(gammas)
+        out.append({"obstacle": j, "shape": o.shape, "min_gamma": g, "min_gamma_step": k_min,
+                    "min_distance": min(distances), "min_gamma_between_samples": min(between, g)})
+    return out
+
+
+def collisions(run: ClosedLoopRun) -> list[tuple[int, int]]:
+    """(k, j) for every sample time k = 0…S at which the vehicle is inside obstacle j (gamma <= 0)."""
+    p = run.scenario.p
+    hits = []
+    for k in range(run.steps + 1):
+        for j, g in enumerate(run.world.gamma(k, run.x[k, :p])):
+            if not math.isnan(g) and g <= 0:
+                hits.append((k, j))
+    return hits
+
+
+def _whole_run(run: ClosedLoopRun) -> Scenario:
+    """The run as one OCP over S steps without obstacles: its evaluator gives the mission terms."""
+    return run.scenario.replace(horizon=run.steps, obstacles=(), closed_loop=type(run.scenario.closed_loop)())
+
+
+def accumulated_cost(run: ClosedLoopRun) -> dict[str, float]:
+    """The mission cost of SPEC §1.2 summed along the closed-loop path, obstacle terms taken at
+    the true obstacle positions: sum_{k<S} phi_u + sum_{k=1..S} phi_x."""
+    terms = cost_terms(_whole_run(run), run.u)
+    p, obstacles = run.scenario.p, 0.0
+    for k in range(1, run.steps + 1):
+        g = run.world.gamma(k, run.x[k, :p])
+        obstacles += float(np.sum(np.exp(-g[~np.isnan(g)])))   # psi = exp(-gamma), Sec. V
+    mission = terms["mission"] + terms["control_effort"]
+    return {"mission_cost": mission, "obstacle_cost": obstacles, "closed_loop_cost": mission + obstacles}
+
+
+def _speeds(run: ClosedLoopRun) -> np.ndarray:
+    p = run.scenario.p
+    if run.scenario.model.speed_in_control:
+        return run.u
+    return run.x[1:, p:2 * p]
+
+
+def deviation(run: ClosedLoopRun) -> dict[str, float]:
+    """How far the motion is from the mission's desired motion."""
+    s, p, m = run.scenario, run.scenario.p, run.scenario.mission
+    out: dict[str, float] = {}
+    speeds = _speeds(run)
+    if m.type == "move_along_axis":
+        desired = np.zeros(p)
+        desired[0] = m.desired_speed
+        dev = np.linalg.norm(speeds - desired, axis=1)
+        out.update(speed_deviation_rms=float(np.sqrt(np.mean(dev ** 2))), speed_deviation_max=float(dev.max()))
+    elif m.type == "follow_trajectory":
+        k = np.arange(run.steps + 1)
+        x_d = np.zeros((run.steps + 1, p))
+        x_d[:, 0] = m.trajectory_start + m.desired_speed * k * s.dt
+        dev = np.linalg.norm(run.x[:, :p] - x_d, axis=1)
+        axis = np.linalg.norm(run.x[:, 1:p], axis=1)
+        out.update(trajectory_deviation_rms=float(np.sqrt(np.mean(dev ** 2))),
+                   trajectory_deviation_max=float(dev.max()), axis_distance_max=float(axis.max()),
+                   axis_distance_final=float(axis[-1]))
+    else:
+        to_target = np.linalg.norm(run.x[:, :p] - np.asarray(m.target), axis=1)
+        reached = np.flatnonzero(to_target <= REACH_TOLERANCE)
+        out.update(target_distance_final=float(to_target[-1]),
+                   time_to_target=float(reached[0] * s.dt) if reached.size else math.nan)
+    speed = np.linalg.norm(speeds, axis=1)
+    out["speed_min"] = float(speed.min())
+    return out
+
+
+def timing(run: ClosedLoopRun) -> dict[str, float]:
+    """Per-step solve time against the re-planning period kappa T (the real-time criterion of
+    Sec. IV: the solve must finish well within kappa T)."""
+    t = np.array([plan.solve_time_s for plan in run.plans])
+    period = run.replan_every * run.scenario.dt
+    return {"solves": len(t), "solve_time_median_s": float(np.median(t)),
+            "solve_time_p95_s": float(np.percentile(t, 95)), "solve_time_max_s": float(t.max()),
+            "real_time_factor": float(t.max() / period),
+            "budget_hits": sum(plan.status == "time_limit" for plan in run.plans),
+            "over_budget": int(np.sum(t > run.budget_s)),
+            "fallbacks": sum(plan.fallback for plan in run.plans),
+            "statuses": {status: sum(p.status == status for p in run.plans)
+                         for status in sorted({p.status for p in run.plans})}}
+
+
+def metrics(run: ClosedLoopRun) -> dict:
+    """Every metric of the run as one JSON-ready dict."""
+    hits = collisions(run)
+    clear = clearance(run)
+    between = [c["min_gamma_between_samples"] for c in clear if not math.isnan(c["min_gamma_between_samples"])]
+    return {
+        "scenario": run.scenario.name, "solver": run.solver, "steps": run.steps,
+        "replan_every": run.replan_every, "dt": run.scenario.dt,
+        "budget_s": run.budget_s if math.isfinite(run.budget_s) else None,
+        "collision": bool(hits), "collision_steps": sorted({k for k, _ in hits}),
+        "collision_between_samples": bool(between) and min(between) <= 0,
+        "min_gamma": min((c["min_gamma"] for c in clear if not math.isnan(c["min_gamma"])), default=math.nan),
+        "clearance": clear,
+        **accumulated_cost(run), **deviation(run), **timing(run),
+    }
