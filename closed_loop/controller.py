@@ -108,7 +108,7 @@ def run_closed_loop(scenario: Scenario, solver: Solver, *, solver_name: str = "s
     world : World or None
         The true world; default built from the scenario (and `random_motion`).
     progress : bool
-        Print one line per re-planning to stderr.
+        Print a line to stderr at every tenth of the run (and on every fallback).
 
     Returns
     -------
@@ -131,6 +131,7 @@ def run_closed_loop(scenario: Scenario, solver: Solver, *, solver_name: str = "s
     u_applied = np.empty((steps, m))
     run = ClosedLoopRun(scenario, solver_name, world, kappa, budget_s, x, u_applied)
     warm = None
+    report_every = max(1, steps // 10)
     for k in range(0, steps, kappa):
         ocp = plan_scenario(scenario, world, k, x[k])
         t0 = time.perf_counter()
@@ -152,7 +153,7 @@ def run_closed_loop(scenario: Scenario, solver: Solver, *, solver_name: str = "s
             u_applied[k + i] = u_plan[i]
             x[k + i + 1] = scenario.model.step(x[k + i], u_plan[i], scenario.dt)
         warm = shifted(u_plan, kappa)
-        if progress:
+        if progress and (reason or k % report_every < kappa or k + kappa >= steps):
             print(f"[{solver_name}] k={k:4d}/{steps} {status:18s} nit={nit:4d} {wall * 1e3:8.3f} ms"
                   f"{'  FALLBACK' if reason else ''}", file=sys.stderr, flush=True)
     return run

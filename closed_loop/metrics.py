@@ -37,10 +37,17 @@ def ellipsoid_distance(r: np.ndarray, radii: np.ndarray) -> float:
             hi *= 2.0
         t = brentq(surface, 0.0, hi, xtol=1e-14)
     else:
+        smallest = np.isclose(rho2, rho2.min())
+        if np.all(r[smallest] == 0):
+            # Degenerate interior case (the point on the plane of the longer axes): t = -rho_min²;
+            # if that candidate is inside the longer axes' section, the nearest point leaves the plane.
+            y = np.where(smallest, 0.0, rho2 * r / np.where(smallest, 1.0, rho2 - rho2.min()))
+            rest = float(np.sum((y / np.sqrt(rho2))[~smallest] ** 2))
+            if rest <= 1.0:
+                y[np.flatnonzero(smallest)[0]] = math.sqrt(rho2.min() * (1.0 - rest))
+                return -float(np.linalg.norm(r - y))
         lo = -rho2.min()
-        if np.all(r[rho2 == rho2.min()] == 0):   # the root sits at the pole: nearest is the short axis
-            return -float(math.sqrt(rho2.min()) - np.linalg.norm(r[rho2 == rho2.min()]))
-        t = brentq(surface, lo * (1 - 1e-15) + 1e-300, 0.0, xtol=1e-14)
+        t = brentq(surface, lo * (1 - 1e-12), 0.0, xtol=1e-14)
     y = rho2 * r / (rho2 + t)
     distance = float(np.linalg.norm(r - y))
     return distance if level > 1.0 else -distance

@@ -54,6 +54,43 @@ def cmd_solve(args) -> int:
     return EXIT_OK if result.success else EXIT_FAILED
 
 
+def cmd_simulate(args) -> int:
+    import math
+    from closed_loop import RandomMotion, get_controller, run_closed_loop
+    from closed_loop.output import write_run
+    from closed_loop.metrics import metrics
+    scenario = resolve_scenario(args.file)
+    for name, value in (("--steps", args.steps), ("--replan-every", args.replan_every)):
+        if value is not None and value < 1:
+            raise UsageError(f"{name} must be >= 1, got {value}")
+    if args.replan_every is not None and args.replan_every > scenario.horizon:
+        raise UsageError(f"--replan-every {args.replan_every} exceeds the horizon K = {scenario.horizon} of {args.file}")
+    if args.budget_ms is not None and not (args.budget_ms > 0 and math.isfinite(args.budget_ms)):
+        raise UsageError(f"--budget-ms must be a finite number > 0, got {args.budget_ms}")
+    budget = args.budget_ms / 1e3 if args.budget_ms is not None else math.inf
+    random_motion = RandomMotion(args.random_motion) if args.random_motion is not None else None
+    runs, collided = [], False
+    for spec in args.solver or ["paper"]:
+        try:
+            controller = get_controller(spec, budget)
+        except SolverSpecError as exc:
+            raise UsageError(str(exc)) from None
+        print(f"ocp-verify: closed loop {scenario.name} with {spec}", file=sys.stderr, flush=True)
+        run = run_closed_loop(scenario, controller, solver_name=spec, steps=args.steps,
+                              replan_every=args.replan_every, budget_s=budget,
+                              random_motion=random_motion, progress=True)
+        m = metrics(run)
+        collided |= m["collision"]
+        print(f"{spec:10s} steps {m['steps']}  collision {'YES at k=' + str(m['collision_steps']) if m['collision'] else 'no'}"
+              f"  min gamma {m['min_gamma']:.3f}  closed-loop J {m['closed_loop_cost']:.6g}"
+              f"  solve median {m['solve_time_median_s'] * 1e3:.3f} ms p95 {m['solve_time_p95_s'] * 1e3:.3f} ms"
+              f" max {m['solve_time_max_s'] * 1e3:.3f} ms  budget hits {m['budget_hits']}  fallbacks {m['fallbacks']}")
+        runs.append(run)
+    written = write_run(runs, Path(args.out))
+    print(f"wrote {len(written)} files in {args.out}/")
+    return EXIT_FAILED if collided else EXIT_OK
+
+
 def _suite_frame(args, audited: str):
     """Run the suite the arguments name; returns (rows frame, trajectories, seconds)."""
     from .families import suite_scenarios
@@ -160,6 +197,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--solver", default="paper", help=f"one of {', '.join(BUILTIN)} or MODULE:ATTR")
     p.add_argument("--json", action="store_true", help="print the result as one JSON object")
     p.set_defaults(func=cmd_solve)
+    p = sub.add_parser("simulate", help="run the rolling horizon controller in closed loop (Sec. IV); exit 1 on a collision")
+    p.add_argument("file", help="scenario file (or bundled scenario name)")
+    p.add_argument("--solver", action="append", help="controller: paper (default), ipopt or MODULE:ATTR; repeat to compare")
+    p.add_argument("--steps", type=int, help="sample steps to simulate (default: the file's [closed_loop] steps, else K)")
+    p.add_argument("--replan-every", type=int, help="kappa: re-plan every this many steps (default: the file's, else 1)")
+    p.add_argument("--budget-ms", type=float, help="wall-time budget per solve in ms (default none)")
+    p.add_argument("--random-motion", type=int, metavar="SEED", help="add seeded random speed/heading changes of the obstacles")
+    p.add_argument("--out", default="closed_loop_out", help="output folder (default closed_loop_out/)")
+    p.set_defaults(func=cmd_simulate)
     p = sub.add_parser("run", help="run a verification suite and write reports")
     _suite_arguments(p)
     p.set_defaults(func=cmd_run)

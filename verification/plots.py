@@ -15,7 +15,9 @@ import numpy as np
 import pandas as pd
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
-from matplotlib.patches import Ellipse, Polygon
+from matplotlib.patches import Ellipse
+
+from closed_loop.figure import draw_wall
 
 from .report import NO_DATA, SCENARIO_KEY, normalize, scenario_timing
 
@@ -195,20 +197,6 @@ def _positions(entry) -> np.ndarray | None:
     return x[:, :2] if usable else None  # a failed solve (NaN states) draws no path
 
 
-def _draw_wall(ax, normal, offset: float, box: tuple) -> None:
-    """The line n·x = b across `box` (x0, x1, y0, y1), its forbidden side (n·x < b) shaded."""
-    n = np.asarray(normal[:2], dtype=float)
-    n = n / np.linalg.norm(n)
-    span = 4.0 * max(box[1] - box[0], box[3] - box[2])
-    centre = np.array([(box[0] + box[1]) / 2, (box[2] + box[3]) / 2])
-    base = centre - n * (n @ centre - offset)  # the box centre projected onto the line
-    along = np.array([-n[1], n[0]]) * span
-    a, b = base - along, base + along
-    ax.plot(*zip(a, b), color="black", lw=2)
-    ax.add_patch(Polygon([a, b, b - n * span, a - n * span], closed=True, facecolor="0.6", alpha=0.4,
-                         edgecolor="none", hatch="//"))
-
-
 def plot_trajectories(scenario, paths: dict[str, np.ndarray], path: Path) -> Path:
     """The vehicle path of each solver and the obstacles at k = 0, K/3, 2K/3, K.
 
@@ -249,7 +237,7 @@ def plot_trajectories(scenario, paths: dict[str, np.ndarray], path: Path) -> Pat
     box = (allp[:, 0].min() - margin, allp[:, 0].max() + margin, allp[:, 1].min() - margin,
            allp[:, 1].max() + margin)
     for wall in (o for o in scenario.obstacles if o.is_wall):
-        _draw_wall(ax, wall.normal, wall.offset, box)
+        draw_wall(ax, wall.normal, wall.offset, box)
     ax.set_xlim(box[0], box[1])
     ax.set_ylim(box[2], box[3])
     ax.set_aspect("equal")

@@ -33,12 +33,17 @@ CONVEX = [
 ]
 
 
-@pytest.mark.parametrize("model,mission,bound", CONVEX)
-def test_convex_scenarios_agree_across_three_solvers(model, mission, bound):
+SHIFTED_REFERENCE = [("single_integrator", "follow_trajectory", 2.5, -3.0),  # x_d(0) = -3, not x1(0)
+                     ("double_integrator", "follow_trajectory", 2.0, -3.0)]
+
+
+@pytest.mark.parametrize("model,mission,bound,start", [c + (None,) for c in CONVEX] + SHIFTED_REFERENCE)
+def test_convex_scenarios_agree_across_three_solvers(model, mission, bound, start):
     v0 = (0.4, -0.3) if model == "double_integrator" else None
     vehicle = Vehicle(model, (0.0, 0.8), (-bound, -bound), (bound, bound), v0=v0)
     a_u = 0.02 if model == "double_integrator" else 0.0
-    s = Scenario("qp", 12, 1.0, vehicle, Mission(mission, 2.0, (0.05, 0.08), control_weight=a_u))
+    s = Scenario("qp", 12, 1.0, vehicle, Mission(mission, 2.0, (0.05, 0.08), control_weight=a_u,
+                                                  trajectory_start=start))
     c = solve_convex(s)
     r = solve_ipopt(s)
     p = solve(s, options=PaperSolverOptions(eps=1e-18, max_iter=20000))

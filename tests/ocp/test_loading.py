@@ -97,6 +97,14 @@ BAD = [
     ('model = "single_integrator"', 'model = "single_integrator"\nv0 = [0.0, 0.0]', "vehicle.v0", "only for"),
     ('horizon = 5', 'horizon = 1000000', "horizon", "at most"),
     ('[mission]', '[missions]', "missions", "unknown key"),
+    ('dt = 1.0', 'dt = 1.0\n[closed_loop]\nsteps = 0', "closed_loop.steps", ">= 1"),
+    ('dt = 1.0', 'dt = 1.0\n[closed_loop]\nsteps = 2.5', "closed_loop.steps", "integer"),
+    ('dt = 1.0', 'dt = 1.0\n[closed_loop]\nreplan_every = 6', "closed_loop.replan_every", "cannot exceed"),
+    ('dt = 1.0', 'dt = 1.0\n[closed_loop]\nkappa = 2', "closed_loop.kappa", "unknown key"),
+    ('dt = 1.0', 'dt = 1.0\nclosed_loop = 3', "closed_loop", "table"),
+    ('radii = [1.5, 1.0]', 'radii = [1.5, 1.0]\nappear = -1', r"obstacles\[0\].appear", ">= 0"),
+    ('radii = [1.5, 1.0]', 'radii = [1.5, 1.0]\nappear = 1.5', r"obstacles\[0\].appear", "integer"),
+    ('target = [10.0, 0.0]', 'target = [10.0, 0.0]\ntrajectory_start = 1.0', "mission.trajectory_start", "only for follow_trajectory"),
 ]
 
 
@@ -133,3 +141,21 @@ def test_double_integrator_defaults_v0_to_rest(tmp_path):
     s = load_scenario(write(tmp_path, text))
     assert s.vehicle.v0 == (0.0, 0.0) and s.state_dim == 4
     assert math.isclose(s.initial_state[0], 0.0)
+
+
+def test_closed_loop_keys_load(tmp_path):
+    text = GOOD.replace("dt = 1.0", "dt = 1.0\n[closed_loop]\nsteps = 12\nreplan_every = 2", 1)
+    text = text.replace("radii = [1.5, 1.0]", "radii = [1.5, 1.0]\nappear = 3", 1)
+    s = load_scenario(write(tmp_path, text))
+    assert (s.closed_loop.steps, s.closed_loop.replan_every) == (12, 2)
+    assert s.obstacles[0].appear == 3 and s.obstacles[1].appear == 0
+    assert load_scenario(write(tmp_path, GOOD)).closed_loop.steps == 5  # default: the horizon
+
+
+def test_trajectory_start_defaults_to_x0(tmp_path):
+    text = GOOD.replace('type = "reach_point"', 'type = "follow_trajectory"').replace(
+        "weights = [0.02]", "weights = [0.02, 0.02]").replace("target = [10.0, 0.0]", "")
+    text = text.replace("x0 = [0.0, 0.0]", "x0 = [4.0, 0.0]")
+    assert load_scenario(write(tmp_path, text)).mission.trajectory_start == 4.0
+    shifted = text.replace("desired_speed = 2.0", "desired_speed = 2.0\ntrajectory_start = -1.5")
+    assert load_scenario(write(tmp_path, shifted)).mission.trajectory_start == -1.5
