@@ -123,7 +123,8 @@ def _write_outputs(frame, trajectories, out: Path) -> None:
 
 def _print_summary(frame, seconds: float) -> None:
     checks = frame.groupby(["scenario", "solver", "check"], sort=False)["passed"].all()
-    classes = frame[(frame["check"] == "agreement") & (frame["quantity"] == "class")]["detail"].value_counts()
+    is_class = frame["check"].isin(["agreement", "closed_loop_agreement"]) & (frame["quantity"] == "class")
+    classes = frame[is_class]["detail"].str.split(":").str[0].value_counts()
     print(f"{len(frame['scenario'].unique())} scenarios, {len(checks)} checks: {int(checks.sum())} passed, "
           f"{int((~checks).sum())} failed, in {seconds:.1f} s")
     print("agreement: " + ", ".join(f"{k} {v}" for k, v in classes.items()))

@@ -10,7 +10,7 @@ from typing import Callable
 
 import numpy as np
 
-from ocp import Scenario, bundled_scenarios, load_bundled
+from ocp import ClosedLoop, MotionChange, Scenario, bundled_scenarios, load_bundled
 from ocp.random_scenarios import random_scenario
 
 PAPER_ORDER = ["fig1", "fig2a", "fig2b", "fig3"] + [f"table1-{s}-{n}" for s in ("easy", "complex") for n in range(1, 6)]
@@ -74,6 +74,41 @@ def _stress(size: int, seed: int) -> list[Scenario]:
     return out
 
 
+def _closed_loop_paper(size: int, seed: int) -> list[Scenario]:
+    """Figs. 1-3 in closed loop, with the obstacles' scripted unpredictable motion."""
+    return [s.replace(name=f"cl-{s.name}") for s in _paper(min(size, 4), seed)]
+
+
+def _turned(velocity: np.ndarray, angle: float, factor: float) -> tuple[float, ...]:
+    c, s = np.cos(angle), np.sin(angle)
+    return tuple(factor * np.array([c * velocity[0] - s * velocity[1], s * velocity[0] + c * velocity[1]]))
+
+
+def _closed_loop_random(size: int, seed: int) -> list[Scenario]:
+    """Random Missions 1-3 in closed loop: every moving obstacle changes speed and heading up to
+    twice, unpredictably (at most 30°, x0.7-1.3); every fourth scenario has an obstacle that
+    appears only at step 3-6. All of it is written into the scenario as `motion`/`appear`."""
+    missions = ("move_along_axis", "follow_trajectory", "reach_point")
+    out = []
+    for i in range(size):
+        rng = np.random.default_rng([seed, i, 53])
+        s = random_scenario(seed * 100_003 + 59 * i + 13, model="single_integrator", mission=missions[i % 3],
+                            p=2, n_obstacles=1 + i % 4, walls=i % 3 == 2, horizon=20, name=f"cl-random-{i:03d}")
+        moving = [j for j, o in enumerate(s.obstacles) if not o.is_wall]
+        obstacles = list(s.obstacles)
+        for j in moving:
+            velocity = np.asarray(obstacles[j].velocity)
+            steps = sorted(int(k) for k in rng.choice(np.arange(2, 16), size=int(rng.integers(0, 3)), replace=False))
+            changes = []
+            for k in steps:
+                velocity = np.asarray(_turned(velocity, rng.uniform(-np.pi / 6, np.pi / 6), rng.uniform(0.7, 1.3)))
+                changes.append(MotionChange(k, tuple(velocity)))
+            appear = int(rng.integers(3, 7)) if i % 4 == 3 and j == moving[-1] else 0
+            obstacles[j] = replace(obstacles[j], motion=tuple(changes), appear=appear)
+        out.append(s.replace(obstacles=tuple(obstacles), closed_loop=ClosedLoop(steps=20)))
+    return out
+
+
 FAMILIES: dict[str, Callable[[int, int], list[Scenario]]] = {
     "paper": _paper,
     "convex": _convex,
@@ -83,15 +118,21 @@ FAMILIES: dict[str, Callable[[int, int], list[Scenario]]] = {
     "double_integrator": _double_integrator,
     "3d": _three_d,
     "stress": _stress,
+    "closed_loop_paper": _closed_loop_paper,
+    "closed_loop_random": _closed_loop_random,
 }
+CLOSED_LOOP_FAMILIES = ("closed_loop_paper", "closed_loop_random")
 
 SUITES: dict[str, dict[str, int]] = {
     # the CI gate: every family, >= 150 scenarios, within 60 s on 2 cores
     "default": {"paper": 14, "convex": 24, "random_m1": 24, "random_m2": 24, "random_m3": 24,
-                "double_integrator": 20, "3d": 20, "stress": 4},
+                "double_integrator": 20, "3d": 20, "stress": 4, "closed_loop_paper": 4,
+                "closed_loop_random": 12},
     "paper": {"paper": 14},
+    "closed_loop": {"closed_loop_paper": 4, "closed_loop_random": 12},
     "full": {"paper": 14, "convex": 200, "random_m1": 300, "random_m2": 300, "random_m3": 300,
-             "double_integrator": 200, "3d": 200, "stress": 20},
+             "double_integrator": 200, "3d": 200, "stress": 20, "closed_loop_paper": 4,
+             "closed_loop_random": 100},
 }
 
 

@@ -259,6 +259,29 @@ def _paper_scenario(name: str):
         return None
 
 
+def plot_closed_loop_entry(name: str, entry: dict, plot_dir: Path) -> Path | None:
+    """``closed_loop_<fig>.png`` for a closed-loop paper scenario ``cl-<fig>``: the true world is
+    rebuilt from the bundled scenario (it is deterministic), the paths come from `entry`."""
+    from closed_loop import ClosedLoopRun, World
+    from closed_loop.figure import plot_closed_loop
+    scenario = _paper_scenario(name.removeprefix("cl-"))
+    if scenario is None:
+        return None
+    runs = []
+    for solver, data in entry.get("runs", {}).items():
+        x, u = np.asarray(data.get("x"), dtype=float), np.asarray(data.get("u"), dtype=float)
+        if x.ndim != 2 or len(u) < 1 or len(x) != len(u) + 1 or not np.all(np.isfinite(x)):
+            continue
+        runs.append(ClosedLoopRun(scenario, solver, World(scenario, len(u)),
+                                  scenario.closed_loop.replan_every, math.inf, x, u))
+    if not runs:
+        return None
+    fig = {"fig1": "Fig. 1", "fig2a": "Fig. 2(a)", "fig2b": "Fig. 2(b)", "fig3": "Fig. 3"}.get(scenario.name, scenario.name)
+    return plot_closed_loop(runs, plot_dir / f"closed_loop_{scenario.name}.png",
+                            title=f"{fig} in closed loop ({scenario.name}): paths of both controllers, "
+                                  f"true obstacles at the marked times")
+
+
 def write_plots(frame: pd.DataFrame, plot_dir: Path, trajectories: dict | None = None) -> list[Path]:
     """Write every figure of the report into `plot_dir`.
 
@@ -281,6 +304,10 @@ def write_plots(frame: pd.DataFrame, plot_dir: Path, trajectories: dict | None =
     plot_dir = Path(plot_dir)
     written = []
     for name in sorted(trajectories or {}):
+        if isinstance(trajectories[name], dict) and trajectories[name].get("closed_loop"):
+            path = plot_closed_loop_entry(name, trajectories[name], plot_dir)
+            written += [path] if path is not None else []
+            continue
         scenario = _paper_scenario(name)
         entries = trajectories[name] if isinstance(trajectories[name], dict) else {}
         paths = {solver: xy for solver, xy in ((s, _positions(e)) for s, e in entries.items()) if xy is not None}

@@ -19,7 +19,8 @@ import pandas as pd
 from .rows import AGREEMENT_CLASSES, CHECKS, COLUMNS
 
 # Display order of the suite's families; families not listed follow, sorted by name.
-FAMILY_ORDER = ["paper", "convex", "random_m1", "random_m2", "random_m3", "double_integrator", "3d", "stress"]
+FAMILY_ORDER = ["paper", "convex", "random_m1", "random_m2", "random_m3", "double_integrator", "3d", "stress",
+                "closed_loop_paper", "closed_loop_random"]
 SCENARIO_KEY = ["family", "scenario"]
 # Table I of the paper: solve times in s on a 20 MHz 80386, for N = 1..5 obstacles (SPEC §6).
 PAPER_1994_S = {"easy": (0.04, 0.05, 0.05, 0.06, 0.07), "complex": (1.1, 1.22, 1.97, 2.71, 3.26)}
@@ -197,6 +198,40 @@ def disagreements(frame: pd.DataFrame) -> pd.DataFrame:
     return _sorted(table, family=FAMILY_ORDER)
 
 
+def closed_loop_table(frame: pd.DataFrame) -> pd.DataFrame:
+    """One row per closed-loop run (scenario × controller): collision, clearance, closed-loop J,
+    per-step solve time and the agreement class of the two controllers.
+
+    Returns
+    -------
+    DataFrame
+        Columns ``family, scenario, controller, collision, min_gamma, min_distance,
+        closed_loop_J, step_median_ms, step_p95_ms, step_max_ms, class``.
+    """
+    f = normalize(frame)
+    safety = f[f["check"] == "closed_loop_safety"]
+    columns = ["family", "scenario", "controller", "collision", "min_gamma", "min_distance", "closed_loop_J",
+               "step_median_ms", "step_p95_ms", "step_max_ms", "class"]
+    if safety.empty:
+        return pd.DataFrame({c: [] for c in columns})
+    key = SCENARIO_KEY + ["solver"]
+    values = f[f["check"].isin(["closed_loop_safety", "closed_loop_timing"])].pivot_table(
+        index=key, columns="quantity", values="value", aggfunc="first")
+    cost = safety.drop_duplicates(key).set_index(key)["cost"]
+    cls = f[(f["check"] == "closed_loop_agreement") & (f["quantity"] == "class")]
+    cls = cls.drop_duplicates(SCENARIO_KEY).set_index(SCENARIO_KEY)["detail"].str.split(":").str[0]
+    table = pd.DataFrame({
+        "collision": values["collisions"] > 0, "min_gamma": values["min_gamma"],
+        "min_distance": values["min_distance"], "closed_loop_J": cost,
+        "step_median_ms": values["step_median_s"] * 1e3, "step_p95_ms": values["step_p95_s"] * 1e3,
+        "step_max_ms": values["step_max_s"] * 1e3}).reset_index().rename(columns={"solver": "controller"})
+    table["class"] = [cls.get((fam, sc), "") for fam, sc in zip(table["family"], table["scenario"])]
+    order = {name: i for i, name in enumerate(dict.fromkeys(safety["scenario"]))}
+    rank = lambda c: c.map(order) if c.name == "scenario" else (c == "ipopt").astype(int)  # noqa: E731 - audited first
+    table = table.sort_values(["scenario", "controller"], key=rank)
+    return _sorted(table[columns].reset_index(drop=True), family=FAMILY_ORDER)
+
+
 def scenario_timing(frame: pd.DataFrame, quantity: str = "median_s") -> pd.DataFrame:
     """One timing value (s) per scenario and solver, from the ``timing`` rows of `quantity`.
 
@@ -320,7 +355,13 @@ def _blocks(frame: pd.DataFrame, plot_files: list[str]) -> list[tuple]:
               ("p", "Median over each family's scenarios of the per-scenario median solve time (ms)."),
               ("table", timing_table(frame)),
               ("h2", "Table I (paper, 1994) beside this run"), ("p", "Also in table1.md."),
-              ("table", _table1_or_empty(frame)), ("h2", "Plots")]
+              ("table", _table1_or_empty(frame)),
+              ("h2", "Closed loop: the rolling horizon of Sec. IV"),
+              ("p", "Each scenario run with the audited solver and with IPOPT as the controller against the "
+                    "same true, unpredictably moving obstacles. min_gamma < 0 is a collision; closed_loop_J is "
+                    "the mission cost summed along the driven path at the true obstacle positions; step times "
+                    "are per re-planning; class compares the two runs (closed_loop_agreement)."),
+              ("table", closed_loop_table(frame)), ("h2", "Plots")]
     blocks += [("img", Path(src).stem, src) for src in plot_files] or [("p", NO_DATA)]
     return blocks
 

@@ -26,6 +26,8 @@ from ocp import results as st
 
 from . import checks
 from .agreement import agreement, global_convex
+from .closed_loop_checks import closed_loop_outcomes
+from .families import CLOSED_LOOP_FAMILIES
 from .rows import make_row
 from .solvers import get_solver
 from .tolerances import Config
@@ -92,14 +94,19 @@ def _judged_cost(scenario: Scenario, result: SolveResult) -> float:
     return evaluate_cost(scenario, result.u) if np.all(np.isfinite(result.u)) else math.nan
 
 
-def _rows(task: Task, outcome: checks.CheckOutcome, result: SolveResult | None, cost: float = math.nan) -> list[dict]:
+def _rows(task: Task, outcome: checks.CheckOutcome, result: SolveResult | dict | None,
+          cost: float = math.nan) -> list[dict]:
+    """The rows of one outcome; `result` fills the status/cost/nit/time columns (a dict of them
+    as given, or a SolveResult with the judged `cost`)."""
     s = task.scenario
     info = dict(suite=task.suite, family=task.family, scenario=s.name, index=task.index,
                 model=s.vehicle.model, mission=s.mission.type, p=s.p, K=s.horizon,
                 n_obstacles=len(s.obstacles), git_rev=task.provenance[0], versions=task.provenance[1],
                 machine=task.provenance[2])
     extra = {}
-    if result is not None:
+    if isinstance(result, dict):
+        extra = result
+    elif result is not None:
         extra = dict(status=result.status, cost=cost, nit=result.nit, solve_time_s=result.solve_time_s,
                      setup_time_s=result.setup_time_s)
     return [make_row(info, solver=outcome.solver, check=outcome.check, quantity=m.quantity, value=m.value,
@@ -107,11 +114,21 @@ def _rows(task: Task, outcome: checks.CheckOutcome, result: SolveResult | None, 
             for m in outcome.measurements]
 
 
+def _evaluate_closed_loop(task: Task) -> tuple[list[dict], dict | None]:
+    """The closed-loop checks: the audited solver and IPOPT as rolling horizon controllers."""
+    from closed_loop import get_controller
+    outcomes, trajectory = closed_loop_outcomes(task, get_controller(task.audited), get_controller("ipopt"))
+    rows = [row for outcome, summary in outcomes for row in _rows(task, outcome, summary)]
+    return rows, trajectory if task.family == "closed_loop_paper" else None
+
+
 def evaluate(task: Task) -> tuple[list[dict], dict | None]:
     """Every check on one scenario, as rows, and for paper scenarios the solvers' trajectories
     (``{solver: {"x": …, "u": …}}``, for the figures). Never raises."""
     s, tol, name = task.scenario, task.config.tolerances, task.audited
     try:
+        if task.family in CLOSED_LOOP_FAMILIES:
+            return _evaluate_closed_loop(task)
         audited = _safe_solve(name, s)
         ref = _safe_solve("ipopt", s)
         reported_cost = audited.extra.get("reported_cost", audited.cost) if name != "paper" else audited.cost
@@ -174,7 +191,8 @@ def run_tasks(tasks: list[Task], jobs: int = 2, progress=True) -> tuple[list[dic
             trajectories[task.scenario.name] = trajectory
         if progress:
             failed = sorted({r["check"] for r in rows if not r["passed"]})
-            cls = next((r["detail"] for r in rows if r["check"] == "agreement" and r["quantity"] == "class"), "?")
+            cls = next((r["detail"].split(":")[0] for r in rows
+                        if r["check"] in ("agreement", "closed_loop_agreement") and r["quantity"] == "class"), "?")
             print(f"[{len(results):4d}/{len(tasks)}] {time.perf_counter() - t0:6.1f}s {task.family:18s} "
                   f"{task.scenario.name:18s} {cls:22s} {'FAIL ' + ','.join(failed) if failed else 'ok'}",
                   file=sys.stderr, flush=True)

@@ -41,7 +41,10 @@ class Tolerances:
     convex_cost_rtol, convex_u_atol : float
         global_convex: against Clarabel's optimum.
     realtime_factor : float
-        timing: the paper solver's median solve time at most realtime_factor * T.
+        timing: the paper solver's median solve time at most realtime_factor * T; closed loop:
+        every re-planning within realtime_factor * kappa T.
+    closed_loop_cost_rtol : float
+        closed_loop_agreement: the two controllers' closed-loop costs agree within this (relative).
     """
 
     pg_inf: float = 1e-5
@@ -60,6 +63,7 @@ class Tolerances:
     convex_cost_rtol: float = 1e-7
     convex_u_atol: float = 1e-5
     realtime_factor: float = 1.0
+    closed_loop_cost_rtol: float = 1e-5
 
 
 @dataclass(frozen=True)

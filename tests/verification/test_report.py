@@ -95,7 +95,8 @@ def test_pass_counts(frame):
     assert got == expected
     # families in the suite's order, checks in rows.CHECKS order within a family
     assert list(dict.fromkeys(table["family"])) == ["paper", "convex", "random_m1"]
-    assert list(table[table["family"] == "convex"]["check"]) == [c for c in rows.CHECKS]
+    convex_checks = list(table[table["family"] == "convex"]["check"])
+    assert convex_checks == [c for c in rows.CHECKS if not c.startswith("closed_loop")]
 
 
 def test_agreement_counts(frame):

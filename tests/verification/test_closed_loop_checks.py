@@ -1,0 +1,61 @@
+"""The closed-loop checks of the suite: they pass on the paper solver, and each catches its fault."""
+import pandas as pd
+import pytest
+
+from verification.cli import main
+from verification.report import closed_loop_table
+from verification.rows import read_rows
+
+
+def _classes(frame):
+    rows = frame[(frame["check"] == "closed_loop_agreement") & (frame["quantity"] == "class")]
+    return dict(zip(rows["scenario"], rows["detail"].str.split(":").str[0]))
+
+
+@pytest.fixture(scope="module")
+def paper_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("cl")
+    code = main(["gate", "--suite", "closed_loop", "--family", "closed_loop_paper", "--out", str(out), "--jobs", "1"])
+    return code, out, read_rows(out)
+
+
+def test_paper_solver_passes_the_closed_loop_checks(paper_run):
+    code, out, frame = paper_run
+    assert code == 0
+    assert set(frame["check"]) == {"closed_loop_safety", "closed_loop_timing", "closed_loop_agreement"}
+    assert set(frame["solver"]) == {"paper", "ipopt"}
+    assert _classes(frame) == {"cl-fig1": "distinct_local_minima", "cl-fig2a": "agree", "cl-fig2b": "agree",
+                               "cl-fig3": "agree"}
+    for fig in ("fig1", "fig2a", "fig2b", "fig3"):
+        assert (out / "plots" / f"closed_loop_{fig}.png").stat().st_size > 10_000
+    assert "Closed loop: the rolling horizon" in (out / "summary.md").read_text()
+
+
+def test_closed_loop_table_has_one_row_per_run(paper_run):
+    table = closed_loop_table(paper_run[2])
+    assert len(table) == 8 and list(table["controller"][:2]) == ["paper", "ipopt"]
+    assert not table["collision"].any() and (table["min_gamma"] > 0).all()
+
+
+def test_a_blind_controller_fails_safety_and_agreement(tmp_path):
+    code = main(["audit", "--solver", "tests.closed_loop.plugins:straight_ahead", "--suite", "closed_loop",
+                 "--family", "closed_loop_paper", "--out", str(tmp_path), "--jobs", "1"])
+    assert code == 1
+    frame = read_rows(tmp_path)
+    fig1 = frame[(frame["scenario"] == "cl-fig1") & (frame["check"] == "closed_loop_safety")]
+    blind = fig1[fig1["solver"] == "tests.closed_loop.plugins:straight_ahead"].set_index("quantity")
+    assert blind.loc["min_gamma", "value"] < 0 and not blind.loc["min_gamma", "passed"]
+    assert fig1[fig1["solver"] == "ipopt"]["passed"].all()
+    assert _classes(frame)["cl-fig1"] == "paper_failed"   # its plan at the split is not stationary
+
+
+def test_a_slow_controller_fails_the_real_time_check(tmp_path):
+    config = tmp_path / "strict.toml"
+    config.write_text("[tolerances]\nrealtime_factor = 1e-9\n")
+    out = tmp_path / "out"
+    assert main(["gate", "--suite", "closed_loop", "--family", "closed_loop_paper", "--out", str(out),
+                 "--jobs", "1", "--config", str(config)]) == 1
+    frame = read_rows(out)
+    timing = frame[(frame["check"] == "closed_loop_timing") & (frame["quantity"] == "step_max_s")]
+    assert len(timing) == 8 and not timing["passed"].any()
+    assert frame[frame["check"] == "closed_loop_safety"]["passed"].all()
