@@ -1,5 +1,7 @@
 """The paper's solver (Papageorgiou & Steinkogler 1994, Sec. III): single shooting, costates for
 the gradient, projected conjugate gradients with the Sec. III-D line search, compiled with numba."""
-from .solver import PaperSolverOptions, compile_kernels, gradient, solve
+from .objective import Objective, objective
+from .solver import PaperSolverOptions, compile_kernels, gradient, initial_controls, solve
 
-__all__ = ["solve", "PaperSolverOptions", "compile_kernels", "gradient"]
+__all__ = ["solve", "PaperSolverOptions", "compile_kernels", "gradient", "initial_controls", "objective",
+           "Objective"]

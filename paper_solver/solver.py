@@ -166,6 +166,14 @@ def solve(scenario: Scenario, *, options: PaperSolverOptions | None = None, warm
     return result
 
 
+def initial_controls(scenario: Scenario) -> np.ndarray:
+    """The default initial guess of Step 1 (Sec. III-B): the desired motion ignoring obstacles,
+    projected onto the box; shape (K, m). `solve` starts from it when given no warm start."""
+    compile_kernels()
+    data = pack(scenario)
+    return _initial_controls(scenario, data, None)
+
+
 def gradient(scenario: Scenario, u) -> tuple[float, np.ndarray, np.ndarray]:
     """J(u), the gradient (16) and the projected gradient (19) by the compiled costate kernels.
 
