@@ -1,0 +1,57 @@
+"""Timing protocol: warm-up, then rounds in which every solver runs once, in rotating order.
+
+All solvers of one comparison are timed in the same process and the same rounds, so load from
+other work on the machine hits them alike; the ratios are the figures to read. The garbage
+collector runs once before the rounds and is off during them (as in `timeit`): a collection
+inside a timed call, or one just before it (which empties the caches), would land on whichever
+solver happened to be next.
+"""
+from __future__ import annotations
+
+import gc
+from typing import Callable, Mapping, TypeVar
+
+import numpy as np
+
+T = TypeVar("T")
+
+
+def alternate(runners: Mapping[str, Callable[[], T]], repeats: int, warmup: int = 1) -> dict[str, list[T]]:
+    """Call each runner `warmup` times (discarded), then `repeats` rounds of one call each.
+
+    Round r calls the runners starting at the (r mod n)-th one, so each solver is equally often
+    first, second, … in a round.
+
+    Returns
+    -------
+    dict
+        runner name -> its `repeats` results, in call order.
+    """
+    if repeats < 1:
+        raise ValueError(f"repeats = {repeats!r}; must be >= 1")
+    names = list(runners)
+    for name in names:
+        for _ in range(warmup):
+            runners[name]()
+    results: dict[str, list[T]] = {name: [] for name in names}
+    enabled = gc.isenabled()
+    gc.collect()
+    gc.disable()
+    try:
+        for r in range(repeats):
+            shift = r % len(names)
+            for name in names[shift:] + names[:shift]:
+                results[name].append(runners[name]())
+    finally:
+        if enabled:
+            gc.enable()
+    return results
+
+
+def summary(times_s) -> dict[str, float]:
+    """Median, 95th percentile (linear interpolation), min and max of the times, in seconds."""
+    t = np.asarray(times_s, dtype=float)
+    if t.size == 0:
+        raise ValueError("no times to summarise")
+    return {"median_s": float(np.median(t)), "p95_s": float(np.percentile(t, 95)),
+            "min_s": float(t.min()), "max_s": float(t.max())}
