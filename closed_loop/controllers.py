@@ -13,6 +13,7 @@ from .controller import Solver
 
 
 def paper_controller(budget_s: float = math.inf) -> Solver:
+    """The paper solver stopped at the budget with its best feasible iterate (Sec. III-E)."""
     from paper_solver import PaperSolverOptions, compile_kernels, solve
 
     compile_kernels()  # compile (or load the cache) now, not inside the first step
@@ -35,13 +36,18 @@ def ipopt_controller(budget_s: float = math.inf) -> Solver:
     return control
 
 
-def get_controller(spec: str, budget_s: float = math.inf) -> Solver:
-    """``paper``, ``ipopt`` or ``MODULE:ATTR`` (a plugin of SPEC §7) as a controller."""
+def get_controller(spec: str, budget_s: float = math.inf, hard_limit_s: float = 60.0) -> Solver:
+    """``paper``, ``ipopt`` or ``MODULE:ATTR`` (a plugin of SPEC §7) as a controller.
+
+    `budget_s` is the per-solve budget; `hard_limit_s` stops a plugin's process when a solve
+    takes longer than that (the plan then falls back), and caps the built-ins' budget too.
+    """
     if not budget_s > 0:
         raise ValueError(f"budget = {budget_s!r} s; must be > 0")
+    limit = min(budget_s, hard_limit_s)
     if spec == "paper":
-        return paper_controller(budget_s)
+        return paper_controller(limit)
     if spec == "ipopt":
-        return ipopt_controller(budget_s)
-    from verification.solvers import get_solver  # plugins: the same loading and distrust as audits
-    return get_solver(spec)
+        return ipopt_controller(limit)
+    from verification.solvers import get_solver  # plugins: the same loading, isolation and distrust as audits
+    return get_solver(spec, time_limit_s=hard_limit_s)

@@ -165,6 +165,29 @@ def cmd_audit(args) -> int:
     return _gate(args, args.solver)
 
 
+def cmd_faults(args) -> int:
+    from .catalogue import all_caught, catalogue_markdown, catalogue_tasks, catch_table
+    from .faults import fault_scenarios
+    from .rows import to_frame
+    from .runner import run_tasks
+    from .tolerances import Config, load_config
+    if args.jobs < 1:
+        raise UsageError(f"--jobs must be >= 1, got {args.jobs}")
+    config = load_config(args.config) if args.config else Config()
+    tasks = catalogue_tasks(config)
+    print(f"ocp-verify: fault catalogue, {len(tasks)} audits, {args.jobs} jobs", file=sys.stderr, flush=True)
+    rows, _ = run_tasks(tasks, jobs=args.jobs)
+    table = catch_table(to_frame(rows))
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    table.to_csv(out / "fault_catalogue.csv", index=False)
+    (out / "fault_catalogue.md").write_text(catalogue_markdown(table, [s.name for s in fault_scenarios()]))
+    for row in table.itertuples(index=False):
+        print(f"{row.solver:20s} must be caught by {row.must_catch:13s} {row.verdict}")
+    print(f"catch table in {out}/fault_catalogue.md")
+    return EXIT_OK if all_caught(table) else EXIT_FAILED
+
+
 def cmd_report(args) -> int:
     from .report import build_reports
     from .rows import read_rows
@@ -219,6 +242,11 @@ def build_parser() -> argparse.ArgumentParser:
     _suite_arguments(p)
     p.add_argument("--junit", help="JUnit XML file (default OUT/junit.xml)")
     p.set_defaults(func=cmd_audit)
+    p = sub.add_parser("faults", help="audit the planted faults; exit 0 only if each is caught by its check")
+    p.add_argument("--out", default="reports", help="folder for fault_catalogue.md/.csv (default reports/)")
+    p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="worker processes (default: all cores)")
+    p.add_argument("--config", help="TOML file overriding tolerances, timing repeats and limits")
+    p.set_defaults(func=cmd_faults)
     p = sub.add_parser("report", help="rebuild the reports from saved rows")
     p.add_argument("dir", help="folder holding results.csv (and trajectories.json)")
     p.add_argument("--out", help="write the reports here instead of DIR")

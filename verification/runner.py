@@ -6,6 +6,7 @@ with its status and reason, never an aborted run; progress goes to stderr as sce
 """
 from __future__ import annotations
 
+import functools
 import math
 import os
 import platform
@@ -70,10 +71,10 @@ def _failed_result(solver: str, scenario: Scenario, reason: str) -> SolveResult:
                        x=np.full((K + 1, scenario.state_dim), np.nan), cost=math.nan, message=reason)
 
 
-def _safe_solve(solver: str, scenario: Scenario, **kwargs) -> SolveResult:
-    """A solve that never raises: an exception becomes an ``error`` result with the reason."""
+def _safe_solve(solver: str, scenario: Scenario, *, limit_s: float = math.inf, **kwargs) -> SolveResult:
+    """A solve within `limit_s` that never raises: an exception becomes an ``error`` result."""
     try:
-        return get_solver(solver)(scenario, **kwargs)
+        return get_solver(solver, time_limit_s=limit_s)(scenario, **kwargs)
     except Exception as exc:  # the suite records a crashing solver, it does not crash with it
         return _failed_result(solver, scenario, f"{type(exc).__name__}: {exc}")
 
@@ -117,7 +118,9 @@ def _rows(task: Task, outcome: checks.CheckOutcome, result: SolveResult | dict |
 def _evaluate_closed_loop(task: Task) -> tuple[list[dict], dict | None]:
     """The closed-loop checks: the audited solver and IPOPT as rolling horizon controllers."""
     from closed_loop import get_controller
-    outcomes, trajectory = closed_loop_outcomes(task, get_controller(task.audited), get_controller("ipopt"))
+    limit = task.config.solve_time_limit_s
+    outcomes, trajectory = closed_loop_outcomes(task, get_controller(task.audited, hard_limit_s=limit),
+                                                get_controller("ipopt", hard_limit_s=limit))
     rows = [row for outcome, summary in outcomes for row in _rows(task, outcome, summary)]
     return rows, trajectory if task.family == "closed_loop_paper" else None
 
@@ -126,11 +129,12 @@ def evaluate(task: Task) -> tuple[list[dict], dict | None]:
     """Every check on one scenario, as rows, and for paper scenarios the solvers' trajectories
     (``{solver: {"x": …, "u": …}}``, for the figures). Never raises."""
     s, tol, name = task.scenario, task.config.tolerances, task.audited
+    solve = functools.partial(_safe_solve, limit_s=task.config.solve_time_limit_s)
     try:
         if task.family in CLOSED_LOOP_FAMILIES:
             return _evaluate_closed_loop(task)
-        audited = _safe_solve(name, s)
-        ref = _safe_solve("ipopt", s)
+        audited = solve(name, s)
+        ref = solve("ipopt", s)
         reported_cost = audited.extra.get("reported_cost", audited.cost) if name != "paper" else audited.cost
         reported_x = audited.extra.get("reported_x", audited.x) if name != "paper" else audited.x
         outcomes = [
@@ -146,13 +150,13 @@ def evaluate(task: Task) -> tuple[list[dict], dict | None]:
         audited_ok = all(by_check[(c, name)].passed for c in ("kkt_paper", "second_order"))
         ref_ok = all(by_check[(c, "ipopt")].passed for c in ("kkt_ipopt", "second_order"))
         outcomes.append((agreement(s, audited, ref, audited_ok, ref_ok, tol,
-                                   paper_restart=name == "paper", solve=_safe_solve), None))
+                                   paper_restart=name == "paper", solve=solve), None))
         if s.is_convex:
-            convex = _safe_solve("clarabel", s)
+            convex = solve("clarabel", s)
             for result in (audited, ref):
                 outcomes.append((global_convex(s, result, convex, tol), result))
-        outcomes.append((_timing(task, name, lambda: _safe_solve(name, s)), None))
-        outcomes.append((_timing(task, "ipopt", lambda: _safe_solve("ipopt", s)), None))
+        outcomes.append((_timing(task, name, lambda: solve(name, s)), None))
+        outcomes.append((_timing(task, "ipopt", lambda: solve("ipopt", s)), None))
         costs = {id(r): _judged_cost(s, r) for _, r in outcomes if r is not None}  # once per result
         rows = [row for outcome, result in outcomes
                 for row in _rows(task, outcome, result, costs.get(id(result), math.nan))]

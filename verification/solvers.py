@@ -3,12 +3,17 @@
 A built-in name (``paper``, ``ipopt``, ``clarabel``) or ``MODULE:ATTR`` for a solver to audit.
 Every entry is a callable ``(scenario, warm_start=None) -> SolveResult``. A plugin's own report
 is never trusted: states and cost are recomputed from its ``u`` by the independent evaluator.
+
+Every solve has a wall-time limit: the paper solver's own (it returns its best iterate, status
+``time_limit``), IPOPT's ``max_wall_time``; a plugin runs in its own process (`isolation`), which
+is stopped when over the limit. Clarabel (convex QPs only) runs without one.
 """
 from __future__ import annotations
 
+import functools
 import importlib
 import math
-import time
+from types import SimpleNamespace
 from typing import Callable
 
 import numpy as np
@@ -23,19 +28,21 @@ class SolverSpecError(ValueError):
     """A solver name that is neither built in nor an importable ``MODULE:ATTR``."""
 
 
-def _paper(scenario, warm_start=None):
-    from paper_solver import solve
-    return solve(scenario, warm_start=warm_start)
+def _paper(limit_s: float):
+    from paper_solver import PaperSolverOptions, solve
+    options = PaperSolverOptions(time_limit_s=limit_s)
+    return lambda scenario, warm_start=None: solve(scenario, options=options, warm_start=warm_start)
 
 
-def _ipopt(scenario, warm_start=None):
-    from nlp_reference import solve_ipopt
-    return solve_ipopt(scenario, warm_start=warm_start)
+def _ipopt(limit_s: float):
+    from nlp_reference import IpoptOptions, solve_ipopt
+    options = IpoptOptions(max_wall_time=limit_s)
+    return lambda scenario, warm_start=None: solve_ipopt(scenario, options=options, warm_start=warm_start)
 
 
-def _clarabel(scenario, warm_start=None):
+def _clarabel(limit_s: float):
     from nlp_reference import solve_convex
-    return solve_convex(scenario)
+    return lambda scenario, warm_start=None: solve_convex(scenario)
 
 
 def load_plugin(spec: str) -> Callable:
@@ -94,21 +101,32 @@ def plugin_result(name: str, scenario: Scenario, returned, elapsed: float) -> So
     return result
 
 
-def get_solver(spec: str) -> Callable[..., SolveResult]:
-    """A callable ``(scenario, warm_start=None) -> SolveResult`` for a solver name."""
+def get_solver(spec: str, time_limit_s: float = math.inf) -> Callable[..., SolveResult]:
+    """A callable ``(scenario, warm_start=None) -> SolveResult`` for a solver name, each solve
+    limited to `time_limit_s` of wall time (module docstring)."""
+    from .isolation import PluginFailure, isolated
+    if not time_limit_s > 0:
+        raise SolverSpecError(f"time limit {time_limit_s!r} s: must be > 0")
     builtin = {"paper": _paper, "ipopt": _ipopt, "clarabel": _clarabel}
     if spec in builtin:
-        return builtin[spec]
-    fn = load_plugin(spec)
+        return builtin[spec](time_limit_s)
+    load_plugin(spec)  # a bad name is an error here, in the caller's process
+    runner = isolated(spec, functools.partial(load_plugin, spec))
 
     def run_plugin(scenario, warm_start=None):
-        t0 = time.perf_counter()
         try:
-            returned = fn(scenario)
-        except Exception as exc:  # a crashing plugin is a failed result, not a crashed suite
-            result = plugin_result(spec, scenario, None, time.perf_counter() - t0)
-            result.message = f"the plugin raised {type(exc).__name__}: {exc}"
+            fields, seconds = runner.call(scenario, time_limit_s)
+        except PluginFailure as exc:  # raised, hung or died: a failed result, not a crashed suite
+            result = plugin_result(spec, scenario, None, math.nan)
+            result.status = st.TIME_LIMIT if "time limit" in str(exc) else st.ERROR
+            result.message = str(exc)
             return result
-        return plugin_result(spec, scenario, returned, time.perf_counter() - t0)
+        # a field that was not numeric in the plugin's process arrives as its repr: keep it
+        # failing (u: not numeric; cost, x: NaN, so the consistency check flags them)
+        garbage = {"u": object(), "cost": math.nan, "x": np.full(1, math.nan)}
+        for name, placeholder in garbage.items():
+            if isinstance(fields.get(name), str):
+                fields[name] = placeholder
+        return plugin_result(spec, scenario, SimpleNamespace(**fields), seconds)
 
     return run_plugin

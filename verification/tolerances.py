@@ -1,7 +1,8 @@
 """Named tolerances of every check, with their defaults in one place, overridable from TOML.
 
 A config file holds a ``[tolerances]`` table (any subset of the fields below) and optionally a
-``[timing]`` table (``repeats``). Unknown keys and non-positive values are errors naming the key
+``[timing]`` table (``repeats``) and a ``[limits]`` table (``solve_time_s``: the wall-time limit of
+every solve, default 60 s). Unknown keys and non-positive values are errors naming the key
 and the file.
 """
 from __future__ import annotations
@@ -72,6 +73,7 @@ class Config:
 
     tolerances: Tolerances = Tolerances()
     timing_repeats: int = 5
+    solve_time_limit_s: float = 60.0
 
 
 def load_config(path) -> Config:
@@ -85,8 +87,8 @@ def load_config(path) -> Config:
         raise ScenarioError("<toml>", f"not valid TOML: {exc}", str(path)) from None
     known = {f.name for f in fields(Tolerances)}
     for key in data:
-        if key not in ("tolerances", "timing"):
-            raise ScenarioError(key, "unknown key; allowed: ['timing', 'tolerances']", str(path))
+        if key not in ("tolerances", "timing", "limits"):
+            raise ScenarioError(key, "unknown key; allowed: ['limits', 'timing', 'tolerances']", str(path))
     tol = {}
     for key, value in data.get("tolerances", {}).items():
         if key not in known:
@@ -101,4 +103,11 @@ def load_config(path) -> Config:
     repeats = timing.get("repeats", Config.timing_repeats)
     if isinstance(repeats, bool) or not isinstance(repeats, int) or repeats < 1:
         raise ScenarioError("timing.repeats", f"is {repeats!r}; must be an integer >= 1", str(path))
-    return Config(tolerances=replace(Tolerances(), **tol), timing_repeats=repeats)
+    limits = data.get("limits", {})
+    for key in limits:
+        if key != "solve_time_s":
+            raise ScenarioError(f"limits.{key}", "unknown key; allowed: ['solve_time_s']", str(path))
+    limit = limits.get("solve_time_s", Config.solve_time_limit_s)
+    if isinstance(limit, bool) or not isinstance(limit, (int, float)) or not math.isfinite(limit) or limit <= 0:
+        raise ScenarioError("limits.solve_time_s", f"is {limit!r}; must be a finite number > 0", str(path))
+    return Config(tolerances=replace(Tolerances(), **tol), timing_repeats=repeats, solve_time_limit_s=float(limit))

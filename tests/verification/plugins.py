@@ -19,3 +19,28 @@ def standing_still(scenario):
 
 def raises(scenario):
     raise RuntimeError("planted crash")
+
+
+def hangs(scenario):
+    import time
+    time.sleep(3600)
+
+
+def dies(scenario):
+    import os
+    os._exit(3)
+
+
+def wrong_shape(scenario):
+    return SimpleNamespace(u=np.zeros((scenario.horizon + 1, scenario.control_dim)), status="converged")
+
+
+def returns_nan(scenario):
+    u = np.zeros((scenario.horizon, scenario.control_dim))
+    u[2, 0] = np.nan
+    return SimpleNamespace(u=u, status="converged")
+
+
+def unpicklable(scenario):
+    r = solve(scenario)
+    return SimpleNamespace(u=r.u, status=r.status, cost=lambda: 0.0)

@@ -1,0 +1,60 @@
+"""Plugins run in their own process with a wall-time limit: a plugin that hangs, dies, raises or
+returns garbage becomes a failed result with the reason, and the next call works."""
+import time
+
+import numpy as np
+import pytest
+
+from ocp import load_bundled
+from verification.cli import main
+from verification.rows import read_rows
+from verification.solvers import get_solver
+
+P = "tests.verification.plugins:"
+
+
+@pytest.fixture(scope="module")
+def scenario():
+    return load_bundled("table1-easy-1")
+
+
+def test_a_hanging_plugin_is_stopped_at_its_limit_and_the_next_call_works(scenario):
+    t0 = time.perf_counter()
+    r = get_solver(P + "hangs", time_limit_s=0.5)(scenario)
+    assert time.perf_counter() - t0 < 5
+    assert r.status == "time_limit" and "exceeded its time limit of 0.5 s" in r.message
+    assert np.all(np.isnan(r.u))
+    again = get_solver(P + "correct", time_limit_s=30)(scenario)
+    assert again.status == "converged"
+
+
+@pytest.mark.parametrize("name,words", [
+    ("dies", "process died during the solve (exit code 3)"),
+    ("raises", "RuntimeError: planted crash"),
+    ("wrong_shape", "'u' has shape (21, 2); expected (K, m) = (20, 2)"),
+    ("returns_nan", "'u' contains NaN"),
+])
+def test_a_failing_plugin_is_an_error_result_with_the_reason(scenario, name, words):
+    r = get_solver(P + name, time_limit_s=30)(scenario)
+    assert r.status == "error" and words in r.message
+    r = get_solver(P + name, time_limit_s=30)(scenario)   # and again: a fresh process if it died
+    assert r.status == "error" and words in r.message
+
+
+def test_a_non_numeric_field_does_not_break_the_call(scenario):
+    r = get_solver(P + "unpicklable", time_limit_s=30)(scenario)   # cost is a function
+    assert r.status == "converged" and np.isnan(r.extra["reported_cost"])
+
+
+def test_the_suite_goes_on_past_a_hanging_plugin(tmp_path):
+    config = tmp_path / "c.toml"
+    config.write_text("[limits]\nsolve_time_s = 0.3\n[timing]\nrepeats = 1\n")
+    out = tmp_path / "out"
+    code = main(["audit", "--solver", P + "hangs", "--suite", "paper", "--family", "paper", "--out", str(out),
+                 "--jobs", "2", "--config", str(config)])
+    assert code == 1
+    frame = read_rows(out)
+    mine = frame[(frame["solver"] == P + "hangs") & (frame["check"] == "kkt_paper")]
+    assert mine["scenario"].nunique() == 14
+    assert set(mine[mine["quantity"] == "converged_status"]["detail"]) == {"time_limit"}
+    assert (frame[frame["solver"] == "ipopt"]["check"] == "kkt_ipopt").any()

@@ -1,0 +1,208 @@
+"""The fault catalogue (issue 8): solvers with one planted bug each, as plugins (SPEC §7).
+
+Each fault is named ``verification.faults:NAME`` and listed in `FAULTS` with the check that must
+catch it. `ocp-verify faults` audits every one of them (and `correct`, the paper solver behind the
+plugin interface, which must be flagged by nothing) on `fault_scenarios()`, where each fault can
+show, and writes the catch table. The faults are realistic implementation mistakes; each returns
+what such a buggy solver would report about itself.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, replace
+from types import SimpleNamespace
+
+import numpy as np
+
+from ocp import Mission, Obstacle, Scenario, Vehicle, evaluate_cost, load_bundled, simulate
+
+
+@dataclass(frozen=True)
+class Fault:
+    name: str
+    expected_check: str
+    description: str
+
+
+FAULTS = [
+    Fault("costate_sign", "kkt_paper", "sign error in the costate recursion (17)-(18): λ(k) = ∂φ/∂x − Aᵀλ(k+1)"),
+    Fault("obstacle_off_by_one", "kkt_paper", "obstacle positions one time step ahead: c_j(k+1) used for c_j(k)"),
+    Fault("projection_missing", "kkt_paper", "projection (19) missing: direction and stop test on the raw gradient"),
+    Fault("dt_twice", "consistency", "T applied twice: the solver's model moves 2T per step"),
+    Fault("obstacle_ignored", "kkt_paper", "the last moving obstacle is left out of the cost"),
+    Fault("early_converged", "kkt_paper", "stops after 2 iterations and labels the iterate converged"),
+    Fault("bound_violated", "kkt_paper", "u(0) exceeds its upper bound by 1e-6"),
+    Fault("inconsistent_states", "consistency", "reported states shifted by one step against the controls"),
+    Fault("wrong_cost", "consistency", "reports J + 1e-3·max(1, |J|)"),
+    Fault("saddle", "second_order", "Newton's method on ∇J = 0 without a Hessian modification: converges to saddles"),
+    Fault("slow", "timing", "the correct solution, 50 ms late"),
+]
+CORRECT = "correct"
+SLOW_SECONDS = 0.05
+
+
+def _paper(scenario, **options):
+    from paper_solver import PaperSolverOptions, solve
+    return solve(scenario, options=PaperSolverOptions(**options) if options else None)
+
+
+def _reply(u, status, x=None, cost=None, nit=0):
+    return SimpleNamespace(u=np.asarray(u, dtype=float), status=status, x=x, cost=cost, nit=nit)
+
+
+def correct(scenario):
+    """The paper solver behind the plugin interface: the audit must flag nothing."""
+    r = _paper(scenario)
+    return _reply(r.u, r.status, r.x, r.cost, r.nit)
+
+
+# -- faults in the algorithm ------------------------------------------------------------------
+
+def _project(g, u, lower, upper, tol=1e-8):
+    """(19): zero the components pushing against an active bound."""
+    blocked = ((u >= upper - tol) & (g < 0)) | ((u <= lower + tol) & (g > 0))
+    return np.where(blocked, 0.0, g)
+
+
+def _descend(scenario, gradient, project=True, max_iter=300, eps=1e-10):
+    """Projected steepest descent with backtracking on J(sat(u - a d)); the planted faults sit in
+    `gradient` or in `project`. Returns (u, status, iterations)."""
+    from paper_solver import gradient as true_cost_gradient
+    lower, upper = scenario.u_lower, scenario.u_upper
+    u = _paper(scenario, max_iter=0).u          # the paper's initial guess (desired motion)
+    J = true_cost_gradient(scenario, u)[0]
+    for it in range(max_iter):
+        g = gradient(u)
+        d = _project(g, u, lower, upper) if project else g
+        if float(np.sum(d * d)) < eps:
+            return u, "converged", it
+        step = 1.0 / max(1e-12, float(np.max(np.abs(d))))
+        for _ in range(40):
+            trial = np.clip(u - step * d, lower, upper)
+            J_trial = true_cost_gradient(scenario, trial)[0]
+            if J_trial < J:
+                break
+            step *= 0.5
+        else:
+            return u, "line_search_failed", it
+        u, J = trial, J_trial
+    return u, "max_iter", max_iter
+
+
+def _costate_gradient(scenario, u, sign: float) -> np.ndarray:
+    """g(k) = ∂φ/∂u(k) + Bᵀλ(k+1) (16) with λ(k) = ∂φ/∂x(k) + sign·Aᵀλ(k+1) (17)-(18); the
+    partial derivatives by CasADi AD. sign = +1 is correct."""
+    from nlp_reference.parameters import parameter_values
+    from .checks import _MultipleShootingPartials
+    K = scenario.horizon
+    x = simulate(scenario, u)
+    fns = _MultipleShootingPartials.get(scenario)
+    dJdx, dJdu = (np.asarray(a).T for a in fns.partials(x[1:].T, np.asarray(u).T, parameter_values(scenario)))
+    A, B = scenario.model.matrices(scenario.p, scenario.dt)
+    lam = np.zeros_like(dJdx)                   # lam[k] = λ(k+1), k = 0…K-1
+    lam[K - 1] = dJdx[K - 1]
+    for k in range(K - 2, -1, -1):
+        lam[k] = dJdx[k] + sign * A.T @ lam[k + 1]
+    return dJdu + lam @ B
+
+
+def costate_sign(scenario):
+    u, status, nit = _descend(scenario, lambda v: _costate_gradient(scenario, v, -1.0))
+    return _reply(u, status, nit=nit)
+
+
+def projection_missing(scenario):
+    from paper_solver import gradient
+    u, status, nit = _descend(scenario, lambda v: gradient(scenario, v)[1], project=False)
+    return _reply(u, status, nit=nit)
+
+
+def early_converged(scenario):
+    r = _paper(scenario, max_iter=2)
+    return _reply(r.u, "converged", r.x, r.cost, r.nit)
+
+
+def saddle(scenario):
+    """Newton on the gradient from the desired motion, clipped to the box."""
+    from nlp_reference import single_shooting
+    shooting = single_shooting(scenario)
+    u = _paper(scenario, max_iter=0).u
+    for it in range(50):
+        g = shooting.gradient(u).reshape(-1)
+        if np.max(np.abs(g)) < 1e-9:
+            return _reply(u, "converged", nit=it)
+        try:
+            step = np.linalg.solve(shooting.hessian(u), g)
+        except np.linalg.LinAlgError:
+            return _reply(u, "numerical_error", nit=it)
+        u = np.clip(u - step.reshape(u.shape), scenario.u_lower, scenario.u_upper)
+    return _reply(u, "max_iter", nit=50)
+
+
+# -- faults in the model: the right algorithm on the wrong OCP ---------------------------------
+
+def _on_wrong_model(scenario, wrong: Scenario):
+    r = _paper(wrong)
+    return _reply(r.u, r.status, r.x, r.cost, r.nit)     # the buggy solver's own x and J
+
+
+def obstacle_off_by_one(scenario):
+    shifted = tuple(o if o.is_wall else replace(o, center=tuple(np.add(o.center, np.multiply(o.velocity, scenario.dt))))
+                    for o in scenario.obstacles)
+    return _on_wrong_model(scenario, scenario.replace(obstacles=shifted))
+
+
+def dt_twice(scenario):
+    return _on_wrong_model(scenario, scenario.replace(dt=2 * scenario.dt))
+
+
+def obstacle_ignored(scenario):
+    moving = [j for j, o in enumerate(scenario.obstacles) if not o.is_wall]
+    if not moving:
+        return correct(scenario)
+    kept = tuple(o for j, o in enumerate(scenario.obstacles) if j != moving[-1])
+    return _on_wrong_model(scenario, scenario.replace(obstacles=kept))
+
+
+# -- faults in what is reported ----------------------------------------------------------------
+
+def bound_violated(scenario):
+    r = _paper(scenario)
+    u = r.u.copy()
+    u[0, 0] = scenario.vehicle.u_max[0] + 1e-6
+    return _reply(u, r.status, simulate(scenario, u), evaluate_cost(scenario, u), r.nit)
+
+
+def inconsistent_states(scenario):
+    r = _paper(scenario)
+    x = np.vstack([r.x[:1], r.x[2:], r.x[-1:]])     # x(k+1) reported as x(k)
+    return _reply(r.u, r.status, x, r.cost, r.nit)
+
+
+def wrong_cost(scenario):
+    r = _paper(scenario)
+    return _reply(r.u, r.status, r.x, r.cost + 1e-3 * max(1.0, abs(r.cost)), r.nit)
+
+
+def slow(scenario):
+    reply = correct(scenario)
+    time.sleep(SLOW_SECONDS)
+    return reply
+
+
+# -- where the faults show ----------------------------------------------------------------------
+
+def fault_scenarios() -> list[Scenario]:
+    """Scenarios on which every fault shows: the paper's (obstacles, Missions 1-3), all controls at
+    their bounds, an obstacle nearly dead ahead in a wide box (a saddle between the two ways
+    round), and a fast sample time T = 0.01 s (the real-time budget of the slow fault)."""
+    wide = Vehicle("single_integrator", (0.0, 0.0), (-5.0, -5.0), (5.0, 5.0))
+    nearly_ahead = Scenario("fault-saddle", 15, 1.0, wide, Mission("move_along_axis", 2.0, (0.02, 0.02)),
+                            (Obstacle("disc", center=(12.0, 0.3), velocity=(0.0, 0.0), radii=(2.0, 2.0)),))
+    boxed = Vehicle("single_integrator", (0.0, 0.5), (-2.1, -2.1), (2.1, 2.1))
+    at_bounds = Scenario("fault-at-bounds", 12, 1.0, boxed, Mission("move_along_axis", 2.5, (0.02, 0.02)))
+    fast = Scenario("fault-fast-sampling", 20, 0.01, Vehicle("single_integrator", (0.0, 0.0), (-3.0, -3.0), (3.0, 3.0)),
+                    Mission("move_along_axis", 2.0, (0.02, 0.02)),
+                    (Obstacle("disc", center=(0.25, 0.01), velocity=(-0.5, 0.0), radii=(0.05, 0.05)),))
+    return [load_bundled("table1-complex-2"), load_bundled("fig2a"), load_bundled("fig3"),
+            at_bounds, nearly_ahead, fast]
