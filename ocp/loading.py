@@ -6,6 +6,7 @@ dataclasses of `ocp.scenario`, whose errors are re-raised here with the file att
 from __future__ import annotations
 
 import math
+import re
 import tomllib
 from pathlib import Path
 
@@ -28,6 +29,10 @@ _REQUIRED = {"": ("horizon", "dt", "vehicle", "mission"), "vehicle": ("model", "
 _MAX_VECTOR = 3     # p <= 3: no vector key holds more numbers
 _MAX_OBSTACLES = 1000
 _MAX_HORIZON = 100_000
+_MAX_MOTION_CHANGES = 10_000
+_MAX_FILE_BYTES = 1_000_000
+# names become parts of output file names: no path separators, no spaces
+_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._+-]{0,99}$")
 
 
 def _is_number(v) -> bool:
@@ -82,9 +87,12 @@ def _obstacle(table: dict, key: str) -> Obstacle:
         t["radii"] = [t.pop("radius")] * p
     elif t.get("shape") in ("disc", "sphere") and "radii" in t and len(set(t["radii"])) > 1:
         raise ScenarioError(f"{key}.radii", f"a {t['shape']} has equal radii, got {t['radii']}")
+    changes = t.pop("motion", [])
+    if len(changes) > _MAX_MOTION_CHANGES:
+        raise ScenarioError(f"{key}.motion", f"{len(changes)} changes; at most {_MAX_MOTION_CHANGES} are supported")
     motion = tuple(
         MotionChange(**_checked(m, _MOTION, f"{key}.motion[{i}]", _REQUIRED["motion"]))
-        for i, m in enumerate(t.pop("motion", []))
+        for i, m in enumerate(changes)
     )
     return Obstacle(motion=motion, **t)
 
@@ -98,6 +106,9 @@ def scenario_from_dict(data: dict, *, default_name: str = "scenario") -> Scenari
         Naming the offending key (no file attached; `load_scenario` adds it).
     """
     data = _checked(data, _TOP, "", _REQUIRED[""])
+    if "name" in data and not _NAME.match(data["name"]):
+        raise ScenarioError("name", f"{data['name'][:40]!r}{'…' if len(data['name']) > 40 else ''} is not a valid "
+                                    "name: 1-100 letters, digits, '.', '_', '+', '-', starting with a letter or digit")
     if data["horizon"] > _MAX_HORIZON:
         raise ScenarioError("horizon", f"is {data['horizon']}; at most {_MAX_HORIZON} is supported")
     obstacles_raw = data.get("obstacles", [])
@@ -128,6 +139,9 @@ def load_scenario(path) -> Scenario:
     """
     path = Path(path)
     try:
+        size = path.stat().st_size
+        if size > _MAX_FILE_BYTES:
+            raise ScenarioError("<file>", f"is {size} bytes; a scenario file is at most {_MAX_FILE_BYTES}", str(path))
         text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as exc:
         raise ScenarioError("<file>", f"cannot read: {exc}", str(path)) from None
@@ -136,6 +150,7 @@ def load_scenario(path) -> Scenario:
     except tomllib.TOMLDecodeError as exc:
         raise ScenarioError("<toml>", f"not valid TOML: {exc}", str(path)) from None
     try:
-        return scenario_from_dict(data, default_name=path.stem)
+        stem = re.sub(r"[^A-Za-z0-9._+-]", "_", path.stem)[:100].lstrip("._+-") or "scenario"
+        return scenario_from_dict(data, default_name=stem)
     except ScenarioError as exc:
         raise exc.in_file(str(path)) from None

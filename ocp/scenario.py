@@ -17,6 +17,7 @@ from .models import MODELS, VehicleModel, get_model
 MISSIONS = ("move_along_axis", "follow_trajectory", "reach_point")
 SHAPES = ("ellipse", "disc", "ellipsoid", "sphere", "wall")
 _SHAPE_DIM = {"ellipse": 2, "disc": 2, "ellipsoid": 3, "sphere": 3}
+MAX_CLOSED_LOOP_STEPS = 1_000_000
 
 
 def _finite_vector(key: str, value, length: int | None = None) -> tuple[float, ...]:
@@ -275,6 +276,8 @@ class ClosedLoop:
         for key, value in (("closed_loop.steps", steps), ("closed_loop.replan_every", self.replan_every)):
             if isinstance(value, bool) or int(value) != value or value < 1:
                 raise ScenarioError(key, f"is {value!r}; must be an integer >= 1")
+        if steps > MAX_CLOSED_LOOP_STEPS:
+            raise ScenarioError("closed_loop.steps", f"is {steps}; at most {MAX_CLOSED_LOOP_STEPS} are supported")
         if self.replan_every > horizon:
             raise ScenarioError("closed_loop.replan_every",
                                 f"is {self.replan_every}; kappa cannot exceed the horizon K = {horizon}")
