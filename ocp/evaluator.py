@@ -96,7 +96,8 @@ def cost_terms(scenario: Scenario, u) -> dict[str, float]:
         if scenario.mission.type == "follow_trajectory":
             mission += _trajectory_term(scenario, x[k, :p], k)
         for o in scenario.obstacles:
-            obstacles += float(np.exp(-obstacle_gamma(o, x[k, :p], k, scenario.dt)))  # psi = exp(-gamma)
+            with np.errstate(over="ignore"):   # an overflowing penalty is J = inf, reported as such
+                obstacles += float(np.exp(-obstacle_gamma(o, x[k, :p], k, scenario.dt)))  # psi = exp(-gamma)
     a_u = scenario.mission.control_weight
     if a_u:
         effort = float(a_u * np.sum(u ** 2))

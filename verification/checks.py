@@ -100,6 +100,8 @@ def second_order(scenario: Scenario, solver: str, u, tol: Tolerances) -> CheckOu
         return out.add("min_eig_rel", math.nan, tol.hessian, detail="u is missing or not finite")
     u = np.asarray(u, dtype=float)
     H = single_shooting(scenario).hessian(u)
+    if not np.all(np.isfinite(H)):   # e.g. exp overflow of a penalty: no curvature to judge
+        return out.add("neg_min_eig_rel", math.nan, tol.hessian, detail="the Hessian is not finite at u")
     H = 0.5 * (H + H.T)
     free = ((u > scenario.u_lower + tol.active) & (u < scenario.u_upper - tol.active)).reshape(-1)
     scale = max(1.0, float(np.max(np.abs(np.linalg.eigvalsh(H)))))

@@ -10,7 +10,7 @@ from typing import Callable
 
 import numpy as np
 
-from ocp import ClosedLoop, MotionChange, Scenario, bundled_scenarios, load_bundled
+from ocp import ClosedLoop, Mission, MotionChange, Obstacle, Scenario, Vehicle, bundled_scenarios, load_bundled
 from ocp.random_scenarios import random_scenario
 
 PAPER_ORDER = ["fig1", "fig2a", "fig2b", "fig3"] + [f"table1-{s}-{n}" for s in ("easy", "complex") for n in range(1, 6)]
@@ -74,6 +74,35 @@ def _stress(size: int, seed: int) -> list[Scenario]:
     return out
 
 
+def _hard(size: int, seed: int) -> list[Scenario]:
+    """Hard numerical cases (issue 8): both solvers must return honest statuses, never crash."""
+    box = Vehicle("single_integrator", (0.0, 0.0), (-2.1, -2.1), (2.1, 2.1))
+    m1 = Mission("move_along_axis", 2.0, (0.02, 0.02))
+    m3 = Mission("reach_point", 2.0, (0.02,), target=(16.0, 0.0))
+    disc = lambda c, r, v=(0.0, 0.0): Obstacle("disc", center=c, velocity=v, radii=(r, r))  # noqa: E731
+    wall_below = lambda offset, scale: Obstacle("wall", normal=(0.0, 1.0), offset=offset, scale=scale)  # noqa: E731
+    cases = [
+        Scenario("hard-start-inside", 20, 1.0, box, m1, (disc((0.3, 0.1), 2.0),)),
+        Scenario("hard-overlapping", 20, 1.0, box, m3, (disc((4.0, 0.5), 2.0), disc((5.5, -0.5), 2.0),
+                                                        disc((5.0, 0.0), 1.0, (-0.2, 0.0)))),
+        Scenario("hard-far-away", 20, 1.0, box, m1, (disc((1e4, 1e4), 1.0), disc((-3e3, 5e3), 0.5))),
+        Scenario("hard-wall-violated", 20, 1.0, box, m1, (wall_below(30.0, 0.1),)),        # gamma = -300
+        Scenario("hard-wall-overflow", 20, 1.0, box, m1, (wall_below(1e3, 0.5),)),         # exp(2000) = inf
+        Scenario("hard-tiny-dt", 25, 0.01, Vehicle("single_integrator", (0.0, 0.0), (-3.0, -3.0), (3.0, 3.0)),
+                 m1, (disc((0.3, 0.02), 0.05, (-0.5, 0.0)),)),
+        Scenario("hard-huge-radii", 20, 1.0, box, m1, (disc((20.0, 1003.0), 1e3),
+                                                       Obstacle("ellipse", center=(25.0, -2000.0), velocity=(0.0, 0.0),
+                                                                radii=(1e3, 1.99e3)))),
+        Scenario("hard-K1", 1, 1.0, box, m3, (disc((1.5, 0.3), 1.0),)),
+        Scenario("hard-K1-free", 1, 1.0, box, m1),
+        Scenario("hard-all-at-bounds", 15, 1.0, Vehicle("single_integrator", (0.0, 0.0), (-1.0, -1.0), (1.0, 1.0)),
+                 Mission("move_along_axis", 5.0, (0.02, 0.02)), (disc((30.0, 10.0), 1.0),)),
+        Scenario("hard-di-inside", 15, 1.0, Vehicle("double_integrator", (0.0, 0.0), (-1.0, -1.0), (1.0, 1.0), v0=(1.0, 0.0)),
+                 m3, (disc((0.5, 0.0), 1.5),)),
+    ]
+    return cases[:size]
+
+
 def _closed_loop_paper(size: int, seed: int) -> list[Scenario]:
     """Figs. 1-3 in closed loop, with the obstacles' scripted unpredictable motion."""
     return [s.replace(name=f"cl-{s.name}") for s in _paper(min(size, 4), seed)]
@@ -118,6 +147,7 @@ FAMILIES: dict[str, Callable[[int, int], list[Scenario]]] = {
     "double_integrator": _double_integrator,
     "3d": _three_d,
     "stress": _stress,
+    "hard": _hard,
     "closed_loop_paper": _closed_loop_paper,
     "closed_loop_random": _closed_loop_random,
 }
@@ -129,6 +159,7 @@ SUITES: dict[str, dict[str, int]] = {
                 "double_integrator": 20, "3d": 20, "stress": 4, "closed_loop_paper": 4,
                 "closed_loop_random": 12},
     "paper": {"paper": 14},
+    "hard": {"hard": 11},
     "closed_loop": {"closed_loop_paper": 4, "closed_loop_random": 12},
     "full": {"paper": 14, "convex": 200, "random_m1": 300, "random_m2": 300, "random_m3": 300,
              "double_integrator": 200, "3d": 200, "stress": 20, "closed_loop_paper": 4,
