@@ -19,6 +19,7 @@ test: $(STAMP)
 
 verify: $(STAMP)
 	$(VENV)/bin/ocp-verify run --out reports
+	$(VENV)/bin/ocp-verify faults --out reports
 
 bench: $(STAMP)
 	$(PY) benchmarks/bench_paper_solver.py
