@@ -145,7 +145,8 @@ def run_closed_loop(scenario: Scenario, solver: Solver, *, solver_name: str = "s
             status, nit, cost, message = st.ERROR, 0, math.nan, reason
         if reason:
             u_plan = warm if warm is not None else np.clip(np.zeros((K, m)), ocp.u_lower, ocp.u_upper)
-            message = f"{reason}; applied the shifted previous plan" if message == "" else f"{message}; {reason}"
+            fallback = "the shifted previous plan" if warm is not None else "zero controls clipped to the box"
+            message = "; ".join(filter(None, [message if message != reason else "", reason, f"applied {fallback}"]))
         else:
             u_plan = np.asarray(result.u, dtype=float)
         run.plans.append(Plan(k, ocp, u_plan, status, nit, wall, cost, bool(reason), message))
