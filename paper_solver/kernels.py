@@ -7,6 +7,12 @@ derivatives of all terms at stage k, the costates and the gradient are
     lambda(K) = dJ/dx(K)                                 (18)
     lambda(k) = dJ/dx(k) + A^T lambda(k+1), k = K-1…1      (17)
     g(k)      = dJ/du(k) + B^T lambda(k+1), k = 0…K-1      (16)
+
+What makes these fast (each measured): the loops over axes and states run to len(d.axes) and
+len(d.states), constants of the compiled type, so they unroll; every term of one stage is
+evaluated in one pass over k, with the data's fields read into locals once per call; arrays are
+filled by explicit loops, never by slice assignment (numba's broadcasting assignment cost more
+than the loops).
 """
 from __future__ import annotations
 
@@ -16,148 +22,136 @@ from numba import njit
 from .problem_data import WALL
 
 _JIT = dict(cache=True, nogil=True, error_model="numpy")
-# Small kernels are inlined. Each term kernel loops over all stages itself: a call per stage that
-# passes arrays costs a reference-count update per array, which dominated the run time.
 _INLINE = dict(inline="always", **_JIT)
 
 
 @njit(**_INLINE)
 def simulate(d, u, x):
     """Fill x (K+1, n) from u (K, m) by (2): x(k+1) = A x(k) + B u(k), x(0) = x0."""
-    n, m = d.B.shape
-    x[0, :] = d.x0
+    n, m = len(d.states), len(d.axes)
+    A, B, x0 = d.A, d.B, d.x0
+    for i in range(n):
+        x[0, i] = x0[i]
     for k in range(d.K):
         for i in range(n):
             s = 0.0
             for j in range(n):
-                s += d.A[i, j] * x[k, j]
+                s += A[i, j] * x[k, j]
             for j in range(m):
-                s += d.B[i, j] * u[k, j]
+                s += B[i, j] * u[k, j]
             x[k + 1, i] = s
 
 
 @njit(**_INLINE)
-def _speed_terms(mission, p, desired_speed, weights, target, smoothing, x, speed, speed_col,
-                 first, last, grad_x, grad_speed, want_grad):
-    """Mission speed terms, Mission 1 (10) or Mission 3 (13)-(14), at stages first…last.
+def _terms(d, u, x, grad_x, grad_u, want_grad):
+    """J of SPEC §1.2 for the states x simulated from u and, when want_grad, its partial
+    derivatives per stage added into grad_x (K+1, n) (dJ/dx(k)) and grad_u (K, m) (dJ/du(k)).
 
-    The speed at stage k is speed[k, speed_col:speed_col+p] (u for the single integrator, the
-    speed state of x for the double integrator). Adds dJ/dx(k)[:p] into grad_x and dJ/d speed
-    into grad_speed[k, speed_col:] when want_grad.
+    Pass k of the loop takes the control stage k (the single integrator's speed terms, whose
+    speed is u(k) at position x(k), and a_u ||a(k)||^2) and the state stage k+1 (the double
+    integrator's speed terms, speed x(k+1)[p:2p] at position x(k+1)[:p]; Mission 2 (12); the
+    obstacles (11)).
     """
-    value = 0.0
-    for k in range(first, last + 1):
-        if mission == 0:  # (10): a_1 (v_1 - v_d)^2 + sum_{i>=2} a_i v_i^2
+    p, m = len(d.axes), len(d.axes)
+    K, dt = d.K, d.dt
+    mission, v_d, w = d.mission, d.desired_speed, d.weights
+    target, eps2 = d.target, d.smoothing * d.smoothing
+    a_u, start = d.control_weight, d.start_axis1
+    kind, center, velocity, inv_radii = d.obs_kind, d.obs_center, d.obs_velocity, d.obs_inv_radii
+    normal, offset, inv_scale = d.obs_normal, d.obs_offset, d.obs_inv_scale
+    n_obs = kind.shape[0]
+    # The speed is u(k) at stage k (single integrator) or x(k+1)[p:2p] at stage k+1 (double
+    # integrator, SPEC §1.4); chosen per access (aliasing u or x to one name slowed J twofold).
+    sic = d.speed_in_control
+    shift = 0 if sic else 1
+    J, J_rounding = 0.0, 0.0
+    for k in range(K):
+        Js = 0.0             # the terms of pass k
+        r = k + shift        # the row of the speed and of the position it is compared at
+        if mission == 0:     # (10): a_1 (v_1 - v_d)^2 + sum_{i>=2} a_i v_i^2
             for i in range(p):
-                e = speed[k, speed_col + i] - (desired_speed if i == 0 else 0.0)
-                value += weights[i] * e * e
+                e = (u[k, i] if sic else x[r, p + i]) - (v_d if i == 0 else 0.0)
+                Js += w[i] * e * e
                 if want_grad:
-                    grad_speed[k, speed_col + i] += 2.0 * weights[i] * e
-        elif mission == 2:  # (14) with v_d(k) of (13) from the current position, smoothed by eps
-            a = weights[0]
-            rr = smoothing * smoothing
+                    if sic:
+                        grad_u[k, i] += 2.0 * w[i] * e
+                    else:
+                        grad_x[r, p + i] += 2.0 * w[i] * e
+        elif mission == 2:   # (14) with v_d(k) of (13) from the current position, smoothed by eps
+            rr = eps2
             for i in range(p):
-                r_i = target[i] - x[k, i]
-                rr += r_i * r_i
+                t_i = target[i] - x[r, i]
+                rr += t_i * t_i
             rho = np.sqrt(rr)
-            re = 0.0
+            te = 0.0
             for i in range(p):
-                r_i = target[i] - x[k, i]
-                e_i = speed[k, speed_col + i] - desired_speed * r_i / rho
-                value += a * e_i * e_i
-                re += r_i * e_i
+                t_i = target[i] - x[r, i]
+                e_i = (u[k, i] if sic else x[r, p + i]) - v_d * t_i / rho
+                Js += w[0] * e_i * e_i
+                te += t_i * e_i
             if want_grad:
                 for i in range(p):
-                    r_i = target[i] - x[k, i]
-                    e_i = speed[k, speed_col + i] - desired_speed * r_i / rho
-                    grad_speed[k, speed_col + i] += 2.0 * a * e_i
-                    # d/dx of a||s - v_d(x)||^2 = 2 a v_d (e/rho - r (r.e)/rho^3)
-                    grad_x[k, i] += 2.0 * a * desired_speed * (e_i / rho - r_i * re / (rho * rr))
-    return value
-
-
-@njit(**_INLINE)
-def _trajectory_terms(mission, p, K, dt, desired_speed, weights, start_axis1, x, grad_x, want_grad):
-    """Mission 2 (12) at stages 1…K: a1 ||x(k) - x_d(k)||^2 + a2 d[x(k)]^2, with
-    x_d(k) = [x_1(0) + v_d k T, 0, …] and d[x] the distance to axis 1."""
-    value = 0.0
-    if mission != 1:
-        return value
-    a1, a2 = weights[0], weights[1]
-    for k in range(1, K + 1):
-        for i in range(p):
-            e = x[k, i] - ((start_axis1 + desired_speed * k * dt) if i == 0 else 0.0)
-            value += a1 * e * e
-            if want_grad:
-                grad_x[k, i] += 2.0 * a1 * e
-            if i > 0:
-                value += a2 * x[k, i] * x[k, i]
+                    t_i = target[i] - x[r, i]
+                    e_i = (u[k, i] if sic else x[r, p + i]) - v_d * t_i / rho
+                    if sic:
+                        grad_u[k, i] += 2.0 * w[0] * e_i
+                    else:
+                        grad_x[r, p + i] += 2.0 * w[0] * e_i
+                    # d/dx of a||s - v_d(x)||^2 = 2 a v_d (e/rho - t (t.e)/rho^3)
+                    grad_x[r, i] += 2.0 * w[0] * v_d * (e_i / rho - t_i * te / (rho * rr))
+        if a_u != 0.0:       # a_u ||a(k)||^2, double integrator (SPEC §1.4)
+            for i in range(m):
+                Js += a_u * u[k, i] * u[k, i]
                 if want_grad:
-                    grad_x[k, i] += 2.0 * a2 * x[k, i]
-    return value
-
-
-@njit(**_INLINE)
-def _obstacle_terms(p, K, dt, kind, center, velocity, inv_radii, normal, offset, inv_scale, x,
-                    grad_x, want_grad):
-    """Obstacle penalties psi_j(k) = exp(-gamma_j(k)) (SPEC §1.3 form of (11)) at stages 1…K,
-    ellipsoid centres extrapolated at constant speed by (15)."""
-    value = 0.0
-    for k in range(1, K + 1):
-        t = k * dt
-        for j in range(kind.shape[0]):
+                    grad_u[k, i] += 2.0 * a_u * u[k, i]
+        s = k + 1            # state stage
+        if mission == 1:     # (12): a1 ||x(k) - x_d(k)||^2 + a2 d[x(k)]^2, x_d(k) = [x_1(0) + v_d k T, 0, …]
+            for i in range(p):
+                e = x[s, i] - ((start + v_d * s * dt) if i == 0 else 0.0)
+                Js += w[0] * e * e
+                if want_grad:
+                    grad_x[s, i] += 2.0 * w[0] * e
+                if i > 0:
+                    Js += w[1] * x[s, i] * x[s, i]
+                    if want_grad:
+                        grad_x[s, i] += 2.0 * w[1] * x[s, i]
+        t = s * dt
+        for j in range(n_obs):  # psi_j(k) = exp(-gamma_j(k)) (SPEC §1.3 form of (11))
             if kind[j] == WALL:
                 gamma = -offset[j]
                 for i in range(p):
-                    gamma += normal[j, i] * x[k, i]
+                    gamma += normal[j, i] * x[s, i]
                 psi = np.exp(-gamma * inv_scale[j])
-                value += psi
+                Js += psi
                 if want_grad:
                     for i in range(p):
-                        grad_x[k, i] -= psi * normal[j, i] * inv_scale[j]
+                        grad_x[s, i] -= psi * normal[j, i] * inv_scale[j]
             else:
                 gamma = -1.0
                 for i in range(p):
-                    s = (x[k, i] - center[j, i] - velocity[j, i] * t) * inv_radii[j, i]  # (15)
-                    gamma += s * s
+                    q = (x[s, i] - center[j, i] - velocity[j, i] * t) * inv_radii[j, i]  # (15)
+                    gamma += q * q
                 psi = np.exp(-gamma)
-                value += psi
+                Js += psi
                 if want_grad:
                     for i in range(p):
-                        r = x[k, i] - center[j, i] - velocity[j, i] * t
-                        grad_x[k, i] -= psi * 2.0 * r * inv_radii[j, i] * inv_radii[j, i]
-    return value
+                        q = (x[s, i] - center[j, i] - velocity[j, i] * t) * inv_radii[j, i]
+                        grad_x[s, i] -= 2.0 * psi * q * inv_radii[j, i]
+        # J += Js, compensated (Neumaier): the sum's rounding stays one ulp of J at any K
+        total = J + Js
+        if abs(J) >= abs(Js):
+            J_rounding += (J - total) + Js
+        else:
+            J_rounding += (Js - total) + J
+        J = total
+    return J + J_rounding
 
 
 @njit(**_INLINE)
-def _all_terms(d, u, x, grad_x, grad_u, want_grad):
-    """J of SPEC §1.2 and, when want_grad, its partial derivatives per stage added into
-    grad_x (K+1, n) and grad_u (K, m)."""
-    p, K = d.p, d.K
-    if d.speed_in_control:  # speed = u(k), control stages 0…K-1
-        J = _speed_terms(d.mission, p, d.desired_speed, d.weights, d.target, d.smoothing, x, u, 0,
-                         0, K - 1, grad_x, grad_u, want_grad)
-    else:                   # speed = x(k)[p:2p], state stages 1…K
-        J = _speed_terms(d.mission, p, d.desired_speed, d.weights, d.target, d.smoothing, x, x, p,
-                         1, K, grad_x, grad_x, want_grad)
-    J += _trajectory_terms(d.mission, p, K, d.dt, d.desired_speed, d.weights, d.start_axis1, x,
-                           grad_x, want_grad)
-    J += _obstacle_terms(p, K, d.dt, d.obs_kind, d.obs_center, d.obs_velocity, d.obs_inv_radii,
-                         d.obs_normal, d.obs_offset, d.obs_inv_scale, x, grad_x, want_grad)
-    a_u = d.control_weight
-    if a_u != 0.0:  # a_u ||a(k)||^2, double integrator
-        for k in range(K):
-            for i in range(u.shape[1]):
-                J += a_u * u[k, i] * u[k, i]
-                if want_grad:
-                    grad_u[k, i] += 2.0 * a_u * u[k, i]
-    return J
-
-
-@njit(**_INLINE)
-def cost(d, u, x):
-    """J(u) of SPEC §1.2 for states x already simulated from u."""
-    return _all_terms(d, u, x, x, u, False)  # gradients not wanted: the arrays are not written
+def cost_of_controls(d, u, x):
+    """Simulate u into x by (2), then J(u): one cost evaluation of the line search."""
+    simulate(d, u, x)
+    return _terms(d, u, x, x, u, False)  # gradients not wanted: the arrays are not written
 
 
 @njit(**_JIT)
@@ -165,36 +159,42 @@ def cost_and_gradient(d, u, x, g, lam):
     """J(u) and its gradient g (K, m) by (16)-(18); x must hold the states simulated from u.
     lam (K+1, n) receives the costates lambda(1…K) (lam[0] holds dJ/dx(0), unused)."""
     K = d.K
-    n, m = d.B.shape
-    lam[:, :] = 0.0
-    g[:, :] = 0.0
-    J = _all_terms(d, u, x, lam, g, True)  # lam = dJ/dx(k), g = dJ/du(k) so far
+    n, m = len(d.states), len(d.axes)
+    A, B = d.A, d.B
+    for k in range(K + 1):
+        for i in range(n):
+            lam[k, i] = 0.0
+    for k in range(K):
+        for i in range(m):
+            g[k, i] = 0.0
+    J = _terms(d, u, x, lam, g, True)      # lam = dJ/dx(k), g = dJ/du(k) so far
     for k in range(K - 1, 0, -1):          # (18) is lam[K] as it stands; (17) below it
         for i in range(n):
             s = 0.0
             for j in range(n):
-                s += d.A[j, i] * lam[k + 1, j]
+                s += A[j, i] * lam[k + 1, j]
             lam[k, i] += s
     for k in range(K):                     # (16): g(k) = dJ/du(k) + B^T lambda(k+1)
         for i in range(m):
             s = 0.0
             for j in range(n):
-                s += d.B[j, i] * lam[k + 1, j]
+                s += B[j, i] * lam[k + 1, j]
             g[k, i] += s
     return J
 
 
 @njit(**_INLINE)
-def project_gradient(g, u, lower, upper, gamma):
+def project_gradient(d, g, u, gamma):
     """Projected gradient (19): gamma_i(k) = 0 where u_i(k) sits at a bound and g_i(k) points
     out of the box; g_i(k) elsewhere. Returns <gamma, gamma> of (20) and ||gamma||_inf."""
-    K, m = g.shape
+    m = len(d.axes)
+    lower, upper = d.lower, d.upper
     ss = 0.0
     gmax = 0.0
-    for k in range(K):
+    for k in range(d.K):
         for i in range(m):
             gi = g[k, i]
-            if (u[k, i] >= upper[k, i] and gi < 0.0) or (u[k, i] <= lower[k, i] and gi > 0.0):
+            if (u[k, i] >= upper[i] and gi < 0.0) or (u[k, i] <= lower[i] and gi > 0.0):
                 gi = 0.0
             gamma[k, i] = gi
             ss += gi * gi
@@ -204,24 +204,18 @@ def project_gradient(g, u, lower, upper, gamma):
 
 
 @njit(**_INLINE)
-def saturate_step(u, alpha, direction, lower, upper, out):
+def saturate_step(d, u, alpha, direction, out):
     """out = sat(u + alpha p), the saturation function (21) applied componentwise."""
-    K, m = u.shape
-    for k in range(K):
+    m = len(d.axes)
+    lower, upper = d.lower, d.upper
+    for k in range(d.K):
         for i in range(m):
             v = u[k, i] + alpha * direction[k, i]
-            if v > upper[k, i]:
-                v = upper[k, i]
-            elif v < lower[k, i]:
-                v = lower[k, i]
+            if v > upper[i]:
+                v = upper[i]
+            elif v < lower[i]:
+                v = lower[i]
             out[k, i] = v
-
-
-@njit(**_INLINE)
-def cost_of_controls(d, u, x):
-    """Simulate u, then J(u): one cost evaluation of the line search."""
-    simulate(d, u, x)
-    return cost(d, u, x)
 
 
 @njit(**_JIT)
@@ -232,8 +226,8 @@ def desired_motion(d, u):
     Mission 3; the single integrator takes it as its control, the double integrator accelerates
     towards it, a(k) = (v_desired - v(k)) / T, saturated.
     """
-    p = d.p
-    n, m = d.B.shape
+    p, n = len(d.axes), len(d.states)
+    A, B, lower, upper = d.A, d.B, d.lower, d.upper
     x = d.x0.copy()
     x_next = np.empty(n)
     for k in range(d.K):
@@ -241,19 +235,20 @@ def desired_motion(d, u):
         if d.mission == 2:
             for i in range(p):
                 rr += (d.target[i] - x[i]) ** 2
-        for i in range(m):
+        for i in range(p):
             if d.mission == 2:
                 want = d.desired_speed * (d.target[i] - x[i]) / np.sqrt(rr)  # (13)
             else:
                 want = d.desired_speed if i == 0 else 0.0
             if not d.speed_in_control:
                 want = (want - x[p + i]) / d.dt
-            u[k, i] = min(max(want, d.lower[k, i]), d.upper[k, i])
-        for i in range(n):
+            u[k, i] = min(max(want, lower[i]), upper[i])
+        for i in range(n):                 # (2)
             s = 0.0
             for j in range(n):
-                s += d.A[i, j] * x[j]
-            for j in range(m):
-                s += d.B[i, j] * u[k, j]
+                s += A[i, j] * x[j]
+            for j in range(p):
+                s += B[i, j] * u[k, j]
             x_next[i] = s
-        x[:] = x_next
+        for i in range(n):
+            x[i] = x_next[i]

@@ -12,15 +12,16 @@ from numba import njit
 from ocp import Scenario
 
 from .kernels import cost_and_gradient, simulate
-from .problem_data import pack
+from .problem_data import pack, unpack
 
 _JIT = dict(cache=True, nogil=True, error_model="numpy")
 
 
 @njit(**_JIT)
-def _cost_and_gradient_flat(d, u_flat, x, lam, g_flat):
+def _cost_and_gradient_flat(packed, u_flat, x, lam, g_flat):
     """J(u) and g = dJ/du by (16)-(18) for the controls u_flat = u.reshape(-1) (row-major)."""
-    m = d.B.shape[1]
+    d = unpack(packed)
+    m = len(d.axes)
     u = u_flat.reshape((d.K, m))
     g = g_flat.reshape((d.K, m))
     simulate(d, u, x)                        # (2)

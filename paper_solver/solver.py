@@ -11,8 +11,7 @@ from ocp import Scenario, SolveResult
 from ocp import results as st
 
 from . import algorithm as alg
-from .kernels import desired_motion, project_gradient, simulate, cost_and_gradient
-from .problem_data import pack
+from .problem_data import VARIANTS, pack
 
 _DIRECTIONS = {"fletcher_reeves": alg.FLETCHER_REEVES, "polak_ribiere": alg.POLAK_RIBIERE,
                "steepest_descent": alg.STEEPEST_DESCENT}
@@ -82,56 +81,76 @@ class PaperSolverOptions:
             raise ValueError(f"restart_every = {self.restart_every!r}; must be >= 1 or None")
 
 
-_compile_time_s: float | None = None
+_DEFAULT_OPTIONS = PaperSolverOptions()
+_NO_HISTORY = np.empty(0)
+_NO_HISTORY_U = np.empty((0, 0, 0))
+_warmed: dict[tuple, float] = {}    # compiled specialisation (model, p) -> seconds it took here
+
+
+def _tiny_scenario(model: str, p: int) -> Scenario:
+    """A two-step scenario of `model` in `p` dimensions, one obstacle and a wall: it runs every
+    kernel of the specialisation once."""
+    from ocp import Mission, Obstacle, Vehicle
+    zeros, ones = (0.0,) * p, (1.0,) * p
+    v0 = zeros if model == "double_integrator" else None
+    wall_normal = (0.0, 1.0) + (0.0,) * (p - 2)
+    return Scenario("compile", 2, 1.0, Vehicle(model, zeros, tuple(-o for o in ones), ones, v0=v0),
+                    Mission("reach_point", 1.0, (0.1,), target=(3.0,) + zeros[1:]),
+                    (Obstacle("sphere" if p == 3 else "disc", (1.0, 0.5) + zeros[2:], zeros, (0.5,) * p),
+                     Obstacle("wall", normal=wall_normal, offset=-3.0)))
+
+
+def _warm_up(model: str, p: int) -> float:
+    """Compile (or load from the on-disk cache) the specialisation for (model, p) once per
+    process; the seconds it took this call (0 when it was done before)."""
+    key = (model, p)
+    if key in _warmed:
+        return 0.0
+    t0 = time.perf_counter()
+    tiny = _tiny_scenario(model, p)
+    _run(tiny, PaperSolverOptions(max_iter=2), None)
+    gradient(tiny, np.zeros((2, p)))
+    from .objective import objective
+    objective(tiny)(np.zeros(2 * p))
+    _warmed[key] = time.perf_counter() - t0
+    return _warmed[key]
 
 
 def compile_kernels() -> float:
-    """Compile (or load from the on-disk cache) every kernel once; returns the seconds it took
-    in this process (0 after the first call)."""
-    global _compile_time_s
-    if _compile_time_s is not None:
-        return 0.0
-    from ocp import Mission, Obstacle, Vehicle
-    t0 = time.perf_counter()
-    tiny = Scenario("compile", 2, 1.0, Vehicle("single_integrator", (0.0, 0.0), (-1.0, -1.0), (1.0, 1.0)),
-                    Mission("reach_point", 1.0, (0.1,), target=(3.0, 0.0)),
-                    (Obstacle("disc", (1.0, 0.5), (0.0, 0.0), (0.5, 0.5)),))
-    _run(tiny, PaperSolverOptions(max_iter=2), None)
-    _compile_time_s = time.perf_counter() - t0
-    return _compile_time_s
+    """Compile (or load from the on-disk cache) every kernel of every specialisation (the
+    (model, p) pairs of `problem_data.VARIANTS`) once; returns the seconds this call took (0
+    when all were done before)."""
+    return sum(_warm_up(model, p) for model, p in VARIANTS)
 
 
-def _initial_controls(scenario: Scenario, data, warm_start) -> np.ndarray:
-    K, m = scenario.horizon, scenario.control_dim
-    u = np.empty((K, m))
-    if warm_start is None:
-        desired_motion(data, u)                   # Step 1: the desired motion (Sec. III-B)
-        return u
+def _warm_start(scenario: Scenario, warm_start) -> np.ndarray:
+    K, m = scenario.horizon, len(scenario.vehicle.x0)
     w = np.asarray(warm_start, dtype=float)
     if w.shape != (K, m):
         raise ValueError(f"warm_start has shape {w.shape}; expected (K, m) = ({K}, {m})")
     if not np.all(np.isfinite(w)):
         raise ValueError("warm_start contains non-finite values")
-    np.clip(w, data.lower, data.upper, out=u)     # an infeasible warm start is projected onto the box
-    return u
+    v = scenario.vehicle
+    return np.clip(w, v.u_min, v.u_max)  # an infeasible warm start is projected onto the box (new array)
 
 
 def _run(scenario: Scenario, options: PaperSolverOptions, warm_start) -> SolveResult:
     t0 = time.perf_counter()
     deadline = time.monotonic() + options.time_limit_s  # the clock the compiled loop reads
-    data = pack(scenario)
-    u = _initial_controls(scenario, data, warm_start)
-    K, m = u.shape
-    restart_every = options.restart_every or m * K
-    hist_J = np.empty(options.max_iter + 1)
-    hist_pg = np.empty(options.max_iter + 1)
-    hist_u = np.empty((options.max_iter + 1 if options.record_history else 0, K, m))
-    code, nit, nfev, njev, restarts, J, gg, ginf = alg.iterate(
-        data, u, _DIRECTIONS[options.direction], options.eps, options.max_iter, options.restart_b,
-        restart_every, options.ls_max_evals, options.ls_ftol, options.initial_step, deadline, hist_J, hist_pg,
-        hist_u)
-    x = np.empty((K + 1, scenario.state_dim))
-    simulate(data, u, x)
+    packed = pack(scenario)
+    K, m, n = scenario.horizon, len(packed[2]), len(packed[3])
+    cold = warm_start is None
+    u = np.empty((K, m)) if cold else _warm_start(scenario, warm_start)  # cold: Step 1, compiled
+    x = np.empty((K + 1, n))
+    if options.record_history:
+        hist_J, hist_pg = np.empty(options.max_iter + 1), np.empty(options.max_iter + 1)
+        hist_u = np.empty((options.max_iter + 1, K, m))
+    else:
+        hist_J, hist_pg, hist_u = _NO_HISTORY, _NO_HISTORY, _NO_HISTORY_U
+    code, nit, nfev, njev, restarts, J, gg, ginf = alg.solve_packed(
+        packed, u, x, cold, _DIRECTIONS[options.direction], options.eps, options.max_iter,
+        options.restart_b, options.restart_every or m * K, options.ls_max_evals, options.ls_ftol,
+        options.initial_step, deadline, hist_J, hist_pg, hist_u)
     elapsed = time.perf_counter() - t0
     extra = {"pg_inner": gg, "restarts": restarts}
     if options.record_history:
@@ -155,13 +174,13 @@ def solve(scenario: Scenario, *, options: PaperSolverOptions | None = None, warm
     Returns
     -------
     SolveResult
-        ``solver="paper"``; ``setup_time_s`` is the kernel compile/cache-load time when this call
-        was the first of the process, else 0. ``extra`` has ``pg_inner`` (<gamma,gamma>),
-        ``restarts`` and, on request, ``history``.
+        ``solver="paper"``; ``setup_time_s`` is the time this call spent compiling (or loading
+        from the cache) the kernels of the scenario's specialisation (model, p), 0 when this
+        process had done it before; ``solve_time_s`` excludes it. ``extra`` has ``pg_inner``
+        (<gamma,gamma>), ``restarts`` and, on request, ``history``.
     """
-    options = options or PaperSolverOptions()
-    setup = compile_kernels()
-    result = _run(scenario, options, warm_start)
+    setup = _warm_up(scenario.vehicle.model, len(scenario.vehicle.x0))
+    result = _run(scenario, options or _DEFAULT_OPTIONS, warm_start)
     result.setup_time_s = setup
     return result
 
@@ -169,9 +188,7 @@ def solve(scenario: Scenario, *, options: PaperSolverOptions | None = None, warm
 def initial_controls(scenario: Scenario) -> np.ndarray:
     """The default initial guess of Step 1 (Sec. III-B): the desired motion ignoring obstacles,
     projected onto the box; shape (K, m). `solve` starts from it when given no warm start."""
-    compile_kernels()
-    data = pack(scenario)
-    return _initial_controls(scenario, data, None)
+    return solve(scenario, options=PaperSolverOptions(max_iter=0)).u
 
 
 def gradient(scenario: Scenario, u) -> tuple[float, np.ndarray, np.ndarray]:
@@ -182,16 +199,14 @@ def gradient(scenario: Scenario, u) -> tuple[float, np.ndarray, np.ndarray]:
     cost : float
     g, gamma : ndarray, shape (K, m)
     """
-    data = pack(scenario)
+    packed = pack(scenario)
     u = np.ascontiguousarray(u, dtype=float)
-    K, m = scenario.horizon, scenario.control_dim
+    K, m, n = scenario.horizon, len(packed[2]), len(packed[3])
     if u.shape != (K, m):
         raise ValueError(f"u has shape {u.shape}; expected ({K}, {m})")
-    x = np.empty((K + 1, scenario.state_dim))
-    lam = np.zeros((K + 1, scenario.state_dim))
+    x = np.empty((K + 1, n))
+    lam = np.empty((K + 1, n))
     g = np.empty((K, m))
     gamma = np.empty((K, m))
-    simulate(data, u, x)
-    J = cost_and_gradient(data, u, x, g, lam)
-    project_gradient(g, u, data.lower, data.upper, gamma)
+    J = alg.gradient_packed(packed, u, x, lam, g, gamma)
     return J, g, gamma
