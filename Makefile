@@ -21,8 +21,9 @@ verify: $(STAMP)
 	$(VENV)/bin/ocp-verify run --out reports
 	$(VENV)/bin/ocp-verify faults --out reports
 
+# Issue 6 benchmarks -> reports/benchmark.md (not part of `make test`); BENCH_ARGS=--quick for ~1 min.
 bench: $(STAMP)
-	$(PY) benchmarks/bench_paper_solver.py
+	$(PY) -m benchmarks.run $(BENCH_ARGS)
 
 clean:
 	rm -rf $(VENV) build *.egg-info

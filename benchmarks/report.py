@@ -1,0 +1,266 @@
+"""`reports/benchmark.md` from the CSV rows in `reports/benchmark/` (and nothing else).
+
+Sections appear for the CSVs present: ``machine.csv`` (the machine), ``comparison.csv`` and
+``solvers.csv`` (part 1 and Table I), ``scaling.csv`` / ``scaling_fit.csv`` and the PNGs
+(part 3), ``rolling_horizon.csv`` (part 2, written by benchmarks/bench_rolling_horizon.py:
+columns ``scenario, controller, step_median_ms, step_p95_ms, step_max_ms, …``). The targets of
+issue 6 are judged from the same rows; a target whose rows are missing reads "not measured".
+
+Run alone: ``.venv/bin/python -m benchmarks.report [--dir reports/benchmark] [--out reports/benchmark.md]``.
+"""
+from __future__ import annotations
+
+import argparse
+import math
+from pathlib import Path
+
+import numpy as np
+
+from .csvio import read_rows
+from .families import PAPER_1994_S
+
+IPOPT_RATIO_TARGET = 30.0     # median IPOPT/paper over Table I at matching optima
+PAPER_MEDIAN_TARGET_S = 1e-3  # every Table I scenario
+ROLLING_P95_TARGET_MS = 1.0   # paper per-step p95 on fig1, fig2a, fig3
+ROLLING_SCENARIOS = ("fig1", "fig2a", "fig3")
+FAMILIES = ("table1-easy", "table1-complex", "paper", "random")
+
+
+def _rows(directory: Path, name: str) -> list[dict] | None:
+    path = directory / name
+    return read_rows(path) if path.exists() else None
+
+
+def _fmt(v, digits: int = 3) -> str:
+    if isinstance(v, float):
+        if math.isnan(v):
+            return "nan"
+        return f"{v:.{digits}g}"
+    return str(v)
+
+
+def _table(header: list[str], rows: list[list]) -> list[str]:
+    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    out += ["| " + " | ".join(_fmt(c) for c in row) + " |" for row in rows]
+    return out + [""]
+
+
+def _ms(seconds: float) -> str:
+    return f"{seconds * 1e3:.3g}"
+
+
+def _median(values) -> float:
+    values = [v for v in values if isinstance(v, (int, float)) and not math.isnan(v)]
+    return float(np.median(values)) if values else float("nan")
+
+
+def _verdict(ok: bool | None) -> str:
+    return "not measured" if ok is None else ("PASS" if ok else "FAIL")
+
+
+# ---------------------------------------------------------------- targets
+def targets(comparison: list[dict] | None, rolling: list[dict] | None) -> list[dict]:
+    """The four targets of issue 6: name, measured (text), verdict (PASS/FAIL/not measured)."""
+    out = []
+    t1 = [r for r in comparison or [] if str(r["family"]).startswith("table1")]
+    matching = [r for r in t1 if r["ipopt_agreement"] == "agree"]
+    if matching:
+        med = _median([r["ipopt_over_paper"] for r in matching])
+        by_family = ", ".join(
+            f"{fam.split('-')[1]} {_median([r['ipopt_over_paper'] for r in matching if r['family'] == fam]):.3g}"
+            for fam in ("table1-easy", "table1-complex") if any(r["family"] == fam for r in matching))
+        text = (f"median {med:.3g} over {len(matching)} of {len(t1)} scenarios at matching optima "
+                f"(per family: {by_family}); range {min(r['ipopt_over_paper'] for r in matching):.3g}"
+                f"–{max(r['ipopt_over_paper'] for r in matching):.3g}")
+        out.append({"target": f"median IPOPT/paper >= {IPOPT_RATIO_TARGET:g} over Table I, matching optima",
+                     "measured": text, "verdict": _verdict(med >= IPOPT_RATIO_TARGET)})
+    else:
+        out.append({"target": f"median IPOPT/paper >= {IPOPT_RATIO_TARGET:g} over Table I, matching optima",
+                    "measured": "no Table I rows at matching optima", "verdict": _verdict(None)})
+    if t1:
+        worst = max(t1, key=lambda r: r["paper_median_s"])
+        ok = worst["paper_median_s"] <= PAPER_MEDIAN_TARGET_S
+        text = f"worst {worst['scenario']} {_ms(worst['paper_median_s'])} ms (median), all {len(t1)} measured"
+    else:
+        ok, text = None, "no Table I rows"
+    out.append({"target": "every Table I scenario: paper median <= 1 ms", "measured": text, "verdict": _verdict(ok)})
+    paper_rows = [r for r in rolling or [] if r.get("controller") == "paper" and r.get("scenario") in ROLLING_SCENARIOS]
+    if paper_rows:
+        worst = max(paper_rows, key=lambda r: r["step_p95_ms"])
+        ok = all(r["step_p95_ms"] <= ROLLING_P95_TARGET_MS for r in paper_rows) and \
+            {r["scenario"] for r in paper_rows} == set(ROLLING_SCENARIOS)
+        text = f"worst {worst['scenario']} p95 {worst['step_p95_ms']:.3g} ms per step"
+    else:
+        ok, text = None, "rolling_horizon.csv absent (benchmarks/bench_rolling_horizon.py)"
+    out.append({"target": "rolling horizon: paper per-step p95 <= 1 ms on fig1, fig2a, fig3",
+                "measured": text, "verdict": _verdict(ok)})
+    if t1:
+        med_t1 = _median([r["lbfgsb_over_paper"] for r in t1])
+        med_all = _median([r["lbfgsb_over_paper"] for r in comparison])
+        agree = sum(r["lbfgsb_agreement"] == "agree" for r in t1)
+        lead = (f"L-BFGS-B {med_t1:.3g}x the paper solver's time" if med_t1 >= 1
+                else f"the paper solver {1 / med_t1:.3g}x L-BFGS-B's time")
+        text = (f"median L-BFGS-B/paper {med_t1:.3g} over Table I ({lead}; {agree} of {len(t1)} at the "
+                f"same optimum), {med_all:.3g} over all {len(comparison)} scenarios")
+        ok = med_t1 > 1.0
+    else:
+        ok, text = None, "no Table I rows"
+    out.append({"target": "paper solver ahead of L-BFGS-B on the median", "measured": text, "verdict": _verdict(ok)})
+    return out
+
+
+# ---------------------------------------------------------------- sections
+def _machine_section(machine: list[dict] | None) -> list[str]:
+    if not machine:
+        return []
+    return ["## Machine", ""] + _table(["key", "value"], [[r["key"], r["value"]] for r in machine])
+
+
+def _table1_section(comparison: list[dict]) -> list[str]:
+    rows = []
+    for r in comparison:
+        if r["scenario"] not in PAPER_1994_S:
+            continue
+        then = PAPER_1994_S[r["scenario"]]
+        rows.append([r["scenario"], r["N"], then, _ms(r["paper_median_s"]), _ms(r["paper_p95_s"]),
+                     _ms(r["ipopt_median_s"]), _ms(r["lbfgsb_median_s"]), f"{then / r['paper_median_s']:.0f}",
+                     r["ipopt_over_paper"], r["lbfgsb_over_paper"], r["paper_nit"], r["paper_nfev"],
+                     r["ipopt_agreement"]])
+    if not rows:
+        return []
+    return ["## Table I: the paper's 1994 times beside ours", "",
+            "1994: the paper's Table I, seconds on a 20 MHz 80386 with 80387. Ours: milliseconds, "
+            "median (and p95) over the repeats; the scenarios are the reconstructions of SPEC §6.", ""] + _table(
+        ["scenario", "N", "1994 s", "paper ms", "paper p95 ms", "IPOPT ms", "L-BFGS-B ms", "1994/now",
+         "IPOPT/paper", "L-BFGS-B/paper", "paper nit", "paper nfev", "IPOPT optimum"], rows)
+
+
+def _solvers_section(solvers: list[dict]) -> list[str]:
+    rows = [[r["scenario"], r["solver"], r["status"], _ms(r["median_s"]), _ms(r["p95_s"]), r["nit"], r["nfev"],
+             r["njev"], r["pg_inf"], r["cost"], r["cost_gap"], r["agreement"]] for r in solvers]
+    return ["## Every scenario and solver", "",
+            "Times in ms (median, p95 over the repeats). nfev/njev: cost/gradient evaluations (IPOPT: of "
+            "its NLP). pg_inf: ||γ||∞ of (19) at the returned u by the compiled gradient, a control within "
+            "1e-6 of a bound counting as at it. cost: J by the independent evaluator; gap: minus the paper "
+            "solver's.", ""] + _table(
+        ["scenario", "solver", "status", "median", "p95", "nit", "nfev", "njev", "pg_inf", "J", "J gap",
+         "optimum"], rows)
+
+
+def _ratio_section(comparison: list[dict]) -> list[str]:
+    rows = []
+    for fam in FAMILIES + ("all",):
+        mine = [r for r in comparison if fam == "all" or r["family"] == fam]
+        if not mine:
+            continue
+        agree = [r for r in mine if r["ipopt_agreement"] == "agree"]
+        rows.append([fam, len(mine), _median([r["ipopt_over_paper"] for r in mine]),
+                     _median([r["ipopt_over_paper"] for r in agree]), len(agree),
+                     _median([r["lbfgsb_over_paper"] for r in mine]),
+                     sum(r["lbfgsb_agreement"] == "agree" for r in mine),
+                     _ms(_median([r["paper_median_s"] for r in mine]))])
+    per = [[r["scenario"], _ms(r["paper_median_s"]), _ms(r["ipopt_median_s"]), _ms(r["lbfgsb_median_s"]),
+            r["ipopt_over_paper"], r["lbfgsb_over_paper"], r["ipopt_agreement"], r["lbfgsb_agreement"]]
+           for r in comparison]
+    return (["## Ratios per scenario and their medians", ""]
+            + _table(["family", "scenarios", "median IPOPT/paper", "… at matching optima", "matching",
+                      "median L-BFGS-B/paper", "L-BFGS-B matching", "median paper ms"], rows)
+            + _table(["scenario", "paper ms", "IPOPT ms", "L-BFGS-B ms", "IPOPT/paper", "L-BFGS-B/paper",
+                      "IPOPT optimum", "L-BFGS-B optimum"], per))
+
+
+def _scaling_section(scaling: list[dict] | None, fits: list[dict] | None, directory: Path, out: Path) -> list[str]:
+    if not scaling:
+        return []
+    lines = ["## Scaling with K and N", "",
+             "The `crossing` family (benchmarks/families.py): N discs crossing the undeviated path, Mission 1, "
+             "single integrator; several seeds per point. Exponent b of a least-squares fit "
+             "log(median over seeds) = log c + b log x.", ""]
+    if fits:
+        lines += _table(["sweep", "fixed", "solver", "quantity", "exponent", "r²", "points"],
+                        [[f["sweep"], f["fixed"], f["solver"], f["quantity"], f["exponent"], f["r2"], f["points"]]
+                         for f in fits])
+    for sweep in ("K", "N"):
+        png = directory / f"scaling_{sweep}.png"
+        if png.exists():
+            lines += [f"![scaling with {sweep}]({png.relative_to(out.parent).as_posix()})", ""]
+    points = {}
+    for r in scaling:
+        points.setdefault((r["sweep"], r["K"], r["N"], r["solver"]), []).append(r)
+    rows = [[sweep, K, N, solver, len(rs), _ms(_median([r["median_s"] for r in rs])),
+             _median([r["nit"] for r in rs]), _median([r["nfev"] for r in rs]),
+             sum(r["status"] == "converged" for r in rs),
+             "" if solver == "paper" else sum(r["agreement"] == "agree" for r in rs)]
+            for (sweep, K, N, solver), rs in points.items()]
+    return lines + _table(["sweep", "K", "N", "solver", "seeds", "median ms", "median nit", "median nfev",
+                           "converged", "same optimum"], rows)
+
+
+def _rolling_section(rolling: list[dict] | None) -> list[str]:
+    if not rolling:
+        return []
+    header = list(rolling[0])
+    return ["## Rolling horizon", "",
+            "Per-step solve times of both controllers in closed loop (Sec. IV), warm started from the "
+            "shifted previous plan (benchmarks/bench_rolling_horizon.py).", ""] + _table(
+        header, [[r[k] for k in header] for r in rolling])
+
+
+def _setup_section(solvers: list[dict] | None) -> list[str]:
+    if not solvers:
+        return []
+    rows = []
+    for name in ("paper", "ipopt", "lbfgsb"):
+        mine = [r["setup_s"] for r in solvers if r["solver"] == name]
+        if mine:
+            rows.append([name, max(mine), float(np.median(mine)), len(mine)])
+    return ["## Setup, apart from the solve times", "",
+            "paper: compiling or loading the numba kernels (once per process, the first scenario); IPOPT: "
+            "building the parametric NLP (once per problem structure; 0 when cached); L-BFGS-B: packing the "
+            "scenario into the compiled objective and its first call.", ""] + _table(
+        ["solver", "max s", "median s", "scenarios"], rows)
+
+
+def build(directory: Path, out: Path, command: str = "make bench") -> str:
+    """Write the report `out` from the CSVs in `directory`; returns its text."""
+    directory, out = Path(directory).resolve(), Path(out).resolve()
+    machine = _rows(directory, "machine.csv")
+    comparison = _rows(directory, "comparison.csv")
+    solvers = _rows(directory, "solvers.csv")
+    scaling = _rows(directory, "scaling.csv")
+    fits = _rows(directory, "scaling_fit.csv")
+    rolling = _rows(directory, "rolling_horizon.csv")
+    info = {r["key"]: r["value"] for r in machine or []}
+    where = directory.relative_to(out.parent).as_posix() if directory.is_relative_to(out.parent) else directory
+    lines = ["# Benchmark: the paper solver against IPOPT and L-BFGS-B", "",
+             f"Produced by `{command}`{' on ' + str(info['date']) if 'date' in info else ''}"
+             f"{' with --quick' if str(info.get('quick')) == 'True' else ''}; rows in `{where}/*.csv`. "
+             "How it is measured (alternation, initial guess, tolerances, what is timed): benchmarks/README.md.", "",
+             "## Targets (issue 6)", ""]
+    lines += _table(["target", "measured", "verdict"],
+                    [[t["target"], t["measured"], t["verdict"]] for t in targets(comparison, rolling)])
+    lines += _machine_section(machine)
+    if comparison:
+        lines += _table1_section(comparison) + _ratio_section(comparison)
+    lines += _rolling_section(rolling)
+    lines += _scaling_section(scaling, fits, directory, out)
+    if solvers:
+        lines += _solvers_section(solvers)
+    lines += _setup_section(solvers)
+    text = "\n".join(lines).rstrip() + "\n"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(text)
+    return text
+
+
+def main(argv=None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--dir", type=Path, default=Path("reports/benchmark"))
+    parser.add_argument("--out", type=Path, default=Path("reports/benchmark.md"))
+    args = parser.parse_args(argv)
+    build(args.dir, args.out)
+    print(f"wrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()

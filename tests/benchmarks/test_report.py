@@ -1,0 +1,103 @@
+"""The benchmark report and the scaling fits, built from tiny hand-written rows: the targets'
+verdicts, the optional rolling-horizon section, the exponents and the plots."""
+import numpy as np
+import pytest
+
+from benchmarks.bench_scaling import fit_rows, point_medians
+from benchmarks.csvio import write_rows
+from benchmarks.families import PAPER_1994_S, crossing_scenario
+from benchmarks.plots import scaling_plot
+from benchmarks.report import build, targets
+
+
+def comparison_row(scenario, family, paper_s, ipopt_ratio, lbfgsb_ratio, ipopt_agreement="agree"):
+    return {"family": family, "scenario": scenario, "K": 20, "N": 1,
+            "paper_median_s": paper_s, "ipopt_median_s": paper_s * ipopt_ratio,
+            "lbfgsb_median_s": paper_s * lbfgsb_ratio, "paper_p95_s": 1.5 * paper_s,
+            "ipopt_p95_s": 1.5 * paper_s * ipopt_ratio, "lbfgsb_p95_s": 1.5 * paper_s * lbfgsb_ratio,
+            "ipopt_over_paper": ipopt_ratio, "ipopt_agreement": ipopt_agreement, "ipopt_cost_gap": 0.0,
+            "lbfgsb_over_paper": lbfgsb_ratio, "lbfgsb_agreement": "agree", "lbfgsb_cost_gap": 0.0,
+            "paper_nit": 3, "ipopt_nit": 9, "lbfgsb_nit": 5, "paper_nfev": 15, "ipopt_nfev": 10,
+            "lbfgsb_nfev": 6}
+
+
+ROWS = [comparison_row("table1-easy-1", "table1-easy", 2e-5, 80.0, 10.0),
+        comparison_row("table1-complex-1", "table1-complex", 1e-4, 35.0, 5.0),
+        comparison_row("table1-complex-2", "table1-complex", 2e-3, 20.0, 0.5),
+        comparison_row("table1-complex-3", "table1-complex", 1e-4, 5.0, 4.0, "different_local_minima"),
+        comparison_row("fig1", "paper", 5e-4, 6.0, 3.0)]
+
+
+def test_targets_judge_the_rows():
+    ipopt, worst, rolling, lead = targets(ROWS, None)
+    assert "IPOPT/paper" in ipopt["target"] and "L-BFGS-B" in lead["target"]
+    assert ipopt["verdict"] == "PASS"                         # median of 80, 35, 20 (the 5.0 differs)
+    assert "median 35 over 3 of 4 scenarios" in ipopt["measured"]
+    assert worst["verdict"] == "FAIL" and "table1-complex-2 2 ms" in worst["measured"]
+    assert rolling["verdict"] == "not measured"
+    assert lead["verdict"] == "PASS" and "median L-BFGS-B/paper 4.5 over Table I" in lead["measured"]
+
+
+def test_rolling_horizon_target_needs_all_three_scenarios():
+    rows = [{"scenario": s, "controller": c, "step_p95_ms": p}
+            for s, p in (("fig1", 0.4), ("fig2a", 0.9), ("fig3", 0.2)) for c in ("paper", "ipopt")]
+    t = targets(ROWS, rows)[2]
+    assert t["verdict"] == "PASS" and "worst fig2a p95 0.9 ms" in t["measured"]
+    assert targets(ROWS, rows[:4])[2]["verdict"] == "FAIL"                 # fig3 missing
+    rows[0]["step_p95_ms"] = 1.2
+    assert targets(ROWS, rows)[2]["verdict"] == "FAIL"
+
+
+def test_report_from_tiny_csvs_with_and_without_the_rolling_horizon(tmp_path):
+    d = tmp_path / "benchmark"
+    write_rows(d / "comparison.csv", ROWS)
+    write_rows(d / "machine.csv", [{"key": "cpu", "value": "Test CPU"}, {"key": "date", "value": "today"}])
+    text = build(d, tmp_path / "benchmark.md")
+    assert (tmp_path / "benchmark.md").read_text() == text
+    assert "| cpu | Test CPU |" in text and "on today" in text
+    assert "## Table I" in text and f"| table1-easy-1 | 1 | {PAPER_1994_S['table1-easy-1']} | 0.02 |" in text
+    assert "## Rolling horizon" not in text and "## Scaling" not in text
+    write_rows(d / "rolling_horizon.csv", [{"scenario": "fig1", "controller": "paper", "steps": 30,
+                                            "step_median_ms": 0.03, "step_p95_ms": 0.3, "step_max_ms": 0.6}])
+    text = build(d, tmp_path / "benchmark.md")
+    assert "## Rolling horizon" in text and "| fig1 | paper | 30 | 0.03 | 0.3 | 0.6 |" in text
+
+
+def scaling_rows():
+    rows = []
+    for K in (10, 20, 40):
+        for seed in range(3):
+            for solver, c, b in (("paper", 1e-6, 1.5), ("ipopt", 1e-4, 0.5)):
+                t = c * K ** b * (1.0 + 0.1 * (seed - 1))          # the median seed is exact
+                rows.append({"sweep": "K", "K": K, "N": 3, "seed": seed, "solver": solver, "median_s": t,
+                             "nit": 10 * K, "nfev": 50 * K, "status": "converged", "agreement": "agree"})
+    return rows
+
+
+def test_scaling_fit_uses_the_medians_over_seeds():
+    rows = scaling_rows()
+    x, y = point_medians(rows, "K", "paper", "median_s")
+    np.testing.assert_allclose(x, [10, 20, 40])
+    np.testing.assert_allclose(y, 1e-6 * x ** 1.5)
+    fits = {(f["sweep"], f["solver"], f["quantity"]): f for f in fit_rows(rows)}
+    assert fits["K", "paper", "time"]["exponent"] == pytest.approx(1.5)
+    assert fits["K", "ipopt", "time"]["exponent"] == pytest.approx(0.5)
+    assert fits["K", "paper", "iterations"]["exponent"] == pytest.approx(1.0)
+    assert np.isnan(fits["N", "paper", "time"]["exponent"])          # no N sweep in these rows
+
+
+def test_scaling_plot_writes_a_png(tmp_path):
+    rows = scaling_rows()
+    path = scaling_plot(rows, fit_rows(rows), "K", tmp_path / "k.png")
+    assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_crossing_obstacles_cross_the_undeviated_path():
+    s = crossing_scenario(3, 30, 4)
+    assert s == crossing_scenario(3, 30, 4) and s.horizon == 30 and len(s.obstacles) == 4
+    for o in s.obstacles:
+        c, w = np.array(o.center), np.array(o.velocity)
+        t = -c[1] / w[1] if abs(w[1]) > 0 else None                   # when the centre meets axis 1 (15)
+        assert t is not None and 0.1 * 30 < t < 0.95 * 30
+        # there the undeviated vehicle (2 per step along axis 1) is within a radius or two
+        assert abs(c[0] + w[0] * t - 2.0 * t) < 2.0 * o.radii[0] + 1.5
