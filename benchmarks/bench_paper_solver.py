@@ -1,6 +1,7 @@
-"""Per-solve times of the paper solver on the bundled scenarios, and its compile time.
+"""Per-solve times of the paper solver alone (warm caches) on the bundled scenarios, and its
+compile time: a quick look while profiling; the comparison with the other solvers is `make bench`.
 
-Run: `.venv/bin/python benchmarks/bench_paper_solver.py [--repeats N] [NAME ...]` (or `make bench`).
+Run: `.venv/bin/python benchmarks/bench_paper_solver.py [--repeats N] [--no-compile] [NAME ...]`.
 Compile time is measured in fresh processes: once with an empty numba cache (a real compile), once
 loading that cache. Solve times are medians over repeats after one warm-up solve.
 """

@@ -102,7 +102,7 @@ def main(argv=None) -> None:
     parser.add_argument("--out", type=Path, default=Path("reports/benchmark"))
     parser.add_argument("--quick", action="store_true", help="2 seeds and 3 repeats per point")
     args = parser.parse_args(argv)
-    run(args.out, 3 if args.quick else 10, range(2) if args.quick else range(5))
+    run(args.out, 3 if args.quick else 20, range(2) if args.quick else range(7))
 
 
 if __name__ == "__main__":

@@ -2,7 +2,7 @@
 family, timed alternately in one process (benchmarks.timing), same initial guess, comparable
 tolerances (benchmarks.runners). Writes to the output directory:
 
-- ``solve_times.csv``: one row per (scenario, solver, repeat), the timed seconds;
+- ``solve_times.csv.gz``: one row per (scenario, solver, repeat), the timed seconds (to 1 ns);
 - ``solvers.csv``: one row per (scenario, solver): median/p95/min/max, setup, status, cost by the
   independent evaluator, gap to the paper solver's cost and the agreement class, ||gamma||_inf,
   iterations and evaluations;
@@ -37,7 +37,7 @@ def bench_scenario(scenario, repeats: int) -> tuple[list[dict], list[dict], dict
     runners = runners_for(scenario, SOLVERS)
     runs = alternate(runners, repeats)
     base = _describe(scenario)
-    time_rows = [dict(base, solver=name, repeat=i, time_s=r.time_s, wall_s=r.wall_s)
+    time_rows = [dict(base, solver=name, repeat=i, time_s=round(r.time_s, 9), wall_s=round(r.wall_s, 9))
                  for name in SOLVERS for i, r in enumerate(runs[name])]
     last = {name: runs[name][-1] for name in SOLVERS}
     costs = {name: cost(scenario, last[name].u) for name in SOLVERS}
@@ -82,7 +82,7 @@ def run(out_dir: Path, repeats: int, random_seeds=RANDOM_SEEDS, log=print) -> li
             f"ipopt/paper {c_row['ipopt_over_paper']:6.1f} ({c_row['ipopt_agreement']})  "
             f"lbfgsb/paper {c_row['lbfgsb_over_paper']:6.1f} ({c_row['lbfgsb_agreement']})  "
             f"[{time.perf_counter() - t0:.1f} s]")
-    write_rows(out_dir / "solve_times.csv", times)
+    write_rows(out_dir / "solve_times.csv.gz", times)
     write_rows(out_dir / "solvers.csv", solvers)
     write_rows(out_dir / "comparison.csv", comparisons)
     return comparisons
@@ -94,7 +94,7 @@ def main(argv=None) -> None:
     parser.add_argument("--repeats", type=int, default=None)
     parser.add_argument("--quick", action="store_true", help="fewer repeats and random seeds")
     args = parser.parse_args(argv)
-    repeats = args.repeats or (15 if args.quick else 100)
+    repeats = args.repeats or (15 if args.quick else 300)
     seeds = range(3) if args.quick else RANDOM_SEEDS
     run(args.out, repeats, seeds)
 

@@ -1,8 +1,16 @@
-"""Flat CSV rows in and out (one measurement per row; the report reads nothing else)."""
+"""Flat CSV rows in and out (one measurement per row; the report reads nothing else).
+A path ending in ``.gz`` is gzip-compressed text (for the large per-repeat tables)."""
 from __future__ import annotations
 
 import csv
+import gzip
 from pathlib import Path
+
+
+def _open(path: Path, mode: str):
+    if path.suffix == ".gz":
+        return gzip.open(path, mode + "t", newline="")
+    return path.open(mode, newline="")
 
 
 def write_rows(path: Path, rows: list[dict]) -> Path:
@@ -10,7 +18,7 @@ def write_rows(path: Path, rows: list[dict]) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     if not rows:
         raise ValueError(f"no rows to write to {path}")
-    with path.open("w", newline="") as f:
+    with _open(path, "w") as f:
         writer = csv.DictWriter(f, fieldnames=list(rows[0]))
         writer.writeheader()
         for row in rows:
@@ -29,5 +37,5 @@ def _parse(text: str):
 
 def read_rows(path: Path) -> list[dict]:
     """The rows of a CSV written by `write_rows`, numbers parsed back (ints, then floats)."""
-    with Path(path).open(newline="") as f:
+    with _open(Path(path), "r") as f:
         return [{k: _parse(v) for k, v in row.items()} for row in csv.DictReader(f)]

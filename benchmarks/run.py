@@ -26,7 +26,7 @@ from .csvio import read_rows, write_rows
 from .machine import describe
 from .report import build, targets
 
-FULL = {"repeats": 100, "random_seeds": range(10), "scaling_repeats": 10, "scaling_seeds": range(5), "rolling_runs": 20}
+FULL = {"repeats": 300, "random_seeds": range(10), "scaling_repeats": 20, "scaling_seeds": range(7), "rolling_runs": 20}
 QUICK = {"repeats": 15, "random_seeds": range(3), "scaling_repeats": 3, "scaling_seeds": range(2), "rolling_runs": 3}
 
 

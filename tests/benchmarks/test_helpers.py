@@ -74,6 +74,13 @@ def test_csv_round_trip_keeps_numbers_and_text(tmp_path):
     assert back[1]["K"] == 25 and np.isnan(back[1]["median_s"])
 
 
+def test_csv_round_trip_through_gzip(tmp_path):
+    rows = [{"solver": "paper", "repeat": i, "time_s": 1e-5 * (i + 1)} for i in range(3)]
+    path = write_rows(tmp_path / "t.csv.gz", rows)
+    assert path.read_bytes()[:2] == b"\x1f\x8b"
+    assert read_rows(path) == rows
+
+
 def test_cpu_model_reads_the_first_model_name():
     text = "processor\t: 0\nmodel name\t: Intel(R) Xeon(R) Processor\n\nmodel name\t: other\n"
     assert cpu_model(text) == "Intel(R) Xeon(R) Processor"
