@@ -1,8 +1,8 @@
 """The runner: solve every scenario of a suite with the audited solver and IPOPT (and Clarabel
 where convex), run every check, and return one flat row per measurement.
 
-Scenarios run in a process pool (both cores by default). A failed or crashing solve becomes rows
-with its status and reason, never an aborted run; progress goes to stderr as scenarios finish.
+Where scenarios run (a process pool, a Dask cluster) is the business of `executors`. A failed or
+crashing solve becomes rows with its status and reason, never an aborted run.
 """
 from __future__ import annotations
 
@@ -11,13 +11,9 @@ import math
 import os
 import platform
 import subprocess
-import sys
-import time
 import traceback
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from importlib import metadata
-from multiprocessing import get_context
 from pathlib import Path
 
 import numpy as np
@@ -169,13 +165,9 @@ def evaluate(task: Task) -> tuple[list[dict], dict | None]:
     return rows, trajectory
 
 
-def _init_worker() -> None:
-    from paper_solver import compile_kernels
-    compile_kernels()
-
-
 def run_tasks(tasks: list[Task], jobs: int = 2, progress=True) -> tuple[list[dict], dict]:
-    """Evaluate `tasks` on `jobs` processes (1: in this process).
+    """Evaluate `tasks` on `jobs` processes (1: in this process), one scenario per chunk of the
+    local executor (`executors.run_tasks`), without a store.
 
     Returns
     -------
@@ -184,38 +176,5 @@ def run_tasks(tasks: list[Task], jobs: int = 2, progress=True) -> tuple[list[dic
     trajectories : dict
         ``{scenario name: {solver: {"x", "u"}}}`` for the paper family.
     """
-    results: dict[int, list[dict]] = {}
-    trajectories: dict[str, dict] = {}
-    t0 = time.perf_counter()
-
-    def report(task, outcome):
-        rows, trajectory = outcome
-        results[task.index] = rows
-        if trajectory is not None:
-            trajectories[task.scenario.name] = trajectory
-        if progress:
-            failed = sorted({r["check"] for r in rows if not r["passed"]})
-            cls = next((r["detail"].split(":")[0] for r in rows
-                        if r["check"] in ("agreement", "closed_loop_agreement") and r["quantity"] == "class"), "?")
-            print(f"[{len(results):4d}/{len(tasks)}] {time.perf_counter() - t0:6.1f}s {task.family:18s} "
-                  f"{task.scenario.name:18s} {cls:22s} {'FAIL ' + ','.join(failed) if failed else 'ok'}",
-                  file=sys.stderr, flush=True)
-
-    if jobs <= 1:
-        _init_worker()
-        for task in tasks:
-            report(task, evaluate(task))
-    else:
-        context = get_context("fork") if sys.platform.startswith("linux") else get_context("spawn")
-        with ProcessPoolExecutor(max_workers=jobs, mp_context=context, initializer=_init_worker) as pool:
-            futures = {pool.submit(evaluate, task): task for task in tasks}
-            for future in as_completed(futures):
-                task = futures[future]
-                try:
-                    outcome = future.result()
-                except Exception as exc:  # a worker that died: the scenario becomes a failed row
-                    failed = checks.CheckOutcome("consistency", task.audited).add(
-                        "evaluation_error", math.nan, 0.0, detail=f"worker failed: {type(exc).__name__}: {exc}")
-                    outcome = (_rows(task, failed, None), None)
-                report(task, outcome)
-    return [row for index in sorted(results) for row in results[index]], trajectories
+    from .executors import run_tasks as run_local
+    return run_local(tasks, jobs=jobs, progress=progress)

@@ -1,0 +1,389 @@
+"""Executors (issue 7): where the chunks of a suite are evaluated.
+
+A suite is cut into chunks of scenarios (`plan_chunks`); an executor evaluates chunks and yields
+each one as soon as it finishes, in completion order, so that the caller can store it at once.
+Two executors with one interface (a context manager with ``run(chunks)``):
+
+- `LocalExecutor`: a process pool on this machine (fork on Linux), or this process for jobs = 1.
+- `DaskExecutor`: an existing Dask cluster (a scheduler address), or a `LocalCluster` on loopback.
+
+Only plain data crosses a process boundary: a chunk holds `Task`s (frozen Scenario dataclasses and
+the Config) and comes back as rows (dicts) and trajectories (lists). Every worker process compiles
+the numba kernels and builds and caches its CasADi NLPs itself, the first time it needs them.
+A worker that dies is replaced and its chunk run again; a chunk whose worker keeps dying becomes
+failed rows, like a crashing solve.
+"""
+from __future__ import annotations
+
+import logging
+import math
+import os
+import signal
+import socket
+import sys
+import threading
+import time
+import uuid
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass, field
+from multiprocessing import get_context
+from typing import TYPE_CHECKING, Callable, Iterable, Iterator
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from .runner import Task
+
+EXECUTORS = ("local", "dask")
+DEFAULT_CHUNK_SIZE = 25
+DEFAULT_RETRIES = 2   # extra attempts of a chunk whose worker died (Dask: also for exceptions)
+
+
+class ExecutorError(Exception):
+    """The executor cannot run (no cluster, lost cluster, broken worker set-up); one line."""
+
+
+@dataclass(frozen=True)
+class Chunk:
+    """Some tasks of a suite, evaluated together by one worker; `id` names it in the store."""
+
+    id: int
+    tasks: tuple[Task, ...]
+
+
+@dataclass
+class ChunkResult:
+    """The rows of a chunk (in task order), the paper family's trajectories by scenario name,
+    the seconds it took and the worker (host:pid) that evaluated it."""
+
+    rows: list[dict]
+    trajectories: dict[str, dict] = field(default_factory=dict)
+    seconds: float = math.nan
+    worker: str = ""
+
+
+def plan_chunks(families: list[str], chunk_size: int) -> list[list[int]]:
+    """Task indices of each chunk (at most `chunk_size` each), given the family of every task.
+
+    Every chunk is a stratified sample of the suite: the families are interleaved in proportion
+    to their sizes, each in a fixed pseudo-random order, and cut into consecutive chunks. So chunks
+    take about equally long (the slow closed-loop and stress scenarios are spread out), and the
+    first few chunks are a representative slice of the suite, for timing it (`--max-chunks`).
+    The plan depends only on the families' sizes; a resumed sweep uses the plan in its store.
+    """
+    if chunk_size < 1:
+        raise ValueError(f"chunk size must be >= 1, got {chunk_size}")
+    members: dict[str, list[int]] = {}
+    for index, family in enumerate(families):
+        members.setdefault(family, []).append(index)
+    rng = np.random.default_rng(20240107)
+    keyed = []
+    for rank, (family, indices) in enumerate(members.items()):
+        order = rng.permutation(len(indices))
+        # the j-th of n tasks of a family sits at (j + 1/2) / n along the suite
+        keyed.extend(((j + 0.5) / len(indices), rank, indices[o]) for j, o in enumerate(order))
+    sequence = [index for _, _, index in sorted(keyed)]
+    return [sorted(sequence[k:k + chunk_size]) for k in range(0, len(sequence), chunk_size)]
+
+
+_KERNELS_READY = False
+
+
+def _ensure_kernels() -> None:
+    """Compile (or load from the disk cache) the paper solver's kernels once per process, so
+    the first timed solve of a worker does not pay for it."""
+    global _KERNELS_READY
+    if not _KERNELS_READY:
+        from paper_solver import compile_kernels
+        compile_kernels()
+        _KERNELS_READY = True
+
+
+def evaluate_chunk(chunk: Chunk) -> ChunkResult:
+    """Every task of the chunk by `runner.evaluate` (which never raises), in this process."""
+    from .runner import evaluate  # here, not at import: the CLI reads this module's constants
+    t0 = time.perf_counter()
+    _ensure_kernels()
+    rows, trajectories = [], {}
+    for task in chunk.tasks:
+        task_rows, trajectory = evaluate(task)
+        rows.extend(task_rows)
+        if trajectory is not None:
+            trajectories[task.scenario.name] = trajectory
+    return ChunkResult(rows, trajectories, time.perf_counter() - t0, f"{socket.gethostname()}:{os.getpid()}")
+
+
+def failed_chunk(chunk: Chunk, reason: str) -> ChunkResult:
+    """A chunk that could not be evaluated, as one failed row per task naming the reason."""
+    from . import checks
+    from .runner import _rows
+    rows = []
+    for task in chunk.tasks:
+        failed = checks.CheckOutcome("consistency", task.audited).add(
+            "evaluation_error", math.nan, 0.0, detail=f"worker failed: {reason}")
+        rows.extend(_rows(task, failed, None))
+    return ChunkResult(rows, {}, math.nan, "")
+
+
+def _ignore_sigint() -> None:
+    """Pool workers leave Ctrl-C to the client, which stops them (a worker that caught it would
+    only abandon its scenario and take the next)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _stop(pool: ProcessPoolExecutor) -> None:
+    """Shut the pool down now: queued chunks cancelled, running ones killed (they are not stored
+    and a resume runs them again)."""
+    for process in list((getattr(pool, "_processes", None) or {}).values()):  # no public API (3.11)
+        process.terminate()
+    pool.shutdown(wait=False, cancel_futures=True)
+
+
+class LocalExecutor:
+    """Chunks on `jobs` processes of this machine (1: in this process).
+
+    A worker process that dies breaks the whole pool; the pool is then replaced and the chunks
+    not yet finished are submitted again, each at most `retries` more times.
+    `function` is what evaluates a chunk (tests replace it).
+    """
+
+    name = "local"
+
+    def __init__(self, jobs: int, retries: int = DEFAULT_RETRIES,
+                 function: Callable[[Chunk], ChunkResult] = evaluate_chunk):
+        self.jobs, self.retries, self.function = jobs, retries, function
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc) -> None:
+        pass
+
+    def describe(self) -> str:
+        return f"local executor, {self.jobs} process{'es' if self.jobs > 1 else ''}"
+
+    def _run_here(self, chunks: list[Chunk]) -> Iterator[tuple[Chunk, ChunkResult]]:
+        """The chunks in this process. A solver may catch a Ctrl-C and return an error result
+        instead (IPOPT stops on SIGINT), so a chunk during which Ctrl-C came is never yielded."""
+        interrupted = []
+
+        def on_sigint(signum, frame):
+            interrupted.append(signum)
+            raise KeyboardInterrupt
+
+        ours = (threading.current_thread() is threading.main_thread()
+                and signal.getsignal(signal.SIGINT) is signal.default_int_handler)
+        if ours:
+            signal.signal(signal.SIGINT, on_sigint)
+        try:
+            for chunk in chunks:
+                result = self.function(chunk)
+                if interrupted:
+                    raise KeyboardInterrupt
+                yield chunk, result
+        finally:
+            if ours:
+                signal.signal(signal.SIGINT, signal.default_int_handler)
+
+    def run(self, chunks: Iterable[Chunk]) -> Iterator[tuple[Chunk, ChunkResult]]:
+        """Yield (chunk, result) as chunks finish."""
+        chunks = list(chunks)
+        if self.jobs <= 1:
+            yield from self._run_here(chunks)
+            return
+        context = get_context("fork") if sys.platform.startswith("linux") else get_context("spawn")
+        attempts = {chunk.id: 0 for chunk in chunks}
+        pending = chunks
+        while pending:
+            broken = []
+            pool = ProcessPoolExecutor(max_workers=min(self.jobs, len(pending)), mp_context=context,
+                                       initializer=_ignore_sigint)
+            try:
+                futures = {pool.submit(self.function, chunk): chunk for chunk in pending}
+                for future in as_completed(futures):
+                    chunk = futures[future]
+                    try:
+                        result = future.result()
+                    except BrokenProcessPool:  # some worker died: every unfinished chunk is lost
+                        broken.append(chunk)
+                        continue
+                    except Exception as exc:
+                        raise ExecutorError(f"chunk {chunk.id} could not be evaluated: "
+                                            f"{type(exc).__name__}: {exc}") from None
+                    yield chunk, result
+            except BaseException:  # Ctrl-C or a caller that stopped: drop the running chunks
+                _stop(pool)
+                raise
+            pool.shutdown()
+            pending = []
+            for chunk in sorted(broken, key=lambda c: c.id):
+                attempts[chunk.id] += 1
+                if attempts[chunk.id] > self.retries:
+                    yield chunk, failed_chunk(chunk, f"the worker process died {attempts[chunk.id]} times "
+                                                     "while this chunk was running")
+                else:
+                    pending.append(chunk)
+            if pending:
+                print(f"ocp-verify: a worker process died; re-running {len(pending)} unfinished chunks",
+                      file=sys.stderr, flush=True)
+
+
+def _local_worker_plugin():
+    """A Dask WorkerPlugin for the workers of our own LocalCluster (built here: `distributed` is
+    imported only when the dask executor is used)."""
+    from distributed import WorkerPlugin
+
+    class LocalWorker(WorkerPlugin):
+        """Ctrl-C in the terminal reaches these workers too; they leave it to the client, which
+        closes the cluster (instead of each printing its own traceback)."""
+
+        def setup(self, worker) -> None:
+            if threading.current_thread() is threading.main_thread():
+                signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+    return LocalWorker()
+
+
+class DaskExecutor:
+    """Chunks on a Dask cluster: the one at `scheduler` (an address such as tcp://host:8786), or
+    a `LocalCluster` of `jobs` single-threaded worker processes on loopback started here.
+
+    Dask replaces a worker that dies and runs its chunk again elsewhere (up to the scheduler's
+    ``allowed-failures``, then the chunk becomes failed rows); a chunk that raises is retried
+    `retries` times. Losing the scheduler ends the run with an ExecutorError: finished chunks
+    are already stored, `--resume` continues.
+    """
+
+    name = "dask"
+
+    def __init__(self, jobs: int, scheduler: str | None = None, retries: int = DEFAULT_RETRIES,
+                 connect_timeout: float = 10.0):
+        self.jobs, self.scheduler, self.retries, self.connect_timeout = jobs, scheduler, retries, connect_timeout
+        self.client = self.cluster = None
+
+    def __enter__(self):
+        import dask
+        from distributed import Client, LocalCluster
+        # the client logs a lost scheduler with tracebacks; run() reports it in one line
+        self._client_log = logging.getLogger("distributed.client")
+        self._client_level = self._client_log.level
+        self._client_log.setLevel(logging.CRITICAL)
+        try:
+            if self.scheduler:
+                self.client = Client(self.scheduler, timeout=self.connect_timeout)
+            else:
+                # non-daemonic workers: a plugin solver runs in a child process of the worker
+                with dask.config.set({"distributed.worker.daemon": False}):
+                    self.cluster = LocalCluster(n_workers=self.jobs, threads_per_worker=1, processes=True,
+                                                host="127.0.0.1", dashboard_address=None)
+                self.client = Client(self.cluster, timeout=self.connect_timeout)
+                self.client.register_plugin(_local_worker_plugin(), name="ocp-verify-local-worker")
+        except Exception as exc:  # whatever stops the cluster from starting, said in one line
+            self.__exit__(None, None, None)
+            what = f"reach the Dask scheduler at {self.scheduler}" if self.scheduler else "start a local Dask cluster"
+            raise ExecutorError(f"cannot {what}: {type(exc).__name__}: {exc}") from None
+        return self
+
+    def __exit__(self, *exc) -> None:
+        for part in (self.client, self.cluster):
+            if part is not None:
+                try:
+                    part.close()
+                except Exception:  # closing must not hide the run's own outcome
+                    pass
+        self.client = self.cluster = None
+        if hasattr(self, "_client_log"):
+            self._client_log.setLevel(self._client_level)
+
+    def describe(self) -> str:
+        workers = len(self.client.scheduler_info(n_workers=-1).get("workers", {})) if self.client else 0
+        where = self.scheduler or (f"LocalCluster at {self.client.scheduler.address}" if self.client else "?")
+        waiting = " (none yet: the chunks wait for workers to join)" if self.client and not workers else ""
+        return f"dask executor, {where}, {workers} workers{waiting}"
+
+    def run(self, chunks: Iterable[Chunk]) -> Iterator[tuple[Chunk, ChunkResult]]:
+        """Yield (chunk, result) as chunks finish; unfinished ones are cancelled when the caller
+        stops early (Ctrl-C)."""
+        from distributed import KilledWorker, as_completed as dask_completed
+        token = uuid.uuid4().hex[:8]
+        futures = {}
+        for chunk in chunks:
+            future = self.client.submit(evaluate_chunk, chunk, retries=self.retries, pure=False,
+                                        key=f"ocp-verify-chunk-{chunk.id}-{token}")
+            futures[future.key] = (future, chunk)
+        try:
+            for future in dask_completed([f for f, _ in futures.values()]):
+                chunk = futures[future.key][1]
+                try:
+                    result = future.result()
+                except KilledWorker as exc:  # workers kept dying on it: a finding, not a lost run
+                    result = failed_chunk(chunk, f"the Dask workers running it died repeatedly ({exc})")
+                except Exception as exc:
+                    text = " ".join(str(exc).split())  # Dask's messages span lines
+                    raise ExecutorError(f"chunk {chunk.id} failed on the Dask cluster: {type(exc).__name__}: "
+                                        f"{text[:400]}") from None
+                future.release()
+                yield chunk, result
+        finally:
+            remaining = [f for f, _ in futures.values() if not f.done()]
+            if remaining:
+                try:
+                    self.client.cancel(remaining)
+                except Exception:  # a lost scheduler cannot cancel; nothing left to clean up
+                    pass
+
+
+def make_executor(name: str, jobs: int, scheduler: str | None = None, connect_timeout: float = 10.0):
+    """The executor `name` ("local" or "dask"); ValueError naming a bad value."""
+    if name not in EXECUTORS:
+        raise ValueError(f"--executor {name!r}: must be one of {', '.join(EXECUTORS)}")
+    if name == "local":
+        if scheduler:
+            raise ValueError(f"--scheduler {scheduler!r} needs --executor dask")
+        return LocalExecutor(jobs)
+    return DaskExecutor(jobs, scheduler, connect_timeout=connect_timeout)
+
+
+def run_tasks(tasks: list[Task], jobs: int = 2, progress: bool = True,
+              chunk_size: int = 1) -> tuple[list[dict], dict]:
+    """Evaluate `tasks` on `jobs` local processes, without a store.
+
+    Returns
+    -------
+    rows : list of dict
+        In task order.
+    trajectories : dict
+        ``{scenario name: {solver: {"x", "u"}}}`` for the paper family.
+    """
+    plan = plan_chunks([t.family for t in tasks], chunk_size)
+    chunks = [Chunk(k, tuple(tasks[i] for i in indices)) for k, indices in enumerate(plan)]
+    results: dict[int, list[dict]] = {}
+    trajectories: dict[str, dict] = {}
+    t0 = time.perf_counter()
+    for chunk, result in LocalExecutor(jobs).run(chunks):
+        by_index: dict[int, list[dict]] = {}
+        for row in result.rows:
+            by_index.setdefault(row["index"], []).append(row)
+        for task in chunk.tasks:
+            results[task.index] = by_index.get(task.index, [])
+        trajectories.update(result.trajectories)
+        if progress:
+            print(progress_line(len(results), len(tasks), time.perf_counter() - t0, chunk, result),
+                  file=sys.stderr, flush=True)
+    return [row for index in sorted(results) for row in results[index]], trajectories
+
+
+def progress_line(done: int, total: int, seconds: float, chunk: Chunk, result: ChunkResult) -> str:
+    """One stderr line for a finished chunk: how far, its scenarios and what failed."""
+    failed = sorted({(r["scenario"], r["check"]) for r in result.rows if not r["passed"]})
+    names = [t.scenario.name for t in chunk.tasks]
+    what = names[0] if len(names) == 1 else f"{len(names)} scenarios"
+    if failed:
+        shown = ", ".join(f"{check}@{scenario}" for scenario, check in failed[:3])
+        verdict = f"FAIL {shown}" + (f" (+{len(failed) - 3})" if len(failed) > 3 else "")
+    else:
+        verdict = "ok"
+    where = f" on {result.worker}" if result.worker else ""
+    return (f"[{done:5d}/{total} scenarios] {seconds:7.1f}s  chunk {chunk.id:4d}: {what} "
+            f"in {result.seconds:.1f}s{where}  {verdict}")
