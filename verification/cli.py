@@ -1,8 +1,9 @@
 """`ocp-verify`: the command line. Exit codes: 0 success, 1 a solve or check failed, 2 bad usage
-or bad input (a one-line message naming the file and the key, never a traceback)."""
+or bad input (a one-line message naming the file and the key, never a traceback), 130 Ctrl-C."""
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import sys
@@ -11,9 +12,11 @@ from pathlib import Path
 
 from ocp import ScenarioError, bundled_path, bundled_scenarios, load_scenario
 
+from .executors import DEFAULT_CHUNK_SIZE, EXECUTORS
 from .solvers import BUILTIN, SolverSpecError, get_solver
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
+EXIT_INTERRUPTED = 130  # Ctrl-C: the shell's convention (128 + SIGINT)
 
 
 class UsageError(Exception):
@@ -92,25 +95,66 @@ def cmd_simulate(args) -> int:
 
 
 def _suite_frame(args, audited: str):
-    """Run the suite the arguments name; returns (rows frame, trajectories, seconds)."""
+    """Run the suite the arguments name, chunk by chunk into the store in OUT/store; returns
+    (rows frame, trajectories, seconds, chunks still missing), all read back from the store."""
+    from dataclasses import asdict
+    from .executors import Chunk, ExecutorError, make_executor, plan_chunks, progress_line
     from .families import suite_scenarios
-    from .rows import to_frame
-    from .runner import Task, provenance, run_tasks
+    from .runner import Task, provenance
+    from .store import StoreError, fingerprint, open_store
     from .tolerances import Config, load_config
     config = load_config(args.config) if args.config else Config()
     try:
         scenarios = suite_scenarios(args.suite, seed=args.seed, families=args.family)
     except KeyError as exc:
         raise UsageError(exc.args[0]) from None
-    if args.jobs < 1:
-        raise UsageError(f"--jobs must be >= 1, got {args.jobs}")
+    for flag, value in (("--jobs", args.jobs), ("--chunk-size", args.chunk_size), ("--max-chunks", args.max_chunks)):
+        if value is not None and value < 1:
+            raise UsageError(f"{flag} must be >= 1, got {value}")
+    if not args.connect_timeout > 0:
+        raise UsageError(f"--connect-timeout must be > 0 seconds, got {args.connect_timeout}")
+    try:
+        executor = make_executor(args.executor, args.jobs, args.scheduler, args.connect_timeout)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
     prov = provenance()
     tasks = [Task(i, family, s, audited, config, args.suite, prov) for i, (family, s) in enumerate(scenarios)]
-    print(f"ocp-verify: {len(tasks)} scenarios of suite {args.suite!r}, audited solver {audited!r}, "
-          f"{args.jobs} jobs", file=sys.stderr, flush=True)
-    t0 = time.perf_counter()
-    rows, trajectories = run_tasks(tasks, jobs=args.jobs)
-    return to_frame(rows), trajectories, time.perf_counter() - t0
+    identity = dict(suite=args.suite, seed=args.seed, families=args.family, audited=audited, config=asdict(config))
+    ids = [(t.index, t.family, t.scenario.name, fingerprint(t.scenario)) for t in tasks]
+    with contextlib.ExitStack() as stack:
+        try:
+            stack.enter_context(executor)  # connect first: an unreachable cluster leaves no store behind
+            store, note = open_store(Path(args.out) / "store", identity, ids, plan_chunks([t.family for t in tasks], args.chunk_size),
+                                     prov[0], args.resume, args.executor)
+        except (ExecutorError, StoreError) as exc:
+            raise UsageError(str(exc)) from None
+        if note:
+            print(f"ocp-verify: {note}", file=sys.stderr, flush=True)
+        finished = store.finished()
+        pending = [Chunk(k, tuple(tasks[i] for i in indices)) for k, indices in sorted(store.chunks.items())
+                   if k not in finished]
+        pending = pending[:args.max_chunks] if args.max_chunks else pending
+        done = sum(len(store.chunks[k]) for k in finished)
+        print(f"ocp-verify: {len(tasks)} scenarios of suite {args.suite!r} in {len(store.chunks)} chunks "
+              f"({len(finished)} stored, {len(pending)} to run), audited solver {audited!r}, "
+              f"{executor.describe()}", file=sys.stderr, flush=True)
+        t0 = time.perf_counter()
+        try:
+            for chunk, result in executor.run(pending):
+                store.write_chunk(chunk.id, result.rows, result.trajectories)
+                done += len(chunk.tasks)
+                print(progress_line(done, len(tasks), time.perf_counter() - t0, chunk, result),
+                      file=sys.stderr, flush=True)
+            seconds = time.perf_counter() - t0  # the sweep, not the cluster's shutdown
+        except ExecutorError as exc:
+            raise UsageError(f"{exc}; the {len(store.finished())} finished chunks are in {store.folder}, "
+                             "continue with --resume") from None
+        except KeyboardInterrupt:
+            print(f"ocp-verify: interrupted; {len(store.finished())} of {len(store.chunks)} chunks are in "
+                  f"{store.folder}, continue with --resume", file=sys.stderr, flush=True)
+            raise
+    missing = len(store.chunks) - len(store.finished())
+    return store.frame(), store.trajectories(), seconds, missing
 
 
 def _write_outputs(frame, trajectories, out: Path) -> None:
@@ -119,6 +163,12 @@ def _write_outputs(frame, trajectories, out: Path) -> None:
     write_rows(frame, out)
     (out / "trajectories.json").write_text(json.dumps(trajectories))
     build_reports(frame, out, trajectories)
+
+
+def _print_missing(missing: int, out) -> None:
+    if missing:
+        print(f"partial: {missing} chunks not run yet (--max-chunks); the reports cover the stored ones; "
+              f"continue with --resume --out {out}")
 
 
 def _print_summary(frame, seconds: float) -> None:
@@ -134,22 +184,24 @@ def _print_summary(frame, seconds: float) -> None:
 
 
 def cmd_run(args) -> int:
-    frame, trajectories, seconds = _suite_frame(args, "paper")
+    frame, trajectories, seconds, missing = _suite_frame(args, "paper")
     _write_outputs(frame, trajectories, Path(args.out))
     _print_summary(frame, seconds)
+    _print_missing(missing, args.out)
     print(f"reports in {args.out}/")
     return EXIT_OK
 
 
 def _gate(args, audited: str) -> int:
     from .junit import write_junit
-    frame, trajectories, seconds = _suite_frame(args, audited)
+    frame, trajectories, seconds, missing = _suite_frame(args, audited)
     _write_outputs(frame, trajectories, Path(args.out))
     junit = Path(args.junit) if args.junit else Path(args.out) / "junit.xml"
     write_junit(frame, junit)
     _print_summary(frame, seconds)
-    passed = bool(frame["passed"].all())
-    print(f"gate: {'PASS' if passed else 'FAIL'} (JUnit XML in {junit})")
+    _print_missing(missing, args.out)
+    passed = bool(frame["passed"].all()) and not missing  # an unfinished sweep passes nothing
+    print(f"gate: {'PASS' if passed else 'INCOMPLETE' if missing else 'FAIL'} (JUnit XML in {junit})")
     return EXIT_OK if passed else EXIT_FAILED
 
 
@@ -210,6 +262,19 @@ def _suite_arguments(p) -> None:
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="worker processes (default: all cores)")
     p.add_argument("--config", help="TOML file overriding tolerances ([tolerances]) and [timing] repeats")
     p.add_argument("--seed", type=int, default=0, help="seed of the random families (default 0)")
+    p.add_argument("--executor", default="local", help=f"{' | '.join(EXECUTORS)}: a process pool here (default) or a Dask cluster")
+    p.add_argument("--scheduler", metavar="ADDRESS",
+                   help="dask: the scheduler of an existing cluster, e.g. tcp://host:8786 "
+                        "(default: a LocalCluster of --jobs workers on this machine)")
+    p.add_argument("--connect-timeout", type=float, default=10.0, metavar="S",
+                   help="dask: seconds to wait for the scheduler (default 10)")
+    p.add_argument("--chunk-size", type=int, default=DEFAULT_CHUNK_SIZE,
+                   help=f"scenarios per chunk, the unit of work and of the store (default {DEFAULT_CHUNK_SIZE}; "
+                        "a resumed sweep keeps its own)")
+    p.add_argument("--resume", action="store_true",
+                   help="continue the sweep stored in OUT/store: run only its missing chunks")
+    p.add_argument("--max-chunks", type=int, metavar="N",
+                   help="run at most N of the missing chunks, then stop (a timing sample; --resume continues)")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -262,6 +327,8 @@ def main(argv=None) -> int:
     except (ScenarioError, UsageError) as exc:
         print(f"ocp-verify: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
+    except KeyboardInterrupt:
+        return EXIT_INTERRUPTED
 
 
 if __name__ == "__main__":

@@ -1,18 +1,54 @@
-"""The executors: a worker that dies during a run costs a retry, never a row."""
+"""The executors: a two-worker Dask LocalCluster gives the local executor's rows, and a worker
+that dies during a run (Dask or the local pool) costs a retry, never a row."""
 import functools
 
 import pandas as pd
+import pytest
+from distributed import Client, LocalCluster
 
+from verification.cli import main
 from verification.executors import Chunk, LocalExecutor, evaluate_chunk
 from verification.families import suite_scenarios
-from verification.rows import to_frame
+from verification.rows import read_rows, to_frame
 from verification.runner import Task, provenance
 from verification.tolerances import Config
 
-from .sweep_helpers import comparable, die_once
+from .sweep_helpers import KillFirstChunk, comparable, die_once
+
+KEY = ["index", "solver", "check", "quantity"]
 
 
-def test_a_dead_local_worker_is_replaced_and_its_chunk_run_again(tmp_path):
+def test_a_local_dask_cluster_gives_the_rows_of_the_local_executor(tmp_path, fast_config_file, paper_reference):
+    out = tmp_path / "dask"
+    assert main(["run", "--suite", "paper", "--out", str(out), "--executor", "dask", "--jobs", "2",
+                 "--chunk-size", "3", "--config", fast_config_file]) == 0
+    frame = read_rows(out)
+    assert not frame.duplicated(KEY).any()
+    pd.testing.assert_frame_equal(comparable(frame), comparable(paper_reference[1]))
+    assert (out / "trajectories.json").read_text() == (paper_reference[0] / "trajectories.json").read_text()
+
+
+@pytest.fixture
+def cluster():
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                      dashboard_address=None) as local, Client(local) as client:
+        yield local, client
+
+
+def test_a_killed_dask_worker_costs_a_retry_not_a_row(tmp_path, cluster, fast_config_file, paper_reference):
+    local, client = cluster
+    marker = tmp_path / "killed"
+    client.register_plugin(KillFirstChunk(str(marker)), name="kill-first-chunk")
+    out = tmp_path / "sweep"
+    assert main(["gate", "--suite", "paper", "--out", str(out), "--executor", "dask",
+                 "--scheduler", local.scheduler_address, "--chunk-size", "3", "--config", fast_config_file]) == 0
+    assert marker.exists()                      # a worker did die, during the run
+    frame = read_rows(out)
+    assert not frame.duplicated(KEY).any()
+    pd.testing.assert_frame_equal(comparable(frame), comparable(paper_reference[1]))
+
+
+def test_a_dead_local_worker_is_replaced_and_its_chunk_run_again(tmp_path, fast_config_file, paper_reference):
     prov = provenance()
     tasks = [Task(i, family, s, "paper", Config(timing_repeats=1), "paper", prov)
              for i, (family, s) in enumerate(suite_scenarios("paper")[:4])]

@@ -1,0 +1,22 @@
+"""Fixtures shared by the verification tests."""
+import pytest
+
+from verification.cli import main
+from verification.rows import read_rows
+
+
+@pytest.fixture(scope="session")
+def fast_config_file(tmp_path_factory):
+    """A config with one timing repeat (the suite's checks, a fraction of the time)."""
+    path = tmp_path_factory.mktemp("cfg") / "fast.toml"
+    path.write_text("[timing]\nrepeats = 1\n")
+    return str(path)
+
+
+@pytest.fixture(scope="session")
+def paper_reference(tmp_path_factory, fast_config_file):
+    """The paper suite by the local executor in this process: (output folder, rows)."""
+    out = tmp_path_factory.mktemp("reference")
+    assert main(["run", "--suite", "paper", "--out", str(out), "--jobs", "1", "--chunk-size", "3",
+                 "--config", fast_config_file]) == 0
+    return out, read_rows(out)

@@ -1,0 +1,183 @@
+"""The result store: chunk plans, atomic parts, resume after a killed client, and the one-line
+refusals (another sweep's store, an unfinished store, bad executor arguments)."""
+import collections
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from verification import store as store_module
+from verification.cli import main
+from verification.executors import plan_chunks
+from verification.families import FAMILIES, suite_scenarios
+from verification.rows import read_rows
+from verification.store import StoreError, open_store
+
+from .sweep_helpers import comparable
+
+ROOT = Path(__file__).resolve().parents[2]
+KEY = ["index", "solver", "check", "quantity"]
+
+
+def test_chunks_cover_every_task_once_and_mix_the_families():
+    families = [f for f, _ in suite_scenarios("full")]
+    assert set(families) == set(FAMILIES)
+    plan = plan_chunks(families, 25)
+    assert sorted(i for chunk in plan for i in chunk) == list(range(len(families)))
+    assert max(map(len, plan)) == 25 and plan == plan_chunks(families, 25)
+    share = collections.Counter(families)
+    for chunk in plan[:8]:  # each chunk is a stratified sample: every family within one of its share
+        counts = collections.Counter(families[i] for i in chunk)
+        for family, n in share.items():
+            assert abs(counts[family] - 25 * n / len(families)) < 1.5
+
+
+def _identity(**changes):
+    identity = dict(suite="paper", seed=0, families=None, audited="paper",
+                    config={"tolerances": {"pg_inf": 1e-5}, "timing_repeats": 1})
+    identity.update(changes)
+    return identity
+
+
+def _ids(n=5):
+    return [(i, "paper", f"s{i}", f"fp{i}") for i in range(n)]
+
+
+def _rows(index, n=2):
+    return [dict(suite="paper", family="paper", scenario=f"s{index}", index=index, model="m", mission="mi", p=2,
+                 K=3, n_obstacles=0, solver="paper", check="kkt_paper", quantity=f"q{j}", value=0.1 * j,
+                 tolerance=1.0, passed=True, status="converged", detail="", cost=1.5, nit=3,
+                 solve_time_s=1e-3, setup_time_s=0.0, git_rev="r", versions="v", machine="m") for j in range(n)]
+
+
+def _open(folder, resume=False, **changes):
+    return open_store(folder, _identity(**changes), _ids(), [[0, 2, 4], [1, 3]], "rev", resume, "local")
+
+
+def test_parts_are_atomic_and_a_rerun_chunk_replaces_its_rows(tmp_path):
+    store, _ = _open(tmp_path / "store")
+    store.write_chunk(1, _rows(1) + _rows(3), {})
+    store.write_chunk(1, _rows(1) + _rows(3), {})   # the same chunk again: replaced, not appended
+    store.write_chunk(0, _rows(0) + _rows(2) + _rows(4), {"s0": {"paper": {"x": [[0.0]]}}})
+    assert store.finished() == {0, 1}
+    assert not list(store.parts.glob(".*tmp*"))
+    frame = store.frame()
+    assert list(frame["index"]) == [0, 0, 1, 1, 2, 2, 3, 3, 4, 4] and not frame.duplicated(KEY).any()
+    assert store.trajectories() == {"s0": {"paper": {"x": [[0.0]]}}}
+    manifest = json.loads((store.folder / "manifest.json").read_text())
+    assert manifest["suite"] == "paper" and manifest["revision"] == "rev"
+    assert [c["scenarios"] for c in manifest["chunks"]] == [[[0, "paper", "s0"], [2, "paper", "s2"], [4, "paper", "s4"]],
+                                                           [[1, "paper", "s1"], [3, "paper", "s3"]]]
+
+
+def test_parts_are_csv_without_pyarrow_and_parquet_with_it(tmp_path, monkeypatch):
+    monkeypatch.setattr(store_module, "_PARQUET", False)
+    store, _ = _open(tmp_path / "csv")
+    assert store.write_chunk(0, _rows(0), {}).suffix == ".csv"
+    pd.testing.assert_frame_equal(store.frame(), read_rows(store.rows_part(0)))
+    pytest.importorskip("pyarrow")
+    monkeypatch.setattr(store_module, "_PARQUET", True)
+    assert store.write_chunk(0, _rows(0), {}).suffix == ".parquet" and store.rows_part(0).suffix == ".parquet"
+    assert len(store.frame()) == 2
+
+
+@pytest.mark.parametrize("change,words", [
+    (dict(suite="default"), "--suite 'paper', this command has 'default'"),
+    (dict(seed=3), "--seed 0, this command has 3"),
+    (dict(families=["convex"]), "--family (all of the suite's), this command has ['convex']"),
+    (dict(audited="m:f"), "--solver 'paper', this command has 'm:f'"),
+    (dict(config={"tolerances": {"pg_inf": 1e-5}, "timing_repeats": 5}), "--config timing_repeats = 1"),
+])
+def test_resume_refuses_the_store_of_another_sweep(tmp_path, change, words):
+    store, _ = _open(tmp_path / "store")
+    store.write_chunk(0, _rows(0), {})
+    with pytest.raises(StoreError, match="cannot resume") as info:
+        _open(tmp_path / "store", resume=True, **change)
+    assert words in str(info.value)
+    resumed, note = _open(tmp_path / "store", resume=True)
+    assert resumed.finished() == {0} and "1 of 2 chunks" in note
+
+
+def test_an_unfinished_store_is_never_replaced_without_resume(tmp_path):
+    store, _ = _open(tmp_path / "store")
+    store.write_chunk(0, _rows(0), {})
+    with pytest.raises(StoreError, match=r"unfinished sweep \(1 of 2 chunks\).*--resume"):
+        _open(tmp_path / "store")
+    store.write_chunk(1, _rows(1), {})
+    fresh, _ = _open(tmp_path / "store")          # a finished sweep is replaced by a new one
+    assert fresh.finished() == set()
+
+
+def test_resume_refuses_when_the_scenarios_changed(tmp_path):
+    store, _ = _open(tmp_path / "store")
+    store.write_chunk(0, _rows(0), {})
+    ids = _ids()
+    ids[3] = (3, "paper", "s3", "another fingerprint")
+    with pytest.raises(StoreError, match="scenarios of chunk 1 differ"):
+        open_store(tmp_path / "store", _identity(), ids, [[0, 1, 2, 3, 4]], "rev", True, "local")
+
+
+def _part_stats(parts: Path) -> dict:
+    return {p.name: (p.stat().st_ino, p.stat().st_mtime_ns) for p in parts.glob("chunk-*") if p.is_file()}
+
+
+def test_a_killed_client_resumes_without_recomputing_or_duplicating(tmp_path, fast_config_file, paper_reference):
+    out = tmp_path / "sweep"
+    argv = ["run", "--suite", "paper", "--out", str(out), "--jobs", "1", "--chunk-size", "2",
+            "--executor", "local", "--config", fast_config_file]
+    log = tmp_path / "client.log"
+    with open(log, "wb") as stderr:
+        process = subprocess.Popen([sys.executable, "-m", "verification.cli", *argv], cwd=ROOT,
+                                   start_new_session=True, stdout=subprocess.DEVNULL, stderr=stderr)
+    parts = out / "store" / "parts"
+    try:
+        deadline = time.monotonic() + 60
+        while not list(parts.glob("chunk-*.csv")) + list(parts.glob("chunk-*.parquet")):
+            assert process.poll() is None and time.monotonic() < deadline, log.read_text()
+            time.sleep(0.02)
+    finally:
+        os.killpg(process.pid, signal.SIGKILL)   # the client and anything it started
+        process.wait()
+    before = _part_stats(parts)
+    manifest = json.loads((out / "store" / "manifest.json").read_text())
+    n_chunks = len(manifest["chunks"])
+    finished = {int(name[6:11]) for name in before if not name.endswith(".trajectories.json")}
+    assert 1 <= len(finished) < n_chunks
+
+    assert main(argv) == 2                      # without --resume the unfinished store is kept
+    assert main(argv + ["--resume"]) == 0
+    after = _part_stats(parts)
+    assert {name: after[name] for name in before} == before   # not rewritten, let alone recomputed
+    runs = json.loads((out / "store" / "manifest.json").read_text())["runs"]
+    assert len(runs) == 2 and set(runs[1]["pending"]) == set(range(n_chunks)) - finished
+    frame = read_rows(out)
+    assert not frame.duplicated(KEY).any()
+    pd.testing.assert_frame_equal(comparable(frame), comparable(paper_reference[1]))
+
+
+def test_usage_errors_of_a_sweep_exit_2_with_one_line(tmp_path, fast_config_file, paper_reference, capsys):
+    other = tmp_path / "other"
+    shutil.copytree(paper_reference[0] / "store", other / "store")
+    cases = [
+        (["run", "--suite", "closed_loop", "--resume", "--out", str(other)], "--suite 'paper', this command has 'closed_loop'"),
+        (["gate", "--executor", "nope"], "--executor 'nope': must be one of local, dask"),
+        (["run", "--scheduler", "tcp://127.0.0.1:9"], "needs --executor dask"),
+        (["audit", "--solver", "tests.verification.plugins:correct", "--chunk-size", "0"], "--chunk-size must be >= 1"),
+        (["run", "--executor", "dask", "--scheduler", "tcp://127.0.0.1:9", "--connect-timeout", "0.5"],
+         "cannot reach the Dask scheduler at tcp://127.0.0.1:9"),
+    ]
+    for argv, words in cases:
+        if "--out" not in argv:
+            argv = argv + ["--out", str(tmp_path / "fresh")]
+        assert main(argv + ["--suite", "paper"] * ("--suite" not in argv) + ["--config", fast_config_file]) == 2
+        err = capsys.readouterr().err.strip()
+        assert words in err and "\n" not in err and "Traceback" not in err, (argv, err)
+    assert not (tmp_path / "fresh").exists()     # a refused command leaves no store behind
+    assert sorted(os.listdir(other / "store" / "parts")) == sorted(os.listdir(paper_reference[0] / "store" / "parts"))

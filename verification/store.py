@@ -1,0 +1,249 @@
+"""The result store (issue 7): a sweep's finished chunks on disk, so that no finished row is lost
+and `--resume` re-runs only the chunks that are missing.
+
+Layout of ``OUT/store/``:
+
+- ``manifest.json``: what the sweep is (suite, seed, families, audited solver, config), its chunks
+  (chunk id -> the scenarios' indices, families and names, and a fingerprint of the scenarios), the
+  code revision it was started at, and one entry per start or resume (`runs`: the chunks that were
+  pending then).
+- ``parts/chunk-NNNNN.parquet`` (``.csv`` when pyarrow is not installed): the rows of one chunk;
+  ``parts/chunk-NNNNN.trajectories.json``: its trajectories for the figures, when it has any.
+
+Every file is written under a temporary name, flushed to disk and renamed over its final name
+(atomic), so a file is either whole or absent, even after a kill or a power cut. A chunk is
+finished exactly when its rows part exists (its trajectories are written before it). A chunk is
+one file, so running it again replaces it: rows are never duplicated.
+"""
+from __future__ import annotations
+
+import hashlib
+import importlib.util
+import io
+import json
+import os
+import shutil
+import time
+from dataclasses import asdict, is_dataclass
+from pathlib import Path
+
+import pandas as pd
+
+from .rows import COLUMNS, read_rows, to_frame
+
+FORMAT = "ocp-verify-store/1"
+# What a resumed sweep must share with the store; anything else would mix two sweeps' rows.
+IDENTITY_KEYS = ("suite", "seed", "families", "audited", "config")
+_FLAGS = {"suite": "--suite", "seed": "--seed", "families": "--family", "audited": "--solver",
+          "config": "--config"}
+_PARQUET = importlib.util.find_spec("pyarrow") is not None
+
+
+class StoreError(Exception):
+    """A store that cannot be used as asked (mismatch, unfinished, unreadable); one line."""
+
+
+def fingerprint(value) -> str:
+    """A short digest of a value's repr (frozen dataclasses of numbers and strings: stable)."""
+    return hashlib.sha256(repr(value).encode()).hexdigest()[:16]
+
+
+def plain(value):
+    """A dataclass (e.g. the Config) as JSON-ready dicts."""
+    return asdict(value) if is_dataclass(value) else value
+
+
+def _fsync_dir(folder: Path) -> None:
+    try:
+        fd = os.open(folder, os.O_RDONLY)
+    except OSError:  # not every platform can open a directory
+        return
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
+def write_atomic(path: Path, data: bytes) -> None:
+    """`data` as `path`: a temporary file in the same folder, fsync, then os.replace."""
+    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
+    with open(tmp, "wb") as handle:
+        handle.write(data)
+        handle.flush()
+        os.fsync(handle.fileno())
+    os.replace(tmp, path)
+    _fsync_dir(path.parent)
+
+
+class Store:
+    """The store in `folder` (usually ``OUT/store``); open it with `open_store`."""
+
+    def __init__(self, folder: Path, manifest: dict):
+        self.folder = Path(folder)
+        self.parts = self.folder / "parts"
+        self.manifest = manifest
+
+    # -- the manifest ---------------------------------------------------------------------------
+
+    @property
+    def chunks(self) -> dict[int, list[int]]:
+        """Chunk id -> task indices, as planned when the sweep started."""
+        return {c["id"]: [s[0] for s in c["scenarios"]] for c in self.manifest["chunks"]}
+
+    def _write_manifest(self) -> None:
+        write_atomic(self.folder / "manifest.json", json.dumps(self.manifest, indent=1).encode())
+
+    def add_run(self, executor: str, revision: str, pending: list[int]) -> None:
+        """Record one start or resume: when, with what, and which chunks were still to run."""
+        self.manifest["runs"].append(dict(started=time.strftime("%Y-%m-%dT%H:%M:%S%z"), executor=executor,
+                                          revision=revision, pending=pending))
+        self._write_manifest()
+
+    # -- the parts ------------------------------------------------------------------------------
+
+    def _part(self, chunk_id: int, suffix: str) -> Path:
+        return self.parts / f"chunk-{chunk_id:05d}{suffix}"
+
+    def rows_part(self, chunk_id: int) -> Path | None:
+        """The rows file of a finished chunk, None if it is not finished."""
+        for suffix in (".parquet", ".csv"):
+            path = self._part(chunk_id, suffix)
+            if path.is_file():
+                return path
+        return None
+
+    def finished(self) -> set[int]:
+        """Ids of the chunks whose rows are stored."""
+        return {k for k in self.chunks if self.rows_part(k) is not None}
+
+    def write_chunk(self, chunk_id: int, rows: list[dict], trajectories: dict) -> Path:
+        """Store one finished chunk (trajectories first: the rows part marks it finished)."""
+        if trajectories:
+            write_atomic(self._part(chunk_id, ".trajectories.json"), json.dumps(trajectories).encode())
+        frame = to_frame(rows)
+        buffer = io.BytesIO()
+        if _PARQUET:
+            frame.to_parquet(buffer, index=False)
+        else:
+            buffer.write(frame.to_csv(index=False).encode())
+        path = self._part(chunk_id, ".parquet" if _PARQUET else ".csv")
+        write_atomic(path, buffer.getvalue())
+        other = self._part(chunk_id, ".csv" if _PARQUET else ".parquet")
+        other.unlink(missing_ok=True)  # a part of an older attempt in the other format
+        return path
+
+    def frame(self) -> pd.DataFrame:
+        """Every stored row, in task order (a chunk's rows keep their order)."""
+        frames = [read_rows(path) for k in sorted(self.chunks) if (path := self.rows_part(k)) is not None]
+        if not frames:
+            return to_frame([])
+        frame = pd.concat(frames, ignore_index=True)
+        return frame.sort_values("index", kind="stable").reset_index(drop=True)[COLUMNS]
+
+    def trajectories(self) -> dict[str, dict]:
+        """The stored trajectories of the finished chunks, by scenario name."""
+        out: dict[str, dict] = {}
+        for k in sorted(self.finished()):
+            path = self._part(k, ".trajectories.json")
+            if path.is_file():
+                out.update(json.loads(path.read_text()))
+        return out
+
+
+def _read_manifest(folder: Path) -> dict:
+    path = folder / "manifest.json"
+    try:
+        manifest = json.loads(path.read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise StoreError(f"{path}: cannot read the store's manifest ({type(exc).__name__}: {exc}); "
+                         f"move {folder} away to start a new sweep") from None
+    if not isinstance(manifest, dict) or manifest.get("format") != FORMAT:
+        raise StoreError(f"{path}: not an ocp-verify store manifest (format {FORMAT!r})")
+    return manifest
+
+
+def _flatten(value, prefix: str = "") -> dict:
+    """Nested dicts as {"a.b": leaf}."""
+    if not isinstance(value, dict):
+        return {prefix.rstrip("."): value}
+    return {k: v for key, item in value.items() for k, v in _flatten(item, f"{prefix}{key}.").items()}
+
+
+def _difference(key: str, stored, given) -> str:
+    """What differs, in the command's words: "--suite 'full', this command has 'paper'"."""
+    if key == "config":  # name the first setting that differs, not two whole configs
+        a, b = _flatten(stored or {}), _flatten(given or {})
+        name = next((k for k in sorted(set(a) | set(b)) if a.get(k) != b.get(k)), "?")
+        return f"--config {name} = {a.get(name)!r}, this command has {b.get(name)!r}"
+    if key == "families":
+        show = lambda v: "(all of the suite's)" if v is None else repr(v)  # noqa: E731
+        return f"--family {show(stored)}, this command has {show(given)}"
+    return f"{_FLAGS[key]} {stored!r}, this command has {given!r}"
+
+
+def open_store(folder: Path, identity: dict, scenarios: list[tuple[int, str, str, str]],
+               plan: list[list[int]], revision: str, resume: bool, executor: str) -> tuple[Store, str]:
+    """The store for a sweep, created or (with `resume`) reopened; returns (store, a note).
+
+    Parameters
+    ----------
+    identity : dict
+        The `IDENTITY_KEYS` of this command (config as plain dicts).
+    scenarios : list of (index, family, name, fingerprint)
+        Every task of the suite, by index.
+    plan : list of list of int
+        Task indices per chunk, used when a new store is made (a resumed one keeps its own).
+
+    Raises
+    ------
+    StoreError
+        `resume` with a store of another sweep (naming what differs) or whose scenarios changed;
+        without `resume`, a store holding an unfinished sweep (it is never thrown away silently).
+    """
+    folder = Path(folder)
+    note = ""
+    if (folder / "manifest.json").exists():
+        manifest = _read_manifest(folder)
+        store = Store(folder, manifest)
+        done, total = len(store.finished()), len(manifest["chunks"])
+        if resume:
+            for key in IDENTITY_KEYS:
+                if manifest.get(key) != identity[key]:
+                    raise StoreError(f"cannot resume {folder}: it holds a sweep with "
+                                     f"{_difference(key, manifest.get(key), identity[key])}")
+            _check_scenarios(store, scenarios)
+            for stale in store.parts.glob(".*.tmp-*"):   # a write cut short by a kill
+                stale.unlink(missing_ok=True)
+            if manifest.get("revision") != revision:
+                note = (f"the store was started at revision {manifest.get('revision')}, this is {revision}; "
+                        "every row keeps its own git_rev")
+            store.add_run(executor, revision, sorted(set(store.chunks) - store.finished()))
+            return store, note or f"resuming: {done} of {total} chunks already in {folder}"
+        if 0 < done < total:
+            raise StoreError(f"{folder} holds an unfinished sweep ({done} of {total} chunks): continue it "
+                             f"with --resume, or remove {folder} to start over")
+        shutil.rmtree(folder)  # a finished sweep is replaced, like the reports built from it
+    elif resume:
+        note = f"nothing to resume in {folder}: starting a new sweep"
+    chunks = [dict(id=k, scenarios=[list(scenarios[i][:3]) for i in indices],
+                   fingerprint=fingerprint([scenarios[i][3] for i in indices]))
+              for k, indices in enumerate(plan)]
+    manifest = dict(format=FORMAT, **{key: identity[key] for key in IDENTITY_KEYS}, revision=revision,
+                    n_scenarios=len(scenarios), chunks=chunks, runs=[])
+    (folder / "parts").mkdir(parents=True, exist_ok=True)
+    store = Store(folder, manifest)
+    store.add_run(executor, revision, list(range(len(plan))))
+    return store, note
+
+
+def _check_scenarios(store: Store, scenarios: list[tuple[int, str, str, str]]) -> None:
+    """The suite must still generate the stored sweep's scenarios (same code of the families)."""
+    if store.manifest.get("n_scenarios") != len(scenarios):
+        raise StoreError(f"cannot resume {store.folder}: it holds {store.manifest.get('n_scenarios')} scenarios, "
+                         f"this command has {len(scenarios)}")
+    for chunk in store.manifest["chunks"]:
+        indices = [s[0] for s in chunk["scenarios"]]
+        same_names = all(list(scenarios[i][:3]) == s for i, s in zip(indices, chunk["scenarios"]))
+        if not same_names or fingerprint([scenarios[i][3] for i in indices]) != chunk["fingerprint"]:
+            raise StoreError(f"cannot resume {store.folder}: the scenarios of chunk {chunk['id']} differ from the "
+                             f"stored ones (the families changed since revision {store.manifest.get('revision')})")
