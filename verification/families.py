@@ -161,8 +161,9 @@ SUITES: dict[str, dict[str, int]] = {
     "paper": {"paper": 14},
     "hard": {"hard": 11},
     "closed_loop": {"closed_loop_paper": 4, "closed_loop_random": 12},
-    "full": {"paper": 14, "convex": 200, "random_m1": 300, "random_m2": 300, "random_m3": 300,
-             "double_integrator": 200, "3d": 200, "stress": 20, "closed_loop_paper": 4,
+    # the sweep (issue 7): >= 5,000 scenarios, every family; the closed-loop ones are the slowest
+    "full": {"paper": 14, "convex": 640, "random_m1": 1000, "random_m2": 1000, "random_m3": 1000,
+             "double_integrator": 600, "3d": 600, "stress": 60, "hard": 11, "closed_loop_paper": 4,
              "closed_loop_random": 100},
 }
 

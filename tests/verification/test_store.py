@@ -28,7 +28,8 @@ KEY = ["index", "solver", "check", "quantity"]
 
 def test_chunks_cover_every_task_once_and_mix_the_families():
     families = [f for f, _ in suite_scenarios("full")]
-    assert set(families) == set(FAMILIES)
+    assert len(families) >= 5000 and set(families) == set(FAMILIES)
+    assert collections.Counter(families)["closed_loop_random"] <= 200
     plan = plan_chunks(families, 25)
     assert sorted(i for chunk in plan for i in chunk) == list(range(len(families)))
     assert max(map(len, plan)) == 25 and plan == plan_chunks(families, 25)
