@@ -74,3 +74,15 @@ def test_a_chunk_whose_worker_always_dies_becomes_failed_rows(tmp_path):
 def _always_dies(chunk):
     import os
     os._exit(17)
+
+
+def test_a_plugin_solver_runs_in_its_own_process_inside_a_dask_worker(tmp_path, fast_config_file):
+    out = tmp_path / "plugin"
+    solver = "tests.verification.plugins:correct"
+    code = main(["audit", "--solver", solver, "--suite", "paper", "--out", str(out), "--executor", "dask",
+                 "--jobs", "1", "--chunk-size", "3", "--max-chunks", "1", "--config", fast_config_file])
+    assert code == 1                            # one chunk of five: the gate says INCOMPLETE
+    frame = read_rows(out)
+    assert frame["scenario"].nunique() == 3 and frame["passed"].all()
+    statuses = frame[(frame["solver"] == solver) & (frame["check"] == "kkt_paper")]["status"]
+    assert set(statuses) == {"converged"}      # (a daemonic worker could not start the plugin's process)
