@@ -10,10 +10,12 @@ import pandas as pd
 
 def write_junit(frame: pd.DataFrame, path: Path, suite_name: str = "ocp-verify") -> Path:
     """Write `frame`'s checks as JUnit XML to `path`."""
-    cases = []
-    for (family, scenario, solver, check), group in frame.groupby(["family", "scenario", "solver", "check"], sort=False):
-        failing = group[~group["passed"]]
-        cases.append((family, scenario, solver, check, failing, group["solve_time_s"].max()))
+    key = ["family", "scenario", "solver", "check"]
+    seconds = frame.groupby(key, sort=False)["solve_time_s"].max()      # one entry per test case
+    failing: dict[tuple, list] = {}
+    for row in frame[~frame["passed"].astype(bool)].itertuples():      # only failing rows are visited
+        failing.setdefault((row.family, row.scenario, row.solver, row.check), []).append(row)
+    cases = [(*k, failing.get(k, []), t) for k, t in seconds.items()]
     root = ET.Element("testsuites")
     suite = ET.SubElement(root, "testsuite", name=suite_name, tests=str(len(cases)),
                           failures=str(sum(1 for c in cases if len(c[4]))), errors="0")
@@ -22,7 +24,7 @@ def write_junit(frame: pd.DataFrame, path: Path, suite_name: str = "ocp-verify")
                              time=f"{0.0 if pd.isna(seconds) else float(seconds):.6f}")
         if len(failing):
             message = "; ".join(f"{r.quantity}={r.value:.3e} (tolerance {r.tolerance:.1e}){' ' + r.detail if r.detail else ''}"
-                                for r in failing.itertuples())
+                                for r in failing)
             ET.SubElement(case, "failure", message=message, type="check_failed").text = message
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
