@@ -120,7 +120,7 @@ def accumulated_cost(run: ClosedLoopRun) -> dict[str, float]:
     for k in range(1, run.steps + 1):
         g = run.world.gamma(k, run.x[k, :p])
         obstacles += float(np.sum(np.exp(-g[~np.isnan(g)])))   # psi = exp(-gamma), Sec. V
-    mission = terms["mission"] + terms["control_effort"]
+    mission = terms["mission"] + terms["control_effort"] + terms["speed_limits"]
     return {"mission_cost": mission, "obstacle_cost": obstacles, "closed_loop_cost": mission + obstacles}
 
 

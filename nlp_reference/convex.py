@@ -79,6 +79,14 @@ def _objective(scenario: Scenario, X, U):
         terms.append(m.weights[1] * cp.sum_squares(pos[:, 1:]))      # (12): a2 d[x]²
     if not single and m.control_weight:
         terms.append(m.control_weight * cp.sum_squares(U))  # a_u ||a(k)||², k = 0…K-1
+    if not single and scenario.vehicle.speed_limited:       # SPEC §1.1: convex, c ||max(0, ·)||²
+        lower, upper = scenario.vehicle.speed_limits()
+        c, V = scenario.vehicle.speed_penalty, X[:, p:2 * p]
+        for i in range(p):
+            if np.isfinite(upper[i]):
+                terms.append(c * cp.sum_squares(cp.pos(V[:, i] - upper[i])))
+            if np.isfinite(lower[i]):
+                terms.append(c * cp.sum_squares(cp.pos(lower[i] - V[:, i])))
     return cp.sum(terms) if len(terms) > 1 else terms[0]
 
 

@@ -37,7 +37,8 @@ class ParameterLayout:
         `Scenario.structure`: ``(model, mission type, K, p, obstacle shape kinds)``.
     entries : tuple of (str, int)
         ``(name, size)`` in vector order; names are ``x0``, ``dt``, ``weights``,
-        ``desired_speed``, ``target``, ``smoothing``, ``trajectory_start``, ``control_weight`` and
+        ``desired_speed``, ``target``, ``smoothing``, ``trajectory_start``, ``control_weight``,
+        ``speed_lower``, ``speed_upper``, ``speed_penalty`` and
         ``obstacles[j].center`` … as applicable.
     """
 
@@ -74,7 +75,7 @@ def parameter_layout(structure: tuple) -> ParameterLayout:
     if mission == "follow_trajectory":
         entries.append(("trajectory_start", 1))
     if model == "double_integrator":
-        entries.append(("control_weight", 1))
+        entries += [("control_weight", 1), ("speed_lower", p), ("speed_upper", p), ("speed_penalty", 1)]
     for j, kind in enumerate(shapes):
         key = f"obstacles[{j}]"
         if kind == "wall":
@@ -82,6 +83,9 @@ def parameter_layout(structure: tuple) -> ParameterLayout:
         else:
             entries += [(f"{key}.center", p), (f"{key}.velocity", p), (f"{key}.radii", p)]
     return ParameterLayout(structure=structure, entries=tuple(entries))
+
+
+NO_SPEED_LIMIT = 1e30
 
 
 def parameter_values(scenario: Scenario) -> np.ndarray:
@@ -97,6 +101,12 @@ def parameter_values(scenario: Scenario) -> np.ndarray:
     if m.type == "follow_trajectory":
         values["trajectory_start"] = m.trajectory_start
     values["control_weight"] = m.control_weight
+    # SPEC §1.1 speed limits; a missing one is a far limit the penalty never reaches (finite, so
+    # no inf ever meets AD), and without limits the weight is 0
+    lower, upper = scenario.vehicle.speed_limits()
+    values["speed_lower"] = np.maximum(lower, -NO_SPEED_LIMIT)
+    values["speed_upper"] = np.minimum(upper, NO_SPEED_LIMIT)
+    values["speed_penalty"] = scenario.vehicle.speed_penalty if scenario.vehicle.speed_limited else 0.0
     for j, o in enumerate(scenario.obstacles):
         key = f"obstacles[{j}]"
         if o.is_wall:

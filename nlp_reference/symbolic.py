@@ -89,6 +89,13 @@ def _trajectory_term(par: dict, p: int, pos, k: int):
     return par["weights"][0] * ca.sumsqr(pos - x_desired) + par["weights"][1] * distance_sq
 
 
+def _speed_limit_penalty(par: dict, speed):
+    """SPEC §1.1: c Σ_i (max(0, v_i - v_max,i)² + max(0, v_min,i - v_i)²), a smooth penalty."""
+    over = ca.fmax(0, speed - par["speed_upper"])
+    under = ca.fmax(0, par["speed_lower"] - speed)
+    return par["speed_penalty"] * (ca.sumsqr(over) + ca.sumsqr(under))
+
+
 def cost_expression(structure: tuple, states: list, controls: list, par: dict):
     """J of SPEC §1.2 as a CasADi expression.
 
@@ -117,6 +124,7 @@ def cost_expression(structure: tuple, states: list, controls: list, par: dict):
         # Double integrator: the speed is the state v(k), a state term at k = 1…K (SPEC §1.4).
         speed_at = [(k, states[k][:p], states[k][p:2 * p]) for k in range(1, K + 1)]
         terms += [par["control_weight"] * ca.sumsqr(controls[k]) for k in range(K)]
+        terms += [_speed_limit_penalty(par, speed) for _k, _pos, speed in speed_at]
     for _k, pos, speed in speed_at:
         term = _speed_term(mission, par, p, pos, speed)
         if term is not None:

@@ -81,18 +81,28 @@ def _trajectory_term(scenario: Scenario, position: np.ndarray, k: int) -> float:
     return float(m.weights[0] * np.sum((position - desired) ** 2) + m.weights[1] * distance_sq)
 
 
+def _speed_limit_term(scenario: Scenario, speed: np.ndarray) -> float:
+    """SPEC §1.1: c Σ_i (max(0, v_i − v_max,i)² + max(0, v_min,i − v_i)²), a smooth penalty."""
+    lower, upper = scenario.vehicle.speed_limits()
+    over = np.maximum(0.0, speed - upper) + np.maximum(0.0, lower - speed)   # one side at most is > 0
+    return float(scenario.vehicle.speed_penalty * np.sum(over ** 2))
+
+
 def cost_terms(scenario: Scenario, u) -> dict[str, float]:
-    """J(u) split into its parts: ``mission``, ``control_effort``, ``obstacles`` and ``total``."""
+    """J(u) split into its parts: ``mission``, ``control_effort``, ``speed_limits``,
+    ``obstacles`` and ``total``."""
     u = np.asarray(u, dtype=float)
     K, p = scenario.horizon, scenario.p
     if u.shape != (K, scenario.control_dim):
         raise ValueError(f"u has shape {u.shape}; expected (K, m) = ({K}, {scenario.control_dim})")
     x = simulate(scenario, u)
-    mission = effort = obstacles = 0.0
+    mission = effort = obstacles = limits = 0.0
     speed_terms_at = range(K) if scenario.model.speed_in_control else range(1, K + 1)
     for k in speed_terms_at:
         mission += _mission_speed_term(scenario, x[k, :p], _vehicle_speed(scenario, x, u, k))
     for k in range(1, K + 1):
+        if scenario.vehicle.speed_limited:
+            limits += _speed_limit_term(scenario, x[k, p:2 * p])
         if scenario.mission.type == "follow_trajectory":
             mission += _trajectory_term(scenario, x[k, :p], k)
         for o in scenario.obstacles:
@@ -101,8 +111,8 @@ def cost_terms(scenario: Scenario, u) -> dict[str, float]:
     a_u = scenario.mission.control_weight
     if a_u:
         effort = float(a_u * np.sum(u ** 2))
-    return {"mission": mission, "control_effort": effort, "obstacles": obstacles,
-            "total": mission + effort + obstacles}
+    return {"mission": mission, "control_effort": effort, "speed_limits": limits, "obstacles": obstacles,
+            "total": mission + effort + limits + obstacles}
 
 
 def evaluate_cost(scenario: Scenario, u) -> float:

@@ -16,7 +16,8 @@ from .scenario import ClosedLoop, Mission, MotionChange, Obstacle, Scenario, Veh
 # Allowed keys per table and the kind of value each takes.
 _TOP = {"name": "str", "horizon": "int", "dt": "num", "vehicle": "table", "mission": "table",
         "obstacles": "tables", "closed_loop": "table"}
-_VEHICLE = {"model": "str", "x0": "vec", "v0": "vec", "u_min": "vec", "u_max": "vec"}
+_VEHICLE = {"model": "str", "x0": "vec", "v0": "vec", "u_min": "vec", "u_max": "vec", "v_min": "vec",
+            "v_max": "vec", "speed_penalty": "num"}
 _MISSION = {"type": "str", "desired_speed": "num", "weights": "vec", "target": "vec",
             "smoothing": "num", "control_weight": "num", "trajectory_start": "num"}
 _OBSTACLE = {"shape": "str", "center": "vec", "velocity": "vec", "radii": "vec", "radius": "num",

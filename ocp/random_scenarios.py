@@ -5,6 +5,8 @@ families. The same seed always gives the same scenario.
 """
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from .scenario import MISSIONS, Mission, Obstacle, Scenario, Vehicle
@@ -94,4 +96,8 @@ def random_scenario(seed: int, *, model: str | None = None, mission: str | None 
     obstacles = [_obstacle_along_path(rng, p, x0, heading, v_d, K, dt, None) for _ in range(n_obstacles)]
     if walls:
         obstacles.append(_wall(rng, p, x0))
+    if model == "double_integrator" and rng.random() < 0.5:   # drawn last: earlier draws unchanged
+        limit = float(v_d * rng.uniform(0.8, 1.2))            # SPEC §1.1 speed limits, as a penalty
+        vehicle = replace(vehicle, v_min=(-limit,) * p, v_max=(limit,) * p,
+                          speed_penalty=float(rng.uniform(1.0, 20.0)))
     return Scenario(name or f"random-{seed}", K, dt, vehicle, m, tuple(obstacles))

@@ -51,6 +51,13 @@ class Vehicle:
         Componentwise control bounds (speed for the single, acceleration for the double integrator).
     v0 : tuple of float or None
         Initial speed, double integrator only.
+    v_min, v_max : tuple of float or None
+        Componentwise speed limits of a model with a speed state (double integrator). They are
+        not constraints: they enter the cost as the smooth penalty of SPEC §1.1 (see
+        `speed_penalty`). None: no limit on that side.
+    speed_penalty : float
+        c > 0 of the penalty c Σ_i (max(0, v_i − v_max,i)² + max(0, v_min,i − v_i)²) at k = 1…K
+        (default 10).
     """
 
     model: str
@@ -58,6 +65,9 @@ class Vehicle:
     u_min: tuple[float, ...]
     u_max: tuple[float, ...]
     v0: tuple[float, ...] | None = None
+    v_min: tuple[float, ...] | None = None
+    v_max: tuple[float, ...] | None = None
+    speed_penalty: float = 10.0
 
     def __post_init__(self):
         if self.model not in MODELS:
@@ -77,7 +87,21 @@ class Vehicle:
             v0 = _finite_vector("vehicle.v0", v0 if v0 is not None else (0.0,) * p, p)
         elif v0 is not None:
             raise ScenarioError("vehicle.v0", f"is only for models with a speed state, not {self.model!r}")
-        for name, val in (("x0", x0), ("u_min", u_min), ("u_max", u_max), ("v0", v0)):
+        limits = {}
+        for name in ("v_min", "v_max"):
+            value = getattr(self, name)
+            if value is not None and not spec.needs_initial_speed:
+                raise ScenarioError(f"vehicle.{name}", f"speed limits are for models with a speed state, not {self.model!r}")
+            limits[name] = None if value is None else _finite_vector(f"vehicle.{name}", value, p)
+        if limits["v_min"] is not None and limits["v_max"] is not None:
+            for i, (lo, hi) in enumerate(zip(limits["v_min"], limits["v_max"])):
+                if lo > hi:
+                    raise ScenarioError("vehicle.v_min", f"v_min[{i}] = {lo} > v_max[{i}] = {hi}")
+        penalty = _finite_scalar("vehicle.speed_penalty", self.speed_penalty)
+        if penalty <= 0:
+            raise ScenarioError("vehicle.speed_penalty", f"is {penalty}; must be > 0")
+        for name, val in (("x0", x0), ("u_min", u_min), ("u_max", u_max), ("v0", v0),
+                          ("v_min", limits["v_min"]), ("v_max", limits["v_max"]), ("speed_penalty", penalty)):
             object.__setattr__(self, name, val)
 
     @property
@@ -88,6 +112,17 @@ class Vehicle:
     @property
     def spec(self) -> VehicleModel:
         return get_model(self.model)
+
+    @property
+    def speed_limited(self) -> bool:
+        return self.v_min is not None or self.v_max is not None
+
+    def speed_limits(self) -> tuple[np.ndarray, np.ndarray]:
+        """(lower, upper) speed limits, shape (p,) each, ±inf where none is given."""
+        p = self.p
+        lower = np.full(p, -np.inf) if self.v_min is None else np.asarray(self.v_min, dtype=float)
+        upper = np.full(p, np.inf) if self.v_max is None else np.asarray(self.v_max, dtype=float)
+        return lower, upper
 
 
 @dataclass(frozen=True)

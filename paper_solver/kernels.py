@@ -49,14 +49,15 @@ def _terms(d, u, x, grad_x, grad_u, want_grad):
 
     Pass k of the loop takes the control stage k (the single integrator's speed terms, whose
     speed is u(k) at position x(k), and a_u ||a(k)||^2) and the state stage k+1 (the double
-    integrator's speed terms, speed x(k+1)[p:2p] at position x(k+1)[:p]; Mission 2 (12); the
-    obstacles (11)).
+    integrator's speed terms, speed x(k+1)[p:2p] at position x(k+1)[:p], and its speed-limit
+    penalty; Mission 2 (12); the obstacles (11)).
     """
     p, m = len(d.axes), len(d.axes)
     K, dt = d.K, d.dt
     mission, v_d, w = d.mission, d.desired_speed, d.weights
     target, eps2 = d.target, d.smoothing * d.smoothing
     a_u, start = d.control_weight, d.start_axis1
+    c_speed, v_lower, v_upper = d.speed_penalty, d.speed_lower, d.speed_upper
     kind, center, velocity, inv_radii = d.obs_kind, d.obs_center, d.obs_velocity, d.obs_inv_radii
     normal, offset, inv_scale = d.obs_normal, d.obs_offset, d.obs_inv_scale
     n_obs = kind.shape[0]
@@ -105,6 +106,13 @@ def _terms(d, u, x, grad_x, grad_u, want_grad):
                 if want_grad:
                     grad_u[k, i] += 2.0 * a_u * u[k, i]
         s = k + 1            # state stage
+        if c_speed != 0.0:   # SPEC §1.1: c (max(0, v - v_max)^2 + max(0, v_min - v)^2), speed x(k)[p:2p]
+            for i in range(p):
+                v = x[s, p + i]
+                e = v - v_upper[i] if v > v_upper[i] else (v - v_lower[i] if v < v_lower[i] else 0.0)
+                Js += c_speed * e * e
+                if want_grad:
+                    grad_x[s, p + i] += 2.0 * c_speed * e
         if mission == 1:     # (12): a1 ||x(k) - x_d(k)||^2 + a2 d[x(k)]^2, x_d(k) = [x_1(0) + v_d k T, 0, …]
             for i in range(p):
                 e = x[s, i] - ((start + v_d * s * dt) if i == 0 else 0.0)

@@ -49,6 +49,9 @@ class ProblemData(NamedTuple):
     target: np.ndarray       # (p,), Mission 3
     smoothing: float         # eps of Mission 3
     control_weight: float    # a_u (double integrator)
+    speed_lower: np.ndarray  # (p,) speed limits of SPEC §1.1 (double integrator), -inf: none
+    speed_upper: np.ndarray  # (p,) +inf: none
+    speed_penalty: float     # c of the penalty; 0: no speed limits
     obs_kind: np.ndarray     # (N,) ELLIPSOID | WALL
     obs_center: np.ndarray   # (N, p) c_j(0)
     obs_velocity: np.ndarray  # (N, p) w_j
@@ -71,8 +74,9 @@ def pack(scenario: Scenario) -> tuple:
     """`scenario` as the plain tuple the compiled entry points take (`unpack` names it).
 
     Layout: ``(K, dt, axes, states, speed_in_control, mission, desired_speed, start_axis1,
-    smoothing, control_weight, n_weights, n_obstacles, numbers)``, where `numbers` (float64)
-    holds, in this order: A, B (row-major), x0, lower, upper, weights, target, then per field
+    smoothing, control_weight, speed_penalty, n_weights, n_obstacles, numbers)``, where `numbers`
+    (float64) holds, in this order: A, B (row-major), x0, lower, upper, weights, target, the speed
+    limits (lower, upper; p each, ±inf where none), then per field
     for all obstacles: centres, velocities, 1/radii, normals (N·p each), offsets, 1/scales,
     kinds (N each).
     """
@@ -82,8 +86,10 @@ def pack(scenario: Scenario) -> tuple:
     weights = m.weights
     if m.type == "move_along_axis" and len(weights) != p:  # [a1, a2]: a2 for every transverse axis
         weights = weights[:1] + weights[1:2] * (p - 1)
+    inf = float("inf")
     numbers = [*a, *b, *v.x0, *(v.v0 if n > p else ()), *v.u_min, *v.u_max, *weights,
-               *(m.target if m.target is not None else (0.0,) * p)]
+               *(m.target if m.target is not None else (0.0,) * p),
+               *(v.v_min if v.v_min is not None else (-inf,) * p), *(v.v_max if v.v_max is not None else (inf,) * p)]
     centers, velocities, inv_radii, normals, offsets, inv_scales, kinds = [], [], [], [], [], [], []
     zeros = (0.0,) * p
     for o in scenario.obstacles:
@@ -107,14 +113,15 @@ def pack(scenario: Scenario) -> tuple:
     start = m.trajectory_start if m.trajectory_start is not None else v.x0[0]
     return (K, float(dt), (0,) * p, (0,) * n, speed_in_control, MISSION_CODES[m.type],
             float(m.desired_speed), float(start), float(m.smoothing or 1.0), float(m.control_weight),
-            len(weights), len(kinds), np.array(numbers, dtype=np.float64))
+            float(v.speed_penalty) if v.speed_limited else 0.0, len(weights), len(kinds),
+            np.array(numbers, dtype=np.float64))
 
 
 @njit(cache=True, nogil=True, inline="always")
 def unpack(packed) -> ProblemData:
     """The `ProblemData` of a `pack`ed tuple, its arrays views of the one `numbers` array."""
     (K, dt, axes, states, speed_in_control, mission, desired_speed, start_axis1, smoothing,
-     control_weight, n_weights, n_obs, numbers) = packed
+     control_weight, speed_penalty, n_weights, n_obs, numbers) = packed
     p, n = len(axes), len(states)
     o = 0
     A = numbers[o:o + n * n].reshape((n, n))
@@ -131,6 +138,10 @@ def unpack(packed) -> ProblemData:
     o += n_weights
     target = numbers[o:o + p]
     o += p
+    speed_lower = numbers[o:o + p]
+    o += p
+    speed_upper = numbers[o:o + p]
+    o += p
     center = numbers[o:o + n_obs * p].reshape((n_obs, p))
     o += n_obs * p
     velocity = numbers[o:o + n_obs * p].reshape((n_obs, p))
@@ -146,4 +157,5 @@ def unpack(packed) -> ProblemData:
     kind = numbers[o:o + n_obs].astype(np.int64)
     return ProblemData(K, dt, axes, states, A, B, x0, lower, upper, speed_in_control, mission,
                        desired_speed, weights, start_axis1, target, smoothing, control_weight,
+                       speed_lower, speed_upper, speed_penalty,
                        kind, center, velocity, inv_radii, normal, offset, inv_scale)

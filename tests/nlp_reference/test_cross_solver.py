@@ -3,7 +3,7 @@ there; on convex scenarios IPOPT, the paper solver and Clarabel agree."""
 import numpy as np
 import pytest
 
-from ocp import Mission, Scenario, Vehicle, bundled_scenarios, evaluate_cost, load_bundled
+from ocp import Mission, Scenario, Vehicle, bundled_scenarios, cost_terms, evaluate_cost, load_bundled
 from nlp_reference import solve_convex, solve_ipopt
 from paper_solver import PaperSolverOptions, solve
 from verification.agreement import primal_dual_start
@@ -33,14 +33,18 @@ CONVEX = [
 ]
 
 
+SPEED_LIMITED = [("double_integrator", "move_along_axis", 1.0, None)]   # v_max below v_d: the penalty is active
 SHIFTED_REFERENCE = [("single_integrator", "follow_trajectory", 2.5, -3.0),  # x_d(0) = -3, not x1(0)
                      ("double_integrator", "follow_trajectory", 2.0, -3.0)]
 
 
-@pytest.mark.parametrize("model,mission,bound,start", [c + (None,) for c in CONVEX] + SHIFTED_REFERENCE)
-def test_convex_scenarios_agree_across_three_solvers(model, mission, bound, start):
+@pytest.mark.parametrize("model,mission,bound,start,limited",
+                         [c + (None, False) for c in CONVEX] + [c + (False,) for c in SHIFTED_REFERENCE]
+                         + [c + (True,) for c in SPEED_LIMITED])
+def test_convex_scenarios_agree_across_three_solvers(model, mission, bound, start, limited):
     v0 = (0.4, -0.3) if model == "double_integrator" else None
-    vehicle = Vehicle(model, (0.0, 0.8), (-bound, -bound), (bound, bound), v0=v0)
+    limits = dict(v_min=(-0.5, -0.2), v_max=(1.2, 0.2)) if limited else {}
+    vehicle = Vehicle(model, (0.0, 0.8), (-bound, -bound), (bound, bound), v0=v0, **limits)
     a_u = 0.02 if model == "double_integrator" else 0.0
     s = Scenario("qp", 12, 1.0, vehicle, Mission(mission, 2.0, (0.05, 0.08), control_weight=a_u,
                                                   trajectory_start=start))
@@ -48,10 +52,14 @@ def test_convex_scenarios_agree_across_three_solvers(model, mission, bound, star
     r = solve_ipopt(s)
     p = solve(s, options=PaperSolverOptions(eps=1e-18, max_iter=20000))
     assert c.status == "converged" and r.status == "converged"
-    assert p.projected_gradient_inf <= 1e-7   # as far as J resolves (the line search then stops)
+    # as far as J resolves (the line search then stops); the speed-limit penalty is only C¹
+    # (its curvature jumps at the limit), which stops the line search a little earlier
+    assert p.projected_gradient_inf <= (1e-6 if limited else 1e-7)
     J = evaluate_cost(s, c.u)
     for other in (r, p):
         assert abs(evaluate_cost(s, other.u) - J) <= CONVEX_COST_RTOL * max(1.0, abs(J))
         np.testing.assert_allclose(other.u, c.u, atol=CONVEX_U_ATOL)
-    if bound < 2.0:   # the cases built to have active bounds do have them
+    if bound < 2.0 and not limited:   # the cases built to have active bounds do have them
         assert np.any(np.isclose(np.abs(c.u), bound, rtol=0, atol=1e-9))
+    if limited:                        # and the speed-limited one exceeds its limits, paying for it
+        assert np.max(c.x[1:, 2]) > 1.2 and cost_terms(s, c.u)["speed_limits"] > 1e-4

@@ -96,6 +96,7 @@ BAD = [
     ('normal = [0.0, -1.0]', 'normal = [0.0, -2.0]', r"obstacles\[1\].normal", "unit vector"),
     ('model = "single_integrator"', 'model = "single_integrator"\nv0 = [0.0, 0.0]', "vehicle.v0", "only for"),
     ('horizon = 5', 'horizon = 1000000', "horizon", "at most"),
+    ('u_max = [2.0, 2.0]', 'u_max = [2.0, 2.0]\nv_max = [1.0, 1.0]', "vehicle.v_max", "speed state"),
     ('[mission]', '[missions]', "missions", "unknown key"),
     ('dt = 1.0', 'dt = 1.0\n[closed_loop]\nsteps = 0', "closed_loop.steps", ">= 1"),
     ('dt = 1.0', 'dt = 1.0\n[closed_loop]\nsteps = 2.5', "closed_loop.steps", "integer"),
@@ -159,3 +160,24 @@ def test_trajectory_start_defaults_to_x0(tmp_path):
     assert load_scenario(write(tmp_path, text)).mission.trajectory_start == 4.0
     shifted = text.replace("desired_speed = 2.0", "desired_speed = 2.0\ntrajectory_start = -1.5")
     assert load_scenario(write(tmp_path, shifted)).mission.trajectory_start == -1.5
+
+
+DOUBLE = GOOD.replace('model = "single_integrator"', 'model = "double_integrator"')
+
+
+@pytest.mark.parametrize("extra,key,words", [
+    ("v_min = [-1.0, 2.0]\nv_max = [1.0, 1.0]", "vehicle.v_min", "v_min"),
+    ("v_max = [1.0, 1.0, 1.0]", "vehicle.v_max", "space dimension"),
+    ("v_max = [1.0, inf]", "vehicle.v_max", "finite"),
+    ("v_max = [1.0, 1.0]\nspeed_penalty = 0.0", "vehicle.speed_penalty", "> 0"),
+])
+def test_bad_speed_limits_name_key_and_file(tmp_path, extra, key, words):
+    path = write(tmp_path, DOUBLE.replace("u_max = [2.0, 2.0]", "u_max = [2.0, 2.0]\n" + extra, 1))
+    with pytest.raises(ScenarioError, match=rf"key '{key}'.*{words}"):
+        load_scenario(path)
+
+
+def test_speed_limits_load_with_open_sides(tmp_path):
+    s = load_scenario(write(tmp_path, DOUBLE.replace("u_max = [2.0, 2.0]", "u_max = [2.0, 2.0]\nv_max = [1.5, 0.5]", 1)))
+    lower, upper = s.vehicle.speed_limits()
+    assert list(upper) == [1.5, 0.5] and all(lower == -math.inf) and s.vehicle.speed_penalty == 10.0

@@ -79,3 +79,27 @@ def test_gradient_matches_casadi_automatic_differentiation(model, mission, p, se
     g_ad = ad.gradient(u)
     err = np.linalg.norm(g - g_ad) / max(np.linalg.norm(g_ad), 1e-12)
     assert err <= GRAD_RTOL, f"relative gradient error {err:.3e} against CasADi AD on {s.structure}"
+
+
+@pytest.mark.parametrize("p", [2, 3])
+@pytest.mark.parametrize("mission", MISSIONS)
+def test_speed_limit_penalty_gradient_matches_casadi(mission, p):
+    """SPEC §1.1 speed limits of the double integrator, with the penalty active on both sides."""
+    from dataclasses import replace
+
+    from nlp_reference.symbolic import single_shooting
+    from ocp import cost_terms
+    s = random_scenario(77, model="double_integrator", mission=mission, p=p, n_obstacles=2, horizon=12)
+    s = s.replace(vehicle=replace(s.vehicle, v0=(0.0,) * p, v_min=(-0.3,) * p, v_max=(0.4,) * p, speed_penalty=5.0))
+    u = random_controls(s, np.random.default_rng(5)) * 0.2
+    u[:4] += 0.7 * s.u_upper[:4]      # speed up past v_max, then down past v_min
+    u[4:] += 0.7 * s.u_lower[4:]
+    assert cost_terms(s, u)["speed_limits"] > 0.1
+    speeds = np.cumsum(u, axis=0) * s.dt + np.asarray(s.vehicle.v0)
+    assert (speeds > 0.4).any() and (speeds < -0.3).any()   # both sides of the penalty active
+    J, g, _ = gradient(s, u)
+    ad = single_shooting(s)
+    np.testing.assert_allclose(J, ad.cost(u), rtol=COST_RTOL)
+    np.testing.assert_allclose(J, cost_terms(s, u)["total"], rtol=COST_RTOL)
+    g_ad = ad.gradient(u)
+    assert np.linalg.norm(g - g_ad) / np.linalg.norm(g_ad) <= GRAD_RTOL
