@@ -8,7 +8,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from ocp import Scenario, cost_terms
-from ocp.evaluator import obstacle_gamma
+from ocp.evaluator import gamma_at
 
 from .controller import ClosedLoopRun
 
@@ -59,13 +59,6 @@ def _distance(obstacle, position, center) -> float:
     return ellipsoid_distance(position - center, np.asarray(obstacle.radii))
 
 
-def _gamma_at(obstacle, position, center) -> float:
-    if obstacle.is_wall:
-        return obstacle_gamma(obstacle, position, 0, 1.0)
-    r = position - center
-    return float(np.sum((r / np.asarray(obstacle.radii)) ** 2) - 1.0)
-
-
 def clearance(run: ClosedLoopRun) -> list[dict]:
     """Per obstacle: min gamma and min signed distance over the sample times k = 1…S, and the
     smallest gamma on straight-line motion between samples (both vehicle and obstacle move
@@ -79,13 +72,13 @@ def clearance(run: ClosedLoopRun) -> list[dict]:
                 continue
             c = None if o.is_wall else world.positions[k, j]
             pos = run.x[k, :p]
-            gammas.append((_gamma_at(o, pos, c), k))
+            gammas.append((gamma_at(o, pos, c), k))
             distances.append(_distance(o, pos, c))
             if o.appear <= k - 1:
                 c0 = None if o.is_wall else world.positions[k - 1, j]
                 for a in np.linspace(0.0, 1.0, SUBSTEPS + 1)[1:-1]:
                     ca = None if o.is_wall else (1 - a) * c0 + a * c
-                    between = min(between, _gamma_at(o, (1 - a) * run.x[k - 1, :p] + a * pos, ca))
+                    between = min(between, gamma_at(o, (1 - a) * run.x[k - 1, :p] + a * pos, ca))
         if not gammas:
             out.append({"obstacle": j, "shape": o.shape, "min_gamma": math.nan, "min_gamma_step": -1,
                         "min_distance": math.nan, "min_gamma_between_samples": math.nan})

@@ -13,7 +13,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ocp import Obstacle, Scenario
-from ocp.evaluator import obstacle_gamma
+from ocp.evaluator import gamma_at
 
 
 @dataclass(frozen=True)
@@ -120,10 +120,5 @@ class World:
         position = np.asarray(position, float)
         out = np.full(len(self.obstacles), np.nan)
         for j in self.present(k):
-            o = self.obstacles[j]
-            if o.is_wall:
-                out[j] = obstacle_gamma(o, position, 0, self.scenario.dt)
-            else:
-                at_k = replace(o, center=tuple(self.positions[k, j]), velocity=(0.0,) * len(position))
-                out[j] = obstacle_gamma(at_k, position, 0, self.scenario.dt)
+            out[j] = gamma_at(self.obstacles[j], position, self.positions[k, j])
         return out

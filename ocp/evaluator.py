@@ -36,12 +36,19 @@ def obstacle_center(obstacle: Obstacle, k: int, dt: float) -> np.ndarray:
     return np.asarray(obstacle.center) + np.asarray(obstacle.velocity) * k * dt
 
 
-def obstacle_gamma(obstacle: Obstacle, position: np.ndarray, k: int, dt: float) -> float:
-    """gamma_j(k) of SPEC §1.3 (<= 0 means collision), at a position at time k T."""
+def gamma_at(obstacle: Obstacle, position: np.ndarray, center=None) -> float:
+    """gamma of SPEC §1.3 (<= 0 means collision) with the obstacle's reference position at
+    `center` (ignored for walls, which do not move)."""
     if obstacle.is_wall:
         return float((np.dot(obstacle.normal, position) - obstacle.offset) / obstacle.scale)
-    r = position - obstacle_center(obstacle, k, dt)
+    r = position - center
     return float(np.sum((r / np.asarray(obstacle.radii)) ** 2) - 1.0)
+
+
+def obstacle_gamma(obstacle: Obstacle, position: np.ndarray, k: int, dt: float) -> float:
+    """gamma_j(k) of SPEC §1.3 at a position at time k T, the obstacle extrapolated by (15)."""
+    center = None if obstacle.is_wall else obstacle_center(obstacle, k, dt)
+    return gamma_at(obstacle, position, center)
 
 
 def gamma_table(scenario: Scenario, x: np.ndarray) -> np.ndarray:
