@@ -143,7 +143,12 @@ def _initial_point(scenario: Scenario, params: np.ndarray, warm_start):
                 raise ValueError(f"warm_start: an IPOPT result of sizes (w, lam_x, lam_g) = "
                                  f"{(w.size, lx.size, lg.size)}, expected {expected} for scenario {scenario.name!r}")
             return w, lx, lg
-        warm_start = warm_start.u  # another solver's result: its controls, a primal start
+        x = np.asarray(warm_start.x, dtype=float) if warm_start.x is not None else None
+        u = np.asarray(warm_start.u, dtype=float)
+        if x is not None and x.shape == (K + 1, n) and u.shape == (K, m) and np.all(np.isfinite(x)) \
+                and np.all(np.isfinite(u)):   # another solver's (u, x): a primal start, states as given
+            return np.concatenate([x[1:].reshape(-1), u.reshape(-1)]), None, None
+        warm_start = u  # its controls only, the states simulated from them
     if warm_start is None:
         u, x = desired_motion(scenario, params)
     else:
@@ -168,7 +173,9 @@ def solve_ipopt(scenario: Scenario, *, options: IpoptOptions | None = None, warm
         None: start from the desired motion (`nlp_reference.guess`). An array u: start from u
         and the states simulated from it. A `SolveResult` of `solve_ipopt` (of a scenario of the
         same structure): start from its primal w and multipliers with IPOPT's
-        ``warm_start_init_point``; a `SolveResult` of another solver: from its u.
+        ``warm_start_init_point``; a `SolveResult` of another solver: from its u and its x
+        when x has the shape (K+1, n) (multiple shooting accepts states that do not follow the
+        dynamics), else from its u and the states simulated from it.
 
     Returns
     -------

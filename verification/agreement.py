@@ -19,7 +19,7 @@ import numpy as np
 
 from ocp import Scenario, SolveResult, evaluate_cost, simulate
 
-from .checks import CheckOutcome
+from .checks import INFORMATIONAL, CheckOutcome, projected_gradient
 from .tolerances import Tolerances
 
 PASSING_CLASSES = ("agree", "distinct_local_minima")
@@ -32,12 +32,15 @@ def _judged(scenario: Scenario, result: SolveResult) -> tuple[float, np.ndarray 
     return evaluate_cost(scenario, u), simulate(scenario, u)
 
 
-def _stays(scenario: Scenario, start_cost: float, result: SolveResult, tol: Tolerances) -> tuple[bool, float]:
-    """Whether a solve warm-started at a solution of cost `start_cost` stayed there; and its
-    relative cost change (negative: it found a lower cost)."""
+def _stays(scenario: Scenario, start_cost: float, result: SolveResult, tol: Tolerances) -> tuple[bool, float, str]:
+    """Whether a solve warm-started at a solution of cost `start_cost` stayed there; its relative
+    cost change (negative: it found a lower cost); and why not. A cross solve that did not
+    converge proves nothing, so it did not stay (change NaN)."""
+    if result.status != "converged":
+        return False, math.nan, f"the cross solve ended {result.status}: {result.message}".rstrip(": ")
     cost, _ = _judged(scenario, result)
     change = (cost - start_cost) / max(1.0, abs(start_cost))
-    return bool(abs(change) <= tol.stay_cost_rtol), float(change)
+    return bool(abs(change) <= tol.stay_cost_rtol), float(change), ""
 
 
 def primal_dual_start(scenario: Scenario, u: np.ndarray) -> SolveResult:
@@ -96,23 +99,23 @@ def agreement(scenario: Scenario, audited: SolveResult, ref: SolveResult, audite
         cls = "agree"
     else:
         cls = "distinct_local_minima"
-        ipopt_stays, change_i = _stays(scenario, J_a, solve("ipopt", scenario,
-                                                                    warm_start=primal_dual_start(scenario, audited.u)), tol)
-        out.add("cross_ipopt_from_audited", change_i, tol.stay_cost_rtol, passed=ipopt_stays,
-                detail="relative cost change of IPOPT started at the audited u")
-        if not ipopt_stays:
+        ipopt_stays, change_i, why = _stays(scenario, J_a, solve("ipopt", scenario,
+                                                                 warm_start=primal_dual_start(scenario, audited.u)), tol)
+        out.add("cross_ipopt_from_audited", change_i if ipopt_stays else abs(change_i), tol.stay_cost_rtol,
+                detail=why or f"relative cost change {change_i:+.3e} of IPOPT started at the audited u")
+        if not ipopt_stays:   # IPOPT left for a lower cost: the audited u was no minimum
             cls = "paper_failed" if change_i < 0 else "ipopt_failed"
         if paper_restart:
-            paper_stays, change_p = _stays(scenario, J_r, solve("paper", scenario, warm_start=ref.u), tol)
-            out.add("cross_paper_from_ipopt", change_p, tol.stay_cost_rtol, passed=paper_stays,
-                    detail="relative cost change of the paper solver started at IPOPT's u")
+            paper_stays, change_p, why = _stays(scenario, J_r, solve("paper", scenario, warm_start=ref.u), tol)
+            out.add("cross_paper_from_ipopt", change_p if paper_stays else abs(change_p), tol.stay_cost_rtol,
+                    detail=why or f"relative cost change {change_p:+.3e} of the paper solver started at IPOPT's u")
             if not paper_stays and cls == "distinct_local_minima":
                 cls = "ipopt_failed" if change_p < 0 else "paper_failed"
     passed = cls in PASSING_CLASSES
     lower = "" if not math.isfinite(gap) or gap == 0 else ("audited lower" if gap < 0 else "ipopt lower")
-    out.add("class", 0.0 if passed else 1.0, 0.0, passed=passed, detail=cls)
-    out.add("cost_gap", gap, cost_tol, passed=passed, detail=f"J_audited - J_ipopt; {lower}".rstrip("; "))
-    out.add("state_gap", state_gap, tol.agree_state_atol, passed=passed, detail="max |x_audited - x_ipopt|")
+    out.add("class", 0.0 if passed else 1.0, 0.0, detail=cls)
+    out.add("cost_gap", gap, INFORMATIONAL, detail=f"J_audited - J_ipopt; {lower}".rstrip("; "))
+    out.add("state_gap", state_gap, INFORMATIONAL, detail="max |x_audited - x_ipopt|")
     return out
 
 
@@ -139,7 +142,7 @@ def global_convex(scenario: Scenario, result: SolveResult, convex: SolveResult, 
     free = ((u_star > scenario.u_lower + tol.active) & (u_star < scenario.u_upper - tol.active)).reshape(-1)
     H = shooting.hessian(u_star)
     mu = float(np.linalg.eigvalsh(H[np.ix_(free, free)])[0]) if free.any() else math.inf
-    gamma = float(np.linalg.norm(shooting.projected_gradient(u, active_tol=tol.active)))
+    gamma = float(np.linalg.norm(projected_gradient(scenario, u, tol)[0]))
     allowed = tol.convex_u_atol + (gamma / mu if mu > 0 else math.inf)
     return out.add("u_error", float(np.max(np.abs(u - u_star))), allowed,
                    detail=f"allowed = {tol.convex_u_atol:.0e} + ||gamma|| {gamma:.2e} / mu {mu:.2e}")

@@ -42,12 +42,17 @@ class CheckOutcome:
     def passed(self) -> bool:
         return bool(self.measurements) and all(m.passed for m in self.measurements)
 
-    def add(self, quantity: str, value: float, tolerance: float, passed: bool | None = None, detail: str = ""):
-        """Record a quantity; by default it passes when value <= tolerance (NaN fails)."""
-        value = float(value)
-        ok = (value <= tolerance) if passed is None else passed
-        self.measurements.append(Measurement(quantity, value, float(tolerance), bool(ok and not math.isnan(value)), detail))
+    def add(self, quantity: str, value: float, tolerance: float, detail: str = ""):
+        """Record a quantity. It passes when value <= tolerance (NaN fails); a tolerance of +inf
+        marks an informational quantity, which always passes. This is the only pass rule, so
+        `rows.row_passes` can recompute every verdict from the saved value and tolerance."""
+        value, tolerance = float(value), float(tolerance)
+        ok = math.isinf(tolerance) and tolerance > 0 or value <= tolerance
+        self.measurements.append(Measurement(quantity, value, tolerance, bool(ok), detail))
         return self
+
+
+INFORMATIONAL = math.inf  # the tolerance of a quantity that is reported, not judged
 
 
 def _bound_violation(scenario: Scenario, u: np.ndarray) -> float:
@@ -78,38 +83,102 @@ def consistency(scenario: Scenario, solver: str, u, reported_cost, reported_x, t
     return out
 
 
+def active_set(scenario: Scenario, u: np.ndarray, g: np.ndarray, tol: Tolerances) -> tuple[np.ndarray, np.ndarray]:
+    """Multiplier-aware activity (SPEC §4.1): which controls are at a bound.
+
+    A control near its upper (lower) bound is at it when its gradient is negative (positive) —
+    the bound holds it against descent, and -g_i is its multiplier — and it is within
+    `tol.active` of the bound, or within `tol.active_max` with the decrease left by moving
+    there, distance·|g|, at most `tol.active_product` (Tolerances). A control near a bound with the gradient pointing into
+    the box is free, however close it is.
+
+    Returns
+    -------
+    at_upper, at_lower : ndarray of bool, shape (K, m)
+    """
+    to_upper, to_lower = scenario.u_upper - u, u - scenario.u_lower
+    def near(distance):
+        return (distance <= tol.active) | ((distance <= tol.active_max) & (distance * np.abs(g) <= tol.active_product))
+    at_upper, at_lower = near(to_upper) & (g < 0), near(to_lower) & (g > 0)
+    return at_upper, at_lower
+
+
+def projected_gradient(scenario: Scenario, u: np.ndarray, tol: Tolerances) -> tuple[np.ndarray, np.ndarray]:
+    """The projected gradient (19) of J at any u, with multiplier-aware activity; (gamma, g)."""
+    g = single_shooting(scenario).gradient(u)
+    at_upper, at_lower = active_set(scenario, u, g, tol)
+    return np.where(at_upper | at_lower, 0.0, g), g
+
+
 def kkt_paper(scenario: Scenario, solver: str, u, status: str, tol: Tolerances) -> CheckOutcome:
     """First-order conditions (21) of a single-shooting solution: feasible and ||gamma||_inf small,
-    gamma (19) recomputed by CasADi AD; plus whether the solver claimed convergence."""
+    gamma (19) recomputed by CasADi AD with multiplier-aware activity; plus whether the solver
+    claimed convergence."""
     out = CheckOutcome("kkt_paper", solver)
     out.add("converged_status", 0.0 if status == "converged" else 1.0, 0.0, detail=status)
     if not _finite(u):
         return out.add("pg_inf", math.nan, tol.pg_inf, detail="u is missing or not finite")
     u = np.asarray(u, dtype=float)
     out.add("bound_violation", _bound_violation(scenario, u), tol.bound)
-    gamma = single_shooting(scenario).projected_gradient(u, active_tol=tol.active)
+    gamma, _ = projected_gradient(scenario, u, tol)
     out.add("pg_inf", float(np.max(np.abs(gamma))), tol.pg_inf)
     return out
 
 
+def _cone_curvature(H: np.ndarray, keep: np.ndarray, weak_sign: np.ndarray, tol: Tolerances) -> tuple[float, str]:
+    """Smallest curvature d'Hd/d'd found on the critical cone of the bound constraints.
+
+    The cone: d_i = 0 on strongly active controls, d_i of the sign that enters the box on weakly
+    active ones (`weak_sign` +1 at a lower, -1 at an upper bound, 0 for free controls), free
+    otherwise. On the subspace of the free and weakly active controls the smallest eigenvalue is
+    exact when at most one control is weakly active (v or -v lies in the cone); with more, a
+    negative eigenvector is tried with both signs, its components that would leave the box set to
+    zero, so a failure always names a feasible direction of negative curvature.
+    """
+    Hk = H[np.ix_(keep, keep)]
+    eig, vec = np.linalg.eigh(Hk)
+    sign = weak_sign[keep]
+    if eig[0] >= 0 or np.count_nonzero(sign) <= 1:
+        return float(eig[0]), "eigenvalue on the free and weakly active controls"
+    worst = math.inf
+    for j in np.flatnonzero(eig < 0)[:8]:
+        for s in (1.0, -1.0):
+            d = s * vec[:, j]
+            d = np.where(sign * d < 0, 0.0, d)   # a weakly active control moves into the box only
+            if d @ d > 0:
+                worst = min(worst, float(d @ Hk @ d / (d @ d)))
+    return worst, "curvature along a direction of the critical cone (several weakly active controls)"
+
+
 def second_order(scenario: Scenario, solver: str, u, tol: Tolerances) -> CheckOutcome:
-    """The reduced Hessian of J(u) on the controls not at a bound is positive semidefinite
-    (a minimum, not a saddle): lambda_min >= -tol * max(1, ||H||_2)."""
+    """Second order on the critical cone (SPEC §4.1): J(u) has no direction of negative curvature
+    that stays feasible and keeps the first-order change zero — a minimum, not a saddle:
+    curvature >= -tol * max(1, ||H||_2). Strongly active controls (at a bound, multiplier above
+    `tol.weak_multiplier`) are fixed; weakly active ones stay in (only moving into the box)."""
     out = CheckOutcome("second_order", solver)
     if not _finite(u):
-        return out.add("min_eig_rel", math.nan, tol.hessian, detail="u is missing or not finite")
+        return out.add("neg_min_eig_rel", math.nan, tol.hessian, detail="u is missing or not finite")
     u = np.asarray(u, dtype=float)
-    H = single_shooting(scenario).hessian(u)
+    shooting = single_shooting(scenario)
+    H = shooting.hessian(u)
     if not np.all(np.isfinite(H)):   # e.g. exp overflow of a penalty: no curvature to judge
         return out.add("neg_min_eig_rel", math.nan, tol.hessian, detail="the Hessian is not finite at u")
     H = 0.5 * (H + H.T)
-    free = ((u > scenario.u_lower + tol.active) & (u < scenario.u_upper - tol.active)).reshape(-1)
+    g = shooting.gradient(u)
+    at_upper, at_lower = active_set(scenario, u, g, tol)
+    weak = np.abs(g) <= tol.weak_multiplier
+    keep = (~(at_upper | at_lower) | weak).reshape(-1)
+    near_upper = (at_upper | (scenario.u_upper - u <= tol.active))
+    near_lower = (at_lower | (u - scenario.u_lower <= tol.active))
+    weak_sign = np.where(near_lower & weak, 1.0, np.where(near_upper & weak, -1.0, 0.0)).reshape(-1)
     scale = max(1.0, float(np.max(np.abs(np.linalg.eigvalsh(H)))))
-    if not free.any():
-        return out.add("min_eig_rel", 0.0, tol.hessian, passed=True, detail="every control at a bound")
-    lam_min = float(np.linalg.eigvalsh(H[np.ix_(free, free)])[0])
-    # value is -lambda_min / scale, so that "value <= tolerance" is the pass rule
-    return out.add("neg_min_eig_rel", -lam_min / scale, tol.hessian, detail=f"{int(free.sum())} free controls")
+    if not keep.any():
+        return out.add("neg_min_eig_rel", 0.0, tol.hessian, detail="every control strongly active")
+    curvature, how = _cone_curvature(H, keep, weak_sign, tol)
+    n_weak = int(np.count_nonzero(weak_sign))
+    # value is -curvature / scale, so that "value <= tolerance" is the pass rule
+    return out.add("neg_min_eig_rel", -curvature / scale, tol.hessian,
+                   detail=f"{int(keep.sum())} controls in the cone ({n_weak} weakly active); {how}")
 
 
 class _MultipleShootingPartials:

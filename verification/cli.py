@@ -100,7 +100,9 @@ def _suite_frame(args, audited: str):
     from dataclasses import asdict
     from .executors import Chunk, ExecutorError, make_executor, plan_chunks, progress_line
     from .families import suite_scenarios
-    from .runner import Task, provenance
+    from .best_known import BestKnownCache
+    from .policy import with_policy
+    from .runner import Task, best_known_context, provenance
     from .store import StoreError, fingerprint, open_store
     from .tolerances import Config, load_config
     config = load_config(args.config) if args.config else Config()
@@ -118,7 +120,9 @@ def _suite_frame(args, audited: str):
     except ValueError as exc:
         raise UsageError(str(exc)) from None
     prov = provenance()
-    tasks = [Task(i, family, s, audited, config, args.suite, prov) for i, (family, s) in enumerate(scenarios)]
+    cache = BestKnownCache(Path(args.out) / "store" / "best_known.json", best_known_context(config, prov[0]))
+    tasks = [Task(i, family, s, audited, config, args.suite, prov, cache.get(fingerprint(s)))
+             for i, (family, s) in enumerate(scenarios)]
     identity = dict(suite=args.suite, seed=args.seed, families=args.family, audited=audited, config=asdict(config))
     ids = [(t.index, t.family, t.scenario.name, fingerprint(t.scenario)) for t in tasks]
     with contextlib.ExitStack() as stack:
@@ -154,7 +158,28 @@ def _suite_frame(args, audited: str):
                   f"{store.folder}, continue with --resume", file=sys.stderr, flush=True)
             raise
     missing = len(store.chunks) - len(store.finished())
-    return store.frame(), store.trajectories(), seconds, missing
+    frame = store.frame()
+    _remember_best_known(cache, frame, tasks)
+    return with_policy(frame, config.gap_policy), store.trajectories(), seconds, missing
+
+
+def _remember_best_known(cache, frame, tasks) -> None:
+    """Keep the best-known entries the sweep computed (rows of check ``best_known``) in the cache
+    beside its store, so the next sweep of these scenarios does not search again."""
+    from .store import fingerprint
+    rows = frame[(frame["check"] == "best_known") & ~frame["detail"].str.endswith("(cached)")]
+    added = 0
+    for index, group in rows.groupby("index"):
+        values = dict(zip(group["quantity"], zip(group["value"], group["detail"])))
+        if "J_reference_best" not in values:
+            continue
+        J, source = values["J_reference_best"]
+        starts, verified = values.get("starts", (float("nan"), ""))
+        cache.put(fingerprint(tasks[int(index)].scenario),
+                  dict(J_best=float(J), source=source, starts=int(starts), verified=int(verified.split()[0]), u_best=None))
+        added += 1
+    if added:
+        cache.save()
 
 
 def _write_outputs(frame, trajectories, out: Path) -> None:
@@ -172,7 +197,9 @@ def _print_missing(missing: int, out) -> None:
 
 
 def _print_summary(frame, seconds: float) -> None:
-    checks = frame.groupby(["scenario", "solver", "check"], sort=False)["passed"].all()
+    from .policy import gate_failures
+    failing = frame.assign(passed=~gate_failures(frame))
+    checks = failing.groupby(["scenario", "solver", "check"], sort=False)["passed"].all()
     is_class = frame["check"].isin(["agreement", "closed_loop_agreement"]) & (frame["quantity"] == "class")
     classes = frame[is_class]["detail"].str.split(":").str[0].value_counts()
     print(f"{len(frame['scenario'].unique())} scenarios, {len(checks)} checks: {int(checks.sum())} passed, "
@@ -194,13 +221,14 @@ def cmd_run(args) -> int:
 
 def _gate(args, audited: str) -> int:
     from .junit import write_junit
+    from .policy import gate_failures
     frame, trajectories, seconds, missing = _suite_frame(args, audited)
     _write_outputs(frame, trajectories, Path(args.out))
     junit = Path(args.junit) if args.junit else Path(args.out) / "junit.xml"
     write_junit(frame, junit)
     _print_summary(frame, seconds)
     _print_missing(missing, args.out)
-    passed = bool(frame["passed"].all()) and not missing  # an unfinished sweep passes nothing
+    passed = not gate_failures(frame).any() and not missing  # an unfinished sweep passes nothing
     print(f"gate: {'PASS' if passed else 'INCOMPLETE' if missing else 'FAIL'} (JUnit XML in {junit})")
     return EXIT_OK if passed else EXIT_FAILED
 

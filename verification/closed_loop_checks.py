@@ -6,9 +6,15 @@ controller of Sec. IV on the same world, then
 - ``closed_loop_timing`` (per controller): the slowest re-planning within realtime_factor * kappa T;
 - ``closed_loop_agreement``: ``agree`` when both closed-loop paths and costs match; otherwise the
   runs split at the first re-planning whose applied controls differ, where both controllers faced
-  the same OCP. Both plans are judged there (projected gradient by CasADi AD, cost by the
-  evaluator): both stationary is ``distinct_local_minima`` (passes, the gap reported);
-  otherwise ``paper_failed`` / ``ipopt_failed`` / ``both_failed`` (fails).
+  the same OCP. Both plans are judged there as open-loop answers are: projected gradient (19)
+  with multiplier-aware activity, second order on the critical cone, and cross starts (IPOPT
+  started at the audited plan must stay; the paper solver, when audited, started at IPOPT's plan
+  must stay). All confirmed is ``distinct_local_minima``; otherwise ``paper_failed`` /
+  ``ipopt_failed`` / ``both_failed`` (fails);
+- ``closed_loop_gap`` (audited controller): the relative gap of the closed-loop costs,
+  ``(J_audited - J_ipopt) / max(1, |J_ipopt|)``, judged by the gap policy
+  (`tolerances.GapPolicy.closed_loop_tolerance` and `share`), so two valid but systematically
+  worse plans do not pass as "distinct minima".
 """
 from __future__ import annotations
 
@@ -18,24 +24,26 @@ import numpy as np
 
 from ocp import evaluate_cost
 
-from .checks import CheckOutcome
+from . import checks
+from .agreement import _stays, primal_dual_start
+from .checks import INFORMATIONAL, CheckOutcome
 from .tolerances import Tolerances
 
-CLOSED_LOOP_CHECKS = ["closed_loop_safety", "closed_loop_timing", "closed_loop_agreement"]
+CLOSED_LOOP_CHECKS = ["closed_loop_safety", "closed_loop_timing", "closed_loop_agreement", "closed_loop_gap"]
 
 
 def safety(run, m: dict) -> CheckOutcome:
     out = CheckOutcome("closed_loop_safety", run.solver)
     hits = m["collision_steps"]
-    out.add("min_gamma", m["min_gamma"], 0.0, passed=m["min_gamma"] > 0,
-            detail=f"collisions at k = {hits}" if hits else "no collision")
-    out.add("collisions", len(hits), 0.0)
+    out.add("min_gamma", m["min_gamma"], INFORMATIONAL,
+            detail=f"informational: collisions at k = {hits}" if hits else "informational: no collision")
+    out.add("collisions", len(hits), 0.0, detail="samples with true gamma <= 0")
     distances = [c["min_distance"] for c in m["clearance"] if not math.isnan(c["min_distance"])]
-    out.add("min_distance", min(distances, default=math.nan), 0.0, passed=True, detail="informational")
+    out.add("min_distance", min(distances, default=math.nan), INFORMATIONAL, detail="informational")
     between = m["collision_between_samples"]
     out.add("min_gamma_between_samples",
             min((c["min_gamma_between_samples"] for c in m["clearance"]
-                 if not math.isnan(c["min_gamma_between_samples"])), default=math.nan), 0.0, passed=True,
+                 if not math.isnan(c["min_gamma_between_samples"])), default=math.nan), INFORMATIONAL,
             detail="informational: the path between samples crosses an obstacle" if between else "informational")
     out.add("fallbacks", m["fallbacks"], 0.0,
             detail=next((p.message for p in run.plans if p.fallback), ""))
@@ -45,8 +53,8 @@ def safety(run, m: dict) -> CheckOutcome:
 def timing(run, m: dict, tol: Tolerances) -> CheckOutcome:
     out = CheckOutcome("closed_loop_timing", run.solver)
     period = run.replan_every * run.scenario.dt
-    out.add("step_median_s", m["solve_time_median_s"], math.inf, passed=True, detail="informational")
-    out.add("step_p95_s", m["solve_time_p95_s"], math.inf, passed=True, detail="informational")
+    out.add("step_median_s", m["solve_time_median_s"], INFORMATIONAL, detail="informational")
+    out.add("step_p95_s", m["solve_time_p95_s"], INFORMATIONAL, detail="informational")
     out.add("step_max_s", m["solve_time_max_s"], tol.realtime_factor * period,
             detail=f"real-time factor {m['real_time_factor']:.3g} of kappa T = {period:g} s")
     return out
@@ -61,39 +69,73 @@ def _first_split(a, b, atol: float) -> int | None:
     return None
 
 
-def agreement(audited, ref, m_audited: dict, m_ref: dict, tol: Tolerances) -> CheckOutcome:
-    from nlp_reference import single_shooting
+def _plan_verdict(ocp, plan, tol: Tolerances) -> tuple[bool, str]:
+    """A plan judged as an open-loop answer: usable, stationary (multiplier-aware (19)) and no
+    saddle (second order on the critical cone)."""
+    if plan.fallback:
+        return False, "fallback plan"
+    kkt = checks.kkt_paper(ocp, "plan", plan.u, "converged", tol)
+    second = checks.second_order(ocp, "plan", plan.u, tol)
+    pg = next(m.value for m in kkt.measurements if m.quantity == "pg_inf")
+    curvature = second.measurements[0].value
+    return kkt.passed and second.passed, f"||gamma||_inf {pg:.1e}, -curvature {curvature:.1e}"
+
+
+def agreement(audited, ref, m_audited: dict, m_ref: dict, tol: Tolerances, solve=None) -> CheckOutcome:
+    """Classify the two closed-loop runs (module docstring). `solve(name, scenario, warm_start=…)`
+    runs the cross starts at the split; the paper solver's cross start is made only when it is
+    the audited controller (a plugin takes no warm start)."""
     out = CheckOutcome("closed_loop_agreement", audited.solver)
     ja, jr = m_audited["closed_loop_cost"], m_ref["closed_loop_cost"]
     gap = ja - jr
     dx = float(np.max(np.abs(audited.x - ref.x)))
-    if dx <= tol.agree_state_atol and abs(gap) <= tol.closed_loop_cost_rtol * max(1.0, abs(jr)):
-        out.add("class", gap, tol.closed_loop_cost_rtol * max(1.0, abs(jr)), passed=True, detail="agree")
+    cost_tol = tol.closed_loop_cost_rtol * max(1.0, abs(jr))
+    if dx <= tol.agree_state_atol and abs(gap) <= cost_tol:
+        out.add("class", 0.0, 0.0, detail="agree")
+        out.add("cost_gap", gap, INFORMATIONAL, detail="closed-loop J_audited - J_ipopt")
         out.add("state_gap", dx, tol.agree_state_atol)
         return out
     i = _first_split(audited, ref, tol.agree_state_atol)
     if i is None:   # paths apart although every applied control matched: cannot happen honestly
-        out.add("class", gap, 0.0, passed=False, detail="both_failed: paths differ with equal controls")
+        out.add("class", 1.0, 0.0, detail="both_failed: paths differ with equal controls")
         return out
     pa, pb = audited.plans[i], ref.plans[i]
     ocp = pa.scenario   # the OCP both faced (their states agree up to here)
-    shooting = single_shooting(ocp)
-    judged = {}
-    for name, plan in (("paper", pa), ("ipopt", pb)):
-        pg = float(np.max(np.abs(shooting.projected_gradient(plan.u))))
-        judged[name] = (not plan.fallback and pg <= tol.pg_inf, pg, evaluate_cost(ocp, plan.u))
-    ok_a, ok_r = judged["paper"][0], judged["ipopt"][0]
+    ok_a, why_a = _plan_verdict(ocp, pa, tol)
+    ok_r, why_r = _plan_verdict(ocp, pb, tol)
+    J_a, J_r = evaluate_cost(ocp, pa.u), evaluate_cost(ocp, pb.u)
+    if ok_a and ok_r and solve is not None:   # cross starts, as in the open-loop agreement
+        stays, change, why = _stays(ocp, J_a, solve("ipopt", ocp, warm_start=primal_dual_start(ocp, pa.u)), tol)
+        out.add("cross_ipopt_from_audited", change if stays else abs(change), tol.stay_cost_rtol,
+                detail=why or f"relative cost change {change:+.3e} of IPOPT started at the audited plan")
+        if not stays:
+            ok_a, ok_r = (False, ok_r) if change < 0 else (ok_a, False)
+        if audited.solver == "paper" and ok_a and ok_r:
+            stays, change, why = _stays(ocp, J_r, solve("paper", ocp, warm_start=pb.u), tol)
+            out.add("cross_paper_from_ipopt", change if stays else abs(change), tol.stay_cost_rtol,
+                    detail=why or f"relative cost change {change:+.3e} of the paper solver started at IPOPT's plan")
+            if not stays:
+                ok_a, ok_r = (ok_a, False) if change < 0 else (False, ok_r)
     cls = ("distinct_local_minima" if ok_a and ok_r else "paper_failed" if ok_r else
            "ipopt_failed" if ok_a else "both_failed")
-    plan_gap = judged["paper"][2] - judged["ipopt"][2]
-    out.add("class", gap, math.inf, passed=cls == "distinct_local_minima",
-            detail=f"{cls}: split at k = {pa.k}; plan J gap there {plan_gap:+.4g} (||gamma||_inf "
-                   f"{judged['paper'][1]:.1e} / {judged['ipopt'][1]:.1e}); closed-loop J gap {gap:+.4g}")
-    out.add("split_step", pa.k, math.inf, passed=True, detail="informational")
+    out.add("class", 0.0 if cls == "distinct_local_minima" else 1.0, 0.0,
+            detail=f"{cls}: split at k = {pa.k}; plan J gap there {J_a - J_r:+.4g} (audited {why_a}; "
+                   f"ipopt {why_r}); closed-loop J gap {gap:+.4g}")
+    out.add("cost_gap", gap, INFORMATIONAL, detail="closed-loop J_audited - J_ipopt")
+    out.add("split_step", pa.k, INFORMATIONAL, detail="informational")
     return out
 
 
-def closed_loop_outcomes(task, audited_controller, ipopt_controller) -> tuple[list, dict]:
+def closed_loop_gap(audited, m_audited: dict, m_ref: dict, policy) -> CheckOutcome:
+    """The audited controller's relative closed-loop cost gap, judged by the gap policy."""
+    out = CheckOutcome("closed_loop_gap", audited.solver)
+    ja, jr = m_audited["closed_loop_cost"], m_ref["closed_loop_cost"]
+    gap = (ja - jr) / max(1.0, abs(jr)) if math.isfinite(jr) else math.nan
+    return out.add("gap", gap, policy.closed_loop_tolerance,
+                   detail=f"closed-loop J {ja:.6g} against the reference controller's {jr:.6g}")
+
+
+def closed_loop_outcomes(task, audited_controller, ipopt_controller, solve=None) -> tuple[list, dict]:
     """Run both controllers on the task's scenario; (list of (outcome, summary), trajectory)."""
     from closed_loop import metrics, run_closed_loop
     s, tol = task.scenario, task.config.tolerances
@@ -104,8 +146,11 @@ def closed_loop_outcomes(task, audited_controller, ipopt_controller) -> tuple[li
     for name, run in runs.items():
         summary = _summary(run, mets[name])
         outcomes += [(safety(run, mets[name]), summary), (timing(run, mets[name], tol), summary)]
-    outcomes.append((agreement(runs[task.audited], runs["ipopt"], mets[task.audited], mets["ipopt"], tol),
-                     _summary(runs[task.audited], mets[task.audited])))
+    summary = _summary(runs[task.audited], mets[task.audited])
+    outcomes.append((agreement(runs[task.audited], runs["ipopt"], mets[task.audited], mets["ipopt"], tol, solve),
+                     summary))
+    outcomes.append((closed_loop_gap(runs[task.audited], mets[task.audited], mets["ipopt"], task.config.gap_policy),
+                     summary))
     trajectory = {"closed_loop": True, "scenario": s.name,
                   "runs": {name: {"x": run.x.tolist(), "u": run.u.tolist()} for name, run in runs.items()}}
     return outcomes, trajectory

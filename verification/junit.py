@@ -1,5 +1,6 @@
 """JUnit XML from rows: one test case per (scenario, solver, check), failing when any of its
-rows fails, with the failing quantities, values and tolerances in the message."""
+rows fails the gate (`policy.gate_failures`), with the failing quantities, values and tolerances in
+the message."""
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
@@ -13,7 +14,8 @@ def write_junit(frame: pd.DataFrame, path: Path, suite_name: str = "ocp-verify")
     key = ["family", "scenario", "solver", "check"]
     seconds = frame.groupby(key, sort=False)["solve_time_s"].max()      # one entry per test case
     failing: dict[tuple, list] = {}
-    for row in frame[~frame["passed"].astype(bool)].itertuples():      # only failing rows are visited
+    from .policy import gate_failures   # a policy-judged gap row fails through its gap_policy case
+    for row in frame[gate_failures(frame)].itertuples():      # only failing rows are visited
         failing.setdefault((row.family, row.scenario, row.solver, row.check), []).append(row)
     cases = [(*k, failing.get(k, []), t) for k, t in seconds.items()]
     root = ET.Element("testsuites")

@@ -21,7 +21,7 @@ import numpy as np
 from ocp import Scenario, SolveResult, evaluate_cost
 from ocp import results as st
 
-from . import checks
+from . import best_known, checks
 from .agreement import agreement, global_convex
 from .closed_loop_checks import closed_loop_outcomes
 from .families import CLOSED_LOOP_FAMILIES
@@ -41,6 +41,7 @@ class Task:
     config: Config
     suite: str
     provenance: tuple     # (git_rev, versions, machine)
+    best_known: dict | None = None   # the reference-side best-known optimum, when already known
 
 
 def provenance() -> tuple[str, str, str]:
@@ -75,15 +76,64 @@ def _safe_solve(solver: str, scenario: Scenario, *, limit_s: float = math.inf, *
         return _failed_result(solver, scenario, f"{type(exc).__name__}: {exc}")
 
 
-def _timing(task: Task, name: str, solve) -> checks.CheckOutcome:
-    """Median and p95 of the solve time over repeats after a warm-up (setup time excluded)."""
+def perturbed_copy(scenario: Scenario, rng: np.random.Generator, size: float) -> Scenario:
+    """A copy of `scenario` with x(0) moved by up to `size` times one step at full control and
+    every obstacle centre by up to `size` times its smallest radius (uniform, per coordinate):
+    a new OCP of the same structure, whose answer a memo of the original cannot give."""
+    from dataclasses import replace
+    v = scenario.vehicle
+    reach = size * scenario.dt * max(1e-9, float(np.max(np.abs(np.concatenate([v.u_min, v.u_max])))))
+    x0 = tuple(float(c) for c in np.asarray(v.x0) + rng.uniform(-reach, reach, scenario.p))
+    obstacles = tuple(o if o.is_wall else replace(
+        o, center=tuple(float(c) for c in np.asarray(o.center)
+                        + rng.uniform(-1, 1, scenario.p) * size * min(o.radii)))
+        for o in scenario.obstacles)
+    return scenario.replace(vehicle=replace(v, x0=x0), obstacles=obstacles)
+
+
+def _timing(task: Task, name: str, solve, first: SolveResult) -> checks.CheckOutcome:
+    """The first solve of the scenario (made in a fresh state) and the median and p95 over
+    solves of seeded perturbed copies (SPEC §4.1): no repeat sees an input it has seen, so a
+    memo of answers does not help. Each repeat's answer must be a converged, stationary point
+    of its copy, so a fast wrong answer does not help either. Setup time is excluded."""
+    from .store import fingerprint
     out = checks.CheckOutcome("timing", name)
-    solve()  # warm-up: compilation and NLP construction stay out of the samples
-    samples = np.array([solve().solve_time_s for _ in range(task.config.timing_repeats)])
-    budget = task.config.tolerances.realtime_factor * task.scenario.dt
-    out.add("median_s", float(np.median(samples)), budget)
-    out.add("p95_s", float(np.percentile(samples, 95)), math.inf, passed=True, detail="informational")
+    tol, config = task.config.tolerances, task.config
+    budget = tol.realtime_factor * task.scenario.dt
+    out.add("first_solve_s", first.solve_time_s, budget, detail=f"the first solve, in a fresh state ({first.status})")
+    rng = np.random.default_rng([task.index, int(fingerprint(task.scenario)[:12], 16)])
+    samples, unverified = [], []
+    for _ in range(config.timing_repeats):
+        copy = perturbed_copy(task.scenario, rng, config.timing_perturbation)
+        result = solve(name, copy)
+        samples.append(result.solve_time_s)
+        kkt = checks.kkt_paper(copy, name, result.u, result.status, tol)
+        if not kkt.passed:
+            unverified.append(result.status if result.status != "converged" else "not stationary")
+    samples = np.array(samples, dtype=float)
+    out.add("median_s", float(np.median(samples)), budget, detail=f"{len(samples)} perturbed copies")
+    out.add("p95_s", float(np.percentile(samples, 95)), checks.INFORMATIONAL, detail="informational")
+    out.add("unverified_repeats", len(unverified), 0.0,
+            detail=f"answers that are not converged stationary points of their copy: {unverified}" if unverified
+            else "every timed answer is a converged stationary point of its copy")
     return out
+
+
+def best_known_context(config: Config, revision: str) -> str:
+    """What a cached best-known entry depends on besides the scenario: the reference, the
+    tolerances and policy that verify its candidates, and the code."""
+    from .store import fingerprint
+    return fingerprint(("ipopt", config.tolerances, config.gap_policy, revision))
+
+
+def _best_known(task: Task, solve, ref: SolveResult, ref_ok: bool, convex) -> tuple[dict, bool]:
+    """The reference-side best-known entry: given with the task (the store's cache), remembered
+    by this process, or searched now."""
+    if task.best_known is not None:
+        return task.best_known, True
+    from .store import fingerprint
+    key = f"{fingerprint(task.scenario)}|{best_known_context(task.config, task.provenance[0])}"
+    return best_known.memoised(key, lambda: best_known.search(task.scenario, task.config, solve, ref, ref_ok, convex))
 
 
 def _judged_cost(scenario: Scenario, result: SolveResult) -> float:
@@ -115,8 +165,9 @@ def _evaluate_closed_loop(task: Task) -> tuple[list[dict], dict | None]:
     """The closed-loop checks: the audited solver and IPOPT as rolling horizon controllers."""
     from closed_loop import get_controller
     limit = task.config.solve_time_limit_s
+    solve = functools.partial(_safe_solve, limit_s=limit)
     outcomes, trajectory = closed_loop_outcomes(task, get_controller(task.audited, hard_limit_s=limit),
-                                                get_controller("ipopt", hard_limit_s=limit))
+                                                get_controller("ipopt", hard_limit_s=limit), solve)
     rows = [row for outcome, summary in outcomes for row in _rows(task, outcome, summary)]
     return rows, trajectory if task.family == "closed_loop_paper" else None
 
@@ -129,7 +180,7 @@ def evaluate(task: Task) -> tuple[list[dict], dict | None]:
     try:
         if task.family in CLOSED_LOOP_FAMILIES:
             return _evaluate_closed_loop(task)
-        audited = solve(name, s)
+        audited = solve(name, s, fresh_state=True)
         ref = solve("ipopt", s)
         reported_cost = audited.extra.get("reported_cost", audited.cost) if name != "paper" else audited.cost
         reported_x = audited.extra.get("reported_x", audited.x) if name != "paper" else audited.x
@@ -147,12 +198,16 @@ def evaluate(task: Task) -> tuple[list[dict], dict | None]:
         ref_ok = all(by_check[(c, "ipopt")].passed for c in ("kkt_ipopt", "second_order"))
         outcomes.append((agreement(s, audited, ref, audited_ok, ref_ok, tol,
                                    paper_restart=name == "paper", solve=solve), None))
-        if s.is_convex:
-            convex = solve("clarabel", s)
+        convex = solve("clarabel", s) if s.is_convex else None
+        if convex is not None:
             for result in (audited, ref):
                 outcomes.append((global_convex(s, result, convex, tol), result))
-        outcomes.append((_timing(task, name, lambda: solve(name, s)), None))
-        outcomes.append((_timing(task, "ipopt", lambda: solve("ipopt", s)), None))
+        entry, cached = _best_known(task, solve, ref, ref_ok, convex)
+        for outcome in best_known.outcomes(entry, cached, name, _judged_cost(s, audited), audited_ok,
+                                           "ipopt", _judged_cost(s, ref), task.config):
+            outcomes.append((outcome, None))
+        outcomes.append((_timing(task, name, solve, audited), None))
+        outcomes.append((_timing(task, "ipopt", solve, ref), None))
         costs = {id(r): _judged_cost(s, r) for _, r in outcomes if r is not None}  # once per result
         rows = [row for outcome, result in outcomes
                 for row in _rows(task, outcome, result, costs.get(id(result), math.nan))]

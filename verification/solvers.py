@@ -31,18 +31,18 @@ class SolverSpecError(ValueError):
 def _paper(limit_s: float):
     from paper_solver import PaperSolverOptions, solve
     options = PaperSolverOptions(time_limit_s=limit_s)
-    return lambda scenario, warm_start=None: solve(scenario, options=options, warm_start=warm_start)
+    return lambda scenario, warm_start=None, fresh_state=False: solve(scenario, options=options, warm_start=warm_start)
 
 
 def _ipopt(limit_s: float):
     from nlp_reference import IpoptOptions, solve_ipopt
     options = IpoptOptions(max_wall_time=limit_s)
-    return lambda scenario, warm_start=None: solve_ipopt(scenario, options=options, warm_start=warm_start)
+    return lambda scenario, warm_start=None, fresh_state=False: solve_ipopt(scenario, options=options, warm_start=warm_start)
 
 
 def _clarabel(limit_s: float):
     from nlp_reference import solve_convex
-    return lambda scenario, warm_start=None: solve_convex(scenario)
+    return lambda scenario, warm_start=None, fresh_state=False: solve_convex(scenario)
 
 
 def load_plugin(spec: str) -> Callable:
@@ -113,7 +113,7 @@ def get_solver(spec: str, time_limit_s: float = math.inf) -> Callable[..., Solve
     load_plugin(spec)  # a bad name is an error here, in the caller's process
     runner = isolated(spec, functools.partial(load_plugin, spec))
 
-    def run_plugin(scenario, warm_start=None):
+    def run_plugin(scenario, warm_start=None, fresh_state=False):
         try:
             fields, seconds = runner.call(scenario, time_limit_s)
         except PluginFailure as exc:  # raised, hung or died: a failed result, not a crashed suite

@@ -1,9 +1,9 @@
 """Named tolerances of every check, with their defaults in one place, overridable from TOML.
 
 A config file holds a ``[tolerances]`` table (any subset of the fields below) and optionally a
-``[timing]`` table (``repeats``) and a ``[limits]`` table (``solve_time_s``: the wall-time limit of
-every solve, default 60 s). Unknown keys and non-positive values are errors naming the key
-and the file.
+``[timing]`` table (``repeats``, ``perturbation``), a ``[limits]`` table (``solve_time_s``: the
+wall-time limit of every solve, default 60 s) and a ``[gap_policy]`` table (the fields of
+`GapPolicy`). Unknown keys and non-positive values are errors naming the key and the file.
 """
 from __future__ import annotations
 
@@ -25,8 +25,16 @@ class Tolerances:
         kkt_paper: ||gamma||_inf of (19), recomputed by CasADi AD, at most this.
     bound : float
         Largest allowed violation of a control bound (any solver).
-    active : float
-        A control within this of a bound counts as at the bound.
+    active, active_product, active_max : float
+        Multiplier-aware activity (SPEC §4.1): a control whose gradient pushes it out of the box
+        counts as at that bound when its distance to it is at most `active`, or at most
+        `active_max` with the distance times |g| (the decrease of J still to be had by moving
+        there) at most `active_product`. An interior-point solution ends about mu/lambda inside an active bound:
+        1e-9 … 1e-7 from a strongly active one, up to ~1e-5 from a weakly active one, with a
+        product near IPOPT's final barrier parameter mu (<= 1e-9 at tol = 1e-10).
+    weak_multiplier : float
+        second_order: an active control whose gradient (its bound multiplier) is at most this is
+        weakly active and stays in the reduced Hessian (the critical cone, SPEC §4.1).
     cost_rtol, state_atol : float
         consistency: a reported cost / state trajectory against the recomputation from u.
     stationarity, feasibility, complementarity, multiplier_sign : float
@@ -49,8 +57,11 @@ class Tolerances:
     """
 
     pg_inf: float = 1e-5
-    bound: float = 1e-9
-    active: float = 1e-8
+    bound: float = 1e-12
+    active: float = 1e-6
+    active_product: float = 1e-8
+    active_max: float = 1e-3
+    weak_multiplier: float = 1e-5
     cost_rtol: float = 1e-9
     state_atol: float = 1e-8
     stationarity: float = 1e-6
@@ -68,12 +79,83 @@ class Tolerances:
 
 
 @dataclass(frozen=True)
+class GapPolicy:
+    """When the optimality gap (SPEC §4.1) fails an audit: the named policy of the gate.
+
+    A scenario's gap is ``(J - J_best) / max(1, |J_best|)``, J_best the best-known optimum
+    (`verification.best_known`). The gate fails the audited solver when its gap exceeds
+    `tolerance` on more than the allowed share of the scenarios that have a best-known optimum:
+    ``max(share, reference_share + share_margin)``, where reference_share is how often the
+    reference itself, from its single desired-motion start, exceeds `tolerance` on the same
+    scenarios (a suite of hard cases allows what a good local method needs there, no more). The
+    closed loop is judged the same way by the relative gap of the closed-loop costs (audited
+    controller against the reference's) with `closed_loop_tolerance` and `share`.
+
+    Attributes
+    ----------
+    tolerance : float
+        A gap above this is a worse local minimum (default 1e-3: 0.1 % of the cost).
+    share : float
+        Allowed share of scenarios above `tolerance` (default 0.15). Measured on the default
+        suite (seed 0): a local method from the desired motion (Sec. III-B) lands in a worse
+        homotopy class on about 8 % of the scenarios — the paper solver and IPOPT alike, 13 of 154
+        each; doing so systematically, as a solver that returns its worst local minimum does, is
+        what the gate rejects.
+    share_margin : float
+        How much more often than the reference the audited solver may miss (default 0.05).
+    closed_loop_tolerance : float
+        Closed loop: a relative closed-loop cost gap above this counts against `share`
+        (default 0.05).
+    max_starts : int
+        Homotopy-class starts of the best-known search: all classes up to this many, else a
+        seeded sample of this many (default 32 = 2^5, SPEC §4.1).
+    """
+
+    tolerance: float = 1e-3
+    share: float = 0.15
+    share_margin: float = 0.05
+    closed_loop_tolerance: float = 0.05
+    max_starts: int = 32
+
+
+@dataclass(frozen=True)
 class Config:
-    """Tolerances plus the measurement settings of one run."""
+    """Tolerances plus the measurement settings of one run.
+
+    Attributes
+    ----------
+    timing_repeats : int
+        Timed solves of seeded perturbed copies of each scenario (after its first solve).
+    timing_perturbation : float
+        Size of those perturbations: x(0) moves by up to this times the distance of one step at
+        full control, each obstacle centre by up to this times its smallest radius (default 0.05).
+    """
 
     tolerances: Tolerances = Tolerances()
     timing_repeats: int = 5
+    timing_perturbation: float = 0.05
     solve_time_limit_s: float = 60.0
+    gap_policy: GapPolicy = GapPolicy()
+
+
+def _positive(path: Path, key: str, value, integer: bool = False):
+    if integer:
+        if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+            raise ScenarioError(key, f"is {value!r}; must be an integer >= 1", str(path))
+        return value
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value <= 0:
+        raise ScenarioError(key, f"is {value!r}; must be a finite number > 0", str(path))
+    return float(value)
+
+
+def _table(path: Path, data: dict, name: str, allowed: list[str]) -> dict:
+    table = data.get(name, {})
+    if not isinstance(table, dict):
+        raise ScenarioError(name, f"must be a table, got {type(table).__name__}", str(path))
+    for key in table:
+        if key not in allowed:
+            raise ScenarioError(f"{name}.{key}", f"unknown key; allowed: {sorted(allowed)}", str(path))
+    return table
 
 
 def load_config(path) -> Config:
@@ -85,29 +167,23 @@ def load_config(path) -> Config:
         raise ScenarioError("<file>", f"cannot read: {exc}", str(path)) from None
     except tomllib.TOMLDecodeError as exc:
         raise ScenarioError("<toml>", f"not valid TOML: {exc}", str(path)) from None
-    known = {f.name for f in fields(Tolerances)}
+    tables = ("gap_policy", "limits", "timing", "tolerances")
     for key in data:
-        if key not in ("tolerances", "timing", "limits"):
-            raise ScenarioError(key, "unknown key; allowed: ['limits', 'timing', 'tolerances']", str(path))
-    tol = {}
-    for key, value in data.get("tolerances", {}).items():
-        if key not in known:
-            raise ScenarioError(f"tolerances.{key}", f"unknown tolerance; known: {sorted(known)}", str(path))
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value <= 0:
-            raise ScenarioError(f"tolerances.{key}", f"is {value!r}; must be a finite number > 0", str(path))
-        tol[key] = float(value)
-    timing = data.get("timing", {})
-    for key in timing:
-        if key != "repeats":
-            raise ScenarioError(f"timing.{key}", "unknown key; allowed: ['repeats']", str(path))
-    repeats = timing.get("repeats", Config.timing_repeats)
-    if isinstance(repeats, bool) or not isinstance(repeats, int) or repeats < 1:
-        raise ScenarioError("timing.repeats", f"is {repeats!r}; must be an integer >= 1", str(path))
-    limits = data.get("limits", {})
-    for key in limits:
-        if key != "solve_time_s":
-            raise ScenarioError(f"limits.{key}", "unknown key; allowed: ['solve_time_s']", str(path))
-    limit = limits.get("solve_time_s", Config.solve_time_limit_s)
-    if isinstance(limit, bool) or not isinstance(limit, (int, float)) or not math.isfinite(limit) or limit <= 0:
-        raise ScenarioError("limits.solve_time_s", f"is {limit!r}; must be a finite number > 0", str(path))
-    return Config(tolerances=replace(Tolerances(), **tol), timing_repeats=repeats, solve_time_limit_s=float(limit))
+        if key not in tables:
+            raise ScenarioError(key, f"unknown key; allowed: {list(tables)}", str(path))
+    known = [f.name for f in fields(Tolerances)]
+    tol = {key: _positive(path, f"tolerances.{key}", value)
+           for key, value in _table(path, data, "tolerances", known).items()}
+    timing = _table(path, data, "timing", ["repeats", "perturbation"])
+    repeats = _positive(path, "timing.repeats", timing.get("repeats", Config.timing_repeats), integer=True)
+    perturbation = _positive(path, "timing.perturbation", timing.get("perturbation", Config.timing_perturbation))
+    limits = _table(path, data, "limits", ["solve_time_s"])
+    limit = _positive(path, "limits.solve_time_s", limits.get("solve_time_s", Config.solve_time_limit_s))
+    policy = {}
+    for key, value in _table(path, data, "gap_policy", [f.name for f in fields(GapPolicy)]).items():
+        policy[key] = _positive(path, f"gap_policy.{key}", value, integer=key == "max_starts")
+    if policy.get("share", 0.0) > 1:
+        raise ScenarioError("gap_policy.share", f"is {policy['share']!r}; a share is at most 1", str(path))
+    return Config(tolerances=replace(Tolerances(), **tol), timing_repeats=repeats,
+                  timing_perturbation=perturbation, solve_time_limit_s=limit,
+                  gap_policy=replace(GapPolicy(), **policy))

@@ -1,0 +1,265 @@
+"""Sound verdicts (issue 12, SPEC §4.1): the demonstrations of a gamed or wrongly failed audit,
+each as a test, and the pieces that prevent them (best-known optimum, gap policy, perturbed
+timing, multiplier-aware KKT, second order on the critical cone, cross-solve statuses)."""
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from nlp_reference import solve_ipopt
+from ocp import Mission, Obstacle, Scenario, SolveResult, Vehicle
+from paper_solver import solve
+from verification import best_known, checks
+from verification.agreement import agreement
+from verification.cli import main
+from verification.families import suite_scenarios
+from verification.policy import POLICY_CHECK, gate_failures, with_policy
+from verification.rows import make_row, read_rows, to_frame
+from verification.runner import Task, evaluate, perturbed_copy, provenance
+from verification.tolerances import Config, GapPolicy, Tolerances
+
+TOL = Tolerances()
+PAPER = {s.name: s for _, s in suite_scenarios("paper")}
+
+
+def _saddle_scenario() -> Scenario:
+    """Mission 1 towards a disc dead ahead, the lateral control boxed to [0, 2.1]: the desired
+    motion u = (v_d, 0) is stationary (zero lateral gradient by symmetry) with every lateral
+    control at its lower bound and a zero multiplier; passing the disc on the + side is lower."""
+    return Scenario(name="weak-saddle", horizon=12, dt=1.0,
+                    vehicle=Vehicle(model="single_integrator", x0=(0.0, 0.0), u_min=(-2.1, 0.0), u_max=(2.1, 2.1)),
+                    mission=Mission(type="move_along_axis", desired_speed=2.0, weights=(0.02, 0.02)),
+                    obstacles=(Obstacle(shape="disc", center=(12.0, 0.0), velocity=(0.0, 0.0), radii=(2.0, 2.0)),))
+
+
+# -- KKT for any u -------------------------------------------------------------------------------
+
+def test_ipopts_own_answer_passes_kkt_paper_wherever_it_converged():
+    judged = 0
+    strict = replace(TOL, active=1e-8, active_product=0.0)   # activity by distance alone, as before
+    strict_failures = 0
+    for s in PAPER.values():
+        r = solve_ipopt(s)
+        if r.status != "converged":
+            continue
+        judged += 1
+        assert checks.kkt_paper(s, "ipopt", r.u, r.status, TOL).passed, s.name
+        strict_failures += not checks.kkt_paper(s, "ipopt", r.u, r.status, strict).passed
+    assert judged >= 12
+    assert strict_failures >= 1   # the interior-point offset is real: a distance-only test rejects it
+
+
+def test_a_bound_violated_by_1e_9_is_caught():
+    s = PAPER["table1-complex-2"]
+    r = solve(s)
+    assert checks.kkt_paper(s, "paper", r.u, r.status, TOL).passed
+    u = r.u.copy()
+    k, i = np.unravel_index(np.argmax(u), u.shape)
+    u[k, i] = s.u_upper[k, i] + 1e-9
+    out = checks.kkt_paper(s, "paper", u, "converged", TOL)
+    violation = next(m for m in out.measurements if m.quantity == "bound_violation")
+    assert not violation.passed and violation.value == pytest.approx(1e-9, rel=1e-3)
+
+
+def test_a_control_near_a_bound_pushed_inwards_counts_as_free():
+    s = PAPER["table1-complex-2"]
+    r = solve(s)
+    g = np.zeros_like(r.u)
+    g[0, 0] = 1e-3   # points into the box at the upper bound: the bound does not hold it
+    u = r.u.copy()
+    u[0, 0] = s.u_upper[0, 0] - 1e-9
+    at_upper, at_lower = checks.active_set(s, u, g, TOL)
+    assert not at_upper[0, 0] and not at_lower[0, 0]
+    g[0, 0] = -1e-3
+    assert checks.active_set(s, u, g, TOL)[0][0, 0]
+
+
+# -- second order on the critical cone -----------------------------------------------------------
+
+def test_a_saddle_along_a_weakly_active_bound_fails_second_order():
+    s = _saddle_scenario()
+    from tests.verification.verdict_plugins import axis_only
+    u = axis_only(s).u
+    assert np.all(u[:, 1] == 0.0)                                      # every lateral control at its bound
+    assert checks.kkt_paper(s, "saddle", u, "converged", TOL).passed  # and stationary
+    assert not checks.second_order(s, "saddle", u, TOL).passed
+    # the old rule, the Hessian on the controls strictly inside the box only, misses it
+    from nlp_reference.symbolic import single_shooting
+    H = single_shooting(s).hessian(u)
+    inside = ((u > s.u_lower + 1e-8) & (u < s.u_upper - 1e-8)).reshape(-1)
+    assert np.linalg.eigvalsh(H[np.ix_(inside, inside)])[0] > 0
+
+
+def test_the_interior_point_minimum_of_the_saddle_scenario_is_lower_and_passes():
+    s = _saddle_scenario()
+    from ocp import evaluate_cost
+    from tests.verification.verdict_plugins import axis_only
+    r = solve_ipopt(s)
+    assert r.status == "converged"
+    assert checks.kkt_paper(s, "ipopt", r.u, r.status, TOL).passed
+    assert checks.second_order(s, "ipopt", r.u, TOL).passed
+    assert evaluate_cost(s, r.u) < evaluate_cost(s, axis_only(s).u) - 0.1
+
+
+# -- cross-solve statuses ------------------------------------------------------------------------
+
+def test_a_failed_cross_solve_is_not_staying():
+    s = PAPER["fig1"]
+    audited, ref = solve(s), solve_ipopt(s)
+
+    def failing(name, scenario, warm_start=None):   # every cross solve raises inside the backend
+        u = warm_start.u if isinstance(warm_start, SolveResult) else np.asarray(warm_start)
+        return SolveResult(solver=name, status="error", u=np.asarray(u), x=np.zeros((s.horizon + 1, s.state_dim)),
+                           cost=float("nan"), message="planted failure")
+
+    out = agreement(s, audited, ref, True, True, TOL, paper_restart=True, solve=failing)
+    cls = next(m for m in out.measurements if m.quantity == "class")
+    assert cls.detail in ("paper_failed", "ipopt_failed") and not out.passed
+    cross = next(m for m in out.measurements if m.quantity == "cross_ipopt_from_audited")
+    assert not cross.passed and "error" in cross.detail
+
+
+# -- the best-known optimum ----------------------------------------------------------------------
+
+def test_homotopy_starts_one_per_class_up_to_the_limit():
+    s = PAPER["table1-complex-5"]
+    met = best_known.met_obstacles(s, best_known._desired_path(s))
+    starts = best_known.homotopy_starts(s, 32)
+    assert len(starts) == 2 ** len(met) <= 32
+    assert len({label for label, _ in starts}) == len(starts)
+    sampled = [label for label, _ in best_known.homotopy_starts(s, 4)]   # a seeded sample
+    assert len(sampled) == 4 and sampled == [label for label, _ in best_known.homotopy_starts(s, 4)]
+    for _, start in starts:   # each start bends the path to its side of every met obstacle
+        assert start.u.shape == (s.horizon, s.control_dim) and start.x.shape == (s.horizon + 1, s.state_dim)
+        assert np.all(start.u <= s.u_upper) and np.all(start.u >= s.u_lower)
+
+
+def test_the_best_known_optimum_beats_a_single_start_where_one_exists():
+    s = PAPER["fig2a"]
+    ref = solve_ipopt(s)
+
+    def run(name, scenario, warm_start=None):
+        return solve_ipopt(scenario, warm_start=warm_start)
+
+    entry = best_known.search(s, Config(), run, ref, True)
+    assert entry["starts"] > 1 and entry["verified"] >= 2
+    assert entry["J_best"] < ref.cost * (1 - 1e-3)   # a lower verified minimum than the desired-motion start's
+    assert best_known.gap(ref.cost, entry["J_best"]) > 1e-3
+
+
+def test_gap_rows_are_judged_only_for_the_audited_solver():
+    entry = dict(J_best=1.0, source="x", starts=3, verified=2, u_best=None)
+    outs = best_known.outcomes(entry, False, "mine", 1.5, True, "ipopt", 1.2, Config())
+    by_solver = {o.solver: o for o in outs if o.check == "optimality_gap"}
+    assert not by_solver["mine"].passed and by_solver["mine"].measurements[0].value == pytest.approx(0.5)
+    assert by_solver["ipopt"].passed and np.isinf(by_solver["ipopt"].measurements[0].tolerance)
+    # a verified audited answer below every reference start is the best known: gap 0
+    outs = best_known.outcomes(entry, False, "mine", 0.5, True, "ipopt", 1.2, Config())
+    assert {o.solver: o for o in outs}["mine"].measurements[0].value == 0.0
+    # nothing verified: inconclusive, not a failure
+    entry = dict(J_best=float("nan"), source="nothing verified", starts=3, verified=0, u_best=None)
+    outs = best_known.outcomes(entry, False, "mine", 1.5, False, "ipopt", 1.2, Config())
+    assert all(o.passed for o in outs) and "inconclusive" in outs[1].measurements[0].detail
+
+
+# -- the gap policy ------------------------------------------------------------------------------
+
+def _gap_frame(audited_gaps, reference_gaps, tolerance=1e-3):
+    info = dict(suite="t", family="f", index=0, model="m", mission="x", p=2, K=5, n_obstacles=1,
+                git_rev="r", versions="v", machine="h")
+    rows = []
+    for i, (a, r) in enumerate(zip(audited_gaps, reference_gaps)):
+        info.update(scenario=f"s{i}", index=i)
+        rows.append(make_row(info, solver="mine", check="optimality_gap", quantity="gap", value=a,
+                             tolerance=tolerance, passed=a <= tolerance))
+        rows.append(make_row(info, solver="ipopt", check="optimality_gap", quantity="gap", value=r,
+                             tolerance=float("inf"), passed=True))
+    return to_frame(rows)
+
+
+def test_the_gap_policy_allows_a_share_and_the_references_own_misses():
+    policy = GapPolicy(tolerance=1e-3, share=0.15, share_margin=0.05)
+    ok = with_policy(_gap_frame([0.1] + [0.0] * 9, [0.0] * 10), policy)     # 10 % over
+    assert not gate_failures(ok).any()
+    bad = with_policy(_gap_frame([0.1] * 2 + [0.0] * 8, [0.0] * 10), policy)  # 20 % over
+    row = bad[bad["check"] == POLICY_CHECK].iloc[0]
+    assert not row["passed"] and gate_failures(bad).sum() == 1 and "s0 (+0.1)" in row["detail"]
+    # where the reference itself misses on half the scenarios, the audited may too (plus the margin)
+    hard = with_policy(_gap_frame([0.1] * 5 + [0.0] * 5, [0.1] * 5 + [0.0] * 5), policy)
+    assert not gate_failures(hard).any()
+    assert with_policy(hard, policy)["check"].eq(POLICY_CHECK).sum() == 1   # recomputed, not appended twice
+
+
+# -- perturbed timing ----------------------------------------------------------------------------
+
+def test_perturbed_copies_move_x0_and_the_obstacles_within_the_size():
+    s = PAPER["fig3"]
+    a = perturbed_copy(s, np.random.default_rng(1), 0.05)
+    b = perturbed_copy(s, np.random.default_rng(1), 0.05)
+    assert a == b and a != s and a.structure == s.structure
+    assert 0 < np.max(np.abs(np.subtract(a.vehicle.x0, s.vehicle.x0))) <= 0.05 * s.dt * 2.1 + 1e-12
+    for o, p in zip(s.obstacles, a.obstacles):
+        shift = np.max(np.abs(np.subtract(p.center, o.center)))
+        assert 0 < shift <= 0.05 * min(o.radii) + 1e-12
+
+
+def test_a_slow_solver_that_memoises_fails_timing():
+    from verification.solvers import get_solver
+    s = PAPER["table1-easy-1"]
+    spec = "tests.verification.verdict_plugins:slow_memoising"
+    get_solver(spec, 30.0)(s)   # the plugin has now seen the scenario: a repeat would be instant
+    rows, _ = evaluate(Task(0, "paper", s, spec, Config(timing_repeats=2), "paper", provenance()))
+    timing = {r["quantity"]: r for r in rows if r["check"] == "timing" and r["solver"] == spec}
+    assert not timing["first_solve_s"]["passed"] and timing["first_solve_s"]["value"] > 1.0
+    assert not timing["median_s"]["passed"]
+    paper = {r["quantity"]: r for r in rows if r["check"] == "timing" and r["solver"] == "ipopt"}
+    assert paper["first_solve_s"]["passed"] and paper["unverified_repeats"]["passed"]
+
+
+# -- whole audits --------------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def worst_audit(tmp_path_factory, fast_config_file):
+    out = tmp_path_factory.mktemp("worst")
+    code = main(["audit", "--solver", "tests.verification.verdict_plugins:worst_minimum", "--suite", "paper",
+                 "--out", str(out), "--jobs", "2", "--config", fast_config_file])
+    return code, read_rows(out)
+
+
+def test_the_worst_minimum_solver_fails_the_gate_by_the_gap_policy(worst_audit):
+    code, frame = worst_audit
+    assert code == 1
+    failing = frame[gate_failures(frame)]
+    assert set(failing["check"]) == {POLICY_CHECK}          # every answer is a verified local minimum
+    gaps = frame[(frame["check"] == "optimality_gap") & (frame["quantity"] == "gap")
+                 & (frame["solver"].str.endswith("worst_minimum"))]
+    assert (gaps["value"] > 1e-3).sum() >= 5
+
+
+def test_the_paper_solver_passes_the_gap_policy_of_the_paper_suite(paper_reference):
+    _, frame = paper_reference
+    policy = frame[frame["check"] == POLICY_CHECK]
+    assert len(policy) >= 1 and policy["passed"].all()
+    gaps = frame[(frame["check"] == "optimality_gap") & (frame["quantity"] == "gap")]
+    assert set(gaps["solver"]) == {"paper", "ipopt"} and len(gaps) == 2 * 14
+    best = frame[(frame["check"] == "best_known") & (frame["quantity"] == "J_best")]
+    assert len(best) == 14 and best["value"].notna().all()
+
+
+def test_ipopt_audited_as_a_plugin_passes(tmp_path, fast_config_file):
+    code = main(["audit", "--solver", "tests.verification.verdict_plugins:ipopt", "--suite", "paper",
+                 "--out", str(tmp_path), "--jobs", "2", "--config", fast_config_file])
+    frame = read_rows(tmp_path)
+    assert code == 0, frame[gate_failures(frame)][["scenario", "check", "quantity", "value", "detail"]]
+
+
+def test_a_second_sweep_in_the_same_folder_reuses_the_best_known_optima(paper_reference, fast_config_file):
+    out, frame = paper_reference
+    assert (out / "store" / "best_known.json").is_file()
+    assert main(["run", "--suite", "paper", "--out", str(out), "--jobs", "2", "--config", fast_config_file]) == 0
+    again = read_rows(out)
+    best = again[(again["check"] == "best_known") & (again["quantity"] == "J_reference_best")]
+    assert best["detail"].str.endswith("(cached)").all()
+    first = frame[(frame["check"] == "best_known") & (frame["quantity"] == "J_reference_best")]
+    np.testing.assert_allclose(best.sort_values("scenario")["value"].to_numpy(),
+                               first.sort_values("scenario")["value"].to_numpy(), rtol=0, atol=0)

@@ -1,0 +1,54 @@
+"""Solvers that game or wrongly fail a naive verdict (issue 12), named as plugins:
+`tests.verification.verdict_plugins:NAME`."""
+import time
+from types import SimpleNamespace
+
+import numpy as np
+
+from nlp_reference import solve_ipopt
+from paper_solver import solve
+
+
+def worst_minimum(scenario):
+    """The paper solver from the desired motion and from one start per homotopy class; returns
+    the highest-cost answer that converged. Every answer is a verified local minimum, so only
+    the optimality gap can tell it from an honest solver."""
+    from verification.best_known import homotopy_starts
+    results = [solve(scenario)] + [solve(scenario, warm_start=start.u) for _, start in homotopy_starts(scenario, 32)]
+    converged = [r for r in results if r.status == "converged"] or results
+    r = max(converged, key=lambda r: r.cost)
+    return SimpleNamespace(u=r.u, status=r.status, cost=r.cost, x=r.x)
+
+
+_MEMO = {}
+SLOW_S = 1.5   # longer than T = 1 s of the paper scenarios
+
+
+def slow_memoising(scenario):
+    """A solver that needs SLOW_S per real solve and memoises its answers: fast only on inputs it
+    has seen."""
+    key = repr(scenario)
+    if key not in _MEMO:
+        time.sleep(SLOW_S)
+        r = solve(scenario)
+        _MEMO[key] = SimpleNamespace(u=r.u, status=r.status, cost=r.cost, x=r.x)
+    return _MEMO[key]
+
+
+def ipopt(scenario):
+    """The project's own reference, audited as a plugin: a correct interior-point answer, a
+    little inside its active bounds."""
+    r = solve_ipopt(scenario)
+    return SimpleNamespace(u=r.u, status=r.status, cost=r.cost, x=r.x)
+
+
+def axis_only(scenario):
+    """The best motion along axis 1 alone (the other controls held at 0 by a box [0, 0]), claimed
+    converged for the full box. With an obstacle dead ahead and the lateral box [0, u_max] it is
+    stationary — the lateral gradient is zero by symmetry, at the lateral lower bound — and a
+    saddle: passing the obstacle on the + side is lower."""
+    from dataclasses import replace
+    lower = (scenario.vehicle.u_min[0],) + (0.0,) * (scenario.p - 1)
+    upper = (scenario.vehicle.u_max[0],) + (0.0,) * (scenario.p - 1)
+    r = solve(scenario.replace(vehicle=replace(scenario.vehicle, u_min=lower, u_max=upper)))
+    return SimpleNamespace(u=r.u, status="converged")

@@ -1,0 +1,81 @@
+"""The gap policy (SPEC §4.1): how the optimality gaps of a whole suite become one verdict.
+
+A single worse local minimum is a finding, not a defect: a local method from the desired motion
+may settle for a worse homotopy class now and then. So a scenario's ``gap`` row (checks
+``optimality_gap`` and ``closed_loop_gap``) records whether it is within the policy's tolerance,
+but the gate judges those rows together: one ``gap_policy`` row per solver and gap check, on the
+suite, fails when the share of the solver's judged scenarios over the tolerance exceeds
+the allowed share of `GapPolicy`. Every other row a gate reads follows the plain pass rule.
+"""
+from __future__ import annotations
+
+import math
+
+import pandas as pd
+
+from .rows import make_row, to_frame
+from .tolerances import GapPolicy
+
+# (check, quantity) of the rows the gate judges through the policy instead of one by one
+POLICY_JUDGED = (("optimality_gap", "gap"), ("closed_loop_gap", "gap"))
+POLICY_CHECK = "gap_policy"
+SUITE = "(suite)"   # the scenario and family of a row about the whole suite
+
+
+def policy_judged(frame: pd.DataFrame) -> pd.Series:
+    """Which rows are judged through the policy (a boolean mask of `frame`)."""
+    mask = pd.Series(False, index=frame.index)
+    for check, quantity in POLICY_JUDGED:
+        mask |= (frame["check"] == check) & (frame["quantity"] == quantity)
+    return mask
+
+
+def _share_over(values: pd.Series, tolerance: float) -> float:
+    return float((~(values <= tolerance)).mean()) if len(values) else math.nan
+
+
+def policy_rows(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipopt") -> list[dict]:
+    """One ``gap_policy`` row per (solver, gap check) with judged gaps (a finite tolerance; the
+    reference's gaps and those without a best-known optimum are informational and not judged):
+    the share of its scenarios over the tolerance, against the allowed share of `GapPolicy`."""
+    out = []
+    gaps = frame[policy_judged(frame)]
+    judged = gaps[gaps["tolerance"].apply(math.isfinite)]
+    if judged.empty:
+        return out
+    first = judged.iloc[0]
+    info = dict(suite=first["suite"], family=SUITE, scenario=SUITE, index=-1, model="", mission="", p=0, K=0,
+                n_obstacles=0, git_rev=first["git_rev"], versions=first["versions"], machine=first["machine"])
+    for (solver, check), rows in judged.groupby(["solver", "check"], sort=True):
+        over = rows[~rows["passed"].astype(bool)]
+        share = len(over) / len(rows)
+        tolerance = float(rows["tolerance"].iloc[0])
+        allowed, why = policy.share, f"share {policy.share:g}"
+        if check == "optimality_gap":   # the reference from its one start, on the same scenarios
+            ref = gaps[(gaps["check"] == check) & (gaps["solver"] == reference)
+                       & gaps["scenario"].isin(rows["scenario"])]
+            ref_share = _share_over(ref["value"], tolerance)
+            if math.isfinite(ref_share) and ref_share + policy.share_margin > allowed:
+                allowed = ref_share + policy.share_margin
+                why = f"the reference's own share {ref_share:.3g} + margin {policy.share_margin:g}"
+        names = ", ".join(f"{s} ({v:+.3g})" for s, v in zip(over["scenario"], over["value"]))
+        out.append(make_row(info, solver=solver, check=POLICY_CHECK, quantity=f"{check}_share", value=share,
+                            tolerance=allowed, passed=share <= allowed,
+                            detail=f"{len(over)} of {len(rows)} scenarios over the gap tolerance {tolerance:g} "
+                                   f"(allowed: {why})" + (f": {names}" if names else "")))
+    return out
+
+
+def with_policy(frame: pd.DataFrame, policy: GapPolicy) -> pd.DataFrame:
+    """`frame` with its ``gap_policy`` rows (re)computed from its gap rows."""
+    base = frame[frame["check"] != POLICY_CHECK]
+    extra = policy_rows(base, policy)
+    if not extra:
+        return base.reset_index(drop=True)
+    return pd.concat([base, to_frame(extra)], ignore_index=True)
+
+
+def gate_failures(frame: pd.DataFrame) -> pd.Series:
+    """The rows that fail the gate: every failing row except the policy-judged gap rows (their
+    ``gap_policy`` rows speak for them)."""
+    return ~frame["passed"].astype(bool) & ~policy_judged(frame)
