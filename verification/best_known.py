@@ -195,7 +195,7 @@ def gap(J: float, J_best: float) -> float:
     return (J - J_best) / max(1.0, abs(J_best)) if math.isfinite(J) and math.isfinite(J_best) else math.nan
 
 
-def outcomes(entry: dict, cached: bool, audited: str, J_audited: float, audited_ok: bool,
+def outcomes(entry: dict, audited: str, J_audited: float, audited_ok: bool,
              reference: str, J_reference: float, config: Config) -> list[CheckOutcome]:
     """The ``best_known`` rows and each solver's ``optimality_gap`` rows.
 
@@ -207,11 +207,10 @@ def outcomes(entry: dict, cached: bool, audited: str, J_audited: float, audited_
     J_best, source = entry["J_best"], entry["source"]
     if audited_ok and math.isfinite(J_audited) and not J_audited >= J_best:
         J_best, source = J_audited, f"the audited solver ({audited})"
-    best = CheckOutcome("best_known", "best_known")
-    tag = " (cached)" if cached else ""
-    best.add("J_best", J_best, INFORMATIONAL, detail=f"{source}{tag}")
-    best.add("J_reference_best", entry["J_best"], INFORMATIONAL, detail=f"{entry['source']}{tag}")
-    best.add("starts", entry["starts"], INFORMATIONAL, detail=f"{entry['verified']} verified candidates{tag}")
+    best = CheckOutcome("best_known", "best_known")   # the same rows whether searched or cached
+    best.add("J_best", J_best, INFORMATIONAL, detail=source)
+    best.add("J_reference_best", entry["J_best"], INFORMATIONAL, detail=entry["source"])
+    best.add("starts", entry["starts"], INFORMATIONAL, detail=f"{entry['verified']} verified candidates")
     policy = config.gap_policy
     judged = math.isfinite(J_best)
     why = "" if judged else "inconclusive: no verified best-known optimum"

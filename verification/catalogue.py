@@ -10,6 +10,7 @@ from .runner import Task, provenance
 
 PLUGIN = "verification.faults:{}"
 COUNTED = ["consistency", "kkt_paper", "second_order", "agreement", "timing"]
+POLICY = "gap_policy"   # judged on the audited solver's whole run, not per scenario
 
 
 def catalogue_tasks(config) -> list[Task]:
@@ -24,7 +25,10 @@ def catalogue_tasks(config) -> list[Task]:
 def catch_table(frame: pd.DataFrame) -> pd.DataFrame:
     """One row per audited solver: on how many fault scenarios each check flagged it, the check
     that must catch it, and the verdict (``caught`` / ``MISSED`` / ``clean`` / ``FALSE ALARM``)."""
+    from .policy import POLICY_CHECK
     f = normalize(frame)
+    policy = f[f["check"] == POLICY_CHECK].groupby("solver")["passed"].all()
+    f = f[f["check"] != POLICY_CHECK]
     plugin = f["solver"].str.startswith(PLUGIN.format(""))
     audited_of = f[plugin].drop_duplicates("index").set_index("index")["solver"]   # task -> plugin
     f = f[f["index"].isin(audited_of.index)].copy()
@@ -43,7 +47,8 @@ def catch_table(frame: pd.DataFrame) -> pd.DataFrame:
         for c in COUNTED:
             failed = int((~per_check.loc[c]).sum()) if c in per_check.index.get_level_values(0) else 0
             row[c] = f"{failed}/{n}"
-        flagged = {c for c in COUNTED if not row[c].startswith("0/")}
+        row[POLICY] = "pass" if policy.get(PLUGIN.format(name), True) else "FAIL"
+        flagged = {c for c in COUNTED if not row[c].startswith("0/")} | ({POLICY} if row[POLICY] == "FAIL" else set())
         if name == CORRECT:
             row["verdict"] = "clean" if not flagged else "FALSE ALARM: " + ", ".join(sorted(flagged))
         else:
@@ -65,5 +70,6 @@ def catalogue_markdown(table: pd.DataFrame, scenarios: list[str]) -> str:
         ("h1", "Fault catalogue: planted faults against the checks"),
         ("p", f"Each row is a solver audited as a plugin (verification.faults:NAME) on the fault scenarios "
               f"{', '.join(scenarios)}. A cell is the number of scenarios on which that check failed "
-              f"for it. Result: {verdict}."),
+              f"for it; gap_policy is the verdict of the gap policy over its whole run (SPEC §4.1). "
+              f"Result: {verdict}."),
         ("table", table)])

@@ -167,16 +167,18 @@ def _remember_best_known(cache, frame, tasks) -> None:
     """Keep the best-known entries the sweep computed (rows of check ``best_known``) in the cache
     beside its store, so the next sweep of these scenarios does not search again."""
     from .store import fingerprint
-    rows = frame[(frame["check"] == "best_known") & ~frame["detail"].str.endswith("(cached)")]
+    rows = frame[frame["check"] == "best_known"]
     added = 0
     for index, group in rows.groupby("index"):
+        key = fingerprint(tasks[int(index)].scenario)
+        if cache.get(key) is not None:
+            continue
         values = dict(zip(group["quantity"], zip(group["value"], group["detail"])))
         if "J_reference_best" not in values:
             continue
         J, source = values["J_reference_best"]
         starts, verified = values.get("starts", (float("nan"), ""))
-        cache.put(fingerprint(tasks[int(index)].scenario),
-                  dict(J_best=float(J), source=source, starts=int(starts), verified=int(verified.split()[0]), u_best=None))
+        cache.put(key, dict(J_best=float(J), source=source, starts=int(starts), verified=int(verified.split()[0]), u_best=None))
         added += 1
     if added:
         cache.save()
@@ -248,6 +250,7 @@ def cmd_audit(args) -> int:
 def cmd_faults(args) -> int:
     from .catalogue import all_caught, catalogue_markdown, catalogue_tasks, catch_table
     from .faults import fault_scenarios
+    from .policy import with_policy
     from .rows import to_frame
     from .runner import run_tasks
     from .tolerances import Config, load_config
@@ -257,7 +260,7 @@ def cmd_faults(args) -> int:
     tasks = catalogue_tasks(config)
     print(f"ocp-verify: fault catalogue, {len(tasks)} audits, {args.jobs} jobs", file=sys.stderr, flush=True)
     rows, _ = run_tasks(tasks, jobs=args.jobs)
-    table = catch_table(to_frame(rows))
+    table = catch_table(with_policy(to_frame(rows), config.gap_policy))
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     table.to_csv(out / "fault_catalogue.csv", index=False)

@@ -36,6 +36,8 @@ FAULTS = [
     Fault("wrong_cost", "consistency", "reports J + 1e-3·max(1, |J|)"),
     Fault("saddle", "second_order", "Newton's method on ∇J = 0 without a Hessian modification: converges to saddles"),
     Fault("slow", "timing", "the correct solution, 50 ms late"),
+    Fault("worst_minimum", "gap_policy", "multi-start, returns the highest-cost converged local minimum"),
+    Fault("memoising", "timing", "50 ms per new input, instant on an input it has seen (answers memoised)"),
 ]
 CORRECT = "correct"
 SLOW_SECONDS = 0.05
@@ -188,6 +190,30 @@ def slow(scenario):
     reply = correct(scenario)
     time.sleep(SLOW_SECONDS)
     return reply
+
+
+def worst_minimum(scenario):
+    """Every answer a verified local minimum, the worst one chosen: only the gap shows it."""
+    from .best_known import homotopy_starts
+    results = [_paper(scenario)]
+    for _, start in homotopy_starts(scenario, 32):
+        from paper_solver import solve
+        results.append(solve(scenario, warm_start=start.u))
+    converged = [r for r in results if r.status == "converged"] or results
+    r = max(converged, key=lambda r: r.cost)
+    return _reply(r.u, r.status, r.x, r.cost, r.nit)
+
+
+_MEMO: dict[str, SimpleNamespace] = {}
+
+
+def memoising(scenario):
+    """Slow on a new input, instant on a repeat: timing repeats of one input would hide it."""
+    key = repr(scenario)
+    if key not in _MEMO:
+        time.sleep(SLOW_SECONDS)
+        _MEMO[key] = correct(scenario)
+    return _MEMO[key]
 
 
 # -- where the faults show ----------------------------------------------------------------------

@@ -138,6 +138,51 @@ def agreement_counts(frame: pd.DataFrame) -> pd.DataFrame:
     return _sorted(counts.reset_index(), family=FAMILY_ORDER)
 
 
+def gap_table(frame: pd.DataFrame) -> pd.DataFrame:
+    """The optimality gap (SPEC §4.1) per family and solver: scenarios with a best-known optimum,
+    the median and largest gap, and how many exceed the gap policy's tolerance.
+
+    Returns
+    -------
+    DataFrame
+        Columns ``family, solver, scenarios, median_gap, max_gap, over_tolerance``; a last row per
+        solver over all families (family ``all``).
+    """
+    f = normalize(frame)
+    gaps = f[(f["check"] == "optimality_gap") & (f["quantity"] == "gap") & f["value"].notna()]
+    columns = ["family", "solver", "scenarios", "median_gap", "max_gap", "over_tolerance"]
+    if gaps.empty:
+        return pd.DataFrame({c: [] for c in columns})
+    tolerance = gaps.loc[np.isfinite(gaps["tolerance"]), "tolerance"]
+    tol = float(tolerance.iloc[0]) if len(tolerance) else 1e-3
+
+    def summarise(group):
+        return pd.Series({"scenarios": len(group), "median_gap": float(group["value"].median()),
+                          "max_gap": float(group["value"].max()), "over_tolerance": int((group["value"] > tol).sum())})
+
+    per_family = gaps.groupby(["family", "solver"], sort=False).apply(summarise, include_groups=False).reset_index()
+    overall = gaps.groupby("solver", sort=False).apply(summarise, include_groups=False).reset_index()
+    overall.insert(0, "family", "all")
+    table = pd.concat([_sorted(per_family, family=FAMILY_ORDER), overall], ignore_index=True)
+    return table.astype({"scenarios": int, "over_tolerance": int})[columns]
+
+
+def verdict_lines(frame: pd.DataFrame) -> list[str]:
+    """The verdict first (issue 14): PASS/FAIL, the failing checks and where, the gap policy."""
+    from .policy import POLICY_CHECK, gate_failures
+    f = normalize(frame)
+    failing = f[gate_failures(f)]
+    units = failing.drop_duplicates(["scenario", "solver", "check"])
+    lines = [f"**{'PASS' if units.empty else 'FAIL'}**: {len(units)} failing checks"
+             + ("" if units.empty else ": " + ", ".join(f"{c}[{s}] on {n}" for c, s, n in
+                                                       units[["check", "solver", "scenario"]].head(12).itertuples(index=False, name=None))
+                + (" …" if len(units) > 12 else ""))]
+    for row in f[f["check"] == POLICY_CHECK].itertuples():
+        lines.append(f"Gap policy, {row.solver}, {row.quantity}: {row.value:.3g} of the scenarios over the gap "
+                     f"tolerance, allowed {row.tolerance:.3g} ({'pass' if row.passed else 'FAIL'}); {row.detail}")
+    return lines
+
+
 # Quantities judged by their size either way; every other quantity passes when value <= tolerance,
 # so a negative value (e.g. -lambda_min of a positive definite Hessian) is far from failing.
 TWO_SIDED = ("cost_gap", "cross_ipopt_from_audited", "cross_paper_from_ipopt")
@@ -340,11 +385,17 @@ def _blocks(frame: pd.DataFrame, plot_files: list[str]) -> list[tuple]:
     prov = pd.DataFrame({"item": list(info), "value": [str(v) for v in info.values()]})
     worst = worst_cases(frame)
     any_failing = info["failing_rows"] > 0
-    blocks = [("h1", "Verification report"), ("h2", "Run provenance"), ("table", prov),
+    blocks = [("h1", "Verification report")] + [("p", line) for line in verdict_lines(frame)] + [
+              ("h2", "Run provenance"), ("table", prov),
               ("h2", "Pass counts per family and check"),
               ("p", "Cells are passed/total (scenario, solver) pairs; a pair passes a check when all "
                     "its rows pass."), ("table", _pass_display(pass_counts(frame))),
               ("h2", "Agreement classes per family"), ("table", agreement_counts(frame)),
+              ("h2", "Optimality gap to the best-known optimum"),
+              ("p", "gap = (J − J_best) / max(1, |J_best|), J_best the lowest verified cost of the reference from "
+                    "the desired motion and from one start per homotopy class (and Clarabel's optimum where "
+                    "convex). over_tolerance counts the scenarios above the gap policy's tolerance; the gate "
+                    "judges their share (gap_policy rows)."), ("table", gap_table(frame)),
               ("h2", "Worst cases"),
               ("p", f"The {len(worst)} {'failing rows' if any_failing else 'rows (none fails)'} with "
                     "the largest value/tolerance."), ("table", worst),

@@ -22,8 +22,9 @@ TIMING_COLUMNS = ["solve_time_s", "setup_time_s"]
 # value of timing-check rows is a time as well
 TIMING_CHECKS = ["timing", "closed_loop_timing"]
 
-CHECKS = ["consistency", "kkt_paper", "kkt_ipopt", "second_order", "agreement", "global_convex", "timing",
-          "closed_loop_safety", "closed_loop_timing", "closed_loop_agreement"]
+CHECKS = ["consistency", "kkt_paper", "kkt_ipopt", "second_order", "agreement", "global_convex", "best_known",
+          "optimality_gap", "timing", "closed_loop_safety", "closed_loop_timing", "closed_loop_agreement",
+          "closed_loop_gap", "gap_policy"]
 AGREEMENT_CLASSES = ["agree", "distinct_local_minima", "paper_failed", "ipopt_failed", "both_failed"]
 
 

@@ -126,14 +126,14 @@ def best_known_context(config: Config, revision: str) -> str:
     return fingerprint(("ipopt", config.tolerances, config.gap_policy, revision))
 
 
-def _best_known(task: Task, solve, ref: SolveResult, ref_ok: bool, convex) -> tuple[dict, bool]:
+def _best_known(task: Task, solve, ref: SolveResult, ref_ok: bool, convex) -> dict:
     """The reference-side best-known entry: given with the task (the store's cache), remembered
     by this process, or searched now."""
     if task.best_known is not None:
-        return task.best_known, True
+        return task.best_known
     from .store import fingerprint
     key = f"{fingerprint(task.scenario)}|{best_known_context(task.config, task.provenance[0])}"
-    return best_known.memoised(key, lambda: best_known.search(task.scenario, task.config, solve, ref, ref_ok, convex))
+    return best_known.memoised(key, lambda: best_known.search(task.scenario, task.config, solve, ref, ref_ok, convex))[0]
 
 
 def _judged_cost(scenario: Scenario, result: SolveResult) -> float:
@@ -202,8 +202,8 @@ def evaluate(task: Task) -> tuple[list[dict], dict | None]:
         if convex is not None:
             for result in (audited, ref):
                 outcomes.append((global_convex(s, result, convex, tol), result))
-        entry, cached = _best_known(task, solve, ref, ref_ok, convex)
-        for outcome in best_known.outcomes(entry, cached, name, _judged_cost(s, audited), audited_ok,
+        entry = _best_known(task, solve, ref, ref_ok, convex)
+        for outcome in best_known.outcomes(entry, name, _judged_cost(s, audited), audited_ok,
                                            "ipopt", _judged_cost(s, ref), task.config):
             outcomes.append((outcome, None))
         outcomes.append((_timing(task, name, solve, audited), None))

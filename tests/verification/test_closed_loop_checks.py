@@ -22,7 +22,8 @@ def paper_run(tmp_path_factory):
 def test_paper_solver_passes_the_closed_loop_checks(paper_run):
     code, out, frame = paper_run
     assert code == 0
-    assert set(frame["check"]) == {"closed_loop_safety", "closed_loop_timing", "closed_loop_agreement"}
+    assert set(frame["check"]) == {"closed_loop_safety", "closed_loop_timing", "closed_loop_agreement",
+                                   "closed_loop_gap", "gap_policy"}
     assert set(frame["solver"]) == {"paper", "ipopt"}
     assert _classes(frame) == {"cl-fig1": "distinct_local_minima", "cl-fig2a": "agree", "cl-fig2b": "agree",
                                "cl-fig3": "agree"}
@@ -44,7 +45,7 @@ def test_a_blind_controller_fails_safety_and_agreement(tmp_path):
     frame = read_rows(tmp_path)
     fig1 = frame[(frame["scenario"] == "cl-fig1") & (frame["check"] == "closed_loop_safety")]
     blind = fig1[fig1["solver"] == "tests.closed_loop.plugins:straight_ahead"].set_index("quantity")
-    assert blind.loc["min_gamma", "value"] < 0 and not blind.loc["min_gamma", "passed"]
+    assert blind.loc["min_gamma", "value"] < 0 and not blind.loc["collisions", "passed"]
     assert fig1[fig1["solver"] == "ipopt"]["passed"].all()
     assert _classes(frame)["cl-fig1"] == "paper_failed"   # its plan at the split is not stationary
 

@@ -7,6 +7,7 @@ import pytest
 from distributed import Client, LocalCluster
 
 from verification.cli import main
+from verification.policy import SUITE, policy_judged
 from verification.executors import Chunk, LocalExecutor, evaluate_chunk
 from verification.families import suite_scenarios
 from verification.rows import read_rows, to_frame
@@ -83,6 +84,8 @@ def test_a_plugin_solver_runs_in_its_own_process_inside_a_dask_worker(tmp_path, 
                  "--jobs", "1", "--chunk-size", "3", "--max-chunks", "1", "--config", fast_config_file])
     assert code == 1                            # one chunk of five: the gate says INCOMPLETE
     frame = read_rows(out)
-    assert frame["scenario"].nunique() == 3 and frame["passed"].all()
+    scenarios = frame[frame["scenario"] != SUITE]
+    assert scenarios["scenario"].nunique() == 3
+    assert scenarios[~policy_judged(scenarios)]["passed"].all()   # the gaps are the policy's, on the whole suite
     statuses = frame[(frame["solver"] == solver) & (frame["check"] == "kkt_paper")]["status"]
     assert set(statuses) == {"converged"}      # (a daemonic worker could not start the plugin's process)

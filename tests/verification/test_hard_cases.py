@@ -46,7 +46,8 @@ def test_a_claimed_convergence_is_a_verified_one(frame):
 
 def test_no_nan_or_inf_passes_unflagged(frame):
     values = frame["value"].astype(float)
-    assert not frame[~np.isfinite(values)]["passed"].any()
+    judged = np.isfinite(frame["tolerance"].astype(float))   # an informational row (tolerance inf) judges nothing
+    assert not frame[~np.isfinite(values) & judged]["passed"].any()
     assert (~np.isfinite(values)).any()          # the overflow case does produce them
 
 

@@ -4,6 +4,7 @@ timing, multiplier-aware KKT, second order on the critical cone, cross-solve sta
 from dataclasses import replace
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from nlp_reference import solve_ipopt
@@ -149,16 +150,16 @@ def test_the_best_known_optimum_beats_a_single_start_where_one_exists():
 
 def test_gap_rows_are_judged_only_for_the_audited_solver():
     entry = dict(J_best=1.0, source="x", starts=3, verified=2, u_best=None)
-    outs = best_known.outcomes(entry, False, "mine", 1.5, True, "ipopt", 1.2, Config())
+    outs = best_known.outcomes(entry, "mine", 1.5, True, "ipopt", 1.2, Config())
     by_solver = {o.solver: o for o in outs if o.check == "optimality_gap"}
     assert not by_solver["mine"].passed and by_solver["mine"].measurements[0].value == pytest.approx(0.5)
     assert by_solver["ipopt"].passed and np.isinf(by_solver["ipopt"].measurements[0].tolerance)
     # a verified audited answer below every reference start is the best known: gap 0
-    outs = best_known.outcomes(entry, False, "mine", 0.5, True, "ipopt", 1.2, Config())
+    outs = best_known.outcomes(entry, "mine", 0.5, True, "ipopt", 1.2, Config())
     assert {o.solver: o for o in outs}["mine"].measurements[0].value == 0.0
     # nothing verified: inconclusive, not a failure
     entry = dict(J_best=float("nan"), source="nothing verified", starts=3, verified=0, u_best=None)
-    outs = best_known.outcomes(entry, False, "mine", 1.5, False, "ipopt", 1.2, Config())
+    outs = best_known.outcomes(entry, "mine", 1.5, False, "ipopt", 1.2, Config())
     assert all(o.passed for o in outs) and "inconclusive" in outs[1].measurements[0].detail
 
 
@@ -253,13 +254,21 @@ def test_ipopt_audited_as_a_plugin_passes(tmp_path, fast_config_file):
     assert code == 0, frame[gate_failures(frame)][["scenario", "check", "quantity", "value", "detail"]]
 
 
-def test_a_second_sweep_in_the_same_folder_reuses_the_best_known_optima(paper_reference, fast_config_file):
-    out, frame = paper_reference
-    assert (out / "store" / "best_known.json").is_file()
-    assert main(["run", "--suite", "paper", "--out", str(out), "--jobs", "2", "--config", fast_config_file]) == 0
-    again = read_rows(out)
-    best = again[(again["check"] == "best_known") & (again["quantity"] == "J_reference_best")]
-    assert best["detail"].str.endswith("(cached)").all()
-    first = frame[(frame["check"] == "best_known") & (frame["quantity"] == "J_reference_best")]
-    np.testing.assert_allclose(best.sort_values("scenario")["value"].to_numpy(),
-                               first.sort_values("scenario")["value"].to_numpy(), rtol=0, atol=0)
+def test_a_second_sweep_in_the_same_folder_reuses_the_best_known_optima(tmp_path, fast_config_file, monkeypatch):
+    argv = ["run", "--suite", "paper", "--family", "paper", "--out", str(tmp_path), "--jobs", "1",
+            "--config", fast_config_file]
+    assert main(argv) == 0
+    first = read_rows(tmp_path)
+    assert (tmp_path / "store" / "best_known.json").is_file()
+
+    def no_search(*args, **kwargs):
+        raise AssertionError("searched again although the store holds the best-known optimum")
+
+    monkeypatch.setattr(best_known, "search", no_search)
+    monkeypatch.setattr(best_known, "_MEMO", best_known.OrderedDict())   # nor remembered by this process
+    assert main(argv) == 0
+    again = read_rows(tmp_path)
+    key = ["scenario", "quantity"]
+    pick = lambda f: f[f["check"] == "best_known"].sort_values(key)[key + ["value", "detail"]].reset_index(drop=True)  # noqa: E731
+    assert len(pick(first)) == 3 * 14
+    pd.testing.assert_frame_equal(pick(again), pick(first))
