@@ -169,9 +169,12 @@ def search(scenario: Scenario, config: Config, solve, reference: SolveResult, re
     -------
     dict
         ``J_best`` (NaN when nothing was verified), ``source`` (which start gave it), ``starts``
-        (solves tried, the desired-motion one included), ``verified`` (how many were verified)
-        and ``u_best`` (the controls, as nested lists).
+        (solves tried, the desired-motion one included), ``verified`` (how many were verified),
+        ``u_best`` (the controls, as nested lists) and ``seconds`` (the search's wall time, the
+        reference's own solve excluded).
     """
+    import time
+    t0 = time.perf_counter()
     candidates = []
     if reference_ok:
         candidates.append((evaluate_cost(scenario, reference.u), "reference from the desired motion", reference.u))
@@ -183,11 +186,13 @@ def search(scenario: Scenario, config: Config, solve, reference: SolveResult, re
     if convex is not None and convex.status == "converged" and np.all(np.isfinite(convex.u)):
         candidates.append((evaluate_cost(scenario, convex.u), "convex certificate (Clarabel)", convex.u))
     finite = [c for c in candidates if math.isfinite(c[0])]
+    seconds = time.perf_counter() - t0
     if not finite:
-        return dict(J_best=math.nan, source="nothing verified", starts=1 + len(starts), verified=0, u_best=None)
+        return dict(J_best=math.nan, source="nothing verified", starts=1 + len(starts), verified=0, u_best=None,
+                    seconds=seconds)
     J, source, u = min(finite, key=lambda c: c[0])
     return dict(J_best=float(J), source=source, starts=1 + len(starts), verified=len(finite),
-                u_best=np.asarray(u, dtype=float).tolist())
+                u_best=np.asarray(u, dtype=float).tolist(), seconds=seconds)
 
 
 def gap(J: float, J_best: float) -> float:

@@ -178,7 +178,8 @@ def _remember_best_known(cache, frame, tasks) -> None:
             continue
         J, source = values["J_reference_best"]
         starts, verified = values.get("starts", (float("nan"), ""))
-        cache.put(key, dict(J_best=float(J), source=source, starts=int(starts), verified=int(verified.split()[0]), u_best=None))
+        cache.put(key, dict(J_best=float(J), source=source, starts=int(starts), verified=int(verified.split()[0]),
+                            u_best=None, seconds=float(group["solve_time_s"].iloc[0])))
         added += 1
     if added:
         cache.save()

@@ -203,12 +203,13 @@ def evaluate(task: Task) -> tuple[list[dict], dict | None]:
             for result in (audited, ref):
                 outcomes.append((global_convex(s, result, convex, tol), result))
         entry = _best_known(task, solve, ref, ref_ok, convex)
+        search_time = dict(solve_time_s=entry.get("seconds", math.nan))   # in the timing column
         for outcome in best_known.outcomes(entry, name, _judged_cost(s, audited), audited_ok,
                                            "ipopt", _judged_cost(s, ref), task.config):
-            outcomes.append((outcome, None))
+            outcomes.append((outcome, search_time if outcome.check == "best_known" else None))
         outcomes.append((_timing(task, name, solve, audited), None))
         outcomes.append((_timing(task, "ipopt", solve, ref), None))
-        costs = {id(r): _judged_cost(s, r) for _, r in outcomes if r is not None}  # once per result
+        costs = {id(r): _judged_cost(s, r) for _, r in outcomes if isinstance(r, SolveResult)}  # once per result
         rows = [row for outcome, result in outcomes
                 for row in _rows(task, outcome, result, costs.get(id(result), math.nan))]
         trajectory = {r.solver: {"x": np.asarray(r.x).tolist(), "u": np.asarray(r.u).tolist()}
