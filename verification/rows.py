@@ -2,12 +2,18 @@
 
 Tables, plots, the gate and JUnit XML are all built from these rows, never from logs. One row is
 one quantity of one check for one solver on one scenario; a check passes when all its rows pass.
+
+A row's verdict follows from its numbers by one rule (`row_passes`): a row with tolerance +inf is
+informational and passes, any other passes iff ``value <= tolerance`` (NaN fails). Rows read
+back from a file or the store get ``passed`` recomputed by that rule, so an edited or stale
+``passed`` column cannot turn a failure into a pass.
 """
 from __future__ import annotations
 
 import math
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 # Column order of results.csv. Timing columns are the only ones that differ between two runs of
@@ -25,6 +31,58 @@ TIMING_CHECKS = ["timing", "closed_loop_timing"]
 CHECKS = ["consistency", "kkt_paper", "kkt_ipopt", "second_order", "agreement", "global_convex", "timing",
           "closed_loop_safety", "closed_loop_timing", "closed_loop_agreement"]
 AGREEMENT_CLASSES = ["agree", "distinct_local_minima", "paper_failed", "ipopt_failed", "both_failed"]
+
+
+def row_passes(value, tolerance):
+    """The verdict of a row (or of arrays of them, elementwise) from its value and tolerance.
+
+    Parameters
+    ----------
+    value, tolerance : float or array_like
+        The measured quantity and its named tolerance.
+
+    Returns
+    -------
+    bool or ndarray of bool
+        True where ``tolerance == +inf`` (an informational row) or ``value <= tolerance``;
+        a NaN value or tolerance fails.
+    """
+    value = np.asarray(value, dtype=float)
+    tolerance = np.asarray(tolerance, dtype=float)
+    with np.errstate(invalid="ignore"):
+        out = (tolerance == np.inf) | (value <= tolerance)
+    return bool(out) if out.ndim == 0 else out
+
+
+def recompute_passed(frame: pd.DataFrame) -> pd.DataFrame:
+    """`frame` with its ``passed`` column replaced by `row_passes` of value and tolerance."""
+    frame = frame.copy()
+    frame["passed"] = row_passes(frame["value"].to_numpy(), frame["tolerance"].to_numpy())
+    return frame
+
+
+def rule_violations(rows) -> list[str]:
+    """The rows whose ``passed`` differs from `row_passes`, one line each (empty: all agree).
+
+    For the runner to assert at creation that every emitted row follows the rule.
+    """
+    out = []
+    for row in rows.to_dict("records") if isinstance(rows, pd.DataFrame) else rows:
+        expected = row_passes(row["value"], row["tolerance"])
+        if bool(row["passed"]) != expected:
+            out.append(f"{row.get('check')}[{row.get('solver')}] {row.get('quantity')} on {row.get('scenario')}: "
+                       f"passed={bool(row['passed'])} but value {row['value']!r} vs tolerance {row['tolerance']!r} "
+                       f"{'passes' if expected else 'fails'}")
+    return out
+
+
+def assert_rows_follow_rule(rows) -> None:
+    """Raise ValueError naming the first offending row (and how many) when a row's ``passed``
+    differs from `row_passes` of its value and tolerance."""
+    bad = rule_violations(rows)
+    if bad:
+        raise ValueError(f"{len(bad)} rows break the verdict rule (passed iff value <= tolerance, "
+                         f"or tolerance = inf); the first: {bad[0]}")
 
 
 def make_row(scenario_info: dict, *, solver: str, check: str, quantity: str, value: float,
@@ -75,4 +133,4 @@ def read_rows(path: Path) -> pd.DataFrame:
         raise ValueError(f"{path}: not a results file, columns missing: {missing}")
     frame["detail"] = frame["detail"].fillna("").astype(str)
     frame["status"] = frame["status"].fillna("").astype(str)
-    return frame[COLUMNS].astype({"passed": bool})
+    return recompute_passed(frame[COLUMNS])  # the verdict is the numbers', never the file's word
