@@ -102,11 +102,13 @@ def _ensure_kernels() -> None:
 
 def evaluate_chunk(chunk: Chunk) -> ChunkResult:
     """Every task of the chunk by `runner.evaluate` (which never raises), in this process."""
+    from .isolation import configure
     from .runner import evaluate  # here, not at import: the CLI reads this module's constants
     t0 = time.perf_counter()
     _ensure_kernels()
     rows, trajectories = [], {}
     for task in chunk.tasks:
+        configure(task.config.plugin_limits)  # the plugin children of this worker obey the run's config
         task_rows, trajectory = evaluate(task)
         rows.extend(task_rows)
         if trajectory is not None:

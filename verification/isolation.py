@@ -1,139 +1,530 @@
-"""Plugins in their own process, with a wall-time limit per solve (issue 8).
+"""Plugins in their own process, with limits (issues 8 and 12): the verifier never runs their code.
 
-A plugin is user code: it may hang, crash the interpreter or leak. Each plugin runs in one
-long-lived child process (forked, so it starts in milliseconds and shares the loaded modules);
-a solve that exceeds its limit gets the child killed and replaced, and a child that dies is
-replaced too. Either way the caller gets a reason, never a hang or a crash.
+A plugin (``MODULE:ATTR``) is user code: it may hang, crash the interpreter, leak, print, exit or
+patch the verifier. Its module is imported and called only in a child process forked for it; the
+verifier's processes (the CLI, pool and Dask workers) never import it, and read only plain JSON
+back from it (never a pickle, which could run the plugin's code on unpickling).
+
+The child
+
+- starts its own session and process group (``os.setsid``); the whole group is killed when the
+  child is stopped, so processes the plugin started go with it (unless they left the group);
+- dies with the thread that started it (Linux ``PR_SET_PDEATHSIG``);
+- runs under `PluginLimits`: address space (``RLIMIT_AS``), processes (``RLIMIT_NPROC``, which
+  root ignores), and a wall time for its import as for each call;
+- has stdin from /dev/null and stdout/stderr in a temporary file, whose tail goes into failure
+  messages, never onto the verifier's own stdout;
+- first reports ``loaded`` or why not; then answers requests, each tagged with a random id that
+  its reply must echo (a reply to another request is a failure, not a result).
+
+A call that exceeds its limit gets the child killed and a new one started for the next call; a
+child that dies is replaced too. Either way the caller gets a `PluginFailure` with the reason,
+never a hang or a crash.
 """
 from __future__ import annotations
 
+import atexit
+import ctypes
+import fcntl
+import json
 import math
-import multiprocessing as mp
 import os
+import resource
+import secrets
+import signal
+import sys
+import tempfile
 import time
-import traceback
+from dataclasses import dataclass
+from multiprocessing import Pipe
+from multiprocessing import util as mp_util
 
 import numpy as np
 
+# largest reply read from a child (bytes of JSON): far above any (K+1) x n trajectory
+MAX_REPLY_BYTES = 64 << 20
+# how much of the child's captured output a failure message quotes
+OUTPUT_TAIL_CHARS = 300
+# set in the plugin's own process only: `solvers.load_plugin` refuses to run anywhere else
+IN_PLUGIN_CHILD = False
+
+
+@dataclass(frozen=True)
+class PluginLimits:
+    """Limits of a plugin's process (the ``[limits]`` table of the config, `tolerances`).
+
+    Attributes
+    ----------
+    import_time_s : float
+        Wall time the import of the plugin's module (and getting its attribute) may take.
+    memory_gib : float
+        Address space of the child (``RLIMIT_AS``), GiB. Virtual, not resident memory: the
+        child starts as a copy of the verifier (about 1 GiB with numba, LLVM and CasADi loaded).
+    processes : int
+        Processes and threads the child may add (``RLIMIT_NPROC`` is set to the user's current
+        count plus this; the kernel counts every process of the user). Root is exempt.
+    """
+
+    import_time_s: float = 60.0
+    memory_gib: float = 8.0
+    processes: int = 256
+
 
 class PluginFailure(Exception):
-    """The plugin did not return: it raised, timed out, or its process died (the message says)."""
+    """The plugin did not return a result; `kind` says why, the message says it in words.
+
+    kind : {"load", "raised", "time_limit", "died", "protocol"}
+    """
+
+    def __init__(self, message: str, kind: str):
+        super().__init__(message)
+        self.kind = kind
+
+
+_LIMITS = PluginLimits()
+
+
+def configure(limits: PluginLimits) -> None:
+    """The limits of the plugin children this process starts from now on (a running child whose
+    limits differ is replaced before its next call)."""
+    global _LIMITS
+    _LIMITS = limits
+
+
+def current_limits() -> PluginLimits:
+    return _LIMITS
+
+
+# -- the child ----------------------------------------------------------------------------------
+
+
+def _die_with_parent(parent_pid: int) -> None:
+    """SIGKILL this process when the thread that forked it ends (Linux only; elsewhere a no-op)."""
+    if sys.platform.startswith("linux"):
+        try:
+            libc = ctypes.CDLL(None, use_errno=True)
+            libc.prctl(1, signal.SIGKILL, 0, 0, 0)  # 1 = PR_SET_PDEATHSIG
+        except (OSError, AttributeError):
+            pass
+    if os.getppid() != parent_pid:  # the parent died before prctl took effect
+        os._exit(1)
+
+
+def _user_tasks(uid: int) -> int:
+    """Processes and threads of user `uid` now (what RLIMIT_NPROC counts), from /proc."""
+    count = 0
+    try:
+        entries = os.listdir("/proc")
+    except OSError:
+        return 0
+    for entry in entries:
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/status") as handle:
+                fields = dict(line.split(":", 1) for line in handle if ":" in line)
+        except OSError:
+            continue  # it ended meanwhile
+        if int(fields.get("Uid", "-1").split()[0]) == uid:
+            count += int(fields.get("Threads", "1"))
+    return count
+
+
+def _lower(which: int, value: int) -> None:
+    """Set soft and hard limit `which` to `value` unless it is already lower."""
+    soft, hard = resource.getrlimit(which)
+    value = value if hard == resource.RLIM_INFINITY else min(value, hard)
+    resource.setrlimit(which, (value, value))
+
+
+def _apply_limits(limits: PluginLimits) -> None:
+    _lower(resource.RLIMIT_AS, int(limits.memory_gib * (1 << 30)))
+    if hasattr(resource, "RLIMIT_NPROC"):
+        _lower(resource.RLIMIT_NPROC, _user_tasks(os.getuid()) + limits.processes)
+
+
+def _close_fds(keep: set[int]) -> None:
+    """Close every inherited descriptor but `keep`: the child must not hold the verifier's files
+    (the store's lock among them) or its pipes."""
+    try:
+        fds = sorted(int(fd) for fd in os.listdir("/proc/self/fd"))
+    except OSError:
+        fds = range(3, 1024)
+    for fd in fds:
+        if fd not in keep:
+            try:
+                os.close(fd)
+            except OSError:
+                pass
 
 
 def _plain(returned) -> dict:
-    """What crosses the pipe: only the fields the suite reads, as plain data."""
+    """What crosses back to the verifier, as JSON-ready data: only the fields the suite reads.
+    A field that is not what it should be travels as a short repr (for the error message)."""
     out = {}
     for name in ("u", "status", "x", "cost", "nit"):
         value = getattr(returned, name, None)
-        if isinstance(value, np.ndarray) or name in ("u", "x"):
-            try:
-                value = None if value is None else np.asarray(value, dtype=float)
-            except (TypeError, ValueError):
-                value = repr(value)[:200]   # kept for the error message, not as data
-        elif name == "cost":
-            try:
-                value = None if value is None else float(value)
-            except (TypeError, ValueError):
-                value = repr(value)[:200]
-        elif name == "status" and value is not None:
-            value = str(value)
-        elif name == "nit":
-            try:
+        try:
+            if value is None:
+                pass
+            elif name in ("u", "x"):
+                value = np.asarray(value, dtype=float).tolist()
+            elif name == "cost":
+                value = float(value)
+            elif name == "status":
+                value = str.__str__(str(value))  # a plain str, whatever subclass __str__ returned
+            else:
                 value = int(value or 0)
-            except (TypeError, ValueError):
-                value = 0
+        except Exception:  # noqa: BLE001 - anything the plugin made of a field
+            value = 0 if name == "nit" else {"repr": repr(value)[:200]}
         out[name] = value
     return out
 
 
-def _serve(load, connection) -> None:
-    """Child: load the plugin once, then answer (scenario) -> ("ok", fields, seconds) or ("raised", text)."""
+def _serve(spec: str, connection, token: int) -> None:
+    """Load the plugin, report, then answer ``(id, scenario)`` requests until the pipe closes."""
+    global IN_PLUGIN_CHILD
+    IN_PLUGIN_CHILD = True
+    from .solvers import SolverSpecError, load_plugin  # the only place a plugin's module is imported
+
+    def send(message: dict) -> None:
+        connection.send_bytes(json.dumps(message).encode())
+
     try:
-        fn = load()
-    except BaseException as exc:  # noqa: BLE001 - reported to the parent, which decides
-        connection.send(("raised", f"cannot load: {type(exc).__name__}: {exc}", 0.0))
+        fn = load_plugin(spec)
+    except SystemExit as exc:
+        send(dict(id=token, kind="load_failed", reason=f"exited during import (sys.exit({exc.code!r}))"))
         return
+    except SolverSpecError as exc:  # its message says what is wrong with the name
+        send(dict(id=token, kind="load_failed", reason=str(exc)))
+        return
+    except BaseException as exc:  # noqa: BLE001 - reported to the parent, which decides
+        send(dict(id=token, kind="load_failed", reason=f"raised during import: {type(exc).__name__}: {exc}"))
+        return
+    send(dict(id=token, kind="loaded"))
     while True:
         try:
-            scenario = connection.recv()
+            request_id, scenario = connection.recv()
         except (EOFError, OSError):
             return
         t0 = time.perf_counter()
         try:
             returned = fn(scenario)
-            reply = ("ok", _plain(returned), time.perf_counter() - t0)
-        except BaseException as exc:  # noqa: BLE001 - a plugin's exception is its result
-            reply = ("raised", f"{type(exc).__name__}: {exc}", time.perf_counter() - t0)
+            reply = dict(id=request_id, kind="ok", fields=_plain(returned))
+        except BaseException as exc:  # noqa: BLE001 - a plugin's exception (or exit) is its result
+            reply = dict(id=request_id, kind="raised", reason=f"{type(exc).__name__}: {exc}")
+        reply["seconds"] = time.perf_counter() - t0
         try:
-            connection.send(reply)
-        except Exception as exc:  # unpicklable data in the reply
-            connection.send(("raised", f"the result cannot be sent back: {type(exc).__name__}: {exc}",
-                             time.perf_counter() - t0))
+            send(reply)
+        except (TypeError, ValueError) as exc:
+            send(dict(id=request_id, kind="raised", seconds=reply["seconds"],
+                      reason=f"the result cannot be sent back: {type(exc).__name__}: {exc}"))
+
+
+def _child(spec: str, connection, capture_fd: int, parent_pid: int, token: int, limits: PluginLimits):
+    """The forked child's whole life; never returns into the parent's code."""
+    code = 0
+    try:
+        os.setsid()
+        _die_with_parent(parent_pid)
+        for signum in (signal.SIGINT, signal.SIGTERM):  # the verifier's handlers are not the plugin's
+            signal.signal(signum, signal.SIG_DFL)
+        devnull = os.open(os.devnull, os.O_RDONLY)
+        os.dup2(devnull, 0)
+        os.dup2(capture_fd, 1)
+        os.dup2(capture_fd, 2)
+        _close_fds({0, 1, 2, connection.fileno()})
+        # the parent's sys.stdout may be anything (pytest's capture); the plugin's goes to fd 1
+        sys.stdout = open(1, "w", buffering=1, encoding="utf-8", errors="backslashreplace", closefd=False)
+        sys.stderr = open(2, "w", buffering=1, encoding="utf-8", errors="backslashreplace", closefd=False)
+        sys.stdin = open(0, "r", closefd=False)
+        _apply_limits(limits)
+        _serve(spec, connection, token)
+    except BaseException:  # noqa: BLE001 - nothing may escape into a copy of the parent's stack
+        code = 70
+        try:
+            import traceback
+            traceback.print_exc()
+        except BaseException:  # noqa: BLE001
+            pass
+    finally:
+        try:
+            sys.stdout.flush()
+            sys.stderr.flush()
+        except BaseException:  # noqa: BLE001
+            pass
+        os._exit(code)
+
+
+# -- the parent ---------------------------------------------------------------------------------
+
+
+def _exit_words(status: int | None) -> str:
+    if status is None:
+        return "exit status unknown"
+    if os.WIFSIGNALED(status):
+        signum = os.WTERMSIG(status)
+        try:
+            name = signal.Signals(signum).name
+        except ValueError:
+            name = str(signum)
+        return f"killed by signal {name}"
+    return f"exit code {os.WEXITSTATUS(status)}"
 
 
 class IsolatedPlugin:
-    """Call a plugin in a child process: ``call(scenario, limit_s) -> (fields, seconds)``.
+    """Call a plugin in a child process: ``call(scenario, limit_s, fresh=False) -> (fields, seconds)``.
 
-    Raises PluginFailure with the reason when the plugin raises, exceeds `limit_s` (the child is
-    killed and a fresh one started for the next call) or its process dies.
+    `fields` holds the plugin's ``u``, ``x`` (ndarray or None), ``cost``, ``status``, ``nit``; a field
+    that was not numeric (or not a string) in the plugin's process arrives as a string (its repr).
+    Every failure is a `PluginFailure`; a load failure is remembered, so that a plugin that cannot
+    be imported is not imported again by every call of a sweep.
     """
 
-    def __init__(self, spec: str, load):
-        self.spec, self._load = spec, load
-        self._process = self._connection = None
-        self._owner = None
+    def __init__(self, spec: str):
+        self.spec = spec
+        self._reset()
 
-    def _start(self) -> None:
-        context = mp.get_context("fork") if hasattr(os, "fork") else mp.get_context("spawn")
-        parent, child = context.Pipe()
-        self._process = context.Process(target=_serve, args=(self._load, child), daemon=True,
-                                        name=f"plugin {self.spec}")
-        self._process.start()
-        child.close()
-        self._connection, self._owner = parent, os.getpid()
+    def _reset(self) -> None:
+        self.pid = None          # the child's pid, also its process group id
+        self._connection = None
+        self._capture = None     # fd of the child's stdout/stderr file
+        self._limits = None
+        self._status = None      # the child's wait status once reaped
+        self._owner = os.getpid()
+        self.load_error: PluginFailure | None = None
+
+    def _mine(self) -> bool:
+        if self._owner != os.getpid():  # a forked copy (pool worker): its parent's child is not ours
+            for fd in (self._capture, self._connection.fileno() if self._connection else None):
+                if fd is not None:
+                    try:
+                        os.close(fd)
+                    except OSError:
+                        pass
+            self._reset()
+        return True
+
+    # -- start, stop ---------------------------------------------------------------------------
+
+    def start(self) -> None:
+        """Make sure a child has loaded the plugin; PluginFailure (kind ``load``) when it cannot,
+        naming the plugin, the reason and the tail of the child's output."""
+        self._mine()
+        if self.load_error is not None:
+            raise self.load_error
+        if self.pid is not None and self._limits == current_limits() and self._poll_alive():
+            return
+        self.stop()
+        limits = current_limits()
+        _register_cleanup()
+        fd, path = tempfile.mkstemp(prefix="ocp-verify-plugin-", suffix=".out")
+        os.unlink(path)  # nameless: gone with its last descriptor
+        fcntl.fcntl(fd, fcntl.F_SETFL, fcntl.fcntl(fd, fcntl.F_GETFL) | os.O_APPEND)
+        parent_end, child_end = Pipe(duplex=True)
+        token = secrets.randbits(62)
+        for stream in (sys.stdout, sys.stderr):  # or the child would print the parent's buffer again
+            try:
+                stream.flush()
+            except (AttributeError, OSError, ValueError):
+                pass
+        pid = os.fork()
+        if pid == 0:
+            parent_end.close()
+            _child(self.spec, child_end, fd, self._owner, token, limits)
+        child_end.close()
+        self.pid, self._connection, self._capture, self._limits = pid, parent_end, fd, limits
+        self._status = None
+        try:
+            message = self._receive(token, limits.import_time_s, during="import")
+        except PluginFailure as exc:
+            self.stop()
+            self.load_error = PluginFailure(f"plugin {self.spec!r}: {exc}", "load")
+            raise self.load_error from None
+        if message.get("kind") != "loaded":
+            reason = message.get("reason") if isinstance(message.get("reason"), str) else repr(message)[:200]
+            tail = self._tail()
+            self.stop()
+            self.load_error = PluginFailure(f"plugin {self.spec!r}: {reason}{tail}", "load")
+            raise self.load_error
 
     def stop(self) -> None:
-        if self._process is not None and self._owner == os.getpid():
-            self._process.kill()
-            self._process.join(5)
-        self._process = self._connection = None
+        """Kill the child's whole process group and reap the child (a no-op without one)."""
+        if self._owner != os.getpid():
+            self._mine()
+            return
+        if self.pid is not None:
+            try:
+                os.killpg(self.pid, signal.SIGKILL)
+            except ProcessLookupError:  # not yet its own group leader, or the group is gone
+                try:
+                    os.kill(self.pid, signal.SIGKILL)
+                except ProcessLookupError:
+                    pass
+            self._wait(5.0)
+        if self._connection is not None:
+            self._connection.close()
+        if self._capture is not None:
+            os.close(self._capture)
+        load_error = self.load_error
+        self._reset()
+        self.load_error = load_error
 
-    def call(self, scenario, limit_s: float = math.inf) -> tuple[dict, float]:
-        if self._process is None or self._owner != os.getpid() or not self._process.is_alive():
-            self._start()  # (a forked copy of this object must not share its parent's child)
+    def _poll_alive(self) -> bool:
+        if self._status is not None:
+            return False
         try:
-            self._connection.send(scenario)
-        except (BrokenPipeError, OSError):
-            self.stop()
-            raise PluginFailure(f"the plugin process died before the call (exit code {self._exitcode()})") from None
-        wait = None if math.isinf(limit_s) else limit_s
+            pid, status = os.waitpid(self.pid, os.WNOHANG)
+        except ChildProcessError:
+            return False
+        if pid == 0:
+            return True
+        self._status = status
+        return False
+
+    def _wait(self, timeout: float) -> int | None:
+        """The child's wait status, reaping it (None if it is still running after `timeout`)."""
+        deadline = time.monotonic() + timeout
+        while self._poll_alive():
+            if time.monotonic() > deadline:
+                return None
+            time.sleep(0.005)
+        return self._status
+
+    # -- talking to the child ------------------------------------------------------------------
+
+    def _tail(self) -> str:
+        """'; output: "…"' with the end of what the child printed (one line), or ''."""
+        if self._capture is None:
+            return ""
+        size = os.fstat(self._capture).st_size
+        start = max(0, size - 4 * OUTPUT_TAIL_CHARS)
+        text = os.pread(self._capture, size - start, start).decode("utf-8", "replace")
+        text = " | ".join(line.strip() for line in text.splitlines() if line.strip())
+        if not text:
+            return ""
+        if len(text) > OUTPUT_TAIL_CHARS or start > 0:
+            text = "…" + text[-OUTPUT_TAIL_CHARS:]
+        return f"; its output ends: {text}"
+
+    def _receive(self, expected_id: int, wait_s: float, during: str) -> dict:
+        """The child's next message, which must answer `expected_id` within `wait_s` seconds."""
         t0 = time.perf_counter()
-        if not self._connection.poll(wait):
+        if not self._connection.poll(None if math.isinf(wait_s) else wait_s):
+            tail = self._tail()
             self.stop()
-            raise PluginFailure(f"exceeded its time limit of {limit_s:g} s and was stopped")
+            what = (f"its import exceeded the import time limit of {wait_s:g} s ([limits] import_time_s)"
+                    if during == "import" else f"exceeded its time limit of {wait_s:g} s")
+            raise PluginFailure(f"{what} and was stopped{tail}", "time_limit")
         try:
-            reply = self._connection.recv()
-        except (EOFError, OSError):
-            code = self._exitcode()
+            data = self._connection.recv_bytes(MAX_REPLY_BYTES)
+        except (EOFError, OSError) as exc:
+            status = self._wait(1.0)
+            tail = self._tail()
             self.stop()
-            raise PluginFailure(f"the plugin process died during the solve (exit code {code}) "
-                                f"after {time.perf_counter() - t0:.3g} s") from None
-        if reply[0] == "raised":
-            raise PluginFailure(f"the plugin raised {reply[1]}")
-        return reply[1], reply[2]
+            if isinstance(exc, OSError) and status is None:
+                raise PluginFailure(f"unreadable reply during {during} ({exc})", "protocol") from None
+            raise PluginFailure(f"the plugin process died during {during} ({_exit_words(status)}) "
+                                f"after {time.perf_counter() - t0:.3g} s{tail}", "died") from None
+        try:
+            message = json.loads(data)
+        except (UnicodeDecodeError, ValueError):
+            message = None
+        if not isinstance(message, dict) or message.get("id") != expected_id:
+            got = message.get("id") if isinstance(message, dict) else "no id"
+            self.stop()  # the stream is out of step: nothing more from this child is believed
+            raise PluginFailure(f"a reply with id {got!r} arrived for request {expected_id} during {during}; "
+                                "a mismatched reply is not a result", "protocol")
+        return message
 
-    def _exitcode(self):
-        if self._process is None:
-            return None
-        self._process.join(1)
-        return self._process.exitcode
+    def call(self, scenario, limit_s: float = math.inf, fresh: bool = False) -> tuple[dict, float]:
+        """Solve `scenario` in the child within `limit_s` seconds of wall time.
+
+        Parameters
+        ----------
+        fresh : bool
+            Run this call in a newly started child (which then serves the following calls), so
+            that nothing the plugin kept from earlier calls (a memo of answers) survives.
+
+        Returns
+        -------
+        fields : dict
+            ``u``, ``x`` (ndarray or None), ``cost`` (float or None), ``status`` (str or None),
+            ``nit`` (int); a field that was not what it should be is a string.
+        seconds : float
+            The call's wall time measured in the child.
+        """
+        self._mine()
+        if fresh:
+            self.stop()
+        self.start()
+        if self._capture is not None:
+            os.ftruncate(self._capture, 0)  # each call's output tail is its own
+        request_id = secrets.randbits(62)
+        try:
+            self._connection.send((request_id, scenario))
+        except (BrokenPipeError, OSError):
+            status = self._wait(1.0)
+            self.stop()
+            raise PluginFailure(f"the plugin process died before the call ({_exit_words(status)})",
+                                "died") from None
+        reply = self._receive(request_id, limit_s, during="the solve")
+        seconds = reply.get("seconds")
+        seconds = float(seconds) if isinstance(seconds, (int, float)) else math.nan
+        if reply.get("kind") == "raised":
+            raise PluginFailure(f"the plugin raised {str(reply.get('reason'))[:500]}{self._tail()}", "raised")
+        if reply.get("kind") != "ok" or not isinstance(reply.get("fields"), dict):
+            self.stop()
+            raise PluginFailure(f"a malformed reply of kind {reply.get('kind')!r}", "protocol")
+        return _fields(reply["fields"]), seconds
+
+
+def _fields(raw: dict) -> dict:
+    """The reply's fields as the types `IsolatedPlugin.call` promises (parsed JSON in, never code)."""
+    out = {}
+    for name in ("u", "x"):
+        value = raw.get(name)
+        if value is None:
+            out[name] = None
+        elif isinstance(value, (list, int, float)):
+            try:
+                out[name] = np.asarray(value, dtype=float)
+            except (TypeError, ValueError):
+                out[name] = "not a numeric array"
+        else:
+            out[name] = str(value)[:200]
+    cost = raw.get("cost")
+    out["cost"] = float(cost) if isinstance(cost, (int, float)) and not isinstance(cost, bool) else (
+        None if cost is None else str(cost)[:200])
+    status = raw.get("status")
+    out["status"] = status if isinstance(status, str) or status is None else str(status)[:200]
+    nit = raw.get("nit")
+    out["nit"] = nit if isinstance(nit, int) and not isinstance(nit, bool) else 0
+    return out
 
 
 _PLUGINS: dict[str, IsolatedPlugin] = {}
+_CLEANUP_PID = None
 
 
-def isolated(spec: str, load) -> IsolatedPlugin:
+def isolated(spec: str) -> IsolatedPlugin:
     """The (per-process) isolated runner of plugin `spec`."""
     if spec not in _PLUGINS:
-        _PLUGINS[spec] = IsolatedPlugin(spec, load)
+        _PLUGINS[spec] = IsolatedPlugin(spec)
     return _PLUGINS[spec]
+
+
+def stop_all() -> None:
+    """Stop every plugin child this process started (their process groups with them)."""
+    for plugin in list(_PLUGINS.values()):
+        plugin.stop()
+
+
+def _register_cleanup() -> None:
+    """Stop the children when this process ends: atexit for a normal exit, a multiprocessing
+    finalizer for a pool worker (which leaves by os._exit); PR_SET_PDEATHSIG for the rest."""
+    global _CLEANUP_PID
+    if _CLEANUP_PID != os.getpid():
+        _CLEANUP_PID = os.getpid()
+        atexit.register(stop_all)
+        mp_util.Finalize(None, stop_all, exitpriority=10)

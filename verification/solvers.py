@@ -1,8 +1,11 @@
 """The solver registry: the names the CLI and the suites accept, and the plugin point of SPEC §7.
 
 A built-in name (``paper``, ``ipopt``, ``clarabel``) or ``MODULE:ATTR`` for a solver to audit.
-Every entry is a callable ``(scenario, warm_start=None) -> SolveResult``. A plugin's own report
-is never trusted: states and cost are recomputed from its ``u`` by the independent evaluator.
+Every entry is a callable ``(scenario, warm_start=None, *, fresh_state=False) -> SolveResult``.
+A plugin's own report is never trusted: states and cost are recomputed from its ``u`` by the
+independent evaluator. A plugin's module is imported only in its own child process
+(`isolation`), never here: `get_solver` checks a ``MODULE:ATTR`` name by having the child
+import it and report.
 
 Every solve has a wall-time limit: the paper solver's own (it returns its best iterate, status
 ``time_limit``), IPOPT's ``max_wall_time``; a plugin runs in its own process (`isolation`), which
@@ -10,9 +13,9 @@ is stopped when over the limit. Clarabel (convex QPs only) runs without one.
 """
 from __future__ import annotations
 
-import functools
 import importlib
 import math
+import re
 from types import SimpleNamespace
 from typing import Callable
 
@@ -28,38 +31,59 @@ class SolverSpecError(ValueError):
     """A solver name that is neither built in nor an importable ``MODULE:ATTR``."""
 
 
+# the built-ins keep no state between solves, so fresh_state is accepted and has nothing to do
 def _paper(limit_s: float):
     from paper_solver import PaperSolverOptions, solve
     options = PaperSolverOptions(time_limit_s=limit_s)
-    return lambda scenario, warm_start=None: solve(scenario, options=options, warm_start=warm_start)
+    return lambda scenario, warm_start=None, *, fresh_state=False: solve(scenario, options=options,
+                                                                          warm_start=warm_start)
 
 
 def _ipopt(limit_s: float):
     from nlp_reference import IpoptOptions, solve_ipopt
     options = IpoptOptions(max_wall_time=limit_s)
-    return lambda scenario, warm_start=None: solve_ipopt(scenario, options=options, warm_start=warm_start)
+    return lambda scenario, warm_start=None, *, fresh_state=False: solve_ipopt(scenario, options=options,
+                                                                                warm_start=warm_start)
 
 
 def _clarabel(limit_s: float):
     from nlp_reference import solve_convex
-    return lambda scenario, warm_start=None: solve_convex(scenario)
+    return lambda scenario, warm_start=None, *, fresh_state=False: solve_convex(scenario)
+
+
+_DOTTED = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*")
+
+
+def parse_plugin_spec(spec: str) -> tuple[str, str]:
+    """(module, attribute) of a ``MODULE:ATTR`` name, checked in form only (nothing imported)."""
+    module_name, sep, attr = spec.partition(":")
+    if not sep or not _DOTTED.fullmatch(module_name) or not _DOTTED.fullmatch(attr):
+        raise SolverSpecError(f"solver {spec!r}: expected one of {list(BUILTIN)} or MODULE:ATTR")
+    return module_name, attr
 
 
 def load_plugin(spec: str) -> Callable:
-    """The callable named by ``MODULE:ATTR`` (SolverSpecError naming what is wrong)."""
-    module_name, sep, attr = spec.partition(":")
-    if not sep or not module_name or not attr:
-        raise SolverSpecError(f"solver {spec!r}: expected one of {list(BUILTIN)} or MODULE:ATTR")
+    """The callable named by ``MODULE:ATTR`` (SolverSpecError naming what is wrong).
+
+    Runs only in a plugin's own process (`isolation`); anywhere else it raises RuntimeError, as
+    importing the module would run the plugin's code inside the verifier.
+    """
+    from . import isolation
+    if not isolation.IN_PLUGIN_CHILD:
+        raise RuntimeError(f"load_plugin({spec!r}) outside a plugin process: use get_solver")
+    module_name, attr = parse_plugin_spec(spec)
     try:
         module = importlib.import_module(module_name)
     except Exception as exc:  # any import failure of user code is a usage error here
-        raise SolverSpecError(f"solver {spec!r}: cannot import module {module_name!r}: {exc}") from None
+        raise SolverSpecError(f"cannot import module {module_name!r}: {type(exc).__name__}: {exc}") from None
     try:
-        fn = getattr(module, attr)
+        fn = module
+        for part in attr.split("."):
+            fn = getattr(fn, part)
     except AttributeError:
-        raise SolverSpecError(f"solver {spec!r}: module {module_name!r} has no attribute {attr!r}") from None
+        raise SolverSpecError(f"module {module_name!r} has no attribute {attr!r}") from None
     if not callable(fn):
-        raise SolverSpecError(f"solver {spec!r}: {attr!r} is not callable")
+        raise SolverSpecError(f"{attr!r} is not callable")
     return fn
 
 
@@ -102,26 +126,37 @@ def plugin_result(name: str, scenario: Scenario, returned, elapsed: float) -> So
 
 
 def get_solver(spec: str, time_limit_s: float = math.inf) -> Callable[..., SolveResult]:
-    """A callable ``(scenario, warm_start=None) -> SolveResult`` for a solver name, each solve
-    limited to `time_limit_s` of wall time (module docstring)."""
+    """A callable ``(scenario, warm_start=None, *, fresh_state=False) -> SolveResult`` for a
+    solver name, each solve limited to `time_limit_s` of wall time (module docstring).
+
+    For a plugin, the name is checked by starting its process, which imports the module and
+    reports: an import that fails, exits, hangs past ``import_time_s`` or crashes is a
+    SolverSpecError naming the plugin and the reason. ``fresh_state=True`` runs that solve in a
+    newly started plugin process (nothing memoised by earlier solves survives); the built-ins
+    keep no state, for them it changes nothing.
+    """
     from .isolation import PluginFailure, isolated
     if not time_limit_s > 0:
         raise SolverSpecError(f"time limit {time_limit_s!r} s: must be > 0")
     builtin = {"paper": _paper, "ipopt": _ipopt, "clarabel": _clarabel}
     if spec in builtin:
         return builtin[spec](time_limit_s)
-    load_plugin(spec)  # a bad name is an error here, in the caller's process
-    runner = isolated(spec, functools.partial(load_plugin, spec))
+    parse_plugin_spec(spec)
+    runner = isolated(spec)
+    try:
+        runner.start()  # no-op while its process runs
+    except PluginFailure as exc:
+        raise SolverSpecError(str(exc)) from None
 
-    def run_plugin(scenario, warm_start=None):
+    def run_plugin(scenario, warm_start=None, *, fresh_state: bool = False):
         try:
-            fields, seconds = runner.call(scenario, time_limit_s)
-        except PluginFailure as exc:  # raised, hung or died: a failed result, not a crashed suite
+            fields, seconds = runner.call(scenario, time_limit_s, fresh=fresh_state)
+        except PluginFailure as exc:  # raised, hung, died or garbled: a failed result, not a crashed suite
             result = plugin_result(spec, scenario, None, math.nan)
-            result.status = st.TIME_LIMIT if "time limit" in str(exc) else st.ERROR
+            result.status = st.TIME_LIMIT if exc.kind == "time_limit" else st.ERROR
             result.message = str(exc)
             return result
-        # a field that was not numeric in the plugin's process arrives as its repr: keep it
+        # a field that was not numeric in the plugin's process arrives as a string: keep it
         # failing (u: not numeric; cost, x: NaN, so the consistency check flags them)
         garbage = {"u": object(), "cost": math.nan, "x": np.full(1, math.nan)}
         for name, placeholder in garbage.items():

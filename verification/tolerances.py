@@ -1,9 +1,10 @@
 """Named tolerances of every check, with their defaults in one place, overridable from TOML.
 
 A config file holds a ``[tolerances]`` table (any subset of the fields below) and optionally a
-``[timing]`` table (``repeats``) and a ``[limits]`` table (``solve_time_s``: the wall-time limit of
-every solve, default 60 s). Unknown keys and non-positive values are errors naming the key
-and the file.
+``[timing]`` table (``repeats``) and a ``[limits]`` table: ``solve_time_s``, the wall-time limit of
+every solve (default 60 s), and the limits of a plugin's process (`isolation.PluginLimits`):
+``import_time_s`` (default 60 s), ``memory_gib`` (address space, default 8) and ``processes``
+(default 256). Unknown keys and non-positive values are errors naming the key and the file.
 """
 from __future__ import annotations
 
@@ -13,6 +14,8 @@ from dataclasses import dataclass, fields, replace
 from pathlib import Path
 
 from ocp import ScenarioError
+
+from .isolation import PluginLimits
 
 
 @dataclass(frozen=True)
@@ -74,6 +77,7 @@ class Config:
     tolerances: Tolerances = Tolerances()
     timing_repeats: int = 5
     solve_time_limit_s: float = 60.0
+    plugin_limits: PluginLimits = PluginLimits()
 
 
 def load_config(path) -> Config:
@@ -104,10 +108,25 @@ def load_config(path) -> Config:
     if isinstance(repeats, bool) or not isinstance(repeats, int) or repeats < 1:
         raise ScenarioError("timing.repeats", f"is {repeats!r}; must be an integer >= 1", str(path))
     limits = data.get("limits", {})
+    allowed = ["import_time_s", "memory_gib", "processes", "solve_time_s"]
     for key in limits:
-        if key != "solve_time_s":
-            raise ScenarioError(f"limits.{key}", "unknown key; allowed: ['solve_time_s']", str(path))
-    limit = limits.get("solve_time_s", Config.solve_time_limit_s)
-    if isinstance(limit, bool) or not isinstance(limit, (int, float)) or not math.isfinite(limit) or limit <= 0:
-        raise ScenarioError("limits.solve_time_s", f"is {limit!r}; must be a finite number > 0", str(path))
-    return Config(tolerances=replace(Tolerances(), **tol), timing_repeats=repeats, solve_time_limit_s=float(limit))
+        if key not in allowed:
+            raise ScenarioError(f"limits.{key}", f"unknown key; allowed: {allowed}", str(path))
+    limit = _positive(limits, "solve_time_s", Config.solve_time_limit_s, path)
+    defaults = PluginLimits()
+    plugin = PluginLimits(import_time_s=_positive(limits, "import_time_s", defaults.import_time_s, path),
+                          memory_gib=_positive(limits, "memory_gib", defaults.memory_gib, path))
+    processes = limits.get("processes", defaults.processes)
+    if isinstance(processes, bool) or not isinstance(processes, int) or processes < 1:
+        raise ScenarioError("limits.processes", f"is {processes!r}; must be an integer >= 1", str(path))
+    plugin = replace(plugin, processes=processes)
+    return Config(tolerances=replace(Tolerances(), **tol), timing_repeats=repeats, solve_time_limit_s=limit,
+                  plugin_limits=plugin)
+
+
+def _positive(table: dict, key: str, default: float, path: Path) -> float:
+    """``[limits] key`` as a float, which must be finite and > 0."""
+    value = table.get(key, default)
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value <= 0:
+        raise ScenarioError(f"limits.{key}", f"is {value!r}; must be a finite number > 0", str(path))
+    return float(value)
