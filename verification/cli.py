@@ -5,7 +5,9 @@ from __future__ import annotations
 import argparse
 import contextlib
 import json
+import math
 import os
+import shlex
 import sys
 import time
 from pathlib import Path
@@ -38,10 +40,20 @@ def cmd_scenarios(args) -> int:
     return EXIT_OK
 
 
+def _config(args):
+    """The run's Config (--config, else the defaults); its plugin limits apply from here on."""
+    from .isolation import configure
+    from .tolerances import Config, load_config
+    config = load_config(args.config) if getattr(args, "config", None) else Config()
+    configure(config.plugin_limits)
+    return config
+
+
 def cmd_solve(args) -> int:
     scenario = resolve_scenario(args.file)
-    try:
-        solver = get_solver(args.solver)
+    config = _config(args)
+    try:  # a plugin is imported, and its name checked, in its own process only
+        solver = get_solver(args.solver, time_limit_s=config.solve_time_limit_s if args.config else math.inf)
     except SolverSpecError as exc:
         raise UsageError(str(exc)) from None
     if args.solver == "clarabel" and not scenario.is_convex:
@@ -94,16 +106,18 @@ def cmd_simulate(args) -> int:
     return EXIT_FAILED if collided else EXIT_OK
 
 
-def _suite_frame(args, audited: str):
+def _suite_frame(args, audited: str, held: contextlib.ExitStack):
     """Run the suite the arguments name, chunk by chunk into the store in OUT/store; returns
-    (rows frame, trajectories, seconds, chunks still missing), all read back from the store."""
+    (rows frame, trajectories, seconds, chunks still missing), all read back from the store.
+
+    The store's lock is entered on `held`, so that the caller keeps it while it writes the
+    reports: one sweep per output folder, from its first chunk to its last report file."""
     from dataclasses import asdict
     from .executors import Chunk, ExecutorError, make_executor, plan_chunks, progress_line
     from .families import suite_scenarios
     from .runner import Task, provenance
-    from .store import StoreError, fingerprint, open_store
-    from .tolerances import Config, load_config
-    config = load_config(args.config) if args.config else Config()
+    from .store import StoreError, fingerprint, locked, open_store
+    config = _config(args)
     try:
         scenarios = suite_scenarios(args.suite, seed=args.seed, families=args.family)
     except KeyError as exc:
@@ -124,6 +138,7 @@ def _suite_frame(args, audited: str):
     with contextlib.ExitStack() as stack:
         try:
             stack.enter_context(executor)  # connect first: an unreachable cluster leaves no store behind
+            held.enter_context(locked(Path(args.out) / "store", getattr(args, "command_line", None)))
             store, note = open_store(Path(args.out) / "store", identity, ids, plan_chunks([t.family for t in tasks], args.chunk_size),
                                      prov[0], args.resume, args.executor)
         except (ExecutorError, StoreError) as exc:
@@ -184,8 +199,9 @@ def _print_summary(frame, seconds: float) -> None:
 
 
 def cmd_run(args) -> int:
-    frame, trajectories, seconds, missing = _suite_frame(args, "paper")
-    _write_outputs(frame, trajectories, Path(args.out))
+    with contextlib.ExitStack() as held:
+        frame, trajectories, seconds, missing = _suite_frame(args, "paper", held)
+        _write_outputs(frame, trajectories, Path(args.out))
     _print_summary(frame, seconds)
     _print_missing(missing, args.out)
     print(f"reports in {args.out}/")
@@ -194,10 +210,11 @@ def cmd_run(args) -> int:
 
 def _gate(args, audited: str) -> int:
     from .junit import write_junit
-    frame, trajectories, seconds, missing = _suite_frame(args, audited)
-    _write_outputs(frame, trajectories, Path(args.out))
     junit = Path(args.junit) if args.junit else Path(args.out) / "junit.xml"
-    write_junit(frame, junit)
+    with contextlib.ExitStack() as held:
+        frame, trajectories, seconds, missing = _suite_frame(args, audited, held)
+        _write_outputs(frame, trajectories, Path(args.out))
+        write_junit(frame, junit)
     _print_summary(frame, seconds)
     _print_missing(missing, args.out)
     passed = bool(frame["passed"].all()) and not missing  # an unfinished sweep passes nothing
@@ -210,10 +227,14 @@ def cmd_gate(args) -> int:
 
 
 def cmd_audit(args) -> int:
-    try:
-        get_solver(args.solver)  # a bad name is a usage error before any work starts
+    from .isolation import stop_all
+    _config(args)
+    try:  # a bad name is a usage error before any work starts; its process imports it, not this one
+        get_solver(args.solver)
     except SolverSpecError as exc:
         raise UsageError(str(exc)) from None
+    if args.executor != "local" or args.jobs != 1:
+        stop_all()  # its workers start their own plugin processes; this one would sit idle
     return _gate(args, args.solver)
 
 
@@ -222,10 +243,9 @@ def cmd_faults(args) -> int:
     from .faults import fault_scenarios
     from .rows import to_frame
     from .runner import run_tasks
-    from .tolerances import Config, load_config
     if args.jobs < 1:
         raise UsageError(f"--jobs must be >= 1, got {args.jobs}")
-    config = load_config(args.config) if args.config else Config()
+    config = _config(args)
     tasks = catalogue_tasks(config)
     print(f"ocp-verify: fault catalogue, {len(tasks)} audits, {args.jobs} jobs", file=sys.stderr, flush=True)
     rows, _ = run_tasks(tasks, jobs=args.jobs)
@@ -285,6 +305,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("file")
     p.add_argument("--solver", default="paper", help=f"one of {', '.join(BUILTIN)} or MODULE:ATTR")
     p.add_argument("--json", action="store_true", help="print the result as one JSON object")
+    p.add_argument("--config", help="TOML file whose [limits] apply (solve_time_s, import_time_s, memory_gib, processes)")
     p.set_defaults(func=cmd_solve)
     p = sub.add_parser("simulate", help="run the rolling horizon controller in closed loop (Sec. IV); exit 1 on a collision")
     p.add_argument("file", help="scenario file (or bundled scenario name)")
@@ -320,8 +341,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
+    from .isolation import stop_all
     parser = build_parser()
     args = parser.parse_args(argv)
+    args.command_line = shlex.join(["ocp-verify", *(sys.argv[1:] if argv is None else argv)])
     try:
         return args.func(args)
     except (ScenarioError, UsageError) as exc:
@@ -329,6 +352,8 @@ def main(argv=None) -> int:
         return EXIT_USAGE
     except KeyboardInterrupt:
         return EXIT_INTERRUPTED
+    finally:
+        stop_all()  # no plugin process (or process group) outlives the command
 
 
 if __name__ == "__main__":

@@ -10,19 +10,30 @@ Layout of ``OUT/store/``:
 - ``parts/chunk-NNNNN.parquet`` (``.csv`` when pyarrow is not installed): the rows of one chunk;
   ``parts/chunk-NNNNN.trajectories.json``: its trajectories for the figures, when it has any.
 
+- ``.lock``: held (``flock``) by the one sweep using the store, and naming it (pid, command,
+  start); a second sweep on the same folder is refused. The kernel drops the lock when its
+  process ends, however it ends, so a dead sweep never blocks the next.
+- ``replaced/``: the project's files (``manifest.json``, ``parts/chunk-*``) of the finished sweep
+  that the latest new sweep replaced (one generation: the one before is deleted). Nothing else in
+  the folder is touched: files a user put there survive.
+
 Every file is written under a temporary name, flushed to disk and renamed over its final name
 (atomic), so a file is either whole or absent, even after a kill or a power cut. A chunk is
 finished exactly when its rows part exists (its trajectories are written before it). A chunk is
-one file, so running it again replaces it: rows are never duplicated.
+one file, so running it again replaces it: rows are never duplicated. Rows read back get their
+``passed`` recomputed from value and tolerance (`rows.read_rows`).
 """
 from __future__ import annotations
 
+import contextlib
+import fcntl
 import hashlib
 import importlib.util
 import io
 import json
 import os
-import shutil
+import shlex
+import sys
 import time
 from dataclasses import asdict, is_dataclass
 from pathlib import Path
@@ -133,7 +144,8 @@ class Store:
         return path
 
     def frame(self) -> pd.DataFrame:
-        """Every stored row, in task order (a chunk's rows keep their order)."""
+        """Every stored row, in task order (a chunk's rows keep their order), ``passed``
+        recomputed from value and tolerance by `rows.read_rows`."""
         frames = [read_rows(path) for k in sorted(self.chunks) if (path := self.rows_part(k)) is not None]
         if not frames:
             return to_frame([])
@@ -148,6 +160,78 @@ class Store:
             if path.is_file():
                 out.update(json.loads(path.read_text()))
         return out
+
+
+LOCK_NAME = ".lock"
+REPLACED = "replaced"
+
+
+def _holder(fd: int) -> str:
+    """Who holds the lock, from what it wrote into the lock file."""
+    try:
+        info = json.loads(os.pread(fd, 65536, 0) or b"{}")
+        return f"pid {info['pid']}, started {info['started']}: {info['command']}"
+    except (OSError, ValueError, KeyError, TypeError):
+        return "its details are not written yet"
+
+
+@contextlib.contextmanager
+def locked(folder: Path, command: str | None = None):
+    """Hold the lock of the store in `folder` (created if missing) for the ``with`` block.
+
+    Raises
+    ------
+    StoreError
+        Another process holds it; the message names that process (pid, start, command).
+    """
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    fd = os.open(folder / LOCK_NAME, os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        holder = _holder(fd)
+        os.close(fd)
+        raise StoreError(f"{folder} is in use by another sweep ({holder}); wait for it to end "
+                         "or use another --out") from None
+    try:
+        command = command or shlex.join(["ocp-verify", *sys.argv[1:]])
+        info = dict(pid=os.getpid(), started=time.strftime("%Y-%m-%dT%H:%M:%S%z"), command=command)
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, json.dumps(info).encode(), 0)
+        yield
+    finally:
+        os.close(fd)  # releases the lock; the file stays (removing it would race a waiting sweep)
+
+
+def _project_files(folder: Path) -> list[Path]:
+    """The files this project writes in a store folder (what replacing a sweep moves away)."""
+    files = [folder / "manifest.json"] if (folder / "manifest.json").exists() else []
+    parts = folder / "parts"
+    if parts.is_dir():
+        files += sorted(p for p in parts.glob("chunk-*") if p.is_file())
+    return files
+
+
+def _discard_temporaries(folder: Path) -> None:
+    """Remove the temporary files of writes cut short by a kill (ours: ``.NAME.tmp-PID``)."""
+    for stale in [*folder.glob(".*.tmp-*"), *(folder / "parts").glob(".*.tmp-*")]:
+        stale.unlink(missing_ok=True)
+
+
+def _move_away(folder: Path) -> None:
+    """Move the project's files of the sweep in `folder` to `folder`/replaced/ (deleting the
+    project's files of the generation before there); any other file stays where it is."""
+    target = folder / REPLACED
+    for old in _project_files(target):
+        old.unlink()
+    with contextlib.suppress(OSError):
+        (target / "parts").rmdir()  # only if empty: a user's file in it keeps it
+    for path in _project_files(folder):
+        destination = target / path.relative_to(folder)
+        destination.parent.mkdir(parents=True, exist_ok=True)
+        os.replace(path, destination)
+    _discard_temporaries(folder)
 
 
 def _read_manifest(folder: Path) -> dict:
@@ -185,6 +269,9 @@ def open_store(folder: Path, identity: dict, scenarios: list[tuple[int, str, str
                plan: list[list[int]], revision: str, resume: bool, executor: str) -> tuple[Store, str]:
     """The store for a sweep, created or (with `resume`) reopened; returns (store, a note).
 
+    Call it holding `locked` (folder). Without `resume`, a finished sweep's files are moved to
+    ``folder/replaced/`` (module docstring); nothing else in `folder` is removed.
+
     Parameters
     ----------
     identity : dict
@@ -212,8 +299,7 @@ def open_store(folder: Path, identity: dict, scenarios: list[tuple[int, str, str
                     raise StoreError(f"cannot resume {folder}: it holds a sweep with "
                                      f"{_difference(key, manifest.get(key), identity[key])}")
             _check_scenarios(store, scenarios)
-            for stale in store.parts.glob(".*.tmp-*"):   # a write cut short by a kill
-                stale.unlink(missing_ok=True)
+            _discard_temporaries(folder)
             if manifest.get("revision") != revision:
                 note = (f"the store was started at revision {manifest.get('revision')}, this is {revision}; "
                         "every row keeps its own git_rev")
@@ -222,9 +308,13 @@ def open_store(folder: Path, identity: dict, scenarios: list[tuple[int, str, str
         if 0 < done < total:
             raise StoreError(f"{folder} holds an unfinished sweep ({done} of {total} chunks): continue it "
                              f"with --resume, or remove {folder} to start over")
-        shutil.rmtree(folder)  # a finished sweep is replaced, like the reports built from it
-    elif resume:
-        note = f"nothing to resume in {folder}: starting a new sweep"
+        _move_away(folder)  # a finished sweep is replaced, like the reports built from it
+        note = f"the finished sweep stored in {folder} was moved to {folder / REPLACED}"
+    else:
+        if resume:
+            note = f"nothing to resume in {folder}: starting a new sweep"
+        if _project_files(folder):  # chunks without a manifest: of no known sweep, never reused
+            _move_away(folder)
     chunks = [dict(id=k, scenarios=[list(scenarios[i][:3]) for i in indices],
                    fingerprint=fingerprint([scenarios[i][3] for i in indices]))
               for k, indices in enumerate(plan)]
