@@ -104,11 +104,18 @@ def evaluate_chunk(chunk: Chunk) -> ChunkResult:
     """Every task of the chunk by `runner.evaluate` (which never raises), in this process."""
     from .isolation import configure
     from .runner import evaluate  # here, not at import: the CLI reads this module's constants
+    from .solvers import BUILTIN, SolverSpecError, get_solver
     t0 = time.perf_counter()
     _ensure_kernels()
     rows, trajectories = [], {}
     for task in chunk.tasks:
         configure(task.config.plugin_limits)  # the plugin children of this worker obey the run's config
+        if task.audited not in BUILTIN:
+            try:  # its process loads it now (once per worker); a plugin that cannot load is one failed row
+                get_solver(task.audited)
+            except SolverSpecError as exc:
+                rows.extend(_failed_rows(task, "plugin_load", str(exc)))
+                continue
         task_rows, trajectory = evaluate(task)
         rows.extend(task_rows)
         if trajectory is not None:
@@ -116,15 +123,17 @@ def evaluate_chunk(chunk: Chunk) -> ChunkResult:
     return ChunkResult(rows, trajectories, time.perf_counter() - t0, f"{socket.gethostname()}:{os.getpid()}")
 
 
-def failed_chunk(chunk: Chunk, reason: str) -> ChunkResult:
-    """A chunk that could not be evaluated, as one failed row per task naming the reason."""
+def _failed_rows(task: Task, quantity: str, detail: str) -> list[dict]:
+    """One failed row (value NaN) of the audited solver for a task that could not be evaluated."""
     from . import checks
     from .runner import _rows
-    rows = []
-    for task in chunk.tasks:
-        failed = checks.CheckOutcome("consistency", task.audited).add(
-            "evaluation_error", math.nan, 0.0, detail=f"worker failed: {reason}")
-        rows.extend(_rows(task, failed, None))
+    return _rows(task, checks.CheckOutcome("consistency", task.audited).add(quantity, math.nan, 0.0, detail=detail),
+                 None)
+
+
+def failed_chunk(chunk: Chunk, reason: str) -> ChunkResult:
+    """A chunk that could not be evaluated, as one failed row per task naming the reason."""
+    rows = [row for task in chunk.tasks for row in _failed_rows(task, "evaluation_error", f"worker failed: {reason}")]
     return ChunkResult(rows, {}, math.nan, "")
 
 

@@ -44,3 +44,45 @@ def returns_nan(scenario):
 def unpicklable(scenario):
     r = solve(scenario)
     return SimpleNamespace(u=r.u, status=r.status, cost=lambda: 0.0)
+
+
+_MEMO = {}
+
+
+def memoises(scenario):
+    """Answers a scenario it has seen in this process from a memo; `nit` counts the times seen."""
+    if scenario.name not in _MEMO:
+        r = solve(scenario)
+        _MEMO[scenario.name] = SimpleNamespace(u=r.u, status=r.status, nit=0)
+    _MEMO[scenario.name].nit += 1
+    return _MEMO[scenario.name]
+
+
+def spawns(scenario):
+    """Starts a long-lived grandchild (in the plugin's process group), writes its pid to the file
+    named by $OCP_VERIFY_TEST_PIDFILE, then claims u = 0."""
+    import os
+    import subprocess
+    import sys
+    child = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(600)"])
+    with open(os.environ["OCP_VERIFY_TEST_PIDFILE"], "w") as handle:
+        handle.write(str(child.pid))
+    return standing_still(scenario)
+
+
+def allocates(scenario):
+    """Asks for 2 GiB at once (fails under a smaller address-space limit), then claims u = 0."""
+    block = np.empty(2 << 27)   # 2**28 float64 = 2 GiB of address space (never touched)
+    return standing_still(scenario) if block.size else None
+
+
+def forges_reply(scenario):
+    """Writes a reply with a made-up request id to the pipe of its own process, then answers."""
+    import gc
+    import json
+    from multiprocessing.connection import Connection
+    for obj in gc.get_objects():
+        if isinstance(obj, Connection) and not obj.closed:
+            obj.send_bytes(json.dumps(dict(id=12345, kind="ok", seconds=0.0,
+                                           fields=dict(u=[[0.0]], status="converged"))).encode())
+    return standing_still(scenario)

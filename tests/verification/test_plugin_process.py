@@ -1,0 +1,207 @@
+"""Plugins never run in the verifier's processes (issue 12): a plugin that patches the verifier,
+exits, hangs or crashes at import, prints, forges replies or leaves processes behind cannot
+change a verdict, end the verifier, corrupt its output or outlive it."""
+import json
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import pytest
+
+from ocp import load_bundled
+from verification import checks, isolation
+from verification.cli import main
+from verification.isolation import IsolatedPlugin, PluginFailure, PluginLimits
+from verification.rows import read_rows
+from verification.solvers import get_solver, load_plugin
+
+ROOT = Path(__file__).resolve().parents[2]
+P = "tests.verification.plugins:"
+IMPORT = "tests.verification.import_time."
+
+
+@pytest.fixture(scope="module")
+def scenario():
+    return load_bundled("table1-easy-1")
+
+
+@pytest.fixture
+def short_import(tmp_path):
+    path = tmp_path / "short.toml"
+    path.write_text("[limits]\nimport_time_s = 1.0\n[timing]\nrepeats = 1\n")
+    return str(path)
+
+
+def live_members(pgid: int) -> list[int]:
+    """Pids of the processes of group `pgid` that are not zombies (from /proc)."""
+    out = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                stat = Path(f"/proc/{entry}/stat").read_text()
+            except OSError:
+                continue
+            fields = stat[stat.rindex(")") + 2:].split()   # after "pid (comm) ": state, ppid, pgrp
+            if int(fields[2]) == pgid and fields[0] != "Z":
+                out.append(int(entry))
+    return out
+
+
+def gone(pid_or_group, members=live_members, timeout=5.0) -> bool:
+    deadline = time.monotonic() + timeout
+    while members(pid_or_group):
+        if time.monotonic() > deadline:
+            return False
+        time.sleep(0.02)
+    return True
+
+
+def test_an_import_time_patcher_of_the_checks_fails_its_audit(tmp_path, fast_config_file, capsys):
+    original = checks.CheckOutcome.add
+    code = main(["audit", "--solver", IMPORT + "patcher:solve", "--suite", "paper", "--family", "paper",
+                 "--out", str(tmp_path), "--jobs", "1", "--config", fast_config_file])
+    assert "gate: FAIL" in capsys.readouterr().out and code == 1
+    assert checks.CheckOutcome.add is original and IMPORT + "patcher" not in sys.modules
+    mine = read_rows(tmp_path)
+    mine = mine[mine["solver"] == IMPORT + "patcher:solve"]
+    kkt = mine[mine["check"] == "kkt_paper"].groupby("scenario")["passed"].all()
+    assert len(kkt) == 14 and not kkt.any()          # u = 0 is stationary nowhere in the paper family
+
+
+@pytest.mark.parametrize("plugin,words", [
+    ("exits:solve", "exited during import (sys.exit(0)); its output ends: exits: leaving at import"),
+    ("hangs:solve", "its import exceeded the import time limit of 1 s ([limits] import_time_s) and was stopped; "
+                    "its output ends: hangs: importing forever"),
+    ("crashes:solve", "the plugin process died during import (killed by signal SIGSEGV)"),
+    ("patcher:nothing", "module 'tests.verification.import_time.patcher' has no attribute 'nothing'"),
+])
+@pytest.mark.parametrize("command", ["audit", "solve"])
+def test_a_plugin_that_cannot_load_is_a_usage_error_of_one_line(plugin, words, command, short_import, tmp_path, capsys):
+    argv = (["audit", "--suite", "paper", "--out", str(tmp_path)] if command == "audit" else ["solve", "fig3"])
+    t0 = time.monotonic()
+    assert main(argv + ["--solver", IMPORT + plugin, "--config", short_import]) == 2
+    assert time.monotonic() - t0 < 10
+    captured = capsys.readouterr()
+    err = captured.err.strip()
+    assert err.startswith(f"ocp-verify: error: plugin '{IMPORT + plugin}': ")
+    assert words in err and "\n" not in err and "Traceback" not in err
+    assert captured.out == "" and not (tmp_path / "store").exists()
+
+
+def test_a_plugin_that_exits_0_at_import_makes_the_process_exit_2(tmp_path):
+    done = subprocess.run([sys.executable, "-m", "verification.cli", "solve", "fig3", "--solver",
+                           IMPORT + "exits:solve"], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 2 and done.stdout == ""
+    assert done.stderr.count("\n") == 1 and "exited during import (sys.exit(0))" in done.stderr
+
+
+def test_in_a_sweep_a_plugin_that_cannot_load_is_a_failed_row_with_the_reason(short_import):
+    from verification.executors import Chunk, evaluate_chunk
+    from verification.runner import Task, provenance
+    from verification.tolerances import load_config
+    task = Task(0, "paper", load_bundled("table1-easy-1"), IMPORT + "hangs:solve", load_config(short_import),
+                "paper", provenance())
+    t0 = time.monotonic()
+    rows = evaluate_chunk(Chunk(0, (task, task.__class__(**{**task.__dict__, "index": 1})))).rows
+    assert time.monotonic() - t0 < 10            # the second task does not wait for the import again
+    assert [(r["quantity"], r["passed"]) for r in rows] == [("plugin_load", False)] * 2
+    assert "import time limit of 1 s" in rows[0]["detail"]
+
+
+def test_plugin_output_never_reaches_the_verifiers_stdout():
+    done = subprocess.run([sys.executable, "-m", "verification.cli", "solve", "fig3", "--solver",
+                           IMPORT + "prints:solve", "--json"], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.count("\n") == 1 and json.loads(done.stdout)["status"] == "converged"
+    for noise in ("hello from the import", "not", "import noise", "solving"):
+        assert noise not in done.stdout.replace('"notes"', "") + done.stderr
+
+
+def test_a_plugin_cannot_be_loaded_in_the_verifiers_process():
+    with pytest.raises(RuntimeError, match="outside a plugin process"):
+        load_plugin(P + "correct")
+
+
+def test_the_childs_process_group_is_killed_when_it_is_stopped(scenario, tmp_path, monkeypatch):
+    pidfile = tmp_path / "grandchild"
+    monkeypatch.setenv("OCP_VERIFY_TEST_PIDFILE", str(pidfile))
+    plugin = IsolatedPlugin(P + "spawns")
+    plugin.call(scenario, 30)
+    group, grandchild = plugin.pid, int(pidfile.read_text())
+    assert os.getpgid(plugin.pid) == plugin.pid != os.getpgid(0)    # its own group, not the verifier's
+    assert grandchild in live_members(group)
+    plugin.stop()
+    assert gone(group)
+
+
+def test_the_childs_process_group_is_gone_after_the_command_exits(tmp_path):
+    pidfile = tmp_path / "grandchild"
+    done = subprocess.run([sys.executable, "-m", "verification.cli", "solve", "fig3", "--solver", P + "spawns"],
+                          cwd=ROOT, capture_output=True, text=True, timeout=120,
+                          env={**os.environ, "OCP_VERIFY_TEST_PIDFILE": str(pidfile)})
+    assert done.returncode == 0, done.stderr                       # `solve` takes the claimed status
+    grandchild = int(pidfile.read_text())
+    assert gone(grandchild, members=lambda pid: [pid] if Path(f"/proc/{pid}").exists() and
+                "\nState:\tZ" not in Path(f"/proc/{pid}/status").read_text() else [])
+
+
+def test_the_child_dies_with_a_killed_verifier(tmp_path):
+    # the child is busy in a call (not reading its pipe), so only PR_SET_PDEATHSIG can end it
+    script = textwrap.dedent(f"""
+        from ocp import load_bundled
+        from verification.isolation import IsolatedPlugin
+        plugin = IsolatedPlugin({P + 'hangs'!r})
+        plugin.start()
+        print(plugin.pid, flush=True)
+        plugin.call(load_bundled("table1-easy-1"), 600)
+    """)
+    verifier = subprocess.Popen([sys.executable, "-c", script], cwd=ROOT, stdout=subprocess.PIPE, text=True)
+    try:
+        child = int(verifier.stdout.readline())
+        assert os.getpgid(child) == child
+        time.sleep(0.3)                                            # into the call
+    finally:
+        verifier.kill()                                            # SIGKILL: no cleanup code runs
+        verifier.wait()
+    assert gone(child)
+
+
+def test_a_reply_to_another_request_is_a_failure_not_a_result(scenario):
+    r = get_solver(P + "forges_reply", time_limit_s=30)(scenario)
+    assert r.status == "error" and "reply with id 12345 arrived for request" in r.message
+    assert "a mismatched reply is not a result" in r.message
+
+
+def test_fresh_state_starts_a_new_process_that_has_no_memo(scenario):
+    solve = get_solver(P + "memoises", time_limit_s=30)
+    assert [solve(scenario).nit for _ in range(2)] == [1, 2]
+    assert solve(scenario, fresh_state=True).nit == 1 and solve(scenario).nit == 2
+    plugin = IsolatedPlugin(P + "memoises")
+    first = plugin.pid if plugin.call(scenario) else None
+    plugin.call(scenario, fresh=True)
+    assert plugin.pid != first
+    plugin.stop()
+    for builtin in ("paper", "ipopt"):
+        assert get_solver(builtin)(load_bundled("table1-easy-1"), fresh_state=True).status == "converged"
+
+
+def test_the_child_runs_under_the_limits(scenario, monkeypatch):
+    plugin = IsolatedPlugin(P + "correct")
+    fields, _ = plugin.call(scenario, 30)                          # the paper solver works under 8 GiB
+    assert fields["status"] == "converged"
+    limits = Path(f"/proc/{plugin.pid}/limits").read_text()
+    line = next(l for l in limits.splitlines() if l.startswith("Max address space"))
+    assert line.split()[3:5] == [str(8 << 30)] * 2
+    nproc = next(l for l in limits.splitlines() if l.startswith("Max processes")).split()[2]
+    assert int(nproc) < 10 ** 6                                  # set (root is exempt from it, though)
+    plugin.stop()
+    monkeypatch.setattr(isolation, "_LIMITS", PluginLimits(memory_gib=1.5))
+    small = IsolatedPlugin(P + "allocates")
+    with pytest.raises(PluginFailure, match="raised MemoryError") as info:
+        small.call(scenario, 30)
+    assert info.value.kind == "raised"
+    small.stop()
