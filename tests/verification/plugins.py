@@ -86,3 +86,13 @@ def forges_reply(scenario):
             obj.send_bytes(json.dumps(dict(id=12345, kind="ok", seconds=0.0,
                                            fields=dict(u=[[0.0]], status="converged"))).encode())
     return standing_still(scenario)
+
+
+def waits_for_marker(scenario):
+    """Waits (at most 60 s) until the file $OCP_VERIFY_TEST_MARKER exists, then claims u = 0."""
+    import os
+    import time
+    deadline = time.monotonic() + 60
+    while not os.path.exists(os.environ["OCP_VERIFY_TEST_MARKER"]) and time.monotonic() < deadline:
+        time.sleep(0.01)
+    return standing_still(scenario)

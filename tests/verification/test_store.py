@@ -182,3 +182,114 @@ def test_usage_errors_of_a_sweep_exit_2_with_one_line(tmp_path, fast_config_file
         assert words in err and "\n" not in err and "Traceback" not in err, (argv, err)
     assert not (tmp_path / "fresh").exists()     # a refused command leaves no store behind
     assert sorted(os.listdir(other / "store" / "parts")) == sorted(os.listdir(paper_reference[0] / "store" / "parts"))
+
+
+def test_a_new_sweep_moves_only_the_projects_files_away(tmp_path):
+    folder = tmp_path / "store"
+    store, _ = _open(folder)
+    store.write_chunk(0, _rows(0), {"s0": {}})
+    store.write_chunk(1, _rows(1), {})
+    (folder / "notes.txt").write_text("mine")
+    (folder / "parts" / "my-table.csv").write_text("mine too")
+    first = json.loads((folder / "manifest.json").read_text())
+    parts = [store.rows_part(0).name, store.rows_part(1).name]
+    fresh, note = _open(folder)
+    assert fresh.finished() == set() and f"moved to {folder / 'replaced'}" in note
+    assert (folder / "notes.txt").read_text() == "mine" and (folder / "parts" / "my-table.csv").is_file()
+    replaced = folder / "replaced"
+    assert json.loads((replaced / "manifest.json").read_text()) == first
+    assert sorted(p.name for p in (replaced / "parts").iterdir()) == sorted(["chunk-00000.trajectories.json", *parts])
+    fresh.write_chunk(0, _rows(0), {})
+    fresh.write_chunk(1, _rows(1), {})
+    (replaced / "parts" / "kept.txt").write_text("a user's file in replaced/")
+    _open(folder)                                   # one generation: the older one's own files go
+    assert sorted(p.name for p in (replaced / "parts").iterdir()) == sorted(["kept.txt", *parts])
+    assert (folder / "notes.txt").is_file()
+
+
+def test_chunks_without_a_manifest_are_never_taken_for_finished_ones(tmp_path):
+    folder = tmp_path / "store"
+    (folder / "parts").mkdir(parents=True)
+    (folder / "parts" / "chunk-00000.csv").write_text("stale")
+    store, _ = _open(folder, resume=True)
+    assert store.finished() == set() and (folder / "replaced" / "parts" / "chunk-00000.csv").is_file()
+
+
+def test_a_second_sweep_on_a_locked_store_is_refused_naming_the_holder(tmp_path):
+    folder = tmp_path / "store"
+    with store_module.locked(folder, "ocp-verify run --out X"):
+        with pytest.raises(StoreError, match=rf"in use by another sweep \(pid {os.getpid()}, started .*: "
+                                             r"ocp-verify run --out X\)"):
+            with store_module.locked(folder):
+                pass
+    with store_module.locked(folder):               # released at the end of the block
+        pass
+
+
+def test_a_lock_of_a_killed_process_does_not_block(tmp_path):
+    folder = tmp_path / "store"
+    holder = subprocess.Popen([sys.executable, "-c", "import sys, time\nfrom verification.store import locked\n"
+                               f"with locked({str(folder)!r}):\n    print('held', flush=True); time.sleep(600)"],
+                              cwd=ROOT, stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline().strip() == "held"
+        with pytest.raises(StoreError, match=f"pid {holder.pid}"):
+            with store_module.locked(folder):
+                pass
+    finally:
+        holder.kill()
+        holder.wait()
+    with store_module.locked(folder):
+        pass
+
+
+def test_two_concurrent_sweeps_on_one_out_give_one_refusal(tmp_path, fast_config_file):
+    out, marker = tmp_path / "out", tmp_path / "marker"
+    argv = [sys.executable, "-m", "verification.cli", "audit", "--solver", "tests.verification.plugins:waits_for_marker",
+            "--suite", "paper", "--family", "paper", "--chunk-size", "1", "--max-chunks", "1", "--jobs", "1",
+            "--out", str(out), "--config", fast_config_file]
+    env = {**os.environ, "OCP_VERIFY_TEST_MARKER": str(marker)}
+    first = subprocess.Popen(argv, cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 60            # until the first holds the lock (its plugin waits)
+        while f'"pid": {first.pid}' not in ((out / "store" / ".lock").read_text()
+                                           if (out / "store" / ".lock").exists() else ""):
+            assert first.poll() is None and time.monotonic() < deadline
+            time.sleep(0.02)
+        second = subprocess.run(argv, cwd=ROOT, env=env, capture_output=True, text=True, timeout=120)
+        marker.touch()
+        out_first, err_first = first.communicate(timeout=120)
+    finally:
+        first.kill()
+    assert second.returncode == 2 and second.stdout == ""
+    assert second.stderr.count("\n") == 1 and f"in use by another sweep (pid {first.pid}, started " in second.stderr
+    assert "ocp-verify audit --solver tests.verification.plugins:waits_for_marker" in second.stderr
+    assert first.returncode == 1 and "gate: INCOMPLETE" in out_first, err_first   # one chunk of 14: ran, unrefused
+    assert len(list((out / "store" / "parts").glob("chunk-*.*[tv]"))) == 1
+
+
+def test_a_users_file_in_the_store_survives_a_new_run(tmp_path, fast_config_file, paper_reference):
+    out = tmp_path / "out"
+    shutil.copytree(paper_reference[0] / "store", out / "store")
+    (out / "store" / "README.txt").write_text("my notes on this sweep")
+    old = sorted(p.name for p in (out / "store" / "parts").glob("chunk-*"))
+    assert main(["run", "--suite", "paper", "--out", str(out), "--jobs", "1", "--chunk-size", "3", "--max-chunks", "1",
+                 "--config", fast_config_file]) == 0
+    assert (out / "store" / "README.txt").read_text() == "my notes on this sweep"
+    assert sorted(p.name for p in (out / "store" / "replaced" / "parts").iterdir()) == old
+    assert len(read_rows(out)["scenario"].unique()) == 3
+
+
+def test_a_tampered_passed_column_is_read_back_as_failing(tmp_path, monkeypatch):
+    rows = _rows(0, n=3)
+    rows[1].update(value=2.0, tolerance=1.0)                  # fails: 2 > 1
+    rows[2].update(value=float("nan"), tolerance=1.0)         # fails: NaN
+    frame = pd.DataFrame(rows)
+    frame["passed"] = True                                    # what an edited file claims
+    frame.to_csv(tmp_path / "results.csv", index=False)
+    assert list(read_rows(tmp_path)["passed"]) == [True, False, False]
+    monkeypatch.setattr(store_module, "_PARQUET", False)
+    store, _ = _open(tmp_path / "store")
+    path = store.write_chunk(0, rows, {})
+    frame.to_csv(path, index=False)                           # a tampered part in the store
+    assert list(store.frame()["passed"]) == [True, False, False]
