@@ -205,3 +205,24 @@ def test_the_child_runs_under_the_limits(scenario, monkeypatch):
         small.call(scenario, 30)
     assert info.value.kind == "raised"
     small.stop()
+
+
+@pytest.mark.parametrize("text,words", [
+    ("[limits]\nimport_time_s = -1\n", "limits.import_time_s"),
+    ("[limits]\nmemory_gib = 0\n", "limits.memory_gib"),
+    ("[limits]\nprocesses = 1.5\n", "limits.processes"),
+    ("[limits]\nimport_s = 3\n", "limits.import_s"),
+])
+def test_bad_plugin_limits_are_one_line_errors_naming_the_key(text, words, tmp_path, capsys):
+    config = tmp_path / "c.toml"
+    config.write_text(text)
+    assert main(["solve", "fig3", "--config", str(config)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert words in err and str(config) in err and "\n" not in err
+
+
+def test_the_plugin_limits_are_read_from_the_config(tmp_path):
+    from verification.tolerances import load_config
+    config = tmp_path / "c.toml"
+    config.write_text("[limits]\nimport_time_s = 2.5\nmemory_gib = 4\nprocesses = 10\n")
+    assert load_config(config).plugin_limits == PluginLimits(import_time_s=2.5, memory_gib=4.0, processes=10)
