@@ -318,17 +318,26 @@ class IsolatedPlugin:
         self.stop()
         limits = current_limits()
         _register_cleanup()
-        fd, path = tempfile.mkstemp(prefix="ocp-verify-plugin-", suffix=".out")
-        os.unlink(path)  # nameless: gone with its last descriptor
-        fcntl.fcntl(fd, fcntl.F_SETFL, fcntl.fcntl(fd, fcntl.F_GETFL) | os.O_APPEND)
-        parent_end, child_end = Pipe(duplex=True)
+        try:
+            fd, path = tempfile.mkstemp(prefix="ocp-verify-plugin-", suffix=".out")
+            os.unlink(path)  # nameless: gone with its last descriptor
+            fcntl.fcntl(fd, fcntl.F_SETFL, fcntl.fcntl(fd, fcntl.F_GETFL) | os.O_APPEND)
+            parent_end, child_end = Pipe(duplex=True)
+        except OSError as exc:  # no disk space, no descriptors: not the plugin's fault, not a result
+            raise PluginFailure(f"plugin {self.spec!r}: cannot start its process: {exc}", "load") from None
         token = secrets.randbits(62)
         for stream in (sys.stdout, sys.stderr):  # or the child would print the parent's buffer again
             try:
                 stream.flush()
             except (AttributeError, OSError, ValueError):
                 pass
-        pid = os.fork()
+        try:
+            pid = os.fork()
+        except OSError as exc:
+            for closing in (parent_end, child_end):
+                closing.close()
+            os.close(fd)
+            raise PluginFailure(f"plugin {self.spec!r}: cannot start its process: {exc}", "load") from None
         if pid == 0:
             parent_end.close()
             _child(self.spec, child_end, fd, self._owner, token, limits)
@@ -428,7 +437,7 @@ class IsolatedPlugin:
                                 f"after {time.perf_counter() - t0:.3g} s{tail}", "died") from None
         try:
             message = json.loads(data)
-        except (UnicodeDecodeError, ValueError):
+        except (UnicodeDecodeError, ValueError, RecursionError):  # RecursionError: absurdly nested JSON
             message = None
         if not isinstance(message, dict) or message.get("id") != expected_id:
             got = message.get("id") if isinstance(message, dict) else "no id"
