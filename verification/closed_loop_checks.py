@@ -73,7 +73,7 @@ def agreement(audited, ref, m_audited: dict, m_ref: dict, tol: Tolerances) -> Ch
         return out
     i = _first_split(audited, ref, tol.agree_state_atol)
     if i is None:   # paths apart although every applied control matched: cannot happen honestly
-        out.add("class", gap, 0.0, passed=False, detail="both_failed: paths differ with equal controls")
+        out.add("class", gap, -math.inf, passed=False, detail="both_failed: paths differ with equal controls")
         return out
     pa, pb = audited.plans[i], ref.plans[i]
     ocp = pa.scenario   # the OCP both faced (their states agree up to here)
@@ -86,7 +86,8 @@ def agreement(audited, ref, m_audited: dict, m_ref: dict, tol: Tolerances) -> Ch
     cls = ("distinct_local_minima" if ok_a and ok_r else "paper_failed" if ok_r else
            "ipopt_failed" if ok_a else "both_failed")
     plan_gap = judged["paper"][2] - judged["ipopt"][2]
-    out.add("class", gap, math.inf, passed=cls == "distinct_local_minima",
+    # tolerance -inf: a failing class fails by the row rule too (rows.row_passes), whatever the gap
+    out.add("class", gap, math.inf if cls == "distinct_local_minima" else -math.inf, passed=cls == "distinct_local_minima",
             detail=f"{cls}: split at k = {pa.k}; plan J gap there {plan_gap:+.4g} (||gamma||_inf "
                    f"{judged['paper'][1]:.1e} / {judged['ipopt'][1]:.1e}); closed-loop J gap {gap:+.4g}")
     out.add("split_step", pa.k, math.inf, passed=True, detail="informational")
