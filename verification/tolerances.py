@@ -1,8 +1,10 @@
 """Named tolerances of every check, with their defaults in one place, overridable from TOML.
 
 A config file holds a ``[tolerances]`` table (any subset of the fields below) and optionally a
-``[timing]`` table (``repeats``, ``perturbation``), a ``[limits]`` table (``solve_time_s``: the
-wall-time limit of every solve, default 60 s) and a ``[gap_policy]`` table (the fields of
+``[timing]`` table (``repeats``, ``perturbation``), a ``[limits]`` table — ``solve_time_s``, the
+wall-time limit of every solve (default 60 s), and the limits of a plugin's process
+(`isolation.PluginLimits`): ``import_time_s`` (default 60 s), ``memory_gib`` (address space,
+default 8) and ``processes`` (default 256) — and a ``[gap_policy]`` table (the fields of
 `GapPolicy`). Unknown keys and non-positive values are errors naming the key and the file.
 """
 from __future__ import annotations
@@ -13,6 +15,8 @@ from dataclasses import dataclass, fields, replace
 from pathlib import Path
 
 from ocp import ScenarioError
+
+from .isolation import PluginLimits
 
 
 @dataclass(frozen=True)
@@ -136,6 +140,7 @@ class Config:
     timing_perturbation: float = 0.05
     solve_time_limit_s: float = 60.0
     gap_policy: GapPolicy = GapPolicy()
+    plugin_limits: PluginLimits = PluginLimits()
 
 
 def _positive(path: Path, key: str, value, integer: bool = False):
@@ -177,8 +182,13 @@ def load_config(path) -> Config:
     timing = _table(path, data, "timing", ["repeats", "perturbation"])
     repeats = _positive(path, "timing.repeats", timing.get("repeats", Config.timing_repeats), integer=True)
     perturbation = _positive(path, "timing.perturbation", timing.get("perturbation", Config.timing_perturbation))
-    limits = _table(path, data, "limits", ["solve_time_s"])
+    limits = _table(path, data, "limits", ["import_time_s", "memory_gib", "processes", "solve_time_s"])
     limit = _positive(path, "limits.solve_time_s", limits.get("solve_time_s", Config.solve_time_limit_s))
+    defaults = PluginLimits()
+    plugin = PluginLimits(
+        import_time_s=_positive(path, "limits.import_time_s", limits.get("import_time_s", defaults.import_time_s)),
+        memory_gib=_positive(path, "limits.memory_gib", limits.get("memory_gib", defaults.memory_gib)),
+        processes=_positive(path, "limits.processes", limits.get("processes", defaults.processes), integer=True))
     policy = {}
     for key, value in _table(path, data, "gap_policy", [f.name for f in fields(GapPolicy)]).items():
         policy[key] = _positive(path, f"gap_policy.{key}", value, integer=key == "max_starts")
@@ -186,4 +196,4 @@ def load_config(path) -> Config:
         raise ScenarioError("gap_policy.share", f"is {policy['share']!r}; a share is at most 1", str(path))
     return Config(tolerances=replace(Tolerances(), **tol), timing_repeats=repeats,
                   timing_perturbation=perturbation, solve_time_limit_s=limit,
-                  gap_policy=replace(GapPolicy(), **policy))
+                  gap_policy=replace(GapPolicy(), **policy), plugin_limits=plugin)
