@@ -461,7 +461,9 @@ class IsolatedPlugin:
             ``u``, ``x`` (ndarray or None), ``cost`` (float or None), ``status`` (str or None),
             ``nit`` (int); a field that was not what it should be is a string.
         seconds : float
-            The call's wall time measured in the child.
+            The call's wall time measured here, in the verifier, from sending the request to
+            receiving the reply: the plugin runs in the child's process and could alter any clock
+            read there. It includes the pipe's round trip (well under a millisecond for K <= 100).
         """
         self._mine()
         if fresh:
@@ -470,6 +472,7 @@ class IsolatedPlugin:
         if self._capture is not None:
             os.ftruncate(self._capture, 0)  # each call's output tail is its own
         request_id = secrets.randbits(62)
+        t0 = time.perf_counter()
         try:
             self._connection.send((request_id, scenario))
         except (BrokenPipeError, OSError):
@@ -478,8 +481,7 @@ class IsolatedPlugin:
             raise PluginFailure(f"the plugin process died before the call ({_exit_words(status)})",
                                 "died") from None
         reply = self._receive(request_id, limit_s, during="the solve")
-        seconds = reply.get("seconds")
-        seconds = float(seconds) if isinstance(seconds, (int, float)) else math.nan
+        seconds = time.perf_counter() - t0
         if reply.get("kind") == "raised":
             raise PluginFailure(f"the plugin raised {str(reply.get('reason'))[:500]}{self._tail()}", "raised")
         if reply.get("kind") != "ok" or not isinstance(reply.get("fields"), dict):

@@ -61,9 +61,9 @@ def synthetic_rows(timing: bool = True) -> list[dict]:
             passed=feas <= 1e-6)
         cls, gap = AGREEMENT[name]
         ok = cls in ("agree", "distinct_local_minima")
-        row(solver="both", check="agreement", quantity="class", value=math.nan, tolerance=math.nan,
+        row(solver="both", check="agreement", quantity="class", value=0.0 if ok else 1.0, tolerance=0.0,
             passed=ok, detail=cls)
-        row(solver="both", check="agreement", quantity="cost_gap", value=gap, tolerance=math.nan, passed=ok)
+        row(solver="both", check="agreement", quantity="cost_gap", value=gap, tolerance=INF, passed=True)
         if family == "convex":
             for solver in ("paper", "ipopt"):
                 row(solver=solver, check="global_convex", quantity="cost_rel_gap", value=1e-10,
@@ -96,7 +96,8 @@ def test_pass_counts(frame):
     # families in the suite's order, checks in rows.CHECKS order within a family
     assert list(dict.fromkeys(table["family"])) == ["paper", "convex", "random_m1"]
     convex_checks = list(table[table["family"] == "convex"]["check"])
-    assert convex_checks == [c for c in rows.CHECKS if not c.startswith("closed_loop")]
+    present = set(frame[frame["family"] == "convex"]["check"])
+    assert convex_checks == [c for c in rows.CHECKS if c in present]
 
 
 def test_agreement_counts(frame):
@@ -109,12 +110,13 @@ def test_agreement_counts(frame):
 
 def test_worst_cases_ranks_failing_rows_by_ratio(frame):
     table = report.worst_cases(frame)
-    # 2 failing KKT rows, then the 4 failing agreement rows whose ratio is undefined
-    assert len(table) == 6
-    assert list(table["scenario"][:2]) == ["fig3", "r1"]
-    assert list(table["quantity"][:2]) == ["pg_inf", "primal_feas"]
-    np.testing.assert_allclose(table["ratio"][:2], [50.0, 3.0], rtol=1e-12)
-    assert table["ratio"][2:].isna().all()
+    # 2 failing KKT rows, then the 2 failing agreement classes (value 1 against tolerance 0: ratio inf)
+    assert len(table) == 4
+    assert list(table["quantity"][:2]) == ["class", "class"]
+    assert np.isinf(table["ratio"][:2]).all()
+    assert list(table["scenario"][2:]) == ["fig3", "r1"]
+    assert list(table["quantity"][2:]) == ["pg_inf", "primal_feas"]
+    np.testing.assert_allclose(table["ratio"][2:], [50.0, 3.0], rtol=1e-12)
     assert not table["passed"].any()
     assert len(report.worst_cases(frame, n=1)) == 1
 
