@@ -277,7 +277,7 @@ def test_a_users_file_in_the_store_survives_a_new_run(tmp_path, fast_config_file
                  "--config", fast_config_file]) == 0
     assert (out / "store" / "README.txt").read_text() == "my notes on this sweep"
     assert sorted(p.name for p in (out / "store" / "replaced" / "parts").iterdir()) == old
-    assert len(read_rows(out)["scenario"].unique()) == 3
+    assert len(read_rows(out).query("scenario != '(suite)'")["scenario"].unique()) == 3
 
 
 def test_a_tampered_passed_column_is_read_back_as_failing(tmp_path, monkeypatch):
