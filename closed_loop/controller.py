@@ -65,9 +65,7 @@ def plan_scenario(scenario: Scenario, world: World, k: int, state: np.ndarray) -
 
     Mission 2's reference x_d stays a function of absolute time: x_d(k + i) for i = 0…K.
     """
-    p = scenario.p
-    vehicle = replace(scenario.vehicle, x0=tuple(state[:p]),
-                      v0=tuple(state[p:]) if scenario.vehicle.v0 is not None else None)
+    vehicle = replace(scenario.vehicle, **scenario.model.vehicle_fields(np.asarray(state, dtype=float), scenario.p))
     mission = scenario.mission
     if mission.type == "follow_trajectory":
         mission = replace(mission, trajectory_start=mission.trajectory_start
@@ -131,6 +129,7 @@ def run_closed_loop(scenario: Scenario, solver: Solver, *, solver_name: str = "s
     u_applied = np.empty((steps, m))
     run = ClosedLoopRun(scenario, solver_name, world, kappa, budget_s, x, u_applied)
     warm = None
+    prm = scenario.model.params(scenario.vehicle)
     report_every = max(1, steps // 10)
     for k in range(0, steps, kappa):
         ocp = plan_scenario(scenario, world, k, x[k])
@@ -152,7 +151,7 @@ def run_closed_loop(scenario: Scenario, solver: Solver, *, solver_name: str = "s
         run.plans.append(Plan(k, ocp, u_plan, status, nit, wall, cost, bool(reason), message))
         for i in range(min(kappa, steps - k)):
             u_applied[k + i] = u_plan[i]
-            x[k + i + 1] = scenario.model.step(x[k + i], u_plan[i], scenario.dt)
+            x[k + i + 1] = scenario.model.step(x[k + i], u_plan[i], scenario.dt, prm)   # (2), the true vehicle
         warm = shifted(u_plan, kappa)
         if progress and (reason or k % report_every < kappa or k + kappa >= steps):
             print(f"[{solver_name}] k={k:4d}/{steps} {status:18s} nit={nit:4d} {wall * 1e3:8.3f} ms"

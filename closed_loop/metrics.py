@@ -118,10 +118,13 @@ def accumulated_cost(run: ClosedLoopRun) -> dict[str, float]:
 
 
 def _speeds(run: ClosedLoopRun) -> np.ndarray:
-    p = run.scenario.p
-    if run.scenario.model.speed_in_control:
-        return run.u
-    return run.x[1:, p:2 * p]
+    """The planar velocities s of the run: at k = 0…S-1 from (x(k), u(k)) for a model whose s
+    depends on the control, at k = 1…S from x(k) otherwise (SPEC §1.1b)."""
+    model = run.scenario.model
+    prm = model.params(run.scenario.vehicle)
+    if model.speed_in_control:
+        return np.array([model.speed(run.x[k], run.u[k], prm) for k in range(run.steps)])
+    return np.array([model.speed(run.x[k], None, prm) for k in range(1, run.steps + 1)])
 
 
 def deviation(run: ClosedLoopRun) -> dict[str, float]:

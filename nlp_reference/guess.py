@@ -1,8 +1,10 @@
 """The cold-start initial guess of the IPOPT reference: the desired motion, ignoring obstacles.
 
 SPEC §2 step 1 (Sec. III-B): the vehicle moves at the mission's desired speed, projected onto
-the control box. Single integrator: u(k) = clip(v_des(k)); double integrator: the acceleration
-that reaches v_des(k) in one step, u(k) = clip((v_des(k) - v(k)) / T). v_des is (v_d, 0, …) for
+the control box. The model turns the desired planar velocity into a control
+(`VehicleModel.casadi_desired`): single integrator u(k) = clip(v_des(k)); double integrator the
+acceleration that reaches v_des(k) in one step, u(k) = clip((v_des(k) - v(k)) / T); the
+unicycle-like models turn towards v_des(k). v_des is (v_d, 0, …) for
 Missions 1-2 and the direction (13) towards x_f for Mission 3, evaluated along the simulated
 states. Built once per structure as a CasADi function of the parameters and the bounds.
 """
@@ -13,8 +15,8 @@ import numpy as np
 
 from ocp import Scenario
 
-from .parameters import parameter_layout
-from .symbolic import speed_in_control, step
+from .parameters import control_dim, model_params, parameter_layout, vehicle_model
+from .symbolic import step
 
 _GUESS_CACHE: dict[tuple, ca.Function] = {}
 
@@ -30,17 +32,19 @@ def _guess_function(structure: tuple) -> ca.Function:
     if structure in _GUESS_CACHE:
         return _GUESS_CACHE[structure]
     model, mission, K, p, _shapes = structure
+    m = control_dim(model, p)
     layout = parameter_layout(structure)
     P = ca.SX.sym("par", layout.size)
-    lower = ca.SX.sym("lower", p, K)
-    upper = ca.SX.sym("upper", p, K)
+    lower = ca.SX.sym("lower", m, K)
+    upper = ca.SX.sym("upper", m, K)
     par = layout.unpack(P)
+    spec, prm = vehicle_model(model), model_params(par)
     x, controls, states = par["x0"], [], [par["x0"]]
     for k in range(K):
         v_des = _desired_speed(mission, par, p, x[:p])
-        raw = v_des if speed_in_control(model) else (v_des - x[p:2 * p]) / par["dt"]
+        raw = spec.casadi_desired(x, v_des, par["dt"], prm)
         u = ca.fmin(ca.fmax(raw, lower[:, k]), upper[:, k])
-        x = step(model, x, u, par["dt"], p)
+        x = step(model, x, u, par["dt"], p, prm)
         controls.append(u)
         states.append(x)
     fn = ca.Function("desired_motion", [P, lower, upper], [ca.horzcat(*controls), ca.horzcat(*states)])

@@ -25,7 +25,7 @@ from ocp import results as R
 
 from .guess import _guess_function, desired_motion
 from .options import IpoptOptions
-from .parameters import ParameterLayout, parameter_layout, parameter_values, state_dim
+from .parameters import ParameterLayout, control_dim, model_params, parameter_layout, parameter_values, state_dim
 from .symbolic import SingleShooting, _shooting_functions, cost_expression, step
 
 # IPOPT's return_status (as CasADi reports it) -> the project's status vocabulary.
@@ -86,7 +86,7 @@ def cache_size() -> int:
 def _build(structure: tuple, options: IpoptOptions, warm: bool) -> _Nlp:
     t0 = time.perf_counter()
     model, _mission, K, p, _shapes = structure
-    n, m = state_dim(model, p), p
+    n, m = state_dim(model, p), control_dim(model, p)
     layout = parameter_layout(structure)
     X = ca.SX.sym("x", n, K)  # column k is x(k+1)
     U = ca.SX.sym("u", m, K)  # column k is u(k)
@@ -95,7 +95,8 @@ def _build(structure: tuple, options: IpoptOptions, warm: bool) -> _Nlp:
     states = [par["x0"]] + [X[:, k] for k in range(K)]
     controls = [U[:, k] for k in range(K)]
     # (2) as constraints: x(k+1) - f(x(k), u(k)) = 0, k = 0…K-1
-    g = ca.vertcat(*[states[k + 1] - step(model, states[k], controls[k], par["dt"], p) for k in range(K)])
+    g = ca.vertcat(*[states[k + 1] - step(model, states[k], controls[k], par["dt"], p, model_params(par))
+                     for k in range(K)])
     J = cost_expression(structure, states, controls, par)
     nlp = {"x": ca.vertcat(ca.vec(X), ca.vec(U)), "p": P, "f": J, "g": g}
     try:

@@ -14,17 +14,31 @@ from dataclasses import dataclass
 import numpy as np
 
 from ocp import Scenario
+from ocp.models import MODELS, VehicleModel
 
-_STATE_DIM = {"single_integrator": 1, "double_integrator": 2}  # n = factor * p (SPEC §1.1)
+
+def vehicle_model(model: str) -> VehicleModel:
+    """The registered model `model` (ValueError naming the known ones)."""
+    try:
+        return MODELS[model]
+    except KeyError:
+        raise ValueError(f"nlp_reference has no dynamics for vehicle model {model!r}; "
+                         f"known: {sorted(MODELS)}") from None
 
 
 def state_dim(model: str, p: int) -> int:
-    """n for `model` in space dimension `p`, from the model name (SPEC §1.1)."""
-    try:
-        return _STATE_DIM[model] * p
-    except KeyError:
-        raise ValueError(f"nlp_reference has no dynamics for vehicle model {model!r}; "
-                         f"known: {sorted(_STATE_DIM)}") from None
+    """n for `model` in space dimension `p` (SPEC §1.1, §1.1b)."""
+    return vehicle_model(model).state_dim(p)
+
+
+def control_dim(model: str, p: int) -> int:
+    """m for `model` in space dimension `p`."""
+    return vehicle_model(model).control_dim(p)
+
+
+def model_params(par: dict):
+    """The model parameters of the named parameter pieces (empty when the model has none)."""
+    return par.get("model_params")
 
 
 @dataclass(frozen=True)
@@ -66,7 +80,9 @@ class ParameterLayout:
 def parameter_layout(structure: tuple) -> ParameterLayout:
     """The layout of the parameter vector for `structure` (see `ParameterLayout`)."""
     model, mission, _K, p, shapes = structure
-    n = state_dim(model, p)
+    spec = vehicle_model(model)
+    n_params = len(spec.param_names)
+    n = spec.state_dim(p)
     entries = [("x0", n), ("dt", 1)]
     entries.append(("weights", {"move_along_axis": p, "follow_trajectory": 2, "reach_point": 1}[mission]))
     entries.append(("desired_speed", 1))
@@ -74,8 +90,13 @@ def parameter_layout(structure: tuple) -> ParameterLayout:
         entries += [("target", p), ("smoothing", 1)]
     if mission == "follow_trajectory":
         entries.append(("trajectory_start", 1))
-    if model == "double_integrator":
-        entries += [("control_weight", 1), ("speed_lower", p), ("speed_upper", p), ("speed_penalty", 1)]
+    if spec.effort_controls(p):
+        entries.append(("control_weight", 1))
+    n_speed = len(spec.speed_states(p))
+    if n_speed:
+        entries += [("speed_lower", n_speed), ("speed_upper", n_speed), ("speed_penalty", 1)]
+    if n_params:
+        entries.append(("model_params", n_params))
     for j, kind in enumerate(shapes):
         key = f"obstacles[{j}]"
         if kind == "wall":
@@ -107,6 +128,7 @@ def parameter_values(scenario: Scenario) -> np.ndarray:
     values["speed_lower"] = np.maximum(lower, -NO_SPEED_LIMIT)
     values["speed_upper"] = np.minimum(upper, NO_SPEED_LIMIT)
     values["speed_penalty"] = scenario.vehicle.speed_penalty if scenario.vehicle.speed_limited else 0.0
+    values["model_params"] = scenario.model.params(scenario.vehicle)
     for j, o in enumerate(scenario.obstacles):
         key = f"obstacles[{j}]"
         if o.is_wall:

@@ -1,9 +1,10 @@
-"""The OCP of SPEC §1 in CasADi symbols, written from the scenario's names, not from `ocp.models`.
+"""The OCP of SPEC §1 in CasADi symbols.
 
-This is the reference's own model of the problem: the dynamics (7)-(9) come from the vehicle
-model's name, the mission terms (10), (12), (13)-(14) and the obstacle penalties (4)-(6), (11),
-(15) straight from SPEC §1.2-§1.4. Nothing here is shared with the paper solver, so a modelling
-mistake in one is caught by the other. Two users:
+This is the reference's own model of the problem: the dynamics (2) are the vehicle model's
+CasADi coding (`VehicleModel.casadi_step`, `casadi_speed`, written apart from the model's
+compiled code the paper solver runs), the mission terms (10), (12), (13)-(14) and the obstacle
+penalties (4)-(6), (11), (15) straight from SPEC §1.2-§1.4. Nothing here is shared with the
+paper solver, so a modelling mistake in one is caught by the other. Two users:
 
 - the multiple-shooting NLP (`nlp_reference.ipopt`), through `step` and `cost_expression`;
 - `single_shooting(scenario)`: J(u) with x simulated from u, and its exact gradient and Hessian
@@ -21,7 +22,8 @@ import numpy as np
 
 from ocp import Scenario
 
-from .parameters import ParameterLayout, parameter_layout, parameter_values, state_dim
+from .parameters import (ParameterLayout, control_dim, model_params, parameter_layout, parameter_values,
+                         state_dim, vehicle_model)
 
 # Distance to a bound below which (19) treats a control as at that bound: an interior-point
 # solution sits about mu/lambda inside an active bound, not exactly on it. Treating a control
@@ -29,33 +31,56 @@ from .parameters import ParameterLayout, parameter_layout, parameter_values, sta
 ACTIVE_BOUND_TOL = 1e-6
 
 
-# ---------------------------------------------------------------- dynamics (7)-(9)
-def _single_integrator_step(x, u, dt, p):
-    return x + u * dt  # (7): x(k+1) = x(k) + v(k) T, the control is the speed v(k)
-
-
-def _double_integrator_step(x, u, dt, p):
-    pos, speed = x[:p], x[p:2 * p]
-    # (7): x(k+1) = x(k) + v(k) T ;  (9): v(k+1) = v(k) + a(k) T, the control is a(k)
-    return ca.vertcat(pos + speed * dt, speed + u * dt)
-
-
-_STEPS = {"single_integrator": _single_integrator_step, "double_integrator": _double_integrator_step}
-_SPEED_IN_CONTROL = {"single_integrator": True, "double_integrator": False}
-
-
+# ---------------------------------------------------------------- dynamics (2)
 def speed_in_control(model: str) -> bool:
-    """Whether the vehicle speed is the control (single integrator) or the state slice x[p:2p]."""
-    return _SPEED_IN_CONTROL[model]
+    """Whether the planar velocity s depends on the control (speed terms at k = 0…K-1)."""
+    return vehicle_model(model).speed_in_control
 
 
-def step(model: str, x, u, dt, p: int):
-    """x(k+1) = f(x(k), u(k)) for `model`, as CasADi expressions (shapes (n,1), (p,1))."""
-    try:
-        return _STEPS[model](x, u, dt, p)
-    except KeyError:
-        raise ValueError(f"nlp_reference has no dynamics for vehicle model {model!r}; "
-                         f"known: {sorted(_STEPS)}") from None
+def step(model: str, x, u, dt, p: int, prm=None):
+    """x(k+1) = f(x(k), u(k)) (2) for `model`, as CasADi expressions (shapes (n,1), (m,1));
+    `prm` the model parameters (``par["model_params"]``; None for a model without any)."""
+    return vehicle_model(model).casadi_step(x, u, dt, prm)
+
+
+_JACOBIAN_CACHE: dict[tuple, ca.Function] = {}
+
+
+def _jacobian_function(model: str, p: int) -> ca.Function:
+    key = (model, p)
+    if key not in _JACOBIAN_CACHE:
+        spec = vehicle_model(model)
+        n, m, n_prm = spec.state_dim(p), spec.control_dim(p), len(spec.param_names)
+        x, u, dt, prm = ca.SX.sym("x", n), ca.SX.sym("u", m), ca.SX.sym("dt"), ca.SX.sym("prm", n_prm)
+        f = spec.casadi_step(x, u, dt, prm if n_prm else None)
+        _JACOBIAN_CACHE[key] = ca.Function("f_jacobians", [x, u, dt, prm], [ca.jacobian(f, x), ca.jacobian(f, u)])
+    return _JACOBIAN_CACHE[key]
+
+
+def stage_jacobians(scenario: Scenario, x, u) -> tuple[np.ndarray, np.ndarray]:
+    """The Jacobians f_x(k), f_u(k) of (2) at (x(k), u(k)), k = 0…K-1, by CasADi AD of the
+    model's CasADi step (the costates (17)-(18) of a given u need them).
+
+    Parameters
+    ----------
+    x : array_like, shape (K+1, n) or (K, n)
+        x(0) … (only the first K rows are used).
+    u : array_like, shape (K, m)
+
+    Returns
+    -------
+    fx : ndarray, shape (K, n, n)
+    fu : ndarray, shape (K, n, m)
+    """
+    K, n, m = scenario.horizon, scenario.state_dim, scenario.control_dim
+    fn = _jacobian_function(scenario.vehicle.model, scenario.p).map(K)
+    prm = np.asarray(scenario.model.params(scenario.vehicle), dtype=float)
+    X, U = np.asarray(x, dtype=float)[:K].T, np.asarray(u, dtype=float).T
+    fx, fu = fn(X, U, scenario.dt, np.tile(prm.reshape(-1, 1), (1, K)))
+    # map() stacks the K results side by side: (n, K*n) and (n, K*m)
+    fx = np.asarray(fx).reshape(n, K, n).transpose(1, 0, 2)
+    fu = np.asarray(fu).reshape(n, K, m).transpose(1, 0, 2)
+    return fx, fu
 
 
 # ---------------------------------------------------------------- cost J of SPEC §1.2
@@ -90,7 +115,8 @@ def _trajectory_term(par: dict, p: int, pos, k: int):
 
 
 def _speed_limit_penalty(par: dict, speed):
-    """SPEC §1.1: c Σ_i (max(0, v_i - v_max,i)² + max(0, v_min,i - v_i)²), a smooth penalty."""
+    """SPEC §1.1: c Σ_i (max(0, v_i - v_max,i)² + max(0, v_min,i - v_i)²), a smooth penalty on
+    the model's speed states."""
     over = ca.fmax(0, speed - par["speed_upper"])
     under = ca.fmax(0, par["speed_lower"] - speed)
     return par["speed_penalty"] * (ca.sumsqr(over) + ca.sumsqr(under))
@@ -116,15 +142,24 @@ def cost_expression(structure: tuple, states: list, controls: list, par: dict):
         Control-dependent terms at k = 0…K-1 plus state-only terms at k = 1…K.
     """
     model, mission, K, p, shapes = structure
+    spec = vehicle_model(model)
+    prm = model_params(par)
     terms = []
-    if _SPEED_IN_CONTROL[model]:
-        # Single integrator: the speed is u(k), a control term at k = 0…K-1.
-        speed_at = [(k, states[k][:p], controls[k]) for k in range(K)]
+    if spec.speed_in_control:
+        # s(x(k), u(k)) (single integrator: u(k); unicycle, bicycle: v(k)(cos θ, sin θ)), a control
+        # term at k = 0…K-1.
+        speed_at = [(k, states[k][:p], spec.casadi_speed(states[k], controls[k], prm)) for k in range(K)]
     else:
-        # Double integrator: the speed is the state v(k), a state term at k = 1…K (SPEC §1.4).
-        speed_at = [(k, states[k][:p], states[k][p:2 * p]) for k in range(1, K + 1)]
-        terms += [par["control_weight"] * ca.sumsqr(controls[k]) for k in range(K)]
-        terms += [_speed_limit_penalty(par, speed) for _k, _pos, speed in speed_at]
+        # s(x(k)) (double integrator: the speed state; unicycle_acc: v(k)(cos θ, sin θ)), a state
+        # term at k = 1…K (SPEC §1.4).
+        speed_at = [(k, states[k][:p], spec.casadi_speed(states[k], None, prm)) for k in range(1, K + 1)]
+    effort = list(spec.effort_controls(p))
+    if effort:   # a_u Σ over the model's effort controls (SPEC §1.1b)
+        terms += [par["control_weight"] * ca.sumsqr(controls[k][effort] if len(effort) < controls[k].shape[0]
+                                                     else controls[k]) for k in range(K)]
+    slots = list(spec.speed_states(p))
+    if slots:
+        terms += [_speed_limit_penalty(par, states[k][slots]) for k in range(1, K + 1)]
     for _k, pos, speed in speed_at:
         term = _speed_term(mission, par, p, pos, speed)
         if term is not None:
@@ -140,9 +175,10 @@ def cost_expression(structure: tuple, states: list, controls: list, par: dict):
 def rollout(structure: tuple, u_flat, par: dict) -> list:
     """x(0) … x(K) simulated from the flat controls by (2); list of K+1 CasADi columns."""
     model, _mission, K, p, _shapes = structure
+    m = control_dim(model, p)
     states = [par["x0"]]
     for k in range(K):
-        states.append(step(model, states[k], u_flat[k * p:(k + 1) * p], par["dt"], p))
+        states.append(step(model, states[k], u_flat[k * m:(k + 1) * m], par["dt"], p, model_params(par)))
     return states
 
 
@@ -173,13 +209,14 @@ _SHOOTING_CACHE: dict[tuple, _ShootingFunctions] = {}
 def _shooting_functions(structure: tuple) -> _ShootingFunctions:
     if structure in _SHOOTING_CACHE:
         return _SHOOTING_CACHE[structure]
-    _model, _mission, K, p, _shapes = structure
+    model, _mission, K, p, _shapes = structure
+    m = control_dim(model, p)
     layout = parameter_layout(structure)
-    u = ca.SX.sym("u", K * p)
+    u = ca.SX.sym("u", K * m)
     P = ca.SX.sym("par", layout.size)
     par = layout.unpack(P)
     states = rollout(structure, u, par)
-    controls = [u[k * p:(k + 1) * p] for k in range(K)]
+    controls = [u[k * m:(k + 1) * m] for k in range(K)]
     J = cost_expression(structure, states, controls, par)
     fns = _ShootingFunctions(
         layout=layout,

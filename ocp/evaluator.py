@@ -26,8 +26,9 @@ def simulate(scenario: Scenario, u) -> np.ndarray:
     K = scenario.horizon
     x = np.empty((K + 1, scenario.state_dim))
     x[0] = scenario.initial_state
+    model, prm = scenario.model, scenario.model.params(scenario.vehicle)
     for k in range(K):
-        x[k + 1] = scenario.model.step(x[k], u[k], scenario.dt)
+        x[k + 1] = model.step(x[k], u[k], scenario.dt, prm)
     return x
 
 
@@ -59,9 +60,10 @@ def gamma_table(scenario: Scenario, x: np.ndarray) -> np.ndarray:
 
 
 def _vehicle_speed(scenario: Scenario, x: np.ndarray, u: np.ndarray, k: int) -> np.ndarray:
-    """The vehicle speed at time k: the control (single integrator) or the speed state."""
-    p = scenario.p
-    return u[k] if scenario.model.speed_in_control else x[k, p:2 * p]
+    """The planar velocity s(k) of the model (SPEC §1.1b): from (x(k), u(k)) at a control stage
+    (single integrator: the control), from x(k) alone at a state stage (the speed state)."""
+    model = scenario.model
+    return model.speed(x[k], u[k] if model.speed_in_control else None, model.params(scenario.vehicle))
 
 
 def _mission_speed_term(scenario: Scenario, position: np.ndarray, speed: np.ndarray) -> float:
@@ -107,17 +109,18 @@ def cost_terms(scenario: Scenario, u) -> dict[str, float]:
     speed_terms_at = range(K) if scenario.model.speed_in_control else range(1, K + 1)
     for k in speed_terms_at:
         mission += _mission_speed_term(scenario, x[k, :p], _vehicle_speed(scenario, x, u, k))
+    slots = list(scenario.model.speed_states(p))
     for k in range(1, K + 1):
         if scenario.vehicle.speed_limited:
-            limits += _speed_limit_term(scenario, x[k, p:2 * p])
+            limits += _speed_limit_term(scenario, x[k, slots])
         if scenario.mission.type == "follow_trajectory":
             mission += _trajectory_term(scenario, x[k, :p], k)
         for o in scenario.obstacles:
             with np.errstate(over="ignore"):   # an overflowing penalty is J = inf, reported as such
                 obstacles += float(np.exp(-obstacle_gamma(o, x[k, :p], k, scenario.dt)))  # psi = exp(-gamma)
     a_u = scenario.mission.control_weight
-    if a_u:
-        effort = float(a_u * np.sum(u ** 2))
+    if a_u:   # a_u Σ over the model's effort controls (SPEC §1.1b)
+        effort = float(a_u * np.sum(u[:, list(scenario.model.effort_controls(p))] ** 2))
     return {"mission": mission, "control_effort": effort, "speed_limits": limits, "obstacles": obstacles,
             "total": mission + effort + limits + obstacles}
 

@@ -17,7 +17,7 @@ from .scenario import ClosedLoop, Mission, MotionChange, Obstacle, Scenario, Veh
 _TOP = {"name": "str", "horizon": "int", "dt": "num", "vehicle": "table", "mission": "table",
         "obstacles": "tables", "closed_loop": "table"}
 _VEHICLE = {"model": "str", "x0": "vec", "v0": "vec", "u_min": "vec", "u_max": "vec", "v_min": "vec",
-            "v_max": "vec", "speed_penalty": "num"}
+            "v_max": "vec", "speed_penalty": "num", "heading0": "num", "speed0": "num", "wheelbase": "num"}
 _MISSION = {"type": "str", "desired_speed": "num", "weights": "vec", "target": "vec",
             "smoothing": "num", "control_weight": "num", "trajectory_start": "num"}
 _OBSTACLE = {"shape": "str", "center": "vec", "velocity": "vec", "radii": "vec", "radius": "num",

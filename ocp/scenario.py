@@ -12,7 +12,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from .errors import ScenarioError
-from .models import MODELS, VehicleModel, get_model
+from .models import MODELS, VEHICLE_KEYS, VehicleModel, get_model
 
 MISSIONS = ("move_along_axis", "follow_trajectory", "reach_point")
 SHAPES = ("ellipse", "disc", "ellipsoid", "sphere", "wall")
@@ -20,10 +20,10 @@ _SHAPE_DIM = {"ellipse": 2, "disc": 2, "ellipsoid": 3, "sphere": 3}
 MAX_CLOSED_LOOP_STEPS = 1_000_000
 
 
-def _finite_vector(key: str, value, length: int | None = None) -> tuple[float, ...]:
+def _finite_vector(key: str, value, length: int | None = None, what: str = "the space dimension") -> tuple[float, ...]:
     vec = tuple(float(v) for v in value)
     if length is not None and len(vec) != length:
-        raise ScenarioError(key, f"expected {length} numbers (the space dimension), got {len(vec)}: {list(vec)}")
+        raise ScenarioError(key, f"expected {length} numbers ({what}), got {len(vec)}: {list(vec)}")
     for i, v in enumerate(vec):
         if not math.isfinite(v):
             raise ScenarioError(key, f"element {i} is {v}; every number must be finite")
@@ -46,15 +46,23 @@ class Vehicle:
     model : str
         A name in `ocp.models.MODELS`.
     x0 : tuple of float, length p
-        Initial position x(0); its length sets the space dimension p (2 or 3).
-    u_min, u_max : tuple of float, length p
-        Componentwise control bounds (speed for the single, acceleration for the double integrator).
+        Initial position x(0); its length sets the space dimension p (2 or 3; the nonlinear
+        models of SPEC §1.1b are 2-D).
+    u_min, u_max : tuple of float, length m
+        Componentwise control bounds (speed for the single, acceleration for the double
+        integrator; (v, ω), (a, ω), (v, δ) for the unicycle, unicycle_acc, bicycle).
     v0 : tuple of float or None
-        Initial speed, double integrator only.
+        Initial speed, double integrator only (default rest).
+    heading0 : float or None
+        θ(0) in rad, models with a heading only (default 0).
+    speed0 : float or None
+        Initial scalar speed v(0), unicycle_acc only (default 0).
+    wheelbase : float or None
+        L > 0, bicycle only (required there).
     v_min, v_max : tuple of float or None
-        Componentwise speed limits of a model with a speed state (double integrator). They are
-        not constraints: they enter the cost as the smooth penalty of SPEC §1.1 (see
-        `speed_penalty`). None: no limit on that side.
+        Limits on the model's speed states (double integrator: v, p numbers; unicycle_acc: v,
+        one number). They are not constraints: they enter the cost as the smooth penalty of
+        SPEC §1.1 (see `speed_penalty`). None: no limit on that side.
     speed_penalty : float
         c > 0 of the penalty c Σ_i (max(0, v_i − v_max,i)² + max(0, v_min,i − v_i)²) at k = 1…K
         (default 10).
@@ -68,31 +76,52 @@ class Vehicle:
     v_min: tuple[float, ...] | None = None
     v_max: tuple[float, ...] | None = None
     speed_penalty: float = 10.0
+    heading0: float | None = None
+    speed0: float | None = None
+    wheelbase: float | None = None
 
     def __post_init__(self):
         if self.model not in MODELS:
             raise ScenarioError("vehicle.model", f"unknown model {self.model!r}; expected one of {sorted(MODELS)}")
+        spec = get_model(self.model)
         x0 = _finite_vector("vehicle.x0", self.x0)
         if len(x0) not in (2, 3):
             raise ScenarioError("vehicle.x0", f"must have 2 or 3 numbers (space dimension p), got {len(x0)}")
         p = len(x0)
-        u_min = _finite_vector("vehicle.u_min", self.u_min, p)
-        u_max = _finite_vector("vehicle.u_max", self.u_max, p)
+        if p not in spec.space_dims:
+            raise ScenarioError("vehicle.x0", f"{self.model!r} is defined for p in {list(spec.space_dims)}, got p = {p}")
+        m = spec.control_dim(p)
+        what = "the space dimension" if m == p and spec.is_linear else f"the control dimension of {self.model!r}"
+        u_min = _finite_vector("vehicle.u_min", self.u_min, m, what)
+        u_max = _finite_vector("vehicle.u_max", self.u_max, m, what)
         for i, (lo, hi) in enumerate(zip(u_min, u_max)):
             if lo > hi:
                 raise ScenarioError("vehicle.u_min", f"u_min[{i}] = {lo} > u_max[{i}] = {hi}")
-        spec = get_model(self.model)
-        v0 = self.v0
-        if spec.needs_initial_speed:
-            v0 = _finite_vector("vehicle.v0", v0 if v0 is not None else (0.0,) * p, p)
-        elif v0 is not None:
-            raise ScenarioError("vehicle.v0", f"is only for models with a speed state, not {self.model!r}")
+        values = {}
+        for key in VEHICLE_KEYS:
+            value = getattr(self, key)
+            if key not in spec.vehicle_keys:
+                if value is not None:
+                    takers = sorted(n for n, mod in MODELS.items() if key in mod.vehicle_keys)
+                    what_for = {"v0": "a speed state", "heading0": "a heading", "speed0": "a scalar speed state",
+                                "wheelbase": "a wheelbase"}[key]
+                    raise ScenarioError(f"vehicle.{key}", f"is only for models with {what_for} ({', '.join(takers)}), "
+                                                          f"not {self.model!r}")
+                values[key] = None
+            elif key == "v0":
+                values[key] = _finite_vector("vehicle.v0", value if value is not None else (0.0,) * p, p)
+            elif key == "wheelbase":
+                values[key] = None if value is None else _finite_scalar("vehicle.wheelbase", value)
+            else:
+                values[key] = _finite_scalar(f"vehicle.{key}", value if value is not None else 0.0)
+        n_speed = len(spec.speed_states(p))
         limits = {}
         for name in ("v_min", "v_max"):
             value = getattr(self, name)
-            if value is not None and not spec.needs_initial_speed:
+            if value is not None and not n_speed:
                 raise ScenarioError(f"vehicle.{name}", f"speed limits are for models with a speed state, not {self.model!r}")
-            limits[name] = None if value is None else _finite_vector(f"vehicle.{name}", value, p)
+            limits[name] = None if value is None else _finite_vector(
+                f"vehicle.{name}", value, n_speed, "the space dimension" if n_speed == p else "the speed states")
         if limits["v_min"] is not None and limits["v_max"] is not None:
             for i, (lo, hi) in enumerate(zip(limits["v_min"], limits["v_max"])):
                 if lo > hi:
@@ -100,9 +129,10 @@ class Vehicle:
         penalty = _finite_scalar("vehicle.speed_penalty", self.speed_penalty)
         if penalty <= 0:
             raise ScenarioError("vehicle.speed_penalty", f"is {penalty}; must be > 0")
-        for name, val in (("x0", x0), ("u_min", u_min), ("u_max", u_max), ("v0", v0),
+        for name, val in (("x0", x0), ("u_min", u_min), ("u_max", u_max), *values.items(),
                           ("v_min", limits["v_min"]), ("v_max", limits["v_max"]), ("speed_penalty", penalty)):
             object.__setattr__(self, name, val)
+        spec.validate(self)
 
     @property
     def p(self) -> int:
@@ -118,8 +148,9 @@ class Vehicle:
         return self.v_min is not None or self.v_max is not None
 
     def speed_limits(self) -> tuple[np.ndarray, np.ndarray]:
-        """(lower, upper) speed limits, shape (p,) each, ±inf where none is given."""
-        p = self.p
+        """(lower, upper) limits of the model's speed states, shape (len(speed_states),) each,
+        ±inf where none is given."""
+        p = len(self.spec.speed_states(self.p))
         lower = np.full(p, -np.inf) if self.v_min is None else np.asarray(self.v_min, dtype=float)
         upper = np.full(p, np.inf) if self.v_max is None else np.asarray(self.v_max, dtype=float)
         return lower, upper
@@ -143,7 +174,7 @@ class Mission:
     smoothing : float or None
         ε of SPEC §1.4 (Mission 3); default ``desired_speed * dt`` (set by `Scenario`).
     control_weight : float
-        a_u ≥ 0, double integrator only: ``a_u ||a(k)||²`` at k = 0…K-1.
+        a_u ≥ 0, models with effort controls only: ``a_u Σ_{i effort} u_i(k)²`` at k = 0…K-1.
     trajectory_start : float or None
         Mission 2 only: the axis-1 coordinate of x_d(0), so that x_d(k) = [start + v_d k T, 0, …];
         default x_1(0) (set by `Scenario`). The rolling horizon sets it to keep the reference a
@@ -385,8 +416,9 @@ class Scenario:
                 m = replace(m, trajectory_start=float(self.vehicle.x0[0]))
         elif m.trajectory_start is not None:
             raise ScenarioError("mission.trajectory_start", f"is only for follow_trajectory, not {m.type}")
-        if m.control_weight != 0 and self.vehicle.spec.speed_in_control:
-            raise ScenarioError("mission.control_weight", f"is only for models with an acceleration control, not {self.vehicle.model!r}")
+        if m.control_weight != 0 and not self.vehicle.spec.effort_controls(p):
+            raise ScenarioError("mission.control_weight", f"is only for models with effort controls (SPEC §1.1b), "
+                                                          f"not {self.vehicle.model!r}")
         return m
 
     # Derived quantities, all computed from the fields above.
@@ -406,14 +438,13 @@ class Scenario:
 
     @property
     def control_dim(self) -> int:
-        """m: dimension of u(k) (= p for both models)."""
-        return self.p
+        """m: dimension of u(k)."""
+        return self.model.control_dim(self.p)
 
     @property
     def initial_state(self) -> np.ndarray:
-        """x(0), shape (n,): position, then speed for the double integrator."""
-        v0 = self.vehicle.v0 or ()
-        return np.array(self.vehicle.x0 + v0, dtype=float)
+        """x(0), shape (n,): the position first, then the model's other states."""
+        return self.model.initial_state(self.vehicle)
 
     @property
     def u_lower(self) -> np.ndarray:
@@ -433,8 +464,8 @@ class Scenario:
 
     @property
     def is_convex(self) -> bool:
-        """The OCP is a convex QP: no obstacles and a Mission 1 or 2 (SPEC §3)."""
-        return not self.obstacles and self.mission.type in ("move_along_axis", "follow_trajectory")
+        """The OCP is a convex QP: a linear model, no obstacles and a Mission 1 or 2 (SPEC §3)."""
+        return self.model.is_linear and not self.obstacles and self.mission.type in ("move_along_axis", "follow_trajectory")
 
     def replace(self, **changes) -> "Scenario":
         """A copy with `changes` applied (re-validated)."""

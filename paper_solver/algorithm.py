@@ -27,7 +27,7 @@ EXIT_CONVERGED, EXIT_MAX_ITER, EXIT_TIME_LIMIT, EXIT_LINE_SEARCH_FAILED, EXIT_NU
 @njit(**_INLINE)
 def _slope(d, g, u, direction):
     """Right derivative of alpha -> J(sat(u + alpha p)) at 0: components that sat blocks drop out."""
-    m = len(d.axes)
+    m = len(d.controls)
     lower, upper = d.lower, d.upper
     s = 0.0
     for k in range(d.K):
@@ -45,7 +45,7 @@ def _record(d, it, J, ginf, u, history_J, history_pg, history_u):
     if history_J.shape[0] > it:
         history_J[it], history_pg[it] = J, ginf
     if history_u.shape[0] > it:
-        m = len(d.axes)
+        m = len(d.controls)
         for k in range(d.K):
             for i in range(m):
                 history_u[it, k, i] = u[k, i]
@@ -62,7 +62,7 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
     history_u (·, K, m) every iterate, as far as their length allows (pass empty arrays for none).
     """
     K = d.K
-    n, m = len(d.states), len(d.axes)
+    n, m = len(d.states), len(d.controls)
     lam = np.empty((K + 1, n))
     g = np.empty((K, m))
     gamma = np.empty((K, m))
@@ -164,11 +164,11 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
 
 
 @njit(**_JIT)
-def solve_packed(packed, u, x, cold_start, method, eps, max_iter, restart_b, restart_every,
+def solve_packed(tag, packed, u, x, cold_start, method, eps, max_iter, restart_b, restart_every,
                  ls_max_evals, ls_ftol, initial_step, deadline, history_J, history_pg, history_u):
     """The compiled entry of `paper_solver.solve`: Step 1 (the desired motion into u) when
     cold_start, else u is the admissible warm start; then `iterate`."""
-    d = unpack(packed)
+    d = unpack(tag, packed)
     if cold_start:
         desired_motion(d, u)                                  # Step 1 (Sec. III-B)
     return iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_evals, ls_ftol,
@@ -176,9 +176,9 @@ def solve_packed(packed, u, x, cold_start, method, eps, max_iter, restart_b, res
 
 
 @njit(**_JIT)
-def gradient_packed(packed, u, x, lam, g, gamma):
+def gradient_packed(tag, packed, u, x, lam, g, gamma):
     """The compiled entry of `paper_solver.gradient`: x by (2), J, g by (16)-(18), gamma by (19)."""
-    d = unpack(packed)
+    d = unpack(tag, packed)
     simulate(d, u, x)
     J = cost_and_gradient(d, u, x, g, lam)
     project_gradient(d, g, u, gamma)

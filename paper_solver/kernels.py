@@ -2,11 +2,14 @@
 its gradient by costates (16)-(18). Numba, cached on disk.
 
 Cost split (SPEC §1.2): control stages k = 0…K-1 carry phi_u(u(k), x(k)); state stages
-k = 1…K carry phi_x(x(k), k). With x(k+1) = A x(k) + B u(k) and dJ/dx(k), dJ/du(k) the partial
-derivatives of all terms at stage k, the costates and the gradient are
-    lambda(K) = dJ/dx(K)                                 (18)
-    lambda(k) = dJ/dx(k) + A^T lambda(k+1), k = K-1…1      (17)
-    g(k)      = dJ/du(k) + B^T lambda(k+1), k = 0…K-1      (16)
+k = 1…K carry phi_x(x(k), k). With x(k+1) = f(x(k), u(k)) (2), f_x(k), f_u(k) its Jacobians at
+stage k and dJ/dx(k), dJ/du(k) the partial derivatives of all terms at stage k, the costates
+and the gradient are
+    lambda(K) = dJ/dx(K)                                      (18)
+    lambda(k) = dJ/dx(k) + f_x(k)^T lambda(k+1), k = K-1…1      (17)
+    g(k)      = dJ/du(k) + f_u(k)^T lambda(k+1), k = 0…K-1      (16)
+The model owns f and the products f_x^T lambda, f_u^T lambda (`model_dispatch`), and the planar
+velocity s(x, u) the missions read with its derivatives (SPEC §1.1b).
 
 What makes these fast (each measured): the loops over axes and states run to len(d.axes) and
 len(d.states), constants of the compiled type, so they unroll; every term of one stage is
@@ -19,6 +22,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from .model_dispatch import model_desired, model_speed, model_speed_vjp, model_step, model_vjp
 from .problem_data import WALL
 
 _JIT = dict(cache=True, nogil=True, error_model="numpy")
@@ -27,19 +31,13 @@ _INLINE = dict(inline="always", **_JIT)
 
 @njit(**_INLINE)
 def simulate(d, u, x):
-    """Fill x (K+1, n) from u (K, m) by (2): x(k+1) = A x(k) + B u(k), x(0) = x0."""
-    n, m = len(d.states), len(d.axes)
-    A, B, x0 = d.A, d.B, d.x0
+    """Fill x (K+1, n) from u (K, m) by (2): x(k+1) = f(x(k), u(k)), x(0) = x0."""
+    n = len(d.states)
+    tag, dt, prm, x0 = d.tag, d.dt, d.prm, d.x0
     for i in range(n):
         x[0, i] = x0[i]
     for k in range(d.K):
-        for i in range(n):
-            s = 0.0
-            for j in range(n):
-                s += A[i, j] * x[k, j]
-            for j in range(m):
-                s += B[i, j] * u[k, j]
-            x[k + 1, i] = s
+        model_step(tag, x, u, k, dt, prm)
 
 
 @njit(**_INLINE)
@@ -47,12 +45,14 @@ def _terms(d, u, x, grad_x, grad_u, want_grad):
     """J of SPEC §1.2 for the states x simulated from u and, when want_grad, its partial
     derivatives per stage added into grad_x (K+1, n) (dJ/dx(k)) and grad_u (K, m) (dJ/du(k)).
 
-    Pass k of the loop takes the control stage k (the single integrator's speed terms, whose
-    speed is u(k) at position x(k), and a_u ||a(k)||^2) and the state stage k+1 (the double
-    integrator's speed terms, speed x(k+1)[p:2p] at position x(k+1)[:p], and its speed-limit
-    penalty; Mission 2 (12); the obstacles (11)).
+    Pass k of the loop takes the control stage k (the speed terms of a model whose planar
+    velocity s depends on u(k), at position x(k), and a_u sum_effort u_i(k)^2) and the state
+    stage k+1 (the speed terms of a model whose s is a state function, at position x(k+1), and
+    its speed-limit penalty; Mission 2 (12); the obstacles (11)). The derivatives of s go
+    through the model's `speed_vjp`.
     """
-    p, m = len(d.axes), len(d.axes)
+    p, m = len(d.axes), len(d.controls)
+    tag, prm, effort, slots = d.tag, d.prm, d.effort, d.speed_slots
     K, dt = d.K, d.dt
     mission, v_d, w = d.mission, d.desired_speed, d.weights
     target, eps2 = d.target, d.smoothing * d.smoothing
@@ -61,8 +61,8 @@ def _terms(d, u, x, grad_x, grad_u, want_grad):
     kind, center, velocity, inv_radii = d.obs_kind, d.obs_center, d.obs_velocity, d.obs_inv_radii
     normal, offset, inv_scale = d.obs_normal, d.obs_offset, d.obs_inv_scale
     n_obs = kind.shape[0]
-    # The speed is u(k) at stage k (single integrator) or x(k+1)[p:2p] at stage k+1 (double
-    # integrator, SPEC §1.4); chosen per access (aliasing u or x to one name slowed J twofold).
+    # The planar velocity s is read at stage k from (x(k), u(k)) (single integrator, unicycle,
+    # bicycle) or at stage k+1 from x(k+1) (double integrator, unicycle_acc), SPEC §1.4, §1.1b.
     sic = d.speed_in_control
     shift = 0 if sic else 1
     J, J_rounding = 0.0, 0.0
@@ -71,13 +71,10 @@ def _terms(d, u, x, grad_x, grad_u, want_grad):
         r = k + shift        # the row of the speed and of the position it is compared at
         if mission == 0:     # (10): a_1 (v_1 - v_d)^2 + sum_{i>=2} a_i v_i^2
             for i in range(p):
-                e = (u[k, i] if sic else x[r, p + i]) - (v_d if i == 0 else 0.0)
+                e = model_speed(tag, x, u, k, r, prm, i) - (v_d if i == 0 else 0.0)
                 Js += w[i] * e * e
                 if want_grad:
-                    if sic:
-                        grad_u[k, i] += 2.0 * w[i] * e
-                    else:
-                        grad_x[r, p + i] += 2.0 * w[i] * e
+                    model_speed_vjp(tag, x, u, k, r, prm, i, 2.0 * w[i] * e, grad_x, grad_u)
         elif mission == 2:   # (14) with v_d(k) of (13) from the current position, smoothed by eps
             rr = eps2
             for i in range(p):
@@ -87,32 +84,30 @@ def _terms(d, u, x, grad_x, grad_u, want_grad):
             te = 0.0
             for i in range(p):
                 t_i = target[i] - x[r, i]
-                e_i = (u[k, i] if sic else x[r, p + i]) - v_d * t_i / rho
+                e_i = model_speed(tag, x, u, k, r, prm, i) - v_d * t_i / rho
                 Js += w[0] * e_i * e_i
                 te += t_i * e_i
             if want_grad:
                 for i in range(p):
                     t_i = target[i] - x[r, i]
-                    e_i = (u[k, i] if sic else x[r, p + i]) - v_d * t_i / rho
-                    if sic:
-                        grad_u[k, i] += 2.0 * w[0] * e_i
-                    else:
-                        grad_x[r, p + i] += 2.0 * w[0] * e_i
+                    e_i = model_speed(tag, x, u, k, r, prm, i) - v_d * t_i / rho
+                    model_speed_vjp(tag, x, u, k, r, prm, i, 2.0 * w[0] * e_i, grad_x, grad_u)
                     # d/dx of a||s - v_d(x)||^2 = 2 a v_d (e/rho - t (t.e)/rho^3)
                     grad_x[r, i] += 2.0 * w[0] * v_d * (e_i / rho - t_i * te / (rho * rr))
-        if a_u != 0.0:       # a_u ||a(k)||^2, double integrator (SPEC §1.4)
+        if a_u != 0.0:       # a_u sum_effort u_i(k)^2 over the model's effort controls (SPEC §1.1b)
             for i in range(m):
-                Js += a_u * u[k, i] * u[k, i]
-                if want_grad:
-                    grad_u[k, i] += 2.0 * a_u * u[k, i]
+                if effort[i] != 0.0:
+                    Js += a_u * u[k, i] * u[k, i]
+                    if want_grad:
+                        grad_u[k, i] += 2.0 * a_u * u[k, i]
         s = k + 1            # state stage
-        if c_speed != 0.0:   # SPEC §1.1: c (max(0, v - v_max)^2 + max(0, v_min - v)^2), speed x(k)[p:2p]
-            for i in range(p):
-                v = x[s, p + i]
+        if c_speed != 0.0:   # SPEC §1.1: c (max(0, v - v_max)^2 + max(0, v_min - v)^2) on the speed states
+            for i in range(slots.shape[0]):
+                v = x[s, slots[i]]
                 e = v - v_upper[i] if v > v_upper[i] else (v - v_lower[i] if v < v_lower[i] else 0.0)
                 Js += c_speed * e * e
                 if want_grad:
-                    grad_x[s, p + i] += 2.0 * c_speed * e
+                    grad_x[s, slots[i]] += 2.0 * c_speed * e
         if mission == 1:     # (12): a1 ||x(k) - x_d(k)||^2 + a2 d[x(k)]^2, x_d(k) = [x_1(0) + v_d k T, 0, …]
             for i in range(p):
                 e = x[s, i] - ((start + v_d * s * dt) if i == 0 else 0.0)
@@ -165,10 +160,10 @@ def cost_of_controls(d, u, x):
 @njit(**_JIT)
 def cost_and_gradient(d, u, x, g, lam):
     """J(u) and its gradient g (K, m) by (16)-(18); x must hold the states simulated from u.
-    lam (K+1, n) receives the costates lambda(1…K) (lam[0] holds dJ/dx(0), unused)."""
+    lam (K+1, n) receives the costates lambda(1…K) (lam[0] is not a costate, unused)."""
     K = d.K
-    n, m = len(d.states), len(d.axes)
-    A, B = d.A, d.B
+    n, m = len(d.states), len(d.controls)
+    tag, dt, prm = d.tag, d.dt, d.prm
     for k in range(K + 1):
         for i in range(n):
             lam[k, i] = 0.0
@@ -176,18 +171,10 @@ def cost_and_gradient(d, u, x, g, lam):
         for i in range(m):
             g[k, i] = 0.0
     J = _terms(d, u, x, lam, g, True)      # lam = dJ/dx(k), g = dJ/du(k) so far
-    for k in range(K - 1, 0, -1):          # (18) is lam[K] as it stands; (17) below it
-        for i in range(n):
-            s = 0.0
-            for j in range(n):
-                s += A[j, i] * lam[k + 1, j]
-            lam[k, i] += s
-    for k in range(K):                     # (16): g(k) = dJ/du(k) + B^T lambda(k+1)
-        for i in range(m):
-            s = 0.0
-            for j in range(n):
-                s += B[j, i] * lam[k + 1, j]
-            g[k, i] += s
+    # (18) is lam[K] as it stands; going back, stage k adds f_x(k)^T lambda(k+1) into lam[k]
+    # (17) and f_u(k)^T lambda(k+1) into g[k] (16), lambda(k+1) being complete by then
+    for k in range(K - 1, -1, -1):
+        model_vjp(tag, x, u, k, dt, prm, lam, g)
     return J
 
 
@@ -195,7 +182,7 @@ def cost_and_gradient(d, u, x, g, lam):
 def project_gradient(d, g, u, gamma):
     """Projected gradient (19): gamma_i(k) = 0 where u_i(k) sits at a bound and g_i(k) points
     out of the box; g_i(k) elsewhere. Returns <gamma, gamma> of (20) and ||gamma||_inf."""
-    m = len(d.axes)
+    m = len(d.controls)
     lower, upper = d.lower, d.upper
     ss = 0.0
     gmax = 0.0
@@ -214,7 +201,7 @@ def project_gradient(d, g, u, gamma):
 @njit(**_INLINE)
 def saturate_step(d, u, alpha, direction, out):
     """out = sat(u + alpha p), the saturation function (21) applied componentwise."""
-    m = len(d.axes)
+    m = len(d.controls)
     lower, upper = d.lower, d.upper
     for k in range(d.K):
         for i in range(m):
@@ -230,33 +217,28 @@ def saturate_step(d, u, alpha, direction, out):
 def desired_motion(d, u):
     """Initial guess of Sec. III-B: the desired motion ignoring obstacles, projected onto the box.
 
-    The desired speed is (v_d, 0, …) for Missions 1-2 and v_d(k) of (13) towards the target for
-    Mission 3; the single integrator takes it as its control, the double integrator accelerates
-    towards it, a(k) = (v_desired - v(k)) / T, saturated.
+    The desired planar velocity is (v_d, 0, …) for Missions 1-2 and v_d(k) of (13) towards the
+    target for Mission 3; the model turns it into a control (`model_desired`: the single
+    integrator takes it as its control, the double integrator accelerates towards it,
+    a(k) = (v_desired - v(k)) / T, the unicycle turns towards it), saturated, and steps (2).
     """
-    p, n = len(d.axes), len(d.states)
-    A, B, lower, upper = d.A, d.B, d.lower, d.upper
-    x = d.x0.copy()
-    x_next = np.empty(n)
+    p, n, m = len(d.axes), len(d.states), len(d.controls)
+    tag, dt, prm, lower, upper = d.tag, d.dt, d.prm, d.lower, d.upper
+    x = np.empty((d.K + 1, n))
+    want = np.empty(p)
+    for i in range(n):
+        x[0, i] = d.x0[i]
     for k in range(d.K):
         rr = d.smoothing * d.smoothing
         if d.mission == 2:
             for i in range(p):
-                rr += (d.target[i] - x[i]) ** 2
+                rr += (d.target[i] - x[k, i]) ** 2
         for i in range(p):
             if d.mission == 2:
-                want = d.desired_speed * (d.target[i] - x[i]) / np.sqrt(rr)  # (13)
+                want[i] = d.desired_speed * (d.target[i] - x[k, i]) / np.sqrt(rr)  # (13)
             else:
-                want = d.desired_speed if i == 0 else 0.0
-            if not d.speed_in_control:
-                want = (want - x[p + i]) / d.dt
-            u[k, i] = min(max(want, lower[i]), upper[i])
-        for i in range(n):                 # (2)
-            s = 0.0
-            for j in range(n):
-                s += A[i, j] * x[j]
-            for j in range(p):
-                s += B[i, j] * u[k, j]
-            x_next[i] = s
-        for i in range(n):
-            x[i] = x_next[i]
+                want[i] = d.desired_speed if i == 0 else 0.0
+        model_desired(tag, x, u, k, want, dt, prm)
+        for i in range(m):
+            u[k, i] = min(max(u[k, i], lower[i]), upper[i])
+        model_step(tag, x, u, k, dt, prm)   # (2)

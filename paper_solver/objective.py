@@ -12,16 +12,16 @@ from numba import njit
 from ocp import Scenario
 
 from .kernels import cost_and_gradient, simulate
-from .problem_data import pack, unpack
+from .problem_data import pack, tag_of, unpack
 
 _JIT = dict(cache=True, nogil=True, error_model="numpy")
 
 
 @njit(**_JIT)
-def _cost_and_gradient_flat(packed, u_flat, x, lam, g_flat):
+def _cost_and_gradient_flat(tag, packed, u_flat, x, lam, g_flat):
     """J(u) and g = dJ/du by (16)-(18) for the controls u_flat = u.reshape(-1) (row-major)."""
-    d = unpack(packed)
-    m = len(d.axes)
+    d = unpack(tag, packed)
+    m = len(d.controls)
     u = u_flat.reshape((d.K, m))
     g = g_flat.reshape((d.K, m))
     simulate(d, u, x)                        # (2)
@@ -45,6 +45,7 @@ class Objective:
         self.scenario = scenario
         self.shape = (scenario.horizon, scenario.control_dim)
         self._data = pack(scenario)
+        self._tag = tag_of(scenario)
         n = scenario.state_dim
         self._x = np.empty((scenario.horizon + 1, n))
         self._lam = np.empty((scenario.horizon + 1, n))
@@ -56,7 +57,7 @@ class Objective:
             raise ValueError(f"u_flat has shape {u.shape}; expected ({self.shape[0] * self.shape[1]},)")
         g = np.empty(u.shape[0])
         self.nfev += 1
-        return _cost_and_gradient_flat(self._data, u, self._x, self._lam, g), g
+        return _cost_and_gradient_flat(self._tag, self._data, u, self._x, self._lam, g), g
 
 
 def objective(scenario: Scenario) -> Objective:

@@ -1,15 +1,17 @@
 """A `Scenario` packed for the compiled kernels.
 
-The kernels see only numbers (`ProblemData`): model matrices (A, B) of x(k+1) = A x(k) + B u(k),
-the box (3), mission codes and parameters, and one row per obstacle. Packing happens once per
+The kernels see only numbers (`ProblemData`) and the model's tag (`model_dispatch`), through
+which they call the model's own compiled step and Jacobian products: the box (3), mission
+codes and parameters, the model parameters, and one row per obstacle. Packing happens once per
 solve, outside the hot path, and is kept cheap because it is per-solve overhead in a rolling
 horizon: `pack` gathers every number into one Python list and makes one array of it (numpy's
 per-call overhead on tiny arrays cost more than the rest of the packing), and the compiled
 `unpack` cuts that array into the named fields as views.
 
-The space dimension p and the state dimension n enter as the lengths of the tuples `axes` and
-`states`: lengths of tuples are constants of the compiled type, so the kernels' loops over axes
-and states unroll, with one compiled specialisation per (p, n) (see `VARIANTS`).
+The space dimension p, the state dimension n and the control dimension m enter as the lengths
+of the tuples `axes`, `states` and `controls`: lengths of tuples are constants of the compiled
+type, so the kernels' loops over them unroll, with one compiled specialisation per
+(model, p) (see `VARIANTS`).
 """
 from __future__ import annotations
 
@@ -20,37 +22,47 @@ import numpy as np
 from numba import njit
 
 from ocp import Scenario
-from ocp.models import get_model
+from ocp.models import MODELS, get_model
+
+from .model_dispatch import model_tag
 
 MISSION_CODES = {"move_along_axis": 0, "follow_trajectory": 1, "reach_point": 2}
 ELLIPSOID, WALL = 0, 1
-# The (model, p) pairs the project's scenarios can have; each is one compiled specialisation.
-VARIANTS = (("single_integrator", 2), ("single_integrator", 3),
-            ("double_integrator", 2), ("double_integrator", 3))
+
+
+def variants() -> tuple[tuple[str, int], ...]:
+    """The (model, p) pairs of the registered models; each is one compiled specialisation."""
+    return tuple((name, p) for name, model in MODELS.items() for p in model.space_dims)
+
+
+VARIANTS = variants()   # the bundled models' pairs
 
 
 class ProblemData(NamedTuple):
-    """Everything the kernels need, as arrays and scalars (shapes with K, n, m = p, N)."""
+    """Everything the kernels need, as arrays and scalars (shapes with K, n, m, p, N)."""
 
+    tag: object              # the model's tag (model_dispatch.ModelTag): its compiled functions
     K: int
     dt: float
     axes: tuple              # (0,) * p: len(axes) = p, a compile-time constant
     states: tuple            # (0,) * n: len(states) = n, a compile-time constant
-    A: np.ndarray            # (n, n)
-    B: np.ndarray            # (n, m)
+    controls: tuple          # (0,) * m: len(controls) = m, a compile-time constant
+    prm: np.ndarray          # the model parameters (e.g. the bicycle's wheelbase)
     x0: np.ndarray           # (n,)
     lower: np.ndarray        # (m,) the box (3), the same at every k
     upper: np.ndarray        # (m,)
-    speed_in_control: bool   # speed = u (single integrator) or x[p:2p] (double integrator)
+    speed_in_control: bool   # planar velocity s from (x(k), u(k)) at k = 0…K-1, or from x(k) at k = 1…K
     mission: int             # MISSION_CODES
     desired_speed: float
     weights: np.ndarray      # Mission 1: a_1…a_p; Mission 2: (a1, a2); Mission 3: (a,)
     start_axis1: float       # x_d(0) on axis 1, for the Mission 2 trajectory
     target: np.ndarray       # (p,), Mission 3
     smoothing: float         # eps of Mission 3
-    control_weight: float    # a_u (double integrator)
-    speed_lower: np.ndarray  # (p,) speed limits of SPEC §1.1 (double integrator), -inf: none
-    speed_upper: np.ndarray  # (p,) +inf: none
+    control_weight: float    # a_u
+    effort: np.ndarray       # (m,) 1.0 on the model's effort controls (a_u acts on them), else 0
+    speed_slots: np.ndarray  # (n_speed,) int: the model's speed states the limits act on
+    speed_lower: np.ndarray  # (n_speed,) speed limits of SPEC §1.1, -inf: none
+    speed_upper: np.ndarray  # (n_speed,) +inf: none
     speed_penalty: float     # c of the penalty; 0: no speed limits
     obs_kind: np.ndarray     # (N,) ELLIPSOID | WALL
     obs_center: np.ndarray   # (N, p) c_j(0)
@@ -62,34 +74,40 @@ class ProblemData(NamedTuple):
 
 
 @lru_cache(maxsize=256)
-def _model(name: str, p: int, dt: float) -> tuple[tuple, tuple, int, bool]:
-    """(A row-major, B row-major, n, speed_in_control) of a model, as Python numbers; cached."""
+def _model(name: str, p: int, model_id: int) -> tuple:
+    """(n, m, speed_in_control, speed slots, effort mask) of a model, as Python numbers; cached."""
     spec = get_model(name)
-    a, b = spec.matrices(p, dt)
-    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
-    return tuple(a.ravel().tolist()), tuple(b.ravel().tolist()), a.shape[0], spec.speed_in_control
+    m = spec.control_dim(p)
+    effort = set(spec.effort_controls(p))
+    return (spec.state_dim(p), m, spec.speed_in_control, tuple(float(i) for i in spec.speed_states(p)),
+            tuple(1.0 if i in effort else 0.0 for i in range(m)))
 
 
 def pack(scenario: Scenario) -> tuple:
-    """`scenario` as the plain tuple the compiled entry points take (`unpack` names it).
+    """`scenario` as the plain tuple the compiled entry points take (`unpack` names it), to be
+    passed with its model's tag (`tag_of`).
 
-    Layout: ``(K, dt, axes, states, speed_in_control, mission, desired_speed, start_axis1,
-    smoothing, control_weight, speed_penalty, n_weights, n_obstacles, numbers)``, where `numbers`
-    (float64) holds, in this order: A, B (row-major), x0, lower, upper, weights, target, the speed
-    limits (lower, upper; p each, ±inf where none), then per field
-    for all obstacles: centres, velocities, 1/radii, normals (N·p each), offsets, 1/scales,
-    kinds (N each).
+    Layout: ``(K, dt, axes, states, controls, speed_in_control, mission, desired_speed,
+    start_axis1, smoothing, control_weight, speed_penalty, n_weights, n_obstacles, n_prm,
+    n_speed, numbers)``, where `numbers` (float64) holds, in this order: x0, lower, upper,
+    weights, target, the model parameters, the effort mask (m), the speed slots and limits
+    (slots, lower, upper; n_speed each, ±inf where none), then per field for all obstacles:
+    centres, velocities, 1/radii, normals (N·p each), offsets, 1/scales, kinds (N each).
     """
     v, m = scenario.vehicle, scenario.mission
     p, K, dt = len(v.x0), scenario.horizon, scenario.dt
-    a, b, n, speed_in_control = _model(v.model, p, dt)
+    spec = scenario.model
+    n, n_controls, speed_in_control, slots, effort = _model(v.model, p, id(spec))
+    prm = spec.params(v)
     weights = m.weights
     if m.type == "move_along_axis" and len(weights) != p:  # [a1, a2]: a2 for every transverse axis
         weights = weights[:1] + weights[1:2] * (p - 1)
     inf = float("inf")
-    numbers = [*a, *b, *v.x0, *(v.v0 if n > p else ()), *v.u_min, *v.u_max, *weights,
-               *(m.target if m.target is not None else (0.0,) * p),
-               *(v.v_min if v.v_min is not None else (-inf,) * p), *(v.v_max if v.v_max is not None else (inf,) * p)]
+    n_speed = len(slots)
+    numbers = [*scenario.initial_state.tolist(), *v.u_min, *v.u_max, *weights,
+               *(m.target if m.target is not None else (0.0,) * p), *prm, *effort, *slots,
+               *(v.v_min if v.v_min is not None else (-inf,) * n_speed),
+               *(v.v_max if v.v_max is not None else (inf,) * n_speed)]
     centers, velocities, inv_radii, normals, offsets, inv_scales, kinds = [], [], [], [], [], [], []
     zeros = (0.0,) * p
     for o in scenario.obstacles:
@@ -111,37 +129,44 @@ def pack(scenario: Scenario) -> tuple:
             kinds.append(ELLIPSOID)
     numbers += centers + velocities + inv_radii + normals + offsets + inv_scales + kinds
     start = m.trajectory_start if m.trajectory_start is not None else v.x0[0]
-    return (K, float(dt), (0,) * p, (0,) * n, speed_in_control, MISSION_CODES[m.type],
+    return (K, float(dt), (0,) * p, (0,) * n, (0,) * n_controls, speed_in_control, MISSION_CODES[m.type],
             float(m.desired_speed), float(start), float(m.smoothing or 1.0), float(m.control_weight),
-            float(v.speed_penalty) if v.speed_limited else 0.0, len(weights), len(kinds),
+            float(v.speed_penalty) if v.speed_limited else 0.0, len(weights), len(kinds), len(prm), n_speed,
             np.array(numbers, dtype=np.float64))
 
 
+def tag_of(scenario: Scenario):
+    """The tag of the scenario's model, the first argument of every compiled entry point."""
+    return model_tag(scenario.vehicle.model)
+
+
 @njit(cache=True, nogil=True, inline="always")
-def unpack(packed) -> ProblemData:
+def unpack(tag, packed) -> ProblemData:
     """The `ProblemData` of a `pack`ed tuple, its arrays views of the one `numbers` array."""
-    (K, dt, axes, states, speed_in_control, mission, desired_speed, start_axis1, smoothing,
-     control_weight, speed_penalty, n_weights, n_obs, numbers) = packed
-    p, n = len(axes), len(states)
+    (K, dt, axes, states, controls, speed_in_control, mission, desired_speed, start_axis1, smoothing,
+     control_weight, speed_penalty, n_weights, n_obs, n_prm, n_speed, numbers) = packed
+    p, n, m = len(axes), len(states), len(controls)
     o = 0
-    A = numbers[o:o + n * n].reshape((n, n))
-    o += n * n
-    B = numbers[o:o + n * p].reshape((n, p))
-    o += n * p
     x0 = numbers[o:o + n]
     o += n
-    lower = numbers[o:o + p]
-    o += p
-    upper = numbers[o:o + p]
-    o += p
+    lower = numbers[o:o + m]
+    o += m
+    upper = numbers[o:o + m]
+    o += m
     weights = numbers[o:o + n_weights]
     o += n_weights
     target = numbers[o:o + p]
     o += p
-    speed_lower = numbers[o:o + p]
-    o += p
-    speed_upper = numbers[o:o + p]
-    o += p
+    prm = numbers[o:o + n_prm]
+    o += n_prm
+    effort = numbers[o:o + m]
+    o += m
+    speed_slots = numbers[o:o + n_speed].astype(np.int64)
+    o += n_speed
+    speed_lower = numbers[o:o + n_speed]
+    o += n_speed
+    speed_upper = numbers[o:o + n_speed]
+    o += n_speed
     center = numbers[o:o + n_obs * p].reshape((n_obs, p))
     o += n_obs * p
     velocity = numbers[o:o + n_obs * p].reshape((n_obs, p))
@@ -155,7 +180,7 @@ def unpack(packed) -> ProblemData:
     inv_scale = numbers[o:o + n_obs]
     o += n_obs
     kind = numbers[o:o + n_obs].astype(np.int64)
-    return ProblemData(K, dt, axes, states, A, B, x0, lower, upper, speed_in_control, mission,
+    return ProblemData(tag, K, dt, axes, states, controls, prm, x0, lower, upper, speed_in_control, mission,
                        desired_speed, weights, start_axis1, target, smoothing, control_weight,
-                       speed_lower, speed_upper, speed_penalty,
+                       effort, speed_slots, speed_lower, speed_upper, speed_penalty,
                        kind, center, velocity, inv_radii, normal, offset, inv_scale)

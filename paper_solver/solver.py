@@ -11,7 +11,7 @@ from ocp import Scenario, SolveResult
 from ocp import results as st
 
 from . import algorithm as alg
-from .problem_data import VARIANTS, pack
+from .problem_data import pack, tag_of, variants
 
 _DIRECTIONS = {"fletcher_reeves": alg.FLETCHER_REEVES, "polak_ribiere": alg.POLAK_RIBIERE,
                "steepest_descent": alg.STEEPEST_DESCENT}
@@ -84,17 +84,20 @@ class PaperSolverOptions:
 _DEFAULT_OPTIONS = PaperSolverOptions()
 _NO_HISTORY = np.empty(0)
 _NO_HISTORY_U = np.empty((0, 0, 0))
-_warmed: dict[tuple, float] = {}    # compiled specialisation (model, p) -> seconds it took here
+_warmed: dict[tuple, float] = {}    # compiled specialisation (model tag, p) -> seconds it took here
 
 
 def _tiny_scenario(model: str, p: int) -> Scenario:
     """A two-step scenario of `model` in `p` dimensions, one obstacle and a wall: it runs every
     kernel of the specialisation once."""
     from ocp import Mission, Obstacle, Vehicle
-    zeros, ones = (0.0,) * p, (1.0,) * p
-    v0 = zeros if model == "double_integrator" else None
+    from ocp.models import get_model
+    spec = get_model(model)
+    zeros, m = (0.0,) * p, spec.control_dim(p)
+    extra = {"wheelbase": 1.0} if "wheelbase" in spec.vehicle_keys else {}
     wall_normal = (0.0, 1.0) + (0.0,) * (p - 2)
-    return Scenario("compile", 2, 1.0, Vehicle(model, zeros, tuple(-o for o in ones), ones, v0=v0),
+    lower, upper = tuple(-0.5 for _ in range(m)), tuple(0.5 for _ in range(m))
+    return Scenario("compile", 2, 1.0, Vehicle(model, zeros, lower, upper, **extra),
                     Mission("reach_point", 1.0, (0.1,), target=(3.0,) + zeros[1:]),
                     (Obstacle("sphere" if p == 3 else "disc", (1.0, 0.5) + zeros[2:], zeros, (0.5,) * p),
                      Obstacle("wall", normal=wall_normal, offset=-3.0)))
@@ -103,28 +106,33 @@ def _tiny_scenario(model: str, p: int) -> Scenario:
 def _warm_up(model: str, p: int) -> float:
     """Compile (or load from the on-disk cache) the specialisation for (model, p) once per
     process; the seconds it took this call (0 when it was done before)."""
-    key = (model, p)
+    key = (tag_of_name(model), p)
     if key in _warmed:
         return 0.0
     t0 = time.perf_counter()
     tiny = _tiny_scenario(model, p)
     _run(tiny, PaperSolverOptions(max_iter=2), None)
-    gradient(tiny, np.zeros((2, p)))
+    gradient(tiny, np.zeros((2, tiny.control_dim)))
     from .objective import objective
-    objective(tiny)(np.zeros(2 * p))
+    objective(tiny)(np.zeros(2 * tiny.control_dim))
     _warmed[key] = time.perf_counter() - t0
     return _warmed[key]
 
 
-def compile_kernels() -> float:
+def tag_of_name(model: str):
+    from .model_dispatch import model_tag
+    return model_tag(model)
+
+
+def compile_kernels(models=None) -> float:
     """Compile (or load from the on-disk cache) every kernel of every specialisation (the
-    (model, p) pairs of `problem_data.VARIANTS`) once; returns the seconds this call took (0
-    when all were done before)."""
-    return sum(_warm_up(model, p) for model, p in VARIANTS)
+    (model, p) pairs of `problem_data.variants`, or of the named `models`) once; returns the
+    seconds this call took (0 when all were done before)."""
+    return sum(_warm_up(model, p) for model, p in variants() if models is None or model in models)
 
 
 def _warm_start(scenario: Scenario, warm_start) -> np.ndarray:
-    K, m = scenario.horizon, len(scenario.vehicle.x0)
+    K, m = scenario.horizon, scenario.control_dim
     w = np.asarray(warm_start, dtype=float)
     if w.shape != (K, m):
         raise ValueError(f"warm_start has shape {w.shape}; expected (K, m) = ({K}, {m})")
@@ -137,8 +145,8 @@ def _warm_start(scenario: Scenario, warm_start) -> np.ndarray:
 def _run(scenario: Scenario, options: PaperSolverOptions, warm_start) -> SolveResult:
     t0 = time.perf_counter()
     deadline = time.monotonic() + options.time_limit_s  # the clock the compiled loop reads
-    packed = pack(scenario)
-    K, m, n = scenario.horizon, len(packed[2]), len(packed[3])
+    packed, tag = pack(scenario), tag_of(scenario)
+    K, m, n = scenario.horizon, len(packed[4]), len(packed[3])
     cold = warm_start is None
     u = np.empty((K, m)) if cold else _warm_start(scenario, warm_start)  # cold: Step 1, compiled
     x = np.empty((K + 1, n))
@@ -148,7 +156,7 @@ def _run(scenario: Scenario, options: PaperSolverOptions, warm_start) -> SolveRe
     else:
         hist_J, hist_pg, hist_u = _NO_HISTORY, _NO_HISTORY, _NO_HISTORY_U
     code, nit, nfev, njev, restarts, J, gg, ginf = alg.solve_packed(
-        packed, u, x, cold, _DIRECTIONS[options.direction], options.eps, options.max_iter,
+        tag, packed, u, x, cold, _DIRECTIONS[options.direction], options.eps, options.max_iter,
         options.restart_b, options.restart_every or m * K, options.ls_max_evals, options.ls_ftol,
         options.initial_step, deadline, hist_J, hist_pg, hist_u)
     elapsed = time.perf_counter() - t0
@@ -199,14 +207,14 @@ def gradient(scenario: Scenario, u) -> tuple[float, np.ndarray, np.ndarray]:
     cost : float
     g, gamma : ndarray, shape (K, m)
     """
-    packed = pack(scenario)
+    packed, tag = pack(scenario), tag_of(scenario)
     u = np.ascontiguousarray(u, dtype=float)
-    K, m, n = scenario.horizon, len(packed[2]), len(packed[3])
+    K, m, n = scenario.horizon, len(packed[4]), len(packed[3])
     if u.shape != (K, m):
         raise ValueError(f"u has shape {u.shape}; expected ({K}, {m})")
     x = np.empty((K + 1, n))
     lam = np.empty((K + 1, n))
     g = np.empty((K, m))
     gamma = np.empty((K, m))
-    J = alg.gradient_packed(packed, u, x, lam, g, gamma)
+    J = alg.gradient_packed(tag, packed, u, x, lam, g, gamma)
     return J, g, gamma

@@ -49,16 +49,18 @@ def primal_dual_start(scenario: Scenario, u: np.ndarray) -> SolveResult:
     """
     from .checks import _MultipleShootingPartials  # the same AD partials the KKT check uses
     from nlp_reference.parameters import parameter_values
+    from nlp_reference.symbolic import stage_jacobians
     K, n = scenario.horizon, scenario.state_dim
     x = simulate(scenario, u)
     fns = _MultipleShootingPartials.get(scenario)
     dJdx, dJdu = (np.asarray(a).T for a in fns.partials(x[1:].T, np.asarray(u).T, parameter_values(scenario)))
-    A, B = scenario.model.matrices(scenario.p, scenario.dt)
+    fx, fu = stage_jacobians(scenario, x, u)   # the model's Jacobians of (2) at every stage
     lam_g = np.zeros((K, n))
     lam_g[K - 1] = -dJdx[K - 1]
-    for k in range(K - 2, -1, -1):   # stationarity in x(k+1): dJ/dx + lam_g[k] - A^T lam_g[k+1] = 0
-        lam_g[k] = -dJdx[k] + A.T @ lam_g[k + 1]
-    lam_u = -dJdu + lam_g @ B          # stationarity in u(k): dJ/du - B^T lam_g[k] + lam_x = 0
+    for k in range(K - 2, -1, -1):   # stationarity in x(k+1): dJ/dx + lam_g[k] - f_x(k+1)^T lam_g[k+1] = 0
+        lam_g[k] = -dJdx[k] + fx[k + 1].T @ lam_g[k + 1]
+    # stationarity in u(k): dJ/du - f_u(k)^T lam_g[k] + lam_x = 0
+    lam_u = -dJdu + np.stack([lam_g[k] @ fu[k] for k in range(K)])
     w = np.concatenate([x[1:].reshape(-1), np.asarray(u).reshape(-1)])
     lam_x = np.concatenate([np.zeros(K * n), lam_u.reshape(-1)])
     return SolveResult(solver="ipopt", status="converged", u=np.asarray(u), x=x, cost=evaluate_cost(scenario, u),

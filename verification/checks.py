@@ -13,7 +13,7 @@ import casadi as ca
 import numpy as np
 
 from ocp import Scenario, evaluate_cost, simulate
-from nlp_reference.parameters import parameter_layout, parameter_values
+from nlp_reference.parameters import control_dim, model_params, parameter_layout, parameter_values
 from nlp_reference.symbolic import cost_expression, single_shooting, step
 
 from .tolerances import Tolerances
@@ -121,13 +121,14 @@ class _MultipleShootingPartials:
         model, _mission, K, p, _shapes = structure
         layout = parameter_layout(structure)
         X = ca.SX.sym("x", n, K)        # x(1) … x(K)
-        U = ca.SX.sym("u", p, K)        # u(0) … u(K-1)
+        U = ca.SX.sym("u", control_dim(model, p), K)   # u(0) … u(K-1)
         P = ca.SX.sym("par", layout.size)
         par = layout.unpack(P)
         states = [par["x0"]] + [X[:, k] for k in range(K)]
         controls = [U[:, k] for k in range(K)]
         J = cost_expression(structure, states, controls, par)
-        residual = ca.horzcat(*[states[k + 1] - step(model, states[k], controls[k], par["dt"], p) for k in range(K)])
+        residual = ca.horzcat(*[states[k + 1] - step(model, states[k], controls[k], par["dt"], p, model_params(par))
+                                 for k in range(K)])
         self.layout = layout
         self.partials = ca.Function("partials", [X, U, P], [ca.gradient(J, X), ca.gradient(J, U)])
         self.residual = ca.Function("residual", [X, U, P], [residual])

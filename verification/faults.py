@@ -90,20 +90,21 @@ def _descend(scenario, gradient, project=True, max_iter=300, eps=1e-10):
 
 
 def _costate_gradient(scenario, u, sign: float) -> np.ndarray:
-    """g(k) = ∂φ/∂u(k) + Bᵀλ(k+1) (16) with λ(k) = ∂φ/∂x(k) + sign·Aᵀλ(k+1) (17)-(18); the
-    partial derivatives by CasADi AD. sign = +1 is correct."""
+    """g(k) = ∂φ/∂u(k) + f_u(k)ᵀλ(k+1) (16) with λ(k) = ∂φ/∂x(k) + sign·f_x(k)ᵀλ(k+1) (17)-(18);
+    the partial derivatives and the model's Jacobians by CasADi AD. sign = +1 is correct."""
     from nlp_reference.parameters import parameter_values
+    from nlp_reference.symbolic import stage_jacobians
     from .checks import _MultipleShootingPartials
     K = scenario.horizon
     x = simulate(scenario, u)
     fns = _MultipleShootingPartials.get(scenario)
     dJdx, dJdu = (np.asarray(a).T for a in fns.partials(x[1:].T, np.asarray(u).T, parameter_values(scenario)))
-    A, B = scenario.model.matrices(scenario.p, scenario.dt)
+    fx, fu = stage_jacobians(scenario, x, u)
     lam = np.zeros_like(dJdx)                   # lam[k] = λ(k+1), k = 0…K-1
     lam[K - 1] = dJdx[K - 1]
     for k in range(K - 2, -1, -1):
-        lam[k] = dJdx[k] + sign * A.T @ lam[k + 1]
-    return dJdu + lam @ B
+        lam[k] = dJdx[k] + sign * fx[k + 1].T @ lam[k + 1]
+    return dJdu + np.stack([lam[k] @ fu[k] for k in range(K)])
 
 
 def costate_sign(scenario):

@@ -1,19 +1,30 @@
-"""Registry of vehicle models (SPEC §1.1).
+"""Registry of vehicle models (SPEC §1.1, §1.1b).
 
-A vehicle model is linear and time-invariant, ``x(k+1) = A x(k) + B u(k)``, which covers the
-paper's models (7)-(9). Each model lives in its own module and is registered here by name, so
-adding a model is one new module plus one line below.
+A model is a `VehicleModel` of the general dynamics x(k+1) = f[x(k), u(k)] (2), owning its
+dimensions, its equations (NumPy, compiled, CasADi) and its Jacobian products. Each model lives
+in its own module and is registered here by name: adding a model is one new module plus one
+line below, or one `register_model` call for a model defined outside the package.
 """
 from __future__ import annotations
 
-from .base import VehicleModel
+from .base import VEHICLE_KEYS, CompiledModel, VehicleModel
+from .bicycle import BICYCLE
 from .double_integrator import DOUBLE_INTEGRATOR
 from .single_integrator import SINGLE_INTEGRATOR
+from .unicycle import UNICYCLE
+from .unicycle_acc import UNICYCLE_ACC
 
-MODELS: dict[str, VehicleModel] = {
-    SINGLE_INTEGRATOR.name: SINGLE_INTEGRATOR,
-    DOUBLE_INTEGRATOR.name: DOUBLE_INTEGRATOR,
-}
+MODELS: dict[str, VehicleModel] = {}
+
+
+def register_model(model: VehicleModel) -> VehicleModel:
+    """Make `model` known by its name to scenarios, solvers and checks (returns it).
+
+    Re-registering a name replaces the model (a test or a notebook may redefine one)."""
+    if not isinstance(model, VehicleModel):
+        raise TypeError(f"register_model takes a VehicleModel, got {type(model).__name__}")
+    MODELS[model.name] = model
+    return model
 
 
 def get_model(name: str) -> VehicleModel:
@@ -24,4 +35,7 @@ def get_model(name: str) -> VehicleModel:
         raise KeyError(f"unknown vehicle model {name!r}; known: {sorted(MODELS)}") from None
 
 
-__all__ = ["VehicleModel", "MODELS", "get_model"]
+for _model in (SINGLE_INTEGRATOR, DOUBLE_INTEGRATOR, UNICYCLE, UNICYCLE_ACC, BICYCLE):
+    register_model(_model)
+
+__all__ = ["VehicleModel", "CompiledModel", "VEHICLE_KEYS", "MODELS", "get_model", "register_model"]

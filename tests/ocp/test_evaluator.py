@@ -14,7 +14,7 @@ def mission1(**kw):
     return Scenario("m1", 4, 1.0, vehicle, Mission("move_along_axis", 2.0, (0.02, 0.05)), **kw)
 
 
-@pytest.mark.parametrize("name", sorted(MODELS))
+@pytest.mark.parametrize("name", sorted(n for n, m in MODELS.items() if m.is_linear))
 @pytest.mark.parametrize("p", [2, 3])
 def test_model_step_equals_its_matrices(name, p):
     model = MODELS[name]
@@ -22,7 +22,7 @@ def test_model_step_equals_its_matrices(name, p):
     n = model.state_dim(p)
     a, b = model.matrices(p, 0.7)
     x, u = rng.normal(size=n), rng.normal(size=p)
-    np.testing.assert_allclose(model.step(x, u, 0.7), a @ x + b @ u, rtol=1e-15, atol=1e-15)
+    np.testing.assert_allclose(model.step(x, u, 0.7, ()), a @ x + b @ u, rtol=1e-15, atol=1e-15)
 
 
 def test_mission1_desired_motion_costs_nothing():

@@ -87,7 +87,7 @@ BAD = [
     ('center = [3.0, 1.0]', 'center = [3.0, 1.0, 0.0]', r"obstacles\[0\].center", "space dimension"),
     ('shape = "ellipse"', 'shape = "ellipsoid"', r"obstacles\[0\].shape", "p = 3"),
     ('shape = "ellipse"', 'shape = "blob"', r"obstacles\[0\].shape", "unknown shape"),
-    ('model = "single_integrator"', 'model = "unicycle"', "vehicle.model", "unknown model"),
+    ('model = "single_integrator"', 'model = "hovercraft"', "vehicle.model", "unknown model"),
     ('type = "reach_point"', 'type = "hover"', "mission.type", "unknown mission"),
     ('target = [10.0, 0.0]', '', "mission.target", "required"),
     ('weights = [0.02]', 'weights = [0.02, 0.02]', "mission.weights", "takes 1"),

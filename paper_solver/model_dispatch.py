@@ -1,0 +1,146 @@
+"""How the compiled kernels call the vehicle model's own compiled functions (SPEC §1.1b).
+
+Each model's `CompiledModel` is a set of numba functions in the model's module. The kernels
+call them through the five dispatchers below (`model_step`, `model_vjp`, `model_speed`,
+`model_speed_vjp`, `model_desired`), whose first argument is the model's `tag`: a value whose
+numba type, `ModelTagType`, names the model. At compile time each dispatcher resolves, from the
+type alone, to that model's function, so the solver is compiled once per model (and space
+dimension) with the model's code inlined, and the on-disk cache holds one specialisation per
+model. The type's name carries a digest of the model module's source, so editing a model makes
+a new specialisation instead of loading a stale one.
+
+The tag is a separate argument of the compiled entry points (not inside the packed tuple):
+numba types an object carrying ``_numba_type_`` in well under a microsecond, but a tuple that
+holds one would be typed by the slow generic path on every call.
+"""
+from __future__ import annotations
+
+import hashlib
+import inspect
+from functools import lru_cache
+
+from numba import types
+from numba.extending import NativeValue, models, overload, register_model, unbox
+
+from ocp.models import get_model
+
+_OVERLOAD = dict(jit_options=dict(cache=True, nogil=True, error_model="numpy"), inline="always")
+
+
+class ModelTagType(types.Type):
+    """The numba type of a model tag: ``ModelTag(name@digest)``."""
+
+    def __init__(self, model: str, digest: str):
+        self.model = model
+        self.digest = digest
+        super().__init__(name=f"ModelTag({model}@{digest})")
+
+
+register_model(ModelTagType)(models.OpaqueModel)
+
+
+@unbox(ModelTagType)
+def _unbox_tag(typ, obj, c):
+    return NativeValue(c.context.get_dummy_value())
+
+
+class ModelTag:
+    """A model's tag: passed to the compiled entry points, typed as `ModelTagType`."""
+
+    __slots__ = ("_numba_type_",)
+
+    def __init__(self, model: str, digest: str):
+        self._numba_type_ = ModelTagType(model, digest)
+
+    def __repr__(self) -> str:
+        return f"<{self._numba_type_.name}>"
+
+
+def _source_digest(model) -> str:
+    """A digest of the source of the module(s) holding the model's compiled functions."""
+    h = hashlib.sha1()
+    files = sorted({inspect.getsourcefile(f.py_func) for f in vars(model.compiled).values()})
+    for path in files:
+        with open(path, "rb") as fh:
+            h.update(fh.read())
+    return h.hexdigest()[:12]
+
+
+@lru_cache(maxsize=None)
+def _tag(name: str, model_id: int) -> ModelTag:
+    return ModelTag(name, _source_digest(get_model(name)))
+
+
+def model_tag(name: str) -> ModelTag:
+    """The tag of registered model `name` (cached; a re-registered model gets a new one)."""
+    return _tag(name, id(get_model(name)))
+
+
+def _compiled(tag_type):
+    return get_model(tag_type.model).compiled
+
+
+# ---- the dispatchers: Python stubs, resolved per model type by the overloads below
+def model_step(tag, x, u, k, dt, prm):
+    """x[k+1] = f(x[k], u[k]) (2)."""
+
+
+def model_vjp(tag, x, u, k, dt, prm, lam, g):
+    """lam[k] += f_x(k)ᵀ lam[k+1] (17); g[k] += f_u(k)ᵀ lam[k+1] (16)."""
+
+
+def model_speed(tag, x, u, k, r, prm, i):
+    """Component i of the planar velocity s."""
+
+
+def model_speed_vjp(tag, x, u, k, r, prm, i, ds, gx, gu):
+    """ds·∂s_i/∂(x, u) added into gx, gu."""
+
+
+def model_desired(tag, x, u, k, want, dt, prm):
+    """u[k] realising the desired planar velocity `want` (Sec. III-B)."""
+
+
+@overload(model_step, **_OVERLOAD)
+def _ol_step(tag, x, u, k, dt, prm):
+    fn = _compiled(tag).step
+
+    def impl(tag, x, u, k, dt, prm):
+        fn(x, u, k, dt, prm)
+    return impl
+
+
+@overload(model_vjp, **_OVERLOAD)
+def _ol_vjp(tag, x, u, k, dt, prm, lam, g):
+    fn = _compiled(tag).vjp
+
+    def impl(tag, x, u, k, dt, prm, lam, g):
+        fn(x, u, k, dt, prm, lam, g)
+    return impl
+
+
+@overload(model_speed, **_OVERLOAD)
+def _ol_speed(tag, x, u, k, r, prm, i):
+    fn = _compiled(tag).speed
+
+    def impl(tag, x, u, k, r, prm, i):
+        return fn(x, u, k, r, prm, i)
+    return impl
+
+
+@overload(model_speed_vjp, **_OVERLOAD)
+def _ol_speed_vjp(tag, x, u, k, r, prm, i, ds, gx, gu):
+    fn = _compiled(tag).speed_vjp
+
+    def impl(tag, x, u, k, r, prm, i, ds, gx, gu):
+        fn(x, u, k, r, prm, i, ds, gx, gu)
+    return impl
+
+
+@overload(model_desired, **_OVERLOAD)
+def _ol_desired(tag, x, u, k, want, dt, prm):
+    fn = _compiled(tag).desired
+
+    def impl(tag, x, u, k, want, dt, prm):
+        fn(x, u, k, want, dt, prm)
+    return impl
