@@ -28,6 +28,21 @@ def draw_wall(ax, normal, offset: float, box: tuple) -> None:
                          edgecolor="none", hatch="//"))
 
 
+def draw_headings(ax, x: np.ndarray, heading_index: int | None, color=None, length: float | None = None) -> None:
+    """Short arrows along a path in the direction of the heading θ = x[:, heading_index] (the
+    nonlinear models of SPEC §1.1b); nothing for a model without a heading."""
+    if heading_index is None or x.ndim != 2 or x.shape[1] <= heading_index:
+        return
+    good = np.all(np.isfinite(x[:, [0, 1, heading_index]]), axis=1)
+    xy, th = x[good, :2], x[good, heading_index]
+    if not len(xy):
+        return
+    if length is None:
+        length = 0.04 * max(1.0, float(np.ptp(xy, axis=0).max()))
+    ax.quiver(xy[:, 0], xy[:, 1], length * np.cos(th), length * np.sin(th), angles="xy", scale_units="xy",
+              scale=1.0, color=color, width=0.003, alpha=0.8)
+
+
 def marked_times(steps: int, every: int = 5) -> list[int]:
     return sorted(set(range(0, steps + 1, every)) | {steps})
 
@@ -37,7 +52,8 @@ def plot_closed_loop(runs: list[ClosedLoopRun], path, *, every: int | None = Non
     """One PNG: each run's vehicle path, and the true obstacles at the marked times.
 
     All runs must share the scenario and world (the obstacles drawn are the first run's). The view
-    is the vehicle paths' neighbourhood; only the first two space coordinates are drawn.
+    is the vehicle paths' neighbourhood; only the first two space coordinates are drawn, and for
+    a model with a heading an arrow per step shows θ(k).
     `every` is the spacing of the marked times (default: about ten marks per run).
     """
     if not runs:
@@ -60,6 +76,7 @@ def plot_closed_loop(runs: list[ClosedLoopRun], path, *, every: int | None = Non
         xy = run.x[:, :2]
         color = COLORS.get(run.solver, None)
         line, = ax.plot(xy[:, 0], xy[:, 1], "-", marker=".", ms=4, color=color, label=f"vehicle ({run.solver})")
+        draw_headings(ax, run.x, scenario.model.heading_index, line.get_color())
         for k in ks:
             ax.plot(*xy[k], "o", ms=7, color=line.get_color(), mfc="white")
             ax.annotate(str(k), xy[k], textcoords="offset points", xytext=(3, 5), fontsize=7,

@@ -19,12 +19,12 @@ def trajectory_frame(run: ClosedLoopRun) -> pd.DataFrame:
     s, p = run.scenario, run.scenario.p
     n, m = s.state_dim, s.control_dim
     plans = {plan.k: plan for plan in run.plans}
+    state_labels = s.model.state_labels(p)
     rows = []
     for k in range(run.steps + 1):
         row = {"k": k, "t": k * s.dt}
         row.update({f"x{i + 1}": run.x[k, i] for i in range(p)})
-        if n > p:
-            row.update({f"v{i + 1}": run.x[k, p + i] for i in range(p)})
+        row.update({name: run.x[k, i] for i, name in enumerate(state_labels, start=p)})
         row.update({f"u{i + 1}": run.u[k, i] if k < run.steps else math.nan for i in range(m)})
         plan = plans.get(k)
         row.update(replanned=plan is not None, status=plan.status if plan else "",

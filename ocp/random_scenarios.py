@@ -11,7 +11,8 @@ import numpy as np
 
 from .scenario import MISSIONS, Mission, Obstacle, Scenario, Vehicle
 
-MODEL_NAMES = ("single_integrator", "double_integrator")
+MODEL_NAMES = ("single_integrator", "double_integrator")    # drawn when no model is given
+NONLINEAR_MODEL_NAMES = ("unicycle", "unicycle_acc", "bicycle")
 
 
 def _obstacle_along_path(rng: np.random.Generator, p: int, start: np.ndarray, heading: np.ndarray,
@@ -50,7 +51,9 @@ def random_scenario(seed: int, *, model: str | None = None, mission: str | None 
     ----------
     seed : int
     model : str, optional
-        ``single_integrator`` or ``double_integrator``.
+        ``single_integrator`` or ``double_integrator`` (drawn when None), or one of the
+        nonlinear models of SPEC §1.1b (``unicycle``, ``unicycle_acc``, ``bicycle``; p = 2, a
+        random heading θ(0) of either sign).
     mission : str, optional
         One of `ocp.scenario.MISSIONS`.
     p : int, optional
@@ -62,6 +65,8 @@ def random_scenario(seed: int, *, model: str | None = None, mission: str | None 
     walls : bool, optional
         Add one wall beside the path.
     """
+    if model in NONLINEAR_MODEL_NAMES:
+        return _random_nonlinear(seed, model, mission, n_obstacles, horizon, walls, name)
     rng = np.random.default_rng(seed)
     model = model or str(rng.choice(MODEL_NAMES))
     mission = mission or str(rng.choice(MISSIONS))
@@ -101,3 +106,48 @@ def random_scenario(seed: int, *, model: str | None = None, mission: str | None 
         vehicle = replace(vehicle, v_min=(-limit,) * p, v_max=(limit,) * p,
                           speed_penalty=float(rng.uniform(1.0, 20.0)))
     return Scenario(name or f"random-{seed}", K, dt, vehicle, m, tuple(obstacles))
+
+
+def _random_nonlinear(seed: int, model: str, mission: str | None, n_obstacles: int | None,
+                      horizon: int | None, walls: bool | None, name: str | None) -> Scenario:
+    """A random 2-D OCP of a nonlinear model (SPEC §1.1b): heading θ(0) of either sign up to
+    ±π/4, forward speeds only, a turn-rate (or steering) box, obstacles near the nominal path."""
+    rng = np.random.default_rng([seed, 1301])
+    p = 2
+    mission = mission or str(rng.choice(MISSIONS))
+    K = horizon or int(rng.integers(8, 21))
+    dt = float(rng.choice([0.5, 1.0]))
+    n_obstacles = int(rng.integers(0, 4)) if n_obstacles is None else n_obstacles
+    walls = bool(rng.random() < 0.3) if walls is None else walls
+    x0 = np.array([rng.normal(0.0, 1.0), rng.uniform(-1.0, 1.0)])
+    heading0 = float(rng.choice([-1.0, 1.0]) * rng.uniform(0.05, np.pi / 4))
+    v_d = float(rng.uniform(1.0, 2.0))
+    v_max = float(v_d * rng.uniform(1.05, 1.5))
+    omega = float(rng.uniform(0.4, 1.0))
+    control_weight = float(rng.uniform(0.0, 0.05))
+    if model == "unicycle":
+        vehicle = Vehicle(model, tuple(x0), (0.0, -omega), (v_max, omega), heading0=heading0)
+    elif model == "unicycle_acc":
+        a = float(rng.uniform(0.5, 1.5))
+        vehicle = Vehicle(model, tuple(x0), (-a, -omega), (a, omega), heading0=heading0,
+                          speed0=float(rng.uniform(0.0, v_d)))
+        if rng.random() < 0.5:
+            vehicle = replace(vehicle, v_min=(0.0,), v_max=(v_max,), speed_penalty=float(rng.uniform(1.0, 20.0)))
+    else:
+        delta = float(rng.uniform(0.3, 0.7))
+        vehicle = Vehicle(model, tuple(x0), (0.0, -delta), (v_max, delta), heading0=heading0,
+                          wheelbase=float(rng.uniform(1.0, 3.0)))
+    heading = np.array([1.0, 0.0])
+    if mission == "reach_point":
+        direction = np.array([1.0, rng.normal(0.0, 0.3)])
+        heading = direction / np.linalg.norm(direction)
+        target = x0 + heading * v_d * K * dt * rng.uniform(0.5, 1.0)
+        m = Mission(mission, v_d, (float(rng.uniform(0.01, 0.1)),), target=tuple(target),
+                    control_weight=control_weight)
+    else:
+        weights = tuple(float(w) for w in rng.uniform(0.01, 0.1, 2))
+        m = Mission(mission, v_d, weights, control_weight=control_weight)
+    obstacles = [_obstacle_along_path(rng, p, x0, heading, v_d, K, dt, None) for _ in range(n_obstacles)]
+    if walls:
+        obstacles.append(_wall(rng, p, x0))
+    return Scenario(name or f"random-{model}-{seed}", K, dt, vehicle, m, tuple(obstacles))

@@ -17,7 +17,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.patches import Ellipse
 
-from closed_loop.figure import draw_wall
+from closed_loop.figure import draw_headings, draw_wall
 
 from .report import NO_DATA, SCENARIO_KEY, normalize, scenario_timing
 
@@ -188,13 +188,14 @@ def plot_performance_profile(frame: pd.DataFrame, path: Path, solvers=PROFILE_SO
 
 
 def _positions(entry) -> np.ndarray | None:
-    """The (K+1, 2) positions of one solver's ``{"x": rows}`` entry, or None if unusable or not finite."""
+    """The (K+1, n) states of one solver's ``{"x": rows}`` entry (positions first), or None if
+    unusable or not finite."""
     try:
         x = np.asarray(entry["x"], dtype=float)
     except (KeyError, TypeError, ValueError):
         return None
     usable = x.ndim == 2 and x.shape[1] >= 2 and len(x) and np.all(np.isfinite(x[:, :2]))
-    return x[:, :2] if usable else None  # a failed solve (NaN states) draws no path
+    return x if usable else None  # a failed solve (NaN states) draws no path
 
 
 def plot_trajectories(scenario, paths: dict[str, np.ndarray], path: Path) -> Path:
@@ -206,7 +207,8 @@ def plot_trajectories(scenario, paths: dict[str, np.ndarray], path: Path) -> Pat
         The scenario solved; its obstacles are drawn as the solver predicts them (15):
         centre c(0) + w·k·T.
     paths : dict
-        Solver name -> positions, ndarray shape (K+1, 2).
+        Solver name -> states, ndarray shape (K+1, n) (positions first; for a model with a
+        heading, arrows show θ(k)).
     path : Path
         The PNG to write.
     """
@@ -215,10 +217,12 @@ def plot_trajectories(scenario, paths: dict[str, np.ndarray], path: Path) -> Pat
     alphas = np.linspace(0.2, 0.8, len(ks))  # earlier times fainter, as in the paper's figures
     fig, ax = _figure((8.0, 5.5))
     order = _solver_order(paths)
-    points = [np.vstack(list(paths.values()))]
+    points = [np.vstack([xy[:, :2] for xy in paths.values()])]
     for solver in order:
-        xy, color = paths[solver], _color(solver, order)
+        states, color = paths[solver], _color(solver, order)
+        xy = states[:, :2]
         ax.plot(xy[:, 0], xy[:, 1], "-", marker=".", ms=4, color=color, label=solver)
+        draw_headings(ax, states, scenario.model.heading_index, color)
         for k, alpha in zip(ks, alphas):
             if k < len(xy):
                 ax.plot(xy[k, 0], xy[k, 1], "o", ms=9, color=color, alpha=alpha)

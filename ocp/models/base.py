@@ -81,6 +81,9 @@ class VehicleModel:
         ``params(vehicle) -> tuple of float``: the model parameters prm (e.g. the wheelbase).
     param_names : tuple of str
         Their names, one per entry of prm (the same length for every vehicle of the model).
+    state_labels : callable
+        ``state_labels(p) -> tuple of str``: names of the states after the position (columns
+        of trajectory files), e.g. ``("theta", "v")``.
     validate : callable
         ``validate(vehicle) -> None``: model-specific checks; raises `ScenarioError`.
     step : callable
@@ -122,6 +125,7 @@ class VehicleModel:
     matrices: Callable | None = None
     heading_index: int | None = None
     param_names: tuple[str, ...] = ()
+    state_labels: Callable[[int], tuple[str, ...]] = lambda p: ()
 
     @property
     def needs_initial_speed(self) -> bool:

@@ -16,7 +16,7 @@ from numba import njit
 from ..errors import ScenarioError
 from .base import CompiledModel, VehicleModel
 
-_JIT = dict(cache=True, nogil=True, error_model="numpy", inline="always")
+_JIT = dict(cache=True, nogil=True, error_model="numpy")   # not inline="always": numba's IR inliner trips on the branches
 
 
 def _initial_state(vehicle) -> np.ndarray:
@@ -139,4 +139,5 @@ BICYCLE = VehicleModel(
     is_linear=False,
     heading_index=2,
     param_names=("wheelbase",),
+    state_labels=lambda p: ("theta",),
 )

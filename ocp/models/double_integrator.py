@@ -109,4 +109,5 @@ DOUBLE_INTEGRATOR = VehicleModel(
     casadi_desired=_ca_desired,
     is_linear=True,
     matrices=_matrices,
+    state_labels=lambda p: tuple(f"v{i + 1}" for i in range(p)),
 )

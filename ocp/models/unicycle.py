@@ -16,7 +16,7 @@ from numba import njit
 
 from .base import CompiledModel, VehicleModel, no_checks, no_params
 
-_JIT = dict(cache=True, nogil=True, error_model="numpy", inline="always")
+_JIT = dict(cache=True, nogil=True, error_model="numpy")   # not inline="always": numba's IR inliner trips on the branches
 
 
 def heading_state(vehicle) -> np.ndarray:
@@ -127,4 +127,5 @@ UNICYCLE = VehicleModel(
     casadi_desired=_ca_desired,
     is_linear=False,
     heading_index=2,
+    state_labels=lambda p: ("theta",),
 )

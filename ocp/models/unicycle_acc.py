@@ -15,7 +15,7 @@ from numba import njit
 
 from .base import CompiledModel, VehicleModel, no_checks, no_params
 
-_JIT = dict(cache=True, nogil=True, error_model="numpy", inline="always")
+_JIT = dict(cache=True, nogil=True, error_model="numpy")   # not inline="always": numba's IR inliner trips on the branches
 
 
 def _initial_state(vehicle) -> np.ndarray:
@@ -123,4 +123,5 @@ UNICYCLE_ACC = VehicleModel(
     casadi_desired=_ca_desired,
     is_linear=False,
     heading_index=2,
+    state_labels=lambda p: ("theta", "v"),
 )
