@@ -11,7 +11,7 @@ from typing import Callable
 import numpy as np
 
 from ocp import ClosedLoop, Mission, MotionChange, Obstacle, Scenario, Vehicle, bundled_scenarios, load_bundled
-from ocp.random_scenarios import random_scenario
+from ocp.random_scenarios import NONLINEAR_MODEL_NAMES, random_scenario
 
 PAPER_ORDER = ["fig1", "fig2a", "fig2b", "fig3"] + [f"table1-{s}-{n}" for s in ("easy", "complex") for n in range(1, 6)]
 
@@ -74,6 +74,20 @@ def _stress(size: int, seed: int) -> list[Scenario]:
     return out
 
 
+def _nonlinear(size: int, seed: int) -> list[Scenario]:
+    """The nonlinear models of SPEC §1.1b (issue 13): random Missions 1-3 with 1-5 obstacles,
+    unicycle, unicycle_acc and bicycle in turn, the initial heading alternating in sign."""
+    missions = ("move_along_axis", "follow_trajectory", "reach_point")
+    out = []
+    for i in range(size):
+        model = NONLINEAR_MODEL_NAMES[i % 3]
+        s = random_scenario(seed * 100_003 + 43 * i + 19, model=model, mission=missions[(i // 3) % 3],
+                            n_obstacles=1 + i % 5, walls=i % 4 == 3, horizon=12, name=f"nl-{model}-{i:03d}")
+        sign = 1.0 if i % 2 == 0 else -1.0
+        out.append(s.replace(vehicle=replace(s.vehicle, heading0=sign * abs(s.vehicle.heading0))))
+    return out
+
+
 def _hard(size: int, seed: int) -> list[Scenario]:
     """Hard numerical cases (issue 8): both solvers must return honest statuses, never crash."""
     box = Vehicle("single_integrator", (0.0, 0.0), (-2.1, -2.1), (2.1, 2.1))
@@ -113,7 +127,8 @@ def _turned(velocity: np.ndarray, angle: float, factor: float) -> tuple[float, .
     return tuple(factor * np.array([c * velocity[0] - s * velocity[1], s * velocity[0] + c * velocity[1]]))
 
 
-def _closed_loop_random(size: int, seed: int) -> list[Scenario]:
+def _closed_loop_random(size: int, seed: int, model: str = "single_integrator", tag: str = "cl-random",
+                        horizon: int = 20) -> list[Scenario]:
     """Random Missions 1-3 in closed loop: every moving obstacle changes speed and heading up to
     twice, unpredictably (at most 30°, x0.7-1.3); every fourth scenario has an obstacle that
     appears only at step 3-6. All of it is written into the scenario as `motion`/`appear`."""
@@ -121,8 +136,8 @@ def _closed_loop_random(size: int, seed: int) -> list[Scenario]:
     out = []
     for i in range(size):
         rng = np.random.default_rng([seed, i, 53])
-        s = random_scenario(seed * 100_003 + 59 * i + 13, model="single_integrator", mission=missions[i % 3],
-                            p=2, n_obstacles=1 + i % 4, walls=i % 3 == 2, horizon=20, name=f"cl-random-{i:03d}")
+        s = random_scenario(seed * 100_003 + 59 * i + 13, model=model, mission=missions[i % 3],
+                            p=2, n_obstacles=1 + i % 4, walls=i % 3 == 2, horizon=horizon, name=f"{tag}-{i:03d}")
         moving = [j for j, o in enumerate(s.obstacles) if not o.is_wall]
         obstacles = list(s.obstacles)
         for j in moving:
@@ -138,6 +153,11 @@ def _closed_loop_random(size: int, seed: int) -> list[Scenario]:
     return out
 
 
+def _closed_loop_unicycle(size: int, seed: int) -> list[Scenario]:
+    """`closed_loop_random` with a unicycle (SPEC §1.1b), K = 12."""
+    return _closed_loop_random(size, seed + 7, model="unicycle", tag="cl-unicycle", horizon=12)
+
+
 FAMILIES: dict[str, Callable[[int, int], list[Scenario]]] = {
     "paper": _paper,
     "convex": _convex,
@@ -150,21 +170,24 @@ FAMILIES: dict[str, Callable[[int, int], list[Scenario]]] = {
     "hard": _hard,
     "closed_loop_paper": _closed_loop_paper,
     "closed_loop_random": _closed_loop_random,
+    "nonlinear": _nonlinear,
+    "closed_loop_unicycle": _closed_loop_unicycle,
 }
-CLOSED_LOOP_FAMILIES = ("closed_loop_paper", "closed_loop_random")
+CLOSED_LOOP_FAMILIES = ("closed_loop_paper", "closed_loop_random", "closed_loop_unicycle")
 
 SUITES: dict[str, dict[str, int]] = {
     # the CI gate: every family, >= 150 scenarios, within 60 s on 2 cores
     "default": {"paper": 14, "convex": 24, "random_m1": 24, "random_m2": 24, "random_m3": 24,
                 "double_integrator": 20, "3d": 20, "stress": 4, "closed_loop_paper": 4,
-                "closed_loop_random": 12},
+                "closed_loop_random": 12, "nonlinear": 30, "closed_loop_unicycle": 3},
     "paper": {"paper": 14},
     "hard": {"hard": 11},
-    "closed_loop": {"closed_loop_paper": 4, "closed_loop_random": 12},
+    "closed_loop": {"closed_loop_paper": 4, "closed_loop_random": 12, "closed_loop_unicycle": 3},
+    "nonlinear": {"nonlinear": 30},
     # the sweep (issue 7): >= 5,000 scenarios, every family; the closed-loop ones are the slowest
     "full": {"paper": 14, "convex": 640, "random_m1": 1000, "random_m2": 1000, "random_m3": 1000,
              "double_integrator": 600, "3d": 600, "stress": 60, "hard": 11, "closed_loop_paper": 4,
-             "closed_loop_random": 100},
+             "closed_loop_random": 100, "nonlinear": 600, "closed_loop_unicycle": 30},
 }
 
 

@@ -1,0 +1,24 @@
+"""The families of issue 13: `nonlinear` (every model of SPEC §1.1b, Missions 1-3, 1-5 obstacles,
+both heading signs) and `closed_loop_unicycle`."""
+import collections
+
+from verification.families import FAMILIES, SUITES, suite_scenarios
+
+
+def test_nonlinear_family_covers_models_missions_obstacles_and_heading_signs():
+    assert SUITES["default"]["nonlinear"] >= 30 and SUITES["full"]["nonlinear"] >= 30
+    scenarios = [s for _f, s in suite_scenarios("default", families=["nonlinear"])]
+    assert len(scenarios) == SUITES["default"]["nonlinear"]
+    kinds = collections.Counter((s.vehicle.model, s.mission.type) for s in scenarios)
+    assert len(kinds) == 9                                  # 3 models x 3 missions
+    moving = {sum(not o.is_wall for o in s.obstacles) for s in scenarios}
+    assert moving == {1, 2, 3, 4, 5}
+    for model in ("unicycle", "unicycle_acc", "bicycle"):
+        signs = {s.vehicle.heading0 > 0 for s in scenarios if s.vehicle.model == model}
+        assert signs == {True, False}
+
+
+def test_closed_loop_unicycle_family_is_closed_loop_and_unicycle():
+    scenarios = FAMILIES["closed_loop_unicycle"](3, 0)
+    assert all(s.vehicle.model == "unicycle" and s.closed_loop.steps == 20 for s in scenarios)
+    assert any(o.motion for s in scenarios for o in s.obstacles)
