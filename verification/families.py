@@ -179,7 +179,7 @@ SUITES: dict[str, dict[str, int]] = {
     # the CI gate: every family, >= 150 scenarios, within 60 s on 2 cores
     "default": {"paper": 14, "convex": 24, "random_m1": 24, "random_m2": 24, "random_m3": 24,
                 "double_integrator": 20, "3d": 20, "stress": 4, "closed_loop_paper": 4,
-                "closed_loop_random": 12, "nonlinear": 30, "closed_loop_unicycle": 3},
+                "closed_loop_random": 12, "nonlinear": 30},
     "paper": {"paper": 14},
     "hard": {"hard": 11},
     "closed_loop": {"closed_loop_paper": 4, "closed_loop_random": 12, "closed_loop_unicycle": 3},
