@@ -100,22 +100,23 @@ def _bend(scenario: Scenario, path: np.ndarray, met: list[tuple[int, int]], side
     return bent
 
 
-def _start_from_path(scenario: Scenario, positions: np.ndarray) -> SolveResult | None:
-    """A primal start (u, x) for the reference that follows `positions`: the controls by finite
-    differences, clipped to the box; the states are the path itself (multiple shooting accepts
-    a start that violates the dynamics). None for a model without a path-following start."""
+def _start_from_path(scenario: Scenario, positions: np.ndarray) -> SolveResult:
+    """A start (u, x) for the reference that follows `positions`: at every step the model turns
+    the planar velocity that reaches the next path point into a control (its `desired`, the
+    same map as the Sec. III-B guess), clipped to the box, and steps (2). Any model, so the
+    states follow the dynamics."""
+    model, vehicle = scenario.model, scenario.vehicle
     K, dt, p = scenario.horizon, scenario.dt, scenario.p
-    velocity = np.diff(positions, axis=0) / dt                       # (K, p): v(k) moves x(k) to x(k+1)
-    if scenario.vehicle.model == "single_integrator":                 # (8)
-        u, x = velocity, positions
-    elif scenario.vehicle.model == "double_integrator":               # (9)
-        v = np.vstack([np.asarray(scenario.vehicle.v0), velocity[1:], velocity[-1:]])   # v(0) is given
-        u = np.diff(v, axis=0) / dt
-        x = np.hstack([positions, v])
-        x[0] = scenario.initial_state
-    else:
-        return None
-    u = np.clip(u, scenario.u_lower, scenario.u_upper)
+    prm = np.asarray(model.params(vehicle), dtype=float)
+    x = np.zeros((K + 1, scenario.state_dim))
+    u = np.zeros((K, scenario.control_dim))
+    x[0] = scenario.initial_state
+    lower, upper = scenario.u_lower, scenario.u_upper
+    for k in range(K):
+        want = (positions[k + 1] - x[k, :p]) / dt
+        model.compiled.desired(x, u, k, want, dt, prm)
+        u[k] = np.clip(u[k], lower[k], upper[k])
+        model.compiled.step(x, u, k, dt, prm)
     return SolveResult(solver="homotopy_start", status="converged", u=u, x=x, cost=math.nan)
 
 
@@ -136,9 +137,8 @@ def homotopy_starts(scenario: Scenario, max_starts: int) -> list[tuple[str, Solv
     starts = []
     for sides in classes:
         start = _start_from_path(scenario, _bend(scenario, path, met, sides))
-        if start is not None:
-            label = ", ".join(f"{j} {'left' if s > 0 else 'right'}" for (j, _), s in zip(met, sides))
-            starts.append((f"obstacle {label}", start))
+        label = ", ".join(f"{j} {'left' if s > 0 else 'right'}" for (j, _), s in zip(met, sides))
+        starts.append((f"obstacle {label}", start))
     return starts
 
 
