@@ -5,7 +5,7 @@ Both costs are judged by the independent evaluator of `ocp`. Classes:
 - ``distinct_local_minima``: both solutions pass KKT and second order, and cross warm starts
   confirm each: IPOPT started at the audited u stays there, and the paper solver started at
   IPOPT's u stays there (skipped for a plugin, which takes no warm start);
-- ``paper_failed`` / ``ipopt_failed``: that solution fails its status, KKT or second-order check,
+- ``audited_failed`` / ``reference_failed``: that solution fails its status, KKT or second-order check,
   or the other solver, started there, leaves it for a lower cost (it was no minimum);
 - ``both_failed``.
 The check passes for ``agree`` and ``distinct_local_minima``: two valid local minima are a finding
@@ -94,9 +94,9 @@ def agreement(scenario: Scenario, audited: SolveResult, ref: SolveResult, audite
     if not audited_ok and not ref_ok:
         cls = "both_failed"
     elif not audited_ok:
-        cls = "paper_failed"
+        cls = "audited_failed"
     elif not ref_ok:
-        cls = "ipopt_failed"
+        cls = "reference_failed"
     elif abs(gap) <= cost_tol and state_gap <= tol.agree_state_atol:
         cls = "agree"
     else:
@@ -106,13 +106,13 @@ def agreement(scenario: Scenario, audited: SolveResult, ref: SolveResult, audite
         out.add("cross_ipopt_from_audited", change_i if ipopt_stays else abs(change_i), tol.stay_cost_rtol,
                 detail=why or f"relative cost change {change_i:+.3e} of IPOPT started at the audited u")
         if not ipopt_stays:   # IPOPT left for a lower cost: the audited u was no minimum
-            cls = "paper_failed" if change_i < 0 else "ipopt_failed"
+            cls = "audited_failed" if change_i < 0 else "reference_failed"
         if paper_restart:
             paper_stays, change_p, why = _stays(scenario, J_r, solve("paper", scenario, warm_start=ref.u), tol)
             out.add("cross_paper_from_ipopt", change_p if paper_stays else abs(change_p), tol.stay_cost_rtol,
                     detail=why or f"relative cost change {change_p:+.3e} of the paper solver started at IPOPT's u")
             if not paper_stays and cls == "distinct_local_minima":
-                cls = "ipopt_failed" if change_p < 0 else "paper_failed"
+                cls = "reference_failed" if change_p < 0 else "audited_failed"
     passed = cls in PASSING_CLASSES
     lower = "" if not math.isfinite(gap) or gap == 0 else ("audited lower" if gap < 0 else "ipopt lower")
     out.add("class", 0.0 if passed else 1.0, 0.0, detail=cls)
@@ -148,3 +148,30 @@ def global_convex(scenario: Scenario, result: SolveResult, convex: SolveResult, 
     allowed = tol.convex_u_atol + (gamma / mu if mu > 0 else math.inf)
     return out.add("u_error", float(np.max(np.abs(u - u_star))), allowed,
                    detail=f"allowed = {tol.convex_u_atol:.0e} + ||gamma|| {gamma:.2e} / mu {mu:.2e}")
+
+
+def reference_agreement(scenario: Scenario, ref: SolveResult, second: SolveResult, tol: Tolerances) -> CheckOutcome:
+    """The reference checked by a second NLP solver from the same start (IPOPT and FATROP on the
+    same multiple-shooting NLP): ``agree``; ``distinct_local_minima`` (both converged, to
+    different points: two interior-point paths may part); ``second_failed`` (the second did not
+    converge: nothing said about the reference); ``reference_failed`` (the reference did not
+    converge where the second did), the one class that fails: the reference itself is in doubt."""
+    out = CheckOutcome("reference_agreement", f"{ref.solver}+{second.solver}")
+    J_r, x_r = _judged(scenario, ref)
+    J_s, x_s = _judged(scenario, second)
+    ok_r, ok_s = ref.status == "converged" and x_r is not None, second.status == "converged" and x_s is not None
+    gap = J_s - J_r
+    state_gap = float(np.max(np.abs(x_r - x_s))) if ok_r and ok_s else math.nan
+    if not ok_s:
+        cls = "second_failed"
+    elif not ok_r:
+        cls = "reference_failed"
+    elif abs(gap) <= tol.agree_cost_rtol * max(1.0, abs(J_r)) and state_gap <= tol.agree_state_atol:
+        cls = "agree"
+    else:
+        cls = "distinct_local_minima"
+    out.add("class", 1.0 if cls == "reference_failed" else 0.0, 0.0,
+            detail=f"{cls} ({ref.solver} {ref.status}, {second.solver} {second.status})")
+    out.add("cost_gap", gap, INFORMATIONAL, detail=f"J_{second.solver} - J_{ref.solver}")
+    out.add("state_gap", state_gap, INFORMATIONAL, detail=f"max |x_{second.solver} - x_{ref.solver}|")
+    return out

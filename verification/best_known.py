@@ -153,17 +153,20 @@ def _reference_verified(scenario: Scenario, result: SolveResult, config: Config)
 
 
 def search(scenario: Scenario, config: Config, solve, reference: SolveResult, reference_ok: bool,
-           convex: SolveResult | None = None) -> dict:
+           convex: SolveResult | None = None, second: SolveResult | None = None) -> dict:
     """The reference-side best-known optimum of `scenario` (module docstring).
 
     Parameters
     ----------
     solve : callable
-        ``solve("ipopt", scenario, warm_start=...) -> SolveResult`` that never raises.
+        ``solve(name, scenario, warm_start=...) -> SolveResult`` that never raises; the homotopy
+        starts are solved by the reference (``reference.solver``).
     reference : SolveResult
         The reference's ordinary solve (desired-motion start); `reference_ok` its verdict.
     convex : SolveResult or None
         Clarabel's optimum, for a convex scenario.
+    second : SolveResult or None
+        The second NLP reference's answer from the same start (a candidate when verified).
 
     Returns
     -------
@@ -178,9 +181,11 @@ def search(scenario: Scenario, config: Config, solve, reference: SolveResult, re
     candidates = []
     if reference_ok:
         candidates.append((evaluate_cost(scenario, reference.u), "reference from the desired motion", reference.u))
+    if second is not None and _reference_verified(scenario, second, config):
+        candidates.append((evaluate_cost(scenario, second.u), f"{second.solver} from the desired motion", second.u))
     starts = homotopy_starts(scenario, config.gap_policy.max_starts)
     for label, start in starts:
-        result = solve("ipopt", scenario, warm_start=start)
+        result = solve(reference.solver, scenario, warm_start=start)
         if _reference_verified(scenario, result, config):
             candidates.append((evaluate_cost(scenario, result.u), f"reference from {label}", result.u))
     if convex is not None and convex.status == "converged" and np.all(np.isfinite(convex.u)):
@@ -188,10 +193,11 @@ def search(scenario: Scenario, config: Config, solve, reference: SolveResult, re
     finite = [c for c in candidates if math.isfinite(c[0])]
     seconds = time.perf_counter() - t0
     if not finite:
-        return dict(J_best=math.nan, source="nothing verified", starts=1 + len(starts), verified=0, u_best=None,
+        return dict(J_best=math.nan, source="nothing verified", starts=1 + (second is not None) + len(starts),
+                    verified=0, u_best=None,
                     seconds=seconds)
     J, source, u = min(finite, key=lambda c: c[0])
-    return dict(J_best=float(J), source=source, starts=1 + len(starts), verified=len(finite),
+    return dict(J_best=float(J), source=source, starts=1 + (second is not None) + len(starts), verified=len(finite),
                 u_best=np.asarray(u, dtype=float).tolist(), seconds=seconds)
 
 

@@ -134,10 +134,12 @@ def _suite_frame(args, audited: str, held: contextlib.ExitStack):
     except ValueError as exc:
         raise UsageError(str(exc)) from None
     prov = provenance()
-    cache = BestKnownCache(Path(args.out) / "store" / "best_known.json", best_known_context(config, prov[0]))
-    tasks = [Task(i, family, s, audited, config, args.suite, prov, cache.get(fingerprint(s)))
+    reference = _reference(args)
+    cache = BestKnownCache(Path(args.out) / "store" / "best_known.json", best_known_context(config, prov[0], reference))
+    tasks = [Task(i, family, s, audited, config, args.suite, prov, cache.get(fingerprint(s)), reference)
              for i, (family, s) in enumerate(scenarios)]
-    identity = dict(suite=args.suite, seed=args.seed, families=args.family, audited=audited, config=asdict(config))
+    identity = dict(suite=args.suite, seed=args.seed, families=args.family, audited=audited, reference=reference,
+                    config=asdict(config))
     ids = [(t.index, t.family, t.scenario.name, fingerprint(t.scenario)) for t in tasks]
     with contextlib.ExitStack() as stack:
         try:
@@ -175,7 +177,17 @@ def _suite_frame(args, audited: str, held: contextlib.ExitStack):
     missing = len(store.chunks) - len(store.finished())
     frame = store.frame()
     _remember_best_known(cache, frame, tasks)
-    return with_policy(frame, config.gap_policy), store.trajectories(), seconds, missing
+    return with_policy(frame, config.gap_policy, reference), store.trajectories(), seconds, missing
+
+
+def _reference(args) -> str:
+    """The run's reference (--reference): a solver with multipliers of the multiple-shooting NLP."""
+    from .solvers import REFERENCES
+    reference = getattr(args, "reference", None) or "ipopt"
+    if reference not in REFERENCES:
+        raise UsageError(f"--reference {reference!r}: expected one of {list(REFERENCES)} "
+                         "(a solver that returns the NLP's multipliers)")
+    return reference
 
 
 def _remember_best_known(cache, frame, tasks) -> None:
@@ -314,6 +326,7 @@ def _suite_arguments(p) -> None:
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="worker processes (default: all cores)")
     p.add_argument("--config", help="TOML file overriding tolerances ([tolerances]) and [timing] repeats")
     p.add_argument("--seed", type=int, default=0, help="seed of the random families (default 0)")
+    p.add_argument("--reference", default="ipopt", help="the reference solver: ipopt (default) or fatrop")
     p.add_argument("--executor", default="local", help=f"{' | '.join(EXECUTORS)}: a process pool here (default) or a Dask cluster")
     p.add_argument("--scheduler", metavar="ADDRESS",
                    help="dask: the scheduler of an existing cluster, e.g. tcp://host:8786 "

@@ -9,8 +9,8 @@ controller of Sec. IV on the same world, then
   the same OCP. Both plans are judged there as open-loop answers are: projected gradient (19)
   with multiplier-aware activity, second order on the critical cone, and cross starts (IPOPT
   started at the audited plan must stay; the paper solver, when audited, started at IPOPT's plan
-  must stay). All confirmed is ``distinct_local_minima``; otherwise ``paper_failed`` /
-  ``ipopt_failed`` / ``both_failed`` (fails);
+  must stay). All confirmed is ``distinct_local_minima``; otherwise ``audited_failed`` /
+  ``reference_failed`` / ``both_failed`` (fails);
 - ``closed_loop_gap`` (audited controller): the relative gap of the closed-loop costs,
   ``(J_audited - J_ipopt) / max(1, |J_ipopt|)``, judged by the gap policy
   (`tolerances.GapPolicy.closed_loop_tolerance` and `share`), so two valid but systematically
@@ -116,8 +116,8 @@ def agreement(audited, ref, m_audited: dict, m_ref: dict, tol: Tolerances, solve
                     detail=why or f"relative cost change {change:+.3e} of the paper solver started at IPOPT's plan")
             if not stays:
                 ok_a, ok_r = (ok_a, False) if change < 0 else (False, ok_r)
-    cls = ("distinct_local_minima" if ok_a and ok_r else "paper_failed" if ok_r else
-           "ipopt_failed" if ok_a else "both_failed")
+    cls = ("distinct_local_minima" if ok_a and ok_r else "audited_failed" if ok_r else
+           "reference_failed" if ok_a else "both_failed")
     out.add("class", 0.0 if cls == "distinct_local_minima" else 1.0, 0.0,
             detail=f"{cls}: split at k = {pa.k}; plan J gap there {J_a - J_r:+.4g} (audited {why_a}; "
                    f"ipopt {why_r}); closed-loop J gap {gap:+.4g}")
@@ -140,16 +140,17 @@ def closed_loop_outcomes(task, audited_controller, ipopt_controller, solve=None)
     from closed_loop import metrics, run_closed_loop
     s, tol = task.scenario, task.config.tolerances
     runs = {name: run_closed_loop(s, control, solver_name=name)
-            for name, control in ((task.audited, audited_controller), ("ipopt", ipopt_controller))}
+            for name, control in ((task.audited, audited_controller), (task.reference, ipopt_controller))}
     mets = {name: metrics(run) for name, run in runs.items()}
     outcomes = []
     for name, run in runs.items():
         summary = _summary(run, mets[name])
         outcomes += [(safety(run, mets[name]), summary), (timing(run, mets[name], tol), summary)]
     summary = _summary(runs[task.audited], mets[task.audited])
-    outcomes.append((agreement(runs[task.audited], runs["ipopt"], mets[task.audited], mets["ipopt"], tol, solve),
+    outcomes.append((agreement(runs[task.audited], runs[task.reference], mets[task.audited], mets[task.reference], tol,
+                               solve),
                      summary))
-    outcomes.append((closed_loop_gap(runs[task.audited], mets[task.audited], mets["ipopt"], task.config.gap_policy),
+    outcomes.append((closed_loop_gap(runs[task.audited], mets[task.audited], mets[task.reference], task.config.gap_policy),
                      summary))
     trajectory = {"closed_loop": True, "scenario": s.name,
                   "runs": {name: {"x": run.x.tolist(), "u": run.u.tolist()} for name, run in runs.items()}}

@@ -66,10 +66,10 @@ def policy_rows(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipopt"
     return out
 
 
-def with_policy(frame: pd.DataFrame, policy: GapPolicy) -> pd.DataFrame:
+def with_policy(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipopt") -> pd.DataFrame:
     """`frame` with its ``gap_policy`` rows (re)computed from its gap rows."""
     base = frame[frame["check"] != POLICY_CHECK]
-    extra = policy_rows(base, policy)
+    extra = policy_rows(base, policy, reference)
     if not extra:
         return base.reset_index(drop=True)
     return pd.concat([base, to_frame(extra)], ignore_index=True)

@@ -31,7 +31,7 @@ TIMING_CHECKS = ["timing", "closed_loop_timing"]
 CHECKS = ["consistency", "kkt_paper", "kkt_ipopt", "second_order", "agreement", "global_convex", "best_known",
           "optimality_gap", "timing", "closed_loop_safety", "closed_loop_timing", "closed_loop_agreement",
           "closed_loop_gap", "gap_policy"]
-AGREEMENT_CLASSES = ["agree", "distinct_local_minima", "paper_failed", "ipopt_failed", "both_failed"]
+AGREEMENT_CLASSES = ["agree", "distinct_local_minima", "audited_failed", "reference_failed", "both_failed"]
 
 
 def row_passes(value, tolerance):

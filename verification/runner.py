@@ -22,7 +22,7 @@ from ocp import Scenario, SolveResult, evaluate_cost
 from ocp import results as st
 
 from . import best_known, checks
-from .agreement import agreement, global_convex
+from .agreement import agreement, global_convex, reference_agreement
 from .closed_loop_checks import closed_loop_outcomes
 from .families import CLOSED_LOOP_FAMILIES
 from .rows import make_row
@@ -42,6 +42,7 @@ class Task:
     suite: str
     provenance: tuple     # (git_rev, versions, machine)
     best_known: dict | None = None   # the reference-side best-known optimum, when already known
+    reference: str = "ipopt"         # the reference's name: a solver with multipliers (solvers.REFERENCES)
 
 
 def provenance() -> tuple[str, str, str]:
@@ -119,21 +120,28 @@ def _timing(task: Task, name: str, solve, first: SolveResult) -> checks.CheckOut
     return out
 
 
-def best_known_context(config: Config, revision: str) -> str:
+def second_reference(reference: str) -> str:
+    """The other NLP reference, which checks the reference itself (``reference_agreement``) and
+    adds its answer to the best-known candidates: FATROP for IPOPT, IPOPT for anything else."""
+    return "fatrop" if reference == "ipopt" else "ipopt"
+
+
+def best_known_context(config: Config, revision: str, reference: str = "ipopt") -> str:
     """What a cached best-known entry depends on besides the scenario: the reference, the
     tolerances and policy that verify its candidates, and the code."""
     from .store import fingerprint
-    return fingerprint(("ipopt", config.tolerances, config.gap_policy, revision))
+    return fingerprint((reference, config.tolerances, config.gap_policy, revision))
 
 
-def _best_known(task: Task, solve, ref: SolveResult, ref_ok: bool, convex) -> dict:
+def _best_known(task: Task, solve, ref: SolveResult, ref_ok: bool, convex, second: SolveResult) -> dict:
     """The reference-side best-known entry: given with the task (the store's cache), remembered
     by this process, or searched now."""
     if task.best_known is not None:
         return task.best_known
     from .store import fingerprint
-    key = f"{fingerprint(task.scenario)}|{best_known_context(task.config, task.provenance[0])}"
-    return best_known.memoised(key, lambda: best_known.search(task.scenario, task.config, solve, ref, ref_ok, convex))[0]
+    key = f"{fingerprint(task.scenario)}|{best_known_context(task.config, task.provenance[0], task.reference)}"
+    return best_known.memoised(key, lambda: best_known.search(task.scenario, task.config, solve, ref, ref_ok,
+                                                              convex, second))[0]
 
 
 def _judged_cost(scenario: Scenario, result: SolveResult) -> float:
@@ -167,7 +175,7 @@ def _evaluate_closed_loop(task: Task) -> tuple[list[dict], dict | None]:
     limit = task.config.solve_time_limit_s
     solve = functools.partial(_safe_solve, limit_s=limit)
     outcomes, trajectory = closed_loop_outcomes(task, get_controller(task.audited, hard_limit_s=limit),
-                                                get_controller("ipopt", hard_limit_s=limit), solve)
+                                                get_controller(task.reference, hard_limit_s=limit), solve)
     rows = [row for outcome, summary in outcomes for row in _rows(task, outcome, summary)]
     return rows, trajectory if task.family == "closed_loop_paper" else None
 
@@ -180,35 +188,39 @@ def evaluate(task: Task) -> tuple[list[dict], dict | None]:
     try:
         if task.family in CLOSED_LOOP_FAMILIES:
             return _evaluate_closed_loop(task)
+        R = task.reference
+        second_name = second_reference(R)
         audited = solve(name, s, fresh_state=True)
-        ref = solve("ipopt", s)
+        ref = solve(R, s)
+        second = solve(second_name, s)
         reported_cost = audited.extra.get("reported_cost", audited.cost) if name != "paper" else audited.cost
         reported_x = audited.extra.get("reported_x", audited.x) if name != "paper" else audited.x
         outcomes = [
             (checks.consistency(s, name, audited.u, reported_cost, reported_x, tol), audited),
-            (checks.consistency(s, "ipopt", ref.u, ref.cost, ref.x, tol), ref),
+            (checks.consistency(s, R, ref.u, ref.cost, ref.x, tol), ref),
             (checks.kkt_paper(s, name, audited.u, audited.status, tol), audited),
-            (checks.kkt_ipopt(s, "ipopt", ref.u, ref.x, ref.extra.get("lam_g"), ref.extra.get("lam_x"),
+            (checks.kkt_ipopt(s, R, ref.u, ref.x, ref.extra.get("lam_g"), ref.extra.get("lam_x"),
                               ref.status, tol), ref),
             (checks.second_order(s, name, audited.u, tol), audited),
-            (checks.second_order(s, "ipopt", ref.u, tol), ref),
+            (checks.second_order(s, R, ref.u, tol), ref),
         ]
         by_check = {(o.check, o.solver): o for o, _ in outcomes}
         audited_ok = all(by_check[(c, name)].passed for c in ("kkt_paper", "second_order"))
-        ref_ok = all(by_check[(c, "ipopt")].passed for c in ("kkt_ipopt", "second_order"))
+        ref_ok = all(by_check[(c, R)].passed for c in ("kkt_ipopt", "second_order"))
         outcomes.append((agreement(s, audited, ref, audited_ok, ref_ok, tol,
                                    paper_restart=name == "paper", solve=solve), None))
+        outcomes.append((reference_agreement(s, ref, second, tol), second))
         convex = solve("clarabel", s) if s.is_convex else None
         if convex is not None:
             for result in (audited, ref):
                 outcomes.append((global_convex(s, result, convex, tol), result))
-        entry = _best_known(task, solve, ref, ref_ok, convex)
+        entry = _best_known(task, solve, ref, ref_ok, convex, second)
         search_time = dict(solve_time_s=entry.get("seconds", math.nan))   # in the timing column
         for outcome in best_known.outcomes(entry, name, _judged_cost(s, audited), audited_ok,
-                                           "ipopt", _judged_cost(s, ref), task.config):
+                                           R, _judged_cost(s, ref), task.config):
             outcomes.append((outcome, search_time if outcome.check == "best_known" else None))
         outcomes.append((_timing(task, name, solve, audited), None))
-        outcomes.append((_timing(task, "ipopt", solve, ref), None))
+        outcomes.append((_timing(task, R, solve, ref), None))
         costs = {id(r): _judged_cost(s, r) for _, r in outcomes if isinstance(r, SolveResult)}  # once per result
         rows = [row for outcome, result in outcomes
                 for row in _rows(task, outcome, result, costs.get(id(result), math.nan))]

@@ -24,7 +24,7 @@ import numpy as np
 from ocp import Scenario, SolveResult, evaluate_cost, simulate
 from ocp import results as st
 
-BUILTIN = ("paper", "ipopt", "clarabel")
+from dataclasses import dataclass
 
 
 class SolverSpecError(ValueError):
@@ -46,9 +46,100 @@ def _ipopt(limit_s: float):
                                                                                 warm_start=warm_start)
 
 
+def _fatrop(limit_s: float):
+    from nlp_reference import FatropOptions, solve_fatrop
+    options = FatropOptions(max_wall_time=limit_s)
+    return lambda scenario, warm_start=None, *, fresh_state=False: solve_fatrop(scenario, options=options,
+                                                                                 warm_start=warm_start)
+
+
 def _clarabel(limit_s: float):
     from nlp_reference import solve_convex
     return lambda scenario, warm_start=None, *, fresh_state=False: solve_convex(scenario)
+
+
+_LBFGSB_STATUS = {0: st.CONVERGED, 1: st.MAX_ITER, 2: st.LINE_SEARCH_FAILED}
+
+
+def _lbfgsb(limit_s: float):
+    """scipy's L-BFGS-B on the single-shooting cost and AD gradient (`nlp_reference`), the box as
+    bounds, from the desired motion (Sec. III-B) or a warm start; projected-gradient tolerance
+    1e-5 as the paper solver's stop test. No wall-time limit of its own: over `limit_s` its result
+    is reported ``time_limit``."""
+    import time
+
+    from scipy.optimize import minimize
+
+    from nlp_reference import single_shooting
+    from nlp_reference.guess import desired_motion
+    from nlp_reference.parameters import parameter_values
+
+    def run(scenario, warm_start=None, *, fresh_state=False):
+        shooting = single_shooting(scenario)
+        if warm_start is None:
+            u0 = desired_motion(scenario, parameter_values(scenario))[0]
+        else:
+            u0 = np.asarray(getattr(warm_start, "u", warm_start), dtype=float)
+        bounds = list(zip(scenario.u_lower.reshape(-1), scenario.u_upper.reshape(-1)))
+
+        def fun(w):
+            return shooting.cost(w), shooting.gradient(w).reshape(-1)
+
+        t0 = time.perf_counter()
+        r = minimize(fun, np.clip(u0, scenario.u_lower, scenario.u_upper).reshape(-1), jac=True,
+                     method="L-BFGS-B", bounds=bounds, options={"gtol": 1e-5, "ftol": 1e-15, "maxiter": 20000})
+        seconds = time.perf_counter() - t0
+        u = r.x.reshape(scenario.horizon, scenario.control_dim)
+        status = _LBFGSB_STATUS.get(int(r.status), st.ERROR) if seconds <= limit_s else st.TIME_LIMIT
+        return SolveResult(solver="lbfgsb", status=status, u=u, x=simulate(scenario, u), cost=evaluate_cost(scenario, u),
+                           nit=int(r.nit), nfev=int(r.nfev), njev=int(r.njev), solve_time_s=seconds,
+                           message=str(r.message))
+
+    return run
+
+
+@dataclass(frozen=True)
+class SolverEntry:
+    """A registry entry: a name, a factory taking the wall-time limit, and what it can do.
+
+    Attributes
+    ----------
+    warm_start : bool
+        Takes ``warm_start`` (a u, or a SolveResult) and starts there.
+    multipliers : bool
+        Returns the multipliers of the multiple-shooting NLP (``extra["lam_g"]``, ``["lam_x"]``),
+        so the KKT check of SPEC §4 ``kkt_ipopt`` applies; a solver without them is judged by
+        ``kkt_paper`` (the projected gradient of any u).
+    convex_only : bool
+        Solves only the convex QPs (no obstacles, Missions 1-2, integrators).
+    native_time_limit : bool
+        Stops itself at the limit; otherwise an over-limit solve is reported ``time_limit``.
+    """
+
+    name: str
+    factory: Callable[[float], Callable]
+    warm_start: bool
+    multipliers: bool
+    convex_only: bool = False
+    native_time_limit: bool = True
+
+
+REGISTRY = {e.name: e for e in (
+    SolverEntry("paper", _paper, warm_start=True, multipliers=False),
+    SolverEntry("ipopt", _ipopt, warm_start=True, multipliers=True),
+    SolverEntry("fatrop", _fatrop, warm_start=True, multipliers=True, native_time_limit=False),
+    SolverEntry("clarabel", _clarabel, warm_start=False, multipliers=False, convex_only=True),
+    SolverEntry("lbfgsb", _lbfgsb, warm_start=True, multipliers=False, native_time_limit=False),
+)}
+BUILTIN = tuple(REGISTRY)
+REFERENCES = ("ipopt", "fatrop")   # the solvers that can be a run's reference: multipliers, any OCP
+PLUGIN = SolverEntry("plugin", None, warm_start=False, multipliers=False, native_time_limit=True)
+
+
+def capabilities(spec: str) -> SolverEntry:
+    """The registry entry of a built-in name; a ``MODULE:ATTR`` plugin takes no warm start and
+    returns no multipliers (it runs in its own process, stopped at the limit)."""
+    return REGISTRY.get(spec, PLUGIN)
 
 
 _DOTTED = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*")
@@ -138,9 +229,8 @@ def get_solver(spec: str, time_limit_s: float = math.inf) -> Callable[..., Solve
     from .isolation import PluginFailure, isolated
     if not time_limit_s > 0:
         raise SolverSpecError(f"time limit {time_limit_s!r} s: must be > 0")
-    builtin = {"paper": _paper, "ipopt": _ipopt, "clarabel": _clarabel}
-    if spec in builtin:
-        return builtin[spec](time_limit_s)
+    if spec in REGISTRY:
+        return REGISTRY[spec].factory(time_limit_s)
     parse_plugin_spec(spec)
     runner = isolated(spec)
     try:

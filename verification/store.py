@@ -44,8 +44,8 @@ from .rows import COLUMNS, read_rows, to_frame
 
 FORMAT = "ocp-verify-store/1"
 # What a resumed sweep must share with the store; anything else would mix two sweeps' rows.
-IDENTITY_KEYS = ("suite", "seed", "families", "audited", "config")
-_FLAGS = {"suite": "--suite", "seed": "--seed", "families": "--family", "audited": "--solver",
+IDENTITY_KEYS = ("suite", "seed", "families", "audited", "reference", "config")
+_FLAGS = {"suite": "--suite", "seed": "--seed", "families": "--family", "audited": "--solver", "reference": "--reference",
           "config": "--config"}
 _PARQUET = importlib.util.find_spec("pyarrow") is not None
 

@@ -113,8 +113,8 @@ def test_agreement_classes(fig3):
     assert cls(classify(s, p, r)) == "agree"
     bad_p = solve(s, options=PaperSolverOptions(max_iter=2))
     bad_r = solve_ipopt(s, options=IpoptOptions(max_iter=1))
-    assert cls(classify(s, bad_p, r)) == "paper_failed"
-    assert cls(classify(s, p, bad_r)) == "ipopt_failed"
+    assert cls(classify(s, bad_p, r)) == "audited_failed"
+    assert cls(classify(s, p, bad_r)) == "reference_failed"
     out = classify(s, bad_p, bad_r)
     assert cls(out) == "both_failed" and not out.passed
 

@@ -47,7 +47,7 @@ def test_a_blind_controller_fails_safety_and_agreement(tmp_path):
     blind = fig1[fig1["solver"] == "tests.closed_loop.plugins:straight_ahead"].set_index("quantity")
     assert blind.loc["min_gamma", "value"] < 0 and not blind.loc["collisions", "passed"]
     assert fig1[fig1["solver"] == "ipopt"]["passed"].all()
-    assert _classes(frame)["cl-fig1"] == "paper_failed"   # its plan at the split is not stationary
+    assert _classes(frame)["cl-fig1"] == "audited_failed"   # its plan at the split is not stationary
 
 
 def test_a_slow_controller_fails_the_real_time_check(tmp_path):

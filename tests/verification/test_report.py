@@ -27,8 +27,8 @@ MEDIAN_S = {"table1-easy-1": {"paper": 0.001, "ipopt": 0.010},
             "r1": {"paper": 0.010, "ipopt": 0.040, "myplug": 0.001}}
 # agreement class and cost gap J_paper - J_ipopt
 AGREEMENT = {"table1-easy-1": ("agree", 1e-9), "table1-complex-2": ("distinct_local_minima", -0.5),
-             "fig3": ("paper_failed", 0.2), "c1": ("agree", 0.0), "c2": ("agree", 2e-9),
-             "r1": ("ipopt_failed", 1.5)}
+             "fig3": ("audited_failed", 0.2), "c1": ("agree", 0.0), "c2": ("agree", 2e-9),
+             "r1": ("reference_failed", 1.5)}
 
 
 def info(family: str, scenario: str, n: int, index: int) -> dict:
@@ -103,8 +103,8 @@ def test_pass_counts(frame):
 def test_agreement_counts(frame):
     table = report.agreement_counts(frame)
     expected = pd.DataFrame({"family": ["paper", "convex", "random_m1"], "agree": [1, 2, 0],
-                             "distinct_local_minima": [1, 0, 0], "paper_failed": [1, 0, 0],
-                             "ipopt_failed": [0, 0, 1], "both_failed": [0, 0, 0], "total": [3, 2, 1]})
+                             "distinct_local_minima": [1, 0, 0], "audited_failed": [1, 0, 0],
+                             "reference_failed": [0, 0, 1], "both_failed": [0, 0, 0], "total": [3, 2, 1]})
     assert_frame_equal(table, expected)
 
 
@@ -132,7 +132,7 @@ def test_disagreements(frame):
     table = report.disagreements(frame)
     expected = pd.DataFrame({"family": ["paper", "paper", "random_m1"],
                              "scenario": ["table1-complex-2", "fig3", "r1"],
-                             "class": ["distinct_local_minima", "paper_failed", "ipopt_failed"],
+                             "class": ["distinct_local_minima", "audited_failed", "reference_failed"],
                              "cost_gap": [-0.5, 0.2, 1.5], "lower": ["paper", "ipopt", "ipopt"]})
     assert_frame_equal(table, expected)
 

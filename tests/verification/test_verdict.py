@@ -115,7 +115,7 @@ def test_a_failed_cross_solve_is_not_staying():
 
     out = agreement(s, audited, ref, True, True, TOL, paper_restart=True, solve=failing)
     cls = next(m for m in out.measurements if m.quantity == "class")
-    assert cls.detail in ("paper_failed", "ipopt_failed") and not out.passed
+    assert cls.detail in ("audited_failed", "reference_failed") and not out.passed
     cross = next(m for m in out.measurements if m.quantity == "cross_ipopt_from_audited")
     assert not cross.passed and "error" in cross.detail
 
