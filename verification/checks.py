@@ -37,6 +37,7 @@ class CheckOutcome:
     check: str
     solver: str
     measurements: list[Measurement] = field(default_factory=list)
+    role: str = ""   # rows.ROLES: set by the runner, which knows who is audited and who the reference
 
     @property
     def passed(self) -> bool:

@@ -251,13 +251,10 @@ def cmd_run(args) -> int:
 
 
 def _gate(args, audited: str) -> int:
-    from .junit import write_junit
+    from .api import sweep
     from .policy import gate_failures
     junit = Path(args.junit) if args.junit else Path(args.out) / "junit.xml"
-    with contextlib.ExitStack() as held:
-        frame, trajectories, seconds, missing = _suite_frame(args, audited, held)
-        _write_outputs(frame, trajectories, Path(args.out))
-        write_junit(frame, junit)
+    frame, seconds, missing = sweep(args, audited)
     _print_summary(frame, seconds)
     _print_missing(missing, args.out)
     passed = not gate_failures(frame).any() and not missing  # an unfinished sweep passes nothing
@@ -279,6 +276,38 @@ def cmd_audit(args) -> int:
     if args.executor != "local" or args.jobs != 1:
         stop_all()  # its workers start their own plugin processes; this one would sit idle
     return _gate(args, args.solver)
+
+
+def cmd_compare(args) -> int:
+    """N solvers on one suite, each audited against the same reference, and a comparison report."""
+    from .api import slug, sweep
+    from .compare import write_comparison
+    from .isolation import stop_all
+    solvers = list(dict.fromkeys(args.solver))
+    if len(solvers) < 2:
+        raise UsageError(f"compare needs at least two --solver, got {solvers}")
+    _config(args)
+    for spec in solvers:
+        try:
+            get_solver(spec)
+        except SolverSpecError as exc:
+            raise UsageError(str(exc)) from None
+    stop_all()
+    out = Path(args.out)
+    frames, passed = {}, True
+    for spec in solvers:
+        run = argparse.Namespace(**vars(args))
+        run.out, run.junit = str(out / slug(spec)), None
+        print(f"ocp-verify: compare: {spec}", file=sys.stderr, flush=True)
+        frame, seconds, missing = sweep(run, spec)
+        from .policy import gate_failures
+        ok = not gate_failures(frame).any() and not missing
+        passed &= ok
+        print(f"{spec:28s} {'PASS' if ok else 'FAIL'}  ({seconds:.1f} s of sweep)")
+        frames[spec] = frame
+    written = write_comparison(frames, out)
+    print(f"comparison in {written[0]}")
+    return EXIT_OK if passed else EXIT_FAILED
 
 
 def cmd_faults(args) -> int:
@@ -373,6 +402,11 @@ def build_parser() -> argparse.ArgumentParser:
     _suite_arguments(p)
     p.add_argument("--junit", help="JUnit XML file (default OUT/junit.xml)")
     p.set_defaults(func=cmd_audit)
+    p = sub.add_parser("compare", help="several solvers on one suite against the same reference, and a comparison report")
+    p.add_argument("--solver", action="append", required=True,
+                   help=f"a solver ({', '.join(BUILTIN)} or MODULE:ATTR); repeat, at least twice")
+    _suite_arguments(p)
+    p.set_defaults(func=cmd_compare)
     p = sub.add_parser("faults", help="audit the planted faults; exit 0 only if each is caught by its check")
     p.add_argument("--out", default="reports", help="folder for fault_catalogue.md/.csv (default reports/)")
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="worker processes (default: all cores)")

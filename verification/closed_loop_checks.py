@@ -139,21 +139,24 @@ def closed_loop_outcomes(task, audited_controller, ipopt_controller, solve=None)
     """Run both controllers on the task's scenario; (list of (outcome, summary), trajectory)."""
     from closed_loop import metrics, run_closed_loop
     s, tol = task.scenario, task.config.tolerances
-    runs = {name: run_closed_loop(s, control, solver_name=name)
-            for name, control in ((task.audited, audited_controller), (task.reference, ipopt_controller))}
-    mets = {name: metrics(run) for name, run in runs.items()}
+    names = {"audited": task.audited, "reference": task.reference}   # keyed by role: the two may share a name
+    runs = {role: run_closed_loop(s, control, solver_name=names[role])
+            for role, control in (("audited", audited_controller), ("reference", ipopt_controller))}
+    mets = {role: metrics(run) for role, run in runs.items()}
     outcomes = []
-    for name, run in runs.items():
-        summary = _summary(run, mets[name])
-        outcomes += [(safety(run, mets[name]), summary), (timing(run, mets[name], tol), summary)]
-    summary = _summary(runs[task.audited], mets[task.audited])
-    outcomes.append((agreement(runs[task.audited], runs[task.reference], mets[task.audited], mets[task.reference], tol,
-                               solve),
-                     summary))
-    outcomes.append((closed_loop_gap(runs[task.audited], mets[task.audited], mets[task.reference], task.config.gap_policy),
-                     summary))
+    for role, run in runs.items():
+        summary = _summary(run, mets[role])
+        for outcome in (safety(run, mets[role]), timing(run, mets[role], tol)):
+            outcome.role = role
+            outcomes.append((outcome, summary))
+    summary = _summary(runs["audited"], mets["audited"])
+    split = agreement(runs["audited"], runs["reference"], mets["audited"], mets["reference"], tol, solve)
+    split.role = "both"
+    gap = closed_loop_gap(runs["audited"], mets["audited"], mets["reference"], task.config.gap_policy)
+    gap.role = "audited"
+    outcomes += [(split, summary), (gap, summary)]
     trajectory = {"closed_loop": True, "scenario": s.name,
-                  "runs": {name: {"x": run.x.tolist(), "u": run.u.tolist()} for name, run in runs.items()}}
+                  "runs": {names[role]: {"x": run.x.tolist(), "u": run.u.tolist()} for role, run in runs.items()}}
     return outcomes, trajectory
 
 

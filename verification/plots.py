@@ -61,7 +61,8 @@ def time_vs_obstacles(frame: pd.DataFrame) -> pd.DataFrame:
 
 
 def solved(frame: pd.DataFrame, solver: str) -> pd.DataFrame:
-    """Scenarios `solver` solved: all rows of its KKT check (`KKT_CHECK`, default kkt_paper) pass.
+    """Scenarios `solver` solved: all rows of its KKT check pass (``kkt_ipopt`` for a solver
+    judged by its multipliers, the reference; ``kkt_paper`` for any other).
 
     Returns
     -------
@@ -69,7 +70,9 @@ def solved(frame: pd.DataFrame, solver: str) -> pd.DataFrame:
         Columns ``family, scenario, solved`` for the scenarios with rows of that check.
     """
     f = normalize(frame)
-    rows = f[(f["check"] == KKT_CHECK.get(solver, "kkt_paper")) & (f["solver"] == solver)]
+    mine = f[f["solver"] == solver]
+    check = "kkt_ipopt" if (mine["check"] == "kkt_ipopt").any() else KKT_CHECK.get(solver, "kkt_paper")
+    rows = mine[mine["check"] == check]
     return rows.groupby(SCENARIO_KEY, sort=False)["passed"].all().rename("solved").reset_index()
 
 
@@ -318,5 +321,6 @@ def write_plots(frame: pd.DataFrame, plot_dir: Path, trajectories: dict | None =
         if scenario is not None and paths:
             written.append(plot_trajectories(scenario, paths, plot_dir / f"trajectories_{name}.png"))
     written.append(plot_solve_time_vs_obstacles(frame, plot_dir / "solve_time_vs_obstacles.png"))
-    written.append(plot_performance_profile(frame, plot_dir / "performance_profile.png"))
+    from .report import roles
+    written.append(plot_performance_profile(frame, plot_dir / "performance_profile.png", solvers=roles(frame)))
     return written

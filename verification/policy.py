@@ -52,14 +52,14 @@ def policy_rows(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipopt"
         tolerance = float(rows["tolerance"].iloc[0])
         allowed, why = policy.share, f"share {policy.share:g}"
         if check == "optimality_gap":   # the reference from its one start, on the same scenarios
-            ref = gaps[(gaps["check"] == check) & (gaps["solver"] == reference)
-                       & gaps["scenario"].isin(rows["scenario"])]
+            of_reference = gaps["role"] == "reference" if (gaps["role"] != "").any() else gaps["solver"] == reference
+            ref = gaps[(gaps["check"] == check) & of_reference & gaps["scenario"].isin(rows["scenario"])]
             ref_share = _share_over(ref["value"], tolerance)
             if math.isfinite(ref_share) and ref_share + policy.share_margin > allowed:
                 allowed = ref_share + policy.share_margin
                 why = f"the reference's own share {ref_share:.3g} + margin {policy.share_margin:g}"
         names = ", ".join(f"{s} ({v:+.3g})" for s, v in zip(over["scenario"], over["value"]))
-        out.append(make_row(info, solver=solver, check=POLICY_CHECK, quantity=f"{check}_share", value=share,
+        out.append(make_row(info, solver=solver, role="suite", check=POLICY_CHECK, quantity=f"{check}_share", value=share,
                             tolerance=allowed, passed=share <= allowed,
                             detail=f"{len(over)} of {len(rows)} scenarios over the gap tolerance {tolerance:g} "
                                    f"(allowed: {why})" + (f": {names}" if names else "")))

@@ -26,7 +26,7 @@ SCENARIO_KEY = ["family", "scenario"]
 PAPER_1994_S = {"easy": (0.04, 0.05, 0.05, 0.06, 0.07), "complex": (1.1, 1.22, 1.97, 2.71, 3.26)}
 TABLE1_NAME = re.compile(r"^table1-(easy|complex)-(\d+)$")
 NO_DATA = "no data"
-_STRING_COLUMNS = ["suite", "family", "scenario", "model", "mission", "solver", "check", "quantity",
+_STRING_COLUMNS = ["suite", "family", "scenario", "model", "mission", "solver", "role", "check", "quantity",
                    "status", "detail", "git_rev", "versions", "machine"]
 _FLOAT_COLUMNS = ["value", "tolerance", "cost", "solve_time_s", "setup_time_s"]
 
@@ -223,13 +223,13 @@ def worst_cases(frame: pd.DataFrame, n: int = 10) -> pd.DataFrame:
 
 
 def disagreements(frame: pd.DataFrame) -> pd.DataFrame:
-    """Every agreement row whose class is not ``agree``, with its cost gap J_paper − J_ipopt.
+    """Every agreement row whose class is not ``agree``, with its cost gap J_audited − J_reference.
 
     Returns
     -------
     DataFrame
         Columns ``family, scenario, class, cost_gap, lower`` where ``lower`` names the solver with
-        the lower cost (``paper``, ``ipopt``, ``equal``, or empty without a gap).
+        the lower cost (the audited's or the reference's name, ``equal``, or empty without a gap).
     """
     f = normalize(frame)
     agreement = f[f["check"] == "agreement"]
@@ -239,7 +239,8 @@ def disagreements(frame: pd.DataFrame) -> pd.DataFrame:
         gaps[SCENARIO_KEY + ["solver", "value"]], on=SCENARIO_KEY + ["solver"], how="left")
     table = table.rename(columns={"detail": "class", "value": "cost_gap"}).drop(columns="solver")
     gap = table["cost_gap"].astype(float)
-    table["lower"] = np.select([gap < 0, gap > 0, gap == 0], ["paper", "ipopt", "equal"], default="")
+    audited, reference = roles(frame)
+    table["lower"] = np.select([gap < 0, gap > 0, gap == 0], [audited, reference, "equal"], default="")
     return _sorted(table, family=FAMILY_ORDER)
 
 
@@ -272,7 +273,8 @@ def closed_loop_table(frame: pd.DataFrame) -> pd.DataFrame:
         "step_max_ms": values["step_max_s"] * 1e3}).reset_index().rename(columns={"solver": "controller"})
     table["class"] = [cls.get((fam, sc), "") for fam, sc in zip(table["family"], table["scenario"])]
     order = {name: i for i, name in enumerate(dict.fromkeys(safety["scenario"]))}
-    rank = lambda c: c.map(order) if c.name == "scenario" else (c == "ipopt").astype(int)  # noqa: E731 - audited first
+    reference = roles(frame)[1]
+    rank = lambda c: c.map(order) if c.name == "scenario" else (c == reference).astype(int)  # noqa: E731 - audited first
     table = table.sort_values(["scenario", "controller"], key=rank)
     return _sorted(table[columns].reset_index(drop=True), family=FAMILY_ORDER)
 
@@ -304,24 +306,37 @@ def _div(a: float, b: float) -> float:
     return a / b if b and not math.isnan(b) else math.nan
 
 
+def roles(frame: pd.DataFrame) -> tuple[str, str]:
+    """(audited, reference) solver names of a run, read from its rows: the audited solver is
+    judged by ``kkt_paper``, the reference by ``kkt_ipopt`` (its multipliers)."""
+    f = normalize(frame)
+    audited = f.loc[(f["check"] == "kkt_paper") & (f["role"] != "reference"), "solver"]
+    reference = f.loc[(f["check"] == "kkt_ipopt") & (f["role"] != "audited"), "solver"]
+    return (audited.iloc[0] if len(audited) else "paper"), (reference.iloc[0] if len(reference) else "ipopt")
+
+
 def timing_table(frame: pd.DataFrame) -> pd.DataFrame:
-    """Paper solver vs IPOPT per family: median over the family's scenarios of each median_s.
+    """The audited solver vs the reference per family: median over the family's scenarios of
+    each median_s; the solvers' names in the columns ``audited`` and ``reference``.
 
     Returns
     -------
     DataFrame
-        Columns ``family, n_scenarios, paper_ms, ipopt_ms, ipopt_over_paper``; a last row
-        ``all`` pools every scenario. Empty without timing rows of the two solvers.
+        Columns ``family, n_scenarios, audited, reference, audited_ms, reference_ms,
+        reference_over_audited``; a last row ``all`` pools every scenario. Empty without timing
+        rows of the two solvers.
     """
+    audited, reference = roles(frame)
     times = scenario_timing(frame)
-    times = times[times["solver"].isin(["paper", "ipopt"])]
+    times = times[times["solver"].isin([audited, reference])]
     records = []
     groups = [(family, times[times["family"] == family]) for family in times["family"].unique()]
     for family, group in groups + ([("all", times)] if len(times) else []):
-        paper, ipopt = _median_ms(group, "paper"), _median_ms(group, "ipopt")
+        mine, ref = _median_ms(group, audited), _median_ms(group, reference)
         records.append({"family": family, "n_scenarios": int(len(group.drop_duplicates(SCENARIO_KEY))),
-                        "paper_ms": paper, "ipopt_ms": ipopt, "ipopt_over_paper": _div(ipopt, paper)})
-    columns = ["family", "n_scenarios", "paper_ms", "ipopt_ms", "ipopt_over_paper"]
+                        "audited": audited, "reference": reference, "audited_ms": mine, "reference_ms": ref,
+                        "reference_over_audited": _div(ref, mine)})
+    columns = ["family", "n_scenarios", "audited", "reference", "audited_ms", "reference_ms", "reference_over_audited"]
     table = pd.DataFrame(records, columns=columns).astype({"n_scenarios": int})
     return _sorted(table, family=FAMILY_ORDER + ["all"])
 
@@ -333,9 +348,10 @@ def table1(frame: pd.DataFrame) -> pd.DataFrame:
     -------
     DataFrame
         Ten rows (easy then complex, N = 1..5), columns ``case, N, scenario, paper_1994_s,
-        paper_ms, ipopt_ms, speedup_vs_1994`` (the 1994 time over ours) and ``ipopt_over_paper``.
-        Our times are NaN where the run has no timing row for them.
+        audited_ms, reference_ms, speedup_vs_1994`` (the 1994 time over the audited solver's) and
+        ``reference_over_audited``. Our times are NaN where the run has no timing row for them.
     """
+    audited, reference = roles(frame)
     times = scenario_timing(frame)
     times = times[times["scenario"].str.match(TABLE1_NAME)]
     records = []
@@ -343,11 +359,11 @@ def table1(frame: pd.DataFrame) -> pd.DataFrame:
         for n, t_1994 in enumerate(seconds_1994, start=1):
             name = f"table1-{case}-{n}"
             ours = times[times["scenario"] == name]
-            paper, ipopt = _median_ms(ours, "paper"), _median_ms(ours, "ipopt")
+            mine, ref = _median_ms(ours, audited), _median_ms(ours, reference)
             records.append({"case": case, "N": n, "scenario": name, "paper_1994_s": t_1994,
-                            "paper_ms": paper, "ipopt_ms": ipopt,
-                            "speedup_vs_1994": _div(t_1994 * 1e3, paper),
-                            "ipopt_over_paper": _div(ipopt, paper)})
+                            "audited_ms": mine, "reference_ms": ref,
+                            "speedup_vs_1994": _div(t_1994 * 1e3, mine),
+                            "reference_over_audited": _div(ref, mine)})
     return pd.DataFrame(records)
 
 
@@ -400,9 +416,9 @@ def _blocks(frame: pd.DataFrame, plot_files: list[str]) -> list[tuple]:
               ("p", f"The {len(worst)} {'failing rows' if any_failing else 'rows (none fails)'} with "
                     "the largest value/tolerance."), ("table", worst),
               ("h2", "Disagreements"),
-              ("p", "Every agreement row whose class is not 'agree'; cost_gap = J_paper − J_ipopt, "
+              ("p", "Every agreement row whose class is not 'agree'; cost_gap = J_audited − J_reference, "
                     "both by the independent evaluator."), ("table", disagreements(frame)),
-              ("h2", "Timing: paper solver vs IPOPT"),
+              ("h2", "Timing: the audited solver vs the reference"),
               ("p", "Median over each family's scenarios of the per-scenario median solve time (ms)."),
               ("table", timing_table(frame)),
               ("h2", "Table I (paper, 1994) beside this run"), ("p", "Also in table1.md."),
@@ -424,7 +440,7 @@ def _table1_or_empty(frame: pd.DataFrame) -> pd.DataFrame:
 
 
 def _measured(table: pd.DataFrame) -> bool:
-    return bool(table[["paper_ms", "ipopt_ms"]].notna().to_numpy().any())
+    return bool(table[["audited_ms", "reference_ms"]].notna().to_numpy().any())
 
 
 def _markdown_table(table: pd.DataFrame) -> str:

@@ -20,11 +20,14 @@ import pandas as pd
 # the same suite on the same code (see TIMING_COLUMNS).
 COLUMNS = [
     "suite", "family", "scenario", "index", "model", "mission", "p", "K", "n_obstacles",
-    "solver", "check", "quantity", "value", "tolerance", "passed", "status", "detail",
+    "solver", "role", "check", "quantity", "value", "tolerance", "passed", "status", "detail",
     "cost", "nit", "solve_time_s", "setup_time_s",
     "git_rev", "versions", "machine",
 ]
 TIMING_COLUMNS = ["solve_time_s", "setup_time_s"]
+# what a row's solver is in its run: the solver audited, the reference (and the second NLP solver
+# that checks it), both of them (agreement), the best-known optimum, or the whole suite (policy)
+ROLES = ["audited", "reference", "both", "best_known", "suite"]
 # value of timing-check rows is a time as well
 TIMING_CHECKS = ["timing", "closed_loop_timing"]
 
@@ -88,10 +91,11 @@ def assert_rows_follow_rule(rows) -> None:
 
 def make_row(scenario_info: dict, *, solver: str, check: str, quantity: str, value: float,
              tolerance: float, passed: bool, status: str = "", detail: str = "", cost: float = math.nan,
-             nit: int = -1, solve_time_s: float = math.nan, setup_time_s: float = math.nan) -> dict:
-    """One row; `scenario_info` carries the scenario and provenance columns."""
+             nit: int = -1, solve_time_s: float = math.nan, setup_time_s: float = math.nan, role: str = "") -> dict:
+    """One row; `scenario_info` carries the scenario and provenance columns; `role` is one of
+    `ROLES` (empty where a row is made outside a run)."""
     row = dict(scenario_info)
-    row.update(solver=solver, check=check, quantity=quantity, value=float(value),
+    row.update(solver=solver, role=role, check=check, quantity=quantity, value=float(value),
                tolerance=float(tolerance), passed=bool(passed), status=status, detail=detail,
                cost=float(cost), nit=int(nit), solve_time_s=float(solve_time_s),
                setup_time_s=float(setup_time_s))
@@ -128,10 +132,11 @@ def read_rows(path: Path) -> pd.DataFrame:
         frame = pd.read_parquet(path)
     else:  # text columns stay text even when every cell is empty
         frame = pd.read_csv(path, keep_default_na=False, na_values=[""],
-                            dtype={"status": str, "detail": str, "check": str, "solver": str})
+                            dtype={"status": str, "detail": str, "check": str, "solver": str, "role": str})
     missing = [c for c in COLUMNS if c not in frame.columns]
     if missing:
         raise ValueError(f"{path}: not a results file, columns missing: {missing}")
     frame["detail"] = frame["detail"].fillna("").astype(str)
     frame["status"] = frame["status"].fillna("").astype(str)
+    frame["role"] = frame["role"].fillna("").astype(str)
     return recompute_passed(frame[COLUMNS])  # the verdict is the numbers', never the file's word

@@ -164,9 +164,15 @@ def _rows(task: Task, outcome: checks.CheckOutcome, result: SolveResult | dict |
     elif result is not None:
         extra = dict(status=result.status, cost=cost, nit=result.nit, solve_time_s=result.solve_time_s,
                      setup_time_s=result.setup_time_s)
+    role = outcome.role or {"both": "both", "best_known": "best_known"}.get(outcome.solver, "")
     return [make_row(info, solver=outcome.solver, check=outcome.check, quantity=m.quantity, value=m.value,
-                     tolerance=m.tolerance, passed=m.passed, detail=m.detail, **extra)
+                     tolerance=m.tolerance, passed=m.passed, detail=m.detail, role=role, **extra)
             for m in outcome.measurements]
+
+
+def _as(role: str, outcome: checks.CheckOutcome) -> checks.CheckOutcome:
+    outcome.role = role
+    return outcome
 
 
 def _evaluate_closed_loop(task: Task) -> tuple[list[dict], dict | None]:
@@ -196,31 +202,31 @@ def evaluate(task: Task) -> tuple[list[dict], dict | None]:
         reported_cost = audited.extra.get("reported_cost", audited.cost) if name != "paper" else audited.cost
         reported_x = audited.extra.get("reported_x", audited.x) if name != "paper" else audited.x
         outcomes = [
-            (checks.consistency(s, name, audited.u, reported_cost, reported_x, tol), audited),
-            (checks.consistency(s, R, ref.u, ref.cost, ref.x, tol), ref),
-            (checks.kkt_paper(s, name, audited.u, audited.status, tol), audited),
-            (checks.kkt_ipopt(s, R, ref.u, ref.x, ref.extra.get("lam_g"), ref.extra.get("lam_x"),
-                              ref.status, tol), ref),
-            (checks.second_order(s, name, audited.u, tol), audited),
-            (checks.second_order(s, R, ref.u, tol), ref),
+            (_as("audited", checks.consistency(s, name, audited.u, reported_cost, reported_x, tol)), audited),
+            (_as("reference", checks.consistency(s, R, ref.u, ref.cost, ref.x, tol)), ref),
+            (_as("audited", checks.kkt_paper(s, name, audited.u, audited.status, tol)), audited),
+            (_as("reference", checks.kkt_ipopt(s, R, ref.u, ref.x, ref.extra.get("lam_g"), ref.extra.get("lam_x"),
+                                               ref.status, tol)), ref),
+            (_as("audited", checks.second_order(s, name, audited.u, tol)), audited),
+            (_as("reference", checks.second_order(s, R, ref.u, tol)), ref),
         ]
-        by_check = {(o.check, o.solver): o for o, _ in outcomes}
-        audited_ok = all(by_check[(c, name)].passed for c in ("kkt_paper", "second_order"))
-        ref_ok = all(by_check[(c, R)].passed for c in ("kkt_ipopt", "second_order"))
-        outcomes.append((agreement(s, audited, ref, audited_ok, ref_ok, tol,
-                                   paper_restart=name == "paper", solve=solve), None))
-        outcomes.append((reference_agreement(s, ref, second, tol), second))
+        audited_ok = all(o.passed for o, _ in outcomes if o.role == "audited" and o.check in ("kkt_paper", "second_order"))
+        ref_ok = all(o.passed for o, _ in outcomes if o.role == "reference" and o.check in ("kkt_ipopt", "second_order"))
+        outcomes.append((_as("both", agreement(s, audited, ref, audited_ok, ref_ok, tol,
+                                               paper_restart=name == "paper", solve=solve)), None))
+        outcomes.append((_as("reference", reference_agreement(s, ref, second, tol)), second))
         convex = solve("clarabel", s) if s.is_convex else None
         if convex is not None:
-            for result in (audited, ref):
-                outcomes.append((global_convex(s, result, convex, tol), result))
+            outcomes.append((_as("audited", global_convex(s, audited, convex, tol)), audited))
+            outcomes.append((_as("reference", global_convex(s, ref, convex, tol)), ref))
         entry = _best_known(task, solve, ref, ref_ok, convex, second)
         search_time = dict(solve_time_s=entry.get("seconds", math.nan))   # in the timing column
+        gap_roles = iter(["best_known", "audited", "reference"])   # the order of best_known.outcomes
         for outcome in best_known.outcomes(entry, name, _judged_cost(s, audited), audited_ok,
                                            R, _judged_cost(s, ref), task.config):
-            outcomes.append((outcome, search_time if outcome.check == "best_known" else None))
-        outcomes.append((_timing(task, name, solve, audited), None))
-        outcomes.append((_timing(task, R, solve, ref), None))
+            outcomes.append((_as(next(gap_roles), outcome), search_time if outcome.check == "best_known" else None))
+        outcomes.append((_as("audited", _timing(task, name, solve, audited)), None))
+        outcomes.append((_as("reference", _timing(task, R, solve, ref)), None))
         costs = {id(r): _judged_cost(s, r) for _, r in outcomes if isinstance(r, SolveResult)}  # once per result
         rows = [row for outcome, result in outcomes
                 for row in _rows(task, outcome, result, costs.get(id(result), math.nan))]

@@ -143,9 +143,10 @@ def test_timing_table(frame):
     assert list(table["n_scenarios"]) == [3, 2, 1, 6]
     # paper: medians of (1, 4, 2) and (10, 20, 30) ms; convex: (0.5, 1.5) and (5); r1: 10 and 40;
     # all: median of (1, 4, 2, 0.5, 1.5, 10) = 1.75 and of (10, 20, 30, 5, 40) = 20; plugin ignored
-    np.testing.assert_allclose(table["paper_ms"], [2.0, 1.0, 10.0, 1.75], rtol=1e-12)
-    np.testing.assert_allclose(table["ipopt_ms"], [20.0, 5.0, 40.0, 20.0], rtol=1e-12)
-    np.testing.assert_allclose(table["ipopt_over_paper"], [10.0, 5.0, 4.0, 20.0 / 1.75], rtol=1e-12)
+    np.testing.assert_allclose(table["audited_ms"], [2.0, 1.0, 10.0, 1.75], rtol=1e-12)
+    np.testing.assert_allclose(table["reference_ms"], [20.0, 5.0, 40.0, 20.0], rtol=1e-12)
+    np.testing.assert_allclose(table["reference_over_audited"], [10.0, 5.0, 4.0, 20.0 / 1.75], rtol=1e-12)
+    assert set(table["audited"]) == {"paper"} and set(table["reference"]) == {"ipopt"}
 
 
 def test_table1(frame):
@@ -155,11 +156,11 @@ def test_table1(frame):
     np.testing.assert_allclose(table["paper_1994_s"], [0.04, 0.05, 0.05, 0.06, 0.07, 1.1, 1.22, 1.97, 2.71, 3.26])
     easy1 = table[table["scenario"] == "table1-easy-1"].iloc[0]
     complex2 = table[table["scenario"] == "table1-complex-2"].iloc[0]
-    np.testing.assert_allclose([easy1.paper_ms, easy1.ipopt_ms, easy1.speedup_vs_1994, easy1.ipopt_over_paper],
+    np.testing.assert_allclose([easy1.audited_ms, easy1.reference_ms, easy1.speedup_vs_1994, easy1.reference_over_audited],
                                [1.0, 10.0, 40.0, 10.0], rtol=1e-12)
-    np.testing.assert_allclose([complex2.paper_ms, complex2.ipopt_ms, complex2.speedup_vs_1994],
+    np.testing.assert_allclose([complex2.audited_ms, complex2.reference_ms, complex2.speedup_vs_1994],
                                [4.0, 20.0, 305.0], rtol=1e-12)
-    measured = table["paper_ms"].notna()
+    measured = table["audited_ms"].notna()
     assert list(table["scenario"][measured]) == ["table1-easy-1", "table1-complex-2"]
 
 
@@ -258,8 +259,8 @@ def test_reports_build_without_timing_rows(kind, tmp_path):
     assert all(p.is_file() for p in written)
     assert all(p.read_bytes()[:8] == PNG_MAGIC for p in written if p.suffix == ".png")
     assert report.timing_table(frame).empty
-    assert report.table1(frame)["paper_ms"].isna().all()
+    assert report.table1(frame)["audited_ms"].isna().all()
     assert "no data" in (tmp_path / "table1.md").read_text()
     summary = (tmp_path / "summary.md").read_text()
-    assert "## Timing: paper solver vs IPOPT\n\nMedian" in summary
+    assert "## Timing: the audited solver vs the reference\n\nMedian" in summary
     assert summary.count("no data") >= 2  # timing and Table I at least

@@ -1,0 +1,110 @@
+"""The Python API of a verification run (SPEC §8): `run_suite` for a notebook or a script.
+
+It runs exactly what ``ocp-verify gate`` runs — the same tasks, executor, store, best-known
+cache and gap policy — and returns the rows as a DataFrame with the verdict::
+
+    from verification import run_suite
+    result = run_suite("paper", solvers=["paper"], reference="ipopt", jobs=2)
+    result.passed, result.rows.query("check == 'optimality_gap'"), print(result.summary())
+"""
+from __future__ import annotations
+
+import argparse
+import contextlib
+import re
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import pandas as pd
+
+
+@dataclass
+class SuiteResult:
+    """The rows of one run and its verdict.
+
+    Attributes
+    ----------
+    rows : DataFrame
+        Every row (`verification.rows.COLUMNS`), of every audited solver, in task order.
+    missing_chunks : int
+        Chunks not run (``max_chunks``): an incomplete run passes nothing.
+    folders : dict
+        Audited solver -> its output folder (rows, reports, store), when `out` was given.
+    """
+
+    rows: pd.DataFrame
+    missing_chunks: int = 0
+    folders: dict = field(default_factory=dict)
+
+    @property
+    def passed(self) -> bool:
+        """The gate's verdict: no row fails it (`policy.gate_failures`) and nothing is missing."""
+        from .policy import gate_failures
+        return not gate_failures(self.rows).any() and not self.missing_chunks
+
+    def summary(self) -> str:
+        """The verdict lines the reports start with."""
+        from .report import verdict_lines
+        return "\n".join(verdict_lines(self.rows))
+
+
+def slug(solver: str) -> str:
+    """A folder name for a solver name (``pkg.mod:fn`` -> ``pkg.mod_fn``)."""
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", solver)
+
+
+def namespace(suite: str = "default", out=None, jobs: int = 1, reference: str = "ipopt", families=None,
+              seed: int = 0, config=None, executor: str = "local", scheduler=None, chunk_size: int = 25,
+              max_chunks=None, resume: bool = False, connect_timeout: float = 10.0) -> argparse.Namespace:
+    """The argument namespace of a suite command, as the CLI's parser builds it."""
+    return argparse.Namespace(suite=suite, out=str(out), jobs=jobs, reference=reference, family=families, seed=seed,
+                              config=None if config is None else str(config), executor=executor,
+                              scheduler=scheduler, chunk_size=chunk_size, max_chunks=max_chunks, resume=resume,
+                              connect_timeout=connect_timeout, junit=None)
+
+
+def sweep(args: argparse.Namespace, audited: str):
+    """One audited solver's run into ``args.out`` (store, rows, reports, JUnit), lock held
+    throughout; returns (frame, seconds, missing chunks)."""
+    from .cli import _suite_frame, _write_outputs
+    from .junit import write_junit
+    with contextlib.ExitStack() as held:
+        frame, trajectories, seconds, missing = _suite_frame(args, audited, held)
+        _write_outputs(frame, trajectories, Path(args.out))
+        write_junit(frame, Path(args.junit) if args.junit else Path(args.out) / "junit.xml")
+    return frame, seconds, missing
+
+
+def run_suite(suite: str = "default", solvers=("paper",), reference: str = "ipopt", jobs: int = 1,
+              out=None, **options) -> SuiteResult:
+    """Verify each of `solvers` (built-in names or ``MODULE:ATTR`` plugins) on `suite` against
+    `reference`, as ``ocp-verify gate``/``audit`` would.
+
+    Parameters
+    ----------
+    out : path or None
+        Where the runs are written: with one solver, `out` itself; with several,
+        ``out/<solver>/``. None: a temporary folder, removed afterwards.
+    options
+        ``families``, ``seed``, ``config`` (a TOML path), ``executor``, ``scheduler``,
+        ``chunk_size``, ``max_chunks``, ``resume`` — the CLI's options of the same names.
+
+    Raises
+    ------
+    verification.cli.UsageError, ocp.ScenarioError
+        A bad argument (unknown suite, family or reference, bad config), with the CLI's message.
+    """
+    solvers = [solvers] if isinstance(solvers, str) else list(solvers)
+    with contextlib.ExitStack() as stack:
+        base = Path(out) if out is not None else Path(stack.enter_context(tempfile.TemporaryDirectory()))
+        frames, folders, missing = [], {}, 0
+        for solver in solvers:
+            folder = base if len(solvers) == 1 else base / slug(solver)
+            frame, _, gone = sweep(namespace(suite, folder, jobs, reference, **options), solver)
+            frames.append(frame)
+            missing += gone
+            if out is not None:
+                folders[solver] = folder
+        rows = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
+    return SuiteResult(rows=rows, missing_chunks=missing, folders=folders)
