@@ -95,14 +95,15 @@ def run_suite(suite: str = "default", solvers=("paper",), reference: str = "ipop
     verification.cli.UsageError, ocp.ScenarioError
         A bad argument (unknown suite, family or reference, bad config), with the CLI's message.
     """
+    from .rows import read_rows
     solvers = [solvers] if isinstance(solvers, str) else list(solvers)
     with contextlib.ExitStack() as stack:
         base = Path(out) if out is not None else Path(stack.enter_context(tempfile.TemporaryDirectory()))
         frames, folders, missing = [], {}, 0
         for solver in solvers:
             folder = base if len(solvers) == 1 else base / slug(solver)
-            frame, _, gone = sweep(namespace(suite, folder, jobs, reference, **options), solver)
-            frames.append(frame)
+            _, _, gone = sweep(namespace(suite, folder, jobs, reference, **options), solver)
+            frames.append(read_rows(folder))   # the rows as saved: what the CLI's results.csv holds
             missing += gone
             if out is not None:
                 folders[solver] = folder

@@ -70,7 +70,7 @@ def agreement_matrix(frames: dict[str, pd.DataFrame], rtol: float = Tolerances()
     for a, b in itertools.combinations(solvers, 2):
         pa = costs[costs["solver"] == a].set_index(KEY)
         pb = costs[costs["solver"] == b].set_index(KEY)
-        both = pa.join(pb, lsuffix="_a", rsuffix="_b", how="inner")
+        both = pa.add_suffix("_a").join(pb.add_suffix("_b"), how="inner")
         both = both[both["verified_a"].astype(bool) & both["verified_b"].astype(bool)]
         scale = np.maximum(1.0, np.abs(both["cost_b"]))
         same = int((np.abs(both["cost_a"] - both["cost_b"]) <= rtol * scale).sum())

@@ -35,8 +35,9 @@ class SolverSpecError(ValueError):
 def _paper(limit_s: float):
     from paper_solver import PaperSolverOptions, solve
     options = PaperSolverOptions(time_limit_s=limit_s)
-    return lambda scenario, warm_start=None, *, fresh_state=False: solve(scenario, options=options,
-                                                                          warm_start=warm_start)
+    # the paper solver starts from controls: a SolveResult given as the start gives its u
+    return lambda scenario, warm_start=None, *, fresh_state=False: solve(
+        scenario, options=options, warm_start=getattr(warm_start, "u", warm_start))
 
 
 def _ipopt(limit_s: float):

@@ -1,0 +1,98 @@
+"""Roles, not names (issue 14): the registry's entries conform, FATROP is a second reference that
+agrees with IPOPT, a run's reference is chosen by name, `compare` writes its report, and
+`run_suite` gives the CLI's rows."""
+import numpy as np
+import pandas as pd
+import pytest
+
+from nlp_reference import solve_fatrop, solve_ipopt
+from ocp import results as st
+from verification import checks, run_suite
+from verification.cli import main
+from verification.families import suite_scenarios
+from verification.rows import read_rows
+from verification.solvers import REFERENCES, REGISTRY, capabilities, get_solver
+from verification.tolerances import Tolerances
+
+from .sweep_helpers import comparable
+
+TOL = Tolerances()
+PAPER = {s.name: s for _, s in suite_scenarios("paper")}
+CONVEX = [s for f, s in suite_scenarios("default", families=["convex"])][:8]
+
+
+@pytest.mark.parametrize("name", sorted(REGISTRY))
+def test_every_registry_entry_returns_every_field_with_the_right_shapes(name):
+    entry = capabilities(name)
+    s = CONVEX[0] if entry.convex_only else PAPER["table1-complex-2"]
+    solve = get_solver(name, time_limit_s=30.0)
+    r = solve(s)
+    K, m, n = s.horizon, s.control_dim, s.state_dim
+    assert r.status in st.STATUSES and r.u.shape == (K, m) and r.x.shape == (K + 1, n)
+    assert r.status == "converged" and np.isfinite(r.cost) and r.solve_time_s >= 0
+    np.testing.assert_allclose(r.x[0], s.initial_state, rtol=0, atol=0)
+    assert np.all(r.u <= s.u_upper) and np.all(r.u >= s.u_lower)
+    if entry.multipliers:   # the KKT check of the multiple-shooting NLP reads them
+        assert r.extra["lam_g"].shape == (K, n) and r.extra["lam_x"].shape == (K, m)
+        assert checks.kkt_ipopt(s, name, r.u, r.x, r.extra["lam_g"], r.extra["lam_x"], r.status, TOL).passed
+    if entry.warm_start:    # started at its own answer, it stays there
+        again = solve(s, warm_start=r)
+        assert abs(again.cost - r.cost) <= 1e-7 * max(1.0, abs(r.cost)), (name, again.cost, r.cost)
+
+
+@pytest.mark.parametrize("name", ["lbfgsb", "fatrop"])
+def test_a_time_limit_is_honoured_by_the_solvers_without_one_of_their_own(name):
+    r = get_solver(name, time_limit_s=1e-9)(PAPER["fig1"])
+    assert r.status == st.TIME_LIMIT
+
+
+def test_fatrop_and_ipopt_reach_the_same_point_on_the_paper_and_convex_scenarios():
+    for s in list(PAPER.values()) + CONVEX:
+        a, b = solve_ipopt(s), solve_fatrop(s)
+        assert a.status == b.status == "converged", s.name
+        assert abs(a.cost - b.cost) <= 1e-6 * max(1.0, abs(a.cost)), (s.name, a.cost, b.cost)
+        assert np.max(np.abs(a.x - b.x)) <= 1e-3, s.name
+        assert b.extra["bound_relaxation"] <= 1e-7   # projected back onto the box: a few 1e-8 at most
+
+
+def test_the_reference_is_chosen_by_name(tmp_path, fast_config_file):
+    assert main(["gate", "--suite", "paper", "--reference", "fatrop", "--out", str(tmp_path), "--jobs", "2",
+                 "--config", fast_config_file]) == 0
+    frame = read_rows(tmp_path)
+    reference = frame[frame["role"] == "reference"]
+    assert set(reference["solver"]) == {"fatrop", "fatrop+ipopt"}
+    assert set(frame[frame["role"] == "audited"]["solver"]) == {"paper"}
+    assert "ipopt" not in set(frame["solver"])     # IPOPT only checks the reference (reference_agreement)
+    classes = frame[(frame["check"] == "reference_agreement") & (frame["quantity"] == "class")]
+    assert len(classes) == 14 and classes["passed"].all()
+
+
+def test_an_unknown_reference_is_a_usage_error(tmp_path, capsys):
+    assert main(["gate", "--suite", "paper", "--reference", "paper", "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--reference 'paper'" in err[0] and str(list(REFERENCES)) in err[0]
+
+
+def test_compare_three_solvers_writes_every_table_and_the_profile(tmp_path, fast_config_file):
+    code = main(["compare", "--solver", "paper", "--solver", "ipopt", "--solver", "fatrop", "--suite", "paper",
+                 "--family", "paper", "--out", str(tmp_path), "--jobs", "2", "--config", fast_config_file])
+    assert code == 0
+    text = (tmp_path / "compare.md").read_text()
+    for heading in ("## Per family", "## Agreement matrix", "## Worst cases per solver", "## Performance profile"):
+        assert heading in text
+    table = pd.read_csv(tmp_path / "compare.csv")
+    assert set(table["solver"]) == {"paper", "ipopt", "fatrop"} and table["ratio_to_fastest"].min() == 1.0
+    assert (tmp_path / "compare_plots" / "performance_profile.png").read_bytes()[:4] == b"\x89PNG"
+    for solver in ("paper", "ipopt", "fatrop"):
+        assert (tmp_path / solver / "results.csv").is_file()
+    assert "| ipopt | fatrop | 14 | 14 | 1 |" in text   # the two interior-point codes agree everywhere
+
+
+def test_compare_needs_two_solvers(tmp_path):
+    assert main(["compare", "--solver", "paper", "--suite", "paper", "--out", str(tmp_path)]) == 2
+
+
+def test_run_suite_returns_the_rows_of_the_cli(paper_reference, fast_config_file):
+    result = run_suite("paper", solvers=["paper"], reference="ipopt", jobs=1, config=fast_config_file, chunk_size=3)
+    assert result.passed and result.summary().startswith("**PASS**")
+    pd.testing.assert_frame_equal(comparable(result.rows), comparable(paper_reference[1]))
