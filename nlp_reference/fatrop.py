@@ -109,6 +109,13 @@ def solve_fatrop(scenario: Scenario, *, options: FatropOptions | None = None, wa
         u0, x0 = desired_motion(scenario, params)
     lbx, ubx = nlp.bounds(scenario)
     t0 = time.perf_counter()
+    J0, g0 = shooting.cost(u0), shooting.gradient(u0)
+    if not (math.isfinite(J0) and np.all(np.isfinite(g0))):
+        # FATROP does not stop on a NaN it meets (seen: it loops without end where exp overflows),
+        # and it has no wall-time limit: a start it cannot evaluate is not handed to it
+        return SolveResult(solver="fatrop", status=R.NUMERICAL_ERROR, u=u0, x=x0, cost=J0,
+                           solve_time_s=time.perf_counter() - t0, setup_time_s=setup,
+                           message="the cost or its gradient is not finite at the start (exp overflow?)")
     try:
         sol = solver(x0=nlp.pack(u0, x0), p=params, lbx=lbx, ubx=ubx, lbg=0.0, ubg=0.0)
         stats = solver.stats()

@@ -184,7 +184,11 @@ def search(scenario: Scenario, config: Config, solve, reference: SolveResult, re
     if second is not None and _reference_verified(scenario, second, config):
         candidates.append((evaluate_cost(scenario, second.u), f"{second.solver} from the desired motion", second.u))
     starts = homotopy_starts(scenario, config.gap_policy.max_starts)
+    tried = 0
     for label, start in starts:
+        if time.perf_counter() - t0 > config.gap_policy.search_time_s:
+            break   # the budget is spent: the rest of the classes stay unexplored, and the rows say so
+        tried += 1
         result = solve(reference.solver, scenario, warm_start=start)
         if _reference_verified(scenario, result, config):
             candidates.append((evaluate_cost(scenario, result.u), f"reference from {label}", result.u))
@@ -193,11 +197,11 @@ def search(scenario: Scenario, config: Config, solve, reference: SolveResult, re
     finite = [c for c in candidates if math.isfinite(c[0])]
     seconds = time.perf_counter() - t0
     if not finite:
-        return dict(J_best=math.nan, source="nothing verified", starts=1 + (second is not None) + len(starts),
+        return dict(J_best=math.nan, source="nothing verified", starts=1 + (second is not None) + tried,
                     verified=0, u_best=None,
                     seconds=seconds)
     J, source, u = min(finite, key=lambda c: c[0])
-    return dict(J_best=float(J), source=source, starts=1 + (second is not None) + len(starts), verified=len(finite),
+    return dict(J_best=float(J), source=source, starts=1 + (second is not None) + tried, verified=len(finite),
                 u_best=np.asarray(u, dtype=float).tolist(), seconds=seconds)
 
 

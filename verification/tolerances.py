@@ -113,6 +113,10 @@ class GapPolicy:
     max_starts : int
         Homotopy-class starts of the best-known search: all classes up to this many, else a
         seeded sample of this many (default 32 = 2^5, SPEC §4.1).
+    search_time_s : float
+        Wall-time budget of one scenario's best-known search; the starts not reached within it
+        are skipped and the rows say how many were tried (default 30 s; the default suite's
+        longest search takes about 4 s).
     """
 
     tolerance: float = 1e-3
@@ -120,6 +124,7 @@ class GapPolicy:
     share_margin: float = 0.05
     closed_loop_tolerance: float = 0.05
     max_starts: int = 32
+    search_time_s: float = 30.0
 
 
 @dataclass(frozen=True)
