@@ -63,11 +63,14 @@ def shifted(u: np.ndarray, kappa: int) -> np.ndarray:
 def plan_scenario(scenario: Scenario, world: World, k: int, state: np.ndarray) -> Scenario:
     """The OCP the controller solves at time k: from the current state, with measurements only.
 
-    Mission 2's reference x_d stays a function of absolute time: x_d(k + i) for i = 0…K.
+    Mission 2's reference x_d stays a function of absolute time: x_d(k + i) for i = 0…K (the
+    axis-1 trajectory starts v_d k T further on; a polyline's waypoint times move k T earlier).
     """
     vehicle = replace(scenario.vehicle, **scenario.model.vehicle_fields(np.asarray(state, dtype=float), scenario.p))
     mission = scenario.mission
-    if mission.type == "follow_trajectory":
+    if mission.waypoints is not None:
+        mission = replace(mission, waypoints=tuple((row[0] - k * scenario.dt, *row[1:]) for row in mission.waypoints))
+    elif mission.type == "follow_trajectory":
         mission = replace(mission, trajectory_start=mission.trajectory_start
                           + mission.desired_speed * k * scenario.dt)
     return scenario.replace(name=f"{scenario.name}@k={k}", vehicle=vehicle, mission=mission,

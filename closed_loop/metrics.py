@@ -8,6 +8,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from ocp import Scenario, cost_terms
+from ocp import trajectory
 from ocp.evaluator import gamma_at
 
 from .controller import ClosedLoopRun
@@ -138,11 +139,11 @@ def deviation(run: ClosedLoopRun) -> dict[str, float]:
         dev = np.linalg.norm(speeds - desired, axis=1)
         out.update(speed_deviation_rms=float(np.sqrt(np.mean(dev ** 2))), speed_deviation_max=float(dev.max()))
     elif m.type == "follow_trajectory":
-        k = np.arange(run.steps + 1)
-        x_d = np.zeros((run.steps + 1, p))
-        x_d[:, 0] = m.trajectory_start + m.desired_speed * k * s.dt
+        # x_d and d[x] of SPEC §1.4: axis 1 or the polyline (then `axis_distance_*` is the
+        # distance to the polyline)
+        x_d = np.array([trajectory.desired_position(m, p, k * s.dt) for k in range(run.steps + 1)])
         dev = np.linalg.norm(run.x[:, :p] - x_d, axis=1)
-        axis = np.linalg.norm(run.x[:, 1:p], axis=1)
+        axis = np.sqrt([trajectory.distance_sq(m, x[:p]) for x in run.x])
         out.update(trajectory_deviation_rms=float(np.sqrt(np.mean(dev ** 2))),
                    trajectory_deviation_max=float(dev.max()), axis_distance_max=float(axis.max()),
                    axis_distance_final=float(axis[-1]))

@@ -5,7 +5,8 @@ the control box. The model turns the desired planar velocity into a control
 (`VehicleModel.casadi_desired`): single integrator u(k) = clip(v_des(k)); double integrator the
 acceleration that reaches v_des(k) in one step, u(k) = clip((v_des(k) - v(k)) / T); the
 unicycle-like models turn towards v_des(k). v_des is (v_d, 0, …) for
-Missions 1-2 and the direction (13) towards x_f for Mission 3, evaluated along the simulated
+Missions 1-2, the velocity (x_d(k+1) - x_d(k)) / T of a Mission 2 polyline and the direction (13)
+towards x_f for Mission 3, evaluated along the simulated
 states. Built once per structure as a CasADi function of the parameters and the bounds.
 """
 from __future__ import annotations
@@ -15,13 +16,17 @@ import numpy as np
 
 from ocp import Scenario
 
-from .parameters import control_dim, model_params, parameter_layout, vehicle_model
-from .symbolic import step
+from .parameters import control_dim, mission_parts, model_params, parameter_layout, vehicle_model
+from .symbolic import polyline_point, step
 
 _GUESS_CACHE: dict[tuple, ca.Function] = {}
 
 
-def _desired_speed(mission: str, par: dict, p: int, pos):
+def _desired_speed(mission, par: dict, p: int, pos, k: int):
+    mission, n_waypoints = mission_parts(mission)
+    if n_waypoints:   # the velocity of x_d over the step, along the polyline
+        dt = par["dt"]
+        return (polyline_point(par, p, (k + 1) * dt) - polyline_point(par, p, k * dt)) / dt
     if mission == "reach_point":
         to_target = par["target"] - pos
         return par["desired_speed"] * to_target / ca.sqrt(ca.sumsqr(to_target) + par["smoothing"] ** 2)  # (13)
@@ -41,7 +46,7 @@ def _guess_function(structure: tuple) -> ca.Function:
     spec, prm = vehicle_model(model), model_params(par)
     x, controls, states = par["x0"], [], [par["x0"]]
     for k in range(K):
-        v_des = _desired_speed(mission, par, p, x[:p])
+        v_des = _desired_speed(mission, par, p, x[:p], k)
         raw = spec.casadi_desired(x, v_des, par["dt"], prm)
         u = ca.fmin(ca.fmax(raw, lower[:, k]), upper[:, k])
         x = step(model, x, u, par["dt"], p, prm)

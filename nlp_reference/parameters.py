@@ -36,6 +36,13 @@ def control_dim(model: str, p: int) -> int:
     return vehicle_model(model).control_dim(p)
 
 
+def mission_parts(mission) -> tuple[str, int]:
+    """(mission type, number of waypoints) of the mission entry of a `Scenario.structure`: a
+    type name, or ``("follow_trajectory", n)`` for Mission 2 along a polyline of n waypoints
+    (0 waypoints: no polyline)."""
+    return (mission, 0) if isinstance(mission, str) else (mission[0], int(mission[1]))
+
+
 def model_params(par: dict):
     """The model parameters of the named parameter pieces (empty when the model has none)."""
     return par.get("model_params")
@@ -51,7 +58,8 @@ class ParameterLayout:
         `Scenario.structure`: ``(model, mission type, K, p, obstacle shape kinds)``.
     entries : tuple of (str, int)
         ``(name, size)`` in vector order; names are ``x0``, ``dt``, ``weights``,
-        ``desired_speed``, ``target``, ``smoothing``, ``trajectory_start``, ``control_weight``,
+        ``desired_speed``, ``target``, ``smoothing``, ``trajectory_start`` (axis-1 Mission 2)
+        or ``waypoint_times``, ``waypoints`` (n, n·p: a Mission 2 polyline), ``control_weight``,
         ``speed_lower``, ``speed_upper``, ``speed_penalty`` and
         ``obstacles[j].center`` … as applicable.
     """
@@ -80,6 +88,7 @@ class ParameterLayout:
 def parameter_layout(structure: tuple) -> ParameterLayout:
     """The layout of the parameter vector for `structure` (see `ParameterLayout`)."""
     model, mission, _K, p, shapes = structure
+    mission, n_waypoints = mission_parts(mission)
     spec = vehicle_model(model)
     n_params = len(spec.param_names)
     n = spec.state_dim(p)
@@ -88,7 +97,9 @@ def parameter_layout(structure: tuple) -> ParameterLayout:
     entries.append(("desired_speed", 1))
     if mission == "reach_point":
         entries += [("target", p), ("smoothing", 1)]
-    if mission == "follow_trajectory":
+    if mission == "follow_trajectory" and n_waypoints:
+        entries += [("waypoint_times", n_waypoints), ("waypoints", n_waypoints * p)]
+    elif mission == "follow_trajectory":
         entries.append(("trajectory_start", 1))
     if spec.effort_controls(p):
         entries.append(("control_weight", 1))
@@ -113,13 +124,18 @@ def parameter_values(scenario: Scenario) -> np.ndarray:
     """The parameter vector of `scenario`, shape (layout.size,), in `parameter_layout` order."""
     m = scenario.mission
     p = scenario.p
-    values = {"x0": scenario.initial_state, "dt": scenario.dt, "desired_speed": m.desired_speed}
+    # a polyline Mission 2 has no v_d (its times fix x_d): the unused entry holds 0
+    values = {"x0": scenario.initial_state, "dt": scenario.dt,
+              "desired_speed": 0.0 if m.desired_speed is None else m.desired_speed}
     # Mission 1 (10) has one weight per axis; Missions 2 (12) and 3 (14) use theirs as given.
     values["weights"] = m.axis_weights(p) if m.type == "move_along_axis" else m.weights
     if m.type == "reach_point":
         values["target"] = m.target
         values["smoothing"] = m.smoothing
-    if m.type == "follow_trajectory":
+    if m.waypoints is not None:
+        times, points = m.polyline()
+        values["waypoint_times"], values["waypoints"] = times, points   # points row by row
+    elif m.type == "follow_trajectory":
         values["trajectory_start"] = m.trajectory_start
     values["control_weight"] = m.control_weight
     # SPEC §1.1 speed limits; a missing one is a far limit the penalty never reaches (finite, so

@@ -22,8 +22,8 @@ import numpy as np
 
 from ocp import Scenario
 
-from .parameters import (ParameterLayout, control_dim, model_params, parameter_layout, parameter_values,
-                         state_dim, vehicle_model)
+from .parameters import (ParameterLayout, control_dim, mission_parts, model_params, parameter_layout,
+                         parameter_values, state_dim, vehicle_model)
 
 # Distance to a bound below which (19) treats a control as at that bound: an interior-point
 # solution sits about mu/lambda inside an active bound, not exactly on it. Treating a control
@@ -114,6 +114,36 @@ def _trajectory_term(par: dict, p: int, pos, k: int):
     return par["weights"][0] * ca.sumsqr(pos - x_desired) + par["weights"][1] * distance_sq
 
 
+def polyline_point(par: dict, p: int, t):
+    """x_d(t) on the Mission 2 polyline (SPEC §1.4): P_0 + Σ_i clip((t - t_i)/(t_{i+1} - t_i), 0, 1)
+    (P_{i+1} - P_i), i.e. linear interpolation between the bracketing waypoints, P_0 before t_0
+    and P_{n-1} after t_{n-1} (the times strictly increase)."""
+    times, points = par["waypoint_times"], par["waypoints"]
+    n = times.shape[0]
+    P = [points[i * p:(i + 1) * p] for i in range(n)]
+    x_desired = P[0]
+    for i in range(n - 1):
+        share = ca.fmin(ca.fmax((t - times[i]) / (times[i + 1] - times[i]), 0), 1)
+        x_desired = x_desired + share * (P[i + 1] - P[i])
+    return x_desired
+
+
+def _polyline_term(par: dict, p: int, pos, k: int):
+    """Mission 2 (12) along the polyline: a1 ||x(k) - x_d(k)||² + a2 d[x(k)]², d[x]² the minimum
+    over the segments of the squared point-segment distance (`ca.fmin`: not smooth where the
+    nearest segment switches; AD differentiates the active one)."""
+    times, points = par["waypoint_times"], par["waypoints"]
+    P = [points[i * p:(i + 1) * p] for i in range(times.shape[0])]
+    distance_sq = None
+    for a, b in zip(P[:-1], P[1:]):
+        e = b - a
+        tau = ca.fmin(ca.fmax(ca.dot(pos - a, e) / ca.fmax(ca.sumsqr(e), 1e-300), 0), 1)
+        segment_sq = ca.sumsqr(pos - a - tau * e)
+        distance_sq = segment_sq if distance_sq is None else ca.fmin(distance_sq, segment_sq)
+    x_desired = polyline_point(par, p, k * par["dt"])
+    return par["weights"][0] * ca.sumsqr(pos - x_desired) + par["weights"][1] * distance_sq
+
+
 def _speed_limit_penalty(par: dict, speed):
     """SPEC §1.1: c Σ_i (max(0, v_i - v_max,i)² + max(0, v_min,i - v_i)²), a smooth penalty on
     the model's speed states."""
@@ -142,6 +172,7 @@ def cost_expression(structure: tuple, states: list, controls: list, par: dict):
         Control-dependent terms at k = 0…K-1 plus state-only terms at k = 1…K.
     """
     model, mission, K, p, shapes = structure
+    mission, n_waypoints = mission_parts(mission)
     spec = vehicle_model(model)
     prm = model_params(par)
     terms = []
@@ -167,7 +198,7 @@ def cost_expression(structure: tuple, states: list, controls: list, par: dict):
     for k in range(1, K + 1):
         pos = states[k][:p]
         if mission == "follow_trajectory":
-            terms.append(_trajectory_term(par, p, pos, k))
+            terms.append(_polyline_term(par, p, pos, k) if n_waypoints else _trajectory_term(par, p, pos, k))
         terms += [_obstacle_penalty(kind, par, f"obstacles[{j}]", pos, k) for j, kind in enumerate(shapes)]
     return ca.sum1(ca.vertcat(*terms)) if terms else ca.SX(0)
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import trajectory
 from .scenario import Obstacle, Scenario
 
 
@@ -82,8 +83,12 @@ def _mission_speed_term(scenario: Scenario, position: np.ndarray, speed: np.ndar
 
 
 def _trajectory_term(scenario: Scenario, position: np.ndarray, k: int) -> float:
-    """Mission 2 (12): a1 ||x(k) - x_d(k)||² + a2 d[x(k)]² along axis 1."""
+    """Mission 2 (12): a1 ||x(k) - x_d(k)||² + a2 d[x(k)]², along axis 1 or a polyline."""
     m = scenario.mission
+    if m.waypoints is not None:   # the general x_d of SPEC §1.4 (`ocp.trajectory`)
+        desired = trajectory.desired_position(m, scenario.p, k * scenario.dt)
+        distance_sq = trajectory.distance_sq(m, position)
+        return float(m.weights[0] * np.sum((position - desired) ** 2) + m.weights[1] * distance_sq)
     desired = np.zeros(scenario.p)
     desired[0] = m.trajectory_start + m.desired_speed * k * scenario.dt
     distance_sq = float(np.sum(position[1:] ** 2))  # d[x]²: squared distance to axis 1

@@ -19,15 +19,17 @@ _TOP = {"name": "str", "horizon": "int", "dt": "num", "vehicle": "table", "missi
 _VEHICLE = {"model": "str", "x0": "vec", "v0": "vec", "u_min": "vec", "u_max": "vec", "v_min": "vec",
             "v_max": "vec", "speed_penalty": "num", "heading0": "num", "speed0": "num", "wheelbase": "num"}
 _MISSION = {"type": "str", "desired_speed": "num", "weights": "vec", "target": "vec",
-            "smoothing": "num", "control_weight": "num", "trajectory_start": "num"}
+            "smoothing": "num", "control_weight": "num", "trajectory_start": "num", "waypoints": "points"}
 _OBSTACLE = {"shape": "str", "center": "vec", "velocity": "vec", "radii": "vec", "radius": "num",
              "normal": "vec", "offset": "num", "scale": "num", "motion": "tables", "appear": "int"}
 _MOTION = {"step": "int", "velocity": "vec"}
 _CLOSED_LOOP = {"steps": "int", "replan_every": "int"}
 _REQUIRED = {"": ("horizon", "dt", "vehicle", "mission"), "vehicle": ("model", "x0", "u_min", "u_max"),
-             "mission": ("type", "desired_speed", "weights"), "obstacle": ("shape",),
+             # mission.desired_speed is required unless mission.waypoints is given (checked by Mission)
+             "mission": ("type", "weights"), "obstacle": ("shape",),
              "motion": ("step", "velocity"), "closed_loop": ()}
 _MAX_VECTOR = 3     # p <= 3: no vector key holds more numbers
+_MAX_WAYPOINTS = 10_000
 _MAX_OBSTACLES = 1000
 _MAX_HORIZON = 100_000
 _MAX_MOTION_CHANGES = 10_000
@@ -58,6 +60,16 @@ def _check_value(key: str, kind: str, value) -> None:
         for i, v in enumerate(value):
             if not math.isfinite(v):
                 raise ScenarioError(key, f"element {i} is {v}; every number must be finite")
+    if kind == "points":   # mission.waypoints: rows [t, x1, …, xp]
+        if not isinstance(value, list) or len(value) > _MAX_WAYPOINTS:
+            raise ScenarioError(key, f"must be a list of at most {_MAX_WAYPOINTS} points [t, x1, …, xp]")
+        for i, row in enumerate(value):
+            if not isinstance(row, list) or not all(_is_number(v) for v in row) or not 2 <= len(row) <= _MAX_VECTOR + 1:
+                raise ScenarioError(f"{key}[{i}]", f"must be a point [t, x1, …, xp] of 2 to {_MAX_VECTOR + 1} numbers, "
+                                                   f"got {row!r}")
+            for j, v in enumerate(row):
+                if not math.isfinite(v):
+                    raise ScenarioError(f"{key}[{i}]", f"element {j} is {v}; every number must be finite")
     if kind == "table" and not isinstance(value, dict):
         raise ScenarioError(key, f"must be a table, got {type(value).__name__}")
     if kind == "tables" and (not isinstance(value, list) or not all(isinstance(t, dict) for t in value)):
@@ -116,7 +128,7 @@ def scenario_from_dict(data: dict, *, default_name: str = "scenario") -> Scenari
     if len(obstacles_raw) > _MAX_OBSTACLES:
         raise ScenarioError("obstacles", f"{len(obstacles_raw)} obstacles; at most {_MAX_OBSTACLES} are supported")
     vehicle = Vehicle(**_checked(data["vehicle"], _VEHICLE, "vehicle", _REQUIRED["vehicle"]))
-    mission = Mission(**_checked(data["mission"], _MISSION, "mission", _REQUIRED["mission"]))
+    mission = Mission(**{"desired_speed": None, **_checked(data["mission"], _MISSION, "mission", _REQUIRED["mission"])})
     obstacles = tuple(_obstacle(o, f"obstacles[{j}]") for j, o in enumerate(obstacles_raw))
     closed_loop = ClosedLoop(**_checked(data.get("closed_loop", {}), _CLOSED_LOOP, "closed_loop",
                                         _REQUIRED["closed_loop"]))

@@ -151,3 +151,28 @@ def _random_nonlinear(seed: int, model: str, mission: str | None, n_obstacles: i
     if walls:
         obstacles.append(_wall(rng, p, x0))
     return Scenario(name or f"random-{model}-{seed}", K, dt, vehicle, m, tuple(obstacles))
+
+
+def with_polyline(scenario: Scenario, seed: int, n_points: int = 3) -> Scenario:
+    """`scenario` (a Mission 2) following a bent polyline instead of axis 1 (SPEC §1.4 extension):
+    `n_points` waypoints from x_d(0) = (x_1(0), 0, …) at t = 0, at the mission's speed v_d, each
+    segment turned by 15-45° (alternating side) from the previous one, the last at t = K T; the
+    weights stay. The polyline's times span the horizon, so x_d moves all along it."""
+    m = scenario.mission
+    if m.type != "follow_trajectory" or m.waypoints is not None:
+        raise ValueError(f"with_polyline: {scenario.name!r} is not an axis-1 follow_trajectory")
+    rng = np.random.default_rng([seed, 1409])
+    p, span = scenario.p, scenario.horizon * scenario.dt
+    times = np.linspace(0.0, span, n_points)
+    point = np.zeros(p)
+    point[0] = m.trajectory_start
+    rows, angle, side = [(0.0, *point)], 0.0, float(rng.choice([-1.0, 1.0]))
+    for i in range(1, n_points):
+        angle += side * float(rng.uniform(np.pi / 12, np.pi / 4)) if i > 1 else 0.0
+        side = -side
+        direction = np.zeros(p)
+        direction[:2] = np.cos(angle), np.sin(angle)
+        point = point + m.desired_speed * (times[i] - times[i - 1]) * direction
+        rows.append((float(times[i]), *map(float, point)))
+    mission = Mission("follow_trajectory", None, m.weights, control_weight=m.control_weight, waypoints=tuple(rows))
+    return scenario.replace(mission=mission)

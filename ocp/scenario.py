@@ -164,8 +164,9 @@ class Mission:
     ----------
     type : str
         ``move_along_axis`` | ``follow_trajectory`` | ``reach_point``.
-    desired_speed : float
-        v_d: along axis 1 (Missions 1-2) or scalar speed towards the target (Mission 3).
+    desired_speed : float or None
+        v_d: along axis 1 (Missions 1-2) or scalar speed towards the target (Mission 3). None
+        (omitted) exactly when Mission 2 follows `waypoints`, whose times fix the speed.
     weights : tuple of float
         Mission 1: ``[a1, a2]`` (a2 for every transverse axis) or one per axis; Mission 2:
         ``[a1, a2]`` of (12); Mission 3: ``[a]`` of (14). All > 0.
@@ -179,6 +180,13 @@ class Mission:
         Mission 2 only: the axis-1 coordinate of x_d(0), so that x_d(k) = [start + v_d k T, 0, …];
         default x_1(0) (set by `Scenario`). The rolling horizon sets it to keep the reference a
         function of absolute time when it re-plans from a later state.
+    waypoints : tuple of tuple of float or None
+        Mission 2 only, the general x_d of SPEC §1.4 (see `ocp.trajectory`): rows
+        ``(t_i, P_i,1, …, P_i,p)``, at least 2, times t_i (s, from k = 0) strictly increasing.
+        x_d(k) is the point of the polyline at time kT (linear interpolation; P_0 before t_0,
+        P_{n-1} after t_{n-1}); d[x] the distance to the polyline through the P_i. None: the
+        default axis-1 trajectory. The rolling horizon shifts the times to keep x_d a
+        function of absolute time.
     """
 
     type: str
@@ -188,11 +196,17 @@ class Mission:
     smoothing: float | None = None
     control_weight: float = 0.0
     trajectory_start: float | None = None
+    waypoints: tuple[tuple[float, ...], ...] | None = None
 
     def __post_init__(self):
         if self.type not in MISSIONS:
             raise ScenarioError("mission.type", f"unknown mission {self.type!r}; expected one of {list(MISSIONS)}")
-        object.__setattr__(self, "desired_speed", _finite_scalar("mission.desired_speed", self.desired_speed))
+        if self.waypoints is not None:
+            self._validate_waypoints()
+        elif self.desired_speed is None:
+            raise ScenarioError("mission.desired_speed", "is required")
+        if self.desired_speed is not None:
+            object.__setattr__(self, "desired_speed", _finite_scalar("mission.desired_speed", self.desired_speed))
         weights = _finite_vector("mission.weights", self.weights)
         for i, w in enumerate(weights):
             if w <= 0:
@@ -212,6 +226,30 @@ class Mission:
         if self.trajectory_start is not None:
             object.__setattr__(self, "trajectory_start",
                                _finite_scalar("mission.trajectory_start", self.trajectory_start))
+
+    def _validate_waypoints(self) -> None:
+        if self.type != "follow_trajectory":
+            raise ScenarioError("mission.waypoints", f"is only for follow_trajectory, not {self.type}")
+        for name in ("desired_speed", "trajectory_start"):
+            if getattr(self, name) is not None:
+                raise ScenarioError(f"mission.{name}", "is not used with mission.waypoints (x_d follows the "
+                                                       "waypoint times); remove it")
+        rows = tuple(_finite_vector(f"mission.waypoints[{i}]", row) for i, row in enumerate(self.waypoints))
+        if len(rows) < 2:
+            raise ScenarioError("mission.waypoints", f"needs at least 2 points [t, x1, x2, …], got {len(rows)}")
+        for i, row in enumerate(rows):
+            if len(row) != len(rows[0]) or len(row) < 3:
+                raise ScenarioError(f"mission.waypoints[{i}]", f"has {len(row)} numbers; every point is "
+                                                               f"[t, x1, …, xp], {len(rows[0])} numbers like the first")
+            if i and row[0] <= rows[i - 1][0]:
+                raise ScenarioError(f"mission.waypoints[{i}]", f"time {row[0]} is not after the previous "
+                                                               f"{rows[i - 1][0]}; times must strictly increase")
+        object.__setattr__(self, "waypoints", rows)
+
+    def polyline(self) -> tuple[np.ndarray, np.ndarray]:
+        """Mission 2 waypoints as (times (n,), points (n, p)); only when `waypoints` is set."""
+        rows = np.asarray(self.waypoints, dtype=float)
+        return rows[:, 0].copy(), rows[:, 1:].copy()
 
     def axis_weights(self, p: int) -> np.ndarray:
         """Mission 1 weights a_1 … a_p of (10)."""
@@ -411,7 +449,11 @@ class Scenario:
             for name in ("target", "smoothing"):
                 if getattr(m, name) is not None:
                     raise ScenarioError(f"mission.{name}", f"is only for reach_point, not {m.type}")
-        if m.type == "follow_trajectory":
+        if m.waypoints is not None:
+            if len(m.waypoints[0]) != p + 1:
+                raise ScenarioError("mission.waypoints", f"points are [t, x1, …, xp]: expected {p + 1} numbers "
+                                                         f"each (p = {p}), got {len(m.waypoints[0])}")
+        elif m.type == "follow_trajectory":
             if m.trajectory_start is None:
                 m = replace(m, trajectory_start=float(self.vehicle.x0[0]))
         elif m.trajectory_start is not None:
@@ -458,14 +500,20 @@ class Scenario:
 
     @property
     def structure(self) -> tuple:
-        """What fixes the shape of the OCP: model, mission, K, p and the obstacle shapes."""
+        """What fixes the shape of the OCP: model, mission, K, p and the obstacle shapes. The
+        mission is its type, or ``("follow_trajectory", n)`` for Mission 2 along a polyline of
+        n waypoints (their number is structure, their times and coordinates are numbers)."""
         shapes = tuple("wall" if o.is_wall else "ellipsoid" for o in self.obstacles)
-        return (self.vehicle.model, self.mission.type, self.horizon, self.p, shapes)
+        m = self.mission
+        mission = m.type if m.waypoints is None else (m.type, len(m.waypoints))
+        return (self.vehicle.model, mission, self.horizon, self.p, shapes)
 
     @property
     def is_convex(self) -> bool:
-        """The OCP is a convex QP: a linear model, no obstacles and a Mission 1 or 2 (SPEC §3)."""
-        return self.model.is_linear and not self.obstacles and self.mission.type in ("move_along_axis", "follow_trajectory")
+        """The OCP is a convex QP: a linear model, no obstacles and a Mission 1 or 2 (SPEC §3)
+        along axis 1 (the distance to a bent polyline is not convex)."""
+        return (self.model.is_linear and not self.obstacles and self.mission.waypoints is None
+                and self.mission.type in ("move_along_axis", "follow_trajectory"))
 
     def replace(self, **changes) -> "Scenario":
         """A copy with `changes` applied (re-validated)."""

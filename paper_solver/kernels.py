@@ -41,6 +41,46 @@ def simulate(d, u, x):
 
 
 @njit(**_INLINE)
+def _time_segment(times, t):
+    """(j, tau) with x_d(t) = P_j + tau (P_{j+1} - P_j) on the Mission 2 polyline: linear
+    interpolation between the waypoints whose times bracket t; before t_0 the first point
+    (j = 0, tau = 0), after t_{n-1} the last (j = n-2, tau = 1)."""
+    n = times.shape[0]
+    if t <= times[0]:
+        return 0, 0.0
+    if t >= times[n - 1]:
+        return n - 2, 1.0
+    j = 0
+    while times[j + 1] <= t:
+        j += 1
+    return j, (t - times[j]) / (times[j + 1] - times[j])
+
+
+@njit(**_INLINE)
+def _nearest_segment(points, x, r):
+    """(j, tau, d^2): the point q = P_j + tau (P_{j+1} - P_j) of the polyline nearest to the
+    position x[r, :p] (the first segment on a tie), and d[x]^2 = ||x - q||^2."""
+    p = points.shape[1]
+    best, jb, taub = np.inf, 0, 0.0
+    for j in range(points.shape[0] - 1):
+        length2, along = 0.0, 0.0
+        for i in range(p):
+            e = points[j + 1, i] - points[j, i]
+            length2 += e * e
+            along += (x[r, i] - points[j, i]) * e
+        tau = 0.0
+        if length2 > 0.0:
+            tau = min(max(along / length2, 0.0), 1.0)
+        d2 = 0.0
+        for i in range(p):
+            q = points[j, i] + tau * (points[j + 1, i] - points[j, i])
+            d2 += (x[r, i] - q) * (x[r, i] - q)
+        if d2 < best:
+            best, jb, taub = d2, j, tau
+    return jb, taub, best
+
+
+@njit(**_INLINE)
 def _terms(d, u, x, grad_x, grad_u, want_grad):
     """J of SPEC §1.2 for the states x simulated from u and, when want_grad, its partial
     derivatives per stage added into grad_x (K+1, n) (dJ/dx(k)) and grad_u (K, m) (dJ/du(k)).
@@ -61,6 +101,7 @@ def _terms(d, u, x, grad_x, grad_u, want_grad):
     kind, center, velocity, inv_radii = d.obs_kind, d.obs_center, d.obs_velocity, d.obs_inv_radii
     normal, offset, inv_scale = d.obs_normal, d.obs_offset, d.obs_inv_scale
     n_obs = kind.shape[0]
+    wp_t, wp_x = d.wp_times, d.wp_points
     # The planar velocity s is read at stage k from (x(k), u(k)) (single integrator, unicycle,
     # bicycle) or at stage k+1 from x(k+1) (double integrator, unicycle_acc), SPEC §1.4, §1.1b.
     sic = d.speed_in_control
@@ -118,6 +159,21 @@ def _terms(d, u, x, grad_x, grad_u, want_grad):
                     Js += w[1] * x[s, i] * x[s, i]
                     if want_grad:
                         grad_x[s, i] += 2.0 * w[1] * x[s, i]
+        elif mission == 3:   # (12) along the polyline: a1 ||x(k) - x_d(k)||^2 + a2 d[x(k)]^2 (SPEC §1.4)
+            jt, taut = _time_segment(wp_t, s * dt)
+            jn, taun, _d2 = _nearest_segment(wp_x, x, s)
+            for i in range(p):
+                e = x[s, i] - (wp_x[jt, i] + taut * (wp_x[jt + 1, i] - wp_x[jt, i]))      # x - x_d(k)
+                q = x[s, i] - (wp_x[jn, i] + taun * (wp_x[jn + 1, i] - wp_x[jn, i]))      # x - nearest point
+                Js += w[0] * e * e + w[1] * q * q
+                if want_grad:
+                    # d[x]^2 is the squared distance to the nearest segment, a convex set: its exact
+                    # derivative is 2 (x - q), q that segment's nearest point (q moves along the
+                    # segment orthogonally to x - q, or not at all where clipped to an end). d^2 is
+                    # continuous but not smooth where the nearest segment switches (equidistant
+                    # segments, e.g. inside a bend); there this is the derivative of the active
+                    # (first nearest) segment, a one-sided derivative.
+                    grad_x[s, i] += 2.0 * w[0] * e + 2.0 * w[1] * q
         t = s * dt
         for j in range(n_obs):  # psi_j(k) = exp(-gamma_j(k)) (SPEC §1.3 form of (11))
             if kind[j] == WALL:
@@ -217,7 +273,8 @@ def saturate_step(d, u, alpha, direction, out):
 def desired_motion(d, u):
     """Initial guess of Sec. III-B: the desired motion ignoring obstacles, projected onto the box.
 
-    The desired planar velocity is (v_d, 0, …) for Missions 1-2 and v_d(k) of (13) towards the
+    The desired planar velocity is (v_d, 0, …) for Missions 1-2, the velocity of x_d from kT to
+    (k+1)T, (x_d(k+1) - x_d(k)) / T, along a Mission 2 polyline, and v_d(k) of (13) towards the
     target for Mission 3; the model turns it into a control (`model_desired`: the single
     integrator takes it as its control, the double integrator accelerates towards it,
     a(k) = (v_desired - v(k)) / T, the unicycle turns towards it), saturated, and steps (2).
@@ -233,9 +290,18 @@ def desired_motion(d, u):
         if d.mission == 2:
             for i in range(p):
                 rr += (d.target[i] - x[k, i]) ** 2
+        j0, tau0, j1, tau1 = 0, 0.0, 0, 0.0
+        if d.mission == 3:
+            j0, tau0 = _time_segment(d.wp_times, k * dt)
+            j1, tau1 = _time_segment(d.wp_times, (k + 1) * dt)
         for i in range(p):
             if d.mission == 2:
                 want[i] = d.desired_speed * (d.target[i] - x[k, i]) / np.sqrt(rr)  # (13)
+            elif d.mission == 3:
+                pts = d.wp_points
+                x_now = pts[j0, i] + tau0 * (pts[j0 + 1, i] - pts[j0, i])
+                x_next = pts[j1, i] + tau1 * (pts[j1 + 1, i] - pts[j1, i])
+                want[i] = (x_next - x_now) / dt
             else:
                 want[i] = d.desired_speed if i == 0 else 0.0
         model_desired(tag, x, u, k, want, dt, prm)

@@ -27,6 +27,7 @@ from ocp.models import MODELS, get_model
 from .model_dispatch import model_tag
 
 MISSION_CODES = {"move_along_axis": 0, "follow_trajectory": 1, "reach_point": 2}
+POLYLINE = 3   # Mission 2 along waypoints (SPEC §1.4 extension): its own code, the axis-1 code 1 untouched
 ELLIPSOID, WALL = 0, 1
 
 
@@ -71,6 +72,8 @@ class ProblemData(NamedTuple):
     obs_normal: np.ndarray   # (N, p)
     obs_offset: np.ndarray   # (N,)
     obs_inv_scale: np.ndarray  # (N,) 1/l
+    wp_times: np.ndarray     # (n_wp,) Mission 2 polyline: waypoint times t_i, strictly increasing
+    wp_points: np.ndarray    # (n_wp, p) the waypoints P_i; n_wp = 0 without a polyline
 
 
 @lru_cache(maxsize=256)
@@ -89,10 +92,11 @@ def pack(scenario: Scenario) -> tuple:
 
     Layout: ``(K, dt, axes, states, controls, speed_in_control, mission, desired_speed,
     start_axis1, smoothing, control_weight, speed_penalty, n_weights, n_obstacles, n_prm,
-    n_speed, numbers)``, where `numbers` (float64) holds, in this order: x0, lower, upper,
-    weights, target, the model parameters, the effort mask (m), the speed slots and limits
-    (slots, lower, upper; n_speed each, ±inf where none), then per field for all obstacles:
-    centres, velocities, 1/radii, normals (N·p each), offsets, 1/scales, kinds (N each).
+    n_speed, n_waypoints, numbers)``, where `numbers` (float64) holds, in this order: x0, lower,
+    upper, weights, target, the model parameters, the effort mask (m), the speed slots and
+    limits (slots, lower, upper; n_speed each, ±inf where none), then per field for all
+    obstacles: centres, velocities, 1/radii, normals (N·p each), offsets, 1/scales, kinds
+    (N each), then the Mission 2 waypoint times (n_waypoints) and points (n_waypoints·p).
     """
     v, m = scenario.vehicle, scenario.mission
     p, K, dt = len(v.x0), scenario.horizon, scenario.dt
@@ -129,10 +133,16 @@ def pack(scenario: Scenario) -> tuple:
             kinds.append(ELLIPSOID)
     numbers += centers + velocities + inv_radii + normals + offsets + inv_scales + kinds
     start = m.trajectory_start if m.trajectory_start is not None else v.x0[0]
-    return (K, float(dt), (0,) * p, (0,) * n, (0,) * n_controls, speed_in_control, MISSION_CODES[m.type],
-            float(m.desired_speed), float(start), float(m.smoothing or 1.0), float(m.control_weight),
+    code, n_wp = MISSION_CODES[m.type], 0
+    if m.waypoints is not None:
+        code, n_wp = POLYLINE, len(m.waypoints)
+        numbers += [row[0] for row in m.waypoints]
+        for row in m.waypoints:
+            numbers += row[1:]
+    return (K, float(dt), (0,) * p, (0,) * n, (0,) * n_controls, speed_in_control, code,
+            float(m.desired_speed or 0.0), float(start), float(m.smoothing or 1.0), float(m.control_weight),
             float(v.speed_penalty) if v.speed_limited else 0.0, len(weights), len(kinds), len(prm), n_speed,
-            np.array(numbers, dtype=np.float64))
+            n_wp, np.array(numbers, dtype=np.float64))
 
 
 def tag_of(scenario: Scenario):
@@ -144,7 +154,7 @@ def tag_of(scenario: Scenario):
 def unpack(tag, packed) -> ProblemData:
     """The `ProblemData` of a `pack`ed tuple, its arrays views of the one `numbers` array."""
     (K, dt, axes, states, controls, speed_in_control, mission, desired_speed, start_axis1, smoothing,
-     control_weight, speed_penalty, n_weights, n_obs, n_prm, n_speed, numbers) = packed
+     control_weight, speed_penalty, n_weights, n_obs, n_prm, n_speed, n_wp, numbers) = packed
     p, n, m = len(axes), len(states), len(controls)
     o = 0
     x0 = numbers[o:o + n]
@@ -180,7 +190,11 @@ def unpack(tag, packed) -> ProblemData:
     inv_scale = numbers[o:o + n_obs]
     o += n_obs
     kind = numbers[o:o + n_obs].astype(np.int64)
+    o += n_obs
+    wp_times = numbers[o:o + n_wp]
+    o += n_wp
+    wp_points = numbers[o:o + n_wp * p].reshape((n_wp, p))
     return ProblemData(tag, K, dt, axes, states, controls, prm, x0, lower, upper, speed_in_control, mission,
                        desired_speed, weights, start_axis1, target, smoothing, control_weight,
                        effort, speed_slots, speed_lower, speed_upper, speed_penalty,
-                       kind, center, velocity, inv_radii, normal, offset, inv_scale)
+                       kind, center, velocity, inv_radii, normal, offset, inv_scale, wp_times, wp_points)

@@ -103,6 +103,19 @@ def test_mission2_reference_stays_in_absolute_time():
     np.testing.assert_allclose(run.x[:, 0], 2.0 * np.arange(21), atol=1e-4)
 
 
+def test_a_polyline_reference_stays_in_absolute_time():
+    vehicle = Vehicle("single_integrator", (0.0, 0.0), (-3.0, -3.0), (3.0, 3.0))
+    waypoints = ((0.0, 0.0, 0.0), (6.0, 12.0, 0.0), (14.0, 12.0, 16.0))
+    s = Scenario("bend", 8, 1.0, vehicle, Mission("follow_trajectory", None, (0.05, 0.05), waypoints=waypoints))
+    later = plan_scenario(s, World(s, 14), 5, np.array([10.0, 0.5]))
+    assert later.mission.waypoints == ((-5.0, 0.0, 0.0), (1.0, 12.0, 0.0), (9.0, 12.0, 16.0))
+    run = run_closed_loop(s, get_controller("paper"), solver_name="paper", steps=14)
+    x_d = np.array([[np.interp(k, [0, 6, 14], [0, 12, 12]), np.interp(k, [0, 6, 14], [0, 0, 16])] for k in range(15)])
+    np.testing.assert_allclose(run.x, x_d, atol=0.3)   # it follows the bend in time (the corner is cut a little)
+    m = metrics(run)
+    assert m["trajectory_deviation_max"] < 0.3 and m["axis_distance_max"] < 0.3   # distance to the polyline
+
+
 def test_replanning_every_kappa_steps_applies_kappa_controls():
     s = load_bundled("fig2a")
     run = run_closed_loop(s, get_controller("paper"), solver_name="paper", steps=20, replan_every=4)
