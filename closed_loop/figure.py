@@ -100,6 +100,9 @@ def plot_closed_loop(runs: list[ClosedLoopRun], path, *, every: int | None = Non
         draw_wall(ax, wall.normal, wall.offset, box)
     if scenario.mission.type == "reach_point":
         ax.plot(*scenario.mission.target[:2], "k*", ms=12, label="target")
+    if scenario.mission.waypoints is not None:   # Mission 2 along a polyline
+        points = scenario.mission.polyline()[1]
+        ax.plot(points[:, 0], points[:, 1], "k--", lw=1, marker="o", ms=3, label="x_d polyline")
     ax.set_xlim(box[0], box[1])
     ax.set_ylim(box[2], box[3])
     ax.set_aspect("equal")

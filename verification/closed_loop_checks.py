@@ -4,8 +4,9 @@ controller of Sec. IV on the same world, then
 - ``closed_loop_safety`` (per controller): no collision (true gamma > 0 at every sample time), no
   fallback (every plan was usable); clearance as gamma and as distance, and gamma between samples;
 - ``closed_loop_timing`` (per controller): the slowest re-planning within realtime_factor * kappa T;
-- ``closed_loop_agreement``: ``agree`` when both closed-loop paths and costs match; otherwise the
-  runs split at the first re-planning whose applied controls differ, where both controllers faced
+- ``closed_loop_agreement``: ``agree`` when both closed-loop paths and costs match, or when
+  every applied control and state matches within ``agree_state_atol`` (the cost gap left is the
+  solvers' stopping tolerances, judged by ``closed_loop_gap``); otherwise the runs split at the first re-planning whose applied controls differ, where both controllers faced
   the same OCP. Both plans are judged there as open-loop answers are: projected gradient (19)
   with multiplier-aware activity, second order on the critical cone, and cross starts (IPOPT
   started at the audited plan must stay; the paper solver, when audited, started at IPOPT's plan
@@ -96,8 +97,22 @@ def agreement(audited, ref, m_audited: dict, m_ref: dict, tol: Tolerances, solve
         out.add("state_gap", dx, tol.agree_state_atol)
         return out
     i = _first_split(audited, ref, tol.agree_state_atol)
-    if i is None:   # paths apart although every applied control matched: cannot happen honestly
-        out.add("class", 1.0, 0.0, detail="both_failed: paths differ with equal controls")
+    if i is None and dx <= tol.agree_state_atol:
+        # Every applied control and every state within agree_state_atol, only the closed-loop
+        # costs apart by more than closed_loop_cost_rtol: the two controllers made the same
+        # decisions, and the cost gap is what their stopping tolerances leave. Each converged
+        # plan may sit ~1e-5 off the other along a direction nearly flat for its own horizon's
+        # J (late, cheap controls) that the realised closed-loop cost does feel (seen on
+        # cl-unicycle-000: controls within 5e-5, states within 4e-5, J gap 1.1e-5 of 0.96).
+        # That is agreement; how much the gap matters is closed_loop_gap's job.
+        out.add("class", 0.0, 0.0, detail="agree: every applied control and state within agree_state_atol; "
+                                          f"closed-loop J gap {gap:+.3g} (stopping tolerances)")
+        out.add("cost_gap", gap, INFORMATIONAL, detail="closed-loop J_audited - J_ipopt")
+        out.add("state_gap", dx, tol.agree_state_atol)
+        return out
+    if i is None:   # every applied control within atol, yet the paths drift apart beyond it
+        out.add("class", 1.0, 0.0, detail=f"both_failed: paths {dx:.3g} apart although every applied control "
+                                          "is within agree_state_atol")
         return out
     pa, pb = audited.plans[i], ref.plans[i]
     ocp = pa.scenario   # the OCP both faced (their states agree up to here)

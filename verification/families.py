@@ -11,7 +11,7 @@ from typing import Callable
 import numpy as np
 
 from ocp import ClosedLoop, Mission, MotionChange, Obstacle, Scenario, Vehicle, bundled_scenarios, load_bundled
-from ocp.random_scenarios import NONLINEAR_MODEL_NAMES, random_scenario
+from ocp.random_scenarios import NONLINEAR_MODEL_NAMES, random_scenario, with_polyline
 
 PAPER_ORDER = ["fig1", "fig2a", "fig2b", "fig3"] + [f"table1-{s}-{n}" for s in ("easy", "complex") for n in range(1, 6)]
 
@@ -76,7 +76,9 @@ def _stress(size: int, seed: int) -> list[Scenario]:
 
 def _nonlinear(size: int, seed: int) -> list[Scenario]:
     """The nonlinear models of SPEC §1.1b (issue 13): random Missions 1-3 with 1-5 obstacles,
-    unicycle, unicycle_acc and bicycle in turn, the initial heading alternating in sign."""
+    unicycle, unicycle_acc and bicycle in turn, the initial heading alternating in sign; every
+    other block of Mission 2 scenarios (one per model) follows a bent polyline of 3-5 waypoints
+    (SPEC §1.4 extension, ``nl-MODEL-poly-NNN``) instead of axis 1."""
     missions = ("move_along_axis", "follow_trajectory", "reach_point")
     out = []
     for i in range(size):
@@ -84,7 +86,10 @@ def _nonlinear(size: int, seed: int) -> list[Scenario]:
         s = random_scenario(seed * 100_003 + 43 * i + 19, model=model, mission=missions[(i // 3) % 3],
                             n_obstacles=1 + i % 5, walls=i % 4 == 3, horizon=12, name=f"nl-{model}-{i:03d}")
         sign = 1.0 if i % 2 == 0 else -1.0
-        out.append(s.replace(vehicle=replace(s.vehicle, heading0=sign * abs(s.vehicle.heading0))))
+        s = s.replace(vehicle=replace(s.vehicle, heading0=sign * abs(s.vehicle.heading0)))
+        if s.mission.type == "follow_trajectory" and (i // 9) % 2 == 1:
+            s = with_polyline(s, seed * 100_003 + i, n_points=3 + (i // 18) % 3).replace(name=f"nl-{model}-poly-{i:03d}")
+        out.append(s)
     return out
 
 
@@ -179,11 +184,11 @@ SUITES: dict[str, dict[str, int]] = {
     # the CI gate: every family, >= 150 scenarios, within 60 s on 2 cores
     "default": {"paper": 14, "convex": 24, "random_m1": 24, "random_m2": 24, "random_m3": 24,
                 "double_integrator": 20, "3d": 20, "stress": 4, "closed_loop_paper": 4,
-                "closed_loop_random": 12, "nonlinear": 30},
+                "closed_loop_random": 12, "nonlinear": 36, "closed_loop_unicycle": 2},
     "paper": {"paper": 14},
     "hard": {"hard": 11},
     "closed_loop": {"closed_loop_paper": 4, "closed_loop_random": 12, "closed_loop_unicycle": 3},
-    "nonlinear": {"nonlinear": 30},
+    "nonlinear": {"nonlinear": 36},
     # the sweep (issue 7): >= 5,000 scenarios, every family; the closed-loop ones are the slowest
     "full": {"paper": 14, "convex": 640, "random_m1": 1000, "random_m2": 1000, "random_m3": 1000,
              "double_integrator": 600, "3d": 600, "stress": 60, "hard": 11, "closed_loop_paper": 4,
@@ -206,5 +211,6 @@ def suite_scenarios(suite: str, seed: int = 0, families: list[str] | None = None
         unknown = [f for f in families if f not in FAMILIES]
         if unknown:
             raise KeyError(f"unknown families {unknown}; known: {sorted(FAMILIES)}")
-        sizes = {f: sizes.get(f, SUITES["default"][f]) for f in families}
+        # a family outside this suite runs at its default size (the full suite's where it is not in default)
+        sizes = {f: sizes[f] if f in sizes else SUITES["default"].get(f, SUITES["full"][f]) for f in families}
     return [(family, s) for family, size in sizes.items() for s in FAMILIES[family](size, seed)]

@@ -38,6 +38,10 @@ FAULTS = [
     Fault("slow", "timing", "the correct solution, 50 ms late"),
     Fault("worst_minimum", "gap_policy", "multi-start, returns the highest-cost converged local minimum"),
     Fault("memoising", "timing", "50 ms per new input, instant on an input it has seen (answers memoised)"),
+    Fault("jacobian_transposed", "kkt_paper", "model fault: the costate recursion (17) uses f_x(k) λ(k+1), "
+                                              "the Jacobian not transposed (invisible where f_x is symmetric)"),
+    Fault("heading_dropped", "kkt_paper", "model fault: the costates drop every ∂/∂θ term (∂f/∂θ of the position "
+                                          "and ∂φ/∂θ of the speed terms), as if the heading did not move the vehicle"),
 ]
 CORRECT = "correct"
 SLOW_SECONDS = 0.05
@@ -91,9 +95,11 @@ def _descend(scenario, gradient, project=True, max_iter=300, eps=1e-10):
     return u, "max_iter", max_iter
 
 
-def _costate_gradient(scenario, u, sign: float) -> np.ndarray:
+def _costate_gradient(scenario, u, sign: float, transpose_fx: bool = False, drop_heading: bool = False) -> np.ndarray:
     """g(k) = ∂φ/∂u(k) + f_u(k)ᵀλ(k+1) (16) with λ(k) = ∂φ/∂x(k) + sign·f_x(k)ᵀλ(k+1) (17)-(18);
-    the partial derivatives and the model's Jacobians by CasADi AD. sign = +1 is correct."""
+    the partial derivatives and the model's Jacobians by CasADi AD. sign = +1 is correct; the
+    model faults: `transpose_fx` uses f_x(k) for f_x(k)ᵀ, `drop_heading` zeroes every derivative
+    with respect to the heading θ but θ's own ∂θ⁺/∂θ = 1 (no-ops for a model without θ)."""
     from nlp_reference.parameters import parameter_values
     from nlp_reference.symbolic import stage_jacobians
     from .checks import _MultipleShootingPartials
@@ -102,6 +108,13 @@ def _costate_gradient(scenario, u, sign: float) -> np.ndarray:
     fns = _MultipleShootingPartials.get(scenario)
     dJdx, dJdu = (np.asarray(a).T for a in fns.partials(x[1:].T, np.asarray(u).T, parameter_values(scenario)))
     fx, fu = stage_jacobians(scenario, x, u)
+    if transpose_fx:
+        fx = fx.transpose(0, 2, 1)
+    h = scenario.model.heading_index
+    if drop_heading and h is not None:
+        fx, dJdx = fx.copy(), dJdx.copy()
+        fx[:, [i for i in range(fx.shape[1]) if i != h], h] = 0.0
+        dJdx[:, h] = 0.0
     lam = np.zeros_like(dJdx)                   # lam[k] = λ(k+1), k = 0…K-1
     lam[K - 1] = dJdx[K - 1]
     for k in range(K - 2, -1, -1):
@@ -111,6 +124,16 @@ def _costate_gradient(scenario, u, sign: float) -> np.ndarray:
 
 def costate_sign(scenario):
     u, status, nit = _descend(scenario, lambda v: _costate_gradient(scenario, v, -1.0))
+    return _reply(u, status, nit=nit)
+
+
+def jacobian_transposed(scenario):
+    u, status, nit = _descend(scenario, lambda v: _costate_gradient(scenario, v, 1.0, transpose_fx=True))
+    return _reply(u, status, nit=nit)
+
+
+def heading_dropped(scenario):
+    u, status, nit = _descend(scenario, lambda v: _costate_gradient(scenario, v, 1.0, drop_heading=True))
     return _reply(u, status, nit=nit)
 
 
@@ -222,7 +245,9 @@ def memoising(scenario):
 def fault_scenarios() -> list[Scenario]:
     """Scenarios on which every fault shows: the paper's (obstacles, Missions 1-3), all controls at
     their bounds, an obstacle nearly dead ahead in a wide box (a saddle between the two ways
-    round), and a fast sample time T = 0.01 s (the real-time budget of the slow fault)."""
+    round), a fast sample time T = 0.01 s (the real-time budget of the slow fault), and a unicycle
+    (SPEC §1.1b) turning from θ(0) = 0.3 past a disc, where f_x is not symmetric and θ matters (the
+    model faults)."""
     wide = Vehicle("single_integrator", (0.0, 0.0), (-5.0, -5.0), (5.0, 5.0))
     nearly_ahead = Scenario("fault-saddle", 15, 1.0, wide, Mission("move_along_axis", 2.0, (0.02, 0.02)),
                             (Obstacle("disc", center=(12.0, 0.3), velocity=(0.0, 0.0), radii=(2.0, 2.0)),))
@@ -231,5 +256,9 @@ def fault_scenarios() -> list[Scenario]:
     fast = Scenario("fault-fast-sampling", 20, 0.01, Vehicle("single_integrator", (0.0, 0.0), (-3.0, -3.0), (3.0, 3.0)),
                     Mission("move_along_axis", 2.0, (0.02, 0.02)),
                     (Obstacle("disc", center=(0.25, 0.01), velocity=(-0.5, 0.0), radii=(0.05, 0.05)),))
+    unicycle = Scenario("fault-unicycle", 12, 1.0,
+                        Vehicle("unicycle", (0.0, 0.5), (0.0, -0.8), (2.1, 0.8), heading0=0.3),
+                        Mission("move_along_axis", 2.0, (0.02, 0.02), control_weight=0.01),
+                        (Obstacle("disc", center=(12.0, 2.5), velocity=(0.0, -0.4), radii=(1.5, 1.5)),))
     return [load_bundled("table1-complex-2"), load_bundled("fig2a"), load_bundled("fig3"),
-            at_bounds, nearly_ahead, fast]
+            at_bounds, nearly_ahead, fast, unicycle]

@@ -1,4 +1,5 @@
 """The closed-loop checks of the suite: they pass on the paper solver, and each catches its fault."""
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -60,3 +61,27 @@ def test_a_slow_controller_fails_the_real_time_check(tmp_path):
     timing = frame[(frame["check"] == "closed_loop_timing") & (frame["quantity"] == "step_max_s")]
     assert len(timing) == 8 and not timing["passed"].any()
     assert frame[frame["check"] == "closed_loop_safety"]["passed"].all()
+
+
+def _run(u, x, solver):
+    from types import SimpleNamespace
+    plans = [SimpleNamespace(k=k) for k in range(len(u))]
+    return SimpleNamespace(u=np.asarray(u, dtype=float), x=np.asarray(x, dtype=float), plans=plans, solver=solver,
+                           replan_every=1)
+
+
+def test_equal_decisions_with_a_cost_gap_from_stopping_tolerances_agree():
+    """cl-unicycle-000's case: every control and state within agree_state_atol, the closed-loop
+    costs 1.1e-5 apart (over closed_loop_cost_rtol): agree, not 'both_failed'."""
+    from verification.closed_loop_checks import agreement
+    from verification.tolerances import Tolerances
+    tol = Tolerances()
+    u = np.zeros((4, 2))
+    x = np.zeros((5, 3))
+    a, r = _run(u + 4e-5, x + 4e-5, "paper"), _run(u, x, "ipopt")
+    out = agreement(a, r, {"closed_loop_cost": 0.9608250}, {"closed_loop_cost": 0.9608360}, tol)
+    cls = next(m for m in out.measurements if m.quantity == "class")
+    assert out.passed and cls.detail.startswith("agree")
+    drifted = _run(u + 4e-5, x + np.linspace(0, 10 * tol.agree_state_atol, 5)[:, None], "paper")
+    out = agreement(drifted, r, {"closed_loop_cost": 0.9608250}, {"closed_loop_cost": 0.9608360}, tol)
+    assert not out.passed and "both_failed" in next(m for m in out.measurements if m.quantity == "class").detail

@@ -1,9 +1,14 @@
 """The planted faults of `verification.faults`: each caught by the check that must catch it,
 the correct solver by none."""
+import numpy as np
 import pandas as pd
+import pytest
 
+from nlp_reference.symbolic import single_shooting
 from verification.cli import main
-from verification.faults import FAULTS
+from verification.faults import FAULTS, _costate_gradient, fault_scenarios
+
+MODEL_FAULTS = [dict(transpose_fx=True), dict(drop_heading=True)]
 
 
 def test_every_planted_fault_is_caught_by_its_check(tmp_path):
@@ -15,3 +20,15 @@ def test_every_planted_fault_is_caught_by_its_check(tmp_path):
         assert row["verdict"] == "caught" and row["must_catch"] == fault.expected_check
         assert not row[fault.expected_check].startswith("0/")
     assert "every fault caught" in (tmp_path / "fault_catalogue.md").read_text()
+
+
+@pytest.mark.parametrize("fault", MODEL_FAULTS, ids=["jacobian_transposed", "heading_dropped"])
+def test_model_faults_are_wrong_on_the_unicycle_and_harmless_without_a_heading(fault):
+    unicycle = next(s for s in fault_scenarios() if s.vehicle.model == "unicycle")
+    linear = next(s for s in fault_scenarios() if s.name == "fault-at-bounds")
+    for s, wrong in ((unicycle, True), (linear, False)):
+        u = np.random.default_rng(0).uniform(s.u_lower, s.u_upper)
+        exact = single_shooting(s).gradient(u)
+        np.testing.assert_allclose(_costate_gradient(s, u, 1.0), exact, atol=1e-10)    # the unfaulted recursion
+        error = np.max(np.abs(_costate_gradient(s, u, 1.0, **fault) - exact))
+        assert (error > 1e-3) if wrong else (error < 1e-10)
