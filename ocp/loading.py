@@ -29,7 +29,7 @@ _REQUIRED = {"": ("horizon", "dt", "vehicle", "mission"), "vehicle": ("model", "
              "mission": ("type", "weights"), "obstacle": ("shape",),
              "motion": ("step", "velocity"), "closed_loop": ()}
 _MAX_VECTOR = 3     # p <= 3: no vector key holds more numbers
-_MAX_WAYPOINTS = 10_000
+_MAX_WAYPOINTS = 1000
 _MAX_OBSTACLES = 1000
 _MAX_HORIZON = 100_000
 _MAX_MOTION_CHANGES = 10_000

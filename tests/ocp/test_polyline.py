@@ -56,7 +56,7 @@ BAD = [
     (WP, "waypoints = [[0.0, 0.0, inf], [3.0, 6.0, 0.0]]", r"mission.waypoints\[0\]", "finite"),
     (WP, 'waypoints = [[0.0, "a", 0.0], [3.0, 6.0, 0.0]]', r"mission.waypoints\[0\]", r"point \[t, x1"),
     (WP, "waypoints = [0.0, 3.0]", r"mission.waypoints\[0\]", r"point \[t, x1"),
-    (WP, "waypoints = 3.0", "mission.waypoints", "list of at most"),
+    (WP, "waypoints = 3.0", "mission.waypoints", "list of at most 1000 points"),
     (WP, WP + "\ndesired_speed = 2.0", "mission.desired_speed", "not used with mission.waypoints"),
     (WP, WP + "\ntrajectory_start = 1.0", "mission.trajectory_start", "not used with mission.waypoints"),
     (WP, "", "mission.desired_speed", "is required"),
@@ -116,3 +116,11 @@ def test_a_polyline_mission_is_not_convex():
     v = Vehicle("single_integrator", (0.0, 0.0), (-2.0, -2.0), (2.0, 2.0))
     s = Scenario("s", 5, 1.0, v, Mission("follow_trajectory", 2.0, (0.02, 0.02)))
     assert s.is_convex and not straight(s).is_convex
+
+
+def test_too_many_waypoints_is_one_line_error(tmp_path):
+    many = ", ".join(f"[{i}.0, {i}.0, 0.0]" for i in range(1001))
+    path = write(tmp_path, GOOD.replace(WP, f"waypoints = [{many}]"))
+    with pytest.raises(ScenarioError, match=r"key 'mission.waypoints'.*at most 1000 points") as info:
+        load_scenario(path)
+    assert str(path) in str(info.value)
