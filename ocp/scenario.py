@@ -13,6 +13,7 @@ import numpy as np
 
 from .errors import ScenarioError
 from .models import MODELS, VEHICLE_KEYS, VehicleModel, get_model
+from .trajectory import validated_waypoints
 
 MISSIONS = ("move_along_axis", "follow_trajectory", "reach_point")
 SHAPES = ("ellipse", "disc", "ellipsoid", "sphere", "wall")
@@ -234,16 +235,7 @@ class Mission:
             if getattr(self, name) is not None:
                 raise ScenarioError(f"mission.{name}", "is not used with mission.waypoints (x_d follows the "
                                                        "waypoint times); remove it")
-        rows = tuple(_finite_vector(f"mission.waypoints[{i}]", row) for i, row in enumerate(self.waypoints))
-        if len(rows) < 2:
-            raise ScenarioError("mission.waypoints", f"needs at least 2 points [t, x1, x2, …], got {len(rows)}")
-        for i, row in enumerate(rows):
-            if len(row) != len(rows[0]) or len(row) < 3:
-                raise ScenarioError(f"mission.waypoints[{i}]", f"has {len(row)} numbers; every point is "
-                                                               f"[t, x1, …, xp], {len(rows[0])} numbers like the first")
-            if i and row[0] <= rows[i - 1][0]:
-                raise ScenarioError(f"mission.waypoints[{i}]", f"time {row[0]} is not after the previous "
-                                                               f"{rows[i - 1][0]}; times must strictly increase")
+        rows = validated_waypoints(self.waypoints)
         object.__setattr__(self, "waypoints", rows)
 
     def polyline(self) -> tuple[np.ndarray, np.ndarray]:

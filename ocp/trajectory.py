@@ -10,12 +10,36 @@ Two forms (SPEC §1.4):
   its ends). d[x] is the Euclidean distance from x to the polyline through P_0 … P_{n-1}: the
   minimum over its segments of the point-segment distance (time plays no part in d).
 
-Used by the independent evaluator (`ocp.evaluator`) and the closed-loop metrics; the solvers
-code the same formulas on their own.
+Validates the waypoints for `Mission`; used by the independent evaluator (`ocp.evaluator`) and
+the closed-loop metrics; the solvers code the same formulas on their own.
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
+
+from .errors import ScenarioError
+
+
+def validated_waypoints(waypoints) -> tuple[tuple[float, ...], ...]:
+    """`mission.waypoints` checked: at least 2 rows [t, x1, …, xp] of one length (>= 3), every
+    number finite, times strictly increasing (the length p + 1 is checked by `Scenario`)."""
+    rows = tuple(tuple(float(v) for v in row) for row in waypoints)
+    if len(rows) < 2:
+        raise ScenarioError("mission.waypoints", f"needs at least 2 points [t, x1, x2, …], got {len(rows)}")
+    for i, row in enumerate(rows):
+        key = f"mission.waypoints[{i}]"
+        for j, v in enumerate(row):
+            if not math.isfinite(v):
+                raise ScenarioError(key, f"element {j} is {v}; every number must be finite")
+        if len(row) != len(rows[0]) or len(row) < 3:
+            raise ScenarioError(key, f"has {len(row)} numbers; every point is [t, x1, …, xp], "
+                                     f"{len(rows[0])} numbers like the first")
+        if i and row[0] <= rows[i - 1][0]:
+            raise ScenarioError(key, f"time {row[0]} is not after the previous {rows[i - 1][0]}; "
+                                     "times must strictly increase")
+    return rows
 
 
 def desired_position(mission, p: int, t: float) -> np.ndarray:
