@@ -86,3 +86,22 @@ def test_the_single_integrator_guess_is_the_velocity_of_x_d():
     assert np.all(np.abs(initial_controls(s)) < s.u_upper)
     x_d = np.array([[np.interp(k * s.dt, times, points[:, i]) for i in range(2)] for k in range(s.horizon + 1)])
     np.testing.assert_allclose(x[:, :2] - x[0, :2], x_d - x_d[0], atol=1e-12)
+
+
+@pytest.mark.parametrize("model", sorted(MODELS))
+def test_a_straight_polyline_compiles_to_the_default_trajectory(model):
+    """Known answer: the axis-1 trajectory written as a straight polyline reaching past both
+    ends gives the compiled J and gradient of the default Mission 2 to rounding."""
+    from ocp import Mission
+    s = random_scenario(12, model=model, mission="follow_trajectory", p=2, n_obstacles=1, horizon=7)
+    m, span = s.mission, 500.0
+    rows = ((-span, m.trajectory_start - m.desired_speed * span, 0.0),
+            (span, m.trajectory_start + m.desired_speed * span, 0.0))
+    line = s.replace(mission=Mission("follow_trajectory", None, m.weights, control_weight=m.control_weight,
+                                     waypoints=rows))
+    u = controls(s, 4)
+    J, g, _ = gradient(s, u)
+    J_line, g_line, _ = gradient(line, u)
+    np.testing.assert_allclose(J_line, J, rtol=COST_RTOL)
+    np.testing.assert_allclose(g_line, g, rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(initial_controls(line), initial_controls(s), atol=1e-12)
