@@ -6,11 +6,12 @@ controller of Sec. IV on the same world, then
 - ``closed_loop_timing`` (per controller): the slowest re-planning within realtime_factor * kappa T;
 - ``closed_loop_agreement``: ``agree`` when both closed-loop paths and costs match, or when
   every applied control and state matches within ``agree_state_atol`` (the cost gap left is the
-  solvers' stopping tolerances, judged by ``closed_loop_gap``); otherwise the runs split at the first re-planning whose applied controls differ, where both controllers faced
-  the same OCP. Both plans are judged there as open-loop answers are: projected gradient (19)
-  with multiplier-aware activity, second order on the critical cone, and cross starts (IPOPT
-  started at the audited plan must stay; the paper solver, when audited, started at IPOPT's plan
-  must stay). All confirmed is ``distinct_local_minima``; otherwise ``paper_failed`` /
+  solvers' stopping tolerances, judged by ``closed_loop_gap``); otherwise the runs split at the
+  first re-planning whose applied controls differ, where both controllers faced the same OCP.
+  Both plans are judged there as open-loop answers are: projected gradient (19) with
+  multiplier-aware activity, second order on the critical cone, and cross starts (IPOPT started
+  at the audited plan must stay; the paper solver, when audited, started at IPOPT's plan must
+  stay). All confirmed is ``distinct_local_minima``; otherwise ``paper_failed`` /
   ``ipopt_failed`` / ``both_failed`` (fails);
 - ``closed_loop_gap`` (audited controller): the relative gap of the closed-loop costs,
   ``(J_audited - J_ipopt) / max(1, |J_ipopt|)``, judged by the gap policy

@@ -88,7 +88,8 @@ def _nonlinear(size: int, seed: int) -> list[Scenario]:
         sign = 1.0 if i % 2 == 0 else -1.0
         s = s.replace(vehicle=replace(s.vehicle, heading0=sign * abs(s.vehicle.heading0)))
         if s.mission.type == "follow_trajectory" and (i // 9) % 2 == 1:
-            s = with_polyline(s, seed * 100_003 + i, n_points=3 + (i // 18) % 3).replace(name=f"nl-{model}-poly-{i:03d}")
+            s = with_polyline(s, seed * 100_003 + i, n_points=3 + (i // 18) % 3)
+            s = s.replace(name=f"nl-{model}-poly-{i:03d}")
         out.append(s)
     return out
 
