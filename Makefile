@@ -21,8 +21,15 @@ verify: $(STAMP)
 	$(VENV)/bin/ocp-verify run --out reports
 	$(VENV)/bin/ocp-verify faults --out reports
 
-# Issue 6 benchmarks -> reports/benchmark.md (not part of `make test`); BENCH_ARGS=--quick for ~1 min.
-bench: $(STAMP)
+BENCH_STAMP := $(VENV)/.bench-installed
+
+# The peers' packages (the `bench` extra); a failed install leaves the peers to skip themselves.
+$(BENCH_STAMP): $(STAMP)
+	$(PY) -m pip install --quiet -e ".[test,bench]" || echo "bench extra not installed: its peers will be reported absent"
+	touch $(BENCH_STAMP)
+
+# Issue 6 and 15 benchmarks -> reports/benchmark.md (not part of `make test`); BENCH_ARGS=--quick for ~1 min.
+bench: $(BENCH_STAMP)
 	$(PY) -m benchmarks.run $(BENCH_ARGS)
 
 clean:

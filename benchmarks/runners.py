@@ -1,4 +1,7 @@
-"""The three solvers as benchmark runners on one scenario, all from the same initial guess.
+"""The solvers as benchmark runners on one scenario, all from the same initial guess.
+
+Three are the project's own or always installed (below); the optional peers of issue 15
+(FATROP, OpEn, acados) live in `benchmarks.peers` and are looked up there by name.
 
 - ``paper``: `paper_solver.solve` with its defaults (compiled path; Step 1 computes the initial
   guess inside the timed call). Timed: the whole Python call.
@@ -108,7 +111,28 @@ class LbfgsbRunner:
 RUNNERS = {"paper": PaperRunner, "ipopt": IpoptRunner, "lbfgsb": LbfgsbRunner}
 
 
-def runners_for(scenario: Scenario, solvers=("paper", "ipopt", "lbfgsb")) -> dict:
-    """The runners of `solvers` on `scenario`, all from the paper solver's initial guess."""
+def runner_class(name: str):
+    """The runner class of `name`: one of RUNNERS or a peer of `benchmarks.peers`."""
+    if name in RUNNERS:
+        return RUNNERS[name]
+    from . import peers
+    return peers.runner_class(name)
+
+
+def runners_for(scenario: Scenario, solvers=("paper", "ipopt", "lbfgsb"), absent: dict | None = None) -> dict:
+    """The runners of `solvers` on `scenario`, all from the paper solver's initial guess.
+
+    A peer that cannot run on this scenario (`benchmarks.peers.PeerUnavailable`, e.g. its
+    build failed) is left out and, when `absent` is given, ``absent[name]`` says why.
+    """
+    from .peers import PeerUnavailable
     u0 = initial_controls(scenario)
-    return {name: RUNNERS[name](scenario, u0) for name in solvers}
+    out = {}
+    for name in solvers:
+        try:
+            out[name] = runner_class(name)(scenario, u0)
+        except PeerUnavailable as exc:
+            if absent is None:
+                raise
+            absent[name] = str(exc)
+    return out

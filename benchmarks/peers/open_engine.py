@@ -43,10 +43,13 @@ from ocp import results as R
 from . import PeerUnavailable
 from ..runners import Run
 
-# PANOC stops when the fixed-point residual ||u - Π(u - γ∇J)||/γ, a projected gradient, is
-# below `tolerance`: as the paper solver's ||γ||₂ < 1e-5. initial = final tolerance: one
-# inner solve, no outer loop (there is nothing for it to do without F1/F2 constraints).
-SOLVER_SETTINGS = {"tolerance": 1e-5, "lbfgs_memory": 10, "max_inner_iterations": 20000}
+# PANOC stops when its fixed-point residual ||u - Π(u - γ∇J)|| is below `tolerance`; that is γ
+# (its step, about 1/L) times a projected gradient, so 1e-5 there is far looser than the paper
+# solver's ||γ||₂ < 1e-5. 5e-7 is the loosest of 1e-5, 1e-6, 5e-7, 2e-7, 1e-7 at which every
+# OpEn answer on Table I and the figures has ||γ||∞ <= 1e-5 by the AD check (at 1e-6 fig2a
+# ended at 2.2e-5; 2e-7 doubles the iterations). initial = final tolerance: one inner solve,
+# no outer loop (there is nothing for it to do without F1/F2 constraints).
+SOLVER_SETTINGS = {"tolerance": 5e-7, "lbfgs_memory": 10, "max_inner_iterations": 20000}
 _STATUS = {"Converged": R.CONVERGED, "NotConvergedIterations": R.MAX_ITER,
            "NotConvergedOutOfTime": R.TIME_LIMIT, "NotFiniteComputation": R.NUMERICAL_ERROR}
 
