@@ -3,7 +3,8 @@
 Sections appear for the CSVs present: ``machine.csv`` (the machine), ``comparison.csv`` and
 ``solvers.csv`` (part 1 and Table I), ``scaling.csv`` / ``scaling_fit.csv`` and the PNGs
 (part 3), ``rolling_horizon.csv`` (part 2, written by benchmarks/bench_rolling_horizon.py:
-columns ``scenario, controller, step_median_ms, step_p95_ms, step_max_ms, …``). The targets of
+columns ``scenario, controller, step_median_ms, step_p95_ms, step_max_ms, …``), ``peers.csv``
+(issue 15: which peers ran, and why the others did not). The targets of
 issue 6 are judged from the same rows; a target whose rows are missing reads "not measured".
 
 Run alone: ``.venv/bin/python -m benchmarks.report [--dir reports/benchmark] [--out reports/benchmark.md]``.
@@ -24,6 +25,8 @@ PAPER_MEDIAN_TARGET_S = 1e-3  # every Table I scenario
 ROLLING_P95_TARGET_MS = 1.0   # paper per-step p95 on fig1, fig2a, fig3
 ROLLING_SCENARIOS = ("fig1", "fig2a", "fig3")
 FAMILIES = ("table1-easy", "table1-complex", "paper", "random")
+SOLVER_NAMES = {"paper": "paper", "ipopt": "IPOPT", "lbfgsb": "L-BFGS-B", "fatrop": "FATROP", "open": "OpEn",
+                "acados": "acados"}
 
 
 def _rows(directory: Path, name: str) -> list[dict] | None:
@@ -136,15 +139,27 @@ def _table1_section(comparison: list[dict]) -> list[str]:
 
 
 def _solvers_section(solvers: list[dict]) -> list[str]:
-    rows = [[r["scenario"], r["solver"], r["status"], _ms(r["median_s"]), _ms(r["p95_s"]), r["nit"], r["nfev"],
-             r["njev"], r["pg_inf"], r["cost"], r["cost_gap"], r["agreement"]] for r in solvers]
+    paper = {r["scenario"]: r["median_s"] for r in solvers if r["solver"] == "paper"}
+    order = _solver_order(solvers)
+    by = {(r["scenario"], r["solver"]): r for r in solvers}
+    rows = []
+    for sc in dict.fromkeys(r["scenario"] for r in solvers):
+        for name in order:
+            r = by.get((sc, name))
+            if r is None:
+                continue
+            ratio = r["median_s"] / paper[sc] if sc in paper else math.nan
+            rows.append([sc, SOLVER_NAMES.get(name, name), r["status"], _ms(r["median_s"]), _ms(r["p95_s"]),
+                         r["nit"], r.get("nfev", ""), _evals_per_iter(r), r.get("pg_inf_ad", r.get("pg_inf", "")),
+                         r.get("cost", ""), r["cost_gap"], r.get("verdict", r.get("agreement", "")), ratio])
     return ["## Every scenario and solver", "",
-            "Times in ms (median, p95 over the repeats). nfev/njev: cost/gradient evaluations (IPOPT: of "
-            "its NLP). pg_inf: ||γ||∞ of (19) at the returned u by the compiled gradient, a control within "
-            "1e-6 of a bound counting as at it. cost: J by the independent evaluator; gap: minus the paper "
-            "solver's.", ""] + _table(
-        ["scenario", "solver", "status", "median", "p95", "nit", "nfev", "njev", "pg_inf", "J", "J gap",
-         "optimum"], rows)
+            "Times in ms (median, p95 over the repeats). nit: iterations (OpEn: PANOC's inner ones); nfev: cost "
+            "evaluations (IPOPT, FATROP: of their NLP; -1: not reported); evals/it = nfev/nit. AD ‖γ‖∞: the "
+            "projected gradient (19) at the returned u by CasADi AD with the verification's multiplier-aware "
+            "activity. J: by the independent evaluator; gap: minus the paper solver's. verdict: see above. "
+            "ratio: median / the paper solver's median.", ""] + _table(
+        ["scenario", "solver", "status", "median", "p95", "nit", "nfev", "evals/it", "AD ‖γ‖∞", "J", "J gap",
+         "verdict", "ratio"], rows)
 
 
 def _ratio_section(comparison: list[dict]) -> list[str]:
@@ -167,6 +182,74 @@ def _ratio_section(comparison: list[dict]) -> list[str]:
                       "median L-BFGS-B/paper", "L-BFGS-B matching", "median paper ms"], rows)
             + _table(["scenario", "paper ms", "IPOPT ms", "L-BFGS-B ms", "IPOPT/paper", "L-BFGS-B/paper",
                       "IPOPT optimum", "L-BFGS-B optimum"], per))
+
+
+def _solver_order(solvers: list[dict]) -> list[str]:
+    names = list(dict.fromkeys(r["solver"] for r in solvers))
+    return sorted(names, key=lambda n: list(SOLVER_NAMES).index(n) if n in SOLVER_NAMES else len(SOLVER_NAMES))
+
+
+def _evals_per_iter(r: dict) -> str:
+    v = r.get("evals_per_iter")
+    if isinstance(v, (int, float)) and not math.isnan(v):
+        return f"{v:.3g}"
+    return "not reported"
+
+
+def _peers_section(peers: list[dict] | None, solvers: list[dict] | None) -> list[str]:
+    """Issue 15: every solver per scenario (median, p95, iterations, evaluations per iteration,
+    verdict, ratio to the paper solver), and a line per absent peer saying why."""
+    if not solvers or "verdict" not in solvers[0]:
+        return []
+    lines = ["## All solvers per scenario (issue 15)", "",
+             "Every solver from the paper solver's initial guess, timed alternately in one process (ratios: "
+             "median / the paper solver's median, same scenario, same run). Verdict, by the project's evaluator "
+             "(`ocp.evaluate_cost`) and the AD projected gradient (19) (`verification.checks.projected_gradient`, "
+             "||γ||∞ ≤ 1e-5), never by what a solver says: `same optimum` (both stationary, |ΔJ| ≤ "
+             "1e-6·max(1, |J|)), `other minimum` (both stationary, costs differ), `not converged` (either not "
+             "stationary). evals/it: cost evaluations per iteration where the solver reports them.", ""]
+    for r in peers or []:
+        if r["scenario"] == "all":
+            name = SOLVER_NAMES.get(r["peer"], r["peer"])
+            lines.append(f"- **{name}**: {'present, ' + str(r['detail']) if r['available'] is True or r['available'] == 'True' else 'absent — ' + str(r['detail'])}")
+    for r in peers or []:
+        if r["scenario"] != "all":
+            lines.append(f"- {SOLVER_NAMES.get(r['peer'], r['peer'])} absent on {r['scenario']}: {r['detail']}")
+    if peers:
+        lines.append("")
+    order = _solver_order(solvers)
+    paper = {r["scenario"]: r["median_s"] for r in solvers if r["solver"] == "paper"}
+    by = {(r["scenario"], r["solver"]): r for r in solvers}
+    scenarios = list(dict.fromkeys(r["scenario"] for r in solvers))
+    wide = []
+    for sc in scenarios:
+        row = [sc]
+        for name in order:
+            r = by.get((sc, name))
+            if r is None:
+                row.append("absent")
+            elif name == "paper":
+                row.append(_ms(r["median_s"]))
+            else:
+                short = {"same optimum": "same", "other minimum": "other", "not converged": "n.c."}.get(r["verdict"], r["verdict"])
+                row.append(f"{_ms(r['median_s'])} ({r['median_s'] / paper[sc]:.3g}×, {short})")
+        wide.append(row)
+    lines += ["Median ms (ratio to the paper solver, verdict):", ""]
+    lines += _table(["scenario"] + [SOLVER_NAMES.get(n, n) + (" ms" if n == "paper" else "") for n in order], wide)
+    fam_rows = []
+    for fam in FAMILIES + ("all",):
+        for name in order[1:]:
+            mine = [r for r in solvers if r["solver"] == name and (fam == "all" or r["family"] == fam)]
+            if not mine:
+                continue
+            same = [r for r in mine if r["verdict"] == "same optimum"]
+            fam_rows.append([fam, SOLVER_NAMES.get(name, name), len(mine),
+                             _median([r["median_s"] / paper[r["scenario"]] for r in mine]),
+                             _median([r["median_s"] / paper[r["scenario"]] for r in same]), len(same),
+                             sum(r["verdict"] == "other minimum" for r in mine),
+                             sum(r["verdict"] == "not converged" for r in mine)])
+    return lines + _table(["family", "solver", "scenarios", "median ratio to paper", "… at the same optimum",
+                           "same optimum", "other minimum", "not converged"], fam_rows)
 
 
 def _scaling_section(scaling: list[dict] | None, fits: list[dict] | None, directory: Path, out: Path) -> list[str]:
@@ -210,14 +293,16 @@ def _setup_section(solvers: list[dict] | None) -> list[str]:
     if not solvers:
         return []
     rows = []
-    for name in ("paper", "ipopt", "lbfgsb"):
+    for name in _solver_order(solvers):
         mine = [r["setup_s"] for r in solvers if r["solver"] == name]
         if mine:
             rows.append([name, max(mine), float(np.median(mine)), len(mine)])
     return ["## Setup, apart from the solve times", "",
             "paper: compiling or loading the numba kernels (once per process, the first scenario); IPOPT: "
             "building the parametric NLP (once per problem structure; 0 when cached); L-BFGS-B: packing the "
-            "scenario into the compiled objective and its first call.", ""] + _table(
+            "scenario into the compiled objective and its first call; FATROP: building its stage-ordered NLP "
+            "(once per structure); OpEn: generating and cargo-building the Rust solver (once per structure and "
+            "box, then cached in .bench_cache/open across runs), or loading it.", ""] + _table(
         ["solver", "max s", "median s", "scenarios"], rows)
 
 
@@ -230,9 +315,10 @@ def build(directory: Path, out: Path, command: str = "make bench") -> str:
     scaling = _rows(directory, "scaling.csv")
     fits = _rows(directory, "scaling_fit.csv")
     rolling = _rows(directory, "rolling_horizon.csv")
+    peers = _rows(directory, "peers.csv")
     info = {r["key"]: r["value"] for r in machine or []}
     where = directory.relative_to(out.parent).as_posix() if directory.is_relative_to(out.parent) else directory
-    lines = ["# Benchmark: the paper solver against IPOPT and L-BFGS-B", "",
+    lines = ["# Benchmark: the paper solver against IPOPT, L-BFGS-B and the peers", "",
              f"Produced by `{command}`{' on ' + str(info['date']) if 'date' in info else ''}"
              f"{' with --quick' if str(info.get('quick')) == 'True' else ''}; rows in `{where}/*.csv`. "
              "How it is measured (alternation, initial guess, tolerances, what is timed): benchmarks/README.md.", "",
@@ -242,6 +328,7 @@ def build(directory: Path, out: Path, command: str = "make bench") -> str:
     lines += _machine_section(machine)
     if comparison:
         lines += _table1_section(comparison) + _ratio_section(comparison)
+    lines += _peers_section(peers, solvers)
     lines += _rolling_section(rolling)
     lines += _scaling_section(scaling, fits, directory, out)
     if solvers:
