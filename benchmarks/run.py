@@ -1,8 +1,9 @@
 """`make bench`: every benchmark of issue 6 in one process, then reports/benchmark.md.
 
 1. the machine (machine.csv);
-2. part 1, the paper solver, IPOPT and L-BFGS-B on Table I, the paper's figures and the random
-   family (benchmarks.bench_solvers);
+2. part 1, the paper solver, IPOPT, L-BFGS-B and the peers present (FATROP, OpEn, acados;
+   benchmarks.peers) on Table I, the paper's figures and the random family
+   (benchmarks.bench_solvers);
 3. part 3, scaling with K and N (benchmarks.bench_scaling);
 4. part 2, the rolling horizon (benchmarks/bench_rolling_horizon.py), when that module is there;
 5. the report (benchmarks.report), whose targets are printed at the end.
@@ -78,7 +79,7 @@ def main(argv=None) -> int:
     t0 = time.perf_counter()
     write_rows(out_dir / "machine.csv", _machine_rows(args.quick))
     if "solvers" not in args.skip:
-        print(f"part 1: paper solver vs IPOPT vs L-BFGS-B ({plan['repeats']} alternating repeats per scenario)")
+        print(f"part 1: paper solver vs IPOPT, L-BFGS-B and the peers ({plan['repeats']} alternating repeats per scenario)")
         bench_solvers.run(out_dir, plan["repeats"], plan["random_seeds"])
     if "scaling" not in args.skip:
         print(f"part 3: scaling with K and N ({len(plan['scaling_seeds'])} seeds, {plan['scaling_repeats']} repeats)")

@@ -11,10 +11,11 @@ from __future__ import annotations
 
 from . import PeerUnavailable
 
-REASON = ("acados: no registry build installs beside the project: the only one, comma-deps-acados "
-          "(PyPI), vendors a slimmed casadi built for CPython 3.12 as the package `casadi`, which "
-          "would replace the project's casadi in this venv (Python {python}); acados itself is not on "
-          "PyPI (`acados_template` is not published) and its GitHub downloads are unreachable")
+REASON = ("comma-deps-acados (PyPI, the only registry build of acados: its libraries, t_renderer and an "
+          "acados_template) is not installed: it ships its own slimmed `casadi` package (CasADi 3.7, built "
+          "for CPython 3.12) that would overwrite the project's casadi {casadi} in this venv (Python {python}); "
+          "a separate CPython 3.12 venv for it, with an acados formulation of the OCP, is not built yet; "
+          "acados itself is not on PyPI and its GitHub downloads are unreachable")
 
 
 def availability() -> tuple[bool, str]:
@@ -23,7 +24,8 @@ def availability() -> tuple[bool, str]:
     try:
         import acados_template  # noqa: F401  (a separate, non-clashing install)
     except ImportError:
-        return False, REASON.format(python=".".join(map(str, sys.version_info[:2])))
+        import casadi
+        return False, REASON.format(python=".".join(map(str, sys.version_info[:2])), casadi=casadi.__version__)
     return False, "acados_template importable, but this benchmark has no acados formulation yet"
 
 
