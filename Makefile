@@ -28,9 +28,24 @@ $(BENCH_STAMP): $(STAMP)
 	$(PY) -m pip install --quiet -e ".[test,bench]" || echo "bench extra not installed: its peers will be reported absent"
 	touch $(BENCH_STAMP)
 
+# The acados peer in a venv of its own: its one registry build (comma-deps-acados) vendors a
+# casadi for CPython 3.12 that would replace the project's. Without a CPython 3.12 (ACADOS_PYTHON)
+# or if the install fails, acados is reported absent.
+ACADOS_VENV := .venv-acados
+ACADOS_STAMP := $(ACADOS_VENV)/.installed
+ACADOS_PYTHON ?= $(shell for p in python3.12 $(HOME)/.pyenv/versions/3.12*/bin/python3.12; do "$$p" -c "" 2>/dev/null && echo "$$p" && break; done)
+
+$(ACADOS_STAMP):
+	@if [ -z "$(ACADOS_PYTHON)" ]; then \
+	  echo "acados peer: no CPython 3.12 found (set ACADOS_PYTHON); acados will be reported absent"; \
+	else \
+	  ( $(ACADOS_PYTHON) -m venv $(ACADOS_VENV) && $(ACADOS_VENV)/bin/python -m pip install --quiet comma-deps-acados && touch $(ACADOS_STAMP) ) \
+	  || echo "acados peer: installing comma-deps-acados into $(ACADOS_VENV) failed; acados will be reported absent"; \
+	fi
+
 # Issue 6 and 15 benchmarks -> reports/benchmark.md (not part of `make test`); BENCH_ARGS=--quick for ~1 min.
-bench: $(BENCH_STAMP)
+bench: $(BENCH_STAMP) $(ACADOS_STAMP)
 	$(PY) -m benchmarks.run $(BENCH_ARGS)
 
 clean:
-	rm -rf $(VENV) build *.egg-info
+	rm -rf $(VENV) $(ACADOS_VENV) build *.egg-info

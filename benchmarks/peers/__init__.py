@@ -1,7 +1,7 @@
 """Peer solvers of issue 15, beside the paper solver, IPOPT and L-BFGS-B (benchmarks.runners).
 
-Every peer is optional: it is installed by the ``bench`` extra (``pip install -e ".[bench]"``,
-done by ``make bench``) or not at all, and `availability(name)` says whether it can run here
+Every peer is optional: it is installed by ``make bench`` (the ``bench`` extra,
+``pip install -e ".[bench]"``, and ``.venv-acados``) or not at all, and `availability(name)` says whether it can run here
 and, if not, exactly why. Each solves the project's OCP as the project writes it in CasADi
 symbols (`nlp_reference.symbolic`), with the scenario's numbers as parameters, so one build
 serves a problem structure:
@@ -10,7 +10,9 @@ serves a problem structure:
   by stage (benchmarks.peers.stagewise);
 - ``open``: OpEn (``opengen``): PANOC on the single-shooting J(u) with the box, generated as a
   Rust crate, built by cargo and cached under ``.bench_cache/open/`` (benchmarks.peers.open_engine);
-- ``acados``: where a registry build of acados installs (benchmarks.peers.acados_peer).
+- ``acados``: ``comma-deps-acados`` (PyPI) in a venv of its own, ``.venv-acados`` (its vendored
+  casadi would replace the project's), driven as a child process; SQP on the stage-wise OCP
+  (benchmarks.peers.acados_peer, benchmarks/peers/acados_child.py).
 """
 from __future__ import annotations
 

@@ -160,15 +160,43 @@ def test_open_without_a_build_is_unavailable_not_a_crash(tmp_path, monkeypatch):
         open_engine.Runner(s, initial_controls(s), build=False)
 
 
-# ---------------------------------------------------------------- acados and absent peers
-def test_acados_says_why_it_is_absent():
+# ---------------------------------------------------------------- acados (a child process in .venv-acados)
+@pytest.mark.parametrize("name", SCENARIOS)
+def test_acados_cost_and_gradient_are_the_evaluators(name):
+    """acados' stage and terminal costs, summed along the rollout in the child (its own casadi),
+    are J(u) plus a constant (the state terms at the fixed x(0), the control terms at u = 0):
+    cost differences and the gradient against the evaluator. No solver is built."""
+    _require("acados")
+    from benchmarks.peers import acados_peer
+    s = load_bundled(name)
+    runner = acados_peer.Runner(s, initial_controls(s), build=False)
+    u, v = _test_point(s), np.clip(initial_controls(s) - 0.2, s.u_lower, s.u_upper)
+    (Ju, gu), (Jv, _) = runner.objective(u), runner.objective(v)
+    np.testing.assert_allclose(Ju - Jv, evaluate_cost(s, u) - evaluate_cost(s, v), rtol=1e-9, atol=1e-12)
+    np.testing.assert_allclose(gu, _evaluator_gradient(s, u), rtol=GRAD_RTOL, atol=GRAD_ATOL * 100)
+
+
+def test_acados_reaches_the_paper_solvers_optimum():
+    _require("acados")
+    from benchmarks.peers import acados_peer
+    s = load_bundled("table1-complex-1")
+    name = acados_peer.solver_name(s)
+    if os.environ.get("OCP_BENCH_BUILD") != "1" and not acados_peer.built_library(s).exists():
+        pytest.skip(f"no cached acados build {name} under {acados_peer.cache_root()} "
+                    "(run `make bench`, or OCP_BENCH_BUILD=1 to build it here, ~3 s)")
+    run = acados_peer.Runner(s, initial_controls(s))()
+    ref = solve(s)
+    assert run.status == "converged" and run.nit > 0
+    assert verdict(cost(s, ref.u), stationarity(s, ref.u)[1], cost(s, run.u), stationarity(s, run.u)[1]) == SAME_OPTIMUM
+
+
+# ---------------------------------------------------------------- absent peers
+def test_an_absent_peer_says_why_and_is_left_out(tmp_path, monkeypatch):
+    from benchmarks.peers import acados_peer
+    monkeypatch.setenv("OCP_ACADOS_VENV", str(tmp_path / "no-venv"))
+    monkeypatch.setattr(acados_peer, "_CHILD", None)
     ok, why = peers.availability("acados")
-    if ok:
-        pytest.skip("an acados_template is installed here")
-    assert "comma-deps-acados" in why and "casadi" in why
-
-
-def test_an_absent_peer_is_left_out_with_its_reason():
+    assert not ok and "no-venv" in why and "comma-deps-acados" in why
     s = load_bundled("table1-easy-1")
     absent = {}
     runners = runners_for(s, ("paper", "acados"), absent)
