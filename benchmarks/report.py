@@ -212,11 +212,12 @@ def _peers_section(peers: list[dict] | None, solvers: list[dict] | None) -> list
         if r["scenario"] == "all":
             name = SOLVER_NAMES.get(r["peer"], r["peer"])
             lines.append(f"- **{name}**: {'present, ' + str(r['detail']) if r['available'] is True or r['available'] == 'True' else 'absent — ' + str(r['detail'])}")
+    lines.append("- **GRAMPC**: not a peer here — it is on none of the package registries; its published "
+                 "figures are the target, not a dependency")
     for r in peers or []:
         if r["scenario"] != "all":
             lines.append(f"- {SOLVER_NAMES.get(r['peer'], r['peer'])} absent on {r['scenario']}: {r['detail']}")
-    if peers:
-        lines.append("")
+    lines.append("")
     order = _solver_order(solvers)
     paper = {r["scenario"]: r["median_s"] for r in solvers if r["solver"] == "paper"}
     by = {(r["scenario"], r["solver"]): r for r in solvers}
