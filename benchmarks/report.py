@@ -154,7 +154,7 @@ def _solvers_section(solvers: list[dict]) -> list[str]:
                          r.get("cost", ""), r["cost_gap"], r.get("verdict", r.get("agreement", "")), ratio])
     return ["## Every scenario and solver", "",
             "Times in ms (median, p95 over the repeats). nit: iterations (OpEn: PANOC's inner ones); nfev: cost "
-            "evaluations (IPOPT, FATROP: of their NLP; -1: not reported); evals/it = nfev/nit. AD ‖γ‖∞: the "
+            "evaluations (IPOPT, FATROP: of their NLP; -1: not reported, OpEn and acados); evals/it = nfev/nit. AD ‖γ‖∞: the "
             "projected gradient (19) at the returned u by CasADi AD with the verification's multiplier-aware "
             "activity. J: by the independent evaluator; gap: minus the paper solver's. verdict: see above. "
             "ratio: median / the paper solver's median.", ""] + _table(
@@ -303,7 +303,9 @@ def _setup_section(solvers: list[dict] | None) -> list[str]:
             "building the parametric NLP (once per problem structure; 0 when cached); L-BFGS-B: packing the "
             "scenario into the compiled objective and its first call; FATROP: building its stage-ordered NLP "
             "(once per structure); OpEn: generating and cargo-building the Rust solver (once per structure and "
-            "box, then cached in .bench_cache/open across runs), or loading it.", ""] + _table(
+            "box, then cached in .bench_cache/open across runs), or loading it; acados: generating and compiling its C "
+            "solver in its child process (once per structure and box, then cached in .bench_cache/acados), or "
+            "loading it.", ""] + _table(
         ["solver", "max s", "median s", "scenarios"], rows)
 
 
