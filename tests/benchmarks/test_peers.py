@@ -86,15 +86,15 @@ def test_fatrop_problem_is_the_project_ocp_in_stage_order():
         w, P, J, g, equality = stagewise.stagewise_expressions(s.structure)
         K, n, m = s.horizon, len(s.initial_state), s.control_dim
         assert all(equality) and g.shape[0] == (K + 1) * n
-        nlp = stagewise.StagewiseNlp(s.structure, None, n, m, 0.0)
+        nlp = stagewise.stagewise(s.structure)
         u = _test_point(s)
         x = single_shooting(s).states(u)
-        wv, pv = nlp.pack(x, u), parameter_values(s)
+        wv, pv = nlp.pack(u, x), parameter_values(s)
         f = ca.Function("f", [w, P], [J, g])
         Jv, gv = (np.asarray(v).ravel() for v in f(wv, pv))
         np.testing.assert_allclose(Jv[0], evaluate_cost(s, u), rtol=COST_RTOL)
         np.testing.assert_allclose(gv, 0.0, atol=1e-12)                      # w is feasible
-        x2, u2 = nlp.unpack(wv)
+        u2, x2 = nlp.unpack(wv)
         np.testing.assert_array_equal(u2, u)
         np.testing.assert_array_equal(x2, x)
         # reduced gradient: dJ/du along the manifold g = 0, by the implicit function theorem
