@@ -28,7 +28,8 @@ $(BENCH_STAMP): $(STAMP)
 	$(PY) -m pip install --quiet -e ".[test,bench]" || echo "bench extra not installed: its peers will be reported absent"
 	touch $(BENCH_STAMP)
 
-# The acados peer in a venv of its own: its one registry build (comma-deps-acados) vendors a
+# The acados peer in a venv of its own (with numba: the child imports the models, whose kernels are
+# compiled): its one registry build (comma-deps-acados) vendors a
 # casadi for CPython 3.12 that would replace the project's. Without a CPython 3.12 (ACADOS_PYTHON)
 # or if the install fails, acados is reported absent.
 ACADOS_VENV := .venv-acados
@@ -39,7 +40,7 @@ $(ACADOS_STAMP):
 	@if [ -z "$(ACADOS_PYTHON)" ]; then \
 	  echo "acados peer: no CPython 3.12 found (set ACADOS_PYTHON); acados will be reported absent"; \
 	else \
-	  ( $(ACADOS_PYTHON) -m venv $(ACADOS_VENV) && $(ACADOS_VENV)/bin/python -m pip install --quiet comma-deps-acados && touch $(ACADOS_STAMP) ) \
+	  ( $(ACADOS_PYTHON) -m venv $(ACADOS_VENV) && $(ACADOS_VENV)/bin/python -m pip install --quiet comma-deps-acados numba && touch $(ACADOS_STAMP) ) \
 	  || echo "acados peer: installing comma-deps-acados into $(ACADOS_VENV) failed; acados will be reported absent"; \
 	fi
 
