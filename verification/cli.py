@@ -435,5 +435,6 @@ def main(argv=None) -> int:
         stop_all()  # no plugin process (or process group) outlives the command
 
 
-if __name__ == "__main__":
-    sys.exit(main())
+if __name__ == "__main__":   # run as the package's module, so that its exceptions are the ones caught
+    from verification.cli import main as package_main
+    sys.exit(package_main())

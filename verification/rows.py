@@ -133,6 +133,8 @@ def read_rows(path: Path) -> pd.DataFrame:
     else:  # text columns stay text even when every cell is empty
         frame = pd.read_csv(path, keep_default_na=False, na_values=[""],
                             dtype={"status": str, "detail": str, "check": str, "solver": str, "role": str})
+    if "role" not in frame.columns:   # a results file from before roles were recorded
+        frame["role"] = ""
     missing = [c for c in COLUMNS if c not in frame.columns]
     if missing:
         raise ValueError(f"{path}: not a results file, columns missing: {missing}")

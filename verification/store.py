@@ -295,9 +295,9 @@ def open_store(folder: Path, identity: dict, scenarios: list[tuple[int, str, str
         done, total = len(store.finished()), len(manifest["chunks"])
         if resume:
             for key in IDENTITY_KEYS:
-                if manifest.get(key) != identity[key]:
+                if manifest.get(key) != identity.get(key):
                     raise StoreError(f"cannot resume {folder}: it holds a sweep with "
-                                     f"{_difference(key, manifest.get(key), identity[key])}")
+                                     f"{_difference(key, manifest.get(key), identity.get(key))}")
             _check_scenarios(store, scenarios)
             _discard_temporaries(folder)
             if manifest.get("revision") != revision:
@@ -318,7 +318,7 @@ def open_store(folder: Path, identity: dict, scenarios: list[tuple[int, str, str
     chunks = [dict(id=k, scenarios=[list(scenarios[i][:3]) for i in indices],
                    fingerprint=fingerprint([scenarios[i][3] for i in indices]))
               for k, indices in enumerate(plan)]
-    manifest = dict(format=FORMAT, **{key: identity[key] for key in IDENTITY_KEYS}, revision=revision,
+    manifest = dict(format=FORMAT, **{key: identity.get(key) for key in IDENTITY_KEYS}, revision=revision,
                     n_scenarios=len(scenarios), chunks=chunks, runs=[])
     (folder / "parts").mkdir(parents=True, exist_ok=True)
     store = Store(folder, manifest)

@@ -53,7 +53,7 @@ def _ids(n=5):
 
 def _rows(index, n=2):
     return [dict(suite="paper", family="paper", scenario=f"s{index}", index=index, model="m", mission="mi", p=2,
-                 K=3, n_obstacles=0, solver="paper", check="kkt_paper", quantity=f"q{j}", value=0.1 * j,
+                 K=3, n_obstacles=0, solver="paper", role="audited", check="kkt_paper", quantity=f"q{j}", value=0.1 * j,
                  tolerance=1.0, passed=True, status="converged", detail="", cost=1.5, nit=3,
                  solve_time_s=1e-3, setup_time_s=0.0, git_rev="r", versions="v", machine="m") for j in range(n)]
 
