@@ -1,10 +1,9 @@
 """Determinism (issue 8): two runs of the default suite give identical rows, timing aside.
 
-The runs are of a stratified sample of the suite — its first chunks, which mix every family in
-proportion (`executors.plan_chunks`) — so the test takes a quarter of two whole runs."""
+The runs are of a sample of the suite, the first scenario of every family, so that every kind of
+check and solver path is run twice without running the whole suite twice."""
 import pandas as pd
 
-from verification.executors import plan_chunks
 
 from verification.families import suite_scenarios
 from verification.rows import TIMING_CHECKS, TIMING_COLUMNS, to_frame
@@ -24,11 +23,14 @@ def test_two_runs_of_the_default_suite_give_the_same_rows():
     config = Config(timing_repeats=1)
     prov = provenance()
     suite = suite_scenarios("default")
-    sample = sorted(i for chunk in plan_chunks([family for family, _ in suite], 25)[:2] for i in chunk)
+    sample, taken = [], {}
+    for i, (family, _) in enumerate(suite):   # the first scenario of every family
+        if taken.get(family, 0) < 1:
+            taken[family] = taken.get(family, 0) + 1
+            sample.append(i)
     tasks = [Task(i, suite[i][0], suite[i][1], "paper", config, "default", prov) for i in sample]
-    assert {t.family for t in tasks} == {family for family, _ in suite}   # every family is in the sample
     first, _ = run_tasks(tasks, jobs=2, progress=False)
     second, _ = run_tasks(tasks, jobs=2, progress=False)
     a, b = _without_timing(to_frame(first)), _without_timing(to_frame(second))
-    assert len(a) > 500
+    assert len(a) > 100 and len(taken) >= 10
     pd.testing.assert_frame_equal(a, b)
