@@ -15,10 +15,11 @@ import numpy as np
 
 from ocp import Scenario
 
+from .cache import StructureCache
 from .parameters import control_dim, model_params, parameter_layout, vehicle_model
 from .symbolic import step
 
-_GUESS_CACHE: dict[tuple, ca.Function] = {}
+_GUESS_CACHE: StructureCache = StructureCache()  # LRU, `nlp_reference.cache`
 
 
 def _desired_speed(mission: str, par: dict, p: int, pos):

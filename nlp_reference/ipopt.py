@@ -24,6 +24,7 @@ from ocp import Scenario, SolveResult
 from ocp import results as R
 
 from .guess import _guess_function, desired_motion
+from .cache import STRUCTURE_CACHE_SIZE, StructureCache
 from .options import IpoptOptions
 from .parameters import ParameterLayout, control_dim, model_params, parameter_layout, parameter_values, state_dim
 from .symbolic import SingleShooting, _shooting_functions, cost_expression, step
@@ -70,7 +71,7 @@ class _Nlp:
     build_time_s: float
 
 
-_NLP_CACHE: dict[tuple, _Nlp] = {}
+_NLP_CACHE: StructureCache = StructureCache(2 * STRUCTURE_CACHE_SIZE)  # LRU; a structure has a cold and a warm NLP
 
 
 def clear_cache() -> None:

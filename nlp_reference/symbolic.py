@@ -22,6 +22,7 @@ import numpy as np
 
 from ocp import Scenario
 
+from .cache import StructureCache
 from .parameters import (ParameterLayout, control_dim, model_params, parameter_layout, parameter_values,
                          state_dim, vehicle_model)
 
@@ -203,7 +204,7 @@ class _ShootingFunctions:
         return self.hessian
 
 
-_SHOOTING_CACHE: dict[tuple, _ShootingFunctions] = {}
+_SHOOTING_CACHE: StructureCache = StructureCache()  # LRU, `nlp_reference.cache`
 
 
 def _shooting_functions(structure: tuple) -> _ShootingFunctions:

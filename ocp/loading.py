@@ -7,10 +7,11 @@ from __future__ import annotations
 
 import math
 import re
-import tomllib
 from pathlib import Path
 
 from .errors import ScenarioError
+from .magnitudes import MAX_HORIZON, check_magnitudes
+from .safe_read import MAX_FILE_BYTES, read_toml
 from .scenario import ClosedLoop, Mission, MotionChange, Obstacle, Scenario, Vehicle
 
 # Allowed keys per table and the kind of value each takes.
@@ -29,9 +30,9 @@ _REQUIRED = {"": ("horizon", "dt", "vehicle", "mission"), "vehicle": ("model", "
              "motion": ("step", "velocity"), "closed_loop": ()}
 _MAX_VECTOR = 3     # p <= 3: no vector key holds more numbers
 _MAX_OBSTACLES = 1000
-_MAX_HORIZON = 100_000
+_MAX_HORIZON = MAX_HORIZON
 _MAX_MOTION_CHANGES = 10_000
-_MAX_FILE_BYTES = 1_000_000
+_MAX_FILE_BYTES = MAX_FILE_BYTES
 # names become parts of output file names: no path separators, no spaces
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._+-]{0,99}$")
 
@@ -120,8 +121,10 @@ def scenario_from_dict(data: dict, *, default_name: str = "scenario") -> Scenari
     obstacles = tuple(_obstacle(o, f"obstacles[{j}]") for j, o in enumerate(obstacles_raw))
     closed_loop = ClosedLoop(**_checked(data.get("closed_loop", {}), _CLOSED_LOOP, "closed_loop",
                                         _REQUIRED["closed_loop"]))
-    return Scenario(name=data.get("name", default_name), horizon=data["horizon"], dt=data["dt"],
-                    vehicle=vehicle, mission=mission, obstacles=obstacles, closed_loop=closed_loop)
+    scenario = Scenario(name=data.get("name", default_name), horizon=data["horizon"], dt=data["dt"],
+                        vehicle=vehicle, mission=mission, obstacles=obstacles, closed_loop=closed_loop)
+    check_magnitudes(scenario)  # dt, K, lengths, reaches and weights in a meaningful range
+    return scenario
 
 
 def load_scenario(path) -> Scenario:
@@ -136,20 +139,11 @@ def load_scenario(path) -> Scenario:
     ------
     ScenarioError
         One line naming the file and the key for any unknown key, wrong type, non-finite number,
-        out-of-range value, dimension mismatch or TOML syntax error.
+        out-of-range value (`ocp.magnitudes`), dimension mismatch or TOML syntax error, and for a
+        path that is not a regular file, a file over 1 MB or nested too deeply (`ocp.safe_read`).
     """
     path = Path(path)
-    try:
-        size = path.stat().st_size
-        if size > _MAX_FILE_BYTES:
-            raise ScenarioError("<file>", f"is {size} bytes; a scenario file is at most {_MAX_FILE_BYTES}", str(path))
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ScenarioError("<file>", f"cannot read: {exc}", str(path)) from None
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise ScenarioError("<toml>", f"not valid TOML: {exc}", str(path)) from None
+    data = read_toml(path, limit=_MAX_FILE_BYTES)  # regular file, size, depth, key paths (safe_read)
     try:
         stem = re.sub(r"[^A-Za-z0-9._+-]", "_", path.stem)[:100].lstrip("._+-") or "scenario"
         return scenario_from_dict(data, default_name=stem)

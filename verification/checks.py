@@ -14,6 +14,7 @@ import numpy as np
 
 from ocp import Scenario, evaluate_cost, simulate
 from nlp_reference.parameters import control_dim, model_params, parameter_layout, parameter_values
+from nlp_reference.cache import StructureCache
 from nlp_reference.symbolic import cost_expression, single_shooting, step
 
 from .tolerances import Tolerances
@@ -184,7 +185,7 @@ def second_order(scenario: Scenario, solver: str, u, tol: Tolerances) -> CheckOu
 class _MultipleShootingPartials:
     """dJ/dx(k), dJ/du(k) and the dynamics Jacobians of one structure, by CasADi AD."""
 
-    _cache: dict[tuple, "_MultipleShootingPartials"] = {}
+    _cache = StructureCache()  # LRU of STRUCTURE_CACHE_SIZE structures (nlp_reference.cache)
 
     def __init__(self, structure: tuple, n: int):
         model, _mission, K, p, _shapes = structure

@@ -16,6 +16,7 @@ from ocp import ScenarioError, bundled_path, bundled_scenarios, load_scenario
 
 from .executors import DEFAULT_CHUNK_SIZE, EXECUTORS
 from .solvers import BUILTIN, SolverSpecError, get_solver
+from .validate import BadArgument, OneLineParser, check_arguments
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
 EXIT_INTERRUPTED = 130  # Ctrl-C: the shell's convention (128 + SIGINT)
@@ -30,6 +31,8 @@ def resolve_scenario(arg: str):
     path = Path(arg)
     if not path.exists() and arg in bundled_scenarios():
         path = bundled_path(arg)
+    elif not path.exists() and not path.is_symlink():
+        raise UsageError(f"{arg}: no such file, nor a bundled scenario; bundled: {', '.join(bundled_scenarios())}")
     return load_scenario(path)
 
 
@@ -53,7 +56,7 @@ def cmd_solve(args) -> int:
     scenario = resolve_scenario(args.file)
     config = _config(args)
     try:  # a plugin is imported, and its name checked, in its own process only
-        solver = get_solver(args.solver, time_limit_s=config.solve_time_limit_s if args.config else math.inf)
+        solver = get_solver(args.solver, time_limit_s=config.solve_time_limit_s)  # [limits] solve_time_s, default 60 s
     except SolverSpecError as exc:
         raise UsageError(str(exc)) from None
     if args.solver == "clarabel" and not scenario.is_convex:
@@ -75,6 +78,7 @@ def cmd_simulate(args) -> int:
     from closed_loop.output import write_run
     from closed_loop.metrics import metrics
     scenario = resolve_scenario(args.file)
+    limit_s = _config(args).solve_time_limit_s  # [limits] solve_time_s of --config caps every solve
     for name, value in (("--steps", args.steps), ("--replan-every", args.replan_every)):
         if value is not None and value < 1:
             raise UsageError(f"{name} must be >= 1, got {value}")
@@ -87,7 +91,7 @@ def cmd_simulate(args) -> int:
     runs, collided = [], False
     for spec in args.solver or ["paper"]:
         try:
-            controller = get_controller(spec, budget)
+            controller = get_controller(spec, budget, hard_limit_s=limit_s)
         except SolverSpecError as exc:
             raise UsageError(str(exc)) from None
         print(f"ocp-verify: closed loop {scenario.name} with {spec}", file=sys.stderr, flush=True)
@@ -308,8 +312,10 @@ def cmd_report(args) -> int:
 
 
 def _suite_arguments(p) -> None:
-    p.add_argument("--suite", default="default", help="default | paper | full")
-    p.add_argument("--family", action="append", help="restrict to these families (repeatable)")
+    from .families import FAMILIES, SUITES
+    p.add_argument("--suite", default="default", choices=list(SUITES), help=f"{' | '.join(SUITES)} (default: default)")
+    p.add_argument("--family", action="append", choices=list(FAMILIES), metavar="FAMILY",
+                   help=f"restrict to these families (repeatable): {', '.join(FAMILIES)}")
     p.add_argument("--out", default="reports", help="output folder (default reports/)")
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="worker processes (default: all cores)")
     p.add_argument("--config", help="TOML file overriding tolerances ([tolerances]) and [timing] repeats")
@@ -330,7 +336,13 @@ def _suite_arguments(p) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="ocp-verify", description=__doc__)
+    from importlib.metadata import PackageNotFoundError, version
+    try:
+        release = version("ocp-verify")
+    except PackageNotFoundError:  # run from a source tree that is not installed
+        release = "unknown"
+    parser = OneLineParser(prog="ocp-verify", description=__doc__)
+    parser.add_argument("--version", action="version", version=f"ocp-verify {release}")
     sub = parser.add_subparsers(dest="command", required=True)
     sub.add_parser("scenarios", help="list the bundled scenarios").set_defaults(func=cmd_scenarios)
     p = sub.add_parser("solve", help="solve one scenario file (or bundled scenario name)")
@@ -347,6 +359,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--budget-ms", type=float, help="wall-time budget per solve in ms (default none)")
     p.add_argument("--random-motion", type=int, metavar="SEED", help="add seeded random speed/heading changes of the obstacles")
     p.add_argument("--out", default="closed_loop_out", help="output folder (default closed_loop_out/)")
+    p.add_argument("--config", help="TOML file whose [limits] solve_time_s caps every solve (default 60 s)")
     p.set_defaults(func=cmd_simulate)
     p = sub.add_parser("run", help="run a verification suite and write reports")
     _suite_arguments(p)
@@ -378,8 +391,9 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     args.command_line = shlex.join(["ocp-verify", *(sys.argv[1:] if argv is None else argv)])
     try:
+        check_arguments(args)  # numbers and --out, before any work (verification.validate)
         return args.func(args)
-    except (ScenarioError, UsageError) as exc:
+    except (ScenarioError, UsageError, BadArgument) as exc:
         print(f"ocp-verify: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:

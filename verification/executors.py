@@ -137,9 +137,18 @@ def failed_chunk(chunk: Chunk, reason: str) -> ChunkResult:
     return ChunkResult(rows, {}, math.nan, "")
 
 
-def _ignore_sigint() -> None:
-    """Pool workers leave Ctrl-C to the client, which stops them (a worker that caught it would
-    only abandon its scenario and take the next)."""
+def _die_with_parent(parent_pid: int) -> None:
+    """SIGKILL this worker when the process that started it dies (Linux ``PR_SET_PDEATHSIG``;
+    elsewhere a no-op), so that a SIGKILLed ``ocp-verify`` leaves no worker running. The plugin
+    processes of a worker die with it in turn (`verification.isolation`)."""
+    from .isolation import _die_with_parent as die
+    die(parent_pid)
+
+
+def _worker_init(parent_pid: int) -> None:
+    """Pool workers die with their parent, and leave Ctrl-C to the client, which stops them (a
+    worker that caught it would only abandon its scenario and take the next)."""
+    _die_with_parent(parent_pid)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
@@ -209,7 +218,7 @@ class LocalExecutor:
         while pending:
             broken = []
             pool = ProcessPoolExecutor(max_workers=min(self.jobs, len(pending)), mp_context=context,
-                                       initializer=_ignore_sigint)
+                                       initializer=_worker_init, initargs=(os.getpid(),))
             try:
                 futures = {pool.submit(self.function, chunk): chunk for chunk in pending}
                 for future in as_completed(futures):
@@ -247,13 +256,19 @@ def _local_worker_plugin():
 
     class LocalWorker(WorkerPlugin):
         """Ctrl-C in the terminal reaches these workers too; they leave it to the client, which
-        closes the cluster (instead of each printing its own traceback)."""
+        closes the cluster (instead of each printing its own traceback). And they die with the
+        client's process, which started them (their nannies run in it)."""
+
+        def __init__(self, client_pid: int):
+            self.client_pid = client_pid
 
         def setup(self, worker) -> None:
+            if os.getppid() == self.client_pid:  # a worker of a nanny elsewhere is not ours to tie
+                _die_with_parent(self.client_pid)
             if threading.current_thread() is threading.main_thread():
                 signal.signal(signal.SIGINT, signal.SIG_IGN)
 
-    return LocalWorker()
+    return LocalWorker(os.getpid())
 
 
 class DaskExecutor:

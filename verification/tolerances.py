@@ -10,11 +10,11 @@ default 8) and ``processes`` (default 256) — and a ``[gap_policy]`` table (the
 from __future__ import annotations
 
 import math
-import tomllib
 from dataclasses import dataclass, fields, replace
 from pathlib import Path
 
 from ocp import ScenarioError
+from ocp.safe_read import read_toml
 
 from .isolation import PluginLimits
 
@@ -166,12 +166,7 @@ def _table(path: Path, data: dict, name: str, allowed: list[str]) -> dict:
 def load_config(path) -> Config:
     """A `Config` from a TOML file (ScenarioError naming the key and the file on bad input)."""
     path = Path(path)
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ScenarioError("<file>", f"cannot read: {exc}", str(path)) from None
-    except tomllib.TOMLDecodeError as exc:
-        raise ScenarioError("<toml>", f"not valid TOML: {exc}", str(path)) from None
+    data = read_toml(path, what="config file")  # the scenario loader's limits (ocp.safe_read)
     tables = ("gap_policy", "limits", "timing", "tolerances")
     for key in data:
         if key not in tables:

@@ -1,0 +1,45 @@
+"""A small LRU cache for what is built once per problem structure (issue 16, item 6).
+
+CasADi functions and IPOPT solvers are built per structure (model, mission, K, p, obstacle
+shapes) and reused for every solve of that structure. A worker of the ``full`` suite meets ~190
+structures; kept forever, the four caches keyed by structure (`nlp_reference.ipopt`,
+`nlp_reference.guess`, `nlp_reference.symbolic`, `verification.checks`) grew each worker to
+2.6–3.1 GB. Each is now a `StructureCache` of at most `STRUCTURE_CACHE_SIZE` entries.
+
+The reuse that pays is within one scenario's evaluation (first solve, timed repeats of perturbed
+copies, best-known starts, cross warm starts: all one structure) and between the few scenarios
+of a chunk that share one; 16 structures cover both, and a structure evicted and met again is
+rebuilt (its setup time is counted as setup, as on first use).
+"""
+from __future__ import annotations
+
+from collections import OrderedDict
+
+STRUCTURE_CACHE_SIZE = 16
+
+
+class StructureCache(OrderedDict):
+    """A dict that keeps at most `maxsize` entries, dropping the least recently used.
+
+    Reading an entry (``cache[key]``, `get`) makes it the most recent; ``key in cache`` does not.
+    """
+
+    def __init__(self, maxsize: int = STRUCTURE_CACHE_SIZE):
+        if maxsize < 1:
+            raise ValueError(f"maxsize must be >= 1, got {maxsize}")
+        super().__init__()
+        self.maxsize = maxsize
+
+    def __getitem__(self, key):
+        value = super().__getitem__(key)
+        self.move_to_end(key)
+        return value
+
+    def get(self, key, default=None):
+        return self[key] if key in self else default
+
+    def __setitem__(self, key, value) -> None:
+        super().__setitem__(key, value)
+        self.move_to_end(key)
+        while len(self) > self.maxsize:
+            self.popitem(last=False)
