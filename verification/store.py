@@ -7,7 +7,8 @@ Layout of ``OUT/store/``:
   (chunk id -> the scenarios' indices, families and names, and a fingerprint of the scenarios), the
   code revision it was started at, and one entry per start or resume (`runs`: the chunks that were
   pending then).
-- ``parts/chunk-NNNNN.parquet`` (``.csv`` when pyarrow is not installed): the rows of one chunk;
+- ``parts/chunk-NNNNN.parquet``: the rows of one chunk (pyarrow is a dependency; ``.csv`` only in
+  an environment that lacks it, and read back from older stores);
   ``parts/chunk-NNNNN.trajectories.json``: its trajectories for the figures, when it has any.
 
 - ``.lock``: held (``flock``) by the one sweep using the store, and naming it (pid, command,

@@ -85,8 +85,10 @@ def check_out(value: str, flag: str = "--out") -> None:
 
 
 def _integer(flag: str, value, low: int, high: int) -> None:
-    if value is not None and not low <= value <= high:
-        raise BadArgument(f"{flag} must be an integer in [{low}, {high}], got {value}")
+    if value is not None and value < low:
+        raise BadArgument(f"{flag} must be >= {low}, got {value}")
+    if value is not None and value > high:
+        raise BadArgument(f"{flag} must be <= {high}, got {value}")
 
 
 def _number(flag: str, value, high: float) -> None:

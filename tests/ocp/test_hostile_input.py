@@ -251,9 +251,9 @@ def test_every_family_and_bundled_scenario_is_inside_the_magnitude_bounds():
 # -- command-line values -----------------------------------------------------------------------
 
 OPTIONS = {
-    "--seed -1": (["run", "--seed", "-1"], "--seed must be an integer in [0, "),
-    "--seed 2**40": (["gate", "--seed", str(2**40)], "--seed must be an integer"),
-    "--jobs 0": (["run", "--jobs", "0"], "--jobs must be an integer in [1, "),
+    "--seed -1": (["run", "--seed", "-1"], "--seed must be >= 0, got -1"),
+    "--seed 2**40": (["gate", "--seed", str(2**40)], "--seed must be <= 4294967295"),
+    "--jobs 0": (["run", "--jobs", "0"], "--jobs must be >= 1, got 0"),
     "--jobs x": (["run", "--jobs", "x"], "argument --jobs: invalid int value"),
     "--chunk-size 0": (["run", "--chunk-size", "0"], "--chunk-size must be"),
     "--max-chunks -2": (["run", "--max-chunks", "-2"], "--max-chunks must be"),

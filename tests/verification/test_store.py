@@ -293,3 +293,11 @@ def test_a_tampered_passed_column_is_read_back_as_failing(tmp_path, monkeypatch)
     path = store.write_chunk(0, rows, {})
     frame.to_csv(path, index=False)                           # a tampered part in the store
     assert list(store.frame()["passed"]) == [True, False, False]
+
+
+def test_pyarrow_is_a_dependency_so_parts_are_parquet(tmp_path):
+    """Issue 16 (9): one store format. pyarrow is in pyproject's dependencies, so it is here."""
+    import pyarrow  # noqa: F401 - a failure to import is the finding
+    assert store_module._PARQUET
+    store, _ = _open(tmp_path / "parquet")
+    assert store.write_chunk(0, _rows(0), {}).suffix == ".parquet"
