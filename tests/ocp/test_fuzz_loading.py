@@ -3,10 +3,11 @@ oversized file is rejected with one line naming the file and the key (exit code 
 CLI), never a traceback and never silent acceptance."""
 import json
 import math
+import os
 import tomllib
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from ocp import ScenarioError, load_scenario
@@ -235,3 +236,70 @@ def test_the_cli_exits_2_with_one_line(tmp_path, capsys, mutation):
     assert main(["solve", str(file)]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and str(file) in err and "Traceback" not in err
+
+
+# -- issue 16 (5): file types, nesting depth and key-path bombs ------------------------------
+
+from ocp.safe_read import MAX_DEPTH, MAX_KEY_PARTS, prescan  # noqa: E402
+
+
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@example(depth=MAX_DEPTH, opener="[", key_parts=MAX_KEY_PARTS, header_parts=0)
+@example(depth=MAX_DEPTH + 1, opener="[", key_parts=1, header_parts=0)
+@example(depth=MAX_DEPTH // 2, opener="[{ k = ", key_parts=1, header_parts=0)
+@example(depth=MAX_DEPTH // 2 + 1, opener="[{ k = ", key_parts=1, header_parts=0)
+@example(depth=10, opener="{ k = ", key_parts=12, header_parts=10)
+@example(depth=10, opener="{ k = ", key_parts=13, header_parts=10)
+@given(depth=st.integers(1, 3 * MAX_DEPTH), opener=st.sampled_from(["[", "{ k = ", "[{ k = "]),
+       key_parts=st.integers(1, 3 * MAX_KEY_PARTS), header_parts=st.integers(0, MAX_KEY_PARTS + 4))
+def test_depth_and_key_path_are_limited_and_nothing_within_the_limits_is_refused(tmp_path, depth, opener, key_parts,
+                                                                                 header_parts):
+    closer = {"[": "]", "{ k = ": " }", "[{ k = ": " }]"}[opener]
+    header = f"[{'.'.join(['h'] * header_parts)}]\n" if header_parts else ""
+    key = ".".join(["k"] * key_parts)
+    text = f"{header}{key} = {opener * depth}1{closer * depth}\n" if opener != "[" else \
+        f"{header}{key} = {opener * depth}{closer * depth}\n"
+    levels = depth * (2 if opener == "[{ k = " else 1)
+    path_parts = header_parts + key_parts + (depth if opener != "[" else 0)  # the innermost k's full path
+    path = tmp_path / "bomb.toml"
+    path.write_text(text)
+    if levels <= MAX_DEPTH and path_parts <= MAX_KEY_PARTS:
+        prescan(text)  # accepted: tomllib parses it; the scenario check then refuses the unknown key
+        tomllib.loads(text)
+        with pytest.raises(ScenarioError, match="unknown key"):
+            load_scenario(path)
+    else:
+        with pytest.raises(ScenarioError, match="key '<toml>'.*(nested more than|more than 32)") as info:
+            load_scenario(path)
+        assert str(path) in str(info.value)
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(text=st.text(alphabet="[]{}=,.\"'#\n ab1", max_size=400))
+def test_token_soup_is_a_scenario_error_never_a_crash(tmp_path, text):
+    """The pre-scan is not a parser: on any mix of TOML's structural characters it either refuses
+    the text or hands it to tomllib; only ScenarioError ever leaves the loader."""
+    path = tmp_path / "soup.toml"
+    path.write_text(text)
+    with pytest.raises(ScenarioError):
+        load_scenario(path)
+
+
+@pytest.mark.parametrize("kind", ["fifo", "directory", "dev_null_link", "dangling_link", "link_to_regular"])
+def test_only_a_regular_file_or_a_symlink_to_one_is_read(tmp_path, kind):
+    target = tmp_path / "ok.toml"
+    target.write_text(to_toml(VALID))
+    path = tmp_path / f"{kind}.toml"
+    if kind == "fifo":
+        os.mkfifo(path)
+    elif kind == "directory":
+        path.mkdir()
+    else:
+        path.symlink_to({"dev_null_link": "/dev/null", "dangling_link": str(tmp_path / "none"),
+                         "link_to_regular": str(target)}[kind])
+    if kind == "link_to_regular":
+        assert load_scenario(path).name == "fuzz"
+        return
+    with pytest.raises(ScenarioError, match="key '<file>'") as info:
+        load_scenario(path)
+    assert str(path) in str(info.value)
