@@ -1,7 +1,9 @@
 """Scenario files (TOML, SPEC §5) to `Scenario`, with errors that name the key and the file.
 
 This module checks key names and value types; the numbers themselves are validated by the
-dataclasses of `ocp.scenario`, whose errors are re-raised here with the file attached.
+dataclasses of `ocp.scenario`, whose errors are re-raised here with the file attached, and their
+magnitudes by `ocp.magnitudes`. The file is read by `ocp.safe_read` (regular file, 1 MB, depth
+and key-path pre-scan before `tomllib`).
 """
 from __future__ import annotations
 
