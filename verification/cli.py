@@ -32,7 +32,8 @@ def resolve_scenario(arg: str):
     if not path.exists() and arg in bundled_scenarios():
         path = bundled_path(arg)
     elif not path.exists() and not path.is_symlink():
-        raise UsageError(f"{arg}: no such file, nor a bundled scenario; bundled: {', '.join(bundled_scenarios())}")
+        raise UsageError(f"{arg}: cannot read: no such file, nor a bundled scenario; bundled: "
+                         f"{', '.join(bundled_scenarios())}")
     return load_scenario(path)
 
 
@@ -313,8 +314,8 @@ def cmd_report(args) -> int:
 
 def _suite_arguments(p) -> None:
     from .families import FAMILIES, SUITES
-    p.add_argument("--suite", default="default", choices=list(SUITES), help=f"{' | '.join(SUITES)} (default: default)")
-    p.add_argument("--family", action="append", choices=list(FAMILIES), metavar="FAMILY",
+    p.add_argument("--suite", default="default", help=f"{' | '.join(SUITES)} (default: default)")
+    p.add_argument("--family", action="append", metavar="FAMILY",
                    help=f"restrict to these families (repeatable): {', '.join(FAMILIES)}")
     p.add_argument("--out", default="reports", help="output folder (default reports/)")
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="worker processes (default: all cores)")

@@ -242,7 +242,7 @@ def test_numbers_outside_the_meaningful_range_are_refused(tmp_path, capsys, case
 def test_every_family_and_bundled_scenario_is_inside_the_magnitude_bounds():
     from ocp import bundled_path, bundled_scenarios
     from verification.families import suite_scenarios
-    for _family, scenario in suite_scenarios("full", seed=0):
+    for _family, scenario in suite_scenarios("default", seed=0):  # every family (the full suite: 2 s more)
         check_magnitudes(scenario)
     for name in bundled_scenarios():
         load_scenario(bundled_path(name))  # the loader applies the bounds
@@ -266,8 +266,8 @@ OPTIONS = {
     "simulate --random-motion -1": (["simulate", "fig3", "--random-motion", "-1"], "--random-motion must be"),
     "--out /proc/x": (["run", "--out", "/proc/x"], "virtual file system proc"),
     "--out /sys/x": (["gate", "--out", "/sys/x/y"], "virtual file system sysfs"),
-    "--suite bogus": (["run", "--suite", "bogus"], "invalid choice: 'bogus' (choose from 'default', 'paper'"),
-    "--family bogus": (["run", "--family", "bogus"], "invalid choice: 'bogus' (choose from 'paper', 'convex'"),
+    "--suite bogus": (["run", "--suite", "bogus"], "unknown suite 'bogus'; known: ['closed_loop', 'default', 'full'"),
+    "--family bogus": (["run", "--family", "bogus"], "unknown families ['bogus']; known: ['3d', 'closed_loop_paper'"),
     "solve unknown name": (["solve", "no-such-scenario"], "nor a bundled scenario; bundled: fig1, fig2a"),
 }
 
