@@ -7,15 +7,17 @@ structures; kept forever, the four caches keyed by structure (`nlp_reference.ipo
 2.6–3.1 GB. Each is now a `StructureCache` of at most `STRUCTURE_CACHE_SIZE` entries.
 
 The reuse that pays is within one scenario's evaluation (first solve, timed repeats of perturbed
-copies, best-known starts, cross warm starts: all one structure) and between the few scenarios
-of a chunk that share one; 16 structures cover both, and a structure evicted and met again is
-rebuilt (its setup time is counted as setup, as on first use).
+copies, best-known starts, cross warm starts: all one structure) and across the chunks a worker
+runs, where the same structures come back. 64 structures keep nearly all of the second: on the
+first 16 chunks of ``full`` (2 workers) a worker builds 157 structures with this bound, 149
+without, 338 with a bound of 16; over 64 chunks 401 against 238. A structure evicted and met
+again is rebuilt (its build counts as setup time, as on first use).
 """
 from __future__ import annotations
 
 from collections import OrderedDict
 
-STRUCTURE_CACHE_SIZE = 16
+STRUCTURE_CACHE_SIZE = 64
 
 
 class StructureCache(OrderedDict):
