@@ -8,10 +8,13 @@ structures; kept forever, the four caches keyed by structure (`nlp_reference.ipo
 
 The reuse that pays is within one scenario's evaluation (first solve, timed repeats of perturbed
 copies, best-known starts, cross warm starts: all one structure) and across the chunks a worker
-runs, where the same structures come back. 64 structures keep nearly all of the second: on the
-first 16 chunks of ``full`` (2 workers) a worker builds 157 structures with this bound, 149
-without, 338 with a bound of 16; over 64 chunks 401 against 238. A structure evicted and met
-again is rebuilt (its build counts as setup time, as on first use).
+runs, where the same structures come back. The price of the bound is rebuilding: with 2 workers
+(LRU replayed over the chunk plan) a worker builds 157 structures in the first 16 chunks of
+``full`` with this bound of 64, 149 without it, 338 with a bound of 16; 321 against 222 in 48
+chunks; 1262 against 341 over the whole suite (227 chunks), whose families recur at long
+distances. Peak RSS per worker, 48 chunks of ``full``: 1171 and 1535 MiB unbounded, 1082 and
+863 MiB with this bound. A structure evicted and met again is rebuilt (its build counts as
+setup time, as on first use).
 """
 from __future__ import annotations
 
