@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import math
 import time
-from collections import OrderedDict
 from dataclasses import dataclass
 
 import casadi as ca
@@ -19,7 +18,8 @@ import numpy as np
 from ocp import Scenario, SolveResult
 from ocp import results as R
 
-from .formulation import CACHE_SIZE, stagewise
+from .cache import StructureCache
+from .formulation import stagewise
 from .guess import desired_motion
 from .parameters import parameter_values
 from .symbolic import SingleShooting
@@ -53,24 +53,22 @@ class FatropOptions:
             raise ValueError(f"FatropOptions.max_wall_time must be > 0, got {self.max_wall_time!r}")
 
 
-_SOLVERS: "OrderedDict[tuple, tuple[ca.Function, float]]" = OrderedDict()
+_SOLVERS: StructureCache = StructureCache()  # LRU, `nlp_reference.cache`
 
 
 def _solver(structure: tuple, options: FatropOptions) -> tuple[ca.Function, float]:
     """The built FATROP solver of a structure and the time this call spent building it."""
     key = (structure, options.tol, options.max_iter)
     if key in _SOLVERS:
-        _SOLVERS.move_to_end(key)
         return _SOLVERS[key][0], 0.0
     t0 = time.perf_counter()
     nlp = stagewise(structure)
     opts = {"structure_detection": "auto", "equality": [True] * int(nlp.nlp["g"].shape[0]), "expand": True,
             "print_time": False, "fatrop": {"print_level": 0, "tol": options.tol, "max_iter": options.max_iter}}
     solver = ca.nlpsol("ocp_fatrop", "fatrop", nlp.nlp, opts)
-    _SOLVERS[key] = (solver, time.perf_counter() - t0)
-    if len(_SOLVERS) > CACHE_SIZE:
-        _SOLVERS.popitem(last=False)
-    return solver, _SOLVERS[key][1]
+    built = time.perf_counter() - t0
+    _SOLVERS[key] = (solver, built)
+    return solver, built
 
 
 def solve_fatrop(scenario: Scenario, *, options: FatropOptions | None = None, warm_start=None) -> SolveResult:

@@ -14,7 +14,6 @@ x(k+1) - f(x(k), u(k)) = 0) and the u-part of lam_x its ``lam_x``: the KKT check
 """
 from __future__ import annotations
 
-from collections import OrderedDict
 from dataclasses import dataclass
 
 import casadi as ca
@@ -22,10 +21,9 @@ import numpy as np
 
 from ocp import Scenario
 
+from .cache import StructureCache
 from .parameters import ParameterLayout, control_dim, model_params, parameter_layout, state_dim
 from .symbolic import cost_expression, step
-
-CACHE_SIZE = 64   # problem structures kept built (an LRU)
 
 
 @dataclass(frozen=True)
@@ -65,13 +63,12 @@ class StagewiseNlp:
         return w[self.u_index].copy(), w[self.x_index].copy()
 
 
-_CACHE: "OrderedDict[tuple, StagewiseNlp]" = OrderedDict()
+_CACHE: StructureCache = StructureCache()  # LRU, `nlp_reference.cache`
 
 
 def stagewise(structure: tuple) -> StagewiseNlp:
     """The stage-ordered NLP of `structure` (built once, LRU-cached)."""
     if structure in _CACHE:
-        _CACHE.move_to_end(structure)
         return _CACHE[structure]
     model, _mission, K, p, _shapes = structure
     n, m = state_dim(model, p), control_dim(model, p)
@@ -90,6 +87,4 @@ def stagewise(structure: tuple) -> StagewiseNlp:
     built = StagewiseNlp(structure, layout, n, m, K, {"x": ca.vertcat(*w), "p": P, "f": J, "g": ca.vertcat(*g)},
                          x_index, u_index)
     _CACHE[structure] = built
-    if len(_CACHE) > CACHE_SIZE:
-        _CACHE.popitem(last=False)
     return built

@@ -16,10 +16,11 @@ import numpy as np
 
 from ocp import Scenario
 
+from .cache import StructureCache
 from .parameters import control_dim, mission_parts, model_params, parameter_layout, vehicle_model
 from .symbolic import polyline_point, step
 
-_GUESS_CACHE: dict[tuple, ca.Function] = {}
+_GUESS_CACHE: StructureCache = StructureCache()  # LRU, `nlp_reference.cache`
 
 
 def _desired_speed(mission, par: dict, p: int, pos, k: int):
