@@ -91,7 +91,10 @@ def check_magnitudes(scenario) -> None:
     if v.wheelbase is not None:
         _size("vehicle.wheelbase", v.wheelbase)
     _within("vehicle.speed_penalty", v.speed_penalty, WEIGHT, "a weight")
-    _reach("mission.desired_speed", T, (m.desired_speed,), "desired_speed")
+    if m.desired_speed is not None:   # a polyline Mission 2 has its pace in its waypoints instead
+        _reach("mission.desired_speed", T, (m.desired_speed,), "desired_speed")
+    for i, point in enumerate(getattr(m, "waypoints", None) or ()):
+        _within(f"mission.waypoints[{i}]", tuple(point), LENGTH, "a waypoint's time and position")
     _within("mission.weights", m.weights, WEIGHT, "a weight")
     _within("mission.control_weight", m.control_weight, WEIGHT, "a weight")
     _within("mission.smoothing", m.smoothing, WEIGHT, "the smoothing")

@@ -25,11 +25,11 @@ from __future__ import annotations
 import itertools
 import json
 import math
-from collections import OrderedDict
 from pathlib import Path
 
 import numpy as np
 
+from nlp_reference.cache import StructureCache
 from ocp import Scenario, SolveResult, evaluate_cost
 
 from . import checks
@@ -274,18 +274,13 @@ class BestKnownCache:
         write_atomic(self.path, json.dumps({"format": FORMAT, "entries": self.entries}).encode())
 
 
-_MEMO: "OrderedDict[str, dict]" = OrderedDict()
-_MEMO_SIZE = 256
+_MEMO = StructureCache(256)   # per process: the fault catalogue audits one scenario many times
 
 
 def memoised(key: str, compute) -> tuple[dict, bool]:
-    """A per-process LRU of entries (the fault catalogue audits one scenario many times);
-    returns (entry, whether it was remembered)."""
+    """The entry of `key`, computed on first use; (entry, whether it was remembered)."""
     if key in _MEMO:
-        _MEMO.move_to_end(key)
         return _MEMO[key], True
     entry = compute()
     _MEMO[key] = entry
-    if len(_MEMO) > _MEMO_SIZE:
-        _MEMO.popitem(last=False)
     return entry, False

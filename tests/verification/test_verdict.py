@@ -265,7 +265,7 @@ def test_a_second_sweep_in_the_same_folder_reuses_the_best_known_optima(tmp_path
         raise AssertionError("searched again although the store holds the best-known optimum")
 
     monkeypatch.setattr(best_known, "search", no_search)
-    monkeypatch.setattr(best_known, "_MEMO", best_known.OrderedDict())   # nor remembered by this process
+    monkeypatch.setattr(best_known, "_MEMO", best_known.StructureCache(256))   # nor remembered by this process
     assert main(argv) == 0
     again = read_rows(tmp_path)
     key = ["scenario", "quantity"]
