@@ -10,6 +10,8 @@ $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e ".[test]"
+	@echo "compiling the paper solver's kernels for every model (numba, cached in __pycache__; minutes, once)"
+	$(PY) -c "from paper_solver import compile_kernels; print(f'kernels compiled in {compile_kernels():.0f} s')"
 	touch $(STAMP)
 
 install: $(STAMP)
