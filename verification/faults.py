@@ -245,7 +245,7 @@ def memoising(scenario):
 def fault_scenarios() -> list[Scenario]:
     """Scenarios on which every fault shows: the paper's (obstacles, Missions 1-3), all controls at
     their bounds, an obstacle nearly dead ahead in a wide box (a saddle between the two ways
-    round), a fast sample time T = 0.01 s (the real-time budget of the slow fault), and a unicycle
+    round), a fast sample time T = 0.025 s (the real-time budget of the slow fault, half its delay), and a unicycle
     (SPEC §1.1b) turning from θ(0) = 0.3 past a disc, where f_x is not symmetric and θ matters (the
     model faults)."""
     wide = Vehicle("single_integrator", (0.0, 0.0), (-5.0, -5.0), (5.0, 5.0))
@@ -253,7 +253,7 @@ def fault_scenarios() -> list[Scenario]:
                             (Obstacle("disc", center=(12.0, 0.3), velocity=(0.0, 0.0), radii=(2.0, 2.0)),))
     boxed = Vehicle("single_integrator", (0.0, 0.5), (-2.1, -2.1), (2.1, 2.1))
     at_bounds = Scenario("fault-at-bounds", 12, 1.0, boxed, Mission("move_along_axis", 2.5, (0.02, 0.02)))
-    fast = Scenario("fault-fast-sampling", 20, 0.01, Vehicle("single_integrator", (0.0, 0.0), (-3.0, -3.0), (3.0, 3.0)),
+    fast = Scenario("fault-fast-sampling", 20, 0.025, Vehicle("single_integrator", (0.0, 0.0), (-3.0, -3.0), (3.0, 3.0)),
                     Mission("move_along_axis", 2.0, (0.02, 0.02)),
                     (Obstacle("disc", center=(0.25, 0.01), velocity=(-0.5, 0.0), radii=(0.05, 0.05)),))
     unicycle = Scenario("fault-unicycle", 12, 1.0,
