@@ -1,5 +1,6 @@
-"""`ocp-verify`: the command line. Exit codes: 0 success, 1 a solve or check failed, 2 bad usage
-or bad input (a one-line message naming the file and the key, never a traceback), 130 Ctrl-C."""
+"""`ocp-verify`: the command line. Exit codes: 0 success, 1 a solve or check failed or regressed,
+2 bad usage or bad input (a one-line message naming the file and the key, never a traceback),
+3 internal error (the traceback in OUT/ocp-verify-error.log, one line on stderr), 130 Ctrl-C."""
 from __future__ import annotations
 
 import argparse
@@ -17,7 +18,8 @@ from ocp import ScenarioError, bundled_path, bundled_scenarios, load_scenario
 from .executors import DEFAULT_CHUNK_SIZE, EXECUTORS
 from .solvers import BUILTIN, SolverSpecError, get_solver
 
-EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
+EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERNAL = 0, 1, 2, 3
+ERROR_LOG = "ocp-verify-error.log"   # in OUT: the traceback of an internal error
 EXIT_INTERRUPTED = 130  # Ctrl-C: the shell's convention (128 + SIGINT)
 
 
@@ -251,15 +253,8 @@ def cmd_run(args) -> int:
 
 
 def _gate(args, audited: str) -> int:
-    from .api import sweep
-    from .policy import gate_failures
-    junit = Path(args.junit) if args.junit else Path(args.out) / "junit.xml"
-    frame, seconds, missing = sweep(args, audited)
-    _print_summary(frame, seconds)
-    _print_missing(missing, args.out)
-    passed = not gate_failures(frame).any() and not missing  # an unfinished sweep passes nothing
-    print(f"gate: {'PASS' if passed else 'INCOMPLETE' if missing else 'FAIL'} (JUnit XML in {junit})")
-    return EXIT_OK if passed else EXIT_FAILED
+    from .gating import gate   # verdict, expected failures, baseline mode and exit code
+    return gate(args, audited)
 
 
 def cmd_gate(args) -> int:
@@ -371,6 +366,33 @@ def _suite_arguments(p) -> None:
                    help="run at most N of the missing chunks, then stop (a timing sample; --resume continues)")
 
 
+def _gate_arguments(p) -> None:
+    from .gating import gate_arguments
+    gate_arguments(p)
+
+
+def _internal_error(args, exc: BaseException) -> int:
+    """A crash of the verifier itself: the traceback to OUT/ocp-verify-error.log (else the temporary
+    folder), one line on stderr, exit code 3 (a CI tells it from a failed gate)."""
+    import tempfile
+    import traceback
+    text = "".join(traceback.format_exception(exc))
+    log = None
+    for folder in (getattr(args, "out", None), tempfile.gettempdir()):
+        if not folder:
+            continue
+        try:
+            Path(folder).mkdir(parents=True, exist_ok=True)
+            log = Path(folder) / ERROR_LOG
+            log.write_text(f"{getattr(args, 'command_line', '')}\n{text}", encoding="utf-8")
+            break
+        except OSError:
+            log = None
+    print(f"ocp-verify: internal error: {type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''} "
+          f"(traceback in {log or 'no log file: none could be written'})", file=sys.stderr)
+    return EXIT_INTERNAL
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="ocp-verify", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -395,12 +417,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_run)
     p = sub.add_parser("gate", help="run a suite; exit 0 only when every check passes (1 otherwise)")
     _suite_arguments(p)
-    p.add_argument("--junit", help="JUnit XML file (default OUT/junit.xml)")
+    _gate_arguments(p)
     p.set_defaults(func=cmd_gate)
     p = sub.add_parser("audit", help="check a solver of your own (MODULE:ATTR) against the reference")
     p.add_argument("--solver", required=True, help="MODULE:ATTR: a callable (scenario) -> object with u, status")
     _suite_arguments(p)
-    p.add_argument("--junit", help="JUnit XML file (default OUT/junit.xml)")
+    _gate_arguments(p)
     p.set_defaults(func=cmd_audit)
     p = sub.add_parser("compare", help="several solvers on one suite against the same reference, and a comparison report")
     p.add_argument("--solver", action="append", required=True,
@@ -431,6 +453,8 @@ def main(argv=None) -> int:
         return EXIT_USAGE
     except KeyboardInterrupt:
         return EXIT_INTERRUPTED
+    except Exception as exc:  # a defect of the verifier: exit 3, never 1 like a failed gate
+        return _internal_error(args, exc)
     finally:
         stop_all()  # no plugin process (or process group) outlives the command
 

@@ -1,6 +1,20 @@
-"""JUnit XML from rows: one test case per (scenario, solver, check), failing when any of its
-rows fails the gate (`policy.gate_failures`), with the failing quantities, values and tolerances in
-the message."""
+"""JUnit XML from rows: one test case per (scenario, solver, check), in the way pytest's junitxml
+reports its outcomes, so that a CI's test view tells the kinds apart:
+
+- ``<failure type="check_failed">``: a row of the case fails the gate (`policy.gate_failures`),
+  with the failing quantities, values, tolerances and the reason (what a plugin raised, the signal
+  it died of, the time limit) in the message;
+- ``<error type="evaluation_error">``: evaluating the scenario raised (a defect of the verifier);
+- ``<error type="reference_failed">``: only the reference failed (`policy.inconclusive`): the
+  comparison is inconclusive, not a failure of the audited solver;
+- ``<skipped type="expected_failure">``: a failure listed in ``--expected-failures`` (its reason);
+  an expected failure that passes is a ``<failure type="unexpected_pass">`` in strict mode;
+- ``<skipped type="not_reached">``: one case per scenario an INCOMPLETE run (``--max-chunks``)
+  did not reach.
+
+The ``<properties>`` of the suite carry the provenance: revision, versions, machine, suite, seed,
+families, reference, audited solver and config.
+"""
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
@@ -9,26 +23,88 @@ from pathlib import Path
 import pandas as pd
 
 
-def write_junit(frame: pd.DataFrame, path: Path, suite_name: str = "ocp-verify") -> Path:
-    """Write `frame`'s checks as JUnit XML to `path`."""
+def _message(rows) -> str:
+    return "; ".join(f"{r.quantity}={r.value:.3e} (tolerance {r.tolerance:.1e}){' ' + r.detail if r.detail else ''}"
+                     for r in rows)
+
+
+def _by_case(frame: pd.DataFrame, mask: pd.Series) -> dict[tuple, list]:
+    out: dict[tuple, list] = {}
+    for row in frame[mask].itertuples():      # only the marked rows are visited
+        out.setdefault((row.family, row.scenario, row.solver, row.check), []).append(row)
+    return out
+
+
+def write_junit(frame: pd.DataFrame, path: Path, suite_name: str = "ocp-verify", *, properties: dict | None = None,
+                expected=(), strict: bool = False, not_reached=(), audited: str = "") -> Path:
+    """Write `frame`'s checks as JUnit XML to `path`.
+
+    Parameters
+    ----------
+    properties : dict, optional
+        Name -> value of the run's provenance, written as ``<properties>`` of the suite.
+    expected : sequence of `expected.ExpectedFailure`
+        Failures that are expected: a failing case they name is skipped with their reason.
+    strict : bool
+        An expected failure that passes is a failure (otherwise it passes, noted in system-out).
+    not_reached : sequence of (index, family, scenario)
+        Scenarios of an INCOMPLETE run that were not evaluated: one skipped case each.
+    audited : str
+        The audited solver's name, for the names of the not-reached cases.
+    """
+    from .expected import reason_for
+    from .policy import evaluation_errors, gate_failures, inconclusive
     key = ["family", "scenario", "solver", "check"]
     seconds = frame.groupby(key, sort=False)["solve_time_s"].max()      # one entry per test case
-    failing: dict[tuple, list] = {}
-    from .policy import gate_failures   # a policy-judged gap row fails through its gap_policy case
-    for row in frame[gate_failures(frame)].itertuples():      # only failing rows are visited
-        failing.setdefault((row.family, row.scenario, row.solver, row.check), []).append(row)
-    cases = [(*k, failing.get(k, []), t) for k, t in seconds.items()]
+    roles = frame.groupby(key, sort=False)["role"].first()
+    errors, inconc = evaluation_errors(frame), inconclusive(frame)
+    failing = _by_case(frame, gate_failures(frame) & ~errors)   # a policy-judged gap row fails via gap_policy
+    erroring, reference = _by_case(frame, errors), _by_case(frame, inconc)
     root = ET.Element("testsuites")
-    suite = ET.SubElement(root, "testsuite", name=suite_name, tests=str(len(cases)),
-                          failures=str(sum(1 for c in cases if len(c[4]))), errors="0")
-    for family, scenario, solver, check, failing, seconds in cases:
+    suite = ET.SubElement(root, "testsuite", name=suite_name)
+    if properties:
+        props = ET.SubElement(suite, "properties")
+        for name, value in properties.items():
+            ET.SubElement(props, "property", name=str(name), value="" if value is None else str(value))
+    counts = dict(tests=0, failures=0, errors=0, skipped=0)
+
+    def outcome(case, tag, kind, message):
+        ET.SubElement(case, tag, message=message, type=kind).text = message
+        counts[{"failure": "failures", "error": "errors", "skipped": "skipped"}[tag]] += 1
+
+    for k, t in seconds.items():
+        family, scenario, solver, check = k
+        counts["tests"] += 1
         case = ET.SubElement(suite, "testcase", classname=f"{family}.{scenario}", name=f"{check}[{solver}]",
-                             time=f"{0.0 if pd.isna(seconds) else float(seconds):.6f}")
-        if len(failing):
-            message = "; ".join(f"{r.quantity}={r.value:.3e} (tolerance {r.tolerance:.1e}){' ' + r.detail if r.detail else ''}"
-                                for r in failing)
-            ET.SubElement(case, "failure", message=message, type="check_failed").text = message
+                             time=f"{0.0 if pd.isna(t) else float(t):.6f}")
+        reason = reason_for(expected, scenario, check, roles[k])
+        bad = failing.get(k) or reference.get(k)
+        if k in erroring:
+            outcome(case, "error", "evaluation_error", _message(erroring[k]))
+        elif bad and reason is not None:
+            outcome(case, "skipped", "expected_failure", f"expected failure: {reason} | {_message(bad)}")
+        elif k in failing:
+            outcome(case, "failure", "check_failed", _message(failing[k]))
+        elif k in reference:
+            outcome(case, "error", "reference_failed",
+                    f"inconclusive, the reference failed: {_message(reference[k])}")
+        elif reason is not None and strict:
+            outcome(case, "failure", "unexpected_pass", f"expected to fail ({reason}) but passed")
+        elif reason is not None:
+            ET.SubElement(case, "system-out").text = f"expected to fail ({reason}) but passed"
+    for index, family, scenario in not_reached:
+        counts["tests"] += 1
+        case = ET.SubElement(suite, "testcase", classname=f"{family}.{scenario}",
+                             name=f"not_reached[{audited}]", time="0.000000")
+        outcome(case, "skipped", "not_reached",
+                f"INCOMPLETE run: scenario {index} was not evaluated (--max-chunks); continue with --resume")
+    for name, value in counts.items():
+        suite.set(name, str(value))
+    root.set("tests", str(counts["tests"]))
+    for name in ("failures", "errors", "skipped"):
+        root.set(name, str(counts[name]))
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
+    ET.indent(root)
     ET.ElementTree(root).write(path, encoding="utf-8", xml_declaration=True)
     return path

@@ -75,7 +75,32 @@ def with_policy(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipopt"
     return pd.concat([base, to_frame(extra)], ignore_index=True)
 
 
+def inconclusive(frame: pd.DataFrame) -> pd.Series:
+    """The failing rows that are failures of the reference, not of the audited solver: every
+    failing row of role ``reference`` (its consistency, ``kkt_ipopt``, second order, timing,
+    ``reference_agreement``, convex check) and the failing rows of an ``agreement`` whose class is
+    ``reference_failed``. They make a scenario's comparison inconclusive; they are counted apart
+    and never fail the gate (the audited solver's own rows on that scenario still do)."""
+    failing = ~frame["passed"].astype(bool)
+    if frame.empty:
+        return failing
+    of_reference = frame["role"].fillna("") == "reference"
+    is_class = (frame["check"] == "agreement") & (frame["quantity"] == "class")
+    classes = frame[is_class]
+    ref_failed = classes[classes["detail"].astype(str).str.startswith("reference_failed")]
+    keys = set(zip(ref_failed["index"], ref_failed["solver"]))
+    in_ref_failed = (frame["check"] == "agreement") & pd.Series(
+        [k in keys for k in zip(frame["index"], frame["solver"])], index=frame.index, dtype=bool)
+    return failing & (of_reference | in_ref_failed)
+
+
+def evaluation_errors(frame: pd.DataFrame) -> pd.Series:
+    """The rows recording that evaluating a scenario raised (a defect of the verifier, not a
+    verdict on a solver): quantity ``evaluation_error``."""
+    return (frame["quantity"] == "evaluation_error") & ~frame["passed"].astype(bool)
+
+
 def gate_failures(frame: pd.DataFrame) -> pd.Series:
     """The rows that fail the gate: every failing row except the policy-judged gap rows (their
-    ``gap_policy`` rows speak for them)."""
-    return ~frame["passed"].astype(bool) & ~policy_judged(frame)
+    ``gap_policy`` rows speak for them) and the reference's failures (`inconclusive`)."""
+    return ~frame["passed"].astype(bool) & ~policy_judged(frame) & ~inconclusive(frame)

@@ -175,6 +175,19 @@ def _as(role: str, outcome: checks.CheckOutcome) -> checks.CheckOutcome:
     return outcome
 
 
+def with_reason(outcome: checks.CheckOutcome, result) -> checks.CheckOutcome:
+    """`outcome` with the reason of a failed solve (what it raised, the signal it died of, the
+    time limit: ``result.message``) added to the detail of its failing measurements, so that the
+    rows, JUnit and the summary say why ``u`` is missing, not only that it is."""
+    if not isinstance(result, SolveResult) or result.success or not result.message:
+        return outcome
+    reason = f"{result.status}: {result.message}"
+    for m in outcome.measurements:
+        if not m.passed and reason not in m.detail:
+            m.detail = f"{m.detail} ({reason})" if m.detail else reason
+    return outcome
+
+
 def _evaluate_closed_loop(task: Task) -> tuple[list[dict], dict | None]:
     """The closed-loop checks: the audited solver and IPOPT as rolling horizon controllers."""
     from closed_loop import get_controller
@@ -229,7 +242,7 @@ def evaluate(task: Task) -> tuple[list[dict], dict | None]:
         outcomes.append((_as("reference", _timing(task, R, solve, ref)), None))
         costs = {id(r): _judged_cost(s, r) for _, r in outcomes if isinstance(r, SolveResult)}  # once per result
         rows = [row for outcome, result in outcomes
-                for row in _rows(task, outcome, result, costs.get(id(result), math.nan))]
+                for row in _rows(task, with_reason(outcome, result), result, costs.get(id(result), math.nan))]
         trajectory = {r.solver: {"x": np.asarray(r.x).tolist(), "u": np.asarray(r.u).tolist()}
                       for r in (audited, ref)} if task.family == "paper" else None
     except Exception as exc:  # a bug in a check must not lose the run: record it as a failed row

@@ -152,6 +152,13 @@ class Store:
         frame = pd.concat(frames, ignore_index=True)
         return frame.sort_values("index", kind="stable").reset_index(drop=True)[COLUMNS]
 
+    def not_reached(self) -> list[tuple[int, str, str]]:
+        """(index, family, scenario) of every task in a chunk not finished yet (``--max-chunks``
+        stopped before it), in task order."""
+        finished = self.finished()
+        return sorted(tuple(s[:3]) for c in self.manifest["chunks"] if c["id"] not in finished
+                      for s in c["scenarios"])
+
     def trajectories(self) -> dict[str, dict]:
         """The stored trajectories of the finished chunks, by scenario name."""
         out: dict[str, dict] = {}
@@ -244,6 +251,17 @@ def _read_manifest(folder: Path) -> dict:
     if not isinstance(manifest, dict) or manifest.get("format") != FORMAT:
         raise StoreError(f"{path}: not an ocp-verify store manifest (format {FORMAT!r})")
     return manifest
+
+
+def read_store(folder: Path) -> Store:
+    """The store in `folder`, opened to read only (no lock, nothing moved or written).
+
+    Raises
+    ------
+    StoreError
+        `folder` holds no readable store manifest.
+    """
+    return Store(Path(folder), _read_manifest(Path(folder)))
 
 
 def _flatten(value, prefix: str = "") -> dict:

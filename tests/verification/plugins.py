@@ -96,3 +96,11 @@ def waits_for_marker(scenario):
     while not os.path.exists(os.environ["OCP_VERIFY_TEST_MARKER"]) and time.monotonic() < deadline:
         time.sleep(0.01)
     return standing_still(scenario)
+
+
+def slightly_worse(scenario):
+    """The paper solver's answer moved by 0.01 (clipped to the box) and still called converged: a
+    small regression that a baseline comparison must name (gap, cost, kkt_paper)."""
+    r = solve(scenario)
+    u = np.clip(r.u + 0.01, scenario.u_lower, scenario.u_upper)
+    return SimpleNamespace(u=u, status=r.status)

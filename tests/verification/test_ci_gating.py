@@ -1,0 +1,213 @@
+"""CI gating (issue 16): baseline mode, expected failures, honest exit codes and JUnit kinds."""
+import math
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import pytest
+
+from ocp import SolveResult
+from verification import checks
+from verification.baseline import BaselineError, BaselineTolerances, compare_runs, load_baseline
+from verification.cli import ERROR_LOG, main
+from verification.expected import ExpectedFailure, ExpectedFailuresError, bundled, load_expected
+from verification.families import suite_scenarios
+from verification.gating import verdict
+from verification.junit import write_junit
+from verification.policy import gate_failures, inconclusive
+from verification.rows import CHECKS, recompute_passed
+from verification.runner import with_reason
+from verification.tolerances import Tolerances
+
+PLUGIN = "tests.verification.plugins:slightly_worse"
+NO_WALL_TIMES = ["--timing-threshold", "1e9"]   # tests never assert wall times (STYLE habit 9)
+
+
+def _cases(path):
+    suite = ET.parse(path).getroot().find("testsuite")
+    return suite, {(c.get("classname"), c.get("name")): c for c in suite.iter("testcase")}
+
+
+def _worse(frame, scenario, check, role="audited", quantity=None):
+    """`frame` with one row of `check` on `scenario` made to fail."""
+    frame = frame.copy()
+    mask = (frame["scenario"] == scenario) & (frame["check"] == check) & (frame["role"] == role)
+    if quantity:
+        mask &= frame["quantity"] == quantity
+    index = frame[mask & np.isfinite(frame["tolerance"])].index[0]
+    frame.loc[index, "value"] = frame.loc[index, "tolerance"] * 10 + 1
+    return recompute_passed(frame)
+
+
+# -- baseline mode -------------------------------------------------------------------------------
+
+def test_baseline_passes_on_an_unchanged_run_and_writes_the_step_summary(paper_reference, fast_config_file,
+                                                                          tmp_path, monkeypatch):
+    base, _ = paper_reference
+    summary = tmp_path / "step_summary.md"
+    monkeypatch.setenv("GITHUB_STEP_SUMMARY", str(summary))
+    out = tmp_path / "run"
+    code = main(["gate", "--suite", "paper", "--out", str(out), "--jobs", "1", "--chunk-size", "3",
+                 "--config", fast_config_file, "--baseline", str(base), *NO_WALL_TIMES])
+    text = (out / "regressions.md").read_text()
+    assert code == 0, text
+    assert "**PASS: no regressions**" in text and "## Regressions (0)" in text
+    assert summary.read_text().strip() == text.strip()
+
+
+def test_baseline_names_the_regression_of_a_slightly_worse_plugin(paper_reference, fast_config_file, tmp_path,
+                                                                    capsys):
+    base, _ = paper_reference
+    out = tmp_path / "run"
+    code = main(["audit", "--solver", PLUGIN, "--suite", "paper", "--out", str(out), "--jobs", "1",
+                 "--chunk-size", "3", "--config", fast_config_file, "--baseline", str(base / "store"),
+                 *NO_WALL_TIMES])
+    text = (out / "regressions.md").read_text()
+    printed = capsys.readouterr().out
+    assert code == 1
+    assert "**FAIL:" in text and "gate: REGRESSED" in printed
+    assert "| new_failure | fig3 | kkt_paper | passed | failed | pg_inf=" in text
+    assert "| gap | fig3 | optimality_gap |" in text and "| cost | fig3 | cost |" in text
+    assert "| class | fig3 | agreement | agree | audited_failed |" in text
+    assert "REGRESSION new_failure kkt_paper on fig3" in printed
+
+
+def test_compare_runs_judges_gap_timing_and_class_changes_by_their_tolerances(paper_reference):
+    _, rows = paper_reference
+    assert compare_runs(rows, rows).regressions == [] and compare_runs(rows, rows).improvements == []
+    worse = rows.copy()
+    gap = (worse["check"] == "optimality_gap") & (worse["quantity"] == "gap") & (worse["role"] == "audited")
+    at = gap & (worse["scenario"] == "fig3")
+    worse.loc[at, "value"] += 2e-6
+    timing = (worse["check"] == "timing") & (worse["quantity"] == "median_s") & (worse["role"] == "audited")
+    worse.loc[timing, "value"] *= 3
+    cls = (worse["check"] == "agreement") & (worse["quantity"] == "class") & (worse["scenario"] == "fig3")
+    worse.loc[cls, "detail"] = "distinct_local_minima"
+    kinds = {(c.kind, c.scenario) for c in compare_runs(rows, worse).regressions}
+    assert kinds == {("gap", "fig3"), ("timing", "(suite)"), ("class", "fig3")}
+    lenient = BaselineTolerances(gap=1e-5, timing_ratio=4.0)
+    assert [c.kind for c in compare_runs(rows, worse, lenient).regressions] == ["class"]
+    improved = {(c.kind, c.scenario) for c in compare_runs(worse, rows).improvements}
+    assert improved == {("gap", "fig3"), ("timing", "(suite)"), ("class", "fig3")}
+
+
+def test_a_failure_already_in_the_baseline_is_no_regression(paper_reference):
+    _, rows = paper_reference
+    failing = _worse(rows, "fig1", "kkt_paper", quantity="pg_inf")
+    comparison = compare_runs(failing, failing)
+    assert comparison.regressions == [] and comparison.known_failures == [("fig1", "kkt_paper")]
+    assert [(c.kind, c.scenario, c.check) for c in compare_runs(rows, failing).regressions] == \
+        [("new_failure", "fig1", "kkt_paper")]
+
+
+def test_a_folder_without_a_run_is_a_usage_error(tmp_path):
+    with pytest.raises(BaselineError, match="no results.csv"):
+        load_baseline(tmp_path)
+    assert main(["gate", "--suite", "paper", "--out", str(tmp_path / "o"), "--baseline", str(tmp_path)]) == 2
+
+
+# -- expected failures ---------------------------------------------------------------------------
+
+def test_expected_failures_skip_listed_failures_and_report_unexpected_passes(paper_reference, tmp_path):
+    _, rows = paper_reference
+    frame = _worse(rows, "fig1", "kkt_paper", quantity="pg_inf")
+    expected = (ExpectedFailure("fig1", "kkt_paper", "planted"), ExpectedFailure("fig2a", "kkt_paper", "fixed since"))
+    v = verdict(frame, expected)
+    assert v.failed == [] and [e.scenario for e in v.expected] == ["fig1"]
+    assert [e.scenario for e in v.unexpected_passes] == ["fig2a"]
+    assert v.exit_code == 0 and verdict(frame, expected, strict=True).exit_code == 1
+    assert verdict(frame).exit_code == 1
+    suite, cases = _cases(write_junit(frame, tmp_path / "j.xml", expected=expected, strict=True))
+    assert cases[("paper.fig1", "kkt_paper[paper]")].find("skipped").get("type") == "expected_failure"
+    assert "planted" in cases[("paper.fig1", "kkt_paper[paper]")].find("skipped").get("message")
+    assert cases[("paper.fig2a", "kkt_paper[paper]")].find("failure").get("type") == "unexpected_pass"
+    assert (suite.get("failures"), suite.get("skipped")) == ("1", "1")
+
+
+@pytest.mark.parametrize("text, match", [
+    ("[[expected]]\nscenario = 'a'\ncheck = 'kkt_paper'\n", "'reason' must be a non-empty string"),
+    ("[[expected]]\nscenario = 'a'\ncheck = 'kkt'\nreason = 'r'\n", "check 'kkt' is not one of"),
+    ("[[expected]]\nscenario = 'a'\ncheck = 'kkt_paper'\nreason = 'r'\nwhy = 1\n", "unknown key 'why'"),
+    ("[[expected]]\nscenario = 'a'\ncheck = 'kkt_paper'\nreason = 'r'\nrole = 'both'\n", "role 'both'"),
+    ("expected = 'x'\n", "must be an array of tables"),
+    ("[[expected]\n", "not valid TOML"),
+])
+def test_a_malformed_expected_failures_file_names_the_entry_and_key(tmp_path, text, match):
+    path = tmp_path / "x.toml"
+    path.write_text(text)
+    with pytest.raises(ExpectedFailuresError, match=match):
+        load_expected(path)
+    assert main(["gate", "--suite", "paper", "--out", str(tmp_path / "o"), "--expected-failures", str(path)]) == 2
+
+
+@pytest.mark.parametrize("suite", ["hard", "full"])
+def test_the_shipped_expected_failures_name_scenarios_and_checks_of_their_suite(suite):
+    entries = load_expected(bundled(suite))
+    names = {s.name for _, s in suite_scenarios(suite, families=["hard"])} | {"(suite)"}
+    assert entries and all(e.scenario in names and e.check in CHECKS and e.reason for e in entries)
+
+
+# -- honest signals --------------------------------------------------------------------------------
+
+def test_a_reference_failure_is_inconclusive_not_a_failure_of_the_audited_solver(paper_reference, tmp_path):
+    _, rows = paper_reference
+    frame = _worse(rows, "fig1", "kkt_ipopt", role="reference")
+    assert inconclusive(frame).sum() == 1 and not gate_failures(frame).any()
+    v = verdict(frame)
+    assert v.exit_code == 0 and v.inconclusive == [("fig1", "ipopt", "kkt_ipopt")]
+    suite, cases = _cases(write_junit(frame, tmp_path / "j.xml"))
+    error = cases[("paper.fig1", "kkt_ipopt[ipopt]")].find("error")
+    assert error.get("type") == "reference_failed" and "inconclusive" in error.get("message")
+    assert (suite.get("errors"), suite.get("failures")) == ("1", "0")
+    both = _worse(frame, "fig1", "kkt_paper", quantity="pg_inf")   # the audited verdict is not softened
+    assert verdict(both).exit_code == 1 and verdict(both).failed == [("fig1", "paper", "kkt_paper")]
+
+
+def test_an_evaluation_error_is_exit_3_and_a_junit_error(paper_reference, tmp_path):
+    _, rows = paper_reference
+    frame = rows.copy()
+    at = frame.index[(frame["scenario"] == "fig1") & (frame["check"] == "consistency")][0]
+    frame.loc[at, ["quantity", "value", "tolerance", "detail"]] = ["evaluation_error", math.nan, 0.0,
+                                                                    "ZeroDivisionError: planted | tb"]
+    v = verdict(recompute_passed(frame))
+    assert v.exit_code == 3 and v.word == "ERROR"
+    _, cases = _cases(write_junit(recompute_passed(frame), tmp_path / "j.xml"))
+    assert cases[("paper.fig1", "consistency[paper]")].find("error").get("type") == "evaluation_error"
+
+
+def test_a_crash_of_the_verifier_exits_3_with_the_traceback_in_out(tmp_path, monkeypatch, capsys):
+    import verification.families
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("planted internal error")
+
+    monkeypatch.setattr(verification.families, "suite_scenarios", broken)
+    assert main(["gate", "--suite", "paper", "--out", str(tmp_path)]) == 3
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"ocp-verify: internal error: RuntimeError: planted internal error (traceback in {tmp_path / ERROR_LOG})"]
+    log = (tmp_path / ERROR_LOG).read_text()
+    assert "Traceback (most recent call last)" in log and "in broken" in log
+
+
+def test_the_reason_of_a_failed_solve_reaches_the_rows():
+    from ocp import load_scenario, bundled_path
+    s = load_scenario(bundled_path("fig1"))
+    nan = np.full((s.horizon, s.control_dim), np.nan)
+    died = SolveResult(solver="p:f", status="error", u=nan, x=np.full((s.horizon + 1, s.state_dim), np.nan),
+                       cost=math.nan, message="the plugin's process died: killed by signal SIGKILL")
+    outcome = with_reason(checks.consistency(s, "p:f", nan, math.nan, None, Tolerances()), died)
+    assert outcome.measurements[0].detail == ("u is missing or not finite "
+                                              "(error: the plugin's process died: killed by signal SIGKILL)")
+
+
+def test_junit_of_an_incomplete_run_skips_what_it_did_not_reach(fast_config_file, tmp_path):
+    junit = tmp_path / "j.xml"
+    code = main(["gate", "--suite", "paper", "--out", str(tmp_path), "--jobs", "1", "--chunk-size", "3",
+                 "--max-chunks", "1", "--config", fast_config_file, "--junit", str(junit)])
+    assert code == 1
+    suite, cases = _cases(junit)
+    skipped = [c for c in cases.values() if c.find("skipped") is not None]
+    assert len(skipped) == 11 and all(c.find("skipped").get("type") == "not_reached" for c in skipped)
+    assert suite.get("skipped") == "11" and suite.get("failures") == "0"
+    props = {p.get("name"): p.get("value") for p in suite.find("properties")}
+    assert props["suite"] == "paper" and props["seed"] == "0" and props["config"] == fast_config_file
+    assert props["revision"] and "numpy=" in props["versions"] and props["config_fingerprint"]

@@ -1,0 +1,267 @@
+"""Baseline mode (``ocp-verify gate --baseline DIR``): this run against a stored one (main's last
+run, say), failing only on what got worse.
+
+The baseline is a run's output folder (its ``results.csv``/``.parquet``), or its store
+(``DIR/store`` or the store folder itself). Checks are matched by (scenario, check, side): the
+audited solver's side (role audited, both, suite) of both runs, whatever the audited solver is
+called, so a plugin can be compared with the paper solver's run. The reference's failures are
+inconclusive (`policy.inconclusive`) and are never regressions.
+
+A regression is
+
+- ``new_failure``: a check that fails the gate now (not an expected failure) and passed in the
+  baseline, or is new;
+- ``class``: an agreement class worse than in the baseline (agree < distinct_local_minima <
+  reference_failed < audited_failed < both_failed);
+- ``gap``: the audited solver's optimality gap larger by more than `BaselineTolerances.gap`;
+- ``cost``: its cost (by the independent evaluator) higher by more than `cost_rtol`·max(1, |J|);
+- ``timing``: the median over the scenarios of the ratio audited/reference of the median solve
+  times grew by more than the factor `timing_ratio` (a ratio within one run, so independent of
+  the machine; a suite-wide median, so one noisy scenario does not decide).
+
+The same changes for the better are improvements, reported too.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+CLASS_RANK = {"agree": 0, "distinct_local_minima": 1, "reference_failed": 2, "audited_failed": 3, "both_failed": 4}
+
+
+class BaselineError(ValueError):
+    """The baseline folder holds no readable run."""
+
+
+@dataclass(frozen=True)
+class BaselineTolerances:
+    """How much worse than the baseline is still no regression.
+
+    Attributes
+    ----------
+    gap : float
+        Absolute increase of a scenario's relative optimality gap (default 1e-6).
+    cost_rtol : float
+        Increase of a scenario's cost relative to max(1, |J_baseline|) (default 1e-6).
+    timing_ratio : float
+        Factor by which the suite's median timing ratio audited/reference may grow (default 2).
+    """
+
+    gap: float = 1e-6
+    cost_rtol: float = 1e-6
+    timing_ratio: float = 2.0
+
+
+@dataclass(frozen=True)
+class Change:
+    """One difference from the baseline."""
+
+    kind: str        # new_failure, fixed, class, gap, cost, timing
+    scenario: str
+    check: str
+    before: str
+    after: str
+    detail: str = ""
+
+
+@dataclass
+class Comparison:
+    """What changed from the baseline to this run."""
+
+    regressions: list
+    improvements: list
+    known_failures: list       # (scenario, check): failing in both runs
+    not_in_run: list           # baseline scenarios this run does not have
+    new_scenarios: list        # scenarios of this run the baseline does not have
+    baseline_info: dict
+    run_info: dict
+
+
+def load_baseline(folder) -> pd.DataFrame:
+    """The rows of the run stored in `folder` (rows files, else its store).
+
+    Raises
+    ------
+    BaselineError
+        No rows file and no store there (the message says what was looked for).
+    """
+    from .rows import read_rows
+    from .store import StoreError, read_store
+    folder = Path(folder)
+    for candidate in (folder / "results.parquet", folder / "results.csv"):
+        if candidate.is_file():
+            try:
+                return read_rows(candidate)
+            except (ValueError, OSError, ImportError) as exc:
+                raise BaselineError(f"--baseline {folder}: {exc}") from None
+    for store in (folder / "store", folder):
+        if (store / "manifest.json").is_file():
+            try:
+                stored = read_store(store)
+            except StoreError as exc:
+                raise BaselineError(f"--baseline {folder}: {exc}") from None
+            return _with_stored_policy(stored.frame(), stored.manifest)
+    raise BaselineError(f"--baseline {folder}: no results.csv, results.parquet or store/manifest.json there "
+                        "(give the OUT folder of a gate/run, or its store)")
+
+
+def _with_stored_policy(frame: pd.DataFrame, manifest: dict) -> pd.DataFrame:
+    """A store's rows with their gap-policy rows, computed with the store's own policy."""
+    from .policy import with_policy
+    from .tolerances import GapPolicy
+    stored = (manifest.get("config") or {}).get("gap_policy") or {}
+    policy = GapPolicy(**{k: v for k, v in stored.items() if k in GapPolicy.__dataclass_fields__})
+    return with_policy(frame, policy, manifest.get("reference") or "ipopt")
+
+
+def _audited_side(frame: pd.DataFrame) -> pd.DataFrame:
+    return frame[frame["role"].fillna("") != "reference"]
+
+
+def _failing_checks(frame: pd.DataFrame, expected) -> set:
+    from .expected import expected_mask
+    from .policy import gate_failures
+    bad = frame[gate_failures(frame) & ~expected_mask(frame, expected)]
+    return set(zip(bad["scenario"], bad["check"]))
+
+
+def _classes(frame: pd.DataFrame) -> dict:
+    rows = frame[(frame["check"] == "agreement") & (frame["quantity"] == "class")]
+    return dict(zip(rows["scenario"], rows["detail"].astype(str).str.split(":").str[0]))
+
+
+def _gaps(frame: pd.DataFrame) -> dict:
+    rows = frame[(frame["check"] == "optimality_gap") & (frame["quantity"] == "gap") & (frame["role"] == "audited")]
+    return dict(zip(rows["scenario"], rows["value"].astype(float)))
+
+
+def _costs(frame: pd.DataFrame) -> dict:
+    rows = frame[(frame["role"] == "audited") & frame["check"].isin(["kkt_paper", "consistency"])]
+    return rows.groupby("scenario", sort=False)["cost"].first().astype(float).to_dict()
+
+
+def timing_ratio(frame: pd.DataFrame, scenarios=None) -> float:
+    """The median over scenarios of audited/reference median solve time (NaN without timings)."""
+    rows = frame[(frame["check"] == "timing") & (frame["quantity"] == "median_s")]
+    if scenarios is not None:
+        rows = rows[rows["scenario"].isin(scenarios)]
+    table = rows.pivot_table(index="scenario", columns="role", values="value", aggfunc="first")
+    if "audited" not in table or "reference" not in table:
+        return math.nan
+    ratio = (table["audited"] / table["reference"]).replace([np.inf, -np.inf], np.nan).dropna()
+    return float(ratio.median()) if len(ratio) else math.nan
+
+
+def _info(frame: pd.DataFrame) -> dict:
+    audited = frame[frame["role"] == "audited"]["solver"]
+    first = lambda column: str(frame[column].iloc[0]) if len(frame) else "?"  # noqa: E731
+    return dict(revision=first("git_rev"), suite=first("suite"), scenarios=int(frame["scenario"].nunique()),
+                audited=str(audited.iloc[0]) if len(audited) else "?")
+
+
+def _fmt(value: float) -> str:
+    return "nan" if not math.isfinite(value) else f"{value:.6g}"
+
+
+def compare_runs(baseline: pd.DataFrame, run: pd.DataFrame, tolerances: BaselineTolerances = BaselineTolerances(),
+                 expected=()) -> Comparison:
+    """What got worse and what got better from `baseline` to `run` (module docstring)."""
+    base, now = _audited_side(baseline), _audited_side(run)
+    shared = set(base["scenario"]) & set(now["scenario"])
+    regressions, improvements = [], []
+    failing_before, failing_now = _failing_checks(baseline, expected), _failing_checks(run, expected)
+    present_before = set(zip(base["scenario"], base["check"]))
+    for scenario, check in sorted(failing_now - failing_before):
+        before = "passed" if (scenario, check) in present_before else "not in the baseline"
+        detail = "; ".join(_failure_lines(run, scenario, check))
+        regressions.append(Change("new_failure", scenario, check, before, "failed", detail))
+    for scenario, check in sorted((failing_before - failing_now) & set(zip(now["scenario"], now["check"]))):
+        improvements.append(Change("fixed", scenario, check, "failed", "passed"))
+    classes_before, classes_now = _classes(base), _classes(now)
+    for scenario in sorted(shared & set(classes_before) & set(classes_now)):
+        a, b = classes_before[scenario], classes_now[scenario]
+        ra, rb = CLASS_RANK.get(a, len(CLASS_RANK)), CLASS_RANK.get(b, len(CLASS_RANK))
+        if ra != rb:
+            (regressions if rb > ra else improvements).append(Change("class", scenario, "agreement", a, b))
+    for kind, check, values_before, values_now, worse in (
+            ("gap", "optimality_gap", _gaps(base), _gaps(now), lambda a, b: b - a > tolerances.gap),
+            ("cost", "cost", _costs(base), _costs(now),
+             lambda a, b: (b - a) / max(1.0, abs(a)) > tolerances.cost_rtol)):
+        for scenario in sorted(shared & set(values_before) & set(values_now)):
+            a, b = values_before[scenario], values_now[scenario]
+            if math.isfinite(a) and not math.isfinite(b):
+                regressions.append(Change(kind, scenario, check, _fmt(a), _fmt(b), "no finite value now"))
+            elif math.isfinite(a) and math.isfinite(b):
+                if worse(a, b):
+                    regressions.append(Change(kind, scenario, check, _fmt(a), _fmt(b), f"{b - a:+.3g}"))
+                elif worse(b, a):
+                    improvements.append(Change(kind, scenario, check, _fmt(a), _fmt(b), f"{b - a:+.3g}"))
+    ratio_before, ratio_now = timing_ratio(baseline, shared), timing_ratio(run, shared)
+    if math.isfinite(ratio_before) and math.isfinite(ratio_now) and ratio_before > 0:
+        factor = ratio_now / ratio_before
+        what = (f"median over {len(shared)} scenarios of the audited/reference median solve time "
+                f"(x{factor:.3g}; threshold x{tolerances.timing_ratio:g})")
+        if factor > tolerances.timing_ratio:
+            regressions.append(Change("timing", "(suite)", "timing", _fmt(ratio_before), _fmt(ratio_now), what))
+        elif factor < 1 / tolerances.timing_ratio:
+            improvements.append(Change("timing", "(suite)", "timing", _fmt(ratio_before), _fmt(ratio_now), what))
+    return Comparison(regressions, improvements, sorted(failing_before & failing_now),
+                      sorted(set(base["scenario"]) - set(now["scenario"])),
+                      sorted(set(now["scenario"]) - set(base["scenario"])), _info(baseline), _info(run))
+
+
+def _failure_lines(frame: pd.DataFrame, scenario: str, check: str) -> list[str]:
+    from .policy import gate_failures
+    rows = frame[gate_failures(frame) & (frame["scenario"] == scenario) & (frame["check"] == check)]
+    return [f"{r.quantity}={r.value:.3g} (tolerance {r.tolerance:.1g}){' ' + r.detail if r.detail else ''}"[:300]
+            for r in rows.itertuples()]
+
+
+def _table(changes: list) -> list[str]:
+    lines = ["| kind | scenario | check | baseline | this run | detail |", "|---|---|---|---|---|---|"]
+    for c in changes:
+        detail = c.detail.replace("|", "\\|").replace("\n", " ")
+        lines.append(f"| {c.kind} | {c.scenario} | {c.check} | {c.before} | {c.after} | {detail} |")
+    return lines
+
+
+def markdown(comparison: Comparison, baseline_dir, tolerances: BaselineTolerances) -> str:
+    """regressions.md: the verdict, the regressions, the improvements, what was not compared."""
+    c, b, r = comparison, comparison.baseline_info, comparison.run_info
+    verdict = (f"**FAIL: {len(c.regressions)} regression{'s' if len(c.regressions) != 1 else ''}**" if c.regressions
+               else "**PASS: no regressions**")
+    lines = ["# ocp-verify gate: this run against the baseline", "",
+             f"{verdict}, {len(c.improvements)} improvement{'s' if len(c.improvements) != 1 else ''}.", "",
+             f"- baseline: `{baseline_dir}` (revision {b['revision']}, suite {b['suite']}, audited {b['audited']}, "
+             f"{b['scenarios']} scenarios)",
+             f"- this run: revision {r['revision']}, suite {r['suite']}, audited {r['audited']}, {r['scenarios']} scenarios",
+             f"- tolerances: gap +{tolerances.gap:g}, cost +{tolerances.cost_rtol:g}·max(1, |J|), "
+             f"timing ratio audited/reference x{tolerances.timing_ratio:g}", ""]
+    lines += [f"## Regressions ({len(c.regressions)})", ""]
+    lines += (_table(c.regressions) if c.regressions else ["None."]) + [""]
+    lines += [f"## Improvements ({len(c.improvements)})", ""]
+    lines += (_table(c.improvements) if c.improvements else ["None."]) + [""]
+    lines += [f"## Failing in both runs ({len(c.known_failures)}): not regressions", ""]
+    lines += [f"- {check} on {scenario}" for scenario, check in c.known_failures] or ["None."]
+    lines += ["", "## Not compared", "",
+              f"- {len(c.not_in_run)} baseline scenarios not in this run"
+              + (f": {', '.join(c.not_in_run[:20])}{' …' if len(c.not_in_run) > 20 else ''}" if c.not_in_run else ""),
+              f"- {len(c.new_scenarios)} scenarios not in the baseline (their failures count as new)", ""]
+    return "\n".join(lines)
+
+
+def write_markdown(text: str, out: Path, environ) -> list[Path]:
+    """OUT/regressions.md, and the same appended to $GITHUB_STEP_SUMMARY when it is set."""
+    out.mkdir(parents=True, exist_ok=True)
+    written = [out / "regressions.md"]
+    written[0].write_text(text, encoding="utf-8")
+    summary = environ.get("GITHUB_STEP_SUMMARY")
+    if summary:
+        with open(summary, "a", encoding="utf-8") as f:
+            f.write(text + "\n")
+        written.append(Path(summary))
+    return written

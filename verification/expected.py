@@ -1,0 +1,128 @@
+"""Expected failures (``ocp-verify gate --expected-failures FILE``): checks known to fail on a
+suite, each with its reason, so that a gate can pass on a suite with honest failures and still
+fail on any other.
+
+The file is TOML, one table per expected failure::
+
+    [[expected]]
+    scenario = "hard-wall-overflow"
+    check = "kkt_paper"
+    reason = "exp overflows in the wall penalty: numerical_error"
+    # role = "reference"   # optional: the reference's check (default: the audited solver's)
+
+A failing check named there does not fail the gate (JUnit: skipped, with the reason). An expected
+failure that passes is reported as an unexpected pass; with ``--strict-expected`` it fails the
+gate, so that a fixed failure is taken off the list. The files for the bundled suites are in
+``verification/expected_failures/`` (`bundled`).
+"""
+from __future__ import annotations
+
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+
+import pandas as pd
+
+from .rows import CHECKS
+
+KEYS = {"scenario", "check", "reason", "role"}
+SIDES = ("audited", "reference")
+
+
+class ExpectedFailuresError(ValueError):
+    """A malformed expected-failures file; the message names the file, the entry and the key."""
+
+
+@dataclass(frozen=True)
+class ExpectedFailure:
+    """One expected failure: `check` of the `role` side on `scenario`, failing for `reason`."""
+
+    scenario: str
+    check: str
+    reason: str
+    role: str = "audited"
+
+
+def side(role: str) -> str:
+    """The side of a row's role: ``reference`` for the reference's rows, else ``audited`` (the
+    audited solver's own rows, the agreement of both, the suite's gap policy)."""
+    return "reference" if role == "reference" else "audited"
+
+
+def bundled(suite: str) -> Path:
+    """The expected-failures file shipped for `suite` (it may not exist)."""
+    return Path(__file__).resolve().parent / "expected_failures" / f"{suite}.toml"
+
+
+def load_expected(path) -> tuple[ExpectedFailure, ...]:
+    """The entries of an expected-failures file.
+
+    Raises
+    ------
+    ExpectedFailuresError
+        The file is missing or not TOML, or an entry lacks a key, has an unknown one, or names
+        an unknown check or role.
+    """
+    path = Path(path)
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ExpectedFailuresError(f"{path}: cannot read the expected failures ({type(exc).__name__}: {exc})") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise ExpectedFailuresError(f"{path}: not valid TOML ({exc})") from None
+    unknown = set(data) - {"expected"}
+    if unknown:
+        raise ExpectedFailuresError(f"{path}: unknown top-level key {sorted(unknown)[0]!r}; expected [[expected]] tables")
+    entries = data.get("expected", [])
+    if not isinstance(entries, list):
+        raise ExpectedFailuresError(f"{path}: 'expected' must be an array of tables ([[expected]])")
+    out = []
+    for i, entry in enumerate(entries):
+        where = f"{path}: [[expected]] entry {i + 1}"
+        if not isinstance(entry, dict):
+            raise ExpectedFailuresError(f"{where}: expected a table, got {entry!r}")
+        extra = set(entry) - KEYS
+        if extra:
+            raise ExpectedFailuresError(f"{where}: unknown key {sorted(extra)[0]!r}; expected {sorted(KEYS)}")
+        for key in ("scenario", "check", "reason"):
+            if not isinstance(entry.get(key), str) or not entry[key].strip():
+                raise ExpectedFailuresError(f"{where}: key {key!r} must be a non-empty string, got {entry.get(key)!r}")
+        if entry["check"] not in CHECKS:
+            raise ExpectedFailuresError(f"{where}: check {entry['check']!r} is not one of {CHECKS}")
+        role = entry.get("role", "audited")
+        if role not in SIDES:
+            raise ExpectedFailuresError(f"{where}: role {role!r} is not one of {list(SIDES)}")
+        out.append(ExpectedFailure(entry["scenario"], entry["check"], entry["reason"], role))
+    return tuple(out)
+
+
+def reason_for(expected, scenario: str, check: str, role: str = "audited") -> str | None:
+    """The reason of the expected failure naming this case, None if none does."""
+    for e in expected:
+        if e.scenario == scenario and e.check == check and e.role == side(role):
+            return e.reason
+    return None
+
+
+def expected_mask(frame: pd.DataFrame, expected) -> pd.Series:
+    """The rows of `frame` that belong to a check named by an expected failure."""
+    keys = {(e.scenario, e.check, e.role) for e in expected}
+    if not keys or frame.empty:
+        return pd.Series(False, index=frame.index)
+    sides = frame["role"].fillna("").map(side)
+    return pd.Series([k in keys for k in zip(frame["scenario"], frame["check"], sides)], index=frame.index, dtype=bool)
+
+
+def classify(frame: pd.DataFrame, expected) -> dict[str, list[ExpectedFailure]]:
+    """Each entry as ``failed`` (it failed, as expected), ``passed`` (an unexpected pass) or
+    ``not_run`` (its scenario and check have no rows here: another suite, or not reached)."""
+    from .policy import gate_failures, inconclusive
+    bad = gate_failures(frame) | inconclusive(frame)
+    sides = frame["role"].fillna("").map(side) if not frame.empty else pd.Series(dtype=str)
+    present = set(zip(frame["scenario"], frame["check"], sides))
+    failing = set(zip(frame[bad]["scenario"], frame[bad]["check"], sides[bad]))
+    out = {"failed": [], "passed": [], "not_run": []}
+    for e in expected:
+        key = (e.scenario, e.check, e.role)
+        out["failed" if key in failing else "passed" if key in present else "not_run"].append(e)
+    return out
