@@ -40,19 +40,7 @@ def _worse(frame, scenario, check, role="audited", quantity=None):
 
 # -- baseline mode -------------------------------------------------------------------------------
 
-def test_baseline_passes_on_an_unchanged_run_and_writes_the_step_summary(paper_reference, fast_config_file,
-                                                                          tmp_path, monkeypatch):
-    base, _ = paper_reference
-    summary = tmp_path / "step_summary.md"
-    monkeypatch.setenv("GITHUB_STEP_SUMMARY", str(summary))
-    out = tmp_path / "run"
-    code = main(["gate", "--suite", "paper", "--out", str(out), "--jobs", "1", "--chunk-size", "3",
-                 "--config", fast_config_file, "--baseline", str(base), *NO_WALL_TIMES])
-    text = (out / "regressions.md").read_text()
-    assert code == 0, text
-    assert "**PASS: no regressions**" in text and "## Regressions (0)" in text
-    assert summary.read_text().strip() == text.strip()
-
+# baseline mode on an unchanged run: tests/verification/test_ci_recipes.py (the GitHub job)
 
 def test_baseline_names_the_regression_of_a_slightly_worse_plugin(paper_reference, fast_config_file, tmp_path,
                                                                     capsys):
