@@ -241,6 +241,9 @@ def markdown(comparison: Comparison, baseline_dir, tolerances: BaselineTolerance
              f"- this run: revision {r['revision']}, suite {r['suite']}, audited {r['audited']}, {r['scenarios']} scenarios",
              f"- tolerances: gap +{tolerances.gap:g}, cost +{tolerances.cost_rtol:g}·max(1, |J|), "
              f"timing ratio audited/reference x{tolerances.timing_ratio:g}", ""]
+    if b["suite"] != r["suite"]:
+        lines[-1:-1] = [f"- note: the baseline is of suite {b['suite']}, this run of {r['suite']}: "
+                        "only the scenarios of both are compared"]
     lines += [f"## Regressions ({len(c.regressions)})", ""]
     lines += (_table(c.regressions) if c.regressions else ["None."]) + [""]
     lines += [f"## Improvements ({len(c.improvements)})", ""]

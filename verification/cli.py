@@ -415,7 +415,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("run", help="run a verification suite and write reports")
     _suite_arguments(p)
     p.set_defaults(func=cmd_run)
-    p = sub.add_parser("gate", help="run a suite; exit 0 only when every check passes (1 otherwise)")
+    p = sub.add_parser("gate", help="run a suite; exit 0 only when every check passes (with --baseline: nothing "
+                       "regressed), 1 otherwise, 3 on an internal error")
     _suite_arguments(p)
     _gate_arguments(p)
     p.set_defaults(func=cmd_gate)
@@ -459,5 +460,6 @@ def main(argv=None) -> int:
         stop_all()  # no plugin process (or process group) outlives the command
 
 
-if __name__ == "__main__":
-    sys.exit(main())
+if __name__ == "__main__":   # `python -m verification.cli`: run the imported module, so that the
+    from verification.cli import main as _main   # UsageError the other modules raise is the one caught
+    sys.exit(_main())

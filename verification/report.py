@@ -169,7 +169,7 @@ def gap_table(frame: pd.DataFrame) -> pd.DataFrame:
 
 def verdict_lines(frame: pd.DataFrame) -> list[str]:
     """The verdict first (issue 14): PASS/FAIL, the failing checks and where, the gap policy."""
-    from .policy import POLICY_CHECK, gate_failures
+    from .policy import POLICY_CHECK, gate_failures, inconclusive
     f = normalize(frame)
     failing = f[gate_failures(f)]
     units = failing.drop_duplicates(["scenario", "solver", "check"])
@@ -177,6 +177,12 @@ def verdict_lines(frame: pd.DataFrame) -> list[str]:
              + ("" if units.empty else ": " + ", ".join(f"{c}[{s}] on {n}" for c, s, n in
                                                        units[["check", "solver", "scenario"]].head(12).itertuples(index=False, name=None))
                 + (" …" if len(units) > 12 else ""))]
+    inconclusive_rows = f[inconclusive(f)].drop_duplicates(["scenario", "solver", "check"])
+    if not inconclusive_rows.empty:   # the reference's failures: counted apart, never a FAIL of the audited
+        lines.append(f"Inconclusive (the reference failed, not counted against the audited solver): "
+                     f"{len(inconclusive_rows)} checks: " + ", ".join(
+                         f"{c}[{s}] on {n}" for c, s, n in inconclusive_rows[["check", "solver", "scenario"]]
+                         .head(12).itertuples(index=False, name=None)) + (" …" if len(inconclusive_rows) > 12 else ""))
     for row in f[f["check"] == POLICY_CHECK].itertuples():
         lines.append(f"Gap policy, {row.solver}, {row.quantity}: {row.value:.3g} of the scenarios over the gap "
                      f"tolerance, allowed {row.tolerance:.3g} ({'pass' if row.passed else 'FAIL'}); {row.detail}")

@@ -56,5 +56,7 @@ def test_the_suite_goes_on_past_a_hanging_plugin(tmp_path):
     frame = read_rows(out)
     mine = frame[(frame["solver"] == P + "hangs") & (frame["check"] == "kkt_paper")]
     assert mine["scenario"].nunique() == 14
-    assert set(mine[mine["quantity"] == "converged_status"]["detail"]) == {"time_limit"}
+    status = mine[mine["quantity"] == "converged_status"]["detail"]
+    assert status.str.startswith("time_limit (time_limit: ").all()      # the status, then why (issue 16)
+    assert status.str.contains("was stopped").all()
     assert (frame[frame["solver"] == "ipopt"]["check"] == "kkt_ipopt").any()

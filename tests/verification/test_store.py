@@ -41,7 +41,7 @@ def test_chunks_cover_every_task_once_and_mix_the_families():
 
 
 def _identity(**changes):
-    identity = dict(suite="paper", seed=0, families=None, audited="paper",
+    identity = dict(suite="paper", seed=0, families=None, audited="paper", reference="ipopt",
                     config={"tolerances": {"pg_inf": 1e-5}, "timing_repeats": 1})
     identity.update(changes)
     return identity
@@ -53,7 +53,7 @@ def _ids(n=5):
 
 def _rows(index, n=2):
     return [dict(suite="paper", family="paper", scenario=f"s{index}", index=index, model="m", mission="mi", p=2,
-                 K=3, n_obstacles=0, solver="paper", check="kkt_paper", quantity=f"q{j}", value=0.1 * j,
+                 K=3, n_obstacles=0, solver="paper", role="audited", check="kkt_paper", quantity=f"q{j}", value=0.1 * j,
                  tolerance=1.0, passed=True, status="converged", detail="", cost=1.5, nit=3,
                  solve_time_s=1e-3, setup_time_s=0.0, git_rev="r", versions="v", machine="m") for j in range(n)]
 
