@@ -5,7 +5,9 @@ may settle for a worse homotopy class now and then. So a scenario's ``gap`` row 
 ``optimality_gap`` and ``closed_loop_gap``) records whether it is within the policy's tolerance,
 but the gate judges those rows together: one ``gap_policy`` row per solver and gap check, on the
 suite, fails when the share of the solver's judged scenarios over the tolerance exceeds
-the allowed share of `GapPolicy`. Every other row a gate reads follows the plain pass rule.
+the allowed share of `GapPolicy`. Every other row a gate reads follows the plain pass rule,
+except the reference's failures: they make a comparison inconclusive (`inconclusive`), are counted
+apart and never fail the audited solver's gate.
 """
 from __future__ import annotations
 
