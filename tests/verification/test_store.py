@@ -41,7 +41,7 @@ def test_chunks_cover_every_task_once_and_mix_the_families():
 
 
 def _identity(**changes):
-    identity = dict(suite="paper", seed=0, families=None, audited="paper",
+    identity = dict(suite="paper", seed=0, families=None, audited="paper", reference="ipopt",
                     config={"tolerances": {"pg_inf": 1e-5}, "timing_repeats": 1})
     identity.update(changes)
     return identity
