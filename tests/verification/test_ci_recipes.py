@@ -28,7 +28,15 @@ def workspace(tmp_path, paper_reference, fast_config_file):
         shutil.copytree(REPO / folder, ws / folder, ignore=shutil.ignore_patterns("__pycache__"))
     for name in ("Makefile", "pyproject.toml"):
         shutil.copy2(REPO / name, ws / name)   # keeps its mtime: `make install` has nothing to do
-    (ws / ".venv").symlink_to(REPO / ".venv")
+    # the project's venv behind a venv folder of the checkout's own, installed as of now: the
+    # recipe's `make install` finds nothing to do and never reinstalls into the real venv
+    venv = ws / ".venv"
+    venv.mkdir()
+    for part in ("bin", "lib", "lib64", "include"):
+        if (REPO / ".venv" / part).exists():
+            (venv / part).symlink_to(REPO / ".venv" / part)
+    shutil.copy2(REPO / ".venv" / "pyvenv.cfg", venv / "pyvenv.cfg")
+    (venv / ".installed").touch()
     # tests never assert wall times (STYLE habit 9): the timing ratio is not judged here
     env = dict(os.environ, OCP_SUITE="paper", PYTHONPATH=str(REPO),
                OCP_GATE_ARGS=f"--config {fast_config_file} --chunk-size 3 --jobs 1 --timing-threshold 1e9")
