@@ -13,6 +13,8 @@ from numba import njit
 
 from .clock import monotonic_seconds
 from .kernels import cost_and_gradient, desired_motion, project_gradient, saturate_step, simulate
+from .fast_search import fast_search
+from .fast_search import ray_slope as _slope
 from .line_search import line_search
 from .problem_data import unpack
 
@@ -22,21 +24,49 @@ _INLINE = dict(inline="always", **_JIT)
 # Direction rules and exit codes shared with the Python wrapper.
 FLETCHER_REEVES, POLAK_RIBIERE, STEEPEST_DESCENT = 0, 1, 2
 EXIT_CONVERGED, EXIT_MAX_ITER, EXIT_TIME_LIMIT, EXIT_LINE_SEARCH_FAILED, EXIT_NUMERICAL = 0, 1, 2, 3, 4
+# Line searches and the first trial step of the fast one (`fast_search`).
+FAITHFUL, FAST = 0, 1
+GUESS_PREVIOUS, GUESS_CURVATURE, GUESS_FIRST_ORDER = 0, 1, 2
 
 
 @njit(**_INLINE)
-def _slope(d, g, u, direction):
-    """Right derivative of alpha -> J(sat(u + alpha p)) at 0: components that sat blocks drop out."""
-    m = len(d.controls)
-    lower, upper = d.lower, d.upper
-    s = 0.0
-    for k in range(d.K):
-        for i in range(m):
-            pi = direction[k, i]
-            if (u[k, i] >= upper[i] and pi > 0.0) or (u[k, i] <= lower[i] and pi < 0.0):
-                continue
-            s += g[k, i] * pi
-    return s
+def _search_direction(d, g, u, gamma, gamma_prev, direction, gg, gg_prev, method, restart_b, force):
+    """Step 4: direction (K, m) := the conjugate direction (23)-(24) from the previous one, or
+    -gamma (22) on a restart (forced, steepest descent, the sufficient-negativity test
+    <p, gamma> <= -B ||p|| ||gamma|| failing, or sat blocking the descent part).
+
+    Returns (slope, restarted): slope the right derivative of alpha -> J(sat(u + alpha p)) at 0.
+    """
+    K, m = d.K, len(d.controls)
+    restart = force or method == STEEPEST_DESCENT
+    if not restart:
+        if method == FLETCHER_REEVES:
+            beta = gg / gg_prev                               # (24), Fletcher-Reeves
+        else:
+            beta = 0.0
+            for k in range(K):
+                for i in range(m):
+                    beta += gamma[k, i] * (gamma[k, i] - gamma_prev[k, i])
+            beta /= gg_prev                                   # Polak-Ribiere variant of (24)
+        pg = 0.0
+        pp = 0.0
+        for k in range(K):
+            for i in range(m):
+                direction[k, i] = -gamma[k, i] + beta * direction[k, i]  # (23)
+                pg += direction[k, i] * gamma[k, i]
+                pp += direction[k, i] * direction[k, i]
+        if pg > -restart_b * np.sqrt(pp) * np.sqrt(gg):       # sufficient negativity fails
+            restart = True
+    slope = 0.0
+    if not restart:
+        slope = _slope(d, g, u, direction)
+        restart = slope >= 0.0                                # sat blocks the descent part
+    if restart:
+        for k in range(K):
+            for i in range(m):
+                direction[k, i] = -gamma[k, i]                # (22)
+        slope = _slope(d, g, u, direction)
+    return slope, restart
 
 
 @njit(**_INLINE)
@@ -97,36 +127,11 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
             code = EXIT_TIME_LIMIT
             break
         # Step 4: search direction
-        restart = force_restart or method == STEEPEST_DESCENT or since_restart >= restart_every
-        if not restart:
-            if method == FLETCHER_REEVES:
-                beta = gg / gg_prev                           # (24), Fletcher-Reeves
-            else:
-                beta = 0.0
-                for k in range(K):
-                    for i in range(m):
-                        beta += gamma[k, i] * (gamma[k, i] - gamma_prev[k, i])
-                beta /= gg_prev                               # Polak-Ribiere variant of (24)
-            pg = 0.0
-            pp = 0.0
-            for k in range(K):
-                for i in range(m):
-                    direction[k, i] = -gamma[k, i] + beta * direction[k, i]  # (23)
-                    pg += direction[k, i] * gamma[k, i]
-                    pp += direction[k, i] * direction[k, i]
-            if pg > -restart_b * np.sqrt(pp) * np.sqrt(gg):   # sufficient negativity fails
-                restart = True
-        slope = 0.0
-        if not restart:
-            slope = _slope(d, g, u, direction)
-            restart = slope >= 0.0                            # sat blocks the descent part
+        slope, restart = _search_direction(d, g, u, gamma, gamma_prev, direction, gg, gg_prev, method,
+                                           restart_b, force_restart or since_restart >= restart_every)
         if restart:
-            for k in range(K):
-                for i in range(m):
-                    direction[k, i] = -gamma[k, i]            # (22)
             since_restart = 0
             restarts += 1
-            slope = _slope(d, g, u, direction)
         # Step 5: one-dimensional search on alpha -> J(sat(u + alpha p))
         pmax = 0.0
         for k in range(K):
@@ -164,13 +169,133 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
 
 
 @njit(**_JIT)
+def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_evals, c1, eta, guess,
+                 cubic, initial_step, deadline, history_J, history_pg, history_u):
+    """Steps 2-6 of Sec. III-B as `iterate`, with the fast search of `fast_search` in Step 5: its
+    accepted trial brings the new iterate's states, J and gradient (16)-(18), so Step 2 of the
+    next iteration costs nothing more.
+
+    The first trial of each search (`guess`): GUESS_PREVIOUS the previous step; GUESS_CURVATURE
+    the minimiser -phi'(0) / phi'' of the parabola with the curvature per ||p||^2 fitted in the
+    previous search, phi'' = c ||p||^2 (a quadratic estimate of the Sec. III-D kind without an
+    evaluation); GUESS_FIRST_ORDER the previous step times phi'_prev(0) / phi'(0). The first
+    search, or when no estimate exists: initial_step / max|p|.
+
+    Returns as `iterate`.
+    """
+    K = d.K
+    n, m = len(d.states), len(d.controls)
+    lam = np.empty((K + 1, n))
+    g = np.empty((K, m))
+    gamma = np.empty((K, m))
+    gamma_prev = np.zeros((K, m))
+    direction = np.zeros((K, m))
+    u_t = np.empty((K, m))
+    x_t = np.empty((K + 1, n))
+    g_t = np.empty((K, m))
+    check_time = np.isfinite(deadline)
+
+    simulate(d, u, x)                                        # Step 2: states by (2) ...
+    J = cost_and_gradient(d, u, x, g, lam)                   # ... costates (17)-(18), gradient (16)
+    gg, ginf = project_gradient(d, g, u, gamma)              # Step 3: (19), <gamma,gamma> (20)
+    nfev, njev, restarts = 1, 1, 0
+    _record(d, 0, J, ginf, u, history_J, history_pg, history_u)
+    it = 0
+    since_restart = 0
+    gg_prev = 1.0
+    alpha_prev, slope_prev, curvature_per_pp = 0.0, 0.0, 0.0
+    force_restart = True
+    code = EXIT_MAX_ITER
+    while True:
+        if not np.isfinite(J) or not np.isfinite(gg):
+            code = EXIT_NUMERICAL
+            break
+        if gg < eps:                                          # Step 6: <gamma, gamma> < eps
+            code = EXIT_CONVERGED
+            break
+        if it >= max_iter:
+            code = EXIT_MAX_ITER
+            break
+        if check_time and monotonic_seconds() >= deadline:
+            code = EXIT_TIME_LIMIT
+            break
+        # Step 4: search direction
+        slope, restart = _search_direction(d, g, u, gamma, gamma_prev, direction, gg, gg_prev, method,
+                                           restart_b, force_restart or since_restart >= restart_every)
+        if restart:
+            since_restart = 0
+            restarts += 1
+        # Step 5: the fast search on alpha -> J(sat(u + alpha p)), from a first estimate
+        pmax = 0.0
+        pp = 0.0
+        for k in range(K):
+            for i in range(m):
+                pmax = max(pmax, abs(direction[k, i]))
+                pp += direction[k, i] * direction[k, i]
+        t = 0.0
+        if guess == GUESS_CURVATURE and curvature_per_pp > 0.0:
+            t = -slope / (curvature_per_pp * pp)
+        elif guess == GUESS_FIRST_ORDER and alpha_prev > 0.0:
+            t = alpha_prev * slope_prev / slope
+        if not (t > 0.0 and np.isfinite(t)):
+            t = alpha_prev if alpha_prev > 0.0 else initial_step / pmax
+        alpha, J_new, nev, curvature, accepted = fast_search(d, u, J, direction, slope, t, ls_max_evals,
+                                                             c1, eta, cubic, u_t, x_t, g_t, lam)
+        nfev += nev
+        njev += nev
+        it += 1
+        if not (J_new < J) or slope >= 0.0:
+            if restart:                                       # no descent even along -gamma
+                code = EXIT_LINE_SEARCH_FAILED
+            else:
+                force_restart = True
+            _record(d, it, J, ginf, u, history_J, history_pg, history_u)
+            if restart:
+                break
+            continue
+        force_restart = False
+        alpha_prev, slope_prev = alpha, slope
+        if curvature > 0.0:
+            curvature_per_pp = curvature / pp
+        for k in range(K):
+            for i in range(m):
+                gamma_prev[k, i] = gamma[k, i]
+        gg_prev = gg
+        if accepted:                                          # the trial is the new iterate (21)
+            for k in range(K):
+                for i in range(m):
+                    u[k, i] = u_t[k, i]
+                    g[k, i] = g_t[k, i]
+            for k in range(K + 1):
+                for i in range(n):
+                    x[k, i] = x_t[k, i]
+            J = J_new
+        else:                                                 # the best trial, evaluated again
+            saturate_step(d, u, alpha, direction, u)          # u := sat(u + alpha p) (21)
+            simulate(d, u, x)
+            J = cost_and_gradient(d, u, x, g, lam)
+            nfev += 1
+            njev += 1
+        gg, ginf = project_gradient(d, g, u, gamma)
+        since_restart += 1
+        _record(d, it, J, ginf, u, history_J, history_pg, history_u)
+    return code, it, nfev, njev, restarts, J, gg, ginf
+
+
+@njit(**_JIT)
 def solve_packed(tag, packed, u, x, cold_start, method, eps, max_iter, restart_b, restart_every,
-                 ls_max_evals, ls_ftol, initial_step, deadline, history_J, history_pg, history_u):
+                 ls_mode, ls_max_evals, ls_ftol, ls_c1, ls_eta, ls_guess, ls_cubic, initial_step, deadline,
+                 history_J, history_pg, history_u):
     """The compiled entry of `paper_solver.solve`: Step 1 (the desired motion into u) when
-    cold_start, else u is the admissible warm start; then `iterate`."""
+    cold_start, else u is the admissible warm start; then `iterate` (ls_mode FAITHFUL) or
+    `iterate_fast` (FAST)."""
     d = unpack(tag, packed)
     if cold_start:
         desired_motion(d, u)                                  # Step 1 (Sec. III-B)
+    if ls_mode == FAST:
+        return iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_evals, ls_c1,
+                            ls_eta, ls_guess, ls_cubic, initial_step, deadline, history_J, history_pg,
+                            history_u)
     return iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_evals, ls_ftol,
                    initial_step, deadline, history_J, history_pg, history_u)
 

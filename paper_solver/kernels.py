@@ -27,6 +27,11 @@ from .problem_data import WALL
 
 _JIT = dict(cache=True, nogil=True, error_model="numpy")
 _INLINE = dict(inline="always", **_JIT)
+# An obstacle term psi = exp(-gamma) with gamma >= _FAR (psi < 1.4e-22, and its derivatives
+# below 1e-20 for radii >= 0.1) is not evaluated: it is below the rounding of any J the solver
+# resolves, and on the scenarios most (stage, obstacle) pairs are that far apart, so the exp
+# calls, the bulk of an evaluation, drop to the pairs that matter (issue 15).
+_FAR = 50.0
 
 
 @njit(**_INLINE)
@@ -180,22 +185,24 @@ def _terms(d, u, x, grad_x, grad_u, want_grad):
                 gamma = -offset[j]
                 for i in range(p):
                     gamma += normal[j, i] * x[s, i]
-                psi = np.exp(-gamma * inv_scale[j])
-                Js += psi
-                if want_grad:
-                    for i in range(p):
-                        grad_x[s, i] -= psi * normal[j, i] * inv_scale[j]
+                if gamma * inv_scale[j] < _FAR:
+                    psi = np.exp(-gamma * inv_scale[j])
+                    Js += psi
+                    if want_grad:
+                        for i in range(p):
+                            grad_x[s, i] -= psi * normal[j, i] * inv_scale[j]
             else:
                 gamma = -1.0
                 for i in range(p):
                     q = (x[s, i] - center[j, i] - velocity[j, i] * t) * inv_radii[j, i]  # (15)
                     gamma += q * q
-                psi = np.exp(-gamma)
-                Js += psi
-                if want_grad:
-                    for i in range(p):
-                        q = (x[s, i] - center[j, i] - velocity[j, i] * t) * inv_radii[j, i]
-                        grad_x[s, i] -= 2.0 * psi * q * inv_radii[j, i]
+                if gamma < _FAR:
+                    psi = np.exp(-gamma)
+                    Js += psi
+                    if want_grad:
+                        for i in range(p):
+                            q = (x[s, i] - center[j, i] - velocity[j, i] * t) * inv_radii[j, i]
+                            grad_x[s, i] -= 2.0 * psi * q * inv_radii[j, i]
         # J += Js, compensated (Neumaier): the sum's rounding stays one ulp of J at any K
         total = J + Js
         if abs(J) >= abs(Js):
@@ -217,6 +224,13 @@ def cost_of_controls(d, u, x):
 def cost_and_gradient(d, u, x, g, lam):
     """J(u) and its gradient g (K, m) by (16)-(18); x must hold the states simulated from u.
     lam (K+1, n) receives the costates lambda(1…K) (lam[0] is not a costate, unused)."""
+    return cost_and_gradient_inlined(d, u, x, g, lam)
+
+
+@njit(**_INLINE)
+def cost_and_gradient_inlined(d, u, x, g, lam):
+    """`cost_and_gradient` inlined into its caller: for the fast line search, whose every trial
+    is one, a call would pass the data's fields (a struct of arrays) each time."""
     K = d.K
     n, m = len(d.states), len(d.controls)
     tag, dt, prm = d.tag, d.dt, d.prm

@@ -18,6 +18,9 @@ _DIRECTIONS = {"fletcher_reeves": alg.FLETCHER_REEVES, "polak_ribiere": alg.POLA
 _EXIT_STATUS = {alg.EXIT_CONVERGED: st.CONVERGED, alg.EXIT_MAX_ITER: st.MAX_ITER,
                 alg.EXIT_TIME_LIMIT: st.TIME_LIMIT, alg.EXIT_LINE_SEARCH_FAILED: st.LINE_SEARCH_FAILED,
                 alg.EXIT_NUMERICAL: st.NUMERICAL_ERROR}
+_LINE_SEARCHES = {"faithful": alg.FAITHFUL, "fast": alg.FAST}
+_GUESSES = {"previous": alg.GUESS_PREVIOUS, "curvature": alg.GUESS_CURVATURE,
+            "first_order": alg.GUESS_FIRST_ORDER}
 
 
 @dataclass(frozen=True)
@@ -40,14 +43,36 @@ class PaperSolverOptions:
         B of the sufficient-negativity test ``<p, gamma> <= -B ||p|| ||gamma||`` (default 0.1).
     restart_every : int or None
         Periodic restart every this many iterations; default m·K (controls per horizon).
+    line_search : str
+        ``"fast"`` (default) or ``"faithful"``. ``"faithful"``: the search of Sec. III-D as the
+        paper describes it (`line_search`): a first estimate by quadratic interpolation, doubling
+        steps, interpolation on the bracket until it gains less than ls_ftol. ``"fast"``
+        (`fast_search`, issue 15): the same kind of search (a quadratic first estimate, doubling,
+        quadratic interpolation), but each trial is one fused evaluation of J and its gradient
+        and the first trial that decreases enough (ls_c1, ls_eta) is the new iterate; it reaches
+        the same optimum with about a fifth of the evaluations (benchmarks/bench_line_search.py).
     ls_max_evals : int
         Cost evaluations allowed per line search (default 40).
     ls_ftol : float
-        Line-search stop test: stop when an interpolation improves the best value by less than
-        ls_ftol times the decrease reached along the line (default 1e-4).
+        Faithful line-search stop test: stop when an interpolation improves the best value by
+        less than ls_ftol times the decrease reached along the line (default 1e-4).
+    ls_c1 : float
+        Fast line search: sufficient decrease phi(t) <= phi(0) + ls_c1 t phi'(0) (default 1e-4).
+    ls_eta : float
+        Fast line search: and |phi'(t)| <= ls_eta |phi'(0)| (default 0.25; inf: sufficient
+        decrease alone).
+    ls_guess : str
+        Fast line search, the first trial step: ``"curvature"`` (default; the minimiser of the
+        parabola with phi'(0) and the curvature per ||p||^2 of the previous search),
+        ``"previous"`` (the previous step) or ``"first_order"`` (the previous step times
+        phi'_prev(0) / phi'(0)).
+    ls_interpolation : str
+        Fast line search, once the line minimum is exceeded: ``"cubic"`` (default: the cubic
+        through the values and slopes at both ends, which the fused evaluations give) or
+        ``"quadratic"`` (Sec. III-D: the parabola through phi(lo), phi'(lo), phi(t)).
     initial_step : float
         First trial step of the first line search, as the largest control change max|alpha p|
-        (default 0.1, in control units); later line searches start from the previous step.
+        (default 0.1, in control units); later faithful line searches start from the previous step.
     record_history : bool
         Keep J, ||gamma||_inf and u of every iterate in ``result.extra["history"]``.
     """
@@ -58,14 +83,29 @@ class PaperSolverOptions:
     time_limit_s: float = math.inf
     restart_b: float = 0.1
     restart_every: int | None = None
+    line_search: str = "fast"
     ls_max_evals: int = 40
     ls_ftol: float = 1e-4
+    ls_c1: float = 1e-4
+    ls_eta: float = 0.25
+    ls_guess: str = "curvature"
+    ls_interpolation: str = "cubic"
     initial_step: float = 0.1
     record_history: bool = False
 
     def __post_init__(self):
         if self.direction not in _DIRECTIONS:
             raise ValueError(f"direction = {self.direction!r}; expected one of {sorted(_DIRECTIONS)}")
+        if self.line_search not in _LINE_SEARCHES:
+            raise ValueError(f"line_search = {self.line_search!r}; expected one of {sorted(_LINE_SEARCHES)}")
+        if self.ls_guess not in _GUESSES:
+            raise ValueError(f"ls_guess = {self.ls_guess!r}; expected one of {sorted(_GUESSES)}")
+        if self.ls_interpolation not in ("quadratic", "cubic"):
+            raise ValueError(f"ls_interpolation = {self.ls_interpolation!r}; expected 'quadratic' or 'cubic'")
+        if not 0 < self.ls_c1 < 0.5:
+            raise ValueError(f"ls_c1 = {self.ls_c1!r}; must be in (0, 0.5)")
+        if not self.ls_eta > self.ls_c1:
+            raise ValueError(f"ls_eta = {self.ls_eta!r}; must be > ls_c1")
         positive = {"eps": self.eps, "time_limit_s": self.time_limit_s, "initial_step": self.initial_step,
                     "ls_ftol": self.ls_ftol}
         for name, value in positive.items():
@@ -157,7 +197,9 @@ def _run(scenario: Scenario, options: PaperSolverOptions, warm_start) -> SolveRe
         hist_J, hist_pg, hist_u = _NO_HISTORY, _NO_HISTORY, _NO_HISTORY_U
     code, nit, nfev, njev, restarts, J, gg, ginf = alg.solve_packed(
         tag, packed, u, x, cold, _DIRECTIONS[options.direction], options.eps, options.max_iter,
-        options.restart_b, options.restart_every or m * K, options.ls_max_evals, options.ls_ftol,
+        options.restart_b, options.restart_every or m * K, _LINE_SEARCHES[options.line_search],
+        options.ls_max_evals, options.ls_ftol, options.ls_c1, options.ls_eta, _GUESSES[options.ls_guess],
+        options.ls_interpolation == "cubic",
         options.initial_step, deadline, hist_J, hist_pg, hist_u)
     elapsed = time.perf_counter() - t0
     extra = {"pg_inner": gg, "restarts": restarts}

@@ -2,12 +2,15 @@
 along the line, the first estimate is the exact line minimum and the interpolation that would
 only confirm it is not evaluated; with exact line searches, conjugate gradients (22)-(24) end in
 as many iterations as the Hessian has distinct eigenvalues. Known-good call counts: they must
-not grow."""
+not grow. Both searches: the faithful one (`line_search="faithful"`) and the fast one (the
+default, issue 15), which must reach the faithful one's optimum with fewer evaluations."""
 import numpy as np
 import pytest
 
 from ocp import Mission, Scenario, Vehicle, evaluate_cost
-from paper_solver import solve
+from paper_solver import PaperSolverOptions, solve
+
+FAITHFUL = PaperSolverOptions(line_search="faithful")
 
 
 def quadratic(weights, K=10):
@@ -20,7 +23,7 @@ def quadratic(weights, K=10):
 @pytest.mark.parametrize("weights,iterations", [((0.03, 0.03), 1), ((0.03, 0.05), 2)])
 def test_exact_line_searches_on_a_quadratic(weights, iterations):
     s = quadratic(weights)
-    r = solve(s, warm_start=np.tile([0.5, 1.0], (s.horizon, 1)))
+    r = solve(s, options=FAITHFUL, warm_start=np.tile([0.5, 1.0], (s.horizon, 1)))
     assert r.status == "converged" and r.nit == iterations
     # per iteration: phi(alpha0), the first estimate (the line minimum), one doubled step to
     # see it exceeded; the interpolation is predicted to gain nothing and is skipped; then
@@ -31,11 +34,64 @@ def test_exact_line_searches_on_a_quadratic(weights, iterations):
     assert evaluate_cost(s, r.u) < 1e-24
 
 
-def test_a_saturating_step_still_finds_the_box_optimum():
+@pytest.mark.parametrize("line_search", ["faithful", "fast"])
+def test_a_saturating_step_still_finds_the_box_optimum(line_search):
     # v_d above the bound: the line minimum of J(sat(u + alpha p)) is a kink, not a parabola.
     vehicle = Vehicle("single_integrator", (0.0, 0.0), (-1.0, -1.0), (1.5, 1.0))
     s = Scenario("kink", 8, 1.0, vehicle, Mission("move_along_axis", 2.0, (0.03, 0.05)))
-    r = solve(s, warm_start=np.zeros((8, 2)))
+    r = solve(s, options=PaperSolverOptions(line_search=line_search), warm_start=np.zeros((8, 2)))
     assert r.status == "converged"
     np.testing.assert_allclose(r.u, np.tile([1.5, 0.0], (8, 1)), atol=1e-9)
     assert r.nfev <= 40
+
+
+@pytest.mark.parametrize("interpolation", ["quadratic", "cubic"])
+def test_fast_search_on_a_quadratic_fuses_every_evaluation(interpolation):
+    # Every trial of the fast search is one fused evaluation of J and its gradient (nfev ==
+    # njev), the accepted one is the next iterate (no evaluation repeated); on a quadratic the
+    # interpolation from phi(0), phi'(0), phi(t) (and phi'(t)) is the exact line minimum, so a
+    # rejected first trial is followed by an accepted one (three when the minimum lies beyond
+    # eight times the first trial, past the first extrapolation).
+    s = quadratic((0.03, 0.05))
+    options = PaperSolverOptions(ls_interpolation=interpolation, eps=1e-20)
+    r = solve(s, options=options, warm_start=np.tile([0.5, 1.0], (s.horizon, 1)))
+    assert r.status in ("converged", "line_search_failed")
+    assert r.nfev == r.njev <= 3 * r.nit + 1
+    np.testing.assert_allclose(r.u, np.tile([2.0, 0.0], (s.horizon, 1)), atol=1e-9)
+
+
+# Known-good evaluation counts of the fast search (faithful: 489, 108, 155, 195): must not grow.
+FAST_NFEV = {"fig1": 300, "table1-complex-1": 35, "table1-complex-3": 55, "table1-complex-5": 45}
+
+
+@pytest.mark.parametrize("name", sorted(FAST_NFEV))
+def test_fast_and_faithful_searches_reach_the_same_optimum(name):
+    from ocp import load_bundled
+    s = load_bundled(name)
+    fast = solve(s)
+    faithful = solve(s, options=FAITHFUL)
+    assert fast.status == faithful.status == "converged"
+    np.testing.assert_allclose(fast.cost, faithful.cost, rtol=1e-6)
+    np.testing.assert_allclose(fast.cost, evaluate_cost(s, fast.u), rtol=1e-12)
+    assert fast.projected_gradient_inf <= 1e-5
+    assert fast.nfev == fast.njev <= FAST_NFEV[name] < faithful.nfev
+
+
+@pytest.mark.parametrize("guess", ["curvature", "previous", "first_order"])
+@pytest.mark.parametrize("eta", [0.1, float("inf")])
+def test_every_fast_variant_keeps_iterates_feasible_and_monotone(guess, eta):
+    from ocp.random_scenarios import random_scenario
+    for seed in range(4):
+        s = random_scenario(seed)
+        r = solve(s, options=PaperSolverOptions(ls_guess=guess, ls_eta=eta, record_history=True, max_iter=300))
+        h = r.extra["history"]
+        assert np.all(np.diff(h["cost"]) <= 0.0)
+        assert np.all(h["u"] >= s.u_lower) and np.all(h["u"] <= s.u_upper)
+
+
+@pytest.mark.parametrize("bad,match", [({"line_search": "exact"}, "line_search"), ({"ls_guess": "x"}, "ls_guess"),
+                                       ({"ls_interpolation": "linear"}, "ls_interpolation"),
+                                       ({"ls_c1": 0.7}, "ls_c1"), ({"ls_eta": 1e-5}, "ls_eta")])
+def test_bad_line_search_options_are_refused(bad, match):
+    with pytest.raises(ValueError, match=match):
+        PaperSolverOptions(**bad)
