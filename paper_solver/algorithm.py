@@ -12,7 +12,8 @@ import numpy as np
 from numba import njit
 
 from .clock import monotonic_seconds
-from .kernels import cost_and_gradient, desired_motion, project_gradient, saturate_step, simulate
+from .kernels import (cost_and_gradient, cost_of_controls, desired_motion, project_gradient, saturate_step,
+                      simulate)
 from .fast_search import fast_search
 from .fast_search import ray_slope as _slope
 from .line_search import line_search
@@ -69,6 +70,65 @@ def _search_direction(d, g, u, gamma, gamma_prev, direction, gg, gg_prev, method
     return slope, restart
 
 
+# Symmetry probe (issue 15, item 4): the step along the exactly-zero gradient components, as a
+# fraction of each control's box width.
+_PROBE_STEP = 1e-3
+
+
+@njit(**_INLINE)
+def _symmetry_probe(d, u, g, J, u_t, x_t):
+    """At a point that passed the stop test: is it a saddle held by symmetry?
+
+    A start on a symmetry axis of the problem (an obstacle dead ahead of the desired motion)
+    has gradient components that are exactly zero, not small, on the controls that would break
+    the symmetry; the stop test then holds at a saddle. The probe moves exactly those
+    components (free, or at a bound and moved into the box) by +h and by -h together,
+    h = _PROBE_STEP times the box width, and evaluates J at sat(u ± h e) (21). A decrease shows
+    negative curvature along e (the first-order change is exactly zero there). It runs only when
+    some stage has both exactly-zero and non-zero components (the symmetric signature: the axial
+    component works, the lateral one is held at zero); stages where every component is exactly
+    zero (the desired motion, beyond every obstacle's reach) are the ordinary case and cost nothing.
+
+    Returns (sign, evaluations): sign +1 or -1 of the probe that lowered J most (u_t then holds
+    it), 0 when neither lowered J or no component is exactly zero (no evaluation then).
+    """
+    K, m = d.K, len(d.controls)
+    lower, upper = d.lower, d.upper
+    mixed = False                      # a stage with both exactly-zero and non-zero components
+    for k in range(K):
+        zeros = 0
+        for i in range(m):
+            if g[k, i] == 0.0:
+                zeros += 1
+        if 0 < zeros < m:
+            mixed = True
+    if not mixed:
+        return 0.0, 0
+    best_J, best_sign = J, 0.0
+    for sign in (1.0, -1.0):
+        for k in range(K):
+            for i in range(m):
+                v = u[k, i]
+                if g[k, i] == 0.0:
+                    width = upper[i] - lower[i]
+                    v += sign * _PROBE_STEP * (width if np.isfinite(width) else 1.0)
+                u_t[k, i] = min(max(v, lower[i]), upper[i])
+        Jt = cost_of_controls(d, u_t, x_t)
+        if Jt < best_J:
+            best_J, best_sign = Jt, sign
+    if best_sign == -1.0:
+        return best_sign, 2
+    if best_sign == 1.0:                                      # u_t holds the -h probe: redo +h
+        for k in range(K):
+            for i in range(m):
+                v = u[k, i]
+                if g[k, i] == 0.0:
+                    width = upper[i] - lower[i]
+                    v += _PROBE_STEP * (width if np.isfinite(width) else 1.0)
+                u_t[k, i] = min(max(v, lower[i]), upper[i])
+    return best_sign, 2
+
+
 @njit(**_INLINE)
 def _record(d, it, J, ginf, u, history_J, history_pg, history_u):
     """History of iterate `it`, into the arrays that have a row for it (the others are empty)."""
@@ -88,7 +148,9 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
     x (K+1, n) receives its states).
 
     Returns (exit code, iterations, cost evaluations, gradient evaluations, restarts, J, <gamma,gamma>,
-    ||gamma||_inf). history_J / history_pg receive J and ||gamma||_inf of every iterate and
+    ||gamma||_inf, symmetry probes). When the stop test holds with gradient components exactly zero,
+    `_symmetry_probe` runs once: if it finds a descent the iteration continues from its point (a
+    saddle is never reported converged; with no iteration left the status is max_iter). history_J / history_pg receive J and ||gamma||_inf of every iterate and
     history_u (·, K, m) every iterate, as far as their length allows (pass empty arrays for none).
     """
     K = d.K
@@ -112,14 +174,35 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
     gg_prev = 1.0
     alpha_prev = 0.0
     force_restart = True
+    probes = 0
     code = EXIT_MAX_ITER
     while True:
         if not np.isfinite(J) or not np.isfinite(gg):
             code = EXIT_NUMERICAL
             break
         if gg < eps:                                          # Step 6: <gamma, gamma> < eps
-            code = EXIT_CONVERGED
-            break
+            sign, nev = 0.0, 0
+            if probes == 0:                                   # a saddle held by symmetry?
+                sign, nev = _symmetry_probe(d, u, g, J, u_trial, x_work)
+                if nev > 0:
+                    probes += 1
+                nfev += nev
+            if sign == 0.0:
+                code = EXIT_CONVERGED
+                break
+            if it >= max_iter:                                # a saddle, and no iteration left
+                code = EXIT_MAX_ITER
+                break
+            for k in range(K):                                # leave the saddle: the probe's point
+                for i in range(m):
+                    u[k, i] = u_trial[k, i]
+            simulate(d, u, x)
+            J = cost_and_gradient(d, u, x, g, lam)
+            gg, ginf = project_gradient(d, g, u, gamma)
+            nfev += 1
+            njev += 1
+            force_restart = True
+            continue
         if it >= max_iter:
             code = EXIT_MAX_ITER
             break
@@ -165,7 +248,7 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
         njev += 1
         since_restart += 1
         _record(d, it, J, ginf, u, history_J, history_pg, history_u)
-    return code, it, nfev, njev, restarts, J, gg, ginf
+    return code, it, nfev, njev, restarts, J, gg, ginf, probes
 
 
 @njit(**_JIT)
@@ -205,14 +288,35 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
     gg_prev = 1.0
     alpha_prev, slope_prev, curvature_per_pp = 0.0, 0.0, 0.0
     force_restart = True
+    probes = 0
     code = EXIT_MAX_ITER
     while True:
         if not np.isfinite(J) or not np.isfinite(gg):
             code = EXIT_NUMERICAL
             break
         if gg < eps:                                          # Step 6: <gamma, gamma> < eps
-            code = EXIT_CONVERGED
-            break
+            sign, nev = 0.0, 0
+            if probes == 0:                                   # a saddle held by symmetry?
+                sign, nev = _symmetry_probe(d, u, g, J, u_t, x_t)
+                if nev > 0:
+                    probes += 1
+                nfev += nev
+            if sign == 0.0:
+                code = EXIT_CONVERGED
+                break
+            if it >= max_iter:                                # a saddle, and no iteration left
+                code = EXIT_MAX_ITER
+                break
+            for k in range(K):                                # leave the saddle: the probe's point
+                for i in range(m):
+                    u[k, i] = u_t[k, i]
+            simulate(d, u, x)
+            J = cost_and_gradient(d, u, x, g, lam)
+            gg, ginf = project_gradient(d, g, u, gamma)
+            nfev += 1
+            njev += 1
+            force_restart = True
+            continue
         if it >= max_iter:
             code = EXIT_MAX_ITER
             break
@@ -279,7 +383,7 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
         gg, ginf = project_gradient(d, g, u, gamma)
         since_restart += 1
         _record(d, it, J, ginf, u, history_J, history_pg, history_u)
-    return code, it, nfev, njev, restarts, J, gg, ginf
+    return code, it, nfev, njev, restarts, J, gg, ginf, probes
 
 
 @njit(**_JIT)

@@ -195,14 +195,14 @@ def _run(scenario: Scenario, options: PaperSolverOptions, warm_start) -> SolveRe
         hist_u = np.empty((options.max_iter + 1, K, m))
     else:
         hist_J, hist_pg, hist_u = _NO_HISTORY, _NO_HISTORY, _NO_HISTORY_U
-    code, nit, nfev, njev, restarts, J, gg, ginf = alg.solve_packed(
+    code, nit, nfev, njev, restarts, J, gg, ginf, probes = alg.solve_packed(
         tag, packed, u, x, cold, _DIRECTIONS[options.direction], options.eps, options.max_iter,
         options.restart_b, options.restart_every or m * K, _LINE_SEARCHES[options.line_search],
         options.ls_max_evals, options.ls_ftol, options.ls_c1, options.ls_eta, _GUESSES[options.ls_guess],
         options.ls_interpolation == "cubic",
         options.initial_step, deadline, hist_J, hist_pg, hist_u)
     elapsed = time.perf_counter() - t0
-    extra = {"pg_inner": gg, "restarts": restarts}
+    extra = {"pg_inner": gg, "restarts": restarts, "symmetry_probes": probes}
     if options.record_history:
         extra["history"] = {"cost": hist_J[: nit + 1].copy(), "projected_gradient_inf": hist_pg[: nit + 1].copy(),
                             "u": hist_u[: nit + 1].copy()}
@@ -227,7 +227,9 @@ def solve(scenario: Scenario, *, options: PaperSolverOptions | None = None, warm
         ``solver="paper"``; ``setup_time_s`` is the time this call spent compiling (or loading
         from the cache) the kernels of the scenario's specialisation (model, p), 0 when this
         process had done it before; ``solve_time_s`` excludes it. ``extra`` has ``pg_inner``
-        (<gamma,gamma>), ``restarts`` and, on request, ``history``.
+        (<gamma,gamma>), ``restarts``, ``symmetry_probes`` (0 or 1: whether the stop test held
+        with exactly-zero gradient components and J was probed along them, see
+        `algorithm._symmetry_probe`) and, on request, ``history``.
     """
     setup = _warm_up(scenario.vehicle.model, len(scenario.vehicle.x0))
     result = _run(scenario, options or _DEFAULT_OPTIONS, warm_start)

@@ -74,7 +74,8 @@ def test_fast_and_faithful_searches_reach_the_same_optimum(name):
     np.testing.assert_allclose(fast.cost, faithful.cost, rtol=1e-6)
     np.testing.assert_allclose(fast.cost, evaluate_cost(s, fast.u), rtol=1e-12)
     assert fast.projected_gradient_inf <= 1e-5
-    assert fast.nfev == fast.njev <= FAST_NFEV[name] < faithful.nfev
+    probe_evaluations = 2 * fast.extra["symmetry_probes"]     # the cost-only ones
+    assert fast.nfev - probe_evaluations == fast.njev <= FAST_NFEV[name] < faithful.nfev
 
 
 @pytest.mark.parametrize("guess", ["curvature", "previous", "first_order"])

@@ -1,0 +1,70 @@
+"""Symmetric starts (issue 15, item 4): an obstacle dead ahead on the axis of Mission 1 makes the
+desired-motion start of Sec. III-B a stationary point whose lateral gradient is exactly zero by
+symmetry, a saddle (moving sideways lowers the obstacle term (11)). The solver must not call it
+converged: its symmetry probe finds the descent and it reaches a local minimum, which the
+verifier's second-order check confirms; a start with zero components that is a minimum stays
+where it is."""
+import numpy as np
+import pytest
+
+from ocp import Mission, Obstacle, Scenario, Vehicle, evaluate_cost
+from paper_solver import PaperSolverOptions, solve
+from verification.checks import projected_gradient, second_order
+from verification.tolerances import Tolerances
+
+
+def weak_saddle() -> Scenario:
+    # lateral control at its lower bound 0 with a zero gradient there: weakly active
+    return Scenario(name="weak-saddle", horizon=12, dt=1.0,
+                    vehicle=Vehicle(model="single_integrator", x0=(0.0, 0.0), u_min=(-2.1, 0.0), u_max=(2.1, 2.1)),
+                    mission=Mission(type="move_along_axis", desired_speed=2.0, weights=(0.02, 0.02)),
+                    obstacles=(Obstacle(shape="disc", center=(12.0, 0.0), velocity=(0.0, 0.0), radii=(2.0, 2.0)),))
+
+
+def symmetric_saddle() -> Scenario:
+    # lateral control free in [-2.1, 2.1]; v_d = 2.5 above u_max: the axial control saturates
+    return Scenario(name="symmetric-saddle", horizon=12, dt=1.0,
+                    vehicle=Vehicle(model="single_integrator", x0=(0.0, 0.0), u_min=(-2.1, -2.1), u_max=(2.1, 2.1)),
+                    mission=Mission(type="move_along_axis", desired_speed=2.5, weights=(0.02, 0.02)),
+                    obstacles=(Obstacle(shape="disc", center=(12.0, 0.0), velocity=(0.0, 0.0), radii=(2.0, 2.0)),))
+
+
+@pytest.mark.parametrize("line_search", ["fast", "faithful"])
+@pytest.mark.parametrize("make", [weak_saddle, symmetric_saddle])
+def test_a_symmetric_start_is_not_reported_converged_at_the_saddle(make, line_search):
+    s = make()
+    tol = Tolerances()
+    start = solve(s, options=PaperSolverOptions(max_iter=0, line_search=line_search))
+    assert not second_order(s, "paper", start.u, tol).passed      # the start is a saddle
+    r = solve(s, options=PaperSolverOptions(line_search=line_search))
+    if r.status == "converged":
+        assert second_order(s, "paper", r.u, tol).passed
+        assert np.max(np.abs(projected_gradient(s, r.u, tol)[0])) <= 1e-5   # by CasADi AD
+    assert r.cost < start.cost
+    assert r.extra["symmetry_probes"] >= 1
+    np.testing.assert_allclose(r.cost, evaluate_cost(s, r.u), rtol=1e-12)
+    assert np.all(r.u >= s.u_lower) and np.all(r.u <= s.u_upper)
+
+
+@pytest.mark.parametrize("v_d,probes", [(2.0, 0), (3.0, 1)])
+def test_zero_gradient_components_at_a_minimum_leave_the_answer_unchanged(v_d, probes):
+    # Mission 1 without obstacles: the start is the optimum with lateral gradient exactly 0.
+    # v_d = 2: every component is 0, no probe runs; v_d = 3 > u_max: the axial control sits at its
+    # bound with a non-zero gradient, the probe runs, finds no descent, and the answer stays the
+    # exact desired motion.
+    vehicle = Vehicle("single_integrator", (0.0, 0.0), (-2.1, -2.1), (2.1, 2.1))
+    s = Scenario("m1", 10, 1.0, vehicle, Mission("move_along_axis", v_d, (0.02, 0.02)))
+    r = solve(s)
+    assert r.status == "converged" and r.nit == 0
+    np.testing.assert_allclose(r.u, np.tile([min(v_d, 2.1), 0.0], (10, 1)), atol=0)
+    assert r.extra["symmetry_probes"] == probes
+    assert r.nfev == 1 + 2 * probes
+
+
+# fig1: beyond the obstacles' reach the axial gradient is exactly zero while the walls act on
+# the lateral one, so the probe runs once (two cost evaluations of ~300) and finds no descent.
+@pytest.mark.parametrize("name,probes", [("fig1", 1), ("table1-complex-2", 0), ("table1-complex-5", 0)])
+def test_an_ordinary_solve_runs_at_most_one_probe(name, probes):
+    from ocp import load_bundled
+    r = solve(load_bundled(name))
+    assert r.status == "converged" and r.extra["symmetry_probes"] == probes
