@@ -4,8 +4,10 @@ Sections appear for the CSVs present: ``machine.csv`` (the machine), ``compariso
 ``solvers.csv`` (part 1 and Table I), ``scaling.csv`` / ``scaling_fit.csv`` and the PNGs
 (part 3), ``rolling_horizon.csv`` (part 2, written by benchmarks/bench_rolling_horizon.py:
 columns ``scenario, controller, step_median_ms, step_p95_ms, step_max_ms, …``), ``peers.csv``
-(issue 15: which peers ran, and why the others did not). The targets of
-issue 6 are judged from the same rows; a target whose rows are missing reads "not measured".
+(issue 15: which peers ran, and why the others did not), ``line_search.csv`` (issue 15 item 2,
+benchmarks/bench_line_search.py: the fast line search against the committed solver, lever by
+lever, with its own targets). The targets of issue 6 are judged from the same rows; a target
+whose rows are missing reads "not measured".
 
 Run alone: ``.venv/bin/python -m benchmarks.report [--dir reports/benchmark] [--out reports/benchmark.md]``.
 """
@@ -24,6 +26,8 @@ IPOPT_RATIO_TARGET = 30.0     # median IPOPT/paper over Table I at matching opti
 PAPER_MEDIAN_TARGET_S = 1e-3  # every Table I scenario
 ROLLING_P95_TARGET_MS = 1.0   # paper per-step p95 on fig1, fig2a, fig3
 ROLLING_SCENARIOS = ("fig1", "fig2a", "fig3")
+LINE_SEARCH_RATIO_TARGET = 1 / 4.5   # issue 15 item 2: new/old time per scenario
+LINE_SEARCH_EXTRA_TARGET = 1.0       # (nfev - njev) / nit of the new solver
 FAMILIES = ("table1-easy", "table1-complex", "paper", "random")
 SOLVER_NAMES = {"paper": "paper", "ipopt": "IPOPT", "lbfgsb": "L-BFGS-B", "fatrop": "FATROP", "open": "OpEn",
                 "acados": "acados"}
@@ -309,6 +313,47 @@ def _setup_section(solvers: list[dict] | None) -> list[str]:
         ["solver", "max s", "median s", "scenarios"], rows)
 
 
+# ---------------------------------------------------------------- issue 15, item 2
+def line_search_targets(rows: list[dict] | None, config: str = "fast") -> list[dict]:
+    """Issue 15 item 2, per scenario: new/old time, extra evaluations per iteration, same optimum."""
+    out = []
+    for r in [r for r in rows or [] if r["config"] == config]:
+        same = abs(r["cost_rel_diff"]) <= 1e-6 and r["pg_inf_ad"] <= 1e-5
+        out.append({"scenario": r["scenario"],
+                    "new/old": r["new_over_old"],
+                    "ratio": _verdict(r["new_over_old"] <= LINE_SEARCH_RATIO_TARGET),
+                    "extra evals/iter": r["extra_evals_per_iter"],
+                    "extra": _verdict(r["extra_evals_per_iter"] <= LINE_SEARCH_EXTRA_TARGET),
+                    "same optimum": _verdict(same)})
+    return out
+
+
+def _line_search_section(rows: list[dict] | None) -> list[str]:
+    if not rows:
+        return []
+    levers = []
+    for r in rows:
+        if r["config"] not in [c for c, _ in levers]:
+            levers.append((r["config"], r["lever"]))
+    lines = ["## Line search (issue 15, item 2)", "",
+             "The committed solver and this tree's in the same process, alternating, median wall time of "
+             f"{rows[0]['repeats']} whole `solve` calls each (benchmarks/bench_line_search.py). Each "
+             "configuration adds one lever to the one before:", ""]
+    lines += _table(["config", "lever"], [[c, w] for c, w in levers])
+    lines += ["Targets: new/old <= 1/4.5, extra cost evaluations per iteration (nfev - njev)/nit <= 1, the same "
+              "optimum (cost within 1e-6 relative of the committed one, AD ||gamma||_inf <= 1e-5).", ""]
+    lines += _table(["scenario", "new/old", f"<= 1/4.5", "(nfev-njev)/nit", "<= 1", "same optimum"],
+                    [[t["scenario"], t["new/old"], t["ratio"], t["extra evals/iter"], t["extra"], t["same optimum"]]
+                     for t in line_search_targets(rows)])
+    lines += ["Lever by lever:", ""]
+    lines += _table(["scenario", "config", "status", "nit", "nfev", "njev", "(nfev-njev)/nit", "nfev/nit",
+                     "median µs", "new/old", "ΔJ rel", "AD ||γ||∞"],
+                    [[r["scenario"], r["config"], r["status"], r["nit"], r["nfev"], r["njev"],
+                      f"{r['extra_evals_per_iter']:.2f}", f"{r['evals_per_iter']:.2f}", f"{r['median_s'] * 1e6:.1f}",
+                      f"{r['new_over_old']:.3f}", f"{r['cost_rel_diff']:.1e}", f"{r['pg_inf_ad']:.1e}"] for r in rows])
+    return lines
+
+
 def build(directory: Path, out: Path, command: str = "make bench") -> str:
     """Write the report `out` from the CSVs in `directory`; returns its text."""
     directory, out = Path(directory).resolve(), Path(out).resolve()
@@ -319,6 +364,7 @@ def build(directory: Path, out: Path, command: str = "make bench") -> str:
     fits = _rows(directory, "scaling_fit.csv")
     rolling = _rows(directory, "rolling_horizon.csv")
     peers = _rows(directory, "peers.csv")
+    line_search = _rows(directory, "line_search.csv")
     info = {r["key"]: r["value"] for r in machine or []}
     where = directory.relative_to(out.parent).as_posix() if directory.is_relative_to(out.parent) else directory
     lines = ["# Benchmark: the paper solver against IPOPT, L-BFGS-B and the peers", "",
@@ -333,6 +379,7 @@ def build(directory: Path, out: Path, command: str = "make bench") -> str:
         lines += _table1_section(comparison) + _ratio_section(comparison)
     lines += _peers_section(peers, solvers)
     lines += _rolling_section(rolling)
+    lines += _line_search_section(line_search)
     lines += _scaling_section(scaling, fits, directory, out)
     if solvers:
         lines += _solvers_section(solvers)

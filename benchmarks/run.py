@@ -6,7 +6,8 @@
    (benchmarks.bench_solvers);
 3. part 3, scaling with K and N (benchmarks.bench_scaling);
 4. part 2, the rolling horizon (benchmarks/bench_rolling_horizon.py), when that module is there;
-5. the report (benchmarks.report), whose targets are printed at the end.
+5. issue 15 item 2, the fast line search against the committed solver (benchmarks.bench_line_search);
+6. the report (benchmarks.report), whose targets are printed at the end.
 
 Usage: ``.venv/bin/python -m benchmarks.run [--quick] [--out reports]`` (``--quick``: fewer
 repeats, seeds and runs, about a minute; the full run about five minutes on 2 cores).
@@ -22,13 +23,15 @@ import time
 import traceback
 from pathlib import Path
 
-from . import THREAD_VARIABLES, bench_scaling, bench_solvers
+from . import THREAD_VARIABLES, bench_line_search, bench_scaling, bench_solvers
 from .csvio import read_rows, write_rows
 from .machine import describe
 from .report import build, targets
 
-FULL = {"repeats": 300, "random_seeds": range(10), "scaling_repeats": 20, "scaling_seeds": range(7), "rolling_runs": 20}
-QUICK = {"repeats": 15, "random_seeds": range(3), "scaling_repeats": 3, "scaling_seeds": range(2), "rolling_runs": 3}
+FULL = {"repeats": 300, "random_seeds": range(10), "scaling_repeats": 20, "scaling_seeds": range(7), "rolling_runs": 20,
+        "line_search_repeats": 300}
+QUICK = {"repeats": 15, "random_seeds": range(3), "scaling_repeats": 3, "scaling_seeds": range(2), "rolling_runs": 3,
+         "line_search_repeats": 15}
 
 
 def _machine_rows(quick: bool) -> list[dict]:
@@ -70,7 +73,7 @@ def main(argv=None) -> int:
     parser.add_argument("--quick", action="store_true", help="fewer repeats, seeds and runs")
     parser.add_argument("--out", type=Path, default=Path("reports"),
                         help="writes OUT/benchmark.md and OUT/benchmark/*.csv, *.png (default reports)")
-    parser.add_argument("--skip", nargs="*", default=[], choices=["solvers", "scaling", "rolling"],
+    parser.add_argument("--skip", nargs="*", default=[], choices=["solvers", "scaling", "rolling", "line_search"],
                         help="parts not to rerun (their CSVs, if any, are kept and reported)")
     args = parser.parse_args(argv)
     plan = QUICK if args.quick else FULL
@@ -87,6 +90,10 @@ def main(argv=None) -> int:
     if "rolling" not in args.skip:
         print(f"part 2: rolling horizon ({plan['rolling_runs']} runs per controller)")
         _rolling_horizon(out_dir, plan["rolling_runs"])
+    if "line_search" not in args.skip:
+        print(f"issue 15 item 2: the fast line search against the committed solver "
+              f"({plan['line_search_repeats']} alternating repeats)")
+        bench_line_search.run(out_dir, plan["line_search_repeats"])
     build(out_dir, args.out / "benchmark.md", command="make bench")
     print(f"\nwrote {args.out / 'benchmark.md'} and {out_dir}/ in {time.perf_counter() - t0:.0f} s")
     comparison = read_rows(out_dir / "comparison.csv") if (out_dir / "comparison.csv").exists() else None

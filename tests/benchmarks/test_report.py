@@ -101,3 +101,25 @@ def test_crossing_obstacles_cross_the_undeviated_path():
         assert t is not None and 0.1 * 30 < t < 0.95 * 30
         # there the undeviated vehicle (2 per step along axis 1) is within a radius or two
         assert abs(c[0] + w[0] * t - 2.0 * t) < 2.0 * o.radii[0] + 1.5
+
+
+def line_search_row(scenario, config, ratio, nit, nfev, njev, cost_rel_diff=0.0, pg=1e-6):
+    return {"scenario": scenario, "config": config, "lever": f"what {config} adds", "status": "converged",
+            "nit": nit, "nfev": nfev, "njev": njev, "extra_evals_per_iter": (nfev - njev) / nit,
+            "evals_per_iter": nfev / nit, "median_s": 1e-4 * ratio, "p95_s": 2e-4 * ratio, "repeats": 7,
+            "new_over_old": ratio, "cost": 1.0, "cost_rel_diff": cost_rel_diff, "pg_inf_ad": pg}
+
+
+def test_line_search_targets_and_section(tmp_path):
+    from benchmarks.report import line_search_targets
+    rows = [line_search_row("fig1", "committed", 1.0, 100, 480, 101),
+            line_search_row("fig1", "fast", 0.2, 120, 250, 250),
+            line_search_row("table1-complex-1", "committed", 1.0, 20, 100, 21),
+            line_search_row("table1-complex-1", "fast", 0.5, 15, 40, 30, cost_rel_diff=1e-3)]
+    fig1, c1 = line_search_targets(rows)
+    assert (fig1["ratio"], fig1["extra"], fig1["same optimum"]) == ("PASS", "PASS", "PASS")
+    assert (c1["ratio"], c1["extra"], c1["same optimum"]) == ("FAIL", "PASS", "FAIL")
+    write_rows(tmp_path / "line_search.csv", rows)
+    text = build(tmp_path, tmp_path / "benchmark.md")
+    assert "## Line search (issue 15, item 2)" in text and "what fast adds" in text
+    assert "| table1-complex-1 | 0.5 | FAIL |" in text

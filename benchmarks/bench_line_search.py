@@ -1,0 +1,142 @@
+"""Issue 15, item 2: the fast line search against the committed solver, lever by lever.
+
+One process holds two solvers: the committed one (``paper_solver`` at a git revision, default
+``git merge-base HEAD main``, extracted by ``git archive`` into a directory of its own and imported as
+``paper_solver_baseline``, with its own numba cache) and this tree's ``paper_solver`` in the
+configurations of `LEVERS`, each adding one lever to the previous. Every repeat solves every
+configuration once, in turn (alternating, so that load drifts hit all alike); times are wall
+times of whole ``solve`` calls (packing and result included, warm caches), medians over the
+repeats. Machine-independent counts: nit, nfev, njev, the extra cost evaluations per iteration
+(nfev - njev) / nit. Each answer is checked against the committed one (cost within 1e-6
+relative) and by the verifier's AD projected gradient (||gamma||_inf <= 1e-5).
+
+Without git or the revision, the baseline is this tree's ``line_search="faithful"`` (the
+committed search on this tree's kernels), and the rows say so.
+
+Run: ``.venv/bin/python -m benchmarks.bench_line_search [--repeats N] [--baseline REV] [--out DIR]``;
+writes DIR/line_search.csv (default reports/benchmark), which `benchmarks.report` turns into the
+"Line search (issue 15)" section and its targets.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import subprocess
+import sys
+import tarfile
+import io
+import time
+from pathlib import Path
+
+import numpy as np
+
+from ocp import load_bundled
+
+from .csvio import write_rows
+
+SCENARIOS = ["fig1"] + [f"table1-complex-{n}" for n in range(1, 6)]
+ROOT = Path(__file__).resolve().parent.parent
+# (name, what the lever adds, options): each adds one lever to the one before.
+LEVERS = [
+    ("faithful", "this tree, line_search='faithful': cheaper evaluations only (far obstacle terms skipped)",
+     dict(line_search="faithful")),
+    ("fused", "+ every trial one fused J-and-gradient evaluation, the first trial that decreases enough "
+              "(Armijo) is the iterate; first trial the previous step; quadratic interpolation",
+     dict(ls_guess="previous", ls_eta=float("inf"), ls_interpolation="quadratic")),
+    ("curvature", "+ first trial the quadratic estimate -phi'(0)/phi'' with the previous search's curvature",
+     dict(ls_guess="curvature", ls_eta=float("inf"), ls_interpolation="quadratic")),
+    ("slope", "+ accepted only if also |phi'(t)| <= 0.25 |phi'(0)| (the slope the fused evaluation gives)",
+     dict(ls_guess="curvature", ls_eta=0.25, ls_interpolation="quadratic")),
+    ("fast", "+ cubic interpolation on values and slopes: the default (line_search='fast')", dict()),
+    ("fast+PR", "the default with Polak-Ribiere directions (the paper's variant of (24)), for comparison",
+     dict(direction="polak_ribiere")),
+]
+
+
+def _default_baseline() -> str:
+    """The commit this branch left main at (``git merge-base HEAD main``), else ``main``."""
+    try:
+        return subprocess.run(["git", "-C", str(ROOT), "merge-base", "HEAD", "main"], check=True,
+                              capture_output=True, text=True).stdout.strip()
+    except Exception:
+        return "main"
+
+
+def _baseline(rev: str, cache: Path):
+    """The committed ``solve`` at `rev` as module ``paper_solver_baseline``, or None."""
+    try:
+        sha = subprocess.run(["git", "-C", str(ROOT), "rev-parse", rev], check=True, capture_output=True,
+                             text=True).stdout.strip()
+        target = cache / sha[:12]
+        pkg = target / "paper_solver_baseline"
+        if not pkg.exists():
+            data = subprocess.run(["git", "-C", str(ROOT), "archive", sha, "paper_solver"], check=True,
+                                  capture_output=True).stdout
+            target.mkdir(parents=True, exist_ok=True)
+            with tarfile.open(fileobj=io.BytesIO(data)) as tar:
+                tar.extractall(target)
+            (target / "paper_solver").rename(pkg)
+        sys.path.insert(0, str(target))
+        module = importlib.import_module("paper_solver_baseline")
+        return module.solve, f"committed paper_solver at {rev} ({sha[:12]})"
+    except Exception as exc:  # no git, no revision: the faithful variant stands in
+        print(f"baseline {rev!r} unavailable ({exc}); using line_search='faithful' of this tree")
+        return None, None
+
+
+def run(out_dir: Path, repeats: int, baseline_rev: str | None = None, scenarios=SCENARIOS) -> list[dict]:
+    from paper_solver import PaperSolverOptions, solve
+    from verification.checks import projected_gradient
+    from verification.tolerances import Tolerances
+
+    old_solve, old_name = _baseline(baseline_rev or _default_baseline(), Path("/tmp/ocp-verify-baseline"))
+    configs = [("committed", old_name or "this tree, line_search='faithful' (no committed baseline)",
+                old_solve or (lambda s: solve(s, options=PaperSolverOptions(line_search="faithful"))))]
+    for name, what, options in LEVERS:
+        o = PaperSolverOptions(**options)
+        configs.append((name, what, lambda s, o=o: solve(s, options=o)))
+    tol = Tolerances()
+    rows = []
+    for scenario_name in scenarios:
+        s = load_bundled(scenario_name)
+        results = {name: f(s) for name, _, f in configs}      # warm-up (compiles) and the counts
+        times = {name: [] for name, _, _ in configs}
+        for _ in range(repeats):
+            for name, _, f in configs:                        # alternating
+                t0 = time.perf_counter()
+                f(s)
+                times[name].append(time.perf_counter() - t0)
+        old = results["committed"]
+        t_old = float(np.median(times["committed"]))
+        for name, what, _ in configs:
+            r = results[name]
+            gamma, _g = projected_gradient(s, r.u, tol)
+            t = float(np.median(times[name]))
+            rows.append({"scenario": scenario_name, "config": name, "lever": what, "status": r.status,
+                         "nit": r.nit, "nfev": r.nfev, "njev": r.njev,
+                         "extra_evals_per_iter": (r.nfev - r.njev) / max(r.nit, 1),
+                         "evals_per_iter": r.nfev / max(r.nit, 1),
+                         "median_s": t, "p95_s": float(np.percentile(times[name], 95)), "repeats": repeats,
+                         "new_over_old": t / t_old, "cost": r.cost,
+                         "cost_rel_diff": (r.cost - old.cost) / max(abs(old.cost), 1e-300),
+                         "pg_inf_ad": float(np.max(np.abs(gamma)))})
+            print(f"{scenario_name:17s} {name:10s} {r.status:10s} nit {r.nit:4d} nfev {r.nfev:4d} njev {r.njev:4d} "
+                  f"extra/it {rows[-1]['extra_evals_per_iter']:.2f} {t * 1e6:8.1f} us  new/old {t / t_old:.3f} "
+                  f"dJ {rows[-1]['cost_rel_diff']:+.1e} |gamma|inf {rows[-1]['pg_inf_ad']:.1e}")
+    write_rows(Path(out_dir) / "line_search.csv", rows)
+    return rows
+
+
+def main(argv=None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--repeats", type=int, default=300)
+    parser.add_argument("--baseline", default=None,
+                        help="git revision of the committed solver (default: git merge-base HEAD main)")
+    parser.add_argument("--out", type=Path, default=Path("reports/benchmark"))
+    parser.add_argument("names", nargs="*", default=SCENARIOS)
+    args = parser.parse_args(argv)
+    run(args.out, args.repeats, args.baseline, args.names)
+
+
+if __name__ == "__main__":
+    main()
