@@ -59,7 +59,7 @@ class PaperSolverOptions:
     ls_c1 : float
         Fast line search: sufficient decrease phi(t) <= phi(0) + ls_c1 t phi'(0) (default 1e-4).
     ls_eta : float
-        Fast line search: and |phi'(t)| <= ls_eta |phi'(0)| (default 0.25; inf: sufficient
+        Fast line search: and |phi'(t)| <= ls_eta |phi'(0)| (default 0.1; inf: sufficient
         decrease alone).
     ls_guess : str
         Fast line search, the first trial step: ``"curvature"`` (default; the minimiser of the
@@ -87,7 +87,7 @@ class PaperSolverOptions:
     ls_max_evals: int = 40
     ls_ftol: float = 1e-4
     ls_c1: float = 1e-4
-    ls_eta: float = 0.25
+    ls_eta: float = 0.1
     ls_guess: str = "curvature"
     ls_interpolation: str = "cubic"
     initial_step: float = 0.1
