@@ -45,7 +45,7 @@ LEVERS = [
      dict(ls_guess="previous", ls_eta=float("inf"), ls_interpolation="quadratic")),
     ("curvature", "+ first trial the quadratic estimate -phi'(0)/phi'' with the previous search's curvature",
      dict(ls_guess="curvature", ls_eta=float("inf"), ls_interpolation="quadratic")),
-    ("slope", "+ accepted only if also |phi'(t)| <= 0.1 |phi'(0)| (the slope the fused evaluation gives)",
+    ("slope", "+ accepted only if also abs(phi'(t)) <= 0.1 abs(phi'(0)) (the slope the fused evaluation gives)",
      dict(ls_guess="curvature", ls_eta=0.1, ls_interpolation="quadratic")),
     ("fast", "+ cubic interpolation on values and slopes: the default (line_search='fast')", dict()),
     ("fast+PR", "the default with Polak-Ribiere directions (the paper's variant of (24)), for comparison",

@@ -341,13 +341,13 @@ def _line_search_section(rows: list[dict] | None) -> list[str]:
              "configuration adds one lever to the one before:", ""]
     lines += _table(["config", "lever"], [[c, w] for c, w in levers])
     lines += ["Targets: new/old <= 1/4.5, extra cost evaluations per iteration (nfev - njev)/nit <= 1, the same "
-              "optimum (cost within 1e-6 relative of the committed one, AD ||gamma||_inf <= 1e-5).", ""]
+              "optimum (cost within 1e-6 relative of the committed one, AD ‖γ‖∞ <= 1e-5).", ""]
     lines += _table(["scenario", "new/old", f"<= 1/4.5", "(nfev-njev)/nit", "<= 1", "same optimum"],
                     [[t["scenario"], t["new/old"], t["ratio"], t["extra evals/iter"], t["extra"], t["same optimum"]]
                      for t in line_search_targets(rows)])
     lines += ["Lever by lever:", ""]
     lines += _table(["scenario", "config", "status", "nit", "nfev", "njev", "(nfev-njev)/nit", "nfev/nit",
-                     "median µs", "new/old", "ΔJ rel", "AD ||γ||∞"],
+                     "median µs", "new/old", "ΔJ rel", "AD ‖γ‖∞"],
                     [[r["scenario"], r["config"], r["status"], r["nit"], r["nfev"], r["njev"],
                       f"{r['extra_evals_per_iter']:.2f}", f"{r['evals_per_iter']:.2f}", f"{r['median_s'] * 1e6:.1f}",
                       f"{r['new_over_old']:.3f}", f"{r['cost_rel_diff']:.1e}", f"{r['pg_inf_ad']:.1e}"] for r in rows])
