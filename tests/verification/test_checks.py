@@ -1,5 +1,7 @@
 """Each check fails when it should, on deliberately wrong solutions, with the number that caused
 it; and the agreement classes on constructed cases of each class."""
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -77,7 +79,13 @@ def symmetric_obstacle(offset=0.0):
 
 def test_saddle_point_fails_second_order_only():
     s = symmetric_obstacle()
-    p = solve(s)                       # from the straight desired motion, symmetry keeps u_2 = 0
+    # The straight path's optimum, the saddle: the paper solver leaves it (its symmetry probe,
+    # issue 15), so it is found with the lateral control boxed to +-1e-12, where symmetry keeps
+    # u_2 = 0 and the probe's gain is below rounding; it is then judged on the original problem.
+    v = s.vehicle
+    boxed = dataclasses.replace(s, vehicle=dataclasses.replace(v, u_min=(v.u_min[0], -1e-12),
+                                                              u_max=(v.u_max[0], 1e-12)))
+    p = solve(boxed)
     assert p.status == "converged" and np.max(np.abs(p.u[:, 1])) == 0.0
     assert checks.kkt_paper(s, "paper", p.u, p.status, TOL).passed
     out = checks.second_order(s, "paper", p.u, TOL)
