@@ -102,8 +102,8 @@ class GapPolicy:
     share : float
         Allowed share of scenarios above `tolerance` (default 0.15). Measured on the default
         suite (seed 0): a local method from the desired motion (Sec. III-B) lands in a worse
-        homotopy class on about a tenth of the scenarios — the paper solver on 23 of 190, IPOPT on
-        20; doing so systematically, as a solver that returns its worst local minimum does, is
+        homotopy class on about a tenth of the scenarios — the paper solver on 19 of 190, IPOPT on
+        21; doing so systematically, as a solver that returns its worst local minimum does, is
         what the gate rejects.
     share_margin : float
         How much more often than the reference the audited solver may miss (default 0.05).
