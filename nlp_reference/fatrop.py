@@ -85,7 +85,8 @@ def solve_fatrop(scenario: Scenario, *, options: FatropOptions | None = None, wa
     SolveResult
         ``solver="fatrop"``, fields as `solve_ipopt`'s: ``extra`` holds ``return_status``,
         ``lam_g`` (K, n), ``lam_x`` (K, m) in CasADi's sign convention, and
-        ``bound_relaxation``, how far FATROP's own u left the box before it was projected back.
+        ``bound_relaxation``, how far FATROP's own u left the box before it was projected back, and
+        ``dynamics_residual_inf``, how far its own states were from following its own controls.
     """
     options = FatropOptions() if options is None else options
     if not isinstance(options, FatropOptions):
@@ -126,7 +127,10 @@ def solve_fatrop(scenario: Scenario, *, options: FatropOptions | None = None, wa
     # FATROP relaxes the bounds by ~1e-8 and CasADi's interface offers no option against it: the
     # answer is projected onto the box and its states simulated from the projected controls.
     relaxed = float(max(0.0, np.max(u - scenario.u_upper, initial=0.0), np.max(scenario.u_lower - u, initial=0.0)))
-    if np.all(np.isfinite(u)):
+    finite = bool(np.all(np.isfinite(u)))
+    # FATROP's own iterate: how far its states are from following its controls (before projection)
+    residual = float(np.max(np.abs(x[1:] - shooting.states(u)[1:]), initial=0.0)) if finite else math.nan
+    if finite:
         u = np.clip(u, scenario.u_lower, scenario.u_upper)
         x = shooting.states(u)
     lam_x = np.asarray(sol["lam_x"]).reshape(-1)
@@ -139,7 +143,6 @@ def solve_fatrop(scenario: Scenario, *, options: FatropOptions | None = None, wa
     else:
         status = R.MAX_ITER if stats.get("iter_count", 0) >= options.max_iter else R.NUMERICAL_ERROR
         message = f"FATROP return status {stats.get('return_status')!r}"
-    finite = bool(np.all(np.isfinite(u)))
     return SolveResult(
         solver="fatrop", status=status, u=u, x=x, cost=shooting.cost(u) if finite else math.nan,
         nit=int(stats.get("iter_count", 0)), nfev=int(stats.get("n_call_nlp_f", 0)),
@@ -148,5 +151,4 @@ def solve_fatrop(scenario: Scenario, *, options: FatropOptions | None = None, wa
         extra={"return_status": stats.get("return_status"), "lam_g": lam_g[n:].reshape(K, n),
                "bound_relaxation": relaxed,
                "lam_x": lam_x[nlp.u_index].copy(), "lam_x_states": lam_x[nlp.x_index[1:]].copy(),
-               "dynamics_residual_inf": float(np.max(np.abs(x[1:] - shooting.states(u)[1:]), initial=0.0))
-               if finite else math.nan})
+               "dynamics_residual_inf": residual})

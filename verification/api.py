@@ -55,9 +55,11 @@ def slug(solver: str) -> str:
 
 
 def namespace(suite: str = "default", out=None, jobs: int = 1, reference: str = "ipopt", families=None,
-              seed: int = 0, config=None, executor: str = "local", scheduler=None, chunk_size: int = 25,
+              seed: int = 0, config=None, executor: str = "local", scheduler=None, chunk_size: int | None = None,
               max_chunks=None, resume: bool = False, connect_timeout: float = 10.0) -> argparse.Namespace:
     """The argument namespace of a suite command, as the CLI's parser builds it."""
+    from .executors import DEFAULT_CHUNK_SIZE
+    chunk_size = DEFAULT_CHUNK_SIZE if chunk_size is None else chunk_size
     return argparse.Namespace(suite=suite, out=str(out), jobs=jobs, reference=reference, family=families, seed=seed,
                               config=None if config is None else str(config), executor=executor,
                               scheduler=scheduler, chunk_size=chunk_size, max_chunks=max_chunks, resume=resume,
