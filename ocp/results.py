@@ -91,3 +91,22 @@ class SolveResult:
             "function_evaluations": int(self.nfev), "gradient_evaluations": int(self.njev),
             "setup_time_s": float(self.setup_time_s), "message": self.message,
         }
+
+
+def finite_controls(u, scenario) -> bool:
+    """Whether `u` is controls a check can judge: a finite array of shape (K, m) of `scenario`."""
+    if u is None:
+        return False
+    try:
+        u = np.asarray(u, dtype=float)
+    except (TypeError, ValueError):
+        return False
+    return u.shape == (scenario.horizon, scenario.control_dim) and bool(np.all(np.isfinite(u)))
+
+
+def failed_result(solver: str, scenario, message: str, status: str = ERROR, **fields) -> SolveResult:
+    """A result without an answer: u, shape (K, m), x, shape (K+1, n), and the cost NaN;
+    `fields` are further `SolveResult` fields (times, iterations, extra)."""
+    K, m, n = scenario.horizon, scenario.control_dim, scenario.state_dim
+    return SolveResult(solver=solver, status=status, u=np.full((K, m), np.nan), x=np.full((K + 1, n), np.nan),
+                       cost=float("nan"), message=message, **fields)

@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import pandas as pd
 
+from . import check_registry
 from .faults import CORRECT, FAULTS, fault_scenarios
 from .report import normalize, render_markdown
 from .runner import Task, provenance
 
 PLUGIN = "verification.faults:{}"
-COUNTED = ["consistency", "kkt_paper", "second_order", "agreement", "timing"]
 POLICY = "gap_policy"   # judged on the audited solver's whole run, not per scenario
 
 
@@ -36,7 +36,7 @@ def catch_table(frame: pd.DataFrame) -> pd.DataFrame:
     f = f[plugin.loc[f.index] | (f["solver"] == "both")]   # the audited solver's rows and the joint ones
     expected = {f_.name: (f_.expected_check, f_.description) for f_ in FAULTS}
     expected[CORRECT] = ("", "the paper solver behind the plugin interface")
-    rows = []
+    rows, counted = [], check_registry.counted()   # the checks that are columns of the table
     for name, (check, description) in expected.items():
         mine = f[f["audited"] == PLUGIN.format(name)]
         if mine.empty:
@@ -44,11 +44,11 @@ def catch_table(frame: pd.DataFrame) -> pd.DataFrame:
         per_check = mine.groupby(["check", "scenario"])["passed"].all()
         n = mine["scenario"].nunique()
         row = {"solver": name, "fault": description, "must_catch": check or "nothing"}
-        for c in COUNTED:
+        for c in counted:
             failed = int((~per_check.loc[c]).sum()) if c in per_check.index.get_level_values(0) else 0
             row[c] = f"{failed}/{n}"
         row[POLICY] = "pass" if policy.get(PLUGIN.format(name), True) else "FAIL"
-        flagged = {c for c in COUNTED if not row[c].startswith("0/")} | ({POLICY} if row[POLICY] == "FAIL" else set())
+        flagged = {c for c in counted if not row[c].startswith("0/")} | ({POLICY} if row[POLICY] == "FAIL" else set())
         if name == CORRECT:
             row["verdict"] = "clean" if not flagged else "FALSE ALARM: " + ", ".join(sorted(flagged))
         else:

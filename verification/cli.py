@@ -315,7 +315,7 @@ def cmd_faults(args) -> int:
     from .faults import fault_scenarios
     from .policy import with_policy
     from .rows import to_frame
-    from .runner import run_tasks
+    from .executors import run_tasks
     if args.jobs < 1:
         raise UsageError(f"--jobs must be >= 1, got {args.jobs}")
     config = _config(args)

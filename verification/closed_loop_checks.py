@@ -31,9 +31,6 @@ from .agreement import _stays, primal_dual_start
 from .checks import INFORMATIONAL, CheckOutcome
 from .tolerances import Tolerances
 
-CLOSED_LOOP_CHECKS = ["closed_loop_safety", "closed_loop_timing", "closed_loop_agreement", "closed_loop_gap"]
-
-
 def safety(run, m: dict) -> CheckOutcome:
     out = CheckOutcome("closed_loop_safety", run.solver)
     hits = m["collision_steps"]
@@ -149,36 +146,3 @@ def closed_loop_gap(audited, m_audited: dict, m_ref: dict, policy) -> CheckOutco
     gap = (ja - jr) / max(1.0, abs(jr)) if math.isfinite(jr) else math.nan
     return out.add("gap", gap, policy.closed_loop_tolerance,
                    detail=f"closed-loop J {ja:.6g} against the reference controller's {jr:.6g}")
-
-
-def closed_loop_outcomes(task, audited_controller, ipopt_controller, solve=None) -> tuple[list, dict]:
-    """Run both controllers on the task's scenario; (list of (outcome, summary), trajectory)."""
-    from closed_loop import metrics, run_closed_loop
-    s, tol = task.scenario, task.config.tolerances
-    names = {"audited": task.audited, "reference": task.reference}   # keyed by role: the two may share a name
-    runs = {role: run_closed_loop(s, control, solver_name=names[role])
-            for role, control in (("audited", audited_controller), ("reference", ipopt_controller))}
-    mets = {role: metrics(run) for role, run in runs.items()}
-    outcomes = []
-    for role, run in runs.items():
-        summary = _summary(run, mets[role])
-        for outcome in (safety(run, mets[role]), timing(run, mets[role], tol)):
-            outcome.role = role
-            outcomes.append((outcome, summary))
-    summary = _summary(runs["audited"], mets["audited"])
-    split = agreement(runs["audited"], runs["reference"], mets["audited"], mets["reference"], tol, solve)
-    split.role = "both"
-    gap = closed_loop_gap(runs["audited"], mets["audited"], mets["reference"], task.config.gap_policy)
-    gap.role = "audited"
-    outcomes += [(split, summary), (gap, summary)]
-    trajectory = {"closed_loop": True, "scenario": s.name,
-                  "runs": {names[role]: {"x": run.x.tolist(), "u": run.u.tolist()} for role, run in runs.items()}}
-    return outcomes, trajectory
-
-
-def _summary(run, m: dict) -> dict:
-    """The row columns of a closed-loop run: worst status, closed-loop J, iterations, median step."""
-    statuses = [p.status for p in run.plans]
-    worst = next((st for st in statuses if st != "converged"), "converged")
-    return dict(status=worst, cost=m["closed_loop_cost"], nit=sum(p.nit for p in run.plans),
-                solve_time_s=m["solve_time_median_s"], setup_time_s=math.nan)

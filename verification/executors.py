@@ -33,7 +33,7 @@ from typing import TYPE_CHECKING, Callable, Iterable, Iterator
 import numpy as np
 
 if TYPE_CHECKING:
-    from .runner import Task
+    from .task import Task
 
 EXECUTORS = ("local", "dask")
 DEFAULT_CHUNK_SIZE = 25
@@ -105,6 +105,7 @@ def evaluate_chunk(chunk: Chunk) -> ChunkResult:
     from .isolation import configure
     from .runner import evaluate  # here, not at import: the CLI reads this module's constants
     from .solvers import BUILTIN, SolverSpecError, get_solver
+    from .task import failed_rows
     t0 = time.perf_counter()
     _ensure_kernels()
     rows, trajectories = [], {}
@@ -114,7 +115,7 @@ def evaluate_chunk(chunk: Chunk) -> ChunkResult:
             try:  # its process loads it now (once per worker); a plugin that cannot load is one failed row
                 get_solver(task.audited)
             except SolverSpecError as exc:
-                rows.extend(_failed_rows(task, "plugin_load", str(exc)))
+                rows.extend(failed_rows(task, "plugin_load", str(exc)))
                 continue
         task_rows, trajectory = evaluate(task)
         rows.extend(task_rows)
@@ -123,17 +124,10 @@ def evaluate_chunk(chunk: Chunk) -> ChunkResult:
     return ChunkResult(rows, trajectories, time.perf_counter() - t0, f"{socket.gethostname()}:{os.getpid()}")
 
 
-def _failed_rows(task: Task, quantity: str, detail: str) -> list[dict]:
-    """One failed row (value NaN) of the audited solver for a task that could not be evaluated."""
-    from . import checks
-    from .runner import _rows
-    return _rows(task, checks.CheckOutcome("consistency", task.audited).add(quantity, math.nan, 0.0, detail=detail),
-                 None)
-
-
 def failed_chunk(chunk: Chunk, reason: str) -> ChunkResult:
     """A chunk that could not be evaluated, as one failed row per task naming the reason."""
-    rows = [row for task in chunk.tasks for row in _failed_rows(task, "evaluation_error", f"worker failed: {reason}")]
+    from .task import failed_rows
+    rows = [row for task in chunk.tasks for row in failed_rows(task, "evaluation_error", f"worker failed: {reason}")]
     return ChunkResult(rows, {}, math.nan, "")
 
 

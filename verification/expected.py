@@ -23,7 +23,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from .rows import CHECKS
+from .check_registry import names as check_names
 
 KEYS = {"scenario", "check", "reason", "role"}
 SIDES = ("audited", "reference")
@@ -87,8 +87,8 @@ def load_expected(path) -> tuple[ExpectedFailure, ...]:
         for key in ("scenario", "check", "reason"):
             if not isinstance(entry.get(key), str) or not entry[key].strip():
                 raise ExpectedFailuresError(f"{where}: key {key!r} must be a non-empty string, got {entry.get(key)!r}")
-        if entry["check"] not in CHECKS:
-            raise ExpectedFailuresError(f"{where}: check {entry['check']!r} is not one of {CHECKS}")
+        if entry["check"] not in check_names():
+            raise ExpectedFailuresError(f"{where}: check {entry['check']!r} is not one of {check_names()}")
         role = entry.get("role", "audited")
         if role not in SIDES:
             raise ExpectedFailuresError(f"{where}: role {role!r} is not one of {list(SIDES)}")

@@ -16,7 +16,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .rows import AGREEMENT_CLASSES, CHECKS, COLUMNS
+from .check_registry import names as check_names
+from .rows import AGREEMENT_CLASSES, COLUMNS
 
 # Display order of the suite's families; families not listed follow, sorted by name.
 FAMILY_ORDER = ["paper", "convex", "random_m1", "random_m2", "random_m3", "double_integrator", "3d", "stress",
@@ -104,7 +105,7 @@ def pass_counts(frame: pd.DataFrame) -> pd.DataFrame:
     -------
     DataFrame
         Columns ``family, check, passed, total`` (ints), families in `FAMILY_ORDER`, checks in
-        `rows.CHECKS` order.
+        `check_registry.names()` order.
     """
     f = normalize(frame)
     if f.empty:
@@ -113,7 +114,7 @@ def pass_counts(frame: pd.DataFrame) -> pd.DataFrame:
     units = f.groupby(["family", "check", "scenario", "solver"], sort=False)["passed"].all().reset_index()
     counts = units.groupby(["family", "check"], sort=False)["passed"].agg(["sum", "size"]).reset_index()
     counts = counts.rename(columns={"sum": "passed", "size": "total"}).astype({"passed": int, "total": int})
-    return _sorted(counts, family=FAMILY_ORDER, check=CHECKS)
+    return _sorted(counts, family=FAMILY_ORDER, check=check_names())
 
 
 def agreement_counts(frame: pd.DataFrame) -> pd.DataFrame:
@@ -394,7 +395,8 @@ def _pass_display(counts: pd.DataFrame) -> pd.DataFrame:
     both = pd.concat([counts, totals], ignore_index=True)
     both["cell"] = both["passed"].astype(str) + "/" + both["total"].astype(str)
     grid = both.pivot(index="family", columns="check", values="cell").fillna("—")
-    checks = [c for c in CHECKS if c in grid.columns] + sorted(set(grid.columns) - set(CHECKS))
+    order = check_names()
+    checks = [c for c in order if c in grid.columns] + sorted(set(grid.columns) - set(order))
     families = list(dict.fromkeys(both["family"]))
     grid = grid.reindex(index=families, columns=checks)
     grid.columns.name = None

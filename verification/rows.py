@@ -30,10 +30,7 @@ TIMING_COLUMNS = ["solve_time_s", "setup_time_s"]
 ROLES = ["audited", "reference", "both", "best_known", "suite"]
 # value of timing-check rows is a time as well
 TIMING_CHECKS = ["timing", "closed_loop_timing"]
-
-CHECKS = ["consistency", "kkt_paper", "kkt_ipopt", "second_order", "agreement", "global_convex", "best_known",
-          "optimality_gap", "timing", "closed_loop_safety", "closed_loop_timing", "closed_loop_agreement",
-          "closed_loop_gap", "gap_policy"]
+# the checks' names, in the order of tables: `check_registry.names()`
 AGREEMENT_CLASSES = ["agree", "distinct_local_minima", "audited_failed", "reference_failed", "both_failed"]
 
 

@@ -1,7 +1,9 @@
-"""The runner: solve every scenario of a suite with the audited solver and IPOPT (and Clarabel
-where convex), run every check, and return one flat row per measurement.
+"""The runner: on every scenario of a suite, run every check of the registry
+(`check_registry`) that applies there, and return one flat row per measurement.
 
-Where scenarios run (a process pool, a Dask cluster) is the business of `executors`. A failed or
+The checks read the scenario's solves from a context (`OpenLoopContext`, `ClosedLoopContext`),
+which makes each solve once, when a check first asks for it: the audited solver's, the
+reference's, the second NLP reference's and, where convex, Clarabel's. Where scenarios run (a process pool, a Dask cluster) is the business of `executors`. A failed or
 crashing solve becomes rows with its status and reason, never an aborted run.
 """
 from __future__ import annotations
@@ -12,7 +14,6 @@ import os
 import platform
 import subprocess
 import traceback
-from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
@@ -21,28 +22,11 @@ import numpy as np
 from ocp import Scenario, SolveResult, evaluate_cost
 from ocp import results as st
 
-from . import best_known, checks
-from .agreement import agreement, global_convex, reference_agreement
-from .closed_loop_checks import closed_loop_outcomes
+from . import best_known, check_registry, checks
 from .families import CLOSED_LOOP_FAMILIES
-from .rows import make_row
 from .solvers import get_solver
+from .task import Task, task_rows
 from .tolerances import Config
-
-
-@dataclass(frozen=True)
-class Task:
-    """One scenario to verify."""
-
-    index: int
-    family: str
-    scenario: Scenario
-    audited: str          # "paper" or a plugin MODULE:ATTR
-    config: Config
-    suite: str
-    provenance: tuple     # (git_rev, versions, machine)
-    best_known: dict | None = None   # the reference-side best-known optimum, when already known
-    reference: str = "ipopt"         # the reference's name: a solver with multipliers (solvers.REFERENCES)
 
 
 def provenance() -> tuple[str, str, str]:
@@ -63,61 +47,12 @@ def provenance() -> tuple[str, str, str]:
     return rev, " ".join(versions), machine
 
 
-def _failed_result(solver: str, scenario: Scenario, reason: str) -> SolveResult:
-    K, m = scenario.horizon, scenario.control_dim
-    return SolveResult(solver=solver, status=st.ERROR, u=np.full((K, m), np.nan),
-                       x=np.full((K + 1, scenario.state_dim), np.nan), cost=math.nan, message=reason)
-
-
 def _safe_solve(solver: str, scenario: Scenario, *, limit_s: float = math.inf, **kwargs) -> SolveResult:
     """A solve within `limit_s` that never raises: an exception becomes an ``error`` result."""
     try:
         return get_solver(solver, time_limit_s=limit_s)(scenario, **kwargs)
     except Exception as exc:  # the suite records a crashing solver, it does not crash with it
-        return _failed_result(solver, scenario, f"{type(exc).__name__}: {exc}")
-
-
-def perturbed_copy(scenario: Scenario, rng: np.random.Generator, size: float) -> Scenario:
-    """A copy of `scenario` with x(0) moved by up to `size` times one step at full control and
-    every obstacle centre by up to `size` times its smallest radius (uniform, per coordinate):
-    a new OCP of the same structure, whose answer a memo of the original cannot give."""
-    from dataclasses import replace
-    v = scenario.vehicle
-    reach = size * scenario.dt * max(1e-9, float(np.max(np.abs(np.concatenate([v.u_min, v.u_max])))))
-    x0 = tuple(float(c) for c in np.asarray(v.x0) + rng.uniform(-reach, reach, scenario.p))
-    obstacles = tuple(o if o.is_wall else replace(
-        o, center=tuple(float(c) for c in np.asarray(o.center)
-                        + rng.uniform(-1, 1, scenario.p) * size * min(o.radii)))
-        for o in scenario.obstacles)
-    return scenario.replace(vehicle=replace(v, x0=x0), obstacles=obstacles)
-
-
-def _timing(task: Task, name: str, solve, first: SolveResult) -> checks.CheckOutcome:
-    """The first solve of the scenario (made in a fresh state) and the median and p95 over
-    solves of seeded perturbed copies (SPEC §4.1): no repeat sees an input it has seen, so a
-    memo of answers does not help. Each repeat's answer must be a converged, stationary point
-    of its copy, so a fast wrong answer does not help either. Setup time is excluded."""
-    from .store import fingerprint
-    out = checks.CheckOutcome("timing", name)
-    tol, config = task.config.tolerances, task.config
-    budget = tol.realtime_factor * task.scenario.dt
-    out.add("first_solve_s", first.solve_time_s, budget, detail=f"the first solve, in a fresh state ({first.status})")
-    rng = np.random.default_rng([task.index, int(fingerprint(task.scenario)[:12], 16)])
-    samples, unverified = [], []
-    for _ in range(config.timing_repeats):
-        copy = perturbed_copy(task.scenario, rng, config.timing_perturbation)
-        result = solve(name, copy)
-        samples.append(result.solve_time_s)
-        kkt = checks.kkt_paper(copy, name, result.u, result.status, tol)
-        if not kkt.passed:
-            unverified.append(result.status if result.status != "converged" else "not stationary")
-    samples = np.array(samples, dtype=float)
-    out.add("median_s", float(np.median(samples)), budget, detail=f"{len(samples)} perturbed copies")
-    out.add("p95_s", float(np.percentile(samples, 95)), checks.INFORMATIONAL, detail="informational")
-    out.add("unverified_repeats", len(unverified), 0.0,
-            detail=f"answers that are not converged stationary points of their copy: {unverified}" if unverified
-            else "every timed answer is a converged stationary point of its copy")
-    return out
+        return st.failed_result(solver, scenario, f"{type(exc).__name__}: {exc}")
 
 
 def second_reference(reference: str) -> str:
@@ -133,46 +68,9 @@ def best_known_context(config: Config, revision: str, reference: str = "ipopt") 
     return fingerprint((reference, config.tolerances, config.gap_policy, revision))
 
 
-def _best_known(task: Task, solve, ref: SolveResult, ref_ok: bool, convex, second: SolveResult) -> dict:
-    """The reference-side best-known entry: given with the task (the store's cache), remembered
-    by this process, or searched now."""
-    if task.best_known is not None:
-        return task.best_known
-    from .store import fingerprint
-    key = f"{fingerprint(task.scenario)}|{best_known_context(task.config, task.provenance[0], task.reference)}"
-    return best_known.memoised(key, lambda: best_known.search(task.scenario, task.config, solve, ref, ref_ok,
-                                                              convex, second))[0]
-
-
 def _judged_cost(scenario: Scenario, result: SolveResult) -> float:
-    """J of the result's u by the independent evaluator (NaN for a u that is not finite)."""
-    return evaluate_cost(scenario, result.u) if np.all(np.isfinite(result.u)) else math.nan
-
-
-def _rows(task: Task, outcome: checks.CheckOutcome, result: SolveResult | dict | None,
-          cost: float = math.nan) -> list[dict]:
-    """The rows of one outcome; `result` fills the status/cost/nit/time columns (a dict of them
-    as given, or a SolveResult with the judged `cost`)."""
-    s = task.scenario
-    info = dict(suite=task.suite, family=task.family, scenario=s.name, index=task.index,
-                model=s.vehicle.model, mission=s.mission.type, p=s.p, K=s.horizon,
-                n_obstacles=len(s.obstacles), git_rev=task.provenance[0], versions=task.provenance[1],
-                machine=task.provenance[2])
-    extra = {}
-    if isinstance(result, dict):
-        extra = result
-    elif result is not None:
-        extra = dict(status=result.status, cost=cost, nit=result.nit, solve_time_s=result.solve_time_s,
-                     setup_time_s=result.setup_time_s)
-    role = outcome.role or {"both": "both", "best_known": "best_known"}.get(outcome.solver, "")
-    return [make_row(info, solver=outcome.solver, check=outcome.check, quantity=m.quantity, value=m.value,
-                     tolerance=m.tolerance, passed=m.passed, detail=m.detail, role=role, **extra)
-            for m in outcome.measurements]
-
-
-def _as(role: str, outcome: checks.CheckOutcome) -> checks.CheckOutcome:
-    outcome.role = role
-    return outcome
+    """J of the result's u by the independent evaluator (NaN for a u that cannot be judged)."""
+    return evaluate_cost(scenario, result.u) if st.finite_controls(result.u, scenario) else math.nan
 
 
 def with_reason(outcome: checks.CheckOutcome, result) -> checks.CheckOutcome:
@@ -188,80 +86,145 @@ def with_reason(outcome: checks.CheckOutcome, result) -> checks.CheckOutcome:
     return outcome
 
 
-def _evaluate_closed_loop(task: Task) -> tuple[list[dict], dict | None]:
-    """The closed-loop checks: the audited solver and IPOPT as rolling horizon controllers."""
-    from closed_loop import get_controller
-    limit = task.config.solve_time_limit_s
-    solve = functools.partial(_safe_solve, limit_s=limit)
-    outcomes, trajectory = closed_loop_outcomes(task, get_controller(task.audited, hard_limit_s=limit),
-                                                get_controller(task.reference, hard_limit_s=limit), solve)
-    rows = [row for outcome, summary in outcomes for row in _rows(task, outcome, summary)]
-    return rows, trajectory if task.family == "closed_loop_paper" else None
+
+
+class _Context:
+    """What every check of one task reads: the task, its scenario and config, the outcomes so
+    far with what fills their row columns."""
+
+    def __init__(self, task: Task, solve):
+        self.task, self.scenario, self.config = task, task.scenario, task.config
+        self.tolerances = task.config.tolerances
+        self.solve = solve      # solve(name, scenario, **kwargs) -> SolveResult, never raises
+        self.outcomes: list[tuple[checks.CheckOutcome, object]] = []
+
+    def record(self, outcome: checks.CheckOutcome, columns) -> None:
+        self.outcomes.append((outcome, columns))
+
+    def rows(self) -> list[dict]:
+        """The rows of every recorded outcome, in order; a solve's J judged once per result."""
+        costs = {id(r): _judged_cost(self.scenario, r) for _, r in self.outcomes if isinstance(r, SolveResult)}
+        return [row for outcome, r in self.outcomes
+                for row in task_rows(self.task, with_reason(outcome, r), r, costs.get(id(r), math.nan))]
+
+
+class OpenLoopContext(_Context):
+    """The open-loop checks' view of one scenario (check_registry.OPEN_LOOP)."""
+
+    def __init__(self, task: Task, solve):
+        super().__init__(task, solve)
+        self.names = {"audited": task.audited, "reference": task.reference,
+                      "second": second_reference(task.reference), "convex": "clarabel"}
+        self._results: dict[str, SolveResult] = {}
+        self._best_known: dict | None = None
+
+    def result(self, role: str) -> SolveResult:
+        """The solve of `role` (audited, reference, second, convex), made on first use; the
+        audited solver's in a fresh state (its first solve is timed)."""
+        if role not in self._results:
+            fresh = dict(fresh_state=True) if role == "audited" else {}
+            self._results[role] = self.solve(self.names[role], self.scenario, **fresh)
+        return self._results[role]
+
+    columns = result
+
+    def verified(self, role: str) -> bool:
+        """The role's answer passed every check recorded so far that verifies a minimum
+        (check_registry.Check.verifies_minimum: KKT, second order)."""
+        verifying = {c.name for c in check_registry.REGISTRY if c.verifies_minimum}
+        return all(o.passed for o, _ in self.outcomes if o.role == role and o.check in verifying)
+
+    def _entry(self) -> dict:
+        """The reference-side best-known entry: given with the task (the store's cache),
+        remembered by this process, or searched now."""
+        task = self.task
+        if task.best_known is not None:
+            return task.best_known
+        from .store import fingerprint
+        key = f"{fingerprint(task.scenario)}|{best_known_context(task.config, task.provenance[0], task.reference)}"
+        convex = self.result("convex") if self.scenario.is_convex else None
+        search = functools.partial(best_known.search, task.scenario, task.config, self.solve, self.result("reference"),
+                                   self.verified("reference"), convex, self.result("second"))
+        return best_known.memoised(key, search)[0]
+
+    def best_known_outcomes(self) -> dict[str, checks.CheckOutcome]:
+        """``best_known``'s outcome (key ``best_known``) and each role's ``optimality_gap``."""
+        if self._best_known is None:
+            entry = self._entry()
+            audited, ref = self.result("audited"), self.result("reference")
+            outs = best_known.outcomes(entry, self.task.audited, _judged_cost(self.scenario, audited),
+                                       self.verified("audited"), self.task.reference,
+                                       _judged_cost(self.scenario, ref), self.config)
+            self._best_known = {"entry": entry, **dict(zip(("best_known", "audited", "reference"), outs))}
+        return self._best_known
+
+    def best_known_search_time(self) -> dict:
+        """The search's seconds, in the timing column of the ``best_known`` rows."""
+        return dict(solve_time_s=self.best_known_outcomes()["entry"].get("seconds", math.nan))
+
+    def trajectory(self) -> dict | None:
+        """The audited solver's and the reference's x and u, for the paper family's figures."""
+        if self.task.family != "paper":
+            return None
+        return {r.solver: {"x": np.asarray(r.x).tolist(), "u": np.asarray(r.u).tolist()}
+                for r in (self.result("audited"), self.result("reference"))}
+
+
+class ClosedLoopContext(_Context):
+    """The closed-loop checks' view of one scenario (check_registry.CLOSED_LOOP): the audited
+    solver and the reference as rolling horizon controllers (Sec. IV) on the same world."""
+
+    def __init__(self, task: Task, solve):
+        super().__init__(task, solve)
+        self.names = {"audited": task.audited, "reference": task.reference}   # keyed by role: may share a name
+        self._runs: dict = {}
+
+    def run(self, role: str):
+        """The closed-loop run of `role`'s controller, made on first use."""
+        if role not in self._runs:
+            from closed_loop import get_controller, metrics, run_closed_loop
+            controller = get_controller(self.names[role], hard_limit_s=self.config.solve_time_limit_s)
+            run = run_closed_loop(self.scenario, controller, solver_name=self.names[role])
+            self._runs[role] = (run, metrics(run))
+        return self._runs[role][0]
+
+    def metrics(self, role: str) -> dict:
+        self.run(role)
+        return self._runs[role][1]
+
+    def columns(self, role: str) -> dict:
+        """The row columns of a closed-loop run: worst status, closed-loop J, iterations, median step."""
+        run, m = self.run(role), self.metrics(role)
+        worst = next((p.status for p in run.plans if p.status != "converged"), "converged")
+        return dict(status=worst, cost=m["closed_loop_cost"], nit=sum(p.nit for p in run.plans),
+                    solve_time_s=m["solve_time_median_s"], setup_time_s=math.nan)
+
+    def trajectory(self) -> dict | None:
+        """Both closed-loop paths, for the closed_loop_paper family's figures."""
+        if self.task.family != "closed_loop_paper":
+            return None
+        return {"closed_loop": True, "scenario": self.scenario.name,
+                "runs": {self.names[role]: {"x": run.x.tolist(), "u": run.u.tolist()}
+                         for role, (run, _) in self._runs.items()}}
 
 
 def evaluate(task: Task) -> tuple[list[dict], dict | None]:
-    """Every check on one scenario, as rows, and for paper scenarios the solvers' trajectories
-    (``{solver: {"x": …, "u": …}}``, for the figures). Never raises."""
-    s, tol, name = task.scenario, task.config.tolerances, task.audited
+    """Every registered check that applies to the task's scenario, as rows, and for the paper
+    families the solvers' trajectories (``{solver: {"x": …, "u": …}}``, for the figures).
+    Never raises."""
     solve = functools.partial(_safe_solve, limit_s=task.config.solve_time_limit_s)
+    closed = task.family in CLOSED_LOOP_FAMILIES
     try:
-        if task.family in CLOSED_LOOP_FAMILIES:
-            return _evaluate_closed_loop(task)
-        R = task.reference
-        second_name = second_reference(R)
-        audited = solve(name, s, fresh_state=True)
-        ref = solve(R, s)
-        second = solve(second_name, s)
-        reported_cost = audited.extra.get("reported_cost", audited.cost) if name != "paper" else audited.cost
-        reported_x = audited.extra.get("reported_x", audited.x) if name != "paper" else audited.x
-        outcomes = [
-            (_as("audited", checks.consistency(s, name, audited.u, reported_cost, reported_x, tol)), audited),
-            (_as("reference", checks.consistency(s, R, ref.u, ref.cost, ref.x, tol)), ref),
-            (_as("audited", checks.kkt_paper(s, name, audited.u, audited.status, tol)), audited),
-            (_as("reference", checks.kkt_ipopt(s, R, ref.u, ref.x, ref.extra.get("lam_g"), ref.extra.get("lam_x"),
-                                               ref.status, tol)), ref),
-            (_as("audited", checks.second_order(s, name, audited.u, tol)), audited),
-            (_as("reference", checks.second_order(s, R, ref.u, tol)), ref),
-        ]
-        audited_ok = all(o.passed for o, _ in outcomes if o.role == "audited" and o.check in ("kkt_paper", "second_order"))
-        ref_ok = all(o.passed for o, _ in outcomes if o.role == "reference" and o.check in ("kkt_ipopt", "second_order"))
-        outcomes.append((_as("both", agreement(s, audited, ref, audited_ok, ref_ok, tol,
-                                               paper_restart=name == "paper", solve=solve)), None))
-        outcomes.append((_as("reference", reference_agreement(s, ref, second, tol)), second))
-        convex = solve("clarabel", s) if s.is_convex else None
-        if convex is not None:
-            outcomes.append((_as("audited", global_convex(s, audited, convex, tol)), audited))
-            outcomes.append((_as("reference", global_convex(s, ref, convex, tol)), ref))
-        entry = _best_known(task, solve, ref, ref_ok, convex, second)
-        search_time = dict(solve_time_s=entry.get("seconds", math.nan))   # in the timing column
-        gap_roles = iter(["best_known", "audited", "reference"])   # the order of best_known.outcomes
-        for outcome in best_known.outcomes(entry, name, _judged_cost(s, audited), audited_ok,
-                                           R, _judged_cost(s, ref), task.config):
-            outcomes.append((_as(next(gap_roles), outcome), search_time if outcome.check == "best_known" else None))
-        outcomes.append((_as("audited", _timing(task, name, solve, audited)), None))
-        outcomes.append((_as("reference", _timing(task, R, solve, ref)), None))
-        costs = {id(r): _judged_cost(s, r) for _, r in outcomes if isinstance(r, SolveResult)}  # once per result
-        rows = [row for outcome, result in outcomes
-                for row in _rows(task, with_reason(outcome, result), result, costs.get(id(result), math.nan))]
-        trajectory = {r.solver: {"x": np.asarray(r.x).tolist(), "u": np.asarray(r.u).tolist()}
-                      for r in (audited, ref)} if task.family == "paper" else None
+        context = (ClosedLoopContext if closed else OpenLoopContext)(task, solve)
+        for check in check_registry.checks_where(check_registry.CLOSED_LOOP if closed else check_registry.OPEN_LOOP):
+            if not check.applies(context):
+                continue
+            for role in check.roles:
+                outcome = check.run(context, role)
+                outcome.role = role
+                context.record(outcome, check.columns(context, role))
+        return context.rows(), context.trajectory()
     except Exception as exc:  # a bug in a check must not lose the run: record it as a failed row
-        failed = checks.CheckOutcome("consistency", name).add(
+        failed = checks.CheckOutcome("consistency", task.audited).add(
             "evaluation_error", math.nan, 0.0, detail=f"{type(exc).__name__}: {exc} | {traceback.format_exc(limit=3)}")
-        rows, trajectory = _rows(task, failed, None), None
-    return rows, trajectory
-
-
-def run_tasks(tasks: list[Task], jobs: int = 2, progress=True) -> tuple[list[dict], dict]:
-    """Evaluate `tasks` on `jobs` processes (1: in this process), one scenario per chunk of the
-    local executor (`executors.run_tasks`), without a store.
-
-    Returns
-    -------
-    rows : list of dict
-        In task order.
-    trajectories : dict
-        ``{scenario name: {solver: {"x", "u"}}}`` for the paper family.
-    """
-    from .executors import run_tasks as run_local
-    return run_local(tasks, jobs=jobs, progress=progress)
+        return task_rows(task, failed, None), None

@@ -14,7 +14,8 @@ from verification.families import suite_scenarios
 from verification.gating import verdict
 from verification.junit import write_junit
 from verification.policy import gate_failures, inconclusive
-from verification.rows import CHECKS, recompute_passed
+from verification.check_registry import names as check_names
+from verification.rows import recompute_passed
 from verification.runner import with_reason
 from verification.tolerances import Tolerances
 
@@ -132,7 +133,7 @@ def test_the_shipped_expected_failures_name_scenarios_and_checks_of_their_suite(
     entries = load_expected(bundled(suite))
     families = ["hard"] + (["double_integrator", "closed_loop_random"] if suite == "full" else [])
     names = {s.name for _, s in suite_scenarios(suite, families=families)} | {"(suite)"}
-    assert entries and all(e.scenario in names and e.check in CHECKS and e.reason for e in entries)
+    assert entries and all(e.scenario in names and e.check in check_names() and e.reason for e in entries)
 
 
 # -- honest signals --------------------------------------------------------------------------------

@@ -7,7 +7,8 @@ import pandas as pd
 
 from verification.families import suite_scenarios
 from verification.rows import TIMING_CHECKS, TIMING_COLUMNS, to_frame
-from verification.runner import Task, provenance, run_tasks
+from verification.executors import run_tasks
+from verification.runner import Task, provenance
 from verification.tolerances import Config
 
 

@@ -9,7 +9,8 @@ from ocp import STATUSES
 from verification.families import suite_scenarios
 from verification.report import summary_markdown
 from verification.rows import to_frame
-from verification.runner import Task, provenance, run_tasks
+from verification.executors import run_tasks
+from verification.runner import Task, provenance
 from verification.tolerances import Config
 
 

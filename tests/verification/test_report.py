@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 from pandas.testing import assert_frame_equal
 
-from verification import plots, report, rows
+from verification import check_registry, plots, report, rows
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 INF = math.inf
@@ -93,11 +93,11 @@ def test_pass_counts(frame):
         ("random_m1", "kkt_ipopt"): (0, 1), ("random_m1", "second_order"): (2, 2),
         ("random_m1", "agreement"): (0, 1), ("random_m1", "timing"): (3, 3)}
     assert got == expected
-    # families in the suite's order, checks in rows.CHECKS order within a family
+    # families in the suite's order, checks in check_registry.names() order within a family
     assert list(dict.fromkeys(table["family"])) == ["paper", "convex", "random_m1"]
     convex_checks = list(table[table["family"] == "convex"]["check"])
     present = set(frame[frame["family"] == "convex"]["check"])
-    assert convex_checks == [c for c in rows.CHECKS if c in present]
+    assert convex_checks == [c for c in check_registry.names() if c in present]
 
 
 def test_agreement_counts(frame):

@@ -16,7 +16,8 @@ from verification.cli import main
 from verification.families import suite_scenarios
 from verification.policy import POLICY_CHECK, gate_failures, with_policy
 from verification.rows import make_row, read_rows, to_frame
-from verification.runner import Task, evaluate, perturbed_copy, provenance
+from verification.runner import Task, evaluate, provenance
+from verification.timing import perturbed_copy
 from verification.tolerances import Config, GapPolicy, Tolerances
 
 TOL = Tolerances()

@@ -1,0 +1,63 @@
+"""The ``timing`` check of SPEC §4.1: how long a solver takes on a scenario, measured on seeded
+perturbed copies so that neither a memo of answers nor a fast wrong answer helps."""
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from ocp import Scenario, SolveResult
+
+from . import checks
+
+
+def perturbed_copy(scenario: Scenario, rng: np.random.Generator, size: float) -> Scenario:
+    """A copy of `scenario` with x(0) moved by up to `size` times one step at full control and
+    every obstacle centre by up to `size` times its smallest radius (uniform, per coordinate):
+    a new OCP of the same structure, whose answer a memo of the original cannot give."""
+    v = scenario.vehicle
+    reach = size * scenario.dt * max(1e-9, float(np.max(np.abs(np.concatenate([v.u_min, v.u_max])))))
+    x0 = tuple(float(c) for c in np.asarray(v.x0) + rng.uniform(-reach, reach, scenario.p))
+    obstacles = tuple(o if o.is_wall else replace(
+        o, center=tuple(float(c) for c in np.asarray(o.center)
+                        + rng.uniform(-1, 1, scenario.p) * size * min(o.radii)))
+        for o in scenario.obstacles)
+    return scenario.replace(vehicle=replace(v, x0=x0), obstacles=obstacles)
+
+
+def timing(task, name: str, solve, first: SolveResult) -> checks.CheckOutcome:
+    """The first solve of the scenario (made in a fresh state) and the median and p95 over
+    solves of seeded perturbed copies (SPEC §4.1): no repeat sees an input it has seen, so a
+    memo of answers does not help. Each repeat's answer must be a converged, stationary point
+    of its copy, so a fast wrong answer does not help either. Setup time is excluded.
+
+    Parameters
+    ----------
+    task : task.Task
+        The scenario, its index (the seed) and the run's config.
+    name : str
+        The solver timed; `solve(name, scenario)` solves with it and never raises.
+    first : SolveResult
+        Its first solve of the scenario.
+    """
+    from .store import fingerprint
+    out = checks.CheckOutcome("timing", name)
+    tol, config = task.config.tolerances, task.config
+    budget = tol.realtime_factor * task.scenario.dt
+    out.add("first_solve_s", first.solve_time_s, budget, detail=f"the first solve, in a fresh state ({first.status})")
+    rng = np.random.default_rng([task.index, int(fingerprint(task.scenario)[:12], 16)])
+    samples, unverified = [], []
+    for _ in range(config.timing_repeats):
+        copy = perturbed_copy(task.scenario, rng, config.timing_perturbation)
+        result = solve(name, copy)
+        samples.append(result.solve_time_s)
+        kkt = checks.kkt_paper(copy, name, result.u, result.status, tol)
+        if not kkt.passed:
+            unverified.append(result.status if result.status != "converged" else "not stationary")
+    samples = np.array(samples, dtype=float)
+    out.add("median_s", float(np.median(samples)), budget, detail=f"{len(samples)} perturbed copies")
+    out.add("p95_s", float(np.percentile(samples, 95)), checks.INFORMATIONAL, detail="informational")
+    out.add("unverified_repeats", len(unverified), 0.0,
+            detail=f"answers that are not converged stationary points of their copy: {unverified}" if unverified
+            else "every timed answer is a converged stationary point of its copy")
+    return out
