@@ -18,7 +18,7 @@ def get_controller(spec: str, budget_s: float = math.inf, hard_limit_s: float = 
     `budget_s` is the per-solve budget of the built-ins; `hard_limit_s` caps it and stops a
     plugin's process when a solve takes longer (the plan then falls back).
     """
-    from verification.solvers import REGISTRY, get_solver  # the registry: same loading, limits and distrust as audits
+    from solvers import REGISTRY, get_solver  # the registry: same loading, limits and distrust as audits
     if not budget_s > 0:
         raise ValueError(f"budget = {budget_s!r} s; must be > 0")
     builtin = spec in REGISTRY

@@ -16,7 +16,7 @@ from pathlib import Path
 from ocp import ScenarioError, bundled_path, bundled_scenarios, load_scenario
 
 from .executors import DEFAULT_CHUNK_SIZE, EXECUTORS
-from .solvers import BUILTIN, SolverSpecError, get_solver
+from solvers import BUILTIN, SolverSpecError, get_solver
 from .validate import BadArgument, OneLineParser, check_arguments
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERNAL = 0, 1, 2, 3
@@ -48,7 +48,7 @@ def cmd_scenarios(args) -> int:
 
 def _config(args):
     """The run's Config (--config, else the defaults); its plugin limits apply from here on."""
-    from .isolation import configure
+    from solvers.isolation import configure
     from .tolerances import Config, load_config
     config = load_config(args.config) if getattr(args, "config", None) else Config()
     configure(config.plugin_limits)
@@ -189,7 +189,7 @@ def _suite_frame(args, audited: str, held: contextlib.ExitStack):
 
 def _reference(args) -> str:
     """The run's reference (--reference): a solver with multipliers of the multiple-shooting NLP."""
-    from .solvers import REFERENCES
+    from solvers import REFERENCES
     reference = getattr(args, "reference", None) or "ipopt"
     if reference not in REFERENCES:
         raise UsageError(f"--reference {reference!r}: expected one of {list(REFERENCES)} "
@@ -267,7 +267,7 @@ def cmd_gate(args) -> int:
 
 
 def cmd_audit(args) -> int:
-    from .isolation import stop_all
+    from solvers.isolation import stop_all
     _config(args)
     try:  # a bad name is a usage error before any work starts; its process imports it, not this one
         get_solver(args.solver)
@@ -282,7 +282,7 @@ def cmd_compare(args) -> int:
     """N solvers on one suite, each audited against the same reference, and a comparison report."""
     from .api import slug, sweep
     from .compare import write_comparison
-    from .isolation import stop_all
+    from solvers.isolation import stop_all
     solvers = list(dict.fromkeys(args.solver))
     if len(solvers) < 2:
         raise UsageError(f"compare needs at least two --solver, got {solvers}")
@@ -457,7 +457,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
-    from .isolation import stop_all
+    from solvers.isolation import stop_all
     parser = build_parser()
     args = parser.parse_args(argv)
     args.command_line = shlex.join(["ocp-verify", *(sys.argv[1:] if argv is None else argv)])

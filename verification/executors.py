@@ -102,9 +102,9 @@ def _ensure_kernels() -> None:
 
 def evaluate_chunk(chunk: Chunk) -> ChunkResult:
     """Every task of the chunk by `runner.evaluate` (which never raises), in this process."""
-    from .isolation import configure
+    from solvers.isolation import configure
     from .runner import evaluate  # here, not at import: the CLI reads this module's constants
-    from .solvers import BUILTIN, SolverSpecError, get_solver
+    from solvers import BUILTIN, SolverSpecError, get_solver
     from .task import failed_rows
     t0 = time.perf_counter()
     _ensure_kernels()
@@ -134,8 +134,8 @@ def failed_chunk(chunk: Chunk, reason: str) -> ChunkResult:
 def _die_with_parent(parent_pid: int) -> None:
     """SIGKILL this worker when the process that started it dies (Linux ``PR_SET_PDEATHSIG``;
     elsewhere a no-op), so that a SIGKILLed ``ocp-verify`` leaves no worker running. The plugin
-    processes of a worker die with it in turn (`verification.isolation`)."""
-    from .isolation import _die_with_parent as die
+    processes of a worker die with it in turn (`solvers.isolation`)."""
+    from solvers.isolation import _die_with_parent as die
     die(parent_pid)
 
 

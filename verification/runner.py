@@ -24,7 +24,7 @@ from ocp import results as st
 
 from . import best_known, check_registry, checks
 from .families import CLOSED_LOOP_FAMILIES
-from .solvers import get_solver
+from solvers import get_solver
 from .task import Task, task_rows
 from .tolerances import Config
 

@@ -16,7 +16,7 @@ from pathlib import Path
 from ocp import ScenarioError
 from ocp.safe_read import read_toml
 
-from .isolation import PluginLimits
+from solvers.isolation import PluginLimits
 
 
 @dataclass(frozen=True)

@@ -8,7 +8,7 @@ import pytest
 from ocp import load_bundled
 from verification.cli import main
 from verification.rows import read_rows
-from verification.solvers import get_solver
+from solvers import get_solver
 
 P = "tests.verification.plugins:"
 

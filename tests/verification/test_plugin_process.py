@@ -13,11 +13,11 @@ from pathlib import Path
 import pytest
 
 from ocp import load_bundled
-from verification import checks, isolation
+from solvers import get_solver, isolation, load_plugin
+from solvers.isolation import IsolatedPlugin, PluginFailure, PluginLimits
+from verification import checks
 from verification.cli import main
-from verification.isolation import IsolatedPlugin, PluginFailure, PluginLimits
 from verification.rows import read_rows
-from verification.solvers import get_solver, load_plugin
 
 ROOT = Path(__file__).resolve().parents[2]
 P = "tests.verification.plugins:"
@@ -153,7 +153,7 @@ def test_the_child_dies_with_a_killed_verifier(tmp_path):
     # the child is busy in a call (not reading its pipe), so only PR_SET_PDEATHSIG can end it
     script = textwrap.dedent(f"""
         from ocp import load_bundled
-        from verification.isolation import IsolatedPlugin
+        from solvers.isolation import IsolatedPlugin
         plugin = IsolatedPlugin({P + 'hangs'!r})
         plugin.start()
         print(plugin.pid, flush=True)

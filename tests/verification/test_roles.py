@@ -1,49 +1,21 @@
-"""Roles, not names (issue 14): the registry's entries conform, FATROP is a second reference that
-agrees with IPOPT, a run's reference is chosen by name, `compare` writes its report, and
-`run_suite` gives the CLI's rows."""
+"""Roles, not names (issue 14): FATROP is a second reference that agrees with IPOPT, a run's
+reference is chosen by name, `compare` writes its report, and `run_suite` gives the CLI's rows.
+The registry's conformance test is tests/solvers/test_registry.py."""
 import numpy as np
 import pandas as pd
 import pytest
 
 from nlp_reference import solve_fatrop, solve_ipopt
-from ocp import results as st
-from verification import checks, run_suite
+from solvers import REFERENCES
+from verification import run_suite
 from verification.cli import main
 from verification.families import suite_scenarios
 from verification.rows import read_rows
-from verification.solvers import REFERENCES, REGISTRY, capabilities, get_solver
-from verification.tolerances import Tolerances
 
 from .sweep_helpers import comparable
 
-TOL = Tolerances()
 PAPER = {s.name: s for _, s in suite_scenarios("paper")}
 CONVEX = [s for f, s in suite_scenarios("default", families=["convex"])][:8]
-
-
-@pytest.mark.parametrize("name", sorted(REGISTRY))
-def test_every_registry_entry_returns_every_field_with_the_right_shapes(name):
-    entry = capabilities(name)
-    s = CONVEX[0] if entry.convex_only else PAPER["table1-complex-2"]
-    solve = get_solver(name, time_limit_s=30.0)
-    r = solve(s)
-    K, m, n = s.horizon, s.control_dim, s.state_dim
-    assert r.status in st.STATUSES and r.u.shape == (K, m) and r.x.shape == (K + 1, n)
-    assert r.status == "converged" and np.isfinite(r.cost) and r.solve_time_s >= 0
-    np.testing.assert_allclose(r.x[0], s.initial_state, rtol=0, atol=0)
-    assert np.all(r.u <= s.u_upper) and np.all(r.u >= s.u_lower)
-    if entry.multipliers:   # the KKT check of the multiple-shooting NLP reads them
-        assert r.extra["lam_g"].shape == (K, n) and r.extra["lam_x"].shape == (K, m)
-        assert checks.kkt_ipopt(s, name, r.u, r.x, r.extra["lam_g"], r.extra["lam_x"], r.status, TOL).passed
-    if entry.warm_start:    # started at its own answer, it stays there
-        again = solve(s, warm_start=r)
-        assert abs(again.cost - r.cost) <= 1e-7 * max(1.0, abs(r.cost)), (name, again.cost, r.cost)
-
-
-@pytest.mark.parametrize("name", ["lbfgsb", "fatrop"])
-def test_a_time_limit_is_honoured_by_the_solvers_without_one_of_their_own(name):
-    r = get_solver(name, time_limit_s=1e-9)(PAPER["fig1"])
-    assert r.status == st.TIME_LIMIT
 
 
 def test_fatrop_and_ipopt_reach_the_same_point_on_the_paper_and_convex_scenarios():

@@ -206,7 +206,7 @@ def test_perturbed_copies_move_x0_and_the_obstacles_within_the_size():
 
 
 def test_a_slow_solver_that_memoises_fails_timing():
-    from verification.solvers import get_solver
+    from solvers import get_solver
     s = PAPER["table1-easy-1"]
     spec = "tests.verification.verdict_plugins:slow_memoising"
     get_solver(spec, 30.0)(s)   # the plugin has now seen the scenario: a repeat would be instant

@@ -185,7 +185,7 @@ def _serve(spec: str, connection, token: int) -> None:
     """Load the plugin, report, then answer ``(id, scenario)`` requests until the pipe closes."""
     global IN_PLUGIN_CHILD
     IN_PLUGIN_CHILD = True
-    from .solvers import SolverSpecError, load_plugin  # the only place a plugin's module is imported
+    from .plugins import SolverSpecError, load_plugin  # the only place a plugin's module is imported
 
     def send(message: dict) -> None:
         connection.send_bytes(json.dumps(message).encode())

@@ -1,6 +1,8 @@
-"""The solver registry: the names the CLI and the suites accept, and the plugin point of SPEC §7.
+"""The solver registry: the names the CLI, the suites and the closed loop accept, and the
+plugin point of SPEC §7.
 
-A built-in name (``paper``, ``ipopt``, ``clarabel``) or ``MODULE:ATTR`` for a solver to audit.
+A built-in name (``paper``, ``ipopt``, ``fatrop``, ``clarabel``, ``lbfgsb``) or ``MODULE:ATTR``
+for a solver to audit (`solvers.plugins`).
 Every entry is a callable ``(scenario, warm_start=None, *, fresh_state=False) -> SolveResult``.
 A plugin's own report is never trusted: states and cost are recomputed from its ``u`` by the
 independent evaluator. A plugin's module is imported only in its own child process
@@ -9,26 +11,22 @@ import it and report.
 
 Every solve has a wall-time limit: the paper solver's own (it returns its best iterate, status
 ``time_limit``), IPOPT's ``max_wall_time``; a plugin runs in its own process (`isolation`), which
-is stopped when over the limit. Clarabel (convex QPs only) runs without one.
+is stopped when over the limit. FATROP, Clarabel (convex QPs only) and L-BFGS-B have none of their
+own: a solve that took longer is reported ``time_limit`` (`within_limit`).
 """
 from __future__ import annotations
 
-import importlib
 import math
-import re
+from dataclasses import dataclass
 from types import SimpleNamespace
 from typing import Callable
 
 import numpy as np
 
-from ocp import Scenario, SolveResult, evaluate_cost, simulate
+from ocp import SolveResult, evaluate_cost, simulate
 from ocp import results as st
 
-from dataclasses import dataclass
-
-
-class SolverSpecError(ValueError):
-    """A solver name that is neither built in nor an importable ``MODULE:ATTR``."""
+from .plugins import SolverSpecError, parse_plugin_spec, plugin_result
 
 
 # the built-ins keep no state between solves, so fresh_state is accepted and has nothing to do
@@ -55,8 +53,19 @@ def _fatrop(limit_s: float):
 
 
 def _clarabel(limit_s: float):
+    """Clarabel on the convex QP; no wall-time limit of its own: over `limit_s` its result is
+    reported ``time_limit``."""
     from nlp_reference import solve_convex
-    return lambda scenario, warm_start=None, *, fresh_state=False: solve_convex(scenario)
+    return lambda scenario, warm_start=None, *, fresh_state=False: within_limit(solve_convex(scenario), limit_s)
+
+
+def within_limit(result: SolveResult, limit_s: float) -> SolveResult:
+    """`result`, with status ``time_limit`` when its solve took longer than `limit_s`: the late
+    answer of a solver that does not stop itself at the limit is not an answer in time."""
+    if result.solve_time_s > limit_s and result.status != st.ERROR:
+        result.status = st.TIME_LIMIT
+        result.message = f"solved in {result.solve_time_s:.3g} s, over the limit of {limit_s:g} s; {result.message}"
+    return result
 
 
 _LBFGSB_STATUS = {0: st.CONVERGED, 1: st.MAX_ITER, 2: st.LINE_SEARCH_FAILED}
@@ -91,10 +100,10 @@ def _lbfgsb(limit_s: float):
                      method="L-BFGS-B", bounds=bounds, options={"gtol": 1e-5, "ftol": 1e-15, "maxiter": 20000})
         seconds = time.perf_counter() - t0
         u = r.x.reshape(scenario.horizon, scenario.control_dim)
-        status = _LBFGSB_STATUS.get(int(r.status), st.ERROR) if seconds <= limit_s else st.TIME_LIMIT
-        return SolveResult(solver="lbfgsb", status=status, u=u, x=simulate(scenario, u), cost=evaluate_cost(scenario, u),
-                           nit=int(r.nit), nfev=int(r.nfev), njev=int(r.njev), solve_time_s=seconds,
-                           message=str(r.message))
+        status = _LBFGSB_STATUS.get(int(r.status), st.ERROR)
+        return within_limit(SolveResult(solver="lbfgsb", status=status, u=u, x=simulate(scenario, u),
+                                        cost=evaluate_cost(scenario, u), nit=int(r.nit), nfev=int(r.nfev),
+                                        njev=int(r.njev), solve_time_s=seconds, message=str(r.message)), limit_s)
 
     return run
 
@@ -129,7 +138,8 @@ REGISTRY = {e.name: e for e in (
     SolverEntry("paper", _paper, warm_start=True, multipliers=False),
     SolverEntry("ipopt", _ipopt, warm_start=True, multipliers=True),
     SolverEntry("fatrop", _fatrop, warm_start=True, multipliers=True, native_time_limit=False),
-    SolverEntry("clarabel", _clarabel, warm_start=False, multipliers=False, convex_only=True),
+    SolverEntry("clarabel", _clarabel, warm_start=False, multipliers=False, convex_only=True,
+                native_time_limit=False),
     SolverEntry("lbfgsb", _lbfgsb, warm_start=True, multipliers=False, native_time_limit=False),
 )}
 BUILTIN = tuple(REGISTRY)
@@ -141,80 +151,6 @@ def capabilities(spec: str) -> SolverEntry:
     """The registry entry of a built-in name; a ``MODULE:ATTR`` plugin takes no warm start and
     returns no multipliers (it runs in its own process, stopped at the limit)."""
     return REGISTRY.get(spec, PLUGIN)
-
-
-_DOTTED = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*")
-
-
-def parse_plugin_spec(spec: str) -> tuple[str, str]:
-    """(module, attribute) of a ``MODULE:ATTR`` name, checked in form only (nothing imported)."""
-    module_name, sep, attr = spec.partition(":")
-    if not sep or not _DOTTED.fullmatch(module_name) or not _DOTTED.fullmatch(attr):
-        raise SolverSpecError(f"solver {spec!r}: expected one of {list(BUILTIN)} or MODULE:ATTR")
-    return module_name, attr
-
-
-def load_plugin(spec: str) -> Callable:
-    """The callable named by ``MODULE:ATTR`` (SolverSpecError naming what is wrong).
-
-    Runs only in a plugin's own process (`isolation`); anywhere else it raises RuntimeError, as
-    importing the module would run the plugin's code inside the verifier.
-    """
-    from . import isolation
-    if not isolation.IN_PLUGIN_CHILD:
-        raise RuntimeError(f"load_plugin({spec!r}) outside a plugin process: use get_solver")
-    module_name, attr = parse_plugin_spec(spec)
-    try:
-        module = importlib.import_module(module_name)
-    except Exception as exc:  # any import failure of user code is a usage error here
-        raise SolverSpecError(f"cannot import module {module_name!r}: {type(exc).__name__}: {exc}") from None
-    try:
-        fn = module
-        for part in attr.split("."):
-            fn = getattr(fn, part)
-    except AttributeError:
-        raise SolverSpecError(f"module {module_name!r} has no attribute {attr!r}") from None
-    if not callable(fn):
-        raise SolverSpecError(f"{attr!r} is not callable")
-    return fn
-
-
-def plugin_result(name: str, scenario: Scenario, returned, elapsed: float) -> SolveResult:
-    """Turn what a plugin returned into a SolveResult, recomputing x and J from its u.
-
-    A missing or malformed ``u`` or ``status`` becomes an ``error`` result with the reason.
-    """
-    K, m = scenario.horizon, scenario.control_dim
-    nan_u = np.full((K, m), np.nan)
-    nan_x = np.full((K + 1, scenario.state_dim), np.nan)
-
-    def failed(reason):
-        return SolveResult(solver=name, status=st.ERROR, u=nan_u, x=nan_x, cost=math.nan,
-                           solve_time_s=elapsed, message=reason)
-
-    status = getattr(returned, "status", None)
-    u = getattr(returned, "u", None)
-    if u is None or status is None:
-        return failed("the plugin's result lacks 'u' or 'status'")
-    try:
-        u = np.asarray(u, dtype=float)
-    except (TypeError, ValueError) as exc:
-        return failed(f"'u' is not numeric: {exc}")
-    if u.shape != (K, m):
-        return failed(f"'u' has shape {u.shape}; expected (K, m) = ({K}, {m})")
-    if not np.all(np.isfinite(u)):
-        return failed("'u' contains NaN or Inf")
-    status = str(status)
-    mapped = status if status in st.STATUSES else st.ERROR
-    message = "" if mapped == status else f"plugin status {status!r} is not in the vocabulary {st.STATUSES}"
-    result = SolveResult(solver=name, status=mapped, u=u, x=simulate(scenario, u),
-                         cost=evaluate_cost(scenario, u), nit=int(getattr(returned, "nit", 0) or 0),
-                         solve_time_s=elapsed, message=message)
-    from nlp_reference import single_shooting  # the independent AD gradient, never the plugin's word
-    result.projected_gradient_inf = float(np.max(np.abs(single_shooting(scenario).projected_gradient(u))))
-    result.extra["reported_cost"] = getattr(returned, "cost", None)
-    result.extra["reported_x"] = getattr(returned, "x", None)
-    return result
 
 
 def get_solver(spec: str, time_limit_s: float = math.inf) -> Callable[..., SolveResult]:
@@ -232,7 +168,7 @@ def get_solver(spec: str, time_limit_s: float = math.inf) -> Callable[..., Solve
         raise SolverSpecError(f"time limit {time_limit_s!r} s: must be > 0")
     if spec in REGISTRY:
         return REGISTRY[spec].factory(time_limit_s)
-    parse_plugin_spec(spec)
+    parse_plugin_spec(spec, BUILTIN)
     runner = isolated(spec)
     try:
         runner.start()  # no-op while its process runs
@@ -253,6 +189,6 @@ def get_solver(spec: str, time_limit_s: float = math.inf) -> Callable[..., Solve
         for name, placeholder in garbage.items():
             if isinstance(fields.get(name), str):
                 fields[name] = placeholder
-        return plugin_result(spec, scenario, SimpleNamespace(**fields), seconds)
+        return within_limit(plugin_result(spec, scenario, SimpleNamespace(**fields), seconds), time_limit_s)
 
     return run_plugin

@@ -1,0 +1,93 @@
+"""Solvers to audit given as ``MODULE:ATTR`` (SPEC §7): the name's form, loading the callable
+(only ever in the plugin's own process, `solvers.isolation`) and turning what it returned into
+a `SolveResult` whose states and cost are recomputed from its ``u``: a plugin's own report is
+never trusted.
+"""
+from __future__ import annotations
+
+import importlib
+import re
+from typing import Callable
+
+import numpy as np
+
+from ocp import Scenario, SolveResult, evaluate_cost, simulate
+from ocp import results as st
+
+
+class SolverSpecError(ValueError):
+    """A solver name that is neither built in nor an importable ``MODULE:ATTR``."""
+
+
+_DOTTED = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*")
+
+
+def parse_plugin_spec(spec: str, builtin: tuple[str, ...] = ()) -> tuple[str, str]:
+    """(module, attribute) of a ``MODULE:ATTR`` name, checked in form only (nothing imported);
+    `builtin` are the other names the error message offers."""
+    module_name, sep, attr = spec.partition(":")
+    if not sep or not _DOTTED.fullmatch(module_name) or not _DOTTED.fullmatch(attr):
+        raise SolverSpecError(f"solver {spec!r}: expected one of {list(builtin)} or MODULE:ATTR")
+    return module_name, attr
+
+
+def load_plugin(spec: str) -> Callable:
+    """The callable named by ``MODULE:ATTR`` (SolverSpecError naming what is wrong).
+
+    Runs only in a plugin's own process (`isolation`); anywhere else it raises RuntimeError, as
+    importing the module would run the plugin's code inside the verifier.
+    """
+    from . import isolation
+    if not isolation.IN_PLUGIN_CHILD:
+        raise RuntimeError(f"load_plugin({spec!r}) outside a plugin process: use get_solver")
+    module_name, attr = parse_plugin_spec(spec)
+    try:
+        module = importlib.import_module(module_name)
+    except Exception as exc:  # any import failure of user code is a usage error here
+        raise SolverSpecError(f"cannot import module {module_name!r}: {type(exc).__name__}: {exc}") from None
+    try:
+        fn = module
+        for part in attr.split("."):
+            fn = getattr(fn, part)
+    except AttributeError:
+        raise SolverSpecError(f"module {module_name!r} has no attribute {attr!r}") from None
+    if not callable(fn):
+        raise SolverSpecError(f"{attr!r} is not callable")
+    return fn
+
+
+def plugin_result(name: str, scenario: Scenario, returned, elapsed: float) -> SolveResult:
+    """Turn what a plugin returned into a SolveResult, recomputing x and J from its u.
+
+    A missing or malformed ``u`` or ``status`` becomes an ``error`` result with the reason.
+    """
+    K, m = scenario.horizon, scenario.control_dim
+
+    def failed(reason):
+        return st.failed_result(name, scenario, reason, solve_time_s=elapsed)
+
+    status = getattr(returned, "status", None)
+    u = getattr(returned, "u", None)
+    if u is None or status is None:
+        return failed("the plugin's result lacks 'u' or 'status'")
+    try:
+        u = np.asarray(u, dtype=float)
+    except (TypeError, ValueError) as exc:
+        return failed(f"'u' is not numeric: {exc}")
+    if u.shape != (K, m):
+        return failed(f"'u' has shape {u.shape}; expected (K, m) = ({K}, {m})")
+    if not st.finite_controls(u, scenario):
+        return failed("'u' contains NaN or Inf")
+    status = str(status)
+    mapped = status if status in st.STATUSES else st.ERROR
+    message = "" if mapped == status else f"plugin status {status!r} is not in the vocabulary {st.STATUSES}"
+    result = SolveResult(solver=name, status=mapped, u=u, x=simulate(scenario, u),
+                         cost=evaluate_cost(scenario, u), nit=int(getattr(returned, "nit", 0) or 0),
+                         solve_time_s=elapsed, message=message)
+    from nlp_reference import single_shooting  # the independent AD gradient, never the plugin's word
+    result.projected_gradient_inf = float(np.max(np.abs(single_shooting(scenario).projected_gradient(u))))
+    result.extra["reported_cost"] = getattr(returned, "cost", None)
+    result.extra["reported_x"] = getattr(returned, "x", None)
+    return result
+
+
