@@ -4,7 +4,8 @@ what it can do (`SolverEntry`), and ``MODULE:ATTR`` plugins run in their own pro
 `registry` (the entries, `get_solver`), `plugins` (a plugin's name, loading and result),
 `isolation` (the plugin's process and its limits).
 """
-from .plugins import SolverSpecError, load_plugin, parse_plugin_spec, plugin_result
+from .isolation import load_plugin
+from .plugins import SolverSpecError, parse_plugin_spec, plugin_result
 from .registry import BUILTIN, PLUGIN, REFERENCES, REGISTRY, SolverEntry, capabilities, get_solver
 
 __all__ = ["BUILTIN", "PLUGIN", "REFERENCES", "REGISTRY", "SolverEntry", "SolverSpecError", "capabilities",

@@ -26,6 +26,7 @@ from __future__ import annotations
 import atexit
 import ctypes
 import fcntl
+import importlib
 import json
 import math
 import os
@@ -38,14 +39,17 @@ import time
 from dataclasses import dataclass
 from multiprocessing import Pipe
 from multiprocessing import util as mp_util
+from typing import Callable
 
 import numpy as np
+
+from .plugins import SolverSpecError, parse_plugin_spec
 
 # largest reply read from a child (bytes of JSON): far above any (K+1) x n trajectory
 MAX_REPLY_BYTES = 64 << 20
 # how much of the child's captured output a failure message quotes
 OUTPUT_TAIL_CHARS = 300
-# set in the plugin's own process only: `solvers.load_plugin` refuses to run anywhere else
+# set in the plugin's own process only: `load_plugin` refuses to run anywhere else
 IN_PLUGIN_CHILD = False
 
 
@@ -181,17 +185,40 @@ def _plain(returned) -> dict:
     return out
 
 
+def load_plugin(spec: str) -> Callable:
+    """The callable named by ``MODULE:ATTR`` (SolverSpecError naming what is wrong).
+
+    Runs only in a plugin's own process (`_serve`); anywhere else it raises RuntimeError, as
+    importing the module would run the plugin's code inside the verifier.
+    """
+    if not IN_PLUGIN_CHILD:
+        raise RuntimeError(f"load_plugin({spec!r}) outside a plugin process: use get_solver")
+    module_name, attr = parse_plugin_spec(spec)
+    try:
+        module = importlib.import_module(module_name)
+    except Exception as exc:  # any import failure of user code is a usage error here
+        raise SolverSpecError(f"cannot import module {module_name!r}: {type(exc).__name__}: {exc}") from None
+    try:
+        fn = module
+        for part in attr.split("."):
+            fn = getattr(fn, part)
+    except AttributeError:
+        raise SolverSpecError(f"module {module_name!r} has no attribute {attr!r}") from None
+    if not callable(fn):
+        raise SolverSpecError(f"{attr!r} is not callable")
+    return fn
+
+
 def _serve(spec: str, connection, token: int) -> None:
     """Load the plugin, report, then answer ``(id, scenario)`` requests until the pipe closes."""
     global IN_PLUGIN_CHILD
     IN_PLUGIN_CHILD = True
-    from .plugins import SolverSpecError, load_plugin  # the only place a plugin's module is imported
 
     def send(message: dict) -> None:
         connection.send_bytes(json.dumps(message).encode())
 
     try:
-        fn = load_plugin(spec)
+        fn = load_plugin(spec)   # the only place a plugin's module is imported
     except SystemExit as exc:
         send(dict(id=token, kind="load_failed", reason=f"exited during import (sys.exit({exc.code!r}))"))
         return

@@ -1,13 +1,11 @@
-"""Solvers to audit given as ``MODULE:ATTR`` (SPEC §7): the name's form, loading the callable
-(only ever in the plugin's own process, `solvers.isolation`) and turning what it returned into
-a `SolveResult` whose states and cost are recomputed from its ``u``: a plugin's own report is
-never trusted.
+"""Solvers to audit given as ``MODULE:ATTR`` (SPEC §7): the name's form, and turning what a
+plugin returned into a `SolveResult` whose states and cost are recomputed from its ``u``: a
+plugin's own report is never trusted. Its module is loaded only in its own process
+(`solvers.isolation.load_plugin`).
 """
 from __future__ import annotations
 
-import importlib
 import re
-from typing import Callable
 
 import numpy as np
 
@@ -29,31 +27,6 @@ def parse_plugin_spec(spec: str, builtin: tuple[str, ...] = ()) -> tuple[str, st
     if not sep or not _DOTTED.fullmatch(module_name) or not _DOTTED.fullmatch(attr):
         raise SolverSpecError(f"solver {spec!r}: expected one of {list(builtin)} or MODULE:ATTR")
     return module_name, attr
-
-
-def load_plugin(spec: str) -> Callable:
-    """The callable named by ``MODULE:ATTR`` (SolverSpecError naming what is wrong).
-
-    Runs only in a plugin's own process (`isolation`); anywhere else it raises RuntimeError, as
-    importing the module would run the plugin's code inside the verifier.
-    """
-    from . import isolation
-    if not isolation.IN_PLUGIN_CHILD:
-        raise RuntimeError(f"load_plugin({spec!r}) outside a plugin process: use get_solver")
-    module_name, attr = parse_plugin_spec(spec)
-    try:
-        module = importlib.import_module(module_name)
-    except Exception as exc:  # any import failure of user code is a usage error here
-        raise SolverSpecError(f"cannot import module {module_name!r}: {type(exc).__name__}: {exc}") from None
-    try:
-        fn = module
-        for part in attr.split("."):
-            fn = getattr(fn, part)
-    except AttributeError:
-        raise SolverSpecError(f"module {module_name!r} has no attribute {attr!r}") from None
-    if not callable(fn):
-        raise SolverSpecError(f"{attr!r} is not callable")
-    return fn
 
 
 def plugin_result(name: str, scenario: Scenario, returned, elapsed: float) -> SolveResult:

@@ -6,7 +6,8 @@ import pandas as pd
 
 from . import check_registry
 from .faults import CORRECT, FAULTS, fault_scenarios
-from .report import normalize, render_markdown
+from .report import render_markdown
+from .tables import normalize
 from .runner import Task, provenance
 
 PLUGIN = "verification.faults:{}"

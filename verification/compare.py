@@ -20,7 +20,8 @@ import numpy as np
 import pandas as pd
 
 from .policy import SUITE
-from .report import FAMILY_ORDER, _sorted, normalize, render_html, render_markdown, roles
+from .report import render_html, render_markdown
+from .tables import FAMILY_ORDER, _sorted, normalize, roles
 from .tolerances import Tolerances
 
 KEY = ["family", "scenario"]

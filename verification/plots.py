@@ -19,7 +19,7 @@ from matplotlib.patches import Ellipse
 
 from closed_loop.figure import draw_headings, draw_wall
 
-from .report import NO_DATA, SCENARIO_KEY, normalize, scenario_timing
+from .tables import NO_DATA, SCENARIO_KEY, normalize, roles, scenario_timing
 
 PROFILE_SOLVERS = ("paper", "ipopt")
 # The check whose rows must all pass for a solver to count as having solved a scenario; a
@@ -321,6 +321,5 @@ def write_plots(frame: pd.DataFrame, plot_dir: Path, trajectories: dict | None =
         if scenario is not None and paths:
             written.append(plot_trajectories(scenario, paths, plot_dir / f"trajectories_{name}.png"))
     written.append(plot_solve_time_vs_obstacles(frame, plot_dir / "solve_time_vs_obstacles.png"))
-    from .report import roles
     written.append(plot_performance_profile(frame, plot_dir / "performance_profile.png", solvers=roles(frame)))
     return written

@@ -4,7 +4,7 @@ import pandas as pd
 import pytest
 
 from verification.cli import main
-from verification.report import closed_loop_table
+from verification.tables import closed_loop_table
 from verification.rows import read_rows
 
 

@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 from pandas.testing import assert_frame_equal
 
-from verification import check_registry, plots, report, rows
+from verification import check_registry, plots, report, rows, tables
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 INF = math.inf
@@ -81,7 +81,7 @@ def frame() -> pd.DataFrame:
 
 
 def test_pass_counts(frame):
-    table = report.pass_counts(frame)
+    table = tables.pass_counts(frame)
     got = {(r.family, r.check): (r.passed, r.total) for r in table.itertuples()}
     expected = {
         ("paper", "consistency"): (6, 6), ("paper", "kkt_paper"): (2, 3), ("paper", "kkt_ipopt"): (3, 3),
@@ -101,7 +101,7 @@ def test_pass_counts(frame):
 
 
 def test_agreement_counts(frame):
-    table = report.agreement_counts(frame)
+    table = tables.agreement_counts(frame)
     expected = pd.DataFrame({"family": ["paper", "convex", "random_m1"], "agree": [1, 2, 0],
                              "distinct_local_minima": [1, 0, 0], "audited_failed": [1, 0, 0],
                              "reference_failed": [0, 0, 1], "both_failed": [0, 0, 0], "total": [3, 2, 1]})
@@ -109,7 +109,7 @@ def test_agreement_counts(frame):
 
 
 def test_worst_cases_ranks_failing_rows_by_ratio(frame):
-    table = report.worst_cases(frame)
+    table = tables.worst_cases(frame)
     # 2 failing KKT rows, then the 2 failing agreement classes (value 1 against tolerance 0: ratio inf)
     assert len(table) == 4
     assert list(table["quantity"][:2]) == ["class", "class"]
@@ -118,18 +118,18 @@ def test_worst_cases_ranks_failing_rows_by_ratio(frame):
     assert list(table["quantity"][2:]) == ["pg_inf", "primal_feas"]
     np.testing.assert_allclose(table["ratio"][2:], [50.0, 3.0], rtol=1e-12)
     assert not table["passed"].any()
-    assert len(report.worst_cases(frame, n=1)) == 1
+    assert len(tables.worst_cases(frame, n=1)) == 1
 
 
 def test_worst_cases_without_failures_takes_all_rows(frame):
-    table = report.worst_cases(frame[frame["passed"]], n=3)
+    table = tables.worst_cases(frame[frame["passed"]], n=3)
     # the largest passing ratios: 1e-7/1e-6 for the five passing kkt_paper rows of the paper solver
     np.testing.assert_allclose(table["ratio"], [0.1, 0.1, 0.1], rtol=1e-12)
     assert table["passed"].all()
 
 
 def test_disagreements(frame):
-    table = report.disagreements(frame)
+    table = tables.disagreements(frame)
     expected = pd.DataFrame({"family": ["paper", "paper", "random_m1"],
                              "scenario": ["table1-complex-2", "fig3", "r1"],
                              "class": ["distinct_local_minima", "audited_failed", "reference_failed"],
@@ -138,7 +138,7 @@ def test_disagreements(frame):
 
 
 def test_timing_table(frame):
-    table = report.timing_table(frame)
+    table = tables.timing_table(frame)
     assert list(table["family"]) == ["paper", "convex", "random_m1", "all"]
     assert list(table["n_scenarios"]) == [3, 2, 1, 6]
     # paper: medians of (1, 4, 2) and (10, 20, 30) ms; convex: (0.5, 1.5) and (5); r1: 10 and 40;
@@ -150,7 +150,7 @@ def test_timing_table(frame):
 
 
 def test_table1(frame):
-    table = report.table1(frame)
+    table = tables.table1(frame)
     assert len(table) == 10
     assert list(table["scenario"][:2]) == ["table1-easy-1", "table1-easy-2"]
     np.testing.assert_allclose(table["paper_1994_s"], [0.04, 0.05, 0.05, 0.06, 0.07, 1.1, 1.22, 1.97, 2.71, 3.26])
@@ -198,9 +198,9 @@ def test_nobody_solved_gives_inf_not_nan():
 
 
 def table_functions():
-    return {"pass_counts": report.pass_counts, "agreement_counts": report.agreement_counts,
-            "worst_cases": report.worst_cases, "disagreements": report.disagreements,
-            "timing_table": report.timing_table, "table1": report.table1,
+    return {"pass_counts": tables.pass_counts, "agreement_counts": tables.agreement_counts,
+            "worst_cases": tables.worst_cases, "disagreements": tables.disagreements,
+            "timing_table": tables.timing_table, "table1": tables.table1,
             "time_vs_obstacles": plots.time_vs_obstacles, "performance_ratios": plots.performance_ratios}
 
 
@@ -258,8 +258,8 @@ def test_reports_build_without_timing_rows(kind, tmp_path):
     assert len(written) == 5
     assert all(p.is_file() for p in written)
     assert all(p.read_bytes()[:8] == PNG_MAGIC for p in written if p.suffix == ".png")
-    assert report.timing_table(frame).empty
-    assert report.table1(frame)["audited_ms"].isna().all()
+    assert tables.timing_table(frame).empty
+    assert tables.table1(frame)["audited_ms"].isna().all()
     assert "no data" in (tmp_path / "table1.md").read_text()
     summary = (tmp_path / "summary.md").read_text()
     assert "## Timing: the audited solver vs the reference\n\nMedian" in summary
