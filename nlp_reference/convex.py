@@ -130,12 +130,9 @@ def solve_convex(scenario: Scenario) -> SolveResult:
     setup_time = max(wall - solve_time, 0.0)
     status = R.ERROR if failure is not None else CVXPY_STATUS.get(problem.status, R.ERROR)
     if U.value is None:
-        u = np.full((K, m), np.nan)
-        x = np.vstack([scenario.initial_state, np.full((K, n), np.nan)])
-        return SolveResult(solver="clarabel", status=status, u=u, x=x, cost=float("nan"),
-                           solve_time_s=solve_time, setup_time_s=setup_time,
-                           message=str(failure) if failure else str(problem.status),
-                           extra={"cvxpy_status": str(problem.status)})
+        return R.failed_result("clarabel", scenario, str(failure) if failure else str(problem.status), status,
+                               solve_time_s=solve_time, setup_time_s=setup_time,
+                               extra={"cvxpy_status": str(problem.status)})
     u = np.asarray(U.value, dtype=float)
     x = np.vstack([scenario.initial_state, np.asarray(X.value, dtype=float)])
     lam_dyn = np.hstack([np.asarray(c.dual_value, dtype=float).reshape(K, -1) for c in dynamics])

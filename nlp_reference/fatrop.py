@@ -101,7 +101,7 @@ def solve_fatrop(scenario: Scenario, *, options: FatropOptions | None = None, wa
         u0, x0 = np.asarray(warm_start.u, dtype=float), np.asarray(warm_start.x, dtype=float)
     elif warm_start is not None:
         u0 = np.asarray(warm_start.u if isinstance(warm_start, SolveResult) else warm_start, dtype=float)
-        if u0.shape != (K, m) or not np.all(np.isfinite(u0)):
+        if not R.finite_controls(u0, scenario):
             raise ValueError(f"warm_start: finite controls of shape ({K}, {m}) expected, got {u0.shape}")
         x0 = shooting.states(u0)
     else:
@@ -119,9 +119,8 @@ def solve_fatrop(scenario: Scenario, *, options: FatropOptions | None = None, wa
         sol = solver(x0=nlp.pack(u0, x0), p=params, lbx=lbx, ubx=ubx, lbg=0.0, ubg=0.0)
         stats = solver.stats()
     except Exception as exc:  # a broken solve is a result (STYLE 2)
-        return SolveResult(solver="fatrop", status=R.ERROR, u=np.full((K, m), np.nan), x=np.full((K + 1, n), np.nan),
-                           cost=math.nan, solve_time_s=time.perf_counter() - t0, setup_time_s=setup,
-                           message=f"{type(exc).__name__} during the FATROP solve: {exc}")
+        return R.failed_result("fatrop", scenario, f"{type(exc).__name__} during the FATROP solve: {exc}",
+                               solve_time_s=time.perf_counter() - t0, setup_time_s=setup)
     seconds = time.perf_counter() - t0
     u, x = nlp.unpack(sol["x"])
     # FATROP relaxes the bounds by ~1e-8 and CasADi's interface offers no option against it: the

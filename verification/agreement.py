@@ -18,6 +18,7 @@ import math
 import numpy as np
 
 from ocp import Scenario, SolveResult, evaluate_cost, simulate
+from ocp.results import finite_controls
 
 from .checks import INFORMATIONAL, CheckOutcome, projected_gradient
 from .tolerances import Tolerances
@@ -26,9 +27,9 @@ PASSING_CLASSES = ("agree", "distinct_local_minima")
 
 
 def _judged(scenario: Scenario, result: SolveResult) -> tuple[float, np.ndarray | None]:
-    u = np.asarray(result.u, dtype=float)
-    if u.shape != (scenario.horizon, scenario.control_dim) or not np.all(np.isfinite(u)):
+    if not finite_controls(result.u, scenario):
         return math.nan, None
+    u = np.asarray(result.u, dtype=float)
     return evaluate_cost(scenario, u), simulate(scenario, u)
 
 
@@ -50,20 +51,14 @@ def primal_dual_start(scenario: Scenario, u: np.ndarray) -> SolveResult:
     costates (17)-(18), and lam_x = -g(k) on the controls, so that IPOPT starts with a small
     barrier parameter at u and, if u is a local minimum, stays there.
     """
-    from .checks import _MultipleShootingPartials  # the same AD partials the KKT check uses
-    from nlp_reference.parameters import parameter_values
-    from nlp_reference.symbolic import stage_jacobians
+    from .costates import costates, gradient, stage_derivatives
     K, n = scenario.horizon, scenario.state_dim
-    x = simulate(scenario, u)
-    fns = _MultipleShootingPartials.get(scenario)
-    dJdx, dJdu = (np.asarray(a).T for a in fns.partials(x[1:].T, np.asarray(u).T, parameter_values(scenario)))
-    fx, fu = stage_jacobians(scenario, x, u)   # the model's Jacobians of (2) at every stage
-    lam_g = np.zeros((K, n))
-    lam_g[K - 1] = -dJdx[K - 1]
-    for k in range(K - 2, -1, -1):   # stationarity in x(k+1): dJ/dx + lam_g[k] - f_x(k+1)^T lam_g[k+1] = 0
-        lam_g[k] = -dJdx[k] + fx[k + 1].T @ lam_g[k + 1]
-    # stationarity in u(k): dJ/du - f_u(k)^T lam_g[k] + lam_x = 0
-    lam_u = -dJdu + np.stack([lam_g[k] @ fu[k] for k in range(K)])
+    x, dJdx, dJdu, fx, fu = stage_derivatives(scenario, u)
+    # stationarity in x(k+1): dJ/dx + lam_g[k] - f_x(k+1)^T lam_g[k+1] = 0, so lam_g[k] = -lambda(k+1) (17)-(18)
+    lam = costates(dJdx, fx)
+    lam_g = -lam
+    # stationarity in u(k): dJ/du - f_u(k)^T lam_g[k] + lam_x = 0, so lam_x = -g(k) (16)
+    lam_u = -gradient(dJdu, fu, lam)
     w = np.concatenate([x[1:].reshape(-1), np.asarray(u).reshape(-1)])
     lam_x = np.concatenate([np.zeros(K * n), lam_u.reshape(-1)])
     return SolveResult(solver="ipopt", status="converged", u=np.asarray(u), x=x, cost=evaluate_cost(scenario, u),

@@ -13,6 +13,7 @@ import casadi as ca
 import numpy as np
 
 from ocp import Scenario, evaluate_cost, simulate
+from ocp.results import finite_controls
 from nlp_reference.parameters import control_dim, model_params, parameter_layout, parameter_values
 from nlp_reference.cache import StructureCache
 from nlp_reference.symbolic import cost_expression, single_shooting, step
@@ -61,14 +62,10 @@ def _bound_violation(scenario: Scenario, u: np.ndarray) -> float:
     return float(max(0.0, np.max(u - scenario.u_upper), np.max(scenario.u_lower - u)))
 
 
-def _finite(u) -> bool:
-    return u is not None and np.asarray(u).shape != () and bool(np.all(np.isfinite(u)))
-
-
 def consistency(scenario: Scenario, solver: str, u, reported_cost, reported_x, tol: Tolerances) -> CheckOutcome:
     """What the solver reported against the recomputation from its u: cost and states."""
     out = CheckOutcome("consistency", solver)
-    if not _finite(u):
+    if not finite_controls(u, scenario):
         return out.add("finite_u", math.nan, 0.0, detail="u is missing or not finite")
     J = evaluate_cost(scenario, u)
     if reported_cost is not None and np.ndim(reported_cost) == 0:
@@ -118,7 +115,7 @@ def kkt_paper(scenario: Scenario, solver: str, u, status: str, tol: Tolerances) 
     claimed convergence."""
     out = CheckOutcome("kkt_paper", solver)
     out.add("converged_status", 0.0 if status == "converged" else 1.0, 0.0, detail=status)
-    if not _finite(u):
+    if not finite_controls(u, scenario):
         return out.add("pg_inf", math.nan, tol.pg_inf, detail="u is missing or not finite")
     u = np.asarray(u, dtype=float)
     out.add("bound_violation", _bound_violation(scenario, u), tol.bound)
@@ -158,7 +155,7 @@ def second_order(scenario: Scenario, solver: str, u, tol: Tolerances) -> CheckOu
     curvature >= -tol * max(1, ||H||_2). Strongly active controls (at a bound, multiplier above
     `tol.weak_multiplier`) are fixed; weakly active ones stay in (only moving into the box)."""
     out = CheckOutcome("second_order", solver)
-    if not _finite(u):
+    if not finite_controls(u, scenario):
         return out.add("neg_min_eig_rel", math.nan, tol.hessian, detail="u is missing or not finite")
     u = np.asarray(u, dtype=float)
     shooting = single_shooting(scenario)

@@ -100,14 +100,8 @@ def _costate_gradient(scenario, u, sign: float, transpose_fx: bool = False, drop
     the partial derivatives and the model's Jacobians by CasADi AD. sign = +1 is correct; the
     model faults: `transpose_fx` uses f_x(k) for f_x(k)ᵀ, `drop_heading` zeroes every derivative
     with respect to the heading θ but θ's own ∂θ⁺/∂θ = 1 (no-ops for a model without θ)."""
-    from nlp_reference.parameters import parameter_values
-    from nlp_reference.symbolic import stage_jacobians
-    from .checks import _MultipleShootingPartials
-    K = scenario.horizon
-    x = simulate(scenario, u)
-    fns = _MultipleShootingPartials.get(scenario)
-    dJdx, dJdu = (np.asarray(a).T for a in fns.partials(x[1:].T, np.asarray(u).T, parameter_values(scenario)))
-    fx, fu = stage_jacobians(scenario, x, u)
+    from .costates import costates, gradient, stage_derivatives
+    _, dJdx, dJdu, fx, fu = stage_derivatives(scenario, u)
     if transpose_fx:
         fx = fx.transpose(0, 2, 1)
     h = scenario.model.heading_index
@@ -115,11 +109,8 @@ def _costate_gradient(scenario, u, sign: float, transpose_fx: bool = False, drop
         fx, dJdx = fx.copy(), dJdx.copy()
         fx[:, [i for i in range(fx.shape[1]) if i != h], h] = 0.0
         dJdx[:, h] = 0.0
-    lam = np.zeros_like(dJdx)                   # lam[k] = λ(k+1), k = 0…K-1
-    lam[K - 1] = dJdx[K - 1]
-    for k in range(K - 2, -1, -1):
-        lam[k] = dJdx[k] + sign * fx[k + 1].T @ lam[k + 1]
-    return dJdu + np.stack([lam[k] @ fu[k] for k in range(K)])
+    lam = costates(dJdx, sign * fx)             # sign = -1: λ(k) = ∂φ/∂x − f_xᵀλ(k+1)
+    return gradient(dJdu, fu, lam)
 
 
 def costate_sign(scenario):
