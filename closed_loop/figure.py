@@ -43,6 +43,15 @@ def draw_headings(ax, x: np.ndarray, heading_index: int | None, color=None, leng
               scale=1.0, color=color, width=0.003, alpha=0.8)
 
 
+PATH_STYLES = ("-", "--", ":", "-.")
+
+
+def path_style(i: int) -> dict:
+    """Line style of the i-th of several paths drawn on one figure, so that paths that coincide
+    stay visible: the first wide and translucent, each later one thinner and dashed on top."""
+    return dict(linestyle=PATH_STYLES[i % len(PATH_STYLES)], lw=max(1.0, 3.5 - 1.0 * i), alpha=0.75, zorder=2 + i)
+
+
 def marked_times(steps: int, every: int = 5) -> list[int]:
     return sorted(set(range(0, steps + 1, every)) | {steps})
 
@@ -72,13 +81,15 @@ def plot_closed_loop(runs: list[ClosedLoopRun], path, *, every: int | None = Non
     fig = Figure(figsize=(9.0, 6.0), layout="constrained")
     FigureCanvasAgg(fig)
     ax = fig.add_subplot()
-    for run in runs:
+    for i, run in enumerate(runs):
         xy = run.x[:, :2]
         color = COLORS.get(run.solver, None)
-        line, = ax.plot(xy[:, 0], xy[:, 1], "-", marker=".", ms=4, color=color, label=f"vehicle ({run.solver})")
+        # paths that coincide stay visible: each later one thinner, in its own dash, over the earlier
+        line, = ax.plot(xy[:, 0], xy[:, 1], **path_style(i), marker=".", ms=4, color=color,
+                        label=f"vehicle ({run.solver})")
         draw_headings(ax, run.x, scenario.model.heading_index, line.get_color())
         for k in ks:
-            ax.plot(*xy[k], "o", ms=7, color=line.get_color(), mfc="white")
+            ax.plot(*xy[k], "o", ms=max(3.0, 8.0 - 2.0 * i), color=line.get_color(), mfc="white", alpha=0.8)
             ax.annotate(str(k), xy[k], textcoords="offset points", xytext=(3, 5), fontsize=7,
                         color=line.get_color())
     for j, o in enumerate(scenario.obstacles):

@@ -17,7 +17,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.patches import Ellipse
 
-from closed_loop.figure import draw_headings, draw_wall
+from closed_loop.figure import PATH_STYLES, draw_headings, draw_wall, path_style
 
 from .tables import NO_DATA, SCENARIO_KEY, normalize, roles, scenario_timing
 
@@ -43,21 +43,23 @@ def _color(solver: str, order: list[str]) -> str:
 
 
 def time_vs_obstacles(frame: pd.DataFrame) -> pd.DataFrame:
-    """Median over scenarios of the per-scenario median solve time, per solver and N.
+    """Median over scenarios of the per-scenario median solve time, per solver, horizon K and N:
+    scenarios of different horizons are different problems, never pooled.
 
     Returns
     -------
     DataFrame
-        Columns ``solver, n_obstacles, median_s, n_scenarios``, sorted by solver (paper, ipopt
-        first) and N. Empty without timing rows.
+        Columns ``solver, K, n_obstacles, median_s, n_scenarios``, sorted by solver (paper, ipopt
+        first), K and N. Empty without timing rows.
     """
-    times = scenario_timing(frame).dropna(subset=["n_obstacles"])
-    table = times.groupby(["solver", "n_obstacles"]).agg(
+    times = scenario_timing(frame).dropna(subset=["n_obstacles", "K"])
+    table = times.groupby(["solver", "K", "n_obstacles"]).agg(
         median_s=("seconds", "median"), n_scenarios=("seconds", "size")).reset_index()
-    table["n_obstacles"] = table["n_obstacles"].astype(int)
+    table[["K", "n_obstacles"]] = table[["K", "n_obstacles"]].astype(int)
     rank = {s: i for i, s in enumerate(_solver_order(table["solver"]))}
-    table = table.assign(_r=table["solver"].map(rank)).sort_values(["_r", "n_obstacles"], kind="mergesort")
-    return table.drop(columns="_r").reset_index(drop=True)[["solver", "n_obstacles", "median_s", "n_scenarios"]]
+    table = table.assign(_r=table["solver"].map(rank)).sort_values(["_r", "K", "n_obstacles"], kind="mergesort")
+    columns = ["solver", "K", "n_obstacles", "median_s", "n_scenarios"]
+    return table.drop(columns="_r").reset_index(drop=True)[columns]
 
 
 def solved(frame: pd.DataFrame, solver: str) -> pd.DataFrame:
@@ -143,18 +145,24 @@ def _no_data(ax, title: str) -> None:
 
 
 def plot_solve_time_vs_obstacles(frame: pd.DataFrame, path: Path) -> Path:
-    """Median solve time per number of obstacles N, one line per solver, log y axis."""
+    """Median solve time per number of obstacles N, one line per solver and horizon K (colour:
+    the solver, line style and marker: K), log y axis."""
     table = time_vs_obstacles(frame)
     table = table[table["median_s"] > 0]  # a log axis cannot show zero times
     fig, ax = _figure()
-    title = "Median solve time vs number of obstacles"
+    title = "Median solve time vs number of obstacles, per horizon K"
     if table.empty:
         _no_data(ax, title)
         return _save(fig, path)
     order = _solver_order(table["solver"])
+    horizons = sorted(table["K"].unique())
+    markers = "osD^v<>"
     for solver in order:
-        mine = table[table["solver"] == solver]
-        ax.plot(mine["n_obstacles"], mine["median_s"], "o-", color=_color(solver, order), label=solver)
+        for j, K in enumerate(horizons):
+            mine = table[(table["solver"] == solver) & (table["K"] == K)]
+            if len(mine):
+                ax.plot(mine["n_obstacles"], mine["median_s"], linestyle=PATH_STYLES[j % len(PATH_STYLES)],
+                        marker=markers[j % len(markers)], color=_color(solver, order), label=f"{solver}, K = {K}")
     ax.set_yscale("log")
     ax.set_xlabel("number of obstacles N")
     ax.set_ylabel("median solve time (s)")
@@ -221,14 +229,14 @@ def plot_trajectories(scenario, paths: dict[str, np.ndarray], path: Path) -> Pat
     fig, ax = _figure((8.0, 5.5))
     order = _solver_order(paths)
     points = [np.vstack([xy[:, :2] for xy in paths.values()])]
-    for solver in order:
+    for i, solver in enumerate(order):
         states, color = paths[solver], _color(solver, order)
         xy = states[:, :2]
-        ax.plot(xy[:, 0], xy[:, 1], "-", marker=".", ms=4, color=color, label=solver)
+        ax.plot(xy[:, 0], xy[:, 1], **path_style(i), marker=".", ms=4, color=color, label=solver)
         draw_headings(ax, states, scenario.model.heading_index, color)
         for k, alpha in zip(ks, alphas):
             if k < len(xy):
-                ax.plot(xy[k, 0], xy[k, 1], "o", ms=9, color=color, alpha=alpha)
+                ax.plot(xy[k, 0], xy[k, 1], "o", ms=max(4.0, 10.0 - 3.0 * i), color=color, alpha=alpha)
                 if solver == order[0]:
                     ax.annotate(f"k={k}", xy[k], textcoords="offset points", xytext=(4, 6), fontsize=8)
     for obstacle in (o for o in scenario.obstacles if not o.is_wall):

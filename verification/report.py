@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import html
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -37,10 +38,6 @@ def verdict_lines(frame: pd.DataFrame) -> list[str]:
         lines.append(f"Gap policy, {row.solver}, {row.quantity}: {row.value:.3g} of the scenarios over the gap "
                      f"tolerance, allowed {row.tolerance:.3g} ({'pass' if row.passed else 'FAIL'}); {row.detail}")
     return lines
-
-
-# Quantities judged by their size either way; every other quantity passes when value <= tolerance,
-# so a negative value (e.g. -lambda_min of a positive definite Hessian) is far from failing.
 
 
 def _cell(value) -> str:
@@ -77,7 +74,6 @@ def _blocks(frame: pd.DataFrame, plot_files: list[str]) -> list[tuple]:
     worst = worst_cases(frame)
     any_failing = info["failing_rows"] > 0
     blocks = [("h1", "Verification report")] + [("p", line) for line in verdict_lines(frame)] + [
-              ("h2", "Run provenance"), ("table", prov),
               ("h2", "Pass counts per family and check"),
               ("p", "Cells are passed/total (scenario, solver) pairs; a pair passes a check when all "
                     "its rows pass."), ("table", _pass_display(pass_counts(frame))),
@@ -99,13 +95,13 @@ def _blocks(frame: pd.DataFrame, plot_files: list[str]) -> list[tuple]:
               ("h2", "Table I (paper, 1994) beside this run"), ("p", "Also in table1.md."),
               ("table", _table1_or_empty(frame)),
               ("h2", "Closed loop: the rolling horizon of Sec. IV"),
-              ("p", "Each scenario run with the audited solver and with IPOPT as the controller against the "
+              ("p", "Each scenario run with the audited solver and with the reference as the controller against the "
                     "same true, unpredictably moving obstacles. min_gamma < 0 is a collision; closed_loop_J is "
                     "the mission cost summed along the driven path at the true obstacle positions; step times "
                     "are per re-planning; class compares the two runs (closed_loop_agreement)."),
               ("table", closed_loop_table(frame)), ("h2", "Plots")]
     blocks += [("img", Path(src).stem, src) for src in plot_files] or [("p", NO_DATA)]
-    return blocks
+    return blocks + [("h2", "Run provenance"), ("table", prov)]   # the verdict first, where it was made last
 
 
 def _table1_or_empty(frame: pd.DataFrame) -> pd.DataFrame:
@@ -137,22 +133,58 @@ def render_markdown(blocks: list[tuple]) -> str:
 
 _CSS = ("body{font-family:sans-serif;max-width:75em;margin:2em auto;color:#222}"
         "table{border-collapse:collapse;margin:0.5em 0}th,td{border:1px solid #bbb;padding:2px 8px;"
-        "text-align:right}th{background:#eee}td:first-child{text-align:left}img{max-width:100%}")
+        "text-align:right}th{background:#eee}td:first-child{text-align:left}img{max-width:100%}"
+        ".pass{background:#e3f4e3;color:#155724}.fail{background:#fbe0e0;color:#8a1010;font-weight:bold}")
+# cell texts that are a verdict (the fault catalogue's, the gap policy's, the report's own)
+_PASS_WORDS = {"pass", "PASS", "caught", "clean"}
+_FAIL_WORDS = {"fail", "FAIL", "MISSED"}
+_COUNT = re.compile(r"^(\d+)/(\d+)$")
+
+
+def verdict_class(column: str, text: str) -> str:
+    """``"pass"``, ``"fail"`` or ``""``: the colour of a cell in the HTML report. A verdict word
+    (pass/FAIL, caught/MISSED/FALSE ALARM, clean); a ``passed/total`` count (all passed or not);
+    the ``passed`` column of the worst cases (yes/no)."""
+    if text in _PASS_WORDS or (column == "passed" and text == "yes"):
+        return "pass"
+    if text in _FAIL_WORDS or text.startswith("FALSE ALARM") or (column == "passed" and text == "no"):
+        return "fail"
+    count = _COUNT.match(text)
+    if count:
+        return "pass" if count.group(1) == count.group(2) else "fail"
+    return ""
+
+
+def _html_cell(column: str, value) -> str:
+    text = _cell(value)
+    kind = verdict_class(str(column), text)
+    return f'<td class="{kind}">{html.escape(text)}</td>' if kind else f"<td>{html.escape(text)}</td>"
 
 
 def _html_table(table: pd.DataFrame) -> str:
     if table.empty:
         return f"<p>{NO_DATA}</p>"
     head = "".join(f"<th>{html.escape(str(c))}</th>" for c in table.columns)
-    body = "".join("<tr>" + "".join(f"<td>{html.escape(_cell(v))}</td>" for v in row) + "</tr>"
+    body = "".join("<tr>" + "".join(_html_cell(c, v) for c, v in zip(table.columns, row)) + "</tr>"
                    for row in table.itertuples(index=False))
     return f"<table><tr>{head}</tr>{body}</table>"
 
 
+def _html_paragraph(text: str) -> str:
+    """A paragraph; a verdict line (``**PASS**…``/``**FAIL**…``) in bold and coloured."""
+    body = html.escape(text)
+    for word in ("PASS", "FAIL"):
+        if text.startswith(f"**{word}**"):
+            rest = html.escape(text[len(word) + 4:])
+            return f'<p class="{word.lower()}"><strong>{word}</strong>{rest}</p>'
+    return f"<p>{body}</p>"
+
+
 def render_html(blocks: list[tuple], title: str = "Verification report") -> str:
-    """One self-contained HTML page of `blocks`; images are relative links."""
+    """One self-contained HTML page of `blocks`; images are relative links; verdicts coloured
+    (`verdict_class`)."""
     text = lambda b: f"<{b[0]}>{html.escape(b[1])}</{b[0]}>"  # noqa: E731
-    render = {"h1": text, "h2": text, "p": text, "table": lambda b: _html_table(b[1]),
+    render = {"h1": text, "h2": text, "p": lambda b: _html_paragraph(b[1]), "table": lambda b: _html_table(b[1]),
               "img": lambda b: f'<p><img src="{html.escape(b[2])}" alt="{html.escape(b[1])}"></p>'}
     body = "\n".join(render[block[0]](block) for block in blocks)
     return (f"<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{html.escape(title)}</title>"

@@ -264,13 +264,14 @@ def scenario_timing(frame: pd.DataFrame, quantity: str = "median_s") -> pd.DataF
     Returns
     -------
     DataFrame
-        Columns ``family, scenario, n_obstacles, solver, seconds``.
+        Columns ``family, scenario, K, n_obstacles, solver, seconds``.
     """
     f = normalize(frame)
     rows = f[(f["check"] == "timing") & (f["quantity"] == quantity) & np.isfinite(f["value"])]
+    rows = rows.assign(K=pd.to_numeric(rows["K"], errors="coerce"))
     table = rows.groupby(SCENARIO_KEY + ["solver"], sort=False).agg(
-        n_obstacles=("n_obstacles", "first"), seconds=("value", "median")).reset_index()
-    return table[["family", "scenario", "n_obstacles", "solver", "seconds"]]
+        K=("K", "first"), n_obstacles=("n_obstacles", "first"), seconds=("value", "median")).reset_index()
+    return table[["family", "scenario", "K", "n_obstacles", "solver", "seconds"]]
 
 
 def _median_ms(times: pd.DataFrame, solver: str) -> float:

@@ -164,6 +164,25 @@ def test_table1(frame):
     assert list(table["scenario"][measured]) == ["table1-easy-1", "table1-complex-2"]
 
 
+def test_time_vs_obstacles_keeps_horizons_apart(frame):
+    frame.loc[frame["scenario"] == "fig3", "K"] = 100   # N = 2 as table1-complex-2, another horizon
+    table = plots.time_vs_obstacles(frame)
+    paper = table[(table["solver"] == "paper") & (table["n_obstacles"] == 2)]
+    assert list(paper["K"]) == [20, 100] and list(paper["n_scenarios"]) == [1, 1]
+    np.testing.assert_allclose(paper["median_s"], [0.004, 0.002], rtol=1e-12)
+
+
+def test_verdict_cells_are_coloured():
+    for column, text in (("verdict", "caught"), ("gap_policy", "pass"), ("verdict", "clean"), ("x", "6/6"),
+                         ("passed", "yes")):
+        assert report.verdict_class(column, text) == "pass", (column, text)
+    for column, text in (("verdict", "MISSED"), ("verdict", "FALSE ALARM: timing"), ("gap_policy", "FAIL"),
+                         ("x", "2/3"), ("passed", "no")):
+        assert report.verdict_class(column, text) == "fail", (column, text)
+    for column, text in (("collision", "yes"), ("x", "0.5"), ("class", "agree"), ("x", "—")):
+        assert report.verdict_class(column, text) == "", (column, text)
+
+
 def test_time_vs_obstacles(frame):
     table = plots.time_vs_obstacles(frame)
     paper = table[table["solver"] == "paper"]
@@ -236,9 +255,11 @@ def test_build_reports_writes_all_files(frame, tmp_path):
     for png in ("plots/performance_profile.png", "plots/trajectories_fig3.png"):
         assert f"]({png})" in summary
         assert f'<img src="{png}"' in html
-    # provenance, pass counts, agreement, worst cases, disagreements, timing, Table I
+    # pass counts, agreement, worst cases, disagreements, timing, Table I, provenance
     assert html.count("<table>") == summary.count("\n|---|") == 7
-    assert "<td>2/3</td>" in html and "<style>" in html
+    assert '<td class="fail">2/3</td>' in html and '<td class="pass">6/6</td>' in html and "<style>" in html
+    assert '<p class="fail"><strong>FAIL</strong>' in html    # the verdict, first and coloured
+    assert summary.index("**FAIL**") < summary.index("Pass counts") < summary.index("Run provenance")
     table1 = (tmp_path / "table1.md").read_text()
     assert "| easy | 1 | table1-easy-1 | 0.04 | 1 | 10 | 40 | 10 |" in table1
 
@@ -264,3 +285,10 @@ def test_reports_build_without_timing_rows(kind, tmp_path):
     summary = (tmp_path / "summary.md").read_text()
     assert "## Timing: the audited solver vs the reference\n\nMedian" in summary
     assert summary.count("no data") >= 2  # timing and Table I at least
+
+
+def test_coinciding_paths_are_drawn_in_distinct_styles():
+    from closed_loop.figure import path_style
+    first, second = path_style(0), path_style(1)
+    assert first["linestyle"] != second["linestyle"] and first["lw"] > second["lw"]
+    assert second["zorder"] > first["zorder"] and first["alpha"] < 1   # the wider one shows around the other
