@@ -66,43 +66,6 @@ def namespace(suite: str = "default", out=None, jobs: int = 1, reference: str = 
                               connect_timeout=connect_timeout, junit=None)
 
 
-def sweep(args: argparse.Namespace, audited: str, expected=(), strict: bool = False):
-    """One audited solver's run into ``args.out`` (store, rows, reports, JUnit), lock held
-    throughout; returns (frame, seconds, missing chunks).
-
-    `expected` (`expected.ExpectedFailure` entries) and `strict` shape the JUnit XML only; the
-    JUnit has one skipped case per scenario an incomplete run did not reach."""
-    from .cli import _suite_frame, _write_outputs
-    from .junit import write_junit
-    from .store import StoreError, read_store
-    with contextlib.ExitStack() as held:
-        frame, trajectories, seconds, missing = _suite_frame(args, audited, held)
-        _write_outputs(frame, trajectories, Path(args.out))
-        try:
-            not_reached = read_store(Path(args.out) / "store").not_reached() if missing else []
-        except StoreError:
-            not_reached = []
-        write_junit(frame, Path(args.junit) if args.junit else Path(args.out) / "junit.xml",
-                    properties=run_properties(args, audited, frame), expected=expected, strict=strict,
-                    not_reached=not_reached, audited=audited)
-    return frame, seconds, missing
-
-
-def run_properties(args: argparse.Namespace, audited: str, frame: pd.DataFrame) -> dict:
-    """The provenance of a run, for JUnit's ``<properties>``: revision, versions, machine, suite,
-    seed, families, audited solver, reference and config (file and fingerprint of its values)."""
-    from dataclasses import asdict
-    from .store import fingerprint
-    from .tolerances import Config, load_config
-    first = lambda column: str(frame[column].iloc[0]) if len(frame) else ""  # noqa: E731
-    config_file = getattr(args, "config", None)
-    config = load_config(config_file) if config_file else Config()
-    return dict(revision=first("git_rev"), versions=first("versions"), machine=first("machine"),
-                suite=args.suite, seed=args.seed, families=",".join(args.family or []) or "(all)",
-                audited=audited, reference=getattr(args, "reference", None) or "ipopt",
-                config=config_file or "(defaults)", config_fingerprint=fingerprint(asdict(config)))
-
-
 def run_suite(suite: str = "default", solvers=("paper",), reference: str = "ipopt", jobs: int = 1,
               out=None, **options) -> SuiteResult:
     """Verify each of `solvers` (built-in names or ``MODULE:ATTR`` plugins) on `suite` against
@@ -119,10 +82,11 @@ def run_suite(suite: str = "default", solvers=("paper",), reference: str = "ipop
 
     Raises
     ------
-    verification.cli.UsageError, ocp.ScenarioError
+    verification.validate.UsageError, ocp.ScenarioError
         A bad argument (unknown suite, family or reference, bad config), with the CLI's message.
     """
     from .rows import read_rows
+    from .sweep import sweep
     solvers = [solvers] if isinstance(solvers, str) else list(solvers)
     with contextlib.ExitStack() as stack:
         base = Path(out) if out is not None else Path(stack.enter_context(tempfile.TemporaryDirectory()))

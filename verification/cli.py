@@ -10,22 +10,18 @@ import math
 import os
 import shlex
 import sys
-import time
 from pathlib import Path
 
 from ocp import ScenarioError, bundled_path, bundled_scenarios, load_scenario
 
 from .executors import DEFAULT_CHUNK_SIZE, EXECUTORS
 from solvers import BUILTIN, SolverSpecError, get_solver
-from .validate import BadArgument, OneLineParser, check_arguments
+from .sweep import print_missing, run_config, suite_frame, write_outputs
+from .validate import BadArgument, OneLineParser, UsageError, check_arguments
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERNAL = 0, 1, 2, 3
 ERROR_LOG = "ocp-verify-error.log"   # in OUT: the traceback of an internal error
 EXIT_INTERRUPTED = 130  # Ctrl-C: the shell's convention (128 + SIGINT)
-
-
-class UsageError(Exception):
-    """Bad command-line input; printed as one line, exit code 2."""
 
 
 def resolve_scenario(arg: str):
@@ -46,18 +42,9 @@ def cmd_scenarios(args) -> int:
     return EXIT_OK
 
 
-def _config(args):
-    """The run's Config (--config, else the defaults); its plugin limits apply from here on."""
-    from solvers.isolation import configure
-    from .tolerances import Config, load_config
-    config = load_config(args.config) if getattr(args, "config", None) else Config()
-    configure(config.plugin_limits)
-    return config
-
-
 def cmd_solve(args) -> int:
     scenario = resolve_scenario(args.file)
-    config = _config(args)
+    config = run_config(args)
     try:  # a plugin is imported, and its name checked, in its own process only
         solver = get_solver(args.solver, time_limit_s=config.solve_time_limit_s)  # [limits] solve_time_s, default 60 s
     except SolverSpecError as exc:
@@ -81,7 +68,7 @@ def cmd_simulate(args) -> int:
     from closed_loop.output import write_run
     from closed_loop.metrics import metrics
     scenario = resolve_scenario(args.file)
-    limit_s = _config(args).solve_time_limit_s  # [limits] solve_time_s of --config caps every solve
+    limit_s = run_config(args).solve_time_limit_s  # [limits] solve_time_s of --config caps every solve
     for name, value in (("--steps", args.steps), ("--replan-every", args.replan_every)):
         if value is not None and value < 1:
             raise UsageError(f"{name} must be >= 1, got {value}")
@@ -113,126 +100,6 @@ def cmd_simulate(args) -> int:
     return EXIT_FAILED if collided else EXIT_OK
 
 
-def _suite_frame(args, audited: str, held: contextlib.ExitStack):
-    """Run the suite the arguments name, chunk by chunk into the store in OUT/store; returns
-    (rows frame, trajectories, seconds, chunks still missing), all read back from the store.
-
-    The store's lock is entered on `held`, so that the caller keeps it while it writes the
-    reports: one sweep per output folder, from its first chunk to its last report file."""
-    from dataclasses import asdict
-    from .executors import Chunk, ExecutorError, make_executor, plan_chunks, progress_line
-    from .families import suite_scenarios
-    from .best_known import BestKnownCache
-    from .policy import with_policy
-    from .runner import Task, best_known_context, provenance
-    from .store import StoreError, fingerprint, locked, open_store
-    config = _config(args)
-    try:
-        scenarios = suite_scenarios(args.suite, seed=args.seed, families=args.family)
-    except KeyError as exc:
-        raise UsageError(exc.args[0]) from None
-    for flag, value in (("--jobs", args.jobs), ("--chunk-size", args.chunk_size), ("--max-chunks", args.max_chunks)):
-        if value is not None and value < 1:
-            raise UsageError(f"{flag} must be >= 1, got {value}")
-    if not args.connect_timeout > 0:
-        raise UsageError(f"--connect-timeout must be > 0 seconds, got {args.connect_timeout}")
-    try:
-        executor = make_executor(args.executor, args.jobs, args.scheduler, args.connect_timeout)
-    except ValueError as exc:
-        raise UsageError(str(exc)) from None
-    prov = provenance()
-    reference = _reference(args)
-    cache = BestKnownCache(Path(args.out) / "store" / "best_known.json", best_known_context(config, prov[0], reference))
-    tasks = [Task(i, family, s, audited, config, args.suite, prov, cache.get(fingerprint(s)), reference)
-             for i, (family, s) in enumerate(scenarios)]
-    identity = dict(suite=args.suite, seed=args.seed, families=args.family, audited=audited, reference=reference,
-                    config=asdict(config))
-    ids = [(t.index, t.family, t.scenario.name, fingerprint(t.scenario)) for t in tasks]
-    with contextlib.ExitStack() as stack:
-        try:
-            stack.enter_context(executor)  # connect first: an unreachable cluster leaves no store behind
-            held.enter_context(locked(Path(args.out) / "store", getattr(args, "command_line", None)))
-            store, note = open_store(Path(args.out) / "store", identity, ids, plan_chunks([t.family for t in tasks], args.chunk_size),
-                                     prov[0], args.resume, args.executor)
-        except (ExecutorError, StoreError) as exc:
-            raise UsageError(str(exc)) from None
-        if note:
-            print(f"ocp-verify: {note}", file=sys.stderr, flush=True)
-        finished = store.finished()
-        pending = [Chunk(k, tuple(tasks[i] for i in indices)) for k, indices in sorted(store.chunks.items())
-                   if k not in finished]
-        pending = pending[:args.max_chunks] if args.max_chunks else pending
-        done = sum(len(store.chunks[k]) for k in finished)
-        print(f"ocp-verify: {len(tasks)} scenarios of suite {args.suite!r} in {len(store.chunks)} chunks "
-              f"({len(finished)} stored, {len(pending)} to run), audited solver {audited!r}, "
-              f"{executor.describe()}", file=sys.stderr, flush=True)
-        t0 = time.perf_counter()
-        try:
-            for chunk, result in executor.run(pending):
-                store.write_chunk(chunk.id, result.rows, result.trajectories)
-                done += len(chunk.tasks)
-                print(progress_line(done, len(tasks), time.perf_counter() - t0, chunk, result),
-                      file=sys.stderr, flush=True)
-            seconds = time.perf_counter() - t0  # the sweep, not the cluster's shutdown
-        except ExecutorError as exc:
-            raise UsageError(f"{exc}; the {len(store.finished())} finished chunks are in {store.folder}, "
-                             "continue with --resume") from None
-        except KeyboardInterrupt:
-            print(f"ocp-verify: interrupted; {len(store.finished())} of {len(store.chunks)} chunks are in "
-                  f"{store.folder}, continue with --resume", file=sys.stderr, flush=True)
-            raise
-    missing = len(store.chunks) - len(store.finished())
-    frame = store.frame()
-    _remember_best_known(cache, frame, tasks)
-    return with_policy(frame, config.gap_policy, reference), store.trajectories(), seconds, missing
-
-
-def _reference(args) -> str:
-    """The run's reference (--reference): a solver with multipliers of the multiple-shooting NLP."""
-    from solvers import REFERENCES
-    reference = getattr(args, "reference", None) or "ipopt"
-    if reference not in REFERENCES:
-        raise UsageError(f"--reference {reference!r}: expected one of {list(REFERENCES)} "
-                         "(a solver that returns the NLP's multipliers)")
-    return reference
-
-
-def _remember_best_known(cache, frame, tasks) -> None:
-    """Keep the best-known entries the sweep computed (rows of check ``best_known``) in the cache
-    beside its store, so the next sweep of these scenarios does not search again."""
-    from .store import fingerprint
-    rows = frame[frame["check"] == "best_known"]
-    added = 0
-    for index, group in rows.groupby("index"):
-        key = fingerprint(tasks[int(index)].scenario)
-        if cache.get(key) is not None:
-            continue
-        values = dict(zip(group["quantity"], zip(group["value"], group["detail"])))
-        if "J_reference_best" not in values:
-            continue
-        J, source = values["J_reference_best"]
-        starts, verified = values.get("starts", (float("nan"), ""))
-        cache.put(key, dict(J_best=float(J), source=source, starts=int(starts), verified=int(verified.split()[0]),
-                            u_best=None, seconds=float(group["solve_time_s"].iloc[0])))
-        added += 1
-    if added:
-        cache.save()
-
-
-def _write_outputs(frame, trajectories, out: Path) -> None:
-    from .report import build_reports
-    from .rows import write_rows
-    write_rows(frame, out)
-    (out / "trajectories.json").write_text(json.dumps(trajectories))
-    build_reports(frame, out, trajectories)
-
-
-def _print_missing(missing: int, out) -> None:
-    if missing:
-        print(f"partial: {missing} chunks not run yet (--max-chunks); the reports cover the stored ones; "
-              f"continue with --resume --out {out}")
-
-
 def _print_summary(frame, seconds: float) -> None:
     from .policy import gate_failures
     failing = frame.assign(passed=~gate_failures(frame))
@@ -249,10 +116,10 @@ def _print_summary(frame, seconds: float) -> None:
 
 def cmd_run(args) -> int:
     with contextlib.ExitStack() as held:
-        frame, trajectories, seconds, missing = _suite_frame(args, "paper", held)
-        _write_outputs(frame, trajectories, Path(args.out))
+        frame, trajectories, seconds, missing = suite_frame(args, "paper", held)
+        write_outputs(frame, trajectories, Path(args.out))
     _print_summary(frame, seconds)
-    _print_missing(missing, args.out)
+    print_missing(missing, args.out)
     print(f"reports in {args.out}/")
     return EXIT_OK
 
@@ -268,7 +135,7 @@ def cmd_gate(args) -> int:
 
 def cmd_audit(args) -> int:
     from solvers.isolation import stop_all
-    _config(args)
+    run_config(args)
     try:  # a bad name is a usage error before any work starts; its process imports it, not this one
         get_solver(args.solver)
     except SolverSpecError as exc:
@@ -280,13 +147,14 @@ def cmd_audit(args) -> int:
 
 def cmd_compare(args) -> int:
     """N solvers on one suite, each audited against the same reference, and a comparison report."""
-    from .api import slug, sweep
+    from .api import slug
+    from .sweep import sweep
     from .compare import write_comparison
     from solvers.isolation import stop_all
     solvers = list(dict.fromkeys(args.solver))
     if len(solvers) < 2:
         raise UsageError(f"compare needs at least two --solver, got {solvers}")
-    _config(args)
+    run_config(args)
     for spec in solvers:
         try:
             get_solver(spec)
@@ -318,7 +186,7 @@ def cmd_faults(args) -> int:
     from .executors import run_tasks
     if args.jobs < 1:
         raise UsageError(f"--jobs must be >= 1, got {args.jobs}")
-    config = _config(args)
+    config = run_config(args)
     tasks = catalogue_tasks(config)
     print(f"ocp-verify: fault catalogue, {len(tasks)} audits, {args.jobs} jobs", file=sys.stderr, flush=True)
     rows, _ = run_tasks(tasks, jobs=args.jobs)

@@ -102,9 +102,9 @@ def print_verdict(v: Verdict, frame: pd.DataFrame, seconds: float, out=sys.stdou
 def gate(args, audited: str) -> int:
     """``gate``/``audit``: the sweep, the verdict (with expected failures, against a baseline when
     given), the summary, regressions.md; returns the exit code."""
-    from .api import sweep
     from .baseline import BaselineError, BaselineTolerances, compare_runs, load_baseline, markdown, write_markdown
-    from .cli import UsageError, _print_missing
+    from .sweep import print_missing, sweep
+    from .validate import UsageError
     from .expected import ExpectedFailuresError, load_expected
     tolerances = BaselineTolerances(gap=args.gap_tolerance, cost_rtol=args.cost_tolerance,
                                     timing_ratio=args.timing_threshold)
@@ -122,7 +122,7 @@ def gate(args, audited: str) -> int:
     frame, seconds, missing = sweep(args, audited, expected=expected, strict=args.strict_expected)
     v = verdict(frame, expected, args.strict_expected, missing)
     print_verdict(v, frame, seconds)
-    _print_missing(missing, args.out)
+    print_missing(missing, args.out)
     if baseline is not None:
         comparison = compare_runs(baseline, frame, tolerances, expected)
         v.regressions = comparison.regressions

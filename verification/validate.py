@@ -28,6 +28,10 @@ VIRTUAL_FILE_SYSTEMS = frozenset({"proc", "sysfs", "devtmpfs", "devpts", "cgroup
                                   "binfmt_misc", "autofs", "hugetlbfs", "rpc_pipefs", "nsfs"})
 
 
+class UsageError(Exception):
+    """Bad command-line input; printed as one line, exit code 2."""
+
+
 class BadArgument(ValueError):
     """A command-line value out of range; its message is the one line the CLI prints."""
 
