@@ -13,7 +13,8 @@ reports its outcomes, so that a CI's test view tells the kinds apart:
   did not reach.
 
 The ``<properties>`` of the suite carry the provenance: revision, versions, machine, suite, seed,
-families, reference, audited solver and config.
+families, reference, audited solver and config; those of a case its role and the tolerances its
+check declares in the check registry.
 """
 from __future__ import annotations
 
@@ -33,6 +34,17 @@ def _by_case(frame: pd.DataFrame, mask: pd.Series) -> dict[tuple, list]:
     for row in frame[mask].itertuples():      # only the marked rows are visited
         out.setdefault((row.family, row.scenario, row.solver, row.check), []).append(row)
     return out
+
+
+def _case_properties(case, check: str, role: str) -> None:
+    """A test case's ``<properties>``: its solver's role and, for a registered check, the named
+    tolerances that judge it (`check_registry`), so a CI reader knows which config keys apply."""
+    from .check_registry import REGISTRY
+    props = ET.SubElement(case, "properties")
+    ET.SubElement(props, "property", name="role", value=str(role))
+    declared = next((c.tolerances for c in REGISTRY if c.name == check), None)
+    if declared is not None:
+        ET.SubElement(props, "property", name="tolerances", value=" ".join(declared))
 
 
 def write_junit(frame: pd.DataFrame, path: Path, suite_name: str = "ocp-verify", *, properties: dict | None = None,
@@ -77,6 +89,7 @@ def write_junit(frame: pd.DataFrame, path: Path, suite_name: str = "ocp-verify",
         counts["tests"] += 1
         case = ET.SubElement(suite, "testcase", classname=f"{family}.{scenario}", name=f"{check}[{solver}]",
                              time=f"{0.0 if pd.isna(t) else float(t):.6f}")
+        _case_properties(case, check, roles[k])
         reason = reason_for(expected, scenario, check, roles[k])
         bad = failing.get(k) or reference.get(k)
         if k in erroring:

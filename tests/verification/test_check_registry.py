@@ -46,6 +46,8 @@ def test_a_check_registered_in_a_test_appears_in_rows_and_junit(registered_check
     cases = {c.get("name"): c for c in ET.parse(write_junit(frame, tmp_path / "junit.xml")).getroot().iter("testcase")}
     failure = cases["largest_control[paper]"].find("failure")
     assert failure is not None and failure.get("type") == "check_failed" and "max_abs_u" in failure.get("message")
+    properties = {p.get("name"): p.get("value") for p in cases["largest_control[paper]"].iter("property")}
+    assert properties == {"role": "audited", "tolerances": "bound"}
 
 
 def test_an_unregistered_check_is_gone():
