@@ -7,8 +7,8 @@ import pandas as pd
 from . import check_registry
 from .faults import CORRECT, FAULTS, fault_scenarios
 from .report import render_markdown
-from .tables import normalize
 from .runner import Task, provenance
+from .tables import normalize
 
 PLUGIN = "verification.faults:{}"
 POLICY = "gap_policy"   # judged on the audited solver's whole run, not per scenario

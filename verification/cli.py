@@ -13,9 +13,9 @@ import sys
 from pathlib import Path
 
 from ocp import ScenarioError, bundled_path, bundled_scenarios, load_scenario
+from solvers import BUILTIN, SolverSpecError, get_solver
 
 from .executors import DEFAULT_CHUNK_SIZE, EXECUTORS
-from solvers import BUILTIN, SolverSpecError, get_solver
 from .sweep import print_missing, run_config, suite_frame, write_outputs
 from .validate import BadArgument, OneLineParser, UsageError, check_arguments
 

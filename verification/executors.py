@@ -102,9 +102,9 @@ def _ensure_kernels() -> None:
 
 def evaluate_chunk(chunk: Chunk) -> ChunkResult:
     """Every task of the chunk by `runner.evaluate` (which never raises), in this process."""
+    from solvers import BUILTIN, SolverSpecError, get_solver
     from solvers.isolation import configure
     from .runner import evaluate  # here, not at import: the CLI reads this module's constants
-    from solvers import BUILTIN, SolverSpecError, get_solver
     from .task import failed_rows
     t0 = time.perf_counter()
     _ensure_kernels()

@@ -21,10 +21,10 @@ import numpy as np
 
 from ocp import Scenario, SolveResult, evaluate_cost
 from ocp import results as st
+from solvers import get_solver
 
 from . import best_known, check_registry, checks
 from .families import CLOSED_LOOP_FAMILIES
-from solvers import get_solver
 from .task import Task, task_rows
 from .tolerances import Config
 
@@ -84,8 +84,6 @@ def with_reason(outcome: checks.CheckOutcome, result) -> checks.CheckOutcome:
         if not m.passed and reason not in m.detail:
             m.detail = f"{m.detail} ({reason})" if m.detail else reason
     return outcome
-
-
 
 
 class _Context:
