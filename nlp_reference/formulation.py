@@ -1,4 +1,5 @@
-"""The multiple-shooting NLP of SPEC §3 ordered by stage, as structure-exploiting solvers need it.
+"""The multiple-shooting NLP of SPEC §3 ordered by stage, shared by IPOPT (`nlp_reference.ipopt`)
+and FATROP (`nlp_reference.fatrop`), which, exploiting the structure, needs the stage order.
 
 Decision variables ``w = [x(0), u(0), x(1), u(1), …, u(K-1), x(K)]`` (stage k holds x(k) and
 u(k)); constraints ``g = [x(0) - x0, x(1) - f(x(0), u(0)), …, x(K) - f(x(K-1), u(K-1))]``, all

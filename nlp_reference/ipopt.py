@@ -1,11 +1,12 @@
 """The reference solver of SPEC §3: CasADi multiple shooting + IPOPT.
 
-Decision variables w = [x(1) … x(K), u(0) … u(K-1)] (each block stacked by time step),
-equality constraints g_k = x(k+1) - f(x(k), u(k)) = 0 for k = 0…K-1 with x(0) a parameter,
-the control box as bounds on w (the states are free), and the cost J of SPEC §1.2, all from
-`nlp_reference.symbolic`. One `nlpsol` is built per (problem structure, options, cold/warm)
-with every number of the scenario as a parameter and cached at module level; a call then only
-assembles the parameter vector, the bounds and the initial point.
+The NLP is the stage-ordered multiple-shooting formulation shared with FATROP and the KKT check
+(`nlp_reference.formulation`): w = [x(0), u(0), x(1), …, u(K-1), x(K)], equality constraints
+x(0) - x0 = 0 and g_k = x(k+1) - f(x(k), u(k)) = 0 (2) for k = 0…K-1, the control box as
+bounds on w (the states are free), and the cost J of SPEC §1.2. One `nlpsol` is built per
+(problem structure, options, cold/warm) with every number of the scenario as a parameter and
+cached at module level; a call then only assembles the parameter vector, the bounds and the
+initial point.
 
 Multipliers follow CasADi's convention: the Lagrangian is L = J + lam_gᵀ g + lam_xᵀ w, so at a
 KKT point ∇J + J_gᵀ lam_g + lam_x = 0, with lam_x > 0 at an active upper bound and < 0 at an
@@ -23,11 +24,12 @@ import numpy as np
 from ocp import Scenario, SolveResult
 from ocp import results as R
 
-from .guess import _guess_function, desired_motion
 from .cache import STRUCTURE_CACHE_SIZE, StructureCache
+from .formulation import StagewiseNlp, stagewise
+from .guess import _guess_function, desired_motion
 from .options import IpoptOptions
-from .parameters import ParameterLayout, control_dim, model_params, parameter_layout, parameter_values, state_dim
-from .symbolic import SingleShooting, _shooting_functions, cost_expression, step
+from .parameters import parameter_values
+from .symbolic import SingleShooting, _shooting_functions
 
 # IPOPT's return_status (as CasADi reports it) -> the project's status vocabulary.
 IPOPT_STATUS = {
@@ -61,13 +63,10 @@ def map_status(return_status: str) -> str:
 
 @dataclass(frozen=True)
 class _Nlp:
-    """One built IPOPT solver for one (structure, options, warm) key."""
+    """One built IPOPT solver for one (structure, options, warm) key, on `formulation`."""
 
-    structure: tuple
-    layout: ParameterLayout
+    formulation: StagewiseNlp
     solver: ca.Function
-    n: int
-    m: int
     build_time_s: float
 
 
@@ -86,22 +85,9 @@ def cache_size() -> int:
 
 def _build(structure: tuple, options: IpoptOptions, warm: bool) -> _Nlp:
     t0 = time.perf_counter()
-    model, _mission, K, p, _shapes = structure
-    n, m = state_dim(model, p), control_dim(model, p)
-    layout = parameter_layout(structure)
-    X = ca.SX.sym("x", n, K)  # column k is x(k+1)
-    U = ca.SX.sym("u", m, K)  # column k is u(k)
-    P = ca.SX.sym("par", layout.size)
-    par = layout.unpack(P)
-    states = [par["x0"]] + [X[:, k] for k in range(K)]
-    controls = [U[:, k] for k in range(K)]
-    # (2) as constraints: x(k+1) - f(x(k), u(k)) = 0, k = 0…K-1
-    g = ca.vertcat(*[states[k + 1] - step(model, states[k], controls[k], par["dt"], p, model_params(par))
-                     for k in range(K)])
-    J = cost_expression(structure, states, controls, par)
-    nlp = {"x": ca.vertcat(ca.vec(X), ca.vec(U)), "p": P, "f": J, "g": g}
+    formulation = stagewise(structure)   # (2) as constraints x(k+1) - f(x(k), u(k)) = 0
     try:
-        solver = ca.nlpsol("ocp_ipopt", "ipopt", nlp, options.nlpsol_options(warm))
+        solver = ca.nlpsol("ocp_ipopt", "ipopt", formulation.nlp, options.nlpsol_options(warm))
     except RuntimeError as exc:
         text = str(exc)
         if "No such IPOPT option" in text or "type mismatch" in text:
@@ -111,7 +97,7 @@ def _build(structure: tuple, options: IpoptOptions, warm: bool) -> _Nlp:
     # The helpers a solve uses, so their one-off build counts as setup, not solve time.
     _shooting_functions(structure)
     _guess_function(structure)
-    return _Nlp(structure, layout, solver, n, m, time.perf_counter() - t0)
+    return _Nlp(formulation, solver, time.perf_counter() - t0)
 
 
 def _get_nlp(structure: tuple, options: IpoptOptions, warm: bool) -> tuple[_Nlp, float]:
@@ -133,14 +119,19 @@ def _is_primal_dual(warm_start) -> bool:
             and all(k in warm_start.extra for k in _WARM_KEYS))
 
 
-def _initial_point(scenario: Scenario, params: np.ndarray, warm_start):
-    """(w0, lam_x0, lam_g0) from `warm_start`; the multipliers are None for a primal start."""
+def _initial_point(scenario: Scenario, params: np.ndarray, warm_start, formulation: StagewiseNlp):
+    """(w0, lam_x0, lam_g0) from `warm_start`; the multipliers are None for a primal start.
+    x(0) of w0 is the scenario's initial state."""
     K, m, n = scenario.horizon, scenario.control_dim, scenario.state_dim
+
+    def primal(u, x):
+        return formulation.pack(u, np.vstack([scenario.initial_state, x[1:]])), None, None
+
     if isinstance(warm_start, SolveResult):
         ex = warm_start.extra
         if _is_primal_dual(warm_start):
             w, lx, lg = (np.asarray(ex[k], dtype=float).reshape(-1) for k in _WARM_KEYS)
-            expected = (K * (n + m), K * (n + m), K * n)
+            expected = (formulation.size, formulation.size, (K + 1) * n)
             if (w.size, lx.size, lg.size) != expected:
                 raise ValueError(f"warm_start: an IPOPT result of sizes (w, lam_x, lam_g) = "
                                  f"{(w.size, lx.size, lg.size)}, expected {expected} for scenario {scenario.name!r}")
@@ -149,7 +140,7 @@ def _initial_point(scenario: Scenario, params: np.ndarray, warm_start):
         u = np.asarray(warm_start.u, dtype=float)
         if x is not None and x.shape == (K + 1, n) and u.shape == (K, m) and np.all(np.isfinite(x)) \
                 and np.all(np.isfinite(u)):   # another solver's (u, x): a primal start, states as given
-            return np.concatenate([x[1:].reshape(-1), u.reshape(-1)]), None, None
+            return primal(u, x)
         warm_start = u  # its controls only, the states simulated from them
     if warm_start is None:
         u, x = desired_motion(scenario, params)
@@ -160,7 +151,7 @@ def _initial_point(scenario: Scenario, params: np.ndarray, warm_start):
         if not np.all(np.isfinite(u)):
             raise ValueError("warm_start contains non-finite numbers")
         x = SingleShooting(scenario, params).states(u)
-    return np.concatenate([x[1:].reshape(-1), u.reshape(-1)]), None, None
+    return primal(u, x)
 
 
 def solve_ipopt(scenario: Scenario, *, options: IpoptOptions | None = None, warm_start=None) -> SolveResult:
@@ -189,8 +180,8 @@ def solve_ipopt(scenario: Scenario, *, options: IpoptOptions | None = None, warm
         ``projected_gradient_inf`` ‖(19)‖∞ by the AD gradient of J(u). ``extra``:
         ``return_status`` (IPOPT's string), ``lam_g`` (K, n) (row k: constraint
         x(k+1) - f(x(k), u(k)) = 0), ``lam_x`` (K, m) (the u bounds), ``lam_x_states`` (K, n)
-        (zero: the states are unbounded), ``lam_x_full``, ``lam_g_full``, ``w`` (flat, for a warm
-        start), ``nlp_objective`` (IPOPT's J(x, u)) and ``dynamics_residual_inf``. Failures,
+        (zero: the states are unbounded), ``lam_x_full``, ``lam_g_full``, ``w`` (flat, in the
+        stage-wise layout of `nlp_reference.formulation`, for a warm start), ``nlp_objective`` (IPOPT's J(x, u)) and ``dynamics_residual_inf``. Failures,
         including exceptions inside CasADi during the solve, are results with a failure status.
 
     Raises
@@ -209,11 +200,9 @@ def solve_ipopt(scenario: Scenario, *, options: IpoptOptions | None = None, warm
 
 def _solve(scenario: Scenario, params: np.ndarray, options: IpoptOptions, warm_start) -> SolveResult:
     """`solve_ipopt` with the parameter vector given (tests pass corrupted ones)."""
-    K, m, n = scenario.horizon, scenario.control_dim, scenario.state_dim
     nlp, setup_time = _get_nlp(scenario.structure, options, warm=_is_primal_dual(warm_start))
-    w0, lam_x0, lam_g0 = _initial_point(scenario, params, warm_start)
-    lbx = np.concatenate([np.full(K * n, -np.inf), scenario.u_lower.reshape(-1)])
-    ubx = np.concatenate([np.full(K * n, np.inf), scenario.u_upper.reshape(-1)])
+    w0, lam_x0, lam_g0 = _initial_point(scenario, params, warm_start, nlp.formulation)
+    lbx, ubx = nlp.formulation.bounds(scenario)
     args = {"x0": w0, "p": params, "lbx": lbx, "ubx": ubx, "lbg": 0.0, "ubg": 0.0}
     if lam_x0 is not None:
         args.update(lam_x0=lam_x0, lam_g0=lam_g0)
@@ -226,22 +215,19 @@ def _solve(scenario: Scenario, params: np.ndarray, options: IpoptOptions, warm_s
         sol, stats, failure = None, {}, exc
     solve_time = time.perf_counter() - t0
     if failure is not None:
-        return _failed_result(scenario, params, w0, failure, solve_time, setup_time)
-    return _result(scenario, params, sol, stats, solve_time, setup_time)
+        return _failed_result(scenario, w0, nlp.formulation, failure, solve_time, setup_time)
+    return _result(scenario, params, nlp.formulation, sol, stats, solve_time, setup_time)
 
 
-def _split(w: np.ndarray, K: int, n: int, m: int) -> tuple[np.ndarray, np.ndarray]:
-    return w[:K * n].reshape(K, n), w[K * n:].reshape(K, m)
-
-
-def _result(scenario, params, sol, stats, solve_time, setup_time) -> SolveResult:
+def _result(scenario, params, formulation: StagewiseNlp, sol, stats, solve_time, setup_time) -> SolveResult:
     K, m, n = scenario.horizon, scenario.control_dim, scenario.state_dim
     w = np.asarray(sol["x"]).reshape(-1)
     lam_x = np.asarray(sol["lam_x"]).reshape(-1)
     lam_g = np.asarray(sol["lam_g"]).reshape(-1)
-    x_free, u = _split(w, K, n, m)
-    x = np.vstack([scenario.initial_state, x_free])
-    lam_x_states, lam_x_u = _split(lam_x, K, n, m)
+    u, x = formulation.unpack(w)
+    x_free = x[1:]
+    x[0] = scenario.initial_state   # fixed by the constraint x(0) - x0 = 0
+    lam_x_states, lam_x_u = lam_x[formulation.x_index[1:]], lam_x[formulation.u_index]
     return_status = str(stats.get("return_status", "unknown"))
     shooting = SingleShooting(scenario, params)
     residual = x_free - shooting.states(u)[1:] if np.all(np.isfinite(u)) else np.full_like(x_free, np.nan)
@@ -260,7 +246,7 @@ def _result(scenario, params, sol, stats, solve_time, setup_time) -> SolveResult
         projected_gradient_inf=float(np.max(np.abs(shooting.projected_gradient(u)), initial=0.0)),
         extra={
             "return_status": return_status,
-            "lam_g": lam_g.reshape(K, n),
+            "lam_g": lam_g[n:].reshape(K, n),   # row k: x(k+1) - f(x(k), u(k)) = 0 (lam_g[:n]: x(0))
             "lam_x": lam_x_u.copy(),
             "lam_x_states": lam_x_states.copy(),
             "lam_x_full": lam_x,
@@ -272,12 +258,11 @@ def _result(scenario, params, sol, stats, solve_time, setup_time) -> SolveResult
     )
 
 
-def _failed_result(scenario, params, w0, exc, solve_time, setup_time) -> SolveResult:
+def _failed_result(scenario, w0, formulation: StagewiseNlp, exc, solve_time, setup_time) -> SolveResult:
     """An exception inside CasADi/IPOPT: status ``error``, the initial point as the iterate."""
-    K, m, n = scenario.horizon, scenario.control_dim, scenario.state_dim
-    x_free, u = _split(w0, K, n, m)
+    u, x = formulation.unpack(w0)
     return SolveResult(
-        solver="ipopt", status=R.ERROR, u=u.copy(), x=np.vstack([scenario.initial_state, x_free]),
+        solver="ipopt", status=R.ERROR, u=u, x=x,
         cost=float("nan"), solve_time_s=solve_time, setup_time_s=setup_time,
         message=f"{type(exc).__name__} during the IPOPT solve: {exc}",
         extra={"return_status": "exception", "exception": repr(exc)},

@@ -49,20 +49,25 @@ def primal_dual_start(scenario: Scenario, u: np.ndarray) -> SolveResult:
 
     The multipliers are the ones a KKT point at u would have: lam_g[k] = -lambda(k+1), the
     costates (17)-(18), and lam_x = -g(k) on the controls, so that IPOPT starts with a small
-    barrier parameter at u and, if u is a local minimum, stays there.
+    barrier parameter at u and, if u is a local minimum, stays there. The layout is the
+    stage-wise NLP's (`nlp_reference.formulation`), whose first constraint x(0) - x0 = 0 has the
+    multiplier -lambda(0).
     """
+    from nlp_reference.formulation import stagewise
     from .costates import costates, gradient, stage_derivatives
-    K, n = scenario.horizon, scenario.state_dim
-    x, dJdx, dJdu, fx, fu = stage_derivatives(scenario, u)
+    d = stage_derivatives(scenario, u)
     # stationarity in x(k+1): dJ/dx + lam_g[k] - f_x(k+1)^T lam_g[k+1] = 0, so lam_g[k] = -lambda(k+1) (17)-(18)
-    lam = costates(dJdx, fx)
-    lam_g = -lam
+    lam = costates(d.dJdx, d.fx)
+    # stationarity in x(0): dJ/dx(0) + lam_g0 - f_x(0)^T lam_g[0] = 0, so lam_g0 = -lambda(0), (17) at k = 0
+    lam_start = d.dJdx0 + d.fx[0].T @ lam[0]
     # stationarity in u(k): dJ/du - f_u(k)^T lam_g[k] + lam_x = 0, so lam_x = -g(k) (16)
-    lam_u = -gradient(dJdu, fu, lam)
-    w = np.concatenate([x[1:].reshape(-1), np.asarray(u).reshape(-1)])
-    lam_x = np.concatenate([np.zeros(K * n), lam_u.reshape(-1)])
-    return SolveResult(solver="ipopt", status="converged", u=np.asarray(u), x=x, cost=evaluate_cost(scenario, u),
-                       extra={"w": w, "lam_x_full": lam_x, "lam_g_full": lam_g.reshape(-1)})
+    lam_u = -gradient(d.dJdu, d.fu, lam)
+    nlp = stagewise(scenario.structure)
+    lam_x = np.zeros(nlp.size)
+    lam_x[nlp.u_index] = lam_u
+    lam_g = -np.concatenate([lam_start, lam.reshape(-1)])
+    return SolveResult(solver="ipopt", status="converged", u=np.asarray(u), x=d.x, cost=evaluate_cost(scenario, u),
+                       extra={"w": nlp.pack(np.asarray(u, dtype=float), d.x), "lam_x_full": lam_x, "lam_g_full": lam_g})
 
 
 def agreement(scenario: Scenario, audited: SolveResult, ref: SolveResult, audited_ok: bool, ref_ok: bool,

@@ -199,6 +199,8 @@ class _MultipleShootingPartials:
                                  for k in range(K)])
         self.layout = layout
         self.partials = ca.Function("partials", [X, U, P], [ca.gradient(J, X), ca.gradient(J, U)])
+        # dJ/dx(0): x(0) is a parameter here, a variable fixed by a constraint in the stage-wise NLP
+        self.start_partial = ca.Function("start_partial", [X, U, P], [ca.gradient(J, P)[layout.slices()["x0"]]])
         self.residual = ca.Function("residual", [X, U, P], [residual])
         # (g_k)^T lam_k summed: its gradient gives J_g^T lam_g in one reverse sweep
         L = ca.SX.sym("lam", n, K)

@@ -7,18 +7,22 @@ the Jacobians before the recursion.
 """
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from ocp import Scenario, simulate
 
 
-def stage_derivatives(scenario: Scenario, u) -> tuple[np.ndarray, ...]:
-    """x, dJ/dx, dJ/du and the model's Jacobians f_x, f_u of (2) at every stage of u.
+class StageDerivatives(NamedTuple):
+    """The partials of J and the model's Jacobians of (2) along one u.
 
-    Returns
-    -------
+    Attributes
+    ----------
     x : ndarray, shape (K+1, n)
         The states simulated from u.
+    dJdx0 : ndarray, shape (n,)
+        The partial of J with respect to x(0).
     dJdx : ndarray, shape (K, n)
         Row k: the partial of J with respect to x(k+1).
     dJdu : ndarray, shape (K, m)
@@ -26,14 +30,26 @@ def stage_derivatives(scenario: Scenario, u) -> tuple[np.ndarray, ...]:
     fx, fu : ndarray, shapes (K, n, n) and (K, n, m)
         Row k: the Jacobians of x(k+1) = f(x(k), u(k)).
     """
+
+    x: np.ndarray
+    dJdx0: np.ndarray
+    dJdx: np.ndarray
+    dJdu: np.ndarray
+    fx: np.ndarray
+    fu: np.ndarray
+
+
+def stage_derivatives(scenario: Scenario, u) -> StageDerivatives:
+    """x, dJ/dx, dJ/du and the model's Jacobians f_x, f_u of (2) at every stage of u, by AD."""
     from nlp_reference.parameters import parameter_values
     from nlp_reference.symbolic import stage_jacobians
     from .checks import _MultipleShootingPartials  # the same AD partials the KKT check uses
     x = simulate(scenario, u)
     fns = _MultipleShootingPartials.get(scenario)
-    dJdx, dJdu = (np.asarray(a).T for a in fns.partials(x[1:].T, np.asarray(u).T, parameter_values(scenario)))
+    args = (x[1:].T, np.asarray(u).T, parameter_values(scenario))
+    dJdx, dJdu = (np.asarray(a).T for a in fns.partials(*args))
     fx, fu = stage_jacobians(scenario, x, u)
-    return x, dJdx, dJdu, fx, fu
+    return StageDerivatives(x, np.asarray(fns.start_partial(*args)).reshape(-1), dJdx, dJdu, fx, fu)
 
 
 def costates(dJdx: np.ndarray, fx: np.ndarray) -> np.ndarray:

@@ -101,7 +101,8 @@ def _costate_gradient(scenario, u, sign: float, transpose_fx: bool = False, drop
     model faults: `transpose_fx` uses f_x(k) for f_x(k)ᵀ, `drop_heading` zeroes every derivative
     with respect to the heading θ but θ's own ∂θ⁺/∂θ = 1 (no-ops for a model without θ)."""
     from .costates import costates, gradient, stage_derivatives
-    _, dJdx, dJdu, fx, fu = stage_derivatives(scenario, u)
+    d = stage_derivatives(scenario, u)
+    dJdx, dJdu, fx, fu = d.dJdx, d.dJdu, d.fx, d.fu
     if transpose_fx:
         fx = fx.transpose(0, 2, 1)
     h = scenario.model.heading_index

@@ -79,8 +79,9 @@ def test_result_has_every_field_with_its_shape(bundled_results):
     assert r.u.shape == (K, m) and r.x.shape == (K + 1, n)
     np.testing.assert_array_equal(r.x[0], s.initial_state)
     assert r.nit > 0 and r.nfev > 0 and r.njev > 0 and r.solve_time_s > 0 and r.setup_time_s >= 0
-    shapes = {"lam_g": (K, n), "lam_x": (K, m), "lam_x_states": (K, n), "lam_x_full": (K * (n + m),),
-              "lam_g_full": (K * n,), "w": (K * (n + m),)}
+    # the full vectors in the stage-wise layout of nlp_reference.formulation (x(0) a variable)
+    shapes = {"lam_g": (K, n), "lam_x": (K, m), "lam_x_states": (K, n), "lam_x_full": (K * (n + m) + n,),
+              "lam_g_full": ((K + 1) * n,), "w": (K * (n + m) + n,)}
     assert {key: r.extra[key].shape for key in shapes} == shapes
     np.testing.assert_array_equal(r.extra["lam_x_states"], 0.0)  # the states have no bounds
     assert set(r.to_json_dict()) >= {"solver", "status", "success", "cost", "u", "x", "iterations",
