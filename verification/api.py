@@ -56,14 +56,15 @@ def slug(solver: str) -> str:
 
 def namespace(suite: str = "default", out=None, jobs: int = 1, reference: str = "ipopt", families=None,
               seed: int = 0, config=None, executor: str = "local", scheduler=None, chunk_size: int | None = None,
-              max_chunks=None, resume: bool = False, connect_timeout: float = 10.0) -> argparse.Namespace:
+              max_chunks=None, resume: bool = False, connect_timeout: float = 10.0,
+              plots: bool = True) -> argparse.Namespace:
     """The argument namespace of a suite command, as the CLI's parser builds it."""
     from .executors import DEFAULT_CHUNK_SIZE
     chunk_size = DEFAULT_CHUNK_SIZE if chunk_size is None else chunk_size
     return argparse.Namespace(suite=suite, out=str(out), jobs=jobs, reference=reference, family=families, seed=seed,
                               config=None if config is None else str(config), executor=executor,
                               scheduler=scheduler, chunk_size=chunk_size, max_chunks=max_chunks, resume=resume,
-                              connect_timeout=connect_timeout, junit=None)
+                              connect_timeout=connect_timeout, junit=None, no_plots=not plots)
 
 
 def sweep(args: argparse.Namespace, audited: str, expected=(), strict: bool = False):
@@ -77,7 +78,7 @@ def sweep(args: argparse.Namespace, audited: str, expected=(), strict: bool = Fa
     from .store import StoreError, read_store
     with contextlib.ExitStack() as held:
         frame, trajectories, seconds, missing = _suite_frame(args, audited, held)
-        _write_outputs(frame, trajectories, Path(args.out))
+        _write_outputs(frame, trajectories, Path(args.out), plots=not args.no_plots)
         try:
             not_reached = read_store(Path(args.out) / "store").not_reached() if missing else []
         except StoreError:
@@ -115,7 +116,9 @@ def run_suite(suite: str = "default", solvers=("paper",), reference: str = "ipop
         ``out/<solver>/``. None: a temporary folder, removed afterwards.
     options
         ``families``, ``seed``, ``config`` (a TOML path), ``executor``, ``scheduler``,
-        ``chunk_size``, ``max_chunks``, ``resume`` — the CLI's options of the same names.
+        ``chunk_size``, ``max_chunks``, ``resume`` — the CLI's options of the same names —
+        and ``plots`` (default: whether `out` is given; the PNGs of a temporary folder are
+        never seen).
 
     Raises
     ------
@@ -127,6 +130,7 @@ def run_suite(suite: str = "default", solvers=("paper",), reference: str = "ipop
     with contextlib.ExitStack() as stack:
         base = Path(out) if out is not None else Path(stack.enter_context(tempfile.TemporaryDirectory()))
         frames, folders, missing = [], {}, 0
+        options.setdefault("plots", out is not None)
         for solver in solvers:
             folder = base if len(solvers) == 1 else base / slug(solver)
             _, _, gone = sweep(namespace(suite, folder, jobs, reference, **options), solver)

@@ -219,12 +219,12 @@ def _remember_best_known(cache, frame, tasks) -> None:
         cache.save()
 
 
-def _write_outputs(frame, trajectories, out: Path) -> None:
+def _write_outputs(frame, trajectories, out: Path, plots: bool = True) -> None:
     from .report import build_reports
     from .rows import write_rows
     write_rows(frame, out)
     (out / "trajectories.json").write_text(json.dumps(trajectories))
-    build_reports(frame, out, trajectories)
+    build_reports(frame, out, trajectories, plots=plots)
 
 
 def _print_missing(missing: int, out) -> None:
@@ -250,7 +250,7 @@ def _print_summary(frame, seconds: float) -> None:
 def cmd_run(args) -> int:
     with contextlib.ExitStack() as held:
         frame, trajectories, seconds, missing = _suite_frame(args, "paper", held)
-        _write_outputs(frame, trajectories, Path(args.out))
+        _write_outputs(frame, trajectories, Path(args.out), plots=not args.no_plots)
     _print_summary(frame, seconds)
     _print_missing(missing, args.out)
     print(f"reports in {args.out}/")
@@ -357,6 +357,9 @@ def _suite_arguments(p) -> None:
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="worker processes (default: all cores)")
     p.add_argument("--config", help="TOML file overriding tolerances ([tolerances]) and [timing] repeats")
     p.add_argument("--seed", type=int, default=0, help="seed of the random families (default 0)")
+    p.add_argument("--no-plots", action="store_true",
+                   help="write rows, summaries and JUnit but no PNGs (a faster CI step; "
+                        "`ocp-verify report DIR` draws them later from the saved rows)")
     p.add_argument("--reference", default="ipopt", help="the reference solver: ipopt (default) or fatrop")
     p.add_argument("--executor", default="local", help=f"{' | '.join(EXECUTORS)}: a process pool here (default) or a Dask cluster")
     p.add_argument("--scheduler", metavar="ADDRESS",

@@ -505,8 +505,10 @@ def table1_markdown(frame: pd.DataFrame) -> str:
                             ("p", note), ("table", table)])
 
 
-def build_reports(frame: pd.DataFrame, out_dir: Path, trajectories: dict | None = None) -> list[Path]:
-    """Write summary.md, summary.html, table1.md and the PNG plots of a run into `out_dir`.
+def build_reports(frame: pd.DataFrame, out_dir: Path, trajectories: dict | None = None,
+                  plots: bool = True) -> list[Path]:
+    """Write summary.md, summary.html, table1.md and (unless `plots` is false) the PNG plots of a
+    run into `out_dir`.
 
     Parameters
     ----------
@@ -522,11 +524,12 @@ def build_reports(frame: pd.DataFrame, out_dir: Path, trajectories: dict | None 
     list of Path
         Every file written: the three tables first, then the plots.
     """
-    from . import plots  # imported here: plots builds on this module's tables
-
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    pngs = plots.write_plots(frame, out_dir / "plots", trajectories)
+    pngs = []
+    if plots:
+        from .plots import write_plots  # imported here: plots builds on this module's tables
+        pngs = write_plots(frame, out_dir / "plots", trajectories)
     relative = [png.relative_to(out_dir).as_posix() for png in pngs]
     blocks = _blocks(frame, relative)
     written = [out_dir / "summary.md", out_dir / "summary.html", out_dir / "table1.md"]

@@ -15,8 +15,9 @@ def fast_config_file(tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def paper_reference(tmp_path_factory, fast_config_file):
-    """The paper suite by the local executor in this process: (output folder, rows)."""
+    """`gate --suite paper` (with plots) by the local executor in this process, shared by the
+    session: (output folder, rows)."""
     out = tmp_path_factory.mktemp("reference")
-    assert main(["run", "--suite", "paper", "--out", str(out), "--jobs", "1", "--chunk-size", "3",
+    assert main(["gate", "--suite", "paper", "--out", str(out), "--jobs", "1", "--chunk-size", "3",
                  "--config", fast_config_file]) == 0
     return out, read_rows(out)

@@ -46,7 +46,7 @@ def test_baseline_names_the_regression_of_a_slightly_worse_plugin(paper_referenc
                                                                     capsys):
     base, _ = paper_reference
     out = tmp_path / "run"
-    code = main(["audit", "--solver", PLUGIN, "--suite", "paper", "--out", str(out), "--jobs", "1",
+    code = main(["audit", "--no-plots", "--solver", PLUGIN, "--suite", "paper", "--out", str(out), "--jobs", "1",
                  "--chunk-size", "3", "--config", fast_config_file, "--baseline", str(base / "store"),
                  *NO_WALL_TIMES])
     text = (out / "regressions.md").read_text()
@@ -90,7 +90,7 @@ def test_a_failure_already_in_the_baseline_is_no_regression(paper_reference):
 def test_a_folder_without_a_run_is_a_usage_error(tmp_path):
     with pytest.raises(BaselineError, match="no results.csv"):
         load_baseline(tmp_path)
-    assert main(["gate", "--suite", "paper", "--out", str(tmp_path / "o"), "--baseline", str(tmp_path)]) == 2
+    assert main(["gate", "--no-plots", "--suite", "paper", "--out", str(tmp_path / "o"), "--baseline", str(tmp_path)]) == 2
 
 
 # -- expected failures ---------------------------------------------------------------------------
@@ -124,7 +124,7 @@ def test_a_malformed_expected_failures_file_names_the_entry_and_key(tmp_path, te
     path.write_text(text)
     with pytest.raises(ExpectedFailuresError, match=match):
         load_expected(path)
-    assert main(["gate", "--suite", "paper", "--out", str(tmp_path / "o"), "--expected-failures", str(path)]) == 2
+    assert main(["gate", "--no-plots", "--suite", "paper", "--out", str(tmp_path / "o"), "--expected-failures", str(path)]) == 2
 
 
 @pytest.mark.parametrize("suite", ["hard", "full"])
@@ -170,7 +170,7 @@ def test_a_crash_of_the_verifier_exits_3_with_the_traceback_in_out(tmp_path, mon
         raise RuntimeError("planted internal error")
 
     monkeypatch.setattr(verification.families, "suite_scenarios", broken)
-    assert main(["gate", "--suite", "paper", "--out", str(tmp_path)]) == 3
+    assert main(["gate", "--no-plots", "--suite", "paper", "--out", str(tmp_path)]) == 3
     err = capsys.readouterr().err.strip().splitlines()
     assert err == [f"ocp-verify: internal error: RuntimeError: planted internal error (traceback in {tmp_path / ERROR_LOG})"]
     log = (tmp_path / ERROR_LOG).read_text()
@@ -190,7 +190,7 @@ def test_the_reason_of_a_failed_solve_reaches_the_rows():
 
 def test_junit_of_an_incomplete_run_skips_what_it_did_not_reach(fast_config_file, tmp_path):
     junit = tmp_path / "j.xml"
-    code = main(["gate", "--suite", "paper", "--out", str(tmp_path), "--jobs", "1", "--chunk-size", "3",
+    code = main(["gate", "--no-plots", "--suite", "paper", "--out", str(tmp_path), "--jobs", "1", "--chunk-size", "3",
                  "--max-chunks", "1", "--config", fast_config_file, "--junit", str(junit)])
     assert code == 1
     suite, cases = _cases(junit)

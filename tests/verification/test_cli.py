@@ -21,16 +21,8 @@ def junit_cases(path):
     return [(c.get("classname"), c.get("name"), c.find("failure")) for c in root.iter("testcase")]
 
 
-@pytest.fixture(scope="module")
-def passing_gate(tmp_path_factory, fast_config):
-    out = tmp_path_factory.mktemp("gate")
-    code = main(["gate", "--suite", "paper", "--out", str(out), "--jobs", "1", "--config", fast_config])
-    return code, out
-
-
-def test_gate_passes_on_the_paper_suite_and_writes_junit(passing_gate):
-    code, out = passing_gate
-    assert code == 0
+def test_gate_passes_on_the_paper_suite_and_writes_junit(paper_reference):
+    out, _ = paper_reference        # `gate --suite paper`, shared by the session: it exited 0
     cases = junit_cases(out / "junit.xml")
     frame = read_rows(out)
     expected = len(frame.groupby(["family", "scenario", "solver", "check"]))
@@ -41,8 +33,8 @@ def test_gate_passes_on_the_paper_suite_and_writes_junit(passing_gate):
         assert (out / name).is_file()
 
 
-def test_report_rebuilds_the_same_tables_from_saved_rows(passing_gate, tmp_path):
-    _, out = passing_gate
+def test_report_rebuilds_the_same_tables_from_saved_rows(paper_reference, tmp_path):
+    out = paper_reference[0]
     assert main(["report", str(out), "--out", str(tmp_path)]) == 0
     assert (tmp_path / "summary.md").read_text() == (out / "summary.md").read_text()
     assert (tmp_path / "table1.md").read_text() == (out / "table1.md").read_text()
@@ -50,7 +42,7 @@ def test_report_rebuilds_the_same_tables_from_saved_rows(passing_gate, tmp_path)
 
 def test_audit_of_a_wrong_solver_fails_with_the_catching_checks(tmp_path, fast_config):
     junit = tmp_path / "audit.xml"
-    code = main(["audit", "--solver", "tests.verification.plugins:standing_still", "--suite", "paper",
+    code = main(["audit", "--no-plots", "--solver", "tests.verification.plugins:standing_still", "--suite", "paper",
                  "--out", str(tmp_path), "--jobs", "1", "--config", fast_config, "--junit", str(junit)])
     assert code == 1
     failed = {name for _, name, failure in junit_cases(junit) if failure is not None}
@@ -59,14 +51,19 @@ def test_audit_of_a_wrong_solver_fails_with_the_catching_checks(tmp_path, fast_c
     assert "kkt_ipopt[ipopt]" not in failed
 
 
-def test_audit_of_a_correct_plugin_passes(tmp_path, fast_config):
-    code = main(["audit", "--solver", "tests.verification.plugins:correct", "--suite", "paper", "--family", "paper",
+def test_audit_of_a_correct_plugin_passes(tmp_path, fast_config, paper_reference):
+    code = main(["audit", "--no-plots", "--solver", "tests.verification.plugins:correct", "--suite", "paper", "--family", "paper",
                  "--out", str(tmp_path), "--jobs", "1", "--config", fast_config])
     assert code == 0
+    # --no-plots: the tables, no PNG; the session's run without it has them
+    assert (tmp_path / "summary.md").is_file() and (tmp_path / "summary.html").is_file()
+    assert not list(tmp_path.rglob("*.png")) and ".png" not in (tmp_path / "summary.md").read_text()
+    drawn = paper_reference[0]
+    assert (drawn / "plots" / "trajectories_fig1.png").is_file() and ".png" in (drawn / "summary.md").read_text()
 
 
 def test_a_crashing_plugin_is_a_failed_row_not_a_crash(tmp_path, fast_config):
-    code = main(["audit", "--solver", "tests.verification.plugins:raises", "--suite", "paper",
+    code = main(["audit", "--no-plots", "--solver", "tests.verification.plugins:raises", "--suite", "paper",
                  "--out", str(tmp_path), "--jobs", "1", "--config", fast_config])
     assert code == 1
     frame = read_rows(tmp_path)
@@ -75,10 +72,10 @@ def test_a_crashing_plugin_is_a_failed_row_not_a_crash(tmp_path, fast_config):
 
 
 @pytest.mark.parametrize("argv,words", [
-    (["gate", "--suite", "nonexistent"], "unknown suite"),
-    (["run", "--family", "nope"], "unknown families"),
-    (["audit", "--solver", "no_such_module:f"], "cannot import"),
-    (["audit", "--solver", "json"], "MODULE:ATTR"),
+    (["gate", "--no-plots", "--suite", "nonexistent"], "unknown suite"),
+    (["run", "--no-plots", "--family", "nope"], "unknown families"),
+    (["audit", "--no-plots", "--solver", "no_such_module:f"], "cannot import"),
+    (["audit", "--no-plots", "--solver", "json"], "MODULE:ATTR"),
     (["solve", "missing.toml"], "cannot read"),
     (["report", "/nonexistent/folder"], "no saved rows"),
     (["solve", "fig3", "--solver", "clarabel"], "not a convex QP"),
@@ -92,7 +89,7 @@ def test_usage_errors_exit_2_with_one_line(argv, words, capsys, tmp_path):
 def test_bad_config_names_the_key(tmp_path):
     cfg = tmp_path / "bad.toml"
     cfg.write_text("[tolerances]\npg_inf = -1.0\n")
-    assert main(["gate", "--suite", "paper", "--config", str(cfg), "--out", str(tmp_path)]) == 2
+    assert main(["gate", "--no-plots", "--suite", "paper", "--config", str(cfg), "--out", str(tmp_path)]) == 2
 
 
 def test_solve_json_has_the_fixed_keys(capsys):

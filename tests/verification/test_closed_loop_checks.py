@@ -40,7 +40,7 @@ def test_closed_loop_table_has_one_row_per_run(paper_run):
 
 
 def test_a_blind_controller_fails_safety_and_agreement(tmp_path):
-    code = main(["audit", "--solver", "tests.closed_loop.plugins:straight_ahead", "--suite", "closed_loop",
+    code = main(["audit", "--no-plots", "--solver", "tests.closed_loop.plugins:straight_ahead", "--suite", "closed_loop",
                  "--family", "closed_loop_paper", "--out", str(tmp_path), "--jobs", "1"])
     assert code == 1
     frame = read_rows(tmp_path)
@@ -55,7 +55,7 @@ def test_a_slow_controller_fails_the_real_time_check(tmp_path):
     config = tmp_path / "strict.toml"
     config.write_text("[tolerances]\nrealtime_factor = 1e-9\n")
     out = tmp_path / "out"
-    assert main(["gate", "--suite", "closed_loop", "--family", "closed_loop_paper", "--out", str(out),
+    assert main(["gate", "--no-plots", "--suite", "closed_loop", "--family", "closed_loop_paper", "--out", str(out),
                  "--jobs", "1", "--config", str(config)]) == 1
     frame = read_rows(out)
     timing = frame[(frame["check"] == "closed_loop_timing") & (frame["quantity"] == "step_max_s")]

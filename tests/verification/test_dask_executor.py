@@ -21,7 +21,7 @@ KEY = ["index", "solver", "check", "quantity"]
 
 def test_a_local_dask_cluster_gives_the_rows_of_the_local_executor(tmp_path, fast_config_file, paper_reference):
     out = tmp_path / "dask"
-    assert main(["run", "--suite", "paper", "--out", str(out), "--executor", "dask", "--jobs", "2",
+    assert main(["run", "--no-plots", "--suite", "paper", "--out", str(out), "--executor", "dask", "--jobs", "2",
                  "--chunk-size", "3", "--config", fast_config_file]) == 0
     frame = read_rows(out)
     assert not frame.duplicated(KEY).any()
@@ -41,7 +41,7 @@ def test_a_killed_dask_worker_costs_a_retry_not_a_row(tmp_path, cluster, fast_co
     marker = tmp_path / "killed"
     client.register_plugin(KillFirstChunk(str(marker)), name="kill-first-chunk")
     out = tmp_path / "sweep"
-    assert main(["gate", "--suite", "paper", "--out", str(out), "--executor", "dask",
+    assert main(["gate", "--no-plots", "--suite", "paper", "--out", str(out), "--executor", "dask",
                  "--scheduler", local.scheduler_address, "--chunk-size", "3", "--config", fast_config_file]) == 0
     assert marker.exists()                      # a worker did die, during the run
     frame = read_rows(out)
@@ -80,7 +80,7 @@ def _always_dies(chunk):
 def test_a_plugin_solver_runs_in_its_own_process_inside_a_dask_worker(tmp_path, fast_config_file):
     out = tmp_path / "plugin"
     solver = "tests.verification.plugins:correct"
-    code = main(["audit", "--solver", solver, "--suite", "paper", "--out", str(out), "--executor", "dask",
+    code = main(["audit", "--no-plots", "--solver", solver, "--suite", "paper", "--out", str(out), "--executor", "dask",
                  "--jobs", "1", "--chunk-size", "3", "--max-chunks", "1", "--config", fast_config_file])
     assert code == 1                            # one chunk of five: the gate says INCOMPLETE
     frame = read_rows(out)

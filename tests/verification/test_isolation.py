@@ -50,7 +50,7 @@ def test_the_suite_goes_on_past_a_hanging_plugin(tmp_path):
     config = tmp_path / "c.toml"
     config.write_text("[limits]\nsolve_time_s = 0.3\n[timing]\nrepeats = 1\n")
     out = tmp_path / "out"
-    code = main(["audit", "--solver", P + "hangs", "--suite", "paper", "--family", "paper", "--out", str(out),
+    code = main(["audit", "--no-plots", "--solver", P + "hangs", "--suite", "paper", "--family", "paper", "--out", str(out),
                  "--jobs", "2", "--config", str(config)])
     assert code == 1
     frame = read_rows(out)

@@ -62,7 +62,7 @@ def gone(pid_or_group, members=live_members, timeout=5.0) -> bool:
 
 def test_an_import_time_patcher_of_the_checks_fails_its_audit(tmp_path, fast_config_file, capsys):
     original = checks.CheckOutcome.add
-    code = main(["audit", "--solver", IMPORT + "patcher:solve", "--suite", "paper", "--family", "paper",
+    code = main(["audit", "--no-plots", "--solver", IMPORT + "patcher:solve", "--suite", "paper", "--family", "paper",
                  "--out", str(tmp_path), "--jobs", "1", "--config", fast_config_file])
     assert "gate: FAIL" in capsys.readouterr().out and code == 1
     assert checks.CheckOutcome.add is original and IMPORT + "patcher" not in sys.modules
@@ -79,9 +79,9 @@ def test_an_import_time_patcher_of_the_checks_fails_its_audit(tmp_path, fast_con
     ("crashes:solve", "the plugin process died during import (killed by signal SIGSEGV)"),
     ("patcher:nothing", "module 'tests.verification.import_time.patcher' has no attribute 'nothing'"),
 ])
-@pytest.mark.parametrize("command", ["audit", "solve"])
+@pytest.mark.parametrize("command", ["audit", "--no-plots", "solve"])
 def test_a_plugin_that_cannot_load_is_a_usage_error_of_one_line(plugin, words, command, short_import, tmp_path, capsys):
-    argv = (["audit", "--suite", "paper", "--out", str(tmp_path)] if command == "audit" else ["solve", "fig3"])
+    argv = (["audit", "--no-plots", "--suite", "paper", "--out", str(tmp_path)] if command == "audit" else ["solve", "fig3"])
     t0 = time.monotonic()
     assert main(argv + ["--solver", IMPORT + plugin, "--config", short_import]) == 2
     assert time.monotonic() - t0 < 10

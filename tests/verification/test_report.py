@@ -264,3 +264,4 @@ def test_reports_build_without_timing_rows(kind, tmp_path):
     summary = (tmp_path / "summary.md").read_text()
     assert "## Timing: the audited solver vs the reference\n\nMedian" in summary
     assert summary.count("no data") >= 2  # timing and Table I at least
+

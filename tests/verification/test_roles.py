@@ -56,7 +56,7 @@ def test_fatrop_and_ipopt_reach_the_same_point_on_the_paper_and_convex_scenarios
 
 
 def test_the_reference_is_chosen_by_name(tmp_path, fast_config_file):
-    assert main(["gate", "--suite", "paper", "--reference", "fatrop", "--out", str(tmp_path), "--jobs", "2",
+    assert main(["gate", "--no-plots", "--suite", "paper", "--reference", "fatrop", "--out", str(tmp_path), "--jobs", "2",
                  "--config", fast_config_file]) == 0
     frame = read_rows(tmp_path)
     reference = frame[frame["role"] == "reference"]
@@ -68,13 +68,13 @@ def test_the_reference_is_chosen_by_name(tmp_path, fast_config_file):
 
 
 def test_an_unknown_reference_is_a_usage_error(tmp_path, capsys):
-    assert main(["gate", "--suite", "paper", "--reference", "paper", "--out", str(tmp_path)]) == 2
+    assert main(["gate", "--no-plots", "--suite", "paper", "--reference", "paper", "--out", str(tmp_path)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "--reference 'paper'" in err[0] and str(list(REFERENCES)) in err[0]
 
 
 def test_compare_three_solvers_writes_every_table_and_the_profile(tmp_path, fast_config_file):
-    code = main(["compare", "--solver", "paper", "--solver", "ipopt", "--solver", "fatrop", "--suite", "paper",
+    code = main(["compare", "--no-plots", "--solver", "paper", "--solver", "ipopt", "--solver", "fatrop", "--suite", "paper",
                  "--family", "paper", "--out", str(tmp_path), "--jobs", "2", "--config", fast_config_file])
     assert code == 0
     text = (tmp_path / "compare.md").read_text()
@@ -89,7 +89,7 @@ def test_compare_three_solvers_writes_every_table_and_the_profile(tmp_path, fast
 
 
 def test_compare_needs_two_solvers(tmp_path):
-    assert main(["compare", "--solver", "paper", "--suite", "paper", "--out", str(tmp_path)]) == 2
+    assert main(["compare", "--no-plots", "--solver", "paper", "--suite", "paper", "--out", str(tmp_path)]) == 2
 
 
 def test_run_suite_returns_the_rows_of_the_cli(paper_reference, fast_config_file):

@@ -131,7 +131,7 @@ def _part_stats(parts: Path) -> dict:
 
 def test_a_killed_client_resumes_without_recomputing_or_duplicating(tmp_path, fast_config_file, paper_reference):
     out = tmp_path / "sweep"
-    argv = ["run", "--suite", "paper", "--out", str(out), "--jobs", "1", "--chunk-size", "2",
+    argv = ["run", "--no-plots", "--suite", "paper", "--out", str(out), "--jobs", "1", "--chunk-size", "2",
             "--executor", "local", "--config", fast_config_file]
     log = tmp_path / "client.log"
     with open(log, "wb") as stderr:
@@ -167,11 +167,11 @@ def test_usage_errors_of_a_sweep_exit_2_with_one_line(tmp_path, fast_config_file
     other = tmp_path / "other"
     shutil.copytree(paper_reference[0] / "store", other / "store")
     cases = [
-        (["run", "--suite", "closed_loop", "--resume", "--out", str(other)], "--suite 'paper', this command has 'closed_loop'"),
-        (["gate", "--executor", "nope"], "--executor 'nope': must be one of local, dask"),
-        (["run", "--scheduler", "tcp://127.0.0.1:9"], "needs --executor dask"),
-        (["audit", "--solver", "tests.verification.plugins:correct", "--chunk-size", "0"], "--chunk-size must be >= 1"),
-        (["run", "--executor", "dask", "--scheduler", "tcp://127.0.0.1:9", "--connect-timeout", "0.5"],
+        (["run", "--no-plots", "--suite", "closed_loop", "--resume", "--out", str(other)], "--suite 'paper', this command has 'closed_loop'"),
+        (["gate", "--no-plots", "--executor", "nope"], "--executor 'nope': must be one of local, dask"),
+        (["run", "--no-plots", "--scheduler", "tcp://127.0.0.1:9"], "needs --executor dask"),
+        (["audit", "--no-plots", "--solver", "tests.verification.plugins:correct", "--chunk-size", "0"], "--chunk-size must be >= 1"),
+        (["run", "--no-plots", "--executor", "dask", "--scheduler", "tcp://127.0.0.1:9", "--connect-timeout", "0.5"],
          "cannot reach the Dask scheduler at tcp://127.0.0.1:9"),
     ]
     for argv, words in cases:
@@ -273,7 +273,7 @@ def test_a_users_file_in_the_store_survives_a_new_run(tmp_path, fast_config_file
     shutil.copytree(paper_reference[0] / "store", out / "store")
     (out / "store" / "README.txt").write_text("my notes on this sweep")
     old = sorted(p.name for p in (out / "store" / "parts").glob("chunk-*"))
-    assert main(["run", "--suite", "paper", "--out", str(out), "--jobs", "1", "--chunk-size", "3", "--max-chunks", "1",
+    assert main(["run", "--no-plots", "--suite", "paper", "--out", str(out), "--jobs", "1", "--chunk-size", "3", "--max-chunks", "1",
                  "--config", fast_config_file]) == 0
     assert (out / "store" / "README.txt").read_text() == "my notes on this sweep"
     assert sorted(p.name for p in (out / "store" / "replaced" / "parts").iterdir()) == old

@@ -222,7 +222,7 @@ def test_a_slow_solver_that_memoises_fails_timing():
 @pytest.fixture(scope="module")
 def worst_audit(tmp_path_factory, fast_config_file):
     out = tmp_path_factory.mktemp("worst")
-    code = main(["audit", "--solver", "tests.verification.verdict_plugins:worst_minimum", "--suite", "paper",
+    code = main(["audit", "--no-plots", "--solver", "tests.verification.verdict_plugins:worst_minimum", "--suite", "paper",
                  "--out", str(out), "--jobs", "2", "--config", fast_config_file])
     return code, read_rows(out)
 
@@ -248,14 +248,14 @@ def test_the_paper_solver_passes_the_gap_policy_of_the_paper_suite(paper_referen
 
 
 def test_ipopt_audited_as_a_plugin_passes(tmp_path, fast_config_file):
-    code = main(["audit", "--solver", "tests.verification.verdict_plugins:ipopt", "--suite", "paper",
+    code = main(["audit", "--no-plots", "--solver", "tests.verification.verdict_plugins:ipopt", "--suite", "paper",
                  "--out", str(tmp_path), "--jobs", "2", "--config", fast_config_file])
     frame = read_rows(tmp_path)
     assert code == 0, frame[gate_failures(frame)][["scenario", "check", "quantity", "value", "detail"]]
 
 
 def test_a_second_sweep_in_the_same_folder_reuses_the_best_known_optima(tmp_path, fast_config_file, monkeypatch):
-    argv = ["run", "--suite", "paper", "--family", "paper", "--out", str(tmp_path), "--jobs", "1",
+    argv = ["run", "--no-plots", "--suite", "paper", "--family", "paper", "--out", str(tmp_path), "--jobs", "1",
             "--config", fast_config_file]
     assert main(argv) == 0
     first = read_rows(tmp_path)
