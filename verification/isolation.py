@@ -393,11 +393,12 @@ class IsolatedPlugin:
 
     def _wait(self, timeout: float) -> int | None:
         """The child's wait status, reaping it (None if it is still running after `timeout`)."""
-        deadline = time.monotonic() + timeout
+        deadline, pause = time.monotonic() + timeout, 0.0002
         while self._poll_alive():
             if time.monotonic() > deadline:
                 return None
-            time.sleep(0.005)
+            time.sleep(pause)
+            pause = min(2 * pause, 0.005)   # a killed child is usually gone within a millisecond
         return self._status
 
     # -- talking to the child ------------------------------------------------------------------

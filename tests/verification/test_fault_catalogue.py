@@ -11,8 +11,10 @@ from verification.faults import FAULTS, _costate_gradient, fault_scenarios
 MODEL_FAULTS = [dict(transpose_fx=True), dict(drop_heading=True)]
 
 
-def test_every_planted_fault_is_caught_by_its_check(tmp_path):
-    assert main(["faults", "--out", str(tmp_path), "--jobs", "2"]) == 0
+def test_every_planted_fault_is_caught_by_its_check(tmp_path, fast_config_file):
+    # one timed repeat (the first solve and one perturbed copy): enough for the timing faults,
+    # whose every new input is late; `make verify` runs the catalogue with the default five
+    assert main(["faults", "--out", str(tmp_path), "--jobs", "2", "--config", fast_config_file]) == 0
     table = pd.read_csv(tmp_path / "fault_catalogue.csv", keep_default_na=False).set_index("solver")
     assert table.loc["correct", "verdict"] == "clean"
     for fault in FAULTS:

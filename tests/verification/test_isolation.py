@@ -48,7 +48,7 @@ def test_a_non_numeric_field_does_not_break_the_call(scenario):
 
 def test_the_suite_goes_on_past_a_hanging_plugin(tmp_path):
     config = tmp_path / "c.toml"
-    config.write_text("[limits]\nsolve_time_s = 0.3\n[timing]\nrepeats = 1\n")
+    config.write_text("[limits]\nsolve_time_s = 0.15\n[timing]\nrepeats = 1\n")
     out = tmp_path / "out"
     code = main(["audit", "--no-plots", "--solver", P + "hangs", "--suite", "paper", "--family", "paper", "--out", str(out),
                  "--jobs", "2", "--config", str(config)])
