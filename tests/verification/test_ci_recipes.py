@@ -39,7 +39,7 @@ def workspace(tmp_path, paper_reference, fast_config_file):
     (venv / ".installed").touch()
     # tests never assert wall times (STYLE habit 9): the timing ratio is not judged here
     env = dict(os.environ, OCP_SUITE="paper", PYTHONPATH=str(REPO),
-               OCP_GATE_ARGS=f"--config {fast_config_file} --chunk-size 3 --jobs 1 --timing-threshold 1e9")
+               OCP_GATE_ARGS=f"--config {fast_config_file} --chunk-size 3 --jobs 1 --no-plots --timing-threshold 1e9")
     env.pop("NUMBA_CACHE_DIR", None)
     return ws, env, Path(paper_reference[0])
 

@@ -29,8 +29,9 @@ def test_a_local_dask_cluster_gives_the_rows_of_the_local_executor(tmp_path, fas
     assert (out / "trajectories.json").read_text() == (paper_reference[0] / "trajectories.json").read_text()
 
 
-@pytest.fixture
+@pytest.fixture(scope="module")
 def cluster():
+    """One two-worker cluster for the module's tests that bring their own scheduler."""
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
                       dashboard_address=None) as local, Client(local) as client:
         yield local, client
@@ -41,8 +42,11 @@ def test_a_killed_dask_worker_costs_a_retry_not_a_row(tmp_path, cluster, fast_co
     marker = tmp_path / "killed"
     client.register_plugin(KillFirstChunk(str(marker)), name="kill-first-chunk")
     out = tmp_path / "sweep"
-    assert main(["gate", "--no-plots", "--suite", "paper", "--out", str(out), "--executor", "dask",
-                 "--scheduler", local.scheduler_address, "--chunk-size", "3", "--config", fast_config_file]) == 0
+    try:
+        assert main(["gate", "--no-plots", "--suite", "paper", "--out", str(out), "--executor", "dask",
+                     "--scheduler", local.scheduler_address, "--chunk-size", "3", "--config", fast_config_file]) == 0
+    finally:
+        client.unregister_worker_plugin("kill-first-chunk")
     assert marker.exists()                      # a worker did die, during the run
     frame = read_rows(out)
     assert not frame.duplicated(KEY).any()
@@ -77,11 +81,12 @@ def _always_dies(chunk):
     os._exit(17)
 
 
-def test_a_plugin_solver_runs_in_its_own_process_inside_a_dask_worker(tmp_path, fast_config_file):
+def test_a_plugin_solver_runs_in_its_own_process_inside_a_dask_worker(tmp_path, cluster, fast_config_file):
     out = tmp_path / "plugin"
     solver = "tests.verification.plugins:correct"
     code = main(["audit", "--no-plots", "--solver", solver, "--suite", "paper", "--out", str(out), "--executor", "dask",
-                 "--jobs", "1", "--chunk-size", "3", "--max-chunks", "1", "--config", fast_config_file])
+                 "--scheduler", cluster[0].scheduler_address, "--chunk-size", "3", "--max-chunks", "1",
+                 "--config", fast_config_file])
     assert code == 1                            # one chunk of five: the gate says INCOMPLETE
     frame = read_rows(out)
     scenarios = frame[frame["scenario"] != SUITE]
