@@ -53,6 +53,16 @@ def obstacle_gamma(obstacle: Obstacle, position: np.ndarray, k: int, dt: float) 
     return gamma_at(obstacle, position, center)
 
 
+def _gamma_path(obstacle: Obstacle, positions: np.ndarray, dt: float) -> np.ndarray:
+    """gamma_j(k) for k = 1…K at once (`positions` shape (K, p)), as `obstacle_gamma` gives
+    it one k at a time."""
+    if obstacle.is_wall:
+        return (positions @ np.asarray(obstacle.normal, dtype=float) - obstacle.offset) / obstacle.scale
+    k = np.arange(1, len(positions) + 1)[:, None]
+    centers = np.asarray(obstacle.center) + np.asarray(obstacle.velocity) * k * dt   # (15)
+    return np.sum(((positions - centers) / np.asarray(obstacle.radii)) ** 2, axis=1) - 1.0
+
+
 def gamma_table(scenario: Scenario, x: np.ndarray) -> np.ndarray:
     """gamma_j(k) for k = 0…K and every obstacle j, shape (K+1, N)."""
     p = scenario.p
@@ -120,9 +130,9 @@ def cost_terms(scenario: Scenario, u) -> dict[str, float]:
             limits += _speed_limit_term(scenario, x[k, slots])
         if scenario.mission.type == "follow_trajectory":
             mission += _trajectory_term(scenario, x[k, :p], k)
-        for o in scenario.obstacles:
-            with np.errstate(over="ignore"):   # an overflowing penalty is J = inf, reported as such
-                obstacles += float(np.exp(-obstacle_gamma(o, x[k, :p], k, scenario.dt)))  # psi = exp(-gamma)
+    for o in scenario.obstacles:
+        with np.errstate(over="ignore"):   # an overflowing penalty is J = inf, reported as such
+            obstacles += float(np.sum(np.exp(-_gamma_path(o, x[1:, :p], scenario.dt))))  # psi = exp(-gamma)
     a_u = scenario.mission.control_weight
     if a_u:   # a_u Σ over the model's effort controls (SPEC §1.1b)
         effort = float(a_u * np.sum(u[:, list(scenario.model.effort_controls(p))] ** 2))
