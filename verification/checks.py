@@ -138,10 +138,11 @@ def _cone_curvature(H: np.ndarray, keep: np.ndarray, weak_sign: np.ndarray, tol:
     zero, so a failure always names a feasible direction of negative curvature.
     """
     Hk = H[np.ix_(keep, keep)]
-    eig, vec = np.linalg.eigh(Hk)
     sign = weak_sign[keep]
-    if eig[0] >= 0 or np.count_nonzero(sign) <= 1:
-        return float(eig[0]), "eigenvalue on the free and weakly active controls"
+    smallest = float(np.linalg.eigvalsh(Hk)[0])   # the eigenvectors only when they are needed
+    if smallest >= 0 or np.count_nonzero(sign) <= 1:
+        return smallest, "eigenvalue on the free and weakly active controls"
+    eig, vec = np.linalg.eigh(Hk)
     worst = math.inf
     for j in np.flatnonzero(eig < 0)[:8]:
         for s in (1.0, -1.0):
