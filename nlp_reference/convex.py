@@ -5,10 +5,10 @@ dynamics (7)-(9) and box bounds: a QP whose optimum Clarabel certifies globally.
 written again here, in cvxpy, from the same equations (not from `nlp_reference.symbolic`), so
 it checks the CasADi model too.
 
-Duals follow cvxpy's convention: ``lam_lower``, ``lam_upper`` (K, m) are >= 0 for
-u >= u_min and u <= u_max, so ``lam_upper - lam_lower`` is IPOPT's ``lam_x`` of the controls;
-``lam_dynamics`` (K, n) belongs to x(k+1) - f(x(k), u(k)) = 0, row k, with the same sign as
-IPOPT's ``lam_g`` (Lagrangian J + lamᵀ(x(k+1) - f)).
+Duals: ``extra`` keeps cvxpy's ``lam_lower``, ``lam_upper`` (K, m), >= 0 for u >= u_min and
+u <= u_max; the result's typed `lam_u` is ``lam_upper - lam_lower``, IPOPT's sign, and `lam_dyn`
+(K, n) belongs to x(k+1) - f(x(k), u(k)) = 0, row k, with the same sign as IPOPT's
+(Lagrangian J + lamᵀ(x(k+1) - f)).
 """
 from __future__ import annotations
 
@@ -104,7 +104,7 @@ def solve_convex(scenario: Scenario) -> SolveResult:
         ``solver="clarabel"``; ``u`` (K, m), ``x`` (K+1, n) with ``x[0] = x(0)``; ``cost`` the
         QP's optimal value (J); ``nit`` Clarabel's iterations; ``setup_time_s`` the cvxpy
         canonicalization; ``projected_gradient_inf`` by the AD gradient of J(u). ``extra``:
-        ``cvxpy_status``, ``lam_dynamics`` (K, n), ``lam_lower`` and ``lam_upper`` (K, m).
+        ``cvxpy_status``, ``lam_lower`` and ``lam_upper`` (K, m); the typed ``lam_dyn`` and ``lam_u``.
 
     Raises
     ------
@@ -151,7 +151,8 @@ def solve_convex(scenario: Scenario) -> SolveResult:
         setup_time_s=setup_time,
         message=str(problem.status),
         projected_gradient_inf=float(np.max(np.abs(shooting.projected_gradient(u)), initial=0.0)),
-        extra={"cvxpy_status": str(problem.status), "lam_dynamics": lam_dyn,
-               "lam_lower": np.asarray(lower.dual_value, dtype=float),
+        lam_dyn=lam_dyn,
+        lam_u=np.asarray(upper.dual_value, dtype=float) - np.asarray(lower.dual_value, dtype=float),
+        extra={"cvxpy_status": str(problem.status), "lam_lower": np.asarray(lower.dual_value, dtype=float),
                "lam_upper": np.asarray(upper.dual_value, dtype=float)},
     )

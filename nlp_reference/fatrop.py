@@ -148,7 +148,6 @@ def solve_fatrop(scenario: Scenario, *, options: FatropOptions | None = None, wa
         nit=int(stats.get("iter_count", 0)), nfev=int(stats.get("n_call_nlp_f", 0)),
         njev=int(stats.get("n_call_nlp_grad_f", 0)), solve_time_s=seconds, setup_time_s=setup, message=message,
         projected_gradient_inf=float(np.max(np.abs(shooting.projected_gradient(u)), initial=0.0)) if finite else math.nan,
-        extra={"return_status": stats.get("return_status"), "lam_g": lam_g[n:].reshape(K, n),
-               "bound_relaxation": relaxed,
-               "lam_x": lam_x[nlp.u_index].copy(), "lam_x_states": lam_x[nlp.x_index[1:]].copy(),
-               "dynamics_residual_inf": residual})
+        lam_dyn=lam_g[n:].reshape(K, n).copy(), lam_u=lam_x[nlp.u_index].copy(),
+        extra={"return_status": stats.get("return_status"), "bound_relaxation": relaxed,
+               "lam_x_states": lam_x[nlp.x_index[1:]].copy(), "dynamics_residual_inf": residual})

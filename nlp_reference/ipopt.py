@@ -258,10 +258,10 @@ def _result(scenario, params, sol, stats, solve_time, setup_time) -> SolveResult
         setup_time_s=setup_time,
         message=return_status,
         projected_gradient_inf=float(np.max(np.abs(shooting.projected_gradient(u)), initial=0.0)),
+        lam_dyn=lam_g.reshape(K, n).copy(),
+        lam_u=lam_x_u.copy(),
         extra={
             "return_status": return_status,
-            "lam_g": lam_g.reshape(K, n),
-            "lam_x": lam_x_u.copy(),
             "lam_x_states": lam_x_states.copy(),
             "lam_x_full": lam_x,
             "lam_g_full": lam_g,

@@ -47,6 +47,13 @@ class SolveResult:
     message : str
     projected_gradient_inf : float
         ||gamma||_inf of (19) at the returned u, by the solver's own gradient (NaN if unknown).
+    lam_dyn : ndarray, shape (K, n), or None
+        Multipliers of the dynamics (2) as constraints x(k+1) - f(x(k), u(k)) = 0, row k, in the
+        Lagrangian J + Σ_k lam_dyn(k)ᵀ (x(k+1) - f(x(k), u(k))) (IPOPT's sign of ``lam_g``).
+        None from a solver without multipliers (the paper solver, a plugin).
+    lam_u : ndarray, shape (K, m), or None
+        Multipliers of the bounds u_min <= u(k) <= u_max: > 0 at an active upper bound, < 0 at
+        an active lower one, 0 when free (IPOPT's sign of ``lam_x``). None without multipliers.
     extra : dict
         Backend-specific fields.
     """
@@ -63,6 +70,8 @@ class SolveResult:
     setup_time_s: float = 0.0
     message: str = ""
     projected_gradient_inf: float = float("nan")
+    lam_dyn: np.ndarray | None = None
+    lam_u: np.ndarray | None = None
     extra: dict = field(default_factory=dict)
 
     def __post_init__(self):
@@ -90,4 +99,6 @@ class SolveResult:
             "projected_gradient_inf": num(self.projected_gradient_inf),
             "function_evaluations": int(self.nfev), "gradient_evaluations": int(self.njev),
             "setup_time_s": float(self.setup_time_s), "message": self.message,
+            "lam_dyn": None if self.lam_dyn is None else np.asarray(self.lam_dyn).tolist(),
+            "lam_u": None if self.lam_u is None else np.asarray(self.lam_u).tolist(),
         }

@@ -147,8 +147,8 @@ def _reference_verified(scenario: Scenario, result: SolveResult, config: Config)
     tol = config.tolerances
     if result.status != "converged":
         return False
-    kkt = checks.kkt_ipopt(scenario, result.solver, result.u, result.x, result.extra.get("lam_g"),
-                           result.extra.get("lam_x"), result.status, tol)
+    kkt = checks.kkt_ipopt(scenario, result.solver, result.u, result.x, result.lam_dyn,
+                           result.lam_u, result.status, tol)
     return kkt.passed and checks.second_order(scenario, result.solver, result.u, tol).passed
 
 

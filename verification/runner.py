@@ -218,7 +218,7 @@ def evaluate(task: Task) -> tuple[list[dict], dict | None]:
             (_as("audited", checks.consistency(s, name, audited.u, reported_cost, reported_x, tol)), audited),
             (_as("reference", checks.consistency(s, R, ref.u, ref.cost, ref.x, tol)), ref),
             (_as("audited", checks.kkt_paper(s, name, audited.u, audited.status, tol)), audited),
-            (_as("reference", checks.kkt_ipopt(s, R, ref.u, ref.x, ref.extra.get("lam_g"), ref.extra.get("lam_x"),
+            (_as("reference", checks.kkt_ipopt(s, R, ref.u, ref.x, ref.lam_dyn, ref.lam_u,
                                                ref.status, tol)), ref),
             (_as("audited", checks.second_order(s, name, audited.u, tol)), audited),
             (_as("reference", checks.second_order(s, R, ref.u, tol)), ref),

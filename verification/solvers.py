@@ -108,7 +108,7 @@ class SolverEntry:
     warm_start : bool
         Takes ``warm_start`` (a u, or a SolveResult) and starts there.
     multipliers : bool
-        Returns the multipliers of the multiple-shooting NLP (``extra["lam_g"]``, ``["lam_x"]``),
+        Returns the multipliers of the multiple-shooting NLP (`SolveResult.lam_dyn`, `lam_u`),
         so the KKT check of SPEC §4 ``kkt_ipopt`` applies; a solver without them is judged by
         ``kkt_paper`` (the projected gradient of any u).
     convex_only : bool

@@ -57,11 +57,11 @@ def test_clarabel_result_is_consistent_with_the_evaluator(solved, case):
 def test_duals_match_ipopt_multipliers(solved, case):
     s, ip, cl = solved(case)
     ex = cl.extra
-    assert ex["lam_dynamics"].shape == (s.horizon, s.state_dim)
+    assert cl.lam_dyn.shape == (s.horizon, s.state_dim)
     assert ex["lam_lower"].min() >= -DUAL_ATOL and ex["lam_upper"].min() >= -DUAL_ATOL
     assert ex["lam_upper"].max() > 10 * DUAL_ATOL  # v_d above u_max: some bound is active
-    np.testing.assert_allclose(ex["lam_upper"] - ex["lam_lower"], ip.extra["lam_x"], rtol=0, atol=DUAL_ATOL)
-    np.testing.assert_allclose(ex["lam_dynamics"], ip.extra["lam_g"], rtol=0, atol=DUAL_ATOL)
+    np.testing.assert_allclose(ex["lam_upper"] - ex["lam_lower"], ip.lam_u, rtol=0, atol=DUAL_ATOL)
+    np.testing.assert_allclose(cl.lam_dyn, ip.lam_dyn, rtol=0, atol=DUAL_ATOL)
 
 
 @pytest.mark.parametrize("vd", [1.0, 3.0])

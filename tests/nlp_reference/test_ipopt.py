@@ -43,9 +43,9 @@ def test_bound_multipliers_are_minus_the_gradient(bundled_results, name):
     """Stationarity in u(k): dJ/du(k) + lam_x(k) = 0 (CasADi's sign: + at an upper bound)."""
     s, r = bundled_results[name]
     g = single_shooting(s).gradient(r.u)
-    np.testing.assert_allclose(r.extra["lam_x"], -g, rtol=0, atol=MULTIPLIER_ATOL)
-    at_upper = r.extra["lam_x"] > MULTIPLIER_ATOL
-    at_lower = r.extra["lam_x"] < -MULTIPLIER_ATOL
+    np.testing.assert_allclose(r.lam_u, -g, rtol=0, atol=MULTIPLIER_ATOL)
+    at_upper = r.lam_u > MULTIPLIER_ATOL
+    at_lower = r.lam_u < -MULTIPLIER_ATOL
     np.testing.assert_allclose(r.u[at_upper], s.u_upper[at_upper], atol=1e-6)
     np.testing.assert_allclose(r.u[at_lower], s.u_lower[at_lower], atol=1e-6)
 
@@ -58,7 +58,7 @@ def test_random_scenarios_with_every_shape_are_solved_to_tolerance(model, missio
     r = solve_ipopt(s)
     assert r.status == "converged"
     assert r.projected_gradient_inf <= PG_TOL
-    np.testing.assert_allclose(r.extra["lam_x"], -single_shooting(s).gradient(r.u), rtol=0, atol=MULTIPLIER_ATOL)
+    np.testing.assert_allclose(r.lam_u, -single_shooting(s).gradient(r.u), rtol=0, atol=MULTIPLIER_ATOL)
     np.testing.assert_allclose(r.x, simulate(s, r.u), rtol=0, atol=STATE_ATOL)
 
 
@@ -68,8 +68,8 @@ def test_dynamics_multipliers_are_minus_the_costate():
     r = solve_ipopt(s)
     a = s.mission.axis_weights(s.p)
     desired = np.array([s.mission.desired_speed, 0.0])
-    g = 2 * a * (r.u - desired) - s.dt * r.extra["lam_g"]
-    np.testing.assert_allclose(r.extra["lam_x"], -g, rtol=0, atol=MULTIPLIER_ATOL)
+    g = 2 * a * (r.u - desired) - s.dt * r.lam_dyn
+    np.testing.assert_allclose(r.lam_u, -g, rtol=0, atol=MULTIPLIER_ATOL)
 
 
 def test_result_has_every_field_with_its_shape(bundled_results):
@@ -79,8 +79,8 @@ def test_result_has_every_field_with_its_shape(bundled_results):
     assert r.u.shape == (K, m) and r.x.shape == (K + 1, n)
     np.testing.assert_array_equal(r.x[0], s.initial_state)
     assert r.nit > 0 and r.nfev > 0 and r.njev > 0 and r.solve_time_s > 0 and r.setup_time_s >= 0
-    shapes = {"lam_g": (K, n), "lam_x": (K, m), "lam_x_states": (K, n), "lam_x_full": (K * (n + m),),
-              "lam_g_full": (K * n,), "w": (K * (n + m),)}
+    assert r.lam_dyn.shape == (K, n) and r.lam_u.shape == (K, m)   # the typed multipliers
+    shapes = {"lam_x_states": (K, n), "lam_x_full": (K * (n + m),), "lam_g_full": (K * n,), "w": (K * (n + m),)}
     assert {key: r.extra[key].shape for key in shapes} == shapes
     np.testing.assert_array_equal(r.extra["lam_x_states"], 0.0)  # the states have no bounds
     assert set(r.to_json_dict()) >= {"solver", "status", "success", "cost", "u", "x", "iterations",

@@ -30,7 +30,7 @@ def test_correct_solutions_pass_every_check(fig3):
     s, p, r = fig3
     assert checks.consistency(s, "paper", p.u, p.cost, p.x, TOL).passed
     assert checks.kkt_paper(s, "paper", p.u, p.status, TOL).passed
-    assert checks.kkt_ipopt(s, "ipopt", r.u, r.x, r.extra["lam_g"], r.extra["lam_x"], r.status, TOL).passed
+    assert checks.kkt_ipopt(s, "ipopt", r.u, r.x, r.lam_dyn, r.lam_u, r.status, TOL).passed
     assert checks.second_order(s, "paper", p.u, TOL).passed
     assert checks.second_order(s, "ipopt", r.u, TOL).passed
 
@@ -53,7 +53,7 @@ def test_bound_violated_by_1e_3_fails(fig3):
     assert measurement(out, "bound_violation").value == pytest.approx(1e-3, rel=1e-6)
     u = r.u.copy()
     u[0, 0] = s.vehicle.u_max[0] + 1e-3
-    out = checks.kkt_ipopt(s, "ipopt", u, r.x, r.extra["lam_g"], r.extra["lam_x"], r.status, TOL)
+    out = checks.kkt_ipopt(s, "ipopt", u, r.x, r.lam_dyn, r.lam_u, r.status, TOL)
     assert measurement(out, "bound_violation").value == pytest.approx(1e-3, rel=1e-6) and not out.passed
 
 
@@ -61,9 +61,9 @@ def test_wrong_multiplier_signs_fail_kkt_ipopt():
     s = Scenario("bounded", 8, 1.0, Vehicle("single_integrator", (0.0, 0.0), (-2.1, -2.1), (2.1, 2.1)),
                  Mission("move_along_axis", 3.0, (0.02, 0.02)))   # v_d above the bound: u_1 at u_max
     r = solve_ipopt(s)
-    lam_x = r.extra["lam_x"]
+    lam_x = r.lam_u
     assert np.all(lam_x[:, 0] > 1e-3)                            # active upper bounds: positive
-    out = checks.kkt_ipopt(s, "ipopt", r.u, r.x, r.extra["lam_g"], -lam_x, r.status, TOL)
+    out = checks.kkt_ipopt(s, "ipopt", r.u, r.x, r.lam_dyn, -lam_x, r.status, TOL)
     assert not out.passed
     assert measurement(out, "multiplier_sign").value == pytest.approx(np.max(lam_x[:, 0]), rel=1e-9)
     assert measurement(out, "stationarity").value > 1e-3
@@ -107,7 +107,7 @@ def test_cost_reported_wrongly_and_inconsistent_states_fail_consistency(fig3):
 
 def classify(s, a, r):
     ok_a = checks.kkt_paper(s, "paper", a.u, a.status, TOL).passed and checks.second_order(s, "paper", a.u, TOL).passed
-    ok_r = (checks.kkt_ipopt(s, "ipopt", r.u, r.x, r.extra.get("lam_g"), r.extra.get("lam_x"), r.status, TOL).passed
+    ok_r = (checks.kkt_ipopt(s, "ipopt", r.u, r.x, r.lam_dyn, r.lam_u, r.status, TOL).passed
             and checks.second_order(s, "ipopt", r.u, TOL).passed)
     return agreement(s, a, r, ok_a, ok_r, TOL, paper_restart=True, solve=_safe_solve)
 

@@ -33,8 +33,8 @@ def test_every_registry_entry_returns_every_field_with_the_right_shapes(name):
     np.testing.assert_allclose(r.x[0], s.initial_state, rtol=0, atol=0)
     assert np.all(r.u <= s.u_upper) and np.all(r.u >= s.u_lower)
     if entry.multipliers:   # the KKT check of the multiple-shooting NLP reads them
-        assert r.extra["lam_g"].shape == (K, n) and r.extra["lam_x"].shape == (K, m)
-        assert checks.kkt_ipopt(s, name, r.u, r.x, r.extra["lam_g"], r.extra["lam_x"], r.status, TOL).passed
+        assert r.lam_dyn.shape == (K, n) and r.lam_u.shape == (K, m)
+        assert checks.kkt_ipopt(s, name, r.u, r.x, r.lam_dyn, r.lam_u, r.status, TOL).passed
     if entry.warm_start:    # started at its own answer, it stays there
         again = solve(s, warm_start=r)
         assert abs(again.cost - r.cost) <= 1e-7 * max(1.0, abs(r.cost)), (name, again.cost, r.cost)
