@@ -15,8 +15,8 @@ chunks; 1262 against 341 over the whole suite (227 chunks), whose families recur
 distances. Peak RSS per worker, 48 chunks of ``full``: 1171 and 1535 MiB unbounded, 1082 and
 863 MiB with this bound; 785 and 725 MiB once the second-order check's Hessian was built from
 Hessian-vector products instead of a dense symbolic Hessian (`symbolic._ShootingFunctions`;
-``python -m benchmarks.bench_memory --suite full --max-chunks 48 --jobs 2``). A structure evicted and met again is rebuilt (its build counts as
-setup time, as on first use).
+``python -m benchmarks.bench_memory --suite full --max-chunks 48 --jobs 2``). A structure
+evicted and met again is rebuilt (its build counts as setup time, as on first use).
 """
 from __future__ import annotations
 
