@@ -153,7 +153,7 @@ def _kkt_paper(ctx, role):
 def _kkt_ipopt(ctx, role):
     from .checks import kkt_ipopt
     r = ctx.result(role)
-    return kkt_ipopt(ctx.scenario, r.solver, r.u, r.x, r.extra.get("lam_g"), r.extra.get("lam_x"), r.status,
+    return kkt_ipopt(ctx.scenario, r.solver, r.u, r.x, r.lam_dyn, r.lam_u, r.status,
                      ctx.tolerances)
 
 

@@ -117,7 +117,7 @@ def _print_summary(frame, seconds: float) -> None:
 def cmd_run(args) -> int:
     with contextlib.ExitStack() as held:
         frame, trajectories, seconds, missing = suite_frame(args, "paper", held)
-        write_outputs(frame, trajectories, Path(args.out))
+        write_outputs(frame, trajectories, Path(args.out), plots=not args.no_plots)
     _print_summary(frame, seconds)
     print_missing(missing, args.out)
     print(f"reports in {args.out}/")
@@ -225,6 +225,9 @@ def _suite_arguments(p) -> None:
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="worker processes (default: all cores)")
     p.add_argument("--config", help="TOML file overriding tolerances ([tolerances]) and [timing] repeats")
     p.add_argument("--seed", type=int, default=0, help="seed of the random families (default 0)")
+    p.add_argument("--no-plots", action="store_true",
+                   help="write rows, summaries and JUnit but no PNGs (a faster CI step; "
+                        "`ocp-verify report DIR` draws them later from the saved rows)")
     p.add_argument("--reference", default="ipopt", help="the reference solver: ipopt (default) or fatrop")
     p.add_argument("--executor", default="local", help=f"{' | '.join(EXECUTORS)}: a process pool here (default) or a Dask cluster")
     p.add_argument("--scheduler", metavar="ADDRESS",

@@ -13,7 +13,6 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from . import plots
 from .check_registry import names as check_names
 from .tables import (NO_DATA, agreement_counts, closed_loop_table, disagreements, gap_table, normalize,
                      pass_counts, provenance, table1, timing_table, worst_cases)
@@ -206,8 +205,10 @@ def table1_markdown(frame: pd.DataFrame) -> str:
                             ("p", note), ("table", table)])
 
 
-def build_reports(frame: pd.DataFrame, out_dir: Path, trajectories: dict | None = None) -> list[Path]:
-    """Write summary.md, summary.html, table1.md and the PNG plots of a run into `out_dir`.
+def build_reports(frame: pd.DataFrame, out_dir: Path, trajectories: dict | None = None,
+                  plots: bool = True) -> list[Path]:
+    """Write summary.md, summary.html, table1.md and (unless `plots` is false) the PNG plots of a
+    run into `out_dir`.
 
     Parameters
     ----------
@@ -225,7 +226,10 @@ def build_reports(frame: pd.DataFrame, out_dir: Path, trajectories: dict | None 
     """
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    pngs = plots.write_plots(frame, out_dir / "plots", trajectories)
+    pngs = []
+    if plots:
+        from .plots import write_plots  # imported here: matplotlib only when plots are drawn
+        pngs = write_plots(frame, out_dir / "plots", trajectories)
     relative = [png.relative_to(out_dir).as_posix() for png in pngs]
     blocks = _blocks(frame, relative)
     written = [out_dir / "summary.md", out_dir / "summary.html", out_dir / "table1.md"]
