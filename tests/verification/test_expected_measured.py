@@ -1,0 +1,36 @@
+"""Expected failures written from a stored run (`verification.expected_measured`): the entries are
+exactly the failing checks, with their measured values, and read back by `load_expected`."""
+from verification.expected import classify, load_expected
+from verification.expected_measured import main, measured, to_toml
+
+
+def _planted(frame):
+    """The paper suite's rows with one failing kkt_paper (pg_inf 100 x its tolerance) on fig3."""
+    f = frame.copy()
+    row = (f["scenario"] == "fig3") & (f["check"] == "kkt_paper") & (f["quantity"] == "pg_inf")
+    assert row.sum() == 1
+    f.loc[row, "value"] = 100 * f.loc[row, "tolerance"]
+    f.loc[row, "passed"] = False
+    return f
+
+
+def test_a_clean_run_gives_no_entries(paper_reference):
+    assert measured(paper_reference[1]) == []
+
+
+def test_the_planted_failure_is_the_one_entry_and_reads_back(paper_reference, tmp_path):
+    frame = _planted(paper_reference[1])
+    entries = measured(frame)
+    assert [(e.scenario, e.check, e.role) for e in entries] == [("fig3", "kkt_paper", "audited")]
+    assert "pg_inf = 0.001 (tolerance 1e-05)" in entries[0].reason
+    path = tmp_path / "expected.toml"
+    path.write_text(to_toml(entries, ["a header", 'with "quotes" and \\ backslashes']))
+    assert load_expected(path) == tuple(entries)
+    assert {k: len(v) for k, v in classify(frame, load_expected(path)).items()} == {"failed": 1, "passed": 0, "not_run": 0}
+
+
+def test_the_command_writes_toml_and_refuses_a_folder_without_rows(paper_reference, tmp_path, capsys):
+    assert main([str(paper_reference[0])]) == 0
+    assert capsys.readouterr().out.startswith("# Expected failures measured on a stored run")
+    assert main([str(tmp_path)]) == 2
+    assert str(tmp_path) in capsys.readouterr().err

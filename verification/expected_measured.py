@@ -1,0 +1,88 @@
+"""An expected-failures file written from a stored run: every check that failed there (and every
+inconclusive check of the reference), each with the reason its rows give.
+
+    python -m verification.expected_measured RUN_DIR > verification/expected_failures/SUITE.toml
+
+The reasons are what was measured (the failing quantity, its value and tolerance, the solver's
+status), not explanations; the header says which run they come from. Review the list before
+shipping it: every entry is a failure the gate will then let through.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+
+import pandas as pd
+
+from .expected import ExpectedFailure, side
+from .policy import gate_failures, inconclusive
+from .rows import read_rows
+
+
+def _number(v) -> str:
+    v = float(v)
+    return f"{v:.3g}" if math.isfinite(v) else str(v)
+
+
+def _reason(rows: pd.DataFrame) -> str:
+    """'measured: quantity = value (tolerance t): detail; …' of a check's failing rows."""
+    failing = rows[~rows["passed"].astype(bool)]
+    parts = []
+    for _, r in (failing if len(failing) else rows).head(2).iterrows():
+        part = f"{r['quantity']} = {_number(r['value'])} (tolerance {_number(r['tolerance'])})"
+        detail = str(r["detail"] or "").strip()
+        parts.append(f"{part}: {detail[:160]}" if detail else part)
+    return "measured: " + "; ".join(parts)
+
+
+def measured(frame: pd.DataFrame) -> list[ExpectedFailure]:
+    """One entry per (scenario, check, side) that fails the gate or is inconclusive in `frame`."""
+    bad = gate_failures(frame) | inconclusive(frame)
+    if not bad.any():
+        return []
+    failing = frame[bad].assign(side=frame[bad]["role"].fillna("").map(side))
+    keys = failing[["scenario", "check", "side"]].drop_duplicates()
+    entries = []
+    for scenario, check, role in keys.itertuples(index=False):
+        rows = frame[(frame["scenario"] == scenario) & (frame["check"] == check)
+                     & (frame["role"].fillna("").map(side) == role)]
+        entries.append(ExpectedFailure(scenario, check, _reason(rows), role))
+    return entries
+
+
+def to_toml(entries: list[ExpectedFailure], header: list[str]) -> str:
+    """The entries as the TOML `expected.load_expected` reads, after `header` as comments."""
+    lines = [f"# {line}".rstrip() for line in header] + [""]
+    for e in entries:
+        lines.append("[[expected]]")
+        lines.append(f"scenario = {json.dumps(e.scenario, ensure_ascii=False)}")
+        lines.append(f"check = {json.dumps(e.check, ensure_ascii=False)}")
+        if e.role != "audited":
+            lines.append(f"role = {json.dumps(e.role)}")
+        lines.append(f"reason = {json.dumps(e.reason, ensure_ascii=False)}")
+        lines.append("")
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description="write an expected-failures TOML from a stored run")
+    parser.add_argument("run", help="an OUT folder of ocp-verify run/gate/audit (its results.csv or .parquet)")
+    args = parser.parse_args(argv)
+    try:
+        frame = read_rows(args.run)
+    except (OSError, ValueError) as exc:
+        print(f"expected_measured: {args.run}: {exc}", file=sys.stderr)
+        return 2
+    entries = measured(frame)
+    first = frame.iloc[0] if len(frame) else {}
+    header = [f"Expected failures measured on a stored run ({args.run}): {len(entries)} checks.",
+              f"suite {first.get('suite', '?')}, revision {first.get('git_rev', '?')}, "
+              f"{frame['scenario'].nunique()} scenarios; written by python -m verification.expected_measured."]
+    sys.stdout.write(to_toml(entries, header))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
