@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from ocp import results as st
-from solvers import REGISTRY, SolverSpecError, capabilities, get_solver
+from solvers import REFERENCES, REGISTRY, SolverSpecError, capabilities, get_solver
 from verification import checks
 from verification.families import suite_scenarios
 from verification.tolerances import Tolerances
@@ -63,6 +63,5 @@ def test_a_time_limit_must_be_positive_and_a_name_known():
 
 
 def test_the_references_are_entries_with_multipliers_for_any_ocp():
-    from solvers import REFERENCES
     for name in REFERENCES:
         assert REGISTRY[name].multipliers and not REGISTRY[name].convex_only
