@@ -131,8 +131,7 @@ def test_a_malformed_expected_failures_file_names_the_entry_and_key(tmp_path, te
 @pytest.mark.parametrize("suite", ["hard", "full"])
 def test_the_shipped_expected_failures_name_scenarios_and_checks_of_their_suite(suite):
     entries = load_expected(bundled(suite))
-    families = ["hard"] + (["double_integrator", "closed_loop_random"] if suite == "full" else [])
-    names = {s.name for _, s in suite_scenarios(suite, families=families)} | {"(suite)"}
+    names = {s.name for _, s in suite_scenarios(suite)} | {"(suite)"}   # every family: full's entries span them
     assert entries and all(e.scenario in names and e.check in check_names() and e.reason for e in entries)
 
 
