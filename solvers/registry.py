@@ -124,6 +124,11 @@ class SolverEntry:
         Solves only the convex QPs (no obstacles, Missions 1-2, integrators).
     native_time_limit : bool
         Stops itself at the limit; otherwise an over-limit solve is reported ``time_limit``.
+    primal_dual_start : bool
+        Takes a primal-dual warm start (`verification.agreement.primal_dual_start`: the
+        multipliers a KKT point at u would have) and, started so at a local minimum, stays there:
+        what the agreement's cross start needs. FATROP, started at a minimum from the primal
+        point alone, was seen to leave it (fig1: for a 0.4 % lower one).
     """
 
     name: str
@@ -132,11 +137,12 @@ class SolverEntry:
     multipliers: bool
     convex_only: bool = False
     native_time_limit: bool = True
+    primal_dual_start: bool = False
 
 
 REGISTRY = {e.name: e for e in (
     SolverEntry("paper", _paper, warm_start=True, multipliers=False),
-    SolverEntry("ipopt", _ipopt, warm_start=True, multipliers=True),
+    SolverEntry("ipopt", _ipopt, warm_start=True, multipliers=True, primal_dual_start=True),
     SolverEntry("fatrop", _fatrop, warm_start=True, multipliers=True, native_time_limit=False),
     SolverEntry("clarabel", _clarabel, warm_start=False, multipliers=False, convex_only=True,
                 native_time_limit=False),

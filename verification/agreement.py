@@ -3,8 +3,9 @@
 Both costs are judged by the independent evaluator of `ocp`. Classes:
 - ``agree``: |dJ| <= agree_cost_rtol * max(1, |J|) and the state trajectories within agree_state_atol;
 - ``distinct_local_minima``: both solutions pass KKT and second order, and cross warm starts
-  confirm each: IPOPT started at the audited u stays there, and the paper solver started at
-  IPOPT's u stays there (skipped for a plugin, which takes no warm start);
+  confirm each: the reference started at the audited u stays there, and the audited solver
+  started at the reference's u stays there (skipped for a solver that takes no warm start, such
+  as a plugin: `solvers.capabilities`);
 - ``audited_failed`` / ``reference_failed``: that solution fails its status, KKT or second-order check,
   or the other solver, started there, leaves it for a lower cost (it was no minimum);
 - ``both_failed``.
@@ -71,15 +72,18 @@ def primal_dual_start(scenario: Scenario, u: np.ndarray) -> SolveResult:
 
 
 def agreement(scenario: Scenario, audited: SolveResult, ref: SolveResult, audited_ok: bool, ref_ok: bool,
-              tol: Tolerances, *, paper_restart: bool, solve) -> CheckOutcome:
-    """Classify the audited solution against IPOPT's (module docstring).
+              tol: Tolerances, *, reference: str, audited_restart: str | None, solve) -> CheckOutcome:
+    """Classify the audited solution against the reference's (module docstring).
 
     Parameters
     ----------
     audited_ok, ref_ok : bool
         Each solution passed its status, KKT and second-order checks.
-    paper_restart : bool
-        The audited solver is the paper solver and can be warm-started at IPOPT's u.
+    reference : str
+        The reference solver's name: started at the audited u (a primal-dual start).
+    audited_restart : str or None
+        The audited solver's name when it takes a warm start (then it is started at the
+        reference's u), else None.
     solve : callable
         ``solve(name, scenario, warm_start=...) -> SolveResult`` that never raises.
     """
@@ -101,23 +105,24 @@ def agreement(scenario: Scenario, audited: SolveResult, ref: SolveResult, audite
         cls = "agree"
     else:
         cls = "distinct_local_minima"
-        ipopt_stays, change_i, why = _stays(scenario, J_a, solve("ipopt", scenario,
-                                                                 warm_start=primal_dual_start(scenario, audited.u)), tol)
-        out.add("cross_ipopt_from_audited", change_i if ipopt_stays else abs(change_i), tol.stay_cost_rtol,
-                detail=why or f"relative cost change {change_i:+.3e} of IPOPT started at the audited u")
-        if not ipopt_stays:   # IPOPT left for a lower cost: the audited u was no minimum
-            cls = "audited_failed" if change_i < 0 else "reference_failed"
-        if paper_restart:
-            paper_stays, change_p, why = _stays(scenario, J_r, solve("paper", scenario, warm_start=ref.u), tol)
-            out.add("cross_paper_from_ipopt", change_p if paper_stays else abs(change_p), tol.stay_cost_rtol,
-                    detail=why or f"relative cost change {change_p:+.3e} of the paper solver started at IPOPT's u")
-            if not paper_stays and cls == "distinct_local_minima":
-                cls = "reference_failed" if change_p < 0 else "audited_failed"
+        ref_stays, change_r, why = _stays(scenario, J_a, solve(reference, scenario,
+                                                               warm_start=primal_dual_start(scenario, audited.u)), tol)
+        out.add("cross_reference_from_audited", change_r if ref_stays else abs(change_r), tol.stay_cost_rtol,
+                detail=why or f"relative cost change {change_r:+.3e} of the reference ({reference}) started at the audited u")
+        if not ref_stays:   # the reference left for a lower cost: the audited u was no minimum
+            cls = "audited_failed" if change_r < 0 else "reference_failed"
+        if audited_restart is not None:
+            audited_stays, change_a, why = _stays(scenario, J_r, solve(audited_restart, scenario, warm_start=ref.u), tol)
+            out.add("cross_audited_from_reference", change_a if audited_stays else abs(change_a), tol.stay_cost_rtol,
+                    detail=why or f"relative cost change {change_a:+.3e} of the audited solver ({audited_restart}) "
+                                  "started at the reference's u")
+            if not audited_stays and cls == "distinct_local_minima":
+                cls = "reference_failed" if change_a < 0 else "audited_failed"
     passed = cls in PASSING_CLASSES
-    lower = "" if not math.isfinite(gap) or gap == 0 else ("audited lower" if gap < 0 else "ipopt lower")
+    lower = "" if not math.isfinite(gap) or gap == 0 else ("audited lower" if gap < 0 else "reference lower")
     out.add("class", 0.0 if passed else 1.0, 0.0, detail=cls)
-    out.add("cost_gap", gap, INFORMATIONAL, detail=f"J_audited - J_ipopt; {lower}".rstrip("; "))
-    out.add("state_gap", state_gap, INFORMATIONAL, detail="max |x_audited - x_ipopt|")
+    out.add("cost_gap", gap, INFORMATIONAL, detail=f"J_audited - J_reference; {lower}".rstrip("; "))
+    out.add("state_gap", state_gap, INFORMATIONAL, detail="max |x_audited - x_reference|")
     return out
 
 

@@ -163,11 +163,22 @@ def _second_order(ctx, role):
     return second_order(ctx.scenario, r.solver, r.u, ctx.tolerances)
 
 
+def cross_starts(names: dict) -> dict:
+    """Who the agreement checks warm-start: at the audited answer, the reference when it takes a
+    primal-dual start, else the first reference that does; at the reference's answer, the
+    audited solver when its registry entry takes a warm start (a plugin does not)."""
+    from solvers import REFERENCES, capabilities
+    audited, reference = names["audited"], names["reference"]
+    if not capabilities(reference).primal_dual_start:
+        reference = next(r for r in REFERENCES if capabilities(r).primal_dual_start)
+    return dict(reference=reference, audited_restart=audited if capabilities(audited).warm_start else None)
+
+
 def _agreement(ctx, role):
     from .agreement import agreement
     audited, ref = ctx.result("audited"), ctx.result("reference")
     return agreement(ctx.scenario, audited, ref, ctx.verified("audited"), ctx.verified("reference"),
-                     ctx.tolerances, paper_restart=ctx.task.audited == "paper", solve=ctx.solve)
+                     ctx.tolerances, solve=ctx.solve, **cross_starts(ctx.names))
 
 
 def _reference_agreement(ctx, role):
@@ -203,7 +214,7 @@ def _closed_loop_timing(ctx, role):
 def _closed_loop_agreement(ctx, role):
     from .closed_loop_checks import agreement
     return agreement(ctx.run("audited"), ctx.run("reference"), ctx.metrics("audited"), ctx.metrics("reference"),
-                     ctx.tolerances, ctx.solve)
+                     ctx.tolerances, ctx.solve, **cross_starts(ctx.names))
 
 
 def _closed_loop_gap(ctx, role):

@@ -9,12 +9,12 @@ controller of Sec. IV on the same world, then
   solvers' stopping tolerances, judged by ``closed_loop_gap``); otherwise the runs split at the
   first re-planning whose applied controls differ, where both controllers faced the same OCP.
   Both plans are judged there as open-loop answers are: projected gradient (19) with
-  multiplier-aware activity, second order on the critical cone, and cross starts (IPOPT started
-  at the audited plan must stay; the paper solver, when audited, started at IPOPT's plan must
-  stay). All confirmed is ``distinct_local_minima``; otherwise ``audited_failed`` /
+  multiplier-aware activity, second order on the critical cone, and cross starts (the reference
+  started at the audited plan must stay; the audited solver, when it takes a warm start, started
+  at the reference's plan must stay). All confirmed is ``distinct_local_minima``; otherwise ``audited_failed`` /
   ``reference_failed`` / ``both_failed`` (fails);
 - ``closed_loop_gap`` (audited controller): the relative gap of the closed-loop costs,
-  ``(J_audited - J_ipopt) / max(1, |J_ipopt|)``, judged by the gap policy
+  ``(J_audited - J_reference) / max(1, |J_reference|)``, judged by the gap policy
   (`tolerances.GapPolicy.closed_loop_tolerance` and `share`), so two valid but systematically
   worse plans do not pass as "distinct minima".
 """
@@ -80,10 +80,11 @@ def _plan_verdict(ocp, plan, tol: Tolerances) -> tuple[bool, str]:
     return kkt.passed and second.passed, f"||gamma||_inf {pg:.1e}, -curvature {curvature:.1e}"
 
 
-def agreement(audited, ref, m_audited: dict, m_ref: dict, tol: Tolerances, solve=None) -> CheckOutcome:
+def agreement(audited, ref, m_audited: dict, m_ref: dict, tol: Tolerances, solve=None, *,
+              reference: str = "ipopt", audited_restart: str | None = None) -> CheckOutcome:
     """Classify the two closed-loop runs (module docstring). `solve(name, scenario, warm_start=…)`
-    runs the cross starts at the split; the paper solver's cross start is made only when it is
-    the audited controller (a plugin takes no warm start)."""
+    runs the cross starts at the split: the `reference` solver at the audited plan, and the
+    audited solver (`audited_restart`, None when it takes no warm start) at the reference's."""
     out = CheckOutcome("closed_loop_agreement", audited.solver)
     ja, jr = m_audited["closed_loop_cost"], m_ref["closed_loop_cost"]
     gap = ja - jr
@@ -91,7 +92,7 @@ def agreement(audited, ref, m_audited: dict, m_ref: dict, tol: Tolerances, solve
     cost_tol = tol.closed_loop_cost_rtol * max(1.0, abs(jr))
     if dx <= tol.agree_state_atol and abs(gap) <= cost_tol:
         out.add("class", 0.0, 0.0, detail="agree")
-        out.add("cost_gap", gap, INFORMATIONAL, detail="closed-loop J_audited - J_ipopt")
+        out.add("cost_gap", gap, INFORMATIONAL, detail="closed-loop J_audited - J_reference")
         out.add("state_gap", dx, tol.agree_state_atol)
         return out
     i = _first_split(audited, ref, tol.agree_state_atol)
@@ -105,7 +106,7 @@ def agreement(audited, ref, m_audited: dict, m_ref: dict, tol: Tolerances, solve
         # That is agreement; how much the gap matters is closed_loop_gap's job.
         out.add("class", 0.0, 0.0, detail="agree: every applied control and state within agree_state_atol; "
                                           f"closed-loop J gap {gap:+.3g} (stopping tolerances)")
-        out.add("cost_gap", gap, INFORMATIONAL, detail="closed-loop J_audited - J_ipopt")
+        out.add("cost_gap", gap, INFORMATIONAL, detail="closed-loop J_audited - J_reference")
         out.add("state_gap", dx, tol.agree_state_atol)
         return out
     if i is None:   # every applied control within atol, yet the paths drift apart beyond it
@@ -118,15 +119,16 @@ def agreement(audited, ref, m_audited: dict, m_ref: dict, tol: Tolerances, solve
     ok_r, why_r = _plan_verdict(ocp, pb, tol)
     J_a, J_r = evaluate_cost(ocp, pa.u), evaluate_cost(ocp, pb.u)
     if ok_a and ok_r and solve is not None:   # cross starts, as in the open-loop agreement
-        stays, change, why = _stays(ocp, J_a, solve("ipopt", ocp, warm_start=primal_dual_start(ocp, pa.u)), tol)
-        out.add("cross_ipopt_from_audited", change if stays else abs(change), tol.stay_cost_rtol,
-                detail=why or f"relative cost change {change:+.3e} of IPOPT started at the audited plan")
+        stays, change, why = _stays(ocp, J_a, solve(reference, ocp, warm_start=primal_dual_start(ocp, pa.u)), tol)
+        out.add("cross_reference_from_audited", change if stays else abs(change), tol.stay_cost_rtol,
+                detail=why or f"relative cost change {change:+.3e} of the reference ({reference}) started at the audited plan")
         if not stays:
             ok_a, ok_r = (False, ok_r) if change < 0 else (ok_a, False)
-        if audited.solver == "paper" and ok_a and ok_r:
-            stays, change, why = _stays(ocp, J_r, solve("paper", ocp, warm_start=pb.u), tol)
-            out.add("cross_paper_from_ipopt", change if stays else abs(change), tol.stay_cost_rtol,
-                    detail=why or f"relative cost change {change:+.3e} of the paper solver started at IPOPT's plan")
+        if audited_restart is not None and ok_a and ok_r:
+            stays, change, why = _stays(ocp, J_r, solve(audited_restart, ocp, warm_start=pb.u), tol)
+            out.add("cross_audited_from_reference", change if stays else abs(change), tol.stay_cost_rtol,
+                    detail=why or f"relative cost change {change:+.3e} of the audited controller ({audited_restart}) "
+                                  "started at the reference's plan")
             if not stays:
                 ok_a, ok_r = (ok_a, False) if change < 0 else (False, ok_r)
     cls = ("distinct_local_minima" if ok_a and ok_r else "audited_failed" if ok_r else
@@ -134,7 +136,7 @@ def agreement(audited, ref, m_audited: dict, m_ref: dict, tol: Tolerances, solve
     out.add("class", 0.0 if cls == "distinct_local_minima" else 1.0, 0.0,
             detail=f"{cls}: split at k = {pa.k}; plan J gap there {J_a - J_r:+.4g} (audited {why_a}; "
                    f"ipopt {why_r}); closed-loop J gap {gap:+.4g}")
-    out.add("cost_gap", gap, INFORMATIONAL, detail="closed-loop J_audited - J_ipopt")
+    out.add("cost_gap", gap, INFORMATIONAL, detail="closed-loop J_audited - J_reference")
     out.add("split_step", pa.k, INFORMATIONAL, detail="informational")
     return out
 

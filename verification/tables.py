@@ -162,7 +162,7 @@ def gap_table(frame: pd.DataFrame) -> pd.DataFrame:
     return table.astype({"scenarios": int, "over_tolerance": int})[columns]
 
 
-TWO_SIDED = ("cost_gap", "cross_ipopt_from_audited", "cross_paper_from_ipopt")
+TWO_SIDED = ("cost_gap", "cross_reference_from_audited", "cross_audited_from_reference")
 
 
 def _ratio(value: pd.Series, tolerance: pd.Series, quantity: pd.Series | None = None) -> pd.Series:

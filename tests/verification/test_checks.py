@@ -109,7 +109,7 @@ def classify(s, a, r):
     ok_a = checks.kkt_paper(s, "paper", a.u, a.status, TOL).passed and checks.second_order(s, "paper", a.u, TOL).passed
     ok_r = (checks.kkt_ipopt(s, "ipopt", r.u, r.x, r.lam_dyn, r.lam_u, r.status, TOL).passed
             and checks.second_order(s, "ipopt", r.u, TOL).passed)
-    return agreement(s, a, r, ok_a, ok_r, TOL, paper_restart=True, solve=_safe_solve)
+    return agreement(s, a, r, ok_a, ok_r, TOL, reference="ipopt", audited_restart="paper", solve=_safe_solve)
 
 
 def cls(outcome):
@@ -139,8 +139,8 @@ def test_two_genuine_distinct_local_minima_left_and_right():
     gap = measurement(out, "cost_gap")
     # the obstacle sits above the axis: passing below (the paper solver's side) deviates less
     assert gap.value < 0 and "audited lower" in gap.detail
-    assert measurement(out, "cross_ipopt_from_audited").passed
-    assert measurement(out, "cross_paper_from_ipopt").passed
+    assert measurement(out, "cross_reference_from_audited").passed
+    assert measurement(out, "cross_audited_from_reference").passed
 
 
 def test_global_convex_holds_each_solver_to_what_its_gradient_test_implies():

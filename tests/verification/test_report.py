@@ -25,7 +25,7 @@ MEDIAN_S = {"table1-easy-1": {"paper": 0.001, "ipopt": 0.010},
             "c1": {"paper": 0.0005, "ipopt": 0.005},
             "c2": {"paper": 0.0015},
             "r1": {"paper": 0.010, "ipopt": 0.040, "myplug": 0.001}}
-# agreement class and cost gap J_paper - J_ipopt
+# agreement class and cost gap J_audited - J_reference
 AGREEMENT = {"table1-easy-1": ("agree", 1e-9), "table1-complex-2": ("distinct_local_minima", -0.5),
              "fig3": ("audited_failed", 0.2), "c1": ("agree", 0.0), "c2": ("agree", 2e-9),
              "r1": ("reference_failed", 1.5)}

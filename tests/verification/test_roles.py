@@ -68,3 +68,11 @@ def test_run_suite_returns_the_rows_of_the_cli(paper_reference, fast_config_file
     result = run_suite("paper", solvers=["paper"], reference="ipopt", jobs=1, config=fast_config_file, chunk_size=3)
     assert result.passed and result.summary().startswith("**PASS**")
     pd.testing.assert_frame_equal(comparable(result.rows), comparable(paper_reference[1]))
+
+
+def test_the_cross_starts_follow_the_registry_capabilities():
+    from verification.check_registry import cross_starts
+    assert cross_starts({"audited": "paper", "reference": "ipopt"}) == dict(reference="ipopt", audited_restart="paper")
+    # FATROP takes no primal-dual start: the cross start at the audited answer falls to a reference that does
+    assert cross_starts({"audited": "lbfgsb", "reference": "fatrop"}) == dict(reference="ipopt", audited_restart="lbfgsb")
+    assert cross_starts({"audited": "my.module:solve", "reference": "ipopt"})["audited_restart"] is None

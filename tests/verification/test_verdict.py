@@ -114,10 +114,10 @@ def test_a_failed_cross_solve_is_not_staying():
         return SolveResult(solver=name, status="error", u=np.asarray(u), x=np.zeros((s.horizon + 1, s.state_dim)),
                            cost=float("nan"), message="planted failure")
 
-    out = agreement(s, audited, ref, True, True, TOL, paper_restart=True, solve=failing)
+    out = agreement(s, audited, ref, True, True, TOL, reference="ipopt", audited_restart="paper", solve=failing)
     cls = next(m for m in out.measurements if m.quantity == "class")
     assert cls.detail in ("audited_failed", "reference_failed") and not out.passed
-    cross = next(m for m in out.measurements if m.quantity == "cross_ipopt_from_audited")
+    cross = next(m for m in out.measurements if m.quantity == "cross_reference_from_audited")
     assert not cross.passed and "error" in cross.detail
 
 
