@@ -56,9 +56,10 @@ def _safe_solve(solver: str, scenario: Scenario, *, limit_s: float = math.inf, *
 
 
 def second_reference(reference: str) -> str:
-    """The other NLP reference, which checks the reference itself (``reference_agreement``) and
-    adds its answer to the best-known candidates: FATROP for IPOPT, IPOPT for anything else."""
-    return "fatrop" if reference == "ipopt" else "ipopt"
+    """The other NLP reference (`solvers.REFERENCES`), which checks the reference itself
+    (``reference_agreement``) and adds its answer to the best-known candidates."""
+    from solvers import REFERENCES
+    return next(r for r in REFERENCES if r != reference)
 
 
 def best_known_context(config: Config, revision: str, reference: str = "ipopt") -> str:
