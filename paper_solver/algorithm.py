@@ -12,25 +12,22 @@ import numpy as np
 from numba import njit
 
 from .clock import monotonic_seconds
-from .kernels import (cost_and_gradient, cost_of_controls, desired_motion, project_gradient, saturate_step,
-                      simulate)
+from .kernels import desired_motion, evaluate, project_gradient, saturate_step
 from .fast_search import fast_search
 from .fast_search import ray_slope as _slope
 from .line_search import line_search
 from .problem_data import unpack
 
 _JIT = dict(cache=True, nogil=True, error_model="numpy")
-_INLINE = dict(inline="always", **_JIT)
 
 # Direction rules and exit codes shared with the Python wrapper.
 FLETCHER_REEVES, POLAK_RIBIERE, STEEPEST_DESCENT = 0, 1, 2
 EXIT_CONVERGED, EXIT_MAX_ITER, EXIT_TIME_LIMIT, EXIT_LINE_SEARCH_FAILED, EXIT_NUMERICAL = 0, 1, 2, 3, 4
-# Line searches and the first trial step of the fast one (`fast_search`).
-FAITHFUL, FAST = 0, 1
+# The first trial step of the fast search (`fast_search`).
 GUESS_PREVIOUS, GUESS_CURVATURE, GUESS_FIRST_ORDER = 0, 1, 2
 
 
-@njit(**_INLINE)
+@njit(**_JIT)
 def _search_direction(d, g, u, gamma, gamma_prev, direction, gg, gg_prev, method, restart_b, force):
     """Step 4: direction (K, m) := the conjugate direction (23)-(24) from the previous one, or
     -gamma (22) on a restart (forced, steepest descent, the sufficient-negativity test
@@ -75,8 +72,8 @@ def _search_direction(d, g, u, gamma, gamma_prev, direction, gg, gg_prev, method
 _PROBE_STEP = 1e-3
 
 
-@njit(**_INLINE)
-def _symmetry_probe(d, u, g, J, u_t, x_t):
+@njit(**_JIT)
+def _symmetry_probe(d, u, g, J, u_t, x_t, g_t, lam):
     """At a point that passed the stop test: is it a saddle held by symmetry?
 
     A start on a symmetry axis of the problem (an obstacle dead ahead of the desired motion)
@@ -113,7 +110,7 @@ def _symmetry_probe(d, u, g, J, u_t, x_t):
                     width = upper[i] - lower[i]
                     v += sign * _PROBE_STEP * (width if np.isfinite(width) else 1.0)
                 u_t[k, i] = min(max(v, lower[i]), upper[i])
-        Jt = cost_of_controls(d, u_t, x_t)
+        Jt = evaluate(d, u_t, x_t, g_t, lam, True)  # J at the probe (g_t, lam: work arrays)
         if Jt < best_J:
             best_J, best_sign = Jt, sign
     if best_sign == -1.0:
@@ -129,7 +126,7 @@ def _symmetry_probe(d, u, g, J, u_t, x_t):
     return best_sign, 2
 
 
-@njit(**_INLINE)
+@njit(**_JIT)
 def _record(d, it, J, ginf, u, history_J, history_pg, history_u):
     """History of iterate `it`, into the arrays that have a row for it (the others are empty)."""
     if history_J.shape[0] > it:
@@ -162,10 +159,10 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
     direction = np.zeros((K, m))
     u_trial = np.empty((K, m))
     x_work = np.empty((K + 1, n))
+    g_work = np.empty((K, m))
     check_time = np.isfinite(deadline)
 
-    simulate(d, u, x)                                        # Step 2: states by (2) ...
-    J = cost_and_gradient(d, u, x, g, lam)                   # ... costates (17)-(18), gradient (16)
+    J = evaluate(d, u, x, g, lam, True)   # Step 2: x by (2), costates (17)-(18), gradient (16)
     gg, ginf = project_gradient(d, g, u, gamma)              # Step 3: (19), <gamma,gamma> (20)
     nfev, njev, restarts = 1, 1, 0
     _record(d, 0, J, ginf, u, history_J, history_pg, history_u)
@@ -183,7 +180,7 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
         if gg < eps:                                          # Step 6: <gamma, gamma> < eps
             sign, nev = 0.0, 0
             if probes == 0:                                   # a saddle held by symmetry?
-                sign, nev = _symmetry_probe(d, u, g, J, u_trial, x_work)
+                sign, nev = _symmetry_probe(d, u, g, J, u_trial, x_work, g_work, lam)
                 if nev > 0:
                     probes += 1
                 nfev += nev
@@ -196,8 +193,7 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
             for k in range(K):                                # leave the saddle: the probe's point
                 for i in range(m):
                     u[k, i] = u_trial[k, i]
-            simulate(d, u, x)
-            J = cost_and_gradient(d, u, x, g, lam)
+            J = evaluate(d, u, x, g, lam, True)
             gg, ginf = project_gradient(d, g, u, gamma)
             nfev += 1
             njev += 1
@@ -241,8 +237,7 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
             for i in range(m):
                 gamma_prev[k, i] = gamma[k, i]
         gg_prev = gg
-        simulate(d, u, x)                                     # Step 2 for the new iterate
-        J = cost_and_gradient(d, u, x, g, lam)
+        J = evaluate(d, u, x, g, lam, True)   # Step 2: x by (2), costates (17)-(18), gradient (16)
         gg, ginf = project_gradient(d, g, u, gamma)
         nfev += 1
         njev += 1
@@ -278,8 +273,7 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
     g_t = np.empty((K, m))
     check_time = np.isfinite(deadline)
 
-    simulate(d, u, x)                                        # Step 2: states by (2) ...
-    J = cost_and_gradient(d, u, x, g, lam)                   # ... costates (17)-(18), gradient (16)
+    J = evaluate(d, u, x, g, lam, True)   # Step 2: x by (2), costates (17)-(18), gradient (16)
     gg, ginf = project_gradient(d, g, u, gamma)              # Step 3: (19), <gamma,gamma> (20)
     nfev, njev, restarts = 1, 1, 0
     _record(d, 0, J, ginf, u, history_J, history_pg, history_u)
@@ -297,7 +291,7 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
         if gg < eps:                                          # Step 6: <gamma, gamma> < eps
             sign, nev = 0.0, 0
             if probes == 0:                                   # a saddle held by symmetry?
-                sign, nev = _symmetry_probe(d, u, g, J, u_t, x_t)
+                sign, nev = _symmetry_probe(d, u, g, J, u_t, x_t, g_t, lam)
                 if nev > 0:
                     probes += 1
                 nfev += nev
@@ -310,8 +304,7 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
             for k in range(K):                                # leave the saddle: the probe's point
                 for i in range(m):
                     u[k, i] = u_t[k, i]
-            simulate(d, u, x)
-            J = cost_and_gradient(d, u, x, g, lam)
+            J = evaluate(d, u, x, g, lam, True)
             gg, ginf = project_gradient(d, g, u, gamma)
             nfev += 1
             njev += 1
@@ -376,8 +369,7 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
             J = J_new
         else:                                                 # the best trial, evaluated again
             saturate_step(d, u, alpha, direction, u)          # u := sat(u + alpha p) (21)
-            simulate(d, u, x)
-            J = cost_and_gradient(d, u, x, g, lam)
+            J = evaluate(d, u, x, g, lam, True)
             nfev += 1
             njev += 1
         gg, ginf = project_gradient(d, g, u, gamma)
@@ -386,20 +378,28 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
     return code, it, nfev, njev, restarts, J, gg, ginf, probes
 
 
+# Two entry points, one per line search, chosen in Python: a solve compiles only the search it
+# uses (one entry holding both compiled both, twice the cold start for nothing at run time).
 @njit(**_JIT)
-def solve_packed(tag, packed, u, x, cold_start, method, eps, max_iter, restart_b, restart_every,
-                 ls_mode, ls_max_evals, ls_ftol, ls_c1, ls_eta, ls_guess, ls_cubic, initial_step, deadline,
-                 history_J, history_pg, history_u):
-    """The compiled entry of `paper_solver.solve`: Step 1 (the desired motion into u) when
-    cold_start, else u is the admissible warm start; then `iterate` (ls_mode FAITHFUL) or
-    `iterate_fast` (FAST)."""
+def solve_fast_packed(tag, packed, u, x, cold_start, method, eps, max_iter, restart_b, restart_every,
+                      ls_max_evals, ls_c1, ls_eta, ls_guess, ls_cubic, initial_step, deadline,
+                      history_J, history_pg, history_u):
+    """The compiled entry of `paper_solver.solve` with the fast search: Step 1 (the desired
+    motion into u) when cold_start, else u is the admissible warm start; then `iterate_fast`."""
     d = unpack(tag, packed)
     if cold_start:
         desired_motion(d, u)                                  # Step 1 (Sec. III-B)
-    if ls_mode == FAST:
-        return iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_evals, ls_c1,
-                            ls_eta, ls_guess, ls_cubic, initial_step, deadline, history_J, history_pg,
-                            history_u)
+    return iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_evals, ls_c1,
+                        ls_eta, ls_guess, ls_cubic, initial_step, deadline, history_J, history_pg, history_u)
+
+
+@njit(**_JIT)
+def solve_faithful_packed(tag, packed, u, x, cold_start, method, eps, max_iter, restart_b, restart_every,
+                          ls_max_evals, ls_ftol, initial_step, deadline, history_J, history_pg, history_u):
+    """As `solve_fast_packed` with the faithful search of Sec. III-D: `iterate`."""
+    d = unpack(tag, packed)
+    if cold_start:
+        desired_motion(d, u)                                  # Step 1 (Sec. III-B)
     return iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_evals, ls_ftol,
                    initial_step, deadline, history_J, history_pg, history_u)
 
@@ -408,7 +408,6 @@ def solve_packed(tag, packed, u, x, cold_start, method, eps, max_iter, restart_b
 def gradient_packed(tag, packed, u, x, lam, g, gamma):
     """The compiled entry of `paper_solver.gradient`: x by (2), J, g by (16)-(18), gamma by (19)."""
     d = unpack(tag, packed)
-    simulate(d, u, x)
-    J = cost_and_gradient(d, u, x, g, lam)
+    J = evaluate(d, u, x, g, lam, True)
     project_gradient(d, g, u, gamma)
     return J

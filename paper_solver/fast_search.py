@@ -29,13 +29,12 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .kernels import cost_and_gradient_inlined, saturate_step, simulate
+from .kernels import evaluate, saturate_step
 
 _JIT = dict(cache=True, nogil=True, error_model="numpy")
-_INLINE = dict(inline="always", **_JIT)
 
 
-@njit(**_INLINE)
+@njit(**_JIT)
 def ray_slope(d, g, u, direction):
     """Right derivative of alpha -> J(sat(u + alpha p)) at the point u, with g the gradient
     there: the components that sat blocks (at a bound, p pointing out) drop out."""
@@ -51,7 +50,7 @@ def ray_slope(d, g, u, direction):
     return s
 
 
-@njit(**_INLINE)
+@njit(**_JIT)
 def _parabola_min(a, Ja, sa, t, Jt):
     """Minimiser of the parabola through phi(a), phi'(a) = sa < 0 and phi(t), t > a; -1 if it
     has no minimum (curvature <= 0 or not finite)."""
@@ -62,7 +61,7 @@ def _parabola_min(a, Ja, sa, t, Jt):
     return a - sa / (2.0 * curvature)
 
 
-@njit(**_INLINE)
+@njit(**_JIT)
 def _cubic_min(a, Ja, sa, t, Jt, st):
     """Minimiser of the cubic through phi(a), phi'(a) = sa < 0, phi(t), phi'(t) = st, a < t
     (Nocedal & Wright (3.59)); -1 if it has none."""
@@ -77,10 +76,9 @@ def _cubic_min(a, Ja, sa, t, Jt, st):
     return t - (t - a) * (st + d2 - d1) / den
 
 
-@njit(**_INLINE)
+@njit(**_JIT)
 def fast_search(d, u, J0, direction, slope, t, max_evals, c1, eta, cubic, u_t, x_t, g_t, lam):
-    """Inlined into `iterate_fast` (a call would pass the data's struct of arrays each time).
-    Fast search along p from phi(0) = J0 with slope phi'(0) = slope < 0, first trial t > 0.
+    """Fast search along p from phi(0) = J0 with slope phi'(0) = slope < 0, first trial t > 0.
 
     Each trial t is one fused evaluation: u_t = sat(u + t p) (21), x_t by (2), J and the
     gradient g_t by (16)-(18) (lam the costates). cubic: interpolate with the cubic through the
@@ -99,8 +97,7 @@ def fast_search(d, u, J0, direction, slope, t, max_evals, c1, eta, cubic, u_t, x
     nev = 0
     while nev < max_evals:
         saturate_step(d, u, t, direction, u_t)                # sat(u + t p) (21)
-        simulate(d, u_t, x_t)                                 # (2)
-        Jt = cost_and_gradient_inlined(d, u_t, x_t, g_t, lam)  # (16)-(18)
+        Jt = evaluate(d, u_t, x_t, g_t, lam, True)         # x_t by (2), J, g_t by (16)-(18)
         nev += 1
         if not np.isfinite(Jt):
             Jt = np.inf

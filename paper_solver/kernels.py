@@ -26,6 +26,9 @@ from .model_dispatch import model_desired, model_speed, model_speed_vjp, model_s
 from .problem_data import WALL
 
 _JIT = dict(cache=True, nogil=True, error_model="numpy")
+# Numba inlines at its IR level only where LLVM would not: `_terms` (large) into `evaluate`,
+# its one caller. Everything else is a call, which LLVM inlines where it is small; numba's
+# inlining everywhere had made the first compile of a solve ~70 s, not ~10 s (issue 15).
 _INLINE = dict(inline="always", **_JIT)
 # An obstacle term psi = exp(-gamma) with gamma >= _FAR (psi < 1.4e-22, and its derivatives
 # below 1e-20 for radii >= 0.1) is not evaluated: it is below the rounding of any J the solver
@@ -34,7 +37,7 @@ _INLINE = dict(inline="always", **_JIT)
 _FAR = 50.0
 
 
-@njit(**_INLINE)
+@njit(**_JIT)
 def simulate(d, u, x):
     """Fill x (K+1, n) from u (K, m) by (2): x(k+1) = f(x(k), u(k)), x(0) = x0."""
     n = len(d.states)
@@ -45,7 +48,7 @@ def simulate(d, u, x):
         model_step(tag, x, u, k, dt, prm)
 
 
-@njit(**_INLINE)
+@njit(**_JIT)
 def _time_segment(times, t):
     """(j, tau) with x_d(t) = P_j + tau (P_{j+1} - P_j) on the Mission 2 polyline: linear
     interpolation between the waypoints whose times bracket t; before t_0 the first point
@@ -61,7 +64,7 @@ def _time_segment(times, t):
     return j, (t - times[j]) / (times[j + 1] - times[j])
 
 
-@njit(**_INLINE)
+@njit(**_JIT)
 def _nearest_segment(points, x, r):
     """(j, tau, d^2): the point q = P_j + tau (P_{j+1} - P_j) of the polyline nearest to the
     position x[r, :p] (the first segment on a tie), and d[x]^2 = ||x - q||^2."""
@@ -213,42 +216,39 @@ def _terms(d, u, x, grad_x, grad_u, want_grad):
     return J + J_rounding
 
 
-@njit(**_INLINE)
-def cost_of_controls(d, u, x):
-    """Simulate u into x by (2), then J(u): one cost evaluation of the line search."""
-    simulate(d, u, x)
-    return _terms(d, u, x, x, u, False)  # gradients not wanted: the arrays are not written
-
-
 @njit(**_JIT)
-def cost_and_gradient(d, u, x, g, lam):
-    """J(u) and its gradient g (K, m) by (16)-(18); x must hold the states simulated from u.
-    lam (K+1, n) receives the costates lambda(1…K) (lam[0] is not a costate, unused)."""
-    return cost_and_gradient_inlined(d, u, x, g, lam)
+def evaluate(d, u, x, g, lam, want_grad):
+    """Simulate u into x by (2) and return J(u); when want_grad, also its gradient g (K, m) by
+    (16)-(18), lam (K+1, n) receiving the costates lambda(1…K) (lam[0] is not a costate).
+    Without want_grad, g and lam are not touched.
 
-
-@njit(**_INLINE)
-def cost_and_gradient_inlined(d, u, x, g, lam):
-    """`cost_and_gradient` inlined into its caller: for the fast line search, whose every trial
-    is one, a call would pass the data's fields (a struct of arrays) each time."""
+    The one place the terms (`_terms`, inlined here only) are compiled: a simulation, the
+    terms and their partial derivatives in one pass over k, then the costate pass; nothing is
+    evaluated twice between J and its gradient. Without want_grad (the faithful line search),
+    pass u and x as g and lam. Called directly, not through thin wrappers: each level of calls
+    is one more LLVM optimisation of everything below it at compile time.
+    """
+    simulate(d, u, x)                      # (2)
     K = d.K
     n, m = len(d.states), len(d.controls)
     tag, dt, prm = d.tag, d.dt, d.prm
-    for k in range(K + 1):
-        for i in range(n):
-            lam[k, i] = 0.0
-    for k in range(K):
-        for i in range(m):
-            g[k, i] = 0.0
-    J = _terms(d, u, x, lam, g, True)      # lam = dJ/dx(k), g = dJ/du(k) so far
-    # (18) is lam[K] as it stands; going back, stage k adds f_x(k)^T lambda(k+1) into lam[k]
-    # (17) and f_u(k)^T lambda(k+1) into g[k] (16), lambda(k+1) being complete by then
-    for k in range(K - 1, -1, -1):
-        model_vjp(tag, x, u, k, dt, prm, lam, g)
+    if want_grad:
+        for k in range(K + 1):
+            for i in range(n):
+                lam[k, i] = 0.0
+        for k in range(K):
+            for i in range(m):
+                g[k, i] = 0.0
+    J = _terms(d, u, x, lam, g, want_grad)  # lam = dJ/dx(k), g = dJ/du(k) so far
+    if want_grad:
+        # (18) is lam[K] as it stands; going back, stage k adds f_x(k)^T lambda(k+1) into lam[k]
+        # (17) and f_u(k)^T lambda(k+1) into g[k] (16), lambda(k+1) being complete by then
+        for k in range(K - 1, -1, -1):
+            model_vjp(tag, x, u, k, dt, prm, lam, g)
     return J
 
 
-@njit(**_INLINE)
+@njit(**_JIT)
 def project_gradient(d, g, u, gamma):
     """Projected gradient (19): gamma_i(k) = 0 where u_i(k) sits at a bound and g_i(k) points
     out of the box; g_i(k) elsewhere. Returns <gamma, gamma> of (20) and ||gamma||_inf."""
@@ -268,7 +268,7 @@ def project_gradient(d, g, u, gamma):
     return ss, gmax
 
 
-@njit(**_INLINE)
+@njit(**_JIT)
 def saturate_step(d, u, alpha, direction, out):
     """out = sat(u + alpha p), the saturation function (21) applied componentwise."""
     m = len(d.controls)

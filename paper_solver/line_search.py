@@ -15,10 +15,9 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .kernels import cost_of_controls, saturate_step
+from .kernels import evaluate, saturate_step
 
 _JIT = dict(cache=True, nogil=True, error_model="numpy")
-_INLINE = dict(inline="always", **_JIT)
 
 # Below this relative difference the bracket's values are too close to rounding for the
 # parabola's prediction to mean anything; the interpolation point is then evaluated.
@@ -27,7 +26,7 @@ _RESOLVED = 1e-12
 _AT_ALPHA0, _FIRST_ESTIMATE, _DOUBLING, _SHRINKING, _INTERPOLATING = 0, 1, 2, 3, 4
 
 
-@njit(**_INLINE)
+@njit(**_JIT)
 def _interpolation(a, Ja, b, Jb, c, Jc, J0, ftol):
     """Next trial step in the bracket a < b < c (phi(b) below phi(a), phi(c)): the minimiser t
     of the parabola through the three points, or a golden-section point where t falls outside
@@ -54,7 +53,7 @@ def _interpolation(a, Ja, b, Jb, c, Jc, J0, ftol):
     return t, False
 
 
-@njit(**_INLINE)
+@njit(**_JIT)
 def _shrunk(c, Jc, J0, dphi0):
     """A step before c when phi(c) >= phi(0): the minimiser of the parabola through phi(0),
     phi'(0), phi(c), kept within [0.1 c, 0.5 c] (0.1 c when phi(c) is not finite)."""
@@ -88,7 +87,7 @@ def line_search(d, u, J0, direction, dphi0, alpha0, max_evals, ftol, u_trial, x_
     nev = 0
     while True:
         saturate_step(d, u, t, direction, u_trial)            # phi(t) = J(sat(u + t p)) (21)
-        Jt = cost_of_controls(d, u_trial, x_work)
+        Jt = evaluate(d, u_trial, x_work, u_trial, x_work, False)
         if not np.isfinite(Jt):
             Jt = np.inf
         nev += 1

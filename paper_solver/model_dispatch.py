@@ -5,7 +5,7 @@ call them through the five dispatchers below (`model_step`, `model_vjp`, `model_
 `model_speed_vjp`, `model_desired`), whose first argument is the model's `tag`: a value whose
 numba type, `ModelTagType`, names the model. At compile time each dispatcher resolves, from the
 type alone, to that model's function, so the solver is compiled once per model (and space
-dimension) with the model's code inlined, and the on-disk cache holds one specialisation per
+dimension), LLVM inlining the model's small functions, and the on-disk cache holds one specialisation per
 model. The type's name carries a digest of the model module's source, so editing a model makes
 a new specialisation instead of loading a stale one.
 
@@ -24,7 +24,9 @@ from numba.extending import NativeValue, models, overload, register_model, unbox
 
 from ocp.models import get_model
 
-_OVERLOAD = dict(jit_options=dict(cache=True, nogil=True, error_model="numpy"), inline="always")
+# Not inline="always": the model functions are small, LLVM inlines them; numba inlining them
+# at every call site made the first compile minutes long (issue 15).
+_OVERLOAD = dict(jit_options=dict(cache=True, nogil=True, error_model="numpy"))
 
 
 class ModelTagType(types.Type):

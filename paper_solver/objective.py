@@ -11,7 +11,7 @@ from numba import njit
 
 from ocp import Scenario
 
-from .kernels import cost_and_gradient, simulate
+from .kernels import evaluate
 from .problem_data import pack, tag_of, unpack
 
 _JIT = dict(cache=True, nogil=True, error_model="numpy")
@@ -24,8 +24,7 @@ def _cost_and_gradient_flat(tag, packed, u_flat, x, lam, g_flat):
     m = len(d.controls)
     u = u_flat.reshape((d.K, m))
     g = g_flat.reshape((d.K, m))
-    simulate(d, u, x)                        # (2)
-    return cost_and_gradient(d, u, x, g, lam)  # (16)-(18)
+    return evaluate(d, u, x, g, lam, True)  # x by (2), J, g by (16)-(18)
 
 
 class Objective:

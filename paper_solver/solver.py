@@ -2,10 +2,12 @@
 from __future__ import annotations
 
 import math
+import sys
 import time
 from dataclasses import dataclass
 
 import numpy as np
+from numba.core.event import Listener, install_listener
 
 from ocp import Scenario, SolveResult
 from ocp import results as st
@@ -18,7 +20,7 @@ _DIRECTIONS = {"fletcher_reeves": alg.FLETCHER_REEVES, "polak_ribiere": alg.POLA
 _EXIT_STATUS = {alg.EXIT_CONVERGED: st.CONVERGED, alg.EXIT_MAX_ITER: st.MAX_ITER,
                 alg.EXIT_TIME_LIMIT: st.TIME_LIMIT, alg.EXIT_LINE_SEARCH_FAILED: st.LINE_SEARCH_FAILED,
                 alg.EXIT_NUMERICAL: st.NUMERICAL_ERROR}
-_LINE_SEARCHES = {"faithful": alg.FAITHFUL, "fast": alg.FAST}
+_LINE_SEARCHES = ("faithful", "fast")
 _GUESSES = {"previous": alg.GUESS_PREVIOUS, "curvature": alg.GUESS_CURVATURE,
             "first_order": alg.GUESS_FIRST_ORDER}
 
@@ -124,7 +126,7 @@ class PaperSolverOptions:
 _DEFAULT_OPTIONS = PaperSolverOptions()
 _NO_HISTORY = np.empty(0)
 _NO_HISTORY_U = np.empty((0, 0, 0))
-_warmed: dict[tuple, float] = {}    # compiled specialisation (model tag, p) -> seconds it took here
+_warmed: dict[tuple, float] = {}    # (model tag, p, part) compiled here -> seconds it took
 
 
 def _tiny_scenario(model: str, p: int) -> Scenario:
@@ -143,20 +145,53 @@ def _tiny_scenario(model: str, p: int) -> Scenario:
                      Obstacle("wall", normal=wall_normal, offset=-3.0)))
 
 
-def _warm_up(model: str, p: int) -> float:
-    """Compile (or load from the on-disk cache) the specialisation for (model, p) once per
-    process; the seconds it took this call (0 when it was done before)."""
-    key = (tag_of_name(model), p)
-    if key in _warmed:
+class _CompileNotice(Listener):
+    """One line on stderr when the first kernel actually compiles (numba raises no compile
+    event when it loads a kernel from its cache)."""
+
+    def __init__(self, what: str):
+        self.what, self.said = what, False
+
+    def on_start(self, event) -> None:
+        if not self.said:
+            self.said = True
+            print(f"paper_solver: compiling the numba kernels for {self.what} (once: later runs load them "
+                  "from the cache)", file=sys.stderr, flush=True)
+
+    def on_end(self, event) -> None:
+        pass
+
+
+# What a warm-up can compile: each part is its own compiled entry point, compiled on first use.
+PARTS = ("fast", "faithful", "gradient", "objective")
+
+
+def _warm_part(tiny: Scenario, part: str) -> None:
+    if part in _LINE_SEARCHES:
+        _run(tiny, PaperSolverOptions(max_iter=2, line_search=part), None)
+    elif part == "gradient":
+        gradient(tiny, np.zeros((2, tiny.control_dim)))
+    else:
+        from .objective import objective
+        objective(tiny)(np.zeros(2 * tiny.control_dim))
+
+
+def _warm_up(model: str, p: int, parts=PARTS) -> float:
+    """Compile (or load from the on-disk cache) the `parts` of the specialisation for (model, p)
+    once per process; the seconds it took this call (0 when they were done before)."""
+    tag = tag_of_name(model)
+    todo = [part for part in parts if (tag, p, part) not in _warmed]
+    if not todo:
         return 0.0
     t0 = time.perf_counter()
     tiny = _tiny_scenario(model, p)
-    _run(tiny, PaperSolverOptions(max_iter=2), None)
-    gradient(tiny, np.zeros((2, tiny.control_dim)))
-    from .objective import objective
-    objective(tiny)(np.zeros(2 * tiny.control_dim))
-    _warmed[key] = time.perf_counter() - t0
-    return _warmed[key]
+    notice = _CompileNotice(f"{model}, p = {p}")
+    with install_listener("numba:compile", notice):
+        for part in todo:
+            t1 = time.perf_counter()
+            _warm_part(tiny, part)
+            _warmed[(tag, p, part)] = time.perf_counter() - t1
+    return time.perf_counter() - t0
 
 
 def tag_of_name(model: str):
@@ -164,11 +199,13 @@ def tag_of_name(model: str):
     return model_tag(model)
 
 
-def compile_kernels(models=None) -> float:
-    """Compile (or load from the on-disk cache) every kernel of every specialisation (the
-    (model, p) pairs of `problem_data.variants`, or of the named `models`) once; returns the
-    seconds this call took (0 when all were done before)."""
-    return sum(_warm_up(model, p) for model, p in variants() if models is None or model in models)
+def compile_kernels(models=None, parts=PARTS) -> float:
+    """Compile (or load from the on-disk cache) the kernels of every specialisation (the
+    (model, p) pairs of `problem_data.variants`, or of the named `models`) once: the compiled
+    entry points of `parts` (default all: both line searches of `solve`, `gradient` and
+    `objective`); returns the seconds this call took (0 when all were done before). A solve
+    compiles only what it uses; this is for compiling ahead (at install, before a pool forks)."""
+    return sum(_warm_up(model, p, parts) for model, p in variants() if models is None or model in models)
 
 
 def _warm_start(scenario: Scenario, warm_start) -> np.ndarray:
@@ -195,12 +232,16 @@ def _run(scenario: Scenario, options: PaperSolverOptions, warm_start) -> SolveRe
         hist_u = np.empty((options.max_iter + 1, K, m))
     else:
         hist_J, hist_pg, hist_u = _NO_HISTORY, _NO_HISTORY, _NO_HISTORY_U
-    code, nit, nfev, njev, restarts, J, gg, ginf, probes = alg.solve_packed(
-        tag, packed, u, x, cold, _DIRECTIONS[options.direction], options.eps, options.max_iter,
-        options.restart_b, options.restart_every or m * K, _LINE_SEARCHES[options.line_search],
-        options.ls_max_evals, options.ls_ftol, options.ls_c1, options.ls_eta, _GUESSES[options.ls_guess],
-        options.ls_interpolation == "cubic",
-        options.initial_step, deadline, hist_J, hist_pg, hist_u)
+    common = (tag, packed, u, x, cold, _DIRECTIONS[options.direction], options.eps, options.max_iter,
+              options.restart_b, options.restart_every or m * K, options.ls_max_evals)
+    history = (hist_J, hist_pg, hist_u)
+    if options.line_search == "fast":
+        code, nit, nfev, njev, restarts, J, gg, ginf, probes = alg.solve_fast_packed(
+            *common, options.ls_c1, options.ls_eta, _GUESSES[options.ls_guess], options.ls_interpolation == "cubic",
+            options.initial_step, deadline, *history)
+    else:
+        code, nit, nfev, njev, restarts, J, gg, ginf, probes = alg.solve_faithful_packed(
+            *common, options.ls_ftol, options.initial_step, deadline, *history)
     elapsed = time.perf_counter() - t0
     extra = {"pg_inner": gg, "restarts": restarts, "symmetry_probes": probes}
     if options.record_history:
@@ -231,8 +272,9 @@ def solve(scenario: Scenario, *, options: PaperSolverOptions | None = None, warm
         with exactly-zero gradient components and J was probed along them, see
         `algorithm._symmetry_probe`) and, on request, ``history``.
     """
-    setup = _warm_up(scenario.vehicle.model, len(scenario.vehicle.x0))
-    result = _run(scenario, options or _DEFAULT_OPTIONS, warm_start)
+    options = options or _DEFAULT_OPTIONS
+    setup = _warm_up(scenario.vehicle.model, len(scenario.vehicle.x0), (options.line_search,))
+    result = _run(scenario, options, warm_start)
     result.setup_time_s = setup
     return result
 

@@ -8,8 +8,10 @@ Two executors with one interface (a context manager with ``run(chunks)``):
 - `DaskExecutor`: an existing Dask cluster (a scheduler address), or a `LocalCluster` on loopback.
 
 Only plain data crosses a process boundary: a chunk holds `Task`s (frozen Scenario dataclasses and
-the Config) and comes back as rows (dicts) and trajectories (lists). Every worker process compiles
-the numba kernels and builds and caches its CasADi NLPs itself, the first time it needs them.
+the Config) and comes back as rows (dicts) and trajectories (lists). The paper solver's numba
+kernels are compiled (or loaded from the disk cache) once in this process before the workers
+start: forked workers inherit them, Dask workers load the cache. Every worker builds and caches
+its CasADi NLPs itself, the first time it needs them.
 A worker that dies is replaced and its chunk run again; a chunk whose worker keeps dying becomes
 failed rows, like a crashing solve.
 """
@@ -87,17 +89,14 @@ def plan_chunks(families: list[str], chunk_size: int) -> list[list[int]]:
     return [sorted(sequence[k:k + chunk_size]) for k in range(0, len(sequence), chunk_size)]
 
 
-_KERNELS_READY = False
-
-
-def _ensure_kernels() -> None:
-    """Compile (or load from the disk cache) the paper solver's kernels once per process, so
-    the first timed solve of a worker does not pay for it."""
-    global _KERNELS_READY
-    if not _KERNELS_READY:
-        from paper_solver import compile_kernels
-        compile_kernels()
-        _KERNELS_READY = True
+def _ensure_kernels(chunks: Iterable[Chunk]) -> None:
+    """Compile (or load from the disk cache) the paper solver's kernels that the chunks' solves
+    use (the default solve of each scenario's model) once per process, so that the first timed
+    solve does not pay for it. Run in the parent before a pool forks, its workers inherit them
+    compiled; Dask workers (other processes) load the disk cache it wrote."""
+    from paper_solver import compile_kernels
+    compile_kernels(models={task.scenario.vehicle.model for chunk in chunks for task in chunk.tasks},
+                    parts=("fast",))
 
 
 def evaluate_chunk(chunk: Chunk) -> ChunkResult:
@@ -106,7 +105,7 @@ def evaluate_chunk(chunk: Chunk) -> ChunkResult:
     from .runner import evaluate  # here, not at import: the CLI reads this module's constants
     from .solvers import BUILTIN, SolverSpecError, get_solver
     t0 = time.perf_counter()
-    _ensure_kernels()
+    _ensure_kernels([chunk])   # nothing to do in a forked worker: the parent compiled them
     rows, trajectories = [], {}
     for task in chunk.tasks:
         configure(task.config.plugin_limits)  # the plugin children of this worker obey the run's config
@@ -212,6 +211,8 @@ class LocalExecutor:
         if self.jobs <= 1:
             yield from self._run_here(chunks)
             return
+        if self.function is evaluate_chunk:
+            _ensure_kernels(chunks)   # once, here: forked workers inherit them, not each compiling
         context = get_context("fork") if sys.platform.startswith("linux") else get_context("spawn")
         attempts = {chunk.id: 0 for chunk in chunks}
         pending = chunks
@@ -334,6 +335,9 @@ class DaskExecutor:
         from distributed import KilledWorker, as_completed as dask_completed
         token = uuid.uuid4().hex[:8]
         futures = {}
+        chunks = list(chunks)
+        if not self.scheduler:
+            _ensure_kernels(chunks)   # our LocalCluster's workers then load the disk cache written here
         for chunk in chunks:
             future = self.client.submit(evaluate_chunk, chunk, retries=self.retries, pure=False,
                                         key=f"ocp-verify-chunk-{chunk.id}-{token}")

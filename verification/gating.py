@@ -23,8 +23,10 @@ import os
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import pandas as pd
+if TYPE_CHECKING:   # annotations only: importing pandas costs `ocp-verify solve` 0.3 s
+    import pandas as pd
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERNAL = 0, 1, 2, 3
 SHOWN = 30   # regressions and improvements printed; regressions.md has them all

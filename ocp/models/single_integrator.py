@@ -6,7 +6,7 @@ from numba import njit
 
 from .base import CompiledModel, VehicleModel, no_checks, no_params, position_state
 
-_JIT = dict(cache=True, nogil=True, error_model="numpy", inline="always")
+_JIT = dict(cache=True, nogil=True, error_model="numpy")   # small: LLVM inlines them (numba inlining cost compile time)
 
 
 def _matrices(p: int, dt: float) -> tuple[np.ndarray, np.ndarray]:

@@ -1,0 +1,82 @@
+"""Issue 15, item 3: the cold start, each figure from fresh processes.
+
+- ``cold_solve``: ``ocp-verify solve NAME`` with an empty numba cache (a private
+  ``NUMBA_CACHE_DIR``): the first solve of a fresh install, compile included.
+- ``cached_solve``: the same command again, loading that cache (median of `repeats` runs).
+- ``compile_MODEL``: with ``--models``, ``paper_solver.compile_kernels(models=[MODEL])`` (every
+  part: both line searches, gradient, objective; every space dimension) in a fresh process with
+  an empty cache: what ``make install`` pays per model. ``--all`` times all models in one
+  process, as ``make install`` runs it.
+
+Wall times of whole processes (``time.perf_counter`` around ``subprocess.run``), so imports and
+the interpreter's start are in. Run: ``.venv/bin/python -m benchmarks.bench_cold_start
+[--scenario fig1] [--repeats 5] [--models] [--all] [--out DIR]``; writes DIR/cold_start.csv
+(default reports/benchmark).
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .csvio import write_rows
+
+_CLI = [sys.executable, "-m", "verification.cli", "solve"]
+
+
+def _timed(cmd: list[str], cache: str) -> float:
+    env = dict(os.environ, NUMBA_CACHE_DIR=cache)
+    t0 = time.perf_counter()
+    subprocess.run(cmd, env=env, check=True, capture_output=True, text=True)
+    return time.perf_counter() - t0
+
+
+def _compile_cmd(models) -> list[str]:
+    arg = "None" if models is None else repr(list(models))
+    return [sys.executable, "-c", f"import paper_solver; paper_solver.compile_kernels(models={arg})"]
+
+
+def run(out_dir: Path, scenario: str = "fig1", repeats: int = 5, per_model: bool = False,
+        all_models: bool = False) -> list[dict]:
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="numba-cold-") as cache:
+        cold = _timed(_CLI + [scenario], cache)
+        cached = [_timed(_CLI + [scenario], cache) for _ in range(repeats)]
+    rows.append({"measure": "cold_solve", "what": f"ocp-verify solve {scenario}, empty cache", "seconds": cold})
+    rows.append({"measure": "cached_solve", "what": f"ocp-verify solve {scenario}, cache loaded "
+                 f"(median of {repeats}; p95 {np.percentile(cached, 95):.2f} s)", "seconds": float(np.median(cached))})
+    if per_model:
+        from ocp.models import MODELS
+        for model in MODELS:
+            with tempfile.TemporaryDirectory(prefix="numba-cold-") as cache:
+                rows.append({"measure": f"compile_{model}", "what": f"compile_kernels(models=[{model!r}]), empty cache",
+                             "seconds": _timed(_compile_cmd([model]), cache)})
+    if all_models:
+        with tempfile.TemporaryDirectory(prefix="numba-cold-") as cache:
+            rows.append({"measure": "compile_all", "what": "compile_kernels() (make install), empty cache",
+                         "seconds": _timed(_compile_cmd(None), cache)})
+    for row in rows:
+        print(f"{row['measure']:28s} {row['seconds']:8.2f} s  {row['what']}")
+    write_rows(Path(out_dir) / "cold_start.csv", rows)
+    return rows
+
+
+def main(argv=None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--scenario", default="fig1")
+    parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--models", action="store_true", help="also time compile_kernels per model")
+    parser.add_argument("--all", action="store_true", help="also time compile_kernels() of every model")
+    parser.add_argument("--out", type=Path, default=Path("reports/benchmark"))
+    args = parser.parse_args(argv)
+    run(args.out, args.scenario, args.repeats, args.models, args.all)
+
+
+if __name__ == "__main__":
+    main()
