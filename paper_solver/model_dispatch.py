@@ -26,7 +26,7 @@ from ocp.models import get_model
 
 # Not inline="always": the model functions are small, LLVM inlines them; numba inlining them
 # at every call site made the first compile minutes long (issue 15).
-_OVERLOAD = dict(jit_options=dict(cache=True, nogil=True, error_model="numpy"))
+_OVERLOAD = dict(jit_options=dict(cache=True, nogil=True, error_model="numpy"), inline="always")
 
 
 class ModelTagType(types.Type):
