@@ -32,9 +32,10 @@ from numba import njit
 from .kernels import evaluate, saturate_step
 
 _JIT = dict(cache=True, nogil=True, error_model="numpy")
+_INLINE = dict(inline="always", **_JIT)
 
 
-@njit(**_JIT)
+@njit(**_INLINE)
 def ray_slope(d, g, u, direction):
     """Right derivative of alpha -> J(sat(u + alpha p)) at the point u, with g the gradient
     there: the components that sat blocks (at a bound, p pointing out) drop out."""

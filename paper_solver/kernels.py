@@ -37,7 +37,7 @@ _INLINE = dict(inline="always", **_JIT)
 _FAR = 50.0
 
 
-@njit(**_JIT)
+@njit(**_INLINE)
 def simulate(d, u, x):
     """Fill x (K+1, n) from u (K, m) by (2): x(k+1) = f(x(k), u(k)), x(0) = x0."""
     n = len(d.states)
@@ -268,7 +268,7 @@ def project_gradient(d, g, u, gamma):
     return ss, gmax
 
 
-@njit(**_JIT)
+@njit(**_INLINE)
 def saturate_step(d, u, alpha, direction, out):
     """out = sat(u + alpha p), the saturation function (21) applied componentwise."""
     m = len(d.controls)
