@@ -50,6 +50,8 @@ LEVERS = [
     ("fast", "+ cubic interpolation on values and slopes: the default (line_search='fast')", dict()),
     ("fast+PR", "the default with Polak-Ribiere directions (the paper's variant of (24)), for comparison",
      dict(direction="polak_ribiere")),
+    ("fast+scaled", "the default with direction='scaled' (Sec. III-C's scaled version of (22)-(24): Shanno's "
+                    "memoryless BFGS), first trial the quasi-Newton step 1", dict(direction="scaled")),
 ]
 
 

@@ -21,23 +21,60 @@ from .problem_data import unpack
 _JIT = dict(cache=True, nogil=True, error_model="numpy")
 
 # Direction rules and exit codes shared with the Python wrapper.
-FLETCHER_REEVES, POLAK_RIBIERE, STEEPEST_DESCENT = 0, 1, 2
+FLETCHER_REEVES, POLAK_RIBIERE, STEEPEST_DESCENT, SCALED = 0, 1, 2, 3
 EXIT_CONVERGED, EXIT_MAX_ITER, EXIT_TIME_LIMIT, EXIT_LINE_SEARCH_FAILED, EXIT_NUMERICAL = 0, 1, 2, 3, 4
 # The first trial step of the fast search (`fast_search`).
 GUESS_PREVIOUS, GUESS_CURVATURE, GUESS_FIRST_ORDER = 0, 1, 2
 
 
 @njit(**_JIT)
-def _search_direction(d, g, u, gamma, gamma_prev, direction, gg, gg_prev, method, restart_b, force):
+def _scaled_direction(d, u, u_prev, gamma, gamma_prev, direction):
+    """The scaled version of (22)-(24) that Sec. III-C mentions (option ``direction="scaled"``):
+    Shanno's scaled conjugate gradient, the memoryless BFGS direction p = -H gamma with
+    H = (I - s y^T / s^T y) theta (I - y s^T / s^T y) + s s^T / s^T y, theta = s^T y / y^T y,
+    s = u - u_prev the last step, y = gamma - gamma_prev (projected gradients (19)):
+
+        p = -theta gamma + (gamma^T s / y^T y) y + (gamma^T y / y^T y - 2 gamma^T s / s^T y) s.
+
+    Exact line searches make it a conjugate direction of (23) scaled by theta; the scaling
+    adapts the step to the curvature, which (23) leaves to the line search. Returns False (a
+    restart then) where s^T y <= 0: no curvature information.
+    """
+    K, m = d.K, len(d.controls)
+    sy, yy, gs, gy = 0.0, 0.0, 0.0, 0.0
+    for k in range(K):
+        for i in range(m):
+            s_ki = u[k, i] - u_prev[k, i]
+            y_ki = gamma[k, i] - gamma_prev[k, i]
+            sy += s_ki * y_ki
+            yy += y_ki * y_ki
+            gs += gamma[k, i] * s_ki
+            gy += gamma[k, i] * y_ki
+    if not (sy > 0.0 and yy > 0.0):
+        return False
+    theta = sy / yy
+    cy, cs = gs / yy, gy / yy - 2.0 * gs / sy
+    for k in range(K):
+        for i in range(m):
+            direction[k, i] = (-theta * gamma[k, i] + cy * (gamma[k, i] - gamma_prev[k, i])
+                               + cs * (u[k, i] - u_prev[k, i]))
+    return True
+
+
+@njit(**_JIT)
+def _search_direction(d, g, u, u_prev, gamma, gamma_prev, direction, gg, gg_prev, method, restart_b, force):
     """Step 4: direction (K, m) := the conjugate direction (23)-(24) from the previous one, or
     -gamma (22) on a restart (forced, steepest descent, the sufficient-negativity test
-    <p, gamma> <= -B ||p|| ||gamma|| failing, or sat blocking the descent part).
+    <p, gamma> <= -B ||p|| ||gamma|| failing, or sat blocking the descent part). SCALED: the
+    scaled version of (22)-(24) (`_scaled_direction`) in place of (23)-(24).
 
     Returns (slope, restarted): slope the right derivative of alpha -> J(sat(u + alpha p)) at 0.
     """
     K, m = d.K, len(d.controls)
     restart = force or method == STEEPEST_DESCENT
-    if not restart:
+    if not restart and method == SCALED:
+        restart = not _scaled_direction(d, u, u_prev, gamma, gamma_prev, direction)
+    elif not restart:
         if method == FLETCHER_REEVES:
             beta = gg / gg_prev                               # (24), Fletcher-Reeves
         else:
@@ -46,11 +83,14 @@ def _search_direction(d, g, u, gamma, gamma_prev, direction, gg, gg_prev, method
                 for i in range(m):
                     beta += gamma[k, i] * (gamma[k, i] - gamma_prev[k, i])
             beta /= gg_prev                                   # Polak-Ribiere variant of (24)
+        for k in range(K):
+            for i in range(m):
+                direction[k, i] = -gamma[k, i] + beta * direction[k, i]  # (23)
+    if not restart:
         pg = 0.0
         pp = 0.0
         for k in range(K):
             for i in range(m):
-                direction[k, i] = -gamma[k, i] + beta * direction[k, i]  # (23)
                 pg += direction[k, i] * gamma[k, i]
                 pp += direction[k, i] * direction[k, i]
         if pg > -restart_b * np.sqrt(pp) * np.sqrt(gg):       # sufficient negativity fails
@@ -156,6 +196,7 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
     g = np.empty((K, m))
     gamma = np.empty((K, m))
     gamma_prev = np.zeros((K, m))
+    u_prev = np.zeros((K, m))
     direction = np.zeros((K, m))
     u_trial = np.empty((K, m))
     x_work = np.empty((K + 1, n))
@@ -206,7 +247,7 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
             code = EXIT_TIME_LIMIT
             break
         # Step 4: search direction
-        slope, restart = _search_direction(d, g, u, gamma, gamma_prev, direction, gg, gg_prev, method,
+        slope, restart = _search_direction(d, g, u, u_prev, gamma, gamma_prev, direction, gg, gg_prev, method,
                                            restart_b, force_restart or since_restart >= restart_every)
         if restart:
             since_restart = 0
@@ -232,10 +273,11 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
             continue
         force_restart = False
         alpha_prev = alpha
-        saturate_step(d, u, alpha, direction, u)              # u := sat(u + alpha p) (21)
         for k in range(K):
             for i in range(m):
                 gamma_prev[k, i] = gamma[k, i]
+                u_prev[k, i] = u[k, i]
+        saturate_step(d, u, alpha, direction, u)              # u := sat(u + alpha p) (21)
         gg_prev = gg
         J = evaluate(d, u, x, g, lam, True)   # Step 2: x by (2), costates (17)-(18), gradient (16)
         gg, ginf = project_gradient(d, g, u, gamma)
@@ -267,6 +309,7 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
     g = np.empty((K, m))
     gamma = np.empty((K, m))
     gamma_prev = np.zeros((K, m))
+    u_prev = np.zeros((K, m))
     direction = np.zeros((K, m))
     u_t = np.empty((K, m))
     x_t = np.empty((K + 1, n))
@@ -317,7 +360,7 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
             code = EXIT_TIME_LIMIT
             break
         # Step 4: search direction
-        slope, restart = _search_direction(d, g, u, gamma, gamma_prev, direction, gg, gg_prev, method,
+        slope, restart = _search_direction(d, g, u, u_prev, gamma, gamma_prev, direction, gg, gg_prev, method,
                                            restart_b, force_restart or since_restart >= restart_every)
         if restart:
             since_restart = 0
@@ -330,7 +373,9 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
                 pmax = max(pmax, abs(direction[k, i]))
                 pp += direction[k, i] * direction[k, i]
         t = 0.0
-        if guess == GUESS_CURVATURE and curvature_per_pp > 0.0:
+        if method == SCALED and not restart:
+            t = 1.0                                           # the quasi-Newton step of the scaled direction
+        elif guess == GUESS_CURVATURE and curvature_per_pp > 0.0:
             t = -slope / (curvature_per_pp * pp)
         elif guess == GUESS_FIRST_ORDER and alpha_prev > 0.0:
             t = alpha_prev * slope_prev / slope
@@ -357,6 +402,7 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
         for k in range(K):
             for i in range(m):
                 gamma_prev[k, i] = gamma[k, i]
+                u_prev[k, i] = u[k, i]
         gg_prev = gg
         if accepted:                                          # the trial is the new iterate (21)
             for k in range(K):

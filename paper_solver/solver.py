@@ -16,7 +16,7 @@ from . import algorithm as alg
 from .problem_data import pack, tag_of, variants
 
 _DIRECTIONS = {"fletcher_reeves": alg.FLETCHER_REEVES, "polak_ribiere": alg.POLAK_RIBIERE,
-               "steepest_descent": alg.STEEPEST_DESCENT}
+               "steepest_descent": alg.STEEPEST_DESCENT, "scaled": alg.SCALED}
 _EXIT_STATUS = {alg.EXIT_CONVERGED: st.CONVERGED, alg.EXIT_MAX_ITER: st.MAX_ITER,
                 alg.EXIT_TIME_LIMIT: st.TIME_LIMIT, alg.EXIT_LINE_SEARCH_FAILED: st.LINE_SEARCH_FAILED,
                 alg.EXIT_NUMERICAL: st.NUMERICAL_ERROR}
@@ -32,7 +32,10 @@ class PaperSolverOptions:
     Attributes
     ----------
     direction : str
-        ``"fletcher_reeves"`` (default, (22)-(24)), ``"polak_ribiere"`` or ``"steepest_descent"``.
+        ``"fletcher_reeves"`` (default, (22)-(24)), ``"polak_ribiere"``, ``"steepest_descent"`` or
+        ``"scaled"``: the scaled version of (22)-(24) that Sec. III-C mentions, Shanno's scaled
+        conjugate gradient (memoryless BFGS from the last step and projected-gradient change,
+        `algorithm._scaled_direction`); restarts and the sufficient-negativity test as for (23).
     eps : float
         Stop test of Step 6: ``<gamma, gamma> < eps`` with the scalar product (20). Default 1e-10,
         i.e. ||gamma||_2 < 1e-5, so "converged" implies ||gamma||_inf < 1e-5.

@@ -62,7 +62,7 @@ def test_converges_on_every_bundled_paper_scenario(name):
     assert r.u.shape == (s.horizon, 2) and r.x.shape == (s.horizon + 1, 2)
 
 
-@pytest.mark.parametrize("direction", ["fletcher_reeves", "polak_ribiere", "steepest_descent"])
+@pytest.mark.parametrize("direction", ["fletcher_reeves", "polak_ribiere", "steepest_descent", "scaled"])
 @pytest.mark.parametrize("seed", range(12))
 def test_every_iterate_is_feasible_and_the_cost_never_increases(direction, seed):
     s = random_scenario(seed)
@@ -79,7 +79,7 @@ def test_every_iterate_is_feasible_and_the_cost_never_increases(direction, seed)
 def test_directions_reach_the_same_optimum():
     s = load_bundled("table1-complex-2")
     costs = {d: solve(s, options=PaperSolverOptions(direction=d, max_iter=20000)).cost
-             for d in ("fletcher_reeves", "polak_ribiere", "steepest_descent")}
+             for d in ("fletcher_reeves", "polak_ribiere", "steepest_descent", "scaled")}
     assert max(costs.values()) - min(costs.values()) <= 1e-8 * max(costs.values())
 
 
@@ -88,6 +88,18 @@ def test_conjugate_gradients_need_fewer_iterations_than_steepest_descent():
     cg = solve(s)
     sd = solve(s, options=PaperSolverOptions(direction="steepest_descent", max_iter=20000))
     assert cg.nit < sd.nit
+
+
+@pytest.mark.parametrize("line_search", ["fast", "faithful"])
+def test_scaled_directions_need_fewer_iterations_on_fig1(line_search):
+    # the scaled version of (22)-(24) (Sec. III-C) on the ill-conditioned fig1: same optimum,
+    # fewer iterations than Fletcher-Reeves (measured 87 against 131 with the fast search)
+    s = load_bundled("fig1")
+    fr = solve(s, options=PaperSolverOptions(line_search=line_search))
+    scaled = solve(s, options=PaperSolverOptions(line_search=line_search, direction="scaled"))
+    assert fr.status == scaled.status == "converged"
+    assert scaled.nit < fr.nit
+    np.testing.assert_allclose(scaled.cost, fr.cost, rtol=1e-8)
 
 
 def test_iteration_limit_returns_the_iterate_with_status():
