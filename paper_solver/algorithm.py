@@ -18,7 +18,10 @@ from .fast_search import ray_slope as _slope
 from .line_search import line_search
 from .problem_data import unpack
 
-_JIT = dict(cache=True, nogil=True, error_model="numpy")
+_ENTRY = dict(cache=True, nogil=True, error_model="numpy")   # called from Python
+# Called only from compiled code: no CPython wrapper (unboxing the data's 31 fields cost
+# compile time in every function that takes it).
+_JIT = dict(_ENTRY, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 
 # Direction rules and exit codes shared with the Python wrapper.
 FLETCHER_REEVES, POLAK_RIBIERE, STEEPEST_DESCENT, SCALED = 0, 1, 2, 3
@@ -426,7 +429,7 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
 
 # Two entry points, one per line search, chosen in Python: a solve compiles only the search it
 # uses (one entry holding both compiled both, twice the cold start for nothing at run time).
-@njit(**_JIT)
+@njit(**_ENTRY)
 def solve_fast_packed(tag, packed, u, x, cold_start, method, eps, max_iter, restart_b, restart_every,
                       ls_max_evals, ls_c1, ls_eta, ls_guess, ls_cubic, initial_step, deadline,
                       history_J, history_pg, history_u):
@@ -439,7 +442,7 @@ def solve_fast_packed(tag, packed, u, x, cold_start, method, eps, max_iter, rest
                         ls_eta, ls_guess, ls_cubic, initial_step, deadline, history_J, history_pg, history_u)
 
 
-@njit(**_JIT)
+@njit(**_ENTRY)
 def solve_faithful_packed(tag, packed, u, x, cold_start, method, eps, max_iter, restart_b, restart_every,
                           ls_max_evals, ls_ftol, initial_step, deadline, history_J, history_pg, history_u):
     """As `solve_fast_packed` with the faithful search of Sec. III-D: `iterate`."""
@@ -450,7 +453,7 @@ def solve_faithful_packed(tag, packed, u, x, cold_start, method, eps, max_iter, 
                    initial_step, deadline, history_J, history_pg, history_u)
 
 
-@njit(**_JIT)
+@njit(**_ENTRY)
 def gradient_packed(tag, packed, u, x, lam, g, gamma):
     """The compiled entry of `paper_solver.gradient`: x by (2), J, g by (16)-(18), gamma by (19)."""
     d = unpack(tag, packed)

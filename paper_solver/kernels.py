@@ -25,7 +25,10 @@ from numba import njit
 from .model_dispatch import model_desired, model_speed, model_speed_vjp, model_step, model_vjp
 from .problem_data import WALL
 
-_JIT = dict(cache=True, nogil=True, error_model="numpy")
+_ENTRY = dict(cache=True, nogil=True, error_model="numpy")   # called from Python
+# Called only from compiled code: no CPython wrapper (unboxing the data's 31 fields cost
+# compile time in every function that takes it).
+_JIT = dict(_ENTRY, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 # Numba inlines at its IR level only where LLVM would not: `_terms` (large) into `evaluate`,
 # its one caller. Everything else is a call, which LLVM inlines where it is small; numba's
 # inlining everywhere had made the first compile of a solve ~70 s, not ~10 s (issue 15).

@@ -17,7 +17,10 @@ from numba import njit
 
 from .kernels import evaluate, saturate_step
 
-_JIT = dict(cache=True, nogil=True, error_model="numpy")
+_ENTRY = dict(cache=True, nogil=True, error_model="numpy")   # called from Python
+# Called only from compiled code: no CPython wrapper (unboxing the data's 31 fields cost
+# compile time in every function that takes it).
+_JIT = dict(_ENTRY, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 
 # Below this relative difference the bracket's values are too close to rounding for the
 # parabola's prediction to mean anything; the interpolation point is then evaluated.

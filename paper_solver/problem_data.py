@@ -150,7 +150,7 @@ def tag_of(scenario: Scenario):
     return model_tag(scenario.vehicle.model)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def unpack(tag, packed) -> ProblemData:
     """The `ProblemData` of a `pack`ed tuple, its arrays views of the one `numbers` array."""
     (K, dt, axes, states, controls, speed_in_control, mission, desired_speed, start_axis1, smoothing,

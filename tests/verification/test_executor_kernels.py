@@ -1,0 +1,27 @@
+"""The paper solver's kernels are compiled once, in the process that starts the pool (issue 15,
+item 3): forked workers inherit them instead of each compiling the same kernels."""
+import os
+
+from verification import executors
+from verification.executors import Chunk, LocalExecutor
+
+
+def test_the_parent_compiles_before_the_pool_forks(monkeypatch):
+    calls = []
+    monkeypatch.setattr(executors, "_ensure_kernels", lambda chunks: calls.append((os.getpid(), [c.id for c in chunks])))
+    results = list(LocalExecutor(2).run([Chunk(0, ()), Chunk(1, ())]))
+    assert sorted(chunk.id for chunk, _ in results) == [0, 1]
+    assert calls == [(os.getpid(), [0, 1])]   # the workers' own (no-op) calls happen in their processes
+
+
+def test_a_chunk_asks_for_the_fast_kernels_of_its_models(monkeypatch):
+    import paper_solver
+    asked = []
+    monkeypatch.setattr(paper_solver, "compile_kernels", lambda models=None, parts=None: asked.append((models, parts)))
+
+    class T:   # only what _ensure_kernels reads of a task
+        def __init__(self, model):
+            self.scenario = type("S", (), {"vehicle": type("V", (), {"model": model})})()
+
+    executors._ensure_kernels([Chunk(0, (T("unicycle"), T("unicycle"))), Chunk(1, (T("bicycle"),))])
+    assert asked == [({"unicycle", "bicycle"}, ("fast",))]
