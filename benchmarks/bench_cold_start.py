@@ -9,7 +9,8 @@
   process, as ``make install`` runs it.
 
 Wall times of whole processes (``time.perf_counter`` around ``subprocess.run``), so imports and
-the interpreter's start are in. Run: ``.venv/bin/python -m benchmarks.bench_cold_start
+the interpreter's start are in, and their CPU time (user + system), which the load of a shared
+machine does not inflate (the 1-minute load average is in each row). Run: ``.venv/bin/python -m benchmarks.bench_cold_start
 [--scenario fig1] [--repeats 5] [--models] [--all] [--out DIR]``; writes DIR/cold_start.csv
 (default reports/benchmark).
 """
@@ -17,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
 import subprocess
 import sys
 import tempfile
@@ -30,11 +32,16 @@ from .csvio import write_rows
 _CLI = [sys.executable, "-m", "verification.cli", "solve"]
 
 
-def _timed(cmd: list[str], cache: str) -> float:
+def _timed(cmd: list[str], cache: str) -> tuple[float, float]:
+    """(wall, CPU) seconds of the command; CPU (user + system of the child) is what load on a
+    shared machine does not inflate."""
     env = dict(os.environ, NUMBA_CACHE_DIR=cache)
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     subprocess.run(cmd, env=env, check=True, capture_output=True, text=True)
-    return time.perf_counter() - t0
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 
 def _compile_cmd(models) -> list[str]:
@@ -45,24 +52,28 @@ def _compile_cmd(models) -> list[str]:
 def run(out_dir: Path, scenario: str = "fig1", repeats: int = 5, per_model: bool = False,
         all_models: bool = False) -> list[dict]:
     rows = []
+
+    def row(measure, what, wall, cpu):
+        rows.append({"measure": measure, "what": what, "seconds": wall, "cpu_seconds": cpu,
+                     "load_1min": os.getloadavg()[0]})
+
     with tempfile.TemporaryDirectory(prefix="numba-cold-") as cache:
-        cold = _timed(_CLI + [scenario], cache)
-        cached = [_timed(_CLI + [scenario], cache) for _ in range(repeats)]
-    rows.append({"measure": "cold_solve", "what": f"ocp-verify solve {scenario}, empty cache", "seconds": cold})
-    rows.append({"measure": "cached_solve", "what": f"ocp-verify solve {scenario}, cache loaded "
-                 f"(median of {repeats}; p95 {np.percentile(cached, 95):.2f} s)", "seconds": float(np.median(cached))})
+        row("cold_solve", f"ocp-verify solve {scenario}, empty cache", *_timed(_CLI + [scenario], cache))
+        cached = np.array([_timed(_CLI + [scenario], cache) for _ in range(repeats)])
+    row("cached_solve", f"ocp-verify solve {scenario}, cache loaded (median of {repeats}; p95 "
+        f"{np.percentile(cached[:, 0], 95):.2f} s)", float(np.median(cached[:, 0])), float(np.median(cached[:, 1])))
     if per_model:
         from ocp.models import MODELS
         for model in MODELS:
             with tempfile.TemporaryDirectory(prefix="numba-cold-") as cache:
-                rows.append({"measure": f"compile_{model}", "what": f"compile_kernels(models=[{model!r}]), empty cache",
-                             "seconds": _timed(_compile_cmd([model]), cache)})
+                row(f"compile_{model}", f"compile_kernels(models=[{model!r}]), empty cache",
+                    *_timed(_compile_cmd([model]), cache))
     if all_models:
         with tempfile.TemporaryDirectory(prefix="numba-cold-") as cache:
-            rows.append({"measure": "compile_all", "what": "compile_kernels() (make install), empty cache",
-                         "seconds": _timed(_compile_cmd(None), cache)})
-    for row in rows:
-        print(f"{row['measure']:28s} {row['seconds']:8.2f} s  {row['what']}")
+            row("compile_all", "compile_kernels() (make install), empty cache", *_timed(_compile_cmd(None), cache))
+    for r in rows:
+        print(f"{r['measure']:28s} {r['seconds']:8.2f} s wall {r['cpu_seconds']:8.2f} s CPU "
+              f"(load {r['load_1min']:.1f})  {r['what']}")
     write_rows(Path(out_dir) / "cold_start.csv", rows)
     return rows
 

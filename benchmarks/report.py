@@ -28,6 +28,8 @@ ROLLING_P95_TARGET_MS = 1.0   # paper per-step p95 on fig1, fig2a, fig3
 ROLLING_SCENARIOS = ("fig1", "fig2a", "fig3")
 LINE_SEARCH_RATIO_TARGET = 1 / 4.5   # issue 15 item 2: new/old time per scenario
 LINE_SEARCH_EXTRA_TARGET = 1.0       # (nfev - njev) / nit of the new solver
+COLD_SOLVE_TARGET_S = 10.0           # issue 15 item 3: first `ocp-verify solve` with an empty numba cache
+CACHED_SOLVE_TARGET_S = 1.0          # and with the cache loaded
 FAMILIES = ("table1-easy", "table1-complex", "paper", "random")
 SOLVER_NAMES = {"paper": "paper", "ipopt": "IPOPT", "lbfgsb": "L-BFGS-B", "fatrop": "FATROP", "open": "OpEn",
                 "acados": "acados"}
@@ -354,6 +356,23 @@ def _line_search_section(rows: list[dict] | None) -> list[str]:
     return lines
 
 
+# ---------------------------------------------------------------- issue 15, item 3
+def _cold_start_section(rows: list[dict] | None) -> list[str]:
+    if not rows:
+        return []
+    targets = {"cold_solve": COLD_SOLVE_TARGET_S, "cached_solve": CACHED_SOLVE_TARGET_S}
+    lines = ["## Cold start (issue 15, item 3)", "",
+             "Whole processes, each from a fresh interpreter (benchmarks/bench_cold_start.py): wall seconds "
+             "(the target's), CPU seconds and the machine's load when measured.", ""]
+    lines += _table(["measure", "what", "wall s", "CPU s", "load", "target", "verdict"],
+                    [[r["measure"], r["what"], f"{r['seconds']:.2f}", f"{r.get('cpu_seconds', float('nan')):.2f}",
+                      f"{r.get('load_1min', float('nan')):.1f}",
+                      f"<= {targets[r['measure']]:g} s" if r["measure"] in targets else "",
+                      _verdict(r["seconds"] <= targets[r["measure"]]) if r["measure"] in targets else ""]
+                     for r in rows])
+    return lines
+
+
 def build(directory: Path, out: Path, command: str = "make bench") -> str:
     """Write the report `out` from the CSVs in `directory`; returns its text."""
     directory, out = Path(directory).resolve(), Path(out).resolve()
@@ -365,6 +384,7 @@ def build(directory: Path, out: Path, command: str = "make bench") -> str:
     rolling = _rows(directory, "rolling_horizon.csv")
     peers = _rows(directory, "peers.csv")
     line_search = _rows(directory, "line_search.csv")
+    cold_start = _rows(directory, "cold_start.csv")
     info = {r["key"]: r["value"] for r in machine or []}
     where = directory.relative_to(out.parent).as_posix() if directory.is_relative_to(out.parent) else directory
     lines = ["# Benchmark: the paper solver against IPOPT, L-BFGS-B and the peers", "",
@@ -380,6 +400,7 @@ def build(directory: Path, out: Path, command: str = "make bench") -> str:
     lines += _peers_section(peers, solvers)
     lines += _rolling_section(rolling)
     lines += _line_search_section(line_search)
+    lines += _cold_start_section(cold_start)
     lines += _scaling_section(scaling, fits, directory, out)
     if solvers:
         lines += _solvers_section(solvers)

@@ -7,7 +7,9 @@
 3. part 3, scaling with K and N (benchmarks.bench_scaling);
 4. part 2, the rolling horizon (benchmarks/bench_rolling_horizon.py), when that module is there;
 5. issue 15 item 2, the fast line search against the committed solver (benchmarks.bench_line_search);
-6. the report (benchmarks.report), whose targets are printed at the end.
+6. issue 15 item 3, the cold start: ``ocp-verify solve fig1`` with an empty numba cache, then
+   cached (benchmarks.bench_cold_start);
+7. the report (benchmarks.report), whose targets are printed at the end.
 
 Usage: ``.venv/bin/python -m benchmarks.run [--quick] [--out reports]`` (``--quick``: fewer
 repeats, seeds and runs, about a minute; the full run about five minutes on 2 cores).
@@ -23,7 +25,7 @@ import time
 import traceback
 from pathlib import Path
 
-from . import THREAD_VARIABLES, bench_line_search, bench_scaling, bench_solvers
+from . import THREAD_VARIABLES, bench_cold_start, bench_line_search, bench_scaling, bench_solvers
 from .csvio import read_rows, write_rows
 from .machine import describe
 from .report import build, targets
@@ -73,7 +75,7 @@ def main(argv=None) -> int:
     parser.add_argument("--quick", action="store_true", help="fewer repeats, seeds and runs")
     parser.add_argument("--out", type=Path, default=Path("reports"),
                         help="writes OUT/benchmark.md and OUT/benchmark/*.csv, *.png (default reports)")
-    parser.add_argument("--skip", nargs="*", default=[], choices=["solvers", "scaling", "rolling", "line_search"],
+    parser.add_argument("--skip", nargs="*", default=[], choices=["solvers", "scaling", "rolling", "line_search", "cold_start"],
                         help="parts not to rerun (their CSVs, if any, are kept and reported)")
     args = parser.parse_args(argv)
     plan = QUICK if args.quick else FULL
@@ -94,6 +96,9 @@ def main(argv=None) -> int:
         print(f"issue 15 item 2: the fast line search against the committed solver "
               f"({plan['line_search_repeats']} alternating repeats)")
         bench_line_search.run(out_dir, plan["line_search_repeats"])
+    if "cold_start" not in args.skip:
+        print("issue 15 item 3: cold start (ocp-verify solve fig1 with an empty numba cache, then cached)")
+        bench_cold_start.run(out_dir, "fig1", 5)
     build(out_dir, args.out / "benchmark.md", command="make bench")
     print(f"\nwrote {args.out / 'benchmark.md'} and {out_dir}/ in {time.perf_counter() - t0:.0f} s")
     comparison = read_rows(out_dir / "comparison.csv") if (out_dir / "comparison.csv").exists() else None
