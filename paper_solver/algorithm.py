@@ -22,6 +22,7 @@ _ENTRY = dict(cache=True, nogil=True, error_model="numpy")   # called from Pytho
 # Called only from compiled code: no CPython wrapper (unboxing the data's 31 fields cost
 # compile time in every function that takes it).
 _JIT = dict(_ENTRY, no_cpython_wrapper=True, no_cfunc_wrapper=True)
+_INLINE = dict(inline="always", **_JIT)
 
 # Direction rules and exit codes shared with the Python wrapper.
 FLETCHER_REEVES, POLAK_RIBIERE, STEEPEST_DESCENT, SCALED = 0, 1, 2, 3
@@ -64,7 +65,7 @@ def _scaled_direction(d, u, u_prev, gamma, gamma_prev, direction):
     return True
 
 
-@njit(**_JIT)
+@njit(**_INLINE)
 def _search_direction(d, g, u, u_prev, gamma, gamma_prev, direction, gg, gg_prev, method, restart_b, force):
     """Step 4: direction (K, m) := the conjugate direction (23)-(24) from the previous one, or
     -gamma (22) on a restart (forced, steepest descent, the sufficient-negativity test
@@ -169,7 +170,7 @@ def _symmetry_probe(d, u, g, J, u_t, x_t, g_t, lam):
     return best_sign, 2
 
 
-@njit(**_JIT)
+@njit(**_INLINE)
 def _record(d, it, J, ginf, u, history_J, history_pg, history_u):
     """History of iterate `it`, into the arrays that have a row for it (the others are empty)."""
     if history_J.shape[0] > it:

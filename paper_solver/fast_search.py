@@ -29,7 +29,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .kernels import evaluate, saturate_step
+from .kernels import fused_evaluation, saturate_step
 
 _ENTRY = dict(cache=True, nogil=True, error_model="numpy")   # called from Python
 # Called only from compiled code: no CPython wrapper (unboxing the data's 31 fields cost
@@ -80,9 +80,10 @@ def _cubic_min(a, Ja, sa, t, Jt, st):
     return t - (t - a) * (st + d2 - d1) / den
 
 
-@njit(**_JIT)
+@njit(**_INLINE)
 def fast_search(d, u, J0, direction, slope, t, max_evals, c1, eta, cubic, u_t, x_t, g_t, lam):
-    """Fast search along p from phi(0) = J0 with slope phi'(0) = slope < 0, first trial t > 0.
+    """Inlined into `iterate_fast`, with its trial evaluation (a call there passes the data's
+    struct of arrays every trial). Fast search along p from phi(0) = J0 with slope phi'(0) = slope < 0, first trial t > 0.
 
     Each trial t is one fused evaluation: u_t = sat(u + t p) (21), x_t by (2), J and the
     gradient g_t by (16)-(18) (lam the costates). cubic: interpolate with the cubic through the
@@ -101,7 +102,7 @@ def fast_search(d, u, J0, direction, slope, t, max_evals, c1, eta, cubic, u_t, x
     nev = 0
     while nev < max_evals:
         saturate_step(d, u, t, direction, u_t)                # sat(u + t p) (21)
-        Jt = evaluate(d, u_t, x_t, g_t, lam, True)         # x_t by (2), J, g_t by (16)-(18)
+        Jt = fused_evaluation(d, u_t, x_t, g_t, lam, True)  # x_t by (2), J, g_t by (16)-(18)
         nev += 1
         if not np.isfinite(Jt):
             Jt = np.inf

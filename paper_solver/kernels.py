@@ -29,9 +29,12 @@ _ENTRY = dict(cache=True, nogil=True, error_model="numpy")   # called from Pytho
 # Called only from compiled code: no CPython wrapper (unboxing the data's 31 fields cost
 # compile time in every function that takes it).
 _JIT = dict(_ENTRY, no_cpython_wrapper=True, no_cfunc_wrapper=True)
-# Numba inlines at its IR level only where LLVM would not: `_terms` (large) into `evaluate`,
-# its one caller. Everything else is a call, which LLVM inlines where it is small; numba's
-# inlining everywhere had made the first compile of a solve ~70 s, not ~10 s (issue 15).
+# Numba inlines at its IR level (inline="always") only on the hot path of the fast search: the
+# fused evaluation into its trial loop, the small per-iteration helpers into the iteration. A
+# call passing the data's struct of 31 fields costs ~1 µs (measured: the fast search with its
+# trial evaluation a call took 2.2x the time of the inlined one, cache-loaded), but each inlined
+# copy costs compile time (~5 s for the evaluation): everywhere else a call, the first compile of
+# a solve ~19 s of CPU instead of ~60 s with everything inlined (issue 15; benchmarks/README.md).
 _INLINE = dict(inline="always", **_JIT)
 # An obstacle term psi = exp(-gamma) with gamma >= _FAR (psi < 1.4e-22, and its derivatives
 # below 1e-20 for radii >= 0.1) is not evaluated: it is below the rounding of any J the solver
@@ -221,15 +224,20 @@ def _terms(d, u, x, grad_x, grad_u, want_grad):
 
 @njit(**_JIT)
 def evaluate(d, u, x, g, lam, want_grad):
+    """`fused_evaluation` as a call, for every caller but the fast search's trials."""
+    return fused_evaluation(d, u, x, g, lam, want_grad)
+
+
+@njit(**_INLINE)
+def fused_evaluation(d, u, x, g, lam, want_grad):
     """Simulate u into x by (2) and return J(u); when want_grad, also its gradient g (K, m) by
     (16)-(18), lam (K+1, n) receiving the costates lambda(1…K) (lam[0] is not a costate).
     Without want_grad, g and lam are not touched.
 
-    The one place the terms (`_terms`, inlined here only) are compiled: a simulation, the
-    terms and their partial derivatives in one pass over k, then the costate pass; nothing is
-    evaluated twice between J and its gradient. Without want_grad (the faithful line search),
-    pass u and x as g and lam. Called directly, not through thin wrappers: each level of calls
-    is one more LLVM optimisation of everything below it at compile time.
+    A simulation, the terms and their partial derivatives in one pass over k (`_terms`),
+    then the costate pass: nothing is evaluated twice between J and its gradient. Without
+    want_grad (the faithful line search), pass u and x as g and lam. Inlined into `evaluate`
+    (the call every other caller makes) and into the fast search's trial loop.
     """
     simulate(d, u, x)                      # (2)
     K = d.K
@@ -251,7 +259,7 @@ def evaluate(d, u, x, g, lam, want_grad):
     return J
 
 
-@njit(**_JIT)
+@njit(**_INLINE)
 def project_gradient(d, g, u, gamma):
     """Projected gradient (19): gamma_i(k) = 0 where u_i(k) sits at a bound and g_i(k) points
     out of the box; g_i(k) elsewhere. Returns <gamma, gamma> of (20) and ||gamma||_inf."""
