@@ -6,7 +6,8 @@ One process holds two solvers: the committed one (``paper_solver`` at a git revi
 configurations of `LEVERS`, each adding one lever to the previous. Every repeat solves every
 configuration once, in turn (alternating, so that load drifts hit all alike); times are wall
 times of whole ``solve`` calls (packing and result included, warm caches), medians over the
-repeats. Machine-independent counts: nit, nfev, njev, the extra cost evaluations per iteration
+repeats. The kernels are compiled in a child process first and loaded from numba's cache here
+(code compiled in the timing process itself ran up to 2x slower on this machine). Machine-independent counts: nit, nfev, njev, the extra cost evaluations per iteration
 (nfev - njev) / nit. Each answer is checked against the committed one (cost within 1e-6
 relative) and by the verifier's AD projected gradient (||gamma||_inf <= 1e-5).
 
@@ -86,22 +87,32 @@ def _baseline(rev: str, cache: Path):
         return None, None
 
 
-def run(out_dir: Path, repeats: int, baseline_rev: str | None = None, scenarios=SCENARIOS) -> list[dict]:
+def _configs(baseline_rev: str | None):
     from paper_solver import PaperSolverOptions, solve
-    from verification.checks import projected_gradient
-    from verification.tolerances import Tolerances
-
     old_solve, old_name = _baseline(baseline_rev or _default_baseline(), Path("/tmp/ocp-verify-baseline"))
     configs = [("committed", old_name or "this tree, line_search='faithful' (no committed baseline)",
                 old_solve or (lambda s: solve(s, options=PaperSolverOptions(line_search="faithful"))))]
     for name, what, options in LEVERS:
         o = PaperSolverOptions(**options)
         configs.append((name, what, lambda s, o=o: solve(s, options=o)))
+    return configs
+
+
+def run(out_dir: Path, repeats: int, baseline_rev: str | None = None, scenarios=SCENARIOS) -> list[dict]:
+    from verification.checks import projected_gradient
+    from verification.tolerances import Tolerances
+
+    # Compile in a child process, then time the code loaded from numba's cache, as a user runs
+    # it after `make install`: code compiled in the timing process ran up to 2x slower on this
+    # machine, old and new alike (issue 15), which made the ratios depend on which side compiled.
+    subprocess.run([sys.executable, "-m", "benchmarks.bench_line_search", "--compile-only",
+                    *(["--baseline", baseline_rev] if baseline_rev else []), *scenarios], check=True)
+    configs = _configs(baseline_rev)
     tol = Tolerances()
     rows = []
     for scenario_name in scenarios:
         s = load_bundled(scenario_name)
-        results = {name: f(s) for name, _, f in configs}      # warm-up (compiles) and the counts
+        results = {name: f(s) for name, _, f in configs}      # warm-up (cache loads) and the counts
         times = {name: [] for name, _, _ in configs}
         for _ in range(repeats):
             for name, _, f in configs:                        # alternating
@@ -136,7 +147,15 @@ def main(argv=None) -> None:
                         help="git revision of the committed solver (default: git merge-base HEAD main)")
     parser.add_argument("--out", type=Path, default=Path("reports/benchmark"))
     parser.add_argument("names", nargs="*", default=SCENARIOS)
+    parser.add_argument("--compile-only", action="store_true",
+                        help="compile (and cache) every configuration's kernels, time nothing")
     args = parser.parse_args(argv)
+    if args.compile_only:
+        configs = _configs(args.baseline)
+        for name in args.names:
+            for _, _, f in configs:
+                f(load_bundled(name))
+        return
     run(args.out, args.repeats, args.baseline, args.names)
 
 

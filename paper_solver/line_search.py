@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .kernels import evaluate, saturate_step
+from .kernels import fused_evaluation, saturate_step
 
 _ENTRY = dict(cache=True, nogil=True, error_model="numpy")   # called from Python
 # Called only from compiled code: no CPython wrapper (unboxing the data's 31 fields cost
@@ -90,7 +90,7 @@ def line_search(d, u, J0, direction, dphi0, alpha0, max_evals, ftol, u_trial, x_
     nev = 0
     while True:
         saturate_step(d, u, t, direction, u_trial)            # phi(t) = J(sat(u + t p)) (21)
-        Jt = evaluate(d, u_trial, x_work, u_trial, x_work, False)
+        Jt = fused_evaluation(d, u_trial, x_work, u_trial, x_work, False)  # x_work by (2), J (1)
         if not np.isfinite(Jt):
             Jt = np.inf
         nev += 1
