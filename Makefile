@@ -10,7 +10,7 @@ $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e ".[test]"
-	@echo "compiling the paper solver's kernels for every model (numba, cached in __pycache__ or NUMBA_CACHE_DIR; about 3 min on 2 cores, once)"
+	@echo "compiling the paper solver's kernels for every model (numba, cached in __pycache__ or NUMBA_CACHE_DIR; about 4-5 min on 2 cores, once; without it a solve compiles its own kernels in ~20 s)"
 	$(PY) -c "from paper_solver import compile_kernels; print(f'kernels compiled in {compile_kernels():.0f} s')"
 	touch $(STAMP)
 
