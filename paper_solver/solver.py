@@ -202,13 +202,16 @@ def tag_of_name(model: str):
     return model_tag(model)
 
 
-def compile_kernels(models=None, parts=PARTS) -> float:
+def compile_kernels(models=None, parts=PARTS, pairs=None) -> float:
     """Compile (or load from the on-disk cache) the kernels of every specialisation (the
-    (model, p) pairs of `problem_data.variants`, or of the named `models`) once: the compiled
-    entry points of `parts` (default all: both line searches of `solve`, `gradient` and
-    `objective`); returns the seconds this call took (0 when all were done before). A solve
-    compiles only what it uses; this is for compiling ahead (at install, before a pool forks)."""
-    return sum(_warm_up(model, p, parts) for model, p in variants() if models is None or model in models)
+    (model, p) pairs of `problem_data.variants`, or of the named `models`, or the given `pairs`)
+    once: the compiled entry points of `parts` (default all: both line searches of `solve`,
+    `gradient` and `objective`); returns the seconds this call took (0 when all were done
+    before). A solve compiles only what it uses; this is for compiling ahead (at install,
+    before a pool forks)."""
+    if pairs is None:
+        pairs = [(model, p) for model, p in variants() if models is None or model in models]
+    return sum(_warm_up(model, p, parts) for model, p in pairs)
 
 
 def _warm_start(scenario: Scenario, warm_start) -> np.ndarray:

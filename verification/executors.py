@@ -95,8 +95,8 @@ def _ensure_kernels(chunks: Iterable[Chunk]) -> None:
     solve does not pay for it. Run in the parent before a pool forks, its workers inherit them
     compiled; Dask workers (other processes) load the disk cache it wrote."""
     from paper_solver import compile_kernels
-    compile_kernels(models={task.scenario.vehicle.model for chunk in chunks for task in chunk.tasks},
-                    parts=("fast",))
+    compile_kernels(parts=("fast",), pairs=sorted({(task.scenario.vehicle.model, len(task.scenario.vehicle.x0))
+                                                   for chunk in chunks for task in chunk.tasks}))
 
 
 def evaluate_chunk(chunk: Chunk) -> ChunkResult:

@@ -14,14 +14,15 @@ def test_the_parent_compiles_before_the_pool_forks(monkeypatch):
     assert calls == [(os.getpid(), [0, 1])]   # the workers' own (no-op) calls happen in their processes
 
 
-def test_a_chunk_asks_for_the_fast_kernels_of_its_models(monkeypatch):
+def test_a_chunk_asks_for_the_fast_kernels_of_its_model_and_dimension_pairs(monkeypatch):
     import paper_solver
     asked = []
-    monkeypatch.setattr(paper_solver, "compile_kernels", lambda models=None, parts=None: asked.append((models, parts)))
+    monkeypatch.setattr(paper_solver, "compile_kernels", lambda parts=None, pairs=None: asked.append((parts, pairs)))
 
     class T:   # only what _ensure_kernels reads of a task
-        def __init__(self, model):
-            self.scenario = type("S", (), {"vehicle": type("V", (), {"model": model})})()
+        def __init__(self, model, p):
+            self.scenario = type("S", (), {"vehicle": type("V", (), {"model": model, "x0": (0.0,) * p})})()
 
-    executors._ensure_kernels([Chunk(0, (T("unicycle"), T("unicycle"))), Chunk(1, (T("bicycle"),))])
-    assert asked == [({"unicycle", "bicycle"}, ("fast",))]
+    chunks = [Chunk(0, (T("unicycle", 2), T("single_integrator", 3))), Chunk(1, (T("unicycle", 2),))]
+    executors._ensure_kernels(chunks)
+    assert asked == [(("fast",), [("single_integrator", 3), ("unicycle", 2)])]
