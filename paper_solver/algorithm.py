@@ -12,35 +12,73 @@ import numpy as np
 from numba import njit
 
 from .clock import monotonic_seconds
-from .kernels import (cost_and_gradient, cost_of_controls, desired_motion, project_gradient, saturate_step,
-                      simulate)
+from .kernels import desired_motion, evaluate, project_gradient, saturate_step
 from .fast_search import fast_search
 from .fast_search import ray_slope as _slope
 from .line_search import line_search
 from .problem_data import unpack
 
-_JIT = dict(cache=True, nogil=True, error_model="numpy")
+_ENTRY = dict(cache=True, nogil=True, error_model="numpy")   # called from Python
+# Called only from compiled code: no CPython wrapper (unboxing the data's 31 fields cost
+# compile time in every function that takes it).
+_JIT = dict(_ENTRY, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 _INLINE = dict(inline="always", **_JIT)
 
 # Direction rules and exit codes shared with the Python wrapper.
-FLETCHER_REEVES, POLAK_RIBIERE, STEEPEST_DESCENT = 0, 1, 2
+FLETCHER_REEVES, POLAK_RIBIERE, STEEPEST_DESCENT, SCALED = 0, 1, 2, 3
 EXIT_CONVERGED, EXIT_MAX_ITER, EXIT_TIME_LIMIT, EXIT_LINE_SEARCH_FAILED, EXIT_NUMERICAL = 0, 1, 2, 3, 4
-# Line searches and the first trial step of the fast one (`fast_search`).
-FAITHFUL, FAST = 0, 1
+# The first trial step of the fast search (`fast_search`).
 GUESS_PREVIOUS, GUESS_CURVATURE, GUESS_FIRST_ORDER = 0, 1, 2
 
 
+@njit(**_JIT)
+def _scaled_direction(d, u, u_prev, gamma, gamma_prev, direction):
+    """The scaled version of (22)-(24) that Sec. III-C mentions (option ``direction="scaled"``):
+    Shanno's scaled conjugate gradient, the memoryless BFGS direction p = -H gamma with
+    H = (I - s y^T / s^T y) theta (I - y s^T / s^T y) + s s^T / s^T y, theta = s^T y / y^T y,
+    s = u - u_prev the last step, y = gamma - gamma_prev (projected gradients (19)):
+
+        p = -theta gamma + (gamma^T s / y^T y) y + (gamma^T y / y^T y - 2 gamma^T s / s^T y) s.
+
+    Exact line searches make it a conjugate direction of (23) scaled by theta; the scaling
+    adapts the step to the curvature, which (23) leaves to the line search. Returns False (a
+    restart then) where s^T y <= 0: no curvature information.
+    """
+    K, m = d.K, len(d.controls)
+    sy, yy, gs, gy = 0.0, 0.0, 0.0, 0.0
+    for k in range(K):
+        for i in range(m):
+            s_ki = u[k, i] - u_prev[k, i]
+            y_ki = gamma[k, i] - gamma_prev[k, i]
+            sy += s_ki * y_ki
+            yy += y_ki * y_ki
+            gs += gamma[k, i] * s_ki
+            gy += gamma[k, i] * y_ki
+    if not (sy > 0.0 and yy > 0.0):
+        return False
+    theta = sy / yy
+    cy, cs = gs / yy, gy / yy - 2.0 * gs / sy
+    for k in range(K):
+        for i in range(m):
+            direction[k, i] = (-theta * gamma[k, i] + cy * (gamma[k, i] - gamma_prev[k, i])
+                               + cs * (u[k, i] - u_prev[k, i]))
+    return True
+
+
 @njit(**_INLINE)
-def _search_direction(d, g, u, gamma, gamma_prev, direction, gg, gg_prev, method, restart_b, force):
+def _search_direction(d, g, u, u_prev, gamma, gamma_prev, direction, gg, gg_prev, method, restart_b, force):
     """Step 4: direction (K, m) := the conjugate direction (23)-(24) from the previous one, or
     -gamma (22) on a restart (forced, steepest descent, the sufficient-negativity test
-    <p, gamma> <= -B ||p|| ||gamma|| failing, or sat blocking the descent part).
+    <p, gamma> <= -B ||p|| ||gamma|| failing, or sat blocking the descent part). SCALED: the
+    scaled version of (22)-(24) (`_scaled_direction`) in place of (23)-(24).
 
     Returns (slope, restarted): slope the right derivative of alpha -> J(sat(u + alpha p)) at 0.
     """
     K, m = d.K, len(d.controls)
     restart = force or method == STEEPEST_DESCENT
-    if not restart:
+    if not restart and method == SCALED:
+        restart = not _scaled_direction(d, u, u_prev, gamma, gamma_prev, direction)
+    elif not restart:
         if method == FLETCHER_REEVES:
             beta = gg / gg_prev                               # (24), Fletcher-Reeves
         else:
@@ -49,11 +87,14 @@ def _search_direction(d, g, u, gamma, gamma_prev, direction, gg, gg_prev, method
                 for i in range(m):
                     beta += gamma[k, i] * (gamma[k, i] - gamma_prev[k, i])
             beta /= gg_prev                                   # Polak-Ribiere variant of (24)
+        for k in range(K):
+            for i in range(m):
+                direction[k, i] = -gamma[k, i] + beta * direction[k, i]  # (23)
+    if not restart:
         pg = 0.0
         pp = 0.0
         for k in range(K):
             for i in range(m):
-                direction[k, i] = -gamma[k, i] + beta * direction[k, i]  # (23)
                 pg += direction[k, i] * gamma[k, i]
                 pp += direction[k, i] * direction[k, i]
         if pg > -restart_b * np.sqrt(pp) * np.sqrt(gg):       # sufficient negativity fails
@@ -75,8 +116,8 @@ def _search_direction(d, g, u, gamma, gamma_prev, direction, gg, gg_prev, method
 _PROBE_STEP = 1e-3
 
 
-@njit(**_INLINE)
-def _symmetry_probe(d, u, g, J, u_t, x_t):
+@njit(**_JIT)
+def _symmetry_probe(d, u, g, J, u_t, x_t, g_t, lam):
     """At a point that passed the stop test: is it a saddle held by symmetry?
 
     A start on a symmetry axis of the problem (an obstacle dead ahead of the desired motion)
@@ -113,7 +154,7 @@ def _symmetry_probe(d, u, g, J, u_t, x_t):
                     width = upper[i] - lower[i]
                     v += sign * _PROBE_STEP * (width if np.isfinite(width) else 1.0)
                 u_t[k, i] = min(max(v, lower[i]), upper[i])
-        Jt = cost_of_controls(d, u_t, x_t)
+        Jt = evaluate(d, u_t, x_t, g_t, lam, True)  # J at the probe (g_t, lam: work arrays)
         if Jt < best_J:
             best_J, best_sign = Jt, sign
     if best_sign == -1.0:
@@ -159,13 +200,14 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
     g = np.empty((K, m))
     gamma = np.empty((K, m))
     gamma_prev = np.zeros((K, m))
+    u_prev = np.zeros((K, m))
     direction = np.zeros((K, m))
     u_trial = np.empty((K, m))
     x_work = np.empty((K + 1, n))
+    g_work = np.empty((K, m))
     check_time = np.isfinite(deadline)
 
-    simulate(d, u, x)                                        # Step 2: states by (2) ...
-    J = cost_and_gradient(d, u, x, g, lam)                   # ... costates (17)-(18), gradient (16)
+    J = evaluate(d, u, x, g, lam, True)   # Step 2: x by (2), costates (17)-(18), gradient (16)
     gg, ginf = project_gradient(d, g, u, gamma)              # Step 3: (19), <gamma,gamma> (20)
     nfev, njev, restarts = 1, 1, 0
     _record(d, 0, J, ginf, u, history_J, history_pg, history_u)
@@ -183,7 +225,7 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
         if gg < eps:                                          # Step 6: <gamma, gamma> < eps
             sign, nev = 0.0, 0
             if probes == 0:                                   # a saddle held by symmetry?
-                sign, nev = _symmetry_probe(d, u, g, J, u_trial, x_work)
+                sign, nev = _symmetry_probe(d, u, g, J, u_trial, x_work, g_work, lam)
                 if nev > 0:
                     probes += 1
                 nfev += nev
@@ -196,8 +238,7 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
             for k in range(K):                                # leave the saddle: the probe's point
                 for i in range(m):
                     u[k, i] = u_trial[k, i]
-            simulate(d, u, x)
-            J = cost_and_gradient(d, u, x, g, lam)
+            J = evaluate(d, u, x, g, lam, True)
             gg, ginf = project_gradient(d, g, u, gamma)
             nfev += 1
             njev += 1
@@ -210,7 +251,7 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
             code = EXIT_TIME_LIMIT
             break
         # Step 4: search direction
-        slope, restart = _search_direction(d, g, u, gamma, gamma_prev, direction, gg, gg_prev, method,
+        slope, restart = _search_direction(d, g, u, u_prev, gamma, gamma_prev, direction, gg, gg_prev, method,
                                            restart_b, force_restart or since_restart >= restart_every)
         if restart:
             since_restart = 0
@@ -236,13 +277,13 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
             continue
         force_restart = False
         alpha_prev = alpha
-        saturate_step(d, u, alpha, direction, u)              # u := sat(u + alpha p) (21)
         for k in range(K):
             for i in range(m):
                 gamma_prev[k, i] = gamma[k, i]
+                u_prev[k, i] = u[k, i]
+        saturate_step(d, u, alpha, direction, u)              # u := sat(u + alpha p) (21)
         gg_prev = gg
-        simulate(d, u, x)                                     # Step 2 for the new iterate
-        J = cost_and_gradient(d, u, x, g, lam)
+        J = evaluate(d, u, x, g, lam, True)   # Step 2: x by (2), costates (17)-(18), gradient (16)
         gg, ginf = project_gradient(d, g, u, gamma)
         nfev += 1
         njev += 1
@@ -272,14 +313,14 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
     g = np.empty((K, m))
     gamma = np.empty((K, m))
     gamma_prev = np.zeros((K, m))
+    u_prev = np.zeros((K, m))
     direction = np.zeros((K, m))
     u_t = np.empty((K, m))
     x_t = np.empty((K + 1, n))
     g_t = np.empty((K, m))
     check_time = np.isfinite(deadline)
 
-    simulate(d, u, x)                                        # Step 2: states by (2) ...
-    J = cost_and_gradient(d, u, x, g, lam)                   # ... costates (17)-(18), gradient (16)
+    J = evaluate(d, u, x, g, lam, True)   # Step 2: x by (2), costates (17)-(18), gradient (16)
     gg, ginf = project_gradient(d, g, u, gamma)              # Step 3: (19), <gamma,gamma> (20)
     nfev, njev, restarts = 1, 1, 0
     _record(d, 0, J, ginf, u, history_J, history_pg, history_u)
@@ -297,7 +338,7 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
         if gg < eps:                                          # Step 6: <gamma, gamma> < eps
             sign, nev = 0.0, 0
             if probes == 0:                                   # a saddle held by symmetry?
-                sign, nev = _symmetry_probe(d, u, g, J, u_t, x_t)
+                sign, nev = _symmetry_probe(d, u, g, J, u_t, x_t, g_t, lam)
                 if nev > 0:
                     probes += 1
                 nfev += nev
@@ -310,8 +351,7 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
             for k in range(K):                                # leave the saddle: the probe's point
                 for i in range(m):
                     u[k, i] = u_t[k, i]
-            simulate(d, u, x)
-            J = cost_and_gradient(d, u, x, g, lam)
+            J = evaluate(d, u, x, g, lam, True)
             gg, ginf = project_gradient(d, g, u, gamma)
             nfev += 1
             njev += 1
@@ -324,7 +364,7 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
             code = EXIT_TIME_LIMIT
             break
         # Step 4: search direction
-        slope, restart = _search_direction(d, g, u, gamma, gamma_prev, direction, gg, gg_prev, method,
+        slope, restart = _search_direction(d, g, u, u_prev, gamma, gamma_prev, direction, gg, gg_prev, method,
                                            restart_b, force_restart or since_restart >= restart_every)
         if restart:
             since_restart = 0
@@ -337,7 +377,9 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
                 pmax = max(pmax, abs(direction[k, i]))
                 pp += direction[k, i] * direction[k, i]
         t = 0.0
-        if guess == GUESS_CURVATURE and curvature_per_pp > 0.0:
+        if method == SCALED and not restart:
+            t = 1.0                                           # the quasi-Newton step of the scaled direction
+        elif guess == GUESS_CURVATURE and curvature_per_pp > 0.0:
             t = -slope / (curvature_per_pp * pp)
         elif guess == GUESS_FIRST_ORDER and alpha_prev > 0.0:
             t = alpha_prev * slope_prev / slope
@@ -364,6 +406,7 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
         for k in range(K):
             for i in range(m):
                 gamma_prev[k, i] = gamma[k, i]
+                u_prev[k, i] = u[k, i]
         gg_prev = gg
         if accepted:                                          # the trial is the new iterate (21)
             for k in range(K):
@@ -376,8 +419,7 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
             J = J_new
         else:                                                 # the best trial, evaluated again
             saturate_step(d, u, alpha, direction, u)          # u := sat(u + alpha p) (21)
-            simulate(d, u, x)
-            J = cost_and_gradient(d, u, x, g, lam)
+            J = evaluate(d, u, x, g, lam, True)
             nfev += 1
             njev += 1
         gg, ginf = project_gradient(d, g, u, gamma)
@@ -386,29 +428,36 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
     return code, it, nfev, njev, restarts, J, gg, ginf, probes
 
 
-@njit(**_JIT)
-def solve_packed(tag, packed, u, x, cold_start, method, eps, max_iter, restart_b, restart_every,
-                 ls_mode, ls_max_evals, ls_ftol, ls_c1, ls_eta, ls_guess, ls_cubic, initial_step, deadline,
-                 history_J, history_pg, history_u):
-    """The compiled entry of `paper_solver.solve`: Step 1 (the desired motion into u) when
-    cold_start, else u is the admissible warm start; then `iterate` (ls_mode FAITHFUL) or
-    `iterate_fast` (FAST)."""
+# Two entry points, one per line search, chosen in Python: a solve compiles only the search it
+# uses (one entry holding both compiled both, twice the cold start for nothing at run time).
+@njit(**_ENTRY)
+def solve_fast_packed(tag, packed, u, x, cold_start, method, eps, max_iter, restart_b, restart_every,
+                      ls_max_evals, ls_c1, ls_eta, ls_guess, ls_cubic, initial_step, deadline,
+                      history_J, history_pg, history_u):
+    """The compiled entry of `paper_solver.solve` with the fast search: Step 1 (the desired
+    motion into u) when cold_start, else u is the admissible warm start; then `iterate_fast`."""
     d = unpack(tag, packed)
     if cold_start:
         desired_motion(d, u)                                  # Step 1 (Sec. III-B)
-    if ls_mode == FAST:
-        return iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_evals, ls_c1,
-                            ls_eta, ls_guess, ls_cubic, initial_step, deadline, history_J, history_pg,
-                            history_u)
+    return iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_evals, ls_c1,
+                        ls_eta, ls_guess, ls_cubic, initial_step, deadline, history_J, history_pg, history_u)
+
+
+@njit(**_ENTRY)
+def solve_faithful_packed(tag, packed, u, x, cold_start, method, eps, max_iter, restart_b, restart_every,
+                          ls_max_evals, ls_ftol, initial_step, deadline, history_J, history_pg, history_u):
+    """As `solve_fast_packed` with the faithful search of Sec. III-D: `iterate`."""
+    d = unpack(tag, packed)
+    if cold_start:
+        desired_motion(d, u)                                  # Step 1 (Sec. III-B)
     return iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_evals, ls_ftol,
                    initial_step, deadline, history_J, history_pg, history_u)
 
 
-@njit(**_JIT)
+@njit(**_ENTRY)
 def gradient_packed(tag, packed, u, x, lam, g, gamma):
     """The compiled entry of `paper_solver.gradient`: x by (2), J, g by (16)-(18), gamma by (19)."""
     d = unpack(tag, packed)
-    simulate(d, u, x)
-    J = cost_and_gradient(d, u, x, g, lam)
+    J = evaluate(d, u, x, g, lam, True)
     project_gradient(d, g, u, gamma)
     return J

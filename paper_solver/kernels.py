@@ -25,7 +25,16 @@ from numba import njit
 from .model_dispatch import model_desired, model_speed, model_speed_vjp, model_step, model_vjp
 from .problem_data import WALL
 
-_JIT = dict(cache=True, nogil=True, error_model="numpy")
+_ENTRY = dict(cache=True, nogil=True, error_model="numpy")   # called from Python
+# Called only from compiled code: no CPython wrapper (unboxing the data's 31 fields cost
+# compile time in every function that takes it).
+_JIT = dict(_ENTRY, no_cpython_wrapper=True, no_cfunc_wrapper=True)
+# Numba inlines at its IR level (inline="always") only on the hot path of the fast search: the
+# fused evaluation into its trial loop, the small per-iteration helpers into the iteration. A
+# call passing the data's struct of 31 fields costs ~1 µs (measured: the fast search with its
+# trial evaluation a call took 2.2x the time of the inlined one, cache-loaded), but each inlined
+# copy costs compile time (~5 s for the evaluation): everywhere else a call, the first compile of
+# a solve ~19 s of CPU instead of ~60 s with everything inlined (issue 15; benchmarks/README.md).
 _INLINE = dict(inline="always", **_JIT)
 # An obstacle term psi = exp(-gamma) with gamma >= _FAR (psi < 1.4e-22, and its derivatives
 # below 1e-20 for radii >= 0.1) is not evaluated: it is below the rounding of any J the solver
@@ -45,7 +54,7 @@ def simulate(d, u, x):
         model_step(tag, x, u, k, dt, prm)
 
 
-@njit(**_INLINE)
+@njit(**_JIT)
 def _time_segment(times, t):
     """(j, tau) with x_d(t) = P_j + tau (P_{j+1} - P_j) on the Mission 2 polyline: linear
     interpolation between the waypoints whose times bracket t; before t_0 the first point
@@ -61,7 +70,7 @@ def _time_segment(times, t):
     return j, (t - times[j]) / (times[j + 1] - times[j])
 
 
-@njit(**_INLINE)
+@njit(**_JIT)
 def _nearest_segment(points, x, r):
     """(j, tau, d^2): the point q = P_j + tau (P_{j+1} - P_j) of the polyline nearest to the
     position x[r, :p] (the first segment on a tie), and d[x]^2 = ||x - q||^2."""
@@ -213,38 +222,40 @@ def _terms(d, u, x, grad_x, grad_u, want_grad):
     return J + J_rounding
 
 
-@njit(**_INLINE)
-def cost_of_controls(d, u, x):
-    """Simulate u into x by (2), then J(u): one cost evaluation of the line search."""
-    simulate(d, u, x)
-    return _terms(d, u, x, x, u, False)  # gradients not wanted: the arrays are not written
-
-
 @njit(**_JIT)
-def cost_and_gradient(d, u, x, g, lam):
-    """J(u) and its gradient g (K, m) by (16)-(18); x must hold the states simulated from u.
-    lam (K+1, n) receives the costates lambda(1…K) (lam[0] is not a costate, unused)."""
-    return cost_and_gradient_inlined(d, u, x, g, lam)
+def evaluate(d, u, x, g, lam, want_grad):
+    """`fused_evaluation` as a call, for every caller but the fast search's trials."""
+    return fused_evaluation(d, u, x, g, lam, want_grad)
 
 
 @njit(**_INLINE)
-def cost_and_gradient_inlined(d, u, x, g, lam):
-    """`cost_and_gradient` inlined into its caller: for the fast line search, whose every trial
-    is one, a call would pass the data's fields (a struct of arrays) each time."""
+def fused_evaluation(d, u, x, g, lam, want_grad):
+    """Simulate u into x by (2) and return J(u); when want_grad, also its gradient g (K, m) by
+    (16)-(18), lam (K+1, n) receiving the costates lambda(1…K) (lam[0] is not a costate).
+    Without want_grad, g and lam are not touched.
+
+    A simulation, the terms and their partial derivatives in one pass over k (`_terms`),
+    then the costate pass: nothing is evaluated twice between J and its gradient. Without
+    want_grad (the faithful line search), pass u and x as g and lam. Inlined into `evaluate`
+    (the call every other caller makes) and into the fast search's trial loop.
+    """
+    simulate(d, u, x)                      # (2)
     K = d.K
     n, m = len(d.states), len(d.controls)
     tag, dt, prm = d.tag, d.dt, d.prm
-    for k in range(K + 1):
-        for i in range(n):
-            lam[k, i] = 0.0
-    for k in range(K):
-        for i in range(m):
-            g[k, i] = 0.0
-    J = _terms(d, u, x, lam, g, True)      # lam = dJ/dx(k), g = dJ/du(k) so far
-    # (18) is lam[K] as it stands; going back, stage k adds f_x(k)^T lambda(k+1) into lam[k]
-    # (17) and f_u(k)^T lambda(k+1) into g[k] (16), lambda(k+1) being complete by then
-    for k in range(K - 1, -1, -1):
-        model_vjp(tag, x, u, k, dt, prm, lam, g)
+    if want_grad:
+        for k in range(K + 1):
+            for i in range(n):
+                lam[k, i] = 0.0
+        for k in range(K):
+            for i in range(m):
+                g[k, i] = 0.0
+    J = _terms(d, u, x, lam, g, want_grad)  # lam = dJ/dx(k), g = dJ/du(k) so far
+    if want_grad:
+        # (18) is lam[K] as it stands; going back, stage k adds f_x(k)^T lambda(k+1) into lam[k]
+        # (17) and f_u(k)^T lambda(k+1) into g[k] (16), lambda(k+1) being complete by then
+        for k in range(K - 1, -1, -1):
+            model_vjp(tag, x, u, k, dt, prm, lam, g)
     return J
 
 
