@@ -2,7 +2,7 @@
 <testsuites tests="2633" failures="13" errors="0" skipped="0">
   <testsuite name="ocp-verify" tests="2633" failures="13" errors="0" skipped="0">
     <properties>
-      <property name="revision" value="6e52702fb5d8" />
+      <property name="revision" value="95709ce924d1" />
       <property name="versions" value="python=3.11.7 numpy=2.4.6 scipy=1.17.1 numba=0.68.1 casadi=3.8.2 cvxpy=1.9.3 clarabel=0.11.1" />
       <property name="machine" value="x86_64 Linux cores=2" />
       <property name="suite" value="default" />
@@ -13,2664 +13,15816 @@
       <property name="config" value="(defaults)" />
       <property name="config_fingerprint" value="70164e28c7800c2a" />
     </properties>
-    <testcase classname="paper.fig1" name="consistency[fatrop]" time="0.002206" />
-    <testcase classname="paper.fig1" name="consistency[ipopt]" time="0.006154" />
-    <testcase classname="paper.fig1" name="kkt_paper[fatrop]" time="0.002206" />
-    <testcase classname="paper.fig1" name="kkt_ipopt[ipopt]" time="0.006154" />
-    <testcase classname="paper.fig1" name="second_order[fatrop]" time="0.002206" />
-    <testcase classname="paper.fig1" name="second_order[ipopt]" time="0.006154" />
-    <testcase classname="paper.fig1" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.fig1" name="reference_agreement[ipopt+fatrop]" time="0.001543" />
-    <testcase classname="paper.fig1" name="best_known[best_known]" time="0.077648" />
-    <testcase classname="paper.fig1" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="paper.fig1" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.fig1" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="paper.fig1" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.fig2a" name="consistency[fatrop]" time="0.003505" />
-    <testcase classname="paper.fig2a" name="consistency[ipopt]" time="0.011797" />
-    <testcase classname="paper.fig2a" name="kkt_paper[fatrop]" time="0.003505" />
-    <testcase classname="paper.fig2a" name="kkt_ipopt[ipopt]" time="0.011797" />
-    <testcase classname="paper.fig2a" name="second_order[fatrop]" time="0.003505" />
-    <testcase classname="paper.fig2a" name="second_order[ipopt]" time="0.011797" />
-    <testcase classname="paper.fig2a" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.fig2a" name="reference_agreement[ipopt+fatrop]" time="0.005697" />
-    <testcase classname="paper.fig2a" name="best_known[best_known]" time="0.070589" />
-    <testcase classname="paper.fig2a" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="paper.fig2a" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.fig2a" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="paper.fig2a" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.fig2b" name="consistency[fatrop]" time="0.002601" />
-    <testcase classname="paper.fig2b" name="consistency[ipopt]" time="0.004373" />
-    <testcase classname="paper.fig2b" name="kkt_paper[fatrop]" time="0.002601" />
-    <testcase classname="paper.fig2b" name="kkt_ipopt[ipopt]" time="0.004373" />
-    <testcase classname="paper.fig2b" name="second_order[fatrop]" time="0.002601" />
-    <testcase classname="paper.fig2b" name="second_order[ipopt]" time="0.004373" />
-    <testcase classname="paper.fig2b" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.fig2b" name="reference_agreement[ipopt+fatrop]" time="0.001577" />
-    <testcase classname="paper.fig2b" name="best_known[best_known]" time="0.264333" />
-    <testcase classname="paper.fig2b" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="paper.fig2b" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.fig2b" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="paper.fig2b" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.fig3" name="consistency[fatrop]" time="0.001543" />
-    <testcase classname="paper.fig3" name="consistency[ipopt]" time="0.004011" />
-    <testcase classname="paper.fig3" name="kkt_paper[fatrop]" time="0.001543" />
-    <testcase classname="paper.fig3" name="kkt_ipopt[ipopt]" time="0.004011" />
-    <testcase classname="paper.fig3" name="second_order[fatrop]" time="0.001543" />
-    <testcase classname="paper.fig3" name="second_order[ipopt]" time="0.004011" />
-    <testcase classname="paper.fig3" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.fig3" name="reference_agreement[ipopt+fatrop]" time="0.001311" />
-    <testcase classname="paper.fig3" name="best_known[best_known]" time="0.004720" />
-    <testcase classname="paper.fig3" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="paper.fig3" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.fig3" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="paper.fig3" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-1" name="consistency[fatrop]" time="0.000889" />
-    <testcase classname="paper.table1-easy-1" name="consistency[ipopt]" time="0.007050" />
-    <testcase classname="paper.table1-easy-1" name="kkt_paper[fatrop]" time="0.000889" />
-    <testcase classname="paper.table1-easy-1" name="kkt_ipopt[ipopt]" time="0.007050" />
-    <testcase classname="paper.table1-easy-1" name="second_order[fatrop]" time="0.000889" />
-    <testcase classname="paper.table1-easy-1" name="second_order[ipopt]" time="0.007050" />
-    <testcase classname="paper.table1-easy-1" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-easy-1" name="reference_agreement[ipopt+fatrop]" time="0.005221" />
-    <testcase classname="paper.table1-easy-1" name="best_known[best_known]" time="0.010483" />
-    <testcase classname="paper.table1-easy-1" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="paper.table1-easy-1" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-1" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="paper.table1-easy-1" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-2" name="consistency[fatrop]" time="0.006878" />
-    <testcase classname="paper.table1-easy-2" name="consistency[ipopt]" time="0.006282" />
-    <testcase classname="paper.table1-easy-2" name="kkt_paper[fatrop]" time="0.006878" />
-    <testcase classname="paper.table1-easy-2" name="kkt_ipopt[ipopt]" time="0.006282" />
-    <testcase classname="paper.table1-easy-2" name="second_order[fatrop]" time="0.006878" />
-    <testcase classname="paper.table1-easy-2" name="second_order[ipopt]" time="0.006282" />
-    <testcase classname="paper.table1-easy-2" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-easy-2" name="reference_agreement[ipopt+fatrop]" time="0.000827" />
-    <testcase classname="paper.table1-easy-2" name="best_known[best_known]" time="0.009039" />
-    <testcase classname="paper.table1-easy-2" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="paper.table1-easy-2" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-2" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="paper.table1-easy-2" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-3" name="consistency[fatrop]" time="0.001121" />
-    <testcase classname="paper.table1-easy-3" name="consistency[ipopt]" time="0.002704" />
-    <testcase classname="paper.table1-easy-3" name="kkt_paper[fatrop]" time="0.001121" />
-    <testcase classname="paper.table1-easy-3" name="kkt_ipopt[ipopt]" time="0.002704" />
-    <testcase classname="paper.table1-easy-3" name="second_order[fatrop]" time="0.001121" />
-    <testcase classname="paper.table1-easy-3" name="second_order[ipopt]" time="0.002704" />
-    <testcase classname="paper.table1-easy-3" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-easy-3" name="reference_agreement[ipopt+fatrop]" time="0.000775" />
-    <testcase classname="paper.table1-easy-3" name="best_known[best_known]" time="0.002541" />
-    <testcase classname="paper.table1-easy-3" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="paper.table1-easy-3" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-3" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="paper.table1-easy-3" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-4" name="consistency[fatrop]" time="0.000893" />
-    <testcase classname="paper.table1-easy-4" name="consistency[ipopt]" time="0.002545" />
-    <testcase classname="paper.table1-easy-4" name="kkt_paper[fatrop]" time="0.000893" />
-    <testcase classname="paper.table1-easy-4" name="kkt_ipopt[ipopt]" time="0.002545" />
-    <testcase classname="paper.table1-easy-4" name="second_order[fatrop]" time="0.000893" />
-    <testcase classname="paper.table1-easy-4" name="second_order[ipopt]" time="0.002545" />
-    <testcase classname="paper.table1-easy-4" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-easy-4" name="reference_agreement[ipopt+fatrop]" time="0.000872" />
-    <testcase classname="paper.table1-easy-4" name="best_known[best_known]" time="0.003242" />
-    <testcase classname="paper.table1-easy-4" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="paper.table1-easy-4" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-4" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="paper.table1-easy-4" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-5" name="consistency[fatrop]" time="0.002157" />
-    <testcase classname="paper.table1-easy-5" name="consistency[ipopt]" time="0.003385" />
-    <testcase classname="paper.table1-easy-5" name="kkt_paper[fatrop]" time="0.002157" />
-    <testcase classname="paper.table1-easy-5" name="kkt_ipopt[ipopt]" time="0.003385" />
-    <testcase classname="paper.table1-easy-5" name="second_order[fatrop]" time="0.002157" />
-    <testcase classname="paper.table1-easy-5" name="second_order[ipopt]" time="0.003385" />
-    <testcase classname="paper.table1-easy-5" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-easy-5" name="reference_agreement[ipopt+fatrop]" time="0.001203" />
-    <testcase classname="paper.table1-easy-5" name="best_known[best_known]" time="0.016918" />
-    <testcase classname="paper.table1-easy-5" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="paper.table1-easy-5" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-5" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="paper.table1-easy-5" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-1" name="consistency[fatrop]" time="0.001346" />
-    <testcase classname="paper.table1-complex-1" name="consistency[ipopt]" time="0.003451" />
-    <testcase classname="paper.table1-complex-1" name="kkt_paper[fatrop]" time="0.001346" />
-    <testcase classname="paper.table1-complex-1" name="kkt_ipopt[ipopt]" time="0.003451" />
-    <testcase classname="paper.table1-complex-1" name="second_order[fatrop]" time="0.001346" />
-    <testcase classname="paper.table1-complex-1" name="second_order[ipopt]" time="0.003451" />
-    <testcase classname="paper.table1-complex-1" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-complex-1" name="reference_agreement[ipopt+fatrop]" time="0.001118" />
-    <testcase classname="paper.table1-complex-1" name="best_known[best_known]" time="0.016016" />
-    <testcase classname="paper.table1-complex-1" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="paper.table1-complex-1" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-1" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="paper.table1-complex-1" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-2" name="consistency[fatrop]" time="0.001643" />
-    <testcase classname="paper.table1-complex-2" name="consistency[ipopt]" time="0.004211" />
-    <testcase classname="paper.table1-complex-2" name="kkt_paper[fatrop]" time="0.001643" />
-    <testcase classname="paper.table1-complex-2" name="kkt_ipopt[ipopt]" time="0.004211" />
-    <testcase classname="paper.table1-complex-2" name="second_order[fatrop]" time="0.001643" />
-    <testcase classname="paper.table1-complex-2" name="second_order[ipopt]" time="0.004211" />
-    <testcase classname="paper.table1-complex-2" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-complex-2" name="reference_agreement[ipopt+fatrop]" time="0.001484" />
-    <testcase classname="paper.table1-complex-2" name="best_known[best_known]" time="0.025052" />
-    <testcase classname="paper.table1-complex-2" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="paper.table1-complex-2" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-2" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="paper.table1-complex-2" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-3" name="consistency[fatrop]" time="0.003840" />
-    <testcase classname="paper.table1-complex-3" name="consistency[ipopt]" time="0.005255" />
-    <testcase classname="paper.table1-complex-3" name="kkt_paper[fatrop]" time="0.003840" />
-    <testcase classname="paper.table1-complex-3" name="kkt_ipopt[ipopt]" time="0.005255" />
-    <testcase classname="paper.table1-complex-3" name="second_order[fatrop]" time="0.003840" />
-    <testcase classname="paper.table1-complex-3" name="second_order[ipopt]" time="0.005255" />
-    <testcase classname="paper.table1-complex-3" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-complex-3" name="reference_agreement[ipopt+fatrop]" time="0.001665" />
-    <testcase classname="paper.table1-complex-3" name="best_known[best_known]" time="0.054941" />
-    <testcase classname="paper.table1-complex-3" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="paper.table1-complex-3" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-3" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="paper.table1-complex-3" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-4" name="consistency[fatrop]" time="0.001856" />
-    <testcase classname="paper.table1-complex-4" name="consistency[ipopt]" time="0.004749" />
-    <testcase classname="paper.table1-complex-4" name="kkt_paper[fatrop]" time="0.001856" />
-    <testcase classname="paper.table1-complex-4" name="kkt_ipopt[ipopt]" time="0.004749" />
-    <testcase classname="paper.table1-complex-4" name="second_order[fatrop]" time="0.001856" />
-    <testcase classname="paper.table1-complex-4" name="second_order[ipopt]" time="0.004749" />
-    <testcase classname="paper.table1-complex-4" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-complex-4" name="reference_agreement[ipopt+fatrop]" time="0.001738" />
-    <testcase classname="paper.table1-complex-4" name="best_known[best_known]" time="0.179465" />
-    <testcase classname="paper.table1-complex-4" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="paper.table1-complex-4" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-4" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="paper.table1-complex-4" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-5" name="consistency[fatrop]" time="0.002011" />
-    <testcase classname="paper.table1-complex-5" name="consistency[ipopt]" time="0.005128" />
-    <testcase classname="paper.table1-complex-5" name="kkt_paper[fatrop]" time="0.002011" />
-    <testcase classname="paper.table1-complex-5" name="kkt_ipopt[ipopt]" time="0.005128" />
-    <testcase classname="paper.table1-complex-5" name="second_order[fatrop]" time="0.002011" />
-    <testcase classname="paper.table1-complex-5" name="second_order[ipopt]" time="0.005128" />
-    <testcase classname="paper.table1-complex-5" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-complex-5" name="reference_agreement[ipopt+fatrop]" time="0.001994" />
-    <testcase classname="paper.table1-complex-5" name="best_known[best_known]" time="0.453742" />
-    <testcase classname="paper.table1-complex-5" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="paper.table1-complex-5" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-5" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="paper.table1-complex-5" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-000" name="consistency[fatrop]" time="0.000535" />
-    <testcase classname="convex.convex-000" name="consistency[ipopt]" time="0.002128" />
-    <testcase classname="convex.convex-000" name="kkt_paper[fatrop]" time="0.000535" />
-    <testcase classname="convex.convex-000" name="kkt_ipopt[ipopt]" time="0.002128" />
-    <testcase classname="convex.convex-000" name="second_order[fatrop]" time="0.000535" />
-    <testcase classname="convex.convex-000" name="second_order[ipopt]" time="0.002128" />
-    <testcase classname="convex.convex-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-000" name="reference_agreement[ipopt+fatrop]" time="0.000523" />
-    <testcase classname="convex.convex-000" name="global_convex[fatrop]" time="0.000535" />
-    <testcase classname="convex.convex-000" name="global_convex[ipopt]" time="0.002128" />
-    <testcase classname="convex.convex-000" name="best_known[best_known]" time="0.001379" />
-    <testcase classname="convex.convex-000" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-000" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-001" name="consistency[fatrop]" time="0.001563" />
-    <testcase classname="convex.convex-001" name="consistency[ipopt]" time="0.002802" />
-    <testcase classname="convex.convex-001" name="kkt_paper[fatrop]" time="0.001563" />
-    <testcase classname="convex.convex-001" name="kkt_ipopt[ipopt]" time="0.002802" />
-    <testcase classname="convex.convex-001" name="second_order[fatrop]" time="0.001563" />
-    <testcase classname="convex.convex-001" name="second_order[ipopt]" time="0.002802" />
-    <testcase classname="convex.convex-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-001" name="reference_agreement[ipopt+fatrop]" time="0.001047" />
-    <testcase classname="convex.convex-001" name="global_convex[fatrop]" time="0.001563" />
-    <testcase classname="convex.convex-001" name="global_convex[ipopt]" time="0.002802" />
-    <testcase classname="convex.convex-001" name="best_known[best_known]" time="0.015115" />
-    <testcase classname="convex.convex-001" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-001" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-002" name="consistency[fatrop]" time="0.000978" />
-    <testcase classname="convex.convex-002" name="consistency[ipopt]" time="0.002263" />
-    <testcase classname="convex.convex-002" name="kkt_paper[fatrop]" time="0.000978" />
-    <testcase classname="convex.convex-002" name="kkt_ipopt[ipopt]" time="0.002263" />
-    <testcase classname="convex.convex-002" name="second_order[fatrop]" time="0.000978" />
-    <testcase classname="convex.convex-002" name="second_order[ipopt]" time="0.002263" />
-    <testcase classname="convex.convex-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-002" name="reference_agreement[ipopt+fatrop]" time="0.000900" />
-    <testcase classname="convex.convex-002" name="global_convex[fatrop]" time="0.000978" />
-    <testcase classname="convex.convex-002" name="global_convex[ipopt]" time="0.002263" />
-    <testcase classname="convex.convex-002" name="best_known[best_known]" time="0.023172" />
-    <testcase classname="convex.convex-002" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-002" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-003" name="consistency[fatrop]" time="0.000917" />
-    <testcase classname="convex.convex-003" name="consistency[ipopt]" time="0.003146" />
-    <testcase classname="convex.convex-003" name="kkt_paper[fatrop]" time="0.000917" />
-    <testcase classname="convex.convex-003" name="kkt_ipopt[ipopt]" time="0.003146" />
-    <testcase classname="convex.convex-003" name="second_order[fatrop]" time="0.000917" />
-    <testcase classname="convex.convex-003" name="second_order[ipopt]" time="0.003146" />
-    <testcase classname="convex.convex-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-003" name="reference_agreement[ipopt+fatrop]" time="0.001059" />
-    <testcase classname="convex.convex-003" name="global_convex[fatrop]" time="0.000917" />
-    <testcase classname="convex.convex-003" name="global_convex[ipopt]" time="0.003146" />
-    <testcase classname="convex.convex-003" name="best_known[best_known]" time="0.001526" />
-    <testcase classname="convex.convex-003" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-003" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-004" name="consistency[fatrop]" time="0.000991" />
-    <testcase classname="convex.convex-004" name="consistency[ipopt]" time="0.002002" />
-    <testcase classname="convex.convex-004" name="kkt_paper[fatrop]" time="0.000991" />
-    <testcase classname="convex.convex-004" name="kkt_ipopt[ipopt]" time="0.002002" />
-    <testcase classname="convex.convex-004" name="second_order[fatrop]" time="0.000991" />
-    <testcase classname="convex.convex-004" name="second_order[ipopt]" time="0.002002" />
-    <testcase classname="convex.convex-004" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-004" name="reference_agreement[ipopt+fatrop]" time="0.000597" />
-    <testcase classname="convex.convex-004" name="global_convex[fatrop]" time="0.000991" />
-    <testcase classname="convex.convex-004" name="global_convex[ipopt]" time="0.002002" />
-    <testcase classname="convex.convex-004" name="best_known[best_known]" time="0.001447" />
-    <testcase classname="convex.convex-004" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-004" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-004" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-004" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-005" name="consistency[fatrop]" time="0.001638" />
-    <testcase classname="convex.convex-005" name="consistency[ipopt]" time="0.002756" />
-    <testcase classname="convex.convex-005" name="kkt_paper[fatrop]" time="0.001638" />
-    <testcase classname="convex.convex-005" name="kkt_ipopt[ipopt]" time="0.002756" />
-    <testcase classname="convex.convex-005" name="second_order[fatrop]" time="0.001638" />
-    <testcase classname="convex.convex-005" name="second_order[ipopt]" time="0.002756" />
-    <testcase classname="convex.convex-005" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-005" name="reference_agreement[ipopt+fatrop]" time="0.001068" />
-    <testcase classname="convex.convex-005" name="global_convex[fatrop]" time="0.001638" />
-    <testcase classname="convex.convex-005" name="global_convex[ipopt]" time="0.002756" />
-    <testcase classname="convex.convex-005" name="best_known[best_known]" time="0.001855" />
-    <testcase classname="convex.convex-005" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-005" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-005" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-005" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-006" name="consistency[fatrop]" time="0.000971" />
-    <testcase classname="convex.convex-006" name="consistency[ipopt]" time="0.006417" />
-    <testcase classname="convex.convex-006" name="kkt_paper[fatrop]" time="0.000971" />
-    <testcase classname="convex.convex-006" name="kkt_ipopt[ipopt]" time="0.006417" />
-    <testcase classname="convex.convex-006" name="second_order[fatrop]" time="0.000971" />
-    <testcase classname="convex.convex-006" name="second_order[ipopt]" time="0.006417" />
-    <testcase classname="convex.convex-006" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-006" name="reference_agreement[ipopt+fatrop]" time="0.000995" />
-    <testcase classname="convex.convex-006" name="global_convex[fatrop]" time="0.000971" />
-    <testcase classname="convex.convex-006" name="global_convex[ipopt]" time="0.006417" />
-    <testcase classname="convex.convex-006" name="best_known[best_known]" time="0.005508" />
-    <testcase classname="convex.convex-006" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-006" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-006" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-006" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-007" name="consistency[fatrop]" time="0.001902" />
-    <testcase classname="convex.convex-007" name="consistency[ipopt]" time="0.003971" />
-    <testcase classname="convex.convex-007" name="kkt_paper[fatrop]" time="0.001902">
+    <testcase classname="paper.fig1" name="consistency[fatrop]" time="0.001998">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="consistency[ipopt]" time="0.003933">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="kkt_paper[fatrop]" time="0.001998">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="kkt_ipopt[ipopt]" time="0.003933">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="second_order[fatrop]" time="0.001998">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="second_order[ipopt]" time="0.003933">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="reference_agreement[ipopt+fatrop]" time="0.001282">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="best_known[best_known]" time="0.024059">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="consistency[fatrop]" time="0.001775">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="consistency[ipopt]" time="0.007527">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="kkt_paper[fatrop]" time="0.001775">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="kkt_ipopt[ipopt]" time="0.007527">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="second_order[fatrop]" time="0.001775">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="second_order[ipopt]" time="0.007527">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="reference_agreement[ipopt+fatrop]" time="0.001545">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="best_known[best_known]" time="0.057413">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="consistency[fatrop]" time="0.002631">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="consistency[ipopt]" time="0.004294">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="kkt_paper[fatrop]" time="0.002631">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="kkt_ipopt[ipopt]" time="0.004294">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="second_order[fatrop]" time="0.002631">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="second_order[ipopt]" time="0.004294">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="reference_agreement[ipopt+fatrop]" time="0.001342">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="best_known[best_known]" time="0.058320">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="consistency[fatrop]" time="0.001395">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="consistency[ipopt]" time="0.007529">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="kkt_paper[fatrop]" time="0.001395">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="kkt_ipopt[ipopt]" time="0.007529">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="second_order[fatrop]" time="0.001395">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="second_order[ipopt]" time="0.007529">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="reference_agreement[ipopt+fatrop]" time="0.001483">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="best_known[best_known]" time="0.002306">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="consistency[fatrop]" time="0.006924">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="consistency[ipopt]" time="0.002815">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="kkt_paper[fatrop]" time="0.006924">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="kkt_ipopt[ipopt]" time="0.002815">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="second_order[fatrop]" time="0.006924">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="second_order[ipopt]" time="0.002815">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="reference_agreement[ipopt+fatrop]" time="0.001756">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="best_known[best_known]" time="0.001968">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="consistency[fatrop]" time="0.000972">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="consistency[ipopt]" time="0.002113">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="kkt_paper[fatrop]" time="0.000972">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="kkt_ipopt[ipopt]" time="0.002113">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="second_order[fatrop]" time="0.000972">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="second_order[ipopt]" time="0.002113">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="reference_agreement[ipopt+fatrop]" time="0.001064">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="best_known[best_known]" time="0.001916">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="consistency[fatrop]" time="0.000882">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="consistency[ipopt]" time="0.002149">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="kkt_paper[fatrop]" time="0.000882">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="kkt_ipopt[ipopt]" time="0.002149">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="second_order[fatrop]" time="0.000882">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="second_order[ipopt]" time="0.002149">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="reference_agreement[ipopt+fatrop]" time="0.000928">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="best_known[best_known]" time="0.001915">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="consistency[fatrop]" time="0.001079">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="consistency[ipopt]" time="0.002583">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="kkt_paper[fatrop]" time="0.001079">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="kkt_ipopt[ipopt]" time="0.002583">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="second_order[fatrop]" time="0.001079">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="second_order[ipopt]" time="0.002583">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="reference_agreement[ipopt+fatrop]" time="0.000849">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="best_known[best_known]" time="0.001982">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="consistency[fatrop]" time="0.002096">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="consistency[ipopt]" time="0.003154">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="kkt_paper[fatrop]" time="0.002096">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="kkt_ipopt[ipopt]" time="0.003154">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="second_order[fatrop]" time="0.002096">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="second_order[ipopt]" time="0.003154">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="reference_agreement[ipopt+fatrop]" time="0.001403">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="best_known[best_known]" time="0.002837">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="consistency[fatrop]" time="0.001872">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="consistency[ipopt]" time="0.003432">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="kkt_paper[fatrop]" time="0.001872">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="kkt_ipopt[ipopt]" time="0.003432">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="second_order[fatrop]" time="0.001872">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="second_order[ipopt]" time="0.003432">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="reference_agreement[ipopt+fatrop]" time="0.001221">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="best_known[best_known]" time="0.011994">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="consistency[fatrop]" time="0.001545">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="consistency[ipopt]" time="0.004098">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="kkt_paper[fatrop]" time="0.001545">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="kkt_ipopt[ipopt]" time="0.004098">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="second_order[fatrop]" time="0.001545">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="second_order[ipopt]" time="0.004098">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="reference_agreement[ipopt+fatrop]" time="0.001514">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="best_known[best_known]" time="0.021960">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="consistency[fatrop]" time="0.002822">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="consistency[ipopt]" time="0.005281">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="kkt_paper[fatrop]" time="0.002822">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="kkt_ipopt[ipopt]" time="0.005281">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="second_order[fatrop]" time="0.002822">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="second_order[ipopt]" time="0.005281">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="reference_agreement[ipopt+fatrop]" time="0.001684">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="best_known[best_known]" time="0.048473">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="consistency[fatrop]" time="0.001685">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="consistency[ipopt]" time="0.004688">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="kkt_paper[fatrop]" time="0.001685">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="kkt_ipopt[ipopt]" time="0.004688">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="second_order[fatrop]" time="0.001685">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="second_order[ipopt]" time="0.004688">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="reference_agreement[ipopt+fatrop]" time="0.001660">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="best_known[best_known]" time="0.098239">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="consistency[fatrop]" time="0.002040">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="consistency[ipopt]" time="0.004500">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="kkt_paper[fatrop]" time="0.002040">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="kkt_ipopt[ipopt]" time="0.004500">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="second_order[fatrop]" time="0.002040">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="second_order[ipopt]" time="0.004500">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="reference_agreement[ipopt+fatrop]" time="0.001902">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="best_known[best_known]" time="0.216249">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="consistency[fatrop]" time="0.000578">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="consistency[ipopt]" time="0.001833">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="kkt_paper[fatrop]" time="0.000578">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="kkt_ipopt[ipopt]" time="0.001833">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="second_order[fatrop]" time="0.000578">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="second_order[ipopt]" time="0.001833">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="reference_agreement[ipopt+fatrop]" time="0.000516">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="global_convex[fatrop]" time="0.000578">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="global_convex[ipopt]" time="0.001833">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="best_known[best_known]" time="0.001201">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="consistency[fatrop]" time="0.001527">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="consistency[ipopt]" time="0.002797">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="kkt_paper[fatrop]" time="0.001527">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="kkt_ipopt[ipopt]" time="0.002797">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="second_order[fatrop]" time="0.001527">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="second_order[ipopt]" time="0.002797">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="reference_agreement[ipopt+fatrop]" time="0.000833">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="global_convex[fatrop]" time="0.001527">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="global_convex[ipopt]" time="0.002797">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="best_known[best_known]" time="0.002335">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="consistency[fatrop]" time="0.001711">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="consistency[ipopt]" time="0.002242">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="kkt_paper[fatrop]" time="0.001711">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="kkt_ipopt[ipopt]" time="0.002242">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="second_order[fatrop]" time="0.001711">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="second_order[ipopt]" time="0.002242">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="reference_agreement[ipopt+fatrop]" time="0.000880">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="global_convex[fatrop]" time="0.001711">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="global_convex[ipopt]" time="0.002242">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="best_known[best_known]" time="0.001494">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="consistency[fatrop]" time="0.001192">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="consistency[ipopt]" time="0.002925">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="kkt_paper[fatrop]" time="0.001192">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="kkt_ipopt[ipopt]" time="0.002925">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="second_order[fatrop]" time="0.001192">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="second_order[ipopt]" time="0.002925">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="reference_agreement[ipopt+fatrop]" time="0.000813">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="global_convex[fatrop]" time="0.001192">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="global_convex[ipopt]" time="0.002925">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="best_known[best_known]" time="0.001695">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="consistency[fatrop]" time="0.000865">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="consistency[ipopt]" time="0.002081">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="kkt_paper[fatrop]" time="0.000865">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="kkt_ipopt[ipopt]" time="0.002081">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="second_order[fatrop]" time="0.000865">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="second_order[ipopt]" time="0.002081">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="reference_agreement[ipopt+fatrop]" time="0.000698">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="global_convex[fatrop]" time="0.000865">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="global_convex[ipopt]" time="0.002081">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="best_known[best_known]" time="0.001682">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="consistency[fatrop]" time="0.001630">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="consistency[ipopt]" time="0.002557">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="kkt_paper[fatrop]" time="0.001630">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="kkt_ipopt[ipopt]" time="0.002557">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="second_order[fatrop]" time="0.001630">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="second_order[ipopt]" time="0.002557">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="reference_agreement[ipopt+fatrop]" time="0.000945">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="global_convex[fatrop]" time="0.001630">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="global_convex[ipopt]" time="0.002557">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="best_known[best_known]" time="0.001847">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="consistency[fatrop]" time="0.000843">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="consistency[ipopt]" time="0.001799">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="kkt_paper[fatrop]" time="0.000843">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="kkt_ipopt[ipopt]" time="0.001799">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="second_order[fatrop]" time="0.000843">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="second_order[ipopt]" time="0.001799">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="reference_agreement[ipopt+fatrop]" time="0.000661">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="global_convex[fatrop]" time="0.000843">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="global_convex[ipopt]" time="0.001799">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="best_known[best_known]" time="0.001495">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="consistency[fatrop]" time="0.002447">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="consistency[ipopt]" time="0.004735">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="kkt_paper[fatrop]" time="0.002447">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
       <failure message="pg_inf=2.541e-05 (tolerance 1.0e-05)" type="check_failed">pg_inf=2.541e-05 (tolerance 1.0e-05)</failure>
     </testcase>
-    <testcase classname="convex.convex-007" name="kkt_ipopt[ipopt]" time="0.003971" />
-    <testcase classname="convex.convex-007" name="second_order[fatrop]" time="0.001902" />
-    <testcase classname="convex.convex-007" name="second_order[ipopt]" time="0.003971" />
+    <testcase classname="convex.convex-007" name="kkt_ipopt[ipopt]" time="0.004735">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="second_order[fatrop]" time="0.002447">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="second_order[ipopt]" time="0.004735">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
     <testcase classname="convex.convex-007" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
       <failure message="class=1.000e+00 (tolerance 0.0e+00) audited_failed" type="check_failed">class=1.000e+00 (tolerance 0.0e+00) audited_failed</failure>
     </testcase>
-    <testcase classname="convex.convex-007" name="reference_agreement[ipopt+fatrop]" time="0.001422" />
-    <testcase classname="convex.convex-007" name="global_convex[fatrop]" time="0.001902" />
-    <testcase classname="convex.convex-007" name="global_convex[ipopt]" time="0.003971" />
-    <testcase classname="convex.convex-007" name="best_known[best_known]" time="0.001460" />
-    <testcase classname="convex.convex-007" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-007" name="optimality_gap[ipopt]" time="0.000000" />
+    <testcase classname="convex.convex-007" name="reference_agreement[ipopt+fatrop]" time="0.002352">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="global_convex[fatrop]" time="0.002447">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="global_convex[ipopt]" time="0.004735">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="best_known[best_known]" time="0.002191">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
     <testcase classname="convex.convex-007" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
       <failure message="unverified_repeats=5.000e+00 (tolerance 0.0e+00) answers that are not converged stationary points of their copy: ['not stationary', 'not stationary', 'not stationary', 'not stationary', 'not stationary']" type="check_failed">unverified_repeats=5.000e+00 (tolerance 0.0e+00) answers that are not converged stationary points of their copy: ['not stationary', 'not stationary', 'not stationary', 'not stationary', 'not stationary']</failure>
     </testcase>
-    <testcase classname="convex.convex-007" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-008" name="consistency[fatrop]" time="0.000905" />
-    <testcase classname="convex.convex-008" name="consistency[ipopt]" time="0.002054" />
-    <testcase classname="convex.convex-008" name="kkt_paper[fatrop]" time="0.000905" />
-    <testcase classname="convex.convex-008" name="kkt_ipopt[ipopt]" time="0.002054" />
-    <testcase classname="convex.convex-008" name="second_order[fatrop]" time="0.000905" />
-    <testcase classname="convex.convex-008" name="second_order[ipopt]" time="0.002054" />
-    <testcase classname="convex.convex-008" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-008" name="reference_agreement[ipopt+fatrop]" time="0.000551" />
-    <testcase classname="convex.convex-008" name="global_convex[fatrop]" time="0.000905" />
-    <testcase classname="convex.convex-008" name="global_convex[ipopt]" time="0.002054" />
-    <testcase classname="convex.convex-008" name="best_known[best_known]" time="0.001360" />
-    <testcase classname="convex.convex-008" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-008" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-008" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-008" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-009" name="consistency[fatrop]" time="0.000910" />
-    <testcase classname="convex.convex-009" name="consistency[ipopt]" time="0.002702" />
-    <testcase classname="convex.convex-009" name="kkt_paper[fatrop]" time="0.000910" />
-    <testcase classname="convex.convex-009" name="kkt_ipopt[ipopt]" time="0.002702" />
-    <testcase classname="convex.convex-009" name="second_order[fatrop]" time="0.000910" />
-    <testcase classname="convex.convex-009" name="second_order[ipopt]" time="0.002702" />
-    <testcase classname="convex.convex-009" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-009" name="reference_agreement[ipopt+fatrop]" time="0.000802" />
-    <testcase classname="convex.convex-009" name="global_convex[fatrop]" time="0.000910" />
-    <testcase classname="convex.convex-009" name="global_convex[ipopt]" time="0.002702" />
-    <testcase classname="convex.convex-009" name="best_known[best_known]" time="0.001940" />
-    <testcase classname="convex.convex-009" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-009" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-009" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-009" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-010" name="consistency[fatrop]" time="0.005761" />
-    <testcase classname="convex.convex-010" name="consistency[ipopt]" time="0.002075" />
-    <testcase classname="convex.convex-010" name="kkt_paper[fatrop]" time="0.005761" />
-    <testcase classname="convex.convex-010" name="kkt_ipopt[ipopt]" time="0.002075" />
-    <testcase classname="convex.convex-010" name="second_order[fatrop]" time="0.005761" />
-    <testcase classname="convex.convex-010" name="second_order[ipopt]" time="0.002075" />
-    <testcase classname="convex.convex-010" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-010" name="reference_agreement[ipopt+fatrop]" time="0.000634" />
-    <testcase classname="convex.convex-010" name="global_convex[fatrop]" time="0.005761" />
-    <testcase classname="convex.convex-010" name="global_convex[ipopt]" time="0.002075" />
-    <testcase classname="convex.convex-010" name="best_known[best_known]" time="0.001199" />
-    <testcase classname="convex.convex-010" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-010" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-010" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-010" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-011" name="consistency[fatrop]" time="0.005975" />
-    <testcase classname="convex.convex-011" name="consistency[ipopt]" time="0.002958" />
-    <testcase classname="convex.convex-011" name="kkt_paper[fatrop]" time="0.005975" />
-    <testcase classname="convex.convex-011" name="kkt_ipopt[ipopt]" time="0.002958" />
-    <testcase classname="convex.convex-011" name="second_order[fatrop]" time="0.005975" />
-    <testcase classname="convex.convex-011" name="second_order[ipopt]" time="0.002958" />
-    <testcase classname="convex.convex-011" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-011" name="reference_agreement[ipopt+fatrop]" time="0.000855" />
-    <testcase classname="convex.convex-011" name="global_convex[fatrop]" time="0.005975" />
-    <testcase classname="convex.convex-011" name="global_convex[ipopt]" time="0.002958" />
-    <testcase classname="convex.convex-011" name="best_known[best_known]" time="0.003374" />
-    <testcase classname="convex.convex-011" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-011" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-011" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-011" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-012" name="consistency[fatrop]" time="0.000632" />
-    <testcase classname="convex.convex-012" name="consistency[ipopt]" time="0.002478" />
-    <testcase classname="convex.convex-012" name="kkt_paper[fatrop]" time="0.000632" />
-    <testcase classname="convex.convex-012" name="kkt_ipopt[ipopt]" time="0.002478" />
-    <testcase classname="convex.convex-012" name="second_order[fatrop]" time="0.000632" />
-    <testcase classname="convex.convex-012" name="second_order[ipopt]" time="0.002478" />
-    <testcase classname="convex.convex-012" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-012" name="reference_agreement[ipopt+fatrop]" time="0.000709" />
-    <testcase classname="convex.convex-012" name="global_convex[fatrop]" time="0.000632" />
-    <testcase classname="convex.convex-012" name="global_convex[ipopt]" time="0.002478" />
-    <testcase classname="convex.convex-012" name="best_known[best_known]" time="0.001380" />
-    <testcase classname="convex.convex-012" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-012" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-012" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-012" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-013" name="consistency[fatrop]" time="0.001428" />
-    <testcase classname="convex.convex-013" name="consistency[ipopt]" time="0.002925" />
-    <testcase classname="convex.convex-013" name="kkt_paper[fatrop]" time="0.001428" />
-    <testcase classname="convex.convex-013" name="kkt_ipopt[ipopt]" time="0.002925" />
-    <testcase classname="convex.convex-013" name="second_order[fatrop]" time="0.001428" />
-    <testcase classname="convex.convex-013" name="second_order[ipopt]" time="0.002925" />
-    <testcase classname="convex.convex-013" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-013" name="reference_agreement[ipopt+fatrop]" time="0.001005" />
-    <testcase classname="convex.convex-013" name="global_convex[fatrop]" time="0.001428" />
-    <testcase classname="convex.convex-013" name="global_convex[ipopt]" time="0.002925" />
-    <testcase classname="convex.convex-013" name="best_known[best_known]" time="0.002166" />
-    <testcase classname="convex.convex-013" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-013" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-013" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-013" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-014" name="consistency[fatrop]" time="0.001314" />
-    <testcase classname="convex.convex-014" name="consistency[ipopt]" time="0.002873" />
-    <testcase classname="convex.convex-014" name="kkt_paper[fatrop]" time="0.001314" />
-    <testcase classname="convex.convex-014" name="kkt_ipopt[ipopt]" time="0.002873" />
-    <testcase classname="convex.convex-014" name="second_order[fatrop]" time="0.001314" />
-    <testcase classname="convex.convex-014" name="second_order[ipopt]" time="0.002873" />
-    <testcase classname="convex.convex-014" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-014" name="reference_agreement[ipopt+fatrop]" time="0.000992" />
-    <testcase classname="convex.convex-014" name="global_convex[fatrop]" time="0.001314" />
-    <testcase classname="convex.convex-014" name="global_convex[ipopt]" time="0.002873" />
-    <testcase classname="convex.convex-014" name="best_known[best_known]" time="0.015381" />
-    <testcase classname="convex.convex-014" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-014" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-014" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-014" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-015" name="consistency[fatrop]" time="0.000950" />
-    <testcase classname="convex.convex-015" name="consistency[ipopt]" time="0.002435" />
-    <testcase classname="convex.convex-015" name="kkt_paper[fatrop]" time="0.000950" />
-    <testcase classname="convex.convex-015" name="kkt_ipopt[ipopt]" time="0.002435" />
-    <testcase classname="convex.convex-015" name="second_order[fatrop]" time="0.000950" />
-    <testcase classname="convex.convex-015" name="second_order[ipopt]" time="0.002435" />
-    <testcase classname="convex.convex-015" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-015" name="reference_agreement[ipopt+fatrop]" time="0.001107" />
-    <testcase classname="convex.convex-015" name="global_convex[fatrop]" time="0.000950" />
-    <testcase classname="convex.convex-015" name="global_convex[ipopt]" time="0.002435" />
-    <testcase classname="convex.convex-015" name="best_known[best_known]" time="0.004182" />
-    <testcase classname="convex.convex-015" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-015" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-015" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-015" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-016" name="consistency[fatrop]" time="0.000579" />
-    <testcase classname="convex.convex-016" name="consistency[ipopt]" time="0.001904" />
-    <testcase classname="convex.convex-016" name="kkt_paper[fatrop]" time="0.000579" />
-    <testcase classname="convex.convex-016" name="kkt_ipopt[ipopt]" time="0.001904" />
-    <testcase classname="convex.convex-016" name="second_order[fatrop]" time="0.000579" />
-    <testcase classname="convex.convex-016" name="second_order[ipopt]" time="0.001904" />
-    <testcase classname="convex.convex-016" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-016" name="reference_agreement[ipopt+fatrop]" time="0.000594" />
-    <testcase classname="convex.convex-016" name="global_convex[fatrop]" time="0.000579" />
-    <testcase classname="convex.convex-016" name="global_convex[ipopt]" time="0.001904" />
-    <testcase classname="convex.convex-016" name="best_known[best_known]" time="0.001131" />
-    <testcase classname="convex.convex-016" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-016" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-016" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-016" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-017" name="consistency[fatrop]" time="0.000936" />
-    <testcase classname="convex.convex-017" name="consistency[ipopt]" time="0.002048" />
-    <testcase classname="convex.convex-017" name="kkt_paper[fatrop]" time="0.000936" />
-    <testcase classname="convex.convex-017" name="kkt_ipopt[ipopt]" time="0.002048" />
-    <testcase classname="convex.convex-017" name="second_order[fatrop]" time="0.000936" />
-    <testcase classname="convex.convex-017" name="second_order[ipopt]" time="0.002048" />
-    <testcase classname="convex.convex-017" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-017" name="reference_agreement[ipopt+fatrop]" time="0.000668" />
-    <testcase classname="convex.convex-017" name="global_convex[fatrop]" time="0.000936" />
-    <testcase classname="convex.convex-017" name="global_convex[ipopt]" time="0.002048" />
-    <testcase classname="convex.convex-017" name="best_known[best_known]" time="0.012228" />
-    <testcase classname="convex.convex-017" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-017" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-017" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-017" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-018" name="consistency[fatrop]" time="0.000656" />
-    <testcase classname="convex.convex-018" name="consistency[ipopt]" time="0.001824" />
-    <testcase classname="convex.convex-018" name="kkt_paper[fatrop]" time="0.000656" />
-    <testcase classname="convex.convex-018" name="kkt_ipopt[ipopt]" time="0.001824" />
-    <testcase classname="convex.convex-018" name="second_order[fatrop]" time="0.000656" />
-    <testcase classname="convex.convex-018" name="second_order[ipopt]" time="0.001824" />
-    <testcase classname="convex.convex-018" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-018" name="reference_agreement[ipopt+fatrop]" time="0.000585" />
-    <testcase classname="convex.convex-018" name="global_convex[fatrop]" time="0.000656" />
-    <testcase classname="convex.convex-018" name="global_convex[ipopt]" time="0.001824" />
-    <testcase classname="convex.convex-018" name="best_known[best_known]" time="0.001209" />
-    <testcase classname="convex.convex-018" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-018" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-018" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-018" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-019" name="consistency[fatrop]" time="0.001030" />
-    <testcase classname="convex.convex-019" name="consistency[ipopt]" time="0.002568" />
-    <testcase classname="convex.convex-019" name="kkt_paper[fatrop]" time="0.001030" />
-    <testcase classname="convex.convex-019" name="kkt_ipopt[ipopt]" time="0.002568" />
-    <testcase classname="convex.convex-019" name="second_order[fatrop]" time="0.001030" />
-    <testcase classname="convex.convex-019" name="second_order[ipopt]" time="0.002568" />
-    <testcase classname="convex.convex-019" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-019" name="reference_agreement[ipopt+fatrop]" time="0.000787" />
-    <testcase classname="convex.convex-019" name="global_convex[fatrop]" time="0.001030" />
-    <testcase classname="convex.convex-019" name="global_convex[ipopt]" time="0.002568" />
-    <testcase classname="convex.convex-019" name="best_known[best_known]" time="0.014519" />
-    <testcase classname="convex.convex-019" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-019" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-019" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-019" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-020" name="consistency[fatrop]" time="0.003684" />
-    <testcase classname="convex.convex-020" name="consistency[ipopt]" time="0.005078" />
-    <testcase classname="convex.convex-020" name="kkt_paper[fatrop]" time="0.003684" />
-    <testcase classname="convex.convex-020" name="kkt_ipopt[ipopt]" time="0.005078" />
-    <testcase classname="convex.convex-020" name="second_order[fatrop]" time="0.003684" />
-    <testcase classname="convex.convex-020" name="second_order[ipopt]" time="0.005078" />
-    <testcase classname="convex.convex-020" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-020" name="reference_agreement[ipopt+fatrop]" time="0.002238" />
-    <testcase classname="convex.convex-020" name="global_convex[fatrop]" time="0.003684" />
-    <testcase classname="convex.convex-020" name="global_convex[ipopt]" time="0.005078" />
-    <testcase classname="convex.convex-020" name="best_known[best_known]" time="0.001430" />
-    <testcase classname="convex.convex-020" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-020" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-020" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-020" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-021" name="consistency[fatrop]" time="0.001219" />
-    <testcase classname="convex.convex-021" name="consistency[ipopt]" time="0.002944" />
-    <testcase classname="convex.convex-021" name="kkt_paper[fatrop]" time="0.001219" />
-    <testcase classname="convex.convex-021" name="kkt_ipopt[ipopt]" time="0.002944" />
-    <testcase classname="convex.convex-021" name="second_order[fatrop]" time="0.001219" />
-    <testcase classname="convex.convex-021" name="second_order[ipopt]" time="0.002944" />
-    <testcase classname="convex.convex-021" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-021" name="reference_agreement[ipopt+fatrop]" time="0.000981" />
-    <testcase classname="convex.convex-021" name="global_convex[fatrop]" time="0.001219" />
-    <testcase classname="convex.convex-021" name="global_convex[ipopt]" time="0.002944" />
-    <testcase classname="convex.convex-021" name="best_known[best_known]" time="0.002322" />
-    <testcase classname="convex.convex-021" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-021" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-021" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-021" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-022" name="consistency[fatrop]" time="0.000981" />
-    <testcase classname="convex.convex-022" name="consistency[ipopt]" time="0.002366" />
-    <testcase classname="convex.convex-022" name="kkt_paper[fatrop]" time="0.000981" />
-    <testcase classname="convex.convex-022" name="kkt_ipopt[ipopt]" time="0.002366" />
-    <testcase classname="convex.convex-022" name="second_order[fatrop]" time="0.000981" />
-    <testcase classname="convex.convex-022" name="second_order[ipopt]" time="0.002366" />
-    <testcase classname="convex.convex-022" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-022" name="reference_agreement[ipopt+fatrop]" time="0.000870" />
-    <testcase classname="convex.convex-022" name="global_convex[fatrop]" time="0.000981" />
-    <testcase classname="convex.convex-022" name="global_convex[ipopt]" time="0.002366" />
-    <testcase classname="convex.convex-022" name="best_known[best_known]" time="0.002297" />
-    <testcase classname="convex.convex-022" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-022" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-022" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-022" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-023" name="consistency[fatrop]" time="0.007414" />
-    <testcase classname="convex.convex-023" name="consistency[ipopt]" time="0.005121" />
-    <testcase classname="convex.convex-023" name="kkt_paper[fatrop]" time="0.007414" />
-    <testcase classname="convex.convex-023" name="kkt_ipopt[ipopt]" time="0.005121" />
-    <testcase classname="convex.convex-023" name="second_order[fatrop]" time="0.007414" />
-    <testcase classname="convex.convex-023" name="second_order[ipopt]" time="0.005121" />
-    <testcase classname="convex.convex-023" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-023" name="reference_agreement[ipopt+fatrop]" time="0.001684" />
-    <testcase classname="convex.convex-023" name="global_convex[fatrop]" time="0.007414" />
-    <testcase classname="convex.convex-023" name="global_convex[ipopt]" time="0.005121" />
-    <testcase classname="convex.convex-023" name="best_known[best_known]" time="0.004216" />
-    <testcase classname="convex.convex-023" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-023" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-023" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="convex.convex-023" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-000" name="consistency[fatrop]" time="0.001175" />
-    <testcase classname="random_m1.m1-000" name="consistency[ipopt]" time="0.004457" />
-    <testcase classname="random_m1.m1-000" name="kkt_paper[fatrop]" time="0.001175" />
-    <testcase classname="random_m1.m1-000" name="kkt_ipopt[ipopt]" time="0.004457" />
-    <testcase classname="random_m1.m1-000" name="second_order[fatrop]" time="0.001175" />
-    <testcase classname="random_m1.m1-000" name="second_order[ipopt]" time="0.004457" />
-    <testcase classname="random_m1.m1-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-000" name="reference_agreement[ipopt+fatrop]" time="0.001112" />
-    <testcase classname="random_m1.m1-000" name="best_known[best_known]" time="0.011345" />
-    <testcase classname="random_m1.m1-000" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-000" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-001" name="consistency[fatrop]" time="0.001591" />
-    <testcase classname="random_m1.m1-001" name="consistency[ipopt]" time="0.007644" />
-    <testcase classname="random_m1.m1-001" name="kkt_paper[fatrop]" time="0.001591" />
-    <testcase classname="random_m1.m1-001" name="kkt_ipopt[ipopt]" time="0.007644" />
-    <testcase classname="random_m1.m1-001" name="second_order[fatrop]" time="0.001591" />
-    <testcase classname="random_m1.m1-001" name="second_order[ipopt]" time="0.007644" />
-    <testcase classname="random_m1.m1-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-001" name="reference_agreement[ipopt+fatrop]" time="0.002953" />
-    <testcase classname="random_m1.m1-001" name="best_known[best_known]" time="0.025579" />
-    <testcase classname="random_m1.m1-001" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-001" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-002" name="consistency[fatrop]" time="0.001684" />
-    <testcase classname="random_m1.m1-002" name="consistency[ipopt]" time="0.004623" />
-    <testcase classname="random_m1.m1-002" name="kkt_paper[fatrop]" time="0.001684" />
-    <testcase classname="random_m1.m1-002" name="kkt_ipopt[ipopt]" time="0.004623" />
-    <testcase classname="random_m1.m1-002" name="second_order[fatrop]" time="0.001684" />
-    <testcase classname="random_m1.m1-002" name="second_order[ipopt]" time="0.004623" />
-    <testcase classname="random_m1.m1-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-002" name="reference_agreement[ipopt+fatrop]" time="0.001394" />
-    <testcase classname="random_m1.m1-002" name="best_known[best_known]" time="0.022493" />
-    <testcase classname="random_m1.m1-002" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-002" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-003" name="consistency[fatrop]" time="0.001796" />
-    <testcase classname="random_m1.m1-003" name="consistency[ipopt]" time="0.008802" />
-    <testcase classname="random_m1.m1-003" name="kkt_paper[fatrop]" time="0.001796" />
-    <testcase classname="random_m1.m1-003" name="kkt_ipopt[ipopt]" time="0.008802" />
-    <testcase classname="random_m1.m1-003" name="second_order[fatrop]" time="0.001796" />
-    <testcase classname="random_m1.m1-003" name="second_order[ipopt]" time="0.008802" />
-    <testcase classname="random_m1.m1-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-003" name="reference_agreement[ipopt+fatrop]" time="0.001488" />
-    <testcase classname="random_m1.m1-003" name="best_known[best_known]" time="0.154964" />
-    <testcase classname="random_m1.m1-003" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-003" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-004" name="consistency[fatrop]" time="0.001721" />
-    <testcase classname="random_m1.m1-004" name="consistency[ipopt]" time="0.004201" />
-    <testcase classname="random_m1.m1-004" name="kkt_paper[fatrop]" time="0.001721" />
-    <testcase classname="random_m1.m1-004" name="kkt_ipopt[ipopt]" time="0.004201" />
-    <testcase classname="random_m1.m1-004" name="second_order[fatrop]" time="0.001721" />
-    <testcase classname="random_m1.m1-004" name="second_order[ipopt]" time="0.004201" />
-    <testcase classname="random_m1.m1-004" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-004" name="reference_agreement[ipopt+fatrop]" time="0.001399" />
-    <testcase classname="random_m1.m1-004" name="best_known[best_known]" time="0.030370" />
-    <testcase classname="random_m1.m1-004" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-004" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-004" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-004" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-005" name="consistency[fatrop]" time="0.001154" />
-    <testcase classname="random_m1.m1-005" name="consistency[ipopt]" time="0.002019" />
-    <testcase classname="random_m1.m1-005" name="kkt_paper[fatrop]" time="0.001154" />
-    <testcase classname="random_m1.m1-005" name="kkt_ipopt[ipopt]" time="0.002019" />
-    <testcase classname="random_m1.m1-005" name="second_order[fatrop]" time="0.001154" />
-    <testcase classname="random_m1.m1-005" name="second_order[ipopt]" time="0.002019" />
-    <testcase classname="random_m1.m1-005" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-005" name="reference_agreement[ipopt+fatrop]" time="0.000818" />
-    <testcase classname="random_m1.m1-005" name="best_known[best_known]" time="0.002463" />
-    <testcase classname="random_m1.m1-005" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-005" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-005" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-005" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-006" name="consistency[fatrop]" time="0.001310" />
-    <testcase classname="random_m1.m1-006" name="consistency[ipopt]" time="0.008592" />
-    <testcase classname="random_m1.m1-006" name="kkt_paper[fatrop]" time="0.001310" />
-    <testcase classname="random_m1.m1-006" name="kkt_ipopt[ipopt]" time="0.008592" />
-    <testcase classname="random_m1.m1-006" name="second_order[fatrop]" time="0.001310" />
-    <testcase classname="random_m1.m1-006" name="second_order[ipopt]" time="0.008592" />
-    <testcase classname="random_m1.m1-006" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-006" name="reference_agreement[ipopt+fatrop]" time="0.001032" />
-    <testcase classname="random_m1.m1-006" name="best_known[best_known]" time="0.074220" />
-    <testcase classname="random_m1.m1-006" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-006" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-006" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-006" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-007" name="consistency[fatrop]" time="0.001310" />
-    <testcase classname="random_m1.m1-007" name="consistency[ipopt]" time="0.009640" />
-    <testcase classname="random_m1.m1-007" name="kkt_paper[fatrop]" time="0.001310" />
-    <testcase classname="random_m1.m1-007" name="kkt_ipopt[ipopt]" time="0.009640" />
-    <testcase classname="random_m1.m1-007" name="second_order[fatrop]" time="0.001310" />
-    <testcase classname="random_m1.m1-007" name="second_order[ipopt]" time="0.009640" />
-    <testcase classname="random_m1.m1-007" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-007" name="reference_agreement[ipopt+fatrop]" time="0.001009" />
-    <testcase classname="random_m1.m1-007" name="best_known[best_known]" time="0.029179" />
-    <testcase classname="random_m1.m1-007" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-007" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-007" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-007" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-008" name="consistency[fatrop]" time="0.001692" />
-    <testcase classname="random_m1.m1-008" name="consistency[ipopt]" time="0.003878" />
-    <testcase classname="random_m1.m1-008" name="kkt_paper[fatrop]" time="0.001692" />
-    <testcase classname="random_m1.m1-008" name="kkt_ipopt[ipopt]" time="0.003878" />
-    <testcase classname="random_m1.m1-008" name="second_order[fatrop]" time="0.001692" />
-    <testcase classname="random_m1.m1-008" name="second_order[ipopt]" time="0.003878" />
-    <testcase classname="random_m1.m1-008" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-008" name="reference_agreement[ipopt+fatrop]" time="0.001555" />
-    <testcase classname="random_m1.m1-008" name="best_known[best_known]" time="0.068722" />
-    <testcase classname="random_m1.m1-008" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-008" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-008" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-008" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-009" name="consistency[fatrop]" time="0.000967" />
-    <testcase classname="random_m1.m1-009" name="consistency[ipopt]" time="0.007638" />
-    <testcase classname="random_m1.m1-009" name="kkt_paper[fatrop]" time="0.000967" />
-    <testcase classname="random_m1.m1-009" name="kkt_ipopt[ipopt]" time="0.007638" />
-    <testcase classname="random_m1.m1-009" name="second_order[fatrop]" time="0.000967" />
-    <testcase classname="random_m1.m1-009" name="second_order[ipopt]" time="0.007638" />
-    <testcase classname="random_m1.m1-009" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-009" name="reference_agreement[ipopt+fatrop]" time="0.000908" />
-    <testcase classname="random_m1.m1-009" name="best_known[best_known]" time="0.020568" />
-    <testcase classname="random_m1.m1-009" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-009" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-009" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-009" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-010" name="consistency[fatrop]" time="0.000948" />
-    <testcase classname="random_m1.m1-010" name="consistency[ipopt]" time="0.003958" />
-    <testcase classname="random_m1.m1-010" name="kkt_paper[fatrop]" time="0.000948" />
-    <testcase classname="random_m1.m1-010" name="kkt_ipopt[ipopt]" time="0.003958" />
-    <testcase classname="random_m1.m1-010" name="second_order[fatrop]" time="0.000948" />
-    <testcase classname="random_m1.m1-010" name="second_order[ipopt]" time="0.003958" />
-    <testcase classname="random_m1.m1-010" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-010" name="reference_agreement[ipopt+fatrop]" time="0.000856" />
-    <testcase classname="random_m1.m1-010" name="best_known[best_known]" time="0.001891" />
-    <testcase classname="random_m1.m1-010" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-010" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-010" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-010" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-011" name="consistency[fatrop]" time="0.001697" />
-    <testcase classname="random_m1.m1-011" name="consistency[ipopt]" time="0.003115" />
-    <testcase classname="random_m1.m1-011" name="kkt_paper[fatrop]" time="0.001697" />
-    <testcase classname="random_m1.m1-011" name="kkt_ipopt[ipopt]" time="0.003115" />
-    <testcase classname="random_m1.m1-011" name="second_order[fatrop]" time="0.001697" />
-    <testcase classname="random_m1.m1-011" name="second_order[ipopt]" time="0.003115" />
-    <testcase classname="random_m1.m1-011" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-011" name="reference_agreement[ipopt+fatrop]" time="0.001037" />
-    <testcase classname="random_m1.m1-011" name="best_known[best_known]" time="0.021961" />
-    <testcase classname="random_m1.m1-011" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-011" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-011" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-011" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-012" name="consistency[fatrop]" time="0.000806" />
-    <testcase classname="random_m1.m1-012" name="consistency[ipopt]" time="0.002342" />
-    <testcase classname="random_m1.m1-012" name="kkt_paper[fatrop]" time="0.000806" />
-    <testcase classname="random_m1.m1-012" name="kkt_ipopt[ipopt]" time="0.002342" />
-    <testcase classname="random_m1.m1-012" name="second_order[fatrop]" time="0.000806" />
-    <testcase classname="random_m1.m1-012" name="second_order[ipopt]" time="0.002342" />
-    <testcase classname="random_m1.m1-012" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-012" name="reference_agreement[ipopt+fatrop]" time="0.000715" />
-    <testcase classname="random_m1.m1-012" name="best_known[best_known]" time="0.002695" />
-    <testcase classname="random_m1.m1-012" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-012" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-012" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-012" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-013" name="consistency[fatrop]" time="0.001401" />
-    <testcase classname="random_m1.m1-013" name="consistency[ipopt]" time="0.003057" />
-    <testcase classname="random_m1.m1-013" name="kkt_paper[fatrop]" time="0.001401" />
-    <testcase classname="random_m1.m1-013" name="kkt_ipopt[ipopt]" time="0.003057" />
-    <testcase classname="random_m1.m1-013" name="second_order[fatrop]" time="0.001401" />
-    <testcase classname="random_m1.m1-013" name="second_order[ipopt]" time="0.003057" />
-    <testcase classname="random_m1.m1-013" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-013" name="reference_agreement[ipopt+fatrop]" time="0.001037" />
-    <testcase classname="random_m1.m1-013" name="best_known[best_known]" time="0.048532" />
-    <testcase classname="random_m1.m1-013" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-013" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-013" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-013" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-014" name="consistency[fatrop]" time="0.001648" />
-    <testcase classname="random_m1.m1-014" name="consistency[ipopt]" time="0.003300" />
-    <testcase classname="random_m1.m1-014" name="kkt_paper[fatrop]" time="0.001648" />
-    <testcase classname="random_m1.m1-014" name="kkt_ipopt[ipopt]" time="0.003300" />
-    <testcase classname="random_m1.m1-014" name="second_order[fatrop]" time="0.001648" />
-    <testcase classname="random_m1.m1-014" name="second_order[ipopt]" time="0.003300" />
-    <testcase classname="random_m1.m1-014" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-014" name="reference_agreement[ipopt+fatrop]" time="0.001281" />
-    <testcase classname="random_m1.m1-014" name="best_known[best_known]" time="0.029218" />
-    <testcase classname="random_m1.m1-014" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-014" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-014" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-014" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-015" name="consistency[fatrop]" time="0.000693" />
-    <testcase classname="random_m1.m1-015" name="consistency[ipopt]" time="0.002101" />
-    <testcase classname="random_m1.m1-015" name="kkt_paper[fatrop]" time="0.000693" />
-    <testcase classname="random_m1.m1-015" name="kkt_ipopt[ipopt]" time="0.002101" />
-    <testcase classname="random_m1.m1-015" name="second_order[fatrop]" time="0.000693" />
-    <testcase classname="random_m1.m1-015" name="second_order[ipopt]" time="0.002101" />
-    <testcase classname="random_m1.m1-015" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-015" name="reference_agreement[ipopt+fatrop]" time="0.000755" />
-    <testcase classname="random_m1.m1-015" name="best_known[best_known]" time="0.001727" />
-    <testcase classname="random_m1.m1-015" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-015" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-015" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-015" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-016" name="consistency[fatrop]" time="0.001935" />
-    <testcase classname="random_m1.m1-016" name="consistency[ipopt]" time="0.003374" />
-    <testcase classname="random_m1.m1-016" name="kkt_paper[fatrop]" time="0.001935" />
-    <testcase classname="random_m1.m1-016" name="kkt_ipopt[ipopt]" time="0.003374" />
-    <testcase classname="random_m1.m1-016" name="second_order[fatrop]" time="0.001935" />
-    <testcase classname="random_m1.m1-016" name="second_order[ipopt]" time="0.003374" />
-    <testcase classname="random_m1.m1-016" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-016" name="reference_agreement[ipopt+fatrop]" time="0.001317" />
-    <testcase classname="random_m1.m1-016" name="best_known[best_known]" time="0.030250" />
-    <testcase classname="random_m1.m1-016" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-016" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-016" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-016" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-017" name="consistency[fatrop]" time="0.003522" />
-    <testcase classname="random_m1.m1-017" name="consistency[ipopt]" time="0.004242" />
-    <testcase classname="random_m1.m1-017" name="kkt_paper[fatrop]" time="0.003522" />
-    <testcase classname="random_m1.m1-017" name="kkt_ipopt[ipopt]" time="0.004242" />
-    <testcase classname="random_m1.m1-017" name="second_order[fatrop]" time="0.003522" />
-    <testcase classname="random_m1.m1-017" name="second_order[ipopt]" time="0.004242" />
-    <testcase classname="random_m1.m1-017" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-017" name="reference_agreement[ipopt+fatrop]" time="0.001149" />
-    <testcase classname="random_m1.m1-017" name="best_known[best_known]" time="0.003040" />
-    <testcase classname="random_m1.m1-017" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-017" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-017" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-017" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-018" name="consistency[fatrop]" time="0.002575" />
-    <testcase classname="random_m1.m1-018" name="consistency[ipopt]" time="0.002996" />
-    <testcase classname="random_m1.m1-018" name="kkt_paper[fatrop]" time="0.002575" />
-    <testcase classname="random_m1.m1-018" name="kkt_ipopt[ipopt]" time="0.002996" />
-    <testcase classname="random_m1.m1-018" name="second_order[fatrop]" time="0.002575" />
-    <testcase classname="random_m1.m1-018" name="second_order[ipopt]" time="0.002996" />
-    <testcase classname="random_m1.m1-018" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-018" name="reference_agreement[ipopt+fatrop]" time="0.001167" />
-    <testcase classname="random_m1.m1-018" name="best_known[best_known]" time="0.017820" />
-    <testcase classname="random_m1.m1-018" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-018" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-018" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-018" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-019" name="consistency[fatrop]" time="0.002840" />
-    <testcase classname="random_m1.m1-019" name="consistency[ipopt]" time="0.015452" />
-    <testcase classname="random_m1.m1-019" name="kkt_paper[fatrop]" time="0.002840" />
-    <testcase classname="random_m1.m1-019" name="kkt_ipopt[ipopt]" time="0.015452" />
-    <testcase classname="random_m1.m1-019" name="second_order[fatrop]" time="0.002840" />
-    <testcase classname="random_m1.m1-019" name="second_order[ipopt]" time="0.015452" />
-    <testcase classname="random_m1.m1-019" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-019" name="reference_agreement[ipopt+fatrop]" time="0.001630" />
-    <testcase classname="random_m1.m1-019" name="best_known[best_known]" time="0.410185" />
-    <testcase classname="random_m1.m1-019" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-019" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-019" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-019" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-020" name="consistency[fatrop]" time="0.001071" />
-    <testcase classname="random_m1.m1-020" name="consistency[ipopt]" time="0.002064" />
-    <testcase classname="random_m1.m1-020" name="kkt_paper[fatrop]" time="0.001071" />
-    <testcase classname="random_m1.m1-020" name="kkt_ipopt[ipopt]" time="0.002064" />
-    <testcase classname="random_m1.m1-020" name="second_order[fatrop]" time="0.001071" />
-    <testcase classname="random_m1.m1-020" name="second_order[ipopt]" time="0.002064" />
-    <testcase classname="random_m1.m1-020" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-020" name="reference_agreement[ipopt+fatrop]" time="0.000699" />
-    <testcase classname="random_m1.m1-020" name="best_known[best_known]" time="0.014677" />
-    <testcase classname="random_m1.m1-020" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-020" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-020" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-020" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-021" name="consistency[fatrop]" time="0.000767" />
-    <testcase classname="random_m1.m1-021" name="consistency[ipopt]" time="0.006147" />
-    <testcase classname="random_m1.m1-021" name="kkt_paper[fatrop]" time="0.000767" />
-    <testcase classname="random_m1.m1-021" name="kkt_ipopt[ipopt]" time="0.006147" />
-    <testcase classname="random_m1.m1-021" name="second_order[fatrop]" time="0.000767" />
-    <testcase classname="random_m1.m1-021" name="second_order[ipopt]" time="0.006147" />
-    <testcase classname="random_m1.m1-021" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-021" name="reference_agreement[ipopt+fatrop]" time="0.000751" />
-    <testcase classname="random_m1.m1-021" name="best_known[best_known]" time="0.022373" />
-    <testcase classname="random_m1.m1-021" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-021" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-021" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-021" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-022" name="consistency[fatrop]" time="0.001603" />
-    <testcase classname="random_m1.m1-022" name="consistency[ipopt]" time="0.006023" />
-    <testcase classname="random_m1.m1-022" name="kkt_paper[fatrop]" time="0.001603" />
-    <testcase classname="random_m1.m1-022" name="kkt_ipopt[ipopt]" time="0.006023" />
-    <testcase classname="random_m1.m1-022" name="second_order[fatrop]" time="0.001603" />
-    <testcase classname="random_m1.m1-022" name="second_order[ipopt]" time="0.006023" />
-    <testcase classname="random_m1.m1-022" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-022" name="reference_agreement[ipopt+fatrop]" time="0.001727" />
-    <testcase classname="random_m1.m1-022" name="best_known[best_known]" time="0.137621" />
-    <testcase classname="random_m1.m1-022" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-022" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-022" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-022" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-023" name="consistency[fatrop]" time="0.001232" />
-    <testcase classname="random_m1.m1-023" name="consistency[ipopt]" time="0.002343" />
-    <testcase classname="random_m1.m1-023" name="kkt_paper[fatrop]" time="0.001232" />
-    <testcase classname="random_m1.m1-023" name="kkt_ipopt[ipopt]" time="0.002343" />
-    <testcase classname="random_m1.m1-023" name="second_order[fatrop]" time="0.001232" />
-    <testcase classname="random_m1.m1-023" name="second_order[ipopt]" time="0.002343" />
-    <testcase classname="random_m1.m1-023" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-023" name="reference_agreement[ipopt+fatrop]" time="0.000935" />
-    <testcase classname="random_m1.m1-023" name="best_known[best_known]" time="0.002996" />
-    <testcase classname="random_m1.m1-023" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-023" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-023" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m1.m1-023" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-000" name="consistency[fatrop]" time="0.003114" />
-    <testcase classname="random_m2.m2-000" name="consistency[ipopt]" time="0.003868" />
-    <testcase classname="random_m2.m2-000" name="kkt_paper[fatrop]" time="0.003114" />
-    <testcase classname="random_m2.m2-000" name="kkt_ipopt[ipopt]" time="0.003868" />
-    <testcase classname="random_m2.m2-000" name="second_order[fatrop]" time="0.003114" />
-    <testcase classname="random_m2.m2-000" name="second_order[ipopt]" time="0.003868" />
-    <testcase classname="random_m2.m2-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-000" name="reference_agreement[ipopt+fatrop]" time="0.001203" />
-    <testcase classname="random_m2.m2-000" name="best_known[best_known]" time="0.044706" />
-    <testcase classname="random_m2.m2-000" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-000" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-001" name="consistency[fatrop]" time="0.001123" />
-    <testcase classname="random_m2.m2-001" name="consistency[ipopt]" time="0.003463" />
-    <testcase classname="random_m2.m2-001" name="kkt_paper[fatrop]" time="0.001123" />
-    <testcase classname="random_m2.m2-001" name="kkt_ipopt[ipopt]" time="0.003463" />
-    <testcase classname="random_m2.m2-001" name="second_order[fatrop]" time="0.001123" />
-    <testcase classname="random_m2.m2-001" name="second_order[ipopt]" time="0.003463" />
-    <testcase classname="random_m2.m2-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-001" name="reference_agreement[ipopt+fatrop]" time="0.001037" />
-    <testcase classname="random_m2.m2-001" name="best_known[best_known]" time="0.025419" />
-    <testcase classname="random_m2.m2-001" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-001" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-002" name="consistency[fatrop]" time="0.001631" />
-    <testcase classname="random_m2.m2-002" name="consistency[ipopt]" time="0.003082" />
-    <testcase classname="random_m2.m2-002" name="kkt_paper[fatrop]" time="0.001631" />
-    <testcase classname="random_m2.m2-002" name="kkt_ipopt[ipopt]" time="0.003082" />
-    <testcase classname="random_m2.m2-002" name="second_order[fatrop]" time="0.001631" />
-    <testcase classname="random_m2.m2-002" name="second_order[ipopt]" time="0.003082" />
-    <testcase classname="random_m2.m2-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-002" name="reference_agreement[ipopt+fatrop]" time="0.001039" />
-    <testcase classname="random_m2.m2-002" name="best_known[best_known]" time="0.022339" />
-    <testcase classname="random_m2.m2-002" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-002" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-003" name="consistency[fatrop]" time="0.001648" />
-    <testcase classname="random_m2.m2-003" name="consistency[ipopt]" time="0.002971" />
-    <testcase classname="random_m2.m2-003" name="kkt_paper[fatrop]" time="0.001648" />
-    <testcase classname="random_m2.m2-003" name="kkt_ipopt[ipopt]" time="0.002971" />
-    <testcase classname="random_m2.m2-003" name="second_order[fatrop]" time="0.001648" />
-    <testcase classname="random_m2.m2-003" name="second_order[ipopt]" time="0.002971" />
-    <testcase classname="random_m2.m2-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-003" name="reference_agreement[ipopt+fatrop]" time="0.001062" />
-    <testcase classname="random_m2.m2-003" name="best_known[best_known]" time="0.096704" />
-    <testcase classname="random_m2.m2-003" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-003" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-004" name="consistency[fatrop]" time="0.001581" />
-    <testcase classname="random_m2.m2-004" name="consistency[ipopt]" time="0.003342" />
-    <testcase classname="random_m2.m2-004" name="kkt_paper[fatrop]" time="0.001581" />
-    <testcase classname="random_m2.m2-004" name="kkt_ipopt[ipopt]" time="0.003342" />
-    <testcase classname="random_m2.m2-004" name="second_order[fatrop]" time="0.001581" />
-    <testcase classname="random_m2.m2-004" name="second_order[ipopt]" time="0.003342" />
-    <testcase classname="random_m2.m2-004" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-004" name="reference_agreement[ipopt+fatrop]" time="0.001421" />
-    <testcase classname="random_m2.m2-004" name="best_known[best_known]" time="0.028018" />
-    <testcase classname="random_m2.m2-004" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-004" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-004" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-004" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-005" name="consistency[fatrop]" time="0.001607" />
-    <testcase classname="random_m2.m2-005" name="consistency[ipopt]" time="0.002335" />
-    <testcase classname="random_m2.m2-005" name="kkt_paper[fatrop]" time="0.001607" />
-    <testcase classname="random_m2.m2-005" name="kkt_ipopt[ipopt]" time="0.002335" />
-    <testcase classname="random_m2.m2-005" name="second_order[fatrop]" time="0.001607" />
-    <testcase classname="random_m2.m2-005" name="second_order[ipopt]" time="0.002335" />
-    <testcase classname="random_m2.m2-005" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-005" name="reference_agreement[ipopt+fatrop]" time="0.000842" />
-    <testcase classname="random_m2.m2-005" name="best_known[best_known]" time="0.002471" />
-    <testcase classname="random_m2.m2-005" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-005" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-005" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-005" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-006" name="consistency[fatrop]" time="0.001275" />
-    <testcase classname="random_m2.m2-006" name="consistency[ipopt]" time="0.003015" />
-    <testcase classname="random_m2.m2-006" name="kkt_paper[fatrop]" time="0.001275" />
-    <testcase classname="random_m2.m2-006" name="kkt_ipopt[ipopt]" time="0.003015" />
-    <testcase classname="random_m2.m2-006" name="second_order[fatrop]" time="0.001275" />
-    <testcase classname="random_m2.m2-006" name="second_order[ipopt]" time="0.003015" />
-    <testcase classname="random_m2.m2-006" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-006" name="reference_agreement[ipopt+fatrop]" time="0.000994" />
-    <testcase classname="random_m2.m2-006" name="best_known[best_known]" time="0.079286" />
-    <testcase classname="random_m2.m2-006" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-006" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-006" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-006" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-007" name="consistency[fatrop]" time="0.003317" />
-    <testcase classname="random_m2.m2-007" name="consistency[ipopt]" time="0.007205" />
-    <testcase classname="random_m2.m2-007" name="kkt_paper[fatrop]" time="0.003317" />
-    <testcase classname="random_m2.m2-007" name="kkt_ipopt[ipopt]" time="0.007205" />
-    <testcase classname="random_m2.m2-007" name="second_order[fatrop]" time="0.003317" />
-    <testcase classname="random_m2.m2-007" name="second_order[ipopt]" time="0.007205" />
-    <testcase classname="random_m2.m2-007" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-007" name="reference_agreement[ipopt+fatrop]" time="0.000950" />
-    <testcase classname="random_m2.m2-007" name="best_known[best_known]" time="0.020968" />
-    <testcase classname="random_m2.m2-007" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-007" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-007" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-007" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-008" name="consistency[fatrop]" time="0.002644" />
-    <testcase classname="random_m2.m2-008" name="consistency[ipopt]" time="0.003275" />
-    <testcase classname="random_m2.m2-008" name="kkt_paper[fatrop]" time="0.002644" />
-    <testcase classname="random_m2.m2-008" name="kkt_ipopt[ipopt]" time="0.003275" />
-    <testcase classname="random_m2.m2-008" name="second_order[fatrop]" time="0.002644" />
-    <testcase classname="random_m2.m2-008" name="second_order[ipopt]" time="0.003275" />
-    <testcase classname="random_m2.m2-008" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-008" name="reference_agreement[ipopt+fatrop]" time="0.001216" />
-    <testcase classname="random_m2.m2-008" name="best_known[best_known]" time="0.066735" />
-    <testcase classname="random_m2.m2-008" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-008" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-008" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-008" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-009" name="consistency[fatrop]" time="0.001686" />
-    <testcase classname="random_m2.m2-009" name="consistency[ipopt]" time="0.002792" />
-    <testcase classname="random_m2.m2-009" name="kkt_paper[fatrop]" time="0.001686" />
-    <testcase classname="random_m2.m2-009" name="kkt_ipopt[ipopt]" time="0.002792" />
-    <testcase classname="random_m2.m2-009" name="second_order[fatrop]" time="0.001686" />
-    <testcase classname="random_m2.m2-009" name="second_order[ipopt]" time="0.002792" />
-    <testcase classname="random_m2.m2-009" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-009" name="reference_agreement[ipopt+fatrop]" time="0.001102" />
-    <testcase classname="random_m2.m2-009" name="best_known[best_known]" time="0.019573" />
-    <testcase classname="random_m2.m2-009" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-009" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-009" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-009" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-010" name="consistency[fatrop]" time="0.000732" />
-    <testcase classname="random_m2.m2-010" name="consistency[ipopt]" time="0.002209" />
-    <testcase classname="random_m2.m2-010" name="kkt_paper[fatrop]" time="0.000732" />
-    <testcase classname="random_m2.m2-010" name="kkt_ipopt[ipopt]" time="0.002209" />
-    <testcase classname="random_m2.m2-010" name="second_order[fatrop]" time="0.000732" />
-    <testcase classname="random_m2.m2-010" name="second_order[ipopt]" time="0.002209" />
-    <testcase classname="random_m2.m2-010" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-010" name="reference_agreement[ipopt+fatrop]" time="0.000672" />
-    <testcase classname="random_m2.m2-010" name="best_known[best_known]" time="0.006135" />
-    <testcase classname="random_m2.m2-010" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-010" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-010" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-010" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-011" name="consistency[fatrop]" time="0.001563" />
-    <testcase classname="random_m2.m2-011" name="consistency[ipopt]" time="0.003496" />
-    <testcase classname="random_m2.m2-011" name="kkt_paper[fatrop]" time="0.001563" />
-    <testcase classname="random_m2.m2-011" name="kkt_ipopt[ipopt]" time="0.003496" />
-    <testcase classname="random_m2.m2-011" name="second_order[fatrop]" time="0.001563" />
-    <testcase classname="random_m2.m2-011" name="second_order[ipopt]" time="0.003496" />
-    <testcase classname="random_m2.m2-011" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-011" name="reference_agreement[ipopt+fatrop]" time="0.001198" />
-    <testcase classname="random_m2.m2-011" name="best_known[best_known]" time="0.021713" />
-    <testcase classname="random_m2.m2-011" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-011" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-011" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-011" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-012" name="consistency[fatrop]" time="0.001150" />
-    <testcase classname="random_m2.m2-012" name="consistency[ipopt]" time="0.002025" />
-    <testcase classname="random_m2.m2-012" name="kkt_paper[fatrop]" time="0.001150" />
-    <testcase classname="random_m2.m2-012" name="kkt_ipopt[ipopt]" time="0.002025" />
-    <testcase classname="random_m2.m2-012" name="second_order[fatrop]" time="0.001150" />
-    <testcase classname="random_m2.m2-012" name="second_order[ipopt]" time="0.002025" />
-    <testcase classname="random_m2.m2-012" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-012" name="reference_agreement[ipopt+fatrop]" time="0.001020" />
-    <testcase classname="random_m2.m2-012" name="best_known[best_known]" time="0.003627" />
-    <testcase classname="random_m2.m2-012" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-012" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-012" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-012" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-013" name="consistency[fatrop]" time="0.001203" />
-    <testcase classname="random_m2.m2-013" name="consistency[ipopt]" time="0.003431" />
-    <testcase classname="random_m2.m2-013" name="kkt_paper[fatrop]" time="0.001203" />
-    <testcase classname="random_m2.m2-013" name="kkt_ipopt[ipopt]" time="0.003431" />
-    <testcase classname="random_m2.m2-013" name="second_order[fatrop]" time="0.001203" />
-    <testcase classname="random_m2.m2-013" name="second_order[ipopt]" time="0.003431" />
-    <testcase classname="random_m2.m2-013" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-013" name="reference_agreement[ipopt+fatrop]" time="0.001088" />
-    <testcase classname="random_m2.m2-013" name="best_known[best_known]" time="0.053412" />
-    <testcase classname="random_m2.m2-013" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-013" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-013" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-013" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-014" name="consistency[fatrop]" time="0.001480" />
-    <testcase classname="random_m2.m2-014" name="consistency[ipopt]" time="0.002604" />
-    <testcase classname="random_m2.m2-014" name="kkt_paper[fatrop]" time="0.001480" />
-    <testcase classname="random_m2.m2-014" name="kkt_ipopt[ipopt]" time="0.002604" />
-    <testcase classname="random_m2.m2-014" name="second_order[fatrop]" time="0.001480" />
-    <testcase classname="random_m2.m2-014" name="second_order[ipopt]" time="0.002604" />
-    <testcase classname="random_m2.m2-014" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-014" name="reference_agreement[ipopt+fatrop]" time="0.001263" />
-    <testcase classname="random_m2.m2-014" name="best_known[best_known]" time="0.050300" />
-    <testcase classname="random_m2.m2-014" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-014" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-014" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-014" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-015" name="consistency[fatrop]" time="0.001081" />
-    <testcase classname="random_m2.m2-015" name="consistency[ipopt]" time="0.002000" />
-    <testcase classname="random_m2.m2-015" name="kkt_paper[fatrop]" time="0.001081" />
-    <testcase classname="random_m2.m2-015" name="kkt_ipopt[ipopt]" time="0.002000" />
-    <testcase classname="random_m2.m2-015" name="second_order[fatrop]" time="0.001081" />
-    <testcase classname="random_m2.m2-015" name="second_order[ipopt]" time="0.002000" />
-    <testcase classname="random_m2.m2-015" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-015" name="reference_agreement[ipopt+fatrop]" time="0.000731" />
-    <testcase classname="random_m2.m2-015" name="best_known[best_known]" time="0.001834" />
-    <testcase classname="random_m2.m2-015" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-015" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-015" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-015" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-016" name="consistency[fatrop]" time="0.001317" />
-    <testcase classname="random_m2.m2-016" name="consistency[ipopt]" time="0.005127" />
-    <testcase classname="random_m2.m2-016" name="kkt_paper[fatrop]" time="0.001317" />
-    <testcase classname="random_m2.m2-016" name="kkt_ipopt[ipopt]" time="0.005127" />
-    <testcase classname="random_m2.m2-016" name="second_order[fatrop]" time="0.001317" />
-    <testcase classname="random_m2.m2-016" name="second_order[ipopt]" time="0.005127" />
-    <testcase classname="random_m2.m2-016" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-016" name="reference_agreement[ipopt+fatrop]" time="0.001645" />
-    <testcase classname="random_m2.m2-016" name="best_known[best_known]" time="0.039780" />
-    <testcase classname="random_m2.m2-016" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-016" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-016" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-016" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-017" name="consistency[fatrop]" time="0.005188" />
-    <testcase classname="random_m2.m2-017" name="consistency[ipopt]" time="0.007186" />
-    <testcase classname="random_m2.m2-017" name="kkt_paper[fatrop]" time="0.005188" />
-    <testcase classname="random_m2.m2-017" name="kkt_ipopt[ipopt]" time="0.007186" />
-    <testcase classname="random_m2.m2-017" name="second_order[fatrop]" time="0.005188" />
-    <testcase classname="random_m2.m2-017" name="second_order[ipopt]" time="0.007186" />
-    <testcase classname="random_m2.m2-017" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-017" name="reference_agreement[ipopt+fatrop]" time="0.003023" />
-    <testcase classname="random_m2.m2-017" name="best_known[best_known]" time="0.003204" />
-    <testcase classname="random_m2.m2-017" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-017" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-017" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-017" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-018" name="consistency[fatrop]" time="0.006725" />
-    <testcase classname="random_m2.m2-018" name="consistency[ipopt]" time="0.008279" />
-    <testcase classname="random_m2.m2-018" name="kkt_paper[fatrop]" time="0.006725" />
-    <testcase classname="random_m2.m2-018" name="kkt_ipopt[ipopt]" time="0.008279" />
-    <testcase classname="random_m2.m2-018" name="second_order[fatrop]" time="0.006725" />
-    <testcase classname="random_m2.m2-018" name="second_order[ipopt]" time="0.008279" />
-    <testcase classname="random_m2.m2-018" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-018" name="reference_agreement[ipopt+fatrop]" time="0.001310" />
-    <testcase classname="random_m2.m2-018" name="best_known[best_known]" time="0.017563" />
-    <testcase classname="random_m2.m2-018" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-018" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-018" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-018" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-019" name="consistency[fatrop]" time="0.001057" />
-    <testcase classname="random_m2.m2-019" name="consistency[ipopt]" time="0.003253" />
-    <testcase classname="random_m2.m2-019" name="kkt_paper[fatrop]" time="0.001057" />
-    <testcase classname="random_m2.m2-019" name="kkt_ipopt[ipopt]" time="0.003253" />
-    <testcase classname="random_m2.m2-019" name="second_order[fatrop]" time="0.001057" />
-    <testcase classname="random_m2.m2-019" name="second_order[ipopt]" time="0.003253" />
-    <testcase classname="random_m2.m2-019" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-019" name="reference_agreement[ipopt+fatrop]" time="0.001047" />
-    <testcase classname="random_m2.m2-019" name="best_known[best_known]" time="0.128813" />
-    <testcase classname="random_m2.m2-019" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-019" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-019" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-019" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-020" name="consistency[fatrop]" time="0.001197" />
-    <testcase classname="random_m2.m2-020" name="consistency[ipopt]" time="0.007735" />
-    <testcase classname="random_m2.m2-020" name="kkt_paper[fatrop]" time="0.001197" />
-    <testcase classname="random_m2.m2-020" name="kkt_ipopt[ipopt]" time="0.007735" />
-    <testcase classname="random_m2.m2-020" name="second_order[fatrop]" time="0.001197" />
-    <testcase classname="random_m2.m2-020" name="second_order[ipopt]" time="0.007735" />
-    <testcase classname="random_m2.m2-020" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-020" name="reference_agreement[ipopt+fatrop]" time="0.005433" />
-    <testcase classname="random_m2.m2-020" name="best_known[best_known]" time="0.022602" />
-    <testcase classname="random_m2.m2-020" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-020" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-020" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-020" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-021" name="consistency[fatrop]" time="0.000932" />
-    <testcase classname="random_m2.m2-021" name="consistency[ipopt]" time="0.002745" />
-    <testcase classname="random_m2.m2-021" name="kkt_paper[fatrop]" time="0.000932" />
-    <testcase classname="random_m2.m2-021" name="kkt_ipopt[ipopt]" time="0.002745" />
-    <testcase classname="random_m2.m2-021" name="second_order[fatrop]" time="0.000932" />
-    <testcase classname="random_m2.m2-021" name="second_order[ipopt]" time="0.002745" />
-    <testcase classname="random_m2.m2-021" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-021" name="reference_agreement[ipopt+fatrop]" time="0.000723" />
-    <testcase classname="random_m2.m2-021" name="best_known[best_known]" time="0.021995" />
-    <testcase classname="random_m2.m2-021" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-021" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-021" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-021" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-022" name="consistency[fatrop]" time="0.002119" />
-    <testcase classname="random_m2.m2-022" name="consistency[ipopt]" time="0.005302" />
-    <testcase classname="random_m2.m2-022" name="kkt_paper[fatrop]" time="0.002119" />
-    <testcase classname="random_m2.m2-022" name="kkt_ipopt[ipopt]" time="0.005302" />
-    <testcase classname="random_m2.m2-022" name="second_order[fatrop]" time="0.002119" />
-    <testcase classname="random_m2.m2-022" name="second_order[ipopt]" time="0.005302" />
-    <testcase classname="random_m2.m2-022" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-022" name="reference_agreement[ipopt+fatrop]" time="0.001818" />
-    <testcase classname="random_m2.m2-022" name="best_known[best_known]" time="0.027838" />
-    <testcase classname="random_m2.m2-022" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-022" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-022" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-022" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-023" name="consistency[fatrop]" time="0.006606" />
-    <testcase classname="random_m2.m2-023" name="consistency[ipopt]" time="0.002478" />
-    <testcase classname="random_m2.m2-023" name="kkt_paper[fatrop]" time="0.006606" />
-    <testcase classname="random_m2.m2-023" name="kkt_ipopt[ipopt]" time="0.002478" />
-    <testcase classname="random_m2.m2-023" name="second_order[fatrop]" time="0.006606" />
-    <testcase classname="random_m2.m2-023" name="second_order[ipopt]" time="0.002478" />
-    <testcase classname="random_m2.m2-023" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-023" name="reference_agreement[ipopt+fatrop]" time="0.000832" />
-    <testcase classname="random_m2.m2-023" name="best_known[best_known]" time="0.003410" />
-    <testcase classname="random_m2.m2-023" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-023" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-023" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m2.m2-023" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-000" name="consistency[fatrop]" time="0.001367" />
-    <testcase classname="random_m3.m3-000" name="consistency[ipopt]" time="0.002342" />
-    <testcase classname="random_m3.m3-000" name="kkt_paper[fatrop]" time="0.001367" />
-    <testcase classname="random_m3.m3-000" name="kkt_ipopt[ipopt]" time="0.002342" />
-    <testcase classname="random_m3.m3-000" name="second_order[fatrop]" time="0.001367" />
-    <testcase classname="random_m3.m3-000" name="second_order[ipopt]" time="0.002342" />
-    <testcase classname="random_m3.m3-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-000" name="reference_agreement[ipopt+fatrop]" time="0.000973" />
-    <testcase classname="random_m3.m3-000" name="best_known[best_known]" time="0.002168" />
-    <testcase classname="random_m3.m3-000" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-000" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-001" name="consistency[fatrop]" time="0.000829" />
-    <testcase classname="random_m3.m3-001" name="consistency[ipopt]" time="0.002146" />
-    <testcase classname="random_m3.m3-001" name="kkt_paper[fatrop]" time="0.000829" />
-    <testcase classname="random_m3.m3-001" name="kkt_ipopt[ipopt]" time="0.002146" />
-    <testcase classname="random_m3.m3-001" name="second_order[fatrop]" time="0.000829" />
-    <testcase classname="random_m3.m3-001" name="second_order[ipopt]" time="0.002146" />
-    <testcase classname="random_m3.m3-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-001" name="reference_agreement[ipopt+fatrop]" time="0.000754" />
-    <testcase classname="random_m3.m3-001" name="best_known[best_known]" time="0.022424" />
-    <testcase classname="random_m3.m3-001" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-001" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-002" name="consistency[fatrop]" time="0.001924" />
-    <testcase classname="random_m3.m3-002" name="consistency[ipopt]" time="0.005207" />
-    <testcase classname="random_m3.m3-002" name="kkt_paper[fatrop]" time="0.001924" />
-    <testcase classname="random_m3.m3-002" name="kkt_ipopt[ipopt]" time="0.005207" />
-    <testcase classname="random_m3.m3-002" name="second_order[fatrop]" time="0.001924" />
-    <testcase classname="random_m3.m3-002" name="second_order[ipopt]" time="0.005207" />
-    <testcase classname="random_m3.m3-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-002" name="reference_agreement[ipopt+fatrop]" time="0.001304" />
-    <testcase classname="random_m3.m3-002" name="best_known[best_known]" time="0.040049" />
-    <testcase classname="random_m3.m3-002" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-002" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-003" name="consistency[fatrop]" time="0.001965" />
-    <testcase classname="random_m3.m3-003" name="consistency[ipopt]" time="0.003844" />
-    <testcase classname="random_m3.m3-003" name="kkt_paper[fatrop]" time="0.001965" />
-    <testcase classname="random_m3.m3-003" name="kkt_ipopt[ipopt]" time="0.003844" />
-    <testcase classname="random_m3.m3-003" name="second_order[fatrop]" time="0.001965" />
-    <testcase classname="random_m3.m3-003" name="second_order[ipopt]" time="0.003844" />
-    <testcase classname="random_m3.m3-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-003" name="reference_agreement[ipopt+fatrop]" time="0.001358" />
-    <testcase classname="random_m3.m3-003" name="best_known[best_known]" time="0.107448" />
-    <testcase classname="random_m3.m3-003" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-003" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-004" name="consistency[fatrop]" time="0.002131" />
-    <testcase classname="random_m3.m3-004" name="consistency[ipopt]" time="0.004325" />
-    <testcase classname="random_m3.m3-004" name="kkt_paper[fatrop]" time="0.002131" />
-    <testcase classname="random_m3.m3-004" name="kkt_ipopt[ipopt]" time="0.004325" />
-    <testcase classname="random_m3.m3-004" name="second_order[fatrop]" time="0.002131" />
-    <testcase classname="random_m3.m3-004" name="second_order[ipopt]" time="0.004325" />
-    <testcase classname="random_m3.m3-004" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-004" name="reference_agreement[ipopt+fatrop]" time="0.001717" />
-    <testcase classname="random_m3.m3-004" name="best_known[best_known]" time="0.041097" />
-    <testcase classname="random_m3.m3-004" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-004" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-004" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-004" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-005" name="consistency[fatrop]" time="0.001128" />
-    <testcase classname="random_m3.m3-005" name="consistency[ipopt]" time="0.003582" />
-    <testcase classname="random_m3.m3-005" name="kkt_paper[fatrop]" time="0.001128" />
-    <testcase classname="random_m3.m3-005" name="kkt_ipopt[ipopt]" time="0.003582" />
-    <testcase classname="random_m3.m3-005" name="second_order[fatrop]" time="0.001128" />
-    <testcase classname="random_m3.m3-005" name="second_order[ipopt]" time="0.003582" />
-    <testcase classname="random_m3.m3-005" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-005" name="reference_agreement[ipopt+fatrop]" time="0.001106" />
-    <testcase classname="random_m3.m3-005" name="best_known[best_known]" time="0.002297" />
-    <testcase classname="random_m3.m3-005" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-005" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-005" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-005" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-006" name="consistency[fatrop]" time="0.000966" />
-    <testcase classname="random_m3.m3-006" name="consistency[ipopt]" time="0.002544" />
-    <testcase classname="random_m3.m3-006" name="kkt_paper[fatrop]" time="0.000966" />
-    <testcase classname="random_m3.m3-006" name="kkt_ipopt[ipopt]" time="0.002544" />
-    <testcase classname="random_m3.m3-006" name="second_order[fatrop]" time="0.000966" />
-    <testcase classname="random_m3.m3-006" name="second_order[ipopt]" time="0.002544" />
-    <testcase classname="random_m3.m3-006" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-006" name="reference_agreement[ipopt+fatrop]" time="0.000724" />
-    <testcase classname="random_m3.m3-006" name="best_known[best_known]" time="0.003605" />
-    <testcase classname="random_m3.m3-006" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-006" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-006" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-006" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-007" name="consistency[fatrop]" time="0.002013" />
-    <testcase classname="random_m3.m3-007" name="consistency[ipopt]" time="0.005584" />
-    <testcase classname="random_m3.m3-007" name="kkt_paper[fatrop]" time="0.002013" />
-    <testcase classname="random_m3.m3-007" name="kkt_ipopt[ipopt]" time="0.005584" />
-    <testcase classname="random_m3.m3-007" name="second_order[fatrop]" time="0.002013" />
-    <testcase classname="random_m3.m3-007" name="second_order[ipopt]" time="0.005584" />
-    <testcase classname="random_m3.m3-007" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-007" name="reference_agreement[ipopt+fatrop]" time="0.001970" />
-    <testcase classname="random_m3.m3-007" name="best_known[best_known]" time="0.047053" />
-    <testcase classname="random_m3.m3-007" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-007" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-007" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-007" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-008" name="consistency[fatrop]" time="0.002056" />
-    <testcase classname="random_m3.m3-008" name="consistency[ipopt]" time="0.004416" />
-    <testcase classname="random_m3.m3-008" name="kkt_paper[fatrop]" time="0.002056" />
-    <testcase classname="random_m3.m3-008" name="kkt_ipopt[ipopt]" time="0.004416" />
-    <testcase classname="random_m3.m3-008" name="second_order[fatrop]" time="0.002056" />
-    <testcase classname="random_m3.m3-008" name="second_order[ipopt]" time="0.004416" />
-    <testcase classname="random_m3.m3-008" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-008" name="reference_agreement[ipopt+fatrop]" time="0.001724" />
-    <testcase classname="random_m3.m3-008" name="best_known[best_known]" time="0.098734" />
-    <testcase classname="random_m3.m3-008" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-008" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-008" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-008" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-009" name="consistency[fatrop]" time="0.001941" />
-    <testcase classname="random_m3.m3-009" name="consistency[ipopt]" time="0.003615" />
-    <testcase classname="random_m3.m3-009" name="kkt_paper[fatrop]" time="0.001941" />
-    <testcase classname="random_m3.m3-009" name="kkt_ipopt[ipopt]" time="0.003615" />
-    <testcase classname="random_m3.m3-009" name="second_order[fatrop]" time="0.001941" />
-    <testcase classname="random_m3.m3-009" name="second_order[ipopt]" time="0.003615" />
-    <testcase classname="random_m3.m3-009" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-009" name="reference_agreement[ipopt+fatrop]" time="0.001327" />
-    <testcase classname="random_m3.m3-009" name="best_known[best_known]" time="0.023678" />
-    <testcase classname="random_m3.m3-009" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-009" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-009" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-009" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-010" name="consistency[fatrop]" time="0.002099" />
-    <testcase classname="random_m3.m3-010" name="consistency[ipopt]" time="0.003245" />
-    <testcase classname="random_m3.m3-010" name="kkt_paper[fatrop]" time="0.002099" />
-    <testcase classname="random_m3.m3-010" name="kkt_ipopt[ipopt]" time="0.003245" />
-    <testcase classname="random_m3.m3-010" name="second_order[fatrop]" time="0.002099" />
-    <testcase classname="random_m3.m3-010" name="second_order[ipopt]" time="0.003245" />
-    <testcase classname="random_m3.m3-010" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-010" name="reference_agreement[ipopt+fatrop]" time="0.001293" />
-    <testcase classname="random_m3.m3-010" name="best_known[best_known]" time="0.025788" />
-    <testcase classname="random_m3.m3-010" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-010" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-010" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-010" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-011" name="consistency[fatrop]" time="0.005269" />
-    <testcase classname="random_m3.m3-011" name="consistency[ipopt]" time="0.009260" />
-    <testcase classname="random_m3.m3-011" name="kkt_paper[fatrop]" time="0.005269" />
-    <testcase classname="random_m3.m3-011" name="kkt_ipopt[ipopt]" time="0.009260" />
-    <testcase classname="random_m3.m3-011" name="second_order[fatrop]" time="0.005269" />
-    <testcase classname="random_m3.m3-011" name="second_order[ipopt]" time="0.009260" />
-    <testcase classname="random_m3.m3-011" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-011" name="reference_agreement[ipopt+fatrop]" time="0.001340" />
-    <testcase classname="random_m3.m3-011" name="best_known[best_known]" time="0.017968" />
-    <testcase classname="random_m3.m3-011" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-011" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-011" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-011" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-012" name="consistency[fatrop]" time="0.001247" />
-    <testcase classname="random_m3.m3-012" name="consistency[ipopt]" time="0.003000" />
-    <testcase classname="random_m3.m3-012" name="kkt_paper[fatrop]" time="0.001247" />
-    <testcase classname="random_m3.m3-012" name="kkt_ipopt[ipopt]" time="0.003000" />
-    <testcase classname="random_m3.m3-012" name="second_order[fatrop]" time="0.001247" />
-    <testcase classname="random_m3.m3-012" name="second_order[ipopt]" time="0.003000" />
-    <testcase classname="random_m3.m3-012" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-012" name="reference_agreement[ipopt+fatrop]" time="0.000871" />
-    <testcase classname="random_m3.m3-012" name="best_known[best_known]" time="0.002582" />
-    <testcase classname="random_m3.m3-012" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-012" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-012" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-012" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-013" name="consistency[fatrop]" time="0.001578" />
-    <testcase classname="random_m3.m3-013" name="consistency[ipopt]" time="0.003484" />
-    <testcase classname="random_m3.m3-013" name="kkt_paper[fatrop]" time="0.001578" />
-    <testcase classname="random_m3.m3-013" name="kkt_ipopt[ipopt]" time="0.003484" />
-    <testcase classname="random_m3.m3-013" name="second_order[fatrop]" time="0.001578" />
-    <testcase classname="random_m3.m3-013" name="second_order[ipopt]" time="0.003484" />
-    <testcase classname="random_m3.m3-013" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-013" name="reference_agreement[ipopt+fatrop]" time="0.001399" />
-    <testcase classname="random_m3.m3-013" name="best_known[best_known]" time="0.032536" />
-    <testcase classname="random_m3.m3-013" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-013" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-013" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-013" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-014" name="consistency[fatrop]" time="0.001406" />
-    <testcase classname="random_m3.m3-014" name="consistency[ipopt]" time="0.002345" />
-    <testcase classname="random_m3.m3-014" name="kkt_paper[fatrop]" time="0.001406" />
-    <testcase classname="random_m3.m3-014" name="kkt_ipopt[ipopt]" time="0.002345" />
-    <testcase classname="random_m3.m3-014" name="second_order[fatrop]" time="0.001406" />
-    <testcase classname="random_m3.m3-014" name="second_order[ipopt]" time="0.002345" />
-    <testcase classname="random_m3.m3-014" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-014" name="reference_agreement[ipopt+fatrop]" time="0.001221" />
-    <testcase classname="random_m3.m3-014" name="best_known[best_known]" time="0.003496" />
-    <testcase classname="random_m3.m3-014" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-014" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-014" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-014" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-015" name="consistency[fatrop]" time="0.001016" />
-    <testcase classname="random_m3.m3-015" name="consistency[ipopt]" time="0.002922" />
-    <testcase classname="random_m3.m3-015" name="kkt_paper[fatrop]" time="0.001016" />
-    <testcase classname="random_m3.m3-015" name="kkt_ipopt[ipopt]" time="0.002922" />
-    <testcase classname="random_m3.m3-015" name="second_order[fatrop]" time="0.001016" />
-    <testcase classname="random_m3.m3-015" name="second_order[ipopt]" time="0.002922" />
-    <testcase classname="random_m3.m3-015" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-015" name="reference_agreement[ipopt+fatrop]" time="0.001161" />
-    <testcase classname="random_m3.m3-015" name="best_known[best_known]" time="0.002174" />
-    <testcase classname="random_m3.m3-015" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-015" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-015" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-015" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-016" name="consistency[fatrop]" time="0.001623" />
-    <testcase classname="random_m3.m3-016" name="consistency[ipopt]" time="0.008373" />
-    <testcase classname="random_m3.m3-016" name="kkt_paper[fatrop]" time="0.001623" />
-    <testcase classname="random_m3.m3-016" name="kkt_ipopt[ipopt]" time="0.008373" />
-    <testcase classname="random_m3.m3-016" name="second_order[fatrop]" time="0.001623" />
-    <testcase classname="random_m3.m3-016" name="second_order[ipopt]" time="0.008373" />
-    <testcase classname="random_m3.m3-016" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-016" name="reference_agreement[ipopt+fatrop]" time="0.005275" />
-    <testcase classname="random_m3.m3-016" name="best_known[best_known]" time="0.033403" />
-    <testcase classname="random_m3.m3-016" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-016" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-016" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-016" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-017" name="consistency[fatrop]" time="0.001203" />
-    <testcase classname="random_m3.m3-017" name="consistency[ipopt]" time="0.002884" />
-    <testcase classname="random_m3.m3-017" name="kkt_paper[fatrop]" time="0.001203" />
-    <testcase classname="random_m3.m3-017" name="kkt_ipopt[ipopt]" time="0.002884" />
-    <testcase classname="random_m3.m3-017" name="second_order[fatrop]" time="0.001203" />
-    <testcase classname="random_m3.m3-017" name="second_order[ipopt]" time="0.002884" />
-    <testcase classname="random_m3.m3-017" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-017" name="reference_agreement[ipopt+fatrop]" time="0.001038" />
-    <testcase classname="random_m3.m3-017" name="best_known[best_known]" time="0.007516" />
-    <testcase classname="random_m3.m3-017" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-017" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-017" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-017" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-018" name="consistency[fatrop]" time="0.006373" />
-    <testcase classname="random_m3.m3-018" name="consistency[ipopt]" time="0.002988" />
-    <testcase classname="random_m3.m3-018" name="kkt_paper[fatrop]" time="0.006373" />
-    <testcase classname="random_m3.m3-018" name="kkt_ipopt[ipopt]" time="0.002988" />
-    <testcase classname="random_m3.m3-018" name="second_order[fatrop]" time="0.006373" />
-    <testcase classname="random_m3.m3-018" name="second_order[ipopt]" time="0.002988" />
-    <testcase classname="random_m3.m3-018" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-018" name="reference_agreement[ipopt+fatrop]" time="0.001173" />
-    <testcase classname="random_m3.m3-018" name="best_known[best_known]" time="0.003192" />
-    <testcase classname="random_m3.m3-018" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-018" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-018" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-018" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-019" name="consistency[fatrop]" time="0.001217" />
-    <testcase classname="random_m3.m3-019" name="consistency[ipopt]" time="0.003025" />
-    <testcase classname="random_m3.m3-019" name="kkt_paper[fatrop]" time="0.001217" />
-    <testcase classname="random_m3.m3-019" name="kkt_ipopt[ipopt]" time="0.003025" />
-    <testcase classname="random_m3.m3-019" name="second_order[fatrop]" time="0.001217" />
-    <testcase classname="random_m3.m3-019" name="second_order[ipopt]" time="0.003025" />
-    <testcase classname="random_m3.m3-019" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-019" name="reference_agreement[ipopt+fatrop]" time="0.001211" />
-    <testcase classname="random_m3.m3-019" name="best_known[best_known]" time="0.036540" />
-    <testcase classname="random_m3.m3-019" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-019" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-019" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-019" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-020" name="consistency[fatrop]" time="0.001214" />
-    <testcase classname="random_m3.m3-020" name="consistency[ipopt]" time="0.002072" />
-    <testcase classname="random_m3.m3-020" name="kkt_paper[fatrop]" time="0.001214" />
-    <testcase classname="random_m3.m3-020" name="kkt_ipopt[ipopt]" time="0.002072" />
-    <testcase classname="random_m3.m3-020" name="second_order[fatrop]" time="0.001214" />
-    <testcase classname="random_m3.m3-020" name="second_order[ipopt]" time="0.002072" />
-    <testcase classname="random_m3.m3-020" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-020" name="reference_agreement[ipopt+fatrop]" time="0.000957" />
-    <testcase classname="random_m3.m3-020" name="best_known[best_known]" time="0.009061" />
-    <testcase classname="random_m3.m3-020" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-020" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-020" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-020" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-021" name="consistency[fatrop]" time="0.000977" />
-    <testcase classname="random_m3.m3-021" name="consistency[ipopt]" time="0.002622" />
-    <testcase classname="random_m3.m3-021" name="kkt_paper[fatrop]" time="0.000977" />
-    <testcase classname="random_m3.m3-021" name="kkt_ipopt[ipopt]" time="0.002622" />
-    <testcase classname="random_m3.m3-021" name="second_order[fatrop]" time="0.000977" />
-    <testcase classname="random_m3.m3-021" name="second_order[ipopt]" time="0.002622" />
-    <testcase classname="random_m3.m3-021" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-021" name="reference_agreement[ipopt+fatrop]" time="0.001106" />
-    <testcase classname="random_m3.m3-021" name="best_known[best_known]" time="0.003981" />
-    <testcase classname="random_m3.m3-021" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-021" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-021" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-021" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-022" name="consistency[fatrop]" time="0.001722" />
-    <testcase classname="random_m3.m3-022" name="consistency[ipopt]" time="0.003646" />
-    <testcase classname="random_m3.m3-022" name="kkt_paper[fatrop]" time="0.001722" />
-    <testcase classname="random_m3.m3-022" name="kkt_ipopt[ipopt]" time="0.003646" />
-    <testcase classname="random_m3.m3-022" name="second_order[fatrop]" time="0.001722" />
-    <testcase classname="random_m3.m3-022" name="second_order[ipopt]" time="0.003646" />
-    <testcase classname="random_m3.m3-022" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-022" name="reference_agreement[ipopt+fatrop]" time="0.001325" />
-    <testcase classname="random_m3.m3-022" name="best_known[best_known]" time="0.020977" />
-    <testcase classname="random_m3.m3-022" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-022" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-022" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-022" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-023" name="consistency[fatrop]" time="0.006551" />
-    <testcase classname="random_m3.m3-023" name="consistency[ipopt]" time="0.010491" />
-    <testcase classname="random_m3.m3-023" name="kkt_paper[fatrop]" time="0.006551" />
-    <testcase classname="random_m3.m3-023" name="kkt_ipopt[ipopt]" time="0.010491" />
-    <testcase classname="random_m3.m3-023" name="second_order[fatrop]" time="0.006551" />
-    <testcase classname="random_m3.m3-023" name="second_order[ipopt]" time="0.010491" />
-    <testcase classname="random_m3.m3-023" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-023" name="reference_agreement[ipopt+fatrop]" time="0.006675" />
-    <testcase classname="random_m3.m3-023" name="best_known[best_known]" time="0.076682" />
-    <testcase classname="random_m3.m3-023" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-023" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-023" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="random_m3.m3-023" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-000" name="consistency[fatrop]" time="0.001044" />
-    <testcase classname="double_integrator.di-000" name="consistency[ipopt]" time="0.003474" />
-    <testcase classname="double_integrator.di-000" name="kkt_paper[fatrop]" time="0.001044" />
-    <testcase classname="double_integrator.di-000" name="kkt_ipopt[ipopt]" time="0.003474" />
-    <testcase classname="double_integrator.di-000" name="second_order[fatrop]" time="0.001044" />
-    <testcase classname="double_integrator.di-000" name="second_order[ipopt]" time="0.003474" />
-    <testcase classname="double_integrator.di-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-000" name="reference_agreement[ipopt+fatrop]" time="0.000861" />
-    <testcase classname="double_integrator.di-000" name="global_convex[fatrop]" time="0.001044" />
-    <testcase classname="double_integrator.di-000" name="global_convex[ipopt]" time="0.003474" />
-    <testcase classname="double_integrator.di-000" name="best_known[best_known]" time="0.002170" />
-    <testcase classname="double_integrator.di-000" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-000" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-001" name="consistency[fatrop]" time="0.001603" />
-    <testcase classname="double_integrator.di-001" name="consistency[ipopt]" time="0.003965" />
-    <testcase classname="double_integrator.di-001" name="kkt_paper[fatrop]" time="0.001603" />
-    <testcase classname="double_integrator.di-001" name="kkt_ipopt[ipopt]" time="0.003965" />
-    <testcase classname="double_integrator.di-001" name="second_order[fatrop]" time="0.001603" />
-    <testcase classname="double_integrator.di-001" name="second_order[ipopt]" time="0.003965" />
-    <testcase classname="double_integrator.di-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-001" name="reference_agreement[ipopt+fatrop]" time="0.001034" />
-    <testcase classname="double_integrator.di-001" name="best_known[best_known]" time="0.001855" />
-    <testcase classname="double_integrator.di-001" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-001" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-002" name="consistency[fatrop]" time="0.001589" />
-    <testcase classname="double_integrator.di-002" name="consistency[ipopt]" time="0.004723" />
-    <testcase classname="double_integrator.di-002" name="kkt_paper[fatrop]" time="0.001589">
+    <testcase classname="convex.convex-007" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="consistency[fatrop]" time="0.000878">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="consistency[ipopt]" time="0.001812">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="kkt_paper[fatrop]" time="0.000878">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="kkt_ipopt[ipopt]" time="0.001812">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="second_order[fatrop]" time="0.000878">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="second_order[ipopt]" time="0.001812">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="reference_agreement[ipopt+fatrop]" time="0.000547">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="global_convex[fatrop]" time="0.000878">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="global_convex[ipopt]" time="0.001812">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="best_known[best_known]" time="0.001084">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="consistency[fatrop]" time="0.000883">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="consistency[ipopt]" time="0.002466">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="kkt_paper[fatrop]" time="0.000883">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="kkt_ipopt[ipopt]" time="0.002466">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="second_order[fatrop]" time="0.000883">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="second_order[ipopt]" time="0.002466">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="reference_agreement[ipopt+fatrop]" time="0.000993">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="global_convex[fatrop]" time="0.000883">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="global_convex[ipopt]" time="0.002466">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="best_known[best_known]" time="0.001756">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="consistency[fatrop]" time="0.000600">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="consistency[ipopt]" time="0.002098">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="kkt_paper[fatrop]" time="0.000600">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="kkt_ipopt[ipopt]" time="0.002098">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="second_order[fatrop]" time="0.000600">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="second_order[ipopt]" time="0.002098">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="reference_agreement[ipopt+fatrop]" time="0.000659">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="global_convex[fatrop]" time="0.000600">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="global_convex[ipopt]" time="0.002098">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="best_known[best_known]" time="0.001654">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="consistency[fatrop]" time="0.001142">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="consistency[ipopt]" time="0.002383">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="kkt_paper[fatrop]" time="0.001142">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="kkt_ipopt[ipopt]" time="0.002383">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="second_order[fatrop]" time="0.001142">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="second_order[ipopt]" time="0.002383">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="reference_agreement[ipopt+fatrop]" time="0.000936">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="global_convex[fatrop]" time="0.001142">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="global_convex[ipopt]" time="0.002383">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="best_known[best_known]" time="0.001561">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="consistency[fatrop]" time="0.000781">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="consistency[ipopt]" time="0.001911">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="kkt_paper[fatrop]" time="0.000781">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="kkt_ipopt[ipopt]" time="0.001911">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="second_order[fatrop]" time="0.000781">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="second_order[ipopt]" time="0.001911">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="reference_agreement[ipopt+fatrop]" time="0.000841">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="global_convex[fatrop]" time="0.000781">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="global_convex[ipopt]" time="0.001911">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="best_known[best_known]" time="0.001419">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="consistency[fatrop]" time="0.001523">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="consistency[ipopt]" time="0.002575">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="kkt_paper[fatrop]" time="0.001523">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="kkt_ipopt[ipopt]" time="0.002575">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="second_order[fatrop]" time="0.001523">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="second_order[ipopt]" time="0.002575">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="reference_agreement[ipopt+fatrop]" time="0.000889">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="global_convex[fatrop]" time="0.001523">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="global_convex[ipopt]" time="0.002575">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="best_known[best_known]" time="0.002364">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="consistency[fatrop]" time="0.001488">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="consistency[ipopt]" time="0.002643">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="kkt_paper[fatrop]" time="0.001488">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="kkt_ipopt[ipopt]" time="0.002643">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="second_order[fatrop]" time="0.001488">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="second_order[ipopt]" time="0.002643">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="reference_agreement[ipopt+fatrop]" time="0.000902">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="global_convex[fatrop]" time="0.001488">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="global_convex[ipopt]" time="0.002643">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="best_known[best_known]" time="0.001547">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="consistency[fatrop]" time="0.001653">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="consistency[ipopt]" time="0.003748">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="kkt_paper[fatrop]" time="0.001653">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="kkt_ipopt[ipopt]" time="0.003748">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="second_order[fatrop]" time="0.001653">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="second_order[ipopt]" time="0.003748">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="reference_agreement[ipopt+fatrop]" time="0.001367">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="global_convex[fatrop]" time="0.001653">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="global_convex[ipopt]" time="0.003748">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="best_known[best_known]" time="0.003485">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="consistency[fatrop]" time="0.000566">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="consistency[ipopt]" time="0.001699">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="kkt_paper[fatrop]" time="0.000566">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="kkt_ipopt[ipopt]" time="0.001699">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="second_order[fatrop]" time="0.000566">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="second_order[ipopt]" time="0.001699">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="reference_agreement[ipopt+fatrop]" time="0.000510">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="global_convex[fatrop]" time="0.000566">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="global_convex[ipopt]" time="0.001699">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="best_known[best_known]" time="0.001099">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="consistency[fatrop]" time="0.000715">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="consistency[ipopt]" time="0.002164">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="kkt_paper[fatrop]" time="0.000715">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="kkt_ipopt[ipopt]" time="0.002164">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="second_order[fatrop]" time="0.000715">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="second_order[ipopt]" time="0.002164">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="reference_agreement[ipopt+fatrop]" time="0.000909">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="global_convex[fatrop]" time="0.000715">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="global_convex[ipopt]" time="0.002164">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="best_known[best_known]" time="0.001463">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="consistency[fatrop]" time="0.000611">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="consistency[ipopt]" time="0.001782">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="kkt_paper[fatrop]" time="0.000611">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="kkt_ipopt[ipopt]" time="0.001782">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="second_order[fatrop]" time="0.000611">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="second_order[ipopt]" time="0.001782">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="reference_agreement[ipopt+fatrop]" time="0.000580">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="global_convex[fatrop]" time="0.000611">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="global_convex[ipopt]" time="0.001782">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="best_known[best_known]" time="0.001368">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="consistency[fatrop]" time="0.000785">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="consistency[ipopt]" time="0.002337">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="kkt_paper[fatrop]" time="0.000785">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="kkt_ipopt[ipopt]" time="0.002337">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="second_order[fatrop]" time="0.000785">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="second_order[ipopt]" time="0.002337">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="reference_agreement[ipopt+fatrop]" time="0.000795">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="global_convex[fatrop]" time="0.000785">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="global_convex[ipopt]" time="0.002337">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="best_known[best_known]" time="0.002122">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="consistency[fatrop]" time="0.000905">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="consistency[ipopt]" time="0.001907">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="kkt_paper[fatrop]" time="0.000905">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="kkt_ipopt[ipopt]" time="0.001907">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="second_order[fatrop]" time="0.000905">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="second_order[ipopt]" time="0.001907">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="reference_agreement[ipopt+fatrop]" time="0.000615">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="global_convex[fatrop]" time="0.000905">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="global_convex[ipopt]" time="0.001907">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="best_known[best_known]" time="0.001490">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="consistency[fatrop]" time="0.000982">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="consistency[ipopt]" time="0.002795">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="kkt_paper[fatrop]" time="0.000982">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="kkt_ipopt[ipopt]" time="0.002795">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="second_order[fatrop]" time="0.000982">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="second_order[ipopt]" time="0.002795">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="reference_agreement[ipopt+fatrop]" time="0.000942">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="global_convex[fatrop]" time="0.000982">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="global_convex[ipopt]" time="0.002795">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="best_known[best_known]" time="0.002160">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="consistency[fatrop]" time="0.001135">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="consistency[ipopt]" time="0.002182">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="kkt_paper[fatrop]" time="0.001135">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="kkt_ipopt[ipopt]" time="0.002182">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="second_order[fatrop]" time="0.001135">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="second_order[ipopt]" time="0.002182">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="reference_agreement[ipopt+fatrop]" time="0.000778">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="global_convex[fatrop]" time="0.001135">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="global_convex[ipopt]" time="0.002182">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="best_known[best_known]" time="0.001630">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="consistency[fatrop]" time="0.002103">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="consistency[ipopt]" time="0.004705">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="kkt_paper[fatrop]" time="0.002103">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="kkt_ipopt[ipopt]" time="0.004705">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="second_order[fatrop]" time="0.002103">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="second_order[ipopt]" time="0.004705">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="reference_agreement[ipopt+fatrop]" time="0.001939">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="global_convex[fatrop]" time="0.002103">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="global_convex[ipopt]" time="0.004705">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="best_known[best_known]" time="0.002183">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="consistency[fatrop]" time="0.001100">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="consistency[ipopt]" time="0.004332">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="kkt_paper[fatrop]" time="0.001100">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="kkt_ipopt[ipopt]" time="0.004332">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="second_order[fatrop]" time="0.001100">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="second_order[ipopt]" time="0.004332">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="reference_agreement[ipopt+fatrop]" time="0.001140">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="best_known[best_known]" time="0.011282">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="consistency[fatrop]" time="0.001894">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="consistency[ipopt]" time="0.004535">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="kkt_paper[fatrop]" time="0.001894">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="kkt_ipopt[ipopt]" time="0.004535">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="second_order[fatrop]" time="0.001894">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="second_order[ipopt]" time="0.004535">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="reference_agreement[ipopt+fatrop]" time="0.001499">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="best_known[best_known]" time="0.030399">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="consistency[fatrop]" time="0.001595">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="consistency[ipopt]" time="0.003742">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="kkt_paper[fatrop]" time="0.001595">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="kkt_ipopt[ipopt]" time="0.003742">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="second_order[fatrop]" time="0.001595">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="second_order[ipopt]" time="0.003742">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="reference_agreement[ipopt+fatrop]" time="0.001586">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="best_known[best_known]" time="0.014297">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="consistency[fatrop]" time="0.002457">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="consistency[ipopt]" time="0.005715">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="kkt_paper[fatrop]" time="0.002457">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="kkt_ipopt[ipopt]" time="0.005715">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="second_order[fatrop]" time="0.002457">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="second_order[ipopt]" time="0.005715">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="reference_agreement[ipopt+fatrop]" time="0.002106">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="best_known[best_known]" time="0.039925">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="consistency[fatrop]" time="0.001409">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="consistency[ipopt]" time="0.003786">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="kkt_paper[fatrop]" time="0.001409">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="kkt_ipopt[ipopt]" time="0.003786">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="second_order[fatrop]" time="0.001409">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="second_order[ipopt]" time="0.003786">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="reference_agreement[ipopt+fatrop]" time="0.001275">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="best_known[best_known]" time="0.026029">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="consistency[fatrop]" time="0.001003">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="consistency[ipopt]" time="0.001884">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="kkt_paper[fatrop]" time="0.001003">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="kkt_ipopt[ipopt]" time="0.001884">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="second_order[fatrop]" time="0.001003">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="second_order[ipopt]" time="0.001884">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="reference_agreement[ipopt+fatrop]" time="0.000720">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="best_known[best_known]" time="0.001601">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="consistency[fatrop]" time="0.001396">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="consistency[ipopt]" time="0.004805">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="kkt_paper[fatrop]" time="0.001396">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="kkt_ipopt[ipopt]" time="0.004805">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="second_order[fatrop]" time="0.001396">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="second_order[ipopt]" time="0.004805">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="reference_agreement[ipopt+fatrop]" time="0.001502">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="best_known[best_known]" time="0.021255">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="consistency[fatrop]" time="0.001555">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="consistency[ipopt]" time="0.002961">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="kkt_paper[fatrop]" time="0.001555">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="kkt_ipopt[ipopt]" time="0.002961">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="second_order[fatrop]" time="0.001555">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="second_order[ipopt]" time="0.002961">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="reference_agreement[ipopt+fatrop]" time="0.001156">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="best_known[best_known]" time="0.013823">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="consistency[fatrop]" time="0.001640">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="consistency[ipopt]" time="0.003554">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="kkt_paper[fatrop]" time="0.001640">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="kkt_ipopt[ipopt]" time="0.003554">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="second_order[fatrop]" time="0.001640">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="second_order[ipopt]" time="0.003554">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="reference_agreement[ipopt+fatrop]" time="0.001224">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="best_known[best_known]" time="0.014522">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="consistency[fatrop]" time="0.000931">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="consistency[ipopt]" time="0.002459">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="kkt_paper[fatrop]" time="0.000931">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="kkt_ipopt[ipopt]" time="0.002459">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="second_order[fatrop]" time="0.000931">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="second_order[ipopt]" time="0.002459">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="reference_agreement[ipopt+fatrop]" time="0.000932">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="best_known[best_known]" time="0.012937">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="consistency[fatrop]" time="0.001093">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="consistency[ipopt]" time="0.002537">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="kkt_paper[fatrop]" time="0.001093">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="kkt_ipopt[ipopt]" time="0.002537">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="second_order[fatrop]" time="0.001093">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="second_order[ipopt]" time="0.002537">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="reference_agreement[ipopt+fatrop]" time="0.000845">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="best_known[best_known]" time="0.001881">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="consistency[fatrop]" time="0.001369">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="consistency[ipopt]" time="0.002920">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="kkt_paper[fatrop]" time="0.001369">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="kkt_ipopt[ipopt]" time="0.002920">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="second_order[fatrop]" time="0.001369">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="second_order[ipopt]" time="0.002920">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="reference_agreement[ipopt+fatrop]" time="0.001071">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="best_known[best_known]" time="0.001925">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="consistency[fatrop]" time="0.000714">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="consistency[ipopt]" time="0.001907">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="kkt_paper[fatrop]" time="0.000714">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="kkt_ipopt[ipopt]" time="0.001907">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="second_order[fatrop]" time="0.000714">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="second_order[ipopt]" time="0.001907">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="reference_agreement[ipopt+fatrop]" time="0.000682">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="best_known[best_known]" time="0.002004">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="consistency[fatrop]" time="0.001237">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="consistency[ipopt]" time="0.002874">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="kkt_paper[fatrop]" time="0.001237">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="kkt_ipopt[ipopt]" time="0.002874">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="second_order[fatrop]" time="0.001237">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="second_order[ipopt]" time="0.002874">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="reference_agreement[ipopt+fatrop]" time="0.000918">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="best_known[best_known]" time="0.043317">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="consistency[fatrop]" time="0.001604">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="consistency[ipopt]" time="0.003124">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="kkt_paper[fatrop]" time="0.001604">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="kkt_ipopt[ipopt]" time="0.003124">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="second_order[fatrop]" time="0.001604">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="second_order[ipopt]" time="0.003124">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="reference_agreement[ipopt+fatrop]" time="0.001357">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="best_known[best_known]" time="0.023992">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="consistency[fatrop]" time="0.000720">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="consistency[ipopt]" time="0.001796">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="kkt_paper[fatrop]" time="0.000720">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="kkt_ipopt[ipopt]" time="0.001796">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="second_order[fatrop]" time="0.000720">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="second_order[ipopt]" time="0.001796">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="reference_agreement[ipopt+fatrop]" time="0.000946">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="best_known[best_known]" time="0.001622">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="consistency[fatrop]" time="0.001279">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="consistency[ipopt]" time="0.002651">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="kkt_paper[fatrop]" time="0.001279">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="kkt_ipopt[ipopt]" time="0.002651">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="second_order[fatrop]" time="0.001279">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="second_order[ipopt]" time="0.002651">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="reference_agreement[ipopt+fatrop]" time="0.000966">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="best_known[best_known]" time="0.013220">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="consistency[fatrop]" time="0.001239">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="consistency[ipopt]" time="0.002384">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="kkt_paper[fatrop]" time="0.001239">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="kkt_ipopt[ipopt]" time="0.002384">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="second_order[fatrop]" time="0.001239">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="second_order[ipopt]" time="0.002384">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="reference_agreement[ipopt+fatrop]" time="0.000892">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="best_known[best_known]" time="0.001718">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="consistency[fatrop]" time="0.001411">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="consistency[ipopt]" time="0.002278">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="kkt_paper[fatrop]" time="0.001411">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="kkt_ipopt[ipopt]" time="0.002278">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="second_order[fatrop]" time="0.001411">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="second_order[ipopt]" time="0.002278">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="reference_agreement[ipopt+fatrop]" time="0.001049">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="best_known[best_known]" time="0.013250">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="consistency[fatrop]" time="0.002101">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="consistency[ipopt]" time="0.003997">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="kkt_paper[fatrop]" time="0.002101">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="kkt_ipopt[ipopt]" time="0.003997">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="second_order[fatrop]" time="0.002101">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="second_order[ipopt]" time="0.003997">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="reference_agreement[ipopt+fatrop]" time="0.001503">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="best_known[best_known]" time="0.112403">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="consistency[fatrop]" time="0.001142">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="consistency[ipopt]" time="0.002055">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="kkt_paper[fatrop]" time="0.001142">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="kkt_ipopt[ipopt]" time="0.002055">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="second_order[fatrop]" time="0.001142">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="second_order[ipopt]" time="0.002055">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="reference_agreement[ipopt+fatrop]" time="0.000727">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="best_known[best_known]" time="0.001587">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="consistency[fatrop]" time="0.000694">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="consistency[ipopt]" time="0.002001">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="kkt_paper[fatrop]" time="0.000694">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="kkt_ipopt[ipopt]" time="0.002001">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="second_order[fatrop]" time="0.000694">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="second_order[ipopt]" time="0.002001">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="reference_agreement[ipopt+fatrop]" time="0.000686">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="best_known[best_known]" time="0.001739">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="consistency[fatrop]" time="0.001569">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="consistency[ipopt]" time="0.005148">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="kkt_paper[fatrop]" time="0.001569">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="kkt_ipopt[ipopt]" time="0.005148">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="second_order[fatrop]" time="0.001569">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="second_order[ipopt]" time="0.005148">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="reference_agreement[ipopt+fatrop]" time="0.001524">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="best_known[best_known]" time="0.026914">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="consistency[fatrop]" time="0.001299">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="consistency[ipopt]" time="0.002330">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="kkt_paper[fatrop]" time="0.001299">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="kkt_ipopt[ipopt]" time="0.002330">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="second_order[fatrop]" time="0.001299">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="second_order[ipopt]" time="0.002330">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="reference_agreement[ipopt+fatrop]" time="0.000862">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="best_known[best_known]" time="0.002259">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="consistency[fatrop]" time="0.001628">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="consistency[ipopt]" time="0.003594">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="kkt_paper[fatrop]" time="0.001628">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="kkt_ipopt[ipopt]" time="0.003594">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="second_order[fatrop]" time="0.001628">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="second_order[ipopt]" time="0.003594">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="reference_agreement[ipopt+fatrop]" time="0.001113">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="best_known[best_known]" time="0.011795">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="consistency[fatrop]" time="0.001072">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="consistency[ipopt]" time="0.003135">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="kkt_paper[fatrop]" time="0.001072">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="kkt_ipopt[ipopt]" time="0.003135">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="second_order[fatrop]" time="0.001072">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="second_order[ipopt]" time="0.003135">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="reference_agreement[ipopt+fatrop]" time="0.001034">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="best_known[best_known]" time="0.011715">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="consistency[fatrop]" time="0.001714">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="consistency[ipopt]" time="0.002994">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="kkt_paper[fatrop]" time="0.001714">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="kkt_ipopt[ipopt]" time="0.002994">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="second_order[fatrop]" time="0.001714">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="second_order[ipopt]" time="0.002994">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="reference_agreement[ipopt+fatrop]" time="0.001223">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="best_known[best_known]" time="0.014006">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="consistency[fatrop]" time="0.001343">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="consistency[ipopt]" time="0.002639">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="kkt_paper[fatrop]" time="0.001343">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="kkt_ipopt[ipopt]" time="0.002639">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="second_order[fatrop]" time="0.001343">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="second_order[ipopt]" time="0.002639">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="reference_agreement[ipopt+fatrop]" time="0.001026">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="best_known[best_known]" time="0.024547">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="consistency[fatrop]" time="0.001778">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="consistency[ipopt]" time="0.002788">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="kkt_paper[fatrop]" time="0.001778">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="kkt_ipopt[ipopt]" time="0.002788">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="second_order[fatrop]" time="0.001778">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="second_order[ipopt]" time="0.002788">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="reference_agreement[ipopt+fatrop]" time="0.001097">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="best_known[best_known]" time="0.024421">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="consistency[fatrop]" time="0.001101">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="consistency[ipopt]" time="0.002049">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="kkt_paper[fatrop]" time="0.001101">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="kkt_ipopt[ipopt]" time="0.002049">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="second_order[fatrop]" time="0.001101">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="second_order[ipopt]" time="0.002049">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="reference_agreement[ipopt+fatrop]" time="0.000811">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="best_known[best_known]" time="0.001705">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="consistency[fatrop]" time="0.001217">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="consistency[ipopt]" time="0.002639">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="kkt_paper[fatrop]" time="0.001217">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="kkt_ipopt[ipopt]" time="0.002639">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="second_order[fatrop]" time="0.001217">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="second_order[ipopt]" time="0.002639">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="reference_agreement[ipopt+fatrop]" time="0.001126">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="best_known[best_known]" time="0.011179">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="consistency[fatrop]" time="0.000924">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="consistency[ipopt]" time="0.002888">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="kkt_paper[fatrop]" time="0.000924">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="kkt_ipopt[ipopt]" time="0.002888">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="second_order[fatrop]" time="0.000924">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="second_order[ipopt]" time="0.002888">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="reference_agreement[ipopt+fatrop]" time="0.000915">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="best_known[best_known]" time="0.013279">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="consistency[fatrop]" time="0.001787">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="consistency[ipopt]" time="0.003205">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="kkt_paper[fatrop]" time="0.001787">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="kkt_ipopt[ipopt]" time="0.003205">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="second_order[fatrop]" time="0.001787">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="second_order[ipopt]" time="0.003205">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="reference_agreement[ipopt+fatrop]" time="0.001385">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="best_known[best_known]" time="0.013666">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="consistency[fatrop]" time="0.001389">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="consistency[ipopt]" time="0.002548">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="kkt_paper[fatrop]" time="0.001389">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="kkt_ipopt[ipopt]" time="0.002548">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="second_order[fatrop]" time="0.001389">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="second_order[ipopt]" time="0.002548">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="reference_agreement[ipopt+fatrop]" time="0.001137">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="best_known[best_known]" time="0.012951">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="consistency[fatrop]" time="0.000733">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="consistency[ipopt]" time="0.002277">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="kkt_paper[fatrop]" time="0.000733">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="kkt_ipopt[ipopt]" time="0.002277">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="second_order[fatrop]" time="0.000733">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="second_order[ipopt]" time="0.002277">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="reference_agreement[ipopt+fatrop]" time="0.000728">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="best_known[best_known]" time="0.001526">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="consistency[fatrop]" time="0.001496">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="consistency[ipopt]" time="0.003180">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="kkt_paper[fatrop]" time="0.001496">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="kkt_ipopt[ipopt]" time="0.003180">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="second_order[fatrop]" time="0.001496">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="second_order[ipopt]" time="0.003180">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="reference_agreement[ipopt+fatrop]" time="0.001294">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="best_known[best_known]" time="0.002020">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="consistency[fatrop]" time="0.001228">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="consistency[ipopt]" time="0.002424">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="kkt_paper[fatrop]" time="0.001228">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="kkt_ipopt[ipopt]" time="0.002424">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="second_order[fatrop]" time="0.001228">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="second_order[ipopt]" time="0.002424">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="reference_agreement[ipopt+fatrop]" time="0.000808">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="best_known[best_known]" time="0.001829">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="consistency[fatrop]" time="0.001149">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="consistency[ipopt]" time="0.003027">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="kkt_paper[fatrop]" time="0.001149">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="kkt_ipopt[ipopt]" time="0.003027">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="second_order[fatrop]" time="0.001149">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="second_order[ipopt]" time="0.003027">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="reference_agreement[ipopt+fatrop]" time="0.001045">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="best_known[best_known]" time="0.047149">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="consistency[fatrop]" time="0.001251">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="consistency[ipopt]" time="0.002344">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="kkt_paper[fatrop]" time="0.001251">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="kkt_ipopt[ipopt]" time="0.002344">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="second_order[fatrop]" time="0.001251">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="second_order[ipopt]" time="0.002344">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="reference_agreement[ipopt+fatrop]" time="0.000967">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="best_known[best_known]" time="0.022498">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="consistency[fatrop]" time="0.001004">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="consistency[ipopt]" time="0.002217">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="kkt_paper[fatrop]" time="0.001004">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="kkt_ipopt[ipopt]" time="0.002217">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="second_order[fatrop]" time="0.001004">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="second_order[ipopt]" time="0.002217">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="reference_agreement[ipopt+fatrop]" time="0.000737">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="best_known[best_known]" time="0.001726">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="consistency[fatrop]" time="0.001318">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="consistency[ipopt]" time="0.002655">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="kkt_paper[fatrop]" time="0.001318">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="kkt_ipopt[ipopt]" time="0.002655">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="second_order[fatrop]" time="0.001318">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="second_order[ipopt]" time="0.002655">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="reference_agreement[ipopt+fatrop]" time="0.000915">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="best_known[best_known]" time="0.012946">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="consistency[fatrop]" time="0.000899">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="consistency[ipopt]" time="0.002265">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="kkt_paper[fatrop]" time="0.000899">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="kkt_ipopt[ipopt]" time="0.002265">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="second_order[fatrop]" time="0.000899">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="second_order[ipopt]" time="0.002265">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="reference_agreement[ipopt+fatrop]" time="0.000955">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="best_known[best_known]" time="0.001856">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="consistency[fatrop]" time="0.001013">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="consistency[ipopt]" time="0.002815">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="kkt_paper[fatrop]" time="0.001013">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="kkt_ipopt[ipopt]" time="0.002815">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="second_order[fatrop]" time="0.001013">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="second_order[ipopt]" time="0.002815">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="reference_agreement[ipopt+fatrop]" time="0.001171">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="best_known[best_known]" time="0.012667">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="consistency[fatrop]" time="0.001272">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="consistency[ipopt]" time="0.002776">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="kkt_paper[fatrop]" time="0.001272">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="kkt_ipopt[ipopt]" time="0.002776">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="second_order[fatrop]" time="0.001272">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="second_order[ipopt]" time="0.002776">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="reference_agreement[ipopt+fatrop]" time="0.001238">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="best_known[best_known]" time="0.097448">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="consistency[fatrop]" time="0.001101">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="consistency[ipopt]" time="0.002281">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="kkt_paper[fatrop]" time="0.001101">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="kkt_ipopt[ipopt]" time="0.002281">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="second_order[fatrop]" time="0.001101">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="second_order[ipopt]" time="0.002281">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="reference_agreement[ipopt+fatrop]" time="0.000735">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="best_known[best_known]" time="0.001878">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="consistency[fatrop]" time="0.001053">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="consistency[ipopt]" time="0.002437">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="kkt_paper[fatrop]" time="0.001053">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="kkt_ipopt[ipopt]" time="0.002437">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="second_order[fatrop]" time="0.001053">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="second_order[ipopt]" time="0.002437">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="reference_agreement[ipopt+fatrop]" time="0.000837">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="best_known[best_known]" time="0.002273">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="consistency[fatrop]" time="0.001810">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="consistency[ipopt]" time="0.005090">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="kkt_paper[fatrop]" time="0.001810">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="kkt_ipopt[ipopt]" time="0.005090">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="second_order[fatrop]" time="0.001810">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="second_order[ipopt]" time="0.005090">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="reference_agreement[ipopt+fatrop]" time="0.001858">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="best_known[best_known]" time="0.022786">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="consistency[fatrop]" time="0.001242">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="consistency[ipopt]" time="0.002062">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="kkt_paper[fatrop]" time="0.001242">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="kkt_ipopt[ipopt]" time="0.002062">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="second_order[fatrop]" time="0.001242">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="second_order[ipopt]" time="0.002062">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="reference_agreement[ipopt+fatrop]" time="0.000915">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="best_known[best_known]" time="0.002093">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="consistency[fatrop]" time="0.001061">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="consistency[ipopt]" time="0.002150">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="kkt_paper[fatrop]" time="0.001061">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="kkt_ipopt[ipopt]" time="0.002150">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="second_order[fatrop]" time="0.001061">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="second_order[ipopt]" time="0.002150">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="reference_agreement[ipopt+fatrop]" time="0.000719">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="best_known[best_known]" time="0.002086">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="consistency[fatrop]" time="0.000812">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="consistency[ipopt]" time="0.002164">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="kkt_paper[fatrop]" time="0.000812">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="kkt_ipopt[ipopt]" time="0.002164">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="second_order[fatrop]" time="0.000812">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="second_order[ipopt]" time="0.002164">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="reference_agreement[ipopt+fatrop]" time="0.000833">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="best_known[best_known]" time="0.002104">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="consistency[fatrop]" time="0.001656">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="consistency[ipopt]" time="0.004079">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="kkt_paper[fatrop]" time="0.001656">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="kkt_ipopt[ipopt]" time="0.004079">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="second_order[fatrop]" time="0.001656">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="second_order[ipopt]" time="0.004079">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="reference_agreement[ipopt+fatrop]" time="0.001234">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="best_known[best_known]" time="0.026928">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="consistency[fatrop]" time="0.001619">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="consistency[ipopt]" time="0.003154">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="kkt_paper[fatrop]" time="0.001619">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="kkt_ipopt[ipopt]" time="0.003154">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="second_order[fatrop]" time="0.001619">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="second_order[ipopt]" time="0.003154">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="reference_agreement[ipopt+fatrop]" time="0.001403">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="best_known[best_known]" time="0.030403">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="consistency[fatrop]" time="0.002010">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="consistency[ipopt]" time="0.003755">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="kkt_paper[fatrop]" time="0.002010">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="kkt_ipopt[ipopt]" time="0.003755">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="second_order[fatrop]" time="0.002010">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="second_order[ipopt]" time="0.003755">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="reference_agreement[ipopt+fatrop]" time="0.001654">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="best_known[best_known]" time="0.014552">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="consistency[fatrop]" time="0.000968">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="consistency[ipopt]" time="0.002286">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="kkt_paper[fatrop]" time="0.000968">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="kkt_ipopt[ipopt]" time="0.002286">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="second_order[fatrop]" time="0.000968">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="second_order[ipopt]" time="0.002286">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="reference_agreement[ipopt+fatrop]" time="0.000843">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="best_known[best_known]" time="0.001741">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="consistency[fatrop]" time="0.000742">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="consistency[ipopt]" time="0.002079">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="kkt_paper[fatrop]" time="0.000742">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="kkt_ipopt[ipopt]" time="0.002079">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="second_order[fatrop]" time="0.000742">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="second_order[ipopt]" time="0.002079">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="reference_agreement[ipopt+fatrop]" time="0.000745">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="best_known[best_known]" time="0.001822">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="consistency[fatrop]" time="0.001769">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="consistency[ipopt]" time="0.005611">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="kkt_paper[fatrop]" time="0.001769">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="kkt_ipopt[ipopt]" time="0.005611">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="second_order[fatrop]" time="0.001769">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="second_order[ipopt]" time="0.005611">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="reference_agreement[ipopt+fatrop]" time="0.001774">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="best_known[best_known]" time="0.053697">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="consistency[fatrop]" time="0.001735">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="consistency[ipopt]" time="0.004065">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="kkt_paper[fatrop]" time="0.001735">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="kkt_ipopt[ipopt]" time="0.004065">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="second_order[fatrop]" time="0.001735">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="second_order[ipopt]" time="0.004065">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="reference_agreement[ipopt+fatrop]" time="0.001342">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="best_known[best_known]" time="0.015482">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="consistency[fatrop]" time="0.001630">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="consistency[ipopt]" time="0.003652">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="kkt_paper[fatrop]" time="0.001630">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="kkt_ipopt[ipopt]" time="0.003652">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="second_order[fatrop]" time="0.001630">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="second_order[ipopt]" time="0.003652">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="reference_agreement[ipopt+fatrop]" time="0.001308">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="best_known[best_known]" time="0.014320">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="consistency[fatrop]" time="0.001481">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="consistency[ipopt]" time="0.002874">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="kkt_paper[fatrop]" time="0.001481">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="kkt_ipopt[ipopt]" time="0.002874">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="second_order[fatrop]" time="0.001481">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="second_order[ipopt]" time="0.002874">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="reference_agreement[ipopt+fatrop]" time="0.001213">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="best_known[best_known]" time="0.012197">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="consistency[fatrop]" time="0.001357">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="consistency[ipopt]" time="0.003142">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="kkt_paper[fatrop]" time="0.001357">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="kkt_ipopt[ipopt]" time="0.003142">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="second_order[fatrop]" time="0.001357">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="second_order[ipopt]" time="0.003142">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="reference_agreement[ipopt+fatrop]" time="0.001061">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="best_known[best_known]" time="0.001904">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="consistency[fatrop]" time="0.001487">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="consistency[ipopt]" time="0.002470">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="kkt_paper[fatrop]" time="0.001487">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="kkt_ipopt[ipopt]" time="0.002470">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="second_order[fatrop]" time="0.001487">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="second_order[ipopt]" time="0.002470">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="reference_agreement[ipopt+fatrop]" time="0.000943">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="best_known[best_known]" time="0.002079">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="consistency[fatrop]" time="0.001266">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="consistency[ipopt]" time="0.003192">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="kkt_paper[fatrop]" time="0.001266">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="kkt_ipopt[ipopt]" time="0.003192">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="second_order[fatrop]" time="0.001266">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="second_order[ipopt]" time="0.003192">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="reference_agreement[ipopt+fatrop]" time="0.001239">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="best_known[best_known]" time="0.025793">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="consistency[fatrop]" time="0.001492">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="consistency[ipopt]" time="0.002547">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="kkt_paper[fatrop]" time="0.001492">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="kkt_ipopt[ipopt]" time="0.002547">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="second_order[fatrop]" time="0.001492">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="second_order[ipopt]" time="0.002547">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="reference_agreement[ipopt+fatrop]" time="0.000957">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="best_known[best_known]" time="0.002640">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="consistency[fatrop]" time="0.000921">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="consistency[ipopt]" time="0.002460">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="kkt_paper[fatrop]" time="0.000921">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="kkt_ipopt[ipopt]" time="0.002460">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="second_order[fatrop]" time="0.000921">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="second_order[ipopt]" time="0.002460">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="reference_agreement[ipopt+fatrop]" time="0.000932">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="best_known[best_known]" time="0.001749">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="consistency[fatrop]" time="0.001387">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="consistency[ipopt]" time="0.003324">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="kkt_paper[fatrop]" time="0.001387">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="kkt_ipopt[ipopt]" time="0.003324">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="second_order[fatrop]" time="0.001387">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="second_order[ipopt]" time="0.003324">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="reference_agreement[ipopt+fatrop]" time="0.001105">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="best_known[best_known]" time="0.013533">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="consistency[fatrop]" time="0.001246">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="consistency[ipopt]" time="0.002931">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="kkt_paper[fatrop]" time="0.001246">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="kkt_ipopt[ipopt]" time="0.002931">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="second_order[fatrop]" time="0.001246">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="second_order[ipopt]" time="0.002931">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="reference_agreement[ipopt+fatrop]" time="0.001237">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="best_known[best_known]" time="0.002057">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="consistency[fatrop]" time="0.001410">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="consistency[ipopt]" time="0.003058">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="kkt_paper[fatrop]" time="0.001410">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="kkt_ipopt[ipopt]" time="0.003058">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="second_order[fatrop]" time="0.001410">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="second_order[ipopt]" time="0.003058">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="reference_agreement[ipopt+fatrop]" time="0.001100">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="best_known[best_known]" time="0.002122">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="consistency[fatrop]" time="0.001494">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="consistency[ipopt]" time="0.003031">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="kkt_paper[fatrop]" time="0.001494">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="kkt_ipopt[ipopt]" time="0.003031">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="second_order[fatrop]" time="0.001494">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="second_order[ipopt]" time="0.003031">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="reference_agreement[ipopt+fatrop]" time="0.001414">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="best_known[best_known]" time="0.026044">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="consistency[fatrop]" time="0.001519">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="consistency[ipopt]" time="0.002207">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="kkt_paper[fatrop]" time="0.001519">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="kkt_ipopt[ipopt]" time="0.002207">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="second_order[fatrop]" time="0.001519">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="second_order[ipopt]" time="0.002207">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="reference_agreement[ipopt+fatrop]" time="0.000800">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="best_known[best_known]" time="0.001858">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="consistency[fatrop]" time="0.000801">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="consistency[ipopt]" time="0.002287">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="kkt_paper[fatrop]" time="0.000801">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="kkt_ipopt[ipopt]" time="0.002287">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="second_order[fatrop]" time="0.000801">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="second_order[ipopt]" time="0.002287">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="reference_agreement[ipopt+fatrop]" time="0.000787">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="best_known[best_known]" time="0.002193">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="consistency[fatrop]" time="0.001386">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="consistency[ipopt]" time="0.004063">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="kkt_paper[fatrop]" time="0.001386">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="kkt_ipopt[ipopt]" time="0.004063">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="second_order[fatrop]" time="0.001386">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="second_order[ipopt]" time="0.004063">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="reference_agreement[ipopt+fatrop]" time="0.001460">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="best_known[best_known]" time="0.014997">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="consistency[fatrop]" time="0.001472">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="consistency[ipopt]" time="0.003316">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="kkt_paper[fatrop]" time="0.001472">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="kkt_ipopt[ipopt]" time="0.003316">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="second_order[fatrop]" time="0.001472">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="second_order[ipopt]" time="0.003316">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="reference_agreement[ipopt+fatrop]" time="0.001268">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="best_known[best_known]" time="0.014599">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="consistency[fatrop]" time="0.000830">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="consistency[ipopt]" time="0.002305">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="kkt_paper[fatrop]" time="0.000830">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="kkt_ipopt[ipopt]" time="0.002305">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="second_order[fatrop]" time="0.000830">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="second_order[ipopt]" time="0.002305">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="reference_agreement[ipopt+fatrop]" time="0.000795">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="global_convex[fatrop]" time="0.000830">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="global_convex[ipopt]" time="0.002305">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="best_known[best_known]" time="0.001908">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="consistency[fatrop]" time="0.001409">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="consistency[ipopt]" time="0.003192">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="kkt_paper[fatrop]" time="0.001409">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="kkt_ipopt[ipopt]" time="0.003192">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="second_order[fatrop]" time="0.001409">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="second_order[ipopt]" time="0.003192">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="reference_agreement[ipopt+fatrop]" time="0.001013">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="best_known[best_known]" time="0.002150">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="consistency[fatrop]" time="0.001270">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="consistency[ipopt]" time="0.002590">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="kkt_paper[fatrop]" time="0.001270">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
       <failure message="pg_inf=1.435e-05 (tolerance 1.0e-05)" type="check_failed">pg_inf=1.435e-05 (tolerance 1.0e-05)</failure>
     </testcase>
-    <testcase classname="double_integrator.di-002" name="kkt_ipopt[ipopt]" time="0.004723" />
-    <testcase classname="double_integrator.di-002" name="second_order[fatrop]" time="0.001589" />
-    <testcase classname="double_integrator.di-002" name="second_order[ipopt]" time="0.004723" />
+    <testcase classname="double_integrator.di-002" name="kkt_ipopt[ipopt]" time="0.002590">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="second_order[fatrop]" time="0.001270">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="second_order[ipopt]" time="0.002590">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
     <testcase classname="double_integrator.di-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
       <failure message="class=1.000e+00 (tolerance 0.0e+00) audited_failed" type="check_failed">class=1.000e+00 (tolerance 0.0e+00) audited_failed</failure>
     </testcase>
-    <testcase classname="double_integrator.di-002" name="reference_agreement[ipopt+fatrop]" time="0.001049" />
-    <testcase classname="double_integrator.di-002" name="best_known[best_known]" time="0.027041" />
-    <testcase classname="double_integrator.di-002" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-002" name="optimality_gap[ipopt]" time="0.000000" />
+    <testcase classname="double_integrator.di-002" name="reference_agreement[ipopt+fatrop]" time="0.001158">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="best_known[best_known]" time="0.001719">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
     <testcase classname="double_integrator.di-002" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
       <failure message="unverified_repeats=5.000e+00 (tolerance 0.0e+00) answers that are not converged stationary points of their copy: ['not stationary', 'not stationary', 'not stationary', 'not stationary', 'not stationary']" type="check_failed">unverified_repeats=5.000e+00 (tolerance 0.0e+00) answers that are not converged stationary points of their copy: ['not stationary', 'not stationary', 'not stationary', 'not stationary', 'not stationary']</failure>
     </testcase>
-    <testcase classname="double_integrator.di-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-003" name="consistency[fatrop]" time="0.001945" />
-    <testcase classname="double_integrator.di-003" name="consistency[ipopt]" time="0.004218" />
-    <testcase classname="double_integrator.di-003" name="kkt_paper[fatrop]" time="0.001945" />
-    <testcase classname="double_integrator.di-003" name="kkt_ipopt[ipopt]" time="0.004218" />
-    <testcase classname="double_integrator.di-003" name="second_order[fatrop]" time="0.001945" />
-    <testcase classname="double_integrator.di-003" name="second_order[ipopt]" time="0.004218" />
-    <testcase classname="double_integrator.di-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-003" name="reference_agreement[ipopt+fatrop]" time="0.001570" />
-    <testcase classname="double_integrator.di-003" name="best_known[best_known]" time="0.036669" />
-    <testcase classname="double_integrator.di-003" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-003" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-004" name="consistency[fatrop]" time="0.005960" />
-    <testcase classname="double_integrator.di-004" name="consistency[ipopt]" time="0.002272" />
-    <testcase classname="double_integrator.di-004" name="kkt_paper[fatrop]" time="0.005960" />
-    <testcase classname="double_integrator.di-004" name="kkt_ipopt[ipopt]" time="0.002272" />
-    <testcase classname="double_integrator.di-004" name="second_order[fatrop]" time="0.005960" />
-    <testcase classname="double_integrator.di-004" name="second_order[ipopt]" time="0.002272" />
-    <testcase classname="double_integrator.di-004" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-004" name="reference_agreement[ipopt+fatrop]" time="0.000982" />
-    <testcase classname="double_integrator.di-004" name="best_known[best_known]" time="0.015375" />
-    <testcase classname="double_integrator.di-004" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-004" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-004" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-004" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-005" name="consistency[fatrop]" time="0.001503" />
-    <testcase classname="double_integrator.di-005" name="consistency[ipopt]" time="0.003613" />
-    <testcase classname="double_integrator.di-005" name="kkt_paper[fatrop]" time="0.001503" />
-    <testcase classname="double_integrator.di-005" name="kkt_ipopt[ipopt]" time="0.003613" />
-    <testcase classname="double_integrator.di-005" name="second_order[fatrop]" time="0.001503" />
-    <testcase classname="double_integrator.di-005" name="second_order[ipopt]" time="0.003613" />
-    <testcase classname="double_integrator.di-005" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-005" name="reference_agreement[ipopt+fatrop]" time="0.001007" />
-    <testcase classname="double_integrator.di-005" name="best_known[best_known]" time="0.074108" />
-    <testcase classname="double_integrator.di-005" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-005" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-005" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-005" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-006" name="consistency[fatrop]" time="0.001028" />
-    <testcase classname="double_integrator.di-006" name="consistency[ipopt]" time="0.003311" />
-    <testcase classname="double_integrator.di-006" name="kkt_paper[fatrop]" time="0.001028" />
-    <testcase classname="double_integrator.di-006" name="kkt_ipopt[ipopt]" time="0.003311" />
-    <testcase classname="double_integrator.di-006" name="second_order[fatrop]" time="0.001028" />
-    <testcase classname="double_integrator.di-006" name="second_order[ipopt]" time="0.003311" />
-    <testcase classname="double_integrator.di-006" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-006" name="reference_agreement[ipopt+fatrop]" time="0.001038" />
-    <testcase classname="double_integrator.di-006" name="best_known[best_known]" time="0.066189" />
-    <testcase classname="double_integrator.di-006" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-006" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-006" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-006" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-007" name="consistency[fatrop]" time="0.005936" />
-    <testcase classname="double_integrator.di-007" name="consistency[ipopt]" time="0.008483" />
-    <testcase classname="double_integrator.di-007" name="kkt_paper[fatrop]" time="0.005936" />
-    <testcase classname="double_integrator.di-007" name="kkt_ipopt[ipopt]" time="0.008483" />
-    <testcase classname="double_integrator.di-007" name="second_order[fatrop]" time="0.005936" />
-    <testcase classname="double_integrator.di-007" name="second_order[ipopt]" time="0.008483" />
-    <testcase classname="double_integrator.di-007" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-007" name="reference_agreement[ipopt+fatrop]" time="0.006222" />
-    <testcase classname="double_integrator.di-007" name="best_known[best_known]" time="0.002334" />
-    <testcase classname="double_integrator.di-007" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-007" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-007" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-007" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-008" name="consistency[fatrop]" time="0.001341" />
-    <testcase classname="double_integrator.di-008" name="consistency[ipopt]" time="0.003439" />
-    <testcase classname="double_integrator.di-008" name="kkt_paper[fatrop]" time="0.001341" />
-    <testcase classname="double_integrator.di-008" name="kkt_ipopt[ipopt]" time="0.003439" />
-    <testcase classname="double_integrator.di-008" name="second_order[fatrop]" time="0.001341" />
-    <testcase classname="double_integrator.di-008" name="second_order[ipopt]" time="0.003439" />
-    <testcase classname="double_integrator.di-008" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-008" name="reference_agreement[ipopt+fatrop]" time="0.000954" />
-    <testcase classname="double_integrator.di-008" name="global_convex[fatrop]" time="0.001341" />
-    <testcase classname="double_integrator.di-008" name="global_convex[ipopt]" time="0.003439" />
-    <testcase classname="double_integrator.di-008" name="best_known[best_known]" time="0.015322" />
-    <testcase classname="double_integrator.di-008" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-008" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-008" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-008" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-009" name="consistency[fatrop]" time="0.001332" />
-    <testcase classname="double_integrator.di-009" name="consistency[ipopt]" time="0.002429" />
-    <testcase classname="double_integrator.di-009" name="kkt_paper[fatrop]" time="0.001332" />
-    <testcase classname="double_integrator.di-009" name="kkt_ipopt[ipopt]" time="0.002429" />
-    <testcase classname="double_integrator.di-009" name="second_order[fatrop]" time="0.001332" />
-    <testcase classname="double_integrator.di-009" name="second_order[ipopt]" time="0.002429" />
-    <testcase classname="double_integrator.di-009" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-009" name="reference_agreement[ipopt+fatrop]" time="0.000946" />
-    <testcase classname="double_integrator.di-009" name="best_known[best_known]" time="0.005982" />
-    <testcase classname="double_integrator.di-009" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-009" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-009" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-009" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-010" name="consistency[fatrop]" time="0.002248" />
-    <testcase classname="double_integrator.di-010" name="consistency[ipopt]" time="0.003154" />
-    <testcase classname="double_integrator.di-010" name="kkt_paper[fatrop]" time="0.002248" />
-    <testcase classname="double_integrator.di-010" name="kkt_ipopt[ipopt]" time="0.003154" />
-    <testcase classname="double_integrator.di-010" name="second_order[fatrop]" time="0.002248" />
-    <testcase classname="double_integrator.di-010" name="second_order[ipopt]" time="0.003154" />
-    <testcase classname="double_integrator.di-010" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-010" name="reference_agreement[ipopt+fatrop]" time="0.001015" />
-    <testcase classname="double_integrator.di-010" name="best_known[best_known]" time="0.008076" />
-    <testcase classname="double_integrator.di-010" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-010" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-010" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-010" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-011" name="consistency[fatrop]" time="0.001501" />
-    <testcase classname="double_integrator.di-011" name="consistency[ipopt]" time="0.003216" />
-    <testcase classname="double_integrator.di-011" name="kkt_paper[fatrop]" time="0.001501" />
-    <testcase classname="double_integrator.di-011" name="kkt_ipopt[ipopt]" time="0.003216" />
-    <testcase classname="double_integrator.di-011" name="second_order[fatrop]" time="0.001501" />
-    <testcase classname="double_integrator.di-011" name="second_order[ipopt]" time="0.003216" />
-    <testcase classname="double_integrator.di-011" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-011" name="reference_agreement[ipopt+fatrop]" time="0.000993" />
-    <testcase classname="double_integrator.di-011" name="best_known[best_known]" time="0.015558" />
-    <testcase classname="double_integrator.di-011" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-011" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-011" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-011" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-012" name="consistency[fatrop]" time="0.000728" />
-    <testcase classname="double_integrator.di-012" name="consistency[ipopt]" time="0.002599" />
-    <testcase classname="double_integrator.di-012" name="kkt_paper[fatrop]" time="0.000728" />
-    <testcase classname="double_integrator.di-012" name="kkt_ipopt[ipopt]" time="0.002599" />
-    <testcase classname="double_integrator.di-012" name="second_order[fatrop]" time="0.000728" />
-    <testcase classname="double_integrator.di-012" name="second_order[ipopt]" time="0.002599" />
-    <testcase classname="double_integrator.di-012" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-012" name="reference_agreement[ipopt+fatrop]" time="0.000676" />
-    <testcase classname="double_integrator.di-012" name="global_convex[fatrop]" time="0.000728" />
-    <testcase classname="double_integrator.di-012" name="global_convex[ipopt]" time="0.002599" />
-    <testcase classname="double_integrator.di-012" name="best_known[best_known]" time="0.001988" />
-    <testcase classname="double_integrator.di-012" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-012" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-012" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-012" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-013" name="consistency[fatrop]" time="0.001290" />
-    <testcase classname="double_integrator.di-013" name="consistency[ipopt]" time="0.002834" />
-    <testcase classname="double_integrator.di-013" name="kkt_paper[fatrop]" time="0.001290" />
-    <testcase classname="double_integrator.di-013" name="kkt_ipopt[ipopt]" time="0.002834" />
-    <testcase classname="double_integrator.di-013" name="second_order[fatrop]" time="0.001290" />
-    <testcase classname="double_integrator.di-013" name="second_order[ipopt]" time="0.002834" />
-    <testcase classname="double_integrator.di-013" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-013" name="reference_agreement[ipopt+fatrop]" time="0.000860" />
-    <testcase classname="double_integrator.di-013" name="best_known[best_known]" time="0.006139" />
-    <testcase classname="double_integrator.di-013" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-013" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-013" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-013" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-014" name="consistency[fatrop]" time="0.006467" />
-    <testcase classname="double_integrator.di-014" name="consistency[ipopt]" time="0.007454" />
-    <testcase classname="double_integrator.di-014" name="kkt_paper[fatrop]" time="0.006467" />
-    <testcase classname="double_integrator.di-014" name="kkt_ipopt[ipopt]" time="0.007454" />
-    <testcase classname="double_integrator.di-014" name="second_order[fatrop]" time="0.006467" />
-    <testcase classname="double_integrator.di-014" name="second_order[ipopt]" time="0.007454" />
-    <testcase classname="double_integrator.di-014" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-014" name="reference_agreement[ipopt+fatrop]" time="0.001018" />
-    <testcase classname="double_integrator.di-014" name="best_known[best_known]" time="0.014640" />
-    <testcase classname="double_integrator.di-014" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-014" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-014" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-014" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-015" name="consistency[fatrop]" time="0.001092" />
-    <testcase classname="double_integrator.di-015" name="consistency[ipopt]" time="0.007146" />
-    <testcase classname="double_integrator.di-015" name="kkt_paper[fatrop]" time="0.001092" />
-    <testcase classname="double_integrator.di-015" name="kkt_ipopt[ipopt]" time="0.007146" />
-    <testcase classname="double_integrator.di-015" name="second_order[fatrop]" time="0.001092" />
-    <testcase classname="double_integrator.di-015" name="second_order[ipopt]" time="0.007146" />
-    <testcase classname="double_integrator.di-015" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-015" name="reference_agreement[ipopt+fatrop]" time="0.005350" />
-    <testcase classname="double_integrator.di-015" name="best_known[best_known]" time="0.017399" />
-    <testcase classname="double_integrator.di-015" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-015" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-015" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-015" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-016" name="consistency[fatrop]" time="0.001391" />
-    <testcase classname="double_integrator.di-016" name="consistency[ipopt]" time="0.003831" />
-    <testcase classname="double_integrator.di-016" name="kkt_paper[fatrop]" time="0.001391" />
-    <testcase classname="double_integrator.di-016" name="kkt_ipopt[ipopt]" time="0.003831" />
-    <testcase classname="double_integrator.di-016" name="second_order[fatrop]" time="0.001391" />
-    <testcase classname="double_integrator.di-016" name="second_order[ipopt]" time="0.003831" />
-    <testcase classname="double_integrator.di-016" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-016" name="reference_agreement[ipopt+fatrop]" time="0.001031" />
-    <testcase classname="double_integrator.di-016" name="best_known[best_known]" time="0.001859" />
-    <testcase classname="double_integrator.di-016" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-016" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-016" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-016" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-017" name="consistency[fatrop]" time="0.001622" />
-    <testcase classname="double_integrator.di-017" name="consistency[ipopt]" time="0.004149" />
-    <testcase classname="double_integrator.di-017" name="kkt_paper[fatrop]" time="0.001622">
+    <testcase classname="double_integrator.di-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="consistency[fatrop]" time="0.001987">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="consistency[ipopt]" time="0.003751">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="kkt_paper[fatrop]" time="0.001987">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="kkt_ipopt[ipopt]" time="0.003751">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="second_order[fatrop]" time="0.001987">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="second_order[ipopt]" time="0.003751">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="reference_agreement[ipopt+fatrop]" time="0.001409">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="best_known[best_known]" time="0.024561">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="consistency[fatrop]" time="0.000790">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="consistency[ipopt]" time="0.002237">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="kkt_paper[fatrop]" time="0.000790">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="kkt_ipopt[ipopt]" time="0.002237">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="second_order[fatrop]" time="0.000790">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="second_order[ipopt]" time="0.002237">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="reference_agreement[ipopt+fatrop]" time="0.000954">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="best_known[best_known]" time="0.001578">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="consistency[fatrop]" time="0.001582">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="consistency[ipopt]" time="0.003498">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="kkt_paper[fatrop]" time="0.001582">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="kkt_ipopt[ipopt]" time="0.003498">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="second_order[fatrop]" time="0.001582">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="second_order[ipopt]" time="0.003498">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="reference_agreement[ipopt+fatrop]" time="0.001278">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="best_known[best_known]" time="0.019381">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="consistency[fatrop]" time="0.000909">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="consistency[ipopt]" time="0.002771">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="kkt_paper[fatrop]" time="0.000909">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="kkt_ipopt[ipopt]" time="0.002771">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="second_order[fatrop]" time="0.000909">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="second_order[ipopt]" time="0.002771">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="reference_agreement[ipopt+fatrop]" time="0.001011">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="best_known[best_known]" time="0.018357">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="consistency[fatrop]" time="0.001561">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="consistency[ipopt]" time="0.003337">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="kkt_paper[fatrop]" time="0.001561">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="kkt_ipopt[ipopt]" time="0.003337">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="second_order[fatrop]" time="0.001561">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="second_order[ipopt]" time="0.003337">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="reference_agreement[ipopt+fatrop]" time="0.001271">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="best_known[best_known]" time="0.001846">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="consistency[fatrop]" time="0.001203">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="consistency[ipopt]" time="0.002536">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="kkt_paper[fatrop]" time="0.001203">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="kkt_ipopt[ipopt]" time="0.002536">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="second_order[fatrop]" time="0.001203">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="second_order[ipopt]" time="0.002536">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="reference_agreement[ipopt+fatrop]" time="0.000887">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="global_convex[fatrop]" time="0.001203">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="global_convex[ipopt]" time="0.002536">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="best_known[best_known]" time="0.001897">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="consistency[fatrop]" time="0.001258">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="consistency[ipopt]" time="0.002695">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="kkt_paper[fatrop]" time="0.001258">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="kkt_ipopt[ipopt]" time="0.002695">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="second_order[fatrop]" time="0.001258">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="second_order[ipopt]" time="0.002695">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="reference_agreement[ipopt+fatrop]" time="0.000869">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="best_known[best_known]" time="0.001437">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="consistency[fatrop]" time="0.001451">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="consistency[ipopt]" time="0.002622">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="kkt_paper[fatrop]" time="0.001451">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="kkt_ipopt[ipopt]" time="0.002622">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="second_order[fatrop]" time="0.001451">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="second_order[ipopt]" time="0.002622">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="reference_agreement[ipopt+fatrop]" time="0.000913">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="best_known[best_known]" time="0.002194">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="consistency[fatrop]" time="0.003199">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="consistency[ipopt]" time="0.003234">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="kkt_paper[fatrop]" time="0.003199">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="kkt_ipopt[ipopt]" time="0.003234">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="second_order[fatrop]" time="0.003199">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="second_order[ipopt]" time="0.003234">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="reference_agreement[ipopt+fatrop]" time="0.001059">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="best_known[best_known]" time="0.013132">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="consistency[fatrop]" time="0.000711">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="consistency[ipopt]" time="0.003191">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="kkt_paper[fatrop]" time="0.000711">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="kkt_ipopt[ipopt]" time="0.003191">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="second_order[fatrop]" time="0.000711">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="second_order[ipopt]" time="0.003191">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="reference_agreement[ipopt+fatrop]" time="0.000689">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="global_convex[fatrop]" time="0.000711">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="global_convex[ipopt]" time="0.003191">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="best_known[best_known]" time="0.001808">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="consistency[fatrop]" time="0.001186">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="consistency[ipopt]" time="0.002427">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="kkt_paper[fatrop]" time="0.001186">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="kkt_ipopt[ipopt]" time="0.002427">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="second_order[fatrop]" time="0.001186">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="second_order[ipopt]" time="0.002427">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="reference_agreement[ipopt+fatrop]" time="0.000923">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="best_known[best_known]" time="0.001907">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="consistency[fatrop]" time="0.000857">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="consistency[ipopt]" time="0.002583">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="kkt_paper[fatrop]" time="0.000857">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="kkt_ipopt[ipopt]" time="0.002583">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="second_order[fatrop]" time="0.000857">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="second_order[ipopt]" time="0.002583">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="reference_agreement[ipopt+fatrop]" time="0.000830">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="best_known[best_known]" time="0.001619">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="consistency[fatrop]" time="0.000906">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="consistency[ipopt]" time="0.002551">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="kkt_paper[fatrop]" time="0.000906">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="kkt_ipopt[ipopt]" time="0.002551">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="second_order[fatrop]" time="0.000906">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="second_order[ipopt]" time="0.002551">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="reference_agreement[ipopt+fatrop]" time="0.001123">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="best_known[best_known]" time="0.013239">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="consistency[fatrop]" time="0.001145">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="consistency[ipopt]" time="0.002391">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="kkt_paper[fatrop]" time="0.001145">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="kkt_ipopt[ipopt]" time="0.002391">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="second_order[fatrop]" time="0.001145">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="second_order[ipopt]" time="0.002391">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="reference_agreement[ipopt+fatrop]" time="0.000877">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="best_known[best_known]" time="0.001948">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="consistency[fatrop]" time="0.001687">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="consistency[ipopt]" time="0.008567">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="kkt_paper[fatrop]" time="0.001687">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
       <failure message="pg_inf=1.114e-05 (tolerance 1.0e-05)" type="check_failed">pg_inf=1.114e-05 (tolerance 1.0e-05)</failure>
     </testcase>
-    <testcase classname="double_integrator.di-017" name="kkt_ipopt[ipopt]" time="0.004149" />
-    <testcase classname="double_integrator.di-017" name="second_order[fatrop]" time="0.001622" />
-    <testcase classname="double_integrator.di-017" name="second_order[ipopt]" time="0.004149" />
+    <testcase classname="double_integrator.di-017" name="kkt_ipopt[ipopt]" time="0.008567">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="second_order[fatrop]" time="0.001687">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="second_order[ipopt]" time="0.008567">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
     <testcase classname="double_integrator.di-017" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
       <failure message="class=1.000e+00 (tolerance 0.0e+00) audited_failed" type="check_failed">class=1.000e+00 (tolerance 0.0e+00) audited_failed</failure>
     </testcase>
-    <testcase classname="double_integrator.di-017" name="reference_agreement[ipopt+fatrop]" time="0.001138" />
-    <testcase classname="double_integrator.di-017" name="best_known[best_known]" time="0.014156" />
-    <testcase classname="double_integrator.di-017" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-017" name="optimality_gap[ipopt]" time="0.000000" />
+    <testcase classname="double_integrator.di-017" name="reference_agreement[ipopt+fatrop]" time="0.006299">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="best_known[best_known]" time="0.024183">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
     <testcase classname="double_integrator.di-017" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
       <failure message="unverified_repeats=5.000e+00 (tolerance 0.0e+00) answers that are not converged stationary points of their copy: ['not stationary', 'not stationary', 'not stationary', 'not stationary', 'not stationary']" type="check_failed">unverified_repeats=5.000e+00 (tolerance 0.0e+00) answers that are not converged stationary points of their copy: ['not stationary', 'not stationary', 'not stationary', 'not stationary', 'not stationary']</failure>
     </testcase>
-    <testcase classname="double_integrator.di-017" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-018" name="consistency[fatrop]" time="0.006677" />
-    <testcase classname="double_integrator.di-018" name="consistency[ipopt]" time="0.003029" />
-    <testcase classname="double_integrator.di-018" name="kkt_paper[fatrop]" time="0.006677" />
-    <testcase classname="double_integrator.di-018" name="kkt_ipopt[ipopt]" time="0.003029" />
-    <testcase classname="double_integrator.di-018" name="second_order[fatrop]" time="0.006677" />
-    <testcase classname="double_integrator.di-018" name="second_order[ipopt]" time="0.003029" />
-    <testcase classname="double_integrator.di-018" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-018" name="reference_agreement[ipopt+fatrop]" time="0.000818" />
-    <testcase classname="double_integrator.di-018" name="best_known[best_known]" time="0.002194" />
-    <testcase classname="double_integrator.di-018" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-018" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-018" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-018" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-019" name="consistency[fatrop]" time="0.003328" />
-    <testcase classname="double_integrator.di-019" name="consistency[ipopt]" time="0.007363" />
-    <testcase classname="double_integrator.di-019" name="kkt_paper[fatrop]" time="0.003328" />
-    <testcase classname="double_integrator.di-019" name="kkt_ipopt[ipopt]" time="0.007363" />
-    <testcase classname="double_integrator.di-019" name="second_order[fatrop]" time="0.003328" />
-    <testcase classname="double_integrator.di-019" name="second_order[ipopt]" time="0.007363" />
-    <testcase classname="double_integrator.di-019" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-019" name="reference_agreement[ipopt+fatrop]" time="0.001069" />
-    <testcase classname="double_integrator.di-019" name="best_known[best_known]" time="0.036008" />
-    <testcase classname="double_integrator.di-019" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-019" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-019" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="double_integrator.di-019" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-000" name="consistency[fatrop]" time="0.001463" />
-    <testcase classname="3d.3d-000" name="consistency[ipopt]" time="0.002941" />
-    <testcase classname="3d.3d-000" name="kkt_paper[fatrop]" time="0.001463" />
-    <testcase classname="3d.3d-000" name="kkt_ipopt[ipopt]" time="0.002941" />
-    <testcase classname="3d.3d-000" name="second_order[fatrop]" time="0.001463" />
-    <testcase classname="3d.3d-000" name="second_order[ipopt]" time="0.002941" />
-    <testcase classname="3d.3d-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-000" name="reference_agreement[ipopt+fatrop]" time="0.000987" />
-    <testcase classname="3d.3d-000" name="best_known[best_known]" time="0.014770" />
-    <testcase classname="3d.3d-000" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-000" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-001" name="consistency[fatrop]" time="0.001409" />
-    <testcase classname="3d.3d-001" name="consistency[ipopt]" time="0.004172" />
-    <testcase classname="3d.3d-001" name="kkt_paper[fatrop]" time="0.001409" />
-    <testcase classname="3d.3d-001" name="kkt_ipopt[ipopt]" time="0.004172" />
-    <testcase classname="3d.3d-001" name="second_order[fatrop]" time="0.001409" />
-    <testcase classname="3d.3d-001" name="second_order[ipopt]" time="0.004172" />
-    <testcase classname="3d.3d-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-001" name="reference_agreement[ipopt+fatrop]" time="0.001319" />
-    <testcase classname="3d.3d-001" name="best_known[best_known]" time="0.002894" />
-    <testcase classname="3d.3d-001" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-001" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-002" name="consistency[fatrop]" time="0.001572" />
-    <testcase classname="3d.3d-002" name="consistency[ipopt]" time="0.003264" />
-    <testcase classname="3d.3d-002" name="kkt_paper[fatrop]" time="0.001572" />
-    <testcase classname="3d.3d-002" name="kkt_ipopt[ipopt]" time="0.003264" />
-    <testcase classname="3d.3d-002" name="second_order[fatrop]" time="0.001572" />
-    <testcase classname="3d.3d-002" name="second_order[ipopt]" time="0.003264" />
-    <testcase classname="3d.3d-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-002" name="reference_agreement[ipopt+fatrop]" time="0.001000" />
-    <testcase classname="3d.3d-002" name="best_known[best_known]" time="0.004596" />
-    <testcase classname="3d.3d-002" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-002" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-003" name="consistency[fatrop]" time="0.001513" />
-    <testcase classname="3d.3d-003" name="consistency[ipopt]" time="0.003780" />
-    <testcase classname="3d.3d-003" name="kkt_paper[fatrop]" time="0.001513" />
-    <testcase classname="3d.3d-003" name="kkt_ipopt[ipopt]" time="0.003780" />
-    <testcase classname="3d.3d-003" name="second_order[fatrop]" time="0.001513" />
-    <testcase classname="3d.3d-003" name="second_order[ipopt]" time="0.003780" />
-    <testcase classname="3d.3d-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-003" name="reference_agreement[ipopt+fatrop]" time="0.001136" />
-    <testcase classname="3d.3d-003" name="best_known[best_known]" time="0.007080" />
-    <testcase classname="3d.3d-003" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-003" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-004" name="consistency[fatrop]" time="0.001489" />
-    <testcase classname="3d.3d-004" name="consistency[ipopt]" time="0.007674" />
-    <testcase classname="3d.3d-004" name="kkt_paper[fatrop]" time="0.001489" />
-    <testcase classname="3d.3d-004" name="kkt_ipopt[ipopt]" time="0.007674" />
-    <testcase classname="3d.3d-004" name="second_order[fatrop]" time="0.001489" />
-    <testcase classname="3d.3d-004" name="second_order[ipopt]" time="0.007674" />
-    <testcase classname="3d.3d-004" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-004" name="reference_agreement[ipopt+fatrop]" time="0.001123" />
-    <testcase classname="3d.3d-004" name="best_known[best_known]" time="0.023083" />
-    <testcase classname="3d.3d-004" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-004" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-004" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-004" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-005" name="consistency[fatrop]" time="0.002702" />
-    <testcase classname="3d.3d-005" name="consistency[ipopt]" time="0.004532" />
-    <testcase classname="3d.3d-005" name="kkt_paper[fatrop]" time="0.002702" />
-    <testcase classname="3d.3d-005" name="kkt_ipopt[ipopt]" time="0.004532" />
-    <testcase classname="3d.3d-005" name="second_order[fatrop]" time="0.002702" />
-    <testcase classname="3d.3d-005" name="second_order[ipopt]" time="0.004532" />
-    <testcase classname="3d.3d-005" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-005" name="reference_agreement[ipopt+fatrop]" time="0.001858" />
-    <testcase classname="3d.3d-005" name="best_known[best_known]" time="0.003595" />
-    <testcase classname="3d.3d-005" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-005" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-005" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-005" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-006" name="consistency[fatrop]" time="0.001271" />
-    <testcase classname="3d.3d-006" name="consistency[ipopt]" time="0.002052" />
-    <testcase classname="3d.3d-006" name="kkt_paper[fatrop]" time="0.001271" />
-    <testcase classname="3d.3d-006" name="kkt_ipopt[ipopt]" time="0.002052" />
-    <testcase classname="3d.3d-006" name="second_order[fatrop]" time="0.001271" />
-    <testcase classname="3d.3d-006" name="second_order[ipopt]" time="0.002052" />
-    <testcase classname="3d.3d-006" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-006" name="reference_agreement[ipopt+fatrop]" time="0.000914" />
-    <testcase classname="3d.3d-006" name="best_known[best_known]" time="0.003981" />
-    <testcase classname="3d.3d-006" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-006" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-006" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-006" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-007" name="consistency[fatrop]" time="0.002279" />
-    <testcase classname="3d.3d-007" name="consistency[ipopt]" time="0.003942" />
-    <testcase classname="3d.3d-007" name="kkt_paper[fatrop]" time="0.002279" />
-    <testcase classname="3d.3d-007" name="kkt_ipopt[ipopt]" time="0.003942" />
-    <testcase classname="3d.3d-007" name="second_order[fatrop]" time="0.002279" />
-    <testcase classname="3d.3d-007" name="second_order[ipopt]" time="0.003942" />
-    <testcase classname="3d.3d-007" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-007" name="reference_agreement[ipopt+fatrop]" time="0.001750" />
-    <testcase classname="3d.3d-007" name="best_known[best_known]" time="0.022285" />
-    <testcase classname="3d.3d-007" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-007" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-007" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-007" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-008" name="consistency[fatrop]" time="0.000980" />
-    <testcase classname="3d.3d-008" name="consistency[ipopt]" time="0.003644" />
-    <testcase classname="3d.3d-008" name="kkt_paper[fatrop]" time="0.000980" />
-    <testcase classname="3d.3d-008" name="kkt_ipopt[ipopt]" time="0.003644" />
-    <testcase classname="3d.3d-008" name="second_order[fatrop]" time="0.000980" />
-    <testcase classname="3d.3d-008" name="second_order[ipopt]" time="0.003644" />
-    <testcase classname="3d.3d-008" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-008" name="reference_agreement[ipopt+fatrop]" time="0.001080" />
-    <testcase classname="3d.3d-008" name="best_known[best_known]" time="0.004006" />
-    <testcase classname="3d.3d-008" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-008" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-008" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-008" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-009" name="consistency[fatrop]" time="0.002204" />
-    <testcase classname="3d.3d-009" name="consistency[ipopt]" time="0.003687" />
-    <testcase classname="3d.3d-009" name="kkt_paper[fatrop]" time="0.002204" />
-    <testcase classname="3d.3d-009" name="kkt_ipopt[ipopt]" time="0.003687" />
-    <testcase classname="3d.3d-009" name="second_order[fatrop]" time="0.002204" />
-    <testcase classname="3d.3d-009" name="second_order[ipopt]" time="0.003687" />
-    <testcase classname="3d.3d-009" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-009" name="reference_agreement[ipopt+fatrop]" time="0.001133" />
-    <testcase classname="3d.3d-009" name="best_known[best_known]" time="0.002591" />
-    <testcase classname="3d.3d-009" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-009" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-009" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-009" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-010" name="consistency[fatrop]" time="0.001465" />
-    <testcase classname="3d.3d-010" name="consistency[ipopt]" time="0.010277" />
-    <testcase classname="3d.3d-010" name="kkt_paper[fatrop]" time="0.001465" />
-    <testcase classname="3d.3d-010" name="kkt_ipopt[ipopt]" time="0.010277" />
-    <testcase classname="3d.3d-010" name="second_order[fatrop]" time="0.001465" />
-    <testcase classname="3d.3d-010" name="second_order[ipopt]" time="0.010277" />
-    <testcase classname="3d.3d-010" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-010" name="reference_agreement[ipopt+fatrop]" time="0.001056" />
-    <testcase classname="3d.3d-010" name="best_known[best_known]" time="0.014705" />
-    <testcase classname="3d.3d-010" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-010" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-010" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-010" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-011" name="consistency[fatrop]" time="0.001736" />
-    <testcase classname="3d.3d-011" name="consistency[ipopt]" time="0.002973" />
-    <testcase classname="3d.3d-011" name="kkt_paper[fatrop]" time="0.001736" />
-    <testcase classname="3d.3d-011" name="kkt_ipopt[ipopt]" time="0.002973" />
-    <testcase classname="3d.3d-011" name="second_order[fatrop]" time="0.001736" />
-    <testcase classname="3d.3d-011" name="second_order[ipopt]" time="0.002973" />
-    <testcase classname="3d.3d-011" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-011" name="reference_agreement[ipopt+fatrop]" time="0.001375" />
-    <testcase classname="3d.3d-011" name="best_known[best_known]" time="0.017846" />
-    <testcase classname="3d.3d-011" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-011" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-011" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-011" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-012" name="consistency[fatrop]" time="0.001213" />
-    <testcase classname="3d.3d-012" name="consistency[ipopt]" time="0.003219" />
-    <testcase classname="3d.3d-012" name="kkt_paper[fatrop]" time="0.001213" />
-    <testcase classname="3d.3d-012" name="kkt_ipopt[ipopt]" time="0.003219" />
-    <testcase classname="3d.3d-012" name="second_order[fatrop]" time="0.001213" />
-    <testcase classname="3d.3d-012" name="second_order[ipopt]" time="0.003219" />
-    <testcase classname="3d.3d-012" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-012" name="reference_agreement[ipopt+fatrop]" time="0.001091" />
-    <testcase classname="3d.3d-012" name="best_known[best_known]" time="0.011869" />
-    <testcase classname="3d.3d-012" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-012" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-012" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-012" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-013" name="consistency[fatrop]" time="0.001958" />
-    <testcase classname="3d.3d-013" name="consistency[ipopt]" time="0.005531" />
-    <testcase classname="3d.3d-013" name="kkt_paper[fatrop]" time="0.001958" />
-    <testcase classname="3d.3d-013" name="kkt_ipopt[ipopt]" time="0.005531" />
-    <testcase classname="3d.3d-013" name="second_order[fatrop]" time="0.001958" />
-    <testcase classname="3d.3d-013" name="second_order[ipopt]" time="0.005531" />
-    <testcase classname="3d.3d-013" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-013" name="reference_agreement[ipopt+fatrop]" time="0.006540" />
-    <testcase classname="3d.3d-013" name="best_known[best_known]" time="0.005084" />
-    <testcase classname="3d.3d-013" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-013" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-013" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-013" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-014" name="consistency[fatrop]" time="0.001254" />
-    <testcase classname="3d.3d-014" name="consistency[ipopt]" time="0.002534" />
-    <testcase classname="3d.3d-014" name="kkt_paper[fatrop]" time="0.001254" />
-    <testcase classname="3d.3d-014" name="kkt_ipopt[ipopt]" time="0.002534" />
-    <testcase classname="3d.3d-014" name="second_order[fatrop]" time="0.001254" />
-    <testcase classname="3d.3d-014" name="second_order[ipopt]" time="0.002534" />
-    <testcase classname="3d.3d-014" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-014" name="reference_agreement[ipopt+fatrop]" time="0.000859" />
-    <testcase classname="3d.3d-014" name="best_known[best_known]" time="0.002479" />
-    <testcase classname="3d.3d-014" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-014" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-014" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-014" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-015" name="consistency[fatrop]" time="0.001451" />
-    <testcase classname="3d.3d-015" name="consistency[ipopt]" time="0.003611" />
-    <testcase classname="3d.3d-015" name="kkt_paper[fatrop]" time="0.001451" />
-    <testcase classname="3d.3d-015" name="kkt_ipopt[ipopt]" time="0.003611" />
-    <testcase classname="3d.3d-015" name="second_order[fatrop]" time="0.001451" />
-    <testcase classname="3d.3d-015" name="second_order[ipopt]" time="0.003611" />
-    <testcase classname="3d.3d-015" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-015" name="reference_agreement[ipopt+fatrop]" time="0.001091" />
-    <testcase classname="3d.3d-015" name="best_known[best_known]" time="0.003003" />
-    <testcase classname="3d.3d-015" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-015" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-015" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-015" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-016" name="consistency[fatrop]" time="0.000932" />
-    <testcase classname="3d.3d-016" name="consistency[ipopt]" time="0.002225" />
-    <testcase classname="3d.3d-016" name="kkt_paper[fatrop]" time="0.000932" />
-    <testcase classname="3d.3d-016" name="kkt_ipopt[ipopt]" time="0.002225" />
-    <testcase classname="3d.3d-016" name="second_order[fatrop]" time="0.000932" />
-    <testcase classname="3d.3d-016" name="second_order[ipopt]" time="0.002225" />
-    <testcase classname="3d.3d-016" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-016" name="reference_agreement[ipopt+fatrop]" time="0.000792" />
-    <testcase classname="3d.3d-016" name="best_known[best_known]" time="0.002196" />
-    <testcase classname="3d.3d-016" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-016" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-016" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-016" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-017" name="consistency[fatrop]" time="0.001998" />
-    <testcase classname="3d.3d-017" name="consistency[ipopt]" time="0.003783" />
-    <testcase classname="3d.3d-017" name="kkt_paper[fatrop]" time="0.001998" />
-    <testcase classname="3d.3d-017" name="kkt_ipopt[ipopt]" time="0.003783" />
-    <testcase classname="3d.3d-017" name="second_order[fatrop]" time="0.001998" />
-    <testcase classname="3d.3d-017" name="second_order[ipopt]" time="0.003783" />
-    <testcase classname="3d.3d-017" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-017" name="reference_agreement[ipopt+fatrop]" time="0.001523" />
-    <testcase classname="3d.3d-017" name="best_known[best_known]" time="0.006094" />
-    <testcase classname="3d.3d-017" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-017" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-017" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-017" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-018" name="consistency[fatrop]" time="0.001095" />
-    <testcase classname="3d.3d-018" name="consistency[ipopt]" time="0.007711" />
-    <testcase classname="3d.3d-018" name="kkt_paper[fatrop]" time="0.001095" />
-    <testcase classname="3d.3d-018" name="kkt_ipopt[ipopt]" time="0.007711" />
-    <testcase classname="3d.3d-018" name="second_order[fatrop]" time="0.001095" />
-    <testcase classname="3d.3d-018" name="second_order[ipopt]" time="0.007711" />
-    <testcase classname="3d.3d-018" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-018" name="reference_agreement[ipopt+fatrop]" time="0.004662" />
-    <testcase classname="3d.3d-018" name="best_known[best_known]" time="0.034474" />
-    <testcase classname="3d.3d-018" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-018" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-018" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-018" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-019" name="consistency[fatrop]" time="0.001564" />
-    <testcase classname="3d.3d-019" name="consistency[ipopt]" time="0.003233" />
-    <testcase classname="3d.3d-019" name="kkt_paper[fatrop]" time="0.001564" />
-    <testcase classname="3d.3d-019" name="kkt_ipopt[ipopt]" time="0.003233" />
-    <testcase classname="3d.3d-019" name="second_order[fatrop]" time="0.001564" />
-    <testcase classname="3d.3d-019" name="second_order[ipopt]" time="0.003233" />
-    <testcase classname="3d.3d-019" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-019" name="reference_agreement[ipopt+fatrop]" time="0.001134" />
-    <testcase classname="3d.3d-019" name="best_known[best_known]" time="0.007073" />
-    <testcase classname="3d.3d-019" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-019" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-019" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="3d.3d-019" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-000" name="consistency[fatrop]" time="0.007699" />
-    <testcase classname="stress.stress-000" name="consistency[ipopt]" time="0.022733" />
-    <testcase classname="stress.stress-000" name="kkt_paper[fatrop]" time="0.007699" />
-    <testcase classname="stress.stress-000" name="kkt_ipopt[ipopt]" time="0.022733" />
-    <testcase classname="stress.stress-000" name="second_order[fatrop]" time="0.007699" />
-    <testcase classname="stress.stress-000" name="second_order[ipopt]" time="0.022733" />
-    <testcase classname="stress.stress-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="stress.stress-000" name="reference_agreement[ipopt+fatrop]" time="0.017163" />
-    <testcase classname="stress.stress-000" name="best_known[best_known]" time="0.883794" />
-    <testcase classname="stress.stress-000" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="stress.stress-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-000" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="stress.stress-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-001" name="consistency[fatrop]" time="0.006052" />
-    <testcase classname="stress.stress-001" name="consistency[ipopt]" time="0.007049" />
-    <testcase classname="stress.stress-001" name="kkt_paper[fatrop]" time="0.006052" />
-    <testcase classname="stress.stress-001" name="kkt_ipopt[ipopt]" time="0.007049" />
-    <testcase classname="stress.stress-001" name="second_order[fatrop]" time="0.006052" />
-    <testcase classname="stress.stress-001" name="second_order[ipopt]" time="0.007049" />
-    <testcase classname="stress.stress-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="stress.stress-001" name="reference_agreement[ipopt+fatrop]" time="0.005441" />
-    <testcase classname="stress.stress-001" name="best_known[best_known]" time="0.088349" />
-    <testcase classname="stress.stress-001" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="stress.stress-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-001" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="stress.stress-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-002" name="consistency[fatrop]" time="0.005388" />
-    <testcase classname="stress.stress-002" name="consistency[ipopt]" time="0.006094" />
-    <testcase classname="stress.stress-002" name="kkt_paper[fatrop]" time="0.005388" />
-    <testcase classname="stress.stress-002" name="kkt_ipopt[ipopt]" time="0.006094" />
-    <testcase classname="stress.stress-002" name="second_order[fatrop]" time="0.005388" />
-    <testcase classname="stress.stress-002" name="second_order[ipopt]" time="0.006094" />
-    <testcase classname="stress.stress-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="stress.stress-002" name="reference_agreement[ipopt+fatrop]" time="0.004288" />
-    <testcase classname="stress.stress-002" name="best_known[best_known]" time="0.154559" />
-    <testcase classname="stress.stress-002" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="stress.stress-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-002" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="stress.stress-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-003" name="consistency[fatrop]" time="0.008931" />
-    <testcase classname="stress.stress-003" name="consistency[ipopt]" time="0.010736" />
-    <testcase classname="stress.stress-003" name="kkt_paper[fatrop]" time="0.008931" />
-    <testcase classname="stress.stress-003" name="kkt_ipopt[ipopt]" time="0.010736" />
-    <testcase classname="stress.stress-003" name="second_order[fatrop]" time="0.008931" />
-    <testcase classname="stress.stress-003" name="second_order[ipopt]" time="0.010736" />
-    <testcase classname="stress.stress-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="stress.stress-003" name="reference_agreement[ipopt+fatrop]" time="0.007900" />
-    <testcase classname="stress.stress-003" name="best_known[best_known]" time="0.046778" />
-    <testcase classname="stress.stress-003" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="stress.stress-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-003" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="stress.stress-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_safety[fatrop]" time="0.001541" />
-    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_timing[fatrop]" time="0.001541" />
-    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_safety[ipopt]" time="0.003178" />
-    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_timing[ipopt]" time="0.003178" />
-    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_agreement[fatrop]" time="0.001541" />
-    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_gap[fatrop]" time="0.001541" />
-    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_safety[fatrop]" time="0.001647" />
-    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_timing[fatrop]" time="0.001647" />
-    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_safety[ipopt]" time="0.003409" />
-    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_timing[ipopt]" time="0.003409" />
-    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_agreement[fatrop]" time="0.001647" />
-    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_gap[fatrop]" time="0.001647" />
-    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_safety[fatrop]" time="0.001622" />
-    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_timing[fatrop]" time="0.001622" />
-    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_safety[ipopt]" time="0.003546" />
-    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_timing[ipopt]" time="0.003546" />
-    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_agreement[fatrop]" time="0.001622" />
-    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_gap[fatrop]" time="0.001622" />
-    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_safety[fatrop]" time="0.001580" />
-    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_timing[fatrop]" time="0.001580" />
-    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_safety[ipopt]" time="0.005802" />
-    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_timing[ipopt]" time="0.005802" />
-    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_agreement[fatrop]" time="0.001580" />
-    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_gap[fatrop]" time="0.001580" />
-    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_safety[fatrop]" time="0.001694" />
-    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_timing[fatrop]" time="0.001694" />
-    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_safety[ipopt]" time="0.002291" />
-    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_timing[ipopt]" time="0.002291" />
-    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_agreement[fatrop]" time="0.001694" />
-    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_gap[fatrop]" time="0.001694" />
-    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_safety[fatrop]" time="0.001292" />
-    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_timing[fatrop]" time="0.001292" />
-    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_safety[ipopt]" time="0.002832" />
-    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_timing[ipopt]" time="0.002832" />
-    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_agreement[fatrop]" time="0.001292" />
-    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_gap[fatrop]" time="0.001292" />
-    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_safety[fatrop]" time="0.001310" />
-    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_timing[fatrop]" time="0.001310" />
-    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_safety[ipopt]" time="0.002673" />
-    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_timing[ipopt]" time="0.002673" />
-    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_agreement[fatrop]" time="0.001310" />
-    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_gap[fatrop]" time="0.001310" />
-    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_safety[fatrop]" time="0.001289" />
-    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_timing[fatrop]" time="0.001289" />
-    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_safety[ipopt]" time="0.002578" />
-    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_timing[ipopt]" time="0.002578" />
-    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_agreement[fatrop]" time="0.001289" />
-    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_gap[fatrop]" time="0.001289" />
-    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_safety[fatrop]" time="0.001083" />
-    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_timing[fatrop]" time="0.001083" />
-    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_safety[ipopt]" time="0.002478" />
-    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_timing[ipopt]" time="0.002478" />
-    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_agreement[fatrop]" time="0.001083" />
-    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_gap[fatrop]" time="0.001083" />
-    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_safety[fatrop]" time="0.001316" />
-    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_timing[fatrop]" time="0.001316" />
-    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_safety[ipopt]" time="0.003203" />
-    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_timing[ipopt]" time="0.003203" />
-    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_agreement[fatrop]" time="0.001316" />
-    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_gap[fatrop]" time="0.001316" />
-    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_safety[fatrop]" time="0.001333" />
-    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_timing[fatrop]" time="0.001333" />
-    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_safety[ipopt]" time="0.002982" />
-    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_timing[ipopt]" time="0.002982" />
-    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_agreement[fatrop]" time="0.001333" />
-    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_gap[fatrop]" time="0.001333" />
-    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_safety[fatrop]" time="0.001332" />
-    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_timing[fatrop]" time="0.001332" />
-    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_safety[ipopt]" time="0.003018" />
-    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_timing[ipopt]" time="0.003018" />
-    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_agreement[fatrop]" time="0.001332" />
-    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_gap[fatrop]" time="0.001332" />
-    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_safety[fatrop]" time="0.001293" />
-    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_timing[fatrop]" time="0.001293" />
-    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_safety[ipopt]" time="0.002424" />
-    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_timing[ipopt]" time="0.002424" />
-    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_agreement[fatrop]" time="0.001293" />
-    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_gap[fatrop]" time="0.001293" />
-    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_safety[fatrop]" time="0.001224" />
-    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_timing[fatrop]" time="0.001224" />
-    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_safety[ipopt]" time="0.002575" />
-    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_timing[ipopt]" time="0.002575" />
-    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_agreement[fatrop]" time="0.001224" />
-    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_gap[fatrop]" time="0.001224" />
-    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_safety[fatrop]" time="0.001518" />
-    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_timing[fatrop]" time="0.001518" />
-    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_safety[ipopt]" time="0.005987" />
-    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_timing[ipopt]" time="0.005987" />
-    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_agreement[fatrop]" time="0.001518" />
-    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_gap[fatrop]" time="0.001518" />
-    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_safety[fatrop]" time="0.001603" />
-    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_timing[fatrop]" time="0.001603" />
-    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_safety[ipopt]" time="0.007291" />
-    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_timing[ipopt]" time="0.007291" />
-    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_agreement[fatrop]" time="0.001603" />
-    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_gap[fatrop]" time="0.001603" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="consistency[fatrop]" time="0.001016" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="consistency[ipopt]" time="0.002100" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="kkt_paper[fatrop]" time="0.001016" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="kkt_ipopt[ipopt]" time="0.002100" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="second_order[fatrop]" time="0.001016" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="second_order[ipopt]" time="0.002100" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="reference_agreement[ipopt+fatrop]" time="0.000642" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="best_known[best_known]" time="0.001377" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="consistency[fatrop]" time="0.001151" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="consistency[ipopt]" time="0.006477" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="kkt_paper[fatrop]" time="0.001151" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="kkt_ipopt[ipopt]" time="0.006477" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="second_order[fatrop]" time="0.001151" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="second_order[ipopt]" time="0.006477" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="reference_agreement[ipopt+fatrop]" time="0.001533" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="best_known[best_known]" time="0.006326" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="consistency[fatrop]" time="0.002279" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="consistency[ipopt]" time="0.007043" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="kkt_paper[fatrop]" time="0.002279" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="kkt_ipopt[ipopt]" time="0.007043" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="second_order[fatrop]" time="0.002279" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="second_order[ipopt]" time="0.007043" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="reference_agreement[ipopt+fatrop]" time="0.001771" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="best_known[best_known]" time="0.017572" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="consistency[fatrop]" time="0.001325" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="consistency[ipopt]" time="0.003063" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="kkt_paper[fatrop]" time="0.001325" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="kkt_ipopt[ipopt]" time="0.003063" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="second_order[fatrop]" time="0.001325" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="second_order[ipopt]" time="0.003063" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="reference_agreement[ipopt+fatrop]" time="0.001280" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="best_known[best_known]" time="0.030236" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="consistency[fatrop]" time="0.001180" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="consistency[ipopt]" time="0.007594" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="kkt_paper[fatrop]" time="0.001180" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="kkt_ipopt[ipopt]" time="0.007594" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="second_order[fatrop]" time="0.001180" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="second_order[ipopt]" time="0.007594" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="reference_agreement[ipopt+fatrop]" time="0.005503" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="best_known[best_known]" time="0.022076" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="consistency[fatrop]" time="0.001246" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="consistency[ipopt]" time="0.003287" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="kkt_paper[fatrop]" time="0.001246" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="kkt_ipopt[ipopt]" time="0.003287" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="second_order[fatrop]" time="0.001246" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="second_order[ipopt]" time="0.003287" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="reference_agreement[ipopt+fatrop]" time="0.000885" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="best_known[best_known]" time="0.001658" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="consistency[fatrop]" time="0.001146" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="consistency[ipopt]" time="0.003014" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="kkt_paper[fatrop]" time="0.001146" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="kkt_ipopt[ipopt]" time="0.003014" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="second_order[fatrop]" time="0.001146" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="second_order[ipopt]" time="0.003014" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="reference_agreement[ipopt+fatrop]" time="0.000867" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="best_known[best_known]" time="0.001781" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="consistency[fatrop]" time="0.001927" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="consistency[ipopt]" time="0.003527" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="kkt_paper[fatrop]" time="0.001927" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="kkt_ipopt[ipopt]" time="0.003527" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="second_order[fatrop]" time="0.001927" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="second_order[ipopt]" time="0.003527" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="reference_agreement[ipopt+fatrop]" time="0.001445" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="best_known[best_known]" time="0.028118" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="consistency[fatrop]" time="0.002351" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="consistency[ipopt]" time="0.006385" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="kkt_paper[fatrop]" time="0.002351" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="kkt_ipopt[ipopt]" time="0.006385" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="second_order[fatrop]" time="0.002351" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="second_order[ipopt]" time="0.006385" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="reference_agreement[ipopt+fatrop]" time="0.002039" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="best_known[best_known]" time="0.060108" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="consistency[fatrop]" time="0.001107" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="consistency[ipopt]" time="0.002590" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="kkt_paper[fatrop]" time="0.001107" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="kkt_ipopt[ipopt]" time="0.002590" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="second_order[fatrop]" time="0.001107" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="second_order[ipopt]" time="0.002590" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="reference_agreement[ipopt+fatrop]" time="0.000990" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="best_known[best_known]" time="0.002517" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="consistency[fatrop]" time="0.001447" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="consistency[ipopt]" time="0.003595" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="kkt_paper[fatrop]" time="0.001447" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="kkt_ipopt[ipopt]" time="0.003595" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="second_order[fatrop]" time="0.001447" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="second_order[ipopt]" time="0.003595" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="reference_agreement[ipopt+fatrop]" time="0.000955" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="best_known[best_known]" time="0.026338" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="consistency[fatrop]" time="0.001272" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="consistency[ipopt]" time="0.003231" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="kkt_paper[fatrop]" time="0.001272" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="kkt_ipopt[ipopt]" time="0.003231" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="second_order[fatrop]" time="0.001272" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="second_order[ipopt]" time="0.003231" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="reference_agreement[ipopt+fatrop]" time="0.000922" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="best_known[best_known]" time="0.031235" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="consistency[fatrop]" time="0.001470" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="consistency[ipopt]" time="0.007649" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="kkt_paper[fatrop]" time="0.001470">
+    <testcase classname="double_integrator.di-017" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="consistency[fatrop]" time="0.001484">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="consistency[ipopt]" time="0.002609">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="kkt_paper[fatrop]" time="0.001484">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="kkt_ipopt[ipopt]" time="0.002609">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="second_order[fatrop]" time="0.001484">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="second_order[ipopt]" time="0.002609">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="reference_agreement[ipopt+fatrop]" time="0.000833">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="best_known[best_known]" time="0.001768">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="consistency[fatrop]" time="0.001383">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="consistency[ipopt]" time="0.003442">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="kkt_paper[fatrop]" time="0.001383">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="kkt_ipopt[ipopt]" time="0.003442">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="second_order[fatrop]" time="0.001383">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="second_order[ipopt]" time="0.003442">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="reference_agreement[ipopt+fatrop]" time="0.001357">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="best_known[best_known]" time="0.014769">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="consistency[fatrop]" time="0.001046">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="consistency[ipopt]" time="0.002015">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="kkt_paper[fatrop]" time="0.001046">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="kkt_ipopt[ipopt]" time="0.002015">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="second_order[fatrop]" time="0.001046">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="second_order[ipopt]" time="0.002015">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="reference_agreement[ipopt+fatrop]" time="0.000657">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="best_known[best_known]" time="0.001552">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="consistency[fatrop]" time="0.001492">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="consistency[ipopt]" time="0.003556">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="kkt_paper[fatrop]" time="0.001492">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="kkt_ipopt[ipopt]" time="0.003556">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="second_order[fatrop]" time="0.001492">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="second_order[ipopt]" time="0.003556">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="reference_agreement[ipopt+fatrop]" time="0.001331">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="best_known[best_known]" time="0.002502">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="consistency[fatrop]" time="0.001364">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="consistency[ipopt]" time="0.003252">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="kkt_paper[fatrop]" time="0.001364">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="kkt_ipopt[ipopt]" time="0.003252">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="second_order[fatrop]" time="0.001364">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="second_order[ipopt]" time="0.003252">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="reference_agreement[ipopt+fatrop]" time="0.001074">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="best_known[best_known]" time="0.001842">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="consistency[fatrop]" time="0.001380">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="consistency[ipopt]" time="0.002583">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="kkt_paper[fatrop]" time="0.001380">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="kkt_ipopt[ipopt]" time="0.002583">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="second_order[fatrop]" time="0.001380">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="second_order[ipopt]" time="0.002583">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="reference_agreement[ipopt+fatrop]" time="0.001147">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="best_known[best_known]" time="0.002216">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="consistency[fatrop]" time="0.001674">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="consistency[ipopt]" time="0.002938">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="kkt_paper[fatrop]" time="0.001674">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="kkt_ipopt[ipopt]" time="0.002938">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="second_order[fatrop]" time="0.001674">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="second_order[ipopt]" time="0.002938">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="reference_agreement[ipopt+fatrop]" time="0.001053">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="best_known[best_known]" time="0.001894">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="consistency[fatrop]" time="0.002060">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="consistency[ipopt]" time="0.003335">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="kkt_paper[fatrop]" time="0.002060">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="kkt_ipopt[ipopt]" time="0.003335">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="second_order[fatrop]" time="0.002060">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="second_order[ipopt]" time="0.003335">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="reference_agreement[ipopt+fatrop]" time="0.001304">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="best_known[best_known]" time="0.002748">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="consistency[fatrop]" time="0.001079">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="consistency[ipopt]" time="0.001826">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="kkt_paper[fatrop]" time="0.001079">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="kkt_ipopt[ipopt]" time="0.001826">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="second_order[fatrop]" time="0.001079">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="second_order[ipopt]" time="0.001826">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="reference_agreement[ipopt+fatrop]" time="0.000672">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="best_known[best_known]" time="0.002043">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="consistency[fatrop]" time="0.002278">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="consistency[ipopt]" time="0.004274">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="kkt_paper[fatrop]" time="0.002278">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="kkt_ipopt[ipopt]" time="0.004274">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="second_order[fatrop]" time="0.002278">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="second_order[ipopt]" time="0.004274">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="reference_agreement[ipopt+fatrop]" time="0.001941">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="best_known[best_known]" time="0.002670">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="consistency[fatrop]" time="0.000786">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="consistency[ipopt]" time="0.002282">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="kkt_paper[fatrop]" time="0.000786">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="kkt_ipopt[ipopt]" time="0.002282">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="second_order[fatrop]" time="0.000786">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="second_order[ipopt]" time="0.002282">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="reference_agreement[ipopt+fatrop]" time="0.000797">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="best_known[best_known]" time="0.002007">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="consistency[fatrop]" time="0.001618">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="consistency[ipopt]" time="0.003273">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="kkt_paper[fatrop]" time="0.001618">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="kkt_ipopt[ipopt]" time="0.003273">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="second_order[fatrop]" time="0.001618">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="second_order[ipopt]" time="0.003273">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="reference_agreement[ipopt+fatrop]" time="0.001163">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="best_known[best_known]" time="0.002030">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="consistency[fatrop]" time="0.001416">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="consistency[ipopt]" time="0.002783">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="kkt_paper[fatrop]" time="0.001416">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="kkt_ipopt[ipopt]" time="0.002783">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="second_order[fatrop]" time="0.001416">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="second_order[ipopt]" time="0.002783">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="reference_agreement[ipopt+fatrop]" time="0.001048">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="best_known[best_known]" time="0.002095">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="consistency[fatrop]" time="0.001735">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="consistency[ipopt]" time="0.002953">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="kkt_paper[fatrop]" time="0.001735">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="kkt_ipopt[ipopt]" time="0.002953">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="second_order[fatrop]" time="0.001735">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="second_order[ipopt]" time="0.002953">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="reference_agreement[ipopt+fatrop]" time="0.001192">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="best_known[best_known]" time="0.002690">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="consistency[fatrop]" time="0.000978">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="consistency[ipopt]" time="0.003193">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="kkt_paper[fatrop]" time="0.000978">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="kkt_ipopt[ipopt]" time="0.003193">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="second_order[fatrop]" time="0.000978">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="second_order[ipopt]" time="0.003193">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="reference_agreement[ipopt+fatrop]" time="0.000958">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="best_known[best_known]" time="0.010973">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="consistency[fatrop]" time="0.001716">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="consistency[ipopt]" time="0.002768">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="kkt_paper[fatrop]" time="0.001716">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="kkt_ipopt[ipopt]" time="0.002768">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="second_order[fatrop]" time="0.001716">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="second_order[ipopt]" time="0.002768">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="reference_agreement[ipopt+fatrop]" time="0.001106">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="best_known[best_known]" time="0.002297">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="consistency[fatrop]" time="0.001142">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="consistency[ipopt]" time="0.002291">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="kkt_paper[fatrop]" time="0.001142">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="kkt_ipopt[ipopt]" time="0.002291">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="second_order[fatrop]" time="0.001142">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="second_order[ipopt]" time="0.002291">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="reference_agreement[ipopt+fatrop]" time="0.000988">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="best_known[best_known]" time="0.001824">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="consistency[fatrop]" time="0.001278">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="consistency[ipopt]" time="0.002951">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="kkt_paper[fatrop]" time="0.001278">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="kkt_ipopt[ipopt]" time="0.002951">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="second_order[fatrop]" time="0.001278">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="second_order[ipopt]" time="0.002951">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="reference_agreement[ipopt+fatrop]" time="0.001310">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="best_known[best_known]" time="0.002398">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="consistency[fatrop]" time="0.000852">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="consistency[ipopt]" time="0.002451">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="kkt_paper[fatrop]" time="0.000852">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="kkt_ipopt[ipopt]" time="0.002451">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="second_order[fatrop]" time="0.000852">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="second_order[ipopt]" time="0.002451">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="reference_agreement[ipopt+fatrop]" time="0.000900">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="best_known[best_known]" time="0.002196">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="consistency[fatrop]" time="0.001977">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="consistency[ipopt]" time="0.003941">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="kkt_paper[fatrop]" time="0.001977">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="kkt_ipopt[ipopt]" time="0.003941">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="second_order[fatrop]" time="0.001977">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="second_order[ipopt]" time="0.003941">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="reference_agreement[ipopt+fatrop]" time="0.001707">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="best_known[best_known]" time="0.002323">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="consistency[fatrop]" time="0.000961">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="consistency[ipopt]" time="0.003365">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="kkt_paper[fatrop]" time="0.000961">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="kkt_ipopt[ipopt]" time="0.003365">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="second_order[fatrop]" time="0.000961">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="second_order[ipopt]" time="0.003365">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="reference_agreement[ipopt+fatrop]" time="0.000985">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="best_known[best_known]" time="0.013138">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="consistency[fatrop]" time="0.001832">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="consistency[ipopt]" time="0.003158">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="kkt_paper[fatrop]" time="0.001832">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="kkt_ipopt[ipopt]" time="0.003158">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="second_order[fatrop]" time="0.001832">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="second_order[ipopt]" time="0.003158">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="reference_agreement[ipopt+fatrop]" time="0.001210">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="best_known[best_known]" time="0.002421">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="consistency[fatrop]" time="0.007199">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="consistency[ipopt]" time="0.013597">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="kkt_paper[fatrop]" time="0.007199">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="kkt_ipopt[ipopt]" time="0.013597">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="second_order[fatrop]" time="0.007199">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="second_order[ipopt]" time="0.013597">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="reference_agreement[ipopt+fatrop]" time="0.006485">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="best_known[best_known]" time="0.528638">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="consistency[fatrop]" time="0.005749">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="consistency[ipopt]" time="0.006787">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="kkt_paper[fatrop]" time="0.005749">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="kkt_ipopt[ipopt]" time="0.006787">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="second_order[fatrop]" time="0.005749">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="second_order[ipopt]" time="0.006787">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="reference_agreement[ipopt+fatrop]" time="0.009985">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="best_known[best_known]" time="0.066490">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="consistency[fatrop]" time="0.005078">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="consistency[ipopt]" time="0.005898">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="kkt_paper[fatrop]" time="0.005078">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="kkt_ipopt[ipopt]" time="0.005898">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="second_order[fatrop]" time="0.005078">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="second_order[ipopt]" time="0.005898">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="reference_agreement[ipopt+fatrop]" time="0.011689">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="best_known[best_known]" time="0.050033">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="consistency[fatrop]" time="0.008160">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="consistency[ipopt]" time="0.010196">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="kkt_paper[fatrop]" time="0.008160">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="kkt_ipopt[ipopt]" time="0.010196">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="second_order[fatrop]" time="0.008160">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="second_order[ipopt]" time="0.010196">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="reference_agreement[ipopt+fatrop]" time="0.007418">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="best_known[best_known]" time="0.038971">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_safety[fatrop]" time="0.001473">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_safety[ipopt]" time="0.003034">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_timing[fatrop]" time="0.001473">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_timing[ipopt]" time="0.003034">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_agreement[fatrop]" time="0.001473">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_gap[fatrop]" time="0.001473">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_safety[fatrop]" time="0.001595">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_safety[ipopt]" time="0.003167">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_timing[fatrop]" time="0.001595">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_timing[ipopt]" time="0.003167">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_agreement[fatrop]" time="0.001595">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_gap[fatrop]" time="0.001595">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_safety[fatrop]" time="0.001646">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_safety[ipopt]" time="0.003271">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_timing[fatrop]" time="0.001646">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_timing[ipopt]" time="0.003271">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_agreement[fatrop]" time="0.001646">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_gap[fatrop]" time="0.001646">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_safety[fatrop]" time="0.001247">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_safety[ipopt]" time="0.002629">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_timing[fatrop]" time="0.001247">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_timing[ipopt]" time="0.002629">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_agreement[fatrop]" time="0.001247">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_gap[fatrop]" time="0.001247">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_safety[fatrop]" time="0.000969">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_safety[ipopt]" time="0.002147">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_timing[fatrop]" time="0.000969">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_timing[ipopt]" time="0.002147">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_agreement[fatrop]" time="0.000969">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_gap[fatrop]" time="0.000969">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_safety[fatrop]" time="0.001116">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_safety[ipopt]" time="0.002616">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_timing[fatrop]" time="0.001116">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_timing[ipopt]" time="0.002616">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_agreement[fatrop]" time="0.001116">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_gap[fatrop]" time="0.001116">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_safety[fatrop]" time="0.001206">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_safety[ipopt]" time="0.002585">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_timing[fatrop]" time="0.001206">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_timing[ipopt]" time="0.002585">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_agreement[fatrop]" time="0.001206">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_gap[fatrop]" time="0.001206">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_safety[fatrop]" time="0.001127">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_safety[ipopt]" time="0.002342">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_timing[fatrop]" time="0.001127">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_timing[ipopt]" time="0.002342">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_agreement[fatrop]" time="0.001127">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_gap[fatrop]" time="0.001127">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_safety[fatrop]" time="0.000945">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_safety[ipopt]" time="0.002308">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_timing[fatrop]" time="0.000945">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_timing[ipopt]" time="0.002308">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_agreement[fatrop]" time="0.000945">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_gap[fatrop]" time="0.000945">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_safety[fatrop]" time="0.001145">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_safety[ipopt]" time="0.002407">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_timing[fatrop]" time="0.001145">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_timing[ipopt]" time="0.002407">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_agreement[fatrop]" time="0.001145">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_gap[fatrop]" time="0.001145">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_safety[fatrop]" time="0.001152">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_safety[ipopt]" time="0.002567">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_timing[fatrop]" time="0.001152">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_timing[ipopt]" time="0.002567">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_agreement[fatrop]" time="0.001152">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_gap[fatrop]" time="0.001152">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_safety[fatrop]" time="0.001237">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_safety[ipopt]" time="0.002545">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_timing[fatrop]" time="0.001237">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_timing[ipopt]" time="0.002545">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_agreement[fatrop]" time="0.001237">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_gap[fatrop]" time="0.001237">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_safety[fatrop]" time="0.001151">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_safety[ipopt]" time="0.002477">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_timing[fatrop]" time="0.001151">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_timing[ipopt]" time="0.002477">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_agreement[fatrop]" time="0.001151">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_gap[fatrop]" time="0.001151">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_safety[fatrop]" time="0.001089">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_safety[ipopt]" time="0.002534">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_timing[fatrop]" time="0.001089">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_timing[ipopt]" time="0.002534">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_agreement[fatrop]" time="0.001089">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_gap[fatrop]" time="0.001089">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_safety[fatrop]" time="0.002620">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_safety[ipopt]" time="0.002342">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_timing[fatrop]" time="0.002620">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_timing[ipopt]" time="0.002342">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_agreement[fatrop]" time="0.002620">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_gap[fatrop]" time="0.002620">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_safety[fatrop]" time="0.001489">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_safety[ipopt]" time="0.003012">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_timing[fatrop]" time="0.001489">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_timing[ipopt]" time="0.003012">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_agreement[fatrop]" time="0.001489">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_gap[fatrop]" time="0.001489">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="consistency[fatrop]" time="0.000914">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="consistency[ipopt]" time="0.002047">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="kkt_paper[fatrop]" time="0.000914">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="kkt_ipopt[ipopt]" time="0.002047">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="second_order[fatrop]" time="0.000914">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="second_order[ipopt]" time="0.002047">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="reference_agreement[ipopt+fatrop]" time="0.000651">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="best_known[best_known]" time="0.001354">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="consistency[fatrop]" time="0.001093">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="consistency[ipopt]" time="0.002529">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="kkt_paper[fatrop]" time="0.001093">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="kkt_ipopt[ipopt]" time="0.002529">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="second_order[fatrop]" time="0.001093">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="second_order[ipopt]" time="0.002529">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="reference_agreement[ipopt+fatrop]" time="0.001009">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="best_known[best_known]" time="0.001734">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="consistency[fatrop]" time="0.002242">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="consistency[ipopt]" time="0.007057">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="kkt_paper[fatrop]" time="0.002242">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="kkt_ipopt[ipopt]" time="0.007057">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="second_order[fatrop]" time="0.002242">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="second_order[ipopt]" time="0.007057">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="reference_agreement[ipopt+fatrop]" time="0.002122">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="best_known[best_known]" time="0.016601">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="consistency[fatrop]" time="0.001447">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="consistency[ipopt]" time="0.003037">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="kkt_paper[fatrop]" time="0.001447">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="kkt_ipopt[ipopt]" time="0.003037">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="second_order[fatrop]" time="0.001447">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="second_order[ipopt]" time="0.003037">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="reference_agreement[ipopt+fatrop]" time="0.001019">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="best_known[best_known]" time="0.027585">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="consistency[fatrop]" time="0.001126">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="consistency[ipopt]" time="0.002278">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="kkt_paper[fatrop]" time="0.001126">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="kkt_ipopt[ipopt]" time="0.002278">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="second_order[fatrop]" time="0.001126">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="second_order[ipopt]" time="0.002278">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="reference_agreement[ipopt+fatrop]" time="0.000846">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="best_known[best_known]" time="0.018714">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="consistency[fatrop]" time="0.001316">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="consistency[ipopt]" time="0.003175">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="kkt_paper[fatrop]" time="0.001316">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="kkt_ipopt[ipopt]" time="0.003175">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="second_order[fatrop]" time="0.001316">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="second_order[ipopt]" time="0.003175">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="reference_agreement[ipopt+fatrop]" time="0.001061">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="best_known[best_known]" time="0.001501">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="consistency[fatrop]" time="0.001365">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="consistency[ipopt]" time="0.002979">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="kkt_paper[fatrop]" time="0.001365">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="kkt_ipopt[ipopt]" time="0.002979">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="second_order[fatrop]" time="0.001365">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="second_order[ipopt]" time="0.002979">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="reference_agreement[ipopt+fatrop]" time="0.000918">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="best_known[best_known]" time="0.001456">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="consistency[fatrop]" time="0.001601">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="consistency[ipopt]" time="0.003891">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="kkt_paper[fatrop]" time="0.001601">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="kkt_ipopt[ipopt]" time="0.003891">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="second_order[fatrop]" time="0.001601">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="second_order[ipopt]" time="0.003891">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="reference_agreement[ipopt+fatrop]" time="0.001216">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="best_known[best_known]" time="0.032853">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="consistency[fatrop]" time="0.002198">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="consistency[ipopt]" time="0.006175">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="kkt_paper[fatrop]" time="0.002198">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="kkt_ipopt[ipopt]" time="0.006175">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="second_order[fatrop]" time="0.002198">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="second_order[ipopt]" time="0.006175">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="reference_agreement[ipopt+fatrop]" time="0.001893">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="best_known[best_known]" time="0.026354">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="consistency[fatrop]" time="0.001130">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="consistency[ipopt]" time="0.002596">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="kkt_paper[fatrop]" time="0.001130">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="kkt_ipopt[ipopt]" time="0.002596">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="second_order[fatrop]" time="0.001130">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="second_order[ipopt]" time="0.002596">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="reference_agreement[ipopt+fatrop]" time="0.000807">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="best_known[best_known]" time="0.001577">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="consistency[fatrop]" time="0.001449">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="consistency[ipopt]" time="0.003236">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="kkt_paper[fatrop]" time="0.001449">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="kkt_ipopt[ipopt]" time="0.003236">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="second_order[fatrop]" time="0.001449">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="second_order[ipopt]" time="0.003236">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="reference_agreement[ipopt+fatrop]" time="0.000949">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="best_known[best_known]" time="0.013773">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="consistency[fatrop]" time="0.001480">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="consistency[ipopt]" time="0.002649">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="kkt_paper[fatrop]" time="0.001480">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="kkt_ipopt[ipopt]" time="0.002649">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="second_order[fatrop]" time="0.001480">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="second_order[ipopt]" time="0.002649">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="reference_agreement[ipopt+fatrop]" time="0.000882">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="best_known[best_known]" time="0.027059">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="consistency[fatrop]" time="0.001520">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="consistency[ipopt]" time="0.003263">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="kkt_paper[fatrop]" time="0.001520">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
       <failure message="pg_inf=1.050e-05 (tolerance 1.0e-05)" type="check_failed">pg_inf=1.050e-05 (tolerance 1.0e-05)</failure>
     </testcase>
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="kkt_ipopt[ipopt]" time="0.007649" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="second_order[fatrop]" time="0.001470" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="second_order[ipopt]" time="0.007649" />
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="kkt_ipopt[ipopt]" time="0.003263">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="second_order[fatrop]" time="0.001520">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="second_order[ipopt]" time="0.003263">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
     <testcase classname="nonlinear.nl-unicycle-poly-012" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
       <failure message="class=1.000e+00 (tolerance 0.0e+00) audited_failed" type="check_failed">class=1.000e+00 (tolerance 0.0e+00) audited_failed</failure>
     </testcase>
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="reference_agreement[ipopt+fatrop]" time="0.006402" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="best_known[best_known]" time="0.007336" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="optimality_gap[ipopt]" time="0.000000" />
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="reference_agreement[ipopt+fatrop]" time="0.001189">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="best_known[best_known]" time="0.002247">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
     <testcase classname="nonlinear.nl-unicycle-poly-012" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
       <failure message="unverified_repeats=5.000e+00 (tolerance 0.0e+00) answers that are not converged stationary points of their copy: ['not stationary', 'not stationary', 'not stationary', 'not stationary', 'not stationary']" type="check_failed">unverified_repeats=5.000e+00 (tolerance 0.0e+00) answers that are not converged stationary points of their copy: ['not stationary', 'not stationary', 'not stationary', 'not stationary', 'not stationary']</failure>
     </testcase>
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="consistency[fatrop]" time="0.001739" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="consistency[ipopt]" time="0.008038" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="kkt_paper[fatrop]" time="0.001739" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="kkt_ipopt[ipopt]" time="0.008038" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="second_order[fatrop]" time="0.001739" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="second_order[ipopt]" time="0.008038" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="reference_agreement[ipopt+fatrop]" time="0.001559" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="best_known[best_known]" time="0.032157" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="consistency[fatrop]" time="0.001887" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="consistency[ipopt]" time="0.004059" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="kkt_paper[fatrop]" time="0.001887" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="kkt_ipopt[ipopt]" time="0.004059" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="second_order[fatrop]" time="0.001887" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="second_order[ipopt]" time="0.004059" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="reference_agreement[ipopt+fatrop]" time="0.001402" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="best_known[best_known]" time="0.017888" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="consistency[fatrop]" time="0.004106" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="consistency[ipopt]" time="0.008608" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="kkt_paper[fatrop]" time="0.004106" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="kkt_ipopt[ipopt]" time="0.008608" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="second_order[fatrop]" time="0.004106" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="second_order[ipopt]" time="0.008608" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="reference_agreement[ipopt+fatrop]" time="0.001235" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="best_known[best_known]" time="0.012944" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="consistency[fatrop]" time="0.001507" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="consistency[ipopt]" time="0.006145" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="kkt_paper[fatrop]" time="0.001507" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="kkt_ipopt[ipopt]" time="0.006145" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="second_order[fatrop]" time="0.001507" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="second_order[ipopt]" time="0.006145" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="reference_agreement[ipopt+fatrop]" time="0.003273" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="best_known[best_known]" time="0.002166" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="consistency[fatrop]" time="0.001437" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="consistency[ipopt]" time="0.003424" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="kkt_paper[fatrop]" time="0.001437" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="kkt_ipopt[ipopt]" time="0.003424" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="second_order[fatrop]" time="0.001437" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="second_order[ipopt]" time="0.003424" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="reference_agreement[ipopt+fatrop]" time="0.001129" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="best_known[best_known]" time="0.013814" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="consistency[fatrop]" time="0.001773" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="consistency[ipopt]" time="0.005308" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="kkt_paper[fatrop]" time="0.001773" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="kkt_ipopt[ipopt]" time="0.005308" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="second_order[fatrop]" time="0.001773" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="second_order[ipopt]" time="0.005308" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="reference_agreement[ipopt+fatrop]" time="0.001800" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="best_known[best_known]" time="0.086354" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="consistency[fatrop]" time="0.002249" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="consistency[ipopt]" time="0.010968" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="kkt_paper[fatrop]" time="0.002249" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="kkt_ipopt[ipopt]" time="0.010968" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="second_order[fatrop]" time="0.002249" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="second_order[ipopt]" time="0.010968" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="reference_agreement[ipopt+fatrop]" time="0.006742" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="best_known[best_known]" time="0.032077" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="consistency[fatrop]" time="0.001095" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="consistency[ipopt]" time="0.002554" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="kkt_paper[fatrop]" time="0.001095" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="kkt_ipopt[ipopt]" time="0.002554" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="second_order[fatrop]" time="0.001095" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="second_order[ipopt]" time="0.002554" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="reference_agreement[ipopt+fatrop]" time="0.000749" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="best_known[best_known]" time="0.002244" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="consistency[fatrop]" time="0.001336" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="consistency[ipopt]" time="0.003280" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="kkt_paper[fatrop]" time="0.001336" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="kkt_ipopt[ipopt]" time="0.003280" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="second_order[fatrop]" time="0.001336" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="second_order[ipopt]" time="0.003280" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="reference_agreement[ipopt+fatrop]" time="0.001010" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="best_known[best_known]" time="0.013224" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="consistency[fatrop]" time="0.002647" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="consistency[ipopt]" time="0.005533" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="kkt_paper[fatrop]" time="0.002647" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="kkt_ipopt[ipopt]" time="0.005533" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="second_order[fatrop]" time="0.002647" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="second_order[ipopt]" time="0.005533" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="reference_agreement[ipopt+fatrop]" time="0.002775" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="best_known[best_known]" time="0.012591" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="consistency[fatrop]" time="0.005741" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="consistency[ipopt]" time="0.012044" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="kkt_paper[fatrop]" time="0.005741" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="kkt_ipopt[ipopt]" time="0.012044" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="second_order[fatrop]" time="0.005741" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="second_order[ipopt]" time="0.012044" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="reference_agreement[ipopt+fatrop]" time="0.005803" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="best_known[best_known]" time="0.039981" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="optimality_gap[ipopt]" time="0.000000" />
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="consistency[fatrop]" time="0.001540">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="consistency[ipopt]" time="0.002908">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="kkt_paper[fatrop]" time="0.001540">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="kkt_ipopt[ipopt]" time="0.002908">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="second_order[fatrop]" time="0.001540">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="second_order[ipopt]" time="0.002908">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="reference_agreement[ipopt+fatrop]" time="0.001224">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="best_known[best_known]" time="0.028013">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="consistency[fatrop]" time="0.001944">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="consistency[ipopt]" time="0.003953">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="kkt_paper[fatrop]" time="0.001944">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="kkt_ipopt[ipopt]" time="0.003953">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="second_order[fatrop]" time="0.001944">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="second_order[ipopt]" time="0.003953">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="reference_agreement[ipopt+fatrop]" time="0.001528">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="best_known[best_known]" time="0.015383">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="consistency[fatrop]" time="0.001626">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="consistency[ipopt]" time="0.003853">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="kkt_paper[fatrop]" time="0.001626">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="kkt_ipopt[ipopt]" time="0.003853">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="second_order[fatrop]" time="0.001626">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="second_order[ipopt]" time="0.003853">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="reference_agreement[ipopt+fatrop]" time="0.001314">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="best_known[best_known]" time="0.016494">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="consistency[fatrop]" time="0.001438">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="consistency[ipopt]" time="0.002908">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="kkt_paper[fatrop]" time="0.001438">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="kkt_ipopt[ipopt]" time="0.002908">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="second_order[fatrop]" time="0.001438">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="second_order[ipopt]" time="0.002908">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="reference_agreement[ipopt+fatrop]" time="0.001298">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="best_known[best_known]" time="0.001742">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="consistency[fatrop]" time="0.001435">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="consistency[ipopt]" time="0.003556">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="kkt_paper[fatrop]" time="0.001435">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="kkt_ipopt[ipopt]" time="0.003556">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="second_order[fatrop]" time="0.001435">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="second_order[ipopt]" time="0.003556">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="reference_agreement[ipopt+fatrop]" time="0.001293">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="best_known[best_known]" time="0.012331">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="consistency[fatrop]" time="0.001688">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="consistency[ipopt]" time="0.004938">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="kkt_paper[fatrop]" time="0.001688">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="kkt_ipopt[ipopt]" time="0.004938">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="second_order[fatrop]" time="0.001688">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="second_order[ipopt]" time="0.004938">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="reference_agreement[ipopt+fatrop]" time="0.001983">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="best_known[best_known]" time="0.045123">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="consistency[fatrop]" time="0.002056">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="consistency[ipopt]" time="0.005728">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="kkt_paper[fatrop]" time="0.002056">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="kkt_ipopt[ipopt]" time="0.005728">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="second_order[fatrop]" time="0.002056">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="second_order[ipopt]" time="0.005728">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="reference_agreement[ipopt+fatrop]" time="0.001955">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="best_known[best_known]" time="0.029274">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="consistency[fatrop]" time="0.001049">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="consistency[ipopt]" time="0.002313">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="kkt_paper[fatrop]" time="0.001049">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="kkt_ipopt[ipopt]" time="0.002313">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="second_order[fatrop]" time="0.001049">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="second_order[ipopt]" time="0.002313">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="reference_agreement[ipopt+fatrop]" time="0.000766">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="best_known[best_known]" time="0.001628">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="consistency[fatrop]" time="0.001449">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="consistency[ipopt]" time="0.010460">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="kkt_paper[fatrop]" time="0.001449">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="kkt_ipopt[ipopt]" time="0.010460">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="second_order[fatrop]" time="0.001449">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="second_order[ipopt]" time="0.010460">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="reference_agreement[ipopt+fatrop]" time="0.001150">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="best_known[best_known]" time="0.012298">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="consistency[fatrop]" time="0.001158">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="consistency[ipopt]" time="0.002661">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="kkt_paper[fatrop]" time="0.001158">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="kkt_ipopt[ipopt]" time="0.002661">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="second_order[fatrop]" time="0.001158">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="second_order[ipopt]" time="0.002661">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="reference_agreement[ipopt+fatrop]" time="0.001105">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="best_known[best_known]" time="0.011490">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="consistency[fatrop]" time="0.001451">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="consistency[ipopt]" time="0.004325">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="kkt_paper[fatrop]" time="0.001451">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="kkt_ipopt[ipopt]" time="0.004325">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="second_order[fatrop]" time="0.001451">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="second_order[ipopt]" time="0.004325">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="reference_agreement[ipopt+fatrop]" time="0.001268">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="best_known[best_known]" time="0.026791">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
     <testcase classname="nonlinear.nl-bicycle-023" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
       <failure message="unverified_repeats=1.000e+00 (tolerance 0.0e+00) answers that are not converged stationary points of their copy: ['not stationary']" type="check_failed">unverified_repeats=1.000e+00 (tolerance 0.0e+00) answers that are not converged stationary points of their copy: ['not stationary']</failure>
     </testcase>
-    <testcase classname="nonlinear.nl-bicycle-023" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="consistency[fatrop]" time="0.002627" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="consistency[ipopt]" time="0.006712" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="kkt_paper[fatrop]" time="0.002627" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="kkt_ipopt[ipopt]" time="0.006712" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="second_order[fatrop]" time="0.002627" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="second_order[ipopt]" time="0.006712" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="reference_agreement[ipopt+fatrop]" time="0.002590" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="best_known[best_known]" time="0.041167" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="consistency[fatrop]" time="0.001288" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="consistency[ipopt]" time="0.003265" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="kkt_paper[fatrop]" time="0.001288" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="kkt_ipopt[ipopt]" time="0.003265" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="second_order[fatrop]" time="0.001288" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="second_order[ipopt]" time="0.003265" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="reference_agreement[ipopt+fatrop]" time="0.001036" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="best_known[best_known]" time="0.001922" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="consistency[fatrop]" time="0.001722" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="consistency[ipopt]" time="0.003026" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="kkt_paper[fatrop]" time="0.001722" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="kkt_ipopt[ipopt]" time="0.003026" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="second_order[fatrop]" time="0.001722" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="second_order[ipopt]" time="0.003026" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="reference_agreement[ipopt+fatrop]" time="0.000902" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="best_known[best_known]" time="0.001893" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="consistency[fatrop]" time="0.001218" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="consistency[ipopt]" time="0.005289" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="kkt_paper[fatrop]" time="0.001218" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="kkt_ipopt[ipopt]" time="0.005289" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="second_order[fatrop]" time="0.001218" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="second_order[ipopt]" time="0.005289" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="reference_agreement[ipopt+fatrop]" time="0.000753" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="best_known[best_known]" time="0.002091" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="consistency[fatrop]" time="0.002077" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="consistency[ipopt]" time="0.007644" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="kkt_paper[fatrop]" time="0.002077" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="kkt_ipopt[ipopt]" time="0.007644" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="second_order[fatrop]" time="0.002077" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="second_order[ipopt]" time="0.007644" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="reference_agreement[ipopt+fatrop]" time="0.001722" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="best_known[best_known]" time="0.032941" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="consistency[fatrop]" time="0.001828" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="consistency[ipopt]" time="0.002925" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="kkt_paper[fatrop]" time="0.001828" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="kkt_ipopt[ipopt]" time="0.002925" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="second_order[fatrop]" time="0.001828" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="second_order[ipopt]" time="0.002925" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="reference_agreement[ipopt+fatrop]" time="0.001214" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="best_known[best_known]" time="0.079442" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="consistency[fatrop]" time="0.001431" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="consistency[ipopt]" time="0.002988" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="kkt_paper[fatrop]" time="0.001431" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="kkt_ipopt[ipopt]" time="0.002988" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="second_order[fatrop]" time="0.001431" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="second_order[ipopt]" time="0.002988" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="reference_agreement[ipopt+fatrop]" time="0.000964" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="best_known[best_known]" time="0.002697" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="consistency[fatrop]" time="0.001869" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="consistency[ipopt]" time="0.003714" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="kkt_paper[fatrop]" time="0.001869" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="kkt_ipopt[ipopt]" time="0.003714" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="second_order[fatrop]" time="0.001869" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="second_order[ipopt]" time="0.003714" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="reference_agreement[ipopt+fatrop]" time="0.001337" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="best_known[best_known]" time="0.016854" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="consistency[fatrop]" time="0.001862" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="consistency[ipopt]" time="0.004072" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="kkt_paper[fatrop]" time="0.001862" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="kkt_ipopt[ipopt]" time="0.004072" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="second_order[fatrop]" time="0.001862" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="second_order[ipopt]" time="0.004072" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="reference_agreement[ipopt+fatrop]" time="0.001452" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="best_known[best_known]" time="0.002796" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="consistency[fatrop]" time="0.001804" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="consistency[ipopt]" time="0.003903" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="kkt_paper[fatrop]" time="0.001804" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="kkt_ipopt[ipopt]" time="0.003903" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="second_order[fatrop]" time="0.001804" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="second_order[ipopt]" time="0.003903" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="reference_agreement[ipopt+fatrop]" time="0.001533" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="best_known[best_known]" time="0.021703" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="consistency[fatrop]" time="0.003618" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="consistency[ipopt]" time="0.014293" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="kkt_paper[fatrop]" time="0.003618" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="kkt_ipopt[ipopt]" time="0.014293" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="second_order[fatrop]" time="0.003618" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="second_order[ipopt]" time="0.014293" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="reference_agreement[ipopt+fatrop]" time="0.006579" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="best_known[best_known]" time="0.055410" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="consistency[fatrop]" time="0.001281" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="consistency[ipopt]" time="0.002849" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="kkt_paper[fatrop]" time="0.001281" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="kkt_ipopt[ipopt]" time="0.002849" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="second_order[fatrop]" time="0.001281" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="second_order[ipopt]" time="0.002849" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="reference_agreement[ipopt+fatrop]" time="0.000907" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="best_known[best_known]" time="0.001687" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="optimality_gap[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="timing[fatrop]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_safety[fatrop]" time="0.001064" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_timing[fatrop]" time="0.001064" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_safety[ipopt]" time="0.002653" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_timing[ipopt]" time="0.002653" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_agreement[fatrop]" time="0.001064" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_gap[fatrop]" time="0.001064" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_safety[fatrop]" time="0.001067" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_timing[fatrop]" time="0.001067" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_safety[ipopt]" time="0.002492" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_timing[ipopt]" time="0.002492" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_agreement[fatrop]" time="0.001067" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_gap[fatrop]" time="0.001067" />
-    <testcase classname="(suite).(suite)" name="gap_policy[fatrop]" time="0.000000" />
+    <testcase classname="nonlinear.nl-bicycle-023" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="consistency[fatrop]" time="0.002615">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="consistency[ipopt]" time="0.006103">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="kkt_paper[fatrop]" time="0.002615">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="kkt_ipopt[ipopt]" time="0.006103">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="second_order[fatrop]" time="0.002615">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="second_order[ipopt]" time="0.006103">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="reference_agreement[ipopt+fatrop]" time="0.002312">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="best_known[best_known]" time="0.033340">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="consistency[fatrop]" time="0.001381">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="consistency[ipopt]" time="0.002877">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="kkt_paper[fatrop]" time="0.001381">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="kkt_ipopt[ipopt]" time="0.002877">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="second_order[fatrop]" time="0.001381">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="second_order[ipopt]" time="0.002877">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="reference_agreement[ipopt+fatrop]" time="0.001072">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="best_known[best_known]" time="0.001949">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="consistency[fatrop]" time="0.001765">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="consistency[ipopt]" time="0.003124">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="kkt_paper[fatrop]" time="0.001765">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="kkt_ipopt[ipopt]" time="0.003124">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="second_order[fatrop]" time="0.001765">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="second_order[ipopt]" time="0.003124">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="reference_agreement[ipopt+fatrop]" time="0.000950">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="best_known[best_known]" time="0.001632">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="consistency[fatrop]" time="0.001010">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="consistency[ipopt]" time="0.001993">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="kkt_paper[fatrop]" time="0.001010">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="kkt_ipopt[ipopt]" time="0.001993">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="second_order[fatrop]" time="0.001010">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="second_order[ipopt]" time="0.001993">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="reference_agreement[ipopt+fatrop]" time="0.000719">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="best_known[best_known]" time="0.001480">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="consistency[fatrop]" time="0.001808">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="consistency[ipopt]" time="0.007123">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="kkt_paper[fatrop]" time="0.001808">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="kkt_ipopt[ipopt]" time="0.007123">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="second_order[fatrop]" time="0.001808">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="second_order[ipopt]" time="0.007123">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="reference_agreement[ipopt+fatrop]" time="0.001360">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="best_known[best_known]" time="0.028250">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="consistency[fatrop]" time="0.001223">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="consistency[ipopt]" time="0.003002">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="kkt_paper[fatrop]" time="0.001223">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="kkt_ipopt[ipopt]" time="0.003002">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="second_order[fatrop]" time="0.001223">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="second_order[ipopt]" time="0.003002">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="reference_agreement[ipopt+fatrop]" time="0.000966">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="best_known[best_known]" time="0.064779">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="consistency[fatrop]" time="0.001252">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="consistency[ipopt]" time="0.002779">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="kkt_paper[fatrop]" time="0.001252">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="kkt_ipopt[ipopt]" time="0.002779">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="second_order[fatrop]" time="0.001252">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="second_order[ipopt]" time="0.002779">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="reference_agreement[ipopt+fatrop]" time="0.001034">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="best_known[best_known]" time="0.002580">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="consistency[fatrop]" time="0.001637">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="consistency[ipopt]" time="0.003005">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="kkt_paper[fatrop]" time="0.001637">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="kkt_ipopt[ipopt]" time="0.003005">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="second_order[fatrop]" time="0.001637">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="second_order[ipopt]" time="0.003005">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="reference_agreement[ipopt+fatrop]" time="0.001434">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="best_known[best_known]" time="0.015018">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="consistency[fatrop]" time="0.001817">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="consistency[ipopt]" time="0.003529">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="kkt_paper[fatrop]" time="0.001817">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="kkt_ipopt[ipopt]" time="0.003529">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="second_order[fatrop]" time="0.001817">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="second_order[ipopt]" time="0.003529">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="reference_agreement[ipopt+fatrop]" time="0.001745">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="best_known[best_known]" time="0.002463">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="consistency[fatrop]" time="0.001874">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="consistency[ipopt]" time="0.003634">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="kkt_paper[fatrop]" time="0.001874">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="kkt_ipopt[ipopt]" time="0.003634">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="second_order[fatrop]" time="0.001874">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="second_order[ipopt]" time="0.003634">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="reference_agreement[ipopt+fatrop]" time="0.001478">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="best_known[best_known]" time="0.021037">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="consistency[fatrop]" time="0.001678">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="consistency[ipopt]" time="0.004609">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="kkt_paper[fatrop]" time="0.001678">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="kkt_ipopt[ipopt]" time="0.004609">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="second_order[fatrop]" time="0.001678">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="second_order[ipopt]" time="0.004609">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="reference_agreement[ipopt+fatrop]" time="0.001327">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="best_known[best_known]" time="0.027818">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="consistency[fatrop]" time="0.001268">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="consistency[ipopt]" time="0.002672">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="kkt_paper[fatrop]" time="0.001268">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="kkt_ipopt[ipopt]" time="0.002672">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="second_order[fatrop]" time="0.001268">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="second_order[ipopt]" time="0.002672">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="reference_agreement[ipopt+fatrop]" time="0.000888">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="best_known[best_known]" time="0.001586">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="optimality_gap[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="timing[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_safety[fatrop]" time="0.000978">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_safety[ipopt]" time="0.002543">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_timing[fatrop]" time="0.000978">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_timing[ipopt]" time="0.002543">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_agreement[fatrop]" time="0.000978">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_gap[fatrop]" time="0.000978">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_safety[fatrop]" time="0.000938">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_safety[ipopt]" time="0.002317">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_timing[fatrop]" time="0.000938">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_timing[ipopt]" time="0.002317">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_agreement[fatrop]" time="0.000938">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_gap[fatrop]" time="0.000938">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="(suite).(suite)" name="gap_policy[fatrop]" time="0.000000">
+      <properties>
+        <property name="role" value="suite" />
+        <property name="tolerances" value="share share_margin" />
+      </properties>
+    </testcase>
   </testsuite>
 </testsuites>

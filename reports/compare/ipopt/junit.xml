@@ -2,7 +2,7 @@
 <testsuites tests="1810" failures="0" errors="0" skipped="0">
   <testsuite name="ocp-verify" tests="1810" failures="0" errors="0" skipped="0">
     <properties>
-      <property name="revision" value="6e52702fb5d8" />
+      <property name="revision" value="95709ce924d1" />
       <property name="versions" value="python=3.11.7 numpy=2.4.6 scipy=1.17.1 numba=0.68.1 casadi=3.8.2 cvxpy=1.9.3 clarabel=0.11.1" />
       <property name="machine" value="x86_64 Linux cores=2" />
       <property name="suite" value="default" />
@@ -13,1815 +13,10865 @@
       <property name="config" value="(defaults)" />
       <property name="config_fingerprint" value="70164e28c7800c2a" />
     </properties>
-    <testcase classname="paper.fig1" name="consistency[ipopt]" time="0.004035" />
-    <testcase classname="paper.fig1" name="kkt_paper[ipopt]" time="0.004035" />
-    <testcase classname="paper.fig1" name="kkt_ipopt[ipopt]" time="0.003622" />
-    <testcase classname="paper.fig1" name="second_order[ipopt]" time="0.004035" />
-    <testcase classname="paper.fig1" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.fig1" name="reference_agreement[ipopt+fatrop]" time="0.001803" />
-    <testcase classname="paper.fig1" name="best_known[best_known]" time="0.081319" />
-    <testcase classname="paper.fig1" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.fig1" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.fig2a" name="consistency[ipopt]" time="0.012123" />
-    <testcase classname="paper.fig2a" name="kkt_paper[ipopt]" time="0.012123" />
-    <testcase classname="paper.fig2a" name="kkt_ipopt[ipopt]" time="0.009563" />
-    <testcase classname="paper.fig2a" name="second_order[ipopt]" time="0.012123" />
-    <testcase classname="paper.fig2a" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.fig2a" name="reference_agreement[ipopt+fatrop]" time="0.002150" />
-    <testcase classname="paper.fig2a" name="best_known[best_known]" time="0.104533" />
-    <testcase classname="paper.fig2a" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.fig2a" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.fig2b" name="consistency[ipopt]" time="0.004390" />
-    <testcase classname="paper.fig2b" name="kkt_paper[ipopt]" time="0.004390" />
-    <testcase classname="paper.fig2b" name="kkt_ipopt[ipopt]" time="0.003141" />
-    <testcase classname="paper.fig2b" name="second_order[ipopt]" time="0.004390" />
-    <testcase classname="paper.fig2b" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.fig2b" name="reference_agreement[ipopt+fatrop]" time="0.002282" />
-    <testcase classname="paper.fig2b" name="best_known[best_known]" time="0.244818" />
-    <testcase classname="paper.fig2b" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.fig2b" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.fig3" name="consistency[ipopt]" time="0.008653" />
-    <testcase classname="paper.fig3" name="kkt_paper[ipopt]" time="0.008653" />
-    <testcase classname="paper.fig3" name="kkt_ipopt[ipopt]" time="0.007549" />
-    <testcase classname="paper.fig3" name="second_order[ipopt]" time="0.008653" />
-    <testcase classname="paper.fig3" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.fig3" name="reference_agreement[ipopt+fatrop]" time="0.001897" />
-    <testcase classname="paper.fig3" name="best_known[best_known]" time="0.004116" />
-    <testcase classname="paper.fig3" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.fig3" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-1" name="consistency[ipopt]" time="0.011449" />
-    <testcase classname="paper.table1-easy-1" name="kkt_paper[ipopt]" time="0.011449" />
-    <testcase classname="paper.table1-easy-1" name="kkt_ipopt[ipopt]" time="0.011441" />
-    <testcase classname="paper.table1-easy-1" name="second_order[ipopt]" time="0.011449" />
-    <testcase classname="paper.table1-easy-1" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-easy-1" name="reference_agreement[ipopt+fatrop]" time="0.003824" />
-    <testcase classname="paper.table1-easy-1" name="best_known[best_known]" time="0.002195" />
-    <testcase classname="paper.table1-easy-1" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-1" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-2" name="consistency[ipopt]" time="0.009856" />
-    <testcase classname="paper.table1-easy-2" name="kkt_paper[ipopt]" time="0.009856" />
-    <testcase classname="paper.table1-easy-2" name="kkt_ipopt[ipopt]" time="0.003960" />
-    <testcase classname="paper.table1-easy-2" name="second_order[ipopt]" time="0.009856" />
-    <testcase classname="paper.table1-easy-2" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-easy-2" name="reference_agreement[ipopt+fatrop]" time="0.002221" />
-    <testcase classname="paper.table1-easy-2" name="best_known[best_known]" time="0.005841" />
-    <testcase classname="paper.table1-easy-2" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-2" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-3" name="consistency[ipopt]" time="0.002273" />
-    <testcase classname="paper.table1-easy-3" name="kkt_paper[ipopt]" time="0.002273" />
-    <testcase classname="paper.table1-easy-3" name="kkt_ipopt[ipopt]" time="0.002004" />
-    <testcase classname="paper.table1-easy-3" name="second_order[ipopt]" time="0.002273" />
-    <testcase classname="paper.table1-easy-3" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-easy-3" name="reference_agreement[ipopt+fatrop]" time="0.001162" />
-    <testcase classname="paper.table1-easy-3" name="best_known[best_known]" time="0.002447" />
-    <testcase classname="paper.table1-easy-3" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-3" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-4" name="consistency[ipopt]" time="0.002696" />
-    <testcase classname="paper.table1-easy-4" name="kkt_paper[ipopt]" time="0.002696" />
-    <testcase classname="paper.table1-easy-4" name="kkt_ipopt[ipopt]" time="0.002282" />
-    <testcase classname="paper.table1-easy-4" name="second_order[ipopt]" time="0.002696" />
-    <testcase classname="paper.table1-easy-4" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-easy-4" name="reference_agreement[ipopt+fatrop]" time="0.001079" />
-    <testcase classname="paper.table1-easy-4" name="best_known[best_known]" time="0.010316" />
-    <testcase classname="paper.table1-easy-4" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-4" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-5" name="consistency[ipopt]" time="0.003234" />
-    <testcase classname="paper.table1-easy-5" name="kkt_paper[ipopt]" time="0.003234" />
-    <testcase classname="paper.table1-easy-5" name="kkt_ipopt[ipopt]" time="0.002042" />
-    <testcase classname="paper.table1-easy-5" name="second_order[ipopt]" time="0.003234" />
-    <testcase classname="paper.table1-easy-5" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-easy-5" name="reference_agreement[ipopt+fatrop]" time="0.001549" />
-    <testcase classname="paper.table1-easy-5" name="best_known[best_known]" time="0.016882" />
-    <testcase classname="paper.table1-easy-5" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-5" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-1" name="consistency[ipopt]" time="0.003509" />
-    <testcase classname="paper.table1-complex-1" name="kkt_paper[ipopt]" time="0.003509" />
-    <testcase classname="paper.table1-complex-1" name="kkt_ipopt[ipopt]" time="0.003281" />
-    <testcase classname="paper.table1-complex-1" name="second_order[ipopt]" time="0.003509" />
-    <testcase classname="paper.table1-complex-1" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-complex-1" name="reference_agreement[ipopt+fatrop]" time="0.001649" />
-    <testcase classname="paper.table1-complex-1" name="best_known[best_known]" time="0.012714" />
-    <testcase classname="paper.table1-complex-1" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-1" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-2" name="consistency[ipopt]" time="0.004473" />
-    <testcase classname="paper.table1-complex-2" name="kkt_paper[ipopt]" time="0.004473" />
-    <testcase classname="paper.table1-complex-2" name="kkt_ipopt[ipopt]" time="0.004289" />
-    <testcase classname="paper.table1-complex-2" name="second_order[ipopt]" time="0.004473" />
-    <testcase classname="paper.table1-complex-2" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-complex-2" name="reference_agreement[ipopt+fatrop]" time="0.001486" />
-    <testcase classname="paper.table1-complex-2" name="best_known[best_known]" time="0.024111" />
-    <testcase classname="paper.table1-complex-2" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-2" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-3" name="consistency[ipopt]" time="0.007449" />
-    <testcase classname="paper.table1-complex-3" name="kkt_paper[ipopt]" time="0.007449" />
-    <testcase classname="paper.table1-complex-3" name="kkt_ipopt[ipopt]" time="0.004890" />
-    <testcase classname="paper.table1-complex-3" name="second_order[ipopt]" time="0.007449" />
-    <testcase classname="paper.table1-complex-3" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-complex-3" name="reference_agreement[ipopt+fatrop]" time="0.001949" />
-    <testcase classname="paper.table1-complex-3" name="best_known[best_known]" time="0.055315" />
-    <testcase classname="paper.table1-complex-3" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-3" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-4" name="consistency[ipopt]" time="0.004651" />
-    <testcase classname="paper.table1-complex-4" name="kkt_paper[ipopt]" time="0.004366" />
-    <testcase classname="paper.table1-complex-4" name="kkt_ipopt[ipopt]" time="0.004651" />
-    <testcase classname="paper.table1-complex-4" name="second_order[ipopt]" time="0.004651" />
-    <testcase classname="paper.table1-complex-4" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-complex-4" name="reference_agreement[ipopt+fatrop]" time="0.001795" />
-    <testcase classname="paper.table1-complex-4" name="best_known[best_known]" time="0.227147" />
-    <testcase classname="paper.table1-complex-4" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-4" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-5" name="consistency[ipopt]" time="0.004941" />
-    <testcase classname="paper.table1-complex-5" name="kkt_paper[ipopt]" time="0.004941" />
-    <testcase classname="paper.table1-complex-5" name="kkt_ipopt[ipopt]" time="0.004227" />
-    <testcase classname="paper.table1-complex-5" name="second_order[ipopt]" time="0.004941" />
-    <testcase classname="paper.table1-complex-5" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-complex-5" name="reference_agreement[ipopt+fatrop]" time="0.001918" />
-    <testcase classname="paper.table1-complex-5" name="best_known[best_known]" time="0.437404" />
-    <testcase classname="paper.table1-complex-5" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-5" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-000" name="consistency[ipopt]" time="0.001746" />
-    <testcase classname="convex.convex-000" name="kkt_paper[ipopt]" time="0.001659" />
-    <testcase classname="convex.convex-000" name="kkt_ipopt[ipopt]" time="0.001746" />
-    <testcase classname="convex.convex-000" name="second_order[ipopt]" time="0.001746" />
-    <testcase classname="convex.convex-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-000" name="reference_agreement[ipopt+fatrop]" time="0.000568" />
-    <testcase classname="convex.convex-000" name="global_convex[ipopt]" time="0.001746" />
-    <testcase classname="convex.convex-000" name="best_known[best_known]" time="0.001076" />
-    <testcase classname="convex.convex-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-001" name="consistency[ipopt]" time="0.002664" />
-    <testcase classname="convex.convex-001" name="kkt_paper[ipopt]" time="0.002664" />
-    <testcase classname="convex.convex-001" name="kkt_ipopt[ipopt]" time="0.002517" />
-    <testcase classname="convex.convex-001" name="second_order[ipopt]" time="0.002664" />
-    <testcase classname="convex.convex-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-001" name="reference_agreement[ipopt+fatrop]" time="0.001149" />
-    <testcase classname="convex.convex-001" name="global_convex[ipopt]" time="0.002664" />
-    <testcase classname="convex.convex-001" name="best_known[best_known]" time="0.014941" />
-    <testcase classname="convex.convex-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-002" name="consistency[ipopt]" time="0.001972" />
-    <testcase classname="convex.convex-002" name="kkt_paper[ipopt]" time="0.001827" />
-    <testcase classname="convex.convex-002" name="kkt_ipopt[ipopt]" time="0.001972" />
-    <testcase classname="convex.convex-002" name="second_order[ipopt]" time="0.001972" />
-    <testcase classname="convex.convex-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-002" name="reference_agreement[ipopt+fatrop]" time="0.000936" />
-    <testcase classname="convex.convex-002" name="global_convex[ipopt]" time="0.001972" />
-    <testcase classname="convex.convex-002" name="best_known[best_known]" time="0.025456" />
-    <testcase classname="convex.convex-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-003" name="consistency[ipopt]" time="0.003470" />
-    <testcase classname="convex.convex-003" name="kkt_paper[ipopt]" time="0.003470" />
-    <testcase classname="convex.convex-003" name="kkt_ipopt[ipopt]" time="0.002507" />
-    <testcase classname="convex.convex-003" name="second_order[ipopt]" time="0.003470" />
-    <testcase classname="convex.convex-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-003" name="reference_agreement[ipopt+fatrop]" time="0.000917" />
-    <testcase classname="convex.convex-003" name="global_convex[ipopt]" time="0.003470" />
-    <testcase classname="convex.convex-003" name="best_known[best_known]" time="0.007207" />
-    <testcase classname="convex.convex-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-004" name="consistency[ipopt]" time="0.001865" />
-    <testcase classname="convex.convex-004" name="kkt_paper[ipopt]" time="0.001746" />
-    <testcase classname="convex.convex-004" name="kkt_ipopt[ipopt]" time="0.001865" />
-    <testcase classname="convex.convex-004" name="second_order[ipopt]" time="0.001865" />
-    <testcase classname="convex.convex-004" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-004" name="reference_agreement[ipopt+fatrop]" time="0.000965" />
-    <testcase classname="convex.convex-004" name="global_convex[ipopt]" time="0.001865" />
-    <testcase classname="convex.convex-004" name="best_known[best_known]" time="0.001235" />
-    <testcase classname="convex.convex-004" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-004" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-005" name="consistency[ipopt]" time="0.003219" />
-    <testcase classname="convex.convex-005" name="kkt_paper[ipopt]" time="0.003219" />
-    <testcase classname="convex.convex-005" name="kkt_ipopt[ipopt]" time="0.002212" />
-    <testcase classname="convex.convex-005" name="second_order[ipopt]" time="0.003219" />
-    <testcase classname="convex.convex-005" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-005" name="reference_agreement[ipopt+fatrop]" time="0.002094" />
-    <testcase classname="convex.convex-005" name="global_convex[ipopt]" time="0.003219" />
-    <testcase classname="convex.convex-005" name="best_known[best_known]" time="0.021380" />
-    <testcase classname="convex.convex-005" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-005" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-006" name="consistency[ipopt]" time="0.001864" />
-    <testcase classname="convex.convex-006" name="kkt_paper[ipopt]" time="0.001825" />
-    <testcase classname="convex.convex-006" name="kkt_ipopt[ipopt]" time="0.001864" />
-    <testcase classname="convex.convex-006" name="second_order[ipopt]" time="0.001864" />
-    <testcase classname="convex.convex-006" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-006" name="reference_agreement[ipopt+fatrop]" time="0.001067" />
-    <testcase classname="convex.convex-006" name="global_convex[ipopt]" time="0.001864" />
-    <testcase classname="convex.convex-006" name="best_known[best_known]" time="0.019783" />
-    <testcase classname="convex.convex-006" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-006" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-007" name="consistency[ipopt]" time="0.004254" />
-    <testcase classname="convex.convex-007" name="kkt_paper[ipopt]" time="0.004254" />
-    <testcase classname="convex.convex-007" name="kkt_ipopt[ipopt]" time="0.003730" />
-    <testcase classname="convex.convex-007" name="second_order[ipopt]" time="0.004254" />
-    <testcase classname="convex.convex-007" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-007" name="reference_agreement[ipopt+fatrop]" time="0.001875" />
-    <testcase classname="convex.convex-007" name="global_convex[ipopt]" time="0.004254" />
-    <testcase classname="convex.convex-007" name="best_known[best_known]" time="0.005836" />
-    <testcase classname="convex.convex-007" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-007" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-008" name="consistency[ipopt]" time="0.006411" />
-    <testcase classname="convex.convex-008" name="kkt_paper[ipopt]" time="0.002872" />
-    <testcase classname="convex.convex-008" name="kkt_ipopt[ipopt]" time="0.006411" />
-    <testcase classname="convex.convex-008" name="second_order[ipopt]" time="0.006411" />
-    <testcase classname="convex.convex-008" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-008" name="reference_agreement[ipopt+fatrop]" time="0.000883" />
-    <testcase classname="convex.convex-008" name="global_convex[ipopt]" time="0.006411" />
-    <testcase classname="convex.convex-008" name="best_known[best_known]" time="0.001432" />
-    <testcase classname="convex.convex-008" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-008" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-009" name="consistency[ipopt]" time="0.002632" />
-    <testcase classname="convex.convex-009" name="kkt_paper[ipopt]" time="0.002632" />
-    <testcase classname="convex.convex-009" name="kkt_ipopt[ipopt]" time="0.002330" />
-    <testcase classname="convex.convex-009" name="second_order[ipopt]" time="0.002632" />
-    <testcase classname="convex.convex-009" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-009" name="reference_agreement[ipopt+fatrop]" time="0.000892" />
-    <testcase classname="convex.convex-009" name="global_convex[ipopt]" time="0.002632" />
-    <testcase classname="convex.convex-009" name="best_known[best_known]" time="0.005208" />
-    <testcase classname="convex.convex-009" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-009" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-010" name="consistency[ipopt]" time="0.005872" />
-    <testcase classname="convex.convex-010" name="kkt_paper[ipopt]" time="0.002705" />
-    <testcase classname="convex.convex-010" name="kkt_ipopt[ipopt]" time="0.005872" />
-    <testcase classname="convex.convex-010" name="second_order[ipopt]" time="0.005872" />
-    <testcase classname="convex.convex-010" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-010" name="reference_agreement[ipopt+fatrop]" time="0.000633" />
-    <testcase classname="convex.convex-010" name="global_convex[ipopt]" time="0.005872" />
-    <testcase classname="convex.convex-010" name="best_known[best_known]" time="0.009433" />
-    <testcase classname="convex.convex-010" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-010" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-011" name="consistency[ipopt]" time="0.002914" />
-    <testcase classname="convex.convex-011" name="kkt_paper[ipopt]" time="0.002914" />
-    <testcase classname="convex.convex-011" name="kkt_ipopt[ipopt]" time="0.002348" />
-    <testcase classname="convex.convex-011" name="second_order[ipopt]" time="0.002914" />
-    <testcase classname="convex.convex-011" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-011" name="reference_agreement[ipopt+fatrop]" time="0.001407" />
-    <testcase classname="convex.convex-011" name="global_convex[ipopt]" time="0.002914" />
-    <testcase classname="convex.convex-011" name="best_known[best_known]" time="0.005532" />
-    <testcase classname="convex.convex-011" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-011" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-012" name="consistency[ipopt]" time="0.002211" />
-    <testcase classname="convex.convex-012" name="kkt_paper[ipopt]" time="0.002211" />
-    <testcase classname="convex.convex-012" name="kkt_ipopt[ipopt]" time="0.001836" />
-    <testcase classname="convex.convex-012" name="second_order[ipopt]" time="0.002211" />
-    <testcase classname="convex.convex-012" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-012" name="reference_agreement[ipopt+fatrop]" time="0.000722" />
-    <testcase classname="convex.convex-012" name="global_convex[ipopt]" time="0.002211" />
-    <testcase classname="convex.convex-012" name="best_known[best_known]" time="0.001335" />
-    <testcase classname="convex.convex-012" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-012" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-013" name="consistency[ipopt]" time="0.002434" />
-    <testcase classname="convex.convex-013" name="kkt_paper[ipopt]" time="0.002434" />
-    <testcase classname="convex.convex-013" name="kkt_ipopt[ipopt]" time="0.002339" />
-    <testcase classname="convex.convex-013" name="second_order[ipopt]" time="0.002434" />
-    <testcase classname="convex.convex-013" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-013" name="reference_agreement[ipopt+fatrop]" time="0.006188" />
-    <testcase classname="convex.convex-013" name="global_convex[ipopt]" time="0.002434" />
-    <testcase classname="convex.convex-013" name="best_known[best_known]" time="0.003467" />
-    <testcase classname="convex.convex-013" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-013" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-014" name="consistency[ipopt]" time="0.003144" />
-    <testcase classname="convex.convex-014" name="kkt_paper[ipopt]" time="0.003144" />
-    <testcase classname="convex.convex-014" name="kkt_ipopt[ipopt]" time="0.002472" />
-    <testcase classname="convex.convex-014" name="second_order[ipopt]" time="0.003144" />
-    <testcase classname="convex.convex-014" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-014" name="reference_agreement[ipopt+fatrop]" time="0.001304" />
-    <testcase classname="convex.convex-014" name="global_convex[ipopt]" time="0.003144" />
-    <testcase classname="convex.convex-014" name="best_known[best_known]" time="0.003913" />
-    <testcase classname="convex.convex-014" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-014" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-015" name="consistency[ipopt]" time="0.003595" />
-    <testcase classname="convex.convex-015" name="kkt_paper[ipopt]" time="0.003158" />
-    <testcase classname="convex.convex-015" name="kkt_ipopt[ipopt]" time="0.003595" />
-    <testcase classname="convex.convex-015" name="second_order[ipopt]" time="0.003595" />
-    <testcase classname="convex.convex-015" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-015" name="reference_agreement[ipopt+fatrop]" time="0.003042" />
-    <testcase classname="convex.convex-015" name="global_convex[ipopt]" time="0.003595" />
-    <testcase classname="convex.convex-015" name="best_known[best_known]" time="0.001849" />
-    <testcase classname="convex.convex-015" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-015" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-016" name="consistency[ipopt]" time="0.006881" />
-    <testcase classname="convex.convex-016" name="kkt_paper[ipopt]" time="0.005945" />
-    <testcase classname="convex.convex-016" name="kkt_ipopt[ipopt]" time="0.006881" />
-    <testcase classname="convex.convex-016" name="second_order[ipopt]" time="0.006881" />
-    <testcase classname="convex.convex-016" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-016" name="reference_agreement[ipopt+fatrop]" time="0.000628" />
-    <testcase classname="convex.convex-016" name="global_convex[ipopt]" time="0.006881" />
-    <testcase classname="convex.convex-016" name="best_known[best_known]" time="0.001066" />
-    <testcase classname="convex.convex-016" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-016" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-017" name="consistency[ipopt]" time="0.002352" />
-    <testcase classname="convex.convex-017" name="kkt_paper[ipopt]" time="0.002352" />
-    <testcase classname="convex.convex-017" name="kkt_ipopt[ipopt]" time="0.001917" />
-    <testcase classname="convex.convex-017" name="second_order[ipopt]" time="0.002352" />
-    <testcase classname="convex.convex-017" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-017" name="reference_agreement[ipopt+fatrop]" time="0.000722" />
-    <testcase classname="convex.convex-017" name="global_convex[ipopt]" time="0.002352" />
-    <testcase classname="convex.convex-017" name="best_known[best_known]" time="0.016157" />
-    <testcase classname="convex.convex-017" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-017" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-018" name="consistency[ipopt]" time="0.002870" />
-    <testcase classname="convex.convex-018" name="kkt_paper[ipopt]" time="0.002870" />
-    <testcase classname="convex.convex-018" name="kkt_ipopt[ipopt]" time="0.002674" />
-    <testcase classname="convex.convex-018" name="second_order[ipopt]" time="0.002870" />
-    <testcase classname="convex.convex-018" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-018" name="reference_agreement[ipopt+fatrop]" time="0.000861" />
-    <testcase classname="convex.convex-018" name="global_convex[ipopt]" time="0.002870" />
-    <testcase classname="convex.convex-018" name="best_known[best_known]" time="0.001191" />
-    <testcase classname="convex.convex-018" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-018" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-019" name="consistency[ipopt]" time="0.002583" />
-    <testcase classname="convex.convex-019" name="kkt_paper[ipopt]" time="0.002583" />
-    <testcase classname="convex.convex-019" name="kkt_ipopt[ipopt]" time="0.002350" />
-    <testcase classname="convex.convex-019" name="second_order[ipopt]" time="0.002583" />
-    <testcase classname="convex.convex-019" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-019" name="reference_agreement[ipopt+fatrop]" time="0.000961" />
-    <testcase classname="convex.convex-019" name="global_convex[ipopt]" time="0.002583" />
-    <testcase classname="convex.convex-019" name="best_known[best_known]" time="0.001942" />
-    <testcase classname="convex.convex-019" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-019" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-020" name="consistency[ipopt]" time="0.002171" />
-    <testcase classname="convex.convex-020" name="kkt_paper[ipopt]" time="0.002171" />
-    <testcase classname="convex.convex-020" name="kkt_ipopt[ipopt]" time="0.001935" />
-    <testcase classname="convex.convex-020" name="second_order[ipopt]" time="0.002171" />
-    <testcase classname="convex.convex-020" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-020" name="reference_agreement[ipopt+fatrop]" time="0.001361" />
-    <testcase classname="convex.convex-020" name="global_convex[ipopt]" time="0.002171" />
-    <testcase classname="convex.convex-020" name="best_known[best_known]" time="0.001541" />
-    <testcase classname="convex.convex-020" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-020" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-021" name="consistency[ipopt]" time="0.003258" />
-    <testcase classname="convex.convex-021" name="kkt_paper[ipopt]" time="0.003258" />
-    <testcase classname="convex.convex-021" name="kkt_ipopt[ipopt]" time="0.002847" />
-    <testcase classname="convex.convex-021" name="second_order[ipopt]" time="0.003258" />
-    <testcase classname="convex.convex-021" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-021" name="reference_agreement[ipopt+fatrop]" time="0.001371" />
-    <testcase classname="convex.convex-021" name="global_convex[ipopt]" time="0.003258" />
-    <testcase classname="convex.convex-021" name="best_known[best_known]" time="0.002492" />
-    <testcase classname="convex.convex-021" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-021" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-022" name="consistency[ipopt]" time="0.002465" />
-    <testcase classname="convex.convex-022" name="kkt_paper[ipopt]" time="0.002465" />
-    <testcase classname="convex.convex-022" name="kkt_ipopt[ipopt]" time="0.002270" />
-    <testcase classname="convex.convex-022" name="second_order[ipopt]" time="0.002465" />
-    <testcase classname="convex.convex-022" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-022" name="reference_agreement[ipopt+fatrop]" time="0.000852" />
-    <testcase classname="convex.convex-022" name="global_convex[ipopt]" time="0.002465" />
-    <testcase classname="convex.convex-022" name="best_known[best_known]" time="0.015240" />
-    <testcase classname="convex.convex-022" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-022" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-023" name="consistency[ipopt]" time="0.004343" />
-    <testcase classname="convex.convex-023" name="kkt_paper[ipopt]" time="0.004343" />
-    <testcase classname="convex.convex-023" name="kkt_ipopt[ipopt]" time="0.004326" />
-    <testcase classname="convex.convex-023" name="second_order[ipopt]" time="0.004343" />
-    <testcase classname="convex.convex-023" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-023" name="reference_agreement[ipopt+fatrop]" time="0.006710" />
-    <testcase classname="convex.convex-023" name="global_convex[ipopt]" time="0.004343" />
-    <testcase classname="convex.convex-023" name="best_known[best_known]" time="0.015558" />
-    <testcase classname="convex.convex-023" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-023" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-000" name="consistency[ipopt]" time="0.010509" />
-    <testcase classname="random_m1.m1-000" name="kkt_paper[ipopt]" time="0.010509" />
-    <testcase classname="random_m1.m1-000" name="kkt_ipopt[ipopt]" time="0.008559" />
-    <testcase classname="random_m1.m1-000" name="second_order[ipopt]" time="0.010509" />
-    <testcase classname="random_m1.m1-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-000" name="reference_agreement[ipopt+fatrop]" time="0.001226" />
-    <testcase classname="random_m1.m1-000" name="best_known[best_known]" time="0.011820" />
-    <testcase classname="random_m1.m1-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-001" name="consistency[ipopt]" time="0.003029" />
-    <testcase classname="random_m1.m1-001" name="kkt_paper[ipopt]" time="0.003029" />
-    <testcase classname="random_m1.m1-001" name="kkt_ipopt[ipopt]" time="0.002882" />
-    <testcase classname="random_m1.m1-001" name="second_order[ipopt]" time="0.003029" />
-    <testcase classname="random_m1.m1-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-001" name="reference_agreement[ipopt+fatrop]" time="0.001276" />
-    <testcase classname="random_m1.m1-001" name="best_known[best_known]" time="0.019382" />
-    <testcase classname="random_m1.m1-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-002" name="consistency[ipopt]" time="0.014307" />
-    <testcase classname="random_m1.m1-002" name="kkt_paper[ipopt]" time="0.014307" />
-    <testcase classname="random_m1.m1-002" name="kkt_ipopt[ipopt]" time="0.011496" />
-    <testcase classname="random_m1.m1-002" name="second_order[ipopt]" time="0.014307" />
-    <testcase classname="random_m1.m1-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-002" name="reference_agreement[ipopt+fatrop]" time="0.006693" />
-    <testcase classname="random_m1.m1-002" name="best_known[best_known]" time="0.061108" />
-    <testcase classname="random_m1.m1-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-003" name="consistency[ipopt]" time="0.003496" />
-    <testcase classname="random_m1.m1-003" name="kkt_paper[ipopt]" time="0.003496" />
-    <testcase classname="random_m1.m1-003" name="kkt_ipopt[ipopt]" time="0.002726" />
-    <testcase classname="random_m1.m1-003" name="second_order[ipopt]" time="0.003496" />
-    <testcase classname="random_m1.m1-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-003" name="reference_agreement[ipopt+fatrop]" time="0.002308" />
-    <testcase classname="random_m1.m1-003" name="best_known[best_known]" time="0.101110" />
-    <testcase classname="random_m1.m1-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-004" name="consistency[ipopt]" time="0.004009" />
-    <testcase classname="random_m1.m1-004" name="kkt_paper[ipopt]" time="0.004009" />
-    <testcase classname="random_m1.m1-004" name="kkt_ipopt[ipopt]" time="0.003489" />
-    <testcase classname="random_m1.m1-004" name="second_order[ipopt]" time="0.004009" />
-    <testcase classname="random_m1.m1-004" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-004" name="reference_agreement[ipopt+fatrop]" time="0.001557" />
-    <testcase classname="random_m1.m1-004" name="best_known[best_known]" time="0.030100" />
-    <testcase classname="random_m1.m1-004" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-004" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-005" name="consistency[ipopt]" time="0.001951" />
-    <testcase classname="random_m1.m1-005" name="kkt_paper[ipopt]" time="0.001951" />
-    <testcase classname="random_m1.m1-005" name="kkt_ipopt[ipopt]" time="0.001801" />
-    <testcase classname="random_m1.m1-005" name="second_order[ipopt]" time="0.001951" />
-    <testcase classname="random_m1.m1-005" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-005" name="reference_agreement[ipopt+fatrop]" time="0.001144" />
-    <testcase classname="random_m1.m1-005" name="best_known[best_known]" time="0.001915" />
-    <testcase classname="random_m1.m1-005" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-005" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-006" name="consistency[ipopt]" time="0.002921" />
-    <testcase classname="random_m1.m1-006" name="kkt_paper[ipopt]" time="0.002921" />
-    <testcase classname="random_m1.m1-006" name="kkt_ipopt[ipopt]" time="0.002833" />
-    <testcase classname="random_m1.m1-006" name="second_order[ipopt]" time="0.002921" />
-    <testcase classname="random_m1.m1-006" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-006" name="reference_agreement[ipopt+fatrop]" time="0.000983" />
-    <testcase classname="random_m1.m1-006" name="best_known[best_known]" time="0.023461" />
-    <testcase classname="random_m1.m1-006" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-006" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-007" name="consistency[ipopt]" time="0.003033" />
-    <testcase classname="random_m1.m1-007" name="kkt_paper[ipopt]" time="0.002898" />
-    <testcase classname="random_m1.m1-007" name="kkt_ipopt[ipopt]" time="0.003033" />
-    <testcase classname="random_m1.m1-007" name="second_order[ipopt]" time="0.003033" />
-    <testcase classname="random_m1.m1-007" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-007" name="reference_agreement[ipopt+fatrop]" time="0.003298" />
-    <testcase classname="random_m1.m1-007" name="best_known[best_known]" time="0.085949" />
-    <testcase classname="random_m1.m1-007" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-007" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-008" name="consistency[ipopt]" time="0.003008" />
-    <testcase classname="random_m1.m1-008" name="kkt_paper[ipopt]" time="0.003008" />
-    <testcase classname="random_m1.m1-008" name="kkt_ipopt[ipopt]" time="0.002837" />
-    <testcase classname="random_m1.m1-008" name="second_order[ipopt]" time="0.003008" />
-    <testcase classname="random_m1.m1-008" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-008" name="reference_agreement[ipopt+fatrop]" time="0.001484" />
-    <testcase classname="random_m1.m1-008" name="best_known[best_known]" time="0.018475" />
-    <testcase classname="random_m1.m1-008" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-008" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-009" name="consistency[ipopt]" time="0.011290" />
-    <testcase classname="random_m1.m1-009" name="kkt_paper[ipopt]" time="0.011290" />
-    <testcase classname="random_m1.m1-009" name="kkt_ipopt[ipopt]" time="0.002401" />
-    <testcase classname="random_m1.m1-009" name="second_order[ipopt]" time="0.011290" />
-    <testcase classname="random_m1.m1-009" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-009" name="reference_agreement[ipopt+fatrop]" time="0.000948" />
-    <testcase classname="random_m1.m1-009" name="best_known[best_known]" time="0.068152" />
-    <testcase classname="random_m1.m1-009" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-009" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-010" name="consistency[ipopt]" time="0.004239" />
-    <testcase classname="random_m1.m1-010" name="kkt_paper[ipopt]" time="0.002387" />
-    <testcase classname="random_m1.m1-010" name="kkt_ipopt[ipopt]" time="0.004239" />
-    <testcase classname="random_m1.m1-010" name="second_order[ipopt]" time="0.004239" />
-    <testcase classname="random_m1.m1-010" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-010" name="reference_agreement[ipopt+fatrop]" time="0.003210" />
-    <testcase classname="random_m1.m1-010" name="best_known[best_known]" time="0.002007" />
-    <testcase classname="random_m1.m1-010" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-010" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-011" name="consistency[ipopt]" time="0.003092" />
-    <testcase classname="random_m1.m1-011" name="kkt_paper[ipopt]" time="0.003092" />
-    <testcase classname="random_m1.m1-011" name="kkt_ipopt[ipopt]" time="0.002406" />
-    <testcase classname="random_m1.m1-011" name="second_order[ipopt]" time="0.003092" />
-    <testcase classname="random_m1.m1-011" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-011" name="reference_agreement[ipopt+fatrop]" time="0.001248" />
-    <testcase classname="random_m1.m1-011" name="best_known[best_known]" time="0.022241" />
-    <testcase classname="random_m1.m1-011" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-011" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-012" name="consistency[ipopt]" time="0.006987" />
-    <testcase classname="random_m1.m1-012" name="kkt_paper[ipopt]" time="0.006987" />
-    <testcase classname="random_m1.m1-012" name="kkt_ipopt[ipopt]" time="0.006985" />
-    <testcase classname="random_m1.m1-012" name="second_order[ipopt]" time="0.006987" />
-    <testcase classname="random_m1.m1-012" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-012" name="reference_agreement[ipopt+fatrop]" time="0.001014" />
-    <testcase classname="random_m1.m1-012" name="best_known[best_known]" time="0.002560" />
-    <testcase classname="random_m1.m1-012" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-012" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-013" name="consistency[ipopt]" time="0.007984" />
-    <testcase classname="random_m1.m1-013" name="kkt_paper[ipopt]" time="0.007984" />
-    <testcase classname="random_m1.m1-013" name="kkt_ipopt[ipopt]" time="0.006922" />
-    <testcase classname="random_m1.m1-013" name="second_order[ipopt]" time="0.007984" />
-    <testcase classname="random_m1.m1-013" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-013" name="reference_agreement[ipopt+fatrop]" time="0.000993" />
-    <testcase classname="random_m1.m1-013" name="best_known[best_known]" time="0.050532" />
-    <testcase classname="random_m1.m1-013" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-013" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-014" name="consistency[ipopt]" time="0.007072" />
-    <testcase classname="random_m1.m1-014" name="kkt_paper[ipopt]" time="0.007072" />
-    <testcase classname="random_m1.m1-014" name="kkt_ipopt[ipopt]" time="0.002953" />
-    <testcase classname="random_m1.m1-014" name="second_order[ipopt]" time="0.007072" />
-    <testcase classname="random_m1.m1-014" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-014" name="reference_agreement[ipopt+fatrop]" time="0.001716" />
-    <testcase classname="random_m1.m1-014" name="best_known[best_known]" time="0.036297" />
-    <testcase classname="random_m1.m1-014" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-014" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-015" name="consistency[ipopt]" time="0.002009" />
-    <testcase classname="random_m1.m1-015" name="kkt_paper[ipopt]" time="0.002009" />
-    <testcase classname="random_m1.m1-015" name="kkt_ipopt[ipopt]" time="0.001932" />
-    <testcase classname="random_m1.m1-015" name="second_order[ipopt]" time="0.002009" />
-    <testcase classname="random_m1.m1-015" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-015" name="reference_agreement[ipopt+fatrop]" time="0.000712" />
-    <testcase classname="random_m1.m1-015" name="best_known[best_known]" time="0.001848" />
-    <testcase classname="random_m1.m1-015" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-015" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-016" name="consistency[ipopt]" time="0.002785" />
-    <testcase classname="random_m1.m1-016" name="kkt_paper[ipopt]" time="0.002785" />
-    <testcase classname="random_m1.m1-016" name="kkt_ipopt[ipopt]" time="0.002404" />
-    <testcase classname="random_m1.m1-016" name="second_order[ipopt]" time="0.002785" />
-    <testcase classname="random_m1.m1-016" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-016" name="reference_agreement[ipopt+fatrop]" time="0.001360" />
-    <testcase classname="random_m1.m1-016" name="best_known[best_known]" time="0.048637" />
-    <testcase classname="random_m1.m1-016" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-016" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-017" name="consistency[ipopt]" time="0.002299" />
-    <testcase classname="random_m1.m1-017" name="kkt_paper[ipopt]" time="0.002299" />
-    <testcase classname="random_m1.m1-017" name="kkt_ipopt[ipopt]" time="0.002201" />
-    <testcase classname="random_m1.m1-017" name="second_order[ipopt]" time="0.002299" />
-    <testcase classname="random_m1.m1-017" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-017" name="reference_agreement[ipopt+fatrop]" time="0.001235" />
-    <testcase classname="random_m1.m1-017" name="best_known[best_known]" time="0.002956" />
-    <testcase classname="random_m1.m1-017" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-017" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-018" name="consistency[ipopt]" time="0.010594" />
-    <testcase classname="random_m1.m1-018" name="kkt_paper[ipopt]" time="0.008041" />
-    <testcase classname="random_m1.m1-018" name="kkt_ipopt[ipopt]" time="0.010594" />
-    <testcase classname="random_m1.m1-018" name="second_order[ipopt]" time="0.010594" />
-    <testcase classname="random_m1.m1-018" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-018" name="reference_agreement[ipopt+fatrop]" time="0.001322" />
-    <testcase classname="random_m1.m1-018" name="best_known[best_known]" time="0.015257" />
-    <testcase classname="random_m1.m1-018" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-018" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-019" name="consistency[ipopt]" time="0.004129" />
-    <testcase classname="random_m1.m1-019" name="kkt_paper[ipopt]" time="0.004129" />
-    <testcase classname="random_m1.m1-019" name="kkt_ipopt[ipopt]" time="0.003622" />
-    <testcase classname="random_m1.m1-019" name="second_order[ipopt]" time="0.004129" />
-    <testcase classname="random_m1.m1-019" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-019" name="reference_agreement[ipopt+fatrop]" time="0.001982" />
-    <testcase classname="random_m1.m1-019" name="best_known[best_known]" time="0.378535" />
-    <testcase classname="random_m1.m1-019" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-019" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-020" name="consistency[ipopt]" time="0.002730" />
-    <testcase classname="random_m1.m1-020" name="kkt_paper[ipopt]" time="0.002730" />
-    <testcase classname="random_m1.m1-020" name="kkt_ipopt[ipopt]" time="0.002027" />
-    <testcase classname="random_m1.m1-020" name="second_order[ipopt]" time="0.002730" />
-    <testcase classname="random_m1.m1-020" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-020" name="reference_agreement[ipopt+fatrop]" time="0.001298" />
-    <testcase classname="random_m1.m1-020" name="best_known[best_known]" time="0.022593" />
-    <testcase classname="random_m1.m1-020" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-020" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-021" name="consistency[ipopt]" time="0.007738" />
-    <testcase classname="random_m1.m1-021" name="kkt_paper[ipopt]" time="0.007738" />
-    <testcase classname="random_m1.m1-021" name="kkt_ipopt[ipopt]" time="0.007108" />
-    <testcase classname="random_m1.m1-021" name="second_order[ipopt]" time="0.007738" />
-    <testcase classname="random_m1.m1-021" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-021" name="reference_agreement[ipopt+fatrop]" time="0.000905" />
-    <testcase classname="random_m1.m1-021" name="best_known[best_known]" time="0.007210" />
-    <testcase classname="random_m1.m1-021" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-021" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-022" name="consistency[ipopt]" time="0.006177" />
-    <testcase classname="random_m1.m1-022" name="kkt_paper[ipopt]" time="0.006177" />
-    <testcase classname="random_m1.m1-022" name="kkt_ipopt[ipopt]" time="0.005167" />
-    <testcase classname="random_m1.m1-022" name="second_order[ipopt]" time="0.006177" />
-    <testcase classname="random_m1.m1-022" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-022" name="reference_agreement[ipopt+fatrop]" time="0.001885" />
-    <testcase classname="random_m1.m1-022" name="best_known[best_known]" time="0.037786" />
-    <testcase classname="random_m1.m1-022" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-022" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-023" name="consistency[ipopt]" time="0.002403" />
-    <testcase classname="random_m1.m1-023" name="kkt_paper[ipopt]" time="0.002403" />
-    <testcase classname="random_m1.m1-023" name="kkt_ipopt[ipopt]" time="0.002052" />
-    <testcase classname="random_m1.m1-023" name="second_order[ipopt]" time="0.002403" />
-    <testcase classname="random_m1.m1-023" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-023" name="reference_agreement[ipopt+fatrop]" time="0.001399" />
-    <testcase classname="random_m1.m1-023" name="best_known[best_known]" time="0.003248" />
-    <testcase classname="random_m1.m1-023" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-023" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-000" name="consistency[ipopt]" time="0.003298" />
-    <testcase classname="random_m2.m2-000" name="kkt_paper[ipopt]" time="0.003145" />
-    <testcase classname="random_m2.m2-000" name="kkt_ipopt[ipopt]" time="0.003298" />
-    <testcase classname="random_m2.m2-000" name="second_order[ipopt]" time="0.003298" />
-    <testcase classname="random_m2.m2-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-000" name="reference_agreement[ipopt+fatrop]" time="0.001467" />
-    <testcase classname="random_m2.m2-000" name="best_known[best_known]" time="0.046570" />
-    <testcase classname="random_m2.m2-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-001" name="consistency[ipopt]" time="0.010555" />
-    <testcase classname="random_m2.m2-001" name="kkt_paper[ipopt]" time="0.010555" />
-    <testcase classname="random_m2.m2-001" name="kkt_ipopt[ipopt]" time="0.003274" />
-    <testcase classname="random_m2.m2-001" name="second_order[ipopt]" time="0.010555" />
-    <testcase classname="random_m2.m2-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-001" name="reference_agreement[ipopt+fatrop]" time="0.001333" />
-    <testcase classname="random_m2.m2-001" name="best_known[best_known]" time="0.018832" />
-    <testcase classname="random_m2.m2-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-002" name="consistency[ipopt]" time="0.003083" />
-    <testcase classname="random_m2.m2-002" name="kkt_paper[ipopt]" time="0.003083" />
-    <testcase classname="random_m2.m2-002" name="kkt_ipopt[ipopt]" time="0.002533" />
-    <testcase classname="random_m2.m2-002" name="second_order[ipopt]" time="0.003083" />
-    <testcase classname="random_m2.m2-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-002" name="reference_agreement[ipopt+fatrop]" time="0.001338" />
-    <testcase classname="random_m2.m2-002" name="best_known[best_known]" time="0.069896" />
-    <testcase classname="random_m2.m2-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-003" name="consistency[ipopt]" time="0.002601" />
-    <testcase classname="random_m2.m2-003" name="kkt_paper[ipopt]" time="0.002374" />
-    <testcase classname="random_m2.m2-003" name="kkt_ipopt[ipopt]" time="0.002601" />
-    <testcase classname="random_m2.m2-003" name="second_order[ipopt]" time="0.002601" />
-    <testcase classname="random_m2.m2-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-003" name="reference_agreement[ipopt+fatrop]" time="0.001324" />
-    <testcase classname="random_m2.m2-003" name="best_known[best_known]" time="0.048812" />
-    <testcase classname="random_m2.m2-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-004" name="consistency[ipopt]" time="0.003012" />
-    <testcase classname="random_m2.m2-004" name="kkt_paper[ipopt]" time="0.003012" />
-    <testcase classname="random_m2.m2-004" name="kkt_ipopt[ipopt]" time="0.002638" />
-    <testcase classname="random_m2.m2-004" name="second_order[ipopt]" time="0.003012" />
-    <testcase classname="random_m2.m2-004" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-004" name="reference_agreement[ipopt+fatrop]" time="0.001487" />
-    <testcase classname="random_m2.m2-004" name="best_known[best_known]" time="0.026447" />
-    <testcase classname="random_m2.m2-004" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-004" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-005" name="consistency[ipopt]" time="0.002165" />
-    <testcase classname="random_m2.m2-005" name="kkt_paper[ipopt]" time="0.002165" />
-    <testcase classname="random_m2.m2-005" name="kkt_ipopt[ipopt]" time="0.001937" />
-    <testcase classname="random_m2.m2-005" name="second_order[ipopt]" time="0.002165" />
-    <testcase classname="random_m2.m2-005" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-005" name="reference_agreement[ipopt+fatrop]" time="0.001490" />
-    <testcase classname="random_m2.m2-005" name="best_known[best_known]" time="0.002010" />
-    <testcase classname="random_m2.m2-005" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-005" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-006" name="consistency[ipopt]" time="0.006597" />
-    <testcase classname="random_m2.m2-006" name="kkt_paper[ipopt]" time="0.006597" />
-    <testcase classname="random_m2.m2-006" name="kkt_ipopt[ipopt]" time="0.002158" />
-    <testcase classname="random_m2.m2-006" name="second_order[ipopt]" time="0.006597" />
-    <testcase classname="random_m2.m2-006" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-006" name="reference_agreement[ipopt+fatrop]" time="0.001263" />
-    <testcase classname="random_m2.m2-006" name="best_known[best_known]" time="0.064694" />
-    <testcase classname="random_m2.m2-006" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-006" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-007" name="consistency[ipopt]" time="0.007262" />
-    <testcase classname="random_m2.m2-007" name="kkt_paper[ipopt]" time="0.007262" />
-    <testcase classname="random_m2.m2-007" name="kkt_ipopt[ipopt]" time="0.006933" />
-    <testcase classname="random_m2.m2-007" name="second_order[ipopt]" time="0.007262" />
-    <testcase classname="random_m2.m2-007" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-007" name="reference_agreement[ipopt+fatrop]" time="0.005229" />
-    <testcase classname="random_m2.m2-007" name="best_known[best_known]" time="0.068666" />
-    <testcase classname="random_m2.m2-007" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-007" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-008" name="consistency[ipopt]" time="0.002846" />
-    <testcase classname="random_m2.m2-008" name="kkt_paper[ipopt]" time="0.002846" />
-    <testcase classname="random_m2.m2-008" name="kkt_ipopt[ipopt]" time="0.002716" />
-    <testcase classname="random_m2.m2-008" name="second_order[ipopt]" time="0.002846" />
-    <testcase classname="random_m2.m2-008" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-008" name="reference_agreement[ipopt+fatrop]" time="0.001521" />
-    <testcase classname="random_m2.m2-008" name="best_known[best_known]" time="0.049587" />
-    <testcase classname="random_m2.m2-008" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-008" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-009" name="consistency[ipopt]" time="0.007277" />
-    <testcase classname="random_m2.m2-009" name="kkt_paper[ipopt]" time="0.007277" />
-    <testcase classname="random_m2.m2-009" name="kkt_ipopt[ipopt]" time="0.007010" />
-    <testcase classname="random_m2.m2-009" name="second_order[ipopt]" time="0.007277" />
-    <testcase classname="random_m2.m2-009" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-009" name="reference_agreement[ipopt+fatrop]" time="0.001385" />
-    <testcase classname="random_m2.m2-009" name="best_known[best_known]" time="0.067937" />
-    <testcase classname="random_m2.m2-009" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-009" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-010" name="consistency[ipopt]" time="0.004518" />
-    <testcase classname="random_m2.m2-010" name="kkt_paper[ipopt]" time="0.004518" />
-    <testcase classname="random_m2.m2-010" name="kkt_ipopt[ipopt]" time="0.003696" />
-    <testcase classname="random_m2.m2-010" name="second_order[ipopt]" time="0.004518" />
-    <testcase classname="random_m2.m2-010" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-010" name="reference_agreement[ipopt+fatrop]" time="0.001420" />
-    <testcase classname="random_m2.m2-010" name="best_known[best_known]" time="0.003828" />
-    <testcase classname="random_m2.m2-010" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-010" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-011" name="consistency[ipopt]" time="0.002979" />
-    <testcase classname="random_m2.m2-011" name="kkt_paper[ipopt]" time="0.002979" />
-    <testcase classname="random_m2.m2-011" name="kkt_ipopt[ipopt]" time="0.002439" />
-    <testcase classname="random_m2.m2-011" name="second_order[ipopt]" time="0.002979" />
-    <testcase classname="random_m2.m2-011" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-011" name="reference_agreement[ipopt+fatrop]" time="0.001361" />
-    <testcase classname="random_m2.m2-011" name="best_known[best_known]" time="0.022183" />
-    <testcase classname="random_m2.m2-011" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-011" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-012" name="consistency[ipopt]" time="0.006668" />
-    <testcase classname="random_m2.m2-012" name="kkt_paper[ipopt]" time="0.006668" />
-    <testcase classname="random_m2.m2-012" name="kkt_ipopt[ipopt]" time="0.003316" />
-    <testcase classname="random_m2.m2-012" name="second_order[ipopt]" time="0.006668" />
-    <testcase classname="random_m2.m2-012" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-012" name="reference_agreement[ipopt+fatrop]" time="0.001212" />
-    <testcase classname="random_m2.m2-012" name="best_known[best_known]" time="0.002858" />
-    <testcase classname="random_m2.m2-012" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-012" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-013" name="consistency[ipopt]" time="0.003440" />
-    <testcase classname="random_m2.m2-013" name="kkt_paper[ipopt]" time="0.003440" />
-    <testcase classname="random_m2.m2-013" name="kkt_ipopt[ipopt]" time="0.002633" />
-    <testcase classname="random_m2.m2-013" name="second_order[ipopt]" time="0.003440" />
-    <testcase classname="random_m2.m2-013" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-013" name="reference_agreement[ipopt+fatrop]" time="0.001083" />
-    <testcase classname="random_m2.m2-013" name="best_known[best_known]" time="0.049198" />
-    <testcase classname="random_m2.m2-013" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-013" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-014" name="consistency[ipopt]" time="0.007393" />
-    <testcase classname="random_m2.m2-014" name="kkt_paper[ipopt]" time="0.005240" />
-    <testcase classname="random_m2.m2-014" name="kkt_ipopt[ipopt]" time="0.007393" />
-    <testcase classname="random_m2.m2-014" name="second_order[ipopt]" time="0.007393" />
-    <testcase classname="random_m2.m2-014" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-014" name="reference_agreement[ipopt+fatrop]" time="0.001396" />
-    <testcase classname="random_m2.m2-014" name="best_known[best_known]" time="0.054951" />
-    <testcase classname="random_m2.m2-014" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-014" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-015" name="consistency[ipopt]" time="0.002169" />
-    <testcase classname="random_m2.m2-015" name="kkt_paper[ipopt]" time="0.002169" />
-    <testcase classname="random_m2.m2-015" name="kkt_ipopt[ipopt]" time="0.002116" />
-    <testcase classname="random_m2.m2-015" name="second_order[ipopt]" time="0.002169" />
-    <testcase classname="random_m2.m2-015" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-015" name="reference_agreement[ipopt+fatrop]" time="0.001092" />
-    <testcase classname="random_m2.m2-015" name="best_known[best_known]" time="0.002019" />
-    <testcase classname="random_m2.m2-015" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-015" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-016" name="consistency[ipopt]" time="0.003063" />
-    <testcase classname="random_m2.m2-016" name="kkt_paper[ipopt]" time="0.003063" />
-    <testcase classname="random_m2.m2-016" name="kkt_ipopt[ipopt]" time="0.002874" />
-    <testcase classname="random_m2.m2-016" name="second_order[ipopt]" time="0.003063" />
-    <testcase classname="random_m2.m2-016" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-016" name="reference_agreement[ipopt+fatrop]" time="0.001333" />
-    <testcase classname="random_m2.m2-016" name="best_known[best_known]" time="0.017489" />
-    <testcase classname="random_m2.m2-016" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-016" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-017" name="consistency[ipopt]" time="0.006915" />
-    <testcase classname="random_m2.m2-017" name="kkt_paper[ipopt]" time="0.006691" />
-    <testcase classname="random_m2.m2-017" name="kkt_ipopt[ipopt]" time="0.006915" />
-    <testcase classname="random_m2.m2-017" name="second_order[ipopt]" time="0.006915" />
-    <testcase classname="random_m2.m2-017" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-017" name="reference_agreement[ipopt+fatrop]" time="0.001156" />
-    <testcase classname="random_m2.m2-017" name="best_known[best_known]" time="0.007361" />
-    <testcase classname="random_m2.m2-017" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-017" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-018" name="consistency[ipopt]" time="0.002957" />
-    <testcase classname="random_m2.m2-018" name="kkt_paper[ipopt]" time="0.002853" />
-    <testcase classname="random_m2.m2-018" name="kkt_ipopt[ipopt]" time="0.002957" />
-    <testcase classname="random_m2.m2-018" name="second_order[ipopt]" time="0.002957" />
-    <testcase classname="random_m2.m2-018" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-018" name="reference_agreement[ipopt+fatrop]" time="0.001136" />
-    <testcase classname="random_m2.m2-018" name="best_known[best_known]" time="0.014899" />
-    <testcase classname="random_m2.m2-018" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-018" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-019" name="consistency[ipopt]" time="0.003000" />
-    <testcase classname="random_m2.m2-019" name="kkt_paper[ipopt]" time="0.003000" />
-    <testcase classname="random_m2.m2-019" name="kkt_ipopt[ipopt]" time="0.002632" />
-    <testcase classname="random_m2.m2-019" name="second_order[ipopt]" time="0.003000" />
-    <testcase classname="random_m2.m2-019" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-019" name="reference_agreement[ipopt+fatrop]" time="0.001174" />
-    <testcase classname="random_m2.m2-019" name="best_known[best_known]" time="0.114958" />
-    <testcase classname="random_m2.m2-019" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-019" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-020" name="consistency[ipopt]" time="0.002176" />
-    <testcase classname="random_m2.m2-020" name="kkt_paper[ipopt]" time="0.002176" />
-    <testcase classname="random_m2.m2-020" name="kkt_ipopt[ipopt]" time="0.001717" />
-    <testcase classname="random_m2.m2-020" name="second_order[ipopt]" time="0.002176" />
-    <testcase classname="random_m2.m2-020" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-020" name="reference_agreement[ipopt+fatrop]" time="0.005454" />
-    <testcase classname="random_m2.m2-020" name="best_known[best_known]" time="0.014493" />
-    <testcase classname="random_m2.m2-020" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-020" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-021" name="consistency[ipopt]" time="0.003092" />
-    <testcase classname="random_m2.m2-021" name="kkt_paper[ipopt]" time="0.003092" />
-    <testcase classname="random_m2.m2-021" name="kkt_ipopt[ipopt]" time="0.002443" />
-    <testcase classname="random_m2.m2-021" name="second_order[ipopt]" time="0.003092" />
-    <testcase classname="random_m2.m2-021" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-021" name="reference_agreement[ipopt+fatrop]" time="0.001015" />
-    <testcase classname="random_m2.m2-021" name="best_known[best_known]" time="0.017065" />
-    <testcase classname="random_m2.m2-021" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-021" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-022" name="consistency[ipopt]" time="0.007965" />
-    <testcase classname="random_m2.m2-022" name="kkt_paper[ipopt]" time="0.007965" />
-    <testcase classname="random_m2.m2-022" name="kkt_ipopt[ipopt]" time="0.004876" />
-    <testcase classname="random_m2.m2-022" name="second_order[ipopt]" time="0.007965" />
-    <testcase classname="random_m2.m2-022" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-022" name="reference_agreement[ipopt+fatrop]" time="0.004870" />
-    <testcase classname="random_m2.m2-022" name="best_known[best_known]" time="0.025114" />
-    <testcase classname="random_m2.m2-022" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-022" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-023" name="consistency[ipopt]" time="0.002783" />
-    <testcase classname="random_m2.m2-023" name="kkt_paper[ipopt]" time="0.002783" />
-    <testcase classname="random_m2.m2-023" name="kkt_ipopt[ipopt]" time="0.002364" />
-    <testcase classname="random_m2.m2-023" name="second_order[ipopt]" time="0.002783" />
-    <testcase classname="random_m2.m2-023" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-023" name="reference_agreement[ipopt+fatrop]" time="0.001384" />
-    <testcase classname="random_m2.m2-023" name="best_known[best_known]" time="0.004412" />
-    <testcase classname="random_m2.m2-023" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-023" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-000" name="consistency[ipopt]" time="0.001957" />
-    <testcase classname="random_m3.m3-000" name="kkt_paper[ipopt]" time="0.001957" />
-    <testcase classname="random_m3.m3-000" name="kkt_ipopt[ipopt]" time="0.001700" />
-    <testcase classname="random_m3.m3-000" name="second_order[ipopt]" time="0.001957" />
-    <testcase classname="random_m3.m3-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-000" name="reference_agreement[ipopt+fatrop]" time="0.001242" />
-    <testcase classname="random_m3.m3-000" name="best_known[best_known]" time="0.014821" />
-    <testcase classname="random_m3.m3-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-001" name="consistency[ipopt]" time="0.002339" />
-    <testcase classname="random_m3.m3-001" name="kkt_paper[ipopt]" time="0.002187" />
-    <testcase classname="random_m3.m3-001" name="kkt_ipopt[ipopt]" time="0.002339" />
-    <testcase classname="random_m3.m3-001" name="second_order[ipopt]" time="0.002339" />
-    <testcase classname="random_m3.m3-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-001" name="reference_agreement[ipopt+fatrop]" time="0.000857" />
-    <testcase classname="random_m3.m3-001" name="best_known[best_known]" time="0.022454" />
-    <testcase classname="random_m3.m3-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-002" name="consistency[ipopt]" time="0.004532" />
-    <testcase classname="random_m3.m3-002" name="kkt_paper[ipopt]" time="0.004192" />
-    <testcase classname="random_m3.m3-002" name="kkt_ipopt[ipopt]" time="0.004532" />
-    <testcase classname="random_m3.m3-002" name="second_order[ipopt]" time="0.004532" />
-    <testcase classname="random_m3.m3-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-002" name="reference_agreement[ipopt+fatrop]" time="0.002163" />
-    <testcase classname="random_m3.m3-002" name="best_known[best_known]" time="0.032108" />
-    <testcase classname="random_m3.m3-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-003" name="consistency[ipopt]" time="0.002959" />
-    <testcase classname="random_m3.m3-003" name="kkt_paper[ipopt]" time="0.002959" />
-    <testcase classname="random_m3.m3-003" name="kkt_ipopt[ipopt]" time="0.002701" />
-    <testcase classname="random_m3.m3-003" name="second_order[ipopt]" time="0.002959" />
-    <testcase classname="random_m3.m3-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-003" name="reference_agreement[ipopt+fatrop]" time="0.001719" />
-    <testcase classname="random_m3.m3-003" name="best_known[best_known]" time="0.035862" />
-    <testcase classname="random_m3.m3-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-004" name="consistency[ipopt]" time="0.004455" />
-    <testcase classname="random_m3.m3-004" name="kkt_paper[ipopt]" time="0.004455" />
-    <testcase classname="random_m3.m3-004" name="kkt_ipopt[ipopt]" time="0.003835" />
-    <testcase classname="random_m3.m3-004" name="second_order[ipopt]" time="0.004455" />
-    <testcase classname="random_m3.m3-004" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-004" name="reference_agreement[ipopt+fatrop]" time="0.002452" />
-    <testcase classname="random_m3.m3-004" name="best_known[best_known]" time="0.047325" />
-    <testcase classname="random_m3.m3-004" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-004" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-005" name="consistency[ipopt]" time="0.003105" />
-    <testcase classname="random_m3.m3-005" name="kkt_paper[ipopt]" time="0.003105" />
-    <testcase classname="random_m3.m3-005" name="kkt_ipopt[ipopt]" time="0.002534" />
-    <testcase classname="random_m3.m3-005" name="second_order[ipopt]" time="0.003105" />
-    <testcase classname="random_m3.m3-005" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-005" name="reference_agreement[ipopt+fatrop]" time="0.000972" />
-    <testcase classname="random_m3.m3-005" name="best_known[best_known]" time="0.002249" />
-    <testcase classname="random_m3.m3-005" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-005" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-006" name="consistency[ipopt]" time="0.002504" />
-    <testcase classname="random_m3.m3-006" name="kkt_paper[ipopt]" time="0.002504" />
-    <testcase classname="random_m3.m3-006" name="kkt_ipopt[ipopt]" time="0.002193" />
-    <testcase classname="random_m3.m3-006" name="second_order[ipopt]" time="0.002504" />
-    <testcase classname="random_m3.m3-006" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-006" name="reference_agreement[ipopt+fatrop]" time="0.000825" />
-    <testcase classname="random_m3.m3-006" name="best_known[best_known]" time="0.002610" />
-    <testcase classname="random_m3.m3-006" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-006" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-007" name="consistency[ipopt]" time="0.006437" />
-    <testcase classname="random_m3.m3-007" name="kkt_paper[ipopt]" time="0.006437" />
-    <testcase classname="random_m3.m3-007" name="kkt_ipopt[ipopt]" time="0.005923" />
-    <testcase classname="random_m3.m3-007" name="second_order[ipopt]" time="0.006437" />
-    <testcase classname="random_m3.m3-007" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-007" name="reference_agreement[ipopt+fatrop]" time="0.002143" />
-    <testcase classname="random_m3.m3-007" name="best_known[best_known]" time="0.061154" />
-    <testcase classname="random_m3.m3-007" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-007" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-008" name="consistency[ipopt]" time="0.003747" />
-    <testcase classname="random_m3.m3-008" name="kkt_paper[ipopt]" time="0.003701" />
-    <testcase classname="random_m3.m3-008" name="kkt_ipopt[ipopt]" time="0.003747" />
-    <testcase classname="random_m3.m3-008" name="second_order[ipopt]" time="0.003747" />
-    <testcase classname="random_m3.m3-008" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-008" name="reference_agreement[ipopt+fatrop]" time="0.001704" />
-    <testcase classname="random_m3.m3-008" name="best_known[best_known]" time="0.074629" />
-    <testcase classname="random_m3.m3-008" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-008" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-009" name="consistency[ipopt]" time="0.004303" />
-    <testcase classname="random_m3.m3-009" name="kkt_paper[ipopt]" time="0.004303" />
-    <testcase classname="random_m3.m3-009" name="kkt_ipopt[ipopt]" time="0.003156" />
-    <testcase classname="random_m3.m3-009" name="second_order[ipopt]" time="0.004303" />
-    <testcase classname="random_m3.m3-009" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-009" name="reference_agreement[ipopt+fatrop]" time="0.001773" />
-    <testcase classname="random_m3.m3-009" name="best_known[best_known]" time="0.076348" />
-    <testcase classname="random_m3.m3-009" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-009" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-010" name="consistency[ipopt]" time="0.003224" />
-    <testcase classname="random_m3.m3-010" name="kkt_paper[ipopt]" time="0.003224" />
-    <testcase classname="random_m3.m3-010" name="kkt_ipopt[ipopt]" time="0.002675" />
-    <testcase classname="random_m3.m3-010" name="second_order[ipopt]" time="0.003224" />
-    <testcase classname="random_m3.m3-010" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-010" name="reference_agreement[ipopt+fatrop]" time="0.002151" />
-    <testcase classname="random_m3.m3-010" name="best_known[best_known]" time="0.058639" />
-    <testcase classname="random_m3.m3-010" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-010" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-011" name="consistency[ipopt]" time="0.004273" />
-    <testcase classname="random_m3.m3-011" name="kkt_paper[ipopt]" time="0.004273" />
-    <testcase classname="random_m3.m3-011" name="kkt_ipopt[ipopt]" time="0.003369" />
-    <testcase classname="random_m3.m3-011" name="second_order[ipopt]" time="0.004273" />
-    <testcase classname="random_m3.m3-011" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-011" name="reference_agreement[ipopt+fatrop]" time="0.001403" />
-    <testcase classname="random_m3.m3-011" name="best_known[best_known]" time="0.003327" />
-    <testcase classname="random_m3.m3-011" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-011" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-012" name="consistency[ipopt]" time="0.006735" />
-    <testcase classname="random_m3.m3-012" name="kkt_paper[ipopt]" time="0.006735" />
-    <testcase classname="random_m3.m3-012" name="kkt_ipopt[ipopt]" time="0.006535" />
-    <testcase classname="random_m3.m3-012" name="second_order[ipopt]" time="0.006735" />
-    <testcase classname="random_m3.m3-012" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-012" name="reference_agreement[ipopt+fatrop]" time="0.001188" />
-    <testcase classname="random_m3.m3-012" name="best_known[best_known]" time="0.002915" />
-    <testcase classname="random_m3.m3-012" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-012" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-013" name="consistency[ipopt]" time="0.003571" />
-    <testcase classname="random_m3.m3-013" name="kkt_paper[ipopt]" time="0.003571" />
-    <testcase classname="random_m3.m3-013" name="kkt_ipopt[ipopt]" time="0.002967" />
-    <testcase classname="random_m3.m3-013" name="second_order[ipopt]" time="0.003571" />
-    <testcase classname="random_m3.m3-013" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-013" name="reference_agreement[ipopt+fatrop]" time="0.001351" />
-    <testcase classname="random_m3.m3-013" name="best_known[best_known]" time="0.029339" />
-    <testcase classname="random_m3.m3-013" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-013" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-014" name="consistency[ipopt]" time="0.002676" />
-    <testcase classname="random_m3.m3-014" name="kkt_paper[ipopt]" time="0.002676" />
-    <testcase classname="random_m3.m3-014" name="kkt_ipopt[ipopt]" time="0.002273" />
-    <testcase classname="random_m3.m3-014" name="second_order[ipopt]" time="0.002676" />
-    <testcase classname="random_m3.m3-014" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-014" name="reference_agreement[ipopt+fatrop]" time="0.001522" />
-    <testcase classname="random_m3.m3-014" name="best_known[best_known]" time="0.003796" />
-    <testcase classname="random_m3.m3-014" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-014" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-015" name="consistency[ipopt]" time="0.002729" />
-    <testcase classname="random_m3.m3-015" name="kkt_paper[ipopt]" time="0.002729" />
-    <testcase classname="random_m3.m3-015" name="kkt_ipopt[ipopt]" time="0.002092" />
-    <testcase classname="random_m3.m3-015" name="second_order[ipopt]" time="0.002729" />
-    <testcase classname="random_m3.m3-015" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-015" name="reference_agreement[ipopt+fatrop]" time="0.000975" />
-    <testcase classname="random_m3.m3-015" name="best_known[best_known]" time="0.001778" />
-    <testcase classname="random_m3.m3-015" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-015" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-016" name="consistency[ipopt]" time="0.005567" />
-    <testcase classname="random_m3.m3-016" name="kkt_paper[ipopt]" time="0.005567" />
-    <testcase classname="random_m3.m3-016" name="kkt_ipopt[ipopt]" time="0.005463" />
-    <testcase classname="random_m3.m3-016" name="second_order[ipopt]" time="0.005567" />
-    <testcase classname="random_m3.m3-016" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-016" name="reference_agreement[ipopt+fatrop]" time="0.004243" />
-    <testcase classname="random_m3.m3-016" name="best_known[best_known]" time="0.020980" />
-    <testcase classname="random_m3.m3-016" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-016" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-017" name="consistency[ipopt]" time="0.003641" />
-    <testcase classname="random_m3.m3-017" name="kkt_paper[ipopt]" time="0.003641" />
-    <testcase classname="random_m3.m3-017" name="kkt_ipopt[ipopt]" time="0.002996" />
-    <testcase classname="random_m3.m3-017" name="second_order[ipopt]" time="0.003641" />
-    <testcase classname="random_m3.m3-017" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-017" name="reference_agreement[ipopt+fatrop]" time="0.001651" />
-    <testcase classname="random_m3.m3-017" name="best_known[best_known]" time="0.003110" />
-    <testcase classname="random_m3.m3-017" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-017" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-018" name="consistency[ipopt]" time="0.002512" />
-    <testcase classname="random_m3.m3-018" name="kkt_paper[ipopt]" time="0.002512" />
-    <testcase classname="random_m3.m3-018" name="kkt_ipopt[ipopt]" time="0.002182" />
-    <testcase classname="random_m3.m3-018" name="second_order[ipopt]" time="0.002512" />
-    <testcase classname="random_m3.m3-018" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-018" name="reference_agreement[ipopt+fatrop]" time="0.001493" />
-    <testcase classname="random_m3.m3-018" name="best_known[best_known]" time="0.003006" />
-    <testcase classname="random_m3.m3-018" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-018" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-019" name="consistency[ipopt]" time="0.003125" />
-    <testcase classname="random_m3.m3-019" name="kkt_paper[ipopt]" time="0.003057" />
-    <testcase classname="random_m3.m3-019" name="kkt_ipopt[ipopt]" time="0.003125" />
-    <testcase classname="random_m3.m3-019" name="second_order[ipopt]" time="0.003125" />
-    <testcase classname="random_m3.m3-019" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-019" name="reference_agreement[ipopt+fatrop]" time="0.001326" />
-    <testcase classname="random_m3.m3-019" name="best_known[best_known]" time="0.073736" />
-    <testcase classname="random_m3.m3-019" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-019" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-020" name="consistency[ipopt]" time="0.001788" />
-    <testcase classname="random_m3.m3-020" name="kkt_paper[ipopt]" time="0.001788" />
-    <testcase classname="random_m3.m3-020" name="kkt_ipopt[ipopt]" time="0.001662" />
-    <testcase classname="random_m3.m3-020" name="second_order[ipopt]" time="0.001788" />
-    <testcase classname="random_m3.m3-020" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-020" name="reference_agreement[ipopt+fatrop]" time="0.001209" />
-    <testcase classname="random_m3.m3-020" name="best_known[best_known]" time="0.003799" />
-    <testcase classname="random_m3.m3-020" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-020" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-021" name="consistency[ipopt]" time="0.002672" />
-    <testcase classname="random_m3.m3-021" name="kkt_paper[ipopt]" time="0.002672" />
-    <testcase classname="random_m3.m3-021" name="kkt_ipopt[ipopt]" time="0.002332" />
-    <testcase classname="random_m3.m3-021" name="second_order[ipopt]" time="0.002672" />
-    <testcase classname="random_m3.m3-021" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-021" name="reference_agreement[ipopt+fatrop]" time="0.000934" />
-    <testcase classname="random_m3.m3-021" name="best_known[best_known]" time="0.002603" />
-    <testcase classname="random_m3.m3-021" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-021" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-022" name="consistency[ipopt]" time="0.012521" />
-    <testcase classname="random_m3.m3-022" name="kkt_paper[ipopt]" time="0.012521" />
-    <testcase classname="random_m3.m3-022" name="kkt_ipopt[ipopt]" time="0.008139" />
-    <testcase classname="random_m3.m3-022" name="second_order[ipopt]" time="0.012521" />
-    <testcase classname="random_m3.m3-022" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-022" name="reference_agreement[ipopt+fatrop]" time="0.001445" />
-    <testcase classname="random_m3.m3-022" name="best_known[best_known]" time="0.045048" />
-    <testcase classname="random_m3.m3-022" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-022" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-023" name="consistency[ipopt]" time="0.003209" />
-    <testcase classname="random_m3.m3-023" name="kkt_paper[ipopt]" time="0.003209" />
-    <testcase classname="random_m3.m3-023" name="kkt_ipopt[ipopt]" time="0.002783" />
-    <testcase classname="random_m3.m3-023" name="second_order[ipopt]" time="0.003209" />
-    <testcase classname="random_m3.m3-023" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-023" name="reference_agreement[ipopt+fatrop]" time="0.006966" />
-    <testcase classname="random_m3.m3-023" name="best_known[best_known]" time="0.072916" />
-    <testcase classname="random_m3.m3-023" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-023" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-000" name="consistency[ipopt]" time="0.002572" />
-    <testcase classname="double_integrator.di-000" name="kkt_paper[ipopt]" time="0.002544" />
-    <testcase classname="double_integrator.di-000" name="kkt_ipopt[ipopt]" time="0.002572" />
-    <testcase classname="double_integrator.di-000" name="second_order[ipopt]" time="0.002572" />
-    <testcase classname="double_integrator.di-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-000" name="reference_agreement[ipopt+fatrop]" time="0.000937" />
-    <testcase classname="double_integrator.di-000" name="global_convex[ipopt]" time="0.002572" />
-    <testcase classname="double_integrator.di-000" name="best_known[best_known]" time="0.001952" />
-    <testcase classname="double_integrator.di-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-001" name="consistency[ipopt]" time="0.003493" />
-    <testcase classname="double_integrator.di-001" name="kkt_paper[ipopt]" time="0.003493" />
-    <testcase classname="double_integrator.di-001" name="kkt_ipopt[ipopt]" time="0.002933" />
-    <testcase classname="double_integrator.di-001" name="second_order[ipopt]" time="0.003493" />
-    <testcase classname="double_integrator.di-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-001" name="reference_agreement[ipopt+fatrop]" time="0.001634" />
-    <testcase classname="double_integrator.di-001" name="best_known[best_known]" time="0.002201" />
-    <testcase classname="double_integrator.di-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-002" name="consistency[ipopt]" time="0.003027" />
-    <testcase classname="double_integrator.di-002" name="kkt_paper[ipopt]" time="0.003027" />
-    <testcase classname="double_integrator.di-002" name="kkt_ipopt[ipopt]" time="0.002432" />
-    <testcase classname="double_integrator.di-002" name="second_order[ipopt]" time="0.003027" />
-    <testcase classname="double_integrator.di-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-002" name="reference_agreement[ipopt+fatrop]" time="0.001196" />
-    <testcase classname="double_integrator.di-002" name="best_known[best_known]" time="0.014472" />
-    <testcase classname="double_integrator.di-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-003" name="consistency[ipopt]" time="0.003911" />
-    <testcase classname="double_integrator.di-003" name="kkt_paper[ipopt]" time="0.003911" />
-    <testcase classname="double_integrator.di-003" name="kkt_ipopt[ipopt]" time="0.003535" />
-    <testcase classname="double_integrator.di-003" name="second_order[ipopt]" time="0.003911" />
-    <testcase classname="double_integrator.di-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-003" name="reference_agreement[ipopt+fatrop]" time="0.001824" />
-    <testcase classname="double_integrator.di-003" name="best_known[best_known]" time="0.117701" />
-    <testcase classname="double_integrator.di-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-004" name="consistency[ipopt]" time="0.007698" />
-    <testcase classname="double_integrator.di-004" name="kkt_paper[ipopt]" time="0.007698" />
-    <testcase classname="double_integrator.di-004" name="kkt_ipopt[ipopt]" time="0.004036" />
-    <testcase classname="double_integrator.di-004" name="second_order[ipopt]" time="0.007698" />
-    <testcase classname="double_integrator.di-004" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-004" name="reference_agreement[ipopt+fatrop]" time="0.002790" />
-    <testcase classname="double_integrator.di-004" name="best_known[best_known]" time="0.001991" />
-    <testcase classname="double_integrator.di-004" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-004" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-005" name="consistency[ipopt]" time="0.004379" />
-    <testcase classname="double_integrator.di-005" name="kkt_paper[ipopt]" time="0.004379" />
-    <testcase classname="double_integrator.di-005" name="kkt_ipopt[ipopt]" time="0.003228" />
-    <testcase classname="double_integrator.di-005" name="second_order[ipopt]" time="0.004379" />
-    <testcase classname="double_integrator.di-005" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-005" name="reference_agreement[ipopt+fatrop]" time="0.001515" />
-    <testcase classname="double_integrator.di-005" name="best_known[best_known]" time="0.025955" />
-    <testcase classname="double_integrator.di-005" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-005" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-006" name="consistency[ipopt]" time="0.002756" />
-    <testcase classname="double_integrator.di-006" name="kkt_paper[ipopt]" time="0.002756" />
-    <testcase classname="double_integrator.di-006" name="kkt_ipopt[ipopt]" time="0.002401" />
-    <testcase classname="double_integrator.di-006" name="second_order[ipopt]" time="0.002756" />
-    <testcase classname="double_integrator.di-006" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-006" name="reference_agreement[ipopt+fatrop]" time="0.001147" />
-    <testcase classname="double_integrator.di-006" name="best_known[best_known]" time="0.025713" />
-    <testcase classname="double_integrator.di-006" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-006" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-007" name="consistency[ipopt]" time="0.014257" />
-    <testcase classname="double_integrator.di-007" name="kkt_paper[ipopt]" time="0.014257" />
-    <testcase classname="double_integrator.di-007" name="kkt_ipopt[ipopt]" time="0.007781" />
-    <testcase classname="double_integrator.di-007" name="second_order[ipopt]" time="0.014257" />
-    <testcase classname="double_integrator.di-007" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-007" name="reference_agreement[ipopt+fatrop]" time="0.001960" />
-    <testcase classname="double_integrator.di-007" name="best_known[best_known]" time="0.007060" />
-    <testcase classname="double_integrator.di-007" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-007" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-008" name="consistency[ipopt]" time="0.007085" />
-    <testcase classname="double_integrator.di-008" name="kkt_paper[ipopt]" time="0.007085" />
-    <testcase classname="double_integrator.di-008" name="kkt_ipopt[ipopt]" time="0.002501" />
-    <testcase classname="double_integrator.di-008" name="second_order[ipopt]" time="0.007085" />
-    <testcase classname="double_integrator.di-008" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-008" name="reference_agreement[ipopt+fatrop]" time="0.001475" />
-    <testcase classname="double_integrator.di-008" name="global_convex[ipopt]" time="0.007085" />
-    <testcase classname="double_integrator.di-008" name="best_known[best_known]" time="0.001999" />
-    <testcase classname="double_integrator.di-008" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-008" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-009" name="consistency[ipopt]" time="0.002660" />
-    <testcase classname="double_integrator.di-009" name="kkt_paper[ipopt]" time="0.002660" />
-    <testcase classname="double_integrator.di-009" name="kkt_ipopt[ipopt]" time="0.002530" />
-    <testcase classname="double_integrator.di-009" name="second_order[ipopt]" time="0.002660" />
-    <testcase classname="double_integrator.di-009" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-009" name="reference_agreement[ipopt+fatrop]" time="0.001539" />
-    <testcase classname="double_integrator.di-009" name="best_known[best_known]" time="0.014943" />
-    <testcase classname="double_integrator.di-009" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-009" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-010" name="consistency[ipopt]" time="0.002689" />
-    <testcase classname="double_integrator.di-010" name="kkt_paper[ipopt]" time="0.002689" />
-    <testcase classname="double_integrator.di-010" name="kkt_ipopt[ipopt]" time="0.002339" />
-    <testcase classname="double_integrator.di-010" name="second_order[ipopt]" time="0.002689" />
-    <testcase classname="double_integrator.di-010" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-010" name="reference_agreement[ipopt+fatrop]" time="0.001346" />
-    <testcase classname="double_integrator.di-010" name="best_known[best_known]" time="0.003739" />
-    <testcase classname="double_integrator.di-010" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-010" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-011" name="consistency[ipopt]" time="0.004169" />
-    <testcase classname="double_integrator.di-011" name="kkt_paper[ipopt]" time="0.004169" />
-    <testcase classname="double_integrator.di-011" name="kkt_ipopt[ipopt]" time="0.003130" />
-    <testcase classname="double_integrator.di-011" name="second_order[ipopt]" time="0.004169" />
-    <testcase classname="double_integrator.di-011" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-011" name="reference_agreement[ipopt+fatrop]" time="0.001561" />
-    <testcase classname="double_integrator.di-011" name="best_known[best_known]" time="0.015465" />
-    <testcase classname="double_integrator.di-011" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-011" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-012" name="consistency[ipopt]" time="0.002818" />
-    <testcase classname="double_integrator.di-012" name="kkt_paper[ipopt]" time="0.002818" />
-    <testcase classname="double_integrator.di-012" name="kkt_ipopt[ipopt]" time="0.002393" />
-    <testcase classname="double_integrator.di-012" name="second_order[ipopt]" time="0.002818" />
-    <testcase classname="double_integrator.di-012" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-012" name="reference_agreement[ipopt+fatrop]" time="0.000747" />
-    <testcase classname="double_integrator.di-012" name="global_convex[ipopt]" time="0.002818" />
-    <testcase classname="double_integrator.di-012" name="best_known[best_known]" time="0.001887" />
-    <testcase classname="double_integrator.di-012" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-012" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-013" name="consistency[ipopt]" time="0.009921" />
-    <testcase classname="double_integrator.di-013" name="kkt_paper[ipopt]" time="0.009921" />
-    <testcase classname="double_integrator.di-013" name="kkt_ipopt[ipopt]" time="0.006635" />
-    <testcase classname="double_integrator.di-013" name="second_order[ipopt]" time="0.009921" />
-    <testcase classname="double_integrator.di-013" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-013" name="reference_agreement[ipopt+fatrop]" time="0.004882" />
-    <testcase classname="double_integrator.di-013" name="best_known[best_known]" time="0.014955" />
-    <testcase classname="double_integrator.di-013" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-013" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-014" name="consistency[ipopt]" time="0.008748" />
-    <testcase classname="double_integrator.di-014" name="kkt_paper[ipopt]" time="0.008748" />
-    <testcase classname="double_integrator.di-014" name="kkt_ipopt[ipopt]" time="0.006578" />
-    <testcase classname="double_integrator.di-014" name="second_order[ipopt]" time="0.008748" />
-    <testcase classname="double_integrator.di-014" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-014" name="reference_agreement[ipopt+fatrop]" time="0.001159" />
-    <testcase classname="double_integrator.di-014" name="best_known[best_known]" time="0.022315" />
-    <testcase classname="double_integrator.di-014" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-014" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-015" name="consistency[ipopt]" time="0.002768" />
-    <testcase classname="double_integrator.di-015" name="kkt_paper[ipopt]" time="0.002557" />
-    <testcase classname="double_integrator.di-015" name="kkt_ipopt[ipopt]" time="0.002768" />
-    <testcase classname="double_integrator.di-015" name="second_order[ipopt]" time="0.002768" />
-    <testcase classname="double_integrator.di-015" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-015" name="reference_agreement[ipopt+fatrop]" time="0.001085" />
-    <testcase classname="double_integrator.di-015" name="best_known[best_known]" time="0.026032" />
-    <testcase classname="double_integrator.di-015" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-015" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-016" name="consistency[ipopt]" time="0.002606" />
-    <testcase classname="double_integrator.di-016" name="kkt_paper[ipopt]" time="0.002606" />
-    <testcase classname="double_integrator.di-016" name="kkt_ipopt[ipopt]" time="0.002082" />
-    <testcase classname="double_integrator.di-016" name="second_order[ipopt]" time="0.002606" />
-    <testcase classname="double_integrator.di-016" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-016" name="reference_agreement[ipopt+fatrop]" time="0.001544" />
-    <testcase classname="double_integrator.di-016" name="best_known[best_known]" time="0.014929" />
-    <testcase classname="double_integrator.di-016" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-016" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-017" name="consistency[ipopt]" time="0.004004" />
-    <testcase classname="double_integrator.di-017" name="kkt_paper[ipopt]" time="0.004004" />
-    <testcase classname="double_integrator.di-017" name="kkt_ipopt[ipopt]" time="0.003765" />
-    <testcase classname="double_integrator.di-017" name="second_order[ipopt]" time="0.004004" />
-    <testcase classname="double_integrator.di-017" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-017" name="reference_agreement[ipopt+fatrop]" time="0.001447" />
-    <testcase classname="double_integrator.di-017" name="best_known[best_known]" time="0.013153" />
-    <testcase classname="double_integrator.di-017" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-017" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-018" name="consistency[ipopt]" time="0.003129" />
-    <testcase classname="double_integrator.di-018" name="kkt_paper[ipopt]" time="0.003129" />
-    <testcase classname="double_integrator.di-018" name="kkt_ipopt[ipopt]" time="0.003060" />
-    <testcase classname="double_integrator.di-018" name="second_order[ipopt]" time="0.003129" />
-    <testcase classname="double_integrator.di-018" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-018" name="reference_agreement[ipopt+fatrop]" time="0.001109" />
-    <testcase classname="double_integrator.di-018" name="best_known[best_known]" time="0.022548" />
-    <testcase classname="double_integrator.di-018" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-018" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-019" name="consistency[ipopt]" time="0.003401" />
-    <testcase classname="double_integrator.di-019" name="kkt_paper[ipopt]" time="0.003401" />
-    <testcase classname="double_integrator.di-019" name="kkt_ipopt[ipopt]" time="0.002943" />
-    <testcase classname="double_integrator.di-019" name="second_order[ipopt]" time="0.003401" />
-    <testcase classname="double_integrator.di-019" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-019" name="reference_agreement[ipopt+fatrop]" time="0.001432" />
-    <testcase classname="double_integrator.di-019" name="best_known[best_known]" time="0.019214" />
-    <testcase classname="double_integrator.di-019" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-019" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-000" name="consistency[ipopt]" time="0.006492" />
-    <testcase classname="3d.3d-000" name="kkt_paper[ipopt]" time="0.006492" />
-    <testcase classname="3d.3d-000" name="kkt_ipopt[ipopt]" time="0.003090" />
-    <testcase classname="3d.3d-000" name="second_order[ipopt]" time="0.006492" />
-    <testcase classname="3d.3d-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-000" name="reference_agreement[ipopt+fatrop]" time="0.008630" />
-    <testcase classname="3d.3d-000" name="best_known[best_known]" time="0.009373" />
-    <testcase classname="3d.3d-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-001" name="consistency[ipopt]" time="0.004165" />
-    <testcase classname="3d.3d-001" name="kkt_paper[ipopt]" time="0.004165" />
-    <testcase classname="3d.3d-001" name="kkt_ipopt[ipopt]" time="0.003300" />
-    <testcase classname="3d.3d-001" name="second_order[ipopt]" time="0.004165" />
-    <testcase classname="3d.3d-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-001" name="reference_agreement[ipopt+fatrop]" time="0.001623" />
-    <testcase classname="3d.3d-001" name="best_known[best_known]" time="0.002766" />
-    <testcase classname="3d.3d-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-002" name="consistency[ipopt]" time="0.002805" />
-    <testcase classname="3d.3d-002" name="kkt_paper[ipopt]" time="0.002805" />
-    <testcase classname="3d.3d-002" name="kkt_ipopt[ipopt]" time="0.002381" />
-    <testcase classname="3d.3d-002" name="second_order[ipopt]" time="0.002805" />
-    <testcase classname="3d.3d-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-002" name="reference_agreement[ipopt+fatrop]" time="0.001324" />
-    <testcase classname="3d.3d-002" name="best_known[best_known]" time="0.022330" />
-    <testcase classname="3d.3d-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-003" name="consistency[ipopt]" time="0.002936" />
-    <testcase classname="3d.3d-003" name="kkt_paper[ipopt]" time="0.002936" />
-    <testcase classname="3d.3d-003" name="kkt_ipopt[ipopt]" time="0.002055" />
-    <testcase classname="3d.3d-003" name="second_order[ipopt]" time="0.002936" />
-    <testcase classname="3d.3d-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-003" name="reference_agreement[ipopt+fatrop]" time="0.001575" />
-    <testcase classname="3d.3d-003" name="best_known[best_known]" time="0.002400" />
-    <testcase classname="3d.3d-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-004" name="consistency[ipopt]" time="0.002992" />
-    <testcase classname="3d.3d-004" name="kkt_paper[ipopt]" time="0.002992" />
-    <testcase classname="3d.3d-004" name="kkt_ipopt[ipopt]" time="0.002759" />
-    <testcase classname="3d.3d-004" name="second_order[ipopt]" time="0.002992" />
-    <testcase classname="3d.3d-004" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-004" name="reference_agreement[ipopt+fatrop]" time="0.005440" />
-    <testcase classname="3d.3d-004" name="best_known[best_known]" time="0.014732" />
-    <testcase classname="3d.3d-004" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-004" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-005" name="consistency[ipopt]" time="0.009855" />
-    <testcase classname="3d.3d-005" name="kkt_paper[ipopt]" time="0.009855" />
-    <testcase classname="3d.3d-005" name="kkt_ipopt[ipopt]" time="0.004691" />
-    <testcase classname="3d.3d-005" name="second_order[ipopt]" time="0.009855" />
-    <testcase classname="3d.3d-005" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-005" name="reference_agreement[ipopt+fatrop]" time="0.002261" />
-    <testcase classname="3d.3d-005" name="best_known[best_known]" time="0.021604" />
-    <testcase classname="3d.3d-005" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-005" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-006" name="consistency[ipopt]" time="0.002155" />
-    <testcase classname="3d.3d-006" name="kkt_paper[ipopt]" time="0.002155" />
-    <testcase classname="3d.3d-006" name="kkt_ipopt[ipopt]" time="0.001733" />
-    <testcase classname="3d.3d-006" name="second_order[ipopt]" time="0.002155" />
-    <testcase classname="3d.3d-006" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-006" name="reference_agreement[ipopt+fatrop]" time="0.001067" />
-    <testcase classname="3d.3d-006" name="best_known[best_known]" time="0.013600" />
-    <testcase classname="3d.3d-006" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-006" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-007" name="consistency[ipopt]" time="0.006149" />
-    <testcase classname="3d.3d-007" name="kkt_paper[ipopt]" time="0.006149" />
-    <testcase classname="3d.3d-007" name="kkt_ipopt[ipopt]" time="0.003677" />
-    <testcase classname="3d.3d-007" name="second_order[ipopt]" time="0.006149" />
-    <testcase classname="3d.3d-007" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-007" name="reference_agreement[ipopt+fatrop]" time="0.003663" />
-    <testcase classname="3d.3d-007" name="best_known[best_known]" time="0.017252" />
-    <testcase classname="3d.3d-007" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-007" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-008" name="consistency[ipopt]" time="0.008971" />
-    <testcase classname="3d.3d-008" name="kkt_paper[ipopt]" time="0.008971" />
-    <testcase classname="3d.3d-008" name="kkt_ipopt[ipopt]" time="0.004433" />
-    <testcase classname="3d.3d-008" name="second_order[ipopt]" time="0.008971" />
-    <testcase classname="3d.3d-008" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-008" name="reference_agreement[ipopt+fatrop]" time="0.002335" />
-    <testcase classname="3d.3d-008" name="best_known[best_known]" time="0.022433" />
-    <testcase classname="3d.3d-008" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-008" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-009" name="consistency[ipopt]" time="0.008420" />
-    <testcase classname="3d.3d-009" name="kkt_paper[ipopt]" time="0.008420" />
-    <testcase classname="3d.3d-009" name="kkt_ipopt[ipopt]" time="0.007471" />
-    <testcase classname="3d.3d-009" name="second_order[ipopt]" time="0.008420" />
-    <testcase classname="3d.3d-009" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-009" name="reference_agreement[ipopt+fatrop]" time="0.001603" />
-    <testcase classname="3d.3d-009" name="best_known[best_known]" time="0.003948" />
-    <testcase classname="3d.3d-009" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-009" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-010" name="consistency[ipopt]" time="0.007017" />
-    <testcase classname="3d.3d-010" name="kkt_paper[ipopt]" time="0.007017" />
-    <testcase classname="3d.3d-010" name="kkt_ipopt[ipopt]" time="0.003126" />
-    <testcase classname="3d.3d-010" name="second_order[ipopt]" time="0.007017" />
-    <testcase classname="3d.3d-010" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-010" name="reference_agreement[ipopt+fatrop]" time="0.001363" />
-    <testcase classname="3d.3d-010" name="best_known[best_known]" time="0.014840" />
-    <testcase classname="3d.3d-010" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-010" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-011" name="consistency[ipopt]" time="0.003028" />
-    <testcase classname="3d.3d-011" name="kkt_paper[ipopt]" time="0.003028" />
-    <testcase classname="3d.3d-011" name="kkt_ipopt[ipopt]" time="0.002999" />
-    <testcase classname="3d.3d-011" name="second_order[ipopt]" time="0.003028" />
-    <testcase classname="3d.3d-011" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-011" name="reference_agreement[ipopt+fatrop]" time="0.001906" />
-    <testcase classname="3d.3d-011" name="best_known[best_known]" time="0.016967" />
-    <testcase classname="3d.3d-011" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-011" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-012" name="consistency[ipopt]" time="0.003279" />
-    <testcase classname="3d.3d-012" name="kkt_paper[ipopt]" time="0.003279" />
-    <testcase classname="3d.3d-012" name="kkt_ipopt[ipopt]" time="0.003130" />
-    <testcase classname="3d.3d-012" name="second_order[ipopt]" time="0.003279" />
-    <testcase classname="3d.3d-012" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-012" name="reference_agreement[ipopt+fatrop]" time="0.000990" />
-    <testcase classname="3d.3d-012" name="best_known[best_known]" time="0.010804" />
-    <testcase classname="3d.3d-012" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-012" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-013" name="consistency[ipopt]" time="0.003437" />
-    <testcase classname="3d.3d-013" name="kkt_paper[ipopt]" time="0.003437" />
-    <testcase classname="3d.3d-013" name="kkt_ipopt[ipopt]" time="0.002607" />
-    <testcase classname="3d.3d-013" name="second_order[ipopt]" time="0.003437" />
-    <testcase classname="3d.3d-013" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-013" name="reference_agreement[ipopt+fatrop]" time="0.001477" />
-    <testcase classname="3d.3d-013" name="best_known[best_known]" time="0.022506" />
-    <testcase classname="3d.3d-013" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-013" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-014" name="consistency[ipopt]" time="0.002377" />
-    <testcase classname="3d.3d-014" name="kkt_paper[ipopt]" time="0.002377" />
-    <testcase classname="3d.3d-014" name="kkt_ipopt[ipopt]" time="0.002178" />
-    <testcase classname="3d.3d-014" name="second_order[ipopt]" time="0.002377" />
-    <testcase classname="3d.3d-014" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-014" name="reference_agreement[ipopt+fatrop]" time="0.001309" />
-    <testcase classname="3d.3d-014" name="best_known[best_known]" time="0.002731" />
-    <testcase classname="3d.3d-014" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-014" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-015" name="consistency[ipopt]" time="0.003048" />
-    <testcase classname="3d.3d-015" name="kkt_paper[ipopt]" time="0.003048" />
-    <testcase classname="3d.3d-015" name="kkt_ipopt[ipopt]" time="0.002724" />
-    <testcase classname="3d.3d-015" name="second_order[ipopt]" time="0.003048" />
-    <testcase classname="3d.3d-015" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-015" name="reference_agreement[ipopt+fatrop]" time="0.001136" />
-    <testcase classname="3d.3d-015" name="best_known[best_known]" time="0.004019" />
-    <testcase classname="3d.3d-015" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-015" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-016" name="consistency[ipopt]" time="0.002813" />
-    <testcase classname="3d.3d-016" name="kkt_paper[ipopt]" time="0.002813" />
-    <testcase classname="3d.3d-016" name="kkt_ipopt[ipopt]" time="0.002359" />
-    <testcase classname="3d.3d-016" name="second_order[ipopt]" time="0.002813" />
-    <testcase classname="3d.3d-016" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-016" name="reference_agreement[ipopt+fatrop]" time="0.001454" />
-    <testcase classname="3d.3d-016" name="best_known[best_known]" time="0.014648" />
-    <testcase classname="3d.3d-016" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-016" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-017" name="consistency[ipopt]" time="0.004126" />
-    <testcase classname="3d.3d-017" name="kkt_paper[ipopt]" time="0.004126" />
-    <testcase classname="3d.3d-017" name="kkt_ipopt[ipopt]" time="0.003867" />
-    <testcase classname="3d.3d-017" name="second_order[ipopt]" time="0.004126" />
-    <testcase classname="3d.3d-017" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-017" name="reference_agreement[ipopt+fatrop]" time="0.002182" />
-    <testcase classname="3d.3d-017" name="best_known[best_known]" time="0.006766" />
-    <testcase classname="3d.3d-017" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-017" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-018" name="consistency[ipopt]" time="0.009284" />
-    <testcase classname="3d.3d-018" name="kkt_paper[ipopt]" time="0.009284" />
-    <testcase classname="3d.3d-018" name="kkt_ipopt[ipopt]" time="0.007917" />
-    <testcase classname="3d.3d-018" name="second_order[ipopt]" time="0.009284" />
-    <testcase classname="3d.3d-018" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-018" name="reference_agreement[ipopt+fatrop]" time="0.002018" />
-    <testcase classname="3d.3d-018" name="best_known[best_known]" time="0.015759" />
-    <testcase classname="3d.3d-018" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-018" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-019" name="consistency[ipopt]" time="0.011609" />
-    <testcase classname="3d.3d-019" name="kkt_paper[ipopt]" time="0.011609" />
-    <testcase classname="3d.3d-019" name="kkt_ipopt[ipopt]" time="0.006831" />
-    <testcase classname="3d.3d-019" name="second_order[ipopt]" time="0.011609" />
-    <testcase classname="3d.3d-019" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-019" name="reference_agreement[ipopt+fatrop]" time="0.006742" />
-    <testcase classname="3d.3d-019" name="best_known[best_known]" time="0.006101" />
-    <testcase classname="3d.3d-019" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-019" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-000" name="consistency[ipopt]" time="0.014888" />
-    <testcase classname="stress.stress-000" name="kkt_paper[ipopt]" time="0.014888" />
-    <testcase classname="stress.stress-000" name="kkt_ipopt[ipopt]" time="0.014297" />
-    <testcase classname="stress.stress-000" name="second_order[ipopt]" time="0.014888" />
-    <testcase classname="stress.stress-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="stress.stress-000" name="reference_agreement[ipopt+fatrop]" time="0.007233" />
-    <testcase classname="stress.stress-000" name="best_known[best_known]" time="1.025965" />
-    <testcase classname="stress.stress-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-001" name="consistency[ipopt]" time="0.010086" />
-    <testcase classname="stress.stress-001" name="kkt_paper[ipopt]" time="0.007439" />
-    <testcase classname="stress.stress-001" name="kkt_ipopt[ipopt]" time="0.010086" />
-    <testcase classname="stress.stress-001" name="second_order[ipopt]" time="0.010086" />
-    <testcase classname="stress.stress-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="stress.stress-001" name="reference_agreement[ipopt+fatrop]" time="0.011240" />
-    <testcase classname="stress.stress-001" name="best_known[best_known]" time="0.169720" />
-    <testcase classname="stress.stress-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-002" name="consistency[ipopt]" time="0.014534" />
-    <testcase classname="stress.stress-002" name="kkt_paper[ipopt]" time="0.009548" />
-    <testcase classname="stress.stress-002" name="kkt_ipopt[ipopt]" time="0.014534" />
-    <testcase classname="stress.stress-002" name="second_order[ipopt]" time="0.014534" />
-    <testcase classname="stress.stress-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="stress.stress-002" name="reference_agreement[ipopt+fatrop]" time="0.005401" />
-    <testcase classname="stress.stress-002" name="best_known[best_known]" time="0.068183" />
-    <testcase classname="stress.stress-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-003" name="consistency[ipopt]" time="0.011488" />
-    <testcase classname="stress.stress-003" name="kkt_paper[ipopt]" time="0.011488" />
-    <testcase classname="stress.stress-003" name="kkt_ipopt[ipopt]" time="0.010135" />
-    <testcase classname="stress.stress-003" name="second_order[ipopt]" time="0.011488" />
-    <testcase classname="stress.stress-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="stress.stress-003" name="reference_agreement[ipopt+fatrop]" time="0.009068" />
-    <testcase classname="stress.stress-003" name="best_known[best_known]" time="0.045890" />
-    <testcase classname="stress.stress-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_safety[ipopt]" time="0.003177" />
-    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_timing[ipopt]" time="0.003177" />
-    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_agreement[ipopt]" time="0.003177" />
-    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_gap[ipopt]" time="0.003177" />
-    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_safety[ipopt]" time="0.003552" />
-    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_timing[ipopt]" time="0.003552" />
-    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_agreement[ipopt]" time="0.003521" />
-    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_gap[ipopt]" time="0.003521" />
-    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_safety[ipopt]" time="0.003594" />
-    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_timing[ipopt]" time="0.003594" />
-    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_agreement[ipopt]" time="0.003594" />
-    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_gap[ipopt]" time="0.003594" />
-    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_safety[ipopt]" time="0.003282" />
-    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_timing[ipopt]" time="0.003282" />
-    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_agreement[ipopt]" time="0.002848" />
-    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_gap[ipopt]" time="0.002848" />
-    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_safety[ipopt]" time="0.002344" />
-    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_timing[ipopt]" time="0.002344" />
-    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_agreement[ipopt]" time="0.002325" />
-    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_gap[ipopt]" time="0.002325" />
-    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_safety[ipopt]" time="0.003024" />
-    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_timing[ipopt]" time="0.003024" />
-    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_agreement[ipopt]" time="0.003024" />
-    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_gap[ipopt]" time="0.003024" />
-    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_safety[ipopt]" time="0.002795" />
-    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_timing[ipopt]" time="0.002795" />
-    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_agreement[ipopt]" time="0.002725" />
-    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_gap[ipopt]" time="0.002725" />
-    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_safety[ipopt]" time="0.003962" />
-    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_timing[ipopt]" time="0.003962" />
-    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_agreement[ipopt]" time="0.002327" />
-    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_gap[ipopt]" time="0.002327" />
-    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_safety[ipopt]" time="0.002497" />
-    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_timing[ipopt]" time="0.002497" />
-    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_agreement[ipopt]" time="0.002497" />
-    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_gap[ipopt]" time="0.002497" />
-    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_safety[ipopt]" time="0.002519" />
-    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_timing[ipopt]" time="0.002519" />
-    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_agreement[ipopt]" time="0.002519" />
-    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_gap[ipopt]" time="0.002519" />
-    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_safety[ipopt]" time="0.002769" />
-    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_timing[ipopt]" time="0.002769" />
-    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_agreement[ipopt]" time="0.002769" />
-    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_gap[ipopt]" time="0.002769" />
-    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_safety[ipopt]" time="0.002906" />
-    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_timing[ipopt]" time="0.002906" />
-    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_agreement[ipopt]" time="0.002906" />
-    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_gap[ipopt]" time="0.002906" />
-    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_safety[ipopt]" time="0.004029" />
-    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_timing[ipopt]" time="0.004029" />
-    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_agreement[ipopt]" time="0.004029" />
-    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_gap[ipopt]" time="0.004029" />
-    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_safety[ipopt]" time="0.002739" />
-    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_timing[ipopt]" time="0.002739" />
-    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_agreement[ipopt]" time="0.002684" />
-    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_gap[ipopt]" time="0.002684" />
-    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_safety[ipopt]" time="0.002575" />
-    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_timing[ipopt]" time="0.002575" />
-    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_agreement[ipopt]" time="0.002465" />
-    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_gap[ipopt]" time="0.002465" />
-    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_safety[ipopt]" time="0.003043" />
-    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_timing[ipopt]" time="0.003043" />
-    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_agreement[ipopt]" time="0.003043" />
-    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_gap[ipopt]" time="0.003043" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="consistency[ipopt]" time="0.002067" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="kkt_paper[ipopt]" time="0.002067" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="kkt_ipopt[ipopt]" time="0.001827" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="second_order[ipopt]" time="0.002067" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="reference_agreement[ipopt+fatrop]" time="0.000909" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="best_known[best_known]" time="0.001495" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="consistency[ipopt]" time="0.002602" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="kkt_paper[ipopt]" time="0.002602" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="kkt_ipopt[ipopt]" time="0.002226" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="second_order[ipopt]" time="0.002602" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="reference_agreement[ipopt+fatrop]" time="0.001337" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="best_known[best_known]" time="0.002161" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="consistency[ipopt]" time="0.013416" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="kkt_paper[ipopt]" time="0.013416" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="kkt_ipopt[ipopt]" time="0.007116" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="second_order[ipopt]" time="0.013416" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="reference_agreement[ipopt+fatrop]" time="0.002233" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="best_known[best_known]" time="0.018708" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="consistency[ipopt]" time="0.002904" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="kkt_paper[ipopt]" time="0.002904" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="kkt_ipopt[ipopt]" time="0.002604" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="second_order[ipopt]" time="0.002904" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="reference_agreement[ipopt+fatrop]" time="0.001414" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="best_known[best_known]" time="0.028993" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="consistency[ipopt]" time="0.002743" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="kkt_paper[ipopt]" time="0.002743" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="kkt_ipopt[ipopt]" time="0.002424" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="second_order[ipopt]" time="0.002743" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="reference_agreement[ipopt+fatrop]" time="0.004831" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="best_known[best_known]" time="0.046985" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="consistency[ipopt]" time="0.003011" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="kkt_paper[ipopt]" time="0.003011" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="kkt_ipopt[ipopt]" time="0.002998" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="second_order[ipopt]" time="0.003011" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="reference_agreement[ipopt+fatrop]" time="0.001153" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="best_known[best_known]" time="0.001693" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="consistency[ipopt]" time="0.003202" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="kkt_paper[ipopt]" time="0.003202" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="kkt_ipopt[ipopt]" time="0.002756" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="second_order[ipopt]" time="0.003202" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="reference_agreement[ipopt+fatrop]" time="0.001137" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="best_known[best_known]" time="0.001929" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="consistency[ipopt]" time="0.003776" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="kkt_paper[ipopt]" time="0.003776" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="kkt_ipopt[ipopt]" time="0.003228" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="second_order[ipopt]" time="0.003776" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="reference_agreement[ipopt+fatrop]" time="0.001623" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="best_known[best_known]" time="0.027975" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="consistency[ipopt]" time="0.014889" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="kkt_paper[ipopt]" time="0.014889" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="kkt_ipopt[ipopt]" time="0.012977" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="second_order[ipopt]" time="0.014889" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="reference_agreement[ipopt+fatrop]" time="0.002236" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="best_known[best_known]" time="0.029714" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="consistency[ipopt]" time="0.002617" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="kkt_paper[ipopt]" time="0.002617" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="kkt_ipopt[ipopt]" time="0.002029" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="second_order[ipopt]" time="0.002617" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="reference_agreement[ipopt+fatrop]" time="0.001237" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="best_known[best_known]" time="0.002810" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="consistency[ipopt]" time="0.002983" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="kkt_paper[ipopt]" time="0.002860" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="kkt_ipopt[ipopt]" time="0.002983" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="second_order[ipopt]" time="0.002983" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="reference_agreement[ipopt+fatrop]" time="0.001380" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="best_known[best_known]" time="0.013816" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="consistency[ipopt]" time="0.002524" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="kkt_paper[ipopt]" time="0.002524" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="kkt_ipopt[ipopt]" time="0.002393" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="second_order[ipopt]" time="0.002524" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="reference_agreement[ipopt+fatrop]" time="0.002854" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="best_known[best_known]" time="0.054526" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="consistency[ipopt]" time="0.003416" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="kkt_paper[ipopt]" time="0.003416" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="kkt_ipopt[ipopt]" time="0.003116" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="second_order[ipopt]" time="0.003416" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="reference_agreement[ipopt+fatrop]" time="0.002965" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="best_known[best_known]" time="0.002875" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="consistency[ipopt]" time="0.003584" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="kkt_paper[ipopt]" time="0.003584" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="kkt_ipopt[ipopt]" time="0.002880" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="second_order[ipopt]" time="0.003584" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="reference_agreement[ipopt+fatrop]" time="0.001774" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="best_known[best_known]" time="0.062407" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="consistency[ipopt]" time="0.003828" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="kkt_paper[ipopt]" time="0.003828" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="kkt_ipopt[ipopt]" time="0.003798" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="second_order[ipopt]" time="0.003828" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="reference_agreement[ipopt+fatrop]" time="0.001627" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="best_known[best_known]" time="0.018378" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="consistency[ipopt]" time="0.003207" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="kkt_paper[ipopt]" time="0.003196" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="kkt_ipopt[ipopt]" time="0.003207" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="second_order[ipopt]" time="0.003207" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="reference_agreement[ipopt+fatrop]" time="0.001397" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="best_known[best_known]" time="0.012710" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="consistency[ipopt]" time="0.003202" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="kkt_paper[ipopt]" time="0.003202" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="kkt_ipopt[ipopt]" time="0.002696" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="second_order[ipopt]" time="0.003202" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="reference_agreement[ipopt+fatrop]" time="0.001467" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="best_known[best_known]" time="0.001844" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="consistency[ipopt]" time="0.003991" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="kkt_paper[ipopt]" time="0.003991" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="kkt_ipopt[ipopt]" time="0.003168" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="second_order[ipopt]" time="0.003991" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="reference_agreement[ipopt+fatrop]" time="0.001568" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="best_known[best_known]" time="0.014931" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="consistency[ipopt]" time="0.005770" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="kkt_paper[ipopt]" time="0.005770" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="kkt_ipopt[ipopt]" time="0.005688" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="second_order[ipopt]" time="0.005770" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="reference_agreement[ipopt+fatrop]" time="0.002112" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="best_known[best_known]" time="0.069675" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="consistency[ipopt]" time="0.012542" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="kkt_paper[ipopt]" time="0.012542" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="kkt_ipopt[ipopt]" time="0.010884" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="second_order[ipopt]" time="0.012542" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="reference_agreement[ipopt+fatrop]" time="0.002507" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="best_known[best_known]" time="0.062217" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="consistency[ipopt]" time="0.002469" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="kkt_paper[ipopt]" time="0.002469" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="kkt_ipopt[ipopt]" time="0.002241" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="second_order[ipopt]" time="0.002469" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="reference_agreement[ipopt+fatrop]" time="0.001004" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="best_known[best_known]" time="0.001733" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="consistency[ipopt]" time="0.002790" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="kkt_paper[ipopt]" time="0.002790" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="kkt_ipopt[ipopt]" time="0.002506" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="second_order[ipopt]" time="0.002790" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="reference_agreement[ipopt+fatrop]" time="0.001379" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="best_known[best_known]" time="0.013741" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="consistency[ipopt]" time="0.002861" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="kkt_paper[ipopt]" time="0.002861" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="kkt_ipopt[ipopt]" time="0.002440" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="second_order[ipopt]" time="0.002861" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="reference_agreement[ipopt+fatrop]" time="0.001135" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="best_known[best_known]" time="0.013141" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="consistency[ipopt]" time="0.004182" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="kkt_paper[ipopt]" time="0.004127" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="kkt_ipopt[ipopt]" time="0.004182" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="second_order[ipopt]" time="0.004182" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="reference_agreement[ipopt+fatrop]" time="0.001447" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="best_known[best_known]" time="0.026884" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="consistency[ipopt]" time="0.006348" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="kkt_paper[ipopt]" time="0.006316" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="kkt_ipopt[ipopt]" time="0.006348" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="second_order[ipopt]" time="0.006348" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="reference_agreement[ipopt+fatrop]" time="0.002609" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="best_known[best_known]" time="0.038101" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="consistency[ipopt]" time="0.003929" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="kkt_paper[ipopt]" time="0.003929" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="kkt_ipopt[ipopt]" time="0.003106" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="second_order[ipopt]" time="0.003929" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="reference_agreement[ipopt+fatrop]" time="0.001356" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="best_known[best_known]" time="0.006034" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="consistency[ipopt]" time="0.003013" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="kkt_paper[ipopt]" time="0.003013" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="kkt_ipopt[ipopt]" time="0.002564" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="second_order[ipopt]" time="0.003013" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="reference_agreement[ipopt+fatrop]" time="0.001243" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="best_known[best_known]" time="0.001811" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="consistency[ipopt]" time="0.002555" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="kkt_paper[ipopt]" time="0.002555" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="kkt_ipopt[ipopt]" time="0.001890" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="second_order[ipopt]" time="0.002555" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="reference_agreement[ipopt+fatrop]" time="0.003618" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="best_known[best_known]" time="0.006219" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="consistency[ipopt]" time="0.006996" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="kkt_paper[ipopt]" time="0.006996" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="kkt_ipopt[ipopt]" time="0.006666" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="second_order[ipopt]" time="0.006996" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="reference_agreement[ipopt+fatrop]" time="0.001740" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="best_known[best_known]" time="0.029742" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="consistency[ipopt]" time="0.003053" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="kkt_paper[ipopt]" time="0.003053" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="kkt_ipopt[ipopt]" time="0.002424" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="second_order[ipopt]" time="0.003053" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="reference_agreement[ipopt+fatrop]" time="0.006680" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="best_known[best_known]" time="0.076641" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="consistency[ipopt]" time="0.002903" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="kkt_paper[ipopt]" time="0.002903" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="kkt_ipopt[ipopt]" time="0.002584" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="second_order[ipopt]" time="0.002903" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="reference_agreement[ipopt+fatrop]" time="0.001485" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="best_known[best_known]" time="0.002646" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="consistency[ipopt]" time="0.006600" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="kkt_paper[ipopt]" time="0.006600" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="kkt_ipopt[ipopt]" time="0.006168" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="second_order[ipopt]" time="0.006600" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="reference_agreement[ipopt+fatrop]" time="0.001701" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="best_known[best_known]" time="0.016435" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="consistency[ipopt]" time="0.003876" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="kkt_paper[ipopt]" time="0.003876" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="kkt_ipopt[ipopt]" time="0.003809" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="second_order[ipopt]" time="0.003876" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="reference_agreement[ipopt+fatrop]" time="0.001809" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="best_known[best_known]" time="0.003142" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="consistency[ipopt]" time="0.004100" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="kkt_paper[ipopt]" time="0.004100" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="kkt_ipopt[ipopt]" time="0.003665" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="second_order[ipopt]" time="0.004100" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="reference_agreement[ipopt+fatrop]" time="0.001535" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="best_known[best_known]" time="0.021409" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="consistency[ipopt]" time="0.004501" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="kkt_paper[ipopt]" time="0.004501" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="kkt_ipopt[ipopt]" time="0.003970" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="second_order[ipopt]" time="0.004501" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="reference_agreement[ipopt+fatrop]" time="0.001585" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="best_known[best_known]" time="0.028608" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="consistency[ipopt]" time="0.002690" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="kkt_paper[ipopt]" time="0.002690" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="kkt_ipopt[ipopt]" time="0.002278" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="second_order[ipopt]" time="0.002690" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="reference_agreement[ipopt+fatrop]" time="0.001141" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="best_known[best_known]" time="0.001558" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_safety[ipopt]" time="0.002719" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_timing[ipopt]" time="0.002719" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_agreement[ipopt]" time="0.002719" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_gap[ipopt]" time="0.002719" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_safety[ipopt]" time="0.002310" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_timing[ipopt]" time="0.002310" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_agreement[ipopt]" time="0.002310" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_gap[ipopt]" time="0.002310" />
-    <testcase classname="(suite).(suite)" name="gap_policy[ipopt]" time="0.000000" />
+    <testcase classname="paper.fig1" name="consistency[ipopt]" time="0.004278">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="kkt_paper[ipopt]" time="0.004278">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="kkt_ipopt[ipopt]" time="0.003555">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="second_order[ipopt]" time="0.004278">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="reference_agreement[ipopt+fatrop]" time="0.001761">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="best_known[best_known]" time="0.024814">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="consistency[ipopt]" time="0.003833">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="kkt_paper[ipopt]" time="0.003833">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="kkt_ipopt[ipopt]" time="0.003399">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="second_order[ipopt]" time="0.003833">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="reference_agreement[ipopt+fatrop]" time="0.001428">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="best_known[best_known]" time="0.058377">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="consistency[ipopt]" time="0.007239">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="kkt_paper[ipopt]" time="0.007239">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="kkt_ipopt[ipopt]" time="0.005644">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="second_order[ipopt]" time="0.007239">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="reference_agreement[ipopt+fatrop]" time="0.003318">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="best_known[best_known]" time="0.094516">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="consistency[ipopt]" time="0.008894">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="kkt_paper[ipopt]" time="0.008894">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="kkt_ipopt[ipopt]" time="0.005644">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="second_order[ipopt]" time="0.008894">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="reference_agreement[ipopt+fatrop]" time="0.001592">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="best_known[best_known]" time="0.002365">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="consistency[ipopt]" time="0.006701">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="kkt_paper[ipopt]" time="0.006701">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="kkt_ipopt[ipopt]" time="0.006288">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="second_order[ipopt]" time="0.006701">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="reference_agreement[ipopt+fatrop]" time="0.001860">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="best_known[best_known]" time="0.001837">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="consistency[ipopt]" time="0.010370">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="kkt_paper[ipopt]" time="0.010370">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="kkt_ipopt[ipopt]" time="0.006465">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="second_order[ipopt]" time="0.010370">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="reference_agreement[ipopt+fatrop]" time="0.001701">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="best_known[best_known]" time="0.002129">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="consistency[ipopt]" time="0.005508">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="kkt_paper[ipopt]" time="0.005508">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="kkt_ipopt[ipopt]" time="0.002498">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="second_order[ipopt]" time="0.005508">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="reference_agreement[ipopt+fatrop]" time="0.001341">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="best_known[best_known]" time="0.002012">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="consistency[ipopt]" time="0.002114">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="kkt_paper[ipopt]" time="0.002114">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="kkt_ipopt[ipopt]" time="0.002105">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="second_order[ipopt]" time="0.002114">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="reference_agreement[ipopt+fatrop]" time="0.001004">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="best_known[best_known]" time="0.002240">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="consistency[ipopt]" time="0.003696">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="kkt_paper[ipopt]" time="0.003696">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="kkt_ipopt[ipopt]" time="0.003599">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="second_order[ipopt]" time="0.003696">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="reference_agreement[ipopt+fatrop]" time="0.001935">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="best_known[best_known]" time="0.002531">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="consistency[ipopt]" time="0.006922">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="kkt_paper[ipopt]" time="0.006402">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="kkt_ipopt[ipopt]" time="0.006922">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="second_order[ipopt]" time="0.006922">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="reference_agreement[ipopt+fatrop]" time="0.002596">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="best_known[best_known]" time="0.020594">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="consistency[ipopt]" time="0.004109">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="kkt_paper[ipopt]" time="0.004109">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="kkt_ipopt[ipopt]" time="0.003848">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="second_order[ipopt]" time="0.004109">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="reference_agreement[ipopt+fatrop]" time="0.001572">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="best_known[best_known]" time="0.022044">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="consistency[ipopt]" time="0.004684">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="kkt_paper[ipopt]" time="0.004684">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="kkt_ipopt[ipopt]" time="0.004501">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="second_order[ipopt]" time="0.004684">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="reference_agreement[ipopt+fatrop]" time="0.002038">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="best_known[best_known]" time="0.049077">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="consistency[ipopt]" time="0.004761">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="kkt_paper[ipopt]" time="0.004761">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="kkt_ipopt[ipopt]" time="0.004176">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="second_order[ipopt]" time="0.004761">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="reference_agreement[ipopt+fatrop]" time="0.001665">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="best_known[best_known]" time="0.096949">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="consistency[ipopt]" time="0.004541">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="kkt_paper[ipopt]" time="0.004515">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="kkt_ipopt[ipopt]" time="0.004541">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="second_order[ipopt]" time="0.004541">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="reference_agreement[ipopt+fatrop]" time="0.001942">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="best_known[best_known]" time="0.216603">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="consistency[ipopt]" time="0.001908">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="kkt_paper[ipopt]" time="0.001908">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="kkt_ipopt[ipopt]" time="0.001500">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="second_order[ipopt]" time="0.001908">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="reference_agreement[ipopt+fatrop]" time="0.000608">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="global_convex[ipopt]" time="0.001908">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="best_known[best_known]" time="0.001429">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="consistency[ipopt]" time="0.004400">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="kkt_paper[ipopt]" time="0.004400">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="kkt_ipopt[ipopt]" time="0.004279">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="second_order[ipopt]" time="0.004400">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="reference_agreement[ipopt+fatrop]" time="0.001734">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="global_convex[ipopt]" time="0.004400">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="best_known[best_known]" time="0.001496">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="consistency[ipopt]" time="0.003542">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="kkt_paper[ipopt]" time="0.003542">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="kkt_ipopt[ipopt]" time="0.002802">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="second_order[ipopt]" time="0.003542">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="reference_agreement[ipopt+fatrop]" time="0.001681">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="global_convex[ipopt]" time="0.003542">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="best_known[best_known]" time="0.001512">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="consistency[ipopt]" time="0.003047">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="kkt_paper[ipopt]" time="0.003047">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="kkt_ipopt[ipopt]" time="0.002631">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="second_order[ipopt]" time="0.003047">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="reference_agreement[ipopt+fatrop]" time="0.000958">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="global_convex[ipopt]" time="0.003047">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="best_known[best_known]" time="0.001710">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="consistency[ipopt]" time="0.001945">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="kkt_paper[ipopt]" time="0.001945">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="kkt_ipopt[ipopt]" time="0.001872">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="second_order[ipopt]" time="0.001945">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="reference_agreement[ipopt+fatrop]" time="0.001176">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="global_convex[ipopt]" time="0.001945">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="best_known[best_known]" time="0.001551">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="consistency[ipopt]" time="0.002539">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="kkt_paper[ipopt]" time="0.002539">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="kkt_ipopt[ipopt]" time="0.002364">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="second_order[ipopt]" time="0.002539">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="reference_agreement[ipopt+fatrop]" time="0.001365">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="global_convex[ipopt]" time="0.002539">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="best_known[best_known]" time="0.002638">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="consistency[ipopt]" time="0.002133">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="kkt_paper[ipopt]" time="0.002133">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="kkt_ipopt[ipopt]" time="0.001870">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="second_order[ipopt]" time="0.002133">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="reference_agreement[ipopt+fatrop]" time="0.000711">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="global_convex[ipopt]" time="0.002133">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="best_known[best_known]" time="0.001735">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="consistency[ipopt]" time="0.004250">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="kkt_paper[ipopt]" time="0.004250">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="kkt_ipopt[ipopt]" time="0.003672">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="second_order[ipopt]" time="0.004250">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="reference_agreement[ipopt+fatrop]" time="0.002123">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="global_convex[ipopt]" time="0.004250">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="best_known[best_known]" time="0.001210">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="consistency[ipopt]" time="0.001722">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="kkt_paper[ipopt]" time="0.001722">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="kkt_ipopt[ipopt]" time="0.001667">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="second_order[ipopt]" time="0.001722">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="reference_agreement[ipopt+fatrop]" time="0.000877">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="global_convex[ipopt]" time="0.001722">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="best_known[best_known]" time="0.001095">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="consistency[ipopt]" time="0.002594">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="kkt_paper[ipopt]" time="0.002594">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="kkt_ipopt[ipopt]" time="0.002292">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="second_order[ipopt]" time="0.002594">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="reference_agreement[ipopt+fatrop]" time="0.000849">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="global_convex[ipopt]" time="0.002594">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="best_known[best_known]" time="0.001837">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="consistency[ipopt]" time="0.001775">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="kkt_paper[ipopt]" time="0.001775">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="kkt_ipopt[ipopt]" time="0.001750">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="second_order[ipopt]" time="0.001775">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="reference_agreement[ipopt+fatrop]" time="0.001215">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="global_convex[ipopt]" time="0.001775">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="best_known[best_known]" time="0.001378">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="consistency[ipopt]" time="0.002722">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="kkt_paper[ipopt]" time="0.002722">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="kkt_ipopt[ipopt]" time="0.002462">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="second_order[ipopt]" time="0.002722">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="reference_agreement[ipopt+fatrop]" time="0.000881">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="global_convex[ipopt]" time="0.002722">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="best_known[best_known]" time="0.001515">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="consistency[ipopt]" time="0.001949">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="kkt_paper[ipopt]" time="0.001949">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="kkt_ipopt[ipopt]" time="0.001656">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="second_order[ipopt]" time="0.001949">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="reference_agreement[ipopt+fatrop]" time="0.001115">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="global_convex[ipopt]" time="0.001949">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="best_known[best_known]" time="0.001397">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="consistency[ipopt]" time="0.002413">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="kkt_paper[ipopt]" time="0.002318">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="kkt_ipopt[ipopt]" time="0.002413">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="second_order[ipopt]" time="0.002413">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="reference_agreement[ipopt+fatrop]" time="0.001435">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="global_convex[ipopt]" time="0.002413">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="best_known[best_known]" time="0.002304">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="consistency[ipopt]" time="0.002694">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="kkt_paper[ipopt]" time="0.002694">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="kkt_ipopt[ipopt]" time="0.002384">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="second_order[ipopt]" time="0.002694">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="reference_agreement[ipopt+fatrop]" time="0.001467">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="global_convex[ipopt]" time="0.002694">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="best_known[best_known]" time="0.001525">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="consistency[ipopt]" time="0.002770">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="kkt_paper[ipopt]" time="0.002770">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="kkt_ipopt[ipopt]" time="0.002465">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="second_order[ipopt]" time="0.002770">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="reference_agreement[ipopt+fatrop]" time="0.001245">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="global_convex[ipopt]" time="0.002770">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="best_known[best_known]" time="0.001797">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="consistency[ipopt]" time="0.002012">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="kkt_paper[ipopt]" time="0.002012">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="kkt_ipopt[ipopt]" time="0.001484">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="second_order[ipopt]" time="0.002012">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="reference_agreement[ipopt+fatrop]" time="0.000577">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="global_convex[ipopt]" time="0.002012">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="best_known[best_known]" time="0.001123">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="consistency[ipopt]" time="0.002353">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="kkt_paper[ipopt]" time="0.002353">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="kkt_ipopt[ipopt]" time="0.002043">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="second_order[ipopt]" time="0.002353">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="reference_agreement[ipopt+fatrop]" time="0.000741">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="global_convex[ipopt]" time="0.002353">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="best_known[best_known]" time="0.001386">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="consistency[ipopt]" time="0.001844">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="kkt_paper[ipopt]" time="0.001763">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="kkt_ipopt[ipopt]" time="0.001844">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="second_order[ipopt]" time="0.001844">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="reference_agreement[ipopt+fatrop]" time="0.000622">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="global_convex[ipopt]" time="0.001844">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="best_known[best_known]" time="0.001377">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="consistency[ipopt]" time="0.002542">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="kkt_paper[ipopt]" time="0.002318">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="kkt_ipopt[ipopt]" time="0.002542">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="second_order[ipopt]" time="0.002542">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="reference_agreement[ipopt+fatrop]" time="0.000888">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="global_convex[ipopt]" time="0.002542">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="best_known[best_known]" time="0.001847">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="consistency[ipopt]" time="0.001924">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="kkt_paper[ipopt]" time="0.001924">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="kkt_ipopt[ipopt]" time="0.001893">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="second_order[ipopt]" time="0.001924">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="reference_agreement[ipopt+fatrop]" time="0.000710">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="global_convex[ipopt]" time="0.001924">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="best_known[best_known]" time="0.001804">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="consistency[ipopt]" time="0.002698">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="kkt_paper[ipopt]" time="0.002698">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="kkt_ipopt[ipopt]" time="0.002516">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="second_order[ipopt]" time="0.002698">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="reference_agreement[ipopt+fatrop]" time="0.000952">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="global_convex[ipopt]" time="0.002698">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="best_known[best_known]" time="0.002269">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="consistency[ipopt]" time="0.002095">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="kkt_paper[ipopt]" time="0.002095">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="kkt_ipopt[ipopt]" time="0.001865">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="second_order[ipopt]" time="0.002095">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="reference_agreement[ipopt+fatrop]" time="0.000954">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="global_convex[ipopt]" time="0.002095">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="best_known[best_known]" time="0.001681">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="consistency[ipopt]" time="0.004687">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="kkt_paper[ipopt]" time="0.004687">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="kkt_ipopt[ipopt]" time="0.004151">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="second_order[ipopt]" time="0.004687">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="reference_agreement[ipopt+fatrop]" time="0.002451">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="global_convex[ipopt]" time="0.004687">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="best_known[best_known]" time="0.002206">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="consistency[ipopt]" time="0.003967">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="kkt_paper[ipopt]" time="0.003967">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="kkt_ipopt[ipopt]" time="0.003405">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="second_order[ipopt]" time="0.003967">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="reference_agreement[ipopt+fatrop]" time="0.001193">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="best_known[best_known]" time="0.010178">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="consistency[ipopt]" time="0.002988">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="kkt_paper[ipopt]" time="0.002988">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="kkt_ipopt[ipopt]" time="0.002727">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="second_order[ipopt]" time="0.002988">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="reference_agreement[ipopt+fatrop]" time="0.001200">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="best_known[best_known]" time="0.018672">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="consistency[ipopt]" time="0.003967">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="kkt_paper[ipopt]" time="0.003967">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="kkt_ipopt[ipopt]" time="0.003759">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="second_order[ipopt]" time="0.003967">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="reference_agreement[ipopt+fatrop]" time="0.001648">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="best_known[best_known]" time="0.014829">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="consistency[ipopt]" time="0.003522">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="kkt_paper[ipopt]" time="0.003522">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="kkt_ipopt[ipopt]" time="0.003051">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="second_order[ipopt]" time="0.003522">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="reference_agreement[ipopt+fatrop]" time="0.001741">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="best_known[best_known]" time="0.027746">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="consistency[ipopt]" time="0.003542">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="kkt_paper[ipopt]" time="0.003542">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="kkt_ipopt[ipopt]" time="0.003193">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="second_order[ipopt]" time="0.003542">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="reference_agreement[ipopt+fatrop]" time="0.001312">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="best_known[best_known]" time="0.025800">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="consistency[ipopt]" time="0.002431">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="kkt_paper[ipopt]" time="0.002212">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="kkt_ipopt[ipopt]" time="0.002431">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="second_order[ipopt]" time="0.002431">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="reference_agreement[ipopt+fatrop]" time="0.001173">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="best_known[best_known]" time="0.001684">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="consistency[ipopt]" time="0.003395">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="kkt_paper[ipopt]" time="0.003395">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="kkt_ipopt[ipopt]" time="0.003373">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="second_order[ipopt]" time="0.003395">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="reference_agreement[ipopt+fatrop]" time="0.001236">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="best_known[best_known]" time="0.014610">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="consistency[ipopt]" time="0.002942">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="kkt_paper[ipopt]" time="0.002942">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="kkt_ipopt[ipopt]" time="0.002631">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="second_order[ipopt]" time="0.002942">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="reference_agreement[ipopt+fatrop]" time="0.001046">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="best_known[best_known]" time="0.013483">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="consistency[ipopt]" time="0.003267">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="kkt_paper[ipopt]" time="0.003267">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="kkt_ipopt[ipopt]" time="0.002715">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="second_order[ipopt]" time="0.003267">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="reference_agreement[ipopt+fatrop]" time="0.001573">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="best_known[best_known]" time="0.013633">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="consistency[ipopt]" time="0.002198">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="kkt_paper[ipopt]" time="0.002198">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="kkt_ipopt[ipopt]" time="0.002087">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="second_order[ipopt]" time="0.002198">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="reference_agreement[ipopt+fatrop]" time="0.000940">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="best_known[best_known]" time="0.012687">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="consistency[ipopt]" time="0.002547">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="kkt_paper[ipopt]" time="0.002472">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="kkt_ipopt[ipopt]" time="0.002547">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="second_order[ipopt]" time="0.002547">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="reference_agreement[ipopt+fatrop]" time="0.000845">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="best_known[best_known]" time="0.001498">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="consistency[ipopt]" time="0.002665">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="kkt_paper[ipopt]" time="0.002384">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="kkt_ipopt[ipopt]" time="0.002665">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="second_order[ipopt]" time="0.002665">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="reference_agreement[ipopt+fatrop]" time="0.001379">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="best_known[best_known]" time="0.001999">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="consistency[ipopt]" time="0.001954">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="kkt_paper[ipopt]" time="0.001954">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="kkt_ipopt[ipopt]" time="0.001829">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="second_order[ipopt]" time="0.001954">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="reference_agreement[ipopt+fatrop]" time="0.000850">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="best_known[best_known]" time="0.001773">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="consistency[ipopt]" time="0.002699">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="kkt_paper[ipopt]" time="0.002699">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="kkt_ipopt[ipopt]" time="0.002518">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="second_order[ipopt]" time="0.002699">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="reference_agreement[ipopt+fatrop]" time="0.000970">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="best_known[best_known]" time="0.042993">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="consistency[ipopt]" time="0.008605">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="kkt_paper[ipopt]" time="0.008605">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="kkt_ipopt[ipopt]" time="0.003050">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="second_order[ipopt]" time="0.008605">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="reference_agreement[ipopt+fatrop]" time="0.001909">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="best_known[best_known]" time="0.025878">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="consistency[ipopt]" time="0.001983">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="kkt_paper[ipopt]" time="0.001983">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="kkt_ipopt[ipopt]" time="0.001885">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="second_order[ipopt]" time="0.001983">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="reference_agreement[ipopt+fatrop]" time="0.000996">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="best_known[best_known]" time="0.001575">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="consistency[ipopt]" time="0.002741">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="kkt_paper[ipopt]" time="0.002741">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="kkt_ipopt[ipopt]" time="0.002483">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="second_order[ipopt]" time="0.002741">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="reference_agreement[ipopt+fatrop]" time="0.001405">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="best_known[best_known]" time="0.012182">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="consistency[ipopt]" time="0.002254">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="kkt_paper[ipopt]" time="0.002254">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="kkt_ipopt[ipopt]" time="0.002016">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="second_order[ipopt]" time="0.002254">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="reference_agreement[ipopt+fatrop]" time="0.001146">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="best_known[best_known]" time="0.001998">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="consistency[ipopt]" time="0.002536">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="kkt_paper[ipopt]" time="0.002536">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="kkt_ipopt[ipopt]" time="0.002374">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="second_order[ipopt]" time="0.002536">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="reference_agreement[ipopt+fatrop]" time="0.001271">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="best_known[best_known]" time="0.013391">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="consistency[ipopt]" time="0.012733">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="kkt_paper[ipopt]" time="0.012733">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="kkt_ipopt[ipopt]" time="0.010893">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="second_order[ipopt]" time="0.012733">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="reference_agreement[ipopt+fatrop]" time="0.004827">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="best_known[best_known]" time="0.163170">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="consistency[ipopt]" time="0.002311">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="kkt_paper[ipopt]" time="0.002243">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="kkt_ipopt[ipopt]" time="0.002311">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="second_order[ipopt]" time="0.002311">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="reference_agreement[ipopt+fatrop]" time="0.000865">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="best_known[best_known]" time="0.001609">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="consistency[ipopt]" time="0.002060">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="kkt_paper[ipopt]" time="0.002060">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="kkt_ipopt[ipopt]" time="0.001883">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="second_order[ipopt]" time="0.002060">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="reference_agreement[ipopt+fatrop]" time="0.000843">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="best_known[best_known]" time="0.001699">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="consistency[ipopt]" time="0.010437">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="kkt_paper[ipopt]" time="0.009356">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="kkt_ipopt[ipopt]" time="0.010437">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="second_order[ipopt]" time="0.010437">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="reference_agreement[ipopt+fatrop]" time="0.009842">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="best_known[best_known]" time="0.057846">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="consistency[ipopt]" time="0.002306">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="kkt_paper[ipopt]" time="0.002306">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="kkt_ipopt[ipopt]" time="0.001882">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="second_order[ipopt]" time="0.002306">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="reference_agreement[ipopt+fatrop]" time="0.001214">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="best_known[best_known]" time="0.001955">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="consistency[ipopt]" time="0.003315">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="kkt_paper[ipopt]" time="0.003261">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="kkt_ipopt[ipopt]" time="0.003315">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="second_order[ipopt]" time="0.003315">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="reference_agreement[ipopt+fatrop]" time="0.001512">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="best_known[best_known]" time="0.011667">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="consistency[ipopt]" time="0.003112">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="kkt_paper[ipopt]" time="0.003103">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="kkt_ipopt[ipopt]" time="0.003112">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="second_order[ipopt]" time="0.003112">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="reference_agreement[ipopt+fatrop]" time="0.001099">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="best_known[best_known]" time="0.011483">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="consistency[ipopt]" time="0.002805">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="kkt_paper[ipopt]" time="0.002805">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="kkt_ipopt[ipopt]" time="0.002536">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="second_order[ipopt]" time="0.002805">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="reference_agreement[ipopt+fatrop]" time="0.001356">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="best_known[best_known]" time="0.013537">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="consistency[ipopt]" time="0.002528">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="kkt_paper[ipopt]" time="0.002449">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="kkt_ipopt[ipopt]" time="0.002528">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="second_order[ipopt]" time="0.002528">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="reference_agreement[ipopt+fatrop]" time="0.001484">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="best_known[best_known]" time="0.023467">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="consistency[ipopt]" time="0.002924">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="kkt_paper[ipopt]" time="0.002924">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="kkt_ipopt[ipopt]" time="0.002850">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="second_order[ipopt]" time="0.002924">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="reference_agreement[ipopt+fatrop]" time="0.001684">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="best_known[best_known]" time="0.026084">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="consistency[ipopt]" time="0.002075">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="kkt_paper[ipopt]" time="0.002075">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="kkt_ipopt[ipopt]" time="0.002019">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="second_order[ipopt]" time="0.002075">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="reference_agreement[ipopt+fatrop]" time="0.001052">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="best_known[best_known]" time="0.001640">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="consistency[ipopt]" time="0.002267">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="kkt_paper[ipopt]" time="0.002262">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="kkt_ipopt[ipopt]" time="0.002267">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="second_order[ipopt]" time="0.002267">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="reference_agreement[ipopt+fatrop]" time="0.001209">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="best_known[best_known]" time="0.011009">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="consistency[ipopt]" time="0.002676">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="kkt_paper[ipopt]" time="0.002676">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="kkt_ipopt[ipopt]" time="0.002463">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="second_order[ipopt]" time="0.002676">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="reference_agreement[ipopt+fatrop]" time="0.000964">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="best_known[best_known]" time="0.013849">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="consistency[ipopt]" time="0.002674">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="kkt_paper[ipopt]" time="0.002674">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="kkt_ipopt[ipopt]" time="0.002466">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="second_order[ipopt]" time="0.002674">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="reference_agreement[ipopt+fatrop]" time="0.001436">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="best_known[best_known]" time="0.014854">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="consistency[ipopt]" time="0.003012">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="kkt_paper[ipopt]" time="0.003012">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="kkt_ipopt[ipopt]" time="0.002480">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="second_order[ipopt]" time="0.003012">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="reference_agreement[ipopt+fatrop]" time="0.001625">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="best_known[best_known]" time="0.012516">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="consistency[ipopt]" time="0.002294">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="kkt_paper[ipopt]" time="0.002294">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="kkt_ipopt[ipopt]" time="0.002058">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="second_order[ipopt]" time="0.002294">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="reference_agreement[ipopt+fatrop]" time="0.001095">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="best_known[best_known]" time="0.001797">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="consistency[ipopt]" time="0.002814">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="kkt_paper[ipopt]" time="0.002698">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="kkt_ipopt[ipopt]" time="0.002814">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="second_order[ipopt]" time="0.002814">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="reference_agreement[ipopt+fatrop]" time="0.001314">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="best_known[best_known]" time="0.002048">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="consistency[ipopt]" time="0.002393">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="kkt_paper[ipopt]" time="0.002393">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="kkt_ipopt[ipopt]" time="0.001917">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="second_order[ipopt]" time="0.002393">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="reference_agreement[ipopt+fatrop]" time="0.001106">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="best_known[best_known]" time="0.002065">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="consistency[ipopt]" time="0.002983">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="kkt_paper[ipopt]" time="0.002800">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="kkt_ipopt[ipopt]" time="0.002983">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="second_order[ipopt]" time="0.002983">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="reference_agreement[ipopt+fatrop]" time="0.001419">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="best_known[best_known]" time="0.045554">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="consistency[ipopt]" time="0.002561">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="kkt_paper[ipopt]" time="0.002561">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="kkt_ipopt[ipopt]" time="0.002287">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="second_order[ipopt]" time="0.002561">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="reference_agreement[ipopt+fatrop]" time="0.001455">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="best_known[best_known]" time="0.023859">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="consistency[ipopt]" time="0.002194">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="kkt_paper[ipopt]" time="0.002194">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="kkt_ipopt[ipopt]" time="0.002001">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="second_order[ipopt]" time="0.002194">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="reference_agreement[ipopt+fatrop]" time="0.000854">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="best_known[best_known]" time="0.001594">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="consistency[ipopt]" time="0.002834">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="kkt_paper[ipopt]" time="0.002741">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="kkt_ipopt[ipopt]" time="0.002834">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="second_order[ipopt]" time="0.002834">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="reference_agreement[ipopt+fatrop]" time="0.000989">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="best_known[best_known]" time="0.013673">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="consistency[ipopt]" time="0.002400">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="kkt_paper[ipopt]" time="0.002400">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="kkt_ipopt[ipopt]" time="0.002134">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="second_order[ipopt]" time="0.002400">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="reference_agreement[ipopt+fatrop]" time="0.001251">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="best_known[best_known]" time="0.002464">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="consistency[ipopt]" time="0.002865">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="kkt_paper[ipopt]" time="0.002801">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="kkt_ipopt[ipopt]" time="0.002865">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="second_order[ipopt]" time="0.002865">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="reference_agreement[ipopt+fatrop]" time="0.001084">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="best_known[best_known]" time="0.012582">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="consistency[ipopt]" time="0.002668">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="kkt_paper[ipopt]" time="0.002668">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="kkt_ipopt[ipopt]" time="0.002426">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="second_order[ipopt]" time="0.002668">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="reference_agreement[ipopt+fatrop]" time="0.001230">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="best_known[best_known]" time="0.097110">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="consistency[ipopt]" time="0.002158">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="kkt_paper[ipopt]" time="0.002158">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="kkt_ipopt[ipopt]" time="0.001952">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="second_order[ipopt]" time="0.002158">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="reference_agreement[ipopt+fatrop]" time="0.001329">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="best_known[best_known]" time="0.002394">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="consistency[ipopt]" time="0.002226">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="kkt_paper[ipopt]" time="0.002226">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="kkt_ipopt[ipopt]" time="0.001948">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="second_order[ipopt]" time="0.002226">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="reference_agreement[ipopt+fatrop]" time="0.001114">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="best_known[best_known]" time="0.001933">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="consistency[ipopt]" time="0.005330">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="kkt_paper[ipopt]" time="0.005330">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="kkt_ipopt[ipopt]" time="0.005017">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="second_order[ipopt]" time="0.005330">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="reference_agreement[ipopt+fatrop]" time="0.002212">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="best_known[best_known]" time="0.022828">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="consistency[ipopt]" time="0.002131">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="kkt_paper[ipopt]" time="0.002131">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="kkt_ipopt[ipopt]" time="0.001984">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="second_order[ipopt]" time="0.002131">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="reference_agreement[ipopt+fatrop]" time="0.000827">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="best_known[best_known]" time="0.002266">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="consistency[ipopt]" time="0.003857">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="kkt_paper[ipopt]" time="0.003857">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="kkt_ipopt[ipopt]" time="0.002899">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="second_order[ipopt]" time="0.003857">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="reference_agreement[ipopt+fatrop]" time="0.001760">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="best_known[best_known]" time="0.003172">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="consistency[ipopt]" time="0.001914">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="kkt_paper[ipopt]" time="0.001914">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="kkt_ipopt[ipopt]" time="0.001867">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="second_order[ipopt]" time="0.001914">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="reference_agreement[ipopt+fatrop]" time="0.001110">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="best_known[best_known]" time="0.002025">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="consistency[ipopt]" time="0.003904">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="kkt_paper[ipopt]" time="0.003904">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="kkt_ipopt[ipopt]" time="0.003758">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="second_order[ipopt]" time="0.003904">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="reference_agreement[ipopt+fatrop]" time="0.001716">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="best_known[best_known]" time="0.024994">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="consistency[ipopt]" time="0.003183">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="kkt_paper[ipopt]" time="0.003183">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="kkt_ipopt[ipopt]" time="0.002763">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="second_order[ipopt]" time="0.003183">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="reference_agreement[ipopt+fatrop]" time="0.001595">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="best_known[best_known]" time="0.029421">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="consistency[ipopt]" time="0.004019">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="kkt_paper[ipopt]" time="0.004019">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="kkt_ipopt[ipopt]" time="0.003789">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="second_order[ipopt]" time="0.004019">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="reference_agreement[ipopt+fatrop]" time="0.001917">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="best_known[best_known]" time="0.015129">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="consistency[ipopt]" time="0.002458">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="kkt_paper[ipopt]" time="0.002458">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="kkt_ipopt[ipopt]" time="0.002385">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="second_order[ipopt]" time="0.002458">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="reference_agreement[ipopt+fatrop]" time="0.000923">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="best_known[best_known]" time="0.001934">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="consistency[ipopt]" time="0.002521">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="kkt_paper[ipopt]" time="0.002521">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="kkt_ipopt[ipopt]" time="0.002019">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="second_order[ipopt]" time="0.002521">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="reference_agreement[ipopt+fatrop]" time="0.001285">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="best_known[best_known]" time="0.002182">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="consistency[ipopt]" time="0.005606">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="kkt_paper[ipopt]" time="0.005517">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="kkt_ipopt[ipopt]" time="0.005606">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="second_order[ipopt]" time="0.005606">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="reference_agreement[ipopt+fatrop]" time="0.002033">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="best_known[best_known]" time="0.025612">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="consistency[ipopt]" time="0.006638">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="kkt_paper[ipopt]" time="0.006638">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="kkt_ipopt[ipopt]" time="0.006402">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="second_order[ipopt]" time="0.006638">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="reference_agreement[ipopt+fatrop]" time="0.002509">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="best_known[best_known]" time="0.024317">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="consistency[ipopt]" time="0.003953">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="kkt_paper[ipopt]" time="0.003953">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="kkt_ipopt[ipopt]" time="0.003218">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="second_order[ipopt]" time="0.003953">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="reference_agreement[ipopt+fatrop]" time="0.001676">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="best_known[best_known]" time="0.015544">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="consistency[ipopt]" time="0.002949">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="kkt_paper[ipopt]" time="0.002949">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="kkt_ipopt[ipopt]" time="0.002658">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="second_order[ipopt]" time="0.002949">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="reference_agreement[ipopt+fatrop]" time="0.001328">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="best_known[best_known]" time="0.012582">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="consistency[ipopt]" time="0.003062">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="kkt_paper[ipopt]" time="0.003062">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="kkt_ipopt[ipopt]" time="0.002932">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="second_order[ipopt]" time="0.003062">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="reference_agreement[ipopt+fatrop]" time="0.001435">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="best_known[best_known]" time="0.002447">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="consistency[ipopt]" time="0.003750">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="kkt_paper[ipopt]" time="0.003750">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="kkt_ipopt[ipopt]" time="0.003491">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="second_order[ipopt]" time="0.003750">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="reference_agreement[ipopt+fatrop]" time="0.001662">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="best_known[best_known]" time="0.003643">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="consistency[ipopt]" time="0.003114">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="kkt_paper[ipopt]" time="0.002925">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="kkt_ipopt[ipopt]" time="0.003114">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="second_order[ipopt]" time="0.003114">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="reference_agreement[ipopt+fatrop]" time="0.001305">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="best_known[best_known]" time="0.025072">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="consistency[ipopt]" time="0.002371">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="kkt_paper[ipopt]" time="0.002371">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="kkt_ipopt[ipopt]" time="0.001921">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="second_order[ipopt]" time="0.002371">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="reference_agreement[ipopt+fatrop]" time="0.001234">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="best_known[best_known]" time="0.002591">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="consistency[ipopt]" time="0.002513">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="kkt_paper[ipopt]" time="0.002284">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="kkt_ipopt[ipopt]" time="0.002513">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="second_order[ipopt]" time="0.002513">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="reference_agreement[ipopt+fatrop]" time="0.000864">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="best_known[best_known]" time="0.001903">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="consistency[ipopt]" time="0.002974">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="kkt_paper[ipopt]" time="0.002974">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="kkt_ipopt[ipopt]" time="0.002737">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="second_order[ipopt]" time="0.002974">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="reference_agreement[ipopt+fatrop]" time="0.001405">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="best_known[best_known]" time="0.014478">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="consistency[ipopt]" time="0.003172">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="kkt_paper[ipopt]" time="0.003172">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="kkt_ipopt[ipopt]" time="0.002889">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="second_order[ipopt]" time="0.003172">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="reference_agreement[ipopt+fatrop]" time="0.001454">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="best_known[best_known]" time="0.002266">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="consistency[ipopt]" time="0.003228">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="kkt_paper[ipopt]" time="0.002826">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="kkt_ipopt[ipopt]" time="0.003228">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="second_order[ipopt]" time="0.003228">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="reference_agreement[ipopt+fatrop]" time="0.001384">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="best_known[best_known]" time="0.002399">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="consistency[ipopt]" time="0.003011">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="kkt_paper[ipopt]" time="0.003011">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="kkt_ipopt[ipopt]" time="0.002821">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="second_order[ipopt]" time="0.003011">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="reference_agreement[ipopt+fatrop]" time="0.001265">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="best_known[best_known]" time="0.026173">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="consistency[ipopt]" time="0.002017">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="kkt_paper[ipopt]" time="0.002017">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="kkt_ipopt[ipopt]" time="0.001703">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="second_order[ipopt]" time="0.002017">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="reference_agreement[ipopt+fatrop]" time="0.001040">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="best_known[best_known]" time="0.001957">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="consistency[ipopt]" time="0.002509">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="kkt_paper[ipopt]" time="0.002509">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="kkt_ipopt[ipopt]" time="0.002250">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="second_order[ipopt]" time="0.002509">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="reference_agreement[ipopt+fatrop]" time="0.000941">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="best_known[best_known]" time="0.001893">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="consistency[ipopt]" time="0.004089">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="kkt_paper[ipopt]" time="0.004089">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="kkt_ipopt[ipopt]" time="0.003328">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="second_order[ipopt]" time="0.004089">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="reference_agreement[ipopt+fatrop]" time="0.001779">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="best_known[best_known]" time="0.015906">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="consistency[ipopt]" time="0.004404">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="kkt_paper[ipopt]" time="0.003919">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="kkt_ipopt[ipopt]" time="0.004404">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="second_order[ipopt]" time="0.004404">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="reference_agreement[ipopt+fatrop]" time="0.001432">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="best_known[best_known]" time="0.015344">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="consistency[ipopt]" time="0.002375">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="kkt_paper[ipopt]" time="0.002242">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="kkt_ipopt[ipopt]" time="0.002375">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="second_order[ipopt]" time="0.002375">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="reference_agreement[ipopt+fatrop]" time="0.000856">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="global_convex[ipopt]" time="0.002375">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="best_known[best_known]" time="0.001865">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="consistency[ipopt]" time="0.003558">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="kkt_paper[ipopt]" time="0.003558">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="kkt_ipopt[ipopt]" time="0.003041">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="second_order[ipopt]" time="0.003558">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="reference_agreement[ipopt+fatrop]" time="0.001363">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="best_known[best_known]" time="0.001991">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="consistency[ipopt]" time="0.003072">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="kkt_paper[ipopt]" time="0.003072">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="kkt_ipopt[ipopt]" time="0.002432">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="second_order[ipopt]" time="0.003072">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="reference_agreement[ipopt+fatrop]" time="0.001486">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="best_known[best_known]" time="0.001942">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="consistency[ipopt]" time="0.004092">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="kkt_paper[ipopt]" time="0.004092">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="kkt_ipopt[ipopt]" time="0.003290">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="second_order[ipopt]" time="0.004092">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="reference_agreement[ipopt+fatrop]" time="0.001778">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="best_known[best_known]" time="0.024226">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="consistency[ipopt]" time="0.002100">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="kkt_paper[ipopt]" time="0.002100">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="kkt_ipopt[ipopt]" time="0.001924">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="second_order[ipopt]" time="0.002100">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="reference_agreement[ipopt+fatrop]" time="0.001313">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="best_known[best_known]" time="0.001753">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="consistency[ipopt]" time="0.003167">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="kkt_paper[ipopt]" time="0.003167">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="kkt_ipopt[ipopt]" time="0.002807">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="second_order[ipopt]" time="0.003167">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="reference_agreement[ipopt+fatrop]" time="0.001291">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="best_known[best_known]" time="0.020026">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="consistency[ipopt]" time="0.002874">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="kkt_paper[ipopt]" time="0.002874">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="kkt_ipopt[ipopt]" time="0.002736">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="second_order[ipopt]" time="0.002874">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="reference_agreement[ipopt+fatrop]" time="0.000943">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="best_known[best_known]" time="0.018058">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="consistency[ipopt]" time="0.003707">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="kkt_paper[ipopt]" time="0.003707">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="kkt_ipopt[ipopt]" time="0.003129">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="second_order[ipopt]" time="0.003707">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="reference_agreement[ipopt+fatrop]" time="0.001573">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="best_known[best_known]" time="0.001973">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="consistency[ipopt]" time="0.002589">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="kkt_paper[ipopt]" time="0.002589">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="kkt_ipopt[ipopt]" time="0.002475">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="second_order[ipopt]" time="0.002589">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="reference_agreement[ipopt+fatrop]" time="0.001204">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="global_convex[ipopt]" time="0.002589">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="best_known[best_known]" time="0.002312">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="consistency[ipopt]" time="0.003919">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="kkt_paper[ipopt]" time="0.003868">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="kkt_ipopt[ipopt]" time="0.003919">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="second_order[ipopt]" time="0.003919">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="reference_agreement[ipopt+fatrop]" time="0.001713">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="best_known[best_known]" time="0.002728">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="consistency[ipopt]" time="0.002236">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="kkt_paper[ipopt]" time="0.002236">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="kkt_ipopt[ipopt]" time="0.002046">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="second_order[ipopt]" time="0.002236">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="reference_agreement[ipopt+fatrop]" time="0.001325">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="best_known[best_known]" time="0.002056">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="consistency[ipopt]" time="0.003566">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="kkt_paper[ipopt]" time="0.003566">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="kkt_ipopt[ipopt]" time="0.002941">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="second_order[ipopt]" time="0.003566">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="reference_agreement[ipopt+fatrop]" time="0.001558">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="best_known[best_known]" time="0.013523">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="consistency[ipopt]" time="0.002386">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="kkt_paper[ipopt]" time="0.002386">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="kkt_ipopt[ipopt]" time="0.001932">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="second_order[ipopt]" time="0.002386">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="reference_agreement[ipopt+fatrop]" time="0.000970">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="global_convex[ipopt]" time="0.002386">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="best_known[best_known]" time="0.001754">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="consistency[ipopt]" time="0.003498">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="kkt_paper[ipopt]" time="0.003498">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="kkt_ipopt[ipopt]" time="0.002995">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="second_order[ipopt]" time="0.003498">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="reference_agreement[ipopt+fatrop]" time="0.001428">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="best_known[best_known]" time="0.001921">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="consistency[ipopt]" time="0.002725">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="kkt_paper[ipopt]" time="0.002725">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="kkt_ipopt[ipopt]" time="0.002405">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="second_order[ipopt]" time="0.002725">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="reference_agreement[ipopt+fatrop]" time="0.000859">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="best_known[best_known]" time="0.001588">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="consistency[ipopt]" time="0.002632">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="kkt_paper[ipopt]" time="0.002632">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="kkt_ipopt[ipopt]" time="0.002625">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="second_order[ipopt]" time="0.002632">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="reference_agreement[ipopt+fatrop]" time="0.001048">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="best_known[best_known]" time="0.013421">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="consistency[ipopt]" time="0.004215">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="kkt_paper[ipopt]" time="0.004215">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="kkt_ipopt[ipopt]" time="0.003754">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="second_order[ipopt]" time="0.004215">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="reference_agreement[ipopt+fatrop]" time="0.001828">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="best_known[best_known]" time="0.003304">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="consistency[ipopt]" time="0.003573">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="kkt_paper[ipopt]" time="0.003573">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="kkt_ipopt[ipopt]" time="0.003232">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="second_order[ipopt]" time="0.003573">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="reference_agreement[ipopt+fatrop]" time="0.001484">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="best_known[best_known]" time="0.013275">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="consistency[ipopt]" time="0.003941">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="kkt_paper[ipopt]" time="0.003941">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="kkt_ipopt[ipopt]" time="0.002573">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="second_order[ipopt]" time="0.003941">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="reference_agreement[ipopt+fatrop]" time="0.001283">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="best_known[best_known]" time="0.002049">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="consistency[ipopt]" time="0.003330">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="kkt_paper[ipopt]" time="0.003219">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="kkt_ipopt[ipopt]" time="0.003330">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="second_order[ipopt]" time="0.003330">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="reference_agreement[ipopt+fatrop]" time="0.001129">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="best_known[best_known]" time="0.015106">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="consistency[ipopt]" time="0.001948">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="kkt_paper[ipopt]" time="0.001948">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="kkt_ipopt[ipopt]" time="0.001743">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="second_order[ipopt]" time="0.001948">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="reference_agreement[ipopt+fatrop]" time="0.001137">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="best_known[best_known]" time="0.001678">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="consistency[ipopt]" time="0.004142">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="kkt_paper[ipopt]" time="0.004142">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="kkt_ipopt[ipopt]" time="0.003246">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="second_order[ipopt]" time="0.004142">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="reference_agreement[ipopt+fatrop]" time="0.001781">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="best_known[best_known]" time="0.002656">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="consistency[ipopt]" time="0.003334">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="kkt_paper[ipopt]" time="0.002640">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="kkt_ipopt[ipopt]" time="0.003334">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="second_order[ipopt]" time="0.003334">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="reference_agreement[ipopt+fatrop]" time="0.001400">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="best_known[best_known]" time="0.002023">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="consistency[ipopt]" time="0.003147">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="kkt_paper[ipopt]" time="0.003147">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="kkt_ipopt[ipopt]" time="0.002406">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="second_order[ipopt]" time="0.003147">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="reference_agreement[ipopt+fatrop]" time="0.001388">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="best_known[best_known]" time="0.002436">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="consistency[ipopt]" time="0.003128">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="kkt_paper[ipopt]" time="0.003034">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="kkt_ipopt[ipopt]" time="0.003128">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="second_order[ipopt]" time="0.003128">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="reference_agreement[ipopt+fatrop]" time="0.001326">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="best_known[best_known]" time="0.001938">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="consistency[ipopt]" time="0.003978">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="kkt_paper[ipopt]" time="0.003978">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="kkt_ipopt[ipopt]" time="0.003514">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="second_order[ipopt]" time="0.003978">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="reference_agreement[ipopt+fatrop]" time="0.001943">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="best_known[best_known]" time="0.003029">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="consistency[ipopt]" time="0.001999">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="kkt_paper[ipopt]" time="0.001999">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="kkt_ipopt[ipopt]" time="0.001686">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="second_order[ipopt]" time="0.001999">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="reference_agreement[ipopt+fatrop]" time="0.000997">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="best_known[best_known]" time="0.001650">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="consistency[ipopt]" time="0.003990">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="kkt_paper[ipopt]" time="0.003990">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="kkt_ipopt[ipopt]" time="0.003574">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="second_order[ipopt]" time="0.003990">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="reference_agreement[ipopt+fatrop]" time="0.001699">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="best_known[best_known]" time="0.002536">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="consistency[ipopt]" time="0.002492">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="kkt_paper[ipopt]" time="0.002492">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="kkt_ipopt[ipopt]" time="0.002220">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="second_order[ipopt]" time="0.002492">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="reference_agreement[ipopt+fatrop]" time="0.000871">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="best_known[best_known]" time="0.002241">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="consistency[ipopt]" time="0.003508">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="kkt_paper[ipopt]" time="0.003508">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="kkt_ipopt[ipopt]" time="0.002955">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="second_order[ipopt]" time="0.003508">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="reference_agreement[ipopt+fatrop]" time="0.001984">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="best_known[best_known]" time="0.002222">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="consistency[ipopt]" time="0.002644">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="kkt_paper[ipopt]" time="0.002644">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="kkt_ipopt[ipopt]" time="0.002598">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="second_order[ipopt]" time="0.002644">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="reference_agreement[ipopt+fatrop]" time="0.001099">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="best_known[best_known]" time="0.002185">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="consistency[ipopt]" time="0.002878">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="kkt_paper[ipopt]" time="0.002842">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="kkt_ipopt[ipopt]" time="0.002878">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="second_order[ipopt]" time="0.002878">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="reference_agreement[ipopt+fatrop]" time="0.001895">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="best_known[best_known]" time="0.002771">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="consistency[ipopt]" time="0.003471">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="kkt_paper[ipopt]" time="0.003471">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="kkt_ipopt[ipopt]" time="0.003133">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="second_order[ipopt]" time="0.003471">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="reference_agreement[ipopt+fatrop]" time="0.001224">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="best_known[best_known]" time="0.011152">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="consistency[ipopt]" time="0.003128">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="kkt_paper[ipopt]" time="0.003128">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="kkt_ipopt[ipopt]" time="0.002430">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="second_order[ipopt]" time="0.003128">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="reference_agreement[ipopt+fatrop]" time="0.001498">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="best_known[best_known]" time="0.002409">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="consistency[ipopt]" time="0.002047">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="kkt_paper[ipopt]" time="0.002047">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="kkt_ipopt[ipopt]" time="0.002001">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="second_order[ipopt]" time="0.002047">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="reference_agreement[ipopt+fatrop]" time="0.000855">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="best_known[best_known]" time="0.002168">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="consistency[ipopt]" time="0.003401">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="kkt_paper[ipopt]" time="0.003401">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="kkt_ipopt[ipopt]" time="0.003030">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="second_order[ipopt]" time="0.003401">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="reference_agreement[ipopt+fatrop]" time="0.001345">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="best_known[best_known]" time="0.002560">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="consistency[ipopt]" time="0.002611">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="kkt_paper[ipopt]" time="0.002611">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="kkt_ipopt[ipopt]" time="0.002227">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="second_order[ipopt]" time="0.002611">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="reference_agreement[ipopt+fatrop]" time="0.001136">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="best_known[best_known]" time="0.002036">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="consistency[ipopt]" time="0.003791">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="kkt_paper[ipopt]" time="0.003791">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="kkt_ipopt[ipopt]" time="0.003423">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="second_order[ipopt]" time="0.003791">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="reference_agreement[ipopt+fatrop]" time="0.001903">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="best_known[best_known]" time="0.002409">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="consistency[ipopt]" time="0.003591">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="kkt_paper[ipopt]" time="0.003540">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="kkt_ipopt[ipopt]" time="0.003591">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="second_order[ipopt]" time="0.003591">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="reference_agreement[ipopt+fatrop]" time="0.001019">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="best_known[best_known]" time="0.012781">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="consistency[ipopt]" time="0.002812">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="kkt_paper[ipopt]" time="0.002707">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="kkt_ipopt[ipopt]" time="0.002812">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="second_order[ipopt]" time="0.002812">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="reference_agreement[ipopt+fatrop]" time="0.001573">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="best_known[best_known]" time="0.002715">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="consistency[ipopt]" time="0.013057">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="kkt_paper[ipopt]" time="0.013034">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="kkt_ipopt[ipopt]" time="0.013057">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="second_order[ipopt]" time="0.013057">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="reference_agreement[ipopt+fatrop]" time="0.006766">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="best_known[best_known]" time="0.533292">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="consistency[ipopt]" time="0.007043">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="kkt_paper[ipopt]" time="0.007043">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="kkt_ipopt[ipopt]" time="0.006395">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="second_order[ipopt]" time="0.007043">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="reference_agreement[ipopt+fatrop]" time="0.005435">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="best_known[best_known]" time="0.102032">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="consistency[ipopt]" time="0.005674">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="kkt_paper[ipopt]" time="0.005674">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="kkt_ipopt[ipopt]" time="0.004935">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="second_order[ipopt]" time="0.005674">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="reference_agreement[ipopt+fatrop]" time="0.004677">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="best_known[best_known]" time="0.026561">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="consistency[ipopt]" time="0.010476">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="kkt_paper[ipopt]" time="0.010476">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="kkt_ipopt[ipopt]" time="0.009844">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="second_order[ipopt]" time="0.010476">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="reference_agreement[ipopt+fatrop]" time="0.007943">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="best_known[best_known]" time="0.041486">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_safety[ipopt]" time="0.003106">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_timing[ipopt]" time="0.003106">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_agreement[ipopt]" time="0.003063">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_gap[ipopt]" time="0.003063">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_safety[ipopt]" time="0.003161">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_timing[ipopt]" time="0.003161">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_agreement[ipopt]" time="0.003161">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_gap[ipopt]" time="0.003161">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_safety[ipopt]" time="0.003352">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_timing[ipopt]" time="0.003352">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_agreement[ipopt]" time="0.003352">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_gap[ipopt]" time="0.003352">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_safety[ipopt]" time="0.002727">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_timing[ipopt]" time="0.002727">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_agreement[ipopt]" time="0.002727">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_gap[ipopt]" time="0.002727">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_safety[ipopt]" time="0.002173">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_timing[ipopt]" time="0.002173">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_agreement[ipopt]" time="0.002173">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_gap[ipopt]" time="0.002173">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_safety[ipopt]" time="0.002759">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_timing[ipopt]" time="0.002759">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_agreement[ipopt]" time="0.002759">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_gap[ipopt]" time="0.002759">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_safety[ipopt]" time="0.002568">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_timing[ipopt]" time="0.002568">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_agreement[ipopt]" time="0.002536">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_gap[ipopt]" time="0.002536">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_safety[ipopt]" time="0.002365">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_timing[ipopt]" time="0.002365">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_agreement[ipopt]" time="0.002365">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_gap[ipopt]" time="0.002365">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_safety[ipopt]" time="0.002498">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_timing[ipopt]" time="0.002498">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_agreement[ipopt]" time="0.002498">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_gap[ipopt]" time="0.002498">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_safety[ipopt]" time="0.002461">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_timing[ipopt]" time="0.002461">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_agreement[ipopt]" time="0.002461">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_gap[ipopt]" time="0.002461">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_safety[ipopt]" time="0.002726">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_timing[ipopt]" time="0.002726">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_agreement[ipopt]" time="0.002724">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_gap[ipopt]" time="0.002724">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_safety[ipopt]" time="0.002695">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_timing[ipopt]" time="0.002695">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_agreement[ipopt]" time="0.002695">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_gap[ipopt]" time="0.002695">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_safety[ipopt]" time="0.003786">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_timing[ipopt]" time="0.003786">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_agreement[ipopt]" time="0.003786">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_gap[ipopt]" time="0.003786">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_safety[ipopt]" time="0.002523">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_timing[ipopt]" time="0.002523">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_agreement[ipopt]" time="0.002472">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_gap[ipopt]" time="0.002472">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_safety[ipopt]" time="0.002326">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_timing[ipopt]" time="0.002326">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_agreement[ipopt]" time="0.002326">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_gap[ipopt]" time="0.002326">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_safety[ipopt]" time="0.002942">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_timing[ipopt]" time="0.002942">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_agreement[ipopt]" time="0.002903">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_gap[ipopt]" time="0.002903">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="consistency[ipopt]" time="0.002177">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="kkt_paper[ipopt]" time="0.002177">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="kkt_ipopt[ipopt]" time="0.001909">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="second_order[ipopt]" time="0.002177">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="reference_agreement[ipopt+fatrop]" time="0.000904">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="best_known[best_known]" time="0.001297">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="consistency[ipopt]" time="0.002630">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="kkt_paper[ipopt]" time="0.002630">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="kkt_ipopt[ipopt]" time="0.002184">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="second_order[ipopt]" time="0.002630">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="reference_agreement[ipopt+fatrop]" time="0.000985">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="best_known[best_known]" time="0.001750">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="consistency[ipopt]" time="0.006510">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="kkt_paper[ipopt]" time="0.006510">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="kkt_ipopt[ipopt]" time="0.006300">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="second_order[ipopt]" time="0.006510">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="reference_agreement[ipopt+fatrop]" time="0.002119">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="best_known[best_known]" time="0.016262">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="consistency[ipopt]" time="0.002982">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="kkt_paper[ipopt]" time="0.002982">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="kkt_ipopt[ipopt]" time="0.002595">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="second_order[ipopt]" time="0.002982">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="reference_agreement[ipopt+fatrop]" time="0.001352">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="best_known[best_known]" time="0.028045">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="consistency[ipopt]" time="0.002513">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="kkt_paper[ipopt]" time="0.002513">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="kkt_ipopt[ipopt]" time="0.002194">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="second_order[ipopt]" time="0.002513">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="reference_agreement[ipopt+fatrop]" time="0.001144">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="best_known[best_known]" time="0.019134">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="consistency[ipopt]" time="0.003094">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="kkt_paper[ipopt]" time="0.003094">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="kkt_ipopt[ipopt]" time="0.002790">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="second_order[ipopt]" time="0.003094">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="reference_agreement[ipopt+fatrop]" time="0.001262">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="best_known[best_known]" time="0.001418">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="consistency[ipopt]" time="0.003630">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="kkt_paper[ipopt]" time="0.003630">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="kkt_ipopt[ipopt]" time="0.003057">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="second_order[ipopt]" time="0.003630">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="reference_agreement[ipopt+fatrop]" time="0.001219">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="best_known[best_known]" time="0.001858">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="consistency[ipopt]" time="0.003488">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="kkt_paper[ipopt]" time="0.003488">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="kkt_ipopt[ipopt]" time="0.003256">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="second_order[ipopt]" time="0.003488">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="reference_agreement[ipopt+fatrop]" time="0.001658">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="best_known[best_known]" time="0.026616">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="consistency[ipopt]" time="0.005873">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="kkt_paper[ipopt]" time="0.005873">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="kkt_ipopt[ipopt]" time="0.005809">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="second_order[ipopt]" time="0.005873">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="reference_agreement[ipopt+fatrop]" time="0.002047">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="best_known[best_known]" time="0.025646">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="consistency[ipopt]" time="0.002707">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="kkt_paper[ipopt]" time="0.002707">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="kkt_ipopt[ipopt]" time="0.002302">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="second_order[ipopt]" time="0.002707">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="reference_agreement[ipopt+fatrop]" time="0.001218">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="best_known[best_known]" time="0.001766">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="consistency[ipopt]" time="0.003044">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="kkt_paper[ipopt]" time="0.003044">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="kkt_ipopt[ipopt]" time="0.002581">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="second_order[ipopt]" time="0.003044">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="reference_agreement[ipopt+fatrop]" time="0.001173">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="best_known[best_known]" time="0.012605">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="consistency[ipopt]" time="0.002723">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="kkt_paper[ipopt]" time="0.002723">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="kkt_ipopt[ipopt]" time="0.002400">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="second_order[ipopt]" time="0.002723">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="reference_agreement[ipopt+fatrop]" time="0.001124">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="best_known[best_known]" time="0.026668">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="consistency[ipopt]" time="0.003107">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="kkt_paper[ipopt]" time="0.003107">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="kkt_ipopt[ipopt]" time="0.002752">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="second_order[ipopt]" time="0.003107">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="reference_agreement[ipopt+fatrop]" time="0.001655">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="best_known[best_known]" time="0.002490">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="consistency[ipopt]" time="0.003108">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="kkt_paper[ipopt]" time="0.003108">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="kkt_ipopt[ipopt]" time="0.003096">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="second_order[ipopt]" time="0.003108">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="reference_agreement[ipopt+fatrop]" time="0.001535">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="best_known[best_known]" time="0.027676">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="consistency[ipopt]" time="0.004161">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="kkt_paper[ipopt]" time="0.004161">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="kkt_ipopt[ipopt]" time="0.003416">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="second_order[ipopt]" time="0.004161">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="reference_agreement[ipopt+fatrop]" time="0.001592">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="best_known[best_known]" time="0.016047">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="consistency[ipopt]" time="0.003081">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="kkt_paper[ipopt]" time="0.003081">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="kkt_ipopt[ipopt]" time="0.002839">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="second_order[ipopt]" time="0.003081">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="reference_agreement[ipopt+fatrop]" time="0.001308">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="best_known[best_known]" time="0.011881">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="consistency[ipopt]" time="0.003204">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="kkt_paper[ipopt]" time="0.003204">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="kkt_ipopt[ipopt]" time="0.002744">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="second_order[ipopt]" time="0.003204">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="reference_agreement[ipopt+fatrop]" time="0.001312">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="best_known[best_known]" time="0.001844">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="consistency[ipopt]" time="0.003687">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="kkt_paper[ipopt]" time="0.003687">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="kkt_ipopt[ipopt]" time="0.003117">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="second_order[ipopt]" time="0.003687">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="reference_agreement[ipopt+fatrop]" time="0.001485">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="best_known[best_known]" time="0.012899">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="consistency[ipopt]" time="0.005552">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="kkt_paper[ipopt]" time="0.005552">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="kkt_ipopt[ipopt]" time="0.005259">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="second_order[ipopt]" time="0.005552">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="reference_agreement[ipopt+fatrop]" time="0.001740">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="best_known[best_known]" time="0.043733">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="consistency[ipopt]" time="0.005264">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="kkt_paper[ipopt]" time="0.005264">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="kkt_ipopt[ipopt]" time="0.005080">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="second_order[ipopt]" time="0.005264">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="reference_agreement[ipopt+fatrop]" time="0.002249">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="best_known[best_known]" time="0.028342">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="consistency[ipopt]" time="0.004805">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="kkt_paper[ipopt]" time="0.004805">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="kkt_ipopt[ipopt]" time="0.004101">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="second_order[ipopt]" time="0.004805">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="reference_agreement[ipopt+fatrop]" time="0.000985">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="best_known[best_known]" time="0.001474">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="consistency[ipopt]" time="0.002630">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="kkt_paper[ipopt]" time="0.002630">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="kkt_ipopt[ipopt]" time="0.002330">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="second_order[ipopt]" time="0.002630">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="reference_agreement[ipopt+fatrop]" time="0.001236">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="best_known[best_known]" time="0.011800">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="consistency[ipopt]" time="0.002641">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="kkt_paper[ipopt]" time="0.002641">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="kkt_ipopt[ipopt]" time="0.002602">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="second_order[ipopt]" time="0.002641">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="reference_agreement[ipopt+fatrop]" time="0.001251">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="best_known[best_known]" time="0.011941">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="consistency[ipopt]" time="0.004668">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="kkt_paper[ipopt]" time="0.004668">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="kkt_ipopt[ipopt]" time="0.004215">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="second_order[ipopt]" time="0.004668">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="reference_agreement[ipopt+fatrop]" time="0.001646">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="best_known[best_known]" time="0.026331">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="consistency[ipopt]" time="0.006510">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="kkt_paper[ipopt]" time="0.006510">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="kkt_ipopt[ipopt]" time="0.005954">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="second_order[ipopt]" time="0.006510">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="reference_agreement[ipopt+fatrop]" time="0.002691">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="best_known[best_known]" time="0.033551">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="consistency[ipopt]" time="0.003047">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="kkt_paper[ipopt]" time="0.003047">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="kkt_ipopt[ipopt]" time="0.003022">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="second_order[ipopt]" time="0.003047">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="reference_agreement[ipopt+fatrop]" time="0.001208">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="best_known[best_known]" time="0.001922">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="consistency[ipopt]" time="0.007177">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="kkt_paper[ipopt]" time="0.007177">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="kkt_ipopt[ipopt]" time="0.006594">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="second_order[ipopt]" time="0.007177">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="reference_agreement[ipopt+fatrop]" time="0.005431">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="best_known[best_known]" time="0.005859">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="consistency[ipopt]" time="0.002231">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="kkt_paper[ipopt]" time="0.002231">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="kkt_ipopt[ipopt]" time="0.001805">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="second_order[ipopt]" time="0.002231">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="reference_agreement[ipopt+fatrop]" time="0.001089">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="best_known[best_known]" time="0.001652">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="consistency[ipopt]" time="0.007895">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="kkt_paper[ipopt]" time="0.007895">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="kkt_ipopt[ipopt]" time="0.007008">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="second_order[ipopt]" time="0.007895">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="reference_agreement[ipopt+fatrop]" time="0.006827">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="best_known[best_known]" time="0.056759">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="consistency[ipopt]" time="0.002791">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="kkt_paper[ipopt]" time="0.002791">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="kkt_ipopt[ipopt]" time="0.002385">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="second_order[ipopt]" time="0.002791">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="reference_agreement[ipopt+fatrop]" time="0.001324">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="best_known[best_known]" time="0.065956">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="consistency[ipopt]" time="0.002739">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="kkt_paper[ipopt]" time="0.002739">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="kkt_ipopt[ipopt]" time="0.002286">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="second_order[ipopt]" time="0.002739">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="reference_agreement[ipopt+fatrop]" time="0.001197">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="best_known[best_known]" time="0.002196">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="consistency[ipopt]" time="0.003487">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="kkt_paper[ipopt]" time="0.003487">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="kkt_ipopt[ipopt]" time="0.003237">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="second_order[ipopt]" time="0.003487">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="reference_agreement[ipopt+fatrop]" time="0.001683">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="best_known[best_known]" time="0.015946">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="consistency[ipopt]" time="0.003486">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="kkt_paper[ipopt]" time="0.003427">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="kkt_ipopt[ipopt]" time="0.003486">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="second_order[ipopt]" time="0.003486">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="reference_agreement[ipopt+fatrop]" time="0.001756">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="best_known[best_known]" time="0.002562">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="consistency[ipopt]" time="0.003792">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="kkt_paper[ipopt]" time="0.003644">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="kkt_ipopt[ipopt]" time="0.003792">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="second_order[ipopt]" time="0.003792">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="reference_agreement[ipopt+fatrop]" time="0.001554">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="best_known[best_known]" time="0.020811">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="consistency[ipopt]" time="0.004449">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="kkt_paper[ipopt]" time="0.004449">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="kkt_ipopt[ipopt]" time="0.003959">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="second_order[ipopt]" time="0.004449">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="reference_agreement[ipopt+fatrop]" time="0.001839">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="best_known[best_known]" time="0.027823">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="consistency[ipopt]" time="0.002715">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="kkt_paper[ipopt]" time="0.002715">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="kkt_ipopt[ipopt]" time="0.002355">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="second_order[ipopt]" time="0.002715">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="reference_agreement[ipopt+fatrop]" time="0.001250">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="best_known[best_known]" time="0.001526">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_safety[ipopt]" time="0.002609">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_timing[ipopt]" time="0.002609">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_agreement[ipopt]" time="0.002609">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_gap[ipopt]" time="0.002609">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_safety[ipopt]" time="0.002315">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_timing[ipopt]" time="0.002315">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_agreement[ipopt]" time="0.002315">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_gap[ipopt]" time="0.002315">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="(suite).(suite)" name="gap_policy[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="suite" />
+        <property name="tolerances" value="share share_margin" />
+      </properties>
+    </testcase>
   </testsuite>
 </testsuites>

@@ -2,7 +2,7 @@
 <testsuites tests="2633" failures="0" errors="0" skipped="0">
   <testsuite name="ocp-verify" tests="2633" failures="0" errors="0" skipped="0">
     <properties>
-      <property name="revision" value="6e52702fb5d8" />
+      <property name="revision" value="95709ce924d1" />
       <property name="versions" value="python=3.11.7 numpy=2.4.6 scipy=1.17.1 numba=0.68.1 casadi=3.8.2 cvxpy=1.9.3 clarabel=0.11.1" />
       <property name="machine" value="x86_64 Linux cores=2" />
       <property name="suite" value="default" />
@@ -13,2638 +13,15803 @@
       <property name="config" value="(defaults)" />
       <property name="config_fingerprint" value="70164e28c7800c2a" />
     </properties>
-    <testcase classname="paper.fig1" name="consistency[paper]" time="0.000563" />
-    <testcase classname="paper.fig1" name="consistency[ipopt]" time="0.005592" />
-    <testcase classname="paper.fig1" name="kkt_paper[paper]" time="0.000563" />
-    <testcase classname="paper.fig1" name="kkt_ipopt[ipopt]" time="0.005592" />
-    <testcase classname="paper.fig1" name="second_order[paper]" time="0.000563" />
-    <testcase classname="paper.fig1" name="second_order[ipopt]" time="0.005592" />
-    <testcase classname="paper.fig1" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.fig1" name="reference_agreement[ipopt+fatrop]" time="0.004410" />
-    <testcase classname="paper.fig1" name="best_known[best_known]" time="0.033605" />
-    <testcase classname="paper.fig1" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="paper.fig1" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.fig1" name="timing[paper]" time="0.000000" />
-    <testcase classname="paper.fig1" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.fig2a" name="consistency[paper]" time="0.000518" />
-    <testcase classname="paper.fig2a" name="consistency[ipopt]" time="0.022532" />
-    <testcase classname="paper.fig2a" name="kkt_paper[paper]" time="0.000518" />
-    <testcase classname="paper.fig2a" name="kkt_ipopt[ipopt]" time="0.022532" />
-    <testcase classname="paper.fig2a" name="second_order[paper]" time="0.000518" />
-    <testcase classname="paper.fig2a" name="second_order[ipopt]" time="0.022532" />
-    <testcase classname="paper.fig2a" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.fig2a" name="reference_agreement[ipopt+fatrop]" time="0.004108" />
-    <testcase classname="paper.fig2a" name="best_known[best_known]" time="0.083704" />
-    <testcase classname="paper.fig2a" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="paper.fig2a" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.fig2a" name="timing[paper]" time="0.000000" />
-    <testcase classname="paper.fig2a" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.fig2b" name="consistency[paper]" time="0.000462" />
-    <testcase classname="paper.fig2b" name="consistency[ipopt]" time="0.004309" />
-    <testcase classname="paper.fig2b" name="kkt_paper[paper]" time="0.000462" />
-    <testcase classname="paper.fig2b" name="kkt_ipopt[ipopt]" time="0.004309" />
-    <testcase classname="paper.fig2b" name="second_order[paper]" time="0.000462" />
-    <testcase classname="paper.fig2b" name="second_order[ipopt]" time="0.004309" />
-    <testcase classname="paper.fig2b" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.fig2b" name="reference_agreement[ipopt+fatrop]" time="0.001849" />
-    <testcase classname="paper.fig2b" name="best_known[best_known]" time="0.170902" />
-    <testcase classname="paper.fig2b" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="paper.fig2b" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.fig2b" name="timing[paper]" time="0.000000" />
-    <testcase classname="paper.fig2b" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.fig3" name="consistency[paper]" time="0.000420" />
-    <testcase classname="paper.fig3" name="consistency[ipopt]" time="0.005289" />
-    <testcase classname="paper.fig3" name="kkt_paper[paper]" time="0.000420" />
-    <testcase classname="paper.fig3" name="kkt_ipopt[ipopt]" time="0.005289" />
-    <testcase classname="paper.fig3" name="second_order[paper]" time="0.000420" />
-    <testcase classname="paper.fig3" name="second_order[ipopt]" time="0.005289" />
-    <testcase classname="paper.fig3" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.fig3" name="reference_agreement[ipopt+fatrop]" time="0.001809" />
-    <testcase classname="paper.fig3" name="best_known[best_known]" time="0.002855" />
-    <testcase classname="paper.fig3" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="paper.fig3" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.fig3" name="timing[paper]" time="0.000000" />
-    <testcase classname="paper.fig3" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-1" name="consistency[paper]" time="0.000089" />
-    <testcase classname="paper.table1-easy-1" name="consistency[ipopt]" time="0.008324" />
-    <testcase classname="paper.table1-easy-1" name="kkt_paper[paper]" time="0.000089" />
-    <testcase classname="paper.table1-easy-1" name="kkt_ipopt[ipopt]" time="0.008324" />
-    <testcase classname="paper.table1-easy-1" name="second_order[paper]" time="0.000089" />
-    <testcase classname="paper.table1-easy-1" name="second_order[ipopt]" time="0.008324" />
-    <testcase classname="paper.table1-easy-1" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-easy-1" name="reference_agreement[ipopt+fatrop]" time="0.000842" />
-    <testcase classname="paper.table1-easy-1" name="best_known[best_known]" time="0.002508" />
-    <testcase classname="paper.table1-easy-1" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="paper.table1-easy-1" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-1" name="timing[paper]" time="0.000000" />
-    <testcase classname="paper.table1-easy-1" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-2" name="consistency[paper]" time="0.000133" />
-    <testcase classname="paper.table1-easy-2" name="consistency[ipopt]" time="0.007613" />
-    <testcase classname="paper.table1-easy-2" name="kkt_paper[paper]" time="0.000133" />
-    <testcase classname="paper.table1-easy-2" name="kkt_ipopt[ipopt]" time="0.007613" />
-    <testcase classname="paper.table1-easy-2" name="second_order[paper]" time="0.000133" />
-    <testcase classname="paper.table1-easy-2" name="second_order[ipopt]" time="0.007613" />
-    <testcase classname="paper.table1-easy-2" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-easy-2" name="reference_agreement[ipopt+fatrop]" time="0.002366" />
-    <testcase classname="paper.table1-easy-2" name="best_known[best_known]" time="0.006552" />
-    <testcase classname="paper.table1-easy-2" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="paper.table1-easy-2" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-2" name="timing[paper]" time="0.000000" />
-    <testcase classname="paper.table1-easy-2" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-3" name="consistency[paper]" time="0.000097" />
-    <testcase classname="paper.table1-easy-3" name="consistency[ipopt]" time="0.008192" />
-    <testcase classname="paper.table1-easy-3" name="kkt_paper[paper]" time="0.000097" />
-    <testcase classname="paper.table1-easy-3" name="kkt_ipopt[ipopt]" time="0.008192" />
-    <testcase classname="paper.table1-easy-3" name="second_order[paper]" time="0.000097" />
-    <testcase classname="paper.table1-easy-3" name="second_order[ipopt]" time="0.008192" />
-    <testcase classname="paper.table1-easy-3" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-easy-3" name="reference_agreement[ipopt+fatrop]" time="0.001430" />
-    <testcase classname="paper.table1-easy-3" name="best_known[best_known]" time="0.003039" />
-    <testcase classname="paper.table1-easy-3" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="paper.table1-easy-3" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-3" name="timing[paper]" time="0.000000" />
-    <testcase classname="paper.table1-easy-3" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-4" name="consistency[paper]" time="0.000080" />
-    <testcase classname="paper.table1-easy-4" name="consistency[ipopt]" time="0.002562" />
-    <testcase classname="paper.table1-easy-4" name="kkt_paper[paper]" time="0.000080" />
-    <testcase classname="paper.table1-easy-4" name="kkt_ipopt[ipopt]" time="0.002562" />
-    <testcase classname="paper.table1-easy-4" name="second_order[paper]" time="0.000080" />
-    <testcase classname="paper.table1-easy-4" name="second_order[ipopt]" time="0.002562" />
-    <testcase classname="paper.table1-easy-4" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-easy-4" name="reference_agreement[ipopt+fatrop]" time="0.000870" />
-    <testcase classname="paper.table1-easy-4" name="best_known[best_known]" time="0.017034" />
-    <testcase classname="paper.table1-easy-4" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="paper.table1-easy-4" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-4" name="timing[paper]" time="0.000000" />
-    <testcase classname="paper.table1-easy-4" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-5" name="consistency[paper]" time="0.000098" />
-    <testcase classname="paper.table1-easy-5" name="consistency[ipopt]" time="0.003376" />
-    <testcase classname="paper.table1-easy-5" name="kkt_paper[paper]" time="0.000098" />
-    <testcase classname="paper.table1-easy-5" name="kkt_ipopt[ipopt]" time="0.003376" />
-    <testcase classname="paper.table1-easy-5" name="second_order[paper]" time="0.000098" />
-    <testcase classname="paper.table1-easy-5" name="second_order[ipopt]" time="0.003376" />
-    <testcase classname="paper.table1-easy-5" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-easy-5" name="reference_agreement[ipopt+fatrop]" time="0.001581" />
-    <testcase classname="paper.table1-easy-5" name="best_known[best_known]" time="0.017010" />
-    <testcase classname="paper.table1-easy-5" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="paper.table1-easy-5" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-easy-5" name="timing[paper]" time="0.000000" />
-    <testcase classname="paper.table1-easy-5" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-1" name="consistency[paper]" time="0.000107" />
-    <testcase classname="paper.table1-complex-1" name="consistency[ipopt]" time="0.008844" />
-    <testcase classname="paper.table1-complex-1" name="kkt_paper[paper]" time="0.000107" />
-    <testcase classname="paper.table1-complex-1" name="kkt_ipopt[ipopt]" time="0.008844" />
-    <testcase classname="paper.table1-complex-1" name="second_order[paper]" time="0.000107" />
-    <testcase classname="paper.table1-complex-1" name="second_order[ipopt]" time="0.008844" />
-    <testcase classname="paper.table1-complex-1" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-complex-1" name="reference_agreement[ipopt+fatrop]" time="0.006257" />
-    <testcase classname="paper.table1-complex-1" name="best_known[best_known]" time="0.021981" />
-    <testcase classname="paper.table1-complex-1" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="paper.table1-complex-1" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-1" name="timing[paper]" time="0.000000" />
-    <testcase classname="paper.table1-complex-1" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-2" name="consistency[paper]" time="0.004181" />
-    <testcase classname="paper.table1-complex-2" name="consistency[ipopt]" time="0.008531" />
-    <testcase classname="paper.table1-complex-2" name="kkt_paper[paper]" time="0.004181" />
-    <testcase classname="paper.table1-complex-2" name="kkt_ipopt[ipopt]" time="0.008531" />
-    <testcase classname="paper.table1-complex-2" name="second_order[paper]" time="0.004181" />
-    <testcase classname="paper.table1-complex-2" name="second_order[ipopt]" time="0.008531" />
-    <testcase classname="paper.table1-complex-2" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-complex-2" name="reference_agreement[ipopt+fatrop]" time="0.001651" />
-    <testcase classname="paper.table1-complex-2" name="best_known[best_known]" time="0.032853" />
-    <testcase classname="paper.table1-complex-2" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="paper.table1-complex-2" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-2" name="timing[paper]" time="0.000000" />
-    <testcase classname="paper.table1-complex-2" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-3" name="consistency[paper]" time="0.000154" />
-    <testcase classname="paper.table1-complex-3" name="consistency[ipopt]" time="0.004843" />
-    <testcase classname="paper.table1-complex-3" name="kkt_paper[paper]" time="0.000154" />
-    <testcase classname="paper.table1-complex-3" name="kkt_ipopt[ipopt]" time="0.004843" />
-    <testcase classname="paper.table1-complex-3" name="second_order[paper]" time="0.000154" />
-    <testcase classname="paper.table1-complex-3" name="second_order[ipopt]" time="0.004843" />
-    <testcase classname="paper.table1-complex-3" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-complex-3" name="reference_agreement[ipopt+fatrop]" time="0.002030" />
-    <testcase classname="paper.table1-complex-3" name="best_known[best_known]" time="0.116966" />
-    <testcase classname="paper.table1-complex-3" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="paper.table1-complex-3" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-3" name="timing[paper]" time="0.000000" />
-    <testcase classname="paper.table1-complex-3" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-4" name="consistency[paper]" time="0.000192" />
-    <testcase classname="paper.table1-complex-4" name="consistency[ipopt]" time="0.015328" />
-    <testcase classname="paper.table1-complex-4" name="kkt_paper[paper]" time="0.000192" />
-    <testcase classname="paper.table1-complex-4" name="kkt_ipopt[ipopt]" time="0.015328" />
-    <testcase classname="paper.table1-complex-4" name="second_order[paper]" time="0.000192" />
-    <testcase classname="paper.table1-complex-4" name="second_order[ipopt]" time="0.015328" />
-    <testcase classname="paper.table1-complex-4" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-complex-4" name="reference_agreement[ipopt+fatrop]" time="0.007585" />
-    <testcase classname="paper.table1-complex-4" name="best_known[best_known]" time="0.252311" />
-    <testcase classname="paper.table1-complex-4" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="paper.table1-complex-4" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-4" name="timing[paper]" time="0.000000" />
-    <testcase classname="paper.table1-complex-4" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-5" name="consistency[paper]" time="0.000153" />
-    <testcase classname="paper.table1-complex-5" name="consistency[ipopt]" time="0.005720" />
-    <testcase classname="paper.table1-complex-5" name="kkt_paper[paper]" time="0.000153" />
-    <testcase classname="paper.table1-complex-5" name="kkt_ipopt[ipopt]" time="0.005720" />
-    <testcase classname="paper.table1-complex-5" name="second_order[paper]" time="0.000153" />
-    <testcase classname="paper.table1-complex-5" name="second_order[ipopt]" time="0.005720" />
-    <testcase classname="paper.table1-complex-5" name="agreement[both]" time="0.000000" />
-    <testcase classname="paper.table1-complex-5" name="reference_agreement[ipopt+fatrop]" time="0.002026" />
-    <testcase classname="paper.table1-complex-5" name="best_known[best_known]" time="0.544794" />
-    <testcase classname="paper.table1-complex-5" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="paper.table1-complex-5" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="paper.table1-complex-5" name="timing[paper]" time="0.000000" />
-    <testcase classname="paper.table1-complex-5" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-000" name="consistency[paper]" time="0.000057" />
-    <testcase classname="convex.convex-000" name="consistency[ipopt]" time="0.001897" />
-    <testcase classname="convex.convex-000" name="kkt_paper[paper]" time="0.000057" />
-    <testcase classname="convex.convex-000" name="kkt_ipopt[ipopt]" time="0.001897" />
-    <testcase classname="convex.convex-000" name="second_order[paper]" time="0.000057" />
-    <testcase classname="convex.convex-000" name="second_order[ipopt]" time="0.001897" />
-    <testcase classname="convex.convex-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-000" name="reference_agreement[ipopt+fatrop]" time="0.000625" />
-    <testcase classname="convex.convex-000" name="global_convex[paper]" time="0.000057" />
-    <testcase classname="convex.convex-000" name="global_convex[ipopt]" time="0.001897" />
-    <testcase classname="convex.convex-000" name="best_known[best_known]" time="0.001365" />
-    <testcase classname="convex.convex-000" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-000" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-001" name="consistency[paper]" time="0.000103" />
-    <testcase classname="convex.convex-001" name="consistency[ipopt]" time="0.006827" />
-    <testcase classname="convex.convex-001" name="kkt_paper[paper]" time="0.000103" />
-    <testcase classname="convex.convex-001" name="kkt_ipopt[ipopt]" time="0.006827" />
-    <testcase classname="convex.convex-001" name="second_order[paper]" time="0.000103" />
-    <testcase classname="convex.convex-001" name="second_order[ipopt]" time="0.006827" />
-    <testcase classname="convex.convex-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-001" name="reference_agreement[ipopt+fatrop]" time="0.001204" />
-    <testcase classname="convex.convex-001" name="global_convex[paper]" time="0.000103" />
-    <testcase classname="convex.convex-001" name="global_convex[ipopt]" time="0.006827" />
-    <testcase classname="convex.convex-001" name="best_known[best_known]" time="0.004823" />
-    <testcase classname="convex.convex-001" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-001" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-002" name="consistency[paper]" time="0.000136" />
-    <testcase classname="convex.convex-002" name="consistency[ipopt]" time="0.002101" />
-    <testcase classname="convex.convex-002" name="kkt_paper[paper]" time="0.000136" />
-    <testcase classname="convex.convex-002" name="kkt_ipopt[ipopt]" time="0.002101" />
-    <testcase classname="convex.convex-002" name="second_order[paper]" time="0.000136" />
-    <testcase classname="convex.convex-002" name="second_order[ipopt]" time="0.002101" />
-    <testcase classname="convex.convex-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-002" name="reference_agreement[ipopt+fatrop]" time="0.000939" />
-    <testcase classname="convex.convex-002" name="global_convex[paper]" time="0.000136" />
-    <testcase classname="convex.convex-002" name="global_convex[ipopt]" time="0.002101" />
-    <testcase classname="convex.convex-002" name="best_known[best_known]" time="0.001693" />
-    <testcase classname="convex.convex-002" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-002" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-003" name="consistency[paper]" time="0.000349" />
-    <testcase classname="convex.convex-003" name="consistency[ipopt]" time="0.002938" />
-    <testcase classname="convex.convex-003" name="kkt_paper[paper]" time="0.000349" />
-    <testcase classname="convex.convex-003" name="kkt_ipopt[ipopt]" time="0.002938" />
-    <testcase classname="convex.convex-003" name="second_order[paper]" time="0.000349" />
-    <testcase classname="convex.convex-003" name="second_order[ipopt]" time="0.002938" />
-    <testcase classname="convex.convex-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-003" name="reference_agreement[ipopt+fatrop]" time="0.001037" />
-    <testcase classname="convex.convex-003" name="global_convex[paper]" time="0.000349" />
-    <testcase classname="convex.convex-003" name="global_convex[ipopt]" time="0.002938" />
-    <testcase classname="convex.convex-003" name="best_known[best_known]" time="0.002091" />
-    <testcase classname="convex.convex-003" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-003" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-004" name="consistency[paper]" time="0.000063" />
-    <testcase classname="convex.convex-004" name="consistency[ipopt]" time="0.002230" />
-    <testcase classname="convex.convex-004" name="kkt_paper[paper]" time="0.000063" />
-    <testcase classname="convex.convex-004" name="kkt_ipopt[ipopt]" time="0.002230" />
-    <testcase classname="convex.convex-004" name="second_order[paper]" time="0.000063" />
-    <testcase classname="convex.convex-004" name="second_order[ipopt]" time="0.002230" />
-    <testcase classname="convex.convex-004" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-004" name="reference_agreement[ipopt+fatrop]" time="0.000946" />
-    <testcase classname="convex.convex-004" name="global_convex[paper]" time="0.000063" />
-    <testcase classname="convex.convex-004" name="global_convex[ipopt]" time="0.002230" />
-    <testcase classname="convex.convex-004" name="best_known[best_known]" time="0.001557" />
-    <testcase classname="convex.convex-004" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-004" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-004" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-004" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-005" name="consistency[paper]" time="0.000146" />
-    <testcase classname="convex.convex-005" name="consistency[ipopt]" time="0.007675" />
-    <testcase classname="convex.convex-005" name="kkt_paper[paper]" time="0.000146" />
-    <testcase classname="convex.convex-005" name="kkt_ipopt[ipopt]" time="0.007675" />
-    <testcase classname="convex.convex-005" name="second_order[paper]" time="0.000146" />
-    <testcase classname="convex.convex-005" name="second_order[ipopt]" time="0.007675" />
-    <testcase classname="convex.convex-005" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-005" name="reference_agreement[ipopt+fatrop]" time="0.001596" />
-    <testcase classname="convex.convex-005" name="global_convex[paper]" time="0.000146" />
-    <testcase classname="convex.convex-005" name="global_convex[ipopt]" time="0.007675" />
-    <testcase classname="convex.convex-005" name="best_known[best_known]" time="0.001684" />
-    <testcase classname="convex.convex-005" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-005" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-005" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-005" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-006" name="consistency[paper]" time="0.000096" />
-    <testcase classname="convex.convex-006" name="consistency[ipopt]" time="0.006283" />
-    <testcase classname="convex.convex-006" name="kkt_paper[paper]" time="0.000096" />
-    <testcase classname="convex.convex-006" name="kkt_ipopt[ipopt]" time="0.006283" />
-    <testcase classname="convex.convex-006" name="second_order[paper]" time="0.000096" />
-    <testcase classname="convex.convex-006" name="second_order[ipopt]" time="0.006283" />
-    <testcase classname="convex.convex-006" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-006" name="reference_agreement[ipopt+fatrop]" time="0.001084" />
-    <testcase classname="convex.convex-006" name="global_convex[paper]" time="0.000096" />
-    <testcase classname="convex.convex-006" name="global_convex[ipopt]" time="0.006283" />
-    <testcase classname="convex.convex-006" name="best_known[best_known]" time="0.016561" />
-    <testcase classname="convex.convex-006" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-006" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-006" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-006" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-007" name="consistency[paper]" time="0.003637" />
-    <testcase classname="convex.convex-007" name="consistency[ipopt]" time="0.003923" />
-    <testcase classname="convex.convex-007" name="kkt_paper[paper]" time="0.003637" />
-    <testcase classname="convex.convex-007" name="kkt_ipopt[ipopt]" time="0.003923" />
-    <testcase classname="convex.convex-007" name="second_order[paper]" time="0.003637" />
-    <testcase classname="convex.convex-007" name="second_order[ipopt]" time="0.003923" />
-    <testcase classname="convex.convex-007" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-007" name="reference_agreement[ipopt+fatrop]" time="0.001895" />
-    <testcase classname="convex.convex-007" name="global_convex[paper]" time="0.003637" />
-    <testcase classname="convex.convex-007" name="global_convex[ipopt]" time="0.003923" />
-    <testcase classname="convex.convex-007" name="best_known[best_known]" time="0.001340" />
-    <testcase classname="convex.convex-007" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-007" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-007" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-007" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-008" name="consistency[paper]" time="0.000053" />
-    <testcase classname="convex.convex-008" name="consistency[ipopt]" time="0.006075" />
-    <testcase classname="convex.convex-008" name="kkt_paper[paper]" time="0.000053" />
-    <testcase classname="convex.convex-008" name="kkt_ipopt[ipopt]" time="0.006075" />
-    <testcase classname="convex.convex-008" name="second_order[paper]" time="0.000053" />
-    <testcase classname="convex.convex-008" name="second_order[ipopt]" time="0.006075" />
-    <testcase classname="convex.convex-008" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-008" name="reference_agreement[ipopt+fatrop]" time="0.005116" />
-    <testcase classname="convex.convex-008" name="global_convex[paper]" time="0.000053" />
-    <testcase classname="convex.convex-008" name="global_convex[ipopt]" time="0.006075" />
-    <testcase classname="convex.convex-008" name="best_known[best_known]" time="0.003667" />
-    <testcase classname="convex.convex-008" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-008" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-008" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-008" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-009" name="consistency[paper]" time="0.000839" />
-    <testcase classname="convex.convex-009" name="consistency[ipopt]" time="0.007529" />
-    <testcase classname="convex.convex-009" name="kkt_paper[paper]" time="0.000839" />
-    <testcase classname="convex.convex-009" name="kkt_ipopt[ipopt]" time="0.007529" />
-    <testcase classname="convex.convex-009" name="second_order[paper]" time="0.000839" />
-    <testcase classname="convex.convex-009" name="second_order[ipopt]" time="0.007529" />
-    <testcase classname="convex.convex-009" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-009" name="reference_agreement[ipopt+fatrop]" time="0.001217" />
-    <testcase classname="convex.convex-009" name="global_convex[paper]" time="0.000839" />
-    <testcase classname="convex.convex-009" name="global_convex[ipopt]" time="0.007529" />
-    <testcase classname="convex.convex-009" name="best_known[best_known]" time="0.003143" />
-    <testcase classname="convex.convex-009" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-009" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-009" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-009" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-010" name="consistency[paper]" time="0.000124" />
-    <testcase classname="convex.convex-010" name="consistency[ipopt]" time="0.008693" />
-    <testcase classname="convex.convex-010" name="kkt_paper[paper]" time="0.000124" />
-    <testcase classname="convex.convex-010" name="kkt_ipopt[ipopt]" time="0.008693" />
-    <testcase classname="convex.convex-010" name="second_order[paper]" time="0.000124" />
-    <testcase classname="convex.convex-010" name="second_order[ipopt]" time="0.008693" />
-    <testcase classname="convex.convex-010" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-010" name="reference_agreement[ipopt+fatrop]" time="0.003069" />
-    <testcase classname="convex.convex-010" name="global_convex[paper]" time="0.000124" />
-    <testcase classname="convex.convex-010" name="global_convex[ipopt]" time="0.008693" />
-    <testcase classname="convex.convex-010" name="best_known[best_known]" time="0.001693" />
-    <testcase classname="convex.convex-010" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-010" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-010" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-010" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-011" name="consistency[paper]" time="0.000158" />
-    <testcase classname="convex.convex-011" name="consistency[ipopt]" time="0.007751" />
-    <testcase classname="convex.convex-011" name="kkt_paper[paper]" time="0.000158" />
-    <testcase classname="convex.convex-011" name="kkt_ipopt[ipopt]" time="0.007751" />
-    <testcase classname="convex.convex-011" name="second_order[paper]" time="0.000158" />
-    <testcase classname="convex.convex-011" name="second_order[ipopt]" time="0.007751" />
-    <testcase classname="convex.convex-011" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-011" name="reference_agreement[ipopt+fatrop]" time="0.001671" />
-    <testcase classname="convex.convex-011" name="global_convex[paper]" time="0.000158" />
-    <testcase classname="convex.convex-011" name="global_convex[ipopt]" time="0.007751" />
-    <testcase classname="convex.convex-011" name="best_known[best_known]" time="0.001621" />
-    <testcase classname="convex.convex-011" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-011" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-011" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-011" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-012" name="consistency[paper]" time="0.000060" />
-    <testcase classname="convex.convex-012" name="consistency[ipopt]" time="0.002550" />
-    <testcase classname="convex.convex-012" name="kkt_paper[paper]" time="0.000060" />
-    <testcase classname="convex.convex-012" name="kkt_ipopt[ipopt]" time="0.002550" />
-    <testcase classname="convex.convex-012" name="second_order[paper]" time="0.000060" />
-    <testcase classname="convex.convex-012" name="second_order[ipopt]" time="0.002550" />
-    <testcase classname="convex.convex-012" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-012" name="reference_agreement[ipopt+fatrop]" time="0.000754" />
-    <testcase classname="convex.convex-012" name="global_convex[paper]" time="0.000060" />
-    <testcase classname="convex.convex-012" name="global_convex[ipopt]" time="0.002550" />
-    <testcase classname="convex.convex-012" name="best_known[best_known]" time="0.001701" />
-    <testcase classname="convex.convex-012" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-012" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-012" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-012" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-013" name="consistency[paper]" time="0.000191" />
-    <testcase classname="convex.convex-013" name="consistency[ipopt]" time="0.007793" />
-    <testcase classname="convex.convex-013" name="kkt_paper[paper]" time="0.000191" />
-    <testcase classname="convex.convex-013" name="kkt_ipopt[ipopt]" time="0.007793" />
-    <testcase classname="convex.convex-013" name="second_order[paper]" time="0.000191" />
-    <testcase classname="convex.convex-013" name="second_order[ipopt]" time="0.007793" />
-    <testcase classname="convex.convex-013" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-013" name="reference_agreement[ipopt+fatrop]" time="0.001403" />
-    <testcase classname="convex.convex-013" name="global_convex[paper]" time="0.000191" />
-    <testcase classname="convex.convex-013" name="global_convex[ipopt]" time="0.007793" />
-    <testcase classname="convex.convex-013" name="best_known[best_known]" time="0.013673" />
-    <testcase classname="convex.convex-013" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-013" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-013" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-013" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-014" name="consistency[paper]" time="0.000203" />
-    <testcase classname="convex.convex-014" name="consistency[ipopt]" time="0.002834" />
-    <testcase classname="convex.convex-014" name="kkt_paper[paper]" time="0.000203" />
-    <testcase classname="convex.convex-014" name="kkt_ipopt[ipopt]" time="0.002834" />
-    <testcase classname="convex.convex-014" name="second_order[paper]" time="0.000203" />
-    <testcase classname="convex.convex-014" name="second_order[ipopt]" time="0.002834" />
-    <testcase classname="convex.convex-014" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-014" name="reference_agreement[ipopt+fatrop]" time="0.001796" />
-    <testcase classname="convex.convex-014" name="global_convex[paper]" time="0.000203" />
-    <testcase classname="convex.convex-014" name="global_convex[ipopt]" time="0.002834" />
-    <testcase classname="convex.convex-014" name="best_known[best_known]" time="0.015583" />
-    <testcase classname="convex.convex-014" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-014" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-014" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-014" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-015" name="consistency[paper]" time="0.000590" />
-    <testcase classname="convex.convex-015" name="consistency[ipopt]" time="0.007027" />
-    <testcase classname="convex.convex-015" name="kkt_paper[paper]" time="0.000590" />
-    <testcase classname="convex.convex-015" name="kkt_ipopt[ipopt]" time="0.007027" />
-    <testcase classname="convex.convex-015" name="second_order[paper]" time="0.000590" />
-    <testcase classname="convex.convex-015" name="second_order[ipopt]" time="0.007027" />
-    <testcase classname="convex.convex-015" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-015" name="reference_agreement[ipopt+fatrop]" time="0.001063" />
-    <testcase classname="convex.convex-015" name="global_convex[paper]" time="0.000590" />
-    <testcase classname="convex.convex-015" name="global_convex[ipopt]" time="0.007027" />
-    <testcase classname="convex.convex-015" name="best_known[best_known]" time="0.001897" />
-    <testcase classname="convex.convex-015" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-015" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-015" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-015" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-016" name="consistency[paper]" time="0.000058" />
-    <testcase classname="convex.convex-016" name="consistency[ipopt]" time="0.001945" />
-    <testcase classname="convex.convex-016" name="kkt_paper[paper]" time="0.000058" />
-    <testcase classname="convex.convex-016" name="kkt_ipopt[ipopt]" time="0.001945" />
-    <testcase classname="convex.convex-016" name="second_order[paper]" time="0.000058" />
-    <testcase classname="convex.convex-016" name="second_order[ipopt]" time="0.001945" />
-    <testcase classname="convex.convex-016" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-016" name="reference_agreement[ipopt+fatrop]" time="0.000594" />
-    <testcase classname="convex.convex-016" name="global_convex[paper]" time="0.000058" />
-    <testcase classname="convex.convex-016" name="global_convex[ipopt]" time="0.001945" />
-    <testcase classname="convex.convex-016" name="best_known[best_known]" time="0.001138" />
-    <testcase classname="convex.convex-016" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-016" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-016" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-016" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-017" name="consistency[paper]" time="0.000132" />
-    <testcase classname="convex.convex-017" name="consistency[ipopt]" time="0.008007" />
-    <testcase classname="convex.convex-017" name="kkt_paper[paper]" time="0.000132" />
-    <testcase classname="convex.convex-017" name="kkt_ipopt[ipopt]" time="0.008007" />
-    <testcase classname="convex.convex-017" name="second_order[paper]" time="0.000132" />
-    <testcase classname="convex.convex-017" name="second_order[ipopt]" time="0.008007" />
-    <testcase classname="convex.convex-017" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-017" name="reference_agreement[ipopt+fatrop]" time="0.000903" />
-    <testcase classname="convex.convex-017" name="global_convex[paper]" time="0.000132" />
-    <testcase classname="convex.convex-017" name="global_convex[ipopt]" time="0.008007" />
-    <testcase classname="convex.convex-017" name="best_known[best_known]" time="0.003846" />
-    <testcase classname="convex.convex-017" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-017" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-017" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-017" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-018" name="consistency[paper]" time="0.000092" />
-    <testcase classname="convex.convex-018" name="consistency[ipopt]" time="0.002231" />
-    <testcase classname="convex.convex-018" name="kkt_paper[paper]" time="0.000092" />
-    <testcase classname="convex.convex-018" name="kkt_ipopt[ipopt]" time="0.002231" />
-    <testcase classname="convex.convex-018" name="second_order[paper]" time="0.000092" />
-    <testcase classname="convex.convex-018" name="second_order[ipopt]" time="0.002231" />
-    <testcase classname="convex.convex-018" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-018" name="reference_agreement[ipopt+fatrop]" time="0.000899" />
-    <testcase classname="convex.convex-018" name="global_convex[paper]" time="0.000092" />
-    <testcase classname="convex.convex-018" name="global_convex[ipopt]" time="0.002231" />
-    <testcase classname="convex.convex-018" name="best_known[best_known]" time="0.001357" />
-    <testcase classname="convex.convex-018" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-018" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-018" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-018" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-019" name="consistency[paper]" time="0.002667" />
-    <testcase classname="convex.convex-019" name="consistency[ipopt]" time="0.002692" />
-    <testcase classname="convex.convex-019" name="kkt_paper[paper]" time="0.002667" />
-    <testcase classname="convex.convex-019" name="kkt_ipopt[ipopt]" time="0.002692" />
-    <testcase classname="convex.convex-019" name="second_order[paper]" time="0.002667" />
-    <testcase classname="convex.convex-019" name="second_order[ipopt]" time="0.002692" />
-    <testcase classname="convex.convex-019" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-019" name="reference_agreement[ipopt+fatrop]" time="0.000970" />
-    <testcase classname="convex.convex-019" name="global_convex[paper]" time="0.002667" />
-    <testcase classname="convex.convex-019" name="global_convex[ipopt]" time="0.002692" />
-    <testcase classname="convex.convex-019" name="best_known[best_known]" time="0.002218" />
-    <testcase classname="convex.convex-019" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-019" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-019" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-019" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-020" name="consistency[paper]" time="0.000075" />
-    <testcase classname="convex.convex-020" name="consistency[ipopt]" time="0.002083" />
-    <testcase classname="convex.convex-020" name="kkt_paper[paper]" time="0.000075" />
-    <testcase classname="convex.convex-020" name="kkt_ipopt[ipopt]" time="0.002083" />
-    <testcase classname="convex.convex-020" name="second_order[paper]" time="0.000075" />
-    <testcase classname="convex.convex-020" name="second_order[ipopt]" time="0.002083" />
-    <testcase classname="convex.convex-020" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-020" name="reference_agreement[ipopt+fatrop]" time="0.001094" />
-    <testcase classname="convex.convex-020" name="global_convex[paper]" time="0.000075" />
-    <testcase classname="convex.convex-020" name="global_convex[ipopt]" time="0.002083" />
-    <testcase classname="convex.convex-020" name="best_known[best_known]" time="0.001525" />
-    <testcase classname="convex.convex-020" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-020" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-020" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-020" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-021" name="consistency[paper]" time="0.000499" />
-    <testcase classname="convex.convex-021" name="consistency[ipopt]" time="0.007916" />
-    <testcase classname="convex.convex-021" name="kkt_paper[paper]" time="0.000499" />
-    <testcase classname="convex.convex-021" name="kkt_ipopt[ipopt]" time="0.007916" />
-    <testcase classname="convex.convex-021" name="second_order[paper]" time="0.000499" />
-    <testcase classname="convex.convex-021" name="second_order[ipopt]" time="0.007916" />
-    <testcase classname="convex.convex-021" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-021" name="reference_agreement[ipopt+fatrop]" time="0.001194" />
-    <testcase classname="convex.convex-021" name="global_convex[paper]" time="0.000499" />
-    <testcase classname="convex.convex-021" name="global_convex[ipopt]" time="0.007916" />
-    <testcase classname="convex.convex-021" name="best_known[best_known]" time="0.022676" />
-    <testcase classname="convex.convex-021" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-021" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-021" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-021" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-022" name="consistency[paper]" time="0.000102" />
-    <testcase classname="convex.convex-022" name="consistency[ipopt]" time="0.002291" />
-    <testcase classname="convex.convex-022" name="kkt_paper[paper]" time="0.000102" />
-    <testcase classname="convex.convex-022" name="kkt_ipopt[ipopt]" time="0.002291" />
-    <testcase classname="convex.convex-022" name="second_order[paper]" time="0.000102" />
-    <testcase classname="convex.convex-022" name="second_order[ipopt]" time="0.002291" />
-    <testcase classname="convex.convex-022" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-022" name="reference_agreement[ipopt+fatrop]" time="0.004873" />
-    <testcase classname="convex.convex-022" name="global_convex[paper]" time="0.000102" />
-    <testcase classname="convex.convex-022" name="global_convex[ipopt]" time="0.002291" />
-    <testcase classname="convex.convex-022" name="best_known[best_known]" time="0.010784" />
-    <testcase classname="convex.convex-022" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-022" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-022" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-022" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-023" name="consistency[paper]" time="0.000544" />
-    <testcase classname="convex.convex-023" name="consistency[ipopt]" time="0.005102" />
-    <testcase classname="convex.convex-023" name="kkt_paper[paper]" time="0.000544" />
-    <testcase classname="convex.convex-023" name="kkt_ipopt[ipopt]" time="0.005102" />
-    <testcase classname="convex.convex-023" name="second_order[paper]" time="0.000544" />
-    <testcase classname="convex.convex-023" name="second_order[ipopt]" time="0.005102" />
-    <testcase classname="convex.convex-023" name="agreement[both]" time="0.000000" />
-    <testcase classname="convex.convex-023" name="reference_agreement[ipopt+fatrop]" time="0.002282" />
-    <testcase classname="convex.convex-023" name="global_convex[paper]" time="0.000544" />
-    <testcase classname="convex.convex-023" name="global_convex[ipopt]" time="0.005102" />
-    <testcase classname="convex.convex-023" name="best_known[best_known]" time="0.002193" />
-    <testcase classname="convex.convex-023" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="convex.convex-023" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="convex.convex-023" name="timing[paper]" time="0.000000" />
-    <testcase classname="convex.convex-023" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-000" name="consistency[paper]" time="0.000103" />
-    <testcase classname="random_m1.m1-000" name="consistency[ipopt]" time="0.008993" />
-    <testcase classname="random_m1.m1-000" name="kkt_paper[paper]" time="0.000103" />
-    <testcase classname="random_m1.m1-000" name="kkt_ipopt[ipopt]" time="0.008993" />
-    <testcase classname="random_m1.m1-000" name="second_order[paper]" time="0.000103" />
-    <testcase classname="random_m1.m1-000" name="second_order[ipopt]" time="0.008993" />
-    <testcase classname="random_m1.m1-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-000" name="reference_agreement[ipopt+fatrop]" time="0.005967" />
-    <testcase classname="random_m1.m1-000" name="best_known[best_known]" time="0.024318" />
-    <testcase classname="random_m1.m1-000" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-000" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-001" name="consistency[paper]" time="0.000167" />
-    <testcase classname="random_m1.m1-001" name="consistency[ipopt]" time="0.003307" />
-    <testcase classname="random_m1.m1-001" name="kkt_paper[paper]" time="0.000167" />
-    <testcase classname="random_m1.m1-001" name="kkt_ipopt[ipopt]" time="0.003307" />
-    <testcase classname="random_m1.m1-001" name="second_order[paper]" time="0.000167" />
-    <testcase classname="random_m1.m1-001" name="second_order[ipopt]" time="0.003307" />
-    <testcase classname="random_m1.m1-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-001" name="reference_agreement[ipopt+fatrop]" time="0.001282" />
-    <testcase classname="random_m1.m1-001" name="best_known[best_known]" time="0.022943" />
-    <testcase classname="random_m1.m1-001" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-001" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-002" name="consistency[paper]" time="0.000111" />
-    <testcase classname="random_m1.m1-002" name="consistency[ipopt]" time="0.004380" />
-    <testcase classname="random_m1.m1-002" name="kkt_paper[paper]" time="0.000111" />
-    <testcase classname="random_m1.m1-002" name="kkt_ipopt[ipopt]" time="0.004380" />
-    <testcase classname="random_m1.m1-002" name="second_order[paper]" time="0.000111" />
-    <testcase classname="random_m1.m1-002" name="second_order[ipopt]" time="0.004380" />
-    <testcase classname="random_m1.m1-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-002" name="reference_agreement[ipopt+fatrop]" time="0.007155" />
-    <testcase classname="random_m1.m1-002" name="best_known[best_known]" time="0.018000" />
-    <testcase classname="random_m1.m1-002" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-002" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-003" name="consistency[paper]" time="0.000263" />
-    <testcase classname="random_m1.m1-003" name="consistency[ipopt]" time="0.009018" />
-    <testcase classname="random_m1.m1-003" name="kkt_paper[paper]" time="0.000263" />
-    <testcase classname="random_m1.m1-003" name="kkt_ipopt[ipopt]" time="0.009018" />
-    <testcase classname="random_m1.m1-003" name="second_order[paper]" time="0.000263" />
-    <testcase classname="random_m1.m1-003" name="second_order[ipopt]" time="0.009018" />
-    <testcase classname="random_m1.m1-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-003" name="reference_agreement[ipopt+fatrop]" time="0.005822" />
-    <testcase classname="random_m1.m1-003" name="best_known[best_known]" time="0.117278" />
-    <testcase classname="random_m1.m1-003" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-003" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-004" name="consistency[paper]" time="0.000110" />
-    <testcase classname="random_m1.m1-004" name="consistency[ipopt]" time="0.003720" />
-    <testcase classname="random_m1.m1-004" name="kkt_paper[paper]" time="0.000110" />
-    <testcase classname="random_m1.m1-004" name="kkt_ipopt[ipopt]" time="0.003720" />
-    <testcase classname="random_m1.m1-004" name="second_order[paper]" time="0.000110" />
-    <testcase classname="random_m1.m1-004" name="second_order[ipopt]" time="0.003720" />
-    <testcase classname="random_m1.m1-004" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-004" name="reference_agreement[ipopt+fatrop]" time="0.001441" />
-    <testcase classname="random_m1.m1-004" name="best_known[best_known]" time="0.028503" />
-    <testcase classname="random_m1.m1-004" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-004" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-004" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-004" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-005" name="consistency[paper]" time="0.000072" />
-    <testcase classname="random_m1.m1-005" name="consistency[ipopt]" time="0.003522" />
-    <testcase classname="random_m1.m1-005" name="kkt_paper[paper]" time="0.000072" />
-    <testcase classname="random_m1.m1-005" name="kkt_ipopt[ipopt]" time="0.003522" />
-    <testcase classname="random_m1.m1-005" name="second_order[paper]" time="0.000072" />
-    <testcase classname="random_m1.m1-005" name="second_order[ipopt]" time="0.003522" />
-    <testcase classname="random_m1.m1-005" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-005" name="reference_agreement[ipopt+fatrop]" time="0.001259" />
-    <testcase classname="random_m1.m1-005" name="best_known[best_known]" time="0.002363" />
-    <testcase classname="random_m1.m1-005" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-005" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-005" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-005" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-006" name="consistency[paper]" time="0.000112" />
-    <testcase classname="random_m1.m1-006" name="consistency[ipopt]" time="0.010154" />
-    <testcase classname="random_m1.m1-006" name="kkt_paper[paper]" time="0.000112" />
-    <testcase classname="random_m1.m1-006" name="kkt_ipopt[ipopt]" time="0.010154" />
-    <testcase classname="random_m1.m1-006" name="second_order[paper]" time="0.000112" />
-    <testcase classname="random_m1.m1-006" name="second_order[ipopt]" time="0.010154" />
-    <testcase classname="random_m1.m1-006" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-006" name="reference_agreement[ipopt+fatrop]" time="0.003118" />
-    <testcase classname="random_m1.m1-006" name="best_known[best_known]" time="0.037839" />
-    <testcase classname="random_m1.m1-006" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-006" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-006" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-006" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-007" name="consistency[paper]" time="0.000110" />
-    <testcase classname="random_m1.m1-007" name="consistency[ipopt]" time="0.003786" />
-    <testcase classname="random_m1.m1-007" name="kkt_paper[paper]" time="0.000110" />
-    <testcase classname="random_m1.m1-007" name="kkt_ipopt[ipopt]" time="0.003786" />
-    <testcase classname="random_m1.m1-007" name="second_order[paper]" time="0.000110" />
-    <testcase classname="random_m1.m1-007" name="second_order[ipopt]" time="0.003786" />
-    <testcase classname="random_m1.m1-007" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-007" name="reference_agreement[ipopt+fatrop]" time="0.001376" />
-    <testcase classname="random_m1.m1-007" name="best_known[best_known]" time="0.018831" />
-    <testcase classname="random_m1.m1-007" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-007" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-007" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-007" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-008" name="consistency[paper]" time="0.000226" />
-    <testcase classname="random_m1.m1-008" name="consistency[ipopt]" time="0.003426" />
-    <testcase classname="random_m1.m1-008" name="kkt_paper[paper]" time="0.000226" />
-    <testcase classname="random_m1.m1-008" name="kkt_ipopt[ipopt]" time="0.003426" />
-    <testcase classname="random_m1.m1-008" name="second_order[paper]" time="0.000226" />
-    <testcase classname="random_m1.m1-008" name="second_order[ipopt]" time="0.003426" />
-    <testcase classname="random_m1.m1-008" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-008" name="reference_agreement[ipopt+fatrop]" time="0.001667" />
-    <testcase classname="random_m1.m1-008" name="best_known[best_known]" time="0.070585" />
-    <testcase classname="random_m1.m1-008" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-008" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-008" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-008" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-009" name="consistency[paper]" time="0.000141" />
-    <testcase classname="random_m1.m1-009" name="consistency[ipopt]" time="0.007191" />
-    <testcase classname="random_m1.m1-009" name="kkt_paper[paper]" time="0.000141" />
-    <testcase classname="random_m1.m1-009" name="kkt_ipopt[ipopt]" time="0.007191" />
-    <testcase classname="random_m1.m1-009" name="second_order[paper]" time="0.000141" />
-    <testcase classname="random_m1.m1-009" name="second_order[ipopt]" time="0.007191" />
-    <testcase classname="random_m1.m1-009" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-009" name="reference_agreement[ipopt+fatrop]" time="0.002907" />
-    <testcase classname="random_m1.m1-009" name="best_known[best_known]" time="0.085188" />
-    <testcase classname="random_m1.m1-009" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-009" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-009" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-009" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-010" name="consistency[paper]" time="0.000092" />
-    <testcase classname="random_m1.m1-010" name="consistency[ipopt]" time="0.007765" />
-    <testcase classname="random_m1.m1-010" name="kkt_paper[paper]" time="0.000092" />
-    <testcase classname="random_m1.m1-010" name="kkt_ipopt[ipopt]" time="0.007765" />
-    <testcase classname="random_m1.m1-010" name="second_order[paper]" time="0.000092" />
-    <testcase classname="random_m1.m1-010" name="second_order[ipopt]" time="0.007765" />
-    <testcase classname="random_m1.m1-010" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-010" name="reference_agreement[ipopt+fatrop]" time="0.002646" />
-    <testcase classname="random_m1.m1-010" name="best_known[best_known]" time="0.001984" />
-    <testcase classname="random_m1.m1-010" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-010" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-010" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-010" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-011" name="consistency[paper]" time="0.000115" />
-    <testcase classname="random_m1.m1-011" name="consistency[ipopt]" time="0.004519" />
-    <testcase classname="random_m1.m1-011" name="kkt_paper[paper]" time="0.000115" />
-    <testcase classname="random_m1.m1-011" name="kkt_ipopt[ipopt]" time="0.004519" />
-    <testcase classname="random_m1.m1-011" name="second_order[paper]" time="0.000115" />
-    <testcase classname="random_m1.m1-011" name="second_order[ipopt]" time="0.004519" />
-    <testcase classname="random_m1.m1-011" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-011" name="reference_agreement[ipopt+fatrop]" time="0.002110" />
-    <testcase classname="random_m1.m1-011" name="best_known[best_known]" time="0.034635" />
-    <testcase classname="random_m1.m1-011" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-011" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-011" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-011" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-012" name="consistency[paper]" time="0.000076" />
-    <testcase classname="random_m1.m1-012" name="consistency[ipopt]" time="0.002353" />
-    <testcase classname="random_m1.m1-012" name="kkt_paper[paper]" time="0.000076" />
-    <testcase classname="random_m1.m1-012" name="kkt_ipopt[ipopt]" time="0.002353" />
-    <testcase classname="random_m1.m1-012" name="second_order[paper]" time="0.000076" />
-    <testcase classname="random_m1.m1-012" name="second_order[ipopt]" time="0.002353" />
-    <testcase classname="random_m1.m1-012" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-012" name="reference_agreement[ipopt+fatrop]" time="0.000807" />
-    <testcase classname="random_m1.m1-012" name="best_known[best_known]" time="0.002882" />
-    <testcase classname="random_m1.m1-012" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-012" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-012" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-012" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-013" name="consistency[paper]" time="0.000138" />
-    <testcase classname="random_m1.m1-013" name="consistency[ipopt]" time="0.003281" />
-    <testcase classname="random_m1.m1-013" name="kkt_paper[paper]" time="0.000138" />
-    <testcase classname="random_m1.m1-013" name="kkt_ipopt[ipopt]" time="0.003281" />
-    <testcase classname="random_m1.m1-013" name="second_order[paper]" time="0.000138" />
-    <testcase classname="random_m1.m1-013" name="second_order[ipopt]" time="0.003281" />
-    <testcase classname="random_m1.m1-013" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-013" name="reference_agreement[ipopt+fatrop]" time="0.001037" />
-    <testcase classname="random_m1.m1-013" name="best_known[best_known]" time="0.077961" />
-    <testcase classname="random_m1.m1-013" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-013" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-013" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-013" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-014" name="consistency[paper]" time="0.000139" />
-    <testcase classname="random_m1.m1-014" name="consistency[ipopt]" time="0.003230" />
-    <testcase classname="random_m1.m1-014" name="kkt_paper[paper]" time="0.000139" />
-    <testcase classname="random_m1.m1-014" name="kkt_ipopt[ipopt]" time="0.003230" />
-    <testcase classname="random_m1.m1-014" name="second_order[paper]" time="0.000139" />
-    <testcase classname="random_m1.m1-014" name="second_order[ipopt]" time="0.003230" />
-    <testcase classname="random_m1.m1-014" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-014" name="reference_agreement[ipopt+fatrop]" time="0.001775" />
-    <testcase classname="random_m1.m1-014" name="best_known[best_known]" time="0.031382" />
-    <testcase classname="random_m1.m1-014" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-014" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-014" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-014" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-015" name="consistency[paper]" time="0.000079" />
-    <testcase classname="random_m1.m1-015" name="consistency[ipopt]" time="0.004936" />
-    <testcase classname="random_m1.m1-015" name="kkt_paper[paper]" time="0.000079" />
-    <testcase classname="random_m1.m1-015" name="kkt_ipopt[ipopt]" time="0.004936" />
-    <testcase classname="random_m1.m1-015" name="second_order[paper]" time="0.000079" />
-    <testcase classname="random_m1.m1-015" name="second_order[ipopt]" time="0.004936" />
-    <testcase classname="random_m1.m1-015" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-015" name="reference_agreement[ipopt+fatrop]" time="0.003866" />
-    <testcase classname="random_m1.m1-015" name="best_known[best_known]" time="0.001944" />
-    <testcase classname="random_m1.m1-015" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-015" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-015" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-015" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-016" name="consistency[paper]" time="0.000120" />
-    <testcase classname="random_m1.m1-016" name="consistency[ipopt]" time="0.003151" />
-    <testcase classname="random_m1.m1-016" name="kkt_paper[paper]" time="0.000120" />
-    <testcase classname="random_m1.m1-016" name="kkt_ipopt[ipopt]" time="0.003151" />
-    <testcase classname="random_m1.m1-016" name="second_order[paper]" time="0.000120" />
-    <testcase classname="random_m1.m1-016" name="second_order[ipopt]" time="0.003151" />
-    <testcase classname="random_m1.m1-016" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-016" name="reference_agreement[ipopt+fatrop]" time="0.001568" />
-    <testcase classname="random_m1.m1-016" name="best_known[best_known]" time="0.024697" />
-    <testcase classname="random_m1.m1-016" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-016" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-016" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-016" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-017" name="consistency[paper]" time="0.000097" />
-    <testcase classname="random_m1.m1-017" name="consistency[ipopt]" time="0.003971" />
-    <testcase classname="random_m1.m1-017" name="kkt_paper[paper]" time="0.000097" />
-    <testcase classname="random_m1.m1-017" name="kkt_ipopt[ipopt]" time="0.003971" />
-    <testcase classname="random_m1.m1-017" name="second_order[paper]" time="0.000097" />
-    <testcase classname="random_m1.m1-017" name="second_order[ipopt]" time="0.003971" />
-    <testcase classname="random_m1.m1-017" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-017" name="reference_agreement[ipopt+fatrop]" time="0.003490" />
-    <testcase classname="random_m1.m1-017" name="best_known[best_known]" time="0.003637" />
-    <testcase classname="random_m1.m1-017" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-017" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-017" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-017" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-018" name="consistency[paper]" time="0.000096" />
-    <testcase classname="random_m1.m1-018" name="consistency[ipopt]" time="0.002929" />
-    <testcase classname="random_m1.m1-018" name="kkt_paper[paper]" time="0.000096" />
-    <testcase classname="random_m1.m1-018" name="kkt_ipopt[ipopt]" time="0.002929" />
-    <testcase classname="random_m1.m1-018" name="second_order[paper]" time="0.000096" />
-    <testcase classname="random_m1.m1-018" name="second_order[ipopt]" time="0.002929" />
-    <testcase classname="random_m1.m1-018" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-018" name="reference_agreement[ipopt+fatrop]" time="0.001510" />
-    <testcase classname="random_m1.m1-018" name="best_known[best_known]" time="0.014607" />
-    <testcase classname="random_m1.m1-018" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-018" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-018" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-018" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-019" name="consistency[paper]" time="0.000124" />
-    <testcase classname="random_m1.m1-019" name="consistency[ipopt]" time="0.003926" />
-    <testcase classname="random_m1.m1-019" name="kkt_paper[paper]" time="0.000124" />
-    <testcase classname="random_m1.m1-019" name="kkt_ipopt[ipopt]" time="0.003926" />
-    <testcase classname="random_m1.m1-019" name="second_order[paper]" time="0.000124" />
-    <testcase classname="random_m1.m1-019" name="second_order[ipopt]" time="0.003926" />
-    <testcase classname="random_m1.m1-019" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-019" name="reference_agreement[ipopt+fatrop]" time="0.001950" />
-    <testcase classname="random_m1.m1-019" name="best_known[best_known]" time="0.297401" />
-    <testcase classname="random_m1.m1-019" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-019" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-019" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-019" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-020" name="consistency[paper]" time="0.000090" />
-    <testcase classname="random_m1.m1-020" name="consistency[ipopt]" time="0.002859" />
-    <testcase classname="random_m1.m1-020" name="kkt_paper[paper]" time="0.000090" />
-    <testcase classname="random_m1.m1-020" name="kkt_ipopt[ipopt]" time="0.002859" />
-    <testcase classname="random_m1.m1-020" name="second_order[paper]" time="0.000090" />
-    <testcase classname="random_m1.m1-020" name="second_order[ipopt]" time="0.002859" />
-    <testcase classname="random_m1.m1-020" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-020" name="reference_agreement[ipopt+fatrop]" time="0.001074" />
-    <testcase classname="random_m1.m1-020" name="best_known[best_known]" time="0.002570" />
-    <testcase classname="random_m1.m1-020" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-020" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-020" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-020" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-021" name="consistency[paper]" time="0.000080" />
-    <testcase classname="random_m1.m1-021" name="consistency[ipopt]" time="0.002574" />
-    <testcase classname="random_m1.m1-021" name="kkt_paper[paper]" time="0.000080" />
-    <testcase classname="random_m1.m1-021" name="kkt_ipopt[ipopt]" time="0.002574" />
-    <testcase classname="random_m1.m1-021" name="second_order[paper]" time="0.000080" />
-    <testcase classname="random_m1.m1-021" name="second_order[ipopt]" time="0.002574" />
-    <testcase classname="random_m1.m1-021" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-021" name="reference_agreement[ipopt+fatrop]" time="0.000815" />
-    <testcase classname="random_m1.m1-021" name="best_known[best_known]" time="0.005678" />
-    <testcase classname="random_m1.m1-021" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-021" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-021" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-021" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-022" name="consistency[paper]" time="0.000120" />
-    <testcase classname="random_m1.m1-022" name="consistency[ipopt]" time="0.004543" />
-    <testcase classname="random_m1.m1-022" name="kkt_paper[paper]" time="0.000120" />
-    <testcase classname="random_m1.m1-022" name="kkt_ipopt[ipopt]" time="0.004543" />
-    <testcase classname="random_m1.m1-022" name="second_order[paper]" time="0.000120" />
-    <testcase classname="random_m1.m1-022" name="second_order[ipopt]" time="0.004543" />
-    <testcase classname="random_m1.m1-022" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-022" name="reference_agreement[ipopt+fatrop]" time="0.003303" />
-    <testcase classname="random_m1.m1-022" name="best_known[best_known]" time="0.080122" />
-    <testcase classname="random_m1.m1-022" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-022" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-022" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-022" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-023" name="consistency[paper]" time="0.000116" />
-    <testcase classname="random_m1.m1-023" name="consistency[ipopt]" time="0.002362" />
-    <testcase classname="random_m1.m1-023" name="kkt_paper[paper]" time="0.000116" />
-    <testcase classname="random_m1.m1-023" name="kkt_ipopt[ipopt]" time="0.002362" />
-    <testcase classname="random_m1.m1-023" name="second_order[paper]" time="0.000116" />
-    <testcase classname="random_m1.m1-023" name="second_order[ipopt]" time="0.002362" />
-    <testcase classname="random_m1.m1-023" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m1.m1-023" name="reference_agreement[ipopt+fatrop]" time="0.001190" />
-    <testcase classname="random_m1.m1-023" name="best_known[best_known]" time="0.003646" />
-    <testcase classname="random_m1.m1-023" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-023" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m1.m1-023" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m1.m1-023" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-000" name="consistency[paper]" time="0.000284" />
-    <testcase classname="random_m2.m2-000" name="consistency[ipopt]" time="0.003853" />
-    <testcase classname="random_m2.m2-000" name="kkt_paper[paper]" time="0.000284" />
-    <testcase classname="random_m2.m2-000" name="kkt_ipopt[ipopt]" time="0.003853" />
-    <testcase classname="random_m2.m2-000" name="second_order[paper]" time="0.000284" />
-    <testcase classname="random_m2.m2-000" name="second_order[ipopt]" time="0.003853" />
-    <testcase classname="random_m2.m2-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-000" name="reference_agreement[ipopt+fatrop]" time="0.001485" />
-    <testcase classname="random_m2.m2-000" name="best_known[best_known]" time="0.046314" />
-    <testcase classname="random_m2.m2-000" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-000" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-001" name="consistency[paper]" time="0.000435" />
-    <testcase classname="random_m2.m2-001" name="consistency[ipopt]" time="0.008168" />
-    <testcase classname="random_m2.m2-001" name="kkt_paper[paper]" time="0.000435" />
-    <testcase classname="random_m2.m2-001" name="kkt_ipopt[ipopt]" time="0.008168" />
-    <testcase classname="random_m2.m2-001" name="second_order[paper]" time="0.000435" />
-    <testcase classname="random_m2.m2-001" name="second_order[ipopt]" time="0.008168" />
-    <testcase classname="random_m2.m2-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-001" name="reference_agreement[ipopt+fatrop]" time="0.001415" />
-    <testcase classname="random_m2.m2-001" name="best_known[best_known]" time="0.014350" />
-    <testcase classname="random_m2.m2-001" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-001" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-002" name="consistency[paper]" time="0.000382" />
-    <testcase classname="random_m2.m2-002" name="consistency[ipopt]" time="0.003114" />
-    <testcase classname="random_m2.m2-002" name="kkt_paper[paper]" time="0.000382" />
-    <testcase classname="random_m2.m2-002" name="kkt_ipopt[ipopt]" time="0.003114" />
-    <testcase classname="random_m2.m2-002" name="second_order[paper]" time="0.000382" />
-    <testcase classname="random_m2.m2-002" name="second_order[ipopt]" time="0.003114" />
-    <testcase classname="random_m2.m2-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-002" name="reference_agreement[ipopt+fatrop]" time="0.001446" />
-    <testcase classname="random_m2.m2-002" name="best_known[best_known]" time="0.081086" />
-    <testcase classname="random_m2.m2-002" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-002" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-003" name="consistency[paper]" time="0.000441" />
-    <testcase classname="random_m2.m2-003" name="consistency[ipopt]" time="0.004592" />
-    <testcase classname="random_m2.m2-003" name="kkt_paper[paper]" time="0.000441" />
-    <testcase classname="random_m2.m2-003" name="kkt_ipopt[ipopt]" time="0.004592" />
-    <testcase classname="random_m2.m2-003" name="second_order[paper]" time="0.000441" />
-    <testcase classname="random_m2.m2-003" name="second_order[ipopt]" time="0.004592" />
-    <testcase classname="random_m2.m2-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-003" name="reference_agreement[ipopt+fatrop]" time="0.001965" />
-    <testcase classname="random_m2.m2-003" name="best_known[best_known]" time="0.089725" />
-    <testcase classname="random_m2.m2-003" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-003" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-004" name="consistency[paper]" time="0.000436" />
-    <testcase classname="random_m2.m2-004" name="consistency[ipopt]" time="0.003073" />
-    <testcase classname="random_m2.m2-004" name="kkt_paper[paper]" time="0.000436" />
-    <testcase classname="random_m2.m2-004" name="kkt_ipopt[ipopt]" time="0.003073" />
-    <testcase classname="random_m2.m2-004" name="second_order[paper]" time="0.000436" />
-    <testcase classname="random_m2.m2-004" name="second_order[ipopt]" time="0.003073" />
-    <testcase classname="random_m2.m2-004" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-004" name="reference_agreement[ipopt+fatrop]" time="0.001753" />
-    <testcase classname="random_m2.m2-004" name="best_known[best_known]" time="0.033098" />
-    <testcase classname="random_m2.m2-004" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-004" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-004" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-004" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-005" name="consistency[paper]" time="0.000117" />
-    <testcase classname="random_m2.m2-005" name="consistency[ipopt]" time="0.002408" />
-    <testcase classname="random_m2.m2-005" name="kkt_paper[paper]" time="0.000117" />
-    <testcase classname="random_m2.m2-005" name="kkt_ipopt[ipopt]" time="0.002408" />
-    <testcase classname="random_m2.m2-005" name="second_order[paper]" time="0.000117" />
-    <testcase classname="random_m2.m2-005" name="second_order[ipopt]" time="0.002408" />
-    <testcase classname="random_m2.m2-005" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-005" name="reference_agreement[ipopt+fatrop]" time="0.001123" />
-    <testcase classname="random_m2.m2-005" name="best_known[best_known]" time="0.002036" />
-    <testcase classname="random_m2.m2-005" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-005" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-005" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-005" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-006" name="consistency[paper]" time="0.000367" />
-    <testcase classname="random_m2.m2-006" name="consistency[ipopt]" time="0.002978" />
-    <testcase classname="random_m2.m2-006" name="kkt_paper[paper]" time="0.000367" />
-    <testcase classname="random_m2.m2-006" name="kkt_ipopt[ipopt]" time="0.002978" />
-    <testcase classname="random_m2.m2-006" name="second_order[paper]" time="0.000367" />
-    <testcase classname="random_m2.m2-006" name="second_order[ipopt]" time="0.002978" />
-    <testcase classname="random_m2.m2-006" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-006" name="reference_agreement[ipopt+fatrop]" time="0.001541" />
-    <testcase classname="random_m2.m2-006" name="best_known[best_known]" time="0.019102" />
-    <testcase classname="random_m2.m2-006" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-006" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-006" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-006" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-007" name="consistency[paper]" time="0.000385" />
-    <testcase classname="random_m2.m2-007" name="consistency[ipopt]" time="0.003491" />
-    <testcase classname="random_m2.m2-007" name="kkt_paper[paper]" time="0.000385" />
-    <testcase classname="random_m2.m2-007" name="kkt_ipopt[ipopt]" time="0.003491" />
-    <testcase classname="random_m2.m2-007" name="second_order[paper]" time="0.000385" />
-    <testcase classname="random_m2.m2-007" name="second_order[ipopt]" time="0.003491" />
-    <testcase classname="random_m2.m2-007" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-007" name="reference_agreement[ipopt+fatrop]" time="0.001176" />
-    <testcase classname="random_m2.m2-007" name="best_known[best_known]" time="0.036681" />
-    <testcase classname="random_m2.m2-007" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-007" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-007" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-007" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-008" name="consistency[paper]" time="0.000392" />
-    <testcase classname="random_m2.m2-008" name="consistency[ipopt]" time="0.003098" />
-    <testcase classname="random_m2.m2-008" name="kkt_paper[paper]" time="0.000392" />
-    <testcase classname="random_m2.m2-008" name="kkt_ipopt[ipopt]" time="0.003098" />
-    <testcase classname="random_m2.m2-008" name="second_order[paper]" time="0.000392" />
-    <testcase classname="random_m2.m2-008" name="second_order[ipopt]" time="0.003098" />
-    <testcase classname="random_m2.m2-008" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-008" name="reference_agreement[ipopt+fatrop]" time="0.001794" />
-    <testcase classname="random_m2.m2-008" name="best_known[best_known]" time="0.019521" />
-    <testcase classname="random_m2.m2-008" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-008" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-008" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-008" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-009" name="consistency[paper]" time="0.000507" />
-    <testcase classname="random_m2.m2-009" name="consistency[ipopt]" time="0.007182" />
-    <testcase classname="random_m2.m2-009" name="kkt_paper[paper]" time="0.000507" />
-    <testcase classname="random_m2.m2-009" name="kkt_ipopt[ipopt]" time="0.007182" />
-    <testcase classname="random_m2.m2-009" name="second_order[paper]" time="0.000507" />
-    <testcase classname="random_m2.m2-009" name="second_order[ipopt]" time="0.007182" />
-    <testcase classname="random_m2.m2-009" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-009" name="reference_agreement[ipopt+fatrop]" time="0.001627" />
-    <testcase classname="random_m2.m2-009" name="best_known[best_known]" time="0.059339" />
-    <testcase classname="random_m2.m2-009" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-009" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-009" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-009" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-010" name="consistency[paper]" time="0.000325" />
-    <testcase classname="random_m2.m2-010" name="consistency[ipopt]" time="0.008394" />
-    <testcase classname="random_m2.m2-010" name="kkt_paper[paper]" time="0.000325" />
-    <testcase classname="random_m2.m2-010" name="kkt_ipopt[ipopt]" time="0.008394" />
-    <testcase classname="random_m2.m2-010" name="second_order[paper]" time="0.000325" />
-    <testcase classname="random_m2.m2-010" name="second_order[ipopt]" time="0.008394" />
-    <testcase classname="random_m2.m2-010" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-010" name="reference_agreement[ipopt+fatrop]" time="0.001127" />
-    <testcase classname="random_m2.m2-010" name="best_known[best_known]" time="0.002122" />
-    <testcase classname="random_m2.m2-010" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-010" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-010" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-010" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-011" name="consistency[paper]" time="0.000196" />
-    <testcase classname="random_m2.m2-011" name="consistency[ipopt]" time="0.005629" />
-    <testcase classname="random_m2.m2-011" name="kkt_paper[paper]" time="0.000196" />
-    <testcase classname="random_m2.m2-011" name="kkt_ipopt[ipopt]" time="0.005629" />
-    <testcase classname="random_m2.m2-011" name="second_order[paper]" time="0.000196" />
-    <testcase classname="random_m2.m2-011" name="second_order[ipopt]" time="0.005629" />
-    <testcase classname="random_m2.m2-011" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-011" name="reference_agreement[ipopt+fatrop]" time="0.001526" />
-    <testcase classname="random_m2.m2-011" name="best_known[best_known]" time="0.021977" />
-    <testcase classname="random_m2.m2-011" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-011" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-011" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-011" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-012" name="consistency[paper]" time="0.000183" />
-    <testcase classname="random_m2.m2-012" name="consistency[ipopt]" time="0.004871" />
-    <testcase classname="random_m2.m2-012" name="kkt_paper[paper]" time="0.000183" />
-    <testcase classname="random_m2.m2-012" name="kkt_ipopt[ipopt]" time="0.004871" />
-    <testcase classname="random_m2.m2-012" name="second_order[paper]" time="0.000183" />
-    <testcase classname="random_m2.m2-012" name="second_order[ipopt]" time="0.004871" />
-    <testcase classname="random_m2.m2-012" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-012" name="reference_agreement[ipopt+fatrop]" time="0.008506" />
-    <testcase classname="random_m2.m2-012" name="best_known[best_known]" time="0.006892" />
-    <testcase classname="random_m2.m2-012" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-012" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-012" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-012" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-013" name="consistency[paper]" time="0.000274" />
-    <testcase classname="random_m2.m2-013" name="consistency[ipopt]" time="0.011911" />
-    <testcase classname="random_m2.m2-013" name="kkt_paper[paper]" time="0.000274" />
-    <testcase classname="random_m2.m2-013" name="kkt_ipopt[ipopt]" time="0.011911" />
-    <testcase classname="random_m2.m2-013" name="second_order[paper]" time="0.000274" />
-    <testcase classname="random_m2.m2-013" name="second_order[ipopt]" time="0.011911" />
-    <testcase classname="random_m2.m2-013" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-013" name="reference_agreement[ipopt+fatrop]" time="0.006474" />
-    <testcase classname="random_m2.m2-013" name="best_known[best_known]" time="0.086481" />
-    <testcase classname="random_m2.m2-013" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-013" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-013" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-013" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-014" name="consistency[paper]" time="0.000342" />
-    <testcase classname="random_m2.m2-014" name="consistency[ipopt]" time="0.002801" />
-    <testcase classname="random_m2.m2-014" name="kkt_paper[paper]" time="0.000342" />
-    <testcase classname="random_m2.m2-014" name="kkt_ipopt[ipopt]" time="0.002801" />
-    <testcase classname="random_m2.m2-014" name="second_order[paper]" time="0.000342" />
-    <testcase classname="random_m2.m2-014" name="second_order[ipopt]" time="0.002801" />
-    <testcase classname="random_m2.m2-014" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-014" name="reference_agreement[ipopt+fatrop]" time="0.001314" />
-    <testcase classname="random_m2.m2-014" name="best_known[best_known]" time="0.028324" />
-    <testcase classname="random_m2.m2-014" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-014" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-014" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-014" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-015" name="consistency[paper]" time="0.000143" />
-    <testcase classname="random_m2.m2-015" name="consistency[ipopt]" time="0.006400" />
-    <testcase classname="random_m2.m2-015" name="kkt_paper[paper]" time="0.000143" />
-    <testcase classname="random_m2.m2-015" name="kkt_ipopt[ipopt]" time="0.006400" />
-    <testcase classname="random_m2.m2-015" name="second_order[paper]" time="0.000143" />
-    <testcase classname="random_m2.m2-015" name="second_order[ipopt]" time="0.006400" />
-    <testcase classname="random_m2.m2-015" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-015" name="reference_agreement[ipopt+fatrop]" time="0.001548" />
-    <testcase classname="random_m2.m2-015" name="best_known[best_known]" time="0.001905" />
-    <testcase classname="random_m2.m2-015" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-015" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-015" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-015" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-016" name="consistency[paper]" time="0.000468" />
-    <testcase classname="random_m2.m2-016" name="consistency[ipopt]" time="0.002689" />
-    <testcase classname="random_m2.m2-016" name="kkt_paper[paper]" time="0.000468" />
-    <testcase classname="random_m2.m2-016" name="kkt_ipopt[ipopt]" time="0.002689" />
-    <testcase classname="random_m2.m2-016" name="second_order[paper]" time="0.000468" />
-    <testcase classname="random_m2.m2-016" name="second_order[ipopt]" time="0.002689" />
-    <testcase classname="random_m2.m2-016" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-016" name="reference_agreement[ipopt+fatrop]" time="0.001573" />
-    <testcase classname="random_m2.m2-016" name="best_known[best_known]" time="0.016365" />
-    <testcase classname="random_m2.m2-016" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-016" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-016" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-016" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-017" name="consistency[paper]" time="0.000221" />
-    <testcase classname="random_m2.m2-017" name="consistency[ipopt]" time="0.002916" />
-    <testcase classname="random_m2.m2-017" name="kkt_paper[paper]" time="0.000221" />
-    <testcase classname="random_m2.m2-017" name="kkt_ipopt[ipopt]" time="0.002916" />
-    <testcase classname="random_m2.m2-017" name="second_order[paper]" time="0.000221" />
-    <testcase classname="random_m2.m2-017" name="second_order[ipopt]" time="0.002916" />
-    <testcase classname="random_m2.m2-017" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-017" name="reference_agreement[ipopt+fatrop]" time="0.000994" />
-    <testcase classname="random_m2.m2-017" name="best_known[best_known]" time="0.002969" />
-    <testcase classname="random_m2.m2-017" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-017" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-017" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-017" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-018" name="consistency[paper]" time="0.000268" />
-    <testcase classname="random_m2.m2-018" name="consistency[ipopt]" time="0.010716" />
-    <testcase classname="random_m2.m2-018" name="kkt_paper[paper]" time="0.000268" />
-    <testcase classname="random_m2.m2-018" name="kkt_ipopt[ipopt]" time="0.010716" />
-    <testcase classname="random_m2.m2-018" name="second_order[paper]" time="0.000268" />
-    <testcase classname="random_m2.m2-018" name="second_order[ipopt]" time="0.010716" />
-    <testcase classname="random_m2.m2-018" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-018" name="reference_agreement[ipopt+fatrop]" time="0.002651" />
-    <testcase classname="random_m2.m2-018" name="best_known[best_known]" time="0.029909" />
-    <testcase classname="random_m2.m2-018" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-018" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-018" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-018" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-019" name="consistency[paper]" time="0.000478" />
-    <testcase classname="random_m2.m2-019" name="consistency[ipopt]" time="0.004323" />
-    <testcase classname="random_m2.m2-019" name="kkt_paper[paper]" time="0.000478" />
-    <testcase classname="random_m2.m2-019" name="kkt_ipopt[ipopt]" time="0.004323" />
-    <testcase classname="random_m2.m2-019" name="second_order[paper]" time="0.000478" />
-    <testcase classname="random_m2.m2-019" name="second_order[ipopt]" time="0.004323" />
-    <testcase classname="random_m2.m2-019" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-019" name="reference_agreement[ipopt+fatrop]" time="0.001410" />
-    <testcase classname="random_m2.m2-019" name="best_known[best_known]" time="0.158125" />
-    <testcase classname="random_m2.m2-019" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-019" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-019" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-019" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-020" name="consistency[paper]" time="0.000235" />
-    <testcase classname="random_m2.m2-020" name="consistency[ipopt]" time="0.002750" />
-    <testcase classname="random_m2.m2-020" name="kkt_paper[paper]" time="0.000235" />
-    <testcase classname="random_m2.m2-020" name="kkt_ipopt[ipopt]" time="0.002750" />
-    <testcase classname="random_m2.m2-020" name="second_order[paper]" time="0.000235" />
-    <testcase classname="random_m2.m2-020" name="second_order[ipopt]" time="0.002750" />
-    <testcase classname="random_m2.m2-020" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-020" name="reference_agreement[ipopt+fatrop]" time="0.001115" />
-    <testcase classname="random_m2.m2-020" name="best_known[best_known]" time="0.009248" />
-    <testcase classname="random_m2.m2-020" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-020" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-020" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-020" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-021" name="consistency[paper]" time="0.000210" />
-    <testcase classname="random_m2.m2-021" name="consistency[ipopt]" time="0.002650" />
-    <testcase classname="random_m2.m2-021" name="kkt_paper[paper]" time="0.000210" />
-    <testcase classname="random_m2.m2-021" name="kkt_ipopt[ipopt]" time="0.002650" />
-    <testcase classname="random_m2.m2-021" name="second_order[paper]" time="0.000210" />
-    <testcase classname="random_m2.m2-021" name="second_order[ipopt]" time="0.002650" />
-    <testcase classname="random_m2.m2-021" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-021" name="reference_agreement[ipopt+fatrop]" time="0.000823" />
-    <testcase classname="random_m2.m2-021" name="best_known[best_known]" time="0.022425" />
-    <testcase classname="random_m2.m2-021" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-021" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-021" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-021" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-022" name="consistency[paper]" time="0.000719" />
-    <testcase classname="random_m2.m2-022" name="consistency[ipopt]" time="0.009621" />
-    <testcase classname="random_m2.m2-022" name="kkt_paper[paper]" time="0.000719" />
-    <testcase classname="random_m2.m2-022" name="kkt_ipopt[ipopt]" time="0.009621" />
-    <testcase classname="random_m2.m2-022" name="second_order[paper]" time="0.000719" />
-    <testcase classname="random_m2.m2-022" name="second_order[ipopt]" time="0.009621" />
-    <testcase classname="random_m2.m2-022" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-022" name="reference_agreement[ipopt+fatrop]" time="0.002337" />
-    <testcase classname="random_m2.m2-022" name="best_known[best_known]" time="0.052480" />
-    <testcase classname="random_m2.m2-022" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-022" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-022" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-022" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-023" name="consistency[paper]" time="0.000206" />
-    <testcase classname="random_m2.m2-023" name="consistency[ipopt]" time="0.002422" />
-    <testcase classname="random_m2.m2-023" name="kkt_paper[paper]" time="0.000206" />
-    <testcase classname="random_m2.m2-023" name="kkt_ipopt[ipopt]" time="0.002422" />
-    <testcase classname="random_m2.m2-023" name="second_order[paper]" time="0.000206" />
-    <testcase classname="random_m2.m2-023" name="second_order[ipopt]" time="0.002422" />
-    <testcase classname="random_m2.m2-023" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m2.m2-023" name="reference_agreement[ipopt+fatrop]" time="0.001548" />
-    <testcase classname="random_m2.m2-023" name="best_known[best_known]" time="0.005003" />
-    <testcase classname="random_m2.m2-023" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-023" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m2.m2-023" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m2.m2-023" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-000" name="consistency[paper]" time="0.000148" />
-    <testcase classname="random_m3.m3-000" name="consistency[ipopt]" time="0.002182" />
-    <testcase classname="random_m3.m3-000" name="kkt_paper[paper]" time="0.000148" />
-    <testcase classname="random_m3.m3-000" name="kkt_ipopt[ipopt]" time="0.002182" />
-    <testcase classname="random_m3.m3-000" name="second_order[paper]" time="0.000148" />
-    <testcase classname="random_m3.m3-000" name="second_order[ipopt]" time="0.002182" />
-    <testcase classname="random_m3.m3-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-000" name="reference_agreement[ipopt+fatrop]" time="0.001212" />
-    <testcase classname="random_m3.m3-000" name="best_known[best_known]" time="0.004525" />
-    <testcase classname="random_m3.m3-000" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-000" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-001" name="consistency[paper]" time="0.000074" />
-    <testcase classname="random_m3.m3-001" name="consistency[ipopt]" time="0.003295" />
-    <testcase classname="random_m3.m3-001" name="kkt_paper[paper]" time="0.000074" />
-    <testcase classname="random_m3.m3-001" name="kkt_ipopt[ipopt]" time="0.003295" />
-    <testcase classname="random_m3.m3-001" name="second_order[paper]" time="0.000074" />
-    <testcase classname="random_m3.m3-001" name="second_order[ipopt]" time="0.003295" />
-    <testcase classname="random_m3.m3-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-001" name="reference_agreement[ipopt+fatrop]" time="0.004451" />
-    <testcase classname="random_m3.m3-001" name="best_known[best_known]" time="0.010946" />
-    <testcase classname="random_m3.m3-001" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-001" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-002" name="consistency[paper]" time="0.000392" />
-    <testcase classname="random_m3.m3-002" name="consistency[ipopt]" time="0.006508" />
-    <testcase classname="random_m3.m3-002" name="kkt_paper[paper]" time="0.000392" />
-    <testcase classname="random_m3.m3-002" name="kkt_ipopt[ipopt]" time="0.006508" />
-    <testcase classname="random_m3.m3-002" name="second_order[paper]" time="0.000392" />
-    <testcase classname="random_m3.m3-002" name="second_order[ipopt]" time="0.006508" />
-    <testcase classname="random_m3.m3-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-002" name="reference_agreement[ipopt+fatrop]" time="0.001860" />
-    <testcase classname="random_m3.m3-002" name="best_known[best_known]" time="0.035333" />
-    <testcase classname="random_m3.m3-002" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-002" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-003" name="consistency[paper]" time="0.000354" />
-    <testcase classname="random_m3.m3-003" name="consistency[ipopt]" time="0.003654" />
-    <testcase classname="random_m3.m3-003" name="kkt_paper[paper]" time="0.000354" />
-    <testcase classname="random_m3.m3-003" name="kkt_ipopt[ipopt]" time="0.003654" />
-    <testcase classname="random_m3.m3-003" name="second_order[paper]" time="0.000354" />
-    <testcase classname="random_m3.m3-003" name="second_order[ipopt]" time="0.003654" />
-    <testcase classname="random_m3.m3-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-003" name="reference_agreement[ipopt+fatrop]" time="0.001515" />
-    <testcase classname="random_m3.m3-003" name="best_known[best_known]" time="0.145384" />
-    <testcase classname="random_m3.m3-003" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-003" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-004" name="consistency[paper]" time="0.000207" />
-    <testcase classname="random_m3.m3-004" name="consistency[ipopt]" time="0.004341" />
-    <testcase classname="random_m3.m3-004" name="kkt_paper[paper]" time="0.000207" />
-    <testcase classname="random_m3.m3-004" name="kkt_ipopt[ipopt]" time="0.004341" />
-    <testcase classname="random_m3.m3-004" name="second_order[paper]" time="0.000207" />
-    <testcase classname="random_m3.m3-004" name="second_order[ipopt]" time="0.004341" />
-    <testcase classname="random_m3.m3-004" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-004" name="reference_agreement[ipopt+fatrop]" time="0.001959" />
-    <testcase classname="random_m3.m3-004" name="best_known[best_known]" time="0.034265" />
-    <testcase classname="random_m3.m3-004" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-004" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-004" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-004" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-005" name="consistency[paper]" time="0.000121" />
-    <testcase classname="random_m3.m3-005" name="consistency[ipopt]" time="0.008919" />
-    <testcase classname="random_m3.m3-005" name="kkt_paper[paper]" time="0.000121" />
-    <testcase classname="random_m3.m3-005" name="kkt_ipopt[ipopt]" time="0.008919" />
-    <testcase classname="random_m3.m3-005" name="second_order[paper]" time="0.000121" />
-    <testcase classname="random_m3.m3-005" name="second_order[ipopt]" time="0.008919" />
-    <testcase classname="random_m3.m3-005" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-005" name="reference_agreement[ipopt+fatrop]" time="0.006410" />
-    <testcase classname="random_m3.m3-005" name="best_known[best_known]" time="0.006671" />
-    <testcase classname="random_m3.m3-005" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-005" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-005" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-005" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-006" name="consistency[paper]" time="0.000176" />
-    <testcase classname="random_m3.m3-006" name="consistency[ipopt]" time="0.002330" />
-    <testcase classname="random_m3.m3-006" name="kkt_paper[paper]" time="0.000176" />
-    <testcase classname="random_m3.m3-006" name="kkt_ipopt[ipopt]" time="0.002330" />
-    <testcase classname="random_m3.m3-006" name="second_order[paper]" time="0.000176" />
-    <testcase classname="random_m3.m3-006" name="second_order[ipopt]" time="0.002330" />
-    <testcase classname="random_m3.m3-006" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-006" name="reference_agreement[ipopt+fatrop]" time="0.000927" />
-    <testcase classname="random_m3.m3-006" name="best_known[best_known]" time="0.002636" />
-    <testcase classname="random_m3.m3-006" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-006" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-006" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-006" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-007" name="consistency[paper]" time="0.000527" />
-    <testcase classname="random_m3.m3-007" name="consistency[ipopt]" time="0.005519" />
-    <testcase classname="random_m3.m3-007" name="kkt_paper[paper]" time="0.000527" />
-    <testcase classname="random_m3.m3-007" name="kkt_ipopt[ipopt]" time="0.005519" />
-    <testcase classname="random_m3.m3-007" name="second_order[paper]" time="0.000527" />
-    <testcase classname="random_m3.m3-007" name="second_order[ipopt]" time="0.005519" />
-    <testcase classname="random_m3.m3-007" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-007" name="reference_agreement[ipopt+fatrop]" time="0.001817" />
-    <testcase classname="random_m3.m3-007" name="best_known[best_known]" time="0.125848" />
-    <testcase classname="random_m3.m3-007" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-007" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-007" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-007" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-008" name="consistency[paper]" time="0.000595" />
-    <testcase classname="random_m3.m3-008" name="consistency[ipopt]" time="0.004534" />
-    <testcase classname="random_m3.m3-008" name="kkt_paper[paper]" time="0.000595" />
-    <testcase classname="random_m3.m3-008" name="kkt_ipopt[ipopt]" time="0.004534" />
-    <testcase classname="random_m3.m3-008" name="second_order[paper]" time="0.000595" />
-    <testcase classname="random_m3.m3-008" name="second_order[ipopt]" time="0.004534" />
-    <testcase classname="random_m3.m3-008" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-008" name="reference_agreement[ipopt+fatrop]" time="0.001832" />
-    <testcase classname="random_m3.m3-008" name="best_known[best_known]" time="0.104988" />
-    <testcase classname="random_m3.m3-008" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-008" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-008" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-008" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-009" name="consistency[paper]" time="0.000609" />
-    <testcase classname="random_m3.m3-009" name="consistency[ipopt]" time="0.004539" />
-    <testcase classname="random_m3.m3-009" name="kkt_paper[paper]" time="0.000609" />
-    <testcase classname="random_m3.m3-009" name="kkt_ipopt[ipopt]" time="0.004539" />
-    <testcase classname="random_m3.m3-009" name="second_order[paper]" time="0.000609" />
-    <testcase classname="random_m3.m3-009" name="second_order[ipopt]" time="0.004539" />
-    <testcase classname="random_m3.m3-009" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-009" name="reference_agreement[ipopt+fatrop]" time="0.002047" />
-    <testcase classname="random_m3.m3-009" name="best_known[best_known]" time="0.019069" />
-    <testcase classname="random_m3.m3-009" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-009" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-009" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-009" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-010" name="consistency[paper]" time="0.000246" />
-    <testcase classname="random_m3.m3-010" name="consistency[ipopt]" time="0.010183" />
-    <testcase classname="random_m3.m3-010" name="kkt_paper[paper]" time="0.000246" />
-    <testcase classname="random_m3.m3-010" name="kkt_ipopt[ipopt]" time="0.010183" />
-    <testcase classname="random_m3.m3-010" name="second_order[paper]" time="0.000246" />
-    <testcase classname="random_m3.m3-010" name="second_order[ipopt]" time="0.010183" />
-    <testcase classname="random_m3.m3-010" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-010" name="reference_agreement[ipopt+fatrop]" time="0.005863" />
-    <testcase classname="random_m3.m3-010" name="best_known[best_known]" time="0.066626" />
-    <testcase classname="random_m3.m3-010" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-010" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-010" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-010" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-011" name="consistency[paper]" time="0.000179" />
-    <testcase classname="random_m3.m3-011" name="consistency[ipopt]" time="0.004522" />
-    <testcase classname="random_m3.m3-011" name="kkt_paper[paper]" time="0.000179" />
-    <testcase classname="random_m3.m3-011" name="kkt_ipopt[ipopt]" time="0.004522" />
-    <testcase classname="random_m3.m3-011" name="second_order[paper]" time="0.000179" />
-    <testcase classname="random_m3.m3-011" name="second_order[ipopt]" time="0.004522" />
-    <testcase classname="random_m3.m3-011" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-011" name="reference_agreement[ipopt+fatrop]" time="0.001897" />
-    <testcase classname="random_m3.m3-011" name="best_known[best_known]" time="0.009964" />
-    <testcase classname="random_m3.m3-011" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-011" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-011" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-011" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-012" name="consistency[paper]" time="0.000357" />
-    <testcase classname="random_m3.m3-012" name="consistency[ipopt]" time="0.002436" />
-    <testcase classname="random_m3.m3-012" name="kkt_paper[paper]" time="0.000357" />
-    <testcase classname="random_m3.m3-012" name="kkt_ipopt[ipopt]" time="0.002436" />
-    <testcase classname="random_m3.m3-012" name="second_order[paper]" time="0.000357" />
-    <testcase classname="random_m3.m3-012" name="second_order[ipopt]" time="0.002436" />
-    <testcase classname="random_m3.m3-012" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-012" name="reference_agreement[ipopt+fatrop]" time="0.001295" />
-    <testcase classname="random_m3.m3-012" name="best_known[best_known]" time="0.003063" />
-    <testcase classname="random_m3.m3-012" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-012" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-012" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-012" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-013" name="consistency[paper]" time="0.000321" />
-    <testcase classname="random_m3.m3-013" name="consistency[ipopt]" time="0.003291" />
-    <testcase classname="random_m3.m3-013" name="kkt_paper[paper]" time="0.000321" />
-    <testcase classname="random_m3.m3-013" name="kkt_ipopt[ipopt]" time="0.003291" />
-    <testcase classname="random_m3.m3-013" name="second_order[paper]" time="0.000321" />
-    <testcase classname="random_m3.m3-013" name="second_order[ipopt]" time="0.003291" />
-    <testcase classname="random_m3.m3-013" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-013" name="reference_agreement[ipopt+fatrop]" time="0.001385" />
-    <testcase classname="random_m3.m3-013" name="best_known[best_known]" time="0.028679" />
-    <testcase classname="random_m3.m3-013" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-013" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-013" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-013" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-014" name="consistency[paper]" time="0.000095" />
-    <testcase classname="random_m3.m3-014" name="consistency[ipopt]" time="0.002344" />
-    <testcase classname="random_m3.m3-014" name="kkt_paper[paper]" time="0.000095" />
-    <testcase classname="random_m3.m3-014" name="kkt_ipopt[ipopt]" time="0.002344" />
-    <testcase classname="random_m3.m3-014" name="second_order[paper]" time="0.000095" />
-    <testcase classname="random_m3.m3-014" name="second_order[ipopt]" time="0.002344" />
-    <testcase classname="random_m3.m3-014" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-014" name="reference_agreement[ipopt+fatrop]" time="0.001427" />
-    <testcase classname="random_m3.m3-014" name="best_known[best_known]" time="0.013946" />
-    <testcase classname="random_m3.m3-014" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-014" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-014" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-014" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-015" name="consistency[paper]" time="0.000191" />
-    <testcase classname="random_m3.m3-015" name="consistency[ipopt]" time="0.007673" />
-    <testcase classname="random_m3.m3-015" name="kkt_paper[paper]" time="0.000191" />
-    <testcase classname="random_m3.m3-015" name="kkt_ipopt[ipopt]" time="0.007673" />
-    <testcase classname="random_m3.m3-015" name="second_order[paper]" time="0.000191" />
-    <testcase classname="random_m3.m3-015" name="second_order[ipopt]" time="0.007673" />
-    <testcase classname="random_m3.m3-015" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-015" name="reference_agreement[ipopt+fatrop]" time="0.001011" />
-    <testcase classname="random_m3.m3-015" name="best_known[best_known]" time="0.006169" />
-    <testcase classname="random_m3.m3-015" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-015" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-015" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-015" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-016" name="consistency[paper]" time="0.000275" />
-    <testcase classname="random_m3.m3-016" name="consistency[ipopt]" time="0.010337" />
-    <testcase classname="random_m3.m3-016" name="kkt_paper[paper]" time="0.000275" />
-    <testcase classname="random_m3.m3-016" name="kkt_ipopt[ipopt]" time="0.010337" />
-    <testcase classname="random_m3.m3-016" name="second_order[paper]" time="0.000275" />
-    <testcase classname="random_m3.m3-016" name="second_order[ipopt]" time="0.010337" />
-    <testcase classname="random_m3.m3-016" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-016" name="reference_agreement[ipopt+fatrop]" time="0.001961" />
-    <testcase classname="random_m3.m3-016" name="best_known[best_known]" time="0.016268" />
-    <testcase classname="random_m3.m3-016" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-016" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-016" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-016" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-017" name="consistency[paper]" time="0.000135" />
-    <testcase classname="random_m3.m3-017" name="consistency[ipopt]" time="0.002939" />
-    <testcase classname="random_m3.m3-017" name="kkt_paper[paper]" time="0.000135" />
-    <testcase classname="random_m3.m3-017" name="kkt_ipopt[ipopt]" time="0.002939" />
-    <testcase classname="random_m3.m3-017" name="second_order[paper]" time="0.000135" />
-    <testcase classname="random_m3.m3-017" name="second_order[ipopt]" time="0.002939" />
-    <testcase classname="random_m3.m3-017" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-017" name="reference_agreement[ipopt+fatrop]" time="0.001746" />
-    <testcase classname="random_m3.m3-017" name="best_known[best_known]" time="0.003738" />
-    <testcase classname="random_m3.m3-017" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-017" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-017" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-017" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-018" name="consistency[paper]" time="0.000116" />
-    <testcase classname="random_m3.m3-018" name="consistency[ipopt]" time="0.009420" />
-    <testcase classname="random_m3.m3-018" name="kkt_paper[paper]" time="0.000116" />
-    <testcase classname="random_m3.m3-018" name="kkt_ipopt[ipopt]" time="0.009420" />
-    <testcase classname="random_m3.m3-018" name="second_order[paper]" time="0.000116" />
-    <testcase classname="random_m3.m3-018" name="second_order[ipopt]" time="0.009420" />
-    <testcase classname="random_m3.m3-018" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-018" name="reference_agreement[ipopt+fatrop]" time="0.005500" />
-    <testcase classname="random_m3.m3-018" name="best_known[best_known]" time="0.003068" />
-    <testcase classname="random_m3.m3-018" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-018" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-018" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-018" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-019" name="consistency[paper]" time="0.000222" />
-    <testcase classname="random_m3.m3-019" name="consistency[ipopt]" time="0.003617" />
-    <testcase classname="random_m3.m3-019" name="kkt_paper[paper]" time="0.000222" />
-    <testcase classname="random_m3.m3-019" name="kkt_ipopt[ipopt]" time="0.003617" />
-    <testcase classname="random_m3.m3-019" name="second_order[paper]" time="0.000222" />
-    <testcase classname="random_m3.m3-019" name="second_order[ipopt]" time="0.003617" />
-    <testcase classname="random_m3.m3-019" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-019" name="reference_agreement[ipopt+fatrop]" time="0.001504" />
-    <testcase classname="random_m3.m3-019" name="best_known[best_known]" time="0.079508" />
-    <testcase classname="random_m3.m3-019" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-019" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-019" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-019" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-020" name="consistency[paper]" time="0.000198" />
-    <testcase classname="random_m3.m3-020" name="consistency[ipopt]" time="0.002101" />
-    <testcase classname="random_m3.m3-020" name="kkt_paper[paper]" time="0.000198" />
-    <testcase classname="random_m3.m3-020" name="kkt_ipopt[ipopt]" time="0.002101" />
-    <testcase classname="random_m3.m3-020" name="second_order[paper]" time="0.000198" />
-    <testcase classname="random_m3.m3-020" name="second_order[ipopt]" time="0.002101" />
-    <testcase classname="random_m3.m3-020" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-020" name="reference_agreement[ipopt+fatrop]" time="0.001375" />
-    <testcase classname="random_m3.m3-020" name="best_known[best_known]" time="0.014578" />
-    <testcase classname="random_m3.m3-020" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-020" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-020" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-020" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-021" name="consistency[paper]" time="0.000071" />
-    <testcase classname="random_m3.m3-021" name="consistency[ipopt]" time="0.002404" />
-    <testcase classname="random_m3.m3-021" name="kkt_paper[paper]" time="0.000071" />
-    <testcase classname="random_m3.m3-021" name="kkt_ipopt[ipopt]" time="0.002404" />
-    <testcase classname="random_m3.m3-021" name="second_order[paper]" time="0.000071" />
-    <testcase classname="random_m3.m3-021" name="second_order[ipopt]" time="0.002404" />
-    <testcase classname="random_m3.m3-021" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-021" name="reference_agreement[ipopt+fatrop]" time="0.000914" />
-    <testcase classname="random_m3.m3-021" name="best_known[best_known]" time="0.002697" />
-    <testcase classname="random_m3.m3-021" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-021" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-021" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-021" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-022" name="consistency[paper]" time="0.000250" />
-    <testcase classname="random_m3.m3-022" name="consistency[ipopt]" time="0.007823" />
-    <testcase classname="random_m3.m3-022" name="kkt_paper[paper]" time="0.000250" />
-    <testcase classname="random_m3.m3-022" name="kkt_ipopt[ipopt]" time="0.007823" />
-    <testcase classname="random_m3.m3-022" name="second_order[paper]" time="0.000250" />
-    <testcase classname="random_m3.m3-022" name="second_order[ipopt]" time="0.007823" />
-    <testcase classname="random_m3.m3-022" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-022" name="reference_agreement[ipopt+fatrop]" time="0.006419" />
-    <testcase classname="random_m3.m3-022" name="best_known[best_known]" time="0.067937" />
-    <testcase classname="random_m3.m3-022" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-022" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-022" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-022" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-023" name="consistency[paper]" time="0.000646" />
-    <testcase classname="random_m3.m3-023" name="consistency[ipopt]" time="0.003585" />
-    <testcase classname="random_m3.m3-023" name="kkt_paper[paper]" time="0.000646" />
-    <testcase classname="random_m3.m3-023" name="kkt_ipopt[ipopt]" time="0.003585" />
-    <testcase classname="random_m3.m3-023" name="second_order[paper]" time="0.000646" />
-    <testcase classname="random_m3.m3-023" name="second_order[ipopt]" time="0.003585" />
-    <testcase classname="random_m3.m3-023" name="agreement[both]" time="0.000000" />
-    <testcase classname="random_m3.m3-023" name="reference_agreement[ipopt+fatrop]" time="0.001843" />
-    <testcase classname="random_m3.m3-023" name="best_known[best_known]" time="0.073116" />
-    <testcase classname="random_m3.m3-023" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-023" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="random_m3.m3-023" name="timing[paper]" time="0.000000" />
-    <testcase classname="random_m3.m3-023" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-000" name="consistency[paper]" time="0.000949" />
-    <testcase classname="double_integrator.di-000" name="consistency[ipopt]" time="0.002504" />
-    <testcase classname="double_integrator.di-000" name="kkt_paper[paper]" time="0.000949" />
-    <testcase classname="double_integrator.di-000" name="kkt_ipopt[ipopt]" time="0.002504" />
-    <testcase classname="double_integrator.di-000" name="second_order[paper]" time="0.000949" />
-    <testcase classname="double_integrator.di-000" name="second_order[ipopt]" time="0.002504" />
-    <testcase classname="double_integrator.di-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-000" name="reference_agreement[ipopt+fatrop]" time="0.000837" />
-    <testcase classname="double_integrator.di-000" name="global_convex[paper]" time="0.000949" />
-    <testcase classname="double_integrator.di-000" name="global_convex[ipopt]" time="0.002504" />
-    <testcase classname="double_integrator.di-000" name="best_known[best_known]" time="0.006168" />
-    <testcase classname="double_integrator.di-000" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-000" name="timing[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-001" name="consistency[paper]" time="0.000442" />
-    <testcase classname="double_integrator.di-001" name="consistency[ipopt]" time="0.003340" />
-    <testcase classname="double_integrator.di-001" name="kkt_paper[paper]" time="0.000442" />
-    <testcase classname="double_integrator.di-001" name="kkt_ipopt[ipopt]" time="0.003340" />
-    <testcase classname="double_integrator.di-001" name="second_order[paper]" time="0.000442" />
-    <testcase classname="double_integrator.di-001" name="second_order[ipopt]" time="0.003340" />
-    <testcase classname="double_integrator.di-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-001" name="reference_agreement[ipopt+fatrop]" time="0.001334" />
-    <testcase classname="double_integrator.di-001" name="best_known[best_known]" time="0.002396" />
-    <testcase classname="double_integrator.di-001" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-001" name="timing[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-002" name="consistency[paper]" time="0.001530" />
-    <testcase classname="double_integrator.di-002" name="consistency[ipopt]" time="0.002947" />
-    <testcase classname="double_integrator.di-002" name="kkt_paper[paper]" time="0.001530" />
-    <testcase classname="double_integrator.di-002" name="kkt_ipopt[ipopt]" time="0.002947" />
-    <testcase classname="double_integrator.di-002" name="second_order[paper]" time="0.001530" />
-    <testcase classname="double_integrator.di-002" name="second_order[ipopt]" time="0.002947" />
-    <testcase classname="double_integrator.di-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-002" name="reference_agreement[ipopt+fatrop]" time="0.001562" />
-    <testcase classname="double_integrator.di-002" name="best_known[best_known]" time="0.014557" />
-    <testcase classname="double_integrator.di-002" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-002" name="timing[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-003" name="consistency[paper]" time="0.000633" />
-    <testcase classname="double_integrator.di-003" name="consistency[ipopt]" time="0.005381" />
-    <testcase classname="double_integrator.di-003" name="kkt_paper[paper]" time="0.000633" />
-    <testcase classname="double_integrator.di-003" name="kkt_ipopt[ipopt]" time="0.005381" />
-    <testcase classname="double_integrator.di-003" name="second_order[paper]" time="0.000633" />
-    <testcase classname="double_integrator.di-003" name="second_order[ipopt]" time="0.005381" />
-    <testcase classname="double_integrator.di-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-003" name="reference_agreement[ipopt+fatrop]" time="0.001753" />
-    <testcase classname="double_integrator.di-003" name="best_known[best_known]" time="0.130609" />
-    <testcase classname="double_integrator.di-003" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-003" name="timing[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-004" name="consistency[paper]" time="0.000126" />
-    <testcase classname="double_integrator.di-004" name="consistency[ipopt]" time="0.010540" />
-    <testcase classname="double_integrator.di-004" name="kkt_paper[paper]" time="0.000126" />
-    <testcase classname="double_integrator.di-004" name="kkt_ipopt[ipopt]" time="0.010540" />
-    <testcase classname="double_integrator.di-004" name="second_order[paper]" time="0.000126" />
-    <testcase classname="double_integrator.di-004" name="second_order[ipopt]" time="0.010540" />
-    <testcase classname="double_integrator.di-004" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-004" name="reference_agreement[ipopt+fatrop]" time="0.005752" />
-    <testcase classname="double_integrator.di-004" name="best_known[best_known]" time="0.015342" />
-    <testcase classname="double_integrator.di-004" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-004" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-004" name="timing[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-004" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-005" name="consistency[paper]" time="0.000388" />
-    <testcase classname="double_integrator.di-005" name="consistency[ipopt]" time="0.007431" />
-    <testcase classname="double_integrator.di-005" name="kkt_paper[paper]" time="0.000388" />
-    <testcase classname="double_integrator.di-005" name="kkt_ipopt[ipopt]" time="0.007431" />
-    <testcase classname="double_integrator.di-005" name="second_order[paper]" time="0.000388" />
-    <testcase classname="double_integrator.di-005" name="second_order[ipopt]" time="0.007431" />
-    <testcase classname="double_integrator.di-005" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-005" name="reference_agreement[ipopt+fatrop]" time="0.001512" />
-    <testcase classname="double_integrator.di-005" name="best_known[best_known]" time="0.076368" />
-    <testcase classname="double_integrator.di-005" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-005" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-005" name="timing[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-005" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-006" name="consistency[paper]" time="0.000241" />
-    <testcase classname="double_integrator.di-006" name="consistency[ipopt]" time="0.003168" />
-    <testcase classname="double_integrator.di-006" name="kkt_paper[paper]" time="0.000241" />
-    <testcase classname="double_integrator.di-006" name="kkt_ipopt[ipopt]" time="0.003168" />
-    <testcase classname="double_integrator.di-006" name="second_order[paper]" time="0.000241" />
-    <testcase classname="double_integrator.di-006" name="second_order[ipopt]" time="0.003168" />
-    <testcase classname="double_integrator.di-006" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-006" name="reference_agreement[ipopt+fatrop]" time="0.001064" />
-    <testcase classname="double_integrator.di-006" name="best_known[best_known]" time="0.029017" />
-    <testcase classname="double_integrator.di-006" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-006" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-006" name="timing[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-006" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-007" name="consistency[paper]" time="0.000775" />
-    <testcase classname="double_integrator.di-007" name="consistency[ipopt]" time="0.003848" />
-    <testcase classname="double_integrator.di-007" name="kkt_paper[paper]" time="0.000775" />
-    <testcase classname="double_integrator.di-007" name="kkt_ipopt[ipopt]" time="0.003848" />
-    <testcase classname="double_integrator.di-007" name="second_order[paper]" time="0.000775" />
-    <testcase classname="double_integrator.di-007" name="second_order[ipopt]" time="0.003848" />
-    <testcase classname="double_integrator.di-007" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-007" name="reference_agreement[ipopt+fatrop]" time="0.001806" />
-    <testcase classname="double_integrator.di-007" name="best_known[best_known]" time="0.002817" />
-    <testcase classname="double_integrator.di-007" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-007" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-007" name="timing[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-007" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-008" name="consistency[paper]" time="0.001043" />
-    <testcase classname="double_integrator.di-008" name="consistency[ipopt]" time="0.003162" />
-    <testcase classname="double_integrator.di-008" name="kkt_paper[paper]" time="0.001043" />
-    <testcase classname="double_integrator.di-008" name="kkt_ipopt[ipopt]" time="0.003162" />
-    <testcase classname="double_integrator.di-008" name="second_order[paper]" time="0.001043" />
-    <testcase classname="double_integrator.di-008" name="second_order[ipopt]" time="0.003162" />
-    <testcase classname="double_integrator.di-008" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-008" name="reference_agreement[ipopt+fatrop]" time="0.001434" />
-    <testcase classname="double_integrator.di-008" name="global_convex[paper]" time="0.001043" />
-    <testcase classname="double_integrator.di-008" name="global_convex[ipopt]" time="0.003162" />
-    <testcase classname="double_integrator.di-008" name="best_known[best_known]" time="0.001960" />
-    <testcase classname="double_integrator.di-008" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-008" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-008" name="timing[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-008" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-009" name="consistency[paper]" time="0.000124" />
-    <testcase classname="double_integrator.di-009" name="consistency[ipopt]" time="0.002989" />
-    <testcase classname="double_integrator.di-009" name="kkt_paper[paper]" time="0.000124" />
-    <testcase classname="double_integrator.di-009" name="kkt_ipopt[ipopt]" time="0.002989" />
-    <testcase classname="double_integrator.di-009" name="second_order[paper]" time="0.000124" />
-    <testcase classname="double_integrator.di-009" name="second_order[ipopt]" time="0.002989" />
-    <testcase classname="double_integrator.di-009" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-009" name="reference_agreement[ipopt+fatrop]" time="0.001171" />
-    <testcase classname="double_integrator.di-009" name="best_known[best_known]" time="0.005962" />
-    <testcase classname="double_integrator.di-009" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-009" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-009" name="timing[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-009" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-010" name="consistency[paper]" time="0.000643" />
-    <testcase classname="double_integrator.di-010" name="consistency[ipopt]" time="0.002890" />
-    <testcase classname="double_integrator.di-010" name="kkt_paper[paper]" time="0.000643" />
-    <testcase classname="double_integrator.di-010" name="kkt_ipopt[ipopt]" time="0.002890" />
-    <testcase classname="double_integrator.di-010" name="second_order[paper]" time="0.000643" />
-    <testcase classname="double_integrator.di-010" name="second_order[ipopt]" time="0.002890" />
-    <testcase classname="double_integrator.di-010" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-010" name="reference_agreement[ipopt+fatrop]" time="0.001286" />
-    <testcase classname="double_integrator.di-010" name="best_known[best_known]" time="0.009303" />
-    <testcase classname="double_integrator.di-010" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-010" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-010" name="timing[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-010" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-011" name="consistency[paper]" time="0.000753" />
-    <testcase classname="double_integrator.di-011" name="consistency[ipopt]" time="0.003554" />
-    <testcase classname="double_integrator.di-011" name="kkt_paper[paper]" time="0.000753" />
-    <testcase classname="double_integrator.di-011" name="kkt_ipopt[ipopt]" time="0.003554" />
-    <testcase classname="double_integrator.di-011" name="second_order[paper]" time="0.000753" />
-    <testcase classname="double_integrator.di-011" name="second_order[ipopt]" time="0.003554" />
-    <testcase classname="double_integrator.di-011" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-011" name="reference_agreement[ipopt+fatrop]" time="0.001485" />
-    <testcase classname="double_integrator.di-011" name="best_known[best_known]" time="0.013949" />
-    <testcase classname="double_integrator.di-011" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-011" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-011" name="timing[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-011" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-012" name="consistency[paper]" time="0.000949" />
-    <testcase classname="double_integrator.di-012" name="consistency[ipopt]" time="0.002540" />
-    <testcase classname="double_integrator.di-012" name="kkt_paper[paper]" time="0.000949" />
-    <testcase classname="double_integrator.di-012" name="kkt_ipopt[ipopt]" time="0.002540" />
-    <testcase classname="double_integrator.di-012" name="second_order[paper]" time="0.000949" />
-    <testcase classname="double_integrator.di-012" name="second_order[ipopt]" time="0.002540" />
-    <testcase classname="double_integrator.di-012" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-012" name="reference_agreement[ipopt+fatrop]" time="0.000955" />
-    <testcase classname="double_integrator.di-012" name="global_convex[paper]" time="0.000949" />
-    <testcase classname="double_integrator.di-012" name="global_convex[ipopt]" time="0.002540" />
-    <testcase classname="double_integrator.di-012" name="best_known[best_known]" time="0.002100" />
-    <testcase classname="double_integrator.di-012" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-012" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-012" name="timing[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-012" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-013" name="consistency[paper]" time="0.000277" />
-    <testcase classname="double_integrator.di-013" name="consistency[ipopt]" time="0.002866" />
-    <testcase classname="double_integrator.di-013" name="kkt_paper[paper]" time="0.000277" />
-    <testcase classname="double_integrator.di-013" name="kkt_ipopt[ipopt]" time="0.002866" />
-    <testcase classname="double_integrator.di-013" name="second_order[paper]" time="0.000277" />
-    <testcase classname="double_integrator.di-013" name="second_order[ipopt]" time="0.002866" />
-    <testcase classname="double_integrator.di-013" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-013" name="reference_agreement[ipopt+fatrop]" time="0.001415" />
-    <testcase classname="double_integrator.di-013" name="best_known[best_known]" time="0.014796" />
-    <testcase classname="double_integrator.di-013" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-013" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-013" name="timing[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-013" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-014" name="consistency[paper]" time="0.000904" />
-    <testcase classname="double_integrator.di-014" name="consistency[ipopt]" time="0.002588" />
-    <testcase classname="double_integrator.di-014" name="kkt_paper[paper]" time="0.000904" />
-    <testcase classname="double_integrator.di-014" name="kkt_ipopt[ipopt]" time="0.002588" />
-    <testcase classname="double_integrator.di-014" name="second_order[paper]" time="0.000904" />
-    <testcase classname="double_integrator.di-014" name="second_order[ipopt]" time="0.002588" />
-    <testcase classname="double_integrator.di-014" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-014" name="reference_agreement[ipopt+fatrop]" time="0.000890" />
-    <testcase classname="double_integrator.di-014" name="best_known[best_known]" time="0.001894" />
-    <testcase classname="double_integrator.di-014" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-014" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-014" name="timing[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-014" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-015" name="consistency[paper]" time="0.000302" />
-    <testcase classname="double_integrator.di-015" name="consistency[ipopt]" time="0.010678" />
-    <testcase classname="double_integrator.di-015" name="kkt_paper[paper]" time="0.000302" />
-    <testcase classname="double_integrator.di-015" name="kkt_ipopt[ipopt]" time="0.010678" />
-    <testcase classname="double_integrator.di-015" name="second_order[paper]" time="0.000302" />
-    <testcase classname="double_integrator.di-015" name="second_order[ipopt]" time="0.010678" />
-    <testcase classname="double_integrator.di-015" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-015" name="reference_agreement[ipopt+fatrop]" time="0.006249" />
-    <testcase classname="double_integrator.di-015" name="best_known[best_known]" time="0.067638" />
-    <testcase classname="double_integrator.di-015" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-015" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-015" name="timing[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-015" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-016" name="consistency[paper]" time="0.002540" />
-    <testcase classname="double_integrator.di-016" name="consistency[ipopt]" time="0.002856" />
-    <testcase classname="double_integrator.di-016" name="kkt_paper[paper]" time="0.002540" />
-    <testcase classname="double_integrator.di-016" name="kkt_ipopt[ipopt]" time="0.002856" />
-    <testcase classname="double_integrator.di-016" name="second_order[paper]" time="0.002540" />
-    <testcase classname="double_integrator.di-016" name="second_order[ipopt]" time="0.002856" />
-    <testcase classname="double_integrator.di-016" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-016" name="reference_agreement[ipopt+fatrop]" time="0.001400" />
-    <testcase classname="double_integrator.di-016" name="best_known[best_known]" time="0.001805" />
-    <testcase classname="double_integrator.di-016" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-016" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-016" name="timing[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-016" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-017" name="consistency[paper]" time="0.000976" />
-    <testcase classname="double_integrator.di-017" name="consistency[ipopt]" time="0.003841" />
-    <testcase classname="double_integrator.di-017" name="kkt_paper[paper]" time="0.000976" />
-    <testcase classname="double_integrator.di-017" name="kkt_ipopt[ipopt]" time="0.003841" />
-    <testcase classname="double_integrator.di-017" name="second_order[paper]" time="0.000976" />
-    <testcase classname="double_integrator.di-017" name="second_order[ipopt]" time="0.003841" />
-    <testcase classname="double_integrator.di-017" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-017" name="reference_agreement[ipopt+fatrop]" time="0.001690" />
-    <testcase classname="double_integrator.di-017" name="best_known[best_known]" time="0.015301" />
-    <testcase classname="double_integrator.di-017" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-017" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-017" name="timing[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-017" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-018" name="consistency[paper]" time="0.000191" />
-    <testcase classname="double_integrator.di-018" name="consistency[ipopt]" time="0.007653" />
-    <testcase classname="double_integrator.di-018" name="kkt_paper[paper]" time="0.000191" />
-    <testcase classname="double_integrator.di-018" name="kkt_ipopt[ipopt]" time="0.007653" />
-    <testcase classname="double_integrator.di-018" name="second_order[paper]" time="0.000191" />
-    <testcase classname="double_integrator.di-018" name="second_order[ipopt]" time="0.007653" />
-    <testcase classname="double_integrator.di-018" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-018" name="reference_agreement[ipopt+fatrop]" time="0.001366" />
-    <testcase classname="double_integrator.di-018" name="best_known[best_known]" time="0.002301" />
-    <testcase classname="double_integrator.di-018" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-018" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-018" name="timing[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-018" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-019" name="consistency[paper]" time="0.000587" />
-    <testcase classname="double_integrator.di-019" name="consistency[ipopt]" time="0.008300" />
-    <testcase classname="double_integrator.di-019" name="kkt_paper[paper]" time="0.000587" />
-    <testcase classname="double_integrator.di-019" name="kkt_ipopt[ipopt]" time="0.008300" />
-    <testcase classname="double_integrator.di-019" name="second_order[paper]" time="0.000587" />
-    <testcase classname="double_integrator.di-019" name="second_order[ipopt]" time="0.008300" />
-    <testcase classname="double_integrator.di-019" name="agreement[both]" time="0.000000" />
-    <testcase classname="double_integrator.di-019" name="reference_agreement[ipopt+fatrop]" time="0.005444" />
-    <testcase classname="double_integrator.di-019" name="best_known[best_known]" time="0.040538" />
-    <testcase classname="double_integrator.di-019" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-019" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="double_integrator.di-019" name="timing[paper]" time="0.000000" />
-    <testcase classname="double_integrator.di-019" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-000" name="consistency[paper]" time="0.000073" />
-    <testcase classname="3d.3d-000" name="consistency[ipopt]" time="0.002401" />
-    <testcase classname="3d.3d-000" name="kkt_paper[paper]" time="0.000073" />
-    <testcase classname="3d.3d-000" name="kkt_ipopt[ipopt]" time="0.002401" />
-    <testcase classname="3d.3d-000" name="second_order[paper]" time="0.000073" />
-    <testcase classname="3d.3d-000" name="second_order[ipopt]" time="0.002401" />
-    <testcase classname="3d.3d-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-000" name="reference_agreement[ipopt+fatrop]" time="0.001053" />
-    <testcase classname="3d.3d-000" name="best_known[best_known]" time="0.005301" />
-    <testcase classname="3d.3d-000" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="3d.3d-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-000" name="timing[paper]" time="0.000000" />
-    <testcase classname="3d.3d-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-001" name="consistency[paper]" time="0.000331" />
-    <testcase classname="3d.3d-001" name="consistency[ipopt]" time="0.004258" />
-    <testcase classname="3d.3d-001" name="kkt_paper[paper]" time="0.000331" />
-    <testcase classname="3d.3d-001" name="kkt_ipopt[ipopt]" time="0.004258" />
-    <testcase classname="3d.3d-001" name="second_order[paper]" time="0.000331" />
-    <testcase classname="3d.3d-001" name="second_order[ipopt]" time="0.004258" />
-    <testcase classname="3d.3d-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-001" name="reference_agreement[ipopt+fatrop]" time="0.001348" />
-    <testcase classname="3d.3d-001" name="best_known[best_known]" time="0.002643" />
-    <testcase classname="3d.3d-001" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="3d.3d-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-001" name="timing[paper]" time="0.000000" />
-    <testcase classname="3d.3d-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-002" name="consistency[paper]" time="0.000188" />
-    <testcase classname="3d.3d-002" name="consistency[ipopt]" time="0.007793" />
-    <testcase classname="3d.3d-002" name="kkt_paper[paper]" time="0.000188" />
-    <testcase classname="3d.3d-002" name="kkt_ipopt[ipopt]" time="0.007793" />
-    <testcase classname="3d.3d-002" name="second_order[paper]" time="0.000188" />
-    <testcase classname="3d.3d-002" name="second_order[ipopt]" time="0.007793" />
-    <testcase classname="3d.3d-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-002" name="reference_agreement[ipopt+fatrop]" time="0.001407" />
-    <testcase classname="3d.3d-002" name="best_known[best_known]" time="0.022562" />
-    <testcase classname="3d.3d-002" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="3d.3d-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-002" name="timing[paper]" time="0.000000" />
-    <testcase classname="3d.3d-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-003" name="consistency[paper]" time="0.000190" />
-    <testcase classname="3d.3d-003" name="consistency[ipopt]" time="0.002704" />
-    <testcase classname="3d.3d-003" name="kkt_paper[paper]" time="0.000190" />
-    <testcase classname="3d.3d-003" name="kkt_ipopt[ipopt]" time="0.002704" />
-    <testcase classname="3d.3d-003" name="second_order[paper]" time="0.000190" />
-    <testcase classname="3d.3d-003" name="second_order[ipopt]" time="0.002704" />
-    <testcase classname="3d.3d-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-003" name="reference_agreement[ipopt+fatrop]" time="0.005872" />
-    <testcase classname="3d.3d-003" name="best_known[best_known]" time="0.014514" />
-    <testcase classname="3d.3d-003" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="3d.3d-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-003" name="timing[paper]" time="0.000000" />
-    <testcase classname="3d.3d-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-004" name="consistency[paper]" time="0.000159" />
-    <testcase classname="3d.3d-004" name="consistency[ipopt]" time="0.002967" />
-    <testcase classname="3d.3d-004" name="kkt_paper[paper]" time="0.000159" />
-    <testcase classname="3d.3d-004" name="kkt_ipopt[ipopt]" time="0.002967" />
-    <testcase classname="3d.3d-004" name="second_order[paper]" time="0.000159" />
-    <testcase classname="3d.3d-004" name="second_order[ipopt]" time="0.002967" />
-    <testcase classname="3d.3d-004" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-004" name="reference_agreement[ipopt+fatrop]" time="0.001565" />
-    <testcase classname="3d.3d-004" name="best_known[best_known]" time="0.002195" />
-    <testcase classname="3d.3d-004" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="3d.3d-004" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-004" name="timing[paper]" time="0.000000" />
-    <testcase classname="3d.3d-004" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-005" name="consistency[paper]" time="0.002673" />
-    <testcase classname="3d.3d-005" name="consistency[ipopt]" time="0.003912" />
-    <testcase classname="3d.3d-005" name="kkt_paper[paper]" time="0.002673" />
-    <testcase classname="3d.3d-005" name="kkt_ipopt[ipopt]" time="0.003912" />
-    <testcase classname="3d.3d-005" name="second_order[paper]" time="0.002673" />
-    <testcase classname="3d.3d-005" name="second_order[ipopt]" time="0.003912" />
-    <testcase classname="3d.3d-005" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-005" name="reference_agreement[ipopt+fatrop]" time="0.002119" />
-    <testcase classname="3d.3d-005" name="best_known[best_known]" time="0.021658" />
-    <testcase classname="3d.3d-005" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="3d.3d-005" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-005" name="timing[paper]" time="0.000000" />
-    <testcase classname="3d.3d-005" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-006" name="consistency[paper]" time="0.000081" />
-    <testcase classname="3d.3d-006" name="consistency[ipopt]" time="0.002091" />
-    <testcase classname="3d.3d-006" name="kkt_paper[paper]" time="0.000081" />
-    <testcase classname="3d.3d-006" name="kkt_ipopt[ipopt]" time="0.002091" />
-    <testcase classname="3d.3d-006" name="second_order[paper]" time="0.000081" />
-    <testcase classname="3d.3d-006" name="second_order[ipopt]" time="0.002091" />
-    <testcase classname="3d.3d-006" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-006" name="reference_agreement[ipopt+fatrop]" time="0.001047" />
-    <testcase classname="3d.3d-006" name="best_known[best_known]" time="0.015099" />
-    <testcase classname="3d.3d-006" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="3d.3d-006" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-006" name="timing[paper]" time="0.000000" />
-    <testcase classname="3d.3d-006" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-007" name="consistency[paper]" time="0.002084" />
-    <testcase classname="3d.3d-007" name="consistency[ipopt]" time="0.004281" />
-    <testcase classname="3d.3d-007" name="kkt_paper[paper]" time="0.002084" />
-    <testcase classname="3d.3d-007" name="kkt_ipopt[ipopt]" time="0.004281" />
-    <testcase classname="3d.3d-007" name="second_order[paper]" time="0.002084" />
-    <testcase classname="3d.3d-007" name="second_order[ipopt]" time="0.004281" />
-    <testcase classname="3d.3d-007" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-007" name="reference_agreement[ipopt+fatrop]" time="0.002372" />
-    <testcase classname="3d.3d-007" name="best_known[best_known]" time="0.009678" />
-    <testcase classname="3d.3d-007" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="3d.3d-007" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-007" name="timing[paper]" time="0.000000" />
-    <testcase classname="3d.3d-007" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-008" name="consistency[paper]" time="0.000272" />
-    <testcase classname="3d.3d-008" name="consistency[ipopt]" time="0.005581" />
-    <testcase classname="3d.3d-008" name="kkt_paper[paper]" time="0.000272" />
-    <testcase classname="3d.3d-008" name="kkt_ipopt[ipopt]" time="0.005581" />
-    <testcase classname="3d.3d-008" name="second_order[paper]" time="0.000272" />
-    <testcase classname="3d.3d-008" name="second_order[ipopt]" time="0.005581" />
-    <testcase classname="3d.3d-008" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-008" name="reference_agreement[ipopt+fatrop]" time="0.005770" />
-    <testcase classname="3d.3d-008" name="best_known[best_known]" time="0.006846" />
-    <testcase classname="3d.3d-008" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="3d.3d-008" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-008" name="timing[paper]" time="0.000000" />
-    <testcase classname="3d.3d-008" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-009" name="consistency[paper]" time="0.000153" />
-    <testcase classname="3d.3d-009" name="consistency[ipopt]" time="0.008603" />
-    <testcase classname="3d.3d-009" name="kkt_paper[paper]" time="0.000153" />
-    <testcase classname="3d.3d-009" name="kkt_ipopt[ipopt]" time="0.008603" />
-    <testcase classname="3d.3d-009" name="second_order[paper]" time="0.000153" />
-    <testcase classname="3d.3d-009" name="second_order[ipopt]" time="0.008603" />
-    <testcase classname="3d.3d-009" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-009" name="reference_agreement[ipopt+fatrop]" time="0.001713" />
-    <testcase classname="3d.3d-009" name="best_known[best_known]" time="0.015028" />
-    <testcase classname="3d.3d-009" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="3d.3d-009" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-009" name="timing[paper]" time="0.000000" />
-    <testcase classname="3d.3d-009" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-010" name="consistency[paper]" time="0.000311" />
-    <testcase classname="3d.3d-010" name="consistency[ipopt]" time="0.003327" />
-    <testcase classname="3d.3d-010" name="kkt_paper[paper]" time="0.000311" />
-    <testcase classname="3d.3d-010" name="kkt_ipopt[ipopt]" time="0.003327" />
-    <testcase classname="3d.3d-010" name="second_order[paper]" time="0.000311" />
-    <testcase classname="3d.3d-010" name="second_order[ipopt]" time="0.003327" />
-    <testcase classname="3d.3d-010" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-010" name="reference_agreement[ipopt+fatrop]" time="0.001480" />
-    <testcase classname="3d.3d-010" name="best_known[best_known]" time="0.032501" />
-    <testcase classname="3d.3d-010" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="3d.3d-010" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-010" name="timing[paper]" time="0.000000" />
-    <testcase classname="3d.3d-010" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-011" name="consistency[paper]" time="0.003350" />
-    <testcase classname="3d.3d-011" name="consistency[ipopt]" time="0.003271" />
-    <testcase classname="3d.3d-011" name="kkt_paper[paper]" time="0.003350" />
-    <testcase classname="3d.3d-011" name="kkt_ipopt[ipopt]" time="0.003271" />
-    <testcase classname="3d.3d-011" name="second_order[paper]" time="0.003350" />
-    <testcase classname="3d.3d-011" name="second_order[ipopt]" time="0.003271" />
-    <testcase classname="3d.3d-011" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-011" name="reference_agreement[ipopt+fatrop]" time="0.001822" />
-    <testcase classname="3d.3d-011" name="best_known[best_known]" time="0.005583" />
-    <testcase classname="3d.3d-011" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="3d.3d-011" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-011" name="timing[paper]" time="0.000000" />
-    <testcase classname="3d.3d-011" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-012" name="consistency[paper]" time="0.000126" />
-    <testcase classname="3d.3d-012" name="consistency[ipopt]" time="0.008868" />
-    <testcase classname="3d.3d-012" name="kkt_paper[paper]" time="0.000126" />
-    <testcase classname="3d.3d-012" name="kkt_ipopt[ipopt]" time="0.008868" />
-    <testcase classname="3d.3d-012" name="second_order[paper]" time="0.000126" />
-    <testcase classname="3d.3d-012" name="second_order[ipopt]" time="0.008868" />
-    <testcase classname="3d.3d-012" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-012" name="reference_agreement[ipopt+fatrop]" time="0.001172" />
-    <testcase classname="3d.3d-012" name="best_known[best_known]" time="0.012799" />
-    <testcase classname="3d.3d-012" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="3d.3d-012" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-012" name="timing[paper]" time="0.000000" />
-    <testcase classname="3d.3d-012" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-013" name="consistency[paper]" time="0.000422" />
-    <testcase classname="3d.3d-013" name="consistency[ipopt]" time="0.003017" />
-    <testcase classname="3d.3d-013" name="kkt_paper[paper]" time="0.000422" />
-    <testcase classname="3d.3d-013" name="kkt_ipopt[ipopt]" time="0.003017" />
-    <testcase classname="3d.3d-013" name="second_order[paper]" time="0.000422" />
-    <testcase classname="3d.3d-013" name="second_order[ipopt]" time="0.003017" />
-    <testcase classname="3d.3d-013" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-013" name="reference_agreement[ipopt+fatrop]" time="0.001784" />
-    <testcase classname="3d.3d-013" name="best_known[best_known]" time="0.022454" />
-    <testcase classname="3d.3d-013" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="3d.3d-013" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-013" name="timing[paper]" time="0.000000" />
-    <testcase classname="3d.3d-013" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-014" name="consistency[paper]" time="0.000246" />
-    <testcase classname="3d.3d-014" name="consistency[ipopt]" time="0.002678" />
-    <testcase classname="3d.3d-014" name="kkt_paper[paper]" time="0.000246" />
-    <testcase classname="3d.3d-014" name="kkt_ipopt[ipopt]" time="0.002678" />
-    <testcase classname="3d.3d-014" name="second_order[paper]" time="0.000246" />
-    <testcase classname="3d.3d-014" name="second_order[ipopt]" time="0.002678" />
-    <testcase classname="3d.3d-014" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-014" name="reference_agreement[ipopt+fatrop]" time="0.001507" />
-    <testcase classname="3d.3d-014" name="best_known[best_known]" time="0.002686" />
-    <testcase classname="3d.3d-014" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="3d.3d-014" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-014" name="timing[paper]" time="0.000000" />
-    <testcase classname="3d.3d-014" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-015" name="consistency[paper]" time="0.002218" />
-    <testcase classname="3d.3d-015" name="consistency[ipopt]" time="0.010337" />
-    <testcase classname="3d.3d-015" name="kkt_paper[paper]" time="0.002218" />
-    <testcase classname="3d.3d-015" name="kkt_ipopt[ipopt]" time="0.010337" />
-    <testcase classname="3d.3d-015" name="second_order[paper]" time="0.002218" />
-    <testcase classname="3d.3d-015" name="second_order[ipopt]" time="0.010337" />
-    <testcase classname="3d.3d-015" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-015" name="reference_agreement[ipopt+fatrop]" time="0.001398" />
-    <testcase classname="3d.3d-015" name="best_known[best_known]" time="0.010390" />
-    <testcase classname="3d.3d-015" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="3d.3d-015" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-015" name="timing[paper]" time="0.000000" />
-    <testcase classname="3d.3d-015" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-016" name="consistency[paper]" time="0.000071" />
-    <testcase classname="3d.3d-016" name="consistency[ipopt]" time="0.003030" />
-    <testcase classname="3d.3d-016" name="kkt_paper[paper]" time="0.000071" />
-    <testcase classname="3d.3d-016" name="kkt_ipopt[ipopt]" time="0.003030" />
-    <testcase classname="3d.3d-016" name="second_order[paper]" time="0.000071" />
-    <testcase classname="3d.3d-016" name="second_order[ipopt]" time="0.003030" />
-    <testcase classname="3d.3d-016" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-016" name="reference_agreement[ipopt+fatrop]" time="0.001084" />
-    <testcase classname="3d.3d-016" name="best_known[best_known]" time="0.006163" />
-    <testcase classname="3d.3d-016" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="3d.3d-016" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-016" name="timing[paper]" time="0.000000" />
-    <testcase classname="3d.3d-016" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-017" name="consistency[paper]" time="0.001394" />
-    <testcase classname="3d.3d-017" name="consistency[ipopt]" time="0.004126" />
-    <testcase classname="3d.3d-017" name="kkt_paper[paper]" time="0.001394" />
-    <testcase classname="3d.3d-017" name="kkt_ipopt[ipopt]" time="0.004126" />
-    <testcase classname="3d.3d-017" name="second_order[paper]" time="0.001394" />
-    <testcase classname="3d.3d-017" name="second_order[ipopt]" time="0.004126" />
-    <testcase classname="3d.3d-017" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-017" name="reference_agreement[ipopt+fatrop]" time="0.001883" />
-    <testcase classname="3d.3d-017" name="best_known[best_known]" time="0.002657" />
-    <testcase classname="3d.3d-017" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="3d.3d-017" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-017" name="timing[paper]" time="0.000000" />
-    <testcase classname="3d.3d-017" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-018" name="consistency[paper]" time="0.000172" />
-    <testcase classname="3d.3d-018" name="consistency[ipopt]" time="0.008739" />
-    <testcase classname="3d.3d-018" name="kkt_paper[paper]" time="0.000172" />
-    <testcase classname="3d.3d-018" name="kkt_ipopt[ipopt]" time="0.008739" />
-    <testcase classname="3d.3d-018" name="second_order[paper]" time="0.000172" />
-    <testcase classname="3d.3d-018" name="second_order[ipopt]" time="0.008739" />
-    <testcase classname="3d.3d-018" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-018" name="reference_agreement[ipopt+fatrop]" time="0.002913" />
-    <testcase classname="3d.3d-018" name="best_known[best_known]" time="0.022478" />
-    <testcase classname="3d.3d-018" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="3d.3d-018" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-018" name="timing[paper]" time="0.000000" />
-    <testcase classname="3d.3d-018" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-019" name="consistency[paper]" time="0.000484" />
-    <testcase classname="3d.3d-019" name="consistency[ipopt]" time="0.003114" />
-    <testcase classname="3d.3d-019" name="kkt_paper[paper]" time="0.000484" />
-    <testcase classname="3d.3d-019" name="kkt_ipopt[ipopt]" time="0.003114" />
-    <testcase classname="3d.3d-019" name="second_order[paper]" time="0.000484" />
-    <testcase classname="3d.3d-019" name="second_order[ipopt]" time="0.003114" />
-    <testcase classname="3d.3d-019" name="agreement[both]" time="0.000000" />
-    <testcase classname="3d.3d-019" name="reference_agreement[ipopt+fatrop]" time="0.001577" />
-    <testcase classname="3d.3d-019" name="best_known[best_known]" time="0.016903" />
-    <testcase classname="3d.3d-019" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="3d.3d-019" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="3d.3d-019" name="timing[paper]" time="0.000000" />
-    <testcase classname="3d.3d-019" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-000" name="consistency[paper]" time="0.002000" />
-    <testcase classname="stress.stress-000" name="consistency[ipopt]" time="0.013967" />
-    <testcase classname="stress.stress-000" name="kkt_paper[paper]" time="0.002000" />
-    <testcase classname="stress.stress-000" name="kkt_ipopt[ipopt]" time="0.013967" />
-    <testcase classname="stress.stress-000" name="second_order[paper]" time="0.002000" />
-    <testcase classname="stress.stress-000" name="second_order[ipopt]" time="0.013967" />
-    <testcase classname="stress.stress-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="stress.stress-000" name="reference_agreement[ipopt+fatrop]" time="0.006846" />
-    <testcase classname="stress.stress-000" name="best_known[best_known]" time="0.986447" />
-    <testcase classname="stress.stress-000" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="stress.stress-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-000" name="timing[paper]" time="0.000000" />
-    <testcase classname="stress.stress-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-001" name="consistency[paper]" time="0.002522" />
-    <testcase classname="stress.stress-001" name="consistency[ipopt]" time="0.017360" />
-    <testcase classname="stress.stress-001" name="kkt_paper[paper]" time="0.002522" />
-    <testcase classname="stress.stress-001" name="kkt_ipopt[ipopt]" time="0.017360" />
-    <testcase classname="stress.stress-001" name="second_order[paper]" time="0.002522" />
-    <testcase classname="stress.stress-001" name="second_order[ipopt]" time="0.017360" />
-    <testcase classname="stress.stress-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="stress.stress-001" name="reference_agreement[ipopt+fatrop]" time="0.014654" />
-    <testcase classname="stress.stress-001" name="best_known[best_known]" time="0.357088" />
-    <testcase classname="stress.stress-001" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="stress.stress-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-001" name="timing[paper]" time="0.000000" />
-    <testcase classname="stress.stress-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-002" name="consistency[paper]" time="0.000163" />
-    <testcase classname="stress.stress-002" name="consistency[ipopt]" time="0.006125" />
-    <testcase classname="stress.stress-002" name="kkt_paper[paper]" time="0.000163" />
-    <testcase classname="stress.stress-002" name="kkt_ipopt[ipopt]" time="0.006125" />
-    <testcase classname="stress.stress-002" name="second_order[paper]" time="0.000163" />
-    <testcase classname="stress.stress-002" name="second_order[ipopt]" time="0.006125" />
-    <testcase classname="stress.stress-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="stress.stress-002" name="reference_agreement[ipopt+fatrop]" time="0.005442" />
-    <testcase classname="stress.stress-002" name="best_known[best_known]" time="0.148166" />
-    <testcase classname="stress.stress-002" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="stress.stress-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-002" name="timing[paper]" time="0.000000" />
-    <testcase classname="stress.stress-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-003" name="consistency[paper]" time="0.007810" />
-    <testcase classname="stress.stress-003" name="consistency[ipopt]" time="0.010859" />
-    <testcase classname="stress.stress-003" name="kkt_paper[paper]" time="0.007810" />
-    <testcase classname="stress.stress-003" name="kkt_ipopt[ipopt]" time="0.010859" />
-    <testcase classname="stress.stress-003" name="second_order[paper]" time="0.007810" />
-    <testcase classname="stress.stress-003" name="second_order[ipopt]" time="0.010859" />
-    <testcase classname="stress.stress-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="stress.stress-003" name="reference_agreement[ipopt+fatrop]" time="0.008257" />
-    <testcase classname="stress.stress-003" name="best_known[best_known]" time="0.049455" />
-    <testcase classname="stress.stress-003" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="stress.stress-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="stress.stress-003" name="timing[paper]" time="0.000000" />
-    <testcase classname="stress.stress-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_safety[paper]" time="0.000051" />
-    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_timing[paper]" time="0.000051" />
-    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_safety[ipopt]" time="0.003544" />
-    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_timing[ipopt]" time="0.003544" />
-    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_agreement[paper]" time="0.000051" />
-    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_gap[paper]" time="0.000051" />
-    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_safety[paper]" time="0.000039" />
-    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_timing[paper]" time="0.000039" />
-    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_safety[ipopt]" time="0.003553" />
-    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_timing[ipopt]" time="0.003553" />
-    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_agreement[paper]" time="0.000039" />
-    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_gap[paper]" time="0.000039" />
-    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_safety[paper]" time="0.000046" />
-    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_timing[paper]" time="0.000046" />
-    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_safety[ipopt]" time="0.003528" />
-    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_timing[ipopt]" time="0.003528" />
-    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_agreement[paper]" time="0.000046" />
-    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_gap[paper]" time="0.000046" />
-    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_safety[paper]" time="0.000037" />
-    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_timing[paper]" time="0.000037" />
-    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_safety[ipopt]" time="0.003104" />
-    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_timing[ipopt]" time="0.003104" />
-    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_agreement[paper]" time="0.000037" />
-    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_gap[paper]" time="0.000037" />
-    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_safety[paper]" time="0.000038" />
-    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_timing[paper]" time="0.000038" />
-    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_safety[ipopt]" time="0.002290" />
-    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_timing[ipopt]" time="0.002290" />
-    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_agreement[paper]" time="0.000038" />
-    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_gap[paper]" time="0.000038" />
-    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_safety[paper]" time="0.000043" />
-    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_timing[paper]" time="0.000043" />
-    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_safety[ipopt]" time="0.002847" />
-    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_timing[ipopt]" time="0.002847" />
-    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_agreement[paper]" time="0.000043" />
-    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_gap[paper]" time="0.000043" />
-    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_safety[paper]" time="0.000120" />
-    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_timing[paper]" time="0.000120" />
-    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_safety[ipopt]" time="0.002560" />
-    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_timing[ipopt]" time="0.002560" />
-    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_agreement[paper]" time="0.000120" />
-    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_gap[paper]" time="0.000120" />
-    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_safety[paper]" time="0.000042" />
-    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_timing[paper]" time="0.000042" />
-    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_safety[ipopt]" time="0.002594" />
-    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_timing[ipopt]" time="0.002594" />
-    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_agreement[paper]" time="0.000042" />
-    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_gap[paper]" time="0.000042" />
-    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_safety[paper]" time="0.000041" />
-    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_timing[paper]" time="0.000041" />
-    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_safety[ipopt]" time="0.002618" />
-    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_timing[ipopt]" time="0.002618" />
-    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_agreement[paper]" time="0.000041" />
-    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_gap[paper]" time="0.000041" />
-    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_safety[paper]" time="0.000104" />
-    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_timing[paper]" time="0.000104" />
-    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_safety[ipopt]" time="0.002758" />
-    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_timing[ipopt]" time="0.002758" />
-    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_agreement[paper]" time="0.000104" />
-    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_gap[paper]" time="0.000104" />
-    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_safety[paper]" time="0.000033" />
-    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_timing[paper]" time="0.000033" />
-    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_safety[ipopt]" time="0.002948" />
-    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_timing[ipopt]" time="0.002948" />
-    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_agreement[paper]" time="0.000033" />
-    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_gap[paper]" time="0.000033" />
-    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_safety[paper]" time="0.000060" />
-    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_timing[paper]" time="0.000060" />
-    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_safety[ipopt]" time="0.003061" />
-    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_timing[ipopt]" time="0.003061" />
-    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_agreement[paper]" time="0.000060" />
-    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_gap[paper]" time="0.000060" />
-    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_safety[paper]" time="0.000166" />
-    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_timing[paper]" time="0.000166" />
-    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_safety[ipopt]" time="0.002628" />
-    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_timing[ipopt]" time="0.002628" />
-    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_agreement[paper]" time="0.000166" />
-    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_gap[paper]" time="0.000166" />
-    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_safety[paper]" time="0.000031" />
-    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_timing[paper]" time="0.000031" />
-    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_safety[ipopt]" time="0.002676" />
-    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_timing[ipopt]" time="0.002676" />
-    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_agreement[paper]" time="0.000031" />
-    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_gap[paper]" time="0.000031" />
-    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_safety[paper]" time="0.000098" />
-    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_timing[paper]" time="0.000098" />
-    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_safety[ipopt]" time="0.002362" />
-    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_timing[ipopt]" time="0.002362" />
-    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_agreement[paper]" time="0.000098" />
-    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_gap[paper]" time="0.000098" />
-    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_safety[paper]" time="0.000110" />
-    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_timing[paper]" time="0.000110" />
-    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_safety[ipopt]" time="0.003321" />
-    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_timing[ipopt]" time="0.003321" />
-    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_agreement[paper]" time="0.000110" />
-    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_gap[paper]" time="0.000110" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="consistency[paper]" time="0.000173" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="consistency[ipopt]" time="0.002109" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="kkt_paper[paper]" time="0.000173" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="kkt_ipopt[ipopt]" time="0.002109" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="second_order[paper]" time="0.000173" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="second_order[ipopt]" time="0.002109" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="reference_agreement[ipopt+fatrop]" time="0.005121" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="best_known[best_known]" time="0.001531" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-000" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="consistency[paper]" time="0.000301" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="consistency[ipopt]" time="0.002621" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="kkt_paper[paper]" time="0.000301" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="kkt_ipopt[ipopt]" time="0.002621" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="second_order[paper]" time="0.000301" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="second_order[ipopt]" time="0.002621" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="reference_agreement[ipopt+fatrop]" time="0.001330" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="best_known[best_known]" time="0.002081" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-001" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="consistency[paper]" time="0.000322" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="consistency[ipopt]" time="0.008301" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="kkt_paper[paper]" time="0.000322" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="kkt_ipopt[ipopt]" time="0.008301" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="second_order[paper]" time="0.000322" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="second_order[ipopt]" time="0.008301" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="reference_agreement[ipopt+fatrop]" time="0.002453" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="best_known[best_known]" time="0.020105" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-002" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="consistency[paper]" time="0.000461" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="consistency[ipopt]" time="0.003156" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="kkt_paper[paper]" time="0.000461" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="kkt_ipopt[ipopt]" time="0.003156" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="second_order[paper]" time="0.000461" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="second_order[ipopt]" time="0.003156" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="reference_agreement[ipopt+fatrop]" time="0.001308" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="best_known[best_known]" time="0.038554" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-003" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="consistency[paper]" time="0.000523" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="consistency[ipopt]" time="0.007594" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="kkt_paper[paper]" time="0.000523" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="kkt_ipopt[ipopt]" time="0.007594" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="second_order[paper]" time="0.000523" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="second_order[ipopt]" time="0.007594" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="reference_agreement[ipopt+fatrop]" time="0.001620" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="best_known[best_known]" time="0.021630" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-004" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="consistency[paper]" time="0.000706" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="consistency[ipopt]" time="0.003392" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="kkt_paper[paper]" time="0.000706" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="kkt_ipopt[ipopt]" time="0.003392" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="second_order[paper]" time="0.000706" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="second_order[ipopt]" time="0.003392" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="reference_agreement[ipopt+fatrop]" time="0.001173" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="best_known[best_known]" time="0.001627" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-005" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="consistency[paper]" time="0.000239" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="consistency[ipopt]" time="0.003290" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="kkt_paper[paper]" time="0.000239" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="kkt_ipopt[ipopt]" time="0.003290" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="second_order[paper]" time="0.000239" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="second_order[ipopt]" time="0.003290" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="reference_agreement[ipopt+fatrop]" time="0.001212" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="best_known[best_known]" time="0.001992" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-006" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="consistency[paper]" time="0.000252" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="consistency[ipopt]" time="0.003868" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="kkt_paper[paper]" time="0.000252" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="kkt_ipopt[ipopt]" time="0.003868" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="second_order[paper]" time="0.000252" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="second_order[ipopt]" time="0.003868" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="reference_agreement[ipopt+fatrop]" time="0.001535" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="best_known[best_known]" time="0.067447" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-007" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="consistency[paper]" time="0.000341" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="consistency[ipopt]" time="0.006631" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="kkt_paper[paper]" time="0.000341" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="kkt_ipopt[ipopt]" time="0.006631" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="second_order[paper]" time="0.000341" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="second_order[ipopt]" time="0.006631" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="reference_agreement[ipopt+fatrop]" time="0.002200" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="best_known[best_known]" time="0.026305" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-008" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="consistency[paper]" time="0.000215" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="consistency[ipopt]" time="0.002503" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="kkt_paper[paper]" time="0.000215" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="kkt_ipopt[ipopt]" time="0.002503" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="second_order[paper]" time="0.000215" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="second_order[ipopt]" time="0.002503" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="reference_agreement[ipopt+fatrop]" time="0.001390" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="best_known[best_known]" time="0.002854" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-009" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="consistency[paper]" time="0.000169" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="consistency[ipopt]" time="0.003020" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="kkt_paper[paper]" time="0.000169" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="kkt_ipopt[ipopt]" time="0.003020" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="second_order[paper]" time="0.000169" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="second_order[ipopt]" time="0.003020" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="reference_agreement[ipopt+fatrop]" time="0.001137" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="best_known[best_known]" time="0.013261" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-010" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="consistency[paper]" time="0.000179" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="consistency[ipopt]" time="0.002853" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="kkt_paper[paper]" time="0.000179" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="kkt_ipopt[ipopt]" time="0.002853" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="second_order[paper]" time="0.000179" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="second_order[ipopt]" time="0.002853" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="reference_agreement[ipopt+fatrop]" time="0.001181" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="best_known[best_known]" time="0.034977" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-011" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="consistency[paper]" time="0.000894" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="consistency[ipopt]" time="0.007881" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="kkt_paper[paper]" time="0.000894" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="kkt_ipopt[ipopt]" time="0.007881" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="second_order[paper]" time="0.000894" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="second_order[ipopt]" time="0.007881" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="reference_agreement[ipopt+fatrop]" time="0.001703" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="best_known[best_known]" time="0.002970" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-012" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="consistency[paper]" time="0.001797" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="consistency[ipopt]" time="0.003285" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="kkt_paper[paper]" time="0.001797" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="kkt_ipopt[ipopt]" time="0.003285" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="second_order[paper]" time="0.001797" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="second_order[ipopt]" time="0.003285" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="reference_agreement[ipopt+fatrop]" time="0.001511" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="best_known[best_known]" time="0.028017" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="consistency[paper]" time="0.001367" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="consistency[ipopt]" time="0.003910" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="kkt_paper[paper]" time="0.001367" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="kkt_ipopt[ipopt]" time="0.003910" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="second_order[paper]" time="0.001367" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="second_order[ipopt]" time="0.003910" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="reference_agreement[ipopt+fatrop]" time="0.001967" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="best_known[best_known]" time="0.018214" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-014" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="consistency[paper]" time="0.000233" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="consistency[ipopt]" time="0.003641" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="kkt_paper[paper]" time="0.000233" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="kkt_ipopt[ipopt]" time="0.003641" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="second_order[paper]" time="0.000233" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="second_order[ipopt]" time="0.003641" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="reference_agreement[ipopt+fatrop]" time="0.001506" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="best_known[best_known]" time="0.014283" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-015" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="consistency[paper]" time="0.000653" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="consistency[ipopt]" time="0.003452" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="kkt_paper[paper]" time="0.000653" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="kkt_ipopt[ipopt]" time="0.003452" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="second_order[paper]" time="0.000653" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="second_order[ipopt]" time="0.003452" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="reference_agreement[ipopt+fatrop]" time="0.001428" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="best_known[best_known]" time="0.002006" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-016" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="consistency[paper]" time="0.000877" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="consistency[ipopt]" time="0.004677" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="kkt_paper[paper]" time="0.000877" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="kkt_ipopt[ipopt]" time="0.004677" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="second_order[paper]" time="0.000877" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="second_order[ipopt]" time="0.004677" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="reference_agreement[ipopt+fatrop]" time="0.001616" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="best_known[best_known]" time="0.015385" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-017" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="consistency[paper]" time="0.000161" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="consistency[ipopt]" time="0.005551" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="kkt_paper[paper]" time="0.000161" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="kkt_ipopt[ipopt]" time="0.005551" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="second_order[paper]" time="0.000161" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="second_order[ipopt]" time="0.005551" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="reference_agreement[ipopt+fatrop]" time="0.002299" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="best_known[best_known]" time="0.051312" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-018" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="consistency[paper]" time="0.000625" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="consistency[ipopt]" time="0.005585" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="kkt_paper[paper]" time="0.000625" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="kkt_ipopt[ipopt]" time="0.005585" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="second_order[paper]" time="0.000625" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="second_order[ipopt]" time="0.005585" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="reference_agreement[ipopt+fatrop]" time="0.002102" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="best_known[best_known]" time="0.029580" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-019" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="consistency[paper]" time="0.000219" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="consistency[ipopt]" time="0.002300" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="kkt_paper[paper]" time="0.000219" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="kkt_ipopt[ipopt]" time="0.002300" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="second_order[paper]" time="0.000219" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="second_order[ipopt]" time="0.002300" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="reference_agreement[ipopt+fatrop]" time="0.001017" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="best_known[best_known]" time="0.001533" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-020" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="consistency[paper]" time="0.000211" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="consistency[ipopt]" time="0.002725" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="kkt_paper[paper]" time="0.000211" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="kkt_ipopt[ipopt]" time="0.002725" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="second_order[paper]" time="0.000211" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="second_order[ipopt]" time="0.002725" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="reference_agreement[ipopt+fatrop]" time="0.001392" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="best_known[best_known]" time="0.014109" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-021" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="consistency[paper]" time="0.000598" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="consistency[ipopt]" time="0.002798" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="kkt_paper[paper]" time="0.000598" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="kkt_ipopt[ipopt]" time="0.002798" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="second_order[paper]" time="0.000598" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="second_order[ipopt]" time="0.002798" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="reference_agreement[ipopt+fatrop]" time="0.001158" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="best_known[best_known]" time="0.013056" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-022" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="consistency[paper]" time="0.001261" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="consistency[ipopt]" time="0.004460" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="kkt_paper[paper]" time="0.001261" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="kkt_ipopt[ipopt]" time="0.004460" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="second_order[paper]" time="0.001261" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="second_order[ipopt]" time="0.004460" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="reference_agreement[ipopt+fatrop]" time="0.003282" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="best_known[best_known]" time="0.068069" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-023" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="consistency[paper]" time="0.000434" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="consistency[ipopt]" time="0.006909" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="kkt_paper[paper]" time="0.000434" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="kkt_ipopt[ipopt]" time="0.006909" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="second_order[paper]" time="0.000434" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="second_order[ipopt]" time="0.006909" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="reference_agreement[ipopt+fatrop]" time="0.002613" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="best_known[best_known]" time="0.036873" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-024" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="consistency[paper]" time="0.005253" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="consistency[ipopt]" time="0.003361" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="kkt_paper[paper]" time="0.005253" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="kkt_ipopt[ipopt]" time="0.003361" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="second_order[paper]" time="0.005253" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="second_order[ipopt]" time="0.003361" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="reference_agreement[ipopt+fatrop]" time="0.006788" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="best_known[best_known]" time="0.002149" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-025" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="consistency[paper]" time="0.000331" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="consistency[ipopt]" time="0.003122" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="kkt_paper[paper]" time="0.000331" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="kkt_ipopt[ipopt]" time="0.003122" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="second_order[paper]" time="0.000331" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="second_order[ipopt]" time="0.003122" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="reference_agreement[ipopt+fatrop]" time="0.001556" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="best_known[best_known]" time="0.002045" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-026" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="consistency[paper]" time="0.000184" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="consistency[ipopt]" time="0.002482" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="kkt_paper[paper]" time="0.000184" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="kkt_ipopt[ipopt]" time="0.002482" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="second_order[paper]" time="0.000184" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="second_order[ipopt]" time="0.002482" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="reference_agreement[ipopt+fatrop]" time="0.001004" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="best_known[best_known]" time="0.002129" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-027" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="consistency[paper]" time="0.000374" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="consistency[ipopt]" time="0.007270" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="kkt_paper[paper]" time="0.000374" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="kkt_ipopt[ipopt]" time="0.007270" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="second_order[paper]" time="0.000374" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="second_order[ipopt]" time="0.007270" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="reference_agreement[ipopt+fatrop]" time="0.001820" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="best_known[best_known]" time="0.031011" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-028" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="consistency[paper]" time="0.000368" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="consistency[ipopt]" time="0.002658" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="kkt_paper[paper]" time="0.000368" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="kkt_ipopt[ipopt]" time="0.002658" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="second_order[paper]" time="0.000368" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="second_order[ipopt]" time="0.002658" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="reference_agreement[ipopt+fatrop]" time="0.001278" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="best_known[best_known]" time="0.073000" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-029" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="consistency[paper]" time="0.004704" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="consistency[ipopt]" time="0.003125" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="kkt_paper[paper]" time="0.004704" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="kkt_ipopt[ipopt]" time="0.003125" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="second_order[paper]" time="0.004704" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="second_order[ipopt]" time="0.003125" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="reference_agreement[ipopt+fatrop]" time="0.001359" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="best_known[best_known]" time="0.002570" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-poly-030" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="consistency[paper]" time="0.001767" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="consistency[ipopt]" time="0.013536" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="kkt_paper[paper]" time="0.001767" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="kkt_ipopt[ipopt]" time="0.013536" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="second_order[paper]" time="0.001767" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="second_order[ipopt]" time="0.013536" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="reference_agreement[ipopt+fatrop]" time="0.002167" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="best_known[best_known]" time="0.017873" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="consistency[paper]" time="0.000440" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="consistency[ipopt]" time="0.003644" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="kkt_paper[paper]" time="0.000440" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="kkt_ipopt[ipopt]" time="0.003644" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="second_order[paper]" time="0.000440" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="second_order[ipopt]" time="0.003644" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="reference_agreement[ipopt+fatrop]" time="0.005794" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="best_known[best_known]" time="0.006982" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-poly-032" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="consistency[paper]" time="0.000422" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="consistency[ipopt]" time="0.004229" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="kkt_paper[paper]" time="0.000422" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="kkt_ipopt[ipopt]" time="0.004229" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="second_order[paper]" time="0.000422" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="second_order[ipopt]" time="0.004229" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="reference_agreement[ipopt+fatrop]" time="0.001704" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="best_known[best_known]" time="0.025707" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle-033" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="consistency[paper]" time="0.000595" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="consistency[ipopt]" time="0.004259" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="kkt_paper[paper]" time="0.000595" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="kkt_ipopt[ipopt]" time="0.004259" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="second_order[paper]" time="0.000595" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="second_order[ipopt]" time="0.004259" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="reference_agreement[ipopt+fatrop]" time="0.005777" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="best_known[best_known]" time="0.032581" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-unicycle_acc-034" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="consistency[paper]" time="0.000266" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="consistency[ipopt]" time="0.004909" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="kkt_paper[paper]" time="0.000266" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="kkt_ipopt[ipopt]" time="0.004909" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="second_order[paper]" time="0.000266" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="second_order[ipopt]" time="0.004909" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="agreement[both]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="reference_agreement[ipopt+fatrop]" time="0.001852" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="best_known[best_known]" time="0.002876" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="optimality_gap[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="optimality_gap[ipopt]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="timing[paper]" time="0.000000" />
-    <testcase classname="nonlinear.nl-bicycle-035" name="timing[ipopt]" time="0.000000" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_safety[paper]" time="0.000089" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_timing[paper]" time="0.000089" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_safety[ipopt]" time="0.002509" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_timing[ipopt]" time="0.002509" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_agreement[paper]" time="0.000089" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_gap[paper]" time="0.000089" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_safety[paper]" time="0.000044" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_timing[paper]" time="0.000044" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_safety[ipopt]" time="0.005682" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_timing[ipopt]" time="0.005682" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_agreement[paper]" time="0.000044" />
-    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_gap[paper]" time="0.000044" />
-    <testcase classname="(suite).(suite)" name="gap_policy[paper]" time="0.000000" />
+    <testcase classname="paper.fig1" name="consistency[paper]" time="0.003034">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="consistency[ipopt]" time="0.005826">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="kkt_paper[paper]" time="0.003034">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="kkt_ipopt[ipopt]" time="0.005826">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="second_order[paper]" time="0.003034">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="second_order[ipopt]" time="0.005826">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="reference_agreement[ipopt+fatrop]" time="0.002480">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="best_known[best_known]" time="0.033986">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig1" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="consistency[paper]" time="0.000776">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="consistency[ipopt]" time="0.012785">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="kkt_paper[paper]" time="0.000776">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="kkt_ipopt[ipopt]" time="0.012785">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="second_order[paper]" time="0.000776">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="second_order[ipopt]" time="0.012785">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="reference_agreement[ipopt+fatrop]" time="0.001480">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="best_known[best_known]" time="0.060378">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2a" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="consistency[paper]" time="0.000833">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="consistency[ipopt]" time="0.004454">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="kkt_paper[paper]" time="0.000833">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="kkt_ipopt[ipopt]" time="0.004454">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="second_order[paper]" time="0.000833">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="second_order[ipopt]" time="0.004454">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="reference_agreement[ipopt+fatrop]" time="0.002138">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="best_known[best_known]" time="0.072512">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig2b" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="consistency[paper]" time="0.000488">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="consistency[ipopt]" time="0.003462">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="kkt_paper[paper]" time="0.000488">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="kkt_ipopt[ipopt]" time="0.003462">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="second_order[paper]" time="0.000488">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="second_order[ipopt]" time="0.003462">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="reference_agreement[ipopt+fatrop]" time="0.001727">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="best_known[best_known]" time="0.002393">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.fig3" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="consistency[paper]" time="0.000123">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="consistency[ipopt]" time="0.003883">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="kkt_paper[paper]" time="0.000123">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="kkt_ipopt[ipopt]" time="0.003883">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="second_order[paper]" time="0.000123">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="second_order[ipopt]" time="0.003883">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="reference_agreement[ipopt+fatrop]" time="0.001132">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="best_known[best_known]" time="0.002844">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-1" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="consistency[paper]" time="0.000087">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="consistency[ipopt]" time="0.002569">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="kkt_paper[paper]" time="0.000087">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="kkt_ipopt[ipopt]" time="0.002569">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="second_order[paper]" time="0.000087">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="second_order[ipopt]" time="0.002569">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="reference_agreement[ipopt+fatrop]" time="0.000835">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="best_known[best_known]" time="0.001812">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-2" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="consistency[paper]" time="0.000126">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="consistency[ipopt]" time="0.011389">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="kkt_paper[paper]" time="0.000126">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="kkt_ipopt[ipopt]" time="0.011389">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="second_order[paper]" time="0.000126">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="second_order[ipopt]" time="0.011389">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="reference_agreement[ipopt+fatrop]" time="0.001492">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="best_known[best_known]" time="0.002111">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-3" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="consistency[paper]" time="0.000072">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="consistency[ipopt]" time="0.002437">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="kkt_paper[paper]" time="0.000072">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="kkt_ipopt[ipopt]" time="0.002437">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="second_order[paper]" time="0.000072">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="second_order[ipopt]" time="0.002437">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="reference_agreement[ipopt+fatrop]" time="0.000988">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="best_known[best_known]" time="0.002006">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-4" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="consistency[paper]" time="0.000346">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="consistency[ipopt]" time="0.003740">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="kkt_paper[paper]" time="0.000346">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="kkt_ipopt[ipopt]" time="0.003740">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="second_order[paper]" time="0.000346">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="second_order[ipopt]" time="0.003740">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="reference_agreement[ipopt+fatrop]" time="0.001613">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="best_known[best_known]" time="0.002596">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-easy-5" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="consistency[paper]" time="0.000143">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="consistency[ipopt]" time="0.004042">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="kkt_paper[paper]" time="0.000143">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="kkt_ipopt[ipopt]" time="0.004042">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="second_order[paper]" time="0.000143">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="second_order[ipopt]" time="0.004042">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="reference_agreement[ipopt+fatrop]" time="0.002201">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="best_known[best_known]" time="0.016540">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-1" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="consistency[paper]" time="0.000158">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="consistency[ipopt]" time="0.004382">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="kkt_paper[paper]" time="0.000158">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="kkt_ipopt[ipopt]" time="0.004382">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="second_order[paper]" time="0.000158">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="second_order[ipopt]" time="0.004382">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="reference_agreement[ipopt+fatrop]" time="0.001636">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="best_known[best_known]" time="0.047172">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-2" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="consistency[paper]" time="0.000216">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="consistency[ipopt]" time="0.005252">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="kkt_paper[paper]" time="0.000216">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="kkt_ipopt[ipopt]" time="0.005252">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="second_order[paper]" time="0.000216">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="second_order[ipopt]" time="0.005252">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="reference_agreement[ipopt+fatrop]" time="0.002727">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="best_known[best_known]" time="0.060957">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-3" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="consistency[paper]" time="0.000276">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="consistency[ipopt]" time="0.006647">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="kkt_paper[paper]" time="0.000276">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="kkt_ipopt[ipopt]" time="0.006647">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="second_order[paper]" time="0.000276">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="second_order[ipopt]" time="0.006647">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="reference_agreement[ipopt+fatrop]" time="0.002420">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="best_known[best_known]" time="0.127608">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-4" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="consistency[paper]" time="0.000138">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="consistency[ipopt]" time="0.004440">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="kkt_paper[paper]" time="0.000138">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="kkt_ipopt[ipopt]" time="0.004440">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="second_order[paper]" time="0.000138">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="second_order[ipopt]" time="0.004440">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="reference_agreement[ipopt+fatrop]" time="0.001921">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="best_known[best_known]" time="0.220398">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="paper.table1-complex-5" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="consistency[paper]" time="0.000064">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="consistency[ipopt]" time="0.002488">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="kkt_paper[paper]" time="0.000064">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="kkt_ipopt[ipopt]" time="0.002488">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="second_order[paper]" time="0.000064">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="second_order[ipopt]" time="0.002488">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="reference_agreement[ipopt+fatrop]" time="0.000575">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="global_convex[paper]" time="0.000064">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="global_convex[ipopt]" time="0.002488">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="best_known[best_known]" time="0.001608">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="consistency[paper]" time="0.000135">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="consistency[ipopt]" time="0.002787">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="kkt_paper[paper]" time="0.000135">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="kkt_ipopt[ipopt]" time="0.002787">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="second_order[paper]" time="0.000135">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="second_order[ipopt]" time="0.002787">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="reference_agreement[ipopt+fatrop]" time="0.001445">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="global_convex[paper]" time="0.000135">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="global_convex[ipopt]" time="0.002787">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="best_known[best_known]" time="0.001426">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="consistency[paper]" time="0.000172">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="consistency[ipopt]" time="0.002945">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="kkt_paper[paper]" time="0.000172">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="kkt_ipopt[ipopt]" time="0.002945">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="second_order[paper]" time="0.000172">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="second_order[ipopt]" time="0.002945">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="reference_agreement[ipopt+fatrop]" time="0.001387">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="global_convex[paper]" time="0.000172">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="global_convex[ipopt]" time="0.002945">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="best_known[best_known]" time="0.001925">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="consistency[paper]" time="0.000480">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="consistency[ipopt]" time="0.003454">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="kkt_paper[paper]" time="0.000480">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="kkt_ipopt[ipopt]" time="0.003454">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="second_order[paper]" time="0.000480">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="second_order[ipopt]" time="0.003454">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="reference_agreement[ipopt+fatrop]" time="0.001202">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="global_convex[paper]" time="0.000480">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="global_convex[ipopt]" time="0.003454">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="best_known[best_known]" time="0.002077">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="consistency[paper]" time="0.000076">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="consistency[ipopt]" time="0.002451">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="kkt_paper[paper]" time="0.000076">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="kkt_ipopt[ipopt]" time="0.002451">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="second_order[paper]" time="0.000076">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="second_order[ipopt]" time="0.002451">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="reference_agreement[ipopt+fatrop]" time="0.001144">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="global_convex[paper]" time="0.000076">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="global_convex[ipopt]" time="0.002451">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="best_known[best_known]" time="0.001419">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-004" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="consistency[paper]" time="0.000376">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="consistency[ipopt]" time="0.003386">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="kkt_paper[paper]" time="0.000376">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="kkt_ipopt[ipopt]" time="0.003386">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="second_order[paper]" time="0.000376">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="second_order[ipopt]" time="0.003386">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="reference_agreement[ipopt+fatrop]" time="0.001916">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="global_convex[paper]" time="0.000376">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="global_convex[ipopt]" time="0.003386">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="best_known[best_known]" time="0.002714">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-005" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="consistency[paper]" time="0.000130">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="consistency[ipopt]" time="0.002301">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="kkt_paper[paper]" time="0.000130">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="kkt_ipopt[ipopt]" time="0.002301">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="second_order[paper]" time="0.000130">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="second_order[ipopt]" time="0.002301">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="reference_agreement[ipopt+fatrop]" time="0.001292">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="global_convex[paper]" time="0.000130">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="global_convex[ipopt]" time="0.002301">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="best_known[best_known]" time="0.002282">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-006" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="consistency[paper]" time="0.004846">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="consistency[ipopt]" time="0.005375">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="kkt_paper[paper]" time="0.004846">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="kkt_ipopt[ipopt]" time="0.005375">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="second_order[paper]" time="0.004846">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="second_order[ipopt]" time="0.005375">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="reference_agreement[ipopt+fatrop]" time="0.002548">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="global_convex[paper]" time="0.004846">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="global_convex[ipopt]" time="0.005375">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="best_known[best_known]" time="0.001745">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-007" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="consistency[paper]" time="0.000074">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="consistency[ipopt]" time="0.002666">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="kkt_paper[paper]" time="0.000074">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="kkt_ipopt[ipopt]" time="0.002666">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="second_order[paper]" time="0.000074">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="second_order[ipopt]" time="0.002666">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="reference_agreement[ipopt+fatrop]" time="0.001198">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="global_convex[paper]" time="0.000074">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="global_convex[ipopt]" time="0.002666">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="best_known[best_known]" time="0.001584">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-008" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="consistency[paper]" time="0.001215">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="consistency[ipopt]" time="0.002518">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="kkt_paper[paper]" time="0.001215">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="kkt_ipopt[ipopt]" time="0.002518">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="second_order[paper]" time="0.001215">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="second_order[ipopt]" time="0.002518">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="reference_agreement[ipopt+fatrop]" time="0.000865">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="global_convex[paper]" time="0.001215">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="global_convex[ipopt]" time="0.002518">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="best_known[best_known]" time="0.001811">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-009" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="consistency[paper]" time="0.000147">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="consistency[ipopt]" time="0.001619">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="kkt_paper[paper]" time="0.000147">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="kkt_ipopt[ipopt]" time="0.001619">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="second_order[paper]" time="0.000147">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="second_order[ipopt]" time="0.001619">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="reference_agreement[ipopt+fatrop]" time="0.000873">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="global_convex[paper]" time="0.000147">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="global_convex[ipopt]" time="0.001619">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="best_known[best_known]" time="0.001217">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-010" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="consistency[paper]" time="0.000230">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="consistency[ipopt]" time="0.008393">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="kkt_paper[paper]" time="0.000230">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="kkt_ipopt[ipopt]" time="0.008393">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="second_order[paper]" time="0.000230">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="second_order[ipopt]" time="0.008393">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="reference_agreement[ipopt+fatrop]" time="0.003112">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="global_convex[paper]" time="0.000230">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="global_convex[ipopt]" time="0.008393">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="best_known[best_known]" time="0.001838">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-011" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="consistency[paper]" time="0.000071">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="consistency[ipopt]" time="0.001777">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="kkt_paper[paper]" time="0.000071">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="kkt_ipopt[ipopt]" time="0.001777">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="second_order[paper]" time="0.000071">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="second_order[ipopt]" time="0.001777">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="reference_agreement[ipopt+fatrop]" time="0.000936">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="global_convex[paper]" time="0.000071">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="global_convex[ipopt]" time="0.001777">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="best_known[best_known]" time="0.001372">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-012" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="consistency[paper]" time="0.000219">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="consistency[ipopt]" time="0.002620">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="kkt_paper[paper]" time="0.000219">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="kkt_ipopt[ipopt]" time="0.002620">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="second_order[paper]" time="0.000219">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="second_order[ipopt]" time="0.002620">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="reference_agreement[ipopt+fatrop]" time="0.001309">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="global_convex[paper]" time="0.000219">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="global_convex[ipopt]" time="0.002620">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="best_known[best_known]" time="0.002325">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-013" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="consistency[paper]" time="0.000282">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="consistency[ipopt]" time="0.003356">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="kkt_paper[paper]" time="0.000282">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="kkt_ipopt[ipopt]" time="0.003356">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="second_order[paper]" time="0.000282">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="second_order[ipopt]" time="0.003356">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="reference_agreement[ipopt+fatrop]" time="0.001543">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="global_convex[paper]" time="0.000282">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="global_convex[ipopt]" time="0.003356">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="best_known[best_known]" time="0.002321">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-014" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="consistency[paper]" time="0.000798">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="consistency[ipopt]" time="0.002425">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="kkt_paper[paper]" time="0.000798">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="kkt_ipopt[ipopt]" time="0.002425">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="second_order[paper]" time="0.000798">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="second_order[ipopt]" time="0.002425">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="reference_agreement[ipopt+fatrop]" time="0.000976">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="global_convex[paper]" time="0.000798">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="global_convex[ipopt]" time="0.002425">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="best_known[best_known]" time="0.002332">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-015" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="consistency[paper]" time="0.000065">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="consistency[ipopt]" time="0.002042">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="kkt_paper[paper]" time="0.000065">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="kkt_ipopt[ipopt]" time="0.002042">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="second_order[paper]" time="0.000065">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="second_order[ipopt]" time="0.002042">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="reference_agreement[ipopt+fatrop]" time="0.000543">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="global_convex[paper]" time="0.000065">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="global_convex[ipopt]" time="0.002042">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="best_known[best_known]" time="0.001112">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-016" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="consistency[paper]" time="0.000144">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="consistency[ipopt]" time="0.002468">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="kkt_paper[paper]" time="0.000144">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="kkt_ipopt[ipopt]" time="0.002468">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="second_order[paper]" time="0.000144">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="second_order[ipopt]" time="0.002468">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="reference_agreement[ipopt+fatrop]" time="0.000871">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="global_convex[paper]" time="0.000144">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="global_convex[ipopt]" time="0.002468">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="best_known[best_known]" time="0.001390">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-017" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="consistency[paper]" time="0.000741">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="consistency[ipopt]" time="0.007916">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="kkt_paper[paper]" time="0.000741">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="kkt_ipopt[ipopt]" time="0.007916">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="second_order[paper]" time="0.000741">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="second_order[ipopt]" time="0.007916">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="reference_agreement[ipopt+fatrop]" time="0.000857">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="global_convex[paper]" time="0.000741">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="global_convex[ipopt]" time="0.007916">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="best_known[best_known]" time="0.002078">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-018" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="consistency[paper]" time="0.003799">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="consistency[ipopt]" time="0.002614">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="kkt_paper[paper]" time="0.003799">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="kkt_ipopt[ipopt]" time="0.002614">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="second_order[paper]" time="0.003799">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="second_order[ipopt]" time="0.002614">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="reference_agreement[ipopt+fatrop]" time="0.000875">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="global_convex[paper]" time="0.003799">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="global_convex[ipopt]" time="0.002614">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="best_known[best_known]" time="0.001836">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-019" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="consistency[paper]" time="0.000095">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="consistency[ipopt]" time="0.001861">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="kkt_paper[paper]" time="0.000095">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="kkt_ipopt[ipopt]" time="0.001861">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="second_order[paper]" time="0.000095">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="second_order[ipopt]" time="0.001861">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="reference_agreement[ipopt+fatrop]" time="0.000690">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="global_convex[paper]" time="0.000095">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="global_convex[ipopt]" time="0.001861">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="best_known[best_known]" time="0.001517">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-020" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="consistency[paper]" time="0.000237">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="consistency[ipopt]" time="0.003721">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="kkt_paper[paper]" time="0.000237">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="kkt_ipopt[ipopt]" time="0.003721">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="second_order[paper]" time="0.000237">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="second_order[ipopt]" time="0.003721">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="reference_agreement[ipopt+fatrop]" time="0.001300">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="global_convex[paper]" time="0.000237">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="global_convex[ipopt]" time="0.003721">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="best_known[best_known]" time="0.002269">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-021" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="consistency[paper]" time="0.000119">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="consistency[ipopt]" time="0.002067">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="kkt_paper[paper]" time="0.000119">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="kkt_ipopt[ipopt]" time="0.002067">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="second_order[paper]" time="0.000119">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="second_order[ipopt]" time="0.002067">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="reference_agreement[ipopt+fatrop]" time="0.000675">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="global_convex[paper]" time="0.000119">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="global_convex[ipopt]" time="0.002067">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="best_known[best_known]" time="0.001497">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-022" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="consistency[paper]" time="0.000830">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="consistency[ipopt]" time="0.006334">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="kkt_paper[paper]" time="0.000830">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="kkt_ipopt[ipopt]" time="0.006334">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="second_order[paper]" time="0.000830">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="second_order[ipopt]" time="0.006334">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="reference_agreement[ipopt+fatrop]" time="0.002576">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="global_convex[paper]" time="0.000830">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="global_convex[ipopt]" time="0.006334">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="best_known[best_known]" time="0.003264">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="convex.convex-023" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="consistency[paper]" time="0.000109">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="consistency[ipopt]" time="0.003721">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="kkt_paper[paper]" time="0.000109">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="kkt_ipopt[ipopt]" time="0.003721">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="second_order[paper]" time="0.000109">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="second_order[ipopt]" time="0.003721">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="reference_agreement[ipopt+fatrop]" time="0.001292">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="best_known[best_known]" time="0.010630">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="consistency[paper]" time="0.000175">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="consistency[ipopt]" time="0.002858">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="kkt_paper[paper]" time="0.000175">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="kkt_ipopt[ipopt]" time="0.002858">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="second_order[paper]" time="0.000175">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="second_order[ipopt]" time="0.002858">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="reference_agreement[ipopt+fatrop]" time="0.001260">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="best_known[best_known]" time="0.018732">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="consistency[paper]" time="0.000160">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="consistency[ipopt]" time="0.005324">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="kkt_paper[paper]" time="0.000160">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="kkt_ipopt[ipopt]" time="0.005324">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="second_order[paper]" time="0.000160">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="second_order[ipopt]" time="0.005324">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="reference_agreement[ipopt+fatrop]" time="0.001788">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="best_known[best_known]" time="0.019532">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="consistency[paper]" time="0.000161">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="consistency[ipopt]" time="0.003414">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="kkt_paper[paper]" time="0.000161">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="kkt_ipopt[ipopt]" time="0.003414">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="second_order[paper]" time="0.000161">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="second_order[ipopt]" time="0.003414">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="reference_agreement[ipopt+fatrop]" time="0.001848">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="best_known[best_known]" time="0.023841">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="consistency[paper]" time="0.000117">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="consistency[ipopt]" time="0.003393">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="kkt_paper[paper]" time="0.000117">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="kkt_ipopt[ipopt]" time="0.003393">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="second_order[paper]" time="0.000117">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="second_order[ipopt]" time="0.003393">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="reference_agreement[ipopt+fatrop]" time="0.001403">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="best_known[best_known]" time="0.024851">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-004" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="consistency[paper]" time="0.000112">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="consistency[ipopt]" time="0.002878">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="kkt_paper[paper]" time="0.000112">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="kkt_ipopt[ipopt]" time="0.002878">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="second_order[paper]" time="0.000112">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="second_order[ipopt]" time="0.002878">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="reference_agreement[ipopt+fatrop]" time="0.001483">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="best_known[best_known]" time="0.002563">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-005" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="consistency[paper]" time="0.000101">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="consistency[ipopt]" time="0.002623">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="kkt_paper[paper]" time="0.000101">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="kkt_ipopt[ipopt]" time="0.002623">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="second_order[paper]" time="0.000101">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="second_order[ipopt]" time="0.002623">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="reference_agreement[ipopt+fatrop]" time="0.001011">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="best_known[best_known]" time="0.012598">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-006" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="consistency[paper]" time="0.000100">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="consistency[ipopt]" time="0.002871">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="kkt_paper[paper]" time="0.000100">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="kkt_ipopt[ipopt]" time="0.002871">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="second_order[paper]" time="0.000100">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="second_order[ipopt]" time="0.002871">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="reference_agreement[ipopt+fatrop]" time="0.001165">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="best_known[best_known]" time="0.013597">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-007" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="consistency[paper]" time="0.000371">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="consistency[ipopt]" time="0.004400">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="kkt_paper[paper]" time="0.000371">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="kkt_ipopt[ipopt]" time="0.004400">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="second_order[paper]" time="0.000371">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="second_order[ipopt]" time="0.004400">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="reference_agreement[ipopt+fatrop]" time="0.002016">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="best_known[best_known]" time="0.016393">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-008" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="consistency[paper]" time="0.000181">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="consistency[ipopt]" time="0.003355">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="kkt_paper[paper]" time="0.000181">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="kkt_ipopt[ipopt]" time="0.003355">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="second_order[paper]" time="0.000181">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="second_order[ipopt]" time="0.003355">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="reference_agreement[ipopt+fatrop]" time="0.001239">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="best_known[best_known]" time="0.015265">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-009" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="consistency[paper]" time="0.000107">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="consistency[ipopt]" time="0.003683">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="kkt_paper[paper]" time="0.000107">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="kkt_ipopt[ipopt]" time="0.003683">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="second_order[paper]" time="0.000107">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="second_order[ipopt]" time="0.003683">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="reference_agreement[ipopt+fatrop]" time="0.001085">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="best_known[best_known]" time="0.002300">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-010" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="consistency[paper]" time="0.000110">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="consistency[ipopt]" time="0.002671">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="kkt_paper[paper]" time="0.000110">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="kkt_ipopt[ipopt]" time="0.002671">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="second_order[paper]" time="0.000110">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="second_order[ipopt]" time="0.002671">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="reference_agreement[ipopt+fatrop]" time="0.001217">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="best_known[best_known]" time="0.002037">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-011" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="consistency[paper]" time="0.000080">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="consistency[ipopt]" time="0.001923">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="kkt_paper[paper]" time="0.000080">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="kkt_ipopt[ipopt]" time="0.001923">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="second_order[paper]" time="0.000080">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="second_order[ipopt]" time="0.001923">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="reference_agreement[ipopt+fatrop]" time="0.000739">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="best_known[best_known]" time="0.001786">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-012" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="consistency[paper]" time="0.000120">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="consistency[ipopt]" time="0.002925">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="kkt_paper[paper]" time="0.000120">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="kkt_ipopt[ipopt]" time="0.002925">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="second_order[paper]" time="0.000120">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="second_order[ipopt]" time="0.002925">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="reference_agreement[ipopt+fatrop]" time="0.000989">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="best_known[best_known]" time="0.043341">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-013" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="consistency[paper]" time="0.000199">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="consistency[ipopt]" time="0.003999">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="kkt_paper[paper]" time="0.000199">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="kkt_ipopt[ipopt]" time="0.003999">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="second_order[paper]" time="0.000199">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="second_order[ipopt]" time="0.003999">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="reference_agreement[ipopt+fatrop]" time="0.001974">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="best_known[best_known]" time="0.030309">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-014" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="consistency[paper]" time="0.000082">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="consistency[ipopt]" time="0.002107">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="kkt_paper[paper]" time="0.000082">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="kkt_ipopt[ipopt]" time="0.002107">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="second_order[paper]" time="0.000082">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="second_order[ipopt]" time="0.002107">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="reference_agreement[ipopt+fatrop]" time="0.000945">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="best_known[best_known]" time="0.001705">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-015" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="consistency[paper]" time="0.000170">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="consistency[ipopt]" time="0.002847">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="kkt_paper[paper]" time="0.000170">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="kkt_ipopt[ipopt]" time="0.002847">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="second_order[paper]" time="0.000170">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="second_order[ipopt]" time="0.002847">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="reference_agreement[ipopt+fatrop]" time="0.001408">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="best_known[best_known]" time="0.017664">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-016" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="consistency[paper]" time="0.000138">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="consistency[ipopt]" time="0.002128">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="kkt_paper[paper]" time="0.000138">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="kkt_ipopt[ipopt]" time="0.002128">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="second_order[paper]" time="0.000138">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="second_order[ipopt]" time="0.002128">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="reference_agreement[ipopt+fatrop]" time="0.001512">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="best_known[best_known]" time="0.002042">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-017" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="consistency[paper]" time="0.000113">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="consistency[ipopt]" time="0.002727">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="kkt_paper[paper]" time="0.000113">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="kkt_ipopt[ipopt]" time="0.002727">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="second_order[paper]" time="0.000113">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="second_order[ipopt]" time="0.002727">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="reference_agreement[ipopt+fatrop]" time="0.001246">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="best_known[best_known]" time="0.012846">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-018" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="consistency[paper]" time="0.000192">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="consistency[ipopt]" time="0.004536">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="kkt_paper[paper]" time="0.000192">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="kkt_ipopt[ipopt]" time="0.004536">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="second_order[paper]" time="0.000192">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="second_order[ipopt]" time="0.004536">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="reference_agreement[ipopt+fatrop]" time="0.002207">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="best_known[best_known]" time="0.142324">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-019" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="consistency[paper]" time="0.000101">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="consistency[ipopt]" time="0.002073">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="kkt_paper[paper]" time="0.000101">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="kkt_ipopt[ipopt]" time="0.002073">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="second_order[paper]" time="0.000101">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="second_order[ipopt]" time="0.002073">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="reference_agreement[ipopt+fatrop]" time="0.000780">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="best_known[best_known]" time="0.001946">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-020" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="consistency[paper]" time="0.000070">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="consistency[ipopt]" time="0.001916">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="kkt_paper[paper]" time="0.000070">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="kkt_ipopt[ipopt]" time="0.001916">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="second_order[paper]" time="0.000070">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="second_order[ipopt]" time="0.001916">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="reference_agreement[ipopt+fatrop]" time="0.000994">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="best_known[best_known]" time="0.001799">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-021" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="consistency[paper]" time="0.000167">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="consistency[ipopt]" time="0.006797">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="kkt_paper[paper]" time="0.000167">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="kkt_ipopt[ipopt]" time="0.006797">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="second_order[paper]" time="0.000167">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="second_order[ipopt]" time="0.006797">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="reference_agreement[ipopt+fatrop]" time="0.002147">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="best_known[best_known]" time="0.035004">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-022" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="consistency[paper]" time="0.000106">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="consistency[ipopt]" time="0.002231">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="kkt_paper[paper]" time="0.000106">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="kkt_ipopt[ipopt]" time="0.002231">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="second_order[paper]" time="0.000106">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="second_order[ipopt]" time="0.002231">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="reference_agreement[ipopt+fatrop]" time="0.001138">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="best_known[best_known]" time="0.001998">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m1.m1-023" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="consistency[paper]" time="0.000346">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="consistency[ipopt]" time="0.003497">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="kkt_paper[paper]" time="0.000346">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="kkt_ipopt[ipopt]" time="0.003497">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="second_order[paper]" time="0.000346">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="second_order[ipopt]" time="0.003497">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="reference_agreement[ipopt+fatrop]" time="0.001517">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="best_known[best_known]" time="0.011134">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="consistency[paper]" time="0.000667">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="consistency[ipopt]" time="0.004560">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="kkt_paper[paper]" time="0.000667">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="kkt_ipopt[ipopt]" time="0.004560">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="second_order[paper]" time="0.000667">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="second_order[ipopt]" time="0.004560">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="reference_agreement[ipopt+fatrop]" time="0.001502">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="best_known[best_known]" time="0.015133">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="consistency[paper]" time="0.000586">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="consistency[ipopt]" time="0.002819">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="kkt_paper[paper]" time="0.000586">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="kkt_ipopt[ipopt]" time="0.002819">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="second_order[paper]" time="0.000586">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="second_order[ipopt]" time="0.002819">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="reference_agreement[ipopt+fatrop]" time="0.001391">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="best_known[best_known]" time="0.014258">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="consistency[paper]" time="0.000660">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="consistency[ipopt]" time="0.003605">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="kkt_paper[paper]" time="0.000660">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="kkt_ipopt[ipopt]" time="0.003605">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="second_order[paper]" time="0.000660">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="second_order[ipopt]" time="0.003605">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="reference_agreement[ipopt+fatrop]" time="0.001944">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="best_known[best_known]" time="0.033450">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="consistency[paper]" time="0.000394">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="consistency[ipopt]" time="0.003202">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="kkt_paper[paper]" time="0.000394">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="kkt_ipopt[ipopt]" time="0.003202">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="second_order[paper]" time="0.000394">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="second_order[ipopt]" time="0.003202">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="reference_agreement[ipopt+fatrop]" time="0.001437">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="best_known[best_known]" time="0.024026">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-004" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="consistency[paper]" time="0.000124">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="consistency[ipopt]" time="0.002055">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="kkt_paper[paper]" time="0.000124">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="kkt_ipopt[ipopt]" time="0.002055">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="second_order[paper]" time="0.000124">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="second_order[ipopt]" time="0.002055">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="reference_agreement[ipopt+fatrop]" time="0.001291">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="best_known[best_known]" time="0.001849">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-005" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="consistency[paper]" time="0.000498">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="consistency[ipopt]" time="0.003220">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="kkt_paper[paper]" time="0.000498">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="kkt_ipopt[ipopt]" time="0.003220">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="second_order[paper]" time="0.000498">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="second_order[ipopt]" time="0.003220">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="reference_agreement[ipopt+fatrop]" time="0.001652">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="best_known[best_known]" time="0.014007">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-006" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="consistency[paper]" time="0.000471">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="consistency[ipopt]" time="0.002915">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="kkt_paper[paper]" time="0.000471">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="kkt_ipopt[ipopt]" time="0.002915">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="second_order[paper]" time="0.000471">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="second_order[ipopt]" time="0.002915">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="reference_agreement[ipopt+fatrop]" time="0.001256">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="best_known[best_known]" time="0.013694">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-007" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="consistency[paper]" time="0.000469">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="consistency[ipopt]" time="0.002831">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="kkt_paper[paper]" time="0.000469">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="kkt_ipopt[ipopt]" time="0.002831">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="second_order[paper]" time="0.000469">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="second_order[ipopt]" time="0.002831">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="reference_agreement[ipopt+fatrop]" time="0.001426">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="best_known[best_known]" time="0.014336">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-008" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="consistency[paper]" time="0.000713">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="consistency[ipopt]" time="0.002639">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="kkt_paper[paper]" time="0.000713">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="kkt_ipopt[ipopt]" time="0.002639">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="second_order[paper]" time="0.000713">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="second_order[ipopt]" time="0.002639">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="reference_agreement[ipopt+fatrop]" time="0.001552">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="best_known[best_known]" time="0.012625">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-009" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="consistency[paper]" time="0.000199">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="consistency[ipopt]" time="0.002199">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="kkt_paper[paper]" time="0.000199">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="kkt_ipopt[ipopt]" time="0.002199">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="second_order[paper]" time="0.000199">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="second_order[ipopt]" time="0.002199">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="reference_agreement[ipopt+fatrop]" time="0.001113">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="best_known[best_known]" time="0.001937">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-010" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="consistency[paper]" time="0.000275">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="consistency[ipopt]" time="0.002851">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="kkt_paper[paper]" time="0.000275">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="kkt_ipopt[ipopt]" time="0.002851">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="second_order[paper]" time="0.000275">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="second_order[ipopt]" time="0.002851">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="reference_agreement[ipopt+fatrop]" time="0.001793">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="best_known[best_known]" time="0.002976">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-011" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="consistency[paper]" time="0.000344">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="consistency[ipopt]" time="0.003234">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="kkt_paper[paper]" time="0.000344">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="kkt_ipopt[ipopt]" time="0.003234">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="second_order[paper]" time="0.000344">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="second_order[ipopt]" time="0.003234">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="reference_agreement[ipopt+fatrop]" time="0.001725">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="best_known[best_known]" time="0.002930">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-012" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="consistency[paper]" time="0.000359">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="consistency[ipopt]" time="0.003968">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="kkt_paper[paper]" time="0.000359">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="kkt_ipopt[ipopt]" time="0.003968">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="second_order[paper]" time="0.000359">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="second_order[ipopt]" time="0.003968">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="reference_agreement[ipopt+fatrop]" time="0.001919">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="best_known[best_known]" time="0.072628">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-013" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="consistency[paper]" time="0.000381">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="consistency[ipopt]" time="0.002501">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="kkt_paper[paper]" time="0.000381">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="kkt_ipopt[ipopt]" time="0.002501">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="second_order[paper]" time="0.000381">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="second_order[ipopt]" time="0.002501">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="reference_agreement[ipopt+fatrop]" time="0.001367">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="best_known[best_known]" time="0.022047">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-014" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="consistency[paper]" time="0.000159">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="consistency[ipopt]" time="0.002981">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="kkt_paper[paper]" time="0.000159">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="kkt_ipopt[ipopt]" time="0.002981">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="second_order[paper]" time="0.000159">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="second_order[ipopt]" time="0.002981">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="reference_agreement[ipopt+fatrop]" time="0.000988">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="best_known[best_known]" time="0.002212">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-015" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="consistency[paper]" time="0.000584">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="consistency[ipopt]" time="0.002830">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="kkt_paper[paper]" time="0.000584">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="kkt_ipopt[ipopt]" time="0.002830">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="second_order[paper]" time="0.000584">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="second_order[ipopt]" time="0.002830">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="reference_agreement[ipopt+fatrop]" time="0.001459">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="best_known[best_known]" time="0.012854">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-016" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="consistency[paper]" time="0.000262">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="consistency[ipopt]" time="0.002460">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="kkt_paper[paper]" time="0.000262">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="kkt_ipopt[ipopt]" time="0.002460">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="second_order[paper]" time="0.000262">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="second_order[ipopt]" time="0.002460">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="reference_agreement[ipopt+fatrop]" time="0.000909">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="best_known[best_known]" time="0.001801">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-017" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="consistency[paper]" time="0.000415">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="consistency[ipopt]" time="0.003963">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="kkt_paper[paper]" time="0.000415">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="kkt_ipopt[ipopt]" time="0.003963">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="second_order[paper]" time="0.000415">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="second_order[ipopt]" time="0.003963">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="reference_agreement[ipopt+fatrop]" time="0.001486">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="best_known[best_known]" time="0.014914">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-018" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="consistency[paper]" time="0.000446">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="consistency[ipopt]" time="0.006511">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="kkt_paper[paper]" time="0.000446">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="kkt_ipopt[ipopt]" time="0.006511">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="second_order[paper]" time="0.000446">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="second_order[ipopt]" time="0.006511">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="reference_agreement[ipopt+fatrop]" time="0.001513">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="best_known[best_known]" time="0.124674">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-019" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="consistency[paper]" time="0.000270">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="consistency[ipopt]" time="0.002892">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="kkt_paper[paper]" time="0.000270">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="kkt_ipopt[ipopt]" time="0.002892">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="second_order[paper]" time="0.000270">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="second_order[ipopt]" time="0.002892">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="reference_agreement[ipopt+fatrop]" time="0.001406">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="best_known[best_known]" time="0.001922">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-020" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="consistency[paper]" time="0.000254">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="consistency[ipopt]" time="0.002181">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="kkt_paper[paper]" time="0.000254">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="kkt_ipopt[ipopt]" time="0.002181">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="second_order[paper]" time="0.000254">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="second_order[ipopt]" time="0.002181">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="reference_agreement[ipopt+fatrop]" time="0.000961">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="best_known[best_known]" time="0.001845">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-021" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="consistency[paper]" time="0.000930">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="consistency[ipopt]" time="0.005275">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="kkt_paper[paper]" time="0.000930">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="kkt_ipopt[ipopt]" time="0.005275">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="second_order[paper]" time="0.000930">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="second_order[ipopt]" time="0.005275">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="reference_agreement[ipopt+fatrop]" time="0.002328">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="best_known[best_known]" time="0.022597">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-022" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="consistency[paper]" time="0.000455">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="consistency[ipopt]" time="0.001949">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="kkt_paper[paper]" time="0.000455">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="kkt_ipopt[ipopt]" time="0.001949">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="second_order[paper]" time="0.000455">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="second_order[ipopt]" time="0.001949">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="reference_agreement[ipopt+fatrop]" time="0.000905">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="best_known[best_known]" time="0.002376">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m2.m2-023" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="consistency[paper]" time="0.000364">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="consistency[ipopt]" time="0.002646">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="kkt_paper[paper]" time="0.000364">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="kkt_ipopt[ipopt]" time="0.002646">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="second_order[paper]" time="0.000364">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="second_order[ipopt]" time="0.002646">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="reference_agreement[ipopt+fatrop]" time="0.001478">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="best_known[best_known]" time="0.002805">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="consistency[paper]" time="0.000066">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="consistency[ipopt]" time="0.002534">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="kkt_paper[paper]" time="0.000066">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="kkt_ipopt[ipopt]" time="0.002534">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="second_order[paper]" time="0.000066">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="second_order[ipopt]" time="0.002534">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="reference_agreement[ipopt+fatrop]" time="0.000800">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="best_known[best_known]" time="0.001895">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="consistency[paper]" time="0.000557">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="consistency[ipopt]" time="0.005029">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="kkt_paper[paper]" time="0.000557">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="kkt_ipopt[ipopt]" time="0.005029">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="second_order[paper]" time="0.000557">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="second_order[ipopt]" time="0.005029">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="reference_agreement[ipopt+fatrop]" time="0.002094">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="best_known[best_known]" time="0.033182">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="consistency[paper]" time="0.000549">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="consistency[ipopt]" time="0.003196">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="kkt_paper[paper]" time="0.000549">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="kkt_ipopt[ipopt]" time="0.003196">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="second_order[paper]" time="0.000549">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="second_order[ipopt]" time="0.003196">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="reference_agreement[ipopt+fatrop]" time="0.002000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="best_known[best_known]" time="0.034947">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="consistency[paper]" time="0.000301">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="consistency[ipopt]" time="0.006425">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="kkt_paper[paper]" time="0.000301">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="kkt_ipopt[ipopt]" time="0.006425">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="second_order[paper]" time="0.000301">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="second_order[ipopt]" time="0.006425">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="reference_agreement[ipopt+fatrop]" time="0.002562">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="best_known[best_known]" time="0.021365">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-004" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="consistency[paper]" time="0.000088">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="consistency[ipopt]" time="0.002318">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="kkt_paper[paper]" time="0.000088">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="kkt_ipopt[ipopt]" time="0.002318">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="second_order[paper]" time="0.000088">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="second_order[ipopt]" time="0.002318">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="reference_agreement[ipopt+fatrop]" time="0.001166">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="best_known[best_known]" time="0.002615">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-005" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="consistency[paper]" time="0.000266">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="consistency[ipopt]" time="0.002165">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="kkt_paper[paper]" time="0.000266">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="kkt_ipopt[ipopt]" time="0.002165">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="second_order[paper]" time="0.000266">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="second_order[ipopt]" time="0.002165">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="reference_agreement[ipopt+fatrop]" time="0.000864">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="best_known[best_known]" time="0.002056">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-006" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="consistency[paper]" time="0.000508">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="consistency[ipopt]" time="0.007959">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="kkt_paper[paper]" time="0.000508">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="kkt_ipopt[ipopt]" time="0.007959">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="second_order[paper]" time="0.000508">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="second_order[ipopt]" time="0.007959">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="reference_agreement[ipopt+fatrop]" time="0.002511">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="best_known[best_known]" time="0.038544">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-007" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="consistency[paper]" time="0.000732">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="consistency[ipopt]" time="0.004737">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="kkt_paper[paper]" time="0.000732">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="kkt_ipopt[ipopt]" time="0.004737">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="second_order[paper]" time="0.000732">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="second_order[ipopt]" time="0.004737">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="reference_agreement[ipopt+fatrop]" time="0.002162">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="best_known[best_known]" time="0.021576">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-008" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="consistency[paper]" time="0.000628">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="consistency[ipopt]" time="0.004355">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="kkt_paper[paper]" time="0.000628">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="kkt_ipopt[ipopt]" time="0.004355">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="second_order[paper]" time="0.000628">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="second_order[ipopt]" time="0.004355">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="reference_agreement[ipopt+fatrop]" time="0.001867">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="best_known[best_known]" time="0.015256">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-009" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="consistency[paper]" time="0.000269">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="consistency[ipopt]" time="0.003255">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="kkt_paper[paper]" time="0.000269">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="kkt_ipopt[ipopt]" time="0.003255">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="second_order[paper]" time="0.000269">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="second_order[ipopt]" time="0.003255">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="reference_agreement[ipopt+fatrop]" time="0.001363">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="best_known[best_known]" time="0.012817">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-010" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="consistency[paper]" time="0.000201">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="consistency[ipopt]" time="0.003411">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="kkt_paper[paper]" time="0.000201">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="kkt_ipopt[ipopt]" time="0.003411">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="second_order[paper]" time="0.000201">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="second_order[ipopt]" time="0.003411">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="reference_agreement[ipopt+fatrop]" time="0.001378">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="best_known[best_known]" time="0.002436">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-011" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="consistency[paper]" time="0.000125">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="consistency[ipopt]" time="0.003325">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="kkt_paper[paper]" time="0.000125">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="kkt_ipopt[ipopt]" time="0.003325">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="second_order[paper]" time="0.000125">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="second_order[ipopt]" time="0.003325">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="reference_agreement[ipopt+fatrop]" time="0.001439">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="best_known[best_known]" time="0.003024">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-012" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="consistency[paper]" time="0.000464">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="consistency[ipopt]" time="0.005317">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="kkt_paper[paper]" time="0.000464">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="kkt_ipopt[ipopt]" time="0.005317">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="second_order[paper]" time="0.000464">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="second_order[ipopt]" time="0.005317">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="reference_agreement[ipopt+fatrop]" time="0.001853">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="best_known[best_known]" time="0.031777">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-013" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="consistency[paper]" time="0.000112">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="consistency[ipopt]" time="0.002593">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="kkt_paper[paper]" time="0.000112">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="kkt_ipopt[ipopt]" time="0.002593">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="second_order[paper]" time="0.000112">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="second_order[ipopt]" time="0.002593">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="reference_agreement[ipopt+fatrop]" time="0.001412">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="best_known[best_known]" time="0.002441">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-014" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="consistency[paper]" time="0.000109">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="consistency[ipopt]" time="0.003300">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="kkt_paper[paper]" time="0.000109">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="kkt_ipopt[ipopt]" time="0.003300">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="second_order[paper]" time="0.000109">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="second_order[ipopt]" time="0.003300">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="reference_agreement[ipopt+fatrop]" time="0.001212">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="best_known[best_known]" time="0.002437">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-015" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="consistency[paper]" time="0.000339">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="consistency[ipopt]" time="0.002835">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="kkt_paper[paper]" time="0.000339">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="kkt_ipopt[ipopt]" time="0.002835">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="second_order[paper]" time="0.000339">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="second_order[ipopt]" time="0.002835">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="reference_agreement[ipopt+fatrop]" time="0.001322">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="best_known[best_known]" time="0.014528">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-016" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="consistency[paper]" time="0.000141">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="consistency[ipopt]" time="0.003174">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="kkt_paper[paper]" time="0.000141">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="kkt_ipopt[ipopt]" time="0.003174">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="second_order[paper]" time="0.000141">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="second_order[ipopt]" time="0.003174">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="reference_agreement[ipopt+fatrop]" time="0.001533">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="best_known[best_known]" time="0.002290">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-017" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="consistency[paper]" time="0.000132">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="consistency[ipopt]" time="0.002853">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="kkt_paper[paper]" time="0.000132">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="kkt_ipopt[ipopt]" time="0.002853">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="second_order[paper]" time="0.000132">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="second_order[ipopt]" time="0.002853">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="reference_agreement[ipopt+fatrop]" time="0.001359">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="best_known[best_known]" time="0.002214">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-018" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="consistency[paper]" time="0.000230">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="consistency[ipopt]" time="0.003124">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="kkt_paper[paper]" time="0.000230">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="kkt_ipopt[ipopt]" time="0.003124">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="second_order[paper]" time="0.000230">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="second_order[ipopt]" time="0.003124">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="reference_agreement[ipopt+fatrop]" time="0.001175">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="best_known[best_known]" time="0.026446">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-019" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="consistency[paper]" time="0.000233">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="consistency[ipopt]" time="0.002444">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="kkt_paper[paper]" time="0.000233">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="kkt_ipopt[ipopt]" time="0.002444">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="second_order[paper]" time="0.000233">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="second_order[ipopt]" time="0.002444">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="reference_agreement[ipopt+fatrop]" time="0.001461">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="best_known[best_known]" time="0.002778">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-020" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="consistency[paper]" time="0.000067">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="consistency[ipopt]" time="0.005345">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="kkt_paper[paper]" time="0.000067">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="kkt_ipopt[ipopt]" time="0.005345">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="second_order[paper]" time="0.000067">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="second_order[ipopt]" time="0.005345">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="reference_agreement[ipopt+fatrop]" time="0.001721">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="best_known[best_known]" time="0.001939">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-021" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="consistency[paper]" time="0.000289">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="consistency[ipopt]" time="0.003997">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="kkt_paper[paper]" time="0.000289">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="kkt_ipopt[ipopt]" time="0.003997">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="second_order[paper]" time="0.000289">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="second_order[ipopt]" time="0.003997">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="reference_agreement[ipopt+fatrop]" time="0.001333">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="best_known[best_known]" time="0.014888">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-022" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="consistency[paper]" time="0.000558">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="consistency[ipopt]" time="0.003257">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="kkt_paper[paper]" time="0.000558">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="kkt_ipopt[ipopt]" time="0.003257">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="second_order[paper]" time="0.000558">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="second_order[ipopt]" time="0.003257">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="reference_agreement[ipopt+fatrop]" time="0.001765">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="best_known[best_known]" time="0.014748">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="random_m3.m3-023" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="consistency[paper]" time="0.001183">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="consistency[ipopt]" time="0.002190">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="kkt_paper[paper]" time="0.001183">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="kkt_ipopt[ipopt]" time="0.002190">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="second_order[paper]" time="0.001183">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="second_order[ipopt]" time="0.002190">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="reference_agreement[ipopt+fatrop]" time="0.000985">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="global_convex[paper]" time="0.001183">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="global_convex[ipopt]" time="0.002190">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="best_known[best_known]" time="0.001830">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="consistency[paper]" time="0.000592">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="consistency[ipopt]" time="0.002937">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="kkt_paper[paper]" time="0.000592">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="kkt_ipopt[ipopt]" time="0.002937">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="second_order[paper]" time="0.000592">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="second_order[ipopt]" time="0.002937">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="reference_agreement[ipopt+fatrop]" time="0.000967">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="best_known[best_known]" time="0.001699">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="consistency[paper]" time="0.002056">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="consistency[ipopt]" time="0.002873">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="kkt_paper[paper]" time="0.002056">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="kkt_ipopt[ipopt]" time="0.002873">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="second_order[paper]" time="0.002056">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="second_order[ipopt]" time="0.002873">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="reference_agreement[ipopt+fatrop]" time="0.001315">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="best_known[best_known]" time="0.001641">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="consistency[paper]" time="0.000753">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="consistency[ipopt]" time="0.004013">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="kkt_paper[paper]" time="0.000753">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="kkt_ipopt[ipopt]" time="0.004013">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="second_order[paper]" time="0.000753">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="second_order[ipopt]" time="0.004013">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="reference_agreement[ipopt+fatrop]" time="0.001643">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="best_known[best_known]" time="0.024551">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="consistency[paper]" time="0.000136">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="consistency[ipopt]" time="0.002229">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="kkt_paper[paper]" time="0.000136">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="kkt_ipopt[ipopt]" time="0.002229">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="second_order[paper]" time="0.000136">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="second_order[ipopt]" time="0.002229">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="reference_agreement[ipopt+fatrop]" time="0.000792">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="best_known[best_known]" time="0.001507">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-004" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="consistency[paper]" time="0.000476">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="consistency[ipopt]" time="0.003073">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="kkt_paper[paper]" time="0.000476">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="kkt_ipopt[ipopt]" time="0.003073">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="second_order[paper]" time="0.000476">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="second_order[ipopt]" time="0.003073">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="reference_agreement[ipopt+fatrop]" time="0.001261">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="best_known[best_known]" time="0.020034">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-005" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="consistency[paper]" time="0.000412">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="consistency[ipopt]" time="0.003992">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="kkt_paper[paper]" time="0.000412">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="kkt_ipopt[ipopt]" time="0.003992">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="second_order[paper]" time="0.000412">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="second_order[ipopt]" time="0.003992">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="reference_agreement[ipopt+fatrop]" time="0.001129">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="best_known[best_known]" time="0.024005">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-006" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="consistency[paper]" time="0.000628">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="consistency[ipopt]" time="0.003342">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="kkt_paper[paper]" time="0.000628">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="kkt_ipopt[ipopt]" time="0.003342">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="second_order[paper]" time="0.000628">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="second_order[ipopt]" time="0.003342">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="reference_agreement[ipopt+fatrop]" time="0.001492">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="best_known[best_known]" time="0.002322">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-007" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="consistency[paper]" time="0.001579">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="consistency[ipopt]" time="0.004033">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="kkt_paper[paper]" time="0.001579">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="kkt_ipopt[ipopt]" time="0.004033">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="second_order[paper]" time="0.001579">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="second_order[ipopt]" time="0.004033">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="reference_agreement[ipopt+fatrop]" time="0.001621">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="global_convex[paper]" time="0.001579">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="global_convex[ipopt]" time="0.004033">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="best_known[best_known]" time="0.002955">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-008" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="consistency[paper]" time="0.000184">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="consistency[ipopt]" time="0.003507">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="kkt_paper[paper]" time="0.000184">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="kkt_ipopt[ipopt]" time="0.003507">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="second_order[paper]" time="0.000184">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="second_order[ipopt]" time="0.003507">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="reference_agreement[ipopt+fatrop]" time="0.001554">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="best_known[best_known]" time="0.002402">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-009" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="consistency[paper]" time="0.000970">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="consistency[ipopt]" time="0.002594">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="kkt_paper[paper]" time="0.000970">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="kkt_ipopt[ipopt]" time="0.002594">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="second_order[paper]" time="0.000970">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="second_order[ipopt]" time="0.002594">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="reference_agreement[ipopt+fatrop]" time="0.001377">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="best_known[best_known]" time="0.001989">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-010" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="consistency[paper]" time="0.000830">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="consistency[ipopt]" time="0.004722">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="kkt_paper[paper]" time="0.000830">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="kkt_ipopt[ipopt]" time="0.004722">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="second_order[paper]" time="0.000830">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="second_order[ipopt]" time="0.004722">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="reference_agreement[ipopt+fatrop]" time="0.001841">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="best_known[best_known]" time="0.017949">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-011" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="consistency[paper]" time="0.001515">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="consistency[ipopt]" time="0.002259">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="kkt_paper[paper]" time="0.001515">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="kkt_ipopt[ipopt]" time="0.002259">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="second_order[paper]" time="0.001515">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="second_order[ipopt]" time="0.002259">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="reference_agreement[ipopt+fatrop]" time="0.000728">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="global_convex[paper]" time="0.001515">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="global_convex[ipopt]" time="0.002259">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="convex_cost_rtol convex_u_atol active" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="best_known[best_known]" time="0.001890">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-012" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="consistency[paper]" time="0.000566">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="consistency[ipopt]" time="0.002926">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="kkt_paper[paper]" time="0.000566">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="kkt_ipopt[ipopt]" time="0.002926">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="second_order[paper]" time="0.000566">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="second_order[ipopt]" time="0.002926">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="reference_agreement[ipopt+fatrop]" time="0.001322">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="best_known[best_known]" time="0.001766">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-013" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="consistency[paper]" time="0.000783">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="consistency[ipopt]" time="0.002426">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="kkt_paper[paper]" time="0.000783">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="kkt_ipopt[ipopt]" time="0.002426">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="second_order[paper]" time="0.000783">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="second_order[ipopt]" time="0.002426">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="reference_agreement[ipopt+fatrop]" time="0.000921">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="best_known[best_known]" time="0.001744">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-014" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="consistency[paper]" time="0.000344">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="consistency[ipopt]" time="0.003168">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="kkt_paper[paper]" time="0.000344">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="kkt_ipopt[ipopt]" time="0.003168">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="second_order[paper]" time="0.000344">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="second_order[ipopt]" time="0.003168">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="reference_agreement[ipopt+fatrop]" time="0.000998">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="best_known[best_known]" time="0.013585">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-015" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="consistency[paper]" time="0.003832">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="consistency[ipopt]" time="0.003489">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="kkt_paper[paper]" time="0.003832">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="kkt_ipopt[ipopt]" time="0.003489">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="second_order[paper]" time="0.003832">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="second_order[ipopt]" time="0.003489">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="reference_agreement[ipopt+fatrop]" time="0.001582">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="best_known[best_known]" time="0.002476">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-016" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="consistency[paper]" time="0.001559">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="consistency[ipopt]" time="0.005110">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="kkt_paper[paper]" time="0.001559">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="kkt_ipopt[ipopt]" time="0.005110">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="second_order[paper]" time="0.001559">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="second_order[ipopt]" time="0.005110">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="reference_agreement[ipopt+fatrop]" time="0.001791">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="best_known[best_known]" time="0.017524">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-017" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="consistency[paper]" time="0.000338">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="consistency[ipopt]" time="0.003853">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="kkt_paper[paper]" time="0.000338">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="kkt_ipopt[ipopt]" time="0.003853">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="second_order[paper]" time="0.000338">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="second_order[ipopt]" time="0.003853">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="reference_agreement[ipopt+fatrop]" time="0.001461">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="best_known[best_known]" time="0.002516">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-018" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="consistency[paper]" time="0.000914">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="consistency[ipopt]" time="0.003344">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="kkt_paper[paper]" time="0.000914">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="kkt_ipopt[ipopt]" time="0.003344">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="second_order[paper]" time="0.000914">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="second_order[ipopt]" time="0.003344">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="reference_agreement[ipopt+fatrop]" time="0.001145">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="best_known[best_known]" time="0.014758">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="double_integrator.di-019" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="consistency[paper]" time="0.000155">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="consistency[ipopt]" time="0.001995">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="kkt_paper[paper]" time="0.000155">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="kkt_ipopt[ipopt]" time="0.001995">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="second_order[paper]" time="0.000155">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="second_order[ipopt]" time="0.001995">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="reference_agreement[ipopt+fatrop]" time="0.001040">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="best_known[best_known]" time="0.001644">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="consistency[paper]" time="0.000202">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="consistency[ipopt]" time="0.003374">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="kkt_paper[paper]" time="0.000202">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="kkt_ipopt[ipopt]" time="0.003374">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="second_order[paper]" time="0.000202">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="second_order[ipopt]" time="0.003374">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="reference_agreement[ipopt+fatrop]" time="0.001540">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="best_known[best_known]" time="0.002586">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="consistency[paper]" time="0.000221">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="consistency[ipopt]" time="0.002835">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="kkt_paper[paper]" time="0.000221">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="kkt_ipopt[ipopt]" time="0.002835">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="second_order[paper]" time="0.000221">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="second_order[ipopt]" time="0.002835">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="reference_agreement[ipopt+fatrop]" time="0.001961">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="best_known[best_known]" time="0.002949">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="consistency[paper]" time="0.000225">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="consistency[ipopt]" time="0.004227">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="kkt_paper[paper]" time="0.000225">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="kkt_ipopt[ipopt]" time="0.004227">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="second_order[paper]" time="0.000225">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="second_order[ipopt]" time="0.004227">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="reference_agreement[ipopt+fatrop]" time="0.001686">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="best_known[best_known]" time="0.002877">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="consistency[paper]" time="0.000394">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="consistency[ipopt]" time="0.004480">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="kkt_paper[paper]" time="0.000394">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="kkt_ipopt[ipopt]" time="0.004480">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="second_order[paper]" time="0.000394">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="second_order[ipopt]" time="0.004480">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="reference_agreement[ipopt+fatrop]" time="0.001873">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="best_known[best_known]" time="0.002671">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-004" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="consistency[paper]" time="0.003471">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="consistency[ipopt]" time="0.005119">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="kkt_paper[paper]" time="0.003471">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="kkt_ipopt[ipopt]" time="0.005119">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="second_order[paper]" time="0.003471">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="second_order[ipopt]" time="0.005119">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="reference_agreement[ipopt+fatrop]" time="0.002182">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="best_known[best_known]" time="0.003613">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-005" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="consistency[paper]" time="0.000128">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="consistency[ipopt]" time="0.002823">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="kkt_paper[paper]" time="0.000128">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="kkt_ipopt[ipopt]" time="0.002823">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="second_order[paper]" time="0.000128">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="second_order[ipopt]" time="0.002823">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="reference_agreement[ipopt+fatrop]" time="0.001246">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="best_known[best_known]" time="0.002613">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-006" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="consistency[paper]" time="0.002331">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="consistency[ipopt]" time="0.003927">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="kkt_paper[paper]" time="0.002331">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="kkt_ipopt[ipopt]" time="0.003927">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="second_order[paper]" time="0.002331">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="second_order[ipopt]" time="0.003927">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="reference_agreement[ipopt+fatrop]" time="0.001600">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="best_known[best_known]" time="0.002907">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-007" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="consistency[paper]" time="0.000399">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="consistency[ipopt]" time="0.002168">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="kkt_paper[paper]" time="0.000399">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="kkt_ipopt[ipopt]" time="0.002168">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="second_order[paper]" time="0.000399">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="second_order[ipopt]" time="0.002168">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="reference_agreement[ipopt+fatrop]" time="0.000911">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="best_known[best_known]" time="0.002003">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-008" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="consistency[paper]" time="0.000318">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="consistency[ipopt]" time="0.003269">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="kkt_paper[paper]" time="0.000318">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="kkt_ipopt[ipopt]" time="0.003269">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="second_order[paper]" time="0.000318">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="second_order[ipopt]" time="0.003269">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="reference_agreement[ipopt+fatrop]" time="0.001560">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="best_known[best_known]" time="0.002322">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-009" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="consistency[paper]" time="0.000133">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="consistency[ipopt]" time="0.002694">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="kkt_paper[paper]" time="0.000133">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="kkt_ipopt[ipopt]" time="0.002694">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="second_order[paper]" time="0.000133">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="second_order[ipopt]" time="0.002694">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="reference_agreement[ipopt+fatrop]" time="0.001228">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="best_known[best_known]" time="0.001991">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-010" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="consistency[paper]" time="0.004253">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="consistency[ipopt]" time="0.003176">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="kkt_paper[paper]" time="0.004253">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="kkt_ipopt[ipopt]" time="0.003176">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="second_order[paper]" time="0.004253">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="second_order[ipopt]" time="0.003176">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="reference_agreement[ipopt+fatrop]" time="0.001696">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="best_known[best_known]" time="0.003095">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-011" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="consistency[paper]" time="0.000095">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="consistency[ipopt]" time="0.003610">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="kkt_paper[paper]" time="0.000095">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="kkt_ipopt[ipopt]" time="0.003610">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="second_order[paper]" time="0.000095">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="second_order[ipopt]" time="0.003610">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="reference_agreement[ipopt+fatrop]" time="0.000977">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="best_known[best_known]" time="0.011083">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-012" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="consistency[paper]" time="0.000540">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="consistency[ipopt]" time="0.003105">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="kkt_paper[paper]" time="0.000540">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="kkt_ipopt[ipopt]" time="0.003105">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="second_order[paper]" time="0.000540">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="second_order[ipopt]" time="0.003105">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="reference_agreement[ipopt+fatrop]" time="0.001582">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="best_known[best_known]" time="0.002441">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-013" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="consistency[paper]" time="0.000306">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="consistency[ipopt]" time="0.002142">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="kkt_paper[paper]" time="0.000306">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="kkt_ipopt[ipopt]" time="0.002142">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="second_order[paper]" time="0.000306">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="second_order[ipopt]" time="0.002142">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="reference_agreement[ipopt+fatrop]" time="0.001145">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="best_known[best_known]" time="0.001987">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-014" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="consistency[paper]" time="0.002244">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="consistency[ipopt]" time="0.004015">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="kkt_paper[paper]" time="0.002244">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="kkt_ipopt[ipopt]" time="0.004015">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="second_order[paper]" time="0.002244">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="second_order[ipopt]" time="0.004015">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="reference_agreement[ipopt+fatrop]" time="0.001195">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="best_known[best_known]" time="0.002316">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-015" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="consistency[paper]" time="0.000098">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="consistency[ipopt]" time="0.003140">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="kkt_paper[paper]" time="0.000098">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="kkt_ipopt[ipopt]" time="0.003140">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="second_order[paper]" time="0.000098">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="second_order[ipopt]" time="0.003140">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="reference_agreement[ipopt+fatrop]" time="0.001270">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="best_known[best_known]" time="0.002431">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-016" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="consistency[paper]" time="0.001308">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="consistency[ipopt]" time="0.003679">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="kkt_paper[paper]" time="0.001308">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="kkt_ipopt[ipopt]" time="0.003679">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="second_order[paper]" time="0.001308">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="second_order[ipopt]" time="0.003679">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="reference_agreement[ipopt+fatrop]" time="0.001950">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="best_known[best_known]" time="0.002391">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-017" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="consistency[paper]" time="0.000117">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="consistency[ipopt]" time="0.003451">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="kkt_paper[paper]" time="0.000117">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="kkt_ipopt[ipopt]" time="0.003451">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="second_order[paper]" time="0.000117">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="second_order[ipopt]" time="0.003451">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="reference_agreement[ipopt+fatrop]" time="0.001146">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="best_known[best_known]" time="0.012343">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-018" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="consistency[paper]" time="0.000585">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="consistency[ipopt]" time="0.002808">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="kkt_paper[paper]" time="0.000585">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="kkt_ipopt[ipopt]" time="0.002808">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="second_order[paper]" time="0.000585">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="second_order[ipopt]" time="0.002808">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="reference_agreement[ipopt+fatrop]" time="0.001541">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="best_known[best_known]" time="0.002608">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="3d.3d-019" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="consistency[paper]" time="0.002342">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="consistency[ipopt]" time="0.013543">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="kkt_paper[paper]" time="0.002342">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="kkt_ipopt[ipopt]" time="0.013543">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="second_order[paper]" time="0.002342">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="second_order[ipopt]" time="0.013543">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="reference_agreement[ipopt+fatrop]" time="0.007968">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="best_known[best_known]" time="0.425069">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="consistency[paper]" time="0.002589">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="consistency[ipopt]" time="0.007036">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="kkt_paper[paper]" time="0.002589">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="kkt_ipopt[ipopt]" time="0.007036">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="second_order[paper]" time="0.002589">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="second_order[ipopt]" time="0.007036">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="reference_agreement[ipopt+fatrop]" time="0.006591">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="best_known[best_known]" time="0.077328">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="consistency[paper]" time="0.000113">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="consistency[ipopt]" time="0.005895">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="kkt_paper[paper]" time="0.000113">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="kkt_ipopt[ipopt]" time="0.005895">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="second_order[paper]" time="0.000113">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="second_order[ipopt]" time="0.005895">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="reference_agreement[ipopt+fatrop]" time="0.004730">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="best_known[best_known]" time="0.025911">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="consistency[paper]" time="0.008709">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="consistency[ipopt]" time="0.010283">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="kkt_paper[paper]" time="0.008709">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="kkt_ipopt[ipopt]" time="0.010283">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="second_order[paper]" time="0.008709">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="second_order[ipopt]" time="0.010283">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="reference_agreement[ipopt+fatrop]" time="0.007876">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="best_known[best_known]" time="0.039493">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="stress.stress-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_safety[paper]" time="0.000045">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_safety[ipopt]" time="0.003032">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_timing[paper]" time="0.000045">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_timing[ipopt]" time="0.003032">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_agreement[paper]" time="0.000045">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig1" name="closed_loop_gap[paper]" time="0.000045">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_safety[paper]" time="0.000042">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_safety[ipopt]" time="0.003099">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_timing[paper]" time="0.000042">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_timing[ipopt]" time="0.003099">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_agreement[paper]" time="0.000042">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2a" name="closed_loop_gap[paper]" time="0.000042">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_safety[paper]" time="0.000059">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_safety[ipopt]" time="0.004218">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_timing[paper]" time="0.000059">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_timing[ipopt]" time="0.004218">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_agreement[paper]" time="0.000059">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig2b" name="closed_loop_gap[paper]" time="0.000059">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_safety[paper]" time="0.000044">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_safety[ipopt]" time="0.002659">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_timing[paper]" time="0.000044">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_timing[ipopt]" time="0.002659">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_agreement[paper]" time="0.000044">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_paper.cl-fig3" name="closed_loop_gap[paper]" time="0.000044">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_safety[paper]" time="0.000034">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_safety[ipopt]" time="0.002158">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_timing[paper]" time="0.000034">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_timing[ipopt]" time="0.002158">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_agreement[paper]" time="0.000034">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-000" name="closed_loop_gap[paper]" time="0.000034">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_safety[paper]" time="0.000033">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_safety[ipopt]" time="0.002555">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_timing[paper]" time="0.000033">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_timing[ipopt]" time="0.002555">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_agreement[paper]" time="0.000033">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-001" name="closed_loop_gap[paper]" time="0.000033">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_safety[paper]" time="0.000182">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_safety[ipopt]" time="0.003310">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_timing[paper]" time="0.000182">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_timing[ipopt]" time="0.003310">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_agreement[paper]" time="0.000182">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-002" name="closed_loop_gap[paper]" time="0.000182">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_safety[paper]" time="0.000053">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_safety[ipopt]" time="0.002961">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_timing[paper]" time="0.000053">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_timing[ipopt]" time="0.002961">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_agreement[paper]" time="0.000053">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-003" name="closed_loop_gap[paper]" time="0.000053">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_safety[paper]" time="0.000039">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_safety[ipopt]" time="0.002217">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_timing[paper]" time="0.000039">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_timing[ipopt]" time="0.002217">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_agreement[paper]" time="0.000039">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-004" name="closed_loop_gap[paper]" time="0.000039">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_safety[paper]" time="0.000102">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_safety[ipopt]" time="0.002460">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_timing[paper]" time="0.000102">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_timing[ipopt]" time="0.002460">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_agreement[paper]" time="0.000102">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-005" name="closed_loop_gap[paper]" time="0.000102">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_safety[paper]" time="0.000047">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_safety[ipopt]" time="0.003486">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_timing[paper]" time="0.000047">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_timing[ipopt]" time="0.003486">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_agreement[paper]" time="0.000047">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-006" name="closed_loop_gap[paper]" time="0.000047">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_safety[paper]" time="0.000051">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_safety[ipopt]" time="0.002654">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_timing[paper]" time="0.000051">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_timing[ipopt]" time="0.002654">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_agreement[paper]" time="0.000051">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-007" name="closed_loop_gap[paper]" time="0.000051">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_safety[paper]" time="0.000230">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_safety[ipopt]" time="0.003236">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_timing[paper]" time="0.000230">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_timing[ipopt]" time="0.003236">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_agreement[paper]" time="0.000230">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-008" name="closed_loop_gap[paper]" time="0.000230">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_safety[paper]" time="0.000046">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_safety[ipopt]" time="0.003268">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_timing[paper]" time="0.000046">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_timing[ipopt]" time="0.003268">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_agreement[paper]" time="0.000046">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-009" name="closed_loop_gap[paper]" time="0.000046">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_safety[paper]" time="0.000119">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_safety[ipopt]" time="0.003073">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_timing[paper]" time="0.000119">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_timing[ipopt]" time="0.003073">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_agreement[paper]" time="0.000119">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-010" name="closed_loop_gap[paper]" time="0.000119">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_safety[paper]" time="0.000103">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_safety[ipopt]" time="0.002930">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_timing[paper]" time="0.000103">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_timing[ipopt]" time="0.002930">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_agreement[paper]" time="0.000103">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_random.cl-random-011" name="closed_loop_gap[paper]" time="0.000103">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="consistency[paper]" time="0.000231">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="consistency[ipopt]" time="0.001904">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="kkt_paper[paper]" time="0.000231">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="kkt_ipopt[ipopt]" time="0.001904">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="second_order[paper]" time="0.000231">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="second_order[ipopt]" time="0.001904">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="reference_agreement[ipopt+fatrop]" time="0.000911">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="best_known[best_known]" time="0.001403">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-000" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="consistency[paper]" time="0.000306">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="consistency[ipopt]" time="0.003310">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="kkt_paper[paper]" time="0.000306">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="kkt_ipopt[ipopt]" time="0.003310">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="second_order[paper]" time="0.000306">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="second_order[ipopt]" time="0.003310">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="reference_agreement[ipopt+fatrop]" time="0.001436">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="best_known[best_known]" time="0.002727">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-001" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="consistency[paper]" time="0.000441">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="consistency[ipopt]" time="0.010214">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="kkt_paper[paper]" time="0.000441">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="kkt_ipopt[ipopt]" time="0.010214">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="second_order[paper]" time="0.000441">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="second_order[ipopt]" time="0.010214">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="reference_agreement[ipopt+fatrop]" time="0.002854">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="best_known[best_known]" time="0.022491">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-002" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="consistency[paper]" time="0.000528">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="consistency[ipopt]" time="0.003269">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="kkt_paper[paper]" time="0.000528">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="kkt_ipopt[ipopt]" time="0.003269">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="second_order[paper]" time="0.000528">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="second_order[ipopt]" time="0.003269">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="reference_agreement[ipopt+fatrop]" time="0.001827">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="best_known[best_known]" time="0.040762">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-003" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="consistency[paper]" time="0.000546">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="consistency[ipopt]" time="0.002600">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="kkt_paper[paper]" time="0.000546">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="kkt_ipopt[ipopt]" time="0.002600">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="second_order[paper]" time="0.000546">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="second_order[ipopt]" time="0.002600">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="reference_agreement[ipopt+fatrop]" time="0.001103">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="best_known[best_known]" time="0.019085">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-004" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="consistency[paper]" time="0.000860">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="consistency[ipopt]" time="0.004200">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="kkt_paper[paper]" time="0.000860">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="kkt_ipopt[ipopt]" time="0.004200">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="second_order[paper]" time="0.000860">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="second_order[ipopt]" time="0.004200">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="reference_agreement[ipopt+fatrop]" time="0.001396">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="best_known[best_known]" time="0.001744">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-005" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="consistency[paper]" time="0.000269">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="consistency[ipopt]" time="0.002910">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="kkt_paper[paper]" time="0.000269">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="kkt_ipopt[ipopt]" time="0.002910">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="second_order[paper]" time="0.000269">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="second_order[ipopt]" time="0.002910">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="reference_agreement[ipopt+fatrop]" time="0.001187">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="best_known[best_known]" time="0.001695">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-006" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="consistency[paper]" time="0.000308">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="consistency[ipopt]" time="0.003565">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="kkt_paper[paper]" time="0.000308">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="kkt_ipopt[ipopt]" time="0.003565">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="second_order[paper]" time="0.000308">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="second_order[ipopt]" time="0.003565">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="reference_agreement[ipopt+fatrop]" time="0.001526">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="best_known[best_known]" time="0.026179">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-007" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="consistency[paper]" time="0.000528">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="consistency[ipopt]" time="0.006466">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="kkt_paper[paper]" time="0.000528">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="kkt_ipopt[ipopt]" time="0.006466">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="second_order[paper]" time="0.000528">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="second_order[ipopt]" time="0.006466">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="reference_agreement[ipopt+fatrop]" time="0.002164">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="best_known[best_known]" time="0.032204">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-008" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="consistency[paper]" time="0.000232">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="consistency[ipopt]" time="0.002234">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="kkt_paper[paper]" time="0.000232">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="kkt_ipopt[ipopt]" time="0.002234">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="second_order[paper]" time="0.000232">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="second_order[ipopt]" time="0.002234">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="reference_agreement[ipopt+fatrop]" time="0.000993">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="best_known[best_known]" time="0.001776">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-009" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="consistency[paper]" time="0.000255">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="consistency[ipopt]" time="0.004612">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="kkt_paper[paper]" time="0.000255">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="kkt_ipopt[ipopt]" time="0.004612">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="second_order[paper]" time="0.000255">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="second_order[ipopt]" time="0.004612">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="reference_agreement[ipopt+fatrop]" time="0.001404">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="best_known[best_known]" time="0.018001">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-010" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="consistency[paper]" time="0.000242">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="consistency[ipopt]" time="0.004069">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="kkt_paper[paper]" time="0.000242">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="kkt_ipopt[ipopt]" time="0.004069">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="second_order[paper]" time="0.000242">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="second_order[ipopt]" time="0.004069">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="reference_agreement[ipopt+fatrop]" time="0.001490">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="best_known[best_known]" time="0.034338">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-011" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="consistency[paper]" time="0.001085">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="consistency[ipopt]" time="0.003178">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="kkt_paper[paper]" time="0.001085">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="kkt_ipopt[ipopt]" time="0.003178">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="second_order[paper]" time="0.001085">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="second_order[ipopt]" time="0.003178">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="reference_agreement[ipopt+fatrop]" time="0.001321">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="best_known[best_known]" time="0.002361">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-012" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="consistency[paper]" time="0.002885">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="consistency[ipopt]" time="0.004695">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="kkt_paper[paper]" time="0.002885">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="kkt_ipopt[ipopt]" time="0.004695">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="second_order[paper]" time="0.002885">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="second_order[ipopt]" time="0.004695">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="reference_agreement[ipopt+fatrop]" time="0.001842">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="best_known[best_known]" time="0.037714">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-013" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="consistency[paper]" time="0.001073">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="consistency[ipopt]" time="0.003889">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="kkt_paper[paper]" time="0.001073">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="kkt_ipopt[ipopt]" time="0.003889">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="second_order[paper]" time="0.001073">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="second_order[ipopt]" time="0.003889">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="reference_agreement[ipopt+fatrop]" time="0.001780">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="best_known[best_known]" time="0.015576">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-014" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="consistency[paper]" time="0.000512">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="consistency[ipopt]" time="0.004194">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="kkt_paper[paper]" time="0.000512">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="kkt_ipopt[ipopt]" time="0.004194">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="second_order[paper]" time="0.000512">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="second_order[ipopt]" time="0.004194">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="reference_agreement[ipopt+fatrop]" time="0.001429">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="best_known[best_known]" time="0.011795">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-015" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="consistency[paper]" time="0.000790">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="consistency[ipopt]" time="0.004847">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="kkt_paper[paper]" time="0.000790">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="kkt_ipopt[ipopt]" time="0.004847">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="second_order[paper]" time="0.000790">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="second_order[ipopt]" time="0.004847">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="reference_agreement[ipopt+fatrop]" time="0.001813">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="best_known[best_known]" time="0.002255">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-016" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="consistency[paper]" time="0.000999">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="consistency[ipopt]" time="0.003280">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="kkt_paper[paper]" time="0.000999">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="kkt_ipopt[ipopt]" time="0.003280">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="second_order[paper]" time="0.000999">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="second_order[ipopt]" time="0.003280">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="reference_agreement[ipopt+fatrop]" time="0.001309">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="best_known[best_known]" time="0.012658">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-017" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="consistency[paper]" time="0.000221">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="consistency[ipopt]" time="0.005562">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="kkt_paper[paper]" time="0.000221">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="kkt_ipopt[ipopt]" time="0.005562">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="second_order[paper]" time="0.000221">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="second_order[ipopt]" time="0.005562">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="reference_agreement[ipopt+fatrop]" time="0.002358">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="best_known[best_known]" time="0.058454">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-018" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="consistency[paper]" time="0.001010">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="consistency[ipopt]" time="0.007693">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="kkt_paper[paper]" time="0.001010">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="kkt_ipopt[ipopt]" time="0.007693">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="second_order[paper]" time="0.001010">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="second_order[ipopt]" time="0.007693">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="reference_agreement[ipopt+fatrop]" time="0.002665">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="best_known[best_known]" time="0.038224">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-019" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="consistency[paper]" time="0.000277">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="consistency[ipopt]" time="0.002498">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="kkt_paper[paper]" time="0.000277">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="kkt_ipopt[ipopt]" time="0.002498">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="second_order[paper]" time="0.000277">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="second_order[ipopt]" time="0.002498">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="reference_agreement[ipopt+fatrop]" time="0.001052">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="best_known[best_known]" time="0.001986">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-020" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="consistency[paper]" time="0.000304">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="consistency[ipopt]" time="0.003741">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="kkt_paper[paper]" time="0.000304">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="kkt_ipopt[ipopt]" time="0.003741">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="second_order[paper]" time="0.000304">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="second_order[ipopt]" time="0.003741">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="reference_agreement[ipopt+fatrop]" time="0.001875">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="best_known[best_known]" time="0.019019">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-021" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="consistency[paper]" time="0.000925">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="consistency[ipopt]" time="0.004076">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="kkt_paper[paper]" time="0.000925">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="kkt_ipopt[ipopt]" time="0.004076">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="second_order[paper]" time="0.000925">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="second_order[ipopt]" time="0.004076">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="reference_agreement[ipopt+fatrop]" time="0.001457">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="best_known[best_known]" time="0.015871">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-022" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="consistency[paper]" time="0.001826">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="consistency[ipopt]" time="0.004689">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="kkt_paper[paper]" time="0.001826">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="kkt_ipopt[ipopt]" time="0.004689">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="second_order[paper]" time="0.001826">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="second_order[ipopt]" time="0.004689">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="reference_agreement[ipopt+fatrop]" time="0.004160">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="best_known[best_known]" time="0.055538">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-023" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="consistency[paper]" time="0.000653">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="consistency[ipopt]" time="0.008091">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="kkt_paper[paper]" time="0.000653">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="kkt_ipopt[ipopt]" time="0.008091">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="second_order[paper]" time="0.000653">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="second_order[ipopt]" time="0.008091">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="reference_agreement[ipopt+fatrop]" time="0.002477">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="best_known[best_known]" time="0.040982">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-024" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="consistency[paper]" time="0.008064">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="consistency[ipopt]" time="0.003069">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="kkt_paper[paper]" time="0.008064">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="kkt_ipopt[ipopt]" time="0.003069">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="second_order[paper]" time="0.008064">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="second_order[ipopt]" time="0.003069">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="reference_agreement[ipopt+fatrop]" time="0.001177">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="best_known[best_known]" time="0.001655">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-025" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="consistency[paper]" time="0.000583">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="consistency[ipopt]" time="0.004385">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="kkt_paper[paper]" time="0.000583">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="kkt_ipopt[ipopt]" time="0.004385">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="second_order[paper]" time="0.000583">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="second_order[ipopt]" time="0.004385">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="reference_agreement[ipopt+fatrop]" time="0.001540">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="best_known[best_known]" time="0.002652">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-026" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="consistency[paper]" time="0.000206">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="consistency[ipopt]" time="0.002261">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="kkt_paper[paper]" time="0.000206">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="kkt_ipopt[ipopt]" time="0.002261">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="second_order[paper]" time="0.000206">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="second_order[ipopt]" time="0.002261">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="reference_agreement[ipopt+fatrop]" time="0.000969">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="best_known[best_known]" time="0.001910">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-027" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="consistency[paper]" time="0.000459">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="consistency[ipopt]" time="0.010307">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="kkt_paper[paper]" time="0.000459">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="kkt_ipopt[ipopt]" time="0.010307">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="second_order[paper]" time="0.000459">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="second_order[ipopt]" time="0.010307">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="reference_agreement[ipopt+fatrop]" time="0.002269">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="best_known[best_known]" time="0.045206">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-028" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="consistency[paper]" time="0.000496">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="consistency[ipopt]" time="0.002838">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="kkt_paper[paper]" time="0.000496">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="kkt_ipopt[ipopt]" time="0.002838">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="second_order[paper]" time="0.000496">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="second_order[ipopt]" time="0.002838">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="reference_agreement[ipopt+fatrop]" time="0.001342">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="best_known[best_known]" time="0.064980">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-029" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="consistency[paper]" time="0.001128">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="consistency[ipopt]" time="0.003449">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="kkt_paper[paper]" time="0.001128">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="kkt_ipopt[ipopt]" time="0.003449">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="second_order[paper]" time="0.001128">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="second_order[ipopt]" time="0.003449">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="reference_agreement[ipopt+fatrop]" time="0.001570">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="best_known[best_known]" time="0.003312">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-poly-030" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="consistency[paper]" time="0.002074">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="consistency[ipopt]" time="0.003462">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="kkt_paper[paper]" time="0.002074">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="kkt_ipopt[ipopt]" time="0.003462">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="second_order[paper]" time="0.002074">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="second_order[ipopt]" time="0.003462">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="reference_agreement[ipopt+fatrop]" time="0.001694">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="best_known[best_known]" time="0.016126">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-poly-031" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="consistency[paper]" time="0.000617">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="consistency[ipopt]" time="0.003996">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="kkt_paper[paper]" time="0.000617">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="kkt_ipopt[ipopt]" time="0.003996">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="second_order[paper]" time="0.000617">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="second_order[ipopt]" time="0.003996">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="reference_agreement[ipopt+fatrop]" time="0.002165">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="best_known[best_known]" time="0.003714">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-poly-032" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="consistency[paper]" time="0.000220">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="consistency[ipopt]" time="0.005774">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="kkt_paper[paper]" time="0.000220">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="kkt_ipopt[ipopt]" time="0.005774">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="second_order[paper]" time="0.000220">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="second_order[ipopt]" time="0.005774">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="reference_agreement[ipopt+fatrop]" time="0.002234">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="best_known[best_known]" time="0.027983">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle-033" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="consistency[paper]" time="0.000897">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="consistency[ipopt]" time="0.014789">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="kkt_paper[paper]" time="0.000897">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="kkt_ipopt[ipopt]" time="0.014789">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="second_order[paper]" time="0.000897">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="second_order[ipopt]" time="0.014789">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="reference_agreement[ipopt+fatrop]" time="0.002161">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="best_known[best_known]" time="0.034009">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-unicycle_acc-034" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="consistency[paper]" time="0.000290">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="consistency[ipopt]" time="0.003859">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="cost_rtol state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="kkt_paper[paper]" time="0.000290">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="pg_inf bound active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="kkt_ipopt[ipopt]" time="0.003859">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="stationarity feasibility bound complementarity multiplier_sign" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="second_order[paper]" time="0.000290">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="second_order[ipopt]" time="0.003859">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="hessian weak_multiplier active active_product active_max" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="agreement[both]" time="0.000000">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="reference_agreement[ipopt+fatrop]" time="0.001663">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="agree_cost_rtol agree_state_atol" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="best_known[best_known]" time="0.002282">
+      <properties>
+        <property name="role" value="best_known" />
+        <property name="tolerances" value="max_starts search_time_s" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="optimality_gap[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="optimality_gap[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="timing[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="nonlinear.nl-bicycle-035" name="timing[ipopt]" time="0.000000">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_safety[paper]" time="0.000139">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_safety[ipopt]" time="0.004036">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_timing[paper]" time="0.000139">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_timing[ipopt]" time="0.004036">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_agreement[paper]" time="0.000139">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-000" name="closed_loop_gap[paper]" time="0.000139">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_safety[paper]" time="0.000058">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_safety[ipopt]" time="0.003276">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_timing[paper]" time="0.000058">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_timing[ipopt]" time="0.003276">
+      <properties>
+        <property name="role" value="reference" />
+        <property name="tolerances" value="realtime_factor" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_agreement[paper]" time="0.000058">
+      <properties>
+        <property name="role" value="both" />
+        <property name="tolerances" value="agree_state_atol closed_loop_cost_rtol stay_cost_rtol" />
+      </properties>
+    </testcase>
+    <testcase classname="closed_loop_unicycle.cl-unicycle-001" name="closed_loop_gap[paper]" time="0.000058">
+      <properties>
+        <property name="role" value="audited" />
+        <property name="tolerances" value="closed_loop_tolerance" />
+      </properties>
+    </testcase>
+    <testcase classname="(suite).(suite)" name="gap_policy[paper]" time="0.000000">
+      <properties>
+        <property name="role" value="suite" />
+        <property name="tolerances" value="share share_margin" />
+      </properties>
+    </testcase>
   </testsuite>
 </testsuites>
