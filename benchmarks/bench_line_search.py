@@ -1,7 +1,7 @@
 """Issue 15, item 2: the fast line search against the committed solver, lever by lever.
 
 One process holds two solvers: the committed one (``paper_solver`` at a git revision, default
-``git merge-base HEAD main``, extracted by ``git archive`` into a directory of its own and imported as
+`ISSUE_15_BASELINE`, the release the issue measured, extracted by ``git archive`` into a directory of its own and imported as
 ``paper_solver_baseline``, with its own numba cache) and this tree's ``paper_solver`` in the
 configurations of `LEVERS`, each adding one lever to the previous. Every repeat solves every
 configuration once, in turn (alternating, so that load drifts hit all alike); times are wall
@@ -56,8 +56,17 @@ LEVERS = [
 ]
 
 
+# The release issue 15 measured ("the committed one"): the last paper_solver before the fast
+# line search (7cfe11a). A baseline that moves with main would compare the solver with itself.
+ISSUE_15_BASELINE = "63aee3d"
+
+
 def _default_baseline() -> str:
-    """The commit this branch left main at (``git merge-base HEAD main``), else ``main``."""
+    """`ISSUE_15_BASELINE` when this clone has it, else the commit this branch left main at."""
+    for rev in (ISSUE_15_BASELINE,):
+        if subprocess.run(["git", "-C", str(ROOT), "cat-file", "-e", f"{rev}^{{commit}}"],
+                          capture_output=True).returncode == 0:
+            return rev
     try:
         return subprocess.run(["git", "-C", str(ROOT), "merge-base", "HEAD", "main"], check=True,
                               capture_output=True, text=True).stdout.strip()
@@ -144,7 +153,7 @@ def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--repeats", type=int, default=300)
     parser.add_argument("--baseline", default=None,
-                        help="git revision of the committed solver (default: git merge-base HEAD main)")
+                        help="git revision of the committed solver (default: ISSUE_15_BASELINE, the release issue 15 measured)")
     parser.add_argument("--out", type=Path, default=Path("reports/benchmark"))
     parser.add_argument("names", nargs="*", default=SCENARIOS)
     parser.add_argument("--compile-only", action="store_true",

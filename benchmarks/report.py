@@ -28,6 +28,7 @@ ROLLING_P95_TARGET_MS = 1.0   # paper per-step p95 on fig1, fig2a, fig3
 ROLLING_SCENARIOS = ("fig1", "fig2a", "fig3")
 LINE_SEARCH_RATIO_TARGET = 1 / 4.5   # issue 15 item 2: new/old time per scenario
 LINE_SEARCH_EXTRA_TARGET = 1.0       # (nfev - njev) / nit of the new solver
+IPOPT_RATIO_TARGET_15 = 100.0        # issue 15: median IPOPT/paper over Table I at matching optima
 COLD_SOLVE_TARGET_S = 10.0           # issue 15 item 3: first `ocp-verify solve` with an empty numba cache
 CACHED_SOLVE_TARGET_S = 1.0          # and with the cache loaded
 FAMILIES = ("table1-easy", "table1-complex", "paper", "random")
@@ -115,6 +116,41 @@ def targets(comparison: list[dict] | None, rolling: list[dict] | None) -> list[d
     else:
         ok, text = None, "no Table I rows"
     out.append({"target": "paper solver ahead of L-BFGS-B on the median", "measured": text, "verdict": _verdict(ok)})
+    return out
+
+
+def issue15_targets(comparison: list[dict] | None, line_search: list[dict] | None,
+                    cold_start: list[dict] | None) -> list[dict]:
+    """The targets of issue 15 in one table: new/old and extra evaluations per iteration (worst of
+    the line-search scenarios), IPOPT/paper over Table I, the cold and the cached solve."""
+    out = []
+    fast = line_search_targets(line_search)
+    if fast:
+        worst = max(fast, key=lambda t: t["new/old"])
+        out.append({"target": "new/old <= 1/4.5 on table1-complex-1…5 and fig1 (same run, alternating)",
+                    "measured": f"worst {worst['scenario']} {worst['new/old']:.3g}; best "
+                                f"{min(t['new/old'] for t in fast):.3g} (line-search section)",
+                    "verdict": _verdict(all(t["new/old"] <= LINE_SEARCH_RATIO_TARGET for t in fast))})
+        most = max(fast, key=lambda t: t["extra evals/iter"])
+        out.append({"target": "extra cost evaluations per iteration (nfev - njev)/nit <= 1",
+                    "measured": f"worst {most['scenario']} {most['extra evals/iter']:.3g}",
+                    "verdict": _verdict(all(t["extra evals/iter"] <= LINE_SEARCH_EXTRA_TARGET for t in fast))})
+    else:
+        out.append({"target": "new/old <= 1/4.5, extra evaluations per iteration <= 1",
+                    "measured": "line_search.csv absent", "verdict": _verdict(None)})
+    matching = [r for r in comparison or [] if str(r["family"]).startswith("table1") and r["ipopt_agreement"] == "agree"]
+    med = _median([r["ipopt_over_paper"] for r in matching])
+    out.append({"target": f"median IPOPT/paper >= {IPOPT_RATIO_TARGET_15:g} over Table I, matching optima",
+                "measured": f"median {med:.3g} over {len(matching)} scenarios" if matching else "no Table I rows",
+                "verdict": _verdict(med >= IPOPT_RATIO_TARGET_15 if matching else None)})
+    measured = {r["measure"]: r for r in cold_start or []}
+    for key, limit, what in (("cold_solve", COLD_SOLVE_TARGET_S, "cold first solve (empty kernel cache)"),
+                             ("cached_solve", CACHED_SOLVE_TARGET_S, "cached `ocp-verify solve`")):
+        r = measured.get(key)
+        out.append({"target": f"{what} <= {limit:g} s",
+                    "measured": f"{r['seconds']:.3g} s wall (load {r.get('load_1min', float('nan')):.1f})" if r
+                                else "cold_start.csv absent",
+                    "verdict": _verdict(r["seconds"] <= limit if r else None)})
     return out
 
 
@@ -394,6 +430,10 @@ def build(directory: Path, out: Path, command: str = "make bench") -> str:
              "## Targets (issue 6)", ""]
     lines += _table(["target", "measured", "verdict"],
                     [[t["target"], t["measured"], t["verdict"]] for t in targets(comparison, rolling)])
+    lines += ["## Targets (issue 15)", ""]
+    lines += _table(["target", "measured", "verdict"],
+                    [[t["target"], t["measured"], t["verdict"]]
+                     for t in issue15_targets(comparison, line_search, cold_start)])
     lines += _machine_section(machine)
     if comparison:
         lines += _table1_section(comparison) + _ratio_section(comparison)
