@@ -63,10 +63,9 @@ ISSUE_15_BASELINE = "63aee3d"
 
 def _default_baseline() -> str:
     """`ISSUE_15_BASELINE` when this clone has it, else the commit this branch left main at."""
-    for rev in (ISSUE_15_BASELINE,):
-        if subprocess.run(["git", "-C", str(ROOT), "cat-file", "-e", f"{rev}^{{commit}}"],
-                          capture_output=True).returncode == 0:
-            return rev
+    if subprocess.run(["git", "-C", str(ROOT), "cat-file", "-e", f"{ISSUE_15_BASELINE}^{{commit}}"],
+                      capture_output=True).returncode == 0:
+        return ISSUE_15_BASELINE
     try:
         return subprocess.run(["git", "-C", str(ROOT), "merge-base", "HEAD", "main"], check=True,
                               capture_output=True, text=True).stdout.strip()

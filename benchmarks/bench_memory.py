@@ -61,8 +61,8 @@ def measure(suite: str, max_chunks: int, jobs: int) -> dict[int, tuple[int, str]
     while process.poll() is None:
         for pid in [process.pid] + _descendants(process.pid):
             kib = _peak_kib(pid)
-            if kib is not None and kib >= peaks.get(pid, (0, ""))[0]:
-                peaks[pid] = (kib, peaks.get(pid, (0, _command(pid)))[1] or _command(pid))
+            if kib is not None:   # VmHWM only grows; the command line is read once
+                peaks[pid] = (kib, peaks[pid][1] if pid in peaks else _command(pid))
         time.sleep(0.5)
     if process.returncode not in (0, 1):
         raise SystemExit(f"ocp-verify run exited {process.returncode}: {process.stderr.read()[-2000:]}")

@@ -49,6 +49,11 @@ def side(role: str) -> str:
     return "reference" if role == "reference" else "audited"
 
 
+def row_sides(frame: pd.DataFrame) -> pd.Series:
+    """`side` of every row of `frame` (an empty frame gives an empty Series)."""
+    return frame["role"].fillna("").map(side) if not frame.empty else pd.Series(dtype=str)
+
+
 def bundled(suite: str) -> Path:
     """The expected-failures file shipped for `suite` (it may not exist)."""
     return Path(__file__).resolve().parent / "expected_failures" / f"{suite}.toml"
@@ -109,7 +114,7 @@ def expected_mask(frame: pd.DataFrame, expected) -> pd.Series:
     keys = {(e.scenario, e.check, e.role) for e in expected}
     if not keys or frame.empty:
         return pd.Series(False, index=frame.index)
-    sides = frame["role"].fillna("").map(side)
+    sides = row_sides(frame)
     return pd.Series([k in keys for k in zip(frame["scenario"], frame["check"], sides)], index=frame.index, dtype=bool)
 
 
@@ -118,7 +123,7 @@ def classify(frame: pd.DataFrame, expected) -> dict[str, list[ExpectedFailure]]:
     ``not_run`` (its scenario and check have no rows here: another suite, or not reached)."""
     from .policy import gate_failures, inconclusive
     bad = gate_failures(frame) | inconclusive(frame)
-    sides = frame["role"].fillna("").map(side) if not frame.empty else pd.Series(dtype=str)
+    sides = row_sides(frame)
     present = set(zip(frame["scenario"], frame["check"], sides))
     failing = set(zip(frame[bad]["scenario"], frame[bad]["check"], sides[bad]))
     out = {"failed": [], "passed": [], "not_run": []}

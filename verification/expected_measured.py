@@ -16,7 +16,7 @@ import sys
 
 import pandas as pd
 
-from .expected import ExpectedFailure, side
+from .expected import ExpectedFailure, row_sides
 from .policy import gate_failures, inconclusive
 from .rows import read_rows
 
@@ -42,14 +42,11 @@ def measured(frame: pd.DataFrame) -> list[ExpectedFailure]:
     bad = gate_failures(frame) | inconclusive(frame)
     if not bad.any():
         return []
-    failing = frame[bad].assign(side=frame[bad]["role"].fillna("").map(side))
-    keys = failing[["scenario", "check", "side"]].drop_duplicates()
-    entries = []
-    for scenario, check, role in keys.itertuples(index=False):
-        rows = frame[(frame["scenario"] == scenario) & (frame["check"] == check)
-                     & (frame["role"].fillna("").map(side) == role)]
-        entries.append(ExpectedFailure(scenario, check, _reason(rows), role))
-    return entries
+    framed = frame.assign(side=row_sides(frame))
+    keys = framed[bad][["scenario", "check", "side"]].drop_duplicates()
+    groups = framed.groupby(["scenario", "check", "side"], sort=False)
+    return [ExpectedFailure(scenario, check, _reason(groups.get_group((scenario, check, role))), role)
+            for scenario, check, role in keys.itertuples(index=False)]
 
 
 def to_toml(entries: list[ExpectedFailure], header: list[str]) -> str:
