@@ -10,8 +10,8 @@ $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e ".[test]"
-	@echo "compiling the paper solver's kernels for every model (numba, cached in __pycache__ or NUMBA_CACHE_DIR; about 4-5 min on 2 cores, once; without it a solve compiles its own kernels in ~20 s)"
-	$(PY) -c "from paper_solver import compile_kernels; print(f'kernels compiled in {compile_kernels():.0f} s')"
+	@echo "compiling the paper solver's kernels for every model (numba, cached in __pycache__ or NUMBA_CACHE_DIR; about 2 min in 2 processes, once; without it a solve compiles its own kernels in ~15 s)"
+	$(PY) -c "from paper_solver import compile_kernels; print(f'kernels compiled in {compile_kernels(jobs=2):.0f} s')"
 	touch $(STAMP)
 
 install: $(STAMP)

@@ -5,8 +5,11 @@
 - ``cached_solve``: the same command again, loading that cache (median of `repeats` runs).
 - ``compile_MODEL``: with ``--models``, ``paper_solver.compile_kernels(models=[MODEL])`` (every
   part: both line searches, gradient, objective; every space dimension) in a fresh process with
-  an empty cache: what ``make install`` pays per model. ``--all`` times all models in one
-  process, as ``make install`` runs it.
+  an empty cache: what ``make install`` pays per model. ``--all`` times all models as ``make
+  install`` runs it: ``compile_kernels(jobs=J)``, the specialisations compiled in J processes
+  (``--jobs``, default 2).
+- ``cold_gate`` / ``warm_gate``: with ``--gate``, ``ocp-verify gate --suite default --no-plots
+  --jobs J`` with an empty cache, then again with the cache it wrote (issue 16, item 7).
 
 Wall times of whole processes (``time.perf_counter`` around ``subprocess.run``), so imports and
 the interpreter's start are in, and their CPU time (user + system), which the load of a shared
@@ -44,13 +47,18 @@ def _timed(cmd: list[str], cache: str) -> tuple[float, float]:
     return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 
-def _compile_cmd(models) -> list[str]:
+def _compile_cmd(models, jobs: int = 1) -> list[str]:
     arg = "None" if models is None else repr(list(models))
-    return [sys.executable, "-c", f"import paper_solver; paper_solver.compile_kernels(models={arg})"]
+    return [sys.executable, "-c", f"import paper_solver; paper_solver.compile_kernels(models={arg}, jobs={jobs})"]
+
+
+def _gate_cmd(out: str, jobs: int) -> list[str]:
+    return [sys.executable, "-m", "verification.cli", "gate", "--suite", "default", "--no-plots", "--jobs", str(jobs),
+            "--out", out]
 
 
 def run(out_dir: Path, scenario: str = "fig1", repeats: int = 5, per_model: bool = False,
-        all_models: bool = False) -> list[dict]:
+        all_models: bool = False, gate: bool = False, jobs: int = 2) -> list[dict]:
     rows = []
 
     def row(measure, what, wall, cpu):
@@ -70,7 +78,14 @@ def run(out_dir: Path, scenario: str = "fig1", repeats: int = 5, per_model: bool
                     *_timed(_compile_cmd([model]), cache))
     if all_models:
         with tempfile.TemporaryDirectory(prefix="numba-cold-") as cache:
-            row("compile_all", "compile_kernels() (make install), empty cache", *_timed(_compile_cmd(None), cache))
+            row("compile_all", f"compile_kernels(jobs={jobs}) (make install), empty cache",
+                *_timed(_compile_cmd(None, jobs), cache))
+    if gate:
+        with tempfile.TemporaryDirectory(prefix="numba-cold-") as cache, \
+                tempfile.TemporaryDirectory(prefix="gate-") as out:
+            for measure, state in (("cold_gate", "empty cache"), ("warm_gate", "the cache it wrote")):
+                row(measure, f"ocp-verify gate --suite default --no-plots --jobs {jobs}, {state}",
+                    *_timed(_gate_cmd(out, jobs), cache))
     for r in rows:
         print(f"{r['measure']:28s} {r['seconds']:8.2f} s wall {r['cpu_seconds']:8.2f} s CPU "
               f"(load {r['load_1min']:.1f})  {r['what']}")
@@ -84,9 +99,11 @@ def main(argv=None) -> None:
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--models", action="store_true", help="also time compile_kernels per model")
     parser.add_argument("--all", action="store_true", help="also time compile_kernels() of every model")
+    parser.add_argument("--gate", action="store_true", help="also time a cold and a warm gate on the default suite")
+    parser.add_argument("--jobs", type=int, default=2, help="processes for --all and --gate (default 2)")
     parser.add_argument("--out", type=Path, default=Path("reports/benchmark"))
     args = parser.parse_args(argv)
-    run(args.out, args.scenario, args.repeats, args.models, args.all)
+    run(args.out, args.scenario, args.repeats, args.models, args.all, args.gate, args.jobs)
 
 
 if __name__ == "__main__":

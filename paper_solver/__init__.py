@@ -1,5 +1,9 @@
 """The paper's solver (Papageorgiou & Steinkogler 1994, Sec. III): single shooting, costates for
 the gradient, projected conjugate gradients with the Sec. III-D line search, compiled with numba."""
+from . import numba_compile
+
+numba_compile.apply()   # before anything compiles: faster inlining, cache writes safe in parallel
+
 from .objective import Objective, objective
 from .solver import PaperSolverOptions, compile_kernels, gradient, initial_controls, solve
 

@@ -13,7 +13,8 @@ from ocp import Scenario, SolveResult
 from ocp import results as st
 
 from . import algorithm as alg
-from .problem_data import pack, tag_of, variants
+from .compile_parallel import compile_in_processes, load_if_cached
+from .problem_data import VARIANTS, pack, tag_of, variants
 
 _DIRECTIONS = {"fletcher_reeves": alg.FLETCHER_REEVES, "polak_ribiere": alg.POLAK_RIBIERE,
                "steepest_descent": alg.STEEPEST_DESCENT, "scaled": alg.SCALED}
@@ -202,16 +203,27 @@ def tag_of_name(model: str):
     return model_tag(model)
 
 
-def compile_kernels(models=None, parts=PARTS, pairs=None) -> float:
+def compile_kernels(models=None, parts=PARTS, pairs=None, jobs: int = 1) -> float:
     """Compile (or load from the on-disk cache) the kernels of every specialisation (the
     (model, p) pairs of `problem_data.variants`, or of the named `models`, or the given `pairs`)
     once: the compiled entry points of `parts` (default all: both line searches of `solve`,
     `gradient` and `objective`); returns the seconds this call took (0 when all were done
     before). A solve compiles only what it uses; this is for compiling ahead (at install,
-    before a pool forks)."""
+    before a pool forks). jobs > 1: the bundled models' pairs that are not in the disk cache are
+    compiled in up to `jobs` child processes first (`compile_parallel`), then loaded here."""
     if pairs is None:
         pairs = [(model, p) for model, p in variants() if models is None or model in models]
-    return sum(_warm_up(model, p, parts) for model, p in pairs)
+    t0 = time.perf_counter()
+    todo = [(model, p) for model, p in pairs if any((tag_of_name(model), p, part) not in _warmed for part in parts)]
+    if jobs > 1 and len(todo) > 1:
+        bundled = set(VARIANTS)
+        missing = [pair for pair in todo if pair in bundled and not load_if_cached(_warm_up, *pair, parts)]
+        states = {pair: _tiny_scenario(*pair).state_dim for pair in missing}
+        for failure in compile_in_processes(missing, states, parts, jobs):
+            print(f"paper_solver: {failure}; compiling here instead", file=sys.stderr, flush=True)
+    for model, p in todo:
+        _warm_up(model, p, parts)
+    return time.perf_counter() - t0 if todo else 0.0
 
 
 def _warm_start(scenario: Scenario, warm_start) -> np.ndarray:

@@ -89,14 +89,16 @@ def plan_chunks(families: list[str], chunk_size: int) -> list[list[int]]:
     return [sorted(sequence[k:k + chunk_size]) for k in range(0, len(sequence), chunk_size)]
 
 
-def _ensure_kernels(chunks: Iterable[Chunk]) -> None:
+def _ensure_kernels(chunks: Iterable[Chunk], jobs: int = 1) -> None:
     """Compile (or load from the disk cache) the paper solver's kernels that the chunks' solves
     use (the default solve of each scenario's model) once per process, so that the first timed
     solve does not pay for it. Run in the parent before a pool forks, its workers inherit them
-    compiled; Dask workers (other processes) load the disk cache it wrote."""
+    compiled; Dask workers (other processes) load the disk cache it wrote. What is not cached
+    compiles in `jobs` processes side by side (`paper_solver.compile_parallel`)."""
     from paper_solver import compile_kernels
-    compile_kernels(parts=("fast",), pairs=sorted({(task.scenario.vehicle.model, len(task.scenario.vehicle.x0))
-                                                   for chunk in chunks for task in chunk.tasks}))
+    compile_kernels(parts=("fast",), jobs=jobs,
+                    pairs=sorted({(task.scenario.vehicle.model, len(task.scenario.vehicle.x0))
+                                  for chunk in chunks for task in chunk.tasks}))
 
 
 def evaluate_chunk(chunk: Chunk) -> ChunkResult:
@@ -206,7 +208,7 @@ class LocalExecutor:
             yield from self._run_here(chunks)
             return
         if self.function is evaluate_chunk:
-            _ensure_kernels(chunks)   # once, here: forked workers inherit them, not each compiling
+            _ensure_kernels(chunks, self.jobs)   # once, here: forked workers inherit them, not each compiling
         context = get_context("fork") if sys.platform.startswith("linux") else get_context("spawn")
         attempts = {chunk.id: 0 for chunk in chunks}
         pending = chunks
@@ -331,7 +333,7 @@ class DaskExecutor:
         futures = {}
         chunks = list(chunks)
         if not self.scheduler:
-            _ensure_kernels(chunks)   # our LocalCluster's workers then load the disk cache written here
+            _ensure_kernels(chunks, self.jobs)   # our LocalCluster's workers then load the disk cache written here
         for chunk in chunks:
             future = self.client.submit(evaluate_chunk, chunk, retries=self.retries, pure=False,
                                         key=f"ocp-verify-chunk-{chunk.id}-{token}")

@@ -1,0 +1,125 @@
+"""The two numba fixes of `paper_solver.numba_compile` and the parallel compile of
+`paper_solver.compile_parallel` (issues 15 and 16: the cold start)."""
+import os
+import subprocess
+import sys
+import textwrap
+import threading
+import time
+
+import numpy as np
+import pytest
+from numba import njit
+from numba.core import caching
+from numba.core import inline_closurecall as icc
+
+from paper_solver import numba_compile
+from paper_solver.compile_parallel import _groups, compile_in_processes
+
+
+def test_both_fixes_are_in_force_on_the_numba_they_were_written_for():
+    assert numba_compile.applied == {"one_scope_per_inline": True, "locked_cache_writes": True}
+    assert icc.InlineWorker.inline_ir._paper_solver_fix
+
+
+def test_inlining_with_one_memo_compiles_the_same_results():
+    @njit(inline="always")
+    def inner(a, k):
+        s = 0.0
+        for i in range(a.shape[0]):
+            if a[i] > k:
+                s += a[i] * k
+            else:
+                s -= a[i]
+        return s
+
+    @njit
+    def outer(a):
+        return inner(a, 0.5) + inner(a, 0.25) * inner(a, 2.0)
+
+    a = np.linspace(-1.0, 3.0, 17)
+    expected = inner.py_func(a, 0.5) + inner.py_func(a, 0.25) * inner.py_func(a, 2.0)
+    assert outer(a) == pytest.approx(expected, rel=1e-15)
+
+
+def test_another_numba_is_left_as_it_is(monkeypatch):
+    def inline_ir(self, caller_ir, block, i, callee_ir, callee_freevars, arg_typs=None):
+        return "someone else's inliner"
+
+    monkeypatch.setattr(icc.InlineWorker, "inline_ir", inline_ir)
+    assert numba_compile._share_scope_in_inline_copies() is False
+    assert icc.InlineWorker.inline_ir is inline_ir
+
+
+def _index_file(tmp_path):
+    return caching.IndexDataCacheFile(str(tmp_path), "f-1.py311", source_stamp=(1.0, 10))
+
+
+def test_a_cache_write_waits_for_another_writer_holding_the_index(tmp_path):
+    # The writer A reads the index, takes its time, writes its entry (another process's compile,
+    # simulated by the lock it holds). B saves meanwhile. Without the lock B's entry is lost
+    # (A writes back the index it read before B's entry); with it, B waits and both survive.
+    index_file = _index_file(tmp_path)
+    holding = threading.Event()
+
+    def writer_a():
+        with numba_compile._exclusive(index_file._index_path + ".lock"):
+            holding.set()
+            overloads = index_file._load_index()
+            time.sleep(0.3)
+            overloads["A"] = index_file._data_name(1)
+            index_file._save_index(overloads)
+            index_file._save_data(overloads["A"], "a")
+
+    a = threading.Thread(target=writer_a)
+    a.start()
+    holding.wait()
+    index_file.save("B", "b")
+    a.join()
+    assert index_file.load("A") == "a" and index_file.load("B") == "b"
+
+
+def test_specialisations_go_to_processes_by_weight():
+    states = {("m1", 2): 6, ("m2", 2): 4, ("m3", 2): 3, ("m4", 3): 3, ("m5", 2): 2}
+    groups = _groups(list(states), states, 2)
+    weights = [sum(states[p] + 4 for p in g) for g in groups]
+    assert sorted(p for g in groups for p in g) == sorted(states)
+    assert max(weights) - min(weights) <= 6          # no better split of 10, 8, 7, 7, 6 than 20 | 18
+    assert _groups([("m1", 2)], states, 4) == [[("m1", 2)]]
+
+
+def test_a_child_that_fails_is_a_line_not_an_exception():
+    failures = compile_in_processes([("no_such_model", 2), ("nor_this", 3)], {("no_such_model", 2): 2,
+                                    ("nor_this", 3): 3}, ("fast",), 2)
+    assert len(failures) == 2
+    assert all("failed (exit 1)" in f and "no_such_model" in f or "nor_this" in f for f in failures)
+
+
+def test_one_job_compiles_nothing_in_children():
+    assert compile_in_processes([("a", 2), ("b", 2)], {("a", 2): 2, ("b", 2): 2}, ("fast",), 1) == []
+
+
+def test_the_cache_probe_compiles_nothing_on_an_empty_cache(tmp_path):
+    # a fresh process with an empty cache: the probe says "not cached" at once, writes nothing
+    code = textwrap.dedent("""
+        import time
+        from paper_solver.compile_parallel import load_if_cached
+        from paper_solver.solver import _warm_up, _warmed
+        t = time.perf_counter()
+        print(load_if_cached(_warm_up, "single_integrator", 2, ("fast",)), len(_warmed), time.perf_counter() - t)
+    """)
+    out = subprocess.run([sys.executable, "-c", code], env=dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path)),
+                         capture_output=True, text=True, check=True).stdout.split()
+    assert out[:2] == ["False", "0"]
+    assert float(out[2]) < 3.0                           # a compile of it takes 10-25 s
+    assert not any(path.suffix == ".nbc" for path in tmp_path.rglob("*"))
+
+
+def test_the_cache_probe_loads_what_is_cached():
+    from paper_solver.compile_parallel import load_if_cached
+    from paper_solver.solver import _warm_up
+    from ocp import Mission, Scenario, Vehicle
+    from paper_solver import solve
+    v = Vehicle("single_integrator", (0.0, 0.0), (-1.0, -1.0), (1.0, 1.0))
+    solve(Scenario("p", 3, 1.0, v, Mission("move_along_axis", 1.0, (0.1, 0.1))))   # compiled or loaded here
+    assert load_if_cached(_warm_up, "single_integrator", 2, ("fast",)) is True
