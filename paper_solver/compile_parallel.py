@@ -1,15 +1,20 @@
-"""Compiling the kernels of several specialisations (model, p) in parallel processes.
+"""Compiling the kernels in child processes, which write numba's on-disk cache; the process
+that solves then loads them from it.
 
-Numba compiles in one thread, and a specialisation takes 10-25 s; the `default` suite needs
-seven. `compile_in_processes` gives the specialisations that are not yet in numba's on-disk
-cache to a few child processes, which write the cache (safely side by side: `numba_compile`
-fix 2); the caller then loads them from it. Only the bundled models are given to children (a
-model registered at run time exists only in the caller's process).
+Two reasons. Kernels compiled in the process that runs them ran 1.7x slower than the same
+kernels loaded from the cache (fig1: 1.01 ms against 0.56 ms per solve; table1-complex-1:
+79 against 46 us; the same code, results bit for bit the same; numba issue #10617 reports the
+same anomaly), so a solve must never run code compiled in its own process. And numba compiles
+in one thread, 10-25 s per specialisation (model, p), of which the `default` suite needs seven:
+`compile_in_processes` gives them to a few children side by side (safe with `numba_compile`
+fix 2). Only the bundled models go to children (a model registered at run time exists only in
+the caller's process; it compiles there).
 """
 from __future__ import annotations
 
 import ctypes
 import json
+import os
 import signal
 import subprocess
 import sys
@@ -22,8 +27,7 @@ from . import numba_compile
 # the fast entry point ~15 s at n = 2, ~24 s at n = 6 with the fixes of `numba_compile`).
 _WEIGHT_OFFSET = 4
 
-_CHILD = ("import json, sys; from paper_solver.solver import compile_kernels; "
-          "compile_kernels(pairs=[tuple(p) for p in json.loads(sys.argv[1])], parts=tuple(json.loads(sys.argv[2])))")
+_CHILD = "from paper_solver.compile_parallel import child_main; child_main()"
 
 
 class _WouldCompile(Exception):
@@ -53,7 +57,7 @@ def load_if_cached(warm_up, model: str, p: int, parts) -> bool:
 def _groups(pairs, states, jobs: int) -> list[list]:
     """`pairs` split into at most `jobs` groups of about equal weight (largest first, each to the
     lightest group)."""
-    groups = [[] for _ in range(min(jobs, len(pairs)))]
+    groups = [[] for _ in range(max(1, min(jobs, len(pairs))))]
     load = [0] * len(groups)
     for pair in sorted(pairs, key=lambda pair: -states[pair]):
         i = load.index(min(load))
@@ -62,27 +66,37 @@ def _groups(pairs, states, jobs: int) -> list[list]:
     return groups
 
 
-def _die_with_parent() -> None:
-    """In the child, before exec: SIGKILL when the parent dies (Linux; elsewhere nothing)."""
+def child_main() -> None:
+    """A compiling child: argv = (pairs, parts, parent pid) as JSON. It dies with the thread that
+    started it (Linux PR_SET_PDEATHSIG) and compiles in its own process."""
+    pairs, parts, parent = (json.loads(arg) for arg in sys.argv[1:4])
     if sys.platform.startswith("linux"):
         try:
             ctypes.CDLL(None).prctl(1, signal.SIGKILL, 0, 0, 0)  # 1 = PR_SET_PDEATHSIG
         except (OSError, AttributeError):
             pass
+    if os.getppid() != parent:   # the parent died before prctl took effect
+        os._exit(1)
+    from . import solver
+    solver.COMPILE_IN_CHILD = False
+    solver.compile_kernels(pairs=[tuple(pair) for pair in pairs], parts=tuple(parts))
 
 
 def compile_in_processes(pairs, states, parts, jobs: int) -> list[str]:
     """Compile `pairs` ((model, p), with `states[pair]` its state dimension) in up to `jobs` child
-    processes into numba's disk cache. Returns one line per child that failed (its pairs are then
-    compiled by the caller when it loads them). Does nothing unless cache writes are locked."""
-    if jobs < 2 or len(pairs) < 2 or not numba_compile.applied["locked_cache_writes"]:
+    processes (at least one) into numba's disk cache. Returns one line per child that failed (its
+    pairs are then compiled by the caller when it loads them). More than one child only when
+    cache writes are locked."""
+    if not pairs:
         return []
-    groups = _groups(pairs, states, jobs)
-    print(f"paper_solver: compiling the numba kernels of {len(pairs)} specialisations in {len(groups)} processes "
-          "(once: later runs load them from the cache)", file=sys.stderr, flush=True)
-    children = [subprocess.Popen([sys.executable, "-c", _CHILD, json.dumps(group), json.dumps(list(parts))],
-                                 stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-                                 preexec_fn=_die_with_parent)
+    groups = _groups(pairs, states, jobs if numba_compile.applied["locked_cache_writes"] else 1)
+    what = (f"{pairs[0][0]}, p = {pairs[0][1]}, in a child process" if len(pairs) == 1 else
+            f"{len(pairs)} specialisations in {len(groups)} processes")
+    print(f"paper_solver: compiling the numba kernels of {what} (once: later runs load them from the cache)",
+          file=sys.stderr, flush=True)
+    children = [subprocess.Popen([sys.executable, "-c", _CHILD, json.dumps(group), json.dumps(list(parts)),
+                                  str(os.getpid())],
+                                 stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
                 for group in groups]
     failures = []
     try:

@@ -180,21 +180,37 @@ def _warm_part(tiny: Scenario, part: str) -> None:
         objective(tiny)(np.zeros(2 * tiny.control_dim))
 
 
-def _warm_up(model: str, p: int, parts=PARTS) -> float:
-    """Compile (or load from the on-disk cache) the `parts` of the specialisation for (model, p)
-    once per process; the seconds it took this call (0 when they were done before)."""
+def _load_or_compile(model: str, p: int, parts) -> None:
+    """Load the `parts` of (model, p) from numba's disk cache, compiling here what is not there
+    (a notice then)."""
     tag = tag_of_name(model)
-    todo = [part for part in parts if (tag, p, part) not in _warmed]
-    if not todo:
-        return 0.0
-    t0 = time.perf_counter()
     tiny = _tiny_scenario(model, p)
-    notice = _CompileNotice(f"{model}, p = {p}")
-    with install_listener("numba:compile", notice):
-        for part in todo:
+    with install_listener("numba:compile", _CompileNotice(f"{model}, p = {p}, in this process")):
+        for part in parts:
             t1 = time.perf_counter()
             _warm_part(tiny, part)
             _warmed[(tag, p, part)] = time.perf_counter() - t1
+
+
+# Compile in a child process and load here (`compile_parallel`: code compiled in the process that
+# runs it ran 1.7x slower). False in the compiling children themselves.
+COMPILE_IN_CHILD = True
+
+
+def _warm_up(model: str, p: int, parts=PARTS) -> float:
+    """Make the `parts` of the specialisation for (model, p) ready in this process, once: loaded
+    from numba's disk cache, after compiling them into it in a child process if they are not
+    there (a bundled model; a model registered at run time compiles here). The seconds this
+    call took (0 when they were ready before)."""
+    todo = [part for part in parts if (tag_of_name(model), p, part) not in _warmed]
+    if not todo:
+        return 0.0
+    t0 = time.perf_counter()
+    if COMPILE_IN_CHILD and (model, p) in VARIANTS and not load_if_cached(_load_or_compile, model, p, todo):
+        states = {(model, p): _tiny_scenario(model, p).state_dim}
+        for failure in compile_in_processes([(model, p)], states, todo, 1):
+            print(f"paper_solver: {failure}; compiling here instead", file=sys.stderr, flush=True)
+    _load_or_compile(model, p, todo)
     return time.perf_counter() - t0
 
 
@@ -215,9 +231,9 @@ def compile_kernels(models=None, parts=PARTS, pairs=None, jobs: int = 1) -> floa
         pairs = [(model, p) for model, p in variants() if models is None or model in models]
     t0 = time.perf_counter()
     todo = [(model, p) for model, p in pairs if any((tag_of_name(model), p, part) not in _warmed for part in parts)]
-    if jobs > 1 and len(todo) > 1:
+    if COMPILE_IN_CHILD and jobs > 1 and len(todo) > 1:
         bundled = set(VARIANTS)
-        missing = [pair for pair in todo if pair in bundled and not load_if_cached(_warm_up, *pair, parts)]
+        missing = [pair for pair in todo if pair in bundled and not load_if_cached(_load_or_compile, *pair, parts)]
         states = {pair: _tiny_scenario(*pair).state_dim for pair in missing}
         for failure in compile_in_processes(missing, states, parts, jobs):
             print(f"paper_solver: {failure}; compiling here instead", file=sys.stderr, flush=True)

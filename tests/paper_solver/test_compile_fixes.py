@@ -89,14 +89,13 @@ def test_specialisations_go_to_processes_by_weight():
 
 
 def test_a_child_that_fails_is_a_line_not_an_exception():
-    failures = compile_in_processes([("no_such_model", 2), ("nor_this", 3)], {("no_such_model", 2): 2,
-                                    ("nor_this", 3): 3}, ("fast",), 2)
-    assert len(failures) == 2
-    assert all("failed (exit 1)" in f and "no_such_model" in f or "nor_this" in f for f in failures)
-
-
-def test_one_job_compiles_nothing_in_children():
-    assert compile_in_processes([("a", 2), ("b", 2)], {("a", 2): 2, ("b", 2): 2}, ("fast",), 1) == []
+    states = {("no_such_model", 2): 2, ("nor_this", 3): 3}
+    failures = compile_in_processes(list(states), states, ("fast",), 2)
+    assert len(failures) == 2                                  # one child per pair, each failed
+    assert all("failed (exit 1)" in f for f in failures)
+    assert any("no_such_model" in f for f in failures) and any("nor_this" in f for f in failures)
+    assert len(compile_in_processes(list(states), states, ("fast",), 1)) == 1   # one child for both
+    assert compile_in_processes([], {}, ("fast",), 2) == []
 
 
 def test_the_cache_probe_compiles_nothing_on_an_empty_cache(tmp_path):
@@ -104,9 +103,9 @@ def test_the_cache_probe_compiles_nothing_on_an_empty_cache(tmp_path):
     code = textwrap.dedent("""
         import time
         from paper_solver.compile_parallel import load_if_cached
-        from paper_solver.solver import _warm_up, _warmed
+        from paper_solver.solver import _load_or_compile, _warmed
         t = time.perf_counter()
-        print(load_if_cached(_warm_up, "single_integrator", 2, ("fast",)), len(_warmed), time.perf_counter() - t)
+        print(load_if_cached(_load_or_compile, "single_integrator", 2, ("fast",)), len(_warmed), time.perf_counter() - t)
     """)
     out = subprocess.run([sys.executable, "-c", code], env=dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path)),
                          capture_output=True, text=True, check=True).stdout.split()
@@ -117,9 +116,25 @@ def test_the_cache_probe_compiles_nothing_on_an_empty_cache(tmp_path):
 
 def test_the_cache_probe_loads_what_is_cached():
     from paper_solver.compile_parallel import load_if_cached
-    from paper_solver.solver import _warm_up
+    from paper_solver.solver import _load_or_compile
     from ocp import Mission, Scenario, Vehicle
     from paper_solver import solve
     v = Vehicle("single_integrator", (0.0, 0.0), (-1.0, -1.0), (1.0, 1.0))
     solve(Scenario("p", 3, 1.0, v, Mission("move_along_axis", 1.0, (0.1, 0.1))))   # compiled or loaded here
-    assert load_if_cached(_warm_up, "single_integrator", 2, ("fast",)) is True
+    assert load_if_cached(_load_or_compile, "single_integrator", 2, ("fast",)) is True
+
+
+def test_a_cold_start_compiles_in_a_child_and_runs_what_it_loads(tmp_path):
+    # numba #10617 here: kernels compiled in the process that runs them ran 1.7x slower than the
+    # same kernels loaded from the cache; so the solving process only ever loads them
+    code = textwrap.dedent("""
+        from paper_solver import algorithm as alg, solver
+        solver._warm_up("single_integrator", 2, ("gradient",))      # the cheapest part (~1 s)
+        stats = alg.gradient_packed.stats
+        print(sum(stats.cache_hits.values()), len(alg.gradient_packed.signatures))
+    """)
+    run = subprocess.run([sys.executable, "-c", code], env=dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path)),
+                         capture_output=True, text=True, check=True)
+    assert run.stdout.split() == ["1", "1"]       # its one specialisation loaded from the cache, not compiled here
+    assert "single_integrator, p = 2, in a child process" in run.stderr
+    assert "in this process" not in run.stderr

@@ -1,5 +1,6 @@
-"""The paper solver's kernels are compiled once, in the process that starts the pool (issue 15,
-item 3): forked workers inherit them instead of each compiling the same kernels."""
+"""The paper solver's kernels are made ready once, in the process that starts the pool (issue 15,
+item 3; compiled in as many child processes as the pool has workers, loaded there): forked
+workers inherit them instead of each compiling the same kernels."""
 import os
 
 from verification import executors
@@ -8,21 +9,21 @@ from verification.executors import Chunk, LocalExecutor
 
 def test_the_parent_compiles_before_the_pool_forks(monkeypatch):
     calls = []
-    monkeypatch.setattr(executors, "_ensure_kernels", lambda chunks: calls.append((os.getpid(), [c.id for c in chunks])))
+    monkeypatch.setattr(executors, "_ensure_kernels", lambda chunks, jobs=1: calls.append((os.getpid(), [c.id for c in chunks], jobs)))
     results = list(LocalExecutor(2).run([Chunk(0, ()), Chunk(1, ())]))
     assert sorted(chunk.id for chunk, _ in results) == [0, 1]
-    assert calls == [(os.getpid(), [0, 1])]   # the workers' own (no-op) calls happen in their processes
+    assert calls == [(os.getpid(), [0, 1], 2)]   # the workers' own (no-op) calls happen in their processes
 
 
 def test_a_chunk_asks_for_the_fast_kernels_of_its_model_and_dimension_pairs(monkeypatch):
     import paper_solver
     asked = []
-    monkeypatch.setattr(paper_solver, "compile_kernels", lambda parts=None, pairs=None: asked.append((parts, pairs)))
+    monkeypatch.setattr(paper_solver, "compile_kernels", lambda parts=None, pairs=None, jobs=1: asked.append((parts, pairs, jobs)))
 
     class T:   # only what _ensure_kernels reads of a task
         def __init__(self, model, p):
             self.scenario = type("S", (), {"vehicle": type("V", (), {"model": model, "x0": (0.0,) * p})})()
 
     chunks = [Chunk(0, (T("unicycle", 2), T("single_integrator", 3))), Chunk(1, (T("unicycle", 2),))]
-    executors._ensure_kernels(chunks)
-    assert asked == [(("fast",), [("single_integrator", 3), ("unicycle", 2)])]
+    executors._ensure_kernels(chunks, 2)
+    assert asked == [(("fast",), [("single_integrator", 3), ("unicycle", 2)], 2)]   # compiled in 2 processes
