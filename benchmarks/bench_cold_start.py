@@ -1,7 +1,8 @@
 """Issue 15, item 3: the cold start, each figure from fresh processes.
 
 - ``cold_solve``: ``ocp-verify solve NAME`` with an empty numba cache (a private
-  ``NUMBA_CACHE_DIR``): the first solve of a fresh install, compile included.
+  ``NUMBA_CACHE_DIR``): the first solve of a fresh install, compile included (median of
+  ``--cold-repeats`` runs, each with a new cache).
 - ``cached_solve``: the same command again, loading that cache (median of `repeats` runs).
 - ``compile_MODEL``: with ``--models``, ``paper_solver.compile_kernels(models=[MODEL])`` (every
   part: both line searches, gradient, objective; every space dimension) in a fresh process with
@@ -58,16 +59,22 @@ def _gate_cmd(out: str, jobs: int) -> list[str]:
 
 
 def run(out_dir: Path, scenario: str = "fig1", repeats: int = 5, per_model: bool = False,
-        all_models: bool = False, gate: bool = False, jobs: int = 2) -> list[dict]:
+        all_models: bool = False, gate: bool = False, jobs: int = 2, cold_repeats: int = 3) -> list[dict]:
     rows = []
 
     def row(measure, what, wall, cpu):
         rows.append({"measure": measure, "what": what, "seconds": wall, "cpu_seconds": cpu,
                      "load_1min": os.getloadavg()[0]})
 
-    with tempfile.TemporaryDirectory(prefix="numba-cold-") as cache:
-        row("cold_solve", f"ocp-verify solve {scenario}, empty cache", *_timed(_CLI + [scenario], cache))
-        cached = np.array([_timed(_CLI + [scenario], cache) for _ in range(repeats)])
+    cold = []
+    for _ in range(cold_repeats):
+        with tempfile.TemporaryDirectory(prefix="numba-cold-") as cache:
+            cold.append(_timed(_CLI + [scenario], cache))
+            if len(cold) == cold_repeats:
+                cached = np.array([_timed(_CLI + [scenario], cache) for _ in range(repeats)])
+    cold = np.array(cold)
+    row("cold_solve", f"ocp-verify solve {scenario}, empty cache (median of {cold_repeats}; max "
+        f"{cold[:, 0].max():.2f} s)", float(np.median(cold[:, 0])), float(np.median(cold[:, 1])))
     row("cached_solve", f"ocp-verify solve {scenario}, cache loaded (median of {repeats}; p95 "
         f"{np.percentile(cached[:, 0], 95):.2f} s)", float(np.median(cached[:, 0])), float(np.median(cached[:, 1])))
     if per_model:
@@ -96,14 +103,15 @@ def run(out_dir: Path, scenario: str = "fig1", repeats: int = 5, per_model: bool
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--scenario", default="fig1")
-    parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--repeats", type=int, default=5, help="cached solves (default 5)")
+    parser.add_argument("--cold-repeats", type=int, default=3, help="cold solves, each with a new empty cache (default 3)")
     parser.add_argument("--models", action="store_true", help="also time compile_kernels per model")
     parser.add_argument("--all", action="store_true", help="also time compile_kernels() of every model")
     parser.add_argument("--gate", action="store_true", help="also time a cold and a warm gate on the default suite")
     parser.add_argument("--jobs", type=int, default=2, help="processes for --all and --gate (default 2)")
     parser.add_argument("--out", type=Path, default=Path("reports/benchmark"))
     args = parser.parse_args(argv)
-    run(args.out, args.scenario, args.repeats, args.models, args.all, args.gate, args.jobs)
+    run(args.out, args.scenario, args.repeats, args.models, args.all, args.gate, args.jobs, args.cold_repeats)
 
 
 if __name__ == "__main__":

@@ -31,6 +31,8 @@ LINE_SEARCH_EXTRA_TARGET = 1.0       # (nfev - njev) / nit of the new solver
 IPOPT_RATIO_TARGET_15 = 100.0        # issue 15: median IPOPT/paper over Table I at matching optima
 COLD_SOLVE_TARGET_S = 10.0           # issue 15 item 3: first `ocp-verify solve` with an empty numba cache
 CACHED_SOLVE_TARGET_S = 1.0          # and with the cache loaded
+COLD_GATE_TARGET_S = 60.0            # issue 16 item 7: `ocp-verify gate --suite default --jobs 2`, empty numba cache
+WARM_GATE_TARGET_S = 30.0            # and with the cache it wrote
 FAMILIES = ("table1-easy", "table1-complex", "paper", "random")
 SOLVER_NAMES = {"paper": "paper", "ipopt": "IPOPT", "lbfgsb": "L-BFGS-B", "fatrop": "FATROP", "open": "OpEn",
                 "acados": "acados"}
@@ -396,8 +398,9 @@ def _line_search_section(rows: list[dict] | None) -> list[str]:
 def _cold_start_section(rows: list[dict] | None) -> list[str]:
     if not rows:
         return []
-    targets = {"cold_solve": COLD_SOLVE_TARGET_S, "cached_solve": CACHED_SOLVE_TARGET_S}
-    lines = ["## Cold start (issue 15, item 3)", "",
+    targets = {"cold_solve": COLD_SOLVE_TARGET_S, "cached_solve": CACHED_SOLVE_TARGET_S,
+               "cold_gate": COLD_GATE_TARGET_S, "warm_gate": WARM_GATE_TARGET_S}
+    lines = ["## Cold start (issue 15, item 3; the gate: issue 16, item 7)", "",
              "Whole processes, each from a fresh interpreter (benchmarks/bench_cold_start.py): wall seconds "
              "(the target's), CPU seconds and the machine's load when measured.", ""]
     lines += _table(["measure", "what", "wall s", "CPU s", "load", "target", "verdict"],

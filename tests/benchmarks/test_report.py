@@ -123,3 +123,14 @@ def test_line_search_targets_and_section(tmp_path):
     text = build(tmp_path, tmp_path / "benchmark.md")
     assert "## Line search (issue 15, item 2)" in text and "what fast adds" in text
     assert "| table1-complex-1 | 0.5 | FAIL |" in text
+
+
+def test_the_cold_start_section_judges_the_gate_against_its_targets():
+    from benchmarks.report import _cold_start_section
+    rows = [{"measure": "cold_gate", "what": "gate, empty cache", "seconds": 61.0, "cpu_seconds": 100.0, "load_1min": 1.0},
+            {"measure": "warm_gate", "what": "gate, cached", "seconds": 16.0, "cpu_seconds": 27.0, "load_1min": 1.0},
+            {"measure": "cold_solve", "what": "solve", "seconds": 9.5, "cpu_seconds": 9.5, "load_1min": 1.0}]
+    lines = {line.split("|")[1].strip(): line for line in _cold_start_section(rows) if line.startswith("| ") and "measure" not in line}
+    assert "<= 60 s" in lines["cold_gate"] and lines["cold_gate"].rstrip(" |").endswith("FAIL")
+    assert "<= 30 s" in lines["warm_gate"] and lines["warm_gate"].rstrip(" |").endswith("PASS")
+    assert lines["cold_solve"].rstrip(" |").endswith("PASS")
