@@ -401,15 +401,24 @@ def run_tasks(tasks: list[Task], jobs: int = 2, progress: bool = True,
 
 
 def progress_line(done: int, total: int, seconds: float, chunk: Chunk, result: ChunkResult) -> str:
-    """One stderr line for a finished chunk: how far, its scenarios and what failed."""
-    failed = sorted({(r["scenario"], r["check"]) for r in result.rows if not r["passed"]})
+    """One stderr line for a finished chunk: how far, its scenarios and what failed. Only what
+    fails the gate says FAIL; a gap over its tolerance (judged by the suite's gap policy, not one
+    by one) and a failure of the reference (inconclusive) are named apart."""
+    from .policy import gate_failures, inconclusive, policy_judged
+    from .rows import to_frame
     names = [t.scenario.name for t in chunk.tasks]
     what = names[0] if len(names) == 1 else f"{len(names)} scenarios"
-    if failed:
-        shown = ", ".join(f"{check}@{scenario}" for scenario, check in failed[:3])
-        verdict = f"FAIL {shown}" + (f" (+{len(failed) - 3})" if len(failed) > 3 else "")
-    else:
-        verdict = "ok"
+    parts = []
+    if result.rows:
+        frame = to_frame(result.rows)
+        failing = ~frame["passed"].astype(bool)
+        for label, mask in (("FAIL", gate_failures(frame)), ("inconclusive", inconclusive(frame)),
+                            ("gap over tolerance", failing & policy_judged(frame))):
+            cases = sorted(set(zip(frame.loc[mask, "scenario"], frame.loc[mask, "check"])))
+            if cases:
+                shown = ", ".join(f"{check}@{scenario}" for scenario, check in cases[:3])
+                parts.append(f"{label} {shown}" + (f" (+{len(cases) - 3})" if len(cases) > 3 else ""))
+    verdict = "; ".join(parts) if parts and parts[0].startswith("FAIL") else "ok" + (f" ({'; '.join(parts)})" if parts else "")
     where = f" on {result.worker}" if result.worker else ""
     return (f"[{done:5d}/{total} scenarios] {seconds:7.1f}s  chunk {chunk.id:4d}: {what} "
             f"in {result.seconds:.1f}s{where}  {verdict}")

@@ -27,3 +27,26 @@ def test_a_chunk_asks_for_the_fast_kernels_of_its_model_and_dimension_pairs(monk
     chunks = [Chunk(0, (T("unicycle", 2), T("single_integrator", 3))), Chunk(1, (T("unicycle", 2),))]
     executors._ensure_kernels(chunks, 2)
     assert asked == [(("fast",), [("single_integrator", 3), ("unicycle", 2)], 2)]   # compiled in 2 processes
+
+
+def test_the_progress_line_says_fail_only_for_what_fails_the_gate():
+    from verification.executors import ChunkResult, progress_line
+    from verification.rows import make_row
+
+    def row(scenario, check, quantity, passed, role="audited"):
+        return make_row({"scenario": scenario, "index": 0}, solver="paper", check=check, quantity=quantity,
+                        value=1.0, tolerance=0.5, passed=passed, role=role)
+
+    class T:
+        def __init__(self, name):
+            self.scenario = type("S", (), {"name": name})()
+
+    chunk = Chunk(3, (T("a"), T("b")))
+    gap = row("a", "optimality_gap", "gap", False)                  # judged by the suite's gap policy
+    reference = row("b", "kkt_ipopt", "stationarity", False, role="reference")   # inconclusive
+    line = progress_line(2, 9, 1.0, chunk, ChunkResult([gap, reference, row("b", "timing", "ratio", True)], {}, 0.5, ""))
+    assert line.endswith("ok (inconclusive kkt_ipopt@b; gap over tolerance optimality_gap@a)")
+    kkt = row("b", "kkt_paper", "stationarity", False)
+    line = progress_line(2, 9, 1.0, chunk, ChunkResult([gap, kkt], {}, 0.5, ""))
+    assert line.endswith("FAIL kkt_paper@b; gap over tolerance optimality_gap@a")
+    assert progress_line(2, 9, 1.0, chunk, ChunkResult([], {}, 0.5, "")).endswith("ok")
