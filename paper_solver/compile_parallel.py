@@ -5,7 +5,7 @@ Two reasons. Kernels compiled in the process that runs them ran 1.7x slower than
 kernels loaded from the cache (fig1: 1.01 ms against 0.56 ms per solve; table1-complex-1:
 79 against 46 us; the same code, results bit for bit the same; numba issue #10617 reports the
 same anomaly), so a solve must never run code compiled in its own process. And numba compiles
-in one thread, 10-25 s per specialisation (model, p), of which the `default` suite needs seven:
+in one thread, about 13 s per specialisation (model, p), of which the `default` suite needs seven:
 `compile_in_processes` gives them to a few children side by side (safe with `numba_compile`
 fix 2). Only the bundled models go to children (a model registered at run time exists only in
 the caller's process; it compiles there).
@@ -22,10 +22,6 @@ import sys
 from numba.core.event import Listener, install_listener
 
 from . import numba_compile
-
-# The compile cost of a specialisation grows with the state dimension n: weight n + 4 (measured:
-# the fast entry point ~15 s at n = 2, ~24 s at n = 6 with the fixes of `numba_compile`).
-_WEIGHT_OFFSET = 4
 
 _CHILD = "from paper_solver.compile_parallel import child_main; child_main()"
 
@@ -54,16 +50,11 @@ def load_if_cached(warm_up, model: str, p: int, parts) -> bool:
     return True
 
 
-def _groups(pairs, states, jobs: int) -> list[list]:
-    """`pairs` split into at most `jobs` groups of about equal weight (largest first, each to the
-    lightest group)."""
-    groups = [[] for _ in range(max(1, min(jobs, len(pairs))))]
-    load = [0] * len(groups)
-    for pair in sorted(pairs, key=lambda pair: -states[pair]):
-        i = load.index(min(load))
-        groups[i].append(pair)
-        load[i] += states[pair] + _WEIGHT_OFFSET
-    return groups
+def _groups(pairs, jobs: int) -> list[list]:
+    """`pairs` dealt to at most `jobs` groups (each specialisation compiles in about the same
+    time: the fast entry point 12.8-13.3 s for every bundled pair, measured)."""
+    k = max(1, min(jobs, len(pairs)))
+    return [list(pairs[i::k]) for i in range(k)]
 
 
 def child_main() -> None:
@@ -82,14 +73,13 @@ def child_main() -> None:
     solver.compile_kernels(pairs=[tuple(pair) for pair in pairs], parts=tuple(parts))
 
 
-def compile_in_processes(pairs, states, parts, jobs: int) -> list[str]:
-    """Compile `pairs` ((model, p), with `states[pair]` its state dimension) in up to `jobs` child
-    processes (at least one) into numba's disk cache. Returns one line per child that failed (its
-    pairs are then compiled by the caller when it loads them). More than one child only when
-    cache writes are locked."""
+def compile_in_processes(pairs, parts, jobs: int) -> list[str]:
+    """Compile `pairs` ((model, p)) in up to `jobs` child processes (at least one) into numba's
+    disk cache. Returns one line per child that failed (its pairs are then compiled by the caller
+    when it loads them). More than one child only when cache writes are locked."""
     if not pairs:
         return []
-    groups = _groups(pairs, states, jobs if numba_compile.applied["locked_cache_writes"] else 1)
+    groups = _groups(list(pairs), jobs if numba_compile.applied["locked_cache_writes"] else 1)
     what = (f"{pairs[0][0]}, p = {pairs[0][1]}, in a child process" if len(pairs) == 1 else
             f"{len(pairs)} specialisations in {len(groups)} processes")
     print(f"paper_solver: compiling the numba kernels of {what} (once: later runs load them from the cache)",

@@ -79,23 +79,23 @@ def test_a_cache_write_waits_for_another_writer_holding_the_index(tmp_path):
     assert index_file.load("A") == "a" and index_file.load("B") == "b"
 
 
-def test_specialisations_go_to_processes_by_weight():
-    states = {("m1", 2): 6, ("m2", 2): 4, ("m3", 2): 3, ("m4", 3): 3, ("m5", 2): 2}
-    groups = _groups(list(states), states, 2)
-    weights = [sum(states[p] + 4 for p in g) for g in groups]
-    assert sorted(p for g in groups for p in g) == sorted(states)
-    assert max(weights) - min(weights) <= 6          # no better split of 10, 8, 7, 7, 6 than 20 | 18
-    assert _groups([("m1", 2)], states, 4) == [[("m1", 2)]]
+def test_specialisations_are_dealt_to_the_processes():
+    pairs = [("m1", 2), ("m2", 2), ("m3", 2), ("m4", 3), ("m5", 2)]
+    groups = _groups(pairs, 2)
+    assert sorted(p for g in groups for p in g) == sorted(pairs)
+    assert sorted(len(g) for g in groups) == [2, 3]
+    assert _groups(pairs[:1], 4) == [[("m1", 2)]]
+    assert _groups(pairs, 0) == [pairs]
 
 
 def test_a_child_that_fails_is_a_line_not_an_exception():
-    states = {("no_such_model", 2): 2, ("nor_this", 3): 3}
-    failures = compile_in_processes(list(states), states, ("fast",), 2)
+    pairs = [("no_such_model", 2), ("nor_this", 3)]
+    failures = compile_in_processes(pairs, ("fast",), 2)
     assert len(failures) == 2                                  # one child per pair, each failed
     assert all("failed (exit 1)" in f for f in failures)
     assert any("no_such_model" in f for f in failures) and any("nor_this" in f for f in failures)
-    assert len(compile_in_processes(list(states), states, ("fast",), 1)) == 1   # one child for both
-    assert compile_in_processes([], {}, ("fast",), 2) == []
+    assert len(compile_in_processes(pairs, ("fast",), 1)) == 1   # one child for both
+    assert compile_in_processes([], ("fast",), 2) == []
 
 
 def test_the_cache_probe_compiles_nothing_on_an_empty_cache(tmp_path):

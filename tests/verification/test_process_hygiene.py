@@ -118,3 +118,31 @@ def _params(structure):
                                walls=False, horizon=structure[2], name="lru")
     assert scenario.structure == structure
     return parameter_values(scenario)
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="PR_SET_PDEATHSIG is Linux's")
+def test_kernel_compiling_children_die_when_the_parent_is_sigkilled(tmp_path):
+    # paper_solver.compile_parallel: a parent compiling the kernels in a child (empty cache), killed
+    code = ("from paper_solver.compile_parallel import compile_in_processes; "
+            "compile_in_processes([('single_integrator', 2)], ('fast',), 1)")
+    parent = subprocess.Popen([sys.executable, "-c", code], env=dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path)))
+    try:
+        deadline, kids = time.monotonic() + 30, []
+        while time.monotonic() < deadline and not kids:
+            time.sleep(0.1)
+            kids = [c for c in _children(parent.pid) if _alive(c)]
+        assert kids, "no compiling child started"
+        time.sleep(1.0)   # past the child's prctl (its first statement after the imports)
+        parent.send_signal(signal.SIGKILL)
+        parent.wait(10)
+        deadline = time.monotonic() + 5
+        while time.monotonic() < deadline and any(_alive(k) for k in kids):
+            time.sleep(0.1)
+        assert not any(_alive(k) for k in kids), [k for k in kids if _alive(k)]
+    finally:
+        parent.kill()
+        for k in _children(parent.pid):
+            try:
+                os.kill(k, signal.SIGKILL)
+            except OSError:
+                pass
