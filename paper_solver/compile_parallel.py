@@ -75,8 +75,8 @@ def child_main() -> None:
 
 def compile_in_processes(pairs, parts, jobs: int) -> list[str]:
     """Compile `pairs` ((model, p)) in up to `jobs` child processes (at least one) into numba's
-    disk cache. Returns one line per child that failed (its pairs are then compiled by the caller
-    when it loads them). More than one child only when cache writes are locked."""
+    disk cache. Returns (and prints) one line per child that failed: its pairs are then compiled by
+    the caller when it loads them. More than one child only when cache writes are locked."""
     if not pairs:
         return []
     groups = _groups(list(pairs), jobs if numba_compile.applied["locked_cache_writes"] else 1)
@@ -94,7 +94,9 @@ def compile_in_processes(pairs, parts, jobs: int) -> list[str]:
             _, err = child.communicate()
             if child.returncode != 0:
                 last = (err.decode(errors="replace").strip().splitlines() or ["(no output)"])[-1]
-                failures.append(f"compiling {group} in a child process failed (exit {child.returncode}): {last}")
+                failures.append(f"paper_solver: compiling {group} in a child process failed "
+                                f"(exit {child.returncode}): {last}; compiling here instead")
+                print(failures[-1], file=sys.stderr, flush=True)
     finally:
         for child in children:
             if child.poll() is None:

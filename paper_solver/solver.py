@@ -207,8 +207,7 @@ def _warm_up(model: str, p: int, parts=PARTS) -> float:
         return 0.0
     t0 = time.perf_counter()
     if COMPILE_IN_CHILD and (model, p) in VARIANTS and not load_if_cached(_load_or_compile, model, p, todo):
-        for failure in compile_in_processes([(model, p)], todo, 1):
-            print(f"paper_solver: {failure}; compiling here instead", file=sys.stderr, flush=True)
+        compile_in_processes([(model, p)], todo, 1)
     _load_or_compile(model, p, todo)
     return time.perf_counter() - t0
 
@@ -233,8 +232,7 @@ def compile_kernels(models=None, parts=PARTS, pairs=None, jobs: int = 1) -> floa
     if COMPILE_IN_CHILD and jobs > 1 and len(todo) > 1:
         bundled = set(VARIANTS)
         missing = [pair for pair in todo if pair in bundled and not load_if_cached(_load_or_compile, *pair, parts)]
-        for failure in compile_in_processes(missing, parts, jobs):
-            print(f"paper_solver: {failure}; compiling here instead", file=sys.stderr, flush=True)
+        compile_in_processes(missing, parts, jobs)
     for model, p in todo:
         _warm_up(model, p, parts)
     return time.perf_counter() - t0 if todo else 0.0
