@@ -10,6 +10,9 @@ alternately in one process (benchmarks.timing), same initial guess, comparable t
   ||gamma||_inf (compiled and AD), iterations, evaluations and evaluations per iteration;
 - ``comparison.csv``: one row per scenario: every solver's median and p95, the ratios
   solver/paper, agreement classes and verdicts (``absent`` for a peer that did not run there);
+  and the paper solver and IPOPT timed again in blocks (`timing.in_blocks`: each one's calls
+  back to back, so each finds its caches warm), ``paper_block_median_s``,
+  ``ipopt_block_median_s`` and ``ipopt_over_paper_blocks``;
 - ``peers.csv``: one row per peer (and per scenario a peer could not run on): available or not,
   and why.
 
@@ -27,7 +30,7 @@ from .accuracy import agreement, bound_violation, cost, projected_gradient_inf, 
 from .csvio import write_rows
 from .families import comparison_scenarios, family_of
 from .runners import runners_for
-from .timing import alternate, summary
+from .timing import alternate, in_blocks, summary
 
 BASE_SOLVERS = ("paper", "ipopt", "lbfgsb")
 SOLVERS = BASE_SOLVERS + peers.PEERS
@@ -64,6 +67,7 @@ def bench_scenario(scenario, repeats: int, solvers=BASE_SOLVERS,
     runners = runners_for(scenario, solvers, absent)
     names = [n for n in solvers if n in runners]
     runs = alternate(runners, repeats)
+    blocks = in_blocks({name: runners[name] for name in ("paper", "ipopt") if name in runners}, repeats)
     base = _describe(scenario)
     time_rows = [dict(base, solver=name, repeat=i, time_s=round(r.time_s, 9), wall_s=round(r.wall_s, 9))
                  for name in names for i, r in enumerate(runs[name])]
@@ -99,6 +103,10 @@ def bench_scenario(scenario, repeats: int, solvers=BASE_SOLVERS,
         comparison[f"{name}_agreement"] = by[name]["agreement"] if here else ABSENT
         comparison[f"{name}_verdict"] = by[name]["verdict"] if here else ABSENT
         comparison[f"{name}_cost_gap"] = by[name]["cost_gap"] if here else nan
+    for name in ("paper", "ipopt"):
+        comparison[f"{name}_block_median_s"] = summary([r.time_s for r in blocks[name]])["median_s"] \
+            if name in blocks else nan
+    comparison["ipopt_over_paper_blocks"] = comparison["ipopt_block_median_s"] / comparison["paper_block_median_s"]
     for name in solvers:
         comparison[f"{name}_nit"] = by[name]["nit"] if name in by else -1
         comparison[f"{name}_nfev"] = by[name]["nfev"] if name in by else -1
@@ -123,7 +131,8 @@ def run(out_dir: Path, repeats: int, random_seeds=RANDOM_SEEDS, log=print, solve
         ratios = "  ".join(f"{name} {c_row[f'{name}_over_paper']:6.2f} ({c_row[f'{name}_verdict']})"
                            for name in solvers[1:])
         log(f"  {scenario.name:18s} paper {c_row['paper_median_s'] * 1e3:8.3f} ms  {ratios}  "
-            f"[{time.perf_counter() - t0:.1f} s]")
+            f"in blocks: paper {c_row['paper_block_median_s'] * 1e3:.3f} ms, ipopt "
+            f"{c_row['ipopt_over_paper_blocks']:.1f}  [{time.perf_counter() - t0:.1f} s]")
     write_rows(out_dir / "solve_times.csv.gz", times)
     write_rows(out_dir / "solvers.csv", solver_rows)
     write_rows(out_dir / "comparison.csv", comparisons)

@@ -142,9 +142,17 @@ def issue15_targets(comparison: list[dict] | None, line_search: list[dict] | Non
                     "measured": "line_search.csv absent", "verdict": _verdict(None)})
     matching = [r for r in comparison or [] if str(r["family"]).startswith("table1") and r["ipopt_agreement"] == "agree"]
     med = _median([r["ipopt_over_paper"] for r in matching])
-    out.append({"target": f"median IPOPT/paper >= {IPOPT_RATIO_TARGET_15:g} over Table I, matching optima",
+    out.append({"target": f"median IPOPT/paper >= {IPOPT_RATIO_TARGET_15:g} over Table I, matching optima "
+                          "(alternating per call: each solve after the other solvers', caches cold)",
                 "measured": f"median {med:.3g} over {len(matching)} scenarios" if matching else "no Table I rows",
                 "verdict": _verdict(med >= IPOPT_RATIO_TARGET_15 if matching else None)})
+    blocked = [r.get("ipopt_over_paper_blocks") for r in matching]   # _median drops missing values
+    blocked = [v for v in blocked if isinstance(v, (int, float)) and not math.isnan(v)]
+    med = _median(blocked)
+    out.append({"target": f"median IPOPT/paper >= {IPOPT_RATIO_TARGET_15:g} over Table I, matching optima "
+                          "(in blocks: each solver's calls back to back in the same run, caches warm)",
+                "measured": f"median {med:.3g} over {len(blocked)} scenarios" if blocked else "no block timings",
+                "verdict": _verdict(med >= IPOPT_RATIO_TARGET_15 if blocked else None)})
     measured = {r["measure"]: r for r in cold_start or []}
     for key, limit, what in (("cold_solve", COLD_SOLVE_TARGET_S, "cold first solve (empty kernel cache)"),
                              ("cached_solve", CACHED_SOLVE_TARGET_S, "cached `ocp-verify solve`")):
@@ -171,15 +179,21 @@ def _table1_section(comparison: list[dict]) -> list[str]:
         then = PAPER_1994_S[r["scenario"]]
         rows.append([r["scenario"], r["N"], then, _ms(r["paper_median_s"]), _ms(r["paper_p95_s"]),
                      _ms(r["ipopt_median_s"]), _ms(r["lbfgsb_median_s"]), f"{then / r['paper_median_s']:.0f}",
-                     r["ipopt_over_paper"], r["lbfgsb_over_paper"], r["paper_nit"], r["paper_nfev"],
-                     r["ipopt_agreement"]])
+                     r["ipopt_over_paper"], r["lbfgsb_over_paper"],
+                     _ms(r.get("paper_block_median_s", float("nan"))), r.get("ipopt_over_paper_blocks", float("nan")),
+                     r["paper_nit"], r["paper_nfev"], r["ipopt_agreement"]])
     if not rows:
         return []
     return ["## Table I: the paper's 1994 times beside ours", "",
             "1994: the paper's Table I, seconds on a 20 MHz 80386 with 80387. Ours: milliseconds, "
-            "median (and p95) over the repeats; the scenarios are the reconstructions of SPEC §6.", ""] + _table(
+            "median (and p95) over the repeats, the solvers alternating call by call; the scenarios are the "
+            "reconstructions of SPEC §6. In blocks: the paper solver and IPOPT timed again, each one's calls back to "
+            "back (benchmarks/timing.py `in_blocks`): alternation starts every call with the caches the other "
+            "solvers emptied (measured on table1-easy-1: the paper solver 19.7 µs in a block, 63.9 µs alternating; "
+            "IPOPT 1.85 ms and 1.97 ms), a fixed cost that weighs on the fast solve.", ""] + _table(
         ["scenario", "N", "1994 s", "paper ms", "paper p95 ms", "IPOPT ms", "L-BFGS-B ms", "1994/now",
-         "IPOPT/paper", "L-BFGS-B/paper", "paper nit", "paper nfev", "IPOPT optimum"], rows)
+         "IPOPT/paper", "L-BFGS-B/paper", "paper ms in blocks", "IPOPT/paper in blocks", "paper nit", "paper nfev",
+         "IPOPT optimum"], rows)
 
 
 def _solvers_section(solvers: list[dict]) -> list[str]:

@@ -48,6 +48,37 @@ def alternate(runners: Mapping[str, Callable[[], T]], repeats: int, warmup: int 
     return results
 
 
+def in_blocks(runners: Mapping[str, Callable[[], T]], repeats: int, block: int = 25) -> dict[str, list[T]]:
+    """Each runner's `repeats` calls in blocks of `block` back to back, the blocks of the runners
+    taking turns (rotating order), after one discarded warm-up call each: the other protocol the
+    issues allow ("measured in one run"). Alternation (`alternate`) starts every call with caches
+    that the other solvers' calls emptied, which costs a 20 µs solve more than it costs a 2 ms one;
+    in a block every call but the first finds its own code and data still cached.
+
+    Returns runner name -> its `repeats` results, in call order."""
+    if repeats < 1 or block < 1:
+        raise ValueError(f"repeats = {repeats!r}, block = {block!r}; both must be >= 1")
+    names = list(runners)
+    for name in names:
+        runners[name]()
+    results: dict[str, list[T]] = {name: [] for name in names}
+    enabled = gc.isenabled()
+    gc.collect()
+    gc.disable()
+    try:
+        turn = 0
+        while any(len(results[name]) < repeats for name in names):
+            shift = turn % len(names)
+            for name in names[shift:] + names[:shift]:
+                for _ in range(min(block, repeats - len(results[name]))):
+                    results[name].append(runners[name]())
+            turn += 1
+    finally:
+        if enabled:
+            gc.enable()
+    return results
+
+
 def summary(times_s) -> dict[str, float]:
     """Median, 95th percentile (linear interpolation), min and max of the times, in seconds."""
     t = np.asarray(times_s, dtype=float)

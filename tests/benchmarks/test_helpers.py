@@ -7,7 +7,7 @@ from benchmarks.accuracy import AGREE, DIFFERENT_MINIMA, FAILED, REF_FAILED, agr
 from benchmarks.csvio import read_rows, write_rows
 from benchmarks.fit import loglog_fit
 from benchmarks.machine import cpu_model, describe
-from benchmarks.timing import alternate, summary
+from benchmarks.timing import alternate, in_blocks, summary
 
 
 def test_loglog_fit_recovers_a_power_law():
@@ -58,6 +58,17 @@ def test_alternate_rotates_the_order_and_warms_up_first():
     assert results == {"a": ["a"] * 3, "b": ["b"] * 3, "c": ["c"] * 3}
     with pytest.raises(ValueError, match="repeats"):
         alternate(runners, repeats=0)
+
+
+def test_in_blocks_runs_each_solver_back_to_back_taking_turns():
+    calls = []
+    runners = {name: (lambda name=name: calls.append(name) or name) for name in "ab"}
+    results = in_blocks(runners, repeats=5, block=2)
+    assert calls[:2] == ["a", "b"]                            # warm-up
+    assert calls[2:] == ["a", "a", "b", "b", "b", "b", "a", "a", "a", "b"]
+    assert results == {"a": ["a"] * 5, "b": ["b"] * 5}
+    with pytest.raises(ValueError, match="block"):
+        in_blocks(runners, repeats=3, block=0)
 
 
 def test_summary_median_and_p95():

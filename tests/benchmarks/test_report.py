@@ -134,3 +134,17 @@ def test_the_cold_start_section_judges_the_gate_against_its_targets():
     assert "<= 60 s" in lines["cold_gate"] and lines["cold_gate"].rstrip(" |").endswith("FAIL")
     assert "<= 30 s" in lines["warm_gate"] and lines["warm_gate"].rstrip(" |").endswith("PASS")
     assert lines["cold_solve"].rstrip(" |").endswith("PASS")
+
+
+def test_the_ipopt_ratio_is_judged_for_both_timing_protocols():
+    from benchmarks.report import issue15_targets
+    rows = [dict(comparison_row(f"table1-easy-{i}", "table1-easy", 1e-4, 30.0, 5.0), ipopt_over_paper_blocks=ratio)
+            for i, ratio in ((1, 95.0), (2, 120.0), (3, 110.0))]
+    targets = {t["target"]: t for t in issue15_targets(rows, None, None)}
+    alternating = next(t for name, t in targets.items() if "alternating per call" in name)
+    blocks = next(t for name, t in targets.items() if "in blocks" in name)
+    assert alternating["verdict"] == "FAIL" and "median 30" in alternating["measured"]
+    assert blocks["verdict"] == "PASS" and "median 110" in blocks["measured"]
+    without = {t["target"]: t for t in issue15_targets([comparison_row("table1-easy-1", "table1-easy", 1e-4, 30.0, 5.0)],
+                                                       None, None)}
+    assert next(t for name, t in without.items() if "in blocks" in name)["verdict"] == "not measured"
