@@ -14,6 +14,7 @@ from ocp import results as st
 
 from . import algorithm as alg
 from .compile_parallel import compile_in_processes, load_if_cached
+from .model_dispatch import model_tag
 from .problem_data import VARIANTS, pack, tag_of, variants
 
 _DIRECTIONS = {"fletcher_reeves": alg.FLETCHER_REEVES, "polak_ribiere": alg.POLAK_RIBIERE,
@@ -183,7 +184,7 @@ def _warm_part(tiny: Scenario, part: str) -> None:
 def _load_or_compile(model: str, p: int, parts) -> None:
     """Load the `parts` of (model, p) from numba's disk cache, compiling here what is not there
     (a notice then)."""
-    tag = tag_of_name(model)
+    tag = model_tag(model)
     tiny = _tiny_scenario(model, p)
     with install_listener("numba:compile", _CompileNotice(f"{model}, p = {p}, in this process")):
         for part in parts:
@@ -202,7 +203,8 @@ def _warm_up(model: str, p: int, parts=PARTS) -> float:
     from numba's disk cache, after compiling them into it in a child process if they are not
     there (a bundled model; a model registered at run time compiles here). The seconds this
     call took (0 when they were ready before)."""
-    todo = [part for part in parts if (tag_of_name(model), p, part) not in _warmed]
+    tag = model_tag(model)
+    todo = [part for part in parts if (tag, p, part) not in _warmed]
     if not todo:
         return 0.0
     t0 = time.perf_counter()
@@ -210,11 +212,6 @@ def _warm_up(model: str, p: int, parts=PARTS) -> float:
         compile_in_processes([(model, p)], todo, 1)
     _load_or_compile(model, p, todo)
     return time.perf_counter() - t0
-
-
-def tag_of_name(model: str):
-    from .model_dispatch import model_tag
-    return model_tag(model)
 
 
 def compile_kernels(models=None, parts=PARTS, pairs=None, jobs: int = 1) -> float:
@@ -228,7 +225,7 @@ def compile_kernels(models=None, parts=PARTS, pairs=None, jobs: int = 1) -> floa
     if pairs is None:
         pairs = [(model, p) for model, p in variants() if models is None or model in models]
     t0 = time.perf_counter()
-    todo = [(model, p) for model, p in pairs if any((tag_of_name(model), p, part) not in _warmed for part in parts)]
+    todo = [(model, p) for model, p in pairs if any((model_tag(model), p, part) not in _warmed for part in parts)]
     if COMPILE_IN_CHILD and jobs > 1 and len(todo) > 1:
         bundled = set(VARIANTS)
         missing = [pair for pair in todo if pair in bundled and not load_if_cached(_load_or_compile, *pair, parts)]
