@@ -8,12 +8,26 @@ solver happened to be next.
 """
 from __future__ import annotations
 
+import contextlib
 import gc
 from typing import Callable, Mapping, TypeVar
 
 import numpy as np
 
 T = TypeVar("T")
+
+
+@contextlib.contextmanager
+def _collector_off():
+    """One collection now, none inside the timed calls."""
+    enabled = gc.isenabled()
+    gc.collect()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
 
 
 def alternate(runners: Mapping[str, Callable[[], T]], repeats: int, warmup: int = 1) -> dict[str, list[T]]:
@@ -34,17 +48,11 @@ def alternate(runners: Mapping[str, Callable[[], T]], repeats: int, warmup: int 
         for _ in range(warmup):
             runners[name]()
     results: dict[str, list[T]] = {name: [] for name in names}
-    enabled = gc.isenabled()
-    gc.collect()
-    gc.disable()
-    try:
+    with _collector_off():
         for r in range(repeats):
             shift = r % len(names)
             for name in names[shift:] + names[:shift]:
                 results[name].append(runners[name]())
-    finally:
-        if enabled:
-            gc.enable()
     return results
 
 
@@ -62,10 +70,7 @@ def in_blocks(runners: Mapping[str, Callable[[], T]], repeats: int, block: int =
     for name in names:
         runners[name]()
     results: dict[str, list[T]] = {name: [] for name in names}
-    enabled = gc.isenabled()
-    gc.collect()
-    gc.disable()
-    try:
+    with _collector_off():
         turn = 0
         while any(len(results[name]) < repeats for name in names):
             shift = turn % len(names)
@@ -73,9 +78,6 @@ def in_blocks(runners: Mapping[str, Callable[[], T]], repeats: int, block: int =
                 for _ in range(min(block, repeats - len(results[name]))):
                     results[name].append(runners[name]())
             turn += 1
-    finally:
-        if enabled:
-            gc.enable()
     return results
 
 

@@ -47,31 +47,37 @@ def _alive(pid: int) -> bool:
     return "Z" not in state.split()[1]
 
 
+def _children_die_with(parent: subprocess.Popen, at_least: int, settle_s: float) -> None:
+    """Wait for `at_least` live children of `parent`, give them `settle_s` (past their prctl),
+    SIGKILL the parent and assert that the children are gone within 5 s."""
+    try:
+        deadline, kids = time.monotonic() + 30, []
+        while time.monotonic() < deadline and len(kids) < at_least:
+            time.sleep(0.1)
+            kids = [c for c in _children(parent.pid) if _alive(c)]
+        assert len(kids) >= at_least, "the children did not start"
+        time.sleep(settle_s)
+        parent.send_signal(signal.SIGKILL)
+        parent.wait(10)
+        deadline = time.monotonic() + 5
+        while time.monotonic() < deadline and any(_alive(k) for k in kids):
+            time.sleep(0.1)
+        assert not any(_alive(k) for k in kids), [k for k in kids if _alive(k)]
+    finally:
+        parent.kill()
+        for k in _children(parent.pid):
+            try:
+                os.kill(k, signal.SIGKILL)
+            except OSError:
+                pass
+
+
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="PR_SET_PDEATHSIG is Linux's")
 def test_pool_workers_die_when_the_parent_is_sigkilled(tmp_path):
     script = tmp_path / "sweep.py"
     script.write_text(SWEEP)
-    parent = subprocess.Popen([sys.executable, str(script)], cwd=os.getcwd())
-    try:
-        deadline, workers = time.monotonic() + 30, []
-        while time.monotonic() < deadline and len(workers) < 2:  # the pool's workers (and its helpers)
-            time.sleep(0.1)
-            workers = [c for c in _children(parent.pid) if _alive(c)]
-        assert len(workers) >= 2, "the pool did not start"
-        time.sleep(0.5)  # past the initializer (prctl)
-        parent.send_signal(signal.SIGKILL)
-        parent.wait(10)
-        deadline = time.monotonic() + 5
-        while time.monotonic() < deadline and any(_alive(w) for w in workers):
-            time.sleep(0.1)
-        assert not any(_alive(w) for w in workers), [w for w in workers if _alive(w)]
-    finally:
-        parent.kill()
-        for w in _children(parent.pid):
-            try:
-                os.kill(w, signal.SIGKILL)
-            except OSError:
-                pass
+    # the pool's two workers (and its helpers), past their initializer (prctl)
+    _children_die_with(subprocess.Popen([sys.executable, str(script)], cwd=os.getcwd()), 2, 0.5)
 
 
 def test_the_structure_cache_drops_the_least_recently_used():
@@ -126,23 +132,4 @@ def test_kernel_compiling_children_die_when_the_parent_is_sigkilled(tmp_path):
     code = ("from paper_solver.compile_parallel import compile_in_processes; "
             "compile_in_processes([('single_integrator', 2)], ('fast',), 1)")
     parent = subprocess.Popen([sys.executable, "-c", code], env=dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path)))
-    try:
-        deadline, kids = time.monotonic() + 30, []
-        while time.monotonic() < deadline and not kids:
-            time.sleep(0.1)
-            kids = [c for c in _children(parent.pid) if _alive(c)]
-        assert kids, "no compiling child started"
-        time.sleep(1.0)   # past the child's prctl (its first statement after the imports)
-        parent.send_signal(signal.SIGKILL)
-        parent.wait(10)
-        deadline = time.monotonic() + 5
-        while time.monotonic() < deadline and any(_alive(k) for k in kids):
-            time.sleep(0.1)
-        assert not any(_alive(k) for k in kids), [k for k in kids if _alive(k)]
-    finally:
-        parent.kill()
-        for k in _children(parent.pid):
-            try:
-                os.kill(k, signal.SIGKILL)
-            except OSError:
-                pass
+    _children_die_with(parent, 1, 1.0)   # 1 s: past the child's prctl (its first statement after the imports)
