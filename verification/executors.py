@@ -418,7 +418,10 @@ def progress_line(done: int, total: int, seconds: float, chunk: Chunk, result: C
             if cases:
                 shown = ", ".join(f"{check}@{scenario}" for scenario, check in cases[:3])
                 parts.append(f"{label} {shown}" + (f" (+{len(cases) - 3})" if len(cases) > 3 else ""))
-    verdict = "; ".join(parts) if parts and parts[0].startswith("FAIL") else "ok" + (f" ({'; '.join(parts)})" if parts else "")
+    if parts and parts[0].startswith("FAIL"):
+        verdict = "; ".join(parts)
+    else:                                       # passing, perhaps with findings the gate judges elsewhere
+        verdict = "ok" + (f" ({'; '.join(parts)})" if parts else "")
     where = f" on {result.worker}" if result.worker else ""
     return (f"[{done:5d}/{total} scenarios] {seconds:7.1f}s  chunk {chunk.id:4d}: {what} "
             f"in {result.seconds:.1f}s{where}  {verdict}")
