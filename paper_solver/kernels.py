@@ -29,13 +29,19 @@ _ENTRY = dict(cache=True, nogil=True, error_model="numpy")   # called from Pytho
 # Called only from compiled code: no CPython wrapper (unboxing the data's 31 fields cost
 # compile time in every function that takes it).
 _JIT = dict(_ENTRY, no_cpython_wrapper=True, no_cfunc_wrapper=True)
-# Numba inlines at its IR level (inline="always") only on the hot path of the fast search: the
-# fused evaluation into its trial loop, the small per-iteration helpers into the iteration. A
-# call passing the data's struct of 31 fields costs ~1 µs (measured: the fast search with its
-# trial evaluation a call took 2.2x the time of the inlined one, cache-loaded), but each inlined
-# copy costs compile time (~5 s for the evaluation): everywhere else a call, the first compile of
-# a solve ~19 s of CPU instead of ~60 s with everything inlined (issue 15; benchmarks/README.md).
-_INLINE = dict(inline="always", **_JIT)
+# Two ways to inline. Numba's own (inline="always") copies a function's IR into each caller and
+# compiles every copy again; LLVM's (forceinline: the alwaysinline attribute) compiles the
+# function once and inlines the machine-level code at each call site. The evaluation, the
+# projection and the saturated step are inlined by LLVM (`_LLVM_INLINE`) into the fast search's
+# trial loop and the iteration; the simulation and the cost terms by numba into the evaluation
+# (`_IR_INLINE`: by LLVM there, the solves ran slower). A call without inlining costs more: the
+# trial evaluation as a plain call made the solves 1.75x slower. Measured one by one against
+# numba inlining all of them (the fast entry point of one model, compiled in a child, solves
+# cache-loaded): compile 13.3 -> 10.1 s, table1-complex-1..5 46.3/72.0/99.3/137.6/83.3 ->
+# 37.4/57.7/79.9/111.4/68.5 us, fig1 560 -> 474 us, results bit for bit the same on the 208
+# solves of the default suite (issue 15; benchmarks/README.md).
+_IR_INLINE = dict(inline="always", **_JIT)
+_LLVM_INLINE = dict(forceinline=True, **_JIT)
 # An obstacle term psi = exp(-gamma) with gamma >= _FAR (psi < 1.4e-22, and its derivatives
 # below 1e-20 for radii >= 0.1) is not evaluated: it is below the rounding of any J the solver
 # resolves, and on the scenarios most (stage, obstacle) pairs are that far apart, so the exp
@@ -43,7 +49,7 @@ _INLINE = dict(inline="always", **_JIT)
 _FAR = 50.0
 
 
-@njit(**_INLINE)
+@njit(**_IR_INLINE)
 def simulate(d, u, x):
     """Fill x (K+1, n) from u (K, m) by (2): x(k+1) = f(x(k), u(k)), x(0) = x0."""
     n = len(d.states)
@@ -94,7 +100,7 @@ def _nearest_segment(points, x, r):
     return jb, taub, best
 
 
-@njit(**_INLINE)
+@njit(**_IR_INLINE)
 def _terms(d, u, x, grad_x, grad_u, want_grad):
     """J of SPEC §1.2 for the states x simulated from u and, when want_grad, its partial
     derivatives per stage added into grad_x (K+1, n) (dJ/dx(k)) and grad_u (K, m) (dJ/du(k)).
@@ -228,7 +234,7 @@ def evaluate(d, u, x, g, lam, want_grad):
     return fused_evaluation(d, u, x, g, lam, want_grad)
 
 
-@njit(**_INLINE)
+@njit(**_LLVM_INLINE)
 def fused_evaluation(d, u, x, g, lam, want_grad):
     """Simulate u into x by (2) and return J(u); when want_grad, also its gradient g (K, m) by
     (16)-(18), lam (K+1, n) receiving the costates lambda(1…K) (lam[0] is not a costate).
@@ -259,7 +265,7 @@ def fused_evaluation(d, u, x, g, lam, want_grad):
     return J
 
 
-@njit(**_INLINE)
+@njit(**_LLVM_INLINE)
 def project_gradient(d, g, u, gamma):
     """Projected gradient (19): gamma_i(k) = 0 where u_i(k) sits at a bound and g_i(k) points
     out of the box; g_i(k) elsewhere. Returns <gamma, gamma> of (20) and ||gamma||_inf."""
@@ -279,7 +285,7 @@ def project_gradient(d, g, u, gamma):
     return ss, gmax
 
 
-@njit(**_INLINE)
+@njit(**_LLVM_INLINE)
 def saturate_step(d, u, alpha, direction, out):
     """out = sat(u + alpha p), the saturation function (21) applied componentwise."""
     m = len(d.controls)
