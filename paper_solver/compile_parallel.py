@@ -5,7 +5,7 @@ Two reasons. Kernels compiled in the process that runs them ran 1.7x slower than
 kernels loaded from the cache (fig1: 1.01 ms against 0.56 ms per solve; table1-complex-1:
 79 against 46 us; the same code, results bit for bit the same; numba issue #10617 reports the
 same anomaly), so a solve must never run code compiled in its own process. And numba compiles
-in one thread, about 13 s per specialisation (model, p), of which the `default` suite needs seven:
+in one thread, about 10 s per specialisation (model, p), of which the `default` suite needs seven:
 `compile_in_processes` gives them to a few children side by side (safe with `numba_compile`
 fix 2). Only the bundled models go to children (a model registered at run time exists only in
 the caller's process; it compiles there).
@@ -52,7 +52,8 @@ def load_if_cached(warm_up, model: str, p: int, parts) -> bool:
 
 def _groups(pairs, jobs: int) -> list[list]:
     """`pairs` dealt to at most `jobs` groups (each specialisation compiles in about the same
-    time: the fast entry point 12.8-13.3 s for every bundled pair, measured)."""
+    time: the fast entry point 12.8-13.3 s for every bundled pair, measured before the LLVM
+    inlining of `kernels`, about 10 s after)."""
     k = max(1, min(jobs, len(pairs)))
     return [list(pairs[i::k]) for i in range(k)]
 
