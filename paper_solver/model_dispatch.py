@@ -6,8 +6,9 @@ call them through the five dispatchers below (`model_step`, `model_vjp`, `model_
 numba type, `ModelTagType`, names the model. At compile time each dispatcher resolves, from the
 type alone, to that model's function, so the solver is compiled once per model (and space
 dimension), LLVM inlining the model's small functions, and the on-disk cache holds one specialisation per
-model. The type's name carries a digest of the model module's source, so editing a model makes
-a new specialisation instead of loading a stale one.
+model. The type's name carries a digest of the model module's source and of the solver's own
+source files, so editing a model or a kernel makes a new specialisation instead of loading a
+stale one (numba's cache checks only the entry point's own file).
 
 The tag is a separate argument of the compiled entry points (not inside the packed tuple):
 numba types an object carrying ``_numba_type_`` in well under a microsecond, but a tuple that
@@ -18,6 +19,7 @@ from __future__ import annotations
 import hashlib
 import inspect
 from functools import lru_cache
+from pathlib import Path
 
 from numba import types
 from numba.extending import NativeValue, models, overload, register_model, unbox
@@ -58,10 +60,18 @@ class ModelTag:
         return f"<{self._numba_type_.name}>"
 
 
+# The solver's own source files: numba's cache checks only the file of the entry point it
+# loads, so an edited kernel in another file (kernels.py, fast_search.py, ...) would otherwise
+# keep running from the cache in its old form. Every entry point takes the tag, so a digest of
+# these files in the tag's type makes any edit a new specialisation.
+_SOLVER_SOURCES = tuple(sorted(str(path) for path in Path(__file__).parent.glob("*.py")))
+
+
 def _source_digest(model) -> str:
-    """A digest of the source of the module(s) holding the model's compiled functions."""
+    """A digest of the source of the module(s) holding the model's compiled functions and of the
+    solver's own source files."""
     h = hashlib.sha1()
-    files = sorted({inspect.getsourcefile(f.py_func) for f in vars(model.compiled).values()})
+    files = sorted({inspect.getsourcefile(f.py_func) for f in vars(model.compiled).values()}) + list(_SOLVER_SOURCES)
     for path in files:
         with open(path, "rb") as fh:
             h.update(fh.read())
