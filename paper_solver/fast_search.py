@@ -82,8 +82,8 @@ def _cubic_min(a, Ja, sa, t, Jt, st):
 
 @njit(**_INLINE)
 def fast_search(d, u, J0, direction, slope, t, max_evals, c1, eta, cubic, u_t, x_t, g_t, lam):
-    """Inlined into `iterate_fast`, with its trial evaluation (a call there passes the data's
-    struct of arrays every trial). Fast search along p from phi(0) = J0 with slope phi'(0) = slope < 0, first trial t > 0.
+    """Inlined by numba into `iterate_fast`; its trial evaluation is inlined by LLVM
+    (`kernels._LLVM_INLINE`): as a plain call it made the solves 1.75x slower. Fast search along p from phi(0) = J0 with slope phi'(0) = slope < 0, first trial t > 0.
 
     Each trial t is one fused evaluation: u_t = sat(u + t p) (21), x_t by (2), J and the
     gradient g_t by (16)-(18) (lam the costates). cubic: interpolate with the cubic through the

@@ -242,8 +242,8 @@ def fused_evaluation(d, u, x, g, lam, want_grad):
 
     A simulation, the terms and their partial derivatives in one pass over k (`_terms`),
     then the costate pass: nothing is evaluated twice between J and its gradient. Without
-    want_grad (the faithful line search), pass u and x as g and lam. Inlined into `evaluate`
-    (the call every other caller makes) and into the fast search's trial loop.
+    want_grad (the faithful line search), pass u and x as g and lam. Inlined by LLVM into
+    `evaluate` (the call every other caller makes) and into the fast search's trial loop.
     """
     simulate(d, u, x)                      # (2)
     K = d.K
