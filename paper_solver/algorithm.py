@@ -15,14 +15,10 @@ from .clock import monotonic_seconds
 from .kernels import desired_motion, evaluate, project_gradient, saturate_step
 from .fast_search import fast_search
 from .fast_search import ray_slope as _slope
+from .jit_options import ENTRY, IR_INLINE, KERNEL
 from .line_search import line_search
 from .problem_data import unpack
 
-_ENTRY = dict(cache=True, nogil=True, error_model="numpy")   # called from Python
-# Called only from compiled code: no CPython wrapper (unboxing the data's 31 fields cost
-# compile time in every function that takes it).
-_JIT = dict(_ENTRY, no_cpython_wrapper=True, no_cfunc_wrapper=True)
-_INLINE = dict(inline="always", **_JIT)
 
 # Direction rules and exit codes shared with the Python wrapper.
 FLETCHER_REEVES, POLAK_RIBIERE, STEEPEST_DESCENT, SCALED = 0, 1, 2, 3
@@ -31,7 +27,7 @@ EXIT_CONVERGED, EXIT_MAX_ITER, EXIT_TIME_LIMIT, EXIT_LINE_SEARCH_FAILED, EXIT_NU
 GUESS_PREVIOUS, GUESS_CURVATURE, GUESS_FIRST_ORDER = 0, 1, 2
 
 
-@njit(**_JIT)
+@njit(**KERNEL)
 def _scaled_direction(d, u, u_prev, gamma, gamma_prev, direction):
     """The scaled version of (22)-(24) that Sec. III-C mentions (option ``direction="scaled"``):
     Shanno's scaled conjugate gradient, the memoryless BFGS direction p = -H gamma with
@@ -65,7 +61,7 @@ def _scaled_direction(d, u, u_prev, gamma, gamma_prev, direction):
     return True
 
 
-@njit(**_INLINE)
+@njit(**IR_INLINE)
 def _search_direction(d, g, u, u_prev, gamma, gamma_prev, direction, gg, gg_prev, method, restart_b, force):
     """Step 4: direction (K, m) := the conjugate direction (23)-(24) from the previous one, or
     -gamma (22) on a restart (forced, steepest descent, the sufficient-negativity test
@@ -116,7 +112,7 @@ def _search_direction(d, g, u, u_prev, gamma, gamma_prev, direction, gg, gg_prev
 _PROBE_STEP = 1e-3
 
 
-@njit(**_JIT)
+@njit(**KERNEL)
 def _symmetry_probe(d, u, g, J, u_t, x_t, g_t, lam):
     """At a point that passed the stop test: is it a saddle held by symmetry?
 
@@ -170,7 +166,7 @@ def _symmetry_probe(d, u, g, J, u_t, x_t, g_t, lam):
     return best_sign, 2
 
 
-@njit(**_INLINE)
+@njit(**IR_INLINE)
 def _record(d, it, J, ginf, u, history_J, history_pg, history_u):
     """History of iterate `it`, into the arrays that have a row for it (the others are empty)."""
     if history_J.shape[0] > it:
@@ -182,7 +178,7 @@ def _record(d, it, J, ginf, u, history_J, history_pg, history_u):
                 history_u[it, k, i] = u[k, i]
 
 
-@njit(**_JIT)
+@njit(**KERNEL)
 def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_evals, ls_ftol,
             initial_step, deadline, history_J, history_pg, history_u):
     """Steps 2-6 of Sec. III-B from the admissible u (modified in place to the final iterate;
@@ -292,7 +288,7 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
     return code, it, nfev, njev, restarts, J, gg, ginf, probes
 
 
-@njit(**_JIT)
+@njit(**KERNEL)
 def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_evals, c1, eta, guess,
                  cubic, initial_step, deadline, history_J, history_pg, history_u):
     """Steps 2-6 of Sec. III-B as `iterate`, with the fast search of `fast_search` in Step 5: its
@@ -430,7 +426,7 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
 
 # Two entry points, one per line search, chosen in Python: a solve compiles only the search it
 # uses (one entry holding both compiled both, twice the cold start for nothing at run time).
-@njit(**_ENTRY)
+@njit(**ENTRY)
 def solve_fast_packed(tag, packed, u, x, cold_start, method, eps, max_iter, restart_b, restart_every,
                       ls_max_evals, ls_c1, ls_eta, ls_guess, ls_cubic, initial_step, deadline,
                       history_J, history_pg, history_u):
@@ -443,7 +439,7 @@ def solve_fast_packed(tag, packed, u, x, cold_start, method, eps, max_iter, rest
                         ls_eta, ls_guess, ls_cubic, initial_step, deadline, history_J, history_pg, history_u)
 
 
-@njit(**_ENTRY)
+@njit(**ENTRY)
 def solve_faithful_packed(tag, packed, u, x, cold_start, method, eps, max_iter, restart_b, restart_every,
                           ls_max_evals, ls_ftol, initial_step, deadline, history_J, history_pg, history_u):
     """As `solve_fast_packed` with the faithful search of Sec. III-D: `iterate`."""
@@ -454,7 +450,7 @@ def solve_faithful_packed(tag, packed, u, x, cold_start, method, eps, max_iter, 
                    initial_step, deadline, history_J, history_pg, history_u)
 
 
-@njit(**_ENTRY)
+@njit(**ENTRY)
 def gradient_packed(tag, packed, u, x, lam, g, gamma):
     """The compiled entry of `paper_solver.gradient`: x by (2), J, g by (16)-(18), gamma by (19)."""
     d = unpack(tag, packed)

@@ -29,16 +29,11 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from .jit_options import IR_INLINE, KERNEL
 from .kernels import fused_evaluation, saturate_step
 
-_ENTRY = dict(cache=True, nogil=True, error_model="numpy")   # called from Python
-# Called only from compiled code: no CPython wrapper (unboxing the data's 31 fields cost
-# compile time in every function that takes it).
-_JIT = dict(_ENTRY, no_cpython_wrapper=True, no_cfunc_wrapper=True)
-_INLINE = dict(inline="always", **_JIT)
 
-
-@njit(**_INLINE)
+@njit(**IR_INLINE)
 def ray_slope(d, g, u, direction):
     """Right derivative of alpha -> J(sat(u + alpha p)) at the point u, with g the gradient
     there: the components that sat blocks (at a bound, p pointing out) drop out."""
@@ -54,7 +49,7 @@ def ray_slope(d, g, u, direction):
     return s
 
 
-@njit(**_JIT)
+@njit(**KERNEL)
 def _parabola_min(a, Ja, sa, t, Jt):
     """Minimiser of the parabola through phi(a), phi'(a) = sa < 0 and phi(t), t > a; -1 if it
     has no minimum (curvature <= 0 or not finite)."""
@@ -65,7 +60,7 @@ def _parabola_min(a, Ja, sa, t, Jt):
     return a - sa / (2.0 * curvature)
 
 
-@njit(**_JIT)
+@njit(**KERNEL)
 def _cubic_min(a, Ja, sa, t, Jt, st):
     """Minimiser of the cubic through phi(a), phi'(a) = sa < 0, phi(t), phi'(t) = st, a < t
     (Nocedal & Wright (3.59)); -1 if it has none."""
@@ -80,10 +75,11 @@ def _cubic_min(a, Ja, sa, t, Jt, st):
     return t - (t - a) * (st + d2 - d1) / den
 
 
-@njit(**_INLINE)
+@njit(**IR_INLINE)
 def fast_search(d, u, J0, direction, slope, t, max_evals, c1, eta, cubic, u_t, x_t, g_t, lam):
-    """Inlined by numba into `iterate_fast`; its trial evaluation is inlined by LLVM
-    (`kernels._LLVM_INLINE`): as a plain call it made the solves 1.75x slower. Fast search along p from phi(0) = J0 with slope phi'(0) = slope < 0, first trial t > 0.
+    """Fast search along p from phi(0) = J0 with slope phi'(0) = slope < 0, first trial t > 0.
+    Inlined by numba into `iterate_fast`; its trial evaluation is inlined by LLVM
+    (`jit_options.LLVM_INLINE`): as a plain call it made the solves 1.75x slower.
 
     Each trial t is one fused evaluation: u_t = sat(u + t p) (21), x_t by (2), J and the
     gradient g_t by (16)-(18) (lam the costates). cubic: interpolate with the cubic through the

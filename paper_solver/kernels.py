@@ -22,26 +22,10 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from .jit_options import IR_INLINE, KERNEL, LLVM_INLINE
 from .model_dispatch import model_desired, model_speed, model_speed_vjp, model_step, model_vjp
 from .problem_data import WALL
 
-_ENTRY = dict(cache=True, nogil=True, error_model="numpy")   # called from Python
-# Called only from compiled code: no CPython wrapper (unboxing the data's 31 fields cost
-# compile time in every function that takes it).
-_JIT = dict(_ENTRY, no_cpython_wrapper=True, no_cfunc_wrapper=True)
-# Two ways to inline. Numba's own (inline="always") copies a function's IR into each caller and
-# compiles every copy again; LLVM's (forceinline: the alwaysinline attribute) compiles the
-# function once and inlines the machine-level code at each call site. The evaluation, the
-# projection and the saturated step are inlined by LLVM (`_LLVM_INLINE`) into the fast search's
-# trial loop and the iteration; the simulation and the cost terms by numba into the evaluation
-# (`_IR_INLINE`: by LLVM there, the solves ran slower). A call without inlining costs more: the
-# trial evaluation as a plain call made the solves 1.75x slower. Measured one by one against
-# numba inlining all of them (the fast entry point of one model, compiled in a child, solves
-# cache-loaded): compile 13.3 -> 10.1 s, table1-complex-1..5 46.3/72.0/99.3/137.6/83.3 ->
-# 37.4/57.7/79.9/111.4/68.5 us, fig1 560 -> 474 us, results bit for bit the same on the 208
-# solves of the default suite (issue 15; benchmarks/README.md).
-_IR_INLINE = dict(inline="always", **_JIT)
-_LLVM_INLINE = dict(forceinline=True, **_JIT)
 # An obstacle term psi = exp(-gamma) with gamma >= _FAR (psi < 1.4e-22, and its derivatives
 # below 1e-20 for radii >= 0.1) is not evaluated: it is below the rounding of any J the solver
 # resolves, and on the scenarios most (stage, obstacle) pairs are that far apart, so the exp
@@ -49,7 +33,7 @@ _LLVM_INLINE = dict(forceinline=True, **_JIT)
 _FAR = 50.0
 
 
-@njit(**_IR_INLINE)
+@njit(**IR_INLINE)
 def simulate(d, u, x):
     """Fill x (K+1, n) from u (K, m) by (2): x(k+1) = f(x(k), u(k)), x(0) = x0."""
     n = len(d.states)
@@ -60,7 +44,7 @@ def simulate(d, u, x):
         model_step(tag, x, u, k, dt, prm)
 
 
-@njit(**_JIT)
+@njit(**KERNEL)
 def _time_segment(times, t):
     """(j, tau) with x_d(t) = P_j + tau (P_{j+1} - P_j) on the Mission 2 polyline: linear
     interpolation between the waypoints whose times bracket t; before t_0 the first point
@@ -76,7 +60,7 @@ def _time_segment(times, t):
     return j, (t - times[j]) / (times[j + 1] - times[j])
 
 
-@njit(**_JIT)
+@njit(**KERNEL)
 def _nearest_segment(points, x, r):
     """(j, tau, d^2): the point q = P_j + tau (P_{j+1} - P_j) of the polyline nearest to the
     position x[r, :p] (the first segment on a tie), and d[x]^2 = ||x - q||^2."""
@@ -100,7 +84,7 @@ def _nearest_segment(points, x, r):
     return jb, taub, best
 
 
-@njit(**_IR_INLINE)
+@njit(**IR_INLINE)
 def _terms(d, u, x, grad_x, grad_u, want_grad):
     """J of SPEC §1.2 for the states x simulated from u and, when want_grad, its partial
     derivatives per stage added into grad_x (K+1, n) (dJ/dx(k)) and grad_u (K, m) (dJ/du(k)).
@@ -228,13 +212,13 @@ def _terms(d, u, x, grad_x, grad_u, want_grad):
     return J + J_rounding
 
 
-@njit(**_JIT)
+@njit(**KERNEL)
 def evaluate(d, u, x, g, lam, want_grad):
     """`fused_evaluation` as a call, for every caller but the fast search's trials."""
     return fused_evaluation(d, u, x, g, lam, want_grad)
 
 
-@njit(**_LLVM_INLINE)
+@njit(**LLVM_INLINE)
 def fused_evaluation(d, u, x, g, lam, want_grad):
     """Simulate u into x by (2) and return J(u); when want_grad, also its gradient g (K, m) by
     (16)-(18), lam (K+1, n) receiving the costates lambda(1…K) (lam[0] is not a costate).
@@ -265,7 +249,7 @@ def fused_evaluation(d, u, x, g, lam, want_grad):
     return J
 
 
-@njit(**_LLVM_INLINE)
+@njit(**LLVM_INLINE)
 def project_gradient(d, g, u, gamma):
     """Projected gradient (19): gamma_i(k) = 0 where u_i(k) sits at a bound and g_i(k) points
     out of the box; g_i(k) elsewhere. Returns <gamma, gamma> of (20) and ||gamma||_inf."""
@@ -285,7 +269,7 @@ def project_gradient(d, g, u, gamma):
     return ss, gmax
 
 
-@njit(**_LLVM_INLINE)
+@njit(**LLVM_INLINE)
 def saturate_step(d, u, alpha, direction, out):
     """out = sat(u + alpha p), the saturation function (21) applied componentwise."""
     m = len(d.controls)
@@ -300,7 +284,7 @@ def saturate_step(d, u, alpha, direction, out):
             out[k, i] = v
 
 
-@njit(**_JIT)
+@njit(**KERNEL)
 def desired_motion(d, u):
     """Initial guess of Sec. III-B: the desired motion ignoring obstacles, projected onto the box.
 

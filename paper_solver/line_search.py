@@ -15,12 +15,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from .jit_options import KERNEL
 from .kernels import fused_evaluation, saturate_step
-
-_ENTRY = dict(cache=True, nogil=True, error_model="numpy")   # called from Python
-# Called only from compiled code: no CPython wrapper (unboxing the data's 31 fields cost
-# compile time in every function that takes it).
-_JIT = dict(_ENTRY, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 
 # Below this relative difference the bracket's values are too close to rounding for the
 # parabola's prediction to mean anything; the interpolation point is then evaluated.
@@ -29,7 +25,7 @@ _RESOLVED = 1e-12
 _AT_ALPHA0, _FIRST_ESTIMATE, _DOUBLING, _SHRINKING, _INTERPOLATING = 0, 1, 2, 3, 4
 
 
-@njit(**_JIT)
+@njit(**KERNEL)
 def _interpolation(a, Ja, b, Jb, c, Jc, J0, ftol):
     """Next trial step in the bracket a < b < c (phi(b) below phi(a), phi(c)): the minimiser t
     of the parabola through the three points, or a golden-section point where t falls outside
@@ -56,7 +52,7 @@ def _interpolation(a, Ja, b, Jb, c, Jc, J0, ftol):
     return t, False
 
 
-@njit(**_JIT)
+@njit(**KERNEL)
 def _shrunk(c, Jc, J0, dphi0):
     """A step before c when phi(c) >= phi(0): the minimiser of the parabola through phi(0),
     phi'(0), phi(c), kept within [0.1 c, 0.5 c] (0.1 c when phi(c) is not finite)."""
@@ -66,7 +62,7 @@ def _shrunk(c, Jc, J0, dphi0):
     return min(max(trial, 0.1 * c), 0.5 * c)
 
 
-@njit(**_JIT)
+@njit(**KERNEL)
 def line_search(d, u, J0, direction, dphi0, alpha0, max_evals, ftol, u_trial, x_work):
     """One-dimensional search of Sec. III-D along p from phi(0) = J0 with slope dphi0 < 0.
 

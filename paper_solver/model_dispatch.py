@@ -26,9 +26,12 @@ from numba.extending import NativeValue, models, overload, register_model, unbox
 
 from ocp.models import get_model
 
-# Not inline="always": the model functions are small, LLVM inlines them; numba inlining them
-# at every call site made the first compile minutes long (issue 15).
-_OVERLOAD = dict(jit_options=dict(cache=True, nogil=True, error_model="numpy"), inline="always")
+from .jit_options import ENTRY
+
+# The one-line wrappers below are inlined by numba; the model functions they call are not (LLVM
+# inlines those small calls): numba inlining them at every call site made the first compile
+# minutes long (issue 15).
+_OVERLOAD = dict(jit_options=ENTRY, inline="always")
 
 
 class ModelTagType(types.Type):

@@ -11,13 +11,12 @@ from numba import njit
 
 from ocp import Scenario
 
+from .jit_options import ENTRY
 from .kernels import evaluate
 from .problem_data import pack, tag_of, unpack
 
-_JIT = dict(cache=True, nogil=True, error_model="numpy")
 
-
-@njit(**_JIT)
+@njit(**ENTRY)
 def _cost_and_gradient_flat(tag, packed, u_flat, x, lam, g_flat):
     """J(u) and g = dJ/du by (16)-(18) for the controls u_flat = u.reshape(-1) (row-major)."""
     d = unpack(tag, packed)
