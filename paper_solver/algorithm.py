@@ -166,6 +166,37 @@ def _symmetry_probe(d, u, g, J, u_t, x_t, g_t, lam):
     return best_sign, 2
 
 
+# `_at_stationary_point`'s code when it left a saddle: iterate on.
+_GO_ON = -1
+
+
+@njit(**IR_INLINE)
+def _at_stationary_point(d, u, x, g, lam, gamma, J, gg, ginf, probes, it, max_iter, u_t, x_t, g_t):
+    """Step 6 held (<gamma, gamma> < eps) at u. Converged, unless the first such point of the
+    solve is a saddle held by symmetry (`_symmetry_probe`): then u moves to the probe's point,
+    with x, J, g and gamma there (one more evaluation), or, with no iteration left, the exit is
+    max_iter. Shared by both iterations.
+
+    Returns (code, J, gg, ginf, probes, evaluations): an exit code, or _GO_ON after leaving a
+    saddle; the evaluations include the one at the probe's point (which brings a gradient)."""
+    K, m = d.K, len(d.controls)
+    sign, nev = 0.0, 0
+    if probes == 0:
+        sign, nev = _symmetry_probe(d, u, g, J, u_t, x_t, g_t, lam)
+        if nev > 0:
+            probes += 1
+    if sign == 0.0:
+        return EXIT_CONVERGED, J, gg, ginf, probes, nev
+    if it >= max_iter:                                        # a saddle, and no iteration left
+        return EXIT_MAX_ITER, J, gg, ginf, probes, nev
+    for k in range(K):                                        # leave the saddle: the probe's point
+        for i in range(m):
+            u[k, i] = u_t[k, i]
+    J = evaluate(d, u, x, g, lam, True)
+    gg, ginf = project_gradient(d, g, u, gamma)
+    return _GO_ON, J, gg, ginf, probes, nev + 1
+
+
 @njit(**IR_INLINE)
 def _record(d, it, J, ginf, u, history_J, history_pg, history_u):
     """History of iterate `it`, into the arrays that have a row for it (the others are empty)."""
@@ -219,25 +250,12 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
             code = EXIT_NUMERICAL
             break
         if gg < eps:                                          # Step 6: <gamma, gamma> < eps
-            sign, nev = 0.0, 0
-            if probes == 0:                                   # a saddle held by symmetry?
-                sign, nev = _symmetry_probe(d, u, g, J, u_trial, x_work, g_work, lam)
-                if nev > 0:
-                    probes += 1
-                nfev += nev
-            if sign == 0.0:
-                code = EXIT_CONVERGED
+            code, J, gg, ginf, probes, nev = _at_stationary_point(d, u, x, g, lam, gamma, J, gg, ginf, probes, it,
+                                                                  max_iter, u_trial, x_work, g_work)
+            nfev += nev
+            if code != _GO_ON:
                 break
-            if it >= max_iter:                                # a saddle, and no iteration left
-                code = EXIT_MAX_ITER
-                break
-            for k in range(K):                                # leave the saddle: the probe's point
-                for i in range(m):
-                    u[k, i] = u_trial[k, i]
-            J = evaluate(d, u, x, g, lam, True)
-            gg, ginf = project_gradient(d, g, u, gamma)
-            nfev += 1
-            njev += 1
+            njev += 1                                         # the gradient at the probe's point
             force_restart = True
             continue
         if it >= max_iter:
@@ -332,25 +350,12 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
             code = EXIT_NUMERICAL
             break
         if gg < eps:                                          # Step 6: <gamma, gamma> < eps
-            sign, nev = 0.0, 0
-            if probes == 0:                                   # a saddle held by symmetry?
-                sign, nev = _symmetry_probe(d, u, g, J, u_t, x_t, g_t, lam)
-                if nev > 0:
-                    probes += 1
-                nfev += nev
-            if sign == 0.0:
-                code = EXIT_CONVERGED
+            code, J, gg, ginf, probes, nev = _at_stationary_point(d, u, x, g, lam, gamma, J, gg, ginf, probes, it,
+                                                                  max_iter, u_t, x_t, g_t)
+            nfev += nev
+            if code != _GO_ON:
                 break
-            if it >= max_iter:                                # a saddle, and no iteration left
-                code = EXIT_MAX_ITER
-                break
-            for k in range(K):                                # leave the saddle: the probe's point
-                for i in range(m):
-                    u[k, i] = u_t[k, i]
-            J = evaluate(d, u, x, g, lam, True)
-            gg, ginf = project_gradient(d, g, u, gamma)
-            nfev += 1
-            njev += 1
+            njev += 1                                         # the gradient at the probe's point
             force_restart = True
             continue
         if it >= max_iter:
