@@ -29,6 +29,7 @@ from .model_dispatch import model_tag
 MISSION_CODES = {"move_along_axis": 0, "follow_trajectory": 1, "reach_point": 2}
 POLYLINE = 3   # Mission 2 along waypoints (SPEC §1.4 extension): its own code, the axis-1 code 1 untouched
 ELLIPSOID, WALL = 0, 1
+_ELLIPSOID_CODE, _WALL_CODE = float(ELLIPSOID), float(WALL)  # as `numbers` holds them: one type, a faster np.array
 
 
 def variants() -> tuple[tuple[str, int], ...]:
@@ -100,7 +101,7 @@ def pack(scenario: Scenario) -> tuple:
     """
     v, m = scenario.vehicle, scenario.mission
     p, K, dt = len(v.x0), scenario.horizon, scenario.dt
-    spec = scenario.model
+    spec = v.spec
     n, n_controls, speed_in_control, slots, effort = _model(v.model, p, id(spec))
     prm = spec.params(v)
     weights = m.weights
@@ -108,7 +109,7 @@ def pack(scenario: Scenario) -> tuple:
         weights = weights[:1] + weights[1:2] * (p - 1)
     inf = float("inf")
     n_speed = len(slots)
-    numbers = [*scenario.initial_state.tolist(), *v.u_min, *v.u_max, *weights,
+    numbers = [*spec.initial_state(v).tolist(), *v.u_min, *v.u_max, *weights,
                *(m.target if m.target is not None else (0.0,) * p), *prm, *effort, *slots,
                *(v.v_min if v.v_min is not None else (-inf,) * n_speed),
                *(v.v_max if v.v_max is not None else (inf,) * n_speed)]
@@ -122,7 +123,7 @@ def pack(scenario: Scenario) -> tuple:
             normals += o.normal
             offsets.append(o.offset)
             inv_scales.append(1.0 / o.scale)
-            kinds.append(WALL)
+            kinds.append(_WALL_CODE)
         else:
             centers += o.center
             velocities += o.velocity
@@ -130,7 +131,7 @@ def pack(scenario: Scenario) -> tuple:
             normals += zeros
             offsets.append(0.0)
             inv_scales.append(1.0)
-            kinds.append(ELLIPSOID)
+            kinds.append(_ELLIPSOID_CODE)
     numbers += centers + velocities + inv_radii + normals + offsets + inv_scales + kinds
     start = m.trajectory_start if m.trajectory_start is not None else v.x0[0]
     code, n_wp = MISSION_CODES[m.type], 0

@@ -129,8 +129,7 @@ class PaperSolverOptions:
 
 
 _DEFAULT_OPTIONS = PaperSolverOptions()
-_NO_HISTORY = np.empty(0)
-_NO_HISTORY_U = np.empty((0, 0, 0))
+_NO_HISTORIES = (np.empty(0), np.empty(0), np.empty((0, 0, 0)))  # J, ||gamma||, u of no iterate
 _warmed: dict[tuple, float] = {}    # (model tag, p, part) compiled here -> seconds it took
 
 
@@ -246,32 +245,47 @@ def _warm_start(scenario: Scenario, warm_start) -> np.ndarray:
     return np.clip(w, v.u_min, v.u_max)  # an infeasible warm start is projected onto the box (new array)
 
 
-def _run(scenario: Scenario, options: PaperSolverOptions, warm_start) -> SolveResult:
+def _kernel_options(options: PaperSolverOptions) -> tuple:
+    """The options as the compiled entry point takes them after (tag, packed, u, x, cold_start),
+    but for restart_every (None: m·K) and the deadline, which depend on the call; computed once
+    per options object (options are frozen) because it is per-solve overhead."""
+    args = options.__dict__.get("_kernel_options")
+    if args is None:
+        head = (_DIRECTIONS[options.direction], options.eps, options.max_iter, options.restart_b)
+        if options.line_search == "fast":
+            tail = (options.ls_max_evals, options.ls_c1, options.ls_eta, _GUESSES[options.ls_guess],
+                    options.ls_interpolation == "cubic", options.initial_step)
+        else:
+            tail = (options.ls_max_evals, options.ls_ftol, options.initial_step)
+        args = (head, tail)
+        object.__setattr__(options, "_kernel_options", args)  # a cache, not a field: equality and repr untouched
+    return args
+
+
+def _run(scenario: Scenario, options: PaperSolverOptions, warm_start, tag=None) -> SolveResult:
     t0 = time.perf_counter()
     deadline = time.monotonic() + options.time_limit_s  # the clock the compiled loop reads
-    packed, tag = pack(scenario), tag_of(scenario)
+    packed = pack(scenario)
+    if tag is None:
+        tag = tag_of(scenario)
     K, m, n = scenario.horizon, len(packed[4]), len(packed[3])
     cold = warm_start is None
     u = np.empty((K, m)) if cold else _warm_start(scenario, warm_start)  # cold: Step 1, compiled
     x = np.empty((K + 1, n))
-    if options.record_history:
-        hist_J, hist_pg = np.empty(options.max_iter + 1), np.empty(options.max_iter + 1)
-        hist_u = np.empty((options.max_iter + 1, K, m))
+    record = options.record_history
+    if record:
+        history = (np.empty(options.max_iter + 1), np.empty(options.max_iter + 1),
+                   np.empty((options.max_iter + 1, K, m)))
     else:
-        hist_J, hist_pg, hist_u = _NO_HISTORY, _NO_HISTORY, _NO_HISTORY_U
-    common = (tag, packed, u, x, cold, _DIRECTIONS[options.direction], options.eps, options.max_iter,
-              options.restart_b, options.restart_every or m * K, options.ls_max_evals)
-    history = (hist_J, hist_pg, hist_u)
-    if options.line_search == "fast":
-        code, nit, nfev, njev, restarts, J, gg, ginf, probes = alg.solve_fast_packed(
-            *common, options.ls_c1, options.ls_eta, _GUESSES[options.ls_guess], options.ls_interpolation == "cubic",
-            options.initial_step, deadline, *history)
-    else:
-        code, nit, nfev, njev, restarts, J, gg, ginf, probes = alg.solve_faithful_packed(
-            *common, options.ls_ftol, options.initial_step, deadline, *history)
+        history = _NO_HISTORIES
+    head, tail = _kernel_options(options)
+    entry = alg.solve_fast_packed if options.line_search == "fast" else alg.solve_faithful_packed
+    code, nit, nfev, njev, restarts, J, gg, ginf, probes = entry(
+        tag, packed, u, x, cold, *head, options.restart_every or m * K, *tail, deadline, *history)
     elapsed = time.perf_counter() - t0
     extra = {"pg_inner": gg, "restarts": restarts, "symmetry_probes": probes}
-    if options.record_history:
+    if record:
+        hist_J, hist_pg, hist_u = history
         extra["history"] = {"cost": hist_J[: nit + 1].copy(), "projected_gradient_inf": hist_pg[: nit + 1].copy(),
                             "u": hist_u[: nit + 1].copy()}
     return SolveResult(solver="paper", status=_EXIT_STATUS[code], u=u, x=x, cost=J, nit=nit, nfev=nfev,
@@ -300,8 +314,10 @@ def solve(scenario: Scenario, *, options: PaperSolverOptions | None = None, warm
         `algorithm._symmetry_probe`) and, on request, ``history``.
     """
     options = options or _DEFAULT_OPTIONS
-    setup = _warm_up(scenario.vehicle.model, len(scenario.vehicle.x0), (options.line_search,))
-    result = _run(scenario, options, warm_start)
+    model, p = scenario.vehicle.model, len(scenario.vehicle.x0)
+    tag = model_tag(model)
+    setup = 0.0 if (tag, p, options.line_search) in _warmed else _warm_up(model, p, (options.line_search,))
+    result = _run(scenario, options, warm_start, tag)
     result.setup_time_s = setup
     return result
 
