@@ -16,12 +16,8 @@ $(STAMP): pyproject.toml
 
 install: $(STAMP)
 
-# The suite in TEST_WORKERS processes (pytest-xdist), each test file whole in one of them: its
-# module fixtures are built once. TEST_WORKERS=0 runs it in this process.
-TEST_WORKERS ?= 2
-
 test: $(STAMP)
-	$(PY) -m pytest -n $(TEST_WORKERS) --dist loadfile
+	$(PY) -m pytest
 
 verify: $(STAMP)
 	$(VENV)/bin/ocp-verify run --out reports

@@ -8,7 +8,8 @@
   part: both line searches, gradient, objective; every space dimension) in a fresh process with
   an empty cache: what ``make install`` pays per model. ``--all`` times all models as ``make
   install`` runs it: ``compile_kernels(jobs=J)``, the specialisations compiled in J processes
-  (``--jobs``, default 2).
+  (``--jobs``, default 2); then ``installed_solve``, the first ``ocp-verify solve NAME`` on the
+  cache it wrote: the first solve of a fresh ``make install``, which builds the kernels ahead.
 - ``cold_gate`` / ``warm_gate``: with ``--gate``, ``ocp-verify gate --suite default --no-plots
   --jobs J`` with an empty cache, then again with the cache it wrote (issue 16, item 7).
 
@@ -87,6 +88,8 @@ def run(out_dir: Path, scenario: str = "fig1", repeats: int = 5, per_model: bool
         with tempfile.TemporaryDirectory(prefix="numba-cold-") as cache:
             row("compile_all", f"compile_kernels(jobs={jobs}) (make install), empty cache",
                 *_timed(_compile_cmd(None, jobs), cache))
+            row("installed_solve", f"ocp-verify solve {scenario}, the first after that compile (a fresh "
+                "`make install`)", *_timed(_CLI + [scenario], cache))
     if gate:
         with tempfile.TemporaryDirectory(prefix="numba-cold-") as cache, \
                 tempfile.TemporaryDirectory(prefix="gate-") as out:

@@ -29,7 +29,7 @@ ROLLING_SCENARIOS = ("fig1", "fig2a", "fig3")
 LINE_SEARCH_RATIO_TARGET = 1 / 4.5   # issue 15 item 2: new/old time per scenario
 LINE_SEARCH_EXTRA_TARGET = 1.0       # (nfev - njev) / nit of the new solver
 IPOPT_RATIO_TARGET_15 = 100.0        # issue 15: median IPOPT/paper over Table I at matching optima
-COLD_SOLVE_TARGET_S = 10.0           # issue 15 item 3: first `ocp-verify solve` with an empty numba cache
+COLD_SOLVE_TARGET_S = 10.0           # issue 15 item 3: the first `ocp-verify solve` of a fresh install
 CACHED_SOLVE_TARGET_S = 1.0          # and with the cache loaded
 COLD_GATE_TARGET_S = 60.0            # issue 16 item 7: `ocp-verify gate --suite default --jobs 2`, empty numba cache
 WARM_GATE_TARGET_S = 30.0            # and with the cache it wrote
@@ -154,7 +154,10 @@ def issue15_targets(comparison: list[dict] | None, line_search: list[dict] | Non
                 "measured": f"median {med:.3g} over {len(blocked)} scenarios" if blocked else "no block timings",
                 "verdict": _verdict(med >= IPOPT_RATIO_TARGET_15 if blocked else None)})
     measured = {r["measure"]: r for r in cold_start or []}
-    for key, limit, what in (("cold_solve", COLD_SOLVE_TARGET_S, "cold first solve (empty kernel cache)"),
+    for key, limit, what in (("installed_solve", COLD_SOLVE_TARGET_S,
+                              "first solve of a fresh install (`make install` built the kernels ahead)"),
+                             ("cold_solve", COLD_SOLVE_TARGET_S, "first solve without the install's kernel "
+                                                                 "build (empty kernel cache)"),
                              ("cached_solve", CACHED_SOLVE_TARGET_S, "cached `ocp-verify solve`")):
         r = measured.get(key)
         out.append({"target": f"{what} <= {limit:g} s",
@@ -412,7 +415,8 @@ def _line_search_section(rows: list[dict] | None) -> list[str]:
 def _cold_start_section(rows: list[dict] | None) -> list[str]:
     if not rows:
         return []
-    targets = {"cold_solve": COLD_SOLVE_TARGET_S, "cached_solve": CACHED_SOLVE_TARGET_S,
+    targets = {"cold_solve": COLD_SOLVE_TARGET_S, "installed_solve": COLD_SOLVE_TARGET_S,
+               "cached_solve": CACHED_SOLVE_TARGET_S,
                "cold_gate": COLD_GATE_TARGET_S, "warm_gate": WARM_GATE_TARGET_S}
     lines = ["## Cold start (issue 15, item 3; the gate: issue 16, item 7)", "",
              "Whole processes, each from a fresh interpreter (benchmarks/bench_cold_start.py): wall seconds "

@@ -99,7 +99,7 @@ def main(argv=None) -> int:
     if "cold_start" not in args.skip:
         print("issue 15 item 3 and issue 16 item 7: cold start (ocp-verify solve fig1 and gate --suite default "
               "with an empty numba cache, then cached)")
-        bench_cold_start.run(out_dir, "fig1", 5, gate=True)
+        bench_cold_start.run(out_dir, "fig1", 5, all_models=True, gate=True)
     build(out_dir, args.out / "benchmark.md", command="make bench")
     print(f"\nwrote {args.out / 'benchmark.md'} and {out_dir}/ in {time.perf_counter() - t0:.0f} s")
     comparison = read_rows(out_dir / "comparison.csv") if (out_dir / "comparison.csv").exists() else None

@@ -136,6 +136,22 @@ def test_the_cold_start_section_judges_the_gate_against_its_targets():
     assert lines["cold_solve"].rstrip(" |").endswith("PASS")
 
 
+def test_the_first_solve_is_judged_after_an_install_and_with_an_empty_cache_apart():
+    from benchmarks.report import issue15_targets
+    rows = [{"measure": "installed_solve", "what": "first after make install", "seconds": 2.5, "cpu_seconds": 2.0,
+             "load_1min": 1.0},
+            {"measure": "cold_solve", "what": "empty cache", "seconds": 40.0, "cpu_seconds": 35.0, "load_1min": 1.0},
+            {"measure": "cached_solve", "what": "cached", "seconds": 2.4, "cpu_seconds": 2.0, "load_1min": 1.0}]
+    targets = {t["target"]: t for t in issue15_targets(None, None, rows)}
+    installed = next(t for name, t in targets.items() if "fresh install" in name)
+    empty = next(t for name, t in targets.items() if "empty kernel cache" in name)
+    cached = next(t for name, t in targets.items() if "cached" in name)
+    assert (installed["verdict"], empty["verdict"], cached["verdict"]) == ("PASS", "FAIL", "FAIL")
+    assert "2.5 s" in installed["measured"] and "40 s" in empty["measured"]
+    without = {t["target"]: t for t in issue15_targets(None, None, rows[1:])}
+    assert next(t for name, t in without.items() if "fresh install" in name)["verdict"] == "not measured"
+
+
 def test_the_ipopt_ratio_is_judged_for_both_timing_protocols():
     from benchmarks.report import issue15_targets
     rows = [dict(comparison_row(f"table1-easy-{i}", "table1-easy", 1e-4, 30.0, 5.0), ipopt_over_paper_blocks=ratio)
