@@ -246,9 +246,9 @@ def _warm_start(scenario: Scenario, warm_start) -> np.ndarray:
 
 
 def _kernel_options(options: PaperSolverOptions) -> tuple:
-    """The options as the compiled entry point takes them after (tag, packed, u, x, cold_start),
-    but for restart_every (None: m·K) and the deadline, which depend on the call; computed once
-    per options object (options are frozen) because it is per-solve overhead."""
+    """(head, tail): the entry point's arguments from the options, in its order, around the two
+    that depend on the call (restart_every, whose None means m·K, and the deadline). Kept on the
+    options object, which is frozen, so that a solve does not rebuild them: per-solve overhead."""
     args = options.__dict__.get("_kernel_options")
     if args is None:
         head = (_DIRECTIONS[options.direction], options.eps, options.max_iter, options.restart_b)

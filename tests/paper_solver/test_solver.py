@@ -110,6 +110,21 @@ def test_iteration_limit_returns_the_iterate_with_status():
     assert r.cost == pytest.approx(evaluate_cost(s, r.u), rel=COST_RTOL)
 
 
+def test_options_reused_or_replaced_give_what_they_say():
+    # the entry point's arguments are kept on each (frozen) options object: a reused object gives
+    # the same solve, a replaced one its own, and equality and repr see only the fields
+    from dataclasses import replace
+    s = load_bundled("fig1")
+    options = PaperSolverOptions(max_iter=3)
+    first, again = solve(s, options=options), solve(s, options=options)
+    assert first.nit == again.nit == 3 and np.array_equal(first.u, again.u)
+    longer = replace(options, max_iter=5)
+    assert solve(s, options=longer).nit == 5 and solve(s, options=options).nit == 3
+    faithful = replace(options, line_search="faithful")
+    assert solve(s, options=faithful).nfev > first.nfev     # its own search, not the fast one's arguments
+    assert options == PaperSolverOptions(max_iter=3) and "_kernel" not in repr(options)
+
+
 def test_time_limit_returns_a_feasible_best_iterate():
     s = random_scenario(7)   # a slow, ill-conditioned case (double integrator, Mission 2)
     r = solve(s, options=PaperSolverOptions(time_limit_s=1e-4, max_iter=100000))
