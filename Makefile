@@ -10,7 +10,7 @@ $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e ".[test]"
-	@echo "compiling the paper solver's kernels for every model (numba, cached in __pycache__ or NUMBA_CACHE_DIR; about 2 min in 2 processes, once; without it a solve compiles its own kernels in ~15 s)"
+	@echo "compiling the paper solver's kernels for every model (numba, cached in __pycache__ or NUMBA_CACHE_DIR; 1-4 min in 2 processes on 2 cores, once; without it a first solve compiles its own kernels, 12-40 s)"
 	$(PY) -c "from paper_solver import compile_kernels; print(f'kernels compiled in {compile_kernels(jobs=2):.0f} s')"
 	touch $(STAMP)
 
