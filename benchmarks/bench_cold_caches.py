@@ -27,6 +27,7 @@ import numpy as np
 from ocp import load_bundled
 
 from .csvio import write_rows
+from .timing import summary
 
 
 def run(out_dir: Path, scenario: str = "table1-easy-5", rounds: int = 200) -> list[dict]:
@@ -56,8 +57,11 @@ def run(out_dir: Path, scenario: str = "table1-easy-5", rounds: int = 200) -> li
         for name, what in before.items():
             what()
             samples[name].append(timed())
-    rows = [{"scenario": scenario, "before": name, "rounds": rounds, "median_us": float(np.median(v)) * 1e6,
-             "p95_us": float(np.percentile(v, 95)) * 1e6} for name, v in samples.items()]
+    rows = []
+    for name, times in samples.items():
+        stats = summary(times)
+        rows.append({"scenario": scenario, "before": name, "rounds": rounds, "median_us": stats["median_s"] * 1e6,
+                     "p95_us": stats["p95_s"] * 1e6})
     for r in rows:
         print(f"{r['scenario']}  after {r['before']:14s} median {r['median_us']:8.1f} us  p95 {r['p95_us']:8.1f} us")
     write_rows(Path(out_dir) / "cold_caches.csv", rows)

@@ -5,6 +5,7 @@ import math
 import sys
 import time
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from numba.core.event import Listener, install_listener
@@ -127,6 +128,19 @@ class PaperSolverOptions:
         if self.restart_every is not None and self.restart_every < 1:
             raise ValueError(f"restart_every = {self.restart_every!r}; must be >= 1 or None")
 
+    @cached_property
+    def _kernel_options(self) -> tuple:
+        """(head, tail): the entry point's arguments from the options, in its order, around the
+        two that depend on the call (restart_every, whose None means m·K, and the deadline).
+        Cached on the (frozen) object, not a field, so that a solve does not rebuild them."""
+        head = (_DIRECTIONS[self.direction], self.eps, self.max_iter, self.restart_b)
+        if self.line_search == "fast":
+            tail = (self.ls_max_evals, self.ls_c1, self.ls_eta, _GUESSES[self.ls_guess],
+                    self.ls_interpolation == "cubic", self.initial_step)
+        else:
+            tail = (self.ls_max_evals, self.ls_ftol, self.initial_step)
+        return head, tail
+
 
 _DEFAULT_OPTIONS = PaperSolverOptions()
 _NO_HISTORIES = (np.empty(0), np.empty(0), np.empty((0, 0, 0)))  # J, ||gamma||, u of no iterate
@@ -172,7 +186,7 @@ PARTS = ("fast", "faithful", "gradient", "objective")
 
 def _warm_part(tiny: Scenario, part: str) -> None:
     if part in _LINE_SEARCHES:
-        _run(tiny, PaperSolverOptions(max_iter=2, line_search=part), None)
+        _run(tiny, PaperSolverOptions(max_iter=2, line_search=part), None, tag_of(tiny))
     elif part == "gradient":
         gradient(tiny, np.zeros((2, tiny.control_dim)))
     else:
@@ -245,29 +259,10 @@ def _warm_start(scenario: Scenario, warm_start) -> np.ndarray:
     return np.clip(w, v.u_min, v.u_max)  # an infeasible warm start is projected onto the box (new array)
 
 
-def _kernel_options(options: PaperSolverOptions) -> tuple:
-    """(head, tail): the entry point's arguments from the options, in its order, around the two
-    that depend on the call (restart_every, whose None means m·K, and the deadline). Kept on the
-    options object, which is frozen, so that a solve does not rebuild them: per-solve overhead."""
-    args = options.__dict__.get("_kernel_options")
-    if args is None:
-        head = (_DIRECTIONS[options.direction], options.eps, options.max_iter, options.restart_b)
-        if options.line_search == "fast":
-            tail = (options.ls_max_evals, options.ls_c1, options.ls_eta, _GUESSES[options.ls_guess],
-                    options.ls_interpolation == "cubic", options.initial_step)
-        else:
-            tail = (options.ls_max_evals, options.ls_ftol, options.initial_step)
-        args = (head, tail)
-        object.__setattr__(options, "_kernel_options", args)  # a cache, not a field: equality and repr untouched
-    return args
-
-
-def _run(scenario: Scenario, options: PaperSolverOptions, warm_start, tag=None) -> SolveResult:
+def _run(scenario: Scenario, options: PaperSolverOptions, warm_start, tag) -> SolveResult:
     t0 = time.perf_counter()
     deadline = time.monotonic() + options.time_limit_s  # the clock the compiled loop reads
     packed = pack(scenario)
-    if tag is None:
-        tag = tag_of(scenario)
     K, m, n = scenario.horizon, len(packed[4]), len(packed[3])
     cold = warm_start is None
     u = np.empty((K, m)) if cold else _warm_start(scenario, warm_start)  # cold: Step 1, compiled
@@ -278,7 +273,7 @@ def _run(scenario: Scenario, options: PaperSolverOptions, warm_start, tag=None) 
                    np.empty((options.max_iter + 1, K, m)))
     else:
         history = _NO_HISTORIES
-    head, tail = _kernel_options(options)
+    head, tail = options._kernel_options
     entry = alg.solve_fast_packed if options.line_search == "fast" else alg.solve_faithful_packed
     code, nit, nfev, njev, restarts, J, gg, ginf, probes = entry(
         tag, packed, u, x, cold, *head, options.restart_every or m * K, *tail, deadline, *history)

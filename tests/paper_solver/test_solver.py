@@ -111,7 +111,7 @@ def test_iteration_limit_returns_the_iterate_with_status():
 
 
 def test_options_reused_or_replaced_give_what_they_say():
-    # the entry point's arguments are kept on each (frozen) options object: a reused object gives
+    # the entry point's arguments are cached on each (frozen) options object: a reused object gives
     # the same solve, a replaced one its own, and equality and repr see only the fields
     from dataclasses import replace
     s = load_bundled("fig1")
