@@ -74,6 +74,14 @@ def child_main() -> None:
     solver.compile_kernels(pairs=[tuple(pair) for pair in pairs], parts=tuple(parts))
 
 
+def _ready_to_load() -> None:
+    """Build numba's CPU target here now (its lowering registries; 0.5-1 s on this machine),
+    which the first kernel loaded from the cache would otherwise build after the children are
+    done."""
+    from numba.core.registry import cpu_target
+    cpu_target.target_context.refresh()
+
+
 def compile_in_processes(pairs, parts, jobs: int) -> list[str]:
     """Compile `pairs` ((model, p)) in up to `jobs` child processes (at least one) into numba's
     disk cache. Returns (and prints) one line per child that failed: its pairs are then compiled by
@@ -91,6 +99,7 @@ def compile_in_processes(pairs, parts, jobs: int) -> list[str]:
                 for group in groups]
     failures = []
     try:
+        _ready_to_load()   # while the children compile, on the other core
         for group, child in zip(groups, children):
             _, err = child.communicate()
             if child.returncode != 0:
