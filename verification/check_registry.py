@@ -259,7 +259,7 @@ for _check in (
     Check("best_known", OPEN_LOOP, ("best_known",), ("max_starts", "search_time_s"), _best_known_or_gap,
           columns=_search_time),
     Check("optimality_gap", OPEN_LOOP, BOTH, ("tolerance",), _best_known_or_gap, columns=no_result),
-    Check("timing", OPEN_LOOP, BOTH, ("realtime_factor",), _timing, columns=no_result, counted=True),
+    Check("timing", OPEN_LOOP, BOTH, ("realtime_factor", "late_share"), _timing, columns=no_result, counted=True),
     Check("closed_loop_safety", CLOSED_LOOP, BOTH, (), _closed_loop_safety),
     Check("closed_loop_timing", CLOSED_LOOP, BOTH, ("realtime_factor",), _closed_loop_timing),
     Check("closed_loop_agreement", CLOSED_LOOP, ("both",),

@@ -1,7 +1,9 @@
-"""The ``timing`` check of SPEC §4.1: how long a solver takes on a scenario, measured on seeded
-perturbed copies so that neither a memo of answers nor a fast wrong answer helps."""
+"""The ``timing`` check of SPEC §4.1: how long a solver takes on a scenario, measured on perturbed
+copies seeded at run time so that neither a memo of answers nor a fast wrong answer helps."""
 from __future__ import annotations
 
+import math
+import secrets
 from dataclasses import replace
 
 import numpy as np
@@ -26,37 +28,47 @@ def perturbed_copy(scenario: Scenario, rng: np.random.Generator, size: float) ->
 
 
 def timing(task, name: str, solve, first: SolveResult) -> checks.CheckOutcome:
-    """The first solve of the scenario (made in a fresh state) and the median and p95 over
-    solves of seeded perturbed copies (SPEC §4.1): no repeat sees an input it has seen, so a
-    memo of answers does not help. Each repeat's answer must be a converged, stationary point
-    of its copy, so a fast wrong answer does not help either. Setup time is excluded.
+    """The first solve of the scenario (made in a fresh state) and the median, the p95 and the
+    late share over solves of perturbed copies (SPEC §4.1). Each copy's seed is drawn from the
+    operating system's entropy just before that copy is made, so no process, a plugin's
+    included, can know a copy before it is sent, nor replay a run's copies in a later run: a
+    memo of answers (kept in memory or on disk) does not help. The seeds are in the rows'
+    detail, to rebuild a copy (`perturbed_copy` with ``np.random.default_rng(seed)``). Each
+    repeat's answer must be a converged, stationary point of its copy, so a fast wrong answer
+    does not help either; at most `late_share` of the repeats may miss the budget, so neither
+    does a solver that is fast on most inputs and late on some. Setup time is excluded.
 
     Parameters
     ----------
     task : task.Task
-        The scenario, its index (the seed) and the run's config.
+        The scenario and the run's config.
     name : str
         The solver timed; `solve(name, scenario)` solves with it and never raises.
     first : SolveResult
         Its first solve of the scenario.
     """
-    from .store import fingerprint
     out = checks.CheckOutcome("timing", name)
     tol, config = task.config.tolerances, task.config
     budget = tol.realtime_factor * task.scenario.dt
     out.add("first_solve_s", first.solve_time_s, budget, detail=f"the first solve, in a fresh state ({first.status})")
-    rng = np.random.default_rng([task.index, int(fingerprint(task.scenario)[:12], 16)])
-    samples, unverified = [], []
+    samples, unverified, seeds = [], [], []
     for _ in range(config.timing_repeats):
-        copy = perturbed_copy(task.scenario, rng, config.timing_perturbation)
+        seeds.append(secrets.randbits(63))   # drawn now: after the solver's process exists
+        copy = perturbed_copy(task.scenario, np.random.default_rng(seeds[-1]), config.timing_perturbation)
         result = solve(name, copy)
         samples.append(result.solve_time_s)
         kkt = checks.kkt_paper(copy, name, result.u, result.status, tol)
         if not kkt.passed:
             unverified.append(result.status if result.status != "converged" else "not stationary")
     samples = np.array(samples, dtype=float)
-    out.add("median_s", float(np.median(samples)), budget, detail=f"{len(samples)} perturbed copies")
+    copies = f"{len(samples)} perturbed copies (seeds {', '.join(map(str, seeds))})"
+    out.add("median_s", float(np.median(samples)), budget, detail=copies)
     out.add("p95_s", float(np.percentile(samples, 95)), checks.INFORMATIONAL, detail="informational")
+    late = int(np.sum(samples > budget))
+    allowed = math.floor(tol.late_share * len(samples) + 1e-9)
+    out.add("late_repeats", late, allowed,
+            detail=f"{late} of {len(samples)} copies over the budget of {budget:g} s; at most {allowed} "
+                   f"(late_share {tol.late_share:g}) may be")
     out.add("unverified_repeats", len(unverified), 0.0,
             detail=f"answers that are not converged stationary points of their copy: {unverified}" if unverified
             else "every timed answer is a converged stationary point of its copy")

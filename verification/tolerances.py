@@ -56,6 +56,10 @@ class Tolerances:
     realtime_factor : float
         timing: the paper solver's median solve time at most realtime_factor * T; closed loop:
         every re-planning within realtime_factor * kappa T.
+    late_share : float
+        timing: the share of the timed repeats that may take longer than the budget (default
+        0.2: one of the five; a solver late on two of five inputs is not real-time capable, while
+        one late solve may be the machine's, a scheduling pause).
     closed_loop_cost_rtol : float
         closed_loop_agreement: the two controllers' closed-loop costs agree within this (relative).
     """
@@ -79,6 +83,7 @@ class Tolerances:
     convex_cost_rtol: float = 1e-7
     convex_u_atol: float = 1e-5
     realtime_factor: float = 1.0
+    late_share: float = 0.2
     closed_loop_cost_rtol: float = 1e-5
 
 
@@ -134,7 +139,8 @@ class Config:
     Attributes
     ----------
     timing_repeats : int
-        Timed solves of seeded perturbed copies of each scenario (after its first solve).
+        Timed solves of perturbed copies of each scenario (after its first solve), each seeded at
+        run time (`timing.timing`).
     timing_perturbation : float
         Size of those perturbations: x(0) moves by up to this times the distance of one step at
         full control, each obstacle centre by up to this times its smallest radius (default 0.05).

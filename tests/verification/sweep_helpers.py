@@ -13,9 +13,11 @@ from verification.rows import TIMING_CHECKS, TIMING_COLUMNS
 
 
 def comparable(frame):
-    """The rows without what differs between two runs of the same code: the times."""
+    """The rows without what differs between two runs of the same code: the times, and the
+    timing checks' details (they name the copies' seeds, drawn at run time)."""
     frame = frame.drop(columns=TIMING_COLUMNS).reset_index(drop=True)
-    frame.loc[frame["check"].isin(TIMING_CHECKS), "value"] = np.nan
+    timed = frame["check"].isin(TIMING_CHECKS)
+    frame.loc[timed, "value"], frame.loc[timed, "detail"] = np.nan, ""
     return frame
 
 

@@ -218,6 +218,56 @@ def test_a_slow_solver_that_memoises_fails_timing():
     assert paper["first_solve_s"]["passed"] and paper["unverified_repeats"]["passed"]
 
 
+def test_a_slow_solver_with_a_memo_on_disk_fails_timing_in_every_run(tmp_path, monkeypatch):
+    # the copies are seeded at run time: a second run sends copies the first never did
+    from solvers import get_solver
+    monkeypatch.setenv("VERDICT_MEMO_DIR", str(tmp_path))
+    s = PAPER["table1-easy-1"]
+    spec = "tests.verification.verdict_plugins:slow_disk_memoising"
+    get_solver(spec, 30.0)(s)   # the nominal scenario is on disk: its first solve is instant
+    for run in range(2):
+        rows, _ = evaluate(Task(0, "paper", s, spec, Config(timing_repeats=1), "paper", provenance()))
+        timing = {r["quantity"]: r for r in rows if r["check"] == "timing" and r["solver"] == spec}
+        assert timing["first_solve_s"]["passed"]                  # memoised: instant
+        assert not timing["median_s"]["passed"] and timing["median_s"]["value"] > 1.0, run
+    assert len(list(tmp_path.iterdir())) == 3                     # the scenario and two different copies
+
+
+def _timed_run(s, late_calls, repeats=5):
+    """`timing` of the paper solver on `s`, its reported time twice the budget on the repeats
+    numbered in `late_calls` (0-based); the copies it was sent."""
+    from verification.timing import timing
+    sent = []
+
+    def solve_late(name, scenario):
+        sent.append(scenario)
+        r = solve(scenario)
+        late = len(sent) - 1 in late_calls
+        return replace(r, solve_time_s=2.0 * s.dt if late else r.solve_time_s)
+
+    task = Task(0, "paper", s, "paper", Config(timing_repeats=repeats), "paper", provenance())
+    out = timing(task, "paper", solve_late, solve(s))
+    return {m.quantity: m for m in out.measurements}, sent
+
+
+def test_a_solver_late_on_two_of_five_copies_fails_timing_and_one_late_copy_is_allowed():
+    s = PAPER["fig3"]
+    two, _ = _timed_run(s, {1, 3})
+    assert two["median_s"].passed and not two["late_repeats"].passed and two["late_repeats"].value == 2
+    one, _ = _timed_run(s, {4})
+    assert one["late_repeats"].passed and one["late_repeats"].value == 1 and one["late_repeats"].tolerance == 1
+    none, _ = _timed_run(s, set())
+    assert all(m.passed for m in none.values())
+
+
+def test_the_copies_differ_between_runs_and_their_seeds_rebuild_them():
+    s = PAPER["fig3"]
+    (a, sent_a), (b, sent_b) = _timed_run(s, set(), repeats=3), _timed_run(s, set(), repeats=3)
+    assert not set(map(repr, sent_a)) & set(map(repr, sent_b))      # the same task, other copies
+    seeds = [int(x) for x in a["median_s"].detail.split("seeds ")[1].rstrip(")").split(", ")]
+    assert [perturbed_copy(s, np.random.default_rng(seed), 0.05) for seed in seeds] == sent_a
+
+
 # -- whole audits --------------------------------------------------------------------------------
 
 @pytest.fixture(scope="module")
