@@ -15,8 +15,9 @@ re-planned copies and the closed-loop metrics, are not limited by it). The rule 
   each speed-like bound s (``u_min``, ``u_max``, ``mission.desired_speed``, obstacle
   ``velocity`` and ``motion`` velocities, ``v0``, ``speed0``, ``v_min``, ``v_max``), and for the
   models whose speed is a state (the control is an acceleration) also ``(dt·K)²·|u|/2``;
-- every **weight** (``mission.weights``, ``mission.control_weight``, ``vehicle.speed_penalty``,
-  ``mission.smoothing``) and ``vehicle.heading0`` within ``WEIGHT`` (1e6) in absolute value;
+- ``mission.smoothing`` (ε of (13), a length; by default desired_speed·dt) a size as above;
+- every **weight** (``mission.weights``, ``mission.control_weight``, ``vehicle.speed_penalty``)
+  and ``vehicle.heading0`` within ``WEIGHT`` (1e6) in absolute value;
 
 A start deep inside a wall (its penalty ``exp(−γ)`` overflows) is not refused: it is a legal,
 if hopeless, OCP, and the ``hard`` family keeps two such cases on purpose.
@@ -97,7 +98,8 @@ def check_magnitudes(scenario) -> None:
         _within(f"mission.waypoints[{i}]", tuple(point), LENGTH, "a waypoint's time and position")
     _within("mission.weights", m.weights, WEIGHT, "a weight")
     _within("mission.control_weight", m.control_weight, WEIGHT, "a weight")
-    _within("mission.smoothing", m.smoothing, WEIGHT, "the smoothing")
+    if m.smoothing is not None:   # a length: eps of (13); below ~1e-154 its square underflows, J = 0/0
+        _size("mission.smoothing", m.smoothing)
     if m.target is not None:
         _within("mission.target", m.target, LENGTH, "a position")
     _within("mission.trajectory_start", m.trajectory_start, LENGTH, "a position")

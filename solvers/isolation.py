@@ -141,6 +141,22 @@ def _lower(which: int, value: int) -> None:
     resource.setrlimit(which, (value, value))
 
 
+def _memory_note(limits: PluginLimits) -> str | None:
+    """Why a failed import may be the address-space limit's fault, not the plugin's: the child,
+    a copy of the verifier, is already larger than the limit, so it can allocate nothing new
+    (None when it is not, or off Linux)."""
+    try:
+        with open("/proc/self/status") as handle:
+            size_kib = next(int(line.split()[1]) for line in handle if line.startswith("VmSize:"))
+    except (OSError, StopIteration, ValueError, IndexError):
+        return None   # not Linux: the limit is applied as it is
+    if limits.memory_gib * (1 << 20) > size_kib:
+        return None
+    return (f"the [limits] memory_gib of {limits.memory_gib:g} GiB is below the {size_kib / (1 << 20):.2f} GiB "
+            "address space the plugin's process started with (a copy of the verifier), so it could allocate "
+            "nothing; raise memory_gib")
+
+
 def _apply_limits(limits: PluginLimits) -> None:
     _lower(resource.RLIMIT_AS, int(limits.memory_gib * (1 << 30)))
     if hasattr(resource, "RLIMIT_NPROC"):
@@ -209,12 +225,15 @@ def load_plugin(spec: str) -> Callable:
     return fn
 
 
-def _serve(spec: str, connection, token: int) -> None:
-    """Load the plugin, report, then answer ``(id, scenario)`` requests until the pipe closes."""
+def _serve(spec: str, connection, token: int, load_note: str | None = None) -> None:
+    """Load the plugin, report, then answer ``(id, scenario)`` requests until the pipe closes.
+    `load_note` is appended to the reason of a failed load."""
     global IN_PLUGIN_CHILD
     IN_PLUGIN_CHILD = True
 
     def send(message: dict) -> None:
+        if message.get("kind") == "load_failed" and load_note:
+            message["reason"] += f" ({load_note})"
         connection.send_bytes(json.dumps(message).encode())
 
     try:
@@ -265,8 +284,9 @@ def _child(spec: str, connection, capture_fd: int, parent_pid: int, token: int, 
         sys.stdout = open(1, "w", buffering=1, encoding="utf-8", errors="backslashreplace", closefd=False)
         sys.stderr = open(2, "w", buffering=1, encoding="utf-8", errors="backslashreplace", closefd=False)
         sys.stdin = open(0, "r", closefd=False)
+        note = _memory_note(limits)
         _apply_limits(limits)
-        _serve(spec, connection, token)
+        _serve(spec, connection, token, note)
     except BaseException:  # noqa: BLE001 - nothing may escape into a copy of the parent's stack
         code = 70
         try:
@@ -320,6 +340,7 @@ class IsolatedPlugin:
         self._status = None      # the child's wait status once reaped
         self._owner = os.getpid()
         self.load_error: PluginFailure | None = None
+        self._load_error_limits = None   # the limits it failed under: other limits may load it
 
     def _mine(self) -> bool:
         if self._owner != os.getpid():  # a forked copy (pool worker): its parent's child is not ours
@@ -338,8 +359,9 @@ class IsolatedPlugin:
         """Make sure a child has loaded the plugin; PluginFailure (kind ``load``) when it cannot,
         naming the plugin, the reason and the tail of the child's output."""
         self._mine()
-        if self.load_error is not None:
+        if self.load_error is not None and self._load_error_limits == current_limits():
             raise self.load_error
+        self.load_error = None
         if self.pid is not None and self._limits == current_limits() and self._poll_alive():
             return
         self.stop()
@@ -375,13 +397,13 @@ class IsolatedPlugin:
             message = self._receive(token, limits.import_time_s, during="import")
         except PluginFailure as exc:
             self.stop()
-            self.load_error = PluginFailure(f"plugin {self.spec!r}: {exc}", "load")
+            self.load_error, self._load_error_limits = PluginFailure(f"plugin {self.spec!r}: {exc}", "load"), limits
             raise self.load_error from None
         if message.get("kind") != "loaded":
             reason = message.get("reason") if isinstance(message.get("reason"), str) else repr(message)[:200]
             tail = self._tail()
             self.stop()
-            self.load_error = PluginFailure(f"plugin {self.spec!r}: {reason}{tail}", "load")
+            self.load_error, self._load_error_limits = PluginFailure(f"plugin {self.spec!r}: {reason}{tail}", "load"), limits
             raise self.load_error
 
     def stop(self) -> None:
@@ -402,9 +424,9 @@ class IsolatedPlugin:
             self._connection.close()
         if self._capture is not None:
             os.close(self._capture)
-        load_error = self.load_error
+        load_error = self.load_error, self._load_error_limits
         self._reset()
-        self.load_error = load_error
+        self.load_error, self._load_error_limits = load_error
 
     def _poll_alive(self) -> bool:
         if self._status is not None:
@@ -538,7 +560,7 @@ def _fields(raw: dict) -> dict:
     status = raw.get("status")
     out["status"] = status if isinstance(status, str) or status is None else str(status)[:200]
     nit = raw.get("nit")
-    out["nit"] = nit if isinstance(nit, int) and not isinstance(nit, bool) else 0
+    out["nit"] = nit if nit is None or isinstance(nit, int) and not isinstance(nit, bool) else str(nit)[:200]
     return out
 
 

@@ -13,6 +13,9 @@ from ocp import Scenario, SolveResult, evaluate_cost, simulate
 from ocp import results as st
 
 
+MAX_NIT = 2**31 - 1   # a plugin's iteration count is informational; beyond this it is not a count
+
+
 class SolverSpecError(ValueError):
     """A solver name that is neither built in nor an importable ``MODULE:ATTR``."""
 
@@ -53,10 +56,16 @@ def plugin_result(name: str, scenario: Scenario, returned, elapsed: float) -> So
         return failed("'u' contains NaN or Inf")
     status = str(status)
     mapped = status if status in st.STATUSES else st.ERROR
-    message = "" if mapped == status else f"plugin status {status!r} is not in the vocabulary {st.STATUSES}"
+    notes = [] if mapped == status else [f"plugin status {status!r} is not in the vocabulary {st.STATUSES}"]
+    nit = getattr(returned, "nit", None)
+    if nit is None:
+        nit = 0
+    elif isinstance(nit, bool) or not isinstance(nit, (int, np.integer)) or not 0 <= nit <= MAX_NIT:
+        notes.append(f"plugin nit {str(nit)[:60]!r} is not an iteration count in [0, {MAX_NIT}]; recorded as 0")
+        nit = 0
     result = SolveResult(solver=name, status=mapped, u=u, x=simulate(scenario, u),
-                         cost=evaluate_cost(scenario, u), nit=int(getattr(returned, "nit", 0) or 0),
-                         solve_time_s=elapsed, message=message)
+                         cost=evaluate_cost(scenario, u), nit=int(nit), solve_time_s=elapsed,
+                         message="; ".join(notes))
     from nlp_reference import single_shooting  # the independent AD gradient, never the plugin's word
     result.projected_gradient_inf = float(np.max(np.abs(single_shooting(scenario).projected_gradient(u))))
     result.extra["reported_cost"] = getattr(returned, "cost", None)

@@ -80,8 +80,11 @@ def verdict(frame: pd.DataFrame, expected=(), strict: bool = False, missing_chun
                    missing_chunks=missing_chunks, strict=strict)
 
 
-def print_verdict(v: Verdict, frame: pd.DataFrame, seconds: float, out=sys.stdout) -> None:
-    """The summary a CI log shows: counts by kind, then one line per check that is not a pass."""
+def print_verdict(v: Verdict, frame: pd.DataFrame, seconds: float, out=None) -> None:
+    """The summary a CI log shows: counts by kind, then one line per check that is not a pass
+    (on `out`, default the sys.stdout of the call: not the one of the import, which a caller
+    that redirects output may have closed since)."""
+    out = sys.stdout if out is None else out
     is_class = frame["check"].isin(["agreement", "closed_loop_agreement"]) & (frame["quantity"] == "class")
     classes = frame[is_class]["detail"].str.split(":").str[0].value_counts()
     checks = frame.groupby(["scenario", "solver", "check"], sort=False).ngroups

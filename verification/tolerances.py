@@ -154,14 +154,22 @@ class Config:
     plugin_limits: PluginLimits = PluginLimits()
 
 
+# Upper bounds of the settings that size work or reach the OS (timeouts, rlimits): beyond them a
+# value is a typo, a hang (a billion repeats) or an overflow deep in the standard library.
+MAXIMA = {"timing.repeats": 1000, "timing.perturbation": 1.0, "limits.solve_time_s": 1e6,
+          "limits.import_time_s": 1e6, "limits.memory_gib": 65536.0, "limits.processes": 1_000_000,
+          "gap_policy.max_starts": 1024, "gap_policy.search_time_s": 1e6}
+
+
 def _positive(path: Path, key: str, value, integer: bool = False):
     if integer:
         if isinstance(value, bool) or not isinstance(value, int) or value < 1:
             raise ScenarioError(key, f"is {value!r}; must be an integer >= 1", str(path))
-        return value
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value <= 0:
+    elif isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value <= 0:
         raise ScenarioError(key, f"is {value!r}; must be a finite number > 0", str(path))
-    return float(value)
+    if key in MAXIMA and value > MAXIMA[key]:
+        raise ScenarioError(key, f"is {value!r}; must be at most {MAXIMA[key]:g}", str(path))
+    return value if integer else float(value)
 
 
 def _table(path: Path, data: dict, name: str, allowed: list[str]) -> dict:

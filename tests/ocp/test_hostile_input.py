@@ -223,6 +223,9 @@ MAGNITUDES = {
     "u_max·dt·K = 6e6": ({"u_max_eq_[2.0, 2.0]": "u_max = [1e6, 2.0]"}, "vehicle.u_max", "reach dt·K·|u|"),
     "desired_speed·dt·K": ({"desired_speed_eq_2.0": "desired_speed = 1e6"}, "mission.desired_speed", "reach"),
     "weight = 1e300": ({"weights_eq_[0.02]": "weights = [1e300]"}, "mission.weights", "a weight"),
+    # its square underflows to 0 and J is 0/0 where the path reaches the target
+    "smoothing = 1e-200": ({"weights_eq_[0.02]": "weights = [0.02]\nsmoothing = 1e-200"}, "mission.smoothing",
+                           "a size must be within"),
 }
 
 

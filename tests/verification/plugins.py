@@ -46,6 +46,17 @@ def unpicklable(scenario):
     return SimpleNamespace(u=r.u, status=r.status, cost=lambda: 0.0)
 
 
+def huge_nit(scenario):
+    """A correct answer with an iteration count no C integer holds."""
+    r = solve(scenario)
+    return SimpleNamespace(u=r.u, status=r.status, nit=10**30)
+
+
+def negative_nit(scenario):
+    r = solve(scenario)
+    return SimpleNamespace(u=r.u, status=r.status, nit=-7)
+
+
 _MEMO = {}
 
 

@@ -92,6 +92,24 @@ def test_bad_config_names_the_key(tmp_path):
     assert main(["gate", "--no-plots", "--suite", "paper", "--config", str(cfg), "--out", str(tmp_path)]) == 2
 
 
+@pytest.mark.parametrize("key,value", [("timing.repeats", "1000000000"), ("timing.perturbation", "1e300"),
+                                       ("limits.solve_time_s", "1e300"), ("limits.import_time_s", "1e300"),
+                                       ("limits.memory_gib", "1e300"), ("limits.processes", "10000000000"),
+                                       ("gap_policy.max_starts", "1000000000000")])
+def test_a_config_value_beyond_its_maximum_is_a_one_line_error(tmp_path, capsys, key, value):
+    # a billion repeats was a hang, 1e300 s an OverflowError deep in the standard library
+    from verification.tolerances import MAXIMA
+    table, name = key.split(".")
+    cfg = tmp_path / "huge.toml"
+    cfg.write_text(f"[{table}]\n{name} = {value}\n")
+    assert main(["solve", "fig3", "--config", str(cfg)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and key in err and str(cfg) in err and f"at most {MAXIMA[key]:g}" in err
+    cfg.write_text(f"[{table}]\n{name} = {MAXIMA[key]!r}\n")   # the maximum itself is accepted
+    from verification.tolerances import load_config
+    load_config(cfg)
+
+
 def test_solve_json_has_the_fixed_keys(capsys):
     assert main(["solve", "fig3", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)

@@ -46,6 +46,13 @@ def test_a_non_numeric_field_does_not_break_the_call(scenario):
     assert r.status == "converged" and np.isnan(r.extra["reported_cost"])
 
 
+@pytest.mark.parametrize("name,nit", [("huge_nit", "1" + "0" * 30), ("negative_nit", "-7")])
+def test_an_iteration_count_that_is_not_one_is_recorded_as_0_with_a_note(scenario, name, nit):
+    r = get_solver(P + name, time_limit_s=30)(scenario)
+    assert r.status == "converged" and r.nit == 0
+    assert f"plugin nit '{nit}' is not an iteration count" in r.message
+
+
 def test_the_suite_goes_on_past_a_hanging_plugin(tmp_path):
     config = tmp_path / "c.toml"
     config.write_text("[limits]\nsolve_time_s = 0.15\n[timing]\nrepeats = 1\n")

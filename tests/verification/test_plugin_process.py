@@ -92,6 +92,15 @@ def test_a_plugin_that_cannot_load_is_a_usage_error_of_one_line(plugin, words, c
     assert captured.out == "" and not (tmp_path / "store").exists()
 
 
+def test_an_import_failing_under_a_memory_limit_below_the_childs_size_names_the_limit(tmp_path, capsys):
+    config = tmp_path / "tiny.toml"
+    config.write_text("[limits]\nmemory_gib = 0.01\n")   # the forked verifier alone is about 1 GiB
+    assert main(["solve", "fig3", "--solver", IMPORT + "allocates:solve", "--config", str(config)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith(f"ocp-verify: error: plugin '{IMPORT}allocates:solve': ") and "\n" not in err
+    assert "the [limits] memory_gib of 0.01 GiB is below the" in err and "raise memory_gib" in err
+
+
 def test_a_plugin_that_exits_0_at_import_makes_the_process_exit_2(tmp_path):
     done = subprocess.run([sys.executable, "-m", "verification.cli", "solve", "fig3", "--solver",
                            IMPORT + "exits:solve"], cwd=ROOT, capture_output=True, text=True, timeout=120)
