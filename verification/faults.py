@@ -38,6 +38,8 @@ FAULTS = [
     Fault("slow", "timing", "the correct solution, 50 ms late"),
     Fault("worst_minimum", "gap_policy", "multi-start, returns the highest-cost converged local minimum"),
     Fault("memoising", "timing", "50 ms per new input, instant on an input it has seen (answers memoised)"),
+    Fault("late_sometimes", "timing", "the correct solution, 50 ms late on 2 of every 5 new inputs: on time "
+                                      "in the median of the repeats"),
     Fault("jacobian_transposed", "kkt_paper", "model fault: the costate recursion (17) uses f_x(k) λ(k+1), "
                                               "the Jacobian not transposed (invisible where f_x is symmetric)"),
     Fault("heading_dropped", "kkt_paper", "model fault: the costates drop every ∂/∂θ term (∂f/∂θ of the position "
@@ -230,6 +232,19 @@ def memoising(scenario):
         time.sleep(SLOW_SECONDS)
         _MEMO[key] = correct(scenario)
     return _MEMO[key]
+
+
+_SEEN: set[str] = set()
+
+
+def late_sometimes(scenario):
+    """Late on two of every five new inputs of its process (a cache rebuilt now and then, a
+    garbage collector): the 2nd and 4th of each five, so on the timing check's five copies
+    (inputs 2-6 after the first solve) it is on time in the median and late on two."""
+    _SEEN.add(repr(scenario))
+    if len(_SEEN) % 5 in (2, 4):
+        time.sleep(SLOW_SECONDS)
+    return correct(scenario)
 
 
 # -- where the faults show ----------------------------------------------------------------------
