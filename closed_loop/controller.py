@@ -77,8 +77,15 @@ def plan_scenario(scenario: Scenario, world: World, k: int, state: np.ndarray) -
                             obstacles=world.measure(k))
 
 
+# A plan whose solver declares it failed is not applied, whatever its u looks like: a controller
+# in the field falls back on it too (the open-loop checks fail such a status the same way).
+DECLARED_FAILURES = (st.INFEASIBLE, st.NUMERICAL_ERROR, st.ERROR)
+
+
 def _usable(result: SolveResult, scenario: Scenario) -> str:
     """Why the solver's u cannot be applied, or '' if it can."""
+    if result.status in DECLARED_FAILURES:
+        return f"the solver declared the plan failed (status {result.status})"
     u = np.asarray(result.u, dtype=float)
     if u.shape != (scenario.horizon, scenario.control_dim):
         return f"u has shape {u.shape}"

@@ -13,3 +13,9 @@ def straight_ahead(scenario):
 
 def raises(scenario):
     raise RuntimeError("planted crash")
+
+
+def declares_failure(scenario):
+    """The paper solver's plan, reported as a numerical error: a controller must not apply it."""
+    from paper_solver import solve
+    return SimpleNamespace(u=solve(scenario).u, status="numerical_error")

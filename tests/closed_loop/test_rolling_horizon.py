@@ -140,6 +140,15 @@ def test_a_crashing_controller_falls_back_and_the_run_completes():
     np.testing.assert_array_equal(run.u, 0.0)       # zero clipped to the box, then kept
 
 
+def test_a_plan_its_solver_declares_failed_is_not_applied():
+    # its u is the paper solver's, but a controller in the field would not trust it either
+    s = load_bundled("fig2a")
+    run = run_closed_loop(s, get_controller("tests.closed_loop.plugins:declares_failure"), solver_name="liar", steps=4)
+    assert all(p.fallback and p.status == "numerical_error" for p in run.plans)
+    assert all("the solver declared the plan failed (status numerical_error)" in p.message for p in run.plans)
+    assert metrics(run)["fallbacks"] == len(run.plans)
+
+
 def test_closed_loop_cost_of_a_free_run_is_the_open_loop_cost():
     vehicle = Vehicle("single_integrator", (0.0, 0.0), (-2.1, -2.1), (2.1, 2.1))
     s = Scenario("free", 8, 1.0, vehicle, Mission("move_along_axis", 1.0, (0.02, 0.02)))
