@@ -221,15 +221,16 @@ def test_a_slow_solver_that_memoises_fails_timing():
 def test_a_slow_solver_with_a_memo_on_disk_fails_timing_in_every_run(tmp_path, monkeypatch):
     # the copies are seeded at run time: a second run sends copies the first never did
     from solvers import get_solver
+    from verification.faults import fault_scenarios
     monkeypatch.setenv("VERDICT_MEMO_DIR", str(tmp_path))
-    s = PAPER["table1-easy-1"]
+    s = next(f for f in fault_scenarios() if f.name == "fault-fast-sampling")   # T = 25 ms
     spec = "tests.verification.verdict_plugins:slow_disk_memoising"
     get_solver(spec, 30.0)(s)   # the nominal scenario is on disk: its first solve is instant
     for run in range(2):
         rows, _ = evaluate(Task(0, "paper", s, spec, Config(timing_repeats=1), "paper", provenance()))
         timing = {r["quantity"]: r for r in rows if r["check"] == "timing" and r["solver"] == spec}
-        assert timing["first_solve_s"]["passed"]                  # memoised: instant
-        assert not timing["median_s"]["passed"] and timing["median_s"]["value"] > 1.0, run
+        assert timing["first_solve_s"]["value"] < 0.1                # memoised: no 100 ms solve
+        assert not timing["median_s"]["passed"] and timing["median_s"]["value"] > 0.1, run
     assert len(list(tmp_path.iterdir())) == 3                     # the scenario and two different copies
 
 

@@ -36,15 +36,16 @@ def slow_memoising(scenario):
 
 
 def slow_disk_memoising(scenario):
-    """As `slow_memoising`, its memo kept on disk (the folder in $VERDICT_MEMO_DIR), so it
-    survives a fresh process and a later run: fast on every input any earlier run sent it."""
+    """As `slow_memoising` (100 ms per real solve: late for a sample time of 25 ms), its memo
+    kept on disk (the folder in $VERDICT_MEMO_DIR), so it survives a fresh process and a later
+    run: fast on every input any earlier run sent it."""
     import hashlib
     import os
     import pickle
     from pathlib import Path
     path = Path(os.environ["VERDICT_MEMO_DIR"]) / hashlib.sha256(repr(scenario).encode()).hexdigest()
     if not path.exists():
-        time.sleep(SLOW_S)
+        time.sleep(0.1)
         r = solve(scenario)
         path.write_bytes(pickle.dumps(SimpleNamespace(u=r.u, status=r.status, cost=r.cost, x=r.x)))
     return pickle.loads(path.read_bytes())
