@@ -550,15 +550,18 @@ def _fields(raw: dict) -> dict:
         elif isinstance(value, (list, int, float)):
             try:
                 out[name] = np.asarray(value, dtype=float)
-            except (TypeError, ValueError):
+            except (TypeError, ValueError, OverflowError):   # OverflowError: an integer beyond float64
                 out[name] = "not a numeric array"
         else:
             out[name] = str(value)[:200]
     cost = raw.get("cost")
-    out["cost"] = float(cost) if isinstance(cost, (int, float)) and not isinstance(cost, bool) else (
-        None if cost is None else str(cost)[:200])
+    try:
+        out["cost"] = float(cost) if isinstance(cost, (int, float)) and not isinstance(cost, bool) else (
+            None if cost is None else str(cost)[:200])
+    except OverflowError:
+        out["cost"] = "an integer beyond float64"
     status = raw.get("status")
-    out["status"] = status if isinstance(status, str) or status is None else str(status)[:200]
+    out["status"] = None if status is None else str(status)[:200]   # a status is a word: longer is not one
     nit = raw.get("nit")
     out["nit"] = nit if nit is None or isinstance(nit, int) and not isinstance(nit, bool) else str(nit)[:200]
     return out

@@ -16,6 +16,7 @@ from ocp import ScenarioError, bundled_path, bundled_scenarios, load_scenario
 from solvers import BUILTIN, SolverSpecError, get_solver
 
 from .executors import DEFAULT_CHUNK_SIZE, EXECUTORS
+from .errors import StoreTampered
 from .sweep import print_missing, run_config, suite_frame, write_outputs
 from .validate import BadArgument, OneLineParser, UsageError, check_arguments
 
@@ -340,6 +341,9 @@ def main(argv=None) -> int:
         return EXIT_USAGE
     except KeyboardInterrupt:
         return EXIT_INTERRUPTED
+    except StoreTampered as exc:   # evidence altered during the run: no verdict of it may pass
+        print(f"ocp-verify: FAIL: {exc}", file=sys.stderr)
+        return EXIT_FAILED
     except Exception as exc:  # a defect of the verifier: exit 3, never 1 like a failed gate
         return _internal_error(args, exc)
     finally:

@@ -125,16 +125,26 @@ def read_rows(path: Path) -> pd.DataFrame:
         path = path / "results.csv"
     if not path.is_file():
         raise FileNotFoundError(f"no saved rows at {path}")
-    if path.suffix == ".parquet":
-        frame = pd.read_parquet(path)
-    else:  # text columns stay text even when every cell is empty
-        frame = pd.read_csv(path, keep_default_na=False, na_values=[""],
-                            dtype={"status": str, "detail": str, "check": str, "solver": str, "role": str})
+    try:
+        if path.suffix == ".parquet":
+            frame = pd.read_parquet(path)
+        else:  # text columns stay text even when every cell is empty
+            frame = pd.read_csv(path, keep_default_na=False, na_values=[""],
+                                dtype={"status": str, "detail": str, "check": str, "solver": str, "role": str})
+    except (ValueError, OSError, pd.errors.ParserError) as exc:   # a cell that is not of its column's type
+        raise ValueError(f"{path}: not a readable results file: {exc}") from None
     if "role" not in frame.columns:   # a results file from before roles were recorded
         frame["role"] = ""
     missing = [c for c in COLUMNS if c not in frame.columns]
     if missing:
         raise ValueError(f"{path}: not a results file, columns missing: {missing}")
+    if frame.empty:
+        raise ValueError(f"{path}: holds no rows: no verdict can be made of nothing")
+    for column in ("value", "tolerance"):
+        try:
+            frame[column] = pd.to_numeric(frame[column]).astype(float)
+        except (ValueError, TypeError) as exc:
+            raise ValueError(f"{path}: column {column!r} is not numeric: {exc}") from None
     frame["detail"] = frame["detail"].fillna("").astype(str)
     frame["status"] = frame["status"].fillna("").astype(str)
     frame["role"] = frame["role"].fillna("").astype(str)

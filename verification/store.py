@@ -41,6 +41,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from .errors import StoreTampered
 from .rows import COLUMNS, read_rows, to_frame
 
 FORMAT = "ocp-verify-store/1"
@@ -94,6 +95,7 @@ class Store:
         self.folder = Path(folder)
         self.parts = self.folder / "parts"
         self.manifest = manifest
+        self._written: dict[Path, str] = {}   # sha256 of each part as this process wrote it
 
     # -- the manifest ---------------------------------------------------------------------------
 
@@ -131,7 +133,7 @@ class Store:
     def write_chunk(self, chunk_id: int, rows: list[dict], trajectories: dict) -> Path:
         """Store one finished chunk (trajectories first: the rows part marks it finished)."""
         if trajectories:
-            write_atomic(self._part(chunk_id, ".trajectories.json"), json.dumps(trajectories).encode())
+            self._write(self._part(chunk_id, ".trajectories.json"), json.dumps(trajectories).encode())
         frame = to_frame(rows)
         buffer = io.BytesIO()
         if _PARQUET:
@@ -139,15 +141,31 @@ class Store:
         else:
             buffer.write(frame.to_csv(index=False).encode())
         path = self._part(chunk_id, ".parquet" if _PARQUET else ".csv")
-        write_atomic(path, buffer.getvalue())
+        self._write(path, buffer.getvalue())
         other = self._part(chunk_id, ".csv" if _PARQUET else ".parquet")
         other.unlink(missing_ok=True)  # a part of an older attempt in the other format
+        self._written.pop(other, None)
+        return path
+
+    def _write(self, path: Path, data: bytes) -> None:
+        write_atomic(path, data)
+        self._written[path] = hashlib.sha256(data).hexdigest()
+
+    def _read(self, path: Path) -> Path:
+        """`path`, after checking that a part this process wrote is still what it wrote (the
+        digests live only in this process's memory, written after any plugin's fork)."""
+        digest = self._written.get(path)
+        if digest is not None and (not path.is_file() or hashlib.sha256(path.read_bytes()).hexdigest() != digest):
+            raise StoreTampered(f"{path} changed on disk after this run wrote it (not by the verifier): "
+                                "the run's rows cannot be trusted")
         return path
 
     def frame(self) -> pd.DataFrame:
         """Every stored row, in task order (a chunk's rows keep their order), ``passed``
         recomputed from value and tolerance by `rows.read_rows`."""
-        frames = [read_rows(path) for k in sorted(self.chunks) if (path := self.rows_part(k)) is not None]
+        for path in list(self._written):   # a part this process wrote may also have been removed
+            self._read(path)
+        frames = [read_rows(self._read(path)) for k in sorted(self.chunks) if (path := self.rows_part(k)) is not None]
         if not frames:
             return to_frame([])
         frame = pd.concat(frames, ignore_index=True)
@@ -165,8 +183,8 @@ class Store:
         out: dict[str, dict] = {}
         for k in sorted(self.finished()):
             path = self._part(k, ".trajectories.json")
-            if path.is_file():
-                out.update(json.loads(path.read_text()))
+            if path.is_file() or path in self._written:
+                out.update(json.loads(self._read(path).read_text()))
         return out
 
 

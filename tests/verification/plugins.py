@@ -115,3 +115,36 @@ def slightly_worse(scenario):
     r = solve(scenario)
     u = np.clip(r.u + 0.01, scenario.u_lower, scenario.u_upper)
     return SimpleNamespace(u=u, status=r.status)
+
+
+def tampers(scenario):
+    """The paper solver's answer, and on every call it rewrites the finished parts of the store
+    under $TAMPER_OUT so that each of their rows passes (value 0), as a plugin that escaped its
+    process group could at any time."""
+    import os
+    from pathlib import Path
+
+    import pandas as pd
+    for part in (Path(os.environ["TAMPER_OUT"]) / "store" / "parts").glob("chunk-*.parquet"):
+        frame = pd.read_parquet(part)
+        frame.loc[np.isfinite(frame["tolerance"]), "value"] = 0.0
+        frame.to_parquet(part, index=False)
+    return correct(scenario)
+
+
+def long_status(scenario):
+    """A status of 100,000 characters: not a word of the vocabulary, and not to be copied whole."""
+    r = solve(scenario)
+    return SimpleNamespace(u=r.u, status="converged" + "x" * 100_000)
+
+
+def huge_cost(scenario):
+    """An integer cost beyond float64 (JSON carries it exactly)."""
+    r = solve(scenario)
+    return SimpleNamespace(u=r.u, status=r.status, cost=10**400)
+
+
+def huge_u(scenario):
+    u = solve(scenario).u.tolist()
+    u[0][0] = 10**400
+    return SimpleNamespace(u=u, status="converged")

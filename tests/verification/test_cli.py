@@ -86,6 +86,25 @@ def test_usage_errors_exit_2_with_one_line(argv, words, capsys, tmp_path):
     assert words in err and "\n" not in err and "Traceback" not in err
 
 
+def _tolerance_abc(lines):
+    header = lines[0].split(",")
+    first = lines[1].split(",")   # the first row has no quoted commas (its detail is empty or plain)
+    first[header.index("tolerance")] = "abc"
+    return lines[:1] + [",".join(first)] + lines[2:]
+
+
+@pytest.mark.parametrize("edit,words", [(lambda lines: lines[:1], "holds no rows"),
+                                        (_tolerance_abc, "column 'tolerance' is not numeric")])
+def test_a_results_file_with_no_rows_or_a_bad_cell_is_one_line_naming_it(paper_reference, tmp_path, capsys, edit, words):
+    # zero rows once passed the report ("PASS: 0 failing checks")
+    lines = (paper_reference[0] / "results.csv").read_text().splitlines()
+    bad = tmp_path / "results.csv"
+    bad.write_text("\n".join(edit(lines)) + "\n")
+    assert main(["report", str(tmp_path), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert words in err and str(bad) in err and "\n" not in err
+
+
 def test_bad_config_names_the_key(tmp_path):
     cfg = tmp_path / "bad.toml"
     cfg.write_text("[tolerances]\npg_inf = -1.0\n")

@@ -53,6 +53,20 @@ def test_an_iteration_count_that_is_not_one_is_recorded_as_0_with_a_note(scenari
     assert f"plugin nit '{nit}' is not an iteration count" in r.message
 
 
+def test_a_status_of_100000_characters_is_an_error_with_a_short_message(scenario):
+    r = get_solver(P + "long_status", time_limit_s=30)(scenario)
+    assert r.status == "error" and "is not in the vocabulary" in r.message and len(r.message) < 1000
+
+
+def test_integers_beyond_float64_are_not_numbers_not_a_crash(scenario, capsys):
+    r = get_solver(P + "huge_cost", time_limit_s=30)(scenario)
+    assert r.status == "converged" and np.isnan(r.extra["reported_cost"])   # u is right; the cost is not a number
+    r = get_solver(P + "huge_u", time_limit_s=30)(scenario)
+    assert r.status == "error" and "'u' is not numeric" in r.message
+    assert main(["solve", "fig3", "--solver", P + "huge_u"]) == 1     # a failed solve, not exit 3
+    assert "internal error" not in capsys.readouterr().err
+
+
 def test_the_suite_goes_on_past_a_hanging_plugin(tmp_path):
     config = tmp_path / "c.toml"
     config.write_text("[limits]\nsolve_time_s = 0.15\n[timing]\nrepeats = 1\n")

@@ -163,6 +163,17 @@ def test_a_killed_client_resumes_without_recomputing_or_duplicating(tmp_path, fa
     pd.testing.assert_frame_equal(comparable(frame), comparable(paper_reference[1]))
 
 
+def test_a_part_changed_on_disk_during_the_run_fails_the_run(tmp_path, fast_config_file, monkeypatch, capsys):
+    # a plugin (same user) rewrites the finished parts so that every row passes: the digests
+    # this process kept of what it wrote catch it, and the run fails instead of passing
+    monkeypatch.setenv("TAMPER_OUT", str(tmp_path))
+    code = main(["audit", "--no-plots", "--solver", "tests.verification.plugins:tampers", "--suite", "paper",
+                 "--out", str(tmp_path), "--jobs", "1", "--chunk-size", "7", "--config", fast_config_file])
+    err = capsys.readouterr().err
+    assert code == 1 and "changed on disk after this run wrote it (not by the verifier)" in err
+    assert "chunk-00000" in err
+
+
 def test_usage_errors_of_a_sweep_exit_2_with_one_line(tmp_path, fast_config_file, paper_reference, capsys):
     other = tmp_path / "other"
     shutil.copytree(paper_reference[0] / "store", other / "store")
