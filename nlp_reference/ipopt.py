@@ -29,7 +29,7 @@ from .formulation import StagewiseNlp, stagewise
 from .guess import _guess_function, desired_motion
 from .options import IpoptOptions
 from .parameters import parameter_values
-from .symbolic import SingleShooting, _shooting_functions
+from .symbolic import BuildTimeLimit, SingleShooting, _shooting_functions, build_deadline
 
 # IPOPT's return_status (as CasADi reports it) -> the project's status vocabulary.
 IPOPT_STATUS = {
@@ -105,7 +105,8 @@ def _get_nlp(structure: tuple, options: IpoptOptions, warm: bool) -> tuple[_Nlp,
     key = (structure, options, warm)
     if key in _NLP_CACHE:
         return _NLP_CACHE[key], 0.0
-    nlp = _build(structure, options, warm)
+    with build_deadline(options.max_wall_time):
+        nlp = _build(structure, options, warm)
     _NLP_CACHE[key] = nlp
     return nlp, nlp.build_time_s
 
@@ -200,7 +201,15 @@ def solve_ipopt(scenario: Scenario, *, options: IpoptOptions | None = None, warm
 
 def _solve(scenario: Scenario, params: np.ndarray, options: IpoptOptions, warm_start) -> SolveResult:
     """`solve_ipopt` with the parameter vector given (tests pass corrupted ones)."""
-    nlp, setup_time = _get_nlp(scenario.structure, options, warm=_is_primal_dual(warm_start))
+    t_build = time.perf_counter()
+    try:
+        nlp, setup_time = _get_nlp(scenario.structure, options, warm=_is_primal_dual(warm_start))
+    except BuildTimeLimit:
+        seconds = time.perf_counter() - t_build
+        return R.failed_result("ipopt", scenario, f"building the NLP (K = {scenario.horizon}, "
+                               f"{len(scenario.obstacles)} obstacles) exceeded the time limit of "
+                               f"{options.max_wall_time:g} s after {seconds:.3g} s", status=R.TIME_LIMIT,
+                               solve_time_s=0.0, setup_time_s=seconds)
     w0, lam_x0, lam_g0 = _initial_point(scenario, params, warm_start, nlp.formulation)
     lbx, ubx = nlp.formulation.bounds(scenario)
     args = {"x0": w0, "p": params, "lbx": lbx, "ubx": ubx, "lbg": 0.0, "ubg": 0.0}

@@ -15,6 +15,9 @@ parameter vector of `nlp_reference.parameters`.
 """
 from __future__ import annotations
 
+import contextlib
+import math
+import time
 from dataclasses import dataclass, field
 
 import casadi as ca
@@ -85,6 +88,31 @@ def stage_jacobians(scenario: Scenario, x, u) -> tuple[np.ndarray, np.ndarray]:
 
 
 # ---------------------------------------------------------------- cost J of SPEC §1.2
+class BuildTimeLimit(Exception):
+    """A symbolic build went past the deadline of `build_deadline` (a solve's time limit)."""
+
+
+_DEADLINE = [math.inf]   # time.monotonic() by which the symbolic build in progress must be done
+
+
+@contextlib.contextmanager
+def build_deadline(seconds: float):
+    """Within it, the stage loops of the symbolic builds raise `BuildTimeLimit` once `seconds`
+    have passed: the build of a large NLP (about 1 ms per stage and obstacle here) counts
+    against a solve's wall-time limit like the solve itself."""
+    previous = _DEADLINE[0]
+    _DEADLINE[0] = min(previous, time.monotonic() + seconds)
+    try:
+        yield
+    finally:
+        _DEADLINE[0] = previous
+
+
+def _check_deadline() -> None:
+    if time.monotonic() > _DEADLINE[0]:
+        raise BuildTimeLimit
+
+
 def _obstacle_penalty(kind: str, par: dict, key: str, pos, k: int):
     """psi_j(k) = exp(-gamma_j(k)) of SPEC §1.3 (Sec. V form of (11))."""
     if kind == "wall":
@@ -197,6 +225,7 @@ def cost_expression(structure: tuple, states: list, controls: list, par: dict):
         if term is not None:
             terms.append(term)
     for k in range(1, K + 1):
+        _check_deadline()
         pos = states[k][:p]
         if mission == "follow_trajectory":
             terms.append(_polyline_term(par, p, pos, k) if n_waypoints else _trajectory_term(par, p, pos, k))
@@ -210,6 +239,7 @@ def rollout(structure: tuple, u_flat, par: dict) -> list:
     m = control_dim(model, p)
     states = [par["x0"]]
     for k in range(K):
+        _check_deadline()
         states.append(step(model, states[k], u_flat[k * m:(k + 1) * m], par["dt"], p, model_params(par)))
     return states
 

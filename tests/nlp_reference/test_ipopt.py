@@ -250,3 +250,22 @@ def test_cold_start_is_the_desired_motion_projected_on_the_box():
     u, x = desired_motion(d, parameter_values(d))
     np.testing.assert_allclose(u[0], np.clip((np.array([1.0, 0.0]) - d.initial_state[2:]) / d.dt, -1.0, 1.5))
     np.testing.assert_allclose(x[1:, 2:], np.tile([1.0, 0.0], (d.horizon, 1)), atol=1e-14)
+
+
+def test_an_nlp_build_longer_than_the_time_limit_is_a_time_limit_result():
+    # the symbolic build costs about 1 ms per stage and obstacle: K = 150 with 20 obstacles is
+    # seconds of build, which once ran on regardless of max_wall_time (1000 x 1000: minutes)
+    import time as clock
+
+    from ocp import Mission, Obstacle, Scenario, Vehicle
+    from nlp_reference import IpoptOptions
+    obstacles = tuple(Obstacle("disc", center=(5.0 + 3 * j, (-1) ** j * 4.0), velocity=(0.0, 0.0), radii=(1.0, 1.0))
+                      for j in range(20))
+    s = Scenario("big-build", 150, 0.2, Vehicle("single_integrator", (0.0, 0.0), (-2.1, -2.1), (2.1, 2.1)),
+                 Mission("move_along_axis", 2.0, (0.02, 0.02)), obstacles)
+    t0 = clock.perf_counter()
+    r = solve_ipopt(s, options=IpoptOptions(max_wall_time=0.2))
+    assert clock.perf_counter() - t0 < 0.2 + 2.0          # the build stopped at its deadline, give or take a stage
+    assert r.status == "time_limit" and "building the NLP (K = 150, 20 obstacles) exceeded" in r.message
+    assert np.all(np.isnan(r.u)) and r.setup_time_s >= 0.2
+    assert solve_ipopt(s).status == "converged"           # nothing half-built was kept
