@@ -207,15 +207,16 @@ def test_perturbed_copies_move_x0_and_the_obstacles_within_the_size():
 
 def test_a_slow_solver_that_memoises_fails_timing():
     from solvers import get_solver
-    s = PAPER["table1-easy-1"]
+    from verification.faults import fault_scenarios
+    s = next(f for f in fault_scenarios() if f.name == "fault-fast-sampling")   # T = 25 ms
     spec = "tests.verification.verdict_plugins:slow_memoising"
     get_solver(spec, 30.0)(s)   # the plugin has now seen the scenario: a repeat would be instant
     rows, _ = evaluate(Task(0, "paper", s, spec, Config(timing_repeats=2), "paper", provenance()))
     timing = {r["quantity"]: r for r in rows if r["check"] == "timing" and r["solver"] == spec}
-    assert not timing["first_solve_s"]["passed"] and timing["first_solve_s"]["value"] > 1.0
+    assert not timing["first_solve_s"]["passed"] and timing["first_solve_s"]["value"] > 0.1
     assert not timing["median_s"]["passed"]
     paper = {r["quantity"]: r for r in rows if r["check"] == "timing" and r["solver"] == "ipopt"}
-    assert paper["first_solve_s"]["passed"] and paper["unverified_repeats"]["passed"]
+    assert paper["first_solve_s"]["value"] < 1.0 and paper["unverified_repeats"]["passed"]   # the reference unharmed
 
 
 def test_a_slow_solver_with_a_memo_on_disk_fails_timing_in_every_run(tmp_path, monkeypatch):

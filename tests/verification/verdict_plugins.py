@@ -21,7 +21,7 @@ def worst_minimum(scenario):
 
 
 _MEMO = {}
-SLOW_S = 1.5   # longer than T = 1 s of the paper scenarios
+SLOW_S = 0.1   # longer than T = 25 ms of the fault scenario `fault-fast-sampling`
 
 
 def slow_memoising(scenario):
@@ -36,7 +36,7 @@ def slow_memoising(scenario):
 
 
 def slow_disk_memoising(scenario):
-    """As `slow_memoising` (100 ms per real solve: late for a sample time of 25 ms), its memo
+    """As `slow_memoising` (SLOW_S per real solve), its memo
     kept on disk (the folder in $VERDICT_MEMO_DIR), so it survives a fresh process and a later
     run: fast on every input any earlier run sent it."""
     import hashlib
@@ -45,7 +45,7 @@ def slow_disk_memoising(scenario):
     from pathlib import Path
     path = Path(os.environ["VERDICT_MEMO_DIR"]) / hashlib.sha256(repr(scenario).encode()).hexdigest()
     if not path.exists():
-        time.sleep(0.1)
+        time.sleep(SLOW_S)
         r = solve(scenario)
         path.write_bytes(pickle.dumps(SimpleNamespace(u=r.u, status=r.status, cost=r.cost, x=r.x)))
     return pickle.loads(path.read_bytes())
