@@ -60,6 +60,8 @@ def cmd_solve(args) -> int:
         print(f"scenario   {scenario.name}\nsolver     {result.solver}\nstatus     {result.status}\n"
               f"cost       {result.cost:.12g}\niterations {result.nit}\n"
               f"||gamma||  {result.projected_gradient_inf:.3e}\nsolve time {result.solve_time_s * 1e3:.3f} ms")
+        if not result.success and result.message:   # why, in one line
+            print(f"message    {' '.join(result.message.split())[:300]}")
     return EXIT_OK if result.success else EXIT_FAILED
 
 

@@ -157,3 +157,9 @@ weights = [0.02, 0.02]
     assert out["status"] == "converged" and out["solver"] == solver
     assert out["cost"] == pytest.approx(0.0, abs=1e-8)   # x(1) can reach the trajectory at once
     assert out["projected_gradient_inf"] is not None and out["projected_gradient_inf"] <= 1e-5
+
+
+def test_a_failed_solve_says_why_in_one_line(capsys):
+    assert main(["solve", "fig3", "--solver", "tests.verification.plugins:returns_nan"]) == 1
+    lines = capsys.readouterr().out.splitlines()
+    assert "status     error" in lines and lines[-1].startswith("message    ") and "contains NaN" in lines[-1]
