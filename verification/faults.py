@@ -35,10 +35,10 @@ FAULTS = [
     Fault("inconsistent_states", "consistency", "reported states shifted by one step against the controls"),
     Fault("wrong_cost", "consistency", "reports J + 1e-3·max(1, |J|)"),
     Fault("saddle", "second_order", "Newton's method on ∇J = 0 without a Hessian modification: converges to saddles"),
-    Fault("slow", "timing", "the correct solution, 50 ms late"),
+    Fault("slow", "timing", "the correct solution, 100 ms late"),
     Fault("worst_minimum", "gap_policy", "multi-start, returns the highest-cost converged local minimum"),
-    Fault("memoising", "timing", "50 ms per new input, instant on an input it has seen (answers memoised)"),
-    Fault("late_sometimes", "timing", "the correct solution, 50 ms late on 2 of every 5 new inputs: on time "
+    Fault("memoising", "timing", "100 ms per new input, instant on an input it has seen (answers memoised)"),
+    Fault("late_sometimes", "timing", "the correct solution, 100 ms late on 2 of every 5 new inputs: on time "
                                       "in the median of the repeats"),
     Fault("jacobian_transposed", "kkt_paper", "model fault: the costate recursion (17) uses f_x(k) λ(k+1), "
                                               "the Jacobian not transposed (invisible where f_x is symmetric)"),
@@ -46,7 +46,7 @@ FAULTS = [
                                           "and ∂φ/∂θ of the speed terms), as if the heading did not move the vehicle"),
 ]
 CORRECT = "correct"
-SLOW_SECONDS = 0.05
+SLOW_SECONDS = 0.1   # twice the budget of fault-fast-sampling; 20x the correct solver's first solve there
 
 
 def _paper(scenario, **options):
@@ -252,7 +252,7 @@ def late_sometimes(scenario):
 def fault_scenarios() -> list[Scenario]:
     """Scenarios on which every fault shows: the paper's (obstacles, Missions 1-3), all controls at
     their bounds, an obstacle nearly dead ahead in a wide box (a saddle between the two ways
-    round), a fast sample time T = 0.025 s (the real-time budget of the slow fault, half its delay), and a unicycle
+    round), a fast sample time T = 0.05 s (the real-time budget of the slow fault, half its delay), and a unicycle
     (SPEC §1.1b) turning from θ(0) = 0.3 past a disc, where f_x is not symmetric and θ matters (the
     model faults)."""
     wide = Vehicle("single_integrator", (0.0, 0.0), (-5.0, -5.0), (5.0, 5.0))
@@ -260,7 +260,7 @@ def fault_scenarios() -> list[Scenario]:
                             (Obstacle("disc", center=(12.0, 0.3), velocity=(0.0, 0.0), radii=(2.0, 2.0)),))
     boxed = Vehicle("single_integrator", (0.0, 0.5), (-2.1, -2.1), (2.1, 2.1))
     at_bounds = Scenario("fault-at-bounds", 12, 1.0, boxed, Mission("move_along_axis", 2.5, (0.02, 0.02)))
-    fast = Scenario("fault-fast-sampling", 20, 0.025, Vehicle("single_integrator", (0.0, 0.0), (-3.0, -3.0), (3.0, 3.0)),
+    fast = Scenario("fault-fast-sampling", 20, 0.05, Vehicle("single_integrator", (0.0, 0.0), (-3.0, -3.0), (3.0, 3.0)),
                     Mission("move_along_axis", 2.0, (0.02, 0.02)),
                     (Obstacle("disc", center=(0.25, 0.01), velocity=(-0.5, 0.0), radii=(0.05, 0.05)),))
     unicycle = Scenario("fault-unicycle", 12, 1.0,

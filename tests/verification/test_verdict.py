@@ -208,7 +208,7 @@ def test_perturbed_copies_move_x0_and_the_obstacles_within_the_size():
 def test_a_slow_solver_that_memoises_fails_timing():
     from solvers import get_solver
     from verification.faults import fault_scenarios
-    s = next(f for f in fault_scenarios() if f.name == "fault-fast-sampling")   # T = 25 ms
+    s = next(f for f in fault_scenarios() if f.name == "fault-fast-sampling")   # T = 50 ms
     spec = "tests.verification.verdict_plugins:slow_memoising"
     get_solver(spec, 30.0)(s)   # the plugin has now seen the scenario: a repeat would be instant
     rows, _ = evaluate(Task(0, "paper", s, spec, Config(timing_repeats=2), "paper", provenance()))
@@ -224,7 +224,7 @@ def test_a_slow_solver_with_a_memo_on_disk_fails_timing_in_every_run(tmp_path, m
     from solvers import get_solver
     from verification.faults import fault_scenarios
     monkeypatch.setenv("VERDICT_MEMO_DIR", str(tmp_path))
-    s = next(f for f in fault_scenarios() if f.name == "fault-fast-sampling")   # T = 25 ms
+    s = next(f for f in fault_scenarios() if f.name == "fault-fast-sampling")   # T = 50 ms
     spec = "tests.verification.verdict_plugins:slow_disk_memoising"
     get_solver(spec, 30.0)(s)   # the nominal scenario is on disk: its first solve is instant
     for run in range(2):

@@ -21,7 +21,7 @@ def worst_minimum(scenario):
 
 
 _MEMO = {}
-SLOW_S = 0.1   # longer than T = 25 ms of the fault scenario `fault-fast-sampling`
+SLOW_S = 0.1   # longer than T = 50 ms of the fault scenario `fault-fast-sampling`
 
 
 def slow_memoising(scenario):
