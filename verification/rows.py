@@ -10,6 +10,7 @@ back from a file or the store get ``passed`` recomputed by that rule, so an edit
 """
 from __future__ import annotations
 
+import io
 import math
 from pathlib import Path
 
@@ -118,18 +119,21 @@ def write_rows(frame: pd.DataFrame, out_dir: Path) -> list[Path]:
     return written
 
 
-def read_rows(path: Path) -> pd.DataFrame:
-    """Rows saved by `write_rows` (a results.csv/.parquet file or the folder holding it)."""
+def read_rows(path: Path, data: bytes | None = None) -> pd.DataFrame:
+    """Rows saved by `write_rows` (a results.csv/.parquet file or the folder holding it); with
+    `data`, the bytes of that file as already read (the store checks them before parsing)."""
     path = Path(path)
-    if path.is_dir():
-        path = path / "results.csv"
-    if not path.is_file():
-        raise FileNotFoundError(f"no saved rows at {path}")
+    if data is None:
+        if path.is_dir():
+            path = path / "results.csv"
+        if not path.is_file():
+            raise FileNotFoundError(f"no saved rows at {path}")
+    source = path if data is None else io.BytesIO(data)
     try:
         if path.suffix == ".parquet":
-            frame = pd.read_parquet(path)
+            frame = pd.read_parquet(source)
         else:  # text columns stay text even when every cell is empty
-            frame = pd.read_csv(path, keep_default_na=False, na_values=[""],
+            frame = pd.read_csv(source, keep_default_na=False, na_values=[""],
                                 dtype={"status": str, "detail": str, "check": str, "solver": str, "role": str})
     except (ValueError, OSError, pd.errors.ParserError) as exc:   # a cell that is not of its column's type
         raise ValueError(f"{path}: not a readable results file: {exc}") from None

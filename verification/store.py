@@ -151,21 +151,25 @@ class Store:
         write_atomic(path, data)
         self._written[path] = hashlib.sha256(data).hexdigest()
 
-    def _read(self, path: Path) -> Path:
-        """`path`, after checking that a part this process wrote is still what it wrote (the
-        digests live only in this process's memory, written after any plugin's fork)."""
+    def _read(self, path: Path) -> bytes:
+        """The bytes of `path`, read once and, for a part this process wrote, checked against
+        what it wrote (the digests live only in this process's memory, made after any plugin's
+        fork) before anything parses them."""
         digest = self._written.get(path)
-        if digest is not None and (not path.is_file() or hashlib.sha256(path.read_bytes()).hexdigest() != digest):
+        data = path.read_bytes() if path.is_file() else None
+        if digest is not None and (data is None or hashlib.sha256(data).hexdigest() != digest):
             raise StoreTampered(f"{path} changed on disk after this run wrote it (not by the verifier): "
                                 "the run's rows cannot be trusted")
-        return path
+        return data
 
     def frame(self) -> pd.DataFrame:
         """Every stored row, in task order (a chunk's rows keep their order), ``passed``
         recomputed from value and tolerance by `rows.read_rows`."""
-        for path in list(self._written):   # a part this process wrote may also have been removed
-            self._read(path)
-        frames = [read_rows(self._read(path)) for k in sorted(self.chunks) if (path := self.rows_part(k)) is not None]
+        for path in self._written:   # a rows part this process wrote and that is gone would look unfinished
+            if not path.is_file():
+                self._read(path)
+        frames = [read_rows(path, self._read(path)) for k in sorted(self.chunks)
+                  if (path := self.rows_part(k)) is not None]
         if not frames:
             return to_frame([])
         frame = pd.concat(frames, ignore_index=True)
@@ -183,8 +187,9 @@ class Store:
         out: dict[str, dict] = {}
         for k in sorted(self.finished()):
             path = self._part(k, ".trajectories.json")
-            if path.is_file() or path in self._written:
-                out.update(json.loads(self._read(path).read_text()))
+            data = self._read(path)
+            if data is not None:
+                out.update(json.loads(data))
         return out
 
 

@@ -174,6 +174,21 @@ def test_a_part_changed_on_disk_during_the_run_fails_the_run(tmp_path, fast_conf
     assert "chunk-00000" in err
 
 
+@pytest.mark.parametrize("tamper", ["rewrite", "remove"])
+def test_a_part_this_process_wrote_is_checked_before_it_is_read_back(tmp_path, tamper):
+    from verification.errors import StoreTampered
+    store, _ = _open(tmp_path / "store")
+    store.write_chunk(0, _rows(0), {"s0": {"paper": {"x": [[0.0, 0.0]]}}})
+    assert len(store.frame()) == 2 and set(store.trajectories()) == {"s0"}
+    part = store.rows_part(0)
+    if tamper == "rewrite":
+        part.write_bytes(part.read_bytes() + b"\n")
+    else:
+        part.unlink()
+    with pytest.raises(StoreTampered, match="changed on disk after this run wrote it"):
+        store.frame()
+
+
 def test_usage_errors_of_a_sweep_exit_2_with_one_line(tmp_path, fast_config_file, paper_reference, capsys):
     other = tmp_path / "other"
     shutil.copytree(paper_reference[0] / "store", other / "store")
