@@ -4,6 +4,9 @@
   ``NUMBA_CACHE_DIR``): the first solve of a fresh install, compile included (median of
   ``--cold-repeats`` runs, each with a new cache).
 - ``cached_solve``: the same command again, loading that cache (median of `repeats` runs).
+- ``numba_floor``: a process that only imports numba and readies its CPU target (what numba
+  does before it loads any cached function), timed in turn with the cached solves: the part of
+  the cached solve that is numba's own, whatever the project does.
 - ``compile_MODEL``: with ``--models``, ``paper_solver.compile_kernels(models=[MODEL])`` (every
   part: both line searches, gradient, objective; every space dimension) in a fresh process with
   an empty cache: what ``make install`` pays per model. ``--all`` times all models as ``make
@@ -35,6 +38,10 @@ import numpy as np
 from .csvio import write_rows
 
 _CLI = [sys.executable, "-m", "verification.cli", "solve"]
+# numba's own start: its import and the CPU target's refresh, which every load of a cached
+# function runs first (numba.core.caching load_overload)
+_NUMBA_FLOOR = [sys.executable, "-c", "from numba.core.registry import cpu_target; "
+                                      "cpu_target.target_context.refresh()"]
 
 
 def _timed(cmd: list[str], cache: str) -> tuple[float, float]:
@@ -71,13 +78,16 @@ def run(out_dir: Path, scenario: str = "fig1", repeats: int = 5, per_model: bool
     for _ in range(cold_repeats):
         with tempfile.TemporaryDirectory(prefix="numba-cold-") as cache:
             cold.append(_timed(_CLI + [scenario], cache))
-            if len(cold) == cold_repeats:
-                cached = np.array([_timed(_CLI + [scenario], cache) for _ in range(repeats)])
+            if len(cold) == cold_repeats:   # in turn, so that both see the machine alike
+                pairs = [(_timed(_CLI + [scenario], cache), _timed(_NUMBA_FLOOR, cache)) for _ in range(repeats)]
+                cached, floor = np.array([c for c, _ in pairs]), np.array([f for _, f in pairs])
     cold = np.array(cold)
     row("cold_solve", f"ocp-verify solve {scenario}, empty cache (median of {cold_repeats}; max "
         f"{cold[:, 0].max():.2f} s)", float(np.median(cold[:, 0])), float(np.median(cold[:, 1])))
     row("cached_solve", f"ocp-verify solve {scenario}, cache loaded (median of {repeats}; p95 "
         f"{np.percentile(cached[:, 0], 95):.2f} s)", float(np.median(cached[:, 0])), float(np.median(cached[:, 1])))
+    row("numba_floor", f"import numba and ready its CPU target, nothing else (median of {repeats}, in turn "
+        "with the cached solves)", float(np.median(floor[:, 0])), float(np.median(floor[:, 1])))
     if per_model:
         from ocp.models import MODELS
         for model in MODELS:

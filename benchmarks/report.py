@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 from pathlib import Path
 
 import numpy as np
@@ -31,6 +32,7 @@ LINE_SEARCH_EXTRA_TARGET = 1.0       # (nfev - njev) / nit of the new solver
 IPOPT_RATIO_TARGET_15 = 100.0        # issue 15: median IPOPT/paper over Table I at matching optima
 COLD_SOLVE_TARGET_S = 10.0           # issue 15 item 3: the first `ocp-verify solve` of a fresh install
 CACHED_SOLVE_TARGET_S = 1.0          # and with the cache loaded
+GRAMPC_US_PER_ITER = 5.0             # issue 15: tuned GRAMPC's time per iteration, 5-7 us on table1-complex-1..5
 COLD_GATE_TARGET_S = 60.0            # issue 16 item 7: `ocp-verify gate --suite default --jobs 2`, empty numba cache
 WARM_GATE_TARGET_S = 30.0            # and with the cache it wrote
 FAMILIES = ("table1-easy", "table1-complex", "paper", "random")
@@ -127,6 +129,7 @@ def issue15_targets(comparison: list[dict] | None, line_search: list[dict] | Non
     the line-search scenarios), IPOPT/paper over Table I, the cold and the cached solve."""
     out = []
     fast = line_search_targets(line_search)
+    out.append(per_iteration_target(line_search))
     if fast:
         worst = max(fast, key=lambda t: t["new/old"])
         out.append({"target": "new/old <= 1/4.5 on table1-complex-1…5 and fig1 (same run, alternating)",
@@ -160,11 +163,30 @@ def issue15_targets(comparison: list[dict] | None, line_search: list[dict] | Non
                                                                  "build (empty kernel cache)"),
                              ("cached_solve", CACHED_SOLVE_TARGET_S, "cached `ocp-verify solve`")):
         r = measured.get(key)
-        out.append({"target": f"{what} <= {limit:g} s",
-                    "measured": f"{r['seconds']:.3g} s wall (load {r.get('load_1min', float('nan')):.1f})" if r
-                                else "cold_start.csv absent",
+        text = f"{r['seconds']:.3g} s wall (load {r.get('load_1min', float('nan')):.1f})" if r else "cold_start.csv absent"
+        floor = measured.get("numba_floor")
+        if r and key == "cached_solve" and floor:
+            text += (f"; numba's own start (import, CPU target) {floor['seconds']:.3g} s of it, the project's "
+                     f"{r['seconds'] - floor['seconds']:.2g} s")
+        out.append({"target": f"{what} <= {limit:g} s", "measured": text,
                     "verdict": _verdict(r["seconds"] <= limit if r else None)})
     return out
+
+
+def per_iteration_target(line_search: list[dict] | None, config: str = "fast") -> dict:
+    """Issue 15's headline: the time per iteration on table1-complex-1…5 below tuned GRAMPC's, whose
+    5–7 µs the issue measured on this machine (GRAMPC is on no registry, so not in this run): the
+    whole solve's median over its iterations, against the lower end, 5 µs."""
+    rows = [r for r in line_search or [] if r["config"] == config and str(r["scenario"]).startswith("table1-complex")
+            and r["nit"] > 0]
+    target = f"time per iteration on table1-complex-1…5 <= {GRAMPC_US_PER_ITER:g} µs (tuned GRAMPC: 5–7 µs, the issue's figures)"
+    if not rows:
+        return {"target": target, "measured": "line_search.csv absent", "verdict": _verdict(None)}
+    per_iter = {r["scenario"]: r["median_s"] * 1e6 / r["nit"] for r in rows}
+    worst = max(per_iter, key=per_iter.get)
+    return {"target": target, "measured": f"worst {worst} {per_iter[worst]:.3g} µs; best {min(per_iter.values()):.3g} µs "
+                                          "(whole solve / nit)",
+            "verdict": _verdict(max(per_iter.values()) <= GRAMPC_US_PER_ITER)}
 
 
 # ---------------------------------------------------------------- sections
@@ -328,7 +350,8 @@ def _scaling_section(scaling: list[dict] | None, fits: list[dict] | None, direct
     for sweep in ("K", "N"):
         png = directory / f"scaling_{sweep}.png"
         if png.exists():
-            lines += [f"![scaling with {sweep}]({png.relative_to(out.parent).as_posix()})", ""]
+            link = Path(os.path.relpath(png, out.parent)).as_posix()   # the report may live elsewhere
+            lines += [f"![scaling with {sweep}]({link})", ""]
     points = {}
     for r in scaling:
         points.setdefault((r["sweep"], r["K"], r["N"], r["solver"]), []).append(r)

@@ -164,3 +164,38 @@ def test_the_ipopt_ratio_is_judged_for_both_timing_protocols():
     without = {t["target"]: t for t in issue15_targets([comparison_row("table1-easy-1", "table1-easy", 1e-4, 30.0, 5.0)],
                                                        None, None)}
     assert next(t for name, t in without.items() if "in blocks" in name)["verdict"] == "not measured"
+
+
+def test_the_time_per_iteration_is_judged_on_table1_complex_against_grampcs():
+    from benchmarks.report import per_iteration_target
+    def row(scenario, median_s, nit, config="fast"):
+        return {"scenario": scenario, "config": config, "median_s": median_s, "nit": nit}
+    fast = [row("table1-complex-1", 40e-6, 10), row("table1-complex-2", 90e-6, 20), row("fig1", 1e-3, 10),
+            row("table1-complex-3", 1e-3, 10, config="committed")]   # fig1 and other configs do not count
+    t = per_iteration_target(fast)
+    assert t["verdict"] == "PASS" and "worst table1-complex-2 4.5 µs" in t["measured"]
+    t = per_iteration_target(fast + [row("table1-complex-4", 120e-6, 20)])
+    assert t["verdict"] == "FAIL" and "worst table1-complex-4 6 µs" in t["measured"]
+    assert per_iteration_target(None)["verdict"] == "not measured"
+
+
+def test_the_cached_solve_shows_numbas_own_start_beside_it():
+    from benchmarks.report import issue15_targets
+    rows = [{"measure": "cached_solve", "what": "cached", "seconds": 1.1, "cpu_seconds": 1.0, "load_1min": 1.0},
+            {"measure": "numba_floor", "what": "numba", "seconds": 0.9, "cpu_seconds": 0.9, "load_1min": 1.0}]
+    cached = next(t for t in issue15_targets(None, None, rows) if "cached" in t["target"])
+    assert cached["verdict"] == "FAIL"
+    assert "numba's own start (import, CPU target) 0.9 s of it, the project's 0.2 s" in cached["measured"]
+
+
+def test_a_report_written_elsewhere_links_the_plots_relative_to_itself(tmp_path):
+    rows = [{"sweep": "K", "K": K, "N": 1, "seed": 0, "scenario": f"crossing-K{K}", "solver": "paper",
+             "status": "converged", "nit": 5, "nfev": 11, "cost": 0.1, "agreement": "reference", "repeats": 3,
+             "median_s": 1e-4 * K, "p95_s": 2e-4 * K, "min_s": 1e-4 * K, "max_s": 2e-4 * K, "setup_s": 0.0}
+            for K in (10, 20, 40)]
+    data = tmp_path / "rows"
+    data.mkdir()
+    write_rows(data / "scaling.csv", rows)
+    (data / "scaling_K.png").write_bytes(b"png")
+    text = build(data, tmp_path / "elsewhere" / "benchmark.md")
+    assert "![scaling with K](../rows/scaling_K.png)" in text
