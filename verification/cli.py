@@ -65,6 +65,11 @@ def cmd_solve(args) -> int:
     return EXIT_OK if result.success else EXIT_FAILED
 
 
+def _min_gamma(value: float) -> str:
+    """The closest approach gamma (3), or why there is none: no obstacle was ever in range."""
+    return "none (no obstacle)" if math.isnan(value) else f"{value:.3f}"
+
+
 def cmd_simulate(args) -> int:
     import math
     from closed_loop import RandomMotion, get_controller, run_closed_loop
@@ -94,7 +99,7 @@ def cmd_simulate(args) -> int:
         m = metrics(run)
         collided |= m["collision"]
         print(f"{spec:10s} steps {m['steps']}  collision {'YES at k=' + str(m['collision_steps']) if m['collision'] else 'no'}"
-              f"  min gamma {m['min_gamma']:.3f}  closed-loop J {m['closed_loop_cost']:.6g}"
+              f"  min gamma {_min_gamma(m['min_gamma'])}  closed-loop J {m['closed_loop_cost']:.6g}"
               f"  solve median {m['solve_time_median_s'] * 1e3:.3f} ms p95 {m['solve_time_p95_s'] * 1e3:.3f} ms"
               f" max {m['solve_time_max_s'] * 1e3:.3f} ms  budget hits {m['budget_hits']}  fallbacks {m['fallbacks']}")
         runs.append(run)

@@ -52,3 +52,8 @@ def test_simulate_bad_scenario_file(tmp_path, capsys):
     bad.write_text("horizon = 0\n")
     assert main(["simulate", str(bad), "--out", str(tmp_path)]) == 2
     assert str(bad) in capsys.readouterr().err
+
+
+def test_the_closest_approach_says_none_when_no_obstacle_was_in_range():
+    from verification.cli import _min_gamma
+    assert _min_gamma(float("nan")) == "none (no obstacle)" and _min_gamma(0.25) == "0.250"
