@@ -17,7 +17,11 @@ exceeded. What differs, each lever an option measured in `benchmarks/bench_line_
 * when the test fails, the next trial is the minimiser of the parabola through phi(lo),
   phi'(lo), phi(t) (lo the last point known to lie before the line minimum, initially 0), i.e.
   the quadratic interpolation of Sec. III-D, safeguarded into the bracket; while phi still
-  decreases with a steep slope the step at least doubles (the doubling of Sec. III-D).
+  decreases with a steep slope the step at least doubles (the doubling of Sec. III-D);
+* a trial that leaves J unchanged to its rounding while phi'(t) < 0 is too short to resolve,
+  not past the line minimum: the step grows a hundredfold (before any bracket). Without it, a
+  first estimate from a curvature fitted on a tiny step (1e-15, say) only shrank, and the search
+  failed along a descent direction (a perturbed copy of nl-bicycle-011, seed 4579844762937604264).
 
 The deviations from the paper: the line search reads the gradient at its trial points (the
 paper's search uses values only), and it stops at the first point that decreases enough instead
@@ -31,6 +35,10 @@ from numba import njit
 
 from .jit_options import IR_INLINE, KERNEL
 from .kernels import fused_evaluation, saturate_step
+
+
+# A trial whose J differs from the last point's by at most this, relative, is flat to J's rounding.
+_FLAT = 1e-15
 
 
 @njit(**IR_INLINE)
@@ -108,7 +116,13 @@ def fast_search(d, u, J0, direction, slope, t, max_evals, c1, eta, cubic, u_t, x
         decreases = Jt <= J0 + c1 * t * slope
         if decreases and abs(st) <= eta * abs(slope):
             return t, Jt, nev, 2.0 * (Jt - J0 - slope * t) / (t * t), True
-        if decreases and Jt < J_lo and st < 0.0:
+        flat = abs(Jt - J_lo) <= _FLAT * max(1.0, abs(J_lo))
+        if flat and st < 0.0 and not np.isfinite(hi):
+            # J did not change to its rounding while phi still descends: the step is below what
+            # J resolves (a first trial from a curvature fitted on a tiny step, say), not past
+            # the line minimum; shrinking would never resolve it, so grow it
+            t = 100.0 * t
+        elif decreases and Jt < J_lo and st < 0.0:
             # still before the line minimum: lo moves to t; the parabola through phi(lo),
             # phi'(lo), phi(t) would lie below t, so extrapolate with the slopes (secant on
             # phi'), at least doubling the step (Sec. III-D)

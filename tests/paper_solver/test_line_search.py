@@ -90,6 +90,29 @@ def test_every_fast_variant_keeps_iterates_feasible_and_monotone(guess, eta):
         assert np.all(h["u"] >= s.u_lower) and np.all(h["u"] <= s.u_upper)
 
 
+@pytest.mark.parametrize("name", ["fig1", "table1-complex-3"])
+@pytest.mark.parametrize("step", [1e-17, 1e-30])
+def test_a_first_trial_too_short_for_J_to_resolve_grows_instead_of_failing(name, step):
+    # a first step whose change of J is below its rounding looked past the line minimum, and the
+    # search shrank it until it gave up: line_search_failed at the start, along -gamma (it happened
+    # with a first estimate from a curvature fitted on a tiny step, on a perturbed nl-bicycle-011)
+    from ocp import load_bundled
+    s = load_bundled(name)
+    r = solve(s, options=PaperSolverOptions(initial_step=step))
+    assert r.status == "converged" and r.projected_gradient_inf <= 1e-5
+    np.testing.assert_allclose(r.cost, solve(s).cost, rtol=1e-6)
+
+
+def test_the_perturbed_copy_where_the_fast_search_failed_converges():
+    from verification.families import suite_scenarios
+    from verification.timing import perturbed_copy
+    s = dict((s.name, s) for _, s in suite_scenarios("default", families=["nonlinear"]))["nl-bicycle-011"]
+    copy = perturbed_copy(s, np.random.default_rng(4579844762937604264), 0.05)   # its seed in the timing row
+    r = solve(copy)
+    assert r.status == "converged" and r.projected_gradient_inf <= 1e-5
+    np.testing.assert_allclose(r.cost, solve(copy, options=FAITHFUL).cost, rtol=1e-6)
+
+
 @pytest.mark.parametrize("bad,match", [({"line_search": "exact"}, "line_search"), ({"ls_guess": "x"}, "ls_guess"),
                                        ({"ls_interpolation": "linear"}, "ls_interpolation"),
                                        ({"ls_c1": 0.7}, "ls_c1"), ({"ls_eta": 1e-5}, "ls_eta")])
