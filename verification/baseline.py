@@ -24,7 +24,7 @@ The same changes for the better are improvements, reported too.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -79,6 +79,7 @@ class Comparison:
     new_scenarios: list        # scenarios of this run the baseline does not have
     baseline_info: dict
     run_info: dict
+    uncompared: list = field(default_factory=list)   # (gap | cost, scenario): no number in the baseline
 
 
 def load_baseline(folder) -> pd.DataFrame:
@@ -95,18 +96,42 @@ def load_baseline(folder) -> pd.DataFrame:
     for candidate in (folder / "results.parquet", folder / "results.csv"):
         if candidate.is_file():
             try:
-                return read_rows(candidate)
+                frame = read_rows(candidate)
             except (ValueError, OSError, ImportError) as exc:
                 raise BaselineError(f"--baseline {folder}: {exc}") from None
+            return _with_roles(frame, candidate)
     for store in (folder / "store", folder):
         if (store / "manifest.json").is_file():
             try:
                 stored = read_store(store)
             except StoreError as exc:
                 raise BaselineError(f"--baseline {folder}: {exc}") from None
-            return _with_stored_policy(stored.frame(), stored.manifest)
+            return _with_stored_policy(_with_roles(stored.frame(), store), stored.manifest)
     raise BaselineError(f"--baseline {folder}: no results.csv, results.parquet or store/manifest.json there "
                         "(give the OUT folder of a gate/run, or its store)")
+
+
+def _with_roles(frame: pd.DataFrame, source: Path) -> pd.DataFrame:
+    """`frame`, if every row names its role: the comparisons pick the audited solver's rows
+    (gaps, costs, timing ratios) by role, so a row without one would silently leave them out."""
+    from .rows import ROLES
+    bad = frame[~frame["role"].isin(ROLES)]
+    if len(bad):
+        seen = sorted(set(bad["role"]))[:3]
+        raise BaselineError(f"--baseline {source}: column role is missing or not one of {', '.join(ROLES)} on "
+                            f"{len(bad)} of {len(frame)} rows (e.g. {', '.join(map(repr, seen))}): the audited "
+                            "solver's rows cannot be told from the reference's; give a run of this version")
+    # an answer that passed kkt_paper was finite and feasible, so its cost by the evaluator is a
+    # number: a blank there is an edited file, and it would leave the cost comparison out
+    kkt = frame[(frame["role"] == "audited") & (frame["check"] == "kkt_paper")]
+    verified = kkt.groupby("scenario", sort=False)["passed"].all()
+    costs = kkt.groupby("scenario", sort=False)["cost"].first().astype(float)
+    blank = sorted(verified[verified & ~np.isfinite(costs)].index)
+    if blank:
+        raise BaselineError(f"--baseline {source}: column cost is not a number on {len(blank)} scenarios whose "
+                            f"kkt_paper passed (e.g. {', '.join(blank[:3])}): such an answer has a cost; "
+                            "the file was edited")
+    return frame
 
 
 def _with_stored_policy(frame: pd.DataFrame, manifest: dict) -> pd.DataFrame:
@@ -172,7 +197,7 @@ def compare_runs(baseline: pd.DataFrame, run: pd.DataFrame, tolerances: Baseline
     """What got worse and what got better from `baseline` to `run` (module docstring)."""
     base, now = _audited_side(baseline), _audited_side(run)
     shared = set(base["scenario"]) & set(now["scenario"])
-    regressions, improvements = [], []
+    regressions, improvements, uncompared = [], [], []
     failing_before, failing_now = _failing_checks(baseline, expected), _failing_checks(run, expected)
     present_before = set(zip(base["scenario"], base["check"]))
     for scenario, check in sorted(failing_now - failing_before):
@@ -193,6 +218,8 @@ def compare_runs(baseline: pd.DataFrame, run: pd.DataFrame, tolerances: Baseline
              lambda a, b: (b - a) / max(1.0, abs(a)) > tolerances.cost_rtol)):
         for scenario in sorted(shared & set(values_before) & set(values_now)):
             a, b = values_before[scenario], values_now[scenario]
+            if not math.isfinite(a) and math.isfinite(b):
+                uncompared.append((kind, scenario))
             if math.isfinite(a) and not math.isfinite(b):
                 regressions.append(Change(kind, scenario, check, _fmt(a), _fmt(b), "no finite value now"))
             elif math.isfinite(a) and math.isfinite(b):
@@ -211,7 +238,7 @@ def compare_runs(baseline: pd.DataFrame, run: pd.DataFrame, tolerances: Baseline
             improvements.append(Change("timing", "(suite)", "timing", _fmt(ratio_before), _fmt(ratio_now), what))
     return Comparison(regressions, improvements, sorted(failing_before & failing_now),
                       sorted(set(base["scenario"]) - set(now["scenario"])),
-                      sorted(set(now["scenario"]) - set(base["scenario"])), _info(baseline), _info(run))
+                      sorted(set(now["scenario"]) - set(base["scenario"])), _info(baseline), _info(run), uncompared)
 
 
 def _failure_lines(frame: pd.DataFrame, scenario: str, check: str) -> list[str]:
@@ -253,7 +280,14 @@ def markdown(comparison: Comparison, baseline_dir, tolerances: BaselineTolerance
     lines += ["", "## Not compared", "",
               f"- {len(c.not_in_run)} baseline scenarios not in this run"
               + (f": {', '.join(c.not_in_run[:20])}{' …' if len(c.not_in_run) > 20 else ''}" if c.not_in_run else ""),
-              f"- {len(c.new_scenarios)} scenarios not in the baseline (their failures count as new)", ""]
+              f"- {len(c.new_scenarios)} scenarios not in the baseline (their failures count as new)"]
+    for kind in ("gap", "cost"):
+        names = [scenario for k, scenario in c.uncompared if k == kind]
+        if names:
+            lines.append(f"- {len(names)} scenarios whose {kind} in the baseline is not a number (its solve or its "
+                         f"best-known optimum failed there), so this run's {kind} was not compared: "
+                         f"{', '.join(names[:20])}{' …' if len(names) > 20 else ''}")
+    lines.append("")
     return "\n".join(lines)
 
 

@@ -163,6 +163,13 @@ def cmd_compare(args) -> int:
     if len(solvers) < 2:
         raise UsageError(f"compare needs at least two --solver, got {solvers}")
     run_config(args)
+    folders = {}
+    for spec in solvers:   # each solver's run goes to OUT/<slug>: two in one folder would overwrite
+        folders.setdefault(slug(spec), []).append(spec)
+    shared = [specs for specs in folders.values() if len(specs) > 1]
+    if shared:
+        raise UsageError(f"--solver {' and '.join(shared[0])} would both write to the folder {args.out}/"
+                         f"{slug(shared[0][0])}; name one of them otherwise")
     for spec in solvers:
         try:
             get_solver(spec)
@@ -170,7 +177,7 @@ def cmd_compare(args) -> int:
             raise UsageError(str(exc)) from None
     stop_all()
     out = Path(args.out)
-    frames, passed = {}, True
+    frames, passed, not_run = {}, True, {}
     for spec in solvers:
         run = argparse.Namespace(**vars(args))
         run.out, run.junit = str(out / slug(spec)), None
@@ -179,9 +186,9 @@ def cmd_compare(args) -> int:
         from .policy import gate_failures
         ok = not gate_failures(frame).any() and not missing
         passed &= ok
-        print(f"{spec:28s} {'PASS' if ok else 'FAIL'}  ({seconds:.1f} s of sweep)")
-        frames[spec] = frame
-    written = write_comparison(frames, out)
+        print(f"{spec:28s} {'PASS' if ok else 'INCOMPLETE' if missing else 'FAIL'}  ({seconds:.1f} s of sweep)")
+        frames[spec], not_run[spec] = frame, int(missing)
+    written = write_comparison(frames, out, not_run)
     print(f"comparison in {written[0]}")
     return EXIT_OK if passed else EXIT_FAILED
 

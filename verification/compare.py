@@ -93,19 +93,26 @@ def worst_cases(frames: dict[str, pd.DataFrame], n: int = 3) -> pd.DataFrame:
     return pd.DataFrame(records, columns=["solver", "family", "scenario", "gap", "failing_checks"])
 
 
-def write_comparison(frames: dict[str, pd.DataFrame], out: Path) -> list[Path]:
-    """``compare.md``, ``compare.html``, ``compare.csv`` (the family table) and the profile plot
-    ``compare_plots/performance_profile.png`` in `out`."""
-    from .plots import plot_performance_profile
+def _verdict(frame: pd.DataFrame, missing: int) -> str:
     from .policy import gate_failures
+    failing = int(gate_failures(frame).sum())
+    if missing:   # chunks never run: nothing is known of their scenarios
+        return f"INCOMPLETE ({missing} chunks not run; {failing} failing rows in the rest)"
+    return f"{'FAIL' if failing else 'PASS'} ({failing} failing rows)"
+
+
+def write_comparison(frames: dict[str, pd.DataFrame], out: Path, missing: dict[str, int] | None = None) -> list[Path]:
+    """``compare.md``, ``compare.html``, ``compare.csv`` (the family table) and the profile plot
+    ``compare_plots/performance_profile.png`` in `out`; `missing`: per solver, the chunks of its
+    sweep that were not run (its verdict is then INCOMPLETE, not PASS)."""
+    from .plots import plot_performance_profile
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     families = family_table(frames)
     everything = pd.concat([normalize(f) for f in frames.values()], ignore_index=True)
     profile = plot_performance_profile(everything, out / "compare_plots" / "performance_profile.png",
                                        solvers=tuple(frames))
-    verdicts = [f"{solver}: {'PASS' if not gate_failures(f).any() else 'FAIL'} "
-                f"({int(gate_failures(f).sum())} failing rows)" for solver, f in frames.items()]
+    verdicts = [f"{solver}: {_verdict(f, (missing or {}).get(solver, 0))}" for solver, f in frames.items()]
     reference = roles(next(iter(frames.values())))[1]
     blocks = [("h1", "Comparison of " + ", ".join(frames))] + [("p", v) for v in verdicts] + [
         ("p", f"Each solver audited on the same suite against the same reference ({reference}); "

@@ -135,6 +135,10 @@ def gate(args, audited: str) -> int:
         print(f"baseline {args.baseline}: {len(comparison.regressions)} regressions, "
               f"{len(comparison.improvements)} improvements, {len(comparison.known_failures)} failing in both "
               f"(in {written[0]})")
+        if comparison.uncompared:
+            print(f"  not compared: {len(comparison.uncompared)} gaps or costs that are not a number in the baseline "
+                  f"({', '.join(f'{k} on {s}' for k, s in comparison.uncompared[:5])}"
+                  f"{' …' if len(comparison.uncompared) > 5 else ''})")
         for c in comparison.regressions[:SHOWN]:
             print(f"  REGRESSION {c.kind} {c.check} on {c.scenario}: {c.before} -> {c.after} {c.detail}"[:300])
         for c in comparison.improvements[:SHOWN]:

@@ -36,6 +36,19 @@ def _share_over(values: pd.Series, tolerance: float) -> float:
     return float((~(values <= tolerance)).mean()) if len(values) else math.nan
 
 
+# The reference's checks that verify its answer: a scenario where one of them failed (IPOPT stopped
+# at max_iter on a saddle, say) is no evidence of how often a good local method misses the best
+# known optimum, so it does not raise the audited solver's allowed share.
+VERIFYING_CHECKS = ("consistency", "kkt_ipopt", "second_order")
+
+
+def _unverified_reference(frame: pd.DataFrame, reference: str) -> set:
+    """The scenarios on which the reference's answer failed one of `VERIFYING_CHECKS`."""
+    of_reference = frame["role"] == "reference" if (frame["role"] != "").any() else frame["solver"] == reference
+    failed = frame[of_reference & frame["check"].isin(VERIFYING_CHECKS) & ~frame["passed"].astype(bool)]
+    return set(failed["scenario"])
+
+
 def policy_rows(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipopt") -> list[dict]:
     """One ``gap_policy`` row per (solver, gap check) with judged gaps (a finite tolerance; the
     reference's gaps and those without a best-known optimum are informational and not judged):
@@ -55,7 +68,8 @@ def policy_rows(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipopt"
         allowed, why = policy.share, f"share {policy.share:g}"
         if check == "optimality_gap":   # the reference from its one start, on the same scenarios
             of_reference = gaps["role"] == "reference" if (gaps["role"] != "").any() else gaps["solver"] == reference
-            ref = gaps[(gaps["check"] == check) & of_reference & gaps["scenario"].isin(rows["scenario"])]
+            verified = rows["scenario"][~rows["scenario"].isin(_unverified_reference(frame, reference))]
+            ref = gaps[(gaps["check"] == check) & of_reference & gaps["scenario"].isin(verified)]
             ref_share = _share_over(ref["value"], tolerance)
             if math.isfinite(ref_share) and ref_share + policy.share_margin > allowed:
                 allowed = ref_share + policy.share_margin

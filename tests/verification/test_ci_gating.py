@@ -94,6 +94,36 @@ def test_a_folder_without_a_run_is_a_usage_error(tmp_path):
     assert main(["gate", "--no-plots", "--suite", "paper", "--out", str(tmp_path / "o"), "--baseline", str(tmp_path)]) == 2
 
 
+def test_a_baseline_without_roles_is_a_usage_error_not_a_silent_pass(paper_reference, tmp_path):
+    # without roles, the gap, cost and timing comparisons would find no audited rows and compare nothing
+    _, rows = paper_reference
+    rows.drop(columns=["role"]).to_csv(tmp_path / "results.csv", index=False)
+    with pytest.raises(BaselineError, match=r"results.csv: column role is missing or not one of audited"):
+        load_baseline(tmp_path)
+    assert main(["gate", "--no-plots", "--suite", "paper", "--out", str(tmp_path / "o"), "--baseline", str(tmp_path)]) == 2
+
+
+def test_a_baseline_with_a_blank_cost_where_kkt_passed_is_a_usage_error(paper_reference, tmp_path):
+    _, rows = paper_reference
+    rows = rows.copy()
+    rows.loc[(rows["scenario"] == "fig1") & (rows["role"] == "audited"), "cost"] = float("nan")
+    rows.to_csv(tmp_path / "results.csv", index=False)
+    with pytest.raises(BaselineError, match=r"column cost is not a number on 1 scenarios whose kkt_paper passed \(e.g. fig1\)"):
+        load_baseline(tmp_path)
+
+
+def test_gaps_and_costs_the_baseline_has_no_number_for_are_listed_as_not_compared(paper_reference):
+    from verification.baseline import markdown
+    _, rows = paper_reference
+    base = rows.copy()
+    gap = (base["scenario"] == "fig2a") & (base["check"] == "optimality_gap") & (base["role"] == "audited")
+    base.loc[gap, "value"] = float("nan")
+    comparison = compare_runs(recompute_passed(base), rows)
+    assert comparison.uncompared == [("gap", "fig2a")] and comparison.regressions == []
+    text = markdown(comparison, "base", BaselineTolerances())
+    assert "1 scenarios whose gap in the baseline is not a number" in text and "fig2a" in text
+
+
 # -- expected failures ---------------------------------------------------------------------------
 
 def test_expected_failures_skip_listed_failures_and_report_unexpected_passes(paper_reference, tmp_path):

@@ -64,6 +64,23 @@ def test_compare_needs_two_solvers(tmp_path):
     assert main(["compare", "--no-plots", "--solver", "paper", "--suite", "paper", "--out", str(tmp_path)]) == 2
 
 
+def test_two_solvers_whose_folders_would_collide_are_a_usage_error(tmp_path, capsys):
+    # pk.b_c:d and pk.b:c_d both make the folder pk.b_c_d: the second run would replace the first's
+    assert main(["compare", "--no-plots", "--solver", "pk.b_c:d", "--solver", "pk.b:c_d", "--suite", "paper",
+                 "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "pk.b_c:d and pk.b:c_d" in err[0] and "pk.b_c_d" in err[0]
+
+
+def test_the_comparison_of_an_incomplete_run_says_incomplete_not_pass(paper_reference, tmp_path):
+    from verification.compare import write_comparison
+    _, rows = paper_reference
+    write_comparison({"paper": rows, "other": rows}, tmp_path, {"paper": 2, "other": 0})
+    text = (tmp_path / "compare.md").read_text()
+    assert "paper: INCOMPLETE (2 chunks not run; 0 failing rows in the rest)" in text
+    assert "other: PASS (0 failing rows)" in text
+
+
 def test_run_suite_returns_the_rows_of_the_cli(paper_reference, fast_config_file):
     result = run_suite("paper", solvers=["paper"], reference="ipopt", jobs=1, config=fast_config_file, chunk_size=3)
     assert result.passed and result.summary().startswith("**PASS**")

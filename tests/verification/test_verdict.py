@@ -192,6 +192,20 @@ def test_the_gap_policy_allows_a_share_and_the_references_own_misses():
     assert with_policy(hard, policy)["check"].eq(POLICY_CHECK).sum() == 1   # recomputed, not appended twice
 
 
+def test_the_references_unverified_answers_do_not_widen_the_allowed_share():
+    # the reference "misses" on half the scenarios, but there its own answer failed kkt_ipopt (IPOPT
+    # stopped at max_iter on a saddle): no evidence that a good local method misses there
+    policy = GapPolicy(tolerance=1e-3, share=0.15, share_margin=0.05)
+    frame = _gap_frame([0.1] * 5 + [0.0] * 5, [0.1] * 5 + [0.0] * 5)
+    failed = frame[(frame["solver"] == "ipopt") & (frame["value"] > 0)].assign(
+        check="kkt_ipopt", quantity="converged_status", value=1.0, tolerance=0.0, passed=False)
+    judged = with_policy(pd.concat([frame, failed], ignore_index=True), policy)
+    row = judged[judged["check"] == POLICY_CHECK].iloc[0]
+    assert not row["passed"] and row["tolerance"] == 0.15 and "share 0.15" in row["detail"]
+    # the same misses by a reference whose answers are verified widen it, as before
+    assert with_policy(frame, policy)[lambda f: f["check"] == POLICY_CHECK]["passed"].all()
+
+
 # -- perturbed timing ----------------------------------------------------------------------------
 
 def test_perturbed_copies_move_x0_and_the_obstacles_within_the_size():
