@@ -178,6 +178,15 @@ def _close_fds(keep: set[int]) -> None:
                 pass
 
 
+def _real_array(value) -> np.ndarray:
+    """`value` as a float array, if it holds real numbers (integers or floats): a complex value
+    would lose its imaginary part and a string would be parsed, silently (TypeError otherwise)."""
+    array = np.asarray(value)
+    if array.dtype.kind not in "iuf":
+        raise TypeError(f"not real numbers (dtype {array.dtype})")
+    return array.astype(float)
+
+
 def _plain(returned) -> dict:
     """What crosses back to the verifier, as JSON-ready data: only the fields the suite reads.
     A field that is not what it should be travels as a short repr (for the error message)."""
@@ -188,9 +197,9 @@ def _plain(returned) -> dict:
             if value is None:
                 pass
             elif name in ("u", "x"):
-                value = np.asarray(value, dtype=float).tolist()
+                value = _real_array(value).tolist()
             elif name == "cost":
-                value = float(value)
+                value = float(_real_array(value).item())   # one real number: "0.5" and 1j are not costs
             elif name == "status":
                 value = str.__str__(str(value))  # a plain str, whatever subclass __str__ returned
             else:

@@ -99,28 +99,58 @@ def load_baseline(folder) -> pd.DataFrame:
                 frame = read_rows(candidate)
             except (ValueError, OSError, ImportError) as exc:
                 raise BaselineError(f"--baseline {folder}: {exc}") from None
-            return _with_roles(frame, candidate)
+            return _checked(frame, candidate)
     for store in (folder / "store", folder):
         if (store / "manifest.json").is_file():
             try:
                 stored = read_store(store)
             except StoreError as exc:
                 raise BaselineError(f"--baseline {folder}: {exc}") from None
-            return _with_stored_policy(_with_roles(stored.frame(), store), stored.manifest)
+            return with_stored_policy(_checked(stored.frame(), store), stored.manifest)
     raise BaselineError(f"--baseline {folder}: no results.csv, results.parquet or store/manifest.json there "
                         "(give the OUT folder of a gate/run, or its store)")
 
 
-def _with_roles(frame: pd.DataFrame, source: Path) -> pd.DataFrame:
-    """`frame`, if every row names its role: the comparisons pick the audited solver's rows
-    (gaps, costs, timing ratios) by role, so a row without one would silently leave them out."""
-    from .rows import ROLES
-    bad = frame[~frame["role"].isin(ROLES)]
-    if len(bad):
-        seen = sorted(set(bad["role"]))[:3]
-        raise BaselineError(f"--baseline {source}: column role is missing or not one of {', '.join(ROLES)} on "
-                            f"{len(bad)} of {len(frame)} rows (e.g. {', '.join(map(repr, seen))}): the audited "
-                            "solver's rows cannot be told from the reference's; give a run of this version")
+def baseline_manifest(folder) -> dict | None:
+    """The store manifest of the baseline run in `folder` (what it swept: suite, seed, families),
+    None when there is none to read."""
+    import json
+    for path in (Path(folder) / "store" / "manifest.json", Path(folder) / "manifest.json"):
+        if path.is_file():
+            try:
+                manifest = json.loads(path.read_text(encoding="utf-8"))
+            except (OSError, ValueError):
+                return None
+            return manifest if isinstance(manifest, dict) else None
+    return None
+
+
+def other_problems(manifest: dict | None, suite: str, seed: int, families) -> list[str]:
+    """The scenario names the baseline's sweep and this one share that name other problems (a
+    random family drawn with another seed, say): they cannot be compared by name."""
+    from .families import suite_scenarios
+    if not manifest:
+        return []
+    theirs_key = (manifest.get("suite"), manifest.get("seed"), manifest.get("families"))
+    if theirs_key == (suite, seed, list(families) if families else None):
+        return []
+    try:
+        theirs = {s.name: s for _, s in suite_scenarios(*theirs_key)}
+    except (KeyError, ValueError, TypeError):   # a suite or family this version does not know
+        return []
+    ours = {s.name: s for _, s in suite_scenarios(suite, seed, families)}
+    return sorted(name for name in theirs.keys() & ours.keys() if theirs[name] != ours[name])
+
+
+def _checked(frame: pd.DataFrame, source: Path) -> pd.DataFrame:
+    """`frame`, if its rows are shaped like a run's (`rows.structure_problems`): the comparisons
+    pick the audited solver's rows (gaps, costs, timing ratios) by role, so a row without one, or
+    relabelled, would silently leave them out."""
+    from .rows import structure_problems
+    problems = structure_problems(frame)
+    if problems:
+        raise BaselineError(f"--baseline {source}: not a run's rows: {'; '.join(problems)} (a file from before "
+                            "roles were recorded, or an edited one: give a run of this version)")
     # an answer that passed kkt_paper was finite and feasible, so its cost by the evaluator is a
     # number: a blank there is an edited file, and it would leave the cost comparison out
     kkt = frame[(frame["role"] == "audited") & (frame["check"] == "kkt_paper")]
@@ -134,8 +164,9 @@ def _with_roles(frame: pd.DataFrame, source: Path) -> pd.DataFrame:
     return frame
 
 
-def _with_stored_policy(frame: pd.DataFrame, manifest: dict) -> pd.DataFrame:
-    """A store's rows with their gap-policy rows, computed with the store's own policy."""
+def with_stored_policy(frame: pd.DataFrame, manifest: dict) -> pd.DataFrame:
+    """A run's rows with their gap-policy rows computed again, with the policy and reference its
+    store's manifest names (the defaults without one)."""
     from .policy import with_policy
     from .tolerances import GapPolicy
     stored = (manifest.get("config") or {}).get("gap_policy") or {}
@@ -263,11 +294,15 @@ def markdown(comparison: Comparison, baseline_dir, tolerances: BaselineTolerance
                else "**PASS: no regressions**")
     lines = ["# ocp-verify gate: this run against the baseline", "",
              f"{verdict}, {len(c.improvements)} improvement{'s' if len(c.improvements) != 1 else ''}.", "",
-             f"- baseline: `{baseline_dir}` (revision {b['revision']}, suite {b['suite']}, audited {b['audited']}, "
-             f"{b['scenarios']} scenarios)",
-             f"- this run: revision {r['revision']}, suite {r['suite']}, audited {r['audited']}, {r['scenarios']} scenarios",
+             f"- baseline: `{baseline_dir}` (revision {b['revision']}, suite {b['suite']}, seed {b.get('seed', '?')}, "
+             f"audited {b['audited']}, {b['scenarios']} scenarios)",
+             f"- this run: revision {r['revision']}, suite {r['suite']}, seed {r.get('seed', '?')}, audited {r['audited']}, "
+             f"{r['scenarios']} scenarios",
              f"- tolerances: gap +{tolerances.gap:g}, cost +{tolerances.cost_rtol:g}·max(1, |J|), "
              f"timing ratio audited/reference x{tolerances.timing_ratio:g}", ""]
+    if b.get("seed", "?") == "?":
+        lines[-1:-1] = ["- note: the baseline folder has no store/manifest.json, so whether its scenarios of a name "
+                        "are this run's (the same seed) was not checked"]
     if b["suite"] != r["suite"]:
         lines[-1:-1] = [f"- note: the baseline is of suite {b['suite']}, this run of {r['suite']}: "
                         "only the scenarios of both are compared"]

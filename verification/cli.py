@@ -217,13 +217,21 @@ def cmd_faults(args) -> int:
 
 
 def cmd_report(args) -> int:
+    from .baseline import baseline_manifest, with_stored_policy
     from .report import build_reports
-    from .rows import read_rows
+    from .rows import read_rows, structure_problems
     folder = Path(args.dir)
     try:
         frame = read_rows(folder)
     except (FileNotFoundError, ValueError) as exc:
         raise UsageError(str(exc)) from None
+    problems = structure_problems(frame)
+    if problems:
+        source = folder / "results.csv" if folder.is_dir() else folder
+        raise UsageError(f"{source}: not a run's rows: {'; '.join(problems)}")
+    # the gap-policy rows judge the gap rows: made again from them (with the run's own policy when
+    # its store says which), never taken from the file
+    frame = with_stored_policy(frame, baseline_manifest(folder if folder.is_dir() else folder.parent) or {})
     traj_file = folder / "trajectories.json"
     trajectories = json.loads(traj_file.read_text()) if traj_file.is_file() else None
     written = build_reports(frame, Path(args.out or folder), trajectories)

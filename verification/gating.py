@@ -107,7 +107,8 @@ def print_verdict(v: Verdict, frame: pd.DataFrame, seconds: float, out=None) -> 
 def gate(args, audited: str) -> int:
     """``gate``/``audit``: the sweep, the verdict (with expected failures, against a baseline when
     given), the summary, regressions.md; returns the exit code."""
-    from .baseline import BaselineError, BaselineTolerances, compare_runs, load_baseline, markdown, write_markdown
+    from .baseline import (BaselineError, BaselineTolerances, baseline_manifest, compare_runs, load_baseline, markdown,
+                           other_problems, write_markdown)
     from .sweep import print_missing, sweep
     from .validate import UsageError
     from .expected import ExpectedFailuresError, load_expected
@@ -123,6 +124,12 @@ def gate(args, audited: str) -> int:
         baseline = load_baseline(args.baseline) if args.baseline else None
     except (ExpectedFailuresError, BaselineError) as exc:
         raise UsageError(str(exc)) from None
+    manifest = baseline_manifest(args.baseline) if args.baseline else None
+    others = other_problems(manifest, args.suite, args.seed, args.family)
+    if others:   # compared by name, they would be regressions or hidden failures of another problem
+        raise UsageError(f"--baseline {args.baseline}: {len(others)} of its scenarios have the names of other problems "
+                         f"in this run (its suite {manifest.get('suite')} seed {manifest.get('seed')}, this run's suite "
+                         f"{args.suite} seed {args.seed}; e.g. {', '.join(others[:3])}): compare runs of the same seed")
     junit = Path(args.junit) if args.junit else Path(args.out) / "junit.xml"
     frame, seconds, missing = sweep(args, audited, expected=expected, strict=args.strict_expected)
     v = verdict(frame, expected, args.strict_expected, missing)
@@ -130,6 +137,8 @@ def gate(args, audited: str) -> int:
     print_missing(missing, args.out)
     if baseline is not None:
         comparison = compare_runs(baseline, frame, tolerances, expected)
+        comparison.baseline_info["seed"] = manifest.get("seed", "?") if manifest else "?"
+        comparison.run_info["seed"] = args.seed
         v.regressions = comparison.regressions
         written = write_markdown(markdown(comparison, args.baseline, tolerances), Path(args.out), os.environ)
         print(f"baseline {args.baseline}: {len(comparison.regressions)} regressions, "

@@ -153,3 +153,51 @@ def read_rows(path: Path, data: bytes | None = None) -> pd.DataFrame:
     frame["status"] = frame["status"].fillna("").astype(str)
     frame["role"] = frame["role"].fillna("").astype(str)
     return recompute_passed(frame[COLUMNS])  # the verdict is the numbers', never the file's word
+
+
+def structure_problems(frame: pd.DataFrame) -> list[str]:
+    """What makes `frame` unlike any run's rows (empty when nothing): the cheap tests of an edited
+    results file that `passed`, recomputed from value and tolerance, cannot see.
+
+    - every role one of `ROLES`;
+    - no value of -inf (no check measures one; it passes any tolerance);
+    - one row per (scenario, solver, role, check, quantity), identical copies aside;
+    - each registered check only in the roles it runs for (`check_registry`): kkt_paper is the
+      audited solver's, kkt_ipopt the reference's, and so on;
+    - a solver with rows of both roles (a reference audited against itself) has, for the checks
+      both roles run, each reference row's audited twin: a relabelled row has none.
+    """
+    from .check_registry import REGISTRY
+    problems = []
+    bad = frame[~frame["role"].isin(ROLES)]
+    if len(bad):
+        problems.append(f"column role is missing or not one of {', '.join(ROLES)} on {len(bad)} rows "
+                        f"(e.g. {', '.join(map(repr, sorted(set(bad['role']))[:3]))})")
+    low = frame[np.isneginf(frame["value"].astype(float))]
+    if len(low):
+        problems.append(f"value is -inf on {len(low)} rows (e.g. {low['check'].iloc[0]}/{low['quantity'].iloc[0]} "
+                        f"on {low['scenario'].iloc[0]}): no check measures -inf")
+    key = ["scenario", "solver", "role", "check", "quantity"]
+    distinct = frame.drop_duplicates(subset=key + ["value", "tolerance"])
+    twice = distinct[distinct.duplicated(subset=key, keep=False)]
+    if len(twice):
+        first = twice.iloc[0]
+        problems.append(f"{len(twice)} rows share (scenario, solver, role, check, quantity) with other values "
+                        f"(e.g. {first['check']}/{first['quantity']} of {first['solver']} on {first['scenario']})")
+    roles_of = {c.name: set(c.roles) for c in REGISTRY}
+    misplaced = frame[[check in roles_of and role in ROLES and role not in roles_of[check]
+                       for check, role in zip(frame["check"], frame["role"])]]
+    if len(misplaced):
+        first = misplaced.iloc[0]
+        problems.append(f"{len(misplaced)} rows of a check in a role it does not run for (e.g. {first['check']} "
+                        f"as {first['role']!r}; it runs for {', '.join(sorted(roles_of[first['check']]))})")
+    both = {c.name for c in REGISTRY if {"audited", "reference"} <= set(c.roles)}
+    audited = set(zip(*[frame.loc[frame["role"] == "audited", k] for k in key[:2] + key[3:]]))
+    reference = frame[(frame["role"] == "reference") & frame["check"].isin(both)
+                      & frame["solver"].isin(set(frame.loc[frame["role"] == "audited", "solver"]))]
+    orphans = [r for r in zip(*[reference[k] for k in key[:2] + key[3:]]) if r not in audited]
+    if orphans:
+        problems.append(f"{len(orphans)} reference rows of the audited solver {orphans[0][1]} have no audited twin "
+                        f"(e.g. {orphans[0][2]} on {orphans[0][0]})")
+    return problems
+

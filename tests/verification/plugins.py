@@ -148,3 +148,19 @@ def huge_u(scenario):
     u = solve(scenario).u.tolist()
     u[0][0] = 10**400
     return SimpleNamespace(u=u, status="converged")
+
+
+def complex_u(scenario):
+    """u with an imaginary part: numpy would cast it to its real part, silently."""
+    return SimpleNamespace(u=solve(scenario).u + 1e-3j, status="converged")
+
+
+def string_cost(scenario):
+    """A cost given as the text "0.5": float() would parse it."""
+    r = solve(scenario)
+    return SimpleNamespace(u=r.u, status=r.status, cost="0.5")
+
+
+def string_u(scenario):
+    """u as a list of lists of strings: numpy would parse them as floats."""
+    return SimpleNamespace(u=[[str(v) for v in row] for row in solve(scenario).u], status="converged")

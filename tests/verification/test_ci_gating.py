@@ -98,7 +98,7 @@ def test_a_baseline_without_roles_is_a_usage_error_not_a_silent_pass(paper_refer
     # without roles, the gap, cost and timing comparisons would find no audited rows and compare nothing
     _, rows = paper_reference
     rows.drop(columns=["role"]).to_csv(tmp_path / "results.csv", index=False)
-    with pytest.raises(BaselineError, match=r"results.csv: column role is missing or not one of audited"):
+    with pytest.raises(BaselineError, match=r"results.csv: not a run's rows: column role is missing or not one of audited"):
         load_baseline(tmp_path)
     assert main(["gate", "--no-plots", "--suite", "paper", "--out", str(tmp_path / "o"), "--baseline", str(tmp_path)]) == 2
 
@@ -122,6 +122,29 @@ def test_gaps_and_costs_the_baseline_has_no_number_for_are_listed_as_not_compare
     assert comparison.uncompared == [("gap", "fig2a")] and comparison.regressions == []
     text = markdown(comparison, "base", BaselineTolerances())
     assert "1 scenarios whose gap in the baseline is not a number" in text and "fig2a" in text
+
+
+def test_a_baseline_of_another_seed_names_other_problems_and_is_refused(paper_reference, tmp_path, capsys):
+    from verification.baseline import other_problems
+    drawn = {"suite": "paper", "seed": 1, "families": ["random_m1"]}
+    others = other_problems(drawn, "paper", 0, ["random_m1"])
+    assert "m1-005" in others and len(others) == len(suite_scenarios("paper", 0, ["random_m1"]))
+    assert other_problems(drawn, "paper", 1, ["random_m1"]) == []          # the same draw
+    assert other_problems(dict(drawn, families=["paper"]), "paper", 0, ["paper"]) == []   # the seed draws nothing there
+    assert other_problems(None, "paper", 0, None) == []
+    # at the command line: refused before the sweep, naming both seeds
+    out, _ = paper_reference
+    manifest = out / "store" / "manifest.json"
+    import json
+    base = tmp_path / "base"
+    (base / "store").mkdir(parents=True)
+    (base / "results.csv").write_bytes((out / "results.csv").read_bytes())
+    (base / "store" / "manifest.json").write_text(json.dumps(dict(json.loads(manifest.read_text()), seed=1,
+                                                                   families=["random_m1"])))
+    assert main(["gate", "--no-plots", "--suite", "paper", "--family", "random_m1", "--out", str(tmp_path / "o"),
+                 "--baseline", str(base)]) == 2
+    err = capsys.readouterr().err
+    assert "its suite paper seed 1, this run's suite paper seed 0" in err and "m1-0" in err
 
 
 # -- expected failures ---------------------------------------------------------------------------

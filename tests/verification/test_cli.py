@@ -3,6 +3,7 @@ and one-line errors for bad input."""
 import json
 import xml.etree.ElementTree as ET
 
+import numpy as np
 import pytest
 
 from verification.cli import main
@@ -38,6 +39,54 @@ def test_report_rebuilds_the_same_tables_from_saved_rows(paper_reference, tmp_pa
     assert main(["report", str(out), "--out", str(tmp_path)]) == 0
     assert (tmp_path / "summary.md").read_text() == (out / "summary.md").read_text()
     assert (tmp_path / "table1.md").read_text() == (out / "table1.md").read_text()
+
+
+def _edited(out, tmp_path, edit):
+    from verification.rows import write_rows
+    frame = read_rows(out)
+    folder = tmp_path / "edited"
+    write_rows(edit(frame.copy()), folder)
+    return folder
+
+
+def _relabel_failing(frame):
+    failing = ~frame["passed"] & (frame["role"] == "audited")
+    frame.loc[failing, "role"] = "reference"            # would be inconclusive: the reference's failures
+    return frame
+
+
+def _rename_to_gap(frame):
+    failing = ~frame["passed"] & (frame["role"] == "audited")
+    frame.loc[failing, ["check", "quantity"]] = ["optimality_gap", "gap"]   # judged by the policy only
+    return frame
+
+
+def _minus_inf(frame):
+    failing = ~frame["passed"]
+    frame.loc[failing, "value"] = -np.inf                # passes any tolerance
+    return frame
+
+
+@pytest.mark.parametrize("edit, words", [(_relabel_failing, "kkt_paper as 'reference'"),
+                                         (_rename_to_gap, "share (scenario, solver, role, check, quantity)"),
+                                         (_minus_inf, "value is -inf")])
+def test_report_refuses_rows_edited_to_hide_a_failure(tmp_path, fast_config, capsys, edit, words):
+    out = tmp_path / "run"
+    assert main(["audit", "--no-plots", "--solver", "tests.verification.plugins:standing_still", "--suite", "paper",
+                 "--family", "paper", "--out", str(out), "--jobs", "1", "--config", fast_config]) == 1
+    capsys.readouterr()
+    assert main(["report", str(_edited(out, tmp_path, edit))]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "not a run's rows" in err[0] and words in err[0]
+
+
+def test_report_makes_the_gap_policy_rows_again(paper_reference, tmp_path):
+    out = paper_reference[0]
+    from verification.policy import POLICY_CHECK
+    dropped = _edited(out, tmp_path, lambda f: f[f["check"] != POLICY_CHECK])
+    assert main(["report", str(dropped), "--out", str(tmp_path / "again")]) == 0
+    tables = lambda folder: (folder / "summary.md").read_text().split("Plots")[0]   # noqa: E731 (no trajectories.json here)
+    assert POLICY_CHECK in tables(out) and tables(tmp_path / "again") == tables(out)
 
 
 def test_audit_of_a_wrong_solver_fails_with_the_catching_checks(tmp_path, fast_config):

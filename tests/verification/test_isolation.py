@@ -67,6 +67,14 @@ def test_integers_beyond_float64_are_not_numbers_not_a_crash(scenario, capsys):
     assert "internal error" not in capsys.readouterr().err
 
 
+def test_complex_or_text_values_are_not_numbers_not_their_real_part(scenario):
+    for name in ("complex_u", "string_u"):
+        r = get_solver(P + name, time_limit_s=30)(scenario)
+        assert r.status == "error" and "'u' is not numeric" in r.message, name
+    r = get_solver(P + "string_cost", time_limit_s=30)(scenario)
+    assert r.status == "converged" and np.isnan(r.extra["reported_cost"])   # "0.5" is not a cost
+
+
 def test_the_suite_goes_on_past_a_hanging_plugin(tmp_path):
     config = tmp_path / "c.toml"
     config.write_text("[limits]\nsolve_time_s = 0.15\n[timing]\nrepeats = 1\n")
