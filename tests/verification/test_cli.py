@@ -67,15 +67,21 @@ def _minus_inf(frame):
     return frame
 
 
+@pytest.fixture(scope="module")
+def failing_run(tmp_path_factory, fast_config):
+    """The output folder of an audit that fails (a solver that stands still)."""
+    out = tmp_path_factory.mktemp("failing")
+    assert main(["audit", "--no-plots", "--solver", "tests.verification.plugins:standing_still", "--suite", "paper",
+                 "--family", "paper", "--out", str(out), "--jobs", "1", "--config", fast_config]) == 1
+    return out
+
+
 @pytest.mark.parametrize("edit, words", [(_relabel_failing, "kkt_paper as 'reference'"),
                                          (_rename_to_gap, "share (scenario, solver, role, check, quantity)"),
                                          (_minus_inf, "value is -inf")])
-def test_report_refuses_rows_edited_to_hide_a_failure(tmp_path, fast_config, capsys, edit, words):
-    out = tmp_path / "run"
-    assert main(["audit", "--no-plots", "--solver", "tests.verification.plugins:standing_still", "--suite", "paper",
-                 "--family", "paper", "--out", str(out), "--jobs", "1", "--config", fast_config]) == 1
+def test_report_refuses_rows_edited_to_hide_a_failure(failing_run, tmp_path, capsys, edit, words):
     capsys.readouterr()
-    assert main(["report", str(_edited(out, tmp_path, edit))]) == 2
+    assert main(["report", str(_edited(failing_run, tmp_path, edit))]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "not a run's rows" in err[0] and words in err[0]
 
