@@ -72,7 +72,7 @@ def run(out_dir: Path, scenario: str = "fig1", repeats: int = 5, per_model: bool
 
     def row(measure, what, wall, cpu):
         rows.append({"measure": measure, "what": what, "seconds": wall, "cpu_seconds": cpu,
-                     "load_1min": os.getloadavg()[0]})
+                     "load_1min": os.getloadavg()[0], "measured_utc": time.strftime("%Y-%m-%d %H:%M", time.gmtime())})
 
     cold = []
     for _ in range(cold_repeats):

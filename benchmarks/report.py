@@ -441,9 +441,11 @@ def _cold_start_section(rows: list[dict] | None) -> list[str]:
     targets = {"cold_solve": COLD_SOLVE_TARGET_S, "installed_solve": COLD_SOLVE_TARGET_S,
                "cached_solve": CACHED_SOLVE_TARGET_S,
                "cold_gate": COLD_GATE_TARGET_S, "warm_gate": WARM_GATE_TARGET_S}
+    when = sorted({str(r["measured_utc"]) for r in rows if r.get("measured_utc")})
     lines = ["## Cold start (issue 15, item 3; the gate: issue 16, item 7)", "",
              "Whole processes, each from a fresh interpreter (benchmarks/bench_cold_start.py): wall seconds "
-             "(the target's), CPU seconds and the machine's load when measured.", ""]
+             "(the target's), CPU seconds and the machine's load when measured"
+             + (f" ({' to '.join(dict.fromkeys([when[0], when[-1]]))} UTC)" if when else "") + ".", ""]
     lines += _table(["measure", "what", "wall s", "CPU s", "load", "target", "verdict"],
                     [[r["measure"], r["what"], f"{r['seconds']:.2f}", f"{r.get('cpu_seconds', float('nan')):.2f}",
                       f"{r.get('load_1min', float('nan')):.1f}",
