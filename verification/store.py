@@ -95,7 +95,8 @@ class Store:
         self.folder = Path(folder)
         self.parts = self.folder / "parts"
         self.manifest = manifest
-        self._written: dict[Path, str] = {}   # sha256 of each part as this process wrote it
+        self._written: dict[Path, str] = {}   # sha256 of each part as this process wrote it (or found it)
+        self._found: set[Path] = set()        # the parts among them a resumed sweep found
 
     # -- the manifest ---------------------------------------------------------------------------
 
@@ -150,6 +151,17 @@ class Store:
     def _write(self, path: Path, data: bytes) -> None:
         write_atomic(path, data)
         self._written[path] = hashlib.sha256(data).hexdigest()
+        self._found.discard(path)
+
+    def adopt_finished(self) -> None:
+        """Keep the digests of the finished parts a resumed sweep finds, as of the parts it
+        writes: a part changed later during this sweep (by a plugin) then fails its read-back.
+        A change made before, between the runs, cannot be told from here (README)."""
+        for k in self.finished():
+            for path in (self.rows_part(k), self._part(k, ".trajectories.json")):
+                if path is not None and path.is_file():
+                    self._written[path] = hashlib.sha256(path.read_bytes()).hexdigest()
+                    self._found.add(path)
 
     def _read(self, path: Path) -> bytes:
         """The bytes of `path`, read once and, for a part this process wrote, checked against
@@ -158,7 +170,8 @@ class Store:
         digest = self._written.get(path)
         data = path.read_bytes() if path.is_file() else None
         if digest is not None and (data is None or hashlib.sha256(data).hexdigest() != digest):
-            raise StoreTampered(f"{path} changed on disk after this run wrote it (not by the verifier): "
+            how = "found it, resuming" if path in self._found else "wrote it"
+            raise StoreTampered(f"{path} changed on disk after this run {how} (not by the verifier): "
                                 "the run's rows cannot be trusted")
         return data
 
@@ -342,6 +355,7 @@ def open_store(folder: Path, identity: dict, scenarios: list[tuple[int, str, str
                                      f"{_difference(key, manifest.get(key), identity.get(key))}")
             _check_scenarios(store, scenarios)
             _discard_temporaries(folder)
+            store.adopt_finished()
             if manifest.get("revision") != revision:
                 note = (f"the store was started at revision {manifest.get('revision')}, this is {revision}; "
                         "every row keeps its own git_rev")

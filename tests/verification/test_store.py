@@ -174,6 +174,19 @@ def test_a_part_changed_on_disk_during_the_run_fails_the_run(tmp_path, fast_conf
     assert "chunk-00000" in err
 
 
+def test_a_resumed_sweep_checks_the_parts_it_found_too(tmp_path, fast_config_file, monkeypatch, capsys):
+    # the first run stops after one chunk; the resumed one audits a plugin that rewrites that
+    # chunk's part during the sweep: the digest taken when the sweep reopened catches it
+    args = ["audit", "--no-plots", "--suite", "paper", "--family", "paper", "--out", str(tmp_path), "--jobs", "1",
+            "--chunk-size", "7", "--config", fast_config_file]
+    monkeypatch.setenv("TAMPER_OUT", str(tmp_path))
+    assert main(args + ["--solver", "tests.verification.plugins:tampers", "--max-chunks", "1"]) == 1   # INCOMPLETE
+    capsys.readouterr()
+    code = main(args + ["--solver", "tests.verification.plugins:tampers", "--resume"])
+    err = capsys.readouterr().err
+    assert code == 1 and "changed on disk after this run found it, resuming (not by the verifier)" in err
+
+
 @pytest.mark.parametrize("tamper", ["rewrite", "remove"])
 def test_a_part_this_process_wrote_is_checked_before_it_is_read_back(tmp_path, tamper):
     from verification.errors import StoreTampered
