@@ -99,14 +99,14 @@ def load_baseline(folder) -> pd.DataFrame:
                 frame = read_rows(candidate)
             except (ValueError, OSError, ImportError) as exc:
                 raise BaselineError(f"--baseline {folder}: {exc}") from None
-            return _checked(frame, candidate)
+            return with_run_policy(_checked(frame, candidate), folder)
     for store in (folder / "store", folder):
         if (store / "manifest.json").is_file():
             try:
                 stored = read_store(store)
             except StoreError as exc:
                 raise BaselineError(f"--baseline {folder}: {exc}") from None
-            return with_stored_policy(_checked(stored.frame(), store), stored.manifest)
+            return _checked(with_stored_policy(stored.frame(), stored.manifest), store)   # parts hold no policy rows
     raise BaselineError(f"--baseline {folder}: no results.csv, results.parquet or store/manifest.json there "
                         "(give the OUT folder of a gate/run, or its store)")
 
@@ -162,6 +162,14 @@ def _checked(frame: pd.DataFrame, source: Path) -> pd.DataFrame:
                             f"kkt_paper passed (e.g. {', '.join(blank[:3])}): such an answer has a cost; "
                             "the file was edited")
     return frame
+
+
+def with_run_policy(frame: pd.DataFrame, folder) -> pd.DataFrame:
+    """A run's rows with their gap-policy rows made again from the gap rows, with the policy of
+    the run's own store (`folder`/store/manifest.json); as they are when there is no store to
+    say which policy the run had (a default policy would judge another run than the one made)."""
+    manifest = baseline_manifest(folder)
+    return with_stored_policy(frame, manifest) if manifest else frame
 
 
 def with_stored_policy(frame: pd.DataFrame, manifest: dict) -> pd.DataFrame:

@@ -70,7 +70,9 @@ def consistency(scenario: Scenario, solver: str, u, reported_cost, reported_x, t
     J = evaluate_cost(scenario, u)
     if reported_cost is not None and np.ndim(reported_cost) == 0:
         err = abs(float(reported_cost) - J) / max(1.0, abs(J))
-        out.add("cost_error", err if math.isfinite(err) else math.inf, tol.cost_rtol)
+        out.add("cost_error", err if math.isfinite(err) else math.inf, tol.cost_rtol,
+                detail="" if math.isfinite(err) else f"the reported cost {float(reported_cost)!r} is not a finite "
+                                                     "number (a plugin's cost that was not a real number arrives as nan)")
     if reported_x is not None:
         x = np.asarray(reported_x, dtype=float)
         expected = simulate(scenario, u)

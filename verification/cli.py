@@ -125,7 +125,7 @@ def _print_summary(frame, seconds: float) -> None:
 def cmd_run(args) -> int:
     with contextlib.ExitStack() as held:
         frame, trajectories, seconds, missing = suite_frame(args, "paper", held)
-        write_outputs(frame, trajectories, Path(args.out), plots=not args.no_plots)
+        write_outputs(frame, trajectories, Path(args.out), plots=not args.no_plots, missing=missing)
     _print_summary(frame, seconds)
     print_missing(missing, args.out)
     print(f"reports in {args.out}/")
@@ -216,8 +216,18 @@ def cmd_faults(args) -> int:
     return EXIT_OK if all_caught(table) else EXIT_FAILED
 
 
+def _chunks_not_run(run: Path) -> int:
+    """How many chunks of the sweep stored in `run`/store were never run (0 without a store)."""
+    from .store import StoreError, read_store
+    try:
+        store = read_store(run / "store")
+        return len(store.chunks) - len(store.finished())
+    except (StoreError, KeyError, TypeError):   # no store, or a manifest that lists no chunks
+        return 0
+
+
 def cmd_report(args) -> int:
-    from .baseline import baseline_manifest, with_stored_policy
+    from .baseline import with_run_policy
     from .report import build_reports
     from .rows import read_rows, structure_problems
     folder = Path(args.dir)
@@ -225,17 +235,17 @@ def cmd_report(args) -> int:
         frame = read_rows(folder)
     except (FileNotFoundError, ValueError) as exc:
         raise UsageError(str(exc)) from None
+    run = folder if folder.is_dir() else folder.parent   # DIR, or the folder of DIR/results.csv
     problems = structure_problems(frame)
     if problems:
         source = folder / "results.csv" if folder.is_dir() else folder
         raise UsageError(f"{source}: not a run's rows: {'; '.join(problems)}")
-    # the gap-policy rows judge the gap rows: made again from them (with the run's own policy when
-    # its store says which), never taken from the file
-    frame = with_stored_policy(frame, baseline_manifest(folder if folder.is_dir() else folder.parent) or {})
-    traj_file = folder / "trajectories.json"
+    frame = with_run_policy(frame, run)
+    traj_file = run / "trajectories.json"
     trajectories = json.loads(traj_file.read_text()) if traj_file.is_file() else None
-    written = build_reports(frame, Path(args.out or folder), trajectories)
-    print(f"rebuilt {len(written)} report files in {args.out or folder}/")
+    out = Path(args.out) if args.out else run
+    written = build_reports(frame, out, trajectories, missing=_chunks_not_run(run))
+    print(f"rebuilt {len(written)} report files in {out}/")
     return EXIT_OK
 
 

@@ -12,7 +12,8 @@ controller of Sec. IV on the same world, then
   multiplier-aware activity, second order on the critical cone, and cross starts (the reference
   started at the audited plan must stay; the audited solver, when it takes a warm start, started
   at the reference's plan must stay). All confirmed is ``distinct_local_minima``; otherwise ``audited_failed`` /
-  ``reference_failed`` / ``both_failed`` (fails);
+  ``both_failed`` (fails) or ``reference_failed`` (fails, but inconclusive as in the open loop: the
+  reference's failure never fails the audited solver's gate, `policy.inconclusive`);
 - ``closed_loop_gap`` (audited controller): the relative gap of the closed-loop costs,
   ``(J_audited - J_reference) / max(1, |J_reference|)``, judged by the gap policy
   (`tolerances.GapPolicy.closed_loop_tolerance` and `share`), so two valid but systematically

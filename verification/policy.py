@@ -91,22 +91,26 @@ def with_policy(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipopt"
     return pd.concat([base, to_frame(extra)], ignore_index=True)
 
 
+# The checks that compare the audited answer with the reference's, open loop and closed loop.
+AGREEMENT_CHECKS = ("agreement", "closed_loop_agreement")
+
+
 def inconclusive(frame: pd.DataFrame) -> pd.Series:
     """The failing rows that are failures of the reference, not of the audited solver: every
     failing row of role ``reference`` (its consistency, ``kkt_ipopt``, second order, timing,
-    ``reference_agreement``, convex check) and the failing rows of an ``agreement`` whose class is
-    ``reference_failed``. They make a scenario's comparison inconclusive; they are counted apart
+    ``reference_agreement``, convex check) and the failing rows of an ``agreement`` or
+    ``closed_loop_agreement`` whose class is ``reference_failed``. They make a scenario's comparison inconclusive; they are counted apart
     and never fail the gate (the audited solver's own rows on that scenario still do)."""
     failing = ~frame["passed"].astype(bool)
     if frame.empty:
         return failing
     of_reference = frame["role"].fillna("") == "reference"
-    is_class = (frame["check"] == "agreement") & (frame["quantity"] == "class")
-    classes = frame[is_class]
+    comparing = frame["check"].isin(AGREEMENT_CHECKS)
+    classes = frame[comparing & (frame["quantity"] == "class")]
     ref_failed = classes[classes["detail"].astype(str).str.startswith("reference_failed")]
-    keys = set(zip(ref_failed["index"], ref_failed["solver"]))
-    in_ref_failed = (frame["check"] == "agreement") & pd.Series(
-        [k in keys for k in zip(frame["index"], frame["solver"])], index=frame.index, dtype=bool)
+    keys = set(zip(ref_failed["index"], ref_failed["solver"], ref_failed["check"]))
+    in_ref_failed = comparing & pd.Series(
+        [k in keys for k in zip(frame["index"], frame["solver"], frame["check"])], index=frame.index, dtype=bool)
     return failing & (of_reference | in_ref_failed)
 
 

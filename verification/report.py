@@ -17,13 +17,15 @@ from .check_registry import names as check_names
 from .tables import (NO_DATA, agreement_counts, closed_loop_table, disagreements, gap_table, normalize,
                      pass_counts, provenance, table1, timing_table, worst_cases)
 
-def verdict_lines(frame: pd.DataFrame) -> list[str]:
-    """The verdict first (issue 14): PASS/FAIL, the failing checks and where, the gap policy."""
+def verdict_lines(frame: pd.DataFrame, missing: int = 0) -> list[str]:
+    """The verdict first (issue 14): PASS/FAIL (INCOMPLETE while `missing` chunks of the sweep
+    were not run), the failing checks and where, the gap policy."""
     from .policy import POLICY_CHECK, gate_failures, inconclusive
     f = normalize(frame)
     failing = f[gate_failures(f)]
     units = failing.drop_duplicates(["scenario", "solver", "check"])
-    lines = [f"**{'PASS' if units.empty else 'FAIL'}**: {len(units)} failing checks"
+    word = f"INCOMPLETE ({missing} chunks not run)" if missing else "PASS" if units.empty else "FAIL"
+    lines = [f"**{word}**: {len(units)} failing checks"
              + ("" if units.empty else ": " + ", ".join(f"{c}[{s}] on {n}" for c, s, n in
                                                        units[["check", "solver", "scenario"]].head(12).itertuples(index=False, name=None))
                 + (" …" if len(units) > 12 else ""))]
@@ -66,13 +68,13 @@ def _pass_display(counts: pd.DataFrame) -> pd.DataFrame:
     return grid.reset_index()
 
 
-def _blocks(frame: pd.DataFrame, plot_files: list[str]) -> list[tuple]:
+def _blocks(frame: pd.DataFrame, plot_files: list[str], missing: int = 0) -> list[tuple]:
     """The summary as blocks: ("h1"|"h2"|"p", text), ("table", DataFrame), ("img", alt, src)."""
     info = provenance(frame)
     prov = pd.DataFrame({"item": list(info), "value": [str(v) for v in info.values()]})
     worst = worst_cases(frame)
     any_failing = info["failing_rows"] > 0
-    blocks = [("h1", "Verification report")] + [("p", line) for line in verdict_lines(frame)] + [
+    blocks = [("h1", "Verification report")] + [("p", line) for line in verdict_lines(frame, missing)] + [
               ("h2", "Pass counts per family and check"),
               ("p", "Cells are passed/total (scenario, solver) pairs; a pair passes a check when all "
                     "its rows pass."), ("table", _pass_display(pass_counts(frame))),
@@ -206,7 +208,7 @@ def table1_markdown(frame: pd.DataFrame) -> str:
 
 
 def build_reports(frame: pd.DataFrame, out_dir: Path, trajectories: dict | None = None,
-                  plots: bool = True) -> list[Path]:
+                  plots: bool = True, missing: int = 0) -> list[Path]:
     """Write summary.md, summary.html, table1.md and (unless `plots` is false) the PNG plots of a
     run into `out_dir`.
 
@@ -231,7 +233,7 @@ def build_reports(frame: pd.DataFrame, out_dir: Path, trajectories: dict | None 
         from .plots import write_plots  # imported here: matplotlib only when plots are drawn
         pngs = write_plots(frame, out_dir / "plots", trajectories)
     relative = [png.relative_to(out_dir).as_posix() for png in pngs]
-    blocks = _blocks(frame, relative)
+    blocks = _blocks(frame, relative, missing)
     written = [out_dir / "summary.md", out_dir / "summary.html", out_dir / "table1.md"]
     written[0].write_text(render_markdown(blocks), encoding="utf-8")
     written[1].write_text(render_html(blocks), encoding="utf-8")

@@ -155,28 +155,46 @@ def read_rows(path: Path, data: bytes | None = None) -> pd.DataFrame:
     return recompute_passed(frame[COLUMNS])  # the verdict is the numbers', never the file's word
 
 
+# Quantities that are >= 0 by what they measure (norms, errors, residuals, times, counts, shares):
+# a negative one passes any tolerance, and no check writes it.
+UNSIGNED = ("pg_inf", "bound_violation", "converged_status", "cost_error", "state_error", "u_error", "finite_u",
+            "stationarity", "complementarity", "multiplier_sign", "dynamics_residual", "state_gap",
+            "first_solve_s", "median_s", "p95_s", "late_repeats", "unverified_repeats", "step_max_s",
+            "step_median_s", "step_p95_s", "collisions", "fallbacks", "optimality_gap_share",
+            "closed_loop_gap_share")
+
+# The quantities of the rows of a task that could not be evaluated (`task.failed_rows`).
+UNEVALUATED = ("evaluation_error", "plugin_load")
+
+
 def structure_problems(frame: pd.DataFrame) -> list[str]:
     """What makes `frame` unlike any run's rows (empty when nothing): the cheap tests of an edited
     results file that `passed`, recomputed from value and tolerance, cannot see.
 
     - every role one of `ROLES`;
-    - no value of -inf (no check measures one; it passes any tolerance);
+    - no negative value of a quantity that cannot be negative (`UNSIGNED`; -inf or -1e308
+      would pass any tolerance);
     - one row per (scenario, solver, role, check, quantity), identical copies aside;
     - each registered check only in the roles it runs for (`check_registry`): kkt_paper is the
       audited solver's, kkt_ipopt the reference's, and so on;
+    - judged gap rows come with their gap_policy row (the policy judges them together);
     - a solver with rows of both roles (a reference audited against itself) has, for the checks
       both roles run, each reference row's audited twin: a relabelled row has none.
     """
     from .check_registry import REGISTRY
     problems = []
-    bad = frame[~frame["role"].isin(ROLES)]
+    # rows a task that could not be evaluated gets (a worker killed, a plugin that would not
+    # load, a check that raised) had no role before these were given one
+    roleless_ok = (frame["role"] == "") & frame["quantity"].isin(UNEVALUATED)
+    bad = frame[~frame["role"].isin(ROLES) & ~roleless_ok]
     if len(bad):
         problems.append(f"column role is missing or not one of {', '.join(ROLES)} on {len(bad)} rows "
                         f"(e.g. {', '.join(map(repr, sorted(set(bad['role']))[:3]))})")
-    low = frame[np.isneginf(frame["value"].astype(float))]
+    low = frame[frame["quantity"].isin(UNSIGNED) & (frame["value"].astype(float) < 0)]
     if len(low):
-        problems.append(f"value is -inf on {len(low)} rows (e.g. {low['check'].iloc[0]}/{low['quantity'].iloc[0]} "
-                        f"on {low['scenario'].iloc[0]}): no check measures -inf")
+        problems.append(f"a negative value on {len(low)} rows of quantities that cannot be negative (e.g. "
+                        f"{low['check'].iloc[0]}/{low['quantity'].iloc[0]} = {low['value'].iloc[0]:.3g} on "
+                        f"{low['scenario'].iloc[0]}; a norm, error, time, count or share is >= 0)")
     key = ["scenario", "solver", "role", "check", "quantity"]
     distinct = frame.drop_duplicates(subset=key + ["value", "tolerance"])
     twice = distinct[distinct.duplicated(subset=key, keep=False)]
@@ -191,6 +209,14 @@ def structure_problems(frame: pd.DataFrame) -> list[str]:
         first = misplaced.iloc[0]
         problems.append(f"{len(misplaced)} rows of a check in a role it does not run for (e.g. {first['check']} "
                         f"as {first['role']!r}; it runs for {', '.join(sorted(roles_of[first['check']]))})")
+    from .policy import POLICY_CHECK, policy_judged
+    judged = frame[policy_judged(frame) & np.isfinite(frame["tolerance"].astype(float))]
+    judged_by = set(zip(frame.loc[frame["check"] == POLICY_CHECK, "solver"],
+                        frame.loc[frame["check"] == POLICY_CHECK, "quantity"]))
+    unjudged = sorted({(solver, f"{check}_share") for solver, check in zip(judged["solver"], judged["check"])}
+                      - judged_by)
+    if unjudged:   # a run writes one gap_policy row per solver and gap check it judges
+        problems.append(f"the gap rows of {unjudged[0][0]} have no gap_policy row {unjudged[0][1]}")
     both = {c.name for c in REGISTRY if {"audited", "reference"} <= set(c.roles)}
     audited = set(zip(*[frame.loc[frame["role"] == "audited", k] for k in key[:2] + key[3:]]))
     reference = frame[(frame["role"] == "reference") & frame["check"].isin(both)

@@ -226,4 +226,5 @@ def evaluate(task: Task) -> tuple[list[dict], dict | None]:
     except Exception as exc:  # a bug in a check must not lose the run: record it as a failed row
         failed = checks.CheckOutcome("consistency", task.audited).add(
             "evaluation_error", math.nan, 0.0, detail=f"{type(exc).__name__}: {exc} | {traceback.format_exc(limit=3)}")
+        failed.role = "audited"
         return task_rows(task, failed, None), None

@@ -133,12 +133,12 @@ def _remember_best_known(cache, frame, tasks) -> None:
         cache.save()
 
 
-def write_outputs(frame, trajectories, out: Path, plots: bool = True) -> None:
+def write_outputs(frame, trajectories, out: Path, plots: bool = True, missing: int = 0) -> None:
     from .report import build_reports
     from .rows import write_rows
     write_rows(frame, out)
     (out / "trajectories.json").write_text(json.dumps(trajectories))
-    build_reports(frame, out, trajectories, plots=plots)
+    build_reports(frame, out, trajectories, plots=plots, missing=missing)
 
 
 def print_missing(missing: int, out) -> None:
@@ -157,7 +157,7 @@ def sweep(args: argparse.Namespace, audited: str, expected=(), strict: bool = Fa
     from .store import StoreError, read_store
     with contextlib.ExitStack() as held:
         frame, trajectories, seconds, missing = suite_frame(args, audited, held)
-        write_outputs(frame, trajectories, Path(args.out), plots=not args.no_plots)
+        write_outputs(frame, trajectories, Path(args.out), plots=not args.no_plots, missing=missing)
         try:
             not_reached = read_store(Path(args.out) / "store").not_reached() if missing else []
         except StoreError:

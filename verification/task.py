@@ -53,4 +53,5 @@ def task_rows(task: Task, outcome: CheckOutcome, result: SolveResult | dict | No
 def failed_rows(task: Task, quantity: str, detail: str) -> list[dict]:
     """One failed row (value NaN) of the audited solver for a task that could not be evaluated."""
     outcome = CheckOutcome("consistency", task.audited).add(quantity, math.nan, 0.0, detail=detail)
+    outcome.role = "audited"
     return task_rows(task, outcome, None)

@@ -204,6 +204,19 @@ def test_a_reference_failure_is_inconclusive_not_a_failure_of_the_audited_solver
     assert verdict(both).exit_code == 1 and verdict(both).failed == [("fig1", "paper", "kkt_paper")]
 
 
+def test_a_closed_loop_reference_failure_is_inconclusive_too():
+    from verification.rows import make_row, to_frame
+    info = dict(suite="closed_loop", family="cl", scenario="cl-1", index=0, model="m", mission="x", p=2, K=5,
+                n_obstacles=1, git_rev="r", versions="v", machine="h")
+    def frame(cls):
+        return to_frame([make_row(info, solver="both", role="both", check="closed_loop_agreement", quantity="class",
+                                  value=1.0, tolerance=0.0, passed=False, detail=f"{cls}: split at k = 3"),
+                         make_row(info, solver="both", role="both", check="closed_loop_agreement",
+                                  quantity="cross_reference_from_audited", value=0.1, tolerance=1e-6, passed=False)])
+    assert inconclusive(frame("reference_failed")).all() and not gate_failures(frame("reference_failed")).any()
+    assert gate_failures(frame("audited_failed")).all() and gate_failures(frame("both_failed")).all()
+
+
 def test_an_evaluation_error_is_exit_3_and_a_junit_error(paper_reference, tmp_path):
     _, rows = paper_reference
     frame = rows.copy()

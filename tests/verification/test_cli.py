@@ -1,6 +1,7 @@
 """The CLI: gate and audit exit codes, JUnit XML parsed back, reports rebuilt from saved rows,
 and one-line errors for bad input."""
 import json
+from pathlib import Path
 import xml.etree.ElementTree as ET
 
 import numpy as np
@@ -67,6 +68,12 @@ def _minus_inf(frame):
     return frame
 
 
+def _minus_huge(frame):
+    failing = ~frame["passed"]
+    frame.loc[failing, "value"] = -1e308                 # as does any negative error or norm
+    return frame
+
+
 @pytest.fixture(scope="module")
 def failing_run(tmp_path_factory, fast_config):
     """The output folder of an audit that fails (a solver that stands still)."""
@@ -78,7 +85,8 @@ def failing_run(tmp_path_factory, fast_config):
 
 @pytest.mark.parametrize("edit, words", [(_relabel_failing, "kkt_paper as 'reference'"),
                                          (_rename_to_gap, "share (scenario, solver, role, check, quantity)"),
-                                         (_minus_inf, "value is -inf")])
+                                         (_minus_inf, "a negative value on"),
+                                         (_minus_huge, "of quantities that cannot be negative")])
 def test_report_refuses_rows_edited_to_hide_a_failure(failing_run, tmp_path, capsys, edit, words):
     capsys.readouterr()
     assert main(["report", str(_edited(failing_run, tmp_path, edit))]) == 2
@@ -86,13 +94,52 @@ def test_report_refuses_rows_edited_to_hide_a_failure(failing_run, tmp_path, cap
     assert len(err) == 1 and "not a run's rows" in err[0] and words in err[0]
 
 
-def test_report_makes_the_gap_policy_rows_again(paper_reference, tmp_path):
-    out = paper_reference[0]
+def test_report_of_the_results_file_itself_writes_beside_it(paper_reference, tmp_path):
+    import shutil
+    run = tmp_path / "run"
+    shutil.copytree(paper_reference[0], run)
+    assert main(["report", str(run / "results.csv")]) == 0     # was exit 3: the file taken for the output folder
+    assert (run / "summary.md").read_text() == (paper_reference[0] / "summary.md").read_text()
+
+
+def test_the_summary_of_an_incomplete_run_says_incomplete(tmp_path, fast_config):
+    out = tmp_path / "part"
+    assert main(["gate", "--no-plots", "--suite", "paper", "--family", "paper", "--out", str(out), "--jobs", "1",
+                 "--chunk-size", "7", "--max-chunks", "1", "--config", fast_config]) == 1
+    first = lambda folder: (folder / "summary.md").read_text().split("\n\n")[1]   # noqa: E731
+    assert first(out).startswith("**INCOMPLETE (1 chunks not run)**")
+    assert main(["report", str(out), "--out", str(tmp_path / "again")]) == 0
+    assert first(tmp_path / "again").startswith("**INCOMPLETE (1 chunks not run)**")
+
+
+def test_report_refuses_rows_whose_gap_policy_row_was_dropped(paper_reference, tmp_path, capsys):
     from verification.policy import POLICY_CHECK
-    dropped = _edited(out, tmp_path, lambda f: f[f["check"] != POLICY_CHECK])
-    assert main(["report", str(dropped), "--out", str(tmp_path / "again")]) == 0
-    tables = lambda folder: (folder / "summary.md").read_text().split("Plots")[0]   # noqa: E731 (no trajectories.json here)
-    assert POLICY_CHECK in tables(out) and tables(tmp_path / "again") == tables(out)
+    dropped = _edited(paper_reference[0], tmp_path, lambda f: f[f["check"] != POLICY_CHECK])
+    assert main(["report", str(dropped)]) == 2
+    assert "have no gap_policy row optimality_gap_share" in capsys.readouterr().err
+
+
+def test_report_judges_the_gap_policy_by_the_runs_own_policy(tmp_path, fast_config_file):
+    # a strict policy fails the paper solver's few worse minima; a report must not judge them by
+    # the default policy (which passes them): with the run's store it makes the policy rows again
+    # by the store's policy, without one it keeps the file's
+    from verification.policy import POLICY_CHECK
+    strict = tmp_path / "strict.toml"
+    strict.write_text(Path(fast_config_file).read_text() + "\n[gap_policy]\nshare = 0.01\nshare_margin = 0.01\n")
+    out = tmp_path / "run"
+    assert main(["gate", "--no-plots", "--suite", "paper", "--family", "paper", "--out", str(out), "--jobs", "1",
+                 "--config", str(strict)]) == 1
+    verdict = lambda folder: (folder / "summary.md").read_text().split("\n\n")[1]   # noqa: E731
+    assert verdict(out).startswith("**FAIL**")
+    alone = tmp_path / "alone"            # the results file without its store (a CI artifact)
+    alone.mkdir()
+    (alone / "results.csv").write_bytes((out / "results.csv").read_bytes())
+    assert main(["report", str(alone)]) == 0 and verdict(alone).startswith("**FAIL**")
+    frame = read_rows(out)
+    frame.loc[frame["check"] == POLICY_CHECK, "tolerance"] = 1.0                     # "allowed: everything"
+    frame.to_csv(out / "results.csv", index=False)
+    assert main(["report", str(out), "--out", str(tmp_path / "again")]) == 0
+    assert verdict(tmp_path / "again").startswith("**FAIL**")
 
 
 def test_audit_of_a_wrong_solver_fails_with_the_catching_checks(tmp_path, fast_config):

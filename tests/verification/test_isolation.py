@@ -73,6 +73,10 @@ def test_complex_or_text_values_are_not_numbers_not_their_real_part(scenario):
         assert r.status == "error" and "'u' is not numeric" in r.message, name
     r = get_solver(P + "string_cost", time_limit_s=30)(scenario)
     assert r.status == "converged" and np.isnan(r.extra["reported_cost"])   # "0.5" is not a cost
+    from verification.checks import consistency
+    from verification.tolerances import Tolerances
+    row = consistency(scenario, "mine", r.u, r.extra["reported_cost"], None, Tolerances()).measurements[0]
+    assert row.quantity == "cost_error" and row.value == np.inf and "is not a finite number" in row.detail
 
 
 def test_the_suite_goes_on_past_a_hanging_plugin(tmp_path):
