@@ -99,8 +99,9 @@ def inconclusive(frame: pd.DataFrame) -> pd.Series:
     """The failing rows that are failures of the reference, not of the audited solver: every
     failing row of role ``reference`` (its consistency, ``kkt_ipopt``, second order, timing,
     ``reference_agreement``, convex check) and the failing rows of an ``agreement`` or
-    ``closed_loop_agreement`` whose class is ``reference_failed``. They make a scenario's comparison inconclusive; they are counted apart
-    and never fail the gate (the audited solver's own rows on that scenario still do)."""
+    ``closed_loop_agreement`` whose class is ``reference_failed``. They make a scenario's
+    comparison inconclusive; they are counted apart and never fail the gate (the audited solver's
+    own rows on that scenario still do)."""
     failing = ~frame["passed"].astype(bool)
     if frame.empty:
         return failing
