@@ -111,20 +111,6 @@ def load_baseline(folder) -> pd.DataFrame:
                         "(give the OUT folder of a gate/run, or its store)")
 
 
-def baseline_manifest(folder) -> dict | None:
-    """The store manifest of the baseline run in `folder` (what it swept: suite, seed, families),
-    None when there is none to read."""
-    import json
-    for path in (Path(folder) / "store" / "manifest.json", Path(folder) / "manifest.json"):
-        if path.is_file():
-            try:
-                manifest = json.loads(path.read_text(encoding="utf-8"))
-            except (OSError, ValueError):
-                return None
-            return manifest if isinstance(manifest, dict) else None
-    return None
-
-
 def other_problems(manifest: dict | None, suite: str, seed: int, families) -> list[str]:
     """The scenario names the baseline's sweep and this one share that name other problems (a
     random family drawn with another seed, say): they cannot be compared by name."""
@@ -164,12 +150,33 @@ def _checked(frame: pd.DataFrame, source: Path) -> pd.DataFrame:
     return frame
 
 
+def run_store(folder, frame: pd.DataFrame):
+    """The store in `folder`/store (or `folder` itself) if it is the one of the run whose rows are
+    `frame`, else None.
+    The rows' scenarios must be those of the store's finished chunks: a sweep started later in
+    the same folder (and interrupted) has a manifest of its own while results.csv is still the
+    old run's, and its policy or its missing chunks would judge another run."""
+    from .policy import SUITE
+    from .store import StoreError, read_store
+    for where in (Path(folder) / "store", Path(folder)):   # an OUT folder, or the store itself
+        if not (where / "manifest.json").is_file():
+            continue
+        try:
+            store = read_store(where)
+            finished = store.finished()
+            names = {s[2] for c in store.manifest["chunks"] if c["id"] in finished for s in c["scenarios"]}
+        except (StoreError, KeyError, TypeError, IndexError):   # a manifest not of this format
+            return None
+        return store if names == set(frame["scenario"]) - {SUITE} else None
+    return None
+
+
 def with_run_policy(frame: pd.DataFrame, folder) -> pd.DataFrame:
     """A run's rows with their gap-policy rows made again from the gap rows, with the policy of
-    the run's own store (`folder`/store/manifest.json); as they are when there is no store to
-    say which policy the run had (a default policy would judge another run than the one made)."""
-    manifest = baseline_manifest(folder)
-    return with_stored_policy(frame, manifest) if manifest else frame
+    the run's own store (`run_store`); as they are when there is no such store to say which
+    policy the run had (a default policy would judge another run than the one made)."""
+    store = run_store(folder, frame)
+    return with_stored_policy(frame, store.manifest) if store is not None else frame
 
 
 def with_stored_policy(frame: pd.DataFrame, manifest: dict) -> pd.DataFrame:

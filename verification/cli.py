@@ -216,18 +216,8 @@ def cmd_faults(args) -> int:
     return EXIT_OK if all_caught(table) else EXIT_FAILED
 
 
-def _chunks_not_run(run: Path) -> int:
-    """How many chunks of the sweep stored in `run`/store were never run (0 without a store)."""
-    from .store import StoreError, read_store
-    try:
-        store = read_store(run / "store")
-        return len(store.chunks) - len(store.finished())
-    except (StoreError, KeyError, TypeError):   # no store, or a manifest that lists no chunks
-        return 0
-
-
 def cmd_report(args) -> int:
-    from .baseline import with_run_policy
+    from .baseline import run_store, with_run_policy
     from .report import build_reports
     from .rows import read_rows, structure_problems
     folder = Path(args.dir)
@@ -240,11 +230,13 @@ def cmd_report(args) -> int:
     if problems:
         source = folder / "results.csv" if folder.is_dir() else folder
         raise UsageError(f"{source}: not a run's rows: {'; '.join(problems)}")
+    store = run_store(run, frame)   # None when the store is another sweep's (or absent)
     frame = with_run_policy(frame, run)
     traj_file = run / "trajectories.json"
     trajectories = json.loads(traj_file.read_text()) if traj_file.is_file() else None
     out = Path(args.out) if args.out else run
-    written = build_reports(frame, out, trajectories, missing=_chunks_not_run(run))
+    missing = len(store.chunks) - len(store.finished()) if store is not None else 0
+    written = build_reports(frame, out, trajectories, missing=missing)
     print(f"rebuilt {len(written)} report files in {out}/")
     return EXIT_OK
 

@@ -107,8 +107,8 @@ def print_verdict(v: Verdict, frame: pd.DataFrame, seconds: float, out=None) -> 
 def gate(args, audited: str) -> int:
     """``gate``/``audit``: the sweep, the verdict (with expected failures, against a baseline when
     given), the summary, regressions.md; returns the exit code."""
-    from .baseline import (BaselineError, BaselineTolerances, baseline_manifest, compare_runs, load_baseline, markdown,
-                           other_problems, write_markdown)
+    from .baseline import (BaselineError, BaselineTolerances, compare_runs, load_baseline, markdown, other_problems,
+                           run_store, write_markdown)
     from .sweep import print_missing, sweep
     from .validate import UsageError
     from .expected import ExpectedFailuresError, load_expected
@@ -124,7 +124,8 @@ def gate(args, audited: str) -> int:
         baseline = load_baseline(args.baseline) if args.baseline else None
     except (ExpectedFailuresError, BaselineError) as exc:
         raise UsageError(str(exc)) from None
-    manifest = baseline_manifest(args.baseline) if args.baseline else None
+    store = run_store(args.baseline, baseline) if args.baseline else None   # the baseline's own store only
+    manifest = store.manifest if store is not None else None
     others = other_problems(manifest, args.suite, args.seed, args.family)
     if others:   # compared by name, they would be regressions or hidden failures of another problem
         raise UsageError(f"--baseline {args.baseline}: {len(others)} of its scenarios have the names of other problems "

@@ -124,8 +124,9 @@ def read_rows(path: Path, data: bytes | None = None) -> pd.DataFrame:
     `data`, the bytes of that file as already read (the store checks them before parsing)."""
     path = Path(path)
     if data is None:
-        if path.is_dir():
-            path = path / "results.csv"
+        if path.is_dir():   # its results.csv, else its results.parquet
+            path = path / "results.csv" if (path / "results.csv").is_file() or not (path / "results.parquet").is_file() \
+                else path / "results.parquet"
         if not path.is_file():
             raise FileNotFoundError(f"no saved rows at {path}")
     source = path if data is None else io.BytesIO(data)

@@ -124,7 +124,7 @@ def test_gaps_and_costs_the_baseline_has_no_number_for_are_listed_as_not_compare
     assert "1 scenarios whose gap in the baseline is not a number" in text and "fig2a" in text
 
 
-def test_a_baseline_of_another_seed_names_other_problems_and_is_refused(paper_reference, tmp_path, capsys):
+def test_a_baseline_of_another_seed_names_other_problems_and_is_refused(tmp_path, capsys, fast_config_file):
     from verification.baseline import other_problems
     drawn = {"suite": "paper", "seed": 1, "families": ["random_m1"]}
     others = other_problems(drawn, "paper", 0, ["random_m1"])
@@ -132,19 +132,32 @@ def test_a_baseline_of_another_seed_names_other_problems_and_is_refused(paper_re
     assert other_problems(drawn, "paper", 1, ["random_m1"]) == []          # the same draw
     assert other_problems(dict(drawn, families=["paper"]), "paper", 0, ["paper"]) == []   # the seed draws nothing there
     assert other_problems(None, "paper", 0, None) == []
-    # at the command line: refused before the sweep, naming both seeds
-    out, _ = paper_reference
-    manifest = out / "store" / "manifest.json"
-    import json
+    # at the command line: refused before the sweep, naming both seeds (the baseline a partial
+    # run of one scenario drawn with seed 1: its store is the one of its rows)
     base = tmp_path / "base"
-    (base / "store").mkdir(parents=True)
-    (base / "results.csv").write_bytes((out / "results.csv").read_bytes())
-    (base / "store" / "manifest.json").write_text(json.dumps(dict(json.loads(manifest.read_text()), seed=1,
-                                                                   families=["random_m1"])))
-    assert main(["gate", "--no-plots", "--suite", "paper", "--family", "random_m1", "--out", str(tmp_path / "o"),
-                 "--baseline", str(base)]) == 2
+    args = ["gate", "--no-plots", "--suite", "paper", "--family", "random_m1", "--jobs", "1", "--chunk-size", "1",
+            "--config", fast_config_file]
+    assert main(args + ["--seed", "1", "--max-chunks", "1", "--out", str(base)]) == 1      # INCOMPLETE
+    capsys.readouterr()
+    assert main(args + ["--out", str(tmp_path / "o"), "--baseline", str(base)]) == 2
     err = capsys.readouterr().err
     assert "its suite paper seed 1, this run's suite paper seed 0" in err and "m1-0" in err
+
+
+def test_a_store_of_a_later_sweep_in_the_same_folder_is_not_the_rows_store(paper_reference, tmp_path):
+    # a sweep started later in the folder (and interrupted) leaves its manifest beside the old
+    # results.csv: its policy and missing chunks must not judge the old rows
+    import json
+    import shutil
+    from verification.baseline import run_store
+    out, rows = paper_reference
+    assert run_store(out, rows) is not None and run_store(out / "store", rows) is not None
+    later = tmp_path / "later"
+    shutil.copytree(out, later)
+    manifest = json.loads((later / "store" / "manifest.json").read_text())
+    manifest["chunks"] = [dict(c, id=c["id"] + 100) for c in manifest["chunks"]]   # chunks not run yet
+    (later / "store" / "manifest.json").write_text(json.dumps(manifest))
+    assert run_store(later, rows) is None
 
 
 # -- expected failures ---------------------------------------------------------------------------

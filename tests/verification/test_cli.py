@@ -112,6 +112,13 @@ def test_the_summary_of_an_incomplete_run_says_incomplete(tmp_path, fast_config)
     assert first(tmp_path / "again").startswith("**INCOMPLETE (1 chunks not run)**")
 
 
+def test_report_of_a_folder_holding_only_results_parquet(paper_reference, tmp_path):
+    (tmp_path / "results.parquet").write_bytes((paper_reference[0] / "results.parquet").read_bytes())
+    assert main(["report", str(tmp_path)]) == 0
+    tables = lambda folder: (folder / "summary.md").read_text().split("Plots")[0]   # noqa: E731 (no trajectories.json)
+    assert tables(tmp_path) == tables(paper_reference[0])
+
+
 def test_report_refuses_rows_whose_gap_policy_row_was_dropped(paper_reference, tmp_path, capsys):
     from verification.policy import POLICY_CHECK
     dropped = _edited(paper_reference[0], tmp_path, lambda f: f[f["check"] != POLICY_CHECK])
