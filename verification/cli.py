@@ -217,7 +217,7 @@ def cmd_faults(args) -> int:
 
 
 def cmd_report(args) -> int:
-    from .baseline import run_store, with_run_policy
+    from .baseline import run_store, with_stored_policy
     from .report import build_reports
     from .rows import read_rows, structure_problems
     folder = Path(args.dir)
@@ -231,7 +231,8 @@ def cmd_report(args) -> int:
         source = folder / "results.csv" if folder.is_dir() else folder
         raise UsageError(f"{source}: not a run's rows: {'; '.join(problems)}")
     store = run_store(run, frame)   # None when the store is another sweep's (or absent)
-    frame = with_run_policy(frame, run)
+    if store is not None:           # the policy rows made again by the run's own policy, else kept
+        frame = with_stored_policy(frame, store.manifest)
     traj_file = run / "trajectories.json"
     trajectories = json.loads(traj_file.read_text()) if traj_file.is_file() else None
     out = Path(args.out) if args.out else run

@@ -42,10 +42,15 @@ def _share_over(values: pd.Series, tolerance: float) -> float:
 VERIFYING_CHECKS = ("consistency", "kkt_ipopt", "second_order")
 
 
+def _of_reference(frame: pd.DataFrame, reference: str) -> pd.Series:
+    """Which rows are the reference's: by role, or by the solver's name in rows without roles."""
+    return frame["role"] == "reference" if (frame["role"] != "").any() else frame["solver"] == reference
+
+
 def _unverified_reference(frame: pd.DataFrame, reference: str) -> set:
     """The scenarios on which the reference's answer failed one of `VERIFYING_CHECKS`."""
-    of_reference = frame["role"] == "reference" if (frame["role"] != "").any() else frame["solver"] == reference
-    failed = frame[of_reference & frame["check"].isin(VERIFYING_CHECKS) & ~frame["passed"].astype(bool)]
+    failed = frame[_of_reference(frame, reference) & frame["check"].isin(VERIFYING_CHECKS)
+                   & ~frame["passed"].astype(bool)]
     return set(failed["scenario"])
 
 
@@ -67,9 +72,8 @@ def policy_rows(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipopt"
         tolerance = float(rows["tolerance"].iloc[0])
         allowed, why = policy.share, f"share {policy.share:g}"
         if check == "optimality_gap":   # the reference from its one start, on the same scenarios
-            of_reference = gaps["role"] == "reference" if (gaps["role"] != "").any() else gaps["solver"] == reference
             verified = rows["scenario"][~rows["scenario"].isin(_unverified_reference(frame, reference))]
-            ref = gaps[(gaps["check"] == check) & of_reference & gaps["scenario"].isin(verified)]
+            ref = gaps[(gaps["check"] == check) & _of_reference(gaps, reference) & gaps["scenario"].isin(verified)]
             ref_share = _share_over(ref["value"], tolerance)
             if math.isfinite(ref_share) and ref_share + policy.share_margin > allowed:
                 allowed = ref_share + policy.share_margin

@@ -183,6 +183,7 @@ def structure_problems(frame: pd.DataFrame) -> list[str]:
       both roles run, each reference row's audited twin: a relabelled row has none.
     """
     from .check_registry import REGISTRY
+    from .policy import POLICY_CHECK, policy_judged
     problems = []
     # rows a task that could not be evaluated gets (a worker killed, a plugin that would not
     # load, a check that raised) had no role before these were given one
@@ -210,7 +211,6 @@ def structure_problems(frame: pd.DataFrame) -> list[str]:
         first = misplaced.iloc[0]
         problems.append(f"{len(misplaced)} rows of a check in a role it does not run for (e.g. {first['check']} "
                         f"as {first['role']!r}; it runs for {', '.join(sorted(roles_of[first['check']]))})")
-    from .policy import POLICY_CHECK, policy_judged
     judged = frame[policy_judged(frame) & np.isfinite(frame["tolerance"].astype(float))]
     judged_by = set(zip(frame.loc[frame["check"] == POLICY_CHECK, "solver"],
                         frame.loc[frame["check"] == POLICY_CHECK, "quantity"]))
