@@ -219,7 +219,12 @@ def cmd_faults(args) -> int:
 def cmd_report(args) -> int:
     from .baseline import run_store, with_stored_policy
     from .report import build_reports
+    from .expected import ExpectedFailuresError, load_expected
     from .rows import read_rows, structure_problems
+    try:   # read first: a bad file is exit 2 before anything is written
+        expected = load_expected(args.expected_failures) if args.expected_failures else ()
+    except ExpectedFailuresError as exc:
+        raise UsageError(str(exc)) from None
     folder = Path(args.dir)
     try:
         frame = read_rows(folder)
@@ -237,7 +242,7 @@ def cmd_report(args) -> int:
     trajectories = json.loads(traj_file.read_text()) if traj_file.is_file() else None
     out = Path(args.out) if args.out else run
     missing = len(store.chunks) - len(store.finished()) if store is not None else 0
-    written = build_reports(frame, out, trajectories, missing=missing)
+    written = build_reports(frame, out, trajectories, missing=missing, expected=expected, strict=args.strict_expected)
     print(f"rebuilt {len(written)} report files in {out}/")
     return EXIT_OK
 
@@ -349,6 +354,9 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("report", help="rebuild the reports from saved rows")
     p.add_argument("dir", help="folder holding results.csv (and trajectories.json)")
     p.add_argument("--out", help="write the reports here instead of DIR")
+    p.add_argument("--expected-failures", metavar="FILE",
+                   help="the gate's expected-failures file, so that the rebuilt verdict is the gate's")
+    p.add_argument("--strict-expected", action="store_true", help="as the gate's: an expected failure that passes fails")
     p.set_defaults(func=cmd_report)
     return parser
 

@@ -17,18 +17,33 @@ from .check_registry import names as check_names
 from .tables import (NO_DATA, agreement_counts, closed_loop_table, disagreements, gap_table, normalize,
                      pass_counts, provenance, table1, timing_table, worst_cases)
 
-def verdict_lines(frame: pd.DataFrame, missing: int = 0) -> list[str]:
-    """The verdict first (issue 14): PASS/FAIL (INCOMPLETE while `missing` chunks of the sweep
-    were not run), the failing checks and where, the gap policy."""
-    from .policy import POLICY_CHECK, gate_failures, inconclusive
+def verdict_lines(frame: pd.DataFrame, missing: int = 0, expected=(), strict: bool = False,
+                  baseline: str | None = None) -> list[str]:
+    """The verdict first (issue 14), the gate's own (`gating.verdict`, so the word is the exit
+    code's: PASS, FAIL, ERROR, INCOMPLETE while `missing` chunks of the sweep were not run): the
+    failing checks and where, the expected failures of `expected` (`--expected-failures`) with
+    their reasons, the evaluation errors, the gap policy. With a `baseline` (``--baseline``) the
+    gate counts regressions only: the line says so and where that verdict is."""
+    from .gating import verdict
+    from .policy import POLICY_CHECK, inconclusive
     f = normalize(frame)
-    failing = f[gate_failures(f)]
-    units = failing.drop_duplicates(["scenario", "solver", "check"])
-    word = f"INCOMPLETE ({missing} chunks not run)" if missing else "PASS" if units.empty else "FAIL"
-    lines = [f"**{word}**: {len(units)} failing checks"
-             + ("" if units.empty else ": " + ", ".join(f"{c}[{s}] on {n}" for c, s, n in
-                                                       units[["check", "solver", "scenario"]].head(12).itertuples(index=False, name=None))
-                + (" …" if len(units) > 12 else ""))]
+    v = verdict(f, expected, strict, missing)
+    word = f"INCOMPLETE ({missing} chunks not run)" if missing else v.word
+    listed = lambda cases: ", ".join(f"{c}[{s}] on {n}" for n, s, c in cases[:12]) + (" …" if len(cases) > 12 else "")  # noqa: E731
+    lines = [f"**{word}**: {len(v.failed)} failing checks" + (f": {listed(v.failed)}" if v.failed else "")]
+    if baseline:
+        lines.append(f"This gate was judged against the baseline {baseline}: its exit code counts the regressions "
+                     "only (regressions.md); the word above is this run's checks on their own.")
+    if v.expected:
+        lines.append(f"Expected failures (listed in --expected-failures, not failing the gate): {len(v.expected)}: "
+                     + "; ".join(f"{e.check}{'[reference]' if e.role == 'reference' else ''} on {e.scenario} "
+                                 f"({e.reason})" for e in v.expected))
+    if v.unexpected_passes:
+        lines.append(f"Unexpected passes (listed as expected to fail{', failing the gate: --strict-expected' if strict else ''}): "
+                     + "; ".join(f"{e.check} on {e.scenario}" for e in v.unexpected_passes))
+    if v.errors:
+        lines.append(f"Evaluation errors (the verifier raised; the verdict cannot be trusted): {len(v.errors)}: "
+                     + "; ".join(f"{n}: {str(d).split(' | ')[0]}" for n, d in v.errors[:12]))
     inconclusive_rows = f[inconclusive(f)].drop_duplicates(["scenario", "solver", "check"])
     if not inconclusive_rows.empty:   # the reference's failures: counted apart, never a FAIL of the audited
         lines.append(f"Inconclusive (the reference failed, not counted against the audited solver): "
@@ -68,13 +83,15 @@ def _pass_display(counts: pd.DataFrame) -> pd.DataFrame:
     return grid.reset_index()
 
 
-def _blocks(frame: pd.DataFrame, plot_files: list[str], missing: int = 0) -> list[tuple]:
+def _blocks(frame: pd.DataFrame, plot_files: list[str], missing: int = 0, expected=(), strict: bool = False,
+            baseline: str | None = None) -> list[tuple]:
     """The summary as blocks: ("h1"|"h2"|"p", text), ("table", DataFrame), ("img", alt, src)."""
     info = provenance(frame)
     prov = pd.DataFrame({"item": list(info), "value": [str(v) for v in info.values()]})
     worst = worst_cases(frame)
     any_failing = info["failing_rows"] > 0
-    blocks = [("h1", "Verification report")] + [("p", line) for line in verdict_lines(frame, missing)] + [
+    verdict = verdict_lines(frame, missing, expected, strict, baseline)
+    blocks = [("h1", "Verification report")] + [("p", line) for line in verdict] + [
               ("h2", "Pass counts per family and check"),
               ("p", "Cells are passed/total (scenario, solver) pairs; a pair passes a check when all "
                     "its rows pass."), ("table", _pass_display(pass_counts(frame))),
@@ -171,14 +188,18 @@ def _html_table(table: pd.DataFrame) -> str:
     return f"<table><tr>{head}</tr>{body}</table>"
 
 
+_VERDICT_LINE = re.compile(r"^\*\*(PASS|FAIL|ERROR|INCOMPLETE[^*]*)\*\*")
+
+
 def _html_paragraph(text: str) -> str:
-    """A paragraph; a verdict line (``**PASS**…``/``**FAIL**…``) in bold and coloured."""
-    body = html.escape(text)
-    for word in ("PASS", "FAIL"):
-        if text.startswith(f"**{word}**"):
-            rest = html.escape(text[len(word) + 4:])
-            return f'<p class="{word.lower()}"><strong>{word}</strong>{rest}</p>'
-    return f"<p>{body}</p>"
+    """A paragraph; a verdict line (``**PASS**…``, ``**FAIL**…``, ERROR, INCOMPLETE) in bold and
+    coloured (anything but PASS as a failure: none of them passes a gate)."""
+    line = _VERDICT_LINE.match(text)
+    if line:
+        word = line.group(1)
+        return (f'<p class="{"pass" if word == "PASS" else "fail"}"><strong>{html.escape(word)}</strong>'
+                f'{html.escape(text[line.end():])}</p>')
+    return f"<p>{html.escape(text)}</p>"
 
 
 def render_html(blocks: list[tuple], title: str = "Verification report") -> str:
@@ -208,7 +229,8 @@ def table1_markdown(frame: pd.DataFrame) -> str:
 
 
 def build_reports(frame: pd.DataFrame, out_dir: Path, trajectories: dict | None = None,
-                  plots: bool = True, missing: int = 0) -> list[Path]:
+                  plots: bool = True, missing: int = 0, expected=(), strict: bool = False,
+                  baseline: str | None = None) -> list[Path]:
     """Write summary.md, summary.html, table1.md and (unless `plots` is false) the PNG plots of a
     run into `out_dir`.
 
@@ -220,6 +242,9 @@ def build_reports(frame: pd.DataFrame, out_dir: Path, trajectories: dict | None 
         Report folder; created if missing. Plots go to ``out_dir / "plots"``.
     trajectories : dict, optional
         ``{scenario: {solver: {"x": K+1 state rows}}}`` for the path figures of the paper scenarios.
+    missing, expected, strict, baseline : optional
+        As the gate's (`gating.verdict`): the verdict line is the gate's exit code's (with a
+        baseline, the line says that the exit code counts regressions only).
 
     Returns
     -------
@@ -233,7 +258,7 @@ def build_reports(frame: pd.DataFrame, out_dir: Path, trajectories: dict | None 
         from .plots import write_plots  # imported here: matplotlib only when plots are drawn
         pngs = write_plots(frame, out_dir / "plots", trajectories)
     relative = [png.relative_to(out_dir).as_posix() for png in pngs]
-    blocks = _blocks(frame, relative, missing)
+    blocks = _blocks(frame, relative, missing, expected, strict, baseline)
     written = [out_dir / "summary.md", out_dir / "summary.html", out_dir / "table1.md"]
     written[0].write_text(render_markdown(blocks), encoding="utf-8")
     written[1].write_text(render_html(blocks), encoding="utf-8")

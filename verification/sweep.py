@@ -133,12 +133,14 @@ def _remember_best_known(cache, frame, tasks) -> None:
         cache.save()
 
 
-def write_outputs(frame, trajectories, out: Path, plots: bool = True, missing: int = 0) -> None:
+def write_outputs(frame, trajectories, out: Path, plots: bool = True, missing: int = 0, expected=(),
+                  strict: bool = False, baseline: str | None = None) -> None:
     from .report import build_reports
     from .rows import write_rows
     write_rows(frame, out)
     (out / "trajectories.json").write_text(json.dumps(trajectories))
-    build_reports(frame, out, trajectories, plots=plots, missing=missing)
+    build_reports(frame, out, trajectories, plots=plots, missing=missing, expected=expected, strict=strict,
+                  baseline=baseline)
 
 
 def print_missing(missing: int, out) -> None:
@@ -151,13 +153,15 @@ def sweep(args: argparse.Namespace, audited: str, expected=(), strict: bool = Fa
     """One audited solver's run into ``args.out`` (store, rows, reports, JUnit), lock held
     throughout; returns (frame, seconds, missing chunks).
 
-    `expected` (`expected.ExpectedFailure` entries) and `strict` shape the JUnit XML only; the
-    JUnit has one skipped case per scenario an incomplete run did not reach."""
+    `expected` (`expected.ExpectedFailure` entries) and `strict` shape the verdict of the JUnit
+    XML and of summary.md, as of the exit code; the rows keep every failure. The JUnit has one
+    skipped case per scenario an incomplete run did not reach."""
     from .junit import write_junit
     from .store import StoreError, read_store
     with contextlib.ExitStack() as held:
         frame, trajectories, seconds, missing = suite_frame(args, audited, held)
-        write_outputs(frame, trajectories, Path(args.out), plots=not args.no_plots, missing=missing)
+        write_outputs(frame, trajectories, Path(args.out), plots=not args.no_plots, missing=missing,
+                      expected=expected, strict=strict, baseline=getattr(args, "baseline", None))
         try:
             not_reached = read_store(Path(args.out) / "store").not_reached() if missing else []
         except StoreError:

@@ -15,7 +15,7 @@ from verification.gating import verdict
 from verification.junit import write_junit
 from verification.policy import gate_failures, inconclusive
 from verification.check_registry import names as check_names
-from verification.rows import recompute_passed
+from verification.rows import read_rows, recompute_passed, write_rows
 from verification.runner import with_reason
 from verification.tolerances import Tolerances
 
@@ -58,6 +58,8 @@ def test_baseline_names_the_regression_of_a_slightly_worse_plugin(paper_referenc
     assert "| gap | fig3 | optimality_gap |" in text and "| cost | fig3 | cost |" in text
     assert "| class | fig3 | agreement | agree | audited_failed |" in text
     assert "REGRESSION new_failure kkt_paper on fig3" in printed
+    assert f"judged against the baseline {base / 'store'}: its exit code counts the regressions" in (
+        out / "summary.md").read_text()
 
 
 def test_compare_runs_judges_gap_timing_and_class_changes_by_their_tolerances(paper_reference):
@@ -279,3 +281,34 @@ def test_junit_of_an_incomplete_run_skips_what_it_did_not_reach(fast_config_file
     props = {p.get("name"): p.get("value") for p in suite.find("properties")}
     assert props["suite"] == "paper" and props["seed"] == "0" and props["config"] == fast_config_file
     assert props["revision"] and "numpy=" in props["versions"] and props["config_fingerprint"]
+
+
+def _expected_file(path, failed) -> str:
+    path.write_text("".join(f"[[expected]]\nscenario = '{s}'\ncheck = '{c}'\nreason = 'known {c}'\n\n"
+                            for s, _, c in failed))
+    return str(path)
+
+
+def test_summary_and_rebuilt_report_say_pass_where_the_gate_passes_on_expected_failures(
+        paper_reference, fast_config_file, tmp_path, capsys):
+    """summary.md said FAIL while the gate exited 0 on its expected failures."""
+    base, rows = paper_reference
+    frame = _worse(rows, "fig1", "kkt_paper", quantity="pg_inf")
+    run = tmp_path / "edited"
+    write_rows(frame, run)
+    listed = _expected_file(tmp_path / "expected.toml", verdict(frame).failed)
+    first_line = lambda folder: (folder / "summary.md").read_text().split("\n")[2]  # noqa: E731
+    assert main(["report", str(run)]) == 0 and first_line(run).startswith("**FAIL**: 1 failing checks")
+    assert main(["report", str(run), "--expected-failures", listed]) == 0
+    assert first_line(run).startswith("**PASS**: 0 failing checks")
+    assert "kkt_paper on fig1 (known kkt_paper)" in (run / "summary.md").read_text()
+    assert main(["report", str(run), "--expected-failures", str(tmp_path / "absent.toml")]) == 2
+    # the gate itself: a plugin's failures listed, exit 0, and its summary.md says so
+    out = tmp_path / "gate"
+    args = ["audit", "--no-plots", "--solver", PLUGIN, "--suite", "paper", "--out", str(out), "--jobs", "1",
+            "--config", fast_config_file, *NO_WALL_TIMES]
+    assert main(args) == 1
+    failing = verdict(read_rows(out)).failed
+    assert failing and first_line(out).startswith(f"**FAIL**: {len(failing)} failing checks")
+    assert main(args + ["--expected-failures", _expected_file(tmp_path / "plugin.toml", failing)]) == 0
+    assert first_line(out).startswith("**PASS**: 0 failing checks")

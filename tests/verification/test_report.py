@@ -292,3 +292,37 @@ def test_coinciding_paths_are_drawn_in_distinct_styles():
     first, second = path_style(0), path_style(1)
     assert first["linestyle"] != second["linestyle"] and first["lw"] > second["lw"]
     assert second["zorder"] > first["zorder"] and first["alpha"] < 1   # the wider one shows around the other
+
+
+def test_the_summary_verdict_is_the_gates_with_its_expected_failures(frame, tmp_path):
+    """summary.md said FAIL for a gate that passed on its expected failures (exit 0): the word is
+    now the gate's exit code's, each expected failure listed with its reason."""
+    from verification.expected import ExpectedFailure
+    from verification.gating import verdict
+    failed = verdict(frame).failed
+    assert failed, "the synthetic run has failing checks of the audited solver"
+    expected = tuple(ExpectedFailure(scenario, check, f"known: {check}") for scenario, _, check in failed)
+    assert verdict(frame, expected).exit_code == 0
+    report.build_reports(frame, tmp_path / "plain", plots=False)
+    report.build_reports(frame, tmp_path / "listed", plots=False, expected=expected)
+    plain = (tmp_path / "plain" / "summary.md").read_text()
+    listed = (tmp_path / "listed" / "summary.md").read_text()
+    assert plain.startswith("# Verification report\n\n**FAIL**")
+    assert listed.startswith("# Verification report\n\n**PASS**: 0 failing checks")
+    assert all(f"{check} on {scenario} (known: {check})" in listed for scenario, _, check in failed)
+    html = (tmp_path / "listed" / "summary.html").read_text()
+    assert '<p class="pass"><strong>PASS</strong>' in html
+    # one listed failure too few: FAIL again, naming the one left
+    (scenario, solver, check), rest = failed[0], expected[1:]
+    assert report.verdict_lines(frame, expected=rest)[0].startswith(f"**FAIL**: 1 failing checks: {check}[{solver}] on {scenario}")
+
+
+def test_the_summary_says_error_when_an_evaluation_raised(frame):
+    error = rows.make_row(info("paper", "table1-easy-1", 1, 0), solver="paper", check="consistency",
+                          quantity="evaluation_error", value=math.nan, tolerance=0.0, passed=False, role="audited",
+                          detail="ValueError: boom | traceback")
+    with_error = pd.concat([frame, rows.to_frame([error])], ignore_index=True)
+    lines = report.verdict_lines(with_error)
+    assert lines[0].startswith("**ERROR**")
+    assert any(line.startswith("Evaluation errors") and "table1-easy-1: ValueError: boom" in line for line in lines)
+    assert '<p class="fail"><strong>ERROR</strong>' in report._html_paragraph(lines[0])
