@@ -17,12 +17,15 @@ failed rows, like a crashing solve.
 """
 from __future__ import annotations
 
+import contextlib
+import functools
 import logging
 import math
 import os
 import signal
 import socket
 import sys
+import tempfile
 import threading
 import time
 import uuid
@@ -202,7 +205,13 @@ class LocalExecutor:
                 signal.signal(signal.SIGINT, signal.default_int_handler)
 
     def run(self, chunks: Iterable[Chunk]) -> Iterator[tuple[Chunk, ChunkResult]]:
-        """Yield (chunk, result) as chunks finish."""
+        """Yield (chunk, result) as chunks finish.
+
+        A worker that dies breaks the pool and loses every unfinished chunk, the culprit's and
+        its neighbours'. Which chunks were running is known from the marker each worker writes
+        as it starts one (`_started_marker`): those never started go back to the pool at no
+        cost; a death is charged to a chunk only when it was the one running, so a chunk that
+        ran beside another when the pool broke is run again alone first."""
         chunks = list(chunks)
         if self.jobs <= 1:
             yield from self._run_here(chunks)
@@ -211,39 +220,72 @@ class LocalExecutor:
             _ensure_kernels(chunks, self.jobs)   # once, here: forked workers inherit them, not each compiling
         context = get_context("fork") if sys.platform.startswith("linux") else get_context("spawn")
         attempts = {chunk.id: 0 for chunk in chunks}
-        pending = chunks
-        while pending:
-            broken = []
-            pool = ProcessPoolExecutor(max_workers=min(self.jobs, len(pending)), mp_context=context,
-                                       initializer=_worker_init, initargs=(os.getpid(),))
-            try:
-                futures = {pool.submit(self.function, chunk): chunk for chunk in pending}
-                for future in as_completed(futures):
-                    chunk = futures[future]
-                    try:
-                        result = future.result()
-                    except BrokenProcessPool:  # some worker died: every unfinished chunk is lost
-                        broken.append(chunk)
-                        continue
-                    except Exception as exc:
-                        raise ExecutorError(f"chunk {chunk.id} could not be evaluated: "
-                                            f"{type(exc).__name__}: {exc}") from None
-                    yield chunk, result
-            except BaseException:  # Ctrl-C or a caller that stopped: drop the running chunks
-                _stop(pool)
-                raise
-            pool.shutdown()
-            pending = []
-            for chunk in sorted(broken, key=lambda c: c.id):
-                attempts[chunk.id] += 1
-                if attempts[chunk.id] > self.retries:
-                    yield chunk, failed_chunk(chunk, f"the worker process died {attempts[chunk.id]} times "
-                                                     "while this chunk was running")
+        pending, alone = chunks, []   # alone: suspects of a death, each run in a pool of its own
+        idle_deaths = 0               # pools broken in a row with no chunk running
+        with tempfile.TemporaryDirectory(prefix="ocp-verify-started-") as markers:
+            function = functools.partial(_started_marker, self.function, markers)
+            while pending or alone:
+                if alone:
+                    batch = [alone.pop(0)]
                 else:
-                    pending.append(chunk)
-            if pending:
-                print(f"ocp-verify: a worker process died; re-running {len(pending)} unfinished chunks",
-                      file=sys.stderr, flush=True)
+                    batch, pending = pending, []
+                broken = yield from self._pool(context, function, batch)
+                if not broken:
+                    continue
+                running = [c for c in broken if os.path.exists(os.path.join(markers, str(c.id)))]
+                idle_deaths = 0 if running else idle_deaths + 1
+                if idle_deaths > self.retries:   # never to end by re-running: the workers' set-up dies
+                    raise ExecutorError(f"the pool's worker processes died {idle_deaths} times before "
+                                        "starting any chunk")
+                for chunk in broken:   # a chunk started again writes its marker again
+                    with contextlib.suppress(FileNotFoundError):
+                        os.remove(os.path.join(markers, str(chunk.id)))
+                pending += [c for c in broken if c not in running]   # never started: not its fault
+                if len(running) == 1:   # it alone was running when the worker died: the culprit
+                    chunk = running[0]
+                    attempts[chunk.id] += 1
+                    if attempts[chunk.id] > self.retries:
+                        yield chunk, failed_chunk(chunk, f"the worker process died {attempts[chunk.id]} times "
+                                                         "while this chunk was running")
+                    else:
+                        alone.append(chunk)
+                else:                   # several were running: each alone, to tell which one
+                    alone += sorted(running, key=lambda c: c.id)
+                print(f"ocp-verify: a worker process died while {len(running)} chunks were running; re-running "
+                      f"{len(alone)} of them alone and {len(pending)} others", file=sys.stderr, flush=True)
+
+    def _pool(self, context, function, batch: list[Chunk]):
+        """Run `batch` in a fresh pool, yielding (chunk, result) as they finish; returns the chunks
+        a worker's death lost (a generator's return value: ``broken = yield from …``)."""
+        broken = []
+        pool = ProcessPoolExecutor(max_workers=min(self.jobs, len(batch)), mp_context=context,
+                                   initializer=_worker_init, initargs=(os.getpid(),))
+        try:
+            futures = {pool.submit(function, chunk): chunk for chunk in batch}
+            for future in as_completed(futures):
+                chunk = futures[future]
+                try:
+                    result = future.result()
+                except BrokenProcessPool:  # some worker died: every unfinished chunk is lost
+                    broken.append(chunk)
+                    continue
+                except Exception as exc:
+                    raise ExecutorError(f"chunk {chunk.id} could not be evaluated: "
+                                        f"{type(exc).__name__}: {exc}") from None
+                yield chunk, result
+        except BaseException:  # Ctrl-C or a caller that stopped: drop the running chunks
+            _stop(pool)
+            raise
+        pool.shutdown()
+        return sorted(broken, key=lambda c: c.id)
+
+
+def _started_marker(function: Callable[[Chunk], ChunkResult], markers: str, chunk: Chunk) -> ChunkResult:
+    """`function(chunk)` in a pool worker, after leaving a file named by the chunk's id in
+    `markers`: the record, which survives the worker's death, that this chunk was running."""
+    with open(os.path.join(markers, str(chunk.id)), "w"):
+        pass
+    return function(chunk)
 
 
 def _local_worker_plugin():

@@ -94,3 +94,47 @@ def test_a_plugin_solver_runs_in_its_own_process_inside_a_dask_worker(tmp_path, 
     assert scenarios[~policy_judged(scenarios)]["passed"].all()   # the gaps are the policy's, on the whole suite
     statuses = frame[(frame["solver"] == solver) & (frame["check"] == "kkt_paper")]["status"]
     assert set(statuses) == {"converged"}      # (a daemonic worker could not start the plugin's process)
+
+
+def test_only_the_chunk_whose_worker_dies_is_charged_its_neighbours_finish(tmp_path):
+    """A broken pool used to charge every unfinished chunk a death: a chunk running beside the one
+    that kills its worker reached "died 3 times" and became evaluation_error rows."""
+    prov = provenance()
+    scenarios = suite_scenarios("paper")[:6]
+    tasks = [Task(i, family, s, "paper", Config(timing_repeats=1), "paper", prov) for i, (family, s) in enumerate(scenarios)]
+    chunks = [Chunk(k, (tasks[k],)) for k in range(6)]
+    culprit = scenarios[2][1].name
+    executor = LocalExecutor(2, retries=2, function=functools.partial(_dies_on, culprit, str(tmp_path)))
+    results = dict((chunk.id, result) for chunk, result in executor.run(chunks))
+    assert sorted(results) == list(range(6))
+    failed = {k for k, r in results.items() if any(row["quantity"] == "evaluation_error" for row in r.rows)}
+    assert failed == {2}
+    assert "died 3 times" in results[2].rows[0]["detail"]
+    # 3 of the culprit's runs charged, each alone or as the only one running; the others ran to the end
+    assert len(list(tmp_path.glob("run-2-*"))) >= 3
+    expected = [row for k in (0, 1, 3, 4, 5) for row in evaluate_chunk(chunks[k]).rows]
+    got = [row for k in (0, 1, 3, 4, 5) for row in results[k].rows]
+    pd.testing.assert_frame_equal(comparable(to_frame(got)), comparable(to_frame(expected)))
+
+
+def _dies_on(name, folder, chunk):
+    import os
+    import uuid
+    open(os.path.join(folder, f"run-{chunk.id}-{uuid.uuid4().hex}"), "w").close()
+    if any(task.scenario.name == name for task in chunk.tasks):
+        os._exit(17)
+    return evaluate_chunk(chunk)
+
+
+def test_workers_that_die_before_any_chunk_are_an_executor_error_not_a_loop(monkeypatch):
+    import verification.executors as executors
+    monkeypatch.setattr(executors, "_started_marker", _dies_before_marking)
+    prov = provenance()
+    task = Task(0, "paper", suite_scenarios("paper")[0][1], "paper", Config(timing_repeats=1), "paper", prov)
+    with pytest.raises(executors.ExecutorError, match="before starting any chunk"):
+        list(LocalExecutor(2, retries=1, function=_always_dies).run([Chunk(0, (task,)), Chunk(1, (task,))]))
+
+
+def _dies_before_marking(function, markers, chunk):
+    import os
+    os._exit(17)
