@@ -4,9 +4,12 @@
   ``NUMBA_CACHE_DIR``): the first solve of a fresh install, compile included (median of
   ``--cold-repeats`` runs, each with a new cache).
 - ``cached_solve``: the same command again, loading that cache (median of `repeats` runs).
-- ``numba_floor``: a process that only imports numba and readies its CPU target (what numba
-  does before it loads any cached function), timed in turn with the cached solves: the part of
-  the cached solve that is numba's own, whatever the project does.
+- ``cached_solve_numba_untouched``: the cached solve with ``PAPER_SOLVER_NUMBA_FIXES=0``, numba
+  as it comes: before it loads a cached function it readies its whole CPU target for compiling
+  (`paper_solver.numba_compile` fix 3 skips that). Its lever, measured in turn with the cached
+  solves.
+- ``numba_floor``: a process that only imports numba, timed in turn with the cached solves: the
+  part of the cached solve that is numba's own, whatever the project does.
 - ``compile_MODEL``: with ``--models``, ``paper_solver.compile_kernels(models=[MODEL])`` (every
   part: both line searches, gradient, objective; every space dimension) in a fresh process with
   an empty cache: what ``make install`` pays per model. ``--all`` times all models as ``make
@@ -38,16 +41,14 @@ import numpy as np
 from .csvio import write_rows
 
 _CLI = [sys.executable, "-m", "verification.cli", "solve"]
-# numba's own start: its import and the CPU target's refresh, which every load of a cached
-# function runs first (numba.core.caching load_overload)
-_NUMBA_FLOOR = [sys.executable, "-c", "from numba.core.registry import cpu_target; "
-                                      "cpu_target.target_context.refresh()"]
+# numba's own start: its import, which any process of the project pays
+_NUMBA_FLOOR = [sys.executable, "-c", "import numba"]
 
 
-def _timed(cmd: list[str], cache: str) -> tuple[float, float]:
+def _timed(cmd: list[str], cache: str, **env_vars: str) -> tuple[float, float]:
     """(wall, CPU) seconds of the command; CPU (user + system of the child) is what load on a
     shared machine does not inflate."""
-    env = dict(os.environ, NUMBA_CACHE_DIR=cache)
+    env = dict(os.environ, NUMBA_CACHE_DIR=cache, **env_vars)
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     subprocess.run(cmd, env=env, check=True, capture_output=True, text=True)
@@ -79,15 +80,18 @@ def run(out_dir: Path, scenario: str = "fig1", repeats: int = 5, per_model: bool
         with tempfile.TemporaryDirectory(prefix="numba-cold-") as cache:
             cold.append(_timed(_CLI + [scenario], cache))
             if len(cold) == cold_repeats:   # in turn, so that both see the machine alike
-                pairs = [(_timed(_CLI + [scenario], cache), _timed(_NUMBA_FLOOR, cache)) for _ in range(repeats)]
-                cached, floor = np.array([c for c, _ in pairs]), np.array([f for _, f in pairs])
+                turns = [(_timed(_CLI + [scenario], cache), _timed(_NUMBA_FLOOR, cache),
+                          _timed(_CLI + [scenario], cache, PAPER_SOLVER_NUMBA_FIXES="0")) for _ in range(repeats)]
+                cached, floor, untouched = (np.array([t[k] for t in turns]) for k in range(3))
     cold = np.array(cold)
     row("cold_solve", f"ocp-verify solve {scenario}, empty cache (median of {cold_repeats}; max "
         f"{cold[:, 0].max():.2f} s)", float(np.median(cold[:, 0])), float(np.median(cold[:, 1])))
     row("cached_solve", f"ocp-verify solve {scenario}, cache loaded (median of {repeats}; p95 "
         f"{np.percentile(cached[:, 0], 95):.2f} s)", float(np.median(cached[:, 0])), float(np.median(cached[:, 1])))
-    row("numba_floor", f"import numba and ready its CPU target, nothing else (median of {repeats}, in turn "
-        "with the cached solves)", float(np.median(floor[:, 0])), float(np.median(floor[:, 1])))
+    row("cached_solve_numba_untouched", f"the same with PAPER_SOLVER_NUMBA_FIXES=0 (median of {repeats}, in turn "
+        "with the cached solves)", float(np.median(untouched[:, 0])), float(np.median(untouched[:, 1])))
+    row("numba_floor", f"import numba, nothing else (median of {repeats}, in turn with the cached solves)",
+        float(np.median(floor[:, 0])), float(np.median(floor[:, 1])))
     if per_model:
         from ocp.models import MODELS
         for model in MODELS:

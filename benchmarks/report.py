@@ -164,10 +164,12 @@ def issue15_targets(comparison: list[dict] | None, line_search: list[dict] | Non
                              ("cached_solve", CACHED_SOLVE_TARGET_S, "cached `ocp-verify solve`")):
         r = measured.get(key)
         text = f"{r['seconds']:.3g} s wall (load {r.get('load_1min', float('nan')):.1f})" if r else "cold_start.csv absent"
-        floor = measured.get("numba_floor")
+        floor, untouched = measured.get("numba_floor"), measured.get("cached_solve_numba_untouched")
         if r and key == "cached_solve" and floor:
-            text += (f"; numba's own start (import, CPU target) {floor['seconds']:.3g} s of it, the project's "
+            text += (f"; numba's import {floor['seconds']:.3g} s of it, the project's and the cache load's "
                      f"{r['seconds'] - floor['seconds']:.2g} s")
+        if r and key == "cached_solve" and untouched:
+            text += f"; {untouched['seconds']:.3g} s with numba untouched (PAPER_SOLVER_NUMBA_FIXES=0)"
         out.append({"target": f"{what} <= {limit:g} s", "measured": text,
                     "verdict": _verdict(r["seconds"] <= limit if r else None)})
     return out

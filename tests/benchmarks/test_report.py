@@ -182,10 +182,14 @@ def test_the_time_per_iteration_is_judged_on_table1_complex_against_grampcs():
 def test_the_cached_solve_shows_numbas_own_start_beside_it():
     from benchmarks.report import issue15_targets
     rows = [{"measure": "cached_solve", "what": "cached", "seconds": 1.1, "cpu_seconds": 1.0, "load_1min": 1.0},
-            {"measure": "numba_floor", "what": "numba", "seconds": 0.9, "cpu_seconds": 0.9, "load_1min": 1.0}]
+            {"measure": "numba_floor", "what": "numba", "seconds": 0.9, "cpu_seconds": 0.9, "load_1min": 1.0},
+            {"measure": "cached_solve_numba_untouched", "what": "", "seconds": 1.6, "cpu_seconds": 1.5, "load_1min": 1.0}]
     cached = next(t for t in issue15_targets(None, None, rows) if "cached" in t["target"])
     assert cached["verdict"] == "FAIL"
-    assert "numba's own start (import, CPU target) 0.9 s of it, the project's 0.2 s" in cached["measured"]
+    assert "numba's import 0.9 s of it, the project's and the cache load's 0.2 s" in cached["measured"]
+    assert "1.6 s with numba untouched (PAPER_SOLVER_NUMBA_FIXES=0)" in cached["measured"]
+    rows[0]["seconds"] = 0.95
+    assert next(t for t in issue15_targets(None, None, rows) if "cached" in t["target"])["verdict"] == "PASS"
 
 
 def test_a_report_written_elsewhere_links_the_plots_relative_to_itself(tmp_path):

@@ -1,4 +1,4 @@
-"""The two numba fixes of `paper_solver.numba_compile` and the parallel compile of
+"""The three numba fixes of `paper_solver.numba_compile` and the parallel compile of
 `paper_solver.compile_parallel` (issues 15 and 16: the cold start)."""
 import os
 import subprocess
@@ -17,9 +17,41 @@ from paper_solver import numba_compile
 from paper_solver.compile_parallel import _groups, compile_in_processes
 
 
-def test_both_fixes_are_in_force_on_the_numba_they_were_written_for():
-    assert numba_compile.applied == {"one_scope_per_inline": True, "locked_cache_writes": True}
-    assert icc.InlineWorker.inline_ir._paper_solver_fix
+def test_the_fixes_are_in_force_on_the_numba_they_were_written_for():
+    njit(lambda a: a + 1.0)(1.0)   # a compile in this process: fix 1 is applied as it starts
+    assert numba_compile.applied == {"one_scope_per_inline": True, "locked_cache_writes": True,
+                                     "load_without_refresh": True}
+    assert icc.InlineWorker.inline_ir._paper_solver_fix and caching.Cache.load_overload._paper_solver_fix
+
+
+def test_a_process_that_only_loads_cached_kernels_never_readies_the_compiler(tmp_path):
+    # fix 3: a cached solve skips numba's refresh (0.5 s), and fix 1 waits for a compile; a
+    # compile afterwards still readies the target and gets fix 1; the answers are numba's own
+    code = textwrap.dedent("""
+        import sys
+        from numba.core import base, event
+        refreshes = []
+        refresh = base.BaseContext.refresh
+        base.BaseContext.refresh = lambda self: (refreshes.append(1), refresh(self))[1]
+        import numpy as np
+        from numba import njit
+        from ocp import load_bundled
+        from paper_solver import numba_compile, solve
+        r = solve(load_bundled("fig1"))
+        print(len(refreshes), numba_compile.applied["one_scope_per_inline"], r.status, r.nit, repr(r.cost))
+        print(njit(lambda a: np.sum(np.sort(a)))(np.array([3.0, 1.0])), len(refreshes) > 0,
+              numba_compile.applied["one_scope_per_inline"])
+    """)
+    runs = {}
+    for fixes in ("1", "0"):
+        env = dict(os.environ, PAPER_SOLVER_NUMBA_FIXES=fixes)
+        runs[fixes] = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
+                                     check=True).stdout.split("\n")
+    loaded, compiled = runs["1"][0].split(), runs["1"][1].split()
+    assert loaded[:2] == ["0", "False"] and loaded[2] == "converged"
+    assert compiled == ["4.0", "True", "True"]
+    unfixed = runs["0"][0].split()
+    assert int(unfixed[0]) > 0 and unfixed[2:] == loaded[2:]   # same iterations, the same cost to the last digit
 
 
 def test_inlining_with_one_memo_compiles_the_same_results():
