@@ -27,7 +27,7 @@ def test_the_fixes_are_in_force_on_the_numba_they_were_written_for():
 def test_a_process_that_only_loads_cached_kernels_never_readies_the_compiler(tmp_path):
     # fix 3: a cached solve skips numba's refresh (0.5 s), and fix 1 waits for a compile; a
     # compile afterwards still readies the target and gets fix 1; the solve's answer is the one of
-    # this process, where the tests before compiled (and so refreshed) already
+    # this process, its target readied as numba does it unfixed
     code = textwrap.dedent("""
         import sys
         from numba.core import base, event
@@ -48,8 +48,10 @@ def test_a_process_that_only_loads_cached_kernels_never_readies_the_compiler(tmp
     loaded, compiled = lines[0].split(), lines[1].split()
     assert loaded[:2] == ["0", "False"]
     assert compiled == ["4.0", "True", "True"]   # the refresh counter counts: a compile refreshed
+    from numba.core.registry import cpu_target
     from ocp import load_bundled
     from paper_solver import solve
+    cpu_target.target_context.refresh()
     here = solve(load_bundled("fig1"))
     assert loaded[2:] == [here.status, str(here.nit), repr(here.cost)]   # the same iterations, cost to the last digit
 
