@@ -30,6 +30,7 @@ from __future__ import annotations
 import argparse
 import os
 import resource
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -45,16 +46,30 @@ _CLI = [sys.executable, "-m", "verification.cli", "solve"]
 _NUMBA_FLOOR = [sys.executable, "-c", "import numba"]
 
 
-def _timed(cmd: list[str], cache: str, **env_vars: str) -> tuple[float, float]:
+def _timed(cmd: list[str], cache: str, check: bool = True, **env_vars: str):
     """(wall, CPU) seconds of the command; CPU (user + system of the child) is what load on a
-    shared machine does not inflate."""
+    shared machine does not inflate. With `check` false, (wall, CPU, the finished process)."""
     env = dict(os.environ, NUMBA_CACHE_DIR=cache, **env_vars)
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
-    subprocess.run(cmd, env=env, check=True, capture_output=True, text=True)
+    done = subprocess.run(cmd, env=env, check=check, capture_output=True, text=True)
     wall = time.perf_counter() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return (wall, cpu) if check else (wall, cpu, done)
+
+
+def _timed_gate(out: str, jobs: int, cache: str) -> tuple[float, float, int]:
+    """A gate timed: (wall, CPU, exit code). A gate that does not pass is a result, not an
+    error of the benchmark: its verdict lines go to stderr and its folder is kept for a look."""
+    wall, cpu, done = _timed(_gate_cmd(out, jobs), cache, check=False)
+    if done.returncode != 0:
+        kept = tempfile.mkdtemp(prefix="failed-gate-")
+        shutil.copytree(out, kept, dirs_exist_ok=True)
+        lines = [line for line in done.stdout.splitlines() if not line.startswith("[")]
+        print(f"bench_cold_start: the gate exited {done.returncode} (its folder kept in {kept}):\n  "
+              + "\n  ".join(lines[-12:] + done.stderr.splitlines()[-5:]), file=sys.stderr)
+    return wall, cpu, done.returncode
 
 
 def _compile_cmd(models, jobs: int = 1) -> list[str]:
@@ -71,8 +86,8 @@ def run(out_dir: Path, scenario: str = "fig1", repeats: int = 5, per_model: bool
         all_models: bool = False, gate: bool = False, jobs: int = 2, cold_repeats: int = 3) -> list[dict]:
     rows = []
 
-    def row(measure, what, wall, cpu):
-        rows.append({"measure": measure, "what": what, "seconds": wall, "cpu_seconds": cpu,
+    def row(measure, what, wall, cpu, exit_code=0):
+        rows.append({"measure": measure, "what": what, "seconds": wall, "cpu_seconds": cpu, "exit_code": exit_code,
                      "load_1min": os.getloadavg()[0], "measured_utc": time.strftime("%Y-%m-%d %H:%M", time.gmtime())})
 
     cold = []
@@ -109,10 +124,10 @@ def run(out_dir: Path, scenario: str = "fig1", repeats: int = 5, per_model: bool
                 tempfile.TemporaryDirectory(prefix="gate-") as out:
             for measure, state in (("cold_gate", "empty cache"), ("warm_gate", "the cache it wrote")):
                 row(measure, f"ocp-verify gate --suite default --no-plots --jobs {jobs}, {state}",
-                    *_timed(_gate_cmd(out, jobs), cache))
+                    *_timed_gate(out, jobs, cache))
     for r in rows:
         print(f"{r['measure']:28s} {r['seconds']:8.2f} s wall {r['cpu_seconds']:8.2f} s CPU "
-              f"(load {r['load_1min']:.1f})  {r['what']}")
+              f"(load {r['load_1min']:.1f})  {r['what']}" + (f"  EXIT {r['exit_code']}" if r["exit_code"] else ""))
     write_rows(Path(out_dir) / "cold_start.csv", rows)
     return rows
 

@@ -448,11 +448,14 @@ def _cold_start_section(rows: list[dict] | None) -> list[str]:
              "Whole processes, each from a fresh interpreter (benchmarks/bench_cold_start.py): wall seconds "
              "(the target's), CPU seconds and the machine's load when measured"
              + (f" ({' to '.join(dict.fromkeys([when[0], when[-1]]))} UTC)" if when else "") + ".", ""]
+    exit_code = lambda r: int(float(r.get("exit_code") or 0))  # noqa: E731 - older files have none
     lines += _table(["measure", "what", "wall s", "CPU s", "load", "target", "verdict"],
-                    [[r["measure"], r["what"], f"{r['seconds']:.2f}", f"{r.get('cpu_seconds', float('nan')):.2f}",
+                    [[r["measure"], r["what"] + (f" (exit {exit_code(r)}: not a pass)" if exit_code(r) else ""),
+                      f"{r['seconds']:.2f}", f"{r.get('cpu_seconds', float('nan')):.2f}",
                       f"{r.get('load_1min', float('nan')):.1f}",
                       f"<= {targets[r['measure']]:g} s" if r["measure"] in targets else "",
-                      _verdict(r["seconds"] <= targets[r["measure"]]) if r["measure"] in targets else ""]
+                      _verdict(r["seconds"] <= targets[r["measure"]] and not exit_code(r))
+                      if r["measure"] in targets else ""]
                      for r in rows])
     return lines
 

@@ -134,6 +134,9 @@ def test_the_cold_start_section_judges_the_gate_against_its_targets():
     assert "<= 60 s" in lines["cold_gate"] and lines["cold_gate"].rstrip(" |").endswith("FAIL")
     assert "<= 30 s" in lines["warm_gate"] and lines["warm_gate"].rstrip(" |").endswith("PASS")
     assert lines["cold_solve"].rstrip(" |").endswith("PASS")
+    rows[1]["exit_code"] = 1    # a gate that failed is measured, but meets no target
+    lines = {line.split("|")[1].strip(): line for line in _cold_start_section(rows) if line.startswith("| ") and "measure" not in line}
+    assert "(exit 1: not a pass)" in lines["warm_gate"] and lines["warm_gate"].rstrip(" |").endswith("FAIL")
 
 
 def test_the_first_solve_is_judged_after_an_install_and_with_an_empty_cache_apart():
