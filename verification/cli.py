@@ -226,6 +226,8 @@ def cmd_report(args) -> int:
     except ExpectedFailuresError as exc:
         raise UsageError(str(exc)) from None
     folder = Path(args.dir)
+    if (folder / "manifest.json").is_file() and not any((folder / f"results.{x}").is_file() for x in ("csv", "parquet")):
+        folder = folder.parent   # a run's store (OUT/store): the run's rows and reports are in OUT
     try:
         frame = read_rows(folder)
     except (FileNotFoundError, ValueError) as exc:

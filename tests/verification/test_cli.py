@@ -119,6 +119,15 @@ def test_report_of_a_folder_holding_only_results_parquet(paper_reference, tmp_pa
     assert tables(tmp_path) == tables(paper_reference[0])
 
 
+def test_report_of_a_runs_store_folder_rebuilds_the_runs_reports(paper_reference, tmp_path):
+    import shutil
+    run = tmp_path / "run"
+    shutil.copytree(paper_reference[0], run)
+    (run / "summary.md").unlink()
+    assert main(["report", str(run / "store")]) == 0   # was: "no saved rows at run/store/results.csv"
+    assert (run / "summary.md").read_text() == (paper_reference[0] / "summary.md").read_text()
+
+
 def test_report_refuses_rows_whose_gap_policy_row_was_dropped(paper_reference, tmp_path, capsys):
     from verification.policy import POLICY_CHECK
     dropped = _edited(paper_reference[0], tmp_path, lambda f: f[f["check"] != POLICY_CHECK])
