@@ -28,7 +28,7 @@ def verdict_lines(frame: pd.DataFrame, missing: int = 0, expected=(), strict: bo
     from .policy import POLICY_CHECK, inconclusive
     f = normalize(frame)
     v = verdict(f, expected, strict, missing)
-    word = f"INCOMPLETE ({missing} chunks not run)" if missing else v.word
+    word = f"INCOMPLETE ({missing} chunks not run)" if v.word == "INCOMPLETE" else v.word   # errors first: ERROR
     listed = lambda cases: ", ".join(f"{c}[{s}] on {n}" for n, s, c in cases[:12]) + (" …" if len(cases) > 12 else "")  # noqa: E731
     lines = [f"**{word}**: {len(v.failed)} failing checks" + (f": {listed(v.failed)}" if v.failed else "")]
     if baseline:

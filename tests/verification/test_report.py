@@ -326,3 +326,5 @@ def test_the_summary_says_error_when_an_evaluation_raised(frame):
     assert lines[0].startswith("**ERROR**")
     assert any(line.startswith("Evaluation errors") and "table1-easy-1: ValueError: boom" in line for line in lines)
     assert '<p class="fail"><strong>ERROR</strong>' in report._html_paragraph(lines[0])
+    assert report.verdict_lines(with_error, missing=2)[0].startswith("**ERROR**")   # exit 3 before exit 1, as the gate
+    assert report.verdict_lines(frame, missing=2)[0].startswith("**INCOMPLETE (2 chunks not run)**")
