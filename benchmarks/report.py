@@ -32,7 +32,10 @@ LINE_SEARCH_EXTRA_TARGET = 1.0       # (nfev - njev) / nit of the new solver
 IPOPT_RATIO_TARGET_15 = 100.0        # issue 15: median IPOPT/paper over Table I at matching optima
 COLD_SOLVE_TARGET_S = 10.0           # issue 15 item 3: the first `ocp-verify solve` of a fresh install
 CACHED_SOLVE_TARGET_S = 1.0          # and with the cache loaded
-GRAMPC_US_PER_ITER = 5.0             # issue 15: tuned GRAMPC's time per iteration, 5-7 us on table1-complex-1..5
+# issue 15, in one run of the issue's: tuned GRAMPC 5-7 us per iteration on table1-complex-1..5 against the
+# committed paper solver's 12-25 us, whose ends paired give GRAMPC/committed 7/25 and 5/12
+GRAMPC_PER_ITER_RATIO = 7 / 25
+GRAMPC_PER_ITER_RATIO_MILD = 5 / 12
 COLD_GATE_TARGET_S = 60.0            # issue 16 item 7: `ocp-verify gate --suite default --jobs 2`, empty numba cache
 WARM_GATE_TARGET_S = 30.0            # and with the cache it wrote
 FAMILIES = ("table1-easy", "table1-complex", "paper", "random")
@@ -176,19 +179,30 @@ def issue15_targets(comparison: list[dict] | None, line_search: list[dict] | Non
 
 
 def per_iteration_target(line_search: list[dict] | None, config: str = "fast") -> dict:
-    """Issue 15's headline: the time per iteration on table1-complex-1…5 below tuned GRAMPC's, whose
-    5–7 µs the issue measured on this machine (GRAMPC is on no registry, so not in this run): the
-    whole solve's median over its iterations, against the lower end, 5 µs."""
-    rows = [r for r in line_search or [] if r["config"] == config and str(r["scenario"]).startswith("table1-complex")
-            and r["nit"] > 0]
-    target = f"time per iteration on table1-complex-1…5 <= {GRAMPC_US_PER_ITER:g} µs (tuned GRAMPC: 5–7 µs, the issue's figures)"
-    if not rows:
-        return {"target": target, "measured": "line_search.csv absent", "verdict": _verdict(None)}
-    per_iter = {r["scenario"]: r["median_s"] * 1e6 / r["nit"] for r in rows}
-    worst = max(per_iter, key=per_iter.get)
-    return {"target": target, "measured": f"worst {worst} {per_iter[worst]:.3g} µs; best {min(per_iter.values()):.3g} µs "
-                                          "(whole solve / nit)",
-            "verdict": _verdict(max(per_iter.values()) <= GRAMPC_US_PER_ITER)}
+    """Issue 15's headline, the time per iteration below tuned GRAMPC's, as a same-run ratio.
+    GRAMPC is on no registry, so it is not in this run; its 5–7 µs per iteration were measured
+    in one run of the issue's beside the committed solver's 12–25 µs (the machine loaded, 3–5),
+    so absolute µs of this run cannot be set against them. What carries over is the ratio to the
+    committed solver, timed here in the same run: the new solver's time per iteration over the
+    committed one's, per scenario, against GRAMPC's over the committed one's in the issue's run
+    (the ends paired: 7/25 = 0.28; 5/12 = 0.42 the mildest reading)."""
+    rows = [r for r in line_search or [] if str(r["scenario"]).startswith("table1-complex") and r["nit"] > 0]
+    per_iter = lambda cfg: {r["scenario"]: r["median_s"] * 1e6 / r["nit"] for r in rows if r["config"] == cfg}  # noqa: E731
+    new, old = per_iter(config), per_iter("committed")
+    ratio = {s: new[s] / old[s] for s in new if s in old}
+    target = (f"time per iteration on table1-complex-1…5 below tuned GRAMPC's: new/committed per iteration <= "
+              f"{GRAMPC_PER_ITER_RATIO:.2f} (GRAMPC 5–7 µs against the committed 12–25 µs in the issue's run, "
+              f"ends paired; {GRAMPC_PER_ITER_RATIO_MILD:.2f} the mildest pairing)")
+    if not ratio:
+        return {"target": target, "measured": "line_search.csv absent or without the committed solver",
+                "verdict": _verdict(None)}
+    worst = max(ratio, key=ratio.get)
+    best = min(ratio, key=ratio.get)
+    return {"target": target,
+            "measured": f"worst {worst} {ratio[worst]:.2f} ({new[worst]:.3g} µs against {old[worst]:.3g} µs); best "
+                        f"{best} {ratio[best]:.2f} ({new[best]:.3g} µs against {old[best]:.3g} µs) (whole solve / nit, "
+                        f"same run){'; mildest pairing also missed' if ratio[worst] > GRAMPC_PER_ITER_RATIO_MILD else ''}",
+            "verdict": _verdict(ratio[worst] <= GRAMPC_PER_ITER_RATIO)}
 
 
 # ---------------------------------------------------------------- sections

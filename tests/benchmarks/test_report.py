@@ -169,16 +169,20 @@ def test_the_ipopt_ratio_is_judged_for_both_timing_protocols():
     assert next(t for name, t in without.items() if "in blocks" in name)["verdict"] == "not measured"
 
 
-def test_the_time_per_iteration_is_judged_on_table1_complex_against_grampcs():
+def test_the_time_per_iteration_is_judged_as_a_same_run_ratio_to_the_committed_solver():
+    # GRAMPC's 5-7 us came from another run (committed solver 12-25 us there): only the ratio to
+    # the committed solver, timed in this run, carries over
     from benchmarks.report import per_iteration_target
     def row(scenario, median_s, nit, config="fast"):
         return {"scenario": scenario, "config": config, "median_s": median_s, "nit": nit}
-    fast = [row("table1-complex-1", 40e-6, 10), row("table1-complex-2", 90e-6, 20), row("fig1", 1e-3, 10),
-            row("table1-complex-3", 1e-3, 10, config="committed")]   # fig1 and other configs do not count
-    t = per_iteration_target(fast)
-    assert t["verdict"] == "PASS" and "worst table1-complex-2 4.5 µs" in t["measured"]
-    t = per_iteration_target(fast + [row("table1-complex-4", 120e-6, 20)])
-    assert t["verdict"] == "FAIL" and "worst table1-complex-4 6 µs" in t["measured"]
+    committed = [row("table1-complex-1", 100e-6, 10, "committed"), row("table1-complex-2", 200e-6, 20, "committed")]
+    fast = [row("table1-complex-1", 25e-6, 10), row("table1-complex-2", 40e-6, 16), row("fig1", 1e-3, 10)]
+    t = per_iteration_target(committed + fast)          # 2.5/10 = 0.25, 2.5/10 = 0.25: below 0.28
+    assert t["verdict"] == "PASS" and "worst table1-complex-1 0.25 (2.5 µs against 10 µs)" in t["measured"]
+    slower = fast[:1] + [row("table1-complex-2", 60e-6, 10)]   # 6/10 = 0.6: over both readings
+    t = per_iteration_target(committed + slower)
+    assert t["verdict"] == "FAIL" and "worst table1-complex-2 0.60" in t["measured"] and "mildest pairing also missed" in t["measured"]
+    assert per_iteration_target(fast)["verdict"] == "not measured"      # no committed solver: no ratio
     assert per_iteration_target(None)["verdict"] == "not measured"
 
 
