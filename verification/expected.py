@@ -120,9 +120,10 @@ def expected_mask(frame: pd.DataFrame, expected) -> pd.Series:
 
 def classify(frame: pd.DataFrame, expected) -> dict[str, list[ExpectedFailure]]:
     """Each entry as ``failed`` (it failed, as expected), ``passed`` (an unexpected pass) or
-    ``not_run`` (its scenario and check have no rows here: another suite, or not reached)."""
-    from .policy import gate_failures, inconclusive
-    bad = gate_failures(frame) | inconclusive(frame)
+    ``not_run`` (its scenario and check have no rows here: another suite, or not reached). An
+    entry failed when any row of its check failed: a policy-judged gap row over its tolerance
+    too (which fails no gate by itself; listing it is no unexpected pass)."""
+    bad = ~frame["passed"].astype(bool)
     sides = row_sides(frame)
     present = set(zip(frame["scenario"], frame["check"], sides))
     failing = set(zip(frame[bad]["scenario"], frame[bad]["check"], sides[bad]))

@@ -312,3 +312,19 @@ def test_summary_and_rebuilt_report_say_pass_where_the_gate_passes_on_expected_f
     assert failing and first_line(out).startswith(f"**FAIL**: {len(failing)} failing checks")
     assert main(args + ["--expected-failures", _expected_file(tmp_path / "plugin.toml", failing)]) == 0
     assert first_line(out).startswith("**PASS**: 0 failing checks")
+
+
+def test_a_listed_gap_over_its_tolerance_is_an_expected_failure_not_an_unexpected_pass(paper_reference):
+    # a gap row fails no gate by itself (the gap policy judges the share); listed, its failure was
+    # counted as an unexpected pass, so --strict-expected failed a gate that should pass
+    _, rows = paper_reference
+    gaps = rows[rows["check"] == "optimality_gap"].groupby("scenario")["passed"].all()
+    within = gaps[gaps].index[0]                       # a scenario whose gap is within its tolerance
+    frame = _worse(rows, within, "optimality_gap")
+    assert not frame[(frame["scenario"] == within) & (frame["check"] == "optimality_gap")]["passed"].all()
+    assert verdict(frame).exit_code == 0               # over tolerance, and the policy allows it
+    listed = (ExpectedFailure(within, "optimality_gap", "a known worse minimum"),)
+    v = verdict(frame, listed, strict=True)
+    assert [e.scenario for e in v.expected] == [within] and v.unexpected_passes == [] and v.exit_code == 0
+    v = verdict(rows, listed, strict=True)             # within its tolerance: an unexpected pass
+    assert [e.scenario for e in v.unexpected_passes] == [within] and v.exit_code == 1
