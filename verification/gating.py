@@ -132,14 +132,19 @@ def gate(args, audited: str) -> int:
                          f"in this run (its suite {manifest.get('suite')} seed {manifest.get('seed')}, this run's suite "
                          f"{args.suite} seed {args.seed}; e.g. {', '.join(others[:3])}): compare runs of the same seed")
     junit = Path(args.junit) if args.junit else Path(args.out) / "junit.xml"
-    frame, seconds, missing = sweep(args, audited, expected=expected, strict=args.strict_expected)
+    def judged(frame):   # the comparison the reports and the exit code both rest on
+        comparison = compare_runs(baseline, frame, tolerances, expected)
+        comparison.baseline_info.update(seed=manifest.get("seed", "?") if manifest else "?", folder=str(args.baseline))
+        comparison.run_info["seed"] = args.seed
+        return comparison
+
+    frame, seconds, missing = sweep(args, audited, expected=expected, strict=args.strict_expected,
+                                    judge=judged if baseline is not None else None)
     v = verdict(frame, expected, args.strict_expected, missing)
     print_verdict(v, frame, seconds)
     print_missing(missing, args.out)
     if baseline is not None:
-        comparison = compare_runs(baseline, frame, tolerances, expected)
-        comparison.baseline_info["seed"] = manifest.get("seed", "?") if manifest else "?"
-        comparison.run_info["seed"] = args.seed
+        comparison = judged(frame)
         v.regressions = comparison.regressions
         written = write_markdown(markdown(comparison, args.baseline, tolerances), Path(args.out), os.environ)
         print(f"baseline {args.baseline}: {len(comparison.regressions)} regressions, "

@@ -10,7 +10,11 @@ reports its outcomes, so that a CI's test view tells the kinds apart:
 - ``<skipped type="expected_failure">``: a failure listed in ``--expected-failures`` (its reason);
   an expected failure that passes is a ``<failure type="unexpected_pass">`` in strict mode;
 - ``<skipped type="not_reached">``: one case per scenario an INCOMPLETE run (``--max-chunks``)
-  did not reach.
+  did not reach;
+- with ``--baseline``: ``<skipped type="baseline_failure">`` for a check failing in the baseline
+  too (no regression), and one ``<failure type="regression">`` case (classname ``baseline``) per
+  regression that is not a new failing check (a worse class, gap, cost or timing), so that the
+  failures are the regressions the exit code counts.
 
 The ``<properties>`` of the suite carry the provenance: revision, versions, machine, suite, seed,
 families, reference, audited solver and config; those of a case its role and the tolerances its
@@ -48,7 +52,7 @@ def _case_properties(case, check: str, role: str) -> None:
 
 
 def write_junit(frame: pd.DataFrame, path: Path, suite_name: str = "ocp-verify", *, properties: dict | None = None,
-                expected=(), strict: bool = False, not_reached=(), audited: str = "") -> Path:
+                expected=(), strict: bool = False, not_reached=(), audited: str = "", comparison=None) -> Path:
     """Write `frame`'s checks as JUnit XML to `path`.
 
     Parameters
@@ -63,6 +67,8 @@ def write_junit(frame: pd.DataFrame, path: Path, suite_name: str = "ocp-verify",
         Scenarios of an INCOMPLETE run that were not evaluated: one skipped case each.
     audited : str
         The audited solver's name, for the names of the not-reached cases.
+    comparison : `baseline.Comparison`, optional
+        A ``--baseline`` gate's: its known failures skipped, its other regressions as cases.
     """
     from .expected import reason_for
     from .policy import evaluation_errors, gate_failures, inconclusive
@@ -72,6 +78,8 @@ def write_junit(frame: pd.DataFrame, path: Path, suite_name: str = "ocp-verify",
     errors, inconc = evaluation_errors(frame), inconclusive(frame)
     failing = _by_case(frame, gate_failures(frame) & ~errors)   # a policy-judged gap row fails via gap_policy
     erroring, reference = _by_case(frame, errors), _by_case(frame, inconc)
+    listed_failing = _by_case(frame, ~frame["passed"].astype(bool) & ~errors)   # as `expected.classify` counts
+    known = set(comparison.known_failures) if comparison is not None else set()
     root = ET.Element("testsuites")
     suite = ET.SubElement(root, "testsuite", name=suite_name)
     if properties:
@@ -91,11 +99,13 @@ def write_junit(frame: pd.DataFrame, path: Path, suite_name: str = "ocp-verify",
                              time=f"{0.0 if pd.isna(t) else float(t):.6f}")
         _case_properties(case, check, roles[k])
         reason = reason_for(expected, scenario, check, roles[k])
-        bad = failing.get(k) or reference.get(k)
+        bad = listed_failing.get(k)
         if k in erroring:
             outcome(case, "error", "evaluation_error", _message(erroring[k]))
         elif bad and reason is not None:
             outcome(case, "skipped", "expected_failure", f"expected failure: {reason} | {_message(bad)}")
+        elif k in failing and (scenario, check) in known and roles[k] != "reference":
+            outcome(case, "skipped", "baseline_failure", f"failing in the baseline too: {_message(failing[k])}")
         elif k in failing:
             outcome(case, "failure", "check_failed", _message(failing[k]))
         elif k in reference:
@@ -105,6 +115,13 @@ def write_junit(frame: pd.DataFrame, path: Path, suite_name: str = "ocp-verify",
             outcome(case, "failure", "unexpected_pass", f"expected to fail ({reason}) but passed")
         elif reason is not None:
             ET.SubElement(case, "system-out").text = f"expected to fail ({reason}) but passed"
+    for c in comparison.regressions if comparison is not None else ():
+        if c.kind == "new_failure":   # its failing check's case above says so
+            continue
+        counts["tests"] += 1
+        case = ET.SubElement(suite, "testcase", classname="baseline", name=f"{c.kind}:{c.check} on {c.scenario}",
+                             time="0.000000")
+        outcome(case, "failure", "regression", f"regression against the baseline: {c.before} -> {c.after} {c.detail}".strip())
     for index, family, scenario in not_reached:
         counts["tests"] += 1
         case = ET.SubElement(suite, "testcase", classname=f"{family}.{scenario}",

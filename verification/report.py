@@ -18,22 +18,38 @@ from .tables import (NO_DATA, agreement_counts, closed_loop_table, disagreements
                      pass_counts, provenance, table1, timing_table, worst_cases)
 
 def verdict_lines(frame: pd.DataFrame, missing: int = 0, expected=(), strict: bool = False,
-                  baseline: str | None = None) -> list[str]:
+                  comparison=None) -> list[str]:
     """The verdict first (issue 14), the gate's own (`gating.verdict`, so the word is the exit
     code's: PASS, FAIL, ERROR, INCOMPLETE while `missing` chunks of the sweep were not run): the
     failing checks and where, the expected failures of `expected` (`--expected-failures`) with
-    their reasons, the evaluation errors, the gap policy. With a `baseline` (``--baseline``) the
-    gate counts regressions only: the line says so and where that verdict is."""
+    their reasons, the evaluation errors, the gap policy. With the `comparison` of a
+    ``--baseline`` gate (`baseline.compare_runs`) the gate counts regressions: the word is
+    REGRESSED or PASS by them, and the run's own failing checks follow, those failing in the
+    baseline too apart."""
     from .gating import verdict
     from .policy import POLICY_CHECK, inconclusive
     f = normalize(frame)
     v = verdict(f, expected, strict, missing)
+    if comparison is not None:
+        v.regressions = comparison.regressions
     word = f"INCOMPLETE ({missing} chunks not run)" if v.word == "INCOMPLETE" else v.word   # errors first: ERROR
     listed = lambda cases: ", ".join(f"{c}[{s}] on {n}" for n, s, c in cases[:12]) + (" …" if len(cases) > 12 else "")  # noqa: E731
-    lines = [f"**{word}**: {len(v.failed)} failing checks" + (f": {listed(v.failed)}" if v.failed else "")]
-    if baseline:
-        lines.append(f"This gate was judged against the baseline {baseline}: its exit code counts the regressions "
-                     "only (regressions.md); the word above is this run's checks on their own.")
+    failing = f"{len(v.failed)} failing checks" + (f": {listed(v.failed)}" if v.failed else "")
+    if strict and v.unexpected_passes:
+        failing += f"; {len(v.unexpected_passes)} unexpected passes (--strict-expected)"
+    if missing and v.word != "INCOMPLETE":
+        failing += f"; {missing} chunks not run"
+    if comparison is None:
+        lines = [f"**{word}**: {failing}"]
+    else:
+        regressions = comparison.regressions
+        lines = [f"**{word}**: {len(regressions)} regressions against the baseline "
+                 f"{comparison.baseline_info.get('folder', '')}".rstrip()
+                 + (": " + "; ".join(f"{c.kind} {c.check} on {c.scenario} ({c.before} -> {c.after})"
+                                     for c in regressions[:12]) + (" …" if len(regressions) > 12 else "")
+                    if regressions else "") + " (all in regressions.md)",
+                 f"This run's checks on their own: {failing}; {len(comparison.known_failures)} of them failing in the "
+                 "baseline too (not regressions)."]
     if v.expected:
         lines.append(f"Expected failures (listed in --expected-failures, not failing the gate): {len(v.expected)}: "
                      + "; ".join(f"{e.check}{'[reference]' if e.role == 'reference' else ''} on {e.scenario} "
@@ -84,13 +100,13 @@ def _pass_display(counts: pd.DataFrame) -> pd.DataFrame:
 
 
 def _blocks(frame: pd.DataFrame, plot_files: list[str], missing: int = 0, expected=(), strict: bool = False,
-            baseline: str | None = None) -> list[tuple]:
+            comparison=None) -> list[tuple]:
     """The summary as blocks: ("h1"|"h2"|"p", text), ("table", DataFrame), ("img", alt, src)."""
     info = provenance(frame)
     prov = pd.DataFrame({"item": list(info), "value": [str(v) for v in info.values()]})
     worst = worst_cases(frame)
     any_failing = info["failing_rows"] > 0
-    verdict = verdict_lines(frame, missing, expected, strict, baseline)
+    verdict = verdict_lines(frame, missing, expected, strict, comparison)
     blocks = [("h1", "Verification report")] + [("p", line) for line in verdict] + [
               ("h2", "Pass counts per family and check"),
               ("p", "Cells are passed/total (scenario, solver) pairs; a pair passes a check when all "
@@ -188,7 +204,7 @@ def _html_table(table: pd.DataFrame) -> str:
     return f"<table><tr>{head}</tr>{body}</table>"
 
 
-_VERDICT_LINE = re.compile(r"^\*\*(PASS|FAIL|ERROR|INCOMPLETE[^*]*)\*\*")
+_VERDICT_LINE = re.compile(r"^\*\*(PASS|FAIL|ERROR|REGRESSED|INCOMPLETE[^*]*)\*\*")
 
 
 def _html_paragraph(text: str) -> str:
@@ -230,7 +246,7 @@ def table1_markdown(frame: pd.DataFrame) -> str:
 
 def build_reports(frame: pd.DataFrame, out_dir: Path, trajectories: dict | None = None,
                   plots: bool = True, missing: int = 0, expected=(), strict: bool = False,
-                  baseline: str | None = None) -> list[Path]:
+                  comparison=None) -> list[Path]:
     """Write summary.md, summary.html, table1.md and (unless `plots` is false) the PNG plots of a
     run into `out_dir`.
 
@@ -242,9 +258,9 @@ def build_reports(frame: pd.DataFrame, out_dir: Path, trajectories: dict | None 
         Report folder; created if missing. Plots go to ``out_dir / "plots"``.
     trajectories : dict, optional
         ``{scenario: {solver: {"x": K+1 state rows}}}`` for the path figures of the paper scenarios.
-    missing, expected, strict, baseline : optional
-        As the gate's (`gating.verdict`): the verdict line is the gate's exit code's (with a
-        baseline, the line says that the exit code counts regressions only).
+    missing, expected, strict, comparison : optional
+        As the gate's (`gating.verdict`; `comparison` of a ``--baseline`` gate): the verdict
+        line is the gate's exit code's.
 
     Returns
     -------
@@ -258,7 +274,7 @@ def build_reports(frame: pd.DataFrame, out_dir: Path, trajectories: dict | None 
         from .plots import write_plots  # imported here: matplotlib only when plots are drawn
         pngs = write_plots(frame, out_dir / "plots", trajectories)
     relative = [png.relative_to(out_dir).as_posix() for png in pngs]
-    blocks = _blocks(frame, relative, missing, expected, strict, baseline)
+    blocks = _blocks(frame, relative, missing, expected, strict, comparison)
     written = [out_dir / "summary.md", out_dir / "summary.html", out_dir / "table1.md"]
     written[0].write_text(render_markdown(blocks), encoding="utf-8")
     written[1].write_text(render_html(blocks), encoding="utf-8")

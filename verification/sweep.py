@@ -134,13 +134,13 @@ def _remember_best_known(cache, frame, tasks) -> None:
 
 
 def write_outputs(frame, trajectories, out: Path, plots: bool = True, missing: int = 0, expected=(),
-                  strict: bool = False, baseline: str | None = None) -> None:
+                  strict: bool = False, comparison=None) -> None:
     from .report import build_reports
     from .rows import write_rows
     write_rows(frame, out)
     (out / "trajectories.json").write_text(json.dumps(trajectories))
     build_reports(frame, out, trajectories, plots=plots, missing=missing, expected=expected, strict=strict,
-                  baseline=baseline)
+                  comparison=comparison)
 
 
 def print_missing(missing: int, out) -> None:
@@ -149,26 +149,28 @@ def print_missing(missing: int, out) -> None:
               f"continue with --resume --out {out}")
 
 
-def sweep(args: argparse.Namespace, audited: str, expected=(), strict: bool = False):
+def sweep(args: argparse.Namespace, audited: str, expected=(), strict: bool = False, judge=None):
     """One audited solver's run into ``args.out`` (store, rows, reports, JUnit), lock held
     throughout; returns (frame, seconds, missing chunks).
 
     `expected` (`expected.ExpectedFailure` entries) and `strict` shape the verdict of the JUnit
     XML and of summary.md, as of the exit code; the rows keep every failure. The JUnit has one
-    skipped case per scenario an incomplete run did not reach."""
+    skipped case per scenario an incomplete run did not reach. `judge` (a ``--baseline`` gate's
+    `baseline.compare_runs` of the rows) makes them the regressions' verdict."""
     from .junit import write_junit
     from .store import StoreError, read_store
     with contextlib.ExitStack() as held:
         frame, trajectories, seconds, missing = suite_frame(args, audited, held)
+        comparison = judge(frame) if judge is not None else None
         write_outputs(frame, trajectories, Path(args.out), plots=not args.no_plots, missing=missing,
-                      expected=expected, strict=strict, baseline=getattr(args, "baseline", None))
+                      expected=expected, strict=strict, comparison=comparison)
         try:
             not_reached = read_store(Path(args.out) / "store").not_reached() if missing else []
         except StoreError:
             not_reached = []
         write_junit(frame, Path(args.junit) if args.junit else Path(args.out) / "junit.xml",
                     properties=run_properties(args, audited, frame), expected=expected, strict=strict,
-                    not_reached=not_reached, audited=audited)
+                    not_reached=not_reached, audited=audited, comparison=comparison)
     return frame, seconds, missing
 
 

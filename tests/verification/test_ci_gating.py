@@ -58,8 +58,31 @@ def test_baseline_names_the_regression_of_a_slightly_worse_plugin(paper_referenc
     assert "| gap | fig3 | optimality_gap |" in text and "| cost | fig3 | cost |" in text
     assert "| class | fig3 | agreement | agree | audited_failed |" in text
     assert "REGRESSION new_failure kkt_paper on fig3" in printed
-    assert f"judged against the baseline {base / 'store'}: its exit code counts the regressions" in (
-        out / "summary.md").read_text()
+    summary = (out / "summary.md").read_text()   # the reports say what the exit code says
+    count = int(printed.split(f"baseline {base / 'store'}: ")[1].split(" regressions")[0])
+    assert f"**REGRESSED**: {count} regressions against the baseline {base / 'store'}" in summary
+    suite, cases = _cases(out / "junit.xml")
+    regressions = [c for (cls, _), c in cases.items() if cls == "baseline"]
+    assert int(suite.get("failures")) > 0 and regressions
+    assert all(c.find("failure").get("type") == "regression" for c in regressions)
+
+
+def test_a_baseline_gate_that_passes_on_known_failures_says_pass_in_every_report(paper_reference, fast_config_file,
+                                                                                tmp_path):
+    """With --baseline, failures in both runs are no regressions: exit 0, but summary.md said FAIL
+    and the JUnit had a failure per check."""
+    plugin = "tests.verification.plugins:standing_still"
+    args = ["audit", "--no-plots", "--solver", plugin, "--suite", "paper", "--jobs", "1", "--config", fast_config_file,
+            *NO_WALL_TIMES]
+    assert main(args + ["--out", str(tmp_path / "base")]) == 1
+    out = tmp_path / "again"
+    assert main(args + ["--out", str(out), "--baseline", str(tmp_path / "base")]) == 0
+    summary = (out / "summary.md").read_text()
+    assert "**PASS**: 0 regressions against the baseline" in summary
+    assert "This run's checks on their own:" in summary and "failing in the baseline too" in summary
+    suite, cases = _cases(out / "junit.xml")
+    assert suite.get("failures") == "0" and int(suite.get("skipped")) > 0
+    assert {c.find("skipped").get("type") for c in cases.values() if c.find("skipped") is not None} == {"baseline_failure"}
 
 
 def test_compare_runs_judges_gap_timing_and_class_changes_by_their_tolerances(paper_reference):
