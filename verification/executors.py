@@ -209,9 +209,13 @@ class LocalExecutor:
 
         A worker that dies breaks the pool and loses every unfinished chunk, the culprit's and
         its neighbours'. Which chunks were running is known from the marker each worker writes
-        as it starts one (`_started_marker`): those never started go back to the pool at no
-        cost; a death is charged to a chunk only when it was the one running, so a chunk that
-        ran beside another when the pool broke is run again alone first."""
+        as it starts one (`_started_marker`): chunks never started go back to the pool at no
+        cost. A death is charged only to a chunk that was the one running: one chunk run alone
+        in a pool of its own, or the only marked one; chunks running side by side at a death
+        (or all lost ones, when the markers are gone) are each run alone first. A chunk of
+        several tasks charged a death is run task by task, each alone, so that only the task
+        whose worker keeps dying becomes failed rows (`failed_chunk`), its chunk-mates' rows
+        are their own."""
         chunks = list(chunks)
         if self.jobs <= 1:
             yield from self._run_here(chunks)
@@ -219,45 +223,59 @@ class LocalExecutor:
         if self.function is evaluate_chunk:
             _ensure_kernels(chunks, self.jobs)   # once, here: forked workers inherit them, not each compiling
         context = get_context("fork") if sys.platform.startswith("linux") else get_context("spawn")
-        attempts = {chunk.id: 0 for chunk in chunks}
-        pending, alone = chunks, []   # alone: suspects of a death, each run in a pool of its own
-        idle_deaths = 0               # pools broken in a row with no chunk running
+        attempts: dict[tuple, int] = {}   # (chunk id, task index or None: the whole chunk) -> deaths charged
+        pending, alone = chunks, []       # alone: (chunk, task index or None), each run in a pool of its own
+        split: dict[int, tuple] = {}      # chunk id -> (the chunk, {task index: result}) of one run task by task
         with tempfile.TemporaryDirectory(prefix="ocp-verify-started-") as markers:
             function = functools.partial(_started_marker, self.function, markers)
             while pending or alone:
                 if alone:
-                    batch = [alone.pop(0)]
+                    chunk, part = alone.pop(0)
+                    batch = [chunk if part is None else Chunk(chunk.id, (chunk.tasks[part],))]
                 else:
-                    batch, pending = pending, []
-                broken = yield from self._pool(context, function, batch)
-                if not broken:
-                    continue
-                running = [c for c in broken if os.path.exists(os.path.join(markers, str(c.id)))]
-                idle_deaths = 0 if running else idle_deaths + 1
-                if idle_deaths > self.retries:   # never to end by re-running: the workers' set-up dies
-                    raise ExecutorError(f"the pool's worker processes died {idle_deaths} times before "
-                                        "starting any chunk")
-                for chunk in broken:   # a chunk started again writes its marker again
-                    with contextlib.suppress(FileNotFoundError):
-                        os.remove(os.path.join(markers, str(chunk.id)))
-                pending += [c for c in broken if c not in running]   # never started: not its fault
-                if len(running) == 1:   # it alone was running when the worker died: the culprit
-                    chunk = running[0]
-                    attempts[chunk.id] += 1
-                    if attempts[chunk.id] > self.retries:
-                        yield chunk, failed_chunk(chunk, f"the worker process died {attempts[chunk.id]} times "
-                                                         "while this chunk was running")
+                    batch, pending, part = pending, [], None
+                lost: list[Chunk] = []
+                for done, result in self._pool(context, function, batch, lost):
+                    if part is None:
+                        yield done, result
                     else:
-                        alone.append(chunk)
-                else:                   # several were running: each alone, to tell which one
-                    alone += sorted(running, key=lambda c: c.id)
-                print(f"ocp-verify: a worker process died while {len(running)} chunks were running; re-running "
-                      f"{len(alone)} of them alone and {len(pending)} others", file=sys.stderr, flush=True)
+                        yield from _task_done(split, done.id, part, result)
+                if not lost:
+                    continue
+                marked = [c for c in lost if os.path.exists(os.path.join(markers, str(c.id)))]
+                for c in lost:   # a chunk started again writes its marker again
+                    with contextlib.suppress(OSError):
+                        os.remove(os.path.join(markers, str(c.id)))
+                if len(batch) == 1 or len(marked) == 1:   # the one running when the worker died
+                    charged = lost if len(batch) == 1 else marked
+                    pending += [c for c in lost if c not in charged]   # never started: not their fault
+                else:                                      # several running, or the markers gone
+                    suspects = marked or lost
+                    pending += [c for c in lost if c not in suspects]
+                    alone += [(c, None) for c in suspects]
+                    charged = []
+                for c in charged:
+                    whole = next(x for x in chunks if x.id == c.id)
+                    key = (c.id, part)
+                    attempts[key] = attempts.get(key, 0) + 1
+                    if part is None and len(whole.tasks) > 1:   # tell its tasks apart: each alone from now on
+                        split[c.id] = (whole, {})
+                        alone += [(whole, i) for i in range(len(whole.tasks))]
+                    elif attempts[key] > self.retries:
+                        failed = failed_chunk(c, f"the worker process died {attempts[key]} times while "
+                                                 f"{'this chunk' if part is None else 'this scenario'} was running")
+                        if part is None:
+                            yield c, failed
+                        else:
+                            yield from _task_done(split, c.id, part, failed)
+                    else:
+                        alone.append((whole, part))
+                print(f"ocp-verify: a worker process died ({len(lost)} chunks lost, {len(marked)} of them "
+                      f"running); re-running {len(alone)} alone and {len(pending)} others", file=sys.stderr, flush=True)
 
-    def _pool(self, context, function, batch: list[Chunk]):
-        """Run `batch` in a fresh pool, yielding (chunk, result) as they finish; returns the chunks
-        a worker's death lost (a generator's return value: ``broken = yield from …``)."""
-        broken = []
+    def _pool(self, context, function, batch: list[Chunk], lost: list[Chunk]) -> Iterator[tuple[Chunk, ChunkResult]]:
+        """Run `batch` in a fresh pool, yielding (chunk, result) as they finish; the chunks a
+        worker's death lost are appended to `lost`."""
         pool = ProcessPoolExecutor(max_workers=min(self.jobs, len(batch)), mp_context=context,
                                    initializer=_worker_init, initargs=(os.getpid(),))
         try:
@@ -267,7 +285,7 @@ class LocalExecutor:
                 try:
                     result = future.result()
                 except BrokenProcessPool:  # some worker died: every unfinished chunk is lost
-                    broken.append(chunk)
+                    lost.append(chunk)
                     continue
                 except Exception as exc:
                     raise ExecutorError(f"chunk {chunk.id} could not be evaluated: "
@@ -277,14 +295,33 @@ class LocalExecutor:
             _stop(pool)
             raise
         pool.shutdown()
-        return sorted(broken, key=lambda c: c.id)
+        lost.sort(key=lambda c: c.id)
+
+
+def _task_done(split: dict, chunk_id: int, part: int, result: ChunkResult) -> Iterator[tuple[Chunk, ChunkResult]]:
+    """Record the result of task `part` of a chunk run task by task; once all its tasks are in,
+    yield the chunk with their rows and trajectories in task order."""
+    whole, results = split[chunk_id]
+    results[part] = result
+    if len(results) < len(whole.tasks):
+        return
+    del split[chunk_id]
+    parts = [results[i] for i in range(len(whole.tasks))]
+    seconds = [r.seconds for r in parts if not math.isnan(r.seconds)]
+    yield whole, ChunkResult([row for r in parts for row in r.rows], {k: v for r in parts for k, v in r.trajectories.items()},
+                             sum(seconds) if seconds else math.nan,
+                             ",".join(dict.fromkeys(r.worker for r in parts if r.worker)))
 
 
 def _started_marker(function: Callable[[Chunk], ChunkResult], markers: str, chunk: Chunk) -> ChunkResult:
     """`function(chunk)` in a pool worker, after leaving a file named by the chunk's id in
-    `markers`: the record, which survives the worker's death, that this chunk was running."""
-    with open(os.path.join(markers, str(chunk.id)), "w"):
-        pass
+    `markers`: the record, which survives the worker's death, that this chunk was running. A
+    marker that cannot be written (its folder removed) only makes the attribution of a death
+    more cautious (`LocalExecutor.run`)."""
+    with contextlib.suppress(OSError):
+        os.makedirs(markers, exist_ok=True)
+        with open(os.path.join(markers, str(chunk.id)), "w"):
+            pass
     return function(chunk)
 
 

@@ -126,15 +126,56 @@ def _dies_on(name, folder, chunk):
     return evaluate_chunk(chunk)
 
 
-def test_workers_that_die_before_any_chunk_are_an_executor_error_not_a_loop(monkeypatch):
+def test_workers_that_die_before_marking_a_chunk_end_in_failed_rows_not_a_loop(monkeypatch):
     import verification.executors as executors
     monkeypatch.setattr(executors, "_started_marker", _dies_before_marking)
     prov = provenance()
     task = Task(0, "paper", suite_scenarios("paper")[0][1], "paper", Config(timing_repeats=1), "paper", prov)
-    with pytest.raises(executors.ExecutorError, match="before starting any chunk"):
-        list(LocalExecutor(2, retries=1, function=_always_dies).run([Chunk(0, (task,)), Chunk(1, (task,))]))
+    results = list(LocalExecutor(2, retries=1, function=_always_dies).run([Chunk(0, (task,)), Chunk(1, (task,))]))
+    assert sorted(chunk.id for chunk, _ in results) == [0, 1]      # each run alone, charged, given up
+    assert all("died 2 times" in r.rows[0]["detail"] for _, r in results)
 
 
 def _dies_before_marking(function, markers, chunk):
     import os
     os._exit(17)
+
+
+def test_only_the_scenario_whose_worker_dies_is_charged_its_chunk_mates_are_evaluated(tmp_path):
+    """Deaths were charged per chunk: the culprit's chunk-mates became evaluation_error rows too."""
+    prov = provenance()
+    scenarios = suite_scenarios("paper")[:5]
+    tasks = [Task(i, family, s, "paper", Config(timing_repeats=1), "paper", prov) for i, (family, s) in enumerate(scenarios)]
+    chunks = [Chunk(0, tuple(tasks[:3])), Chunk(1, tuple(tasks[3:]))]
+    culprit = scenarios[1][1].name
+    executor = LocalExecutor(2, retries=1, function=functools.partial(_dies_on, culprit, str(tmp_path)))
+    results = dict((chunk.id, result) for chunk, result in executor.run(chunks))
+    rows = to_frame(results[0].rows + results[1].rows)
+    errors = rows[rows["quantity"] == "evaluation_error"]
+    assert list(errors["scenario"]) == [culprit] and "while this scenario was running" in errors["detail"].iloc[0]
+    assert [r["scenario"] for r in results[0].rows if r["quantity"] == "evaluation_error"] == [culprit]
+    innocent = [row for row in results[0].rows + results[1].rows if row["scenario"] != culprit]
+    expected = [row for chunk in (Chunk(0, (tasks[0], tasks[2])), chunks[1]) for row in evaluate_chunk(chunk).rows]
+    pd.testing.assert_frame_equal(comparable(to_frame(innocent)), comparable(to_frame(expected)))
+    assert list(dict.fromkeys(r["scenario"] for r in results[0].rows)) == [s.name for _, s in scenarios[:3]]  # task order
+
+
+def test_a_chunk_that_removes_the_markers_is_evaluated_not_a_crash(tmp_path):
+    prov = provenance()
+    tasks = [Task(i, family, s, "paper", Config(timing_repeats=1), "paper", prov)
+             for i, (family, s) in enumerate(suite_scenarios("paper")[:4])]
+    chunks = [Chunk(k, (tasks[2 * k], tasks[2 * k + 1])) for k in range(2)]
+    executor = LocalExecutor(2, function=functools.partial(_removes_markers_then_dies_once, str(tmp_path / "died")))
+    results = dict((chunk.id, result) for chunk, result in executor.run(chunks))
+    assert sorted(results) == [0, 1] and (tmp_path / "died").exists()
+    assert not any(row["quantity"] == "evaluation_error" for r in results.values() for row in r.rows)
+
+
+def _removes_markers_then_dies_once(marker, chunk):
+    import glob
+    import os
+    import shutil
+    import tempfile
+    for folder in glob.glob(os.path.join(tempfile.gettempdir(), "ocp-verify-started-*")):
+        shutil.rmtree(folder, ignore_errors=True)
+    return die_once(marker, chunk)
