@@ -124,8 +124,8 @@ def _print_summary(frame, seconds: float) -> None:
 
 def cmd_run(args) -> int:
     with contextlib.ExitStack() as held:
-        frame, trajectories, seconds, missing = suite_frame(args, "paper", held)
-        write_outputs(frame, trajectories, Path(args.out), plots=not args.no_plots, missing=missing)
+        frame, trajectories, seconds, missing, deaths = suite_frame(args, "paper", held)
+        write_outputs(frame, trajectories, Path(args.out), plots=not args.no_plots, missing=missing, deaths=deaths)
     _print_summary(frame, seconds)
     print_missing(missing, args.out)
     print(f"reports in {args.out}/")

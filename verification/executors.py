@@ -171,6 +171,7 @@ class LocalExecutor:
     def __init__(self, jobs: int, retries: int = DEFAULT_RETRIES,
                  function: Callable[[Chunk], ChunkResult] = evaluate_chunk):
         self.jobs, self.retries, self.function = jobs, retries, function
+        self.deaths = 0   # worker processes that died during `run`, for the reports
 
     def __enter__(self):
         return self
@@ -242,6 +243,7 @@ class LocalExecutor:
                         yield from _task_done(split, done.id, part, result)
                 if not lost:
                     continue
+                self.deaths += 1
                 marked = [c for c in lost if os.path.exists(os.path.join(markers, str(c.id)))]
                 for c in lost:   # a chunk started again writes its marker again
                     with contextlib.suppress(OSError):

@@ -29,7 +29,8 @@ def run_config(args):
 
 def suite_frame(args, audited: str, held: contextlib.ExitStack):
     """Run the suite the arguments name, chunk by chunk into the store in OUT/store; returns
-    (rows frame, trajectories, seconds, chunks still missing), all read back from the store.
+    (rows frame, trajectories, seconds, chunks still missing, worker deaths of this sweep), the
+    first two read back from the store.
 
     The store's lock is entered on `held`, so that the caller keeps it while it writes the
     reports: one sweep per output folder, from its first chunk to its last report file."""
@@ -98,7 +99,8 @@ def suite_frame(args, audited: str, held: contextlib.ExitStack):
     missing = len(store.chunks) - len(store.finished())
     frame = store.frame()
     _remember_best_known(cache, frame, tasks)
-    return with_policy(frame, config.gap_policy, reference), store.trajectories(), seconds, missing
+    deaths = getattr(executor, "deaths", 0)   # Dask retries a lost task itself, unseen here
+    return with_policy(frame, config.gap_policy, reference), store.trajectories(), seconds, missing, deaths
 
 
 def reference_of(args) -> str:
@@ -134,13 +136,13 @@ def _remember_best_known(cache, frame, tasks) -> None:
 
 
 def write_outputs(frame, trajectories, out: Path, plots: bool = True, missing: int = 0, expected=(),
-                  strict: bool = False, comparison=None) -> None:
+                  strict: bool = False, comparison=None, deaths: int = 0) -> None:
     from .report import build_reports
     from .rows import write_rows
     write_rows(frame, out)
     (out / "trajectories.json").write_text(json.dumps(trajectories))
     build_reports(frame, out, trajectories, plots=plots, missing=missing, expected=expected, strict=strict,
-                  comparison=comparison)
+                  comparison=comparison, deaths=deaths)
 
 
 def print_missing(missing: int, out) -> None:
@@ -160,17 +162,17 @@ def sweep(args: argparse.Namespace, audited: str, expected=(), strict: bool = Fa
     from .junit import write_junit
     from .store import StoreError, read_store
     with contextlib.ExitStack() as held:
-        frame, trajectories, seconds, missing = suite_frame(args, audited, held)
+        frame, trajectories, seconds, missing, deaths = suite_frame(args, audited, held)
         comparison = judge(frame) if judge is not None else None
         write_outputs(frame, trajectories, Path(args.out), plots=not args.no_plots, missing=missing,
-                      expected=expected, strict=strict, comparison=comparison)
+                      expected=expected, strict=strict, comparison=comparison, deaths=deaths)
         try:
             not_reached = read_store(Path(args.out) / "store").not_reached() if missing else []
         except StoreError:
             not_reached = []
         write_junit(frame, Path(args.junit) if args.junit else Path(args.out) / "junit.xml",
-                    properties=run_properties(args, audited, frame), expected=expected, strict=strict,
-                    not_reached=not_reached, audited=audited, comparison=comparison)
+                    properties=dict(run_properties(args, audited, frame), worker_deaths=deaths), expected=expected,
+                    strict=strict, not_reached=not_reached, audited=audited, comparison=comparison)
     return frame, seconds, missing
 
 

@@ -164,3 +164,18 @@ def string_cost(scenario):
 def string_u(scenario):
     """u as a list of lists of strings: numpy would parse them as floats."""
     return SimpleNamespace(u=[[str(v) for v in row] for row in solve(scenario).u], status="converged")
+
+
+def kills_its_worker_once(scenario):
+    """Correct, but on fig3 SIGKILLs the worker process that runs it, once per marker file
+    (`KILL_ONCE_MARKER`): a run must redo the lost work and say that a worker died."""
+    import os
+    import signal
+    marker = os.environ.get("KILL_ONCE_MARKER")
+    if scenario.name == "fig3" and marker:
+        try:
+            os.close(os.open(marker, os.O_CREAT | os.O_EXCL))
+        except FileExistsError:
+            return correct(scenario)
+        os.kill(os.getppid(), signal.SIGKILL)
+    return correct(scenario)

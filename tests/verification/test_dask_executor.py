@@ -179,3 +179,19 @@ def _removes_markers_then_dies_once(marker, chunk):
     for folder in glob.glob(os.path.join(tempfile.gettempdir(), "ocp-verify-started-*")):
         shutil.rmtree(folder, ignore_errors=True)
     return die_once(marker, chunk)
+
+
+def test_a_worker_killed_by_the_audited_solver_is_said_in_the_reports(tmp_path, fast_config_file, monkeypatch):
+    """It was on stderr only: the reruns passed and nothing in summary.md or the JUnit said that
+    the solver had killed its worker."""
+    import xml.etree.ElementTree as ET
+    monkeypatch.setenv("KILL_ONCE_MARKER", str(tmp_path / "killed"))
+    out = tmp_path / "audit"
+    code = main(["audit", "--no-plots", "--solver", "tests.verification.plugins:kills_its_worker_once", "--suite",
+                 "paper", "--out", str(out), "--jobs", "2", "--chunk-size", "3", "--config", fast_config_file,
+                 "--timing-threshold", "1e9"])
+    assert (tmp_path / "killed").exists() and code == 0      # the reruns are right: a pass, said with its death
+    assert "A worker process died 1 times during this sweep" in (out / "summary.md").read_text()
+    props = {p.get("name"): p.get("value") for p in ET.parse(out / "junit.xml").getroot().iter("property")}
+    assert props["worker_deaths"] == "1"
+    assert not (read_rows(out)["quantity"] == "evaluation_error").any()
