@@ -26,6 +26,7 @@ def verdict_lines(frame: pd.DataFrame, missing: int = 0, expected=(), strict: bo
     ``--baseline`` gate (`baseline.compare_runs`) the gate counts regressions: the word is
     REGRESSED or PASS by them, and the run's own failing checks follow, those failing in the
     baseline too apart."""
+    from .expected import expected_mask
     from .gating import verdict
     from .policy import POLICY_CHECK, inconclusive
     f = normalize(frame)
@@ -56,19 +57,23 @@ def verdict_lines(frame: pd.DataFrame, missing: int = 0, expected=(), strict: bo
                                  f"({e.reason})" for e in v.expected))
     if v.unexpected_passes:
         lines.append(f"Unexpected passes (listed as expected to fail{', failing the gate: --strict-expected' if strict else ''}): "
-                     + "; ".join(f"{e.check} on {e.scenario}" for e in v.unexpected_passes))
+                     + "; ".join(f"{e.check}{'[reference]' if e.role == 'reference' else ''} on {e.scenario}"
+                                 for e in v.unexpected_passes))
     if v.errors:
         lines.append(f"Evaluation errors (the verifier raised; the verdict cannot be trusted): {len(v.errors)}: "
                      + "; ".join(f"{n}: {str(d).split(' | ')[0]}" for n, d in v.errors[:12]))
-    inconclusive_rows = f[inconclusive(f)].drop_duplicates(["scenario", "solver", "check"])
+    shown = expected_mask(f, expected)   # listed failures are shown above, with their reasons
+    inconclusive_rows = f[inconclusive(f) & ~shown].drop_duplicates(["scenario", "solver", "check"])
     if not inconclusive_rows.empty:   # the reference's failures: counted apart, never a FAIL of the audited
         lines.append(f"Inconclusive (the reference failed, not counted against the audited solver): "
                      f"{len(inconclusive_rows)} checks: " + ", ".join(
                          f"{c}[{s}] on {n}" for c, s, n in inconclusive_rows[["check", "solver", "scenario"]]
                          .head(12).itertuples(index=False, name=None)) + (" …" if len(inconclusive_rows) > 12 else ""))
-    for row in f[f["check"] == POLICY_CHECK].itertuples():
+    policy = f[f["check"] == POLICY_CHECK]
+    for row, is_listed in zip(policy.itertuples(), shown[policy.index]):
+        judged = "pass" if row.passed else "FAIL, an expected failure" if is_listed else "FAIL"
         lines.append(f"Gap policy, {row.solver}, {row.quantity}: {row.value:.3g} of the scenarios over the gap "
-                     f"tolerance, allowed {row.tolerance:.3g} ({'pass' if row.passed else 'FAIL'}); {row.detail}")
+                     f"tolerance, allowed {row.tolerance:.3g} ({judged}); {row.detail}")
     return lines
 
 

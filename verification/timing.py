@@ -59,7 +59,8 @@ def timing(task, name: str, solve, first: SolveResult) -> checks.CheckOutcome:
         samples.append(result.solve_time_s)
         kkt = checks.kkt_paper(copy, name, result.u, result.status, tol)
         if not kkt.passed:
-            unverified.append(result.status if result.status != "converged" else "not stationary")
+            unverified.append(f"{result.status if result.status != 'converged' else 'not stationary'} "
+                              f"(seed {seeds[-1]})")
     samples = np.array(samples, dtype=float)
     copies = f"{len(samples)} perturbed copies (seeds {', '.join(map(str, seeds))})"
     out.add("median_s", float(np.median(samples)), budget, detail=copies)

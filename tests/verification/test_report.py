@@ -328,3 +328,15 @@ def test_the_summary_says_error_when_an_evaluation_raised(frame):
     assert '<p class="fail"><strong>ERROR</strong>' in report._html_paragraph(lines[0])
     assert report.verdict_lines(with_error, missing=2)[0].startswith("**ERROR**")   # exit 3 before exit 1, as the gate
     assert report.verdict_lines(frame, missing=2)[0].startswith("**INCOMPLETE (2 chunks not run)**")
+
+
+def test_listed_failures_are_not_shown_again_as_inconclusive(frame):
+    from verification.expected import ExpectedFailure, side
+    from verification.policy import inconclusive
+    ref = frame[inconclusive(frame)].drop_duplicates(["scenario", "check", "role"])
+    assert len(ref) >= 1
+    listed = tuple(ExpectedFailure(r.scenario, r.check, "known", side(r.role)) for r in ref.itertuples())
+    assert any(line.startswith("Inconclusive") for line in report.verdict_lines(frame))
+    lines = report.verdict_lines(frame, expected=listed)
+    assert not any(line.startswith("Inconclusive") for line in lines)
+    assert any(line.startswith("Expected failures") and "agreement on r1 (known)" in line for line in lines)
