@@ -43,7 +43,11 @@ class PaperSolverOptions:
         Stop test of Step 6: ``<gamma, gamma> < eps`` with the scalar product (20). Default 1e-10,
         i.e. ||gamma||_2 < 1e-5, so "converged" implies ||gamma||_inf < 1e-5.
     max_iter : int
-        Iteration limit (default 2000); the iterate reached is returned with status ``max_iter``.
+        Iteration limit (default 10000); the iterate reached is returned with status ``max_iter``.
+        The paper's Step 6 has none; ill-conditioned problems need many: perturbed copies of the
+        default suite's nl-unicycle_acc-025 (24 controls, Hessian condition ~1e5) take up to
+        ~2100 iterations, convex-007 ~1900 (143,450 copies), so the old 2000 ended about 1 in 8,000
+        of them at max_iter. Real time is bounded by `time_limit_s`, not by this.
     time_limit_s : float
         Wall-time limit (default inf); the best feasible iterate is returned with status
         ``time_limit`` (the anytime property of Sec. III-E).
@@ -87,7 +91,7 @@ class PaperSolverOptions:
 
     direction: str = "fletcher_reeves"
     eps: float = 1e-10
-    max_iter: int = 2000
+    max_iter: int = 10000
     time_limit_s: float = math.inf
     restart_b: float = 0.1
     restart_every: int | None = None
