@@ -290,7 +290,7 @@ def compare_runs(baseline: pd.DataFrame, run: pd.DataFrame, tolerances: Baseline
 def _failure_lines(frame: pd.DataFrame, scenario: str, check: str) -> list[str]:
     from .policy import gate_failures
     rows = frame[gate_failures(frame) & (frame["scenario"] == scenario) & (frame["check"] == check)]
-    return [f"{r.quantity}={r.value:.3g} (tolerance {r.tolerance:.1g}){' ' + r.detail if r.detail else ''}"[:300]
+    return [f"{r.quantity}={r.value:.3g} (tolerance {r.tolerance:.3g}){' ' + r.detail if r.detail else ''}"[:300]
             for r in rows.itertuples()]
 
 

@@ -244,7 +244,19 @@ def cmd_report(args) -> int:
     trajectories = json.loads(traj_file.read_text()) if traj_file.is_file() else None
     out = Path(args.out) if args.out else run
     missing = len(store.chunks) - len(store.finished()) if store is not None else 0
-    written = build_reports(frame, out, trajectories, missing=missing, expected=expected, strict=args.strict_expected)
+    comparison = None
+    if args.baseline:   # the gate's comparison made again, so that the word is the --baseline gate's
+        from .baseline import BaselineError, compare_runs, load_baseline
+        try:
+            comparison = compare_runs(load_baseline(args.baseline), frame, expected=expected)
+        except BaselineError as exc:
+            raise UsageError(str(exc)) from None
+        comparison.baseline_info["folder"] = args.baseline
+    elif (run / "regressions.md").is_file():
+        print(f"ocp-verify: {run / 'regressions.md'} is there: that gate was judged against a baseline; these "
+              "reports judge the checks on their own (give --baseline DIR to judge them as it did)", file=sys.stderr)
+    written = build_reports(frame, out, trajectories, missing=missing, expected=expected, strict=args.strict_expected,
+                            comparison=comparison)
     print(f"rebuilt {len(written)} report files in {out}/")
     return EXIT_OK
 
@@ -359,6 +371,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--expected-failures", metavar="FILE",
                    help="the gate's expected-failures file, so that the rebuilt verdict is the gate's")
     p.add_argument("--strict-expected", action="store_true", help="as the gate's: an expected failure that passes fails")
+    p.add_argument("--baseline", metavar="DIR", help="the gate's baseline, so that the rebuilt verdict is its "
+                                                    "(default tolerances)")
     p.set_defaults(func=cmd_report)
     return parser
 

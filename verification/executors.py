@@ -272,8 +272,10 @@ class LocalExecutor:
                             yield from _task_done(split, c.id, part, failed)
                     else:
                         alone.append((whole, part))
-                print(f"ocp-verify: a worker process died ({len(lost)} chunks lost, {len(marked)} of them "
-                      f"running); re-running {len(alone)} alone and {len(pending)} others", file=sys.stderr, flush=True)
+                what = "a scenario" if len(batch) == 1 and part is not None else f"{len(lost)} chunks lost"
+                print(f"ocp-verify: a worker process died ({what}, {len(marked)} marked running); to run again: "
+                      f"{len(alone)} alone (chunks or their scenarios), {len(pending)} chunks in the pool",
+                      file=sys.stderr, flush=True)
 
     def _pool(self, context, function, batch: list[Chunk], lost: list[Chunk]) -> Iterator[tuple[Chunk, ChunkResult]]:
         """Run `batch` in a fresh pool, yielding (chunk, result) as they finish; the chunks a

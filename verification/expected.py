@@ -120,12 +120,15 @@ def expected_mask(frame: pd.DataFrame, expected) -> pd.Series:
 
 def classify(frame: pd.DataFrame, expected) -> dict[str, list[ExpectedFailure]]:
     """Each entry as ``failed`` (it failed, as expected), ``passed`` (an unexpected pass) or
-    ``not_run`` (its scenario and check have no rows here: another suite, or not reached). An
+    ``not_run`` (its scenario and check have no rows here: another suite, not reached, or an
+    evaluation error). An
     entry failed when any row of its check failed: a policy-judged gap row over its tolerance
     too (which fails no gate by itself; listing it is no unexpected pass)."""
-    bad = ~frame["passed"].astype(bool)
+    from .policy import evaluation_errors
+    evaluated = ~evaluation_errors(frame)   # a scenario that could not be evaluated tells nothing
+    bad = ~frame["passed"].astype(bool) & evaluated
     sides = row_sides(frame)
-    present = set(zip(frame["scenario"], frame["check"], sides))
+    present = set(zip(frame[evaluated]["scenario"], frame[evaluated]["check"], sides[evaluated]))
     failing = set(zip(frame[bad]["scenario"], frame[bad]["check"], sides[bad]))
     out = {"failed": [], "passed": [], "not_run": []}
     for e in expected:
