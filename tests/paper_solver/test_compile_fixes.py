@@ -56,6 +56,35 @@ def test_a_process_that_only_loads_cached_kernels_never_readies_the_compiler(tmp
     assert loaded[2:] == [here.status, str(here.nit), repr(here.cost)]   # the same iterations, cost to the last digit
 
 
+def test_inlining_with_one_memo_compiles_the_same_results():
+    @njit(inline="always")
+    def inner(a, k):
+        s = 0.0
+        for i in range(a.shape[0]):
+            if a[i] > k:
+                s += a[i] * k
+            else:
+                s -= a[i]
+        return s
+
+    @njit
+    def outer(a):
+        return inner(a, 0.5) + inner(a, 0.25) * inner(a, 2.0)
+
+    a = np.linspace(-1.0, 3.0, 17)
+    expected = inner.py_func(a, 0.5) + inner.py_func(a, 0.25) * inner.py_func(a, 2.0)
+    assert outer(a) == pytest.approx(expected, rel=1e-15)
+
+
+def test_another_numba_is_left_as_it_is(monkeypatch):
+    def inline_ir(self, caller_ir, block, i, callee_ir, callee_freevars, arg_typs=None):
+        return "someone else's inliner"
+
+    monkeypatch.setattr(icc.InlineWorker, "inline_ir", inline_ir)
+    assert numba_compile._share_scope_in_inline_copies() is False
+    assert icc.InlineWorker.inline_ir is inline_ir
+
+
 def _index_file(tmp_path):
     return caching.IndexDataCacheFile(str(tmp_path), "f-1.py311", source_stamp=(1.0, 10))
 

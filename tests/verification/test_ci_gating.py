@@ -103,3 +103,271 @@ def test_an_expected_failure_is_not_met_by_an_evaluation_error(paper_reference):
         "fig3", index, "consistency", "evaluation_error", False, math.nan, "audited"]
     kinds = classify(pd.concat([frame, error], ignore_index=True), (ExpectedFailure("fig3", "consistency", "r"),))
     assert [e.scenario for e in kinds["not_run"]] == ["fig3"] and not kinds["failed"] and not kinds["passed"]
+
+
+def test_compare_runs_judges_gap_timing_and_class_changes_by_their_tolerances(paper_reference):
+    _, rows = paper_reference
+    assert compare_runs(rows, rows).regressions == [] and compare_runs(rows, rows).improvements == []
+    worse = rows.copy()
+    gap = (worse["check"] == "optimality_gap") & (worse["quantity"] == "gap") & (worse["role"] == "audited")
+    at = gap & (worse["scenario"] == "fig3")
+    worse.loc[at, "value"] += 2e-6
+    timing = (worse["check"] == "timing") & (worse["quantity"] == "median_s") & (worse["role"] == "audited")
+    worse.loc[timing, "value"] *= 3
+    cls = (worse["check"] == "agreement") & (worse["quantity"] == "class") & (worse["scenario"] == "fig3")
+    worse.loc[cls, "detail"] = "distinct_local_minima"
+    kinds = {(c.kind, c.scenario) for c in compare_runs(rows, worse).regressions}
+    assert kinds == {("gap", "fig3"), ("timing", "(suite)"), ("class", "fig3")}
+    lenient = BaselineTolerances(gap=1e-5, timing_ratio=4.0)
+    assert [c.kind for c in compare_runs(rows, worse, lenient).regressions] == ["class"]
+    improved = {(c.kind, c.scenario) for c in compare_runs(worse, rows).improvements}
+    assert improved == {("gap", "fig3"), ("timing", "(suite)"), ("class", "fig3")}
+
+
+def test_a_failure_already_in_the_baseline_is_no_regression(paper_reference):
+    _, rows = paper_reference
+    failing = _worse(rows, "fig1", "kkt_paper", quantity="pg_inf")
+    comparison = compare_runs(failing, failing)
+    assert comparison.regressions == [] and comparison.known_failures == [("fig1", "kkt_paper")]
+    assert [(c.kind, c.scenario, c.check) for c in compare_runs(rows, failing).regressions] == \
+        [("new_failure", "fig1", "kkt_paper")]
+
+
+def test_a_folder_without_a_run_is_a_usage_error(tmp_path):
+    with pytest.raises(BaselineError, match="no results.csv"):
+        load_baseline(tmp_path)
+    assert main(["gate", "--no-plots", "--suite", "paper", "--out", str(tmp_path / "o"), "--baseline", str(tmp_path)]) == 2
+
+
+def test_a_baseline_without_roles_is_a_usage_error_not_a_silent_pass(paper_reference, tmp_path):
+    # without roles, the gap, cost and timing comparisons would find no audited rows and compare nothing
+    _, rows = paper_reference
+    rows.drop(columns=["role"]).to_csv(tmp_path / "results.csv", index=False)
+    with pytest.raises(BaselineError, match=r"results.csv: not a run's rows: column role is missing or not one of audited"):
+        load_baseline(tmp_path)
+    assert main(["gate", "--no-plots", "--suite", "paper", "--out", str(tmp_path / "o"), "--baseline", str(tmp_path)]) == 2
+
+
+def test_a_baseline_with_a_blank_cost_where_kkt_passed_is_a_usage_error(paper_reference, tmp_path):
+    _, rows = paper_reference
+    rows = rows.copy()
+    rows.loc[(rows["scenario"] == "fig1") & (rows["role"] == "audited"), "cost"] = float("nan")
+    rows.to_csv(tmp_path / "results.csv", index=False)
+    with pytest.raises(BaselineError, match=r"column cost is not a number on 1 scenarios whose kkt_paper passed \(e.g. fig1\)"):
+        load_baseline(tmp_path)
+
+
+def test_gaps_and_costs_the_baseline_has_no_number_for_are_listed_as_not_compared(paper_reference):
+    from verification.baseline import markdown
+    _, rows = paper_reference
+    base = rows.copy()
+    gap = (base["scenario"] == "fig2a") & (base["check"] == "optimality_gap") & (base["role"] == "audited")
+    base.loc[gap, "value"] = float("nan")
+    comparison = compare_runs(recompute_passed(base), rows)
+    assert comparison.uncompared == [("gap", "fig2a")] and comparison.regressions == []
+    text = markdown(comparison, "base", BaselineTolerances())
+    assert "1 scenarios whose gap in the baseline is not a number" in text and "fig2a" in text
+
+
+def test_a_baseline_of_another_seed_names_other_problems_and_is_refused(tmp_path, capsys, fast_config_file):
+    from verification.baseline import other_problems
+    drawn = {"suite": "paper", "seed": 1, "families": ["random_m1"]}
+    others = other_problems(drawn, "paper", 0, ["random_m1"])
+    assert "m1-005" in others and len(others) == len(suite_scenarios("paper", 0, ["random_m1"]))
+    assert other_problems(drawn, "paper", 1, ["random_m1"]) == []          # the same draw
+    assert other_problems(dict(drawn, families=["paper"]), "paper", 0, ["paper"]) == []   # the seed draws nothing there
+    assert other_problems(None, "paper", 0, None) == []
+    # at the command line: refused before the sweep, naming both seeds (the baseline a partial
+    # run of one scenario drawn with seed 1: its store is the one of its rows)
+    base = tmp_path / "base"
+    args = ["gate", "--no-plots", "--suite", "paper", "--family", "random_m1", "--jobs", "1", "--chunk-size", "1",
+            "--config", fast_config_file]
+    assert main(args + ["--seed", "1", "--max-chunks", "1", "--out", str(base)]) == 1      # INCOMPLETE
+    capsys.readouterr()
+    assert main(args + ["--out", str(tmp_path / "o"), "--baseline", str(base)]) == 2
+    err = capsys.readouterr().err
+    assert "its suite paper seed 1, this run's suite paper seed 0" in err and "m1-0" in err
+
+
+def test_a_store_of_a_later_sweep_in_the_same_folder_is_not_the_rows_store(paper_reference, tmp_path):
+    # a sweep started later in the folder (and interrupted) leaves its manifest beside the old
+    # results.csv: its policy and missing chunks must not judge the old rows
+    import json
+    import shutil
+    from verification.baseline import run_store
+    out, rows = paper_reference
+    assert run_store(out, rows) is not None and run_store(out / "store", rows) is not None
+    later = tmp_path / "later"
+    shutil.copytree(out, later)
+    manifest = json.loads((later / "store" / "manifest.json").read_text())
+    manifest["chunks"] = [dict(c, id=c["id"] + 100) for c in manifest["chunks"]]   # chunks not run yet
+    (later / "store" / "manifest.json").write_text(json.dumps(manifest))
+    assert run_store(later, rows) is None
+
+
+# -- expected failures ---------------------------------------------------------------------------
+
+def test_expected_failures_skip_listed_failures_and_report_unexpected_passes(paper_reference, tmp_path):
+    _, rows = paper_reference
+    frame = _worse(rows, "fig1", "kkt_paper", quantity="pg_inf")
+    expected = (ExpectedFailure("fig1", "kkt_paper", "planted"), ExpectedFailure("fig2a", "kkt_paper", "fixed since"))
+    v = verdict(frame, expected)
+    assert v.failed == [] and [e.scenario for e in v.expected] == ["fig1"]
+    assert [e.scenario for e in v.unexpected_passes] == ["fig2a"]
+    assert v.exit_code == 0 and verdict(frame, expected, strict=True).exit_code == 1
+    assert verdict(frame).exit_code == 1
+    suite, cases = _cases(write_junit(frame, tmp_path / "j.xml", expected=expected, strict=True))
+    assert cases[("paper.fig1", "kkt_paper[paper]")].find("skipped").get("type") == "expected_failure"
+    assert "planted" in cases[("paper.fig1", "kkt_paper[paper]")].find("skipped").get("message")
+    assert cases[("paper.fig2a", "kkt_paper[paper]")].find("failure").get("type") == "unexpected_pass"
+    assert (suite.get("failures"), suite.get("skipped")) == ("1", "1")
+
+
+@pytest.mark.parametrize("text, match", [
+    ("[[expected]]\nscenario = 'a'\ncheck = 'kkt_paper'\n", "'reason' must be a non-empty string"),
+    ("[[expected]]\nscenario = 'a'\ncheck = 'kkt'\nreason = 'r'\n", "check 'kkt' is not one of"),
+    ("[[expected]]\nscenario = 'a'\ncheck = 'kkt_paper'\nreason = 'r'\nwhy = 1\n", "unknown key 'why'"),
+    ("[[expected]]\nscenario = 'a'\ncheck = 'kkt_paper'\nreason = 'r'\nrole = 'both'\n", "role 'both'"),
+    ("expected = 'x'\n", "must be an array of tables"),
+    ("[[expected]\n", "not valid TOML"),
+])
+def test_a_malformed_expected_failures_file_names_the_entry_and_key(tmp_path, text, match):
+    path = tmp_path / "x.toml"
+    path.write_text(text)
+    with pytest.raises(ExpectedFailuresError, match=match):
+        load_expected(path)
+    assert main(["gate", "--no-plots", "--suite", "paper", "--out", str(tmp_path / "o"), "--expected-failures", str(path)]) == 2
+
+
+@pytest.mark.parametrize("suite", ["hard", "full"])
+def test_the_shipped_expected_failures_name_scenarios_and_checks_of_their_suite(suite):
+    entries = load_expected(bundled(suite))
+    names = {s.name for _, s in suite_scenarios(suite)} | {"(suite)"}   # every family: full's entries span them
+    assert entries and all(e.scenario in names and e.check in check_names() and e.reason for e in entries)
+
+
+# -- honest signals --------------------------------------------------------------------------------
+
+def test_a_reference_failure_is_inconclusive_not_a_failure_of_the_audited_solver(paper_reference, tmp_path):
+    _, rows = paper_reference
+    frame = _worse(rows, "fig1", "kkt_ipopt", role="reference")
+    assert inconclusive(frame).sum() == 1 and not gate_failures(frame).any()
+    v = verdict(frame)
+    assert v.exit_code == 0 and v.inconclusive == [("fig1", "ipopt", "kkt_ipopt")]
+    suite, cases = _cases(write_junit(frame, tmp_path / "j.xml"))
+    error = cases[("paper.fig1", "kkt_ipopt[ipopt]")].find("error")
+    assert error.get("type") == "reference_failed" and "inconclusive" in error.get("message")
+    assert (suite.get("errors"), suite.get("failures")) == ("1", "0")
+    both = _worse(frame, "fig1", "kkt_paper", quantity="pg_inf")   # the audited verdict is not softened
+    assert verdict(both).exit_code == 1 and verdict(both).failed == [("fig1", "paper", "kkt_paper")]
+
+
+def test_a_closed_loop_reference_failure_is_inconclusive_too():
+    from verification.rows import make_row, to_frame
+    info = dict(suite="closed_loop", family="cl", scenario="cl-1", index=0, model="m", mission="x", p=2, K=5,
+                n_obstacles=1, git_rev="r", versions="v", machine="h")
+    def frame(cls):
+        return to_frame([make_row(info, solver="both", role="both", check="closed_loop_agreement", quantity="class",
+                                  value=1.0, tolerance=0.0, passed=False, detail=f"{cls}: split at k = 3"),
+                         make_row(info, solver="both", role="both", check="closed_loop_agreement",
+                                  quantity="cross_reference_from_audited", value=0.1, tolerance=1e-6, passed=False)])
+    assert inconclusive(frame("reference_failed")).all() and not gate_failures(frame("reference_failed")).any()
+    assert gate_failures(frame("audited_failed")).all() and gate_failures(frame("both_failed")).all()
+
+
+def test_an_evaluation_error_is_exit_3_and_a_junit_error(paper_reference, tmp_path):
+    _, rows = paper_reference
+    frame = rows.copy()
+    at = frame.index[(frame["scenario"] == "fig1") & (frame["check"] == "consistency")][0]
+    frame.loc[at, ["quantity", "value", "tolerance", "detail"]] = ["evaluation_error", math.nan, 0.0,
+                                                                    "ZeroDivisionError: planted | tb"]
+    v = verdict(recompute_passed(frame))
+    assert v.exit_code == 3 and v.word == "ERROR"
+    _, cases = _cases(write_junit(recompute_passed(frame), tmp_path / "j.xml"))
+    assert cases[("paper.fig1", "consistency[paper]")].find("error").get("type") == "evaluation_error"
+
+
+def test_a_crash_of_the_verifier_exits_3_with_the_traceback_in_out(tmp_path, monkeypatch, capsys):
+    import verification.families
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("planted internal error")
+
+    monkeypatch.setattr(verification.families, "suite_scenarios", broken)
+    assert main(["gate", "--no-plots", "--suite", "paper", "--out", str(tmp_path)]) == 3
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"ocp-verify: internal error: RuntimeError: planted internal error (traceback in {tmp_path / ERROR_LOG})"]
+    log = (tmp_path / ERROR_LOG).read_text()
+    assert "Traceback (most recent call last)" in log and "in broken" in log
+
+
+def test_the_reason_of_a_failed_solve_reaches_the_rows():
+    from ocp import load_scenario, bundled_path
+    s = load_scenario(bundled_path("fig1"))
+    nan = np.full((s.horizon, s.control_dim), np.nan)
+    died = SolveResult(solver="p:f", status="error", u=nan, x=np.full((s.horizon + 1, s.state_dim), np.nan),
+                       cost=math.nan, message="the plugin's process died: killed by signal SIGKILL")
+    outcome = with_reason(checks.consistency(s, "p:f", nan, math.nan, None, Tolerances()), died)
+    assert outcome.measurements[0].detail == ("u is missing or not finite "
+                                              "(error: the plugin's process died: killed by signal SIGKILL)")
+
+
+def test_junit_of_an_incomplete_run_skips_what_it_did_not_reach(fast_config_file, tmp_path):
+    junit = tmp_path / "j.xml"
+    code = main(["gate", "--no-plots", "--suite", "paper", "--out", str(tmp_path), "--jobs", "1", "--chunk-size", "3",
+                 "--max-chunks", "1", "--config", fast_config_file, "--junit", str(junit)])
+    assert code == 1
+    suite, cases = _cases(junit)
+    skipped = [c for c in cases.values() if c.find("skipped") is not None]
+    assert len(skipped) == 11 and all(c.find("skipped").get("type") == "not_reached" for c in skipped)
+    assert suite.get("skipped") == "11" and suite.get("failures") == "0"
+    props = {p.get("name"): p.get("value") for p in suite.find("properties")}
+    assert props["suite"] == "paper" and props["seed"] == "0" and props["config"] == fast_config_file
+    assert props["revision"] and "numpy=" in props["versions"] and props["config_fingerprint"]
+
+
+def _expected_file(path, failed) -> str:
+    path.write_text("".join(f"[[expected]]\nscenario = '{s}'\ncheck = '{c}'\nreason = 'known {c}'\n\n"
+                            for s, _, c in failed))
+    return str(path)
+
+
+def test_summary_and_rebuilt_report_say_pass_where_the_gate_passes_on_expected_failures(
+        paper_reference, fast_config_file, tmp_path, capsys):
+    """summary.md said FAIL while the gate exited 0 on its expected failures."""
+    base, rows = paper_reference
+    frame = _worse(rows, "fig1", "kkt_paper", quantity="pg_inf")
+    run = tmp_path / "edited"
+    write_rows(frame, run)
+    listed = _expected_file(tmp_path / "expected.toml", verdict(frame).failed)
+    first_line = lambda folder: (folder / "summary.md").read_text().split("\n")[2]  # noqa: E731
+    assert main(["report", str(run)]) == 0 and first_line(run).startswith("**FAIL**: 1 failing checks")
+    assert main(["report", str(run), "--expected-failures", listed]) == 0
+    assert first_line(run).startswith("**PASS**: 0 failing checks")
+    assert "kkt_paper on fig1 (known kkt_paper)" in (run / "summary.md").read_text()
+    assert main(["report", str(run), "--expected-failures", str(tmp_path / "absent.toml")]) == 2
+    # the gate itself: a plugin's failures listed, exit 0, and its summary.md says so
+    out = tmp_path / "gate"
+    args = ["audit", "--no-plots", "--solver", PLUGIN, "--suite", "paper", "--out", str(out), "--jobs", "1",
+            "--config", fast_config_file, *NO_WALL_TIMES]
+    assert main(args) == 1
+    failing = verdict(read_rows(out)).failed
+    assert failing and first_line(out).startswith(f"**FAIL**: {len(failing)} failing checks")
+    assert main(args + ["--expected-failures", _expected_file(tmp_path / "plugin.toml", failing)]) == 0
+    assert first_line(out).startswith("**PASS**: 0 failing checks")
+
+
+def test_a_listed_gap_over_its_tolerance_is_an_expected_failure_not_an_unexpected_pass(paper_reference):
+    # a gap row fails no gate by itself (the gap policy judges the share); listed, its failure was
+    # counted as an unexpected pass, so --strict-expected failed a gate that should pass
+    _, rows = paper_reference
+    gaps = rows[rows["check"] == "optimality_gap"].groupby("scenario")["passed"].all()
+    within = gaps[gaps].index[0]                       # a scenario whose gap is within its tolerance
+    frame = _worse(rows, within, "optimality_gap")
+    assert not frame[(frame["scenario"] == within) & (frame["check"] == "optimality_gap")]["passed"].all()
+    assert verdict(frame).exit_code == 0               # over tolerance, and the policy allows it
+    listed = (ExpectedFailure(within, "optimality_gap", "a known worse minimum"),)
+    v = verdict(frame, listed, strict=True)
+    assert [e.scenario for e in v.expected] == [within] and v.unexpected_passes == [] and v.exit_code == 0
+    v = verdict(rows, listed, strict=True)             # within its tolerance: an unexpected pass
+    assert [e.scenario for e in v.unexpected_passes] == [within] and v.exit_code == 1
