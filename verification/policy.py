@@ -63,6 +63,7 @@ def policy_rows(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipopt"
     judged = gaps[gaps["tolerance"].apply(math.isfinite)]
     if judged.empty:
         return out
+    unevaluated = set(frame[evaluation_errors(frame)]["scenario"])   # no gap: left out of every share
     first = judged.iloc[0]
     info = dict(suite=first["suite"], family=SUITE, scenario=SUITE, index=-1, model="", mission="", p=0, K=0,
                 n_obstacles=0, git_rev=first["git_rev"], versions=first["versions"], machine=first["machine"])
@@ -82,7 +83,9 @@ def policy_rows(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipopt"
         out.append(make_row(info, solver=solver, role="suite", check=POLICY_CHECK, quantity=f"{check}_share", value=share,
                             tolerance=allowed, passed=share <= allowed,
                             detail=f"{len(over)} of {len(rows)} scenarios over the gap tolerance {tolerance:g} "
-                                   f"(allowed: {why})" + (f": {names}" if names else "")))
+                                   f"(allowed: {why})" + (f": {names}" if names else "")
+                                   + (f"; {len(unevaluated)} scenarios not evaluated (evaluation errors) are in no "
+                                      "share: a verdict on the ones judged only" if unevaluated else "")))
     return out
 
 

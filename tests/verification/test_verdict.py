@@ -314,6 +314,21 @@ def test_the_paper_solver_passes_the_gap_policy_of_the_paper_suite(paper_referen
     assert len(best) == 14 and best["value"].notna().all()
 
 
+def test_the_gap_policy_says_when_scenarios_could_not_be_evaluated(paper_reference):
+    # a scenario that raised has no gap: the share is over the others, and one fewer can tip it
+    _, frame = paper_reference
+    index = frame[frame["scenario"] == "fig3"]["index"].iloc[0]
+    rest = frame[(frame["scenario"] != "fig3") & (frame["check"] != POLICY_CHECK)]
+    error = rest.iloc[:1].copy()
+    error[["scenario", "index", "check", "quantity", "passed", "value", "role"]] = [
+        "fig3", index, "consistency", "evaluation_error", False, float("nan"), "audited"]
+    policy = with_policy(pd.concat([rest, error], ignore_index=True), GapPolicy())
+    detail = policy[policy["check"] == POLICY_CHECK]["detail"].iloc[0]
+    assert "of 13 scenarios" in detail and "1 scenarios not evaluated (evaluation errors) are in no share" in detail
+    clean = with_policy(rest, GapPolicy())
+    assert "not evaluated" not in clean[clean["check"] == POLICY_CHECK]["detail"].iloc[0]
+
+
 def test_ipopt_audited_as_a_plugin_passes(tmp_path, fast_config_file):
     code = main(["audit", "--no-plots", "--solver", "tests.verification.verdict_plugins:ipopt", "--suite", "paper",
                  "--out", str(tmp_path), "--jobs", "2", "--config", fast_config_file])
