@@ -25,7 +25,7 @@ from solvers import get_solver
 
 from . import best_known, check_registry, checks
 from .families import CLOSED_LOOP_FAMILIES
-from .task import Task, task_rows
+from .task import Task, failed_rows, task_rows
 from .tolerances import Config
 
 
@@ -224,7 +224,4 @@ def evaluate(task: Task) -> tuple[list[dict], dict | None]:
                 context.record(outcome, check.columns(context, role))
         return context.rows(), context.trajectory()
     except Exception as exc:  # a bug in a check must not lose the run: record it as a failed row
-        failed = checks.CheckOutcome("consistency", task.audited).add(
-            "evaluation_error", math.nan, 0.0, detail=f"{type(exc).__name__}: {exc} | {traceback.format_exc(limit=3)}")
-        failed.role = "audited"
-        return task_rows(task, failed, None), None
+        return failed_rows(task, "evaluation_error", f"{type(exc).__name__}: {exc} | {traceback.format_exc(limit=3)}"), None
