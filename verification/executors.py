@@ -231,8 +231,8 @@ class LocalExecutor:
             function = functools.partial(_started_marker, self.function, markers)
             while pending or alone:
                 if alone:
-                    chunk, part = alone.pop(0)
-                    batch = [chunk if part is None else Chunk(chunk.id, (chunk.tasks[part],))]
+                    whole, part = alone.pop(0)
+                    batch = [whole if part is None else Chunk(whole.id, (whole.tasks[part],))]
                 else:
                     batch, pending, part = pending, [], None
                 lost: list[Chunk] = []
@@ -248,21 +248,16 @@ class LocalExecutor:
                 for c in lost:   # a chunk started again writes its marker again
                     with contextlib.suppress(OSError):
                         os.remove(os.path.join(markers, str(c.id)))
-                if len(batch) == 1 or len(marked) == 1:   # the one running when the worker died
-                    charged = lost if len(batch) == 1 else marked
-                    pending += [c for c in lost if c not in charged]   # never started: not their fault
-                else:                                      # several running, or the markers gone
-                    suspects = marked or lost
-                    pending += [c for c in lost if c not in suspects]
-                    alone += [(c, None) for c in suspects]
-                    charged = []
+                charged, suspects = _culprits(batch, lost, marked)
+                pending += [c for c in lost if c not in charged and c not in suspects]   # never started
+                alone += [(c, None) for c in suspects]
                 for c in charged:
-                    whole = next(x for x in chunks if x.id == c.id)
+                    owner = c if part is None else whole   # the chunk of which task `part` ran alone
                     key = (c.id, part)
                     attempts[key] = attempts.get(key, 0) + 1
-                    if part is None and len(whole.tasks) > 1:   # tell its tasks apart: each alone from now on
-                        split[c.id] = (whole, {})
-                        alone += [(whole, i) for i in range(len(whole.tasks))]
+                    if part is None and len(owner.tasks) > 1:   # tell its tasks apart: each alone from now on
+                        split[c.id] = (owner, {})
+                        alone += [(owner, i) for i in range(len(owner.tasks))]
                     elif attempts[key] > self.retries:
                         failed = failed_chunk(c, f"the worker process died {attempts[key]} times while "
                                                  f"{'this chunk' if part is None else 'this scenario'} was running")
@@ -271,7 +266,7 @@ class LocalExecutor:
                         else:
                             yield from _task_done(split, c.id, part, failed)
                     else:
-                        alone.append((whole, part))
+                        alone.append((owner, part))
                 what = "a scenario" if len(batch) == 1 and part is not None else f"{len(lost)} chunks lost"
                 print(f"ocp-verify: a worker process died ({what}, {len(marked)} marked running); to run again: "
                       f"{len(alone)} alone (chunks or their scenarios), {len(pending)} chunks in the pool",
@@ -300,6 +295,16 @@ class LocalExecutor:
             raise
         pool.shutdown()
         lost.sort(key=lambda c: c.id)
+
+
+def _culprits(batch: list[Chunk], lost: list[Chunk], marked: list[Chunk]) -> tuple[list[Chunk], list[Chunk]]:
+    """(charged, suspects) of a worker's death that lost `lost` of `batch`, `marked` those known
+    to have started: a chunk alone in its pool, or the only one marked, is charged; when several
+    were marked, or none (the markers gone), those are suspects, to be run alone; the rest of
+    `lost` never started."""
+    if len(batch) == 1 or len(marked) == 1:
+        return (lost if len(batch) == 1 else marked), []
+    return [], marked or lost
 
 
 def _task_done(split: dict, chunk_id: int, part: int, result: ChunkResult) -> Iterator[tuple[Chunk, ChunkResult]]:
