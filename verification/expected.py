@@ -42,6 +42,11 @@ class ExpectedFailure:
     reason: str
     role: str = "audited"
 
+    @property
+    def label(self) -> str:
+        """``check on scenario``, the check tagged ``[reference]`` when it is the reference's."""
+        return f"{self.check}{'[reference]' if self.role == 'reference' else ''} on {self.scenario}"
+
 
 def side(role: str) -> str:
     """The side of a row's role: ``reference`` for the reference's rows, else ``audited`` (the

@@ -95,7 +95,7 @@ def print_verdict(v: Verdict, frame: pd.DataFrame, seconds: float, out=None) -> 
     for scenario, solver, check in v.failed:
         print(f"  FAILED {check}[{solver}] on {scenario}", file=out)
     for e in v.expected:
-        print(f"  expected failure {e.check}{'[reference]' if e.role == 'reference' else ''} on {e.scenario}: {e.reason}", file=out)
+        print(f"  expected failure {e.label}: {e.reason}", file=out)
     for e in v.unexpected_passes:
         print(f"  UNEXPECTED PASS {e.check} on {e.scenario} (listed as expected to fail: {e.reason})", file=out)
     for scenario, solver, check in v.inconclusive:

@@ -53,22 +53,19 @@ def verdict_lines(frame: pd.DataFrame, missing: int = 0, expected=(), strict: bo
                  "baseline too (not regressions)."]
     if v.expected:
         lines.append(f"Expected failures (listed in --expected-failures, not failing the gate): {len(v.expected)}: "
-                     + "; ".join(f"{e.check}{'[reference]' if e.role == 'reference' else ''} on {e.scenario} "
-                                 f"({e.reason})" for e in v.expected))
+                     + "; ".join(f"{e.label} ({e.reason})" for e in v.expected))
     if v.unexpected_passes:
         lines.append(f"Unexpected passes (listed as expected to fail{', failing the gate: --strict-expected' if strict else ''}): "
-                     + "; ".join(f"{e.check}{'[reference]' if e.role == 'reference' else ''} on {e.scenario}"
-                                 for e in v.unexpected_passes))
+                     + "; ".join(e.label for e in v.unexpected_passes))
     if v.errors:
         lines.append(f"Evaluation errors (the verifier raised; the verdict cannot be trusted): {len(v.errors)}: "
                      + "; ".join(f"{n}: {str(d).split(' | ')[0]}" for n, d in v.errors[:12]))
     shown = expected_mask(f, expected)   # listed failures are shown above, with their reasons
     inconclusive_rows = f[inconclusive(f) & ~shown].drop_duplicates(["scenario", "solver", "check"])
     if not inconclusive_rows.empty:   # the reference's failures: counted apart, never a FAIL of the audited
+        cases = list(inconclusive_rows[["scenario", "solver", "check"]].itertuples(index=False, name=None))
         lines.append(f"Inconclusive (the reference failed, not counted against the audited solver): "
-                     f"{len(inconclusive_rows)} checks: " + ", ".join(
-                         f"{c}[{s}] on {n}" for c, s, n in inconclusive_rows[["check", "solver", "scenario"]]
-                         .head(12).itertuples(index=False, name=None)) + (" …" if len(inconclusive_rows) > 12 else ""))
+                     f"{len(cases)} checks: {listed(cases)}")
     policy = f[f["check"] == POLICY_CHECK]
     for row, is_listed in zip(policy.itertuples(), shown[policy.index]):
         judged = "pass" if row.passed else "FAIL, an expected failure" if is_listed else "FAIL"
