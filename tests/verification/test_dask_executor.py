@@ -19,6 +19,13 @@ from .sweep_helpers import KillFirstChunk, comparable, die_once
 KEY = ["index", "solver", "check", "quantity"]
 
 
+def _paper_tasks(n: int) -> list:
+    """Tasks of the first `n` scenarios of the paper suite, one timing repeat each."""
+    prov = provenance()
+    return [Task(i, family, s, "paper", Config(timing_repeats=1), "paper", prov)
+            for i, (family, s) in enumerate(suite_scenarios("paper")[:n])]
+
+
 def test_a_local_dask_cluster_gives_the_rows_of_the_local_executor(tmp_path, fast_config_file, paper_reference):
     out = tmp_path / "dask"
     assert main(["run", "--no-plots", "--suite", "paper", "--out", str(out), "--executor", "dask", "--jobs", "2",
@@ -54,9 +61,7 @@ def test_a_killed_dask_worker_costs_a_retry_not_a_row(tmp_path, cluster, fast_co
 
 
 def test_a_dead_local_worker_is_replaced_and_its_chunk_run_again(tmp_path, fast_config_file, paper_reference):
-    prov = provenance()
-    tasks = [Task(i, family, s, "paper", Config(timing_repeats=1), "paper", prov)
-             for i, (family, s) in enumerate(suite_scenarios("paper")[:4])]
+    tasks = _paper_tasks(4)
     chunks = [Chunk(k, (tasks[2 * k], tasks[2 * k + 1])) for k in range(2)]
     executor = LocalExecutor(2, function=functools.partial(die_once, str(tmp_path / "killed")))
     results = dict((chunk.id, result) for chunk, result in executor.run(chunks))
@@ -68,8 +73,7 @@ def test_a_dead_local_worker_is_replaced_and_its_chunk_run_again(tmp_path, fast_
 
 
 def test_a_chunk_whose_worker_always_dies_becomes_failed_rows(tmp_path):
-    prov = provenance()
-    task = Task(0, "paper", suite_scenarios("paper")[0][1], "paper", Config(timing_repeats=1), "paper", prov)
+    [task] = _paper_tasks(1)
     executor = LocalExecutor(2, retries=1, function=_always_dies)
     [(chunk, result)] = list(executor.run([Chunk(0, (task,))]))
     assert [r["quantity"] for r in result.rows] == ["evaluation_error"]
@@ -99,11 +103,9 @@ def test_a_plugin_solver_runs_in_its_own_process_inside_a_dask_worker(tmp_path, 
 def test_only_the_chunk_whose_worker_dies_is_charged_its_neighbours_finish(tmp_path):
     """A broken pool used to charge every unfinished chunk a death: a chunk running beside the one
     that kills its worker reached "died 3 times" and became evaluation_error rows."""
-    prov = provenance()
-    scenarios = suite_scenarios("paper")[:6]
-    tasks = [Task(i, family, s, "paper", Config(timing_repeats=1), "paper", prov) for i, (family, s) in enumerate(scenarios)]
+    tasks = _paper_tasks(6)
     chunks = [Chunk(k, (tasks[k],)) for k in range(6)]
-    culprit = scenarios[2][1].name
+    culprit = tasks[2].scenario.name
     executor = LocalExecutor(2, retries=2, function=functools.partial(_dies_on, culprit, str(tmp_path)))
     results = dict((chunk.id, result) for chunk, result in executor.run(chunks))
     assert sorted(results) == list(range(6))
@@ -129,8 +131,7 @@ def _dies_on(name, folder, chunk):
 def test_workers_that_die_before_marking_a_chunk_end_in_failed_rows_not_a_loop(monkeypatch):
     import verification.executors as executors
     monkeypatch.setattr(executors, "_started_marker", _dies_before_marking)
-    prov = provenance()
-    task = Task(0, "paper", suite_scenarios("paper")[0][1], "paper", Config(timing_repeats=1), "paper", prov)
+    [task] = _paper_tasks(1)
     results = list(LocalExecutor(2, retries=1, function=_always_dies).run([Chunk(0, (task,)), Chunk(1, (task,))]))
     assert sorted(chunk.id for chunk, _ in results) == [0, 1]      # each run alone, charged, given up
     assert all("died 2 times" in r.rows[0]["detail"] for _, r in results)
@@ -143,11 +144,9 @@ def _dies_before_marking(function, markers, chunk):
 
 def test_only_the_scenario_whose_worker_dies_is_charged_its_chunk_mates_are_evaluated(tmp_path):
     """Deaths were charged per chunk: the culprit's chunk-mates became evaluation_error rows too."""
-    prov = provenance()
-    scenarios = suite_scenarios("paper")[:5]
-    tasks = [Task(i, family, s, "paper", Config(timing_repeats=1), "paper", prov) for i, (family, s) in enumerate(scenarios)]
+    tasks = _paper_tasks(5)
     chunks = [Chunk(0, tuple(tasks[:3])), Chunk(1, tuple(tasks[3:]))]
-    culprit = scenarios[1][1].name
+    culprit = tasks[1].scenario.name
     executor = LocalExecutor(2, retries=1, function=functools.partial(_dies_on, culprit, str(tmp_path)))
     results = dict((chunk.id, result) for chunk, result in executor.run(chunks))
     rows = to_frame(results[0].rows + results[1].rows)
@@ -157,13 +156,11 @@ def test_only_the_scenario_whose_worker_dies_is_charged_its_chunk_mates_are_eval
     innocent = [row for row in results[0].rows + results[1].rows if row["scenario"] != culprit]
     expected = [row for chunk in (Chunk(0, (tasks[0], tasks[2])), chunks[1]) for row in evaluate_chunk(chunk).rows]
     pd.testing.assert_frame_equal(comparable(to_frame(innocent)), comparable(to_frame(expected)))
-    assert list(dict.fromkeys(r["scenario"] for r in results[0].rows)) == [s.name for _, s in scenarios[:3]]  # task order
+    assert list(dict.fromkeys(r["scenario"] for r in results[0].rows)) == [t.scenario.name for t in tasks[:3]]  # task order
 
 
 def test_a_chunk_that_removes_the_markers_is_evaluated_not_a_crash(tmp_path):
-    prov = provenance()
-    tasks = [Task(i, family, s, "paper", Config(timing_repeats=1), "paper", prov)
-             for i, (family, s) in enumerate(suite_scenarios("paper")[:4])]
+    tasks = _paper_tasks(4)
     chunks = [Chunk(k, (tasks[2 * k], tasks[2 * k + 1])) for k in range(2)]
     executor = LocalExecutor(2, function=functools.partial(_removes_markers_then_dies_once, str(tmp_path / "died")))
     results = dict((chunk.id, result) for chunk, result in executor.run(chunks))
