@@ -38,21 +38,26 @@ from .csvio import write_rows
 SCENARIOS = ["fig1"] + [f"table1-complex-{n}" for n in range(1, 6)]
 ROOT = Path(__file__).resolve().parent.parent
 # (name, what the lever adds, options): each adds one lever to the one before.
+FR = dict(direction="fletcher_reeves")   # the paper's conjugate gradients (22)-(24)
 LEVERS = [
-    ("faithful", "this tree, line_search='faithful': cheaper evaluations only (far obstacle terms skipped)",
-     dict(line_search="faithful")),
+    ("faithful", "this tree, line_search='faithful', Fletcher-Reeves: cheaper evaluations only (far obstacle "
+                 "terms skipped)", dict(FR, line_search="faithful")),
     ("fused", "+ every trial one fused J-and-gradient evaluation, the first trial that decreases enough "
               "(Armijo) is the iterate; first trial the previous step; quadratic interpolation",
-     dict(ls_guess="previous", ls_eta=float("inf"), ls_interpolation="quadratic")),
+     dict(FR, ls_guess="previous", ls_eta=float("inf"), ls_interpolation="quadratic")),
     ("curvature", "+ first trial the quadratic estimate -phi'(0)/phi'' with the previous search's curvature",
-     dict(ls_guess="curvature", ls_eta=float("inf"), ls_interpolation="quadratic")),
+     dict(FR, ls_guess="curvature", ls_eta=float("inf"), ls_interpolation="quadratic")),
     ("slope", "+ accepted only if also abs(phi'(t)) <= 0.1 abs(phi'(0)) (the slope the fused evaluation gives)",
-     dict(ls_guess="curvature", ls_eta=0.1, ls_interpolation="quadratic")),
-    ("fast", "+ cubic interpolation on values and slopes: the default (line_search='fast')", dict()),
-    ("fast+PR", "the default with Polak-Ribiere directions (the paper's variant of (24)), for comparison",
+     dict(FR, ls_guess="curvature", ls_eta=0.1, ls_interpolation="quadratic")),
+    ("fast+FR", "+ cubic interpolation on values and slopes: the fast search with Fletcher-Reeves (the "
+                "default before the variable metric)", dict(FR)),
+    ("fast", "+ the variable-metric direction of Sec. III-C (limited-memory BFGS, 20 pairs), first trial "
+             "the quasi-Newton step 1, |phi'(t)| <= 0.9 |phi'(0)|: the default", dict()),
+    ("fast+PR", "the fast search with Polak-Ribiere directions (the paper's variant of (24)), for comparison",
      dict(direction="polak_ribiere")),
-    ("fast+scaled", "the default with direction='scaled' (Sec. III-C's scaled version of (22)-(24): Shanno's "
-                    "memoryless BFGS), first trial the quasi-Newton step 1", dict(direction="scaled")),
+    ("fast+scaled", "the fast search with direction='scaled' (Sec. III-C's scaled version of (22)-(24): "
+                    "Shanno's memoryless BFGS), first trial the quasi-Newton step 1", dict(direction="scaled")),
+    ("fast+vm5", "the default with 5 pairs instead of 20, for comparison", dict(vm_memory=5)),
 ]
 
 
@@ -99,7 +104,7 @@ def _configs(baseline_rev: str | None):
     from paper_solver import PaperSolverOptions, solve
     old_solve, old_name = _baseline(baseline_rev or _default_baseline(), Path("/tmp/ocp-verify-baseline"))
     configs = [("committed", old_name or "this tree, line_search='faithful' (no committed baseline)",
-                old_solve or (lambda s: solve(s, options=PaperSolverOptions(line_search="faithful"))))]
+                old_solve or (lambda s: solve(s, options=PaperSolverOptions(line_search="faithful", **FR))))]
     for name, what, options in LEVERS:
         o = PaperSolverOptions(**options)
         configs.append((name, what, lambda s, o=o: solve(s, options=o)))

@@ -5,7 +5,7 @@ from . import numba_compile
 numba_compile.apply()   # before anything compiles: faster inlining, cache writes safe in parallel
 
 from .objective import Objective, objective
-from .solver import PaperSolverOptions, compile_kernels, gradient, initial_controls, solve
+from .solver import FAITHFUL, PaperSolverOptions, compile_kernels, gradient, initial_controls, solve
 
-__all__ = ["solve", "PaperSolverOptions", "compile_kernels", "gradient", "initial_controls", "objective",
+__all__ = ["solve", "PaperSolverOptions", "FAITHFUL", "compile_kernels", "gradient", "initial_controls", "objective",
            "Objective"]

@@ -21,7 +21,7 @@ from .problem_data import unpack
 
 
 # Direction rules and exit codes shared with the Python wrapper.
-FLETCHER_REEVES, POLAK_RIBIERE, STEEPEST_DESCENT, SCALED = 0, 1, 2, 3
+FLETCHER_REEVES, POLAK_RIBIERE, STEEPEST_DESCENT, SCALED, VARIABLE_METRIC = 0, 1, 2, 3, 4
 EXIT_CONVERGED, EXIT_MAX_ITER, EXIT_TIME_LIMIT, EXIT_LINE_SEARCH_FAILED, EXIT_NUMERICAL = 0, 1, 2, 3, 4
 # The first trial step of the fast search (`fast_search`).
 GUESS_PREVIOUS, GUESS_CURVATURE, GUESS_FIRST_ORDER = 0, 1, 2
@@ -61,12 +61,106 @@ def _scaled_direction(d, u, u_prev, gamma, gamma_prev, direction):
     return True
 
 
+# The two-loop recursion may reassociate its sums (vectorised dot products): it shapes a direction,
+# which the tests of Step 4 and the line search then check; J and the gradient stay exact.
+_VECTOR_KERNEL = dict(KERNEL, fastmath=True)
+
+
+@njit(forceinline=True, **_VECTOR_KERNEL)
+def _dot(a, b):
+    s = 0.0
+    for j in range(a.shape[0]):
+        s += a[j] * b[j]
+    return s
+
+
+@njit(forceinline=True, **_VECTOR_KERNEL)
+def _axpy(c, a, b):
+    """b += c a"""
+    for j in range(a.shape[0]):
+        b[j] += c * a[j]
+
+
+@njit(**_VECTOR_KERNEL)
+def _variable_metric_direction(d, u, u_prev, gamma, gamma_prev, direction, memory):
+    """The variable-metric direction that Sec. III-C lists beside conjugate gradients (option
+    ``direction="variable_metric"``): limited-memory BFGS, p = -H gamma by the two-loop recursion
+    (Nocedal & Wright, Alg. 7.4) over the last pairs s = u - u_prev, y = gamma - gamma_prev
+    (projected gradients (19), as `_scaled_direction`), H_0 = (s^T y / y^T y) I from the newest
+    pair; the scaled direction is the case of one pair. p is then set to 0 on the controls held
+    at a bound (gamma_i = 0 there by (19)), which keeps the metric to the free controls and sat
+    (21) from clipping the step.
+
+    memory = (S, Y, rho, coef, state): S, Y (M, K·m) the pairs in a ring, rho (M) 1/(s^T y),
+    coef (M) work, state (2,) int [pairs held, next slot]; a restart empties it
+    (`clear_memory`). The pair of the last step is stored first, unless s^T y <= 0 (no curvature
+    along the step). Returns False (a restart then) when no pair is held.
+    """
+    S, Y, rho, coef, state = memory
+    M, n = S.shape
+    uf, upf, gf, gpf = u.reshape(n), u_prev.reshape(n), gamma.reshape(n), gamma_prev.reshape(n)
+    q = direction.reshape(n)
+    slot = state[1]
+    s_new, y_new = S[slot], Y[slot]
+    for j in range(n):
+        s_new[j] = uf[j] - upf[j]
+        y_new[j] = gf[j] - gpf[j]
+    sy, ss, yy = _dot(s_new, y_new), _dot(s_new, s_new), _dot(y_new, y_new)
+    if sy > 1e-12 * np.sqrt(ss * yy):                         # curvature along the step: keep it
+        rho[slot] = 1.0 / sy
+        state[1] = (slot + 1) % M
+        state[0] = min(state[0] + 1, M)
+    held = state[0]
+    if held == 0:
+        return False
+    for j in range(n):
+        q[j] = gf[j]                                          # q := gamma
+    newest = (state[1] - 1) % M
+    for i in range(held):                                     # newest to oldest
+        slot = (newest - i) % M
+        a = rho[slot] * _dot(S[slot], q)
+        coef[slot] = a
+        _axpy(-a, Y[slot], q)
+    h0 = 1.0 / (rho[newest] * _dot(Y[newest], Y[newest]))    # H_0: s^T y / y^T y, newest pair
+    for j in range(n):
+        q[j] *= h0
+    for i in range(held - 1, -1, -1):                         # oldest to newest
+        slot = (newest - i) % M
+        _axpy(coef[slot] - rho[slot] * _dot(Y[slot], q), S[slot], q)
+    K, m = d.K, len(d.controls)
+    lower, upper = d.lower, d.upper
+    for k in range(K):
+        for i in range(m):
+            if gamma[k, i] == 0.0 and (u[k, i] >= upper[i] or u[k, i] <= lower[i]):
+                direction[k, i] = 0.0                         # held at its bound
+            else:
+                direction[k, i] = -direction[k, i]
+    return True
+
+
+@njit(**KERNEL)
+def new_memory(K, m, pairs):
+    """The memory of `_variable_metric_direction`, empty: room for `pairs` pairs (at least 1)."""
+    M = max(pairs, 1)
+    return (np.zeros((M, K * m)), np.zeros((M, K * m)), np.zeros(M), np.zeros(M), np.zeros(2, dtype=np.int64))
+
+
+@njit(**KERNEL)
+def clear_memory(memory):
+    """Empty the variable-metric memory (a restart)."""
+    memory[4][0] = 0
+    memory[4][1] = 0
+
+
 @njit(**IR_INLINE)
-def _search_direction(d, g, u, u_prev, gamma, gamma_prev, direction, gg, gg_prev, method, restart_b, force):
+def _search_direction(d, g, u, u_prev, gamma, gamma_prev, direction, gg, gg_prev, method, restart_b, force,
+                      memory):
     """Step 4: direction (K, m) := the conjugate direction (23)-(24) from the previous one, or
     -gamma (22) on a restart (forced, steepest descent, the sufficient-negativity test
     <p, gamma> <= -B ||p|| ||gamma|| failing, or sat blocking the descent part). SCALED: the
-    scaled version of (22)-(24) (`_scaled_direction`) in place of (23)-(24).
+    scaled version of (22)-(24) (`_scaled_direction`) in place of (23)-(24); VARIABLE_METRIC:
+    the limited-memory BFGS direction (`_variable_metric_direction`, its memory emptied by a
+    restart) with the same tests.
 
     Returns (slope, restarted): slope the right derivative of alpha -> J(sat(u + alpha p)) at 0.
     """
@@ -74,6 +168,8 @@ def _search_direction(d, g, u, u_prev, gamma, gamma_prev, direction, gg, gg_prev
     restart = force or method == STEEPEST_DESCENT
     if not restart and method == SCALED:
         restart = not _scaled_direction(d, u, u_prev, gamma, gamma_prev, direction)
+    elif not restart and method == VARIABLE_METRIC:
+        restart = not _variable_metric_direction(d, u, u_prev, gamma, gamma_prev, direction, memory)
     elif not restart:
         if method == FLETCHER_REEVES:
             beta = gg / gg_prev                               # (24), Fletcher-Reeves
@@ -100,6 +196,7 @@ def _search_direction(d, g, u, u_prev, gamma, gamma_prev, direction, gg, gg_prev
         slope = _slope(d, g, u, direction)
         restart = slope >= 0.0                                # sat blocks the descent part
     if restart:
+        clear_memory(memory)
         for k in range(K):
             for i in range(m):
                 direction[k, i] = -gamma[k, i]                # (22)
@@ -210,7 +307,7 @@ def _record(d, it, J, ginf, u, history_J, history_pg, history_u):
 
 
 @njit(**KERNEL)
-def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_evals, ls_ftol,
+def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, memory_pairs, ls_max_evals, ls_ftol,
             initial_step, deadline, history_J, history_pg, history_u):
     """Steps 2-6 of Sec. III-B from the admissible u (modified in place to the final iterate;
     x (K+1, n) receives its states).
@@ -233,6 +330,7 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
     x_work = np.empty((K + 1, n))
     g_work = np.empty((K, m))
     check_time = np.isfinite(deadline)
+    memory = new_memory(K, m, memory_pairs if method == VARIABLE_METRIC else 1)
 
     J = evaluate(d, u, x, g, lam, True)   # Step 2: x by (2), costates (17)-(18), gradient (16)
     gg, ginf = project_gradient(d, g, u, gamma)              # Step 3: (19), <gamma,gamma> (20)
@@ -266,7 +364,7 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
             break
         # Step 4: search direction
         slope, restart = _search_direction(d, g, u, u_prev, gamma, gamma_prev, direction, gg, gg_prev, method,
-                                           restart_b, force_restart or since_restart >= restart_every)
+                                           restart_b, force_restart or since_restart >= restart_every, memory)
         if restart:
             since_restart = 0
             restarts += 1
@@ -307,8 +405,8 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_eva
 
 
 @njit(**KERNEL)
-def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_evals, c1, eta, guess,
-                 cubic, initial_step, deadline, history_J, history_pg, history_u):
+def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, memory_pairs, ls_max_evals, c1, eta,
+                 guess, cubic, initial_step, deadline, history_J, history_pg, history_u):
     """Steps 2-6 of Sec. III-B as `iterate`, with the fast search of `fast_search` in Step 5: its
     accepted trial brings the new iterate's states, J and gradient (16)-(18), so Step 2 of the
     next iteration costs nothing more.
@@ -333,6 +431,7 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
     x_t = np.empty((K + 1, n))
     g_t = np.empty((K, m))
     check_time = np.isfinite(deadline)
+    memory = new_memory(K, m, memory_pairs if method == VARIABLE_METRIC else 1)
 
     J = evaluate(d, u, x, g, lam, True)   # Step 2: x by (2), costates (17)-(18), gradient (16)
     gg, ginf = project_gradient(d, g, u, gamma)              # Step 3: (19), <gamma,gamma> (20)
@@ -366,7 +465,7 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
             break
         # Step 4: search direction
         slope, restart = _search_direction(d, g, u, u_prev, gamma, gamma_prev, direction, gg, gg_prev, method,
-                                           restart_b, force_restart or since_restart >= restart_every)
+                                           restart_b, force_restart or since_restart >= restart_every, memory)
         if restart:
             since_restart = 0
             restarts += 1
@@ -378,8 +477,8 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
                 pmax = max(pmax, abs(direction[k, i]))
                 pp += direction[k, i] * direction[k, i]
         t = 0.0
-        if method == SCALED and not restart:
-            t = 1.0                                           # the quasi-Newton step of the scaled direction
+        if (method == SCALED or method == VARIABLE_METRIC) and not restart:
+            t = 1.0                                           # the quasi-Newton step of these directions
         elif guess == GUESS_CURVATURE and curvature_per_pp > 0.0:
             t = -slope / (curvature_per_pp * pp)
         elif guess == GUESS_FIRST_ORDER and alpha_prev > 0.0:
@@ -433,25 +532,26 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_ma
 # uses (one entry holding both compiled both, twice the cold start for nothing at run time).
 @njit(**ENTRY)
 def solve_fast_packed(tag, packed, u, x, cold_start, method, eps, max_iter, restart_b, restart_every,
-                      ls_max_evals, ls_c1, ls_eta, ls_guess, ls_cubic, initial_step, deadline,
+                      memory_pairs, ls_max_evals, ls_c1, ls_eta, ls_guess, ls_cubic, initial_step, deadline,
                       history_J, history_pg, history_u):
     """The compiled entry of `paper_solver.solve` with the fast search: Step 1 (the desired
     motion into u) when cold_start, else u is the admissible warm start; then `iterate_fast`."""
     d = unpack(tag, packed)
     if cold_start:
         desired_motion(d, u)                                  # Step 1 (Sec. III-B)
-    return iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_evals, ls_c1,
-                        ls_eta, ls_guess, ls_cubic, initial_step, deadline, history_J, history_pg, history_u)
+    return iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, memory_pairs, ls_max_evals,
+                        ls_c1, ls_eta, ls_guess, ls_cubic, initial_step, deadline, history_J, history_pg, history_u)
 
 
 @njit(**ENTRY)
 def solve_faithful_packed(tag, packed, u, x, cold_start, method, eps, max_iter, restart_b, restart_every,
-                          ls_max_evals, ls_ftol, initial_step, deadline, history_J, history_pg, history_u):
+                          memory_pairs, ls_max_evals, ls_ftol, initial_step, deadline, history_J, history_pg,
+                          history_u):
     """As `solve_fast_packed` with the faithful search of Sec. III-D: `iterate`."""
     d = unpack(tag, packed)
     if cold_start:
         desired_motion(d, u)                                  # Step 1 (Sec. III-B)
-    return iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, ls_max_evals, ls_ftol,
+    return iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, memory_pairs, ls_max_evals, ls_ftol,
                    initial_step, deadline, history_J, history_pg, history_u)
 
 

@@ -19,7 +19,9 @@ from .model_dispatch import model_tag
 from .problem_data import VARIANTS, pack, tag_of, variants
 
 _DIRECTIONS = {"fletcher_reeves": alg.FLETCHER_REEVES, "polak_ribiere": alg.POLAK_RIBIERE,
-               "steepest_descent": alg.STEEPEST_DESCENT, "scaled": alg.SCALED}
+               "steepest_descent": alg.STEEPEST_DESCENT, "scaled": alg.SCALED,
+               "variable_metric": alg.VARIABLE_METRIC}
+_NEVER = 2 ** 62   # restart_every of the variable-metric direction: no periodic restart
 _EXIT_STATUS = {alg.EXIT_CONVERGED: st.CONVERGED, alg.EXIT_MAX_ITER: st.MAX_ITER,
                 alg.EXIT_TIME_LIMIT: st.TIME_LIMIT, alg.EXIT_LINE_SEARCH_FAILED: st.LINE_SEARCH_FAILED,
                 alg.EXIT_NUMERICAL: st.NUMERICAL_ERROR}
@@ -35,10 +37,19 @@ class PaperSolverOptions:
     Attributes
     ----------
     direction : str
-        ``"fletcher_reeves"`` (default, (22)-(24)), ``"polak_ribiere"``, ``"steepest_descent"`` or
-        ``"scaled"``: the scaled version of (22)-(24) that Sec. III-C mentions, Shanno's scaled
-        conjugate gradient (memoryless BFGS from the last step and projected-gradient change,
-        `algorithm._scaled_direction`); restarts and the sufficient-negativity test as for (23).
+        ``"variable_metric"`` (default): the variable-metric direction that Sec. III-C lists
+        beside conjugate gradients, limited-memory BFGS from the last `vm_memory` steps and
+        projected-gradient changes (`algorithm._variable_metric_direction`); a restart (-gamma,
+        (22)) empties its memory, and it has no periodic restart unless `restart_every` is given.
+        ``"fletcher_reeves"`` ((22)-(24), the paper's conjugate gradients; with
+        ``line_search="faithful"`` the faithful variant), ``"polak_ribiere"``,
+        ``"steepest_descent"`` or ``"scaled"``: the scaled version of (22)-(24) that Sec. III-C
+        mentions, Shanno's scaled conjugate gradient (memoryless BFGS from the last step and
+        projected-gradient change, `algorithm._scaled_direction`). Every direction goes through
+        the same tests (sufficient negativity, sat blocking the descent) and restarts with (22).
+        On the default suite's 190 scenarios and two perturbed copies each, the variable metric
+        needs 3.4x fewer evaluations than Fletcher-Reeves in total, and at most 619 iterations
+        where Fletcher-Reeves needs up to 1567 (benchmarks/README.md).
     eps : float
         Stop test of Step 6: ``<gamma, gamma> < eps`` with the scalar product (20). Default 1e-10,
         i.e. ||gamma||_2 < 1e-5, so "converged" implies ||gamma||_inf < 1e-5.
@@ -51,10 +62,21 @@ class PaperSolverOptions:
     time_limit_s : float
         Wall-time limit (default inf); the best feasible iterate is returned with status
         ``time_limit`` (the anytime property of Sec. III-E).
-    restart_b : float
-        B of the sufficient-negativity test ``<p, gamma> <= -B ||p|| ||gamma||`` (default 0.1).
+    restart_b : float or None
+        B of the sufficient-negativity test ``<p, gamma> <= -B ||p|| ||gamma||``. Default 0.1 for
+        the conjugate directions, the paper's order of B for (23); 1e-6 for ``"variable_metric"``:
+        its direction -H gamma (H positive definite) is a descent direction by construction and
+        on ill-conditioned problems rightly makes an angle near 90 degrees with -gamma, which
+        0.1 rejected (the memory emptied hundreds of times; 3x the iterations), so the test only
+        guards against a direction broken by rounding.
     restart_every : int or None
-        Periodic restart every this many iterations; default m·K (controls per horizon).
+        Periodic restart every this many iterations; default m·K (controls per horizon) for the
+        conjugate directions, none for ``"variable_metric"``.
+    vm_memory : int
+        Pairs (step, projected-gradient change) the variable-metric direction keeps (default 20,
+        the top of Nocedal & Wright's 3-20; on the default suite 5/10/20/30/50 pairs took
+        0.23/0.18/0.15/0.13/0.12 s in total, the fewer pairs cheaper per iteration on short
+        solves).
     line_search : str
         ``"fast"`` (default) or ``"faithful"``. ``"faithful"``: the search of Sec. III-D as the
         paper describes it (`line_search`): a first estimate by quadratic interpolation, doubling
@@ -70,8 +92,10 @@ class PaperSolverOptions:
         less than ls_ftol times the decrease reached along the line (default 1e-4).
     ls_c1 : float
         Fast line search: sufficient decrease phi(t) <= phi(0) + ls_c1 t phi'(0) (default 1e-4).
-    ls_eta : float
-        Fast line search: and |phi'(t)| <= ls_eta |phi'(0)| (default 0.1; inf: sufficient
+    ls_eta : float or None
+        Fast line search: and |phi'(t)| <= ls_eta |phi'(0)| (default 0.1 for the conjugate
+        directions, which need a near-exact search; 0.9 for ``"variable_metric"``, whose first
+        trial, the quasi-Newton step 1, then usually passes; inf: sufficient
         decrease alone).
     ls_guess : str
         Fast line search, the first trial step: ``"curvature"`` (default; the minimiser of the
@@ -89,17 +113,18 @@ class PaperSolverOptions:
         Keep J, ||gamma||_inf and u of every iterate in ``result.extra["history"]``.
     """
 
-    direction: str = "fletcher_reeves"
+    direction: str = "variable_metric"
     eps: float = 1e-10
     max_iter: int = 10000
     time_limit_s: float = math.inf
-    restart_b: float = 0.1
+    restart_b: float | None = None
     restart_every: int | None = None
+    vm_memory: int = 20
     line_search: str = "fast"
     ls_max_evals: int = 40
     ls_ftol: float = 1e-4
     ls_c1: float = 1e-4
-    ls_eta: float = 0.1
+    ls_eta: float | None = None
     ls_guess: str = "curvature"
     ls_interpolation: str = "cubic"
     initial_step: float = 0.1
@@ -116,14 +141,14 @@ class PaperSolverOptions:
             raise ValueError(f"ls_interpolation = {self.ls_interpolation!r}; expected 'quadratic' or 'cubic'")
         if not 0 < self.ls_c1 < 0.5:
             raise ValueError(f"ls_c1 = {self.ls_c1!r}; must be in (0, 0.5)")
-        if not self.ls_eta > self.ls_c1:
+        if not self.wolfe_eta > self.ls_c1:
             raise ValueError(f"ls_eta = {self.ls_eta!r}; must be > ls_c1")
         positive = {"eps": self.eps, "time_limit_s": self.time_limit_s, "initial_step": self.initial_step,
                     "ls_ftol": self.ls_ftol}
         for name, value in positive.items():
             if not (value > 0):
                 raise ValueError(f"{name} = {value!r}; must be > 0")
-        if not 0 < self.restart_b < 1:
+        if not 0 < self.negativity_b < 1:
             raise ValueError(f"restart_b = {self.restart_b!r}; must be in (0, 1)")
         if int(self.max_iter) != self.max_iter or self.max_iter < 0:
             raise ValueError(f"max_iter = {self.max_iter!r}; must be an integer >= 0")
@@ -131,22 +156,46 @@ class PaperSolverOptions:
             raise ValueError(f"ls_max_evals = {self.ls_max_evals!r}; must be >= 3")
         if self.restart_every is not None and self.restart_every < 1:
             raise ValueError(f"restart_every = {self.restart_every!r}; must be >= 1 or None")
+        if int(self.vm_memory) != self.vm_memory or self.vm_memory < 1:
+            raise ValueError(f"vm_memory = {self.vm_memory!r}; must be an integer >= 1")
 
     @cached_property
     def _kernel_options(self) -> tuple:
         """(head, tail): the entry point's arguments from the options, in its order, around the
-        two that depend on the call (restart_every, whose None means m·K, and the deadline).
+        two that depend on the call (the restart period, `restart_period`, and the deadline).
         Cached on the (frozen) object, not a field, so that a solve does not rebuild them."""
-        head = (_DIRECTIONS[self.direction], self.eps, self.max_iter, self.restart_b)
+        head = (_DIRECTIONS[self.direction], self.eps, self.max_iter, self.negativity_b)
         if self.line_search == "fast":
-            tail = (self.ls_max_evals, self.ls_c1, self.ls_eta, _GUESSES[self.ls_guess],
+            tail = (int(self.vm_memory), self.ls_max_evals, self.ls_c1, self.wolfe_eta, _GUESSES[self.ls_guess],
                     self.ls_interpolation == "cubic", self.initial_step)
         else:
-            tail = (self.ls_max_evals, self.ls_ftol, self.initial_step)
+            tail = (int(self.vm_memory), self.ls_max_evals, self.ls_ftol, self.initial_step)
         return head, tail
+
+    @property
+    def negativity_b(self) -> float:
+        """restart_b, or its default for the direction."""
+        if self.restart_b is not None:
+            return self.restart_b
+        return 1e-6 if self.direction == "variable_metric" else 0.1
+
+    @property
+    def wolfe_eta(self) -> float:
+        """ls_eta, or its default for the direction."""
+        if self.ls_eta is not None:
+            return self.ls_eta
+        return 0.9 if self.direction == "variable_metric" else 0.1
+
+    def restart_period(self, controls_per_horizon: int) -> int:
+        """restart_every, or its default: m·K for the conjugate directions, never for the variable metric."""
+        if self.restart_every is not None:
+            return self.restart_every
+        return _NEVER if self.direction == "variable_metric" else controls_per_horizon
 
 
 _DEFAULT_OPTIONS = PaperSolverOptions()
+# The paper's algorithm as written: conjugate gradients (22)-(24) and the search of Sec. III-D.
+FAITHFUL = PaperSolverOptions(direction="fletcher_reeves", line_search="faithful")
 _NO_HISTORIES = (np.empty(0), np.empty(0), np.empty((0, 0, 0)))  # J, ||gamma||, u of no iterate
 _warmed: dict[tuple, float] = {}    # (model tag, p, part) compiled here -> seconds it took
 
@@ -280,7 +329,7 @@ def _run(scenario: Scenario, options: PaperSolverOptions, warm_start, tag) -> So
     head, tail = options._kernel_options
     entry = alg.solve_fast_packed if options.line_search == "fast" else alg.solve_faithful_packed
     code, nit, nfev, njev, restarts, J, gg, ginf, probes = entry(
-        tag, packed, u, x, cold, *head, options.restart_every or m * K, *tail, deadline, *history)
+        tag, packed, u, x, cold, *head, options.restart_period(m * K), *tail, deadline, *history)
     elapsed = time.perf_counter() - t0
     extra = {"pg_inner": gg, "restarts": restarts, "symmetry_probes": probes}
     if record:

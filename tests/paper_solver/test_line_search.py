@@ -10,7 +10,7 @@ import pytest
 from ocp import Mission, Scenario, Vehicle, evaluate_cost
 from paper_solver import PaperSolverOptions, solve
 
-FAITHFUL = PaperSolverOptions(line_search="faithful")
+from paper_solver import FAITHFUL   # Fletcher-Reeves (22)-(24) and the Sec. III-D search
 
 
 def quadratic(weights, K=10):
@@ -60,8 +60,9 @@ def test_fast_search_on_a_quadratic_fuses_every_evaluation(interpolation):
     np.testing.assert_allclose(r.u, np.tile([2.0, 0.0], (s.horizon, 1)), atol=1e-9)
 
 
-# Known-good evaluation counts of the fast search (faithful: 489, 108, 155, 195): must not grow.
-FAST_NFEV = {"fig1": 315, "table1-complex-1": 32, "table1-complex-3": 65, "table1-complex-5": 47}
+# Known-good evaluation counts of the default, the fast search with the variable metric (measured
+# 70, 17, 25, 22; with Fletcher-Reeves 314, 30, 62, 45; faithful 489, 108, 155, 195): must not grow.
+FAST_NFEV = {"fig1": 72, "table1-complex-1": 18, "table1-complex-3": 26, "table1-complex-5": 23}
 
 
 @pytest.mark.parametrize("name", sorted(FAST_NFEV))

@@ -62,7 +62,8 @@ def test_converges_on_every_bundled_paper_scenario(name):
     assert r.u.shape == (s.horizon, 2) and r.x.shape == (s.horizon + 1, 2)
 
 
-@pytest.mark.parametrize("direction", ["fletcher_reeves", "polak_ribiere", "steepest_descent", "scaled"])
+@pytest.mark.parametrize("direction", ["fletcher_reeves", "polak_ribiere", "steepest_descent", "scaled",
+                                       "variable_metric"])
 @pytest.mark.parametrize("seed", range(12))
 def test_every_iterate_is_feasible_and_the_cost_never_increases(direction, seed):
     s = random_scenario(seed)
@@ -79,13 +80,13 @@ def test_every_iterate_is_feasible_and_the_cost_never_increases(direction, seed)
 def test_directions_reach_the_same_optimum():
     s = load_bundled("table1-complex-2")
     costs = {d: solve(s, options=PaperSolverOptions(direction=d, max_iter=20000)).cost
-             for d in ("fletcher_reeves", "polak_ribiere", "steepest_descent", "scaled")}
+             for d in ("fletcher_reeves", "polak_ribiere", "steepest_descent", "scaled", "variable_metric")}
     assert max(costs.values()) - min(costs.values()) <= 1e-8 * max(costs.values())
 
 
 def test_conjugate_gradients_need_fewer_iterations_than_steepest_descent():
     s = load_bundled("fig1")
-    cg = solve(s)
+    cg = solve(s, options=PaperSolverOptions(direction="fletcher_reeves"))
     sd = solve(s, options=PaperSolverOptions(direction="steepest_descent", max_iter=20000))
     assert cg.nit < sd.nit
 
@@ -95,11 +96,66 @@ def test_scaled_directions_need_fewer_iterations_on_fig1(line_search):
     # the scaled version of (22)-(24) (Sec. III-C) on the ill-conditioned fig1: same optimum,
     # fewer iterations than Fletcher-Reeves (measured 87 against 131 with the fast search)
     s = load_bundled("fig1")
-    fr = solve(s, options=PaperSolverOptions(line_search=line_search))
+    fr = solve(s, options=PaperSolverOptions(line_search=line_search, direction="fletcher_reeves"))
     scaled = solve(s, options=PaperSolverOptions(line_search=line_search, direction="scaled"))
     assert fr.status == scaled.status == "converged"
     assert scaled.nit < fr.nit
     np.testing.assert_allclose(scaled.cost, fr.cost, rtol=1e-8)
+
+
+def test_variable_metric_with_one_pair_is_the_scaled_direction():
+    # the two-loop recursion over one pair, H_0 = s^T y / y^T y, is Shanno's memoryless BFGS of
+    # the scaled direction: with the same tests and search the iterates agree to rounding (the
+    # recursion may reassociate its sums) as long as no control sits at a bound
+    s = random_scenario(2)
+    common = dict(restart_b=0.1, ls_eta=0.1, restart_every=10**6, record_history=True)
+    vm = solve(s, options=PaperSolverOptions(direction="variable_metric", vm_memory=1, **common))
+    scaled = solve(s, options=PaperSolverOptions(direction="scaled", **common))
+    first = 20
+    assert vm.nit >= first and scaled.nit >= first
+    np.testing.assert_allclose(vm.extra["history"]["cost"][:first], scaled.extra["history"]["cost"][:first],
+                               rtol=1e-10)
+    wrong = solve(s, options=PaperSolverOptions(direction="variable_metric", vm_memory=2, **common))
+    assert not np.allclose(wrong.extra["history"]["cost"][:first], scaled.extra["history"]["cost"][:first],
+                           rtol=1e-10)                      # two pairs are another metric: the check can fail
+
+
+def test_variable_metric_keeps_its_memory_where_the_problem_is_ill_conditioned():
+    # random_scenario(7), a double integrator: the quasi-Newton direction rightly makes an angle
+    # near 90 degrees with -gamma; the conjugate directions' B = 0.1 rejected it, emptying the
+    # memory hundreds of times until max_iter (measured 10000 iterations, 949 restarts); the
+    # default B keeps it and converges, to Fletcher-Reeves's optimum, in fewer evaluations
+    s = random_scenario(7)
+    vm = solve(s)
+    fr = solve(s, options=PaperSolverOptions(direction="fletcher_reeves"))
+    strict = solve(s, options=PaperSolverOptions(restart_b=0.1, max_iter=3000))
+    assert vm.status == fr.status == "converged" and vm.extra["restarts"] == 1
+    assert vm.nfev < fr.nfev
+    np.testing.assert_allclose(vm.cost, fr.cost, rtol=1e-8)
+    assert strict.status == "max_iter" and strict.extra["restarts"] > 100
+
+
+@pytest.mark.parametrize("memory", [1, 3, 20, 60])
+def test_variable_metric_memory_sizes_reach_the_same_optimum(memory):
+    s = load_bundled("fig1")          # 59 iterations with 20 pairs: the ring of 1 and 3 wraps many times
+    r = solve(s, options=PaperSolverOptions(vm_memory=memory))
+    fr = solve(s, options=PaperSolverOptions(direction="fletcher_reeves"))
+    assert r.status == "converged" and r.projected_gradient_inf <= PG_TOL
+    np.testing.assert_allclose(r.cost, fr.cost, rtol=1e-8)
+
+
+@pytest.mark.parametrize("field,value", [("vm_memory", 0), ("vm_memory", 2.5), ("restart_b", 0.0), ("ls_eta", 1e-5)])
+def test_bad_variable_metric_options_are_refused(field, value):
+    with pytest.raises(ValueError, match=field):
+        PaperSolverOptions(**{field: value})
+
+
+def test_direction_dependent_defaults_follow_the_direction():
+    vm, fr = PaperSolverOptions(), PaperSolverOptions(direction="fletcher_reeves")
+    assert (vm.negativity_b, vm.wolfe_eta, vm.restart_period(40)) == (1e-6, 0.9, 2 ** 62)
+    assert (fr.negativity_b, fr.wolfe_eta, fr.restart_period(40)) == (0.1, 0.1, 40)
+    given = PaperSolverOptions(restart_b=0.2, ls_eta=0.5, restart_every=7)
+    assert (given.negativity_b, given.wolfe_eta, given.restart_period(40)) == (0.2, 0.5, 7)
 
 
 def test_iteration_limit_returns_the_iterate_with_status():
