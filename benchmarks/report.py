@@ -451,6 +451,26 @@ def _line_search_section(rows: list[dict] | None) -> list[str]:
 
 
 # ---------------------------------------------------------------- issue 15, item 3
+def _directions_section(rows: list[dict] | None) -> list[str]:
+    """Issue 15: the directions of Sec. III-C over a whole suite (benchmarks/bench_directions.py)."""
+    if not rows:
+        return []
+    from .bench_directions import summary
+    copies = max(int(r["copy"]) for r in rows)
+    scenarios = len({r["scenario"] for r in rows})
+    lines = ["## Directions over a suite (issue 15)", "",
+             f"Every direction on the {scenarios} scenarios of suite `{rows[0]['suite']}` (closed loop excluded) and "
+             f"{copies} perturbed copies of each, one solve each in turn (benchmarks/bench_directions.py). "
+             "Lower/higher cost: another local minimum than Fletcher-Reeves's (relative difference over 1e-6). "
+             "Times are one solve each, indicative; evaluations and iterations are the measure.", ""]
+    lines += _table(["direction", "solves", "converged", "evaluations", "iterations", "nit median", "nit p95",
+                     "nit max", "restarts", "time s", "lower cost", "higher cost"],
+                    [[r["direction"], r["solves"], r["converged"], r["nfev_total"], r["nit_total"], r["nit_median"],
+                      r["nit_p95"], r["nit_max"], r["restarts_total"], f"{r['time_total_s']:.2f}", r["lower_cost"],
+                      r["higher_cost"]] for r in summary(rows)])
+    return lines
+
+
 def _cold_start_section(rows: list[dict] | None) -> list[str]:
     if not rows:
         return []
@@ -486,6 +506,7 @@ def build(directory: Path, out: Path, command: str = "make bench") -> str:
     peers = _rows(directory, "peers.csv")
     line_search = _rows(directory, "line_search.csv")
     cold_start = _rows(directory, "cold_start.csv")
+    directions = _rows(directory, "directions.csv")
     info = {r["key"]: r["value"] for r in machine or []}
     where = directory.relative_to(out.parent).as_posix() if directory.is_relative_to(out.parent) else directory
     lines = ["# Benchmark: the paper solver against IPOPT, L-BFGS-B and the peers", "",
@@ -505,6 +526,7 @@ def build(directory: Path, out: Path, command: str = "make bench") -> str:
     lines += _peers_section(peers, solvers)
     lines += _rolling_section(rolling)
     lines += _line_search_section(line_search)
+    lines += _directions_section(directions)
     lines += _cold_start_section(cold_start)
     lines += _scaling_section(scaling, fits, directory, out)
     if solvers:

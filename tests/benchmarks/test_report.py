@@ -210,3 +210,25 @@ def test_a_report_written_elsewhere_links_the_plots_relative_to_itself(tmp_path)
     (data / "scaling_K.png").write_bytes(b"png")
     text = build(data, tmp_path / "elsewhere" / "benchmark.md")
     assert "![scaling with K](../rows/scaling_K.png)" in text
+
+
+def test_the_directions_benchmark_counts_other_minima_and_reports_them(tmp_path):
+    # bench_directions on the paper suite without copies: real solves; the summary counts a cost
+    # differing from Fletcher-Reeves's as another minimum in the right column, and the report shows it
+    from benchmarks import bench_directions
+    rows = bench_directions.run(tmp_path, "paper", copies=0)
+    names = [name for name, _ in bench_directions.DIRECTIONS]
+    assert len(rows) == 14 * len(names) and {r["direction"] for r in rows} == set(names)
+    assert all(r["cost_rel_diff"] == 0.0 for r in rows if r["direction"] == "fletcher_reeves")
+    planted = [dict(r) for r in rows]
+    for r in planted:
+        if r["direction"] == "scaled" and r["scenario"] == "fig1":
+            r["cost_rel_diff"] = 1e-3                        # a worse minimum
+    summary = {s["direction"]: s for s in bench_directions.summary(planted)}
+    honest = {s["direction"]: s for s in bench_directions.summary(rows)}
+    assert summary["scaled"]["higher_cost"] == honest["scaled"]["higher_cost"] + 1
+    assert summary["fletcher_reeves"]["lower_cost"] == summary["fletcher_reeves"]["higher_cost"] == 0
+    assert summary["variable_metric"]["converged"] == 14
+    assert summary["variable_metric"]["nfev_total"] < summary["fletcher_reeves"]["nfev_total"]
+    text = build(tmp_path, tmp_path / "benchmark.md")
+    assert "## Directions over a suite (issue 15)" in text and "| variable_metric | 14 | 14 |" in text
