@@ -28,7 +28,7 @@ GUESS_PREVIOUS, GUESS_CURVATURE, GUESS_FIRST_ORDER = 0, 1, 2
 
 
 @njit(**KERNEL)
-def _scaled_direction(d, u, u_prev, gamma, gamma_prev, direction):
+def _scaled_direction(u, u_prev, gamma, gamma_prev, direction):
     """The scaled version of (22)-(24) that Sec. III-C mentions (option ``direction="scaled"``):
     Shanno's scaled conjugate gradient, the memoryless BFGS direction p = -H gamma with
     H = (I - s y^T / s^T y) theta (I - y s^T / s^T y) + s s^T / s^T y, theta = s^T y / y^T y,
@@ -38,9 +38,10 @@ def _scaled_direction(d, u, u_prev, gamma, gamma_prev, direction):
 
     Exact line searches make it a conjugate direction of (23) scaled by theta; the scaling
     adapts the step to the curvature, which (23) leaves to the line search. Returns False (a
-    restart then) where s^T y <= 0: no curvature information.
+    restart then) where s^T y <= 0: no curvature information. Not given the problem data: its
+    struct costs ~1 us to pass to a function that is not inlined.
     """
-    K, m = d.K, len(d.controls)
+    K, m = gamma.shape
     sy, yy, gs, gy = 0.0, 0.0, 0.0, 0.0
     for k in range(K):
         for i in range(m):
@@ -82,7 +83,7 @@ def _axpy(c, a, b):
 
 
 @njit(**_VECTOR_KERNEL)
-def _variable_metric_direction(d, u, u_prev, gamma, gamma_prev, direction, memory):
+def _variable_metric_direction(lower, upper, u, u_prev, gamma, gamma_prev, direction, memory):
     """The variable-metric direction that Sec. III-C lists beside conjugate gradients (option
     ``direction="variable_metric"``): limited-memory BFGS, p = -H gamma by the two-loop recursion
     (Nocedal & Wright, Alg. 7.4) over the last pairs s = u - u_prev, y = gamma - gamma_prev
@@ -91,7 +92,9 @@ def _variable_metric_direction(d, u, u_prev, gamma, gamma_prev, direction, memor
     at a bound (gamma_i = 0 there by (19)), which keeps the metric to the free controls and sat
     (21) from clipping the step.
 
-    memory = (S, Y, rho, coef, state): S, Y (M, K·m) the pairs in a ring, rho (M) 1/(s^T y),
+    lower, upper: the box (3); not the problem data itself, whose 31-field struct costs ~1 us to
+    pass to a function numba does not inline. memory = (S, Y, rho, coef, state): S, Y (M, K·m)
+    the pairs in a ring, rho (M) 1/(s^T y),
     coef (M) work, state (2,) int [pairs held, next slot]; a restart empties it
     (`clear_memory`). The pair of the last step is stored first, unless s^T y <= 0 (no curvature
     along the step). Returns False (a restart then) when no pair is held.
@@ -127,8 +130,7 @@ def _variable_metric_direction(d, u, u_prev, gamma, gamma_prev, direction, memor
     for i in range(held - 1, -1, -1):                         # oldest to newest
         slot = (newest - i) % M
         _axpy(coef[slot] - rho[slot] * _dot(Y[slot], q), S[slot], q)
-    K, m = d.K, len(d.controls)
-    lower, upper = d.lower, d.upper
+    K, m = gamma.shape
     for k in range(K):
         for i in range(m):
             if gamma[k, i] == 0.0 and (u[k, i] >= upper[i] or u[k, i] <= lower[i]):
@@ -167,9 +169,9 @@ def _search_direction(d, g, u, u_prev, gamma, gamma_prev, direction, gg, gg_prev
     K, m = d.K, len(d.controls)
     restart = force or method == STEEPEST_DESCENT
     if not restart and method == SCALED:
-        restart = not _scaled_direction(d, u, u_prev, gamma, gamma_prev, direction)
+        restart = not _scaled_direction(u, u_prev, gamma, gamma_prev, direction)
     elif not restart and method == VARIABLE_METRIC:
-        restart = not _variable_metric_direction(d, u, u_prev, gamma, gamma_prev, direction, memory)
+        restart = not _variable_metric_direction(d.lower, d.upper, u, u_prev, gamma, gamma_prev, direction, memory)
     elif not restart:
         if method == FLETCHER_REEVES:
             beta = gg / gg_prev                               # (24), Fletcher-Reeves
