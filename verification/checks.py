@@ -62,6 +62,17 @@ def _bound_violation(scenario: Scenario, u: np.ndarray) -> float:
     return float(max(0.0, np.max(u - scenario.u_upper), np.max(scenario.u_lower - u)))
 
 
+def _state_difference(scenario: Scenario, x: np.ndarray, expected: np.ndarray) -> np.ndarray:
+    """|x - expected| per entry; on a model's heading the distance on the circle (a heading
+    reported wrapped into (-pi, pi] is the same state: the dynamics and the cost read it only
+    through cos, sin), so a multiple of 2 pi is no error and anything else still is."""
+    diff = np.abs(x - expected)
+    h = scenario.model.heading_index
+    if h is not None:
+        diff[:, h] = np.abs(np.remainder(x[:, h] - expected[:, h] + np.pi, 2.0 * np.pi) - np.pi)
+    return diff
+
+
 def consistency(scenario: Scenario, solver: str, u, reported_cost, reported_x, tol: Tolerances) -> CheckOutcome:
     """What the solver reported against the recomputation from its u: cost and states."""
     out = CheckOutcome("consistency", solver)
@@ -76,7 +87,7 @@ def consistency(scenario: Scenario, solver: str, u, reported_cost, reported_x, t
     if reported_x is not None:
         x = np.asarray(reported_x, dtype=float)
         expected = simulate(scenario, u)
-        err = float(np.max(np.abs(x - expected))) if x.shape == expected.shape else math.inf
+        err = float(np.max(_state_difference(scenario, x, expected))) if x.shape == expected.shape else math.inf
         out.add("state_error", err if math.isfinite(err) else math.inf, tol.state_atol,
                 detail="" if x.shape == expected.shape else f"x has shape {x.shape}, expected {expected.shape}")
     if not out.measurements:

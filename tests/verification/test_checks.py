@@ -105,6 +105,30 @@ def test_cost_reported_wrongly_and_inconsistent_states_fail_consistency(fig3):
     assert measurement(out, "state_error").value == pytest.approx(0.05, rel=1e-9)
 
 
+@pytest.mark.parametrize("model", ["unicycle", "unicycle_acc", "bicycle"])
+def test_a_heading_is_compared_on_the_circle(model):
+    # a heading wrapped into (-pi, pi] (or off by any multiple of 2 pi) is the same state: no
+    # error; any other change of it, or of another state, is still one
+    from ocp.random_scenarios import random_scenario
+    from ocp.evaluator import simulate
+    s = random_scenario(3, model=model)
+    r = solve(s)
+    x = simulate(s, r.u)
+    h = s.model.heading_index
+    wrapped = x.copy()
+    wrapped[:, h] = np.angle(np.exp(1j * x[:, h]))
+    wrapped[5, h] += 4 * np.pi
+    assert np.max(np.abs(wrapped[:, h] - x[:, h])) > 6.0     # the planted answer differs by turns
+    out = checks.consistency(s, "paper", r.u, r.cost, wrapped, TOL)
+    assert out.passed and measurement(out, "state_error").value < 1e-9
+    for slot, delta in ((h, 0.05), (h, 2 * np.pi + 0.05), (0, 2 * np.pi)):
+        wrong = wrapped.copy()
+        wrong[7, slot] += delta
+        out = checks.consistency(s, "paper", r.u, r.cost, wrong, TOL)
+        assert not out.passed
+        assert measurement(out, "state_error").value == pytest.approx(delta if slot == 0 else 0.05, rel=1e-6)
+
+
 def classify(s, a, r):
     ok_a = checks.kkt_paper(s, "paper", a.u, a.status, TOL).passed and checks.second_order(s, "paper", a.u, TOL).passed
     ok_r = (checks.kkt_ipopt(s, "ipopt", r.u, r.x, r.lam_dyn, r.lam_u, r.status, TOL).passed
