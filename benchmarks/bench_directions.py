@@ -7,8 +7,9 @@ For every scenario of the suite (closed-loop families excluded: they are not sin
 `copies` perturbed copies of it (`verification.timing.perturbed_copy`, the copies the timing
 check draws), every direction of `DIRECTIONS` solves once, in turn. Rows per (scenario, copy,
 direction): status, nit, nfev, restarts, the solve's wall time, the cost and its difference to
-Fletcher-Reeves's, relative. Machine-independent: evaluations and iterations; times are
-indicative (one solve each, warm caches).
+Fletcher-Reeves's, relative. Machine-independent: evaluations and iterations. Times: after one
+untimed solve per direction (its kernels loaded), each solve is timed `repeats` times, the
+directions alternating, and the fastest kept (a single solve of ~100 us is mostly noise).
 
 Run: ``.venv/bin/python -m benchmarks.bench_directions [--suite default] [--copies 2] [--out DIR]``;
 writes DIR/directions.csv (default reports/benchmark) for `benchmarks.report`.
@@ -38,7 +39,7 @@ REFERENCE = "fletcher_reeves"
 DIFFERENT = 1e-6     # relative cost difference that counts as another local minimum
 
 
-def run(out_dir: Path, suite: str = "default", copies: int = 2, seed: int = 1) -> list[dict]:
+def run(out_dir: Path, suite: str = "default", copies: int = 2, seed: int = 1, repeats: int = 5) -> list[dict]:
     from verification.families import suite_scenarios
     from verification.timing import perturbed_copy
     from verification.tolerances import Config
@@ -47,16 +48,21 @@ def run(out_dir: Path, suite: str = "default", copies: int = 2, seed: int = 1) -
     items = [(f, s) for f, s in suite_scenarios(suite, 0) if not f.startswith("closed_loop")]
     options = {name: PaperSolverOptions(**o) for name, o in DIRECTIONS}
     rng = np.random.default_rng(seed)
+    for o in options.values():                                # load the kernels before any timing:
+        solve(items[0][1], options=o)                         # the first solve's load is not a direction's
     rows = []
     t_start = time.perf_counter()
     for n, (family, scenario) in enumerate(items):
         for copy in range(copies + 1):
             s = scenario if copy == 0 else perturbed_copy(scenario, rng, config.timing_perturbation)
-            results = {}
-            for name, o in options.items():
-                t0 = time.perf_counter()
-                r = solve(s, options=o)
-                results[name] = (r, time.perf_counter() - t0)
+            results = {name: solve(s, options=o) for name, o in options.items()}   # the counts
+            times = {name: [] for name in options}
+            for _ in range(repeats):                          # alternating, the fastest of the repeats
+                for name, o in options.items():
+                    t0 = time.perf_counter()
+                    solve(s, options=o)
+                    times[name].append(time.perf_counter() - t0)
+            results = {name: (r, min(times[name])) for name, r in results.items()}
             ref = results[REFERENCE][0].cost
             for name, (r, t) in results.items():
                 rows.append({"suite": suite, "family": family, "scenario": scenario.name, "copy": copy,
@@ -91,11 +97,14 @@ def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--suite", default="default")
     parser.add_argument("--copies", type=int, default=2, help="perturbed copies per scenario (default 2)")
+    parser.add_argument("--repeats", type=int, default=5, help="timed solves per direction (default 5)")
     parser.add_argument("--out", type=Path, default=Path("reports/benchmark"))
     args = parser.parse_args(argv)
     if args.copies < 0:
         parser.error(f"--copies {args.copies}: must be >= 0")
-    rows = run(args.out, args.suite, args.copies)
+    if args.repeats < 1:
+        parser.error(f"--repeats {args.repeats}: must be >= 1")
+    rows = run(args.out, args.suite, args.copies, repeats=args.repeats)
     for row in summary(rows):
         print(row)
 

@@ -462,7 +462,7 @@ def _directions_section(rows: list[dict] | None) -> list[str]:
              f"Every direction on the {scenarios} scenarios of suite `{rows[0]['suite']}` (closed loop excluded) and "
              f"{copies} perturbed copies of each, one solve each in turn (benchmarks/bench_directions.py). "
              "Lower/higher cost: another local minimum than Fletcher-Reeves's (relative difference over 1e-6). "
-             "Times are one solve each, indicative; evaluations and iterations are the measure.", ""]
+             "Time: the sum over the solves of each one's fastest of 5 alternating repeats.", ""]
     lines += _table(["direction", "solves", "converged", "evaluations", "iterations", "nit median", "nit p95",
                      "nit max", "restarts", "time s", "lower cost", "higher cost"],
                     [[r["direction"], r["solves"], r["converged"], r["nfev_total"], r["nit_total"], r["nit_median"],

@@ -96,20 +96,25 @@ def _variable_metric_direction(lower, upper, u, u_prev, gamma, gamma_prev, direc
     pass to a function numba does not inline. memory = (S, Y, rho, coef, state): S, Y (M, K·m)
     the pairs in a ring, rho (M) 1/(s^T y),
     coef (M) work, state (2,) int [pairs held, next slot]; a restart empties it
-    (`clear_memory`). The pair of the last step is stored first, unless s^T y <= 0 (no curvature
-    along the step). Returns False (a restart then) when no pair is held.
+    (`clear_memory`). The pair of the last step is stored first, over the oldest once M are
+    held, unless s^T y <= 0 (no curvature along the step: the pairs held stay as they are).
+    Returns False (a restart then) when no pair is held.
     """
     S, Y, rho, coef, state = memory
     M, n = S.shape
     uf, upf, gf, gpf = u.reshape(n), u_prev.reshape(n), gamma.reshape(n), gamma_prev.reshape(n)
     q = direction.reshape(n)
-    slot = state[1]
-    s_new, y_new = S[slot], Y[slot]
+    sy, ss, yy = 0.0, 0.0, 0.0
     for j in range(n):
-        s_new[j] = uf[j] - upf[j]
-        y_new[j] = gf[j] - gpf[j]
-    sy, ss, yy = _dot(s_new, y_new), _dot(s_new, s_new), _dot(y_new, y_new)
+        s_j, y_j = uf[j] - upf[j], gf[j] - gpf[j]
+        sy += s_j * y_j
+        ss += s_j * s_j
+        yy += y_j * y_j
     if sy > 1e-12 * np.sqrt(ss * yy):                         # curvature along the step: keep it
+        slot = state[1]                                       # the oldest pair's, once the ring is full
+        for j in range(n):
+            S[slot, j] = uf[j] - upf[j]
+            Y[slot, j] = gf[j] - gpf[j]
         rho[slot] = 1.0 / sy
         state[1] = (slot + 1) % M
         state[0] = min(state[0] + 1, M)

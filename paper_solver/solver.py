@@ -48,8 +48,9 @@ class PaperSolverOptions:
         projected-gradient change, `algorithm._scaled_direction`). Every direction goes through
         the same tests (sufficient negativity, sat blocking the descent) and restarts with (22).
         On the default suite's 190 scenarios and two perturbed copies each, the variable metric
-        needs 3.4x fewer evaluations than Fletcher-Reeves in total, and at most 619 iterations
-        where Fletcher-Reeves needs up to 1567 (benchmarks/README.md).
+        needs 3.3x fewer evaluations than Fletcher-Reeves in total (54,222 against 179,559) and
+        at most 619 iterations where Fletcher-Reeves needs up to 1,567
+        (benchmarks/bench_directions.py).
     eps : float
         Stop test of Step 6: ``<gamma, gamma> < eps`` with the scalar product (20). Default 1e-10,
         i.e. ||gamma||_2 < 1e-5, so "converged" implies ||gamma||_inf < 1e-5.
@@ -74,9 +75,9 @@ class PaperSolverOptions:
         conjugate directions, none for ``"variable_metric"``.
     vm_memory : int
         Pairs (step, projected-gradient change) the variable-metric direction keeps (default 20,
-        the top of Nocedal & Wright's 3-20; on the default suite 5/10/20/30/50 pairs took
-        0.23/0.18/0.15/0.13/0.12 s in total, the fewer pairs cheaper per iteration on short
-        solves).
+        the top of Nocedal & Wright's 3-20; with 5 the default suite's solves need 1.9x the
+        evaluations, 103,887 against 54,222, benchmarks/bench_directions.py; each pair costs
+        about 0.05 us per iteration at K·m = 40).
     line_search : str
         ``"fast"`` (default) or ``"faithful"``. ``"faithful"``: the search of Sec. III-D as the
         paper describes it (`line_search`): a first estimate by quadratic interpolation, doubling

@@ -216,7 +216,7 @@ def test_the_directions_benchmark_counts_other_minima_and_reports_them(tmp_path)
     # bench_directions on the paper suite without copies: real solves; the summary counts a cost
     # differing from Fletcher-Reeves's as another minimum in the right column, and the report shows it
     from benchmarks import bench_directions
-    rows = bench_directions.run(tmp_path, "paper", copies=0)
+    rows = bench_directions.run(tmp_path, "paper", copies=0, repeats=1)
     names = [name for name, _ in bench_directions.DIRECTIONS]
     assert len(rows) == 14 * len(names) and {r["direction"] for r in rows} == set(names)
     assert all(r["cost_rel_diff"] == 0.0 for r in rows if r["direction"] == "fletcher_reeves")

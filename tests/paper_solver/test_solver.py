@@ -231,3 +231,40 @@ def test_result_has_every_field():
     assert {"solver", "status", "success", "cost", "u", "x", "iterations", "solve_time_s",
             "projected_gradient_inf"} <= set(d)
     assert np.asarray(d["x"]).shape == (s.horizon + 1, 2)
+
+
+def test_a_pair_without_curvature_leaves_a_full_memory_as_it_was():
+    # the ring holds M pairs; a step with s^T y <= 0 is not stored, and must not overwrite the
+    # oldest pair either (its slot is the next one to write); a step with curvature replaces it
+    from numba import njit
+    from paper_solver.algorithm import _variable_metric_direction, new_memory
+
+    @njit
+    def direction_of(lower, upper, u, u_prev, gamma, gamma_prev, memory):
+        d = np.zeros_like(gamma)
+        ok = _variable_metric_direction(lower, upper, u, u_prev, gamma, gamma_prev, d, memory)
+        return ok, d
+
+    @njit
+    def memory_of(K, m, M):
+        return new_memory(K, m, M)
+
+    K, m, M = 4, 2, 3
+    lower, upper = np.full(m, -10.0), np.full(m, 10.0)
+    rng = np.random.default_rng(5)
+    memory = memory_of(K, m, M)
+    u_prev = np.zeros((K, m))
+    for _ in range(M):                                   # fill the ring with pairs of curvature 2
+        u = rng.uniform(-1, 1, (K, m))
+        gamma = rng.normal(size=(K, m))
+        assert direction_of(lower, upper, u, u_prev, gamma, gamma - 2.0 * (u - u_prev), memory)[0]
+    held = [a.copy() for a in memory]
+    assert held[4][0] == M
+    u = rng.uniform(-1, 1, (K, m))
+    gamma = rng.normal(size=(K, m))
+    ok, d = direction_of(lower, upper, u, u_prev, gamma, gamma + 2.0 * (u - u_prev), memory)   # s^T y < 0
+    S, Y, rho, _work, state = range(5)
+    assert ok and all(np.array_equal(held[i], memory[i]) for i in (S, Y, rho, state))
+    assert float(np.sum(d * gamma)) < 0.0                 # still a descent direction from the pairs held
+    ok, _ = direction_of(lower, upper, u, u_prev, gamma, gamma - 2.0 * (u - u_prev), memory)
+    assert ok and not np.array_equal(held[S], memory[S])  # a pair with curvature replaces the oldest
