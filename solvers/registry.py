@@ -1,7 +1,7 @@
 """The solver registry: the names the CLI, the suites and the closed loop accept, and the
 plugin point of SPEC §7.
 
-A built-in name (``paper``, ``ipopt``, ``fatrop``, ``clarabel``, ``lbfgsb``) or ``MODULE:ATTR``
+A built-in name (``paper``, ``paper_faithful``, ``ipopt``, ``fatrop``, ``clarabel``, ``lbfgsb``) or ``MODULE:ATTR``
 for a solver to audit (`solvers.plugins`).
 Every entry is a callable ``(scenario, warm_start=None, *, fresh_state=False) -> SolveResult``.
 A plugin's own report is never trusted: states and cost are recomputed from its ``u`` by the
@@ -34,6 +34,16 @@ def _paper(limit_s: float):
     from paper_solver import PaperSolverOptions, solve
     options = PaperSolverOptions(time_limit_s=limit_s)
     # the paper solver starts from controls: a SolveResult given as the start gives its u
+    return lambda scenario, warm_start=None, *, fresh_state=False: solve(
+        scenario, options=options, warm_start=getattr(warm_start, "u", warm_start))
+
+
+def _paper_faithful(limit_s: float):
+    """The paper's algorithm as written (`paper_solver.FAITHFUL`: Fletcher-Reeves (22)-(24) and the
+    Sec. III-D search), to audit it beside the default variable-metric, fast-search solver."""
+    from dataclasses import replace
+    from paper_solver import FAITHFUL, solve
+    options = replace(FAITHFUL, time_limit_s=limit_s)
     return lambda scenario, warm_start=None, *, fresh_state=False: solve(
         scenario, options=options, warm_start=getattr(warm_start, "u", warm_start))
 
@@ -142,6 +152,7 @@ class SolverEntry:
 
 REGISTRY = {e.name: e for e in (
     SolverEntry("paper", _paper, warm_start=True, multipliers=False),
+    SolverEntry("paper_faithful", _paper_faithful, warm_start=True, multipliers=False),
     SolverEntry("ipopt", _ipopt, warm_start=True, multipliers=True, primal_dual_start=True),
     SolverEntry("fatrop", _fatrop, warm_start=True, multipliers=True, native_time_limit=False),
     SolverEntry("clarabel", _clarabel, warm_start=False, multipliers=False, convex_only=True,

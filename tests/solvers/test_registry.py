@@ -65,3 +65,15 @@ def test_a_time_limit_must_be_positive_and_a_name_known():
 def test_the_references_are_entries_with_multipliers_for_any_ocp():
     for name in REFERENCES:
         assert REGISTRY[name].multipliers and not REGISTRY[name].convex_only
+
+
+def test_paper_faithful_is_the_papers_algorithm_as_written():
+    # the built-in `paper_faithful` runs Fletcher-Reeves and the Sec. III-D search (FAITHFUL), the
+    # built-in `paper` the default (variable metric, fast search): two different iterations
+    from paper_solver import FAITHFUL, solve
+    s = PAPER["table1-complex-2"]
+    faithful, default = get_solver("paper_faithful")(s), get_solver("paper")(s)
+    own = solve(s, options=FAITHFUL)
+    assert (faithful.nit, faithful.nfev, faithful.cost) == (own.nit, own.nfev, own.cost)
+    assert faithful.nfev > faithful.njev and default.nfev == default.njev   # value-only trials vs fused ones
+    np.testing.assert_allclose(faithful.cost, default.cost, rtol=1e-8)
