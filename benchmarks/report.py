@@ -226,8 +226,10 @@ def _table1_section(comparison: list[dict]) -> list[str]:
     if not rows:
         return []
     return ["## Table I: the paper's 1994 times beside ours", "",
-            "1994: the paper's Table I, seconds on a 20 MHz 80386 with 80387. Ours: milliseconds, "
-            "median (and p95) over the repeats, the solvers alternating call by call; the scenarios are the "
+            "1994: the paper's Table I, seconds on a 20 MHz 80386 with 80387 (conjugate gradients and the Sec. III-D "
+            "search). Ours: the paper solver with its defaults (the variable-metric direction of Sec. III-C and the "
+            "fast search; the paper's own combination is `paper_faithful`, timed against it in the line-search "
+            "section), milliseconds, median (and p95) over the repeats, the solvers alternating call by call; the scenarios are the "
             "reconstructions of SPEC §6. In blocks: the paper solver and IPOPT timed again, each one's calls back to "
             "back (benchmarks/timing.py `in_blocks`): alternation starts every call with the caches the other "
             "solvers emptied (measured on table1-easy-1: the paper solver 19.7 µs in a block, 63.9 µs alternating; "

@@ -196,12 +196,12 @@ def _search_direction(d, g, u, u_prev, gamma, gamma_prev, direction, gg, gg_prev
             for i in range(m):
                 pg += direction[k, i] * gamma[k, i]
                 pp += direction[k, i] * direction[k, i]
-        if pg > -restart_b * np.sqrt(pp) * np.sqrt(gg):       # sufficient negativity fails
+        if not (pg <= -restart_b * np.sqrt(pp) * np.sqrt(gg)):  # sufficient negativity fails (or NaN)
             restart = True
     slope = 0.0
     if not restart:
         slope = _slope(d, g, u, direction)
-        restart = slope >= 0.0                                # sat blocks the descent part
+        restart = not (slope < 0.0)                           # sat blocks the descent part (or NaN)
     if restart:
         clear_memory(memory)
         for k in range(K):

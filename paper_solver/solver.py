@@ -74,7 +74,8 @@ class PaperSolverOptions:
         Periodic restart every this many iterations; default m·K (controls per horizon) for the
         conjugate directions, none for ``"variable_metric"``.
     vm_memory : int
-        Pairs (step, projected-gradient change) the variable-metric direction keeps (default 20,
+        Pairs (step, projected-gradient change) the variable-metric direction keeps (at most
+        max_iter + 1 are allocated: no more can be stored; default 20,
         the top of Nocedal & Wright's 3-20; with 5 the default suite's solves need 1.9x the
         evaluations, 103,887 against 54,222, benchmarks/bench_directions.py; each pair costs
         about 0.05 us per iteration at K·m = 40).
@@ -167,11 +168,16 @@ class PaperSolverOptions:
         Cached on the (frozen) object, not a field, so that a solve does not rebuild them."""
         head = (_DIRECTIONS[self.direction], self.eps, self.max_iter, self.negativity_b)
         if self.line_search == "fast":
-            tail = (int(self.vm_memory), self.ls_max_evals, self.ls_c1, self.wolfe_eta, _GUESSES[self.ls_guess],
+            tail = (self._pairs, self.ls_max_evals, self.ls_c1, self.wolfe_eta, _GUESSES[self.ls_guess],
                     self.ls_interpolation == "cubic", self.initial_step)
         else:
-            tail = (int(self.vm_memory), self.ls_max_evals, self.ls_ftol, self.initial_step)
+            tail = (self._pairs, self.ls_max_evals, self.ls_ftol, self.initial_step)
         return head, tail
+
+    @property
+    def _pairs(self) -> int:
+        """The memory allocated: vm_memory, but no more pairs than the iterations can store."""
+        return int(min(self.vm_memory, self.max_iter + 1))
 
     @property
     def negativity_b(self) -> float:

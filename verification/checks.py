@@ -62,14 +62,23 @@ def _bound_violation(scenario: Scenario, u: np.ndarray) -> float:
     return float(max(0.0, np.max(u - scenario.u_upper), np.max(scenario.u_lower - u)))
 
 
+# Headings further apart than this are compared as they are: beyond it, the float remainder by
+# 2 pi loses the angle (a heading of 3e16 rad has no angle left), so no wrap can be trusted.
+_WRAP_LIMIT = 1e6
+
+
 def _state_difference(scenario: Scenario, x: np.ndarray, expected: np.ndarray) -> np.ndarray:
-    """|x - expected| per entry; on a model's heading the distance on the circle (a heading
-    reported wrapped into (-pi, pi] is the same state: the dynamics and the cost read it only
-    through cos, sin), so a multiple of 2 pi is no error and anything else still is."""
+    """|x - expected| per entry; on a model's heading (`heading_index`, a state its dynamics and
+    cost read only through cos, sin and tan) the distance on the circle, so a heading reported
+    wrapped into (-pi, pi] is the same state: a multiple of 2 pi is no error and anything else
+    still is. Differences over `_WRAP_LIMIT` rad are not wrapped."""
     diff = np.abs(x - expected)
     h = scenario.model.heading_index
     if h is not None:
-        diff[:, h] = np.abs(np.remainder(x[:, h] - expected[:, h] + np.pi, 2.0 * np.pi) - np.pi)
+        with np.errstate(invalid="ignore"):
+            d = x[:, h] - expected[:, h]
+            wrapped = np.abs(np.remainder(d + np.pi, 2.0 * np.pi) - np.pi)
+            diff[:, h] = np.where(np.abs(d) <= _WRAP_LIMIT, wrapped, np.abs(d))
     return diff
 
 

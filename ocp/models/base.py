@@ -100,7 +100,11 @@ class VehicleModel:
     matrices : callable or None
         Linear models: ``matrices(p, dt) -> (A, B)`` with f = A x + B u (a test checks `step`).
     heading_index : int or None
-        The state slot of the heading θ, for plots; None without one.
+        The state slot of the heading θ; None without one. A periodic state: the model's
+        dynamics and every cost term must read it only through 2π-periodic functions (cos, sin,
+        tan of a control), because the verifier's `consistency` check compares it modulo 2π (a
+        heading reported wrapped is the same state). The plots draw it. A model whose formulas
+        use θ itself must leave this None.
     """
 
     name: str

@@ -268,3 +268,12 @@ def test_a_pair_without_curvature_leaves_a_full_memory_as_it_was():
     assert float(np.sum(d * gamma)) < 0.0                 # still a descent direction from the pairs held
     ok, _ = direction_of(lower, upper, u, u_prev, gamma, gamma - 2.0 * (u - u_prev), memory)
     assert ok and not np.array_equal(held[S], memory[S])  # a pair with curvature replaces the oldest
+
+
+def test_a_huge_memory_is_allocated_only_as_far_as_the_iterations_can_fill_it():
+    # vm_memory=1e12 allocated in full was a MemoryError (audit); no more than max_iter + 1 pairs
+    # can ever be stored, so that many are allocated, and the solve is the one of that memory
+    s = load_bundled("table1-complex-2")
+    huge = solve(s, options=PaperSolverOptions(vm_memory=10**12, max_iter=8))
+    same = solve(s, options=PaperSolverOptions(vm_memory=9, max_iter=8))
+    assert huge.nit == same.nit == 8 and huge.cost == same.cost

@@ -121,6 +121,14 @@ def test_a_heading_is_compared_on_the_circle(model):
     assert np.max(np.abs(wrapped[:, h] - x[:, h])) > 6.0     # the planted answer differs by turns
     out = checks.consistency(s, "paper", r.u, r.cost, wrapped, TOL)
     assert out.passed and measurement(out, "state_error").value < 1e-9
+    huge = wrapped.copy()
+    huge[5, h] += 2 * np.pi * 5e15           # 3e16 rad: no angle survives the float remainder
+    out = checks.consistency(s, "paper", r.u, r.cost, huge, TOL)
+    assert not out.passed and measurement(out, "state_error").value > 1e16
+    with np.errstate(all="raise"):           # an infinite heading fails, quietly
+        inf = wrapped.copy()
+        inf[5, h] = np.inf
+        assert not checks.consistency(s, "paper", r.u, r.cost, inf, TOL).passed
     for slot, delta in ((h, 0.05), (h, 2 * np.pi + 0.05), (0, 2 * np.pi)):
         wrong = wrapped.copy()
         wrong[7, slot] += delta
