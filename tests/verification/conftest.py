@@ -21,3 +21,13 @@ def paper_reference(tmp_path_factory, fast_config_file):
     assert main(["gate", "--suite", "paper", "--out", str(out), "--jobs", "1", "--chunk-size", "3",
                  "--config", fast_config_file]) == 0
     return out, read_rows(out)
+
+
+@pytest.fixture(scope="session")
+def failing_run(tmp_path_factory, fast_config_file):
+    """The output folder of `audit` of a solver that stands still (it fails, exit 1) on the paper
+    suite, shared by the session: read it, never write into it."""
+    out = tmp_path_factory.mktemp("failing")
+    assert main(["audit", "--no-plots", "--solver", "tests.verification.plugins:standing_still", "--suite", "paper",
+                 "--family", "paper", "--out", str(out), "--jobs", "1", "--config", fast_config_file]) == 1
+    return out

@@ -67,16 +67,17 @@ def test_baseline_names_the_regression_of_a_slightly_worse_plugin(paper_referenc
     assert all(c.find("failure").get("type") == "regression" for c in regressions)
 
 
-def test_a_baseline_gate_that_passes_on_known_failures_says_pass_in_every_report(paper_reference, fast_config_file,
+def test_a_baseline_gate_that_passes_on_known_failures_says_pass_in_every_report(failing_run, fast_config_file,
                                                                                 tmp_path, capsys):
     """With --baseline, failures in both runs are no regressions: exit 0, but summary.md said FAIL
-    and the JUnit had a failure per check."""
+    and the JUnit had a failure per check. The baseline: the session's audit of the same plugin
+    (`failing_run`, exit 1)."""
     plugin = "tests.verification.plugins:standing_still"
     args = ["audit", "--no-plots", "--solver", plugin, "--suite", "paper", "--jobs", "1", "--config", fast_config_file,
             *NO_WALL_TIMES]
-    assert main(args + ["--out", str(tmp_path / "base")]) == 1
+    base = failing_run
     out = tmp_path / "again"
-    assert main(args + ["--out", str(out), "--baseline", str(tmp_path / "base")]) == 0
+    assert main(args + ["--out", str(out), "--baseline", str(base)]) == 0
     summary = (out / "summary.md").read_text()
     assert "**PASS**: 0 regressions against the baseline" in summary
     assert "This run's checks on their own:" in summary and "failing in the baseline too" in summary
@@ -86,7 +87,7 @@ def test_a_baseline_gate_that_passes_on_known_failures_says_pass_in_every_report
     first_line = lambda: (out / "summary.md").read_text().split("\n")[2]  # noqa: E731
     assert main(["report", str(out)]) == 0 and first_line().startswith("**FAIL**")      # the checks on their own, said so
     assert "regressions.md is there: that gate was judged against a baseline" in capsys.readouterr().err
-    assert main(["report", str(out), "--baseline", str(tmp_path / "base")]) == 0
+    assert main(["report", str(out), "--baseline", str(base)]) == 0
     assert first_line().startswith("**PASS**: 0 regressions against the baseline")   # the gate's verdict again
 
 

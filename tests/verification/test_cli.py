@@ -74,15 +74,6 @@ def _minus_huge(frame):
     return frame
 
 
-@pytest.fixture(scope="module")
-def failing_run(tmp_path_factory, fast_config):
-    """The output folder of an audit that fails (a solver that stands still)."""
-    out = tmp_path_factory.mktemp("failing")
-    assert main(["audit", "--no-plots", "--solver", "tests.verification.plugins:standing_still", "--suite", "paper",
-                 "--family", "paper", "--out", str(out), "--jobs", "1", "--config", fast_config]) == 1
-    return out
-
-
 @pytest.mark.parametrize("edit, words", [(_relabel_failing, "kkt_paper as 'reference'"),
                                          (_rename_to_gap, "share (scenario, solver, role, check, quantity)"),
                                          (_minus_inf, "a negative value on"),
@@ -158,12 +149,9 @@ def test_report_judges_the_gap_policy_by_the_runs_own_policy(tmp_path, fast_conf
     assert verdict(tmp_path / "again").startswith("**FAIL**")
 
 
-def test_audit_of_a_wrong_solver_fails_with_the_catching_checks(tmp_path, fast_config):
-    junit = tmp_path / "audit.xml"
-    code = main(["audit", "--no-plots", "--solver", "tests.verification.plugins:standing_still", "--suite", "paper",
-                 "--out", str(tmp_path), "--jobs", "1", "--config", fast_config, "--junit", str(junit)])
-    assert code == 1
-    failed = {name for _, name, failure in junit_cases(junit) if failure is not None}
+def test_audit_of_a_wrong_solver_fails_with_the_catching_checks(failing_run):
+    # the audit itself (exit 1) is the session's `failing_run`
+    failed = {name for _, name, failure in junit_cases(failing_run / "junit.xml") if failure is not None}
     solver = "tests.verification.plugins:standing_still"
     assert f"kkt_paper[{solver}]" in failed and f"consistency[{solver}]" in failed
     assert "kkt_ipopt[ipopt]" not in failed
