@@ -67,21 +67,6 @@ def _scaled_direction(u, u_prev, gamma, gamma_prev, direction):
 _VECTOR_KERNEL = dict(KERNEL, fastmath=True)
 
 
-@njit(forceinline=True, **_VECTOR_KERNEL)
-def _dot(a, b):
-    s = 0.0
-    for j in range(a.shape[0]):
-        s += a[j] * b[j]
-    return s
-
-
-@njit(forceinline=True, **_VECTOR_KERNEL)
-def _axpy(c, a, b):
-    """b += c a"""
-    for j in range(a.shape[0]):
-        b[j] += c * a[j]
-
-
 @njit(**_VECTOR_KERNEL)
 def _variable_metric_direction(lower, upper, u, u_prev, gamma, gamma_prev, direction, memory):
     """The variable-metric direction that Sec. III-C lists beside conjugate gradients (option
@@ -121,20 +106,40 @@ def _variable_metric_direction(lower, upper, u, u_prev, gamma, gamma_prev, direc
     held = state[0]
     if held == 0:
         return False
+    # Each pass over q applies one pair and takes the dot product the next pair needs, indexing
+    # the ring directly: row views of S and Y (each a reference-counted array) cost more than the
+    # arithmetic at these sizes.
+    newest = (state[1] - 1) % M
+    dot_next = 0.0
     for j in range(n):
         q[j] = gf[j]                                          # q := gamma
-    newest = (state[1] - 1) % M
+        dot_next += S[newest, j] * gf[j]
     for i in range(held):                                     # newest to oldest
         slot = (newest - i) % M
-        a = rho[slot] * _dot(S[slot], q)
+        a = rho[slot] * dot_next
         coef[slot] = a
-        _axpy(-a, Y[slot], q)
-    h0 = 1.0 / (rho[newest] * _dot(Y[newest], Y[newest]))    # H_0: s^T y / y^T y, newest pair
+        following = (slot - 1) % M
+        dot_next = 0.0
+        for j in range(n):
+            q[j] -= a * Y[slot, j]
+            dot_next += S[following, j] * q[j]
+    yy = 0.0
+    for j in range(n):
+        yy += Y[newest, j] * Y[newest, j]
+    h0 = 1.0 / (rho[newest] * yy)                             # H_0: s^T y / y^T y, newest pair
+    oldest = (newest - held + 1) % M
+    dot_next = 0.0
     for j in range(n):
         q[j] *= h0
+        dot_next += Y[oldest, j] * q[j]
     for i in range(held - 1, -1, -1):                         # oldest to newest
         slot = (newest - i) % M
-        _axpy(coef[slot] - rho[slot] * _dot(Y[slot], q), S[slot], q)
+        c = coef[slot] - rho[slot] * dot_next
+        following = (slot + 1) % M
+        dot_next = 0.0
+        for j in range(n):
+            q[j] += c * S[slot, j]
+            dot_next += Y[following, j] * q[j]
     K, m = gamma.shape
     for k in range(K):
         for i in range(m):
