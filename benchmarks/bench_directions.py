@@ -7,9 +7,10 @@ For every scenario of the suite (closed-loop families excluded: they are not sin
 `copies` perturbed copies of it (`verification.timing.perturbed_copy`, the copies the timing
 check draws), every direction of `DIRECTIONS` solves once, in turn. Rows per (scenario, copy,
 direction): status, nit, nfev, restarts, the solve's wall time, the cost and its difference to
-Fletcher-Reeves's, relative. Machine-independent: evaluations and iterations. Times: after one
-untimed solve per direction (its kernels loaded), each solve is timed `repeats` times, the
-directions alternating, and the fastest kept (a single solve of ~100 us is mostly noise).
+Fletcher-Reeves's, relative. Machine-independent: evaluations and iterations. Times: by
+`benchmarks.timing.alternate` (one untimed call per direction, which loads its kernels, then
+`repeats` rounds in rotating order, the collector off), the fastest kept (a single solve of
+~100 us is mostly noise).
 
 Run: ``.venv/bin/python -m benchmarks.bench_directions [--suite default] [--copies 2] [--out DIR]``;
 writes DIR/directions.csv (default reports/benchmark) for `benchmarks.report`.
@@ -25,6 +26,7 @@ import numpy as np
 from paper_solver import PaperSolverOptions, solve
 
 from .csvio import write_rows
+from .timing import alternate
 
 # (name, options): the default first, then the alternatives it is compared with.
 DIRECTIONS = [
@@ -39,6 +41,13 @@ REFERENCE = "fletcher_reeves"
 DIFFERENT = 1e-6     # relative cost difference that counts as another local minimum
 
 
+def _timed_solve(scenario, options) -> tuple[float, object]:
+    """(wall seconds of the whole `solve` call, its result)."""
+    t0 = time.perf_counter()
+    result = solve(scenario, options=options)
+    return time.perf_counter() - t0, result
+
+
 def run(out_dir: Path, suite: str = "default", copies: int = 2, seed: int = 1, repeats: int = 5) -> list[dict]:
     from verification.families import suite_scenarios
     from verification.timing import perturbed_copy
@@ -48,21 +57,15 @@ def run(out_dir: Path, suite: str = "default", copies: int = 2, seed: int = 1, r
     items = [(f, s) for f, s in suite_scenarios(suite, 0) if not f.startswith("closed_loop")]
     options = {name: PaperSolverOptions(**o) for name, o in DIRECTIONS}
     rng = np.random.default_rng(seed)
-    for o in options.values():                                # load the kernels before any timing:
-        solve(items[0][1], options=o)                         # the first solve's load is not a direction's
     rows = []
     t_start = time.perf_counter()
     for n, (family, scenario) in enumerate(items):
         for copy in range(copies + 1):
             s = scenario if copy == 0 else perturbed_copy(scenario, rng, config.timing_perturbation)
-            results = {name: solve(s, options=o) for name, o in options.items()}   # the counts
-            times = {name: [] for name in options}
-            for _ in range(repeats):                          # alternating, the fastest of the repeats
-                for name, o in options.items():
-                    t0 = time.perf_counter()
-                    solve(s, options=o)
-                    times[name].append(time.perf_counter() - t0)
-            results = {name: (r, min(times[name])) for name, r in results.items()}
+            # the project's protocol: an untimed call each (the first loads the kernels), then
+            # rounds in rotating order with the collector off; the fastest of the repeats
+            runs = alternate({name: lambda o=o: _timed_solve(s, o) for name, o in options.items()}, repeats)
+            results = {name: (calls[-1][1], min(t for t, _ in calls)) for name, calls in runs.items()}
             ref = results[REFERENCE][0].cost
             for name, (r, t) in results.items():
                 rows.append({"suite": suite, "family": family, "scenario": scenario.name, "copy": copy,
