@@ -17,7 +17,8 @@ own: a solve that took longer is reported ``time_limit`` (`within_limit`).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from functools import partial
 from types import SimpleNamespace
 from typing import Callable
 
@@ -30,20 +31,12 @@ from .plugins import SolverSpecError, parse_plugin_spec, plugin_result
 
 
 # the built-ins keep no state between solves, so fresh_state is accepted and has nothing to do
-def _paper(limit_s: float):
-    from paper_solver import PaperSolverOptions, solve
-    options = PaperSolverOptions(time_limit_s=limit_s)
+def _paper(limit_s: float, faithful: bool = False):
+    """The paper solver with its defaults, or (`faithful`) the paper's algorithm as written
+    (`paper_solver.FAITHFUL`: Fletcher-Reeves (22)-(24) and the Sec. III-D search)."""
+    from paper_solver import FAITHFUL, PaperSolverOptions, solve
+    options = replace(FAITHFUL if faithful else PaperSolverOptions(), time_limit_s=limit_s)
     # the paper solver starts from controls: a SolveResult given as the start gives its u
-    return lambda scenario, warm_start=None, *, fresh_state=False: solve(
-        scenario, options=options, warm_start=getattr(warm_start, "u", warm_start))
-
-
-def _paper_faithful(limit_s: float):
-    """The paper's algorithm as written (`paper_solver.FAITHFUL`: Fletcher-Reeves (22)-(24) and the
-    Sec. III-D search), to audit it beside the default variable-metric, fast-search solver."""
-    from dataclasses import replace
-    from paper_solver import FAITHFUL, solve
-    options = replace(FAITHFUL, time_limit_s=limit_s)
     return lambda scenario, warm_start=None, *, fresh_state=False: solve(
         scenario, options=options, warm_start=getattr(warm_start, "u", warm_start))
 
@@ -152,7 +145,7 @@ class SolverEntry:
 
 REGISTRY = {e.name: e for e in (
     SolverEntry("paper", _paper, warm_start=True, multipliers=False),
-    SolverEntry("paper_faithful", _paper_faithful, warm_start=True, multipliers=False),
+    SolverEntry("paper_faithful", partial(_paper, faithful=True), warm_start=True, multipliers=False),
     SolverEntry("ipopt", _ipopt, warm_start=True, multipliers=True, primal_dual_start=True),
     SolverEntry("fatrop", _fatrop, warm_start=True, multipliers=True, native_time_limit=False),
     SolverEntry("clarabel", _clarabel, warm_start=False, multipliers=False, convex_only=True,
