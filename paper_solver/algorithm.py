@@ -342,7 +342,7 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, memory_pai
     x_work = np.empty((K + 1, n))
     g_work = np.empty((K, m))
     check_time = np.isfinite(deadline)
-    memory = new_memory(K, m, memory_pairs if method == VARIABLE_METRIC else 1)
+    memory = new_memory(K, m, memory_pairs)
 
     J = evaluate(d, u, x, g, lam, True)   # Step 2: x by (2), costates (17)-(18), gradient (16)
     gg, ginf = project_gradient(d, g, u, gamma)              # Step 3: (19), <gamma,gamma> (20)
@@ -443,7 +443,7 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, memor
     x_t = np.empty((K + 1, n))
     g_t = np.empty((K, m))
     check_time = np.isfinite(deadline)
-    memory = new_memory(K, m, memory_pairs if method == VARIABLE_METRIC else 1)
+    memory = new_memory(K, m, memory_pairs)
 
     J = evaluate(d, u, x, g, lam, True)   # Step 2: x by (2), costates (17)-(18), gradient (16)
     gg, ginf = project_gradient(d, g, u, gamma)              # Step 3: (19), <gamma,gamma> (20)

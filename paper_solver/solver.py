@@ -176,7 +176,10 @@ class PaperSolverOptions:
 
     @property
     def _pairs(self) -> int:
-        """The memory allocated: vm_memory, but no more pairs than the iterations can store."""
+        """The variable-metric memory to allocate: vm_memory, but no more pairs than the
+        iterations can store; one (unused) for the other directions."""
+        if self.direction != "variable_metric":
+            return 1
         return int(min(self.vm_memory, self.max_iter + 1))
 
     @property
