@@ -16,8 +16,9 @@ $(STAMP): pyproject.toml
 
 install: $(STAMP)
 
+# The suite in one pytest process per core (tests/run_shards.py; TEST_SHARDS=1: plain pytest).
 test: $(STAMP)
-	$(PY) -m pytest
+	$(PY) -m tests.run_shards
 
 verify: $(STAMP)
 	$(VENV)/bin/ocp-verify run --out reports
