@@ -19,7 +19,9 @@ from functools import lru_cache
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
+from numba import carray, njit
+from numba.core import types
+from numba.extending import intrinsic
 
 from ocp import Scenario
 from ocp.models import MODELS, get_model
@@ -151,50 +153,73 @@ def tag_of(scenario: Scenario):
     return model_tag(scenario.vehicle.model)
 
 
+@intrinsic
+def _float64_pointer(typingctx, address):
+    """The integer `address` as a float64 pointer, for `carray`."""
+    if not isinstance(address, types.Integer):
+        return None
+
+    def codegen(context, builder, signature, args):
+        return builder.inttoptr(args[0], context.get_value_type(signature.return_type))
+    return types.CPointer(types.float64)(address), codegen
+
+
+@njit(cache=True, nogil=True, no_cpython_wrapper=True, no_cfunc_wrapper=True, inline="always")
+def _borrow(numbers, offset, shape):
+    """numbers[offset:offset + prod(shape)] in `shape`, as an array that borrows the memory of
+    `numbers` without a reference to it (numba.carray: no meminfo). Passing an array with a
+    meminfo to a compiled function costs an atomic increment and decrement of its reference
+    count; the kernels received the data's 19 arrays in every evaluation, which measured 11-13 %
+    of a solve's time (perf, table1-complex-2) in those locked instructions alone."""
+    return carray(_float64_pointer(numbers.ctypes.data + 8 * offset), shape)
+
+
 @njit(cache=True, nogil=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def unpack(tag, packed) -> ProblemData:
-    """The `ProblemData` of a `pack`ed tuple, its arrays views of the one `numbers` array."""
+    """The `ProblemData` of a `pack`ed tuple. Its float arrays borrow the memory of the one
+    `numbers` array (`_borrow`): valid while the caller holds `packed`, i.e. for the compiled
+    call that unpacked it; nothing that outlives the call may keep them."""
     (K, dt, axes, states, controls, speed_in_control, mission, desired_speed, start_axis1, smoothing,
      control_weight, speed_penalty, n_weights, n_obs, n_prm, n_speed, n_wp, numbers) = packed
     p, n, m = len(axes), len(states), len(controls)
     o = 0
-    x0 = numbers[o:o + n]
+    x0 = _borrow(numbers, o, (n,))
     o += n
-    lower = numbers[o:o + m]
+    lower = _borrow(numbers, o, (m,))
     o += m
-    upper = numbers[o:o + m]
+    upper = _borrow(numbers, o, (m,))
     o += m
-    weights = numbers[o:o + n_weights]
+    weights = _borrow(numbers, o, (n_weights,))
     o += n_weights
-    target = numbers[o:o + p]
+    target = _borrow(numbers, o, (p,))
     o += p
-    prm = numbers[o:o + n_prm]
+    prm = _borrow(numbers, o, (n_prm,))
     o += n_prm
-    effort = numbers[o:o + m]
+    effort = _borrow(numbers, o, (m,))
     o += m
     speed_slots = numbers[o:o + n_speed].astype(np.int64)
     o += n_speed
-    speed_lower = numbers[o:o + n_speed]
+    speed_lower = _borrow(numbers, o, (n_speed,))
     o += n_speed
-    speed_upper = numbers[o:o + n_speed]
+    speed_upper = _borrow(numbers, o, (n_speed,))
     o += n_speed
-    center = numbers[o:o + n_obs * p].reshape((n_obs, p))
+    center = _borrow(numbers, o, (n_obs, p))
     o += n_obs * p
-    velocity = numbers[o:o + n_obs * p].reshape((n_obs, p))
+    velocity = _borrow(numbers, o, (n_obs, p))
     o += n_obs * p
-    inv_radii = numbers[o:o + n_obs * p].reshape((n_obs, p))
+    inv_radii = _borrow(numbers, o, (n_obs, p))
     o += n_obs * p
-    normal = numbers[o:o + n_obs * p].reshape((n_obs, p))
+    normal = _borrow(numbers, o, (n_obs, p))
     o += n_obs * p
-    offset = numbers[o:o + n_obs]
+    offset = _borrow(numbers, o, (n_obs,))
     o += n_obs
-    inv_scale = numbers[o:o + n_obs]
+    inv_scale = _borrow(numbers, o, (n_obs,))
     o += n_obs
     kind = numbers[o:o + n_obs].astype(np.int64)
     o += n_obs
-    wp_times = numbers[o:o + n_wp]
+    wp_times = _borrow(numbers, o, (n_wp,))
     o += n_wp
-    wp_points = numbers[o:o + n_wp * p].reshape((n_wp, p))
+    wp_points = _borrow(numbers, o, (n_wp, p))
     return ProblemData(tag, K, dt, axes, states, controls, prm, x0, lower, upper, speed_in_control, mission,
                        desired_speed, weights, start_axis1, target, smoothing, control_weight,
                        effort, speed_slots, speed_lower, speed_upper, speed_penalty,
