@@ -17,7 +17,7 @@ from .fast_search import fast_search
 from .fast_search import ray_slope as _slope
 from .jit_options import ENTRY, IR_INLINE, KERNEL
 from .line_search import line_search
-from .problem_data import unpack
+from .problem_data import borrow, unpack
 
 
 # Direction rules and exit codes shared with the Python wrapper.
@@ -68,7 +68,7 @@ _VECTOR_KERNEL = dict(KERNEL, fastmath=True)
 
 
 @njit(**_VECTOR_KERNEL)
-def _variable_metric_direction(lower, upper, u, u_prev, gamma, gamma_prev, direction, memory):
+def _variable_metric_direction(lower, upper, flat, memory):
     """The variable-metric direction that Sec. III-C lists beside conjugate gradients (option
     ``direction="variable_metric"``): limited-memory BFGS, p = -H gamma by the two-loop recursion
     (Nocedal & Wright, Alg. 7.4) over the last pairs s = u - u_prev, y = gamma - gamma_prev
@@ -78,7 +78,9 @@ def _variable_metric_direction(lower, upper, u, u_prev, gamma, gamma_prev, direc
     (21) from clipping the step.
 
     lower, upper: the box (3); not the problem data itself, whose 31-field struct costs ~1 us to
-    pass to a function numba does not inline. memory = (S, Y, rho, coef, state): S, Y (M, K·m)
+    pass to a function numba does not inline. flat = (u, u_prev, gamma, gamma_prev, direction)
+    as 1-D views of length K·m (`flat_views`: made once per solve, not reshaped at every call).
+    memory = (S, Y, rho, coef, state): S, Y (M, K·m)
     the pairs in a ring, rho (M) 1/(s^T y),
     coef (M) work, state (2,) int [pairs held, next slot]; a restart empties it
     (`clear_memory`). The pair of the last step is stored first, over the oldest once M are
@@ -87,8 +89,7 @@ def _variable_metric_direction(lower, upper, u, u_prev, gamma, gamma_prev, direc
     """
     S, Y, rho, coef, state = memory
     M, n = S.shape
-    uf, upf, gf, gpf = u.reshape(n), u_prev.reshape(n), gamma.reshape(n), gamma_prev.reshape(n)
-    q = direction.reshape(n)
+    uf, upf, gf, gpf, q = flat
     sy, ss, yy = 0.0, 0.0, 0.0
     for j in range(n):
         s_j, y_j = uf[j] - upf[j], gf[j] - gpf[j]
@@ -140,13 +141,14 @@ def _variable_metric_direction(lower, upper, u, u_prev, gamma, gamma_prev, direc
         for j in range(n):
             q[j] += c * S[slot, j]
             dot_next += Y[following, j] * q[j]
-    K, m = gamma.shape
-    for k in range(K):
+    m = lower.shape[0]
+    for k in range(n // m):
         for i in range(m):
-            if gamma[k, i] == 0.0 and (u[k, i] >= upper[i] or u[k, i] <= lower[i]):
-                direction[k, i] = 0.0                         # held at its bound
+            j = k * m + i
+            if gf[j] == 0.0 and (uf[j] >= upper[i] or uf[j] <= lower[i]):
+                q[j] = 0.0                                    # held at its bound
             else:
-                direction[k, i] = -direction[k, i]
+                q[j] = -q[j]
     return True
 
 
@@ -155,6 +157,33 @@ def new_memory(K, m, pairs):
     """The memory of `_variable_metric_direction`, empty: room for `pairs` pairs (at least 1)."""
     M = max(pairs, 1)
     return (np.zeros((M, K * m)), np.zeros((M, K * m)), np.zeros(M), np.zeros(M), np.zeros(2, dtype=np.int64))
+
+
+@njit(**IR_INLINE)
+def flat_views(u, u_prev, gamma, gamma_prev, direction):
+    """The arrays of `_variable_metric_direction`'s `flat`, as 1-D borrowed views."""
+    n = u.size
+    return (borrow(u, 0, (n,)), borrow(u_prev, 0, (n,)), borrow(gamma, 0, (n,)), borrow(gamma_prev, 0, (n,)),
+            borrow(direction, 0, (n,)))
+
+
+def workspace_size(K: int, m: int, n: int, pairs: int) -> int:
+    """float64 count of the work buffer `iterate_fast` carves its arrays from: lam and the trial
+    states (K+1, n) each, seven (K, m) arrays, and the variable-metric memory (two (M, K·m), two (M))."""
+    M = max(pairs, 1)
+    return 2 * (K + 1) * n + 7 * K * m + 2 * M * K * m + 2 * M
+
+
+@njit(**IR_INLINE)
+def _take(work, o, rows, cols):
+    """(work[o:o + rows·cols] as a borrowed (rows, cols) array, the offset after it)."""
+    return borrow(work, o, (rows, cols)), o + rows * cols
+
+
+@njit(**IR_INLINE)
+def _zero(a):
+    for j in range(a.size):
+        a.flat[j] = 0.0
 
 
 @njit(**KERNEL)
@@ -166,7 +195,7 @@ def clear_memory(memory):
 
 @njit(**IR_INLINE)
 def _search_direction(d, g, u, u_prev, gamma, gamma_prev, direction, gg, gg_prev, method, restart_b, force,
-                      memory):
+                      memory, flat):
     """Step 4: direction (K, m) := the conjugate direction (23)-(24) from the previous one, or
     -gamma (22) on a restart (forced, steepest descent, the sufficient-negativity test
     <p, gamma> <= -B ||p|| ||gamma|| failing, or sat blocking the descent part). SCALED: the
@@ -181,7 +210,7 @@ def _search_direction(d, g, u, u_prev, gamma, gamma_prev, direction, gg, gg_prev
     if not restart and method == SCALED:
         restart = not _scaled_direction(u, u_prev, gamma, gamma_prev, direction)
     elif not restart and method == VARIABLE_METRIC:
-        restart = not _variable_metric_direction(d.lower, d.upper, u, u_prev, gamma, gamma_prev, direction, memory)
+        restart = not _variable_metric_direction(d.lower, d.upper, flat, memory)
     elif not restart:
         if method == FLETCHER_REEVES:
             beta = gg / gg_prev                               # (24), Fletcher-Reeves
@@ -343,6 +372,7 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, memory_pai
     g_work = np.empty((K, m))
     check_time = np.isfinite(deadline)
     memory = new_memory(K, m, memory_pairs)
+    flat = flat_views(u, u_prev, gamma, gamma_prev, direction)
 
     J = evaluate(d, u, x, g, lam, True)   # Step 2: x by (2), costates (17)-(18), gradient (16)
     gg, ginf = project_gradient(d, g, u, gamma)              # Step 3: (19), <gamma,gamma> (20)
@@ -376,7 +406,8 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, memory_pai
             break
         # Step 4: search direction
         slope, restart = _search_direction(d, g, u, u_prev, gamma, gamma_prev, direction, gg, gg_prev, method,
-                                           restart_b, force_restart or since_restart >= restart_every, memory)
+                                           restart_b, force_restart or since_restart >= restart_every, memory,
+                                           flat)
         if restart:
             since_restart = 0
             restarts += 1
@@ -417,8 +448,8 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, memory_pai
 
 
 @njit(**KERNEL)
-def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, memory_pairs, ls_max_evals, c1, eta,
-                 guess, cubic, initial_step, deadline, history_J, history_pg, history_u):
+def iterate_fast(d, u, x, work, method, eps, max_iter, restart_b, restart_every, memory_pairs, ls_max_evals, c1,
+                 eta, guess, cubic, initial_step, deadline, history_J, history_pg, history_u):
     """Steps 2-6 of Sec. III-B as `iterate`, with the fast search of `fast_search` in Step 5: its
     accepted trial brings the new iterate's states, J and gradient (16)-(18), so Step 2 of the
     next iteration costs nothing more.
@@ -429,21 +460,37 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, memor
     evaluation); GUESS_FIRST_ORDER the previous step times phi'_prev(0) / phi'(0). The first
     search, or when no estimate exists: initial_step / max|p|.
 
+    Its arrays are carved from `work` (float64, `workspace_size(K, m, n, memory_pairs)` long),
+    and u, x and they are used as borrowed views (`problem_data.borrow`): the caller holds them
+    for the call, and a borrowed array passed to the compiled functions costs no locked
+    reference-count instructions (measured: ~6 % of a Table I solve's time).
+
     Returns as `iterate`.
     """
     K = d.K
     n, m = len(d.states), len(d.controls)
-    lam = np.empty((K + 1, n))
-    g = np.empty((K, m))
-    gamma = np.empty((K, m))
-    gamma_prev = np.zeros((K, m))
-    u_prev = np.zeros((K, m))
-    direction = np.zeros((K, m))
-    u_t = np.empty((K, m))
-    x_t = np.empty((K + 1, n))
-    g_t = np.empty((K, m))
+    M = max(memory_pairs, 1)
+    u, x = borrow(u, 0, (K, m)), borrow(x, 0, (K + 1, n))
+    lam, o = _take(work, 0, K + 1, n)
+    x_t, o = _take(work, o, K + 1, n)
+    g, o = _take(work, o, K, m)
+    gamma, o = _take(work, o, K, m)
+    gamma_prev, o = _take(work, o, K, m)
+    u_prev, o = _take(work, o, K, m)
+    direction, o = _take(work, o, K, m)
+    u_t, o = _take(work, o, K, m)
+    g_t, o = _take(work, o, K, m)
+    S, o = _take(work, o, M, K * m)
+    Y, o = _take(work, o, M, K * m)
+    rho, o = _take(work, o, 1, M)
+    coef, o = _take(work, o, 1, M)
+    if o > work.shape[0]:
+        raise ValueError("iterate_fast: the work buffer is shorter than workspace_size")
+    for a in (gamma_prev, u_prev, direction, S, Y, rho, coef):
+        _zero(a)
+    memory = (S, Y, rho[0], coef[0], np.zeros(2, dtype=np.int64))
+    flat = flat_views(u, u_prev, gamma, gamma_prev, direction)
     check_time = np.isfinite(deadline)
-    memory = new_memory(K, m, memory_pairs)
 
     J = evaluate(d, u, x, g, lam, True)   # Step 2: x by (2), costates (17)-(18), gradient (16)
     gg, ginf = project_gradient(d, g, u, gamma)              # Step 3: (19), <gamma,gamma> (20)
@@ -477,7 +524,8 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, memor
             break
         # Step 4: search direction
         slope, restart = _search_direction(d, g, u, u_prev, gamma, gamma_prev, direction, gg, gg_prev, method,
-                                           restart_b, force_restart or since_restart >= restart_every, memory)
+                                           restart_b, force_restart or since_restart >= restart_every, memory,
+                                           flat)
         if restart:
             since_restart = 0
             restarts += 1
@@ -543,16 +591,18 @@ def iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, memor
 # Two entry points, one per line search, chosen in Python: a solve compiles only the search it
 # uses (one entry holding both compiled both, twice the cold start for nothing at run time).
 @njit(**ENTRY)
-def solve_fast_packed(tag, packed, u, x, cold_start, method, eps, max_iter, restart_b, restart_every,
+def solve_fast_packed(tag, packed, u, x, work, cold_start, method, eps, max_iter, restart_b, restart_every,
                       memory_pairs, ls_max_evals, ls_c1, ls_eta, ls_guess, ls_cubic, initial_step, deadline,
                       history_J, history_pg, history_u):
     """The compiled entry of `paper_solver.solve` with the fast search: Step 1 (the desired
-    motion into u) when cold_start, else u is the admissible warm start; then `iterate_fast`."""
+    motion into u) when cold_start, else u is the admissible warm start; then `iterate_fast`
+    (work: its buffer, `workspace_size` long)."""
     d = unpack(tag, packed)
     if cold_start:
         desired_motion(d, u)                                  # Step 1 (Sec. III-B)
-    return iterate_fast(d, u, x, method, eps, max_iter, restart_b, restart_every, memory_pairs, ls_max_evals,
-                        ls_c1, ls_eta, ls_guess, ls_cubic, initial_step, deadline, history_J, history_pg, history_u)
+    return iterate_fast(d, u, x, work, method, eps, max_iter, restart_b, restart_every, memory_pairs,
+                        ls_max_evals, ls_c1, ls_eta, ls_guess, ls_cubic, initial_step, deadline, history_J,
+                        history_pg, history_u)
 
 
 @njit(**ENTRY)

@@ -6,7 +6,8 @@ codes and parameters, the model parameters, and one row per obstacle. Packing ha
 solve, outside the hot path, and is kept cheap because it is per-solve overhead in a rolling
 horizon: `pack` gathers every number into one Python list and makes one array of it (numpy's
 per-call overhead on tiny arrays cost more than the rest of the packing), and the compiled
-`unpack` cuts that array into the named fields as views.
+`unpack` cuts that array into the named fields as borrowed views (`borrow`: no reference
+count to update when the kernels pass them on).
 
 The space dimension p, the state dimension n and the control dimension m enter as the lengths
 of the tuples `axes`, `states` and `controls`: lengths of tuples are constants of the compiled
@@ -165,61 +166,62 @@ def _float64_pointer(typingctx, address):
 
 
 @njit(cache=True, nogil=True, no_cpython_wrapper=True, no_cfunc_wrapper=True, inline="always")
-def _borrow(numbers, offset, shape):
-    """numbers[offset:offset + prod(shape)] in `shape`, as an array that borrows the memory of
-    `numbers` without a reference to it (numba.carray: no meminfo). Passing an array with a
-    meminfo to a compiled function costs an atomic increment and decrement of its reference
-    count; the kernels received the data's 19 arrays in every evaluation, which measured 11-13 %
-    of a solve's time (perf, table1-complex-2) in those locked instructions alone."""
-    return carray(_float64_pointer(numbers.ctypes.data + 8 * offset), shape)
+def borrow(array, offset, shape):
+    """The float64 elements offset, offset + 1, … of the C-contiguous `array`, in `shape`, as an
+    array that borrows their memory without a reference to `array` (numba.carray: no meminfo),
+    valid only while the caller holds `array`. Passing an array with a meminfo to a compiled
+    function costs a locked (atomic) increment and decrement of its reference count; the kernels
+    received the data's 19 arrays in every evaluation, which measured 11-13 % of a solve's time
+    (perf, table1-complex-2) in those instructions alone."""
+    return carray(_float64_pointer(array.ctypes.data + 8 * offset), shape)
 
 
 @njit(cache=True, nogil=True, no_cpython_wrapper=True, no_cfunc_wrapper=True)
 def unpack(tag, packed) -> ProblemData:
     """The `ProblemData` of a `pack`ed tuple. Its float arrays borrow the memory of the one
-    `numbers` array (`_borrow`): valid while the caller holds `packed`, i.e. for the compiled
+    `numbers` array (`borrow`): valid while the caller holds `packed`, i.e. for the compiled
     call that unpacked it; nothing that outlives the call may keep them."""
     (K, dt, axes, states, controls, speed_in_control, mission, desired_speed, start_axis1, smoothing,
      control_weight, speed_penalty, n_weights, n_obs, n_prm, n_speed, n_wp, numbers) = packed
     p, n, m = len(axes), len(states), len(controls)
     o = 0
-    x0 = _borrow(numbers, o, (n,))
+    x0 = borrow(numbers, o, (n,))
     o += n
-    lower = _borrow(numbers, o, (m,))
+    lower = borrow(numbers, o, (m,))
     o += m
-    upper = _borrow(numbers, o, (m,))
+    upper = borrow(numbers, o, (m,))
     o += m
-    weights = _borrow(numbers, o, (n_weights,))
+    weights = borrow(numbers, o, (n_weights,))
     o += n_weights
-    target = _borrow(numbers, o, (p,))
+    target = borrow(numbers, o, (p,))
     o += p
-    prm = _borrow(numbers, o, (n_prm,))
+    prm = borrow(numbers, o, (n_prm,))
     o += n_prm
-    effort = _borrow(numbers, o, (m,))
+    effort = borrow(numbers, o, (m,))
     o += m
     speed_slots = numbers[o:o + n_speed].astype(np.int64)
     o += n_speed
-    speed_lower = _borrow(numbers, o, (n_speed,))
+    speed_lower = borrow(numbers, o, (n_speed,))
     o += n_speed
-    speed_upper = _borrow(numbers, o, (n_speed,))
+    speed_upper = borrow(numbers, o, (n_speed,))
     o += n_speed
-    center = _borrow(numbers, o, (n_obs, p))
+    center = borrow(numbers, o, (n_obs, p))
     o += n_obs * p
-    velocity = _borrow(numbers, o, (n_obs, p))
+    velocity = borrow(numbers, o, (n_obs, p))
     o += n_obs * p
-    inv_radii = _borrow(numbers, o, (n_obs, p))
+    inv_radii = borrow(numbers, o, (n_obs, p))
     o += n_obs * p
-    normal = _borrow(numbers, o, (n_obs, p))
+    normal = borrow(numbers, o, (n_obs, p))
     o += n_obs * p
-    offset = _borrow(numbers, o, (n_obs,))
+    offset = borrow(numbers, o, (n_obs,))
     o += n_obs
-    inv_scale = _borrow(numbers, o, (n_obs,))
+    inv_scale = borrow(numbers, o, (n_obs,))
     o += n_obs
     kind = numbers[o:o + n_obs].astype(np.int64)
     o += n_obs
-    wp_times = _borrow(numbers, o, (n_wp,))
+    wp_times = borrow(numbers, o, (n_wp,))
     o += n_wp
-    wp_points = _borrow(numbers, o, (n_wp, p))
+    wp_points = borrow(numbers, o, (n_wp, p))
     return ProblemData(tag, K, dt, axes, states, controls, prm, x0, lower, upper, speed_in_control, mission,
                        desired_speed, weights, start_axis1, target, smoothing, control_weight,
                        effort, speed_slots, speed_lower, speed_upper, speed_penalty,

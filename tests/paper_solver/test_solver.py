@@ -237,12 +237,12 @@ def test_a_pair_without_curvature_leaves_a_full_memory_as_it_was():
     # the ring holds M pairs; a step with s^T y <= 0 is not stored, and must not overwrite the
     # oldest pair either (its slot is the next one to write); a step with curvature replaces it
     from numba import njit
-    from paper_solver.algorithm import _variable_metric_direction, new_memory
+    from paper_solver.algorithm import _variable_metric_direction, flat_views, new_memory
 
     @njit
     def direction_of(lower, upper, u, u_prev, gamma, gamma_prev, memory):
         d = np.zeros_like(gamma)
-        ok = _variable_metric_direction(lower, upper, u, u_prev, gamma, gamma_prev, d, memory)
+        ok = _variable_metric_direction(lower, upper, flat_views(u, u_prev, gamma, gamma_prev, d), memory)
         return ok, d
 
     @njit
@@ -277,3 +277,25 @@ def test_a_huge_memory_is_allocated_only_as_far_as_the_iterations_can_fill_it():
     huge = solve(s, options=PaperSolverOptions(vm_memory=10**12, max_iter=8))
     same = solve(s, options=PaperSolverOptions(vm_memory=9, max_iter=8))
     assert huge.nit == same.nit == 8 and huge.cost == same.cost
+
+
+def test_the_fast_iteration_refuses_a_work_buffer_shorter_than_its_arrays():
+    # iterate_fast carves its arrays from the caller's buffer as borrowed views: one element
+    # short would let them run past its end, so the entry point refuses it
+    from paper_solver import algorithm as alg
+    from paper_solver.problem_data import pack, tag_of
+    from paper_solver.solver import _DEFAULT_OPTIONS as o, _NO_HISTORIES
+    s = load_bundled("table1-complex-2")
+    packed = pack(s)
+    K, m, n = s.horizon, s.control_dim, len(packed[3])
+    head, tail = o._kernel_options
+    size = alg.workspace_size(K, m, n, o._pairs)
+    for length, fails in ((size - 1, True), (size, False)):
+        u, x, work = np.empty((K, m)), np.empty((K + 1, n)), np.full(length, np.nan)
+        args = (tag_of(s), packed, u, x, work, True, *head, o.restart_period(m * K), *tail, np.inf, *_NO_HISTORIES)
+        if fails:
+            with pytest.raises(ValueError, match="work buffer is shorter"):
+                alg.solve_fast_packed(*args)
+        else:   # a buffer full of NaN: every array the iteration reads first is zeroed or written
+            assert alg.solve_fast_packed(*args)[0] == alg.EXIT_CONVERGED
+            assert np.array_equal(u, solve(s).u)
