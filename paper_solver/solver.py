@@ -48,8 +48,8 @@ class PaperSolverOptions:
         projected-gradient change, `algorithm._scaled_direction`). Every direction goes through
         the same tests (sufficient negativity, sat blocking the descent) and restarts with (22).
         On the default suite's 190 scenarios and two perturbed copies each, the variable metric
-        needs 3.3x fewer evaluations than Fletcher-Reeves in total (54,037 against 179,559) and
-        at most 661 iterations where Fletcher-Reeves needs up to 1,567
+        needs 3.3x fewer evaluations than Fletcher-Reeves in total (54,222 against 179,559) and
+        at most 619 iterations where Fletcher-Reeves needs up to 1,567
         (benchmarks/bench_directions.py).
     eps : float
         Stop test of Step 6: ``<gamma, gamma> < eps`` with the scalar product (20). Default 1e-10,
@@ -77,7 +77,7 @@ class PaperSolverOptions:
         Pairs (step, projected-gradient change) the variable-metric direction keeps (at most
         max_iter + 1 are allocated: no more can be stored; default 20,
         the top of Nocedal & Wright's 3-20; with 5 the default suite's solves need 1.9x the
-        evaluations, 103,353 against 54,037, benchmarks/bench_directions.py; each pair costs
+        evaluations, 103,887 against 54,222, benchmarks/bench_directions.py; each pair costs
         about 0.05 us per iteration at K·m = 40).
     line_search : str
         ``"fast"`` (default) or ``"faithful"``. ``"faithful"``: the search of Sec. III-D as the

@@ -22,22 +22,56 @@ import threading
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-# Seconds per file (pytest --durations=0, 2026-12-21, summed over each file's tests); only the
-# relative sizes matter.
+# Seconds per file (pytest --durations=0 in one process, 2026-12-21, summed over each file's
+# tests: calls, setups, teardowns); only the relative sizes matter.
 WEIGHTS = {
-    "tests/verification/test_ci_gating.py": 27.3, "tests/verification/test_cli.py": 22.7,
-    "tests/verification/test_store.py": 18.6, "tests/verification/test_dask_executor.py": 14.8,
-    "tests/verification/test_fault_catalogue.py": 13.5, "tests/paper_solver/test_compile_fixes.py": 10.7,
-    "tests/verification/test_isolation.py": 10.1, "tests/verification/test_verdict.py": 9.5,
-    "tests/verification/test_roles.py": 8.8, "tests/verification/test_plugin_process.py": 8.4,
-    "tests/verification/test_ci_recipes.py": 7.4, "tests/verification/test_check_registry.py": 5.5,
-    "tests/verification/test_report.py": 5.4, "tests/verification/test_closed_loop_checks.py": 5.1,
-    "tests/verification/test_determinism.py": 4.9, "tests/paper_solver/test_solver.py": 3.6,
-    "tests/nlp_reference/test_ipopt.py": 3.4, "tests/benchmarks/test_report.py": 2.7,
-    "tests/verification/test_hard_cases.py": 2.6, "tests/verification/test_process_hygiene.py": 2.4,
+    "tests/verification/test_ci_gating.py": 27.3,
+    "tests/verification/test_cli.py": 22.7,
+    "tests/verification/test_store.py": 18.6,
+    "tests/verification/test_dask_executor.py": 14.8,
+    "tests/verification/test_fault_catalogue.py": 13.5,
+    "tests/paper_solver/test_compile_fixes.py": 10.7,
+    "tests/verification/test_isolation.py": 10.1,
+    "tests/verification/test_verdict.py": 9.5,
+    "tests/verification/test_roles.py": 8.8,
+    "tests/verification/test_plugin_process.py": 8.4,
+    "tests/verification/test_ci_recipes.py": 7.4,
+    "tests/verification/test_check_registry.py": 5.5,
+    "tests/verification/test_report.py": 5.4,
+    "tests/verification/test_closed_loop_checks.py": 5.1,
+    "tests/verification/test_determinism.py": 4.9,
+    "tests/paper_solver/test_solver.py": 3.6,
+    "tests/nlp_reference/test_ipopt.py": 3.4,
+    "tests/benchmarks/test_report.py": 2.7,
+    "tests/verification/test_hard_cases.py": 2.6,
+    "tests/verification/test_process_hygiene.py": 2.4,
     "tests/ocp/test_fuzz_loading.py": 2.4,
+    "tests/paper_solver/test_compile.py": 1.9,
+    "tests/benchmarks/test_peers.py": 1.9,
+    "tests/closed_loop/test_simulate_cli.py": 1.3,
+    "tests/closed_loop/test_rolling_horizon.py": 1.0,
+    "tests/ocp/test_hostile_input.py": 0.9,
+    "tests/paper_solver/test_gradient.py": 0.7,
+    "tests/nlp_reference/test_symbolic.py": 0.7,
+    "tests/nlp_reference/test_convex.py": 0.6,
+    "tests/paper_solver/test_polyline.py": 0.5,
+    "tests/nlp_reference/test_cross_solver.py": 0.4,
+    "tests/nlp_reference/test_polyline.py": 0.4,
+    "tests/benchmarks/test_helpers.py": 0.4,
+    "tests/paper_solver/test_models.py": 0.4,
+    "tests/ocp/test_loading.py": 0.2,
+    "tests/benchmarks/test_cold_caches.py": 0.2,
+    "tests/verification/test_checks.py": 0.2,
+    "tests/solvers/test_registry.py": 0.1,
+    "tests/verification/test_executor_kernels.py": 0.1,
+    "tests/ocp/test_models.py": 0.1,
+    "tests/verification/test_expected_measured.py": 0.1,
+    "tests/verification/test_families_nonlinear.py": 0.1,
+    "tests/ocp/test_polyline.py": 0.1,
+    "tests/paper_solver/test_line_search.py": 0.1,
+    "tests/paper_solver/test_saddle.py": 0.1,
 }
-DEFAULT_WEIGHT = 1.0
+DEFAULT_WEIGHT = 0.1   # a file whose every test took under 5 ms (not listed by --durations)
 
 
 def test_files() -> list[str]:
