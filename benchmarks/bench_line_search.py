@@ -4,9 +4,17 @@ One process holds two solvers: the committed one (``paper_solver`` at a git revi
 `ISSUE_15_BASELINE`, the release the issue measured, extracted by ``git archive`` into a directory of its own and imported as
 ``paper_solver_baseline``, with its own numba cache) and this tree's ``paper_solver`` in the
 configurations of `LEVERS`, each adding one lever to the previous. Every repeat solves every
-configuration once, in turn (alternating, so that load drifts hit all alike); times are wall
-times of whole ``solve`` calls (packing and result included, warm caches), medians over the
-repeats. The kernels are compiled in a child process first and loaded from numba's cache here
+configuration is timed against the committed one in a pair of its own: the two alternate call by
+call (`benchmarks.timing.alternate`: rotating order, the collector off), so each call follows a
+call of the other solver and both start with the caches the other left. One round through all
+configurations in a fixed order, as before, timed each configuration after its predecessor in
+the list, which for most of them ran the same compiled code: on 2026-12-21 it timed this tree
+against an identical copy of itself at 0.56 (table1-complex-1), i.e. it flattered every lever.
+Times are wall times of whole ``solve`` calls (packing and result included), medians over the
+repeats; new/old is the configuration's median over the committed one's in the same pair. For
+the default configuration the pair is timed again in blocks (`benchmarks.timing.in_blocks`:
+each solver's calls back to back, caches warm), the regime of a controller that solves sample
+after sample: ``new_over_old_blocks``. The kernels are compiled in a child process first and loaded from numba's cache here
 (code compiled in the timing process itself ran up to 2x slower on this machine). Machine-independent counts: nit, nfev, njev, the extra cost evaluations per iteration
 (nfev - njev) / nit. Each answer is checked against the committed one (cost within 1e-6
 relative) and by the verifier's AD projected gradient (||gamma||_inf <= 1e-5).
@@ -34,6 +42,7 @@ import numpy as np
 from ocp import load_bundled
 
 from .csvio import write_rows
+from .timing import alternate, in_blocks
 
 SCENARIOS = ["fig1"] + [f"table1-complex-{n}" for n in range(1, 6)]
 ROOT = Path(__file__).resolve().parent.parent
@@ -59,6 +68,16 @@ LEVERS = [
                     "Shanno's memoryless BFGS), first trial the quasi-Newton step 1", dict(direction="scaled")),
     ("fast+vm5", "the default with 5 pairs instead of 20, for comparison", dict(vm_memory=5)),
 ]
+
+
+DEFAULT_CONFIG = "fast"   # the LEVERS row of the solver's defaults, also timed in blocks
+
+
+def _timed(solve, scenario) -> float:
+    """Wall seconds of one whole `solve` call."""
+    t0 = time.perf_counter()
+    solve(scenario)
+    return time.perf_counter() - t0
 
 
 # The release issue 15 measured ("the committed one"): the last paper_solver before the fast
@@ -123,27 +142,30 @@ def run(out_dir: Path, repeats: int, baseline_rev: str | None = None, scenarios=
     configs = _configs(baseline_rev)
     tol = Tolerances()
     rows = []
+    committed = configs[0][2]
     for scenario_name in scenarios:
         s = load_bundled(scenario_name)
         results = {name: f(s) for name, _, f in configs}      # warm-up (cache loads) and the counts
-        times = {name: [] for name, _, _ in configs}
-        for _ in range(repeats):
-            for name, _, f in configs:                        # alternating
-                t0 = time.perf_counter()
-                f(s)
-                times[name].append(time.perf_counter() - t0)
+        times, old_times, blocks = {}, {}, {}
+        for name, _, f in configs[1:]:                       # each configuration against the committed one
+            pair = alternate({"committed": lambda: _timed(committed, s), name: lambda f=f: _timed(f, s)}, repeats)
+            times[name], old_times[name] = pair[name], pair["committed"]
+            if name == DEFAULT_CONFIG:
+                warm = in_blocks({"committed": lambda: _timed(committed, s), name: lambda f=f: _timed(f, s)}, repeats)
+                blocks[name] = float(np.median(warm[name])) / float(np.median(warm["committed"]))
+        times["committed"] = old_times["committed"] = old_times[DEFAULT_CONFIG]
         old = results["committed"]
-        t_old = float(np.median(times["committed"]))
         for name, what, _ in configs:
             r = results[name]
             gamma, _g = projected_gradient(s, r.u, tol)
-            t = float(np.median(times[name]))
+            t, t_old = float(np.median(times[name])), float(np.median(old_times[name]))
             rows.append({"scenario": scenario_name, "config": name, "lever": what, "status": r.status,
                          "nit": r.nit, "nfev": r.nfev, "njev": r.njev,
                          "extra_evals_per_iter": (r.nfev - r.njev) / max(r.nit, 1),
                          "evals_per_iter": r.nfev / max(r.nit, 1),
                          "median_s": t, "p95_s": float(np.percentile(times[name], 95)), "repeats": repeats,
-                         "new_over_old": t / t_old, "cost": r.cost,
+                         "committed_median_s": t_old, "new_over_old": t / t_old,
+                         "new_over_old_blocks": blocks.get(name, float("nan")), "cost": r.cost,
                          "cost_rel_diff": (r.cost - old.cost) / max(abs(old.cost), 1e-300),
                          "pg_inf_ad": float(np.max(np.abs(gamma)))})
             print(f"{scenario_name:17s} {name:10s} {r.status:10s} nit {r.nit:4d} nfev {r.nfev:4d} njev {r.njev:4d} "
@@ -155,7 +177,7 @@ def run(out_dir: Path, repeats: int, baseline_rev: str | None = None, scenarios=
 
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--repeats", type=int, default=300)
+    parser.add_argument("--repeats", type=int, default=1000)
     parser.add_argument("--baseline", default=None,
                         help="git revision of the committed solver (default: ISSUE_15_BASELINE, the release issue 15 measured)")
     parser.add_argument("--out", type=Path, default=Path("reports/benchmark"))

@@ -187,8 +187,12 @@ def per_iteration_target(line_search: list[dict] | None, config: str = "fast") -
     committed one's, per scenario, against GRAMPC's over the committed one's in the issue's run
     (the ends paired: 7/25 = 0.28; 5/12 = 0.42 the mildest reading)."""
     rows = [r for r in line_search or [] if str(r["scenario"]).startswith("table1-complex") and r["nit"] > 0]
-    per_iter = lambda cfg: {r["scenario"]: r["median_s"] * 1e6 / r["nit"] for r in rows if r["config"] == cfg}  # noqa: E731
-    new, old = per_iter(config), per_iter("committed")
+    committed = {r["scenario"]: r for r in rows if r["config"] == "committed"}
+    # both from the configuration's own pair (bench_line_search): its median and the committed one's
+    # beside it (rows of an older run without that column: the committed row's median)
+    new = {r["scenario"]: r["median_s"] * 1e6 / r["nit"] for r in rows if r["config"] == config}
+    old = {r["scenario"]: r.get("committed_median_s", committed[r["scenario"]]["median_s"]) * 1e6
+           / committed[r["scenario"]]["nit"] for r in rows if r["config"] == config and r["scenario"] in committed}
     ratio = {s: new[s] / old[s] for s in new if s in old}
     target = (f"time per iteration on table1-complex-1…5 below tuned GRAMPC's: new/committed per iteration <= "
               f"{GRAMPC_PER_ITER_RATIO:.2f} (GRAMPC 5–7 µs against the committed 12–25 µs in the issue's run, "
@@ -419,6 +423,7 @@ def line_search_targets(rows: list[dict] | None, config: str = "fast") -> list[d
         same = abs(r["cost_rel_diff"]) <= 1e-6 and r["pg_inf_ad"] <= 1e-5
         out.append({"scenario": r["scenario"],
                     "new/old": r["new_over_old"],
+                    "new/old in blocks": r.get("new_over_old_blocks", float("nan")),
                     "ratio": _verdict(r["new_over_old"] <= LINE_SEARCH_RATIO_TARGET),
                     "extra evals/iter": r["extra_evals_per_iter"],
                     "extra": _verdict(r["extra_evals_per_iter"] <= LINE_SEARCH_EXTRA_TARGET),
@@ -434,15 +439,17 @@ def _line_search_section(rows: list[dict] | None) -> list[str]:
         if r["config"] not in [c for c, _ in levers]:
             levers.append((r["config"], r["lever"]))
     lines = ["## Line search (issue 15, item 2)", "",
-             "The committed solver and this tree's in the same process, alternating, median wall time of "
-             f"{rows[0]['repeats']} whole `solve` calls each (benchmarks/bench_line_search.py). Each "
+             "The committed solver and this tree's in the same process: each configuration timed in a pair with "
+             "the committed one, the two alternating call by call, median wall time of "
+             f"{rows[0]['repeats']} whole `solve` calls each; new/old from the same pair; for the default also in "
+             "blocks (each solver's calls back to back, caches warm) (benchmarks/bench_line_search.py). Each "
              "configuration adds one lever to the one before:", ""]
     lines += _table(["config", "lever"], [[c, w] for c, w in levers])
     lines += ["Targets: new/old <= 1/4.5, extra cost evaluations per iteration (nfev - njev)/nit <= 1, the same "
               "optimum (cost within 1e-6 relative of the committed one, AD ‖γ‖∞ <= 1e-5).", ""]
-    lines += _table(["scenario", "new/old", f"<= 1/4.5", "(nfev-njev)/nit", "<= 1", "same optimum"],
-                    [[t["scenario"], t["new/old"], t["ratio"], t["extra evals/iter"], t["extra"], t["same optimum"]]
-                     for t in line_search_targets(rows)])
+    lines += _table(["scenario", "new/old", f"<= 1/4.5", "new/old in blocks", "(nfev-njev)/nit", "<= 1", "same optimum"],
+                    [[t["scenario"], t["new/old"], t["ratio"], t["new/old in blocks"], t["extra evals/iter"], t["extra"],
+                      t["same optimum"]] for t in line_search_targets(rows)])
     lines += ["Lever by lever:", ""]
     lines += _table(["scenario", "config", "status", "nit", "nfev", "njev", "(nfev-njev)/nit", "nfev/nit",
                      "median µs", "new/old", "ΔJ rel", "AD ‖γ‖∞"],

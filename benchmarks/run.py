@@ -32,7 +32,7 @@ from .machine import describe
 from .report import build, targets
 
 FULL = {"repeats": 300, "random_seeds": range(10), "scaling_repeats": 20, "scaling_seeds": range(7), "rolling_runs": 20,
-        "line_search_repeats": 300, "direction_copies": 2}
+        "line_search_repeats": 1000, "direction_copies": 2}
 QUICK = {"repeats": 15, "random_seeds": range(3), "scaling_repeats": 3, "scaling_seeds": range(2), "rolling_runs": 3,
          "line_search_repeats": 15, "direction_copies": 0}
 

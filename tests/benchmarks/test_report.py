@@ -1,8 +1,10 @@
 """The benchmark report and the scaling fits, built from tiny hand-written rows: the targets'
 verdicts, the optional rolling-horizon section, the exponents and the plots."""
+import math
 import numpy as np
 import pytest
 
+from ocp import load_bundled
 from benchmarks.bench_scaling import fit_rows, point_medians
 from benchmarks.csvio import write_rows
 from benchmarks.families import PAPER_1994_S, crossing_scenario
@@ -232,3 +234,32 @@ def test_the_directions_benchmark_counts_other_minima_and_reports_them(tmp_path)
     assert summary["variable_metric"]["nfev_total"] < summary["fletcher_reeves"]["nfev_total"]
     text = build(tmp_path, tmp_path / "benchmark.md")
     assert "## Directions over a suite (issue 15)" in text and "| variable_metric | 14 | 14 |" in text
+
+
+def test_each_lever_is_timed_in_a_pair_with_the_committed_solver(monkeypatch, tmp_path):
+    # One round through all configurations in a fixed order timed each after its predecessor,
+    # mostly the same compiled code: an identical copy of the solver came out at 0.56 of itself.
+    # Each configuration must alternate with the committed solver only.
+    from benchmarks import bench_line_search as bench
+    from paper_solver import solve
+    s = load_bundled("table1-complex-1")
+    result = solve(s)
+    calls = []
+
+    def config(name):
+        def f(scenario):
+            calls.append(name)
+            return result
+        return f
+    names = ["committed", "fast", "fast+FR", "faithful"]
+    monkeypatch.setattr(bench, "_configs", lambda rev: [(n, f"what {n} adds", config(n)) for n in names])
+    monkeypatch.setattr(bench.subprocess, "run", lambda *a, **k: None)      # no compiling child
+    rows = bench.run(tmp_path, repeats=4, scenarios=["table1-complex-1"])
+    timed = calls[len(names):]                                              # after the warm-up round
+    neighbours = {(a, b) for a, b in zip(timed, timed[1:]) if a != b and "committed" not in (a, b)}
+    assert not neighbours, f"configurations timed next to each other: {sorted(neighbours)}"
+    assert {r["config"] for r in rows} == set(names)
+    fast = next(r for r in rows if r["config"] == "fast")
+    assert fast["new_over_old"] == fast["median_s"] / fast["committed_median_s"]
+    assert fast["new_over_old_blocks"] > 0                                   # the default, also in blocks
+    assert math.isnan(next(r for r in rows if r["config"] == "fast+FR")["new_over_old_blocks"])
