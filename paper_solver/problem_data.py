@@ -173,6 +173,8 @@ def borrow(array, offset, shape):
     function costs a locked (atomic) increment and decrement of its reference count; the kernels
     received the data's 19 arrays in every evaluation, which measured 11-13 % of a solve's time
     (perf, table1-complex-2) in those instructions alone."""
+    if not array.flags.c_contiguous:     # the offsets count elements in C order
+        raise ValueError("borrow: the array is not C-contiguous")
     return carray(_float64_pointer(array.ctypes.data + 8 * offset), shape)
 
 

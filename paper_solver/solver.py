@@ -319,7 +319,9 @@ def _warm_start(scenario: Scenario, warm_start) -> np.ndarray:
     if not np.all(np.isfinite(w)):
         raise ValueError("warm_start contains non-finite values")
     v = scenario.vehicle
-    return np.clip(w, v.u_min, v.u_max)  # an infeasible warm start is projected onto the box (new array)
+    # an infeasible warm start is projected onto the box; a new array in C order, the layout the
+    # kernels' borrowed views of it assume (a Fortran-ordered warm start stays Fortran under clip)
+    return np.ascontiguousarray(np.clip(w, v.u_min, v.u_max))
 
 
 def _run(scenario: Scenario, options: PaperSolverOptions, warm_start, tag) -> SolveResult:

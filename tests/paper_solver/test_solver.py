@@ -299,3 +299,14 @@ def test_the_fast_iteration_refuses_a_work_buffer_shorter_than_its_arrays():
         else:   # a buffer full of NaN: every array the iteration reads first is zeroed or written
             assert alg.solve_fast_packed(*args)[0] == alg.EXIT_CONVERGED
             assert np.array_equal(u, solve(s).u)
+
+
+def test_a_fortran_ordered_warm_start_gives_the_answer_of_a_c_ordered_one():
+    # the kernels read u through views that assume C order: a Fortran-ordered warm start (a
+    # transposed array, say) must be laid out again, not read in the wrong order
+    s = load_bundled("table1-complex-2")
+    u0 = solve(s, options=PaperSolverOptions(max_iter=3)).u
+    c_order = solve(s, warm_start=u0)
+    f_order = solve(s, warm_start=np.asfortranarray(u0))
+    assert np.asfortranarray(u0).flags.f_contiguous and not np.asfortranarray(u0).flags.c_contiguous
+    assert np.array_equal(c_order.u, f_order.u) and c_order.cost == f_order.cost and c_order.nit == f_order.nit
