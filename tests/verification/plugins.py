@@ -93,7 +93,11 @@ def forges_reply(scenario):
     import json
     from multiprocessing.connection import Connection
     for obj in gc.get_objects():
-        if isinstance(obj, Connection) and not obj.closed:
+        try:
+            found = isinstance(obj, Connection) and not obj.closed
+        except ReferenceError:          # a weakref.proxy whose referent is gone (isinstance asks it)
+            continue
+        if found:
             obj.send_bytes(json.dumps(dict(id=12345, kind="ok", seconds=0.0,
                                            fields=dict(u=[[0.0]], status="converged"))).encode())
     return standing_still(scenario)
