@@ -3,8 +3,8 @@
 One process holds two solvers: the committed one (``paper_solver`` at a git revision, default
 `ISSUE_15_BASELINE`, the release the issue measured, extracted by ``git archive`` into a directory of its own and imported as
 ``paper_solver_baseline``, with its own numba cache) and this tree's ``paper_solver`` in the
-configurations of `LEVERS`, each adding one lever to the previous. Every repeat solves every
-configuration is timed against the committed one in a pair of its own: the two alternate call by
+configurations of `LEVERS`, each adding one lever to the previous. Every configuration is
+timed against the committed one in a pair of its own: the two alternate call by
 call (`benchmarks.timing.alternate`: rotating order, the collector off), so each call follows a
 call of the other solver and both start with the caches the other left. One round through all
 configurations in a fixed order, as before, timed each configuration after its predecessor in
