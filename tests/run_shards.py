@@ -134,10 +134,12 @@ def main(argv: list[str]) -> int:
             relays.append(relay)
         try:
             codes = [child.wait() for child in children]
-        except KeyboardInterrupt:
+        except KeyboardInterrupt:       # Ctrl-C reached the shards too; stop what is left
             for child in children:
                 child.kill()
-            raise
+                child.wait()
+            print("run_shards: interrupted", file=sys.stderr)
+            return 130
         for relay in relays:
             relay.join()
     for number, code in enumerate(codes, start=1):
