@@ -5,8 +5,8 @@ One process holds two solvers: the committed one (``paper_solver`` at a git revi
 ``paper_solver_baseline``, with its own numba cache) and this tree's ``paper_solver`` in the
 configurations of `LEVERS`, each adding one lever to the previous. Every configuration is
 timed against the committed one in a pair of its own: the two alternate call by
-call (`benchmarks.timing.alternate`: rotating order, the collector off), so each call follows a
-call of the other solver and both start with the caches the other left. One round through all
+call (`benchmarks.timing.alternate`: rotating order, the collector off), so each solver's calls
+follow the other's as often as its own, alike for both. One round through all
 configurations in a fixed order, as before, timed each configuration after its predecessor in
 the list, which for most of them ran the same compiled code: on 2026-12-21 it timed this tree
 against an identical copy of itself at 0.56 (table1-complex-1), i.e. it flattered every lever.

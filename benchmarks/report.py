@@ -191,8 +191,11 @@ def per_iteration_target(line_search: list[dict] | None, config: str = "fast") -
     # both from the configuration's own pair (bench_line_search): its median and the committed one's
     # beside it (rows of an older run without that column: the committed row's median)
     new = {r["scenario"]: r["median_s"] * 1e6 / r["nit"] for r in rows if r["config"] == config}
-    old = {r["scenario"]: r.get("committed_median_s", committed[r["scenario"]]["median_s"]) * 1e6
-           / committed[r["scenario"]]["nit"] for r in rows if r["config"] == config and r["scenario"] in committed}
+    def old_median(r):
+        value = r.get("committed_median_s")
+        return value if isinstance(value, (int, float)) and math.isfinite(value) else committed[r["scenario"]]["median_s"]
+    old = {r["scenario"]: old_median(r) * 1e6 / committed[r["scenario"]]["nit"]
+           for r in rows if r["config"] == config and r["scenario"] in committed}
     ratio = {s: new[s] / old[s] for s in new if s in old}
     target = (f"time per iteration on table1-complex-1…5 below tuned GRAMPC's: new/committed per iteration <= "
               f"{GRAMPC_PER_ITER_RATIO:.2f} (GRAMPC 5–7 µs against the committed 12–25 µs in the issue's run, "

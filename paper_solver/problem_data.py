@@ -224,6 +224,8 @@ def unpack(tag, packed) -> ProblemData:
     wp_times = borrow(numbers, o, (n_wp,))
     o += n_wp
     wp_points = borrow(numbers, o, (n_wp, p))
+    if o + n_wp * p > numbers.shape[0]:   # the views would reach past the numbers `pack` made
+        raise ValueError("unpack: the packed numbers are shorter than their layout")
     return ProblemData(tag, K, dt, axes, states, controls, prm, x0, lower, upper, speed_in_control, mission,
                        desired_speed, weights, start_axis1, target, smoothing, control_weight,
                        effort, speed_slots, speed_lower, speed_upper, speed_penalty,

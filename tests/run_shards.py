@@ -7,18 +7,24 @@ out by their measured time (`WEIGHTS`, seconds of `pytest --durations=0` per fil
 file not listed counts `DEFAULT_WEIGHT`), the longest first, each to the least loaded shard.
 Each shard has its own `--basetemp`; session fixtures are computed once per shard that uses them.
 
-Every line a shard prints is passed on at once, prefixed with the shard's number; the exit
-status is 0 only when every shard's is (else the first non-zero one). `TEST_SHARDS=1` (or a
-machine with one core) runs plain pytest; arguments after the script go to every shard, e.g.
-``python -m tests.run_shards -x``.
+Every line a shard prints is passed on at once (undecodable bytes replaced), prefixed with the
+shard's number; the exit status is `combined_status` of the shards'. Each shard runs in a
+session of its own with its own TMPDIR; Ctrl-C or SIGTERM stops every shard's process group
+(SIGINT or SIGTERM, then SIGKILL after `_GRACE_S`). `TEST_SHARDS=1` (or a machine with one
+core) runs plain pytest, and so do arguments that name tests or `--basetemp`; other arguments
+go to every shard, e.g. ``python -m tests.run_shards -x -k cli``. The shards share pytest's
+cache, so ``--lf`` after a sharded run knows the failures of the shard that finished last.
 """
 from __future__ import annotations
 
+import contextlib
 import os
+import signal
 import subprocess
 import sys
 import tempfile
 import threading
+import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -114,37 +120,92 @@ def _relay(number: int, stream, lock: threading.Lock) -> None:
             sys.stdout.flush()
 
 
+def _plain(argv: list[str]) -> bool:
+    """Whether the arguments choose the tests (a path, a node id) or the base temp directory
+    themselves: then one plain pytest runs them (dealt out, they would run in every shard)."""
+    for arg in argv:
+        if arg.startswith("--basetemp"):
+            return True
+        if not arg.startswith("-") and ("::" in arg or (ROOT / arg).exists() or Path(arg).exists()):
+            return True
+    return False
+
+
+def combined_status(codes: list[int]) -> int:
+    """The run's exit status: 0 when every shard's is; pytest's 5 (no test collected) of a shard
+    that `-k`/`-m` left empty counts as 0 unless every shard's is 5; else the first other one."""
+    if codes and all(code == 5 for code in codes):
+        return 5
+    return next((code for code in codes if code not in (0, 5)), 0)
+
+
+_GRACE_S = 10.0   # a stopped shard's time to run its teardown before it is killed
+
+
+def _stop(children: list[subprocess.Popen], signum: int) -> None:
+    """Send `signum` to each shard's process group (pytest and every process it started), wait
+    up to `_GRACE_S` for them, then kill what is left."""
+    for child in children:
+        if child.poll() is None:
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(child.pid, signum)
+    deadline = time.monotonic() + _GRACE_S
+    for child in children:
+        try:
+            child.wait(timeout=max(0.0, deadline - time.monotonic()))
+        except subprocess.TimeoutExpired:
+            pass
+    for child in children:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(child.pid, signal.SIGKILL)
+        child.wait()
+
+
 def main(argv: list[str]) -> int:
     count = _shard_count()
     pytest = [sys.executable, "-m", "pytest"]
-    if count == 1:
+    if count == 1 or _plain(argv):
         return subprocess.call(pytest + argv, cwd=ROOT)
     shards = deal(test_files(), count)
     lock = threading.Lock()
+    children: list[subprocess.Popen] = []
+
+    def on_term(signum, frame):           # a CI timeout, `kill`: stop the shards, not orphan them
+        raise SystemExit(128 + signum)
+    previous = signal.signal(signal.SIGTERM, on_term)
     with tempfile.TemporaryDirectory(prefix="ocp-verify-tests-") as tmp:
-        children, relays = [], []
-        for number, files in enumerate(shards, start=1):
-            print(f"[{number}] {len(files)} test files", flush=True)
-            child = subprocess.Popen(pytest + ["--basetemp", str(Path(tmp) / f"shard{number}"), *argv, *files],
-                                     cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                                     bufsize=1)
-            relay = threading.Thread(target=_relay, args=(number, child.stdout, lock), daemon=True)
-            relay.start()
-            children.append(child)
-            relays.append(relay)
+        relays = []
         try:
+            for number, files in enumerate(shards, start=1):
+                print(f"[{number}] {len(files)} test files", flush=True)
+                base = Path(tmp) / f"shard{number}"
+                (base / "tmp").mkdir(parents=True)
+                # a temp directory per shard: tests that clean up their own kind of folders in
+                # the system's would otherwise remove the other shard's
+                env = dict(os.environ, TMPDIR=str(base / "tmp"))
+                child = subprocess.Popen(pytest + ["--basetemp", str(base / "pytest"), *argv, *files], cwd=ROOT,
+                                         env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                         encoding="utf-8", errors="replace", bufsize=1, start_new_session=True)
+                relay = threading.Thread(target=_relay, args=(number, child.stdout, lock), daemon=True)
+                relay.start()
+                children.append(child)
+                relays.append(relay)
             codes = [child.wait() for child in children]
-        except KeyboardInterrupt:       # Ctrl-C reached the shards too; stop what is left
-            for child in children:
-                child.kill()
-                child.wait()
+        except KeyboardInterrupt:          # Ctrl-C: the shards, in sessions of their own, get it from here
+            _stop(children, signal.SIGINT)
             print("run_shards: interrupted", file=sys.stderr)
             return 130
+        except SystemExit as stop:
+            _stop(children, signal.SIGTERM)
+            print("run_shards: terminated", file=sys.stderr)
+            return int(stop.code)
+        finally:
+            signal.signal(signal.SIGTERM, previous)
         for relay in relays:
             relay.join()
     for number, code in enumerate(codes, start=1):
         print(f"[{number}] pytest exit status {code}")
-    return next((code for code in codes if code != 0), 0)
+    return combined_status(codes)
 
 
 if __name__ == "__main__":

@@ -46,3 +46,49 @@ def test_a_failing_shard_fails_the_run(tmp_path, monkeypatch):
     assert run_shards.main(["-q", "-p", "no:cacheprovider"]) == 1
     monkeypatch.setattr(run_shards, "test_files", lambda: [str(good)])
     assert run_shards.main(["-q", "-p", "no:cacheprovider"]) == 0
+
+
+def test_a_shard_with_no_test_left_by_k_is_not_a_failure():
+    assert run_shards.combined_status([0, 5]) == 0 and run_shards.combined_status([5, 5]) == 5
+    assert run_shards.combined_status([1, 5]) == 1 and run_shards.combined_status([5, 2]) == 2
+    assert run_shards.combined_status([0, 0]) == 0
+
+
+def test_arguments_naming_tests_or_basetemp_run_one_plain_pytest():
+    assert run_shards._plain(["tests/ocp"]) and run_shards._plain(["tests/ocp/test_models.py::test_x"])
+    assert run_shards._plain(["--basetemp=/tmp/x"]) and run_shards._plain(["--basetemp", "/tmp/x"])
+    assert not run_shards._plain(["-x", "-k", "cli", "-p", "no:cacheprovider"])
+
+
+def test_undecodable_output_of_a_shard_does_not_stop_the_run(tmp_path, monkeypatch):
+    # strict decoding killed the relay thread; the shard then blocked on a full pipe for ever
+    noisy = tmp_path / "test_noisy.py"
+    noisy.write_text("import sys\n\ndef test_bytes():\n    for _ in range(2000):\n"
+                     "        sys.stdout.buffer.write(b'\\xff\\xfe not utf-8 ' * 20 + b'\\n')\n    sys.stdout.flush()\n")
+    quiet = tmp_path / "test_quiet.py"
+    quiet.write_text("def test_ok():\n    assert True\n")
+    monkeypatch.setattr(run_shards, "test_files", lambda: [str(noisy), str(quiet)])
+    monkeypatch.setenv("TEST_SHARDS", "2")
+    assert run_shards.main(["-q", "-s", "-p", "no:cacheprovider"]) == 0
+
+
+def test_stopping_a_shard_stops_the_processes_it_started(tmp_path):
+    # SIGTERM to the runner left both pytest shards (and their children) running under init
+    import os
+    import time
+    pid_file = tmp_path / "grandchild"
+    code = ("import subprocess, sys, time\n"
+            f"p = subprocess.Popen([sys.executable, '-c', 'import time; time.sleep(60)'])\n"
+            f"open({str(pid_file)!r}, 'w').write(str(p.pid))\n"
+            "time.sleep(60)\n")
+    child = subprocess.Popen([sys.executable, "-c", code], start_new_session=True)
+    deadline = time.monotonic() + 20
+    while not (pid_file.exists() and pid_file.read_text()) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    grandchild = int(pid_file.read_text())
+    run_shards._stop([child], run_shards.signal.SIGTERM)
+    assert child.poll() is not None
+    time.sleep(0.2)
+    stat = f"/proc/{grandchild}/stat"
+    # gone, or a zombie its new parent (init) has not reaped yet: not running either way
+    assert not os.path.exists(stat) or open(stat).read().rsplit(")", 1)[1].split()[0] == "Z"

@@ -263,3 +263,12 @@ def test_each_lever_is_timed_in_a_pair_with_the_committed_solver(monkeypatch, tm
     assert fast["new_over_old"] == fast["median_s"] / fast["committed_median_s"]
     assert fast["new_over_old_blocks"] > 0                                   # the default, also in blocks
     assert math.isnan(next(r for r in rows if r["config"] == "fast+FR")["new_over_old_blocks"])
+
+
+def test_the_time_per_iteration_survives_rows_with_a_blank_committed_median():
+    # a hand-merged CSV: the column present, empty in some rows (read back as None)
+    from benchmarks.report import per_iteration_target
+    rows = [{"scenario": "table1-complex-1", "config": "committed", "median_s": 100e-6, "nit": 10,
+             "committed_median_s": None},
+            {"scenario": "table1-complex-1", "config": "fast", "median_s": 25e-6, "nit": 10, "committed_median_s": None}]
+    assert "0.25" in per_iteration_target(rows)["measured"]

@@ -310,3 +310,19 @@ def test_a_fortran_ordered_warm_start_gives_the_answer_of_a_c_ordered_one():
     f_order = solve(s, warm_start=np.asfortranarray(u0))
     assert np.asfortranarray(u0).flags.f_contiguous and not np.asfortranarray(u0).flags.c_contiguous
     assert np.array_equal(c_order.u, f_order.u) and c_order.cost == f_order.cost and c_order.nit == f_order.nit
+
+
+def test_packed_numbers_shorter_than_their_layout_are_refused():
+    # the problem data are views of the packed numbers without bounds checks: a layout longer
+    # than the array (a model's pack gone wrong) must be an error, not reads past its end
+    from paper_solver import algorithm as alg
+    from paper_solver.problem_data import pack, tag_of
+    s = load_bundled("table1-complex-2")
+    packed = pack(s)
+    short = packed[:-1] + (packed[-1][:-1].copy(),)
+    K, m, n = s.horizon, s.control_dim, len(packed[3])
+    x, lam, g, gamma = np.empty((K + 1, n)), np.empty((K + 1, n)), np.empty((K, m)), np.empty((K, m))
+    u = solve(s).u
+    with pytest.raises(ValueError, match="shorter than their layout"):
+        alg.gradient_packed(tag_of(s), short, u, x, lam, g, gamma)
+    assert np.isfinite(alg.gradient_packed(tag_of(s), packed, u, x, lam, g, gamma))
