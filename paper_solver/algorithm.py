@@ -152,13 +152,6 @@ def _variable_metric_direction(lower, upper, flat, memory):
     return True
 
 
-@njit(**KERNEL)
-def new_memory(K, m, pairs):
-    """The memory of `_variable_metric_direction`, empty: room for `pairs` pairs (at least 1)."""
-    M = max(pairs, 1)
-    return (np.zeros((M, K * m)), np.zeros((M, K * m)), np.zeros(M), np.zeros(M), np.zeros(2, dtype=np.int64))
-
-
 @njit(**IR_INLINE)
 def flat_views(u, u_prev, gamma, gamma_prev, direction):
     """The arrays of `_variable_metric_direction`'s `flat`, as 1-D borrowed views."""
@@ -168,8 +161,9 @@ def flat_views(u, u_prev, gamma, gamma_prev, direction):
 
 
 def workspace_size(K: int, m: int, n: int, pairs: int) -> int:
-    """float64 count of the work buffer `iterate_fast` carves its arrays from: lam and the trial
-    states (K+1, n) each, seven (K, m) arrays, and the variable-metric memory (two (M, K·m), two (M))."""
+    """float64 count of the work buffer both iterations carve their arrays from (`_workspace`):
+    lam and the trial states (K+1, n) each, seven (K, m) arrays, and the variable-metric memory
+    (two (M, K·m), two (M))."""
     M = max(pairs, 1)
     return 2 * (K + 1) * n + 7 * K * m + 2 * M * K * m + 2 * M
 
@@ -184,6 +178,40 @@ def _take(work, o, rows, cols):
 def _zero(a):
     for j in range(a.size):
         a.flat[j] = 0.0
+
+
+@njit(**IR_INLINE)
+def _workspace(work, K, m, n, pairs):
+    """The work arrays of an iteration, borrowed views of `work` (float64, `workspace_size` long),
+    which the Python caller holds for the call: a borrowed array passed to the compiled functions
+    costs no locked reference-count instructions (measured: ~6 % of a Table I solve's time). The
+    previous step, direction and variable-metric memory are zeroed (read before written), the
+    rest is written before it is read.
+
+    Returns (lam, x_t, g, gamma, gamma_prev, u_prev, direction, u_t, g_t, memory): lam, x_t
+    (K+1, n), the others (K, m), x_t, u_t and g_t the trial point's states, controls and gradient;
+    memory that of `_variable_metric_direction`, empty, room for max(pairs, 1) pairs.
+    """
+    M = max(pairs, 1)
+    lam, o = _take(work, 0, K + 1, n)
+    x_t, o = _take(work, o, K + 1, n)
+    g, o = _take(work, o, K, m)
+    gamma, o = _take(work, o, K, m)
+    gamma_prev, o = _take(work, o, K, m)
+    u_prev, o = _take(work, o, K, m)
+    direction, o = _take(work, o, K, m)
+    u_t, o = _take(work, o, K, m)
+    g_t, o = _take(work, o, K, m)
+    S, o = _take(work, o, M, K * m)
+    Y, o = _take(work, o, M, K * m)
+    rho, o = _take(work, o, 1, M)
+    coef, o = _take(work, o, 1, M)
+    if o > work.shape[0]:
+        raise ValueError("the work buffer is shorter than workspace_size")
+    for a in (gamma_prev, u_prev, direction, S, Y, rho, coef):
+        _zero(a)
+    return lam, x_t, g, gamma, gamma_prev, u_prev, direction, u_t, g_t, (S, Y, rho[0], coef[0],
+                                                                       np.zeros(2, dtype=np.int64))
 
 
 @njit(**KERNEL)
@@ -348,10 +376,10 @@ def _record(d, it, J, ginf, u, history_J, history_pg, history_u):
 
 
 @njit(**KERNEL)
-def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, memory_pairs, ls_max_evals, ls_ftol,
+def iterate(d, u, x, work, method, eps, max_iter, restart_b, restart_every, memory_pairs, ls_max_evals, ls_ftol,
             initial_step, deadline, history_J, history_pg, history_u):
     """Steps 2-6 of Sec. III-B from the admissible u (modified in place to the final iterate;
-    x (K+1, n) receives its states).
+    x (K+1, n) receives its states), the work arrays carved from `work` (`_workspace`).
 
     Returns (exit code, iterations, cost evaluations, gradient evaluations, restarts, J, <gamma,gamma>,
     ||gamma||_inf, symmetry probes). When the stop test holds with gradient components exactly zero,
@@ -361,18 +389,11 @@ def iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, memory_pai
     """
     K = d.K
     n, m = len(d.states), len(d.controls)
-    lam = np.empty((K + 1, n))
-    g = np.empty((K, m))
-    gamma = np.empty((K, m))
-    gamma_prev = np.zeros((K, m))
-    u_prev = np.zeros((K, m))
-    direction = np.zeros((K, m))
-    u_trial = np.empty((K, m))
-    x_work = np.empty((K + 1, n))
-    g_work = np.empty((K, m))
-    check_time = np.isfinite(deadline)
-    memory = new_memory(K, m, memory_pairs)
+    u, x = borrow(u, 0, (K, m)), borrow(x, 0, (K + 1, n))
+    lam, x_work, g, gamma, gamma_prev, u_prev, direction, u_trial, g_work, memory = _workspace(
+        work, K, m, n, memory_pairs)
     flat = flat_views(u, u_prev, gamma, gamma_prev, direction)
+    check_time = np.isfinite(deadline)
 
     J = evaluate(d, u, x, g, lam, True)   # Step 2: x by (2), costates (17)-(18), gradient (16)
     gg, ginf = project_gradient(d, g, u, gamma)              # Step 3: (19), <gamma,gamma> (20)
@@ -460,35 +481,14 @@ def iterate_fast(d, u, x, work, method, eps, max_iter, restart_b, restart_every,
     evaluation); GUESS_FIRST_ORDER the previous step times phi'_prev(0) / phi'(0). The first
     search, or when no estimate exists: initial_step / max|p|.
 
-    Its arrays are carved from `work` (float64, `workspace_size(K, m, n, memory_pairs)` long),
-    and u, x and they are used as borrowed views (`problem_data.borrow`): the caller holds them
-    for the call, and a borrowed array passed to the compiled functions costs no locked
-    reference-count instructions (measured: ~6 % of a Table I solve's time).
+    The work arrays are carved from `work` (`_workspace`), u and x borrowed as they are there.
 
     Returns as `iterate`.
     """
     K = d.K
     n, m = len(d.states), len(d.controls)
-    M = max(memory_pairs, 1)
     u, x = borrow(u, 0, (K, m)), borrow(x, 0, (K + 1, n))
-    lam, o = _take(work, 0, K + 1, n)
-    x_t, o = _take(work, o, K + 1, n)
-    g, o = _take(work, o, K, m)
-    gamma, o = _take(work, o, K, m)
-    gamma_prev, o = _take(work, o, K, m)
-    u_prev, o = _take(work, o, K, m)
-    direction, o = _take(work, o, K, m)
-    u_t, o = _take(work, o, K, m)
-    g_t, o = _take(work, o, K, m)
-    S, o = _take(work, o, M, K * m)
-    Y, o = _take(work, o, M, K * m)
-    rho, o = _take(work, o, 1, M)
-    coef, o = _take(work, o, 1, M)
-    if o > work.shape[0]:
-        raise ValueError("iterate_fast: the work buffer is shorter than workspace_size")
-    for a in (gamma_prev, u_prev, direction, S, Y, rho, coef):
-        _zero(a)
-    memory = (S, Y, rho[0], coef[0], np.zeros(2, dtype=np.int64))
+    lam, x_t, g, gamma, gamma_prev, u_prev, direction, u_t, g_t, memory = _workspace(work, K, m, n, memory_pairs)
     flat = flat_views(u, u_prev, gamma, gamma_prev, direction)
     check_time = np.isfinite(deadline)
 
@@ -606,15 +606,15 @@ def solve_fast_packed(tag, packed, u, x, work, cold_start, method, eps, max_iter
 
 
 @njit(**ENTRY)
-def solve_faithful_packed(tag, packed, u, x, cold_start, method, eps, max_iter, restart_b, restart_every,
+def solve_faithful_packed(tag, packed, u, x, work, cold_start, method, eps, max_iter, restart_b, restart_every,
                           memory_pairs, ls_max_evals, ls_ftol, initial_step, deadline, history_J, history_pg,
                           history_u):
     """As `solve_fast_packed` with the faithful search of Sec. III-D: `iterate`."""
     d = unpack(tag, packed)
     if cold_start:
         desired_motion(d, u)                                  # Step 1 (Sec. III-B)
-    return iterate(d, u, x, method, eps, max_iter, restart_b, restart_every, memory_pairs, ls_max_evals, ls_ftol,
-                   initial_step, deadline, history_J, history_pg, history_u)
+    return iterate(d, u, x, work, method, eps, max_iter, restart_b, restart_every, memory_pairs, ls_max_evals,
+                   ls_ftol, initial_step, deadline, history_J, history_pg, history_u)
 
 
 @njit(**ENTRY)

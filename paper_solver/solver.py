@@ -339,13 +339,10 @@ def _run(scenario: Scenario, options: PaperSolverOptions, warm_start, tag) -> So
     else:
         history = _NO_HISTORIES
     head, tail = options._kernel_options
-    if options.line_search == "fast":   # its work arrays, held here for the call (`iterate_fast`)
-        work = np.empty(alg.workspace_size(K, m, n, options._pairs))
-        code, nit, nfev, njev, restarts, J, gg, ginf, probes = alg.solve_fast_packed(
-            tag, packed, u, x, work, cold, *head, options.restart_period(m * K), *tail, deadline, *history)
-    else:
-        code, nit, nfev, njev, restarts, J, gg, ginf, probes = alg.solve_faithful_packed(
-            tag, packed, u, x, cold, *head, options.restart_period(m * K), *tail, deadline, *history)
+    work = np.empty(alg.workspace_size(K, m, n, options._pairs))  # the iteration's arrays, held here for the call
+    entry = alg.solve_fast_packed if options.line_search == "fast" else alg.solve_faithful_packed
+    code, nit, nfev, njev, restarts, J, gg, ginf, probes = entry(
+        tag, packed, u, x, work, cold, *head, options.restart_period(m * K), *tail, deadline, *history)
     elapsed = time.perf_counter() - t0
     extra = {"pg_inner": gg, "restarts": restarts, "symmetry_probes": probes}
     if record:

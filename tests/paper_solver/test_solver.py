@@ -237,7 +237,7 @@ def test_a_pair_without_curvature_leaves_a_full_memory_as_it_was():
     # the ring holds M pairs; a step with s^T y <= 0 is not stored, and must not overwrite the
     # oldest pair either (its slot is the next one to write); a step with curvature replaces it
     from numba import njit
-    from paper_solver.algorithm import _variable_metric_direction, flat_views, new_memory
+    from paper_solver.algorithm import _variable_metric_direction, flat_views
 
     @njit
     def direction_of(lower, upper, u, u_prev, gamma, gamma_prev, memory):
@@ -245,9 +245,8 @@ def test_a_pair_without_curvature_leaves_a_full_memory_as_it_was():
         ok = _variable_metric_direction(lower, upper, flat_views(u, u_prev, gamma, gamma_prev, d), memory)
         return ok, d
 
-    @njit
-    def memory_of(K, m, M):
-        return new_memory(K, m, M)
+    def memory_of(K, m, M):   # empty: (S, Y, rho, coef, [pairs held, next slot])
+        return (np.zeros((M, K * m)), np.zeros((M, K * m)), np.zeros(M), np.zeros(M), np.zeros(2, dtype=np.int64))
 
     K, m, M = 4, 2, 3
     lower, upper = np.full(m, -10.0), np.full(m, 10.0)
@@ -279,12 +278,16 @@ def test_a_huge_memory_is_allocated_only_as_far_as_the_iterations_can_fill_it():
     assert huge.nit == same.nit == 8 and huge.cost == same.cost
 
 
-def test_the_fast_iteration_refuses_a_work_buffer_shorter_than_its_arrays():
-    # iterate_fast carves its arrays from the caller's buffer as borrowed views: one element
+@pytest.mark.parametrize("faithful", [False, True], ids=["fast", "faithful"])
+def test_an_iteration_refuses_a_work_buffer_shorter_than_its_arrays(faithful):
+    # both iterations carve their arrays from the caller's buffer as borrowed views: one element
     # short would let them run past its end, so the entry point refuses it
+    from paper_solver import FAITHFUL
     from paper_solver import algorithm as alg
     from paper_solver.problem_data import pack, tag_of
-    from paper_solver.solver import _DEFAULT_OPTIONS as o, _NO_HISTORIES
+    from paper_solver.solver import _DEFAULT_OPTIONS, _NO_HISTORIES
+    o = FAITHFUL if faithful else _DEFAULT_OPTIONS
+    entry = alg.solve_faithful_packed if faithful else alg.solve_fast_packed
     s = load_bundled("table1-complex-2")
     packed = pack(s)
     K, m, n = s.horizon, s.control_dim, len(packed[3])
@@ -295,10 +298,10 @@ def test_the_fast_iteration_refuses_a_work_buffer_shorter_than_its_arrays():
         args = (tag_of(s), packed, u, x, work, True, *head, o.restart_period(m * K), *tail, np.inf, *_NO_HISTORIES)
         if fails:
             with pytest.raises(ValueError, match="work buffer is shorter"):
-                alg.solve_fast_packed(*args)
+                entry(*args)
         else:   # a buffer full of NaN: every array the iteration reads first is zeroed or written
-            assert alg.solve_fast_packed(*args)[0] == alg.EXIT_CONVERGED
-            assert np.array_equal(u, solve(s).u)
+            assert entry(*args)[0] == alg.EXIT_CONVERGED
+            assert np.array_equal(u, solve(s, options=o).u)
 
 
 def test_a_fortran_ordered_warm_start_gives_the_answer_of_a_c_ordered_one():
