@@ -148,10 +148,11 @@ def run(out_dir: Path, repeats: int, baseline_rev: str | None = None, scenarios=
         results = {name: f(s) for name, _, f in configs}      # warm-up (cache loads) and the counts
         times, old_times, blocks = {}, {}, {}
         for name, _, f in configs[1:]:                       # each configuration against the committed one
-            pair = alternate({"committed": lambda: _timed(committed, s), name: lambda f=f: _timed(f, s)}, repeats)
+            runners = {"committed": lambda: _timed(committed, s), name: lambda f=f: _timed(f, s)}
+            pair = alternate(runners, repeats)
             times[name], old_times[name] = pair[name], pair["committed"]
             if name == DEFAULT_CONFIG:
-                warm = in_blocks({"committed": lambda: _timed(committed, s), name: lambda f=f: _timed(f, s)}, repeats)
+                warm = in_blocks(runners, repeats)
                 blocks[name] = float(np.median(warm[name])) / float(np.median(warm["committed"]))
         times["committed"] = old_times["committed"] = old_times[DEFAULT_CONFIG]
         old = results["committed"]

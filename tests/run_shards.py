@@ -107,7 +107,7 @@ def _shard_count() -> int:
     try:
         value = int(raw)
     except ValueError:
-        raise SystemExit(f"TEST_SHARDS = {raw!r}: expected a whole number >= 1") from None
+        value = 0                      # refused below, with the same line as 0
     if value < 1:
         raise SystemExit(f"TEST_SHARDS = {raw!r}: expected a whole number >= 1")
     return value
