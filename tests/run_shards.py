@@ -12,12 +12,16 @@ shard's number; the exit status is `combined_status` of the shards'. Each shard 
 session of its own with its own TMPDIR; Ctrl-C or SIGTERM stops every shard's process group
 (SIGINT or SIGTERM, then SIGKILL after `_GRACE_S`). `TEST_SHARDS=1` (or a machine with one
 core) runs plain pytest, and so do arguments that name tests or `--basetemp`; other arguments
-go to every shard, e.g. ``python -m tests.run_shards -x -k cli``. The shards share pytest's
-cache, so ``--lf`` after a sharded run knows the failures of the shard that finished last.
+go to every shard, e.g. ``python -m tests.run_shards -x -k cli``. Each shard keeps pytest's
+cache in a directory of its own, started from the project's last failures, and `merge_caches`
+writes the run's back into the project's (`CACHE`): ``pytest --lf`` (or ``--lf`` here) after a
+sharded run knows the failures of every shard. Arguments that set the cache themselves
+(``-p no:cacheprovider``, ``cache_dir``) are passed on and no cache is merged.
 """
 from __future__ import annotations
 
 import contextlib
+import json
 import os
 import signal
 import subprocess
@@ -79,6 +83,8 @@ WEIGHTS = {
     "tests/ocp/test_loading.py": 0.1,
 }
 DEFAULT_WEIGHT = 0.1   # a file whose every test took under 5 ms (not listed by --durations)
+CACHE = ROOT / ".pytest_cache"   # pytest's cache of the project (its default cache_dir)
+_LASTFAILED, _NODEIDS = Path("v/cache/lastfailed"), Path("v/cache/nodeids")
 
 
 def test_files() -> list[str]:
@@ -139,6 +145,44 @@ def combined_status(codes: list[int]) -> int:
     return next((code for code in codes if code not in (0, 5)), 0)
 
 
+def _read_json(path: Path, empty):
+    """The JSON in `path`, or `empty` when it is absent or unreadable (a cache is advisory)."""
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError):
+        return empty
+
+
+def _own_cache(argv: list[str]) -> bool:
+    """Whether the arguments leave pytest's cache to this runner."""
+    return not any("cacheprovider" in arg or "cache_dir" in arg for arg in argv)
+
+
+def seed_cache(shard_cache: Path) -> None:
+    """Start a shard's cache with the project's last failures (for ``--lf``, ``--ff``)."""
+    (shard_cache / _LASTFAILED).parent.mkdir(parents=True, exist_ok=True)
+    (shard_cache / _LASTFAILED).write_text(json.dumps(_read_json(CACHE / _LASTFAILED, {})))
+
+
+def merge_caches(shard_caches: list[Path]) -> dict:
+    """Write the failures of a sharded run into the project's cache, as one pytest run would
+    leave them, and return them. A test a shard collected is failed when that shard says so; a
+    failure new to the run (a collection error, say) is kept; an earlier failure no shard
+    collected is kept unless a shard dropped it (its file now collects)."""
+    old = _read_json(CACHE / _LASTFAILED, {})
+    caches = [(_read_json(c / _LASTFAILED, {}), set(_read_json(c / _NODEIDS, []))) for c in shard_caches]
+    collected = set().union(*(ids for _, ids in caches))
+    merged = {}
+    for failed, ids in caches:
+        merged.update({k: v for k, v in failed.items() if k in ids or k not in old})
+    merged.update({k: v for k, v in old.items() if k not in collected and all(k in f for f, _ in caches)})
+    nodeids = sorted(set(_read_json(CACHE / _NODEIDS, [])) | collected)
+    for name, value in ((_LASTFAILED, merged), (_NODEIDS, nodeids)):
+        (CACHE / name).parent.mkdir(parents=True, exist_ok=True)
+        (CACHE / name).write_text(json.dumps(value, indent=2, sort_keys=True))
+    return merged
+
+
 _GRACE_S = 10.0   # a stopped shard's time to run its teardown before it is killed
 
 
@@ -173,8 +217,9 @@ def main(argv: list[str]) -> int:
     def on_term(signum, frame):           # a CI timeout, `kill`: stop the shards, not orphan them
         raise SystemExit(128 + signum)
     previous = signal.signal(signal.SIGTERM, on_term)
+    own_cache = _own_cache(argv)
     with tempfile.TemporaryDirectory(prefix="ocp-verify-tests-") as tmp:
-        relays = []
+        relays, caches = [], []
         try:
             for number, files in enumerate(shards, start=1):
                 print(f"[{number}] {len(files)} test files", flush=True)
@@ -183,7 +228,12 @@ def main(argv: list[str]) -> int:
                 # a temp directory per shard: tests that clean up their own kind of folders in
                 # the system's would otherwise remove the other shard's
                 env = dict(os.environ, TMPDIR=str(base / "tmp"))
-                child = subprocess.Popen(pytest + ["--basetemp", str(base / "pytest"), *argv, *files], cwd=ROOT,
+                cache = []
+                if own_cache:   # a cache per shard: in a shared one the last shard's failures overwrite the others'
+                    caches.append(base / "cache")
+                    seed_cache(caches[-1])
+                    cache = ["-o", f"cache_dir={caches[-1]}"]
+                child = subprocess.Popen(pytest + ["--basetemp", str(base / "pytest"), *cache, *argv, *files], cwd=ROOT,
                                          env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                          encoding="utf-8", errors="replace", bufsize=1, start_new_session=True)
                 relay = threading.Thread(target=_relay, args=(number, child.stdout, lock), daemon=True)
@@ -203,6 +253,8 @@ def main(argv: list[str]) -> int:
             signal.signal(signal.SIGTERM, previous)
         for relay in relays:
             relay.join()
+        if caches:
+            merge_caches(caches)
     for number, code in enumerate(codes, start=1):
         print(f"[{number}] pytest exit status {code}")
     return combined_status(codes)

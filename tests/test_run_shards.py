@@ -1,5 +1,7 @@
 """`tests/run_shards.py`, the runner of `make test`: every test file in exactly one shard, the
-shards balanced, a bad TEST_SHARDS a one-line error, and a failing shard a failing run."""
+shards balanced, a bad TEST_SHARDS a one-line error, a failing shard a failing run, and
+every shard's failures known to `--lf` afterwards."""
+import json
 import subprocess
 import sys
 
@@ -92,3 +94,28 @@ def test_stopping_a_shard_stops_the_processes_it_started(tmp_path):
     stat = f"/proc/{grandchild}/stat"
     # gone, or a zombie its new parent (init) has not reaped yet: not running either way
     assert not os.path.exists(stat) or open(stat).read().rsplit(")", 1)[1].split()[0] == "Z"
+
+
+def test_a_sharded_run_leaves_the_failures_of_every_shard_for_lf(tmp_path, monkeypatch):
+    a, b = tmp_path / "test_a.py", tmp_path / "test_b.py"
+    a.write_text("def test_a_ok():\n    assert True\n\ndef test_a_no():\n    assert False\n")
+    b.write_text("def test_b_no():\n    assert False\n")
+    cache = tmp_path / "project_cache"
+    (cache / "v" / "cache").mkdir(parents=True)
+    # a failure of a test this run does not collect (another file) stays known
+    (cache / "v" / "cache" / "lastfailed").write_text(json.dumps({"tests/elsewhere.py::test_x": True}))
+    monkeypatch.setattr(run_shards, "CACHE", cache)
+    monkeypatch.setattr(run_shards, "test_files", lambda: [str(a), str(b)])
+    monkeypatch.setenv("TEST_SHARDS", "2")
+    assert run_shards.main(["-q"]) == 1
+
+    def failed():
+        return {k.split("::")[-1] for k in json.loads((cache / "v" / "cache" / "lastfailed").read_text())}
+    assert failed() == {"test_a_no", "test_b_no", "test_x"}    # both shards' failures, not the last one's
+    b.write_text("def test_b_no():\n    assert True\n")
+    assert run_shards.main(["-q", "--lf"]) == 1                  # --lf in the shards reads the merged cache
+    assert failed() == {"test_a_no", "test_x"}
+    a.write_text("def test_a_ok():\n    assert True\n\ndef test_a_no():\n    assert True\n")
+    r = subprocess.run([sys.executable, "-m", "pytest", "-q", "--lf", "-o", f"cache_dir={cache}", str(a), str(b)],
+                       cwd=run_shards.ROOT, capture_output=True, text=True)
+    assert r.returncode == 0 and "1 passed" in r.stdout, r.stdout   # plain --lf runs only test_a_no
