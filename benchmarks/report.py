@@ -462,6 +462,39 @@ def _line_search_section(rows: list[dict] | None) -> list[str]:
     return lines
 
 
+def _time_split_section(rows: list[dict] | None, line_search: list[dict] | None) -> list[str]:
+    """Issue 15: where a solve's time goes (benchmarks/bench_time_split.py), and what new/old would
+    be with each part gone: the line-search benchmark's new/old times (1 - the part's share),
+    both ratios of the same run."""
+    if not rows:
+        return []
+    ratio = {t["scenario"]: t["new/old"] for t in line_search_targets(line_search)}
+    lines = ["## Where a solve's time goes (issue 15)", "",
+             "One whole `solve` with the defaults, split by five timers taking turns call by call "
+             f"({rows[0]['repeats']} rounds, medians; benchmarks/bench_time_split.py): the Python side "
+             "(solve minus the compiled entry point, plus numba's dispatch of its arguments: packing the "
+             "scenario, the dispatch, the arrays and the result), the evaluations (nfev times one fused "
+             "evaluation timed in a compiled loop, caches warm: a lower estimate) and the rest of the compiled "
+             "iteration (directions, projections, the search's logic). The last columns: the line-search "
+             "section's new/old, and what it would be if the Python side, or every evaluation, cost nothing "
+             f"(target {LINE_SEARCH_RATIO_TARGET:.3g}).", ""]
+    body = []
+    for r in rows:
+        nr = ratio.get(r["scenario"])
+        body.append([r["scenario"], r["nit"], r["nfev"], f"{r['solve_us']:.1f}",
+                     f"{r['python_us']:.1f} ({r['python_share']:.0%})", f"{r['pack_us']:.1f}",
+                     f"{r['dispatch_us']:.1f}",
+                     f"{r['evaluations_us']:.1f} ({r['evaluations_share']:.0%}; {r['evaluation_us']:.2f} each)",
+                     f"{r['rest_compiled_us']:.1f} ({r['rest_compiled_share']:.0%})",
+                     _fmt(nr) if nr is not None else "—",
+                     _fmt(nr * (1 - r["python_share"])) if nr is not None else "—",
+                     _fmt(nr * (1 - r["evaluations_share"])) if nr is not None else "—"])
+    lines += _table(["scenario", "nit", "nfev", "solve µs", "Python µs", "of it pack µs", "of it dispatch µs",
+                     "evaluations µs", "rest compiled µs", "new/old", "… without Python", "… without evaluations"],
+                    body)
+    return lines
+
+
 # ---------------------------------------------------------------- issue 15, item 3
 def _directions_section(rows: list[dict] | None) -> list[str]:
     """Issue 15: the directions of Sec. III-C over a whole suite (benchmarks/bench_directions.py)."""
@@ -519,6 +552,7 @@ def build(directory: Path, out: Path, command: str = "make bench") -> str:
     line_search = _rows(directory, "line_search.csv")
     cold_start = _rows(directory, "cold_start.csv")
     directions = _rows(directory, "directions.csv")
+    time_split = _rows(directory, "time_split.csv")
     info = {r["key"]: r["value"] for r in machine or []}
     where = directory.relative_to(out.parent).as_posix() if directory.is_relative_to(out.parent) else directory
     lines = ["# Benchmark: the paper solver against IPOPT, L-BFGS-B and the peers", "",
@@ -538,6 +572,7 @@ def build(directory: Path, out: Path, command: str = "make bench") -> str:
     lines += _peers_section(peers, solvers)
     lines += _rolling_section(rolling)
     lines += _line_search_section(line_search)
+    lines += _time_split_section(time_split, line_search)
     lines += _directions_section(directions)
     lines += _cold_start_section(cold_start)
     lines += _scaling_section(scaling, fits, directory, out)

@@ -6,7 +6,8 @@
    (benchmarks.bench_solvers);
 3. part 3, scaling with K and N (benchmarks.bench_scaling);
 4. part 2, the rolling horizon (benchmarks/bench_rolling_horizon.py), when that module is there;
-5. issue 15 item 2, the fast line search against the committed solver (benchmarks.bench_line_search);
+5. issue 15 item 2, the fast line search against the committed solver (benchmarks.bench_line_search),
+   and where a solve's time goes (benchmarks.bench_time_split);
 6. issue 15, the directions of Sec. III-C over the default suite (benchmarks.bench_directions);
 7. issue 15 item 3, the cold start: ``ocp-verify solve fig1`` with an empty numba cache, then
    cached (benchmarks.bench_cold_start);
@@ -26,15 +27,16 @@ import time
 import traceback
 from pathlib import Path
 
-from . import THREAD_VARIABLES, bench_cold_start, bench_directions, bench_line_search, bench_scaling, bench_solvers
+from . import (THREAD_VARIABLES, bench_cold_start, bench_directions, bench_line_search, bench_scaling,
+               bench_solvers, bench_time_split)
 from .csvio import read_rows, write_rows
 from .machine import describe
 from .report import build, targets
 
 FULL = {"repeats": 300, "random_seeds": range(10), "scaling_repeats": 20, "scaling_seeds": range(7), "rolling_runs": 20,
-        "line_search_repeats": 1000, "direction_copies": 2}
+        "line_search_repeats": 1000, "direction_copies": 2, "split_repeats": 1000}
 QUICK = {"repeats": 15, "random_seeds": range(3), "scaling_repeats": 3, "scaling_seeds": range(2), "rolling_runs": 3,
-         "line_search_repeats": 15, "direction_copies": 0}
+         "line_search_repeats": 15, "direction_copies": 0, "split_repeats": 15}
 
 
 def _machine_rows(quick: bool) -> list[dict]:
@@ -76,7 +78,8 @@ def main(argv=None) -> int:
     parser.add_argument("--quick", action="store_true", help="fewer repeats, seeds and runs")
     parser.add_argument("--out", type=Path, default=Path("reports"),
                         help="writes OUT/benchmark.md and OUT/benchmark/*.csv, *.png (default reports)")
-    parser.add_argument("--skip", nargs="*", default=[], choices=["solvers", "scaling", "rolling", "line_search", "directions", "cold_start"],
+    parser.add_argument("--skip", nargs="*", default=[], choices=["solvers", "scaling", "rolling", "line_search", "time_split", "directions",
+                                                                   "cold_start"],
                         help="parts not to rerun (their CSVs, if any, are kept and reported)")
     args = parser.parse_args(argv)
     plan = QUICK if args.quick else FULL
@@ -97,6 +100,9 @@ def main(argv=None) -> int:
         print(f"issue 15 item 2: the fast line search against the committed solver "
               f"({plan['line_search_repeats']} alternating repeats)")
         bench_line_search.run(out_dir, plan["line_search_repeats"])
+    if "time_split" not in args.skip:
+        print(f"issue 15: where a solve's time goes ({plan['split_repeats']} alternating rounds of five timers)")
+        bench_time_split.run(out_dir, plan["split_repeats"])
     if "directions" not in args.skip:
         print(f"issue 15: the directions of Sec. III-C over suite 'default' ({plan['direction_copies']} perturbed "
               "copies per scenario)")

@@ -272,3 +272,33 @@ def test_the_time_per_iteration_survives_rows_with_a_blank_committed_median():
              "committed_median_s": None},
             {"scenario": "table1-complex-1", "config": "fast", "median_s": 25e-6, "nit": 10, "committed_median_s": None}]
     assert "0.25" in per_iteration_target(rows)["measured"]
+
+
+def test_the_time_split_adds_up_and_shows_new_over_old_without_each_part(tmp_path):
+    from benchmarks.bench_time_split import split
+    # solve 100 us, entry 60 (of it dispatch 4), 20 evaluations of 2 us, pack 25
+    parts = split(100e-6, 25e-6, 60e-6, 4e-6, 2e-6, 20)
+    assert parts["python_us"] == pytest.approx(44.0) and parts["evaluations_us"] == pytest.approx(40.0)
+    assert parts["rest_compiled_us"] == pytest.approx(16.0) and parts["pack_us"] == pytest.approx(25.0)
+    assert parts["python_share"] + parts["evaluations_share"] + parts["rest_compiled_share"] == pytest.approx(1.0)
+    row = {"scenario": "table1-complex-1", "status": "converged", "nit": 15, "nfev": 20, "repeats": 7,
+           "solve_us": 100.0, "entry_us": 60.0, "evaluation_us": 2.0, "solve_p95_us": 120.0, **parts}
+    write_rows(tmp_path / "time_split.csv", [row])
+    write_rows(tmp_path / "line_search.csv", [line_search_row("table1-complex-1", "committed", 1.0, 20, 100, 21),
+                                              line_search_row("table1-complex-1", "fast", 0.5, 15, 20, 20)])
+    text = build(tmp_path, tmp_path / "benchmark.md")
+    assert "## Where a solve's time goes (issue 15)" in text
+    # new/old 0.5; without the Python side (44 %) 0.28, without the evaluations (40 %) 0.3
+    assert "| table1-complex-1 | 15 | 20 | 100.0 | 44.0 (44%) | 25.0 | 4.0 | 40.0 (40%; 2.00 each) | 16.0 (16%) | " \
+           "0.5 | 0.28 | 0.3 |" in text
+    (tmp_path / "time_split.csv").unlink()
+    assert "Where a solve's time goes" not in build(tmp_path, tmp_path / "benchmark.md")
+
+
+def test_the_time_split_times_the_iteration_solve_runs():
+    from benchmarks.bench_time_split import measure
+    row = measure("table1-complex-1", 3)
+    from paper_solver import solve
+    r = solve(load_bundled("table1-complex-1"))
+    assert (row["nit"], row["nfev"], row["status"]) == (r.nit, r.nfev, r.status)
+    assert all(row[k] > 0 for k in ("solve_us", "entry_us", "pack_us", "dispatch_us", "evaluation_us"))
