@@ -1,25 +1,23 @@
 """Issue 15: where the time of one paper-solver `solve` goes, on the scenarios of its targets.
 
-For each scenario (default: fig1, table1-complex-1…5, those of the new/old target), five timers
-take turns call by call (`benchmarks.timing.alternate`: rotating order, the collector off), so
-a phase of the machine hits them alike:
+Per scenario (default: fig1, table1-complex-1…5, those of the new/old target):
 
-- ``solve``: one whole `paper_solver.solve` call with the default options (what the line-search
-  benchmark times against the committed solver);
-- ``pack``: `problem_data.pack` of the scenario, the Python side's largest part;
-- ``entry``: the compiled entry point (`algorithm.solve_fast_packed`) called with the packed
-  scenario and arrays made beforehand: the compiled solve and numba's dispatch of its arguments;
-- ``dispatch``: a compiled function that does nothing, called with the same arguments: numba's
-  dispatch (typing, unboxing) alone;
-- ``evaluation``: one fused evaluation (J, costates, gradient; `kernels.evaluate`) at the
-  solution, the median over a compiled loop of `EVALUATIONS_PER_CALL`.
+- ``solve`` and ``entry`` take turns call by call (`benchmarks.timing.alternate`: rotating order,
+  the collector off): one whole `paper_solver.solve` call with the default options, and the
+  compiled entry point it calls (`algorithm.solve_fast_packed`) with the packed scenario and
+  arrays made beforehand (the compiled solve and numba's dispatch of its arguments). Only these
+  two alternate: every further timer in the rotation changed both (more code between two calls
+  of one, colder caches: on table1-complex-1 solve 28 -> 38 us with an evaluation loop added).
+- then, each in a block of its own (caches warm, so lower estimates): ``pack``
+  (`problem_data.pack`, the largest part of the Python side), ``dispatch`` (a compiled function
+  that does nothing, called with the entry point's arguments: numba's dispatch alone) and
+  ``evaluation`` (one fused evaluation of J, costates and gradient, `kernels.evaluate`, at the
+  solution: the median over a compiled loop of `EVALUATIONS_PER_CALL`).
 
-From them, per scenario: the Python side (``solve - entry + dispatch``: packing, dispatch, the
-arrays and the `SolveResult`), the evaluations (``nfev x evaluation``; an evaluation in a tight
-loop has warm caches, so this is a lower estimate of their share) and the rest of the compiled
-iteration (directions, projections, the search's logic). Shares of the solve, all from the same
-rounds, so they hold across the machine's phases; `benchmarks.report` combines them with the
-line-search benchmark's new/old of the same run.
+From them: the Python side (``solve - entry + dispatch``: packing, dispatch, the arrays, the
+`SolveResult`), the evaluations (``nfev x evaluation``) and the rest of the compiled iteration
+(directions, projections, the search's logic), in microseconds and as shares of the solve;
+`benchmarks.report` sets the shares beside the line-search benchmark's new/old of the same run.
 
 The kernels of this module are compiled in a child process first and loaded from numba's cache
 here (code compiled in the timing process ran up to 2x slower). Run:
@@ -40,7 +38,7 @@ from numba import njit
 from ocp import load_bundled
 
 from .csvio import write_rows
-from .timing import alternate
+from .timing import alternate, in_blocks
 
 SCENARIOS = ["fig1"] + [f"table1-complex-{n}" for n in range(1, 6)]
 EVALUATIONS_PER_CALL = 100
@@ -111,10 +109,11 @@ def measure(name: str, repeats: int) -> dict:
             return time.perf_counter() - t0
         return run
 
-    runners = {"solve": timed(lambda: solve(scenario)), "pack": timed(lambda: pack(scenario)),
-               "entry": timed(lambda: alg.solve_fast_packed(*args)), "dispatch": timed(lambda: _nothing(*args)),
-               "evaluation": timed(lambda: evaluations(tag, packed, at, x_eval, g, lam, EVALUATIONS_PER_CALL))}
-    times = alternate(runners, repeats)
+    times = alternate({"solve": timed(lambda: solve(scenario)), "entry": timed(lambda: alg.solve_fast_packed(*args))},
+                      repeats)
+    times.update(in_blocks({"pack": timed(lambda: pack(scenario)), "dispatch": timed(lambda: _nothing(*args)),
+                            "evaluation": timed(lambda: evaluations(tag, packed, at, x_eval, g, lam,
+                                                                    EVALUATIONS_PER_CALL))}, repeats))
     med = {k: float(np.median(v)) for k, v in times.items()}
     med["evaluation"] /= EVALUATIONS_PER_CALL
     nit, nfev = alg.solve_fast_packed(*args)[1:3]   # the entry point timed runs solve()'s iteration

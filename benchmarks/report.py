@@ -470,12 +470,12 @@ def _time_split_section(rows: list[dict] | None, line_search: list[dict] | None)
         return []
     ratio = {t["scenario"]: t["new/old"] for t in line_search_targets(line_search)}
     lines = ["## Where a solve's time goes (issue 15)", "",
-             "One whole `solve` with the defaults, split by five timers taking turns call by call "
-             f"({rows[0]['repeats']} rounds, medians; benchmarks/bench_time_split.py): the Python side "
-             "(solve minus the compiled entry point, plus numba's dispatch of its arguments: packing the "
-             "scenario, the dispatch, the arrays and the result), the evaluations (nfev times one fused "
-             "evaluation timed in a compiled loop, caches warm: a lower estimate) and the rest of the compiled "
-             "iteration (directions, projections, the search's logic). The last columns: the line-search "
+             "One whole `solve` with the defaults and the compiled entry point it calls, taking turns call by call "
+             f"({rows[0]['repeats']} rounds, medians; benchmarks/bench_time_split.py), split into the Python side "
+             "(solve minus the entry point, plus numba's dispatch of its arguments: packing the scenario, the "
+             "dispatch, the arrays and the result), the evaluations (nfev times one fused evaluation) and the rest "
+             "of the compiled iteration (directions, projections, the search's logic). Packing, dispatch and one "
+             "evaluation are timed in blocks, caches warm: lower estimates. The last columns: the line-search "
              "section's new/old, and what it would be if the Python side, or every evaluation, cost nothing "
              f"(target {LINE_SEARCH_RATIO_TARGET:.3g}).", ""]
     body = []
