@@ -36,6 +36,11 @@ import numpy as np
 from numba import njit
 
 from ocp import load_bundled
+from paper_solver import algorithm as alg
+from paper_solver import solve
+from paper_solver.kernels import evaluate
+from paper_solver.problem_data import borrow, pack, tag_of, unpack
+from paper_solver.solver import _DEFAULT_OPTIONS, _NO_HISTORIES
 
 from .csvio import write_rows
 from .timing import alternate, in_blocks
@@ -52,22 +57,17 @@ def _nothing(tag, packed, u, x, work, cold_start, method, eps, max_iter, restart
     return 0
 
 
-def _evaluations():
-    """The compiled loop of evaluations (defined here so that it is compiled on first use only)."""
-    from paper_solver.kernels import evaluate
-    from paper_solver.problem_data import borrow, unpack
-
-    @njit(cache=True, nogil=True)
-    def evaluations(tag, packed, u, x, g, lam, count):
-        d = unpack(tag, packed)
-        # borrowed, as the iteration's own arrays are: no reference counts in the loop
-        u, x = borrow(u, 0, u.shape), borrow(x, 0, x.shape)
-        g, lam = borrow(g, 0, g.shape), borrow(lam, 0, lam.shape)
-        total = 0.0
-        for _ in range(count):
-            total += evaluate(d, u, x, g, lam, True)
-        return total
-    return evaluations
+@njit(cache=True, nogil=True)
+def _evaluations(tag, packed, u, x, g, lam, count):
+    """`count` fused evaluations (J, costates, gradient) at u; their sum."""
+    d = unpack(tag, packed)
+    # borrowed, as the iteration's own arrays are: no reference counts in the loop
+    u, x = borrow(u, 0, u.shape), borrow(x, 0, x.shape)
+    g, lam = borrow(g, 0, g.shape), borrow(lam, 0, lam.shape)
+    total = 0.0
+    for _ in range(count):
+        total += evaluate(d, u, x, g, lam, True)
+    return total
 
 
 def split(solve_s: float, pack_s: float, entry_s: float, dispatch_s: float, evaluation_s: float, nfev: int) -> dict:
@@ -84,11 +84,6 @@ def split(solve_s: float, pack_s: float, entry_s: float, dispatch_s: float, eval
 
 
 def measure(name: str, repeats: int) -> dict:
-    from paper_solver import algorithm as alg
-    from paper_solver import solve
-    from paper_solver.problem_data import pack, tag_of
-    from paper_solver.solver import _DEFAULT_OPTIONS, _NO_HISTORIES
-
     scenario = load_bundled(name)
     result = solve(scenario)
     options = _DEFAULT_OPTIONS
@@ -100,7 +95,6 @@ def measure(name: str, repeats: int) -> dict:
     args = (tag, packed, u, x, work, True, *head, options.restart_period(m * K), *tail, np.inf, *_NO_HISTORIES)
     at = np.ascontiguousarray(result.u)
     g, lam, x_eval = np.empty((K, m)), np.empty((K + 1, n)), np.empty((K + 1, n))
-    evaluations = _evaluations()
 
     def timed(f):
         def run():
@@ -112,7 +106,7 @@ def measure(name: str, repeats: int) -> dict:
     times = alternate({"solve": timed(lambda: solve(scenario)), "entry": timed(lambda: alg.solve_fast_packed(*args))},
                       repeats)
     times.update(in_blocks({"pack": timed(lambda: pack(scenario)), "dispatch": timed(lambda: _nothing(*args)),
-                            "evaluation": timed(lambda: evaluations(tag, packed, at, x_eval, g, lam,
+                            "evaluation": timed(lambda: _evaluations(tag, packed, at, x_eval, g, lam,
                                                                     EVALUATIONS_PER_CALL))}, repeats))
     med = {k: float(np.median(v)) for k, v in times.items()}
     med["evaluation"] /= EVALUATIONS_PER_CALL
