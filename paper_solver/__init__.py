@@ -5,7 +5,8 @@ from . import numba_compile
 numba_compile.apply()   # before anything compiles: faster inlining, cache writes safe in parallel
 
 from .objective import Objective, objective
-from .solver import FAITHFUL, PaperSolverOptions, compile_kernels, gradient, initial_controls, solve
+from .solver import (FAITHFUL, PaperSolverOptions, compile_kernels, gradient, initial_controls, load_cached_kernels,
+                     ready_kernels, solve)
 
 __all__ = ["solve", "PaperSolverOptions", "FAITHFUL", "compile_kernels", "gradient", "initial_controls", "objective",
-           "Objective"]
+           "Objective", "ready_kernels", "load_cached_kernels"]

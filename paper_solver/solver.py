@@ -311,6 +311,21 @@ def compile_kernels(models=None, parts=PARTS, pairs=None, jobs: int = 1) -> floa
     return time.perf_counter() - t0 if todo else 0.0
 
 
+def ready_kernels() -> list[tuple[str, int, str]]:
+    """(model, p, part) of every compiled entry point this process has made ready."""
+    return sorted((tag._numba_type_.model, p, part) for tag, p, part in _warmed)
+
+
+def load_cached_kernels(kernels) -> None:
+    """Make ready those of `kernels` ((model, p, part), e.g. another process's `ready_kernels`)
+    that numba's disk cache holds, compiling nothing (the plugin host: its children start with
+    the kernels their verifier process has)."""
+    from ocp.models import MODELS
+    for model, p, part in kernels:
+        if model in MODELS and part in PARTS and (model_tag(model), p, part) not in _warmed:
+            load_if_cached(_load_or_compile, model, int(p), [part])
+
+
 def _warm_start(scenario: Scenario, warm_start) -> np.ndarray:
     K, m = scenario.horizon, scenario.control_dim
     w = np.asarray(warm_start, dtype=float)

@@ -1,15 +1,20 @@
 """Plugins in their own process, with limits (issues 8 and 12): the verifier never runs their code.
 
 A plugin (``MODULE:ATTR``) is user code: it may hang, crash the interpreter, leak, print, exit or
-patch the verifier. Its module is imported and called only in a child process forked for it; the
-verifier's processes (the CLI, pool and Dask workers) never import it, and read only plain JSON
-back from it (never a pickle, which could run the plugin's code on unpickling).
+patch the verifier. Its module is imported and called only in a process of its own, which the
+plugin host (`host_main`, ``python -m solvers.plugin_host``: a fresh interpreter, one per verifier
+process that runs plugins) forks for it: so it holds a copy of the host's memory, never the
+verifier's (the task, the scenario before it is sent, references, best-known answers; audit 10: a
+fork of the worker read them). The verifier's processes never import a plugin, and read only
+plain JSON back from it (never a pickle, which could run the plugin's code on unpickling); they
+are not dumpable (`protect_process`), and the plugin's process drops every capability
+(`drop_privileges`), so it cannot read or write their memory either.
 
 The child
 
 - starts its own session and process group (``os.setsid``); the whole group is killed when the
   child is stopped, so processes the plugin started go with it (unless they left the group);
-- dies with the thread that started it (Linux ``PR_SET_PDEATHSIG``);
+- dies with the host, and the host with the thread that started it (Linux ``PR_SET_PDEATHSIG``);
 - runs under `PluginLimits`: address space (``RLIMIT_AS``), processes (``RLIMIT_NPROC``, which
   root ignores), and a wall time for its import as for each call;
 - has stdin from /dev/null and stdout/stderr in a temporary file, whose tail goes into failure
@@ -38,6 +43,7 @@ import tempfile
 import time
 from dataclasses import dataclass
 from multiprocessing import Pipe
+from multiprocessing.connection import Connection
 from multiprocessing import util as mp_util
 from typing import Callable
 
@@ -112,6 +118,49 @@ def _die_with_parent(parent_pid: int) -> None:
             pass
     if os.getppid() != parent_pid:  # the parent died before prctl took effect
         os._exit(1)
+
+
+def _prctl(*args: int) -> int:
+    """libc's prctl (Linux); -1 where it is not there."""
+    try:
+        return ctypes.CDLL(None, use_errno=True).prctl(*args)
+    except (OSError, AttributeError):
+        return -1
+
+
+def protect_process() -> None:
+    """Make this verifier process not dumpable (Linux ``PR_SET_DUMPABLE`` 0): a process of the same
+    user then cannot open its /proc/PID/mem or ptrace it without CAP_SYS_PTRACE, which the plugin
+    host drops (`drop_privileges`). Without it a plugin could write into the memory of the process
+    that judges it (a tolerance, a row). Idempotent; a no-op off Linux."""
+    if sys.platform.startswith("linux"):
+        _prctl(4, 0, 0, 0, 0)   # 4 = PR_SET_DUMPABLE
+
+
+class _CapHeader(ctypes.Structure):
+    _fields_ = [("version", ctypes.c_uint32), ("pid", ctypes.c_int)]
+
+
+class _CapData(ctypes.Structure):
+    _fields_ = [("effective", ctypes.c_uint32), ("permitted", ctypes.c_uint32), ("inheritable", ctypes.c_uint32)]
+
+
+def drop_privileges() -> None:
+    """In the plugin host, before the plugin is imported: no new privileges from set-uid programs
+    (``PR_SET_NO_NEW_PRIVS``) and no capabilities at all, the bounding set included, so that a
+    plugin run as root regains none on exec either: without CAP_SYS_PTRACE it cannot read or write
+    the verifier's (not dumpable) processes. A no-op off Linux."""
+    if not sys.platform.startswith("linux"):
+        return
+    _prctl(38, 1, 0, 0, 0)                  # PR_SET_NO_NEW_PRIVS
+    for cap in range(64):
+        _prctl(24, cap, 0, 0, 0)            # PR_CAPBSET_DROP (needs CAP_SETPCAP: first)
+    _prctl(47, 4, 0, 0, 0)                  # PR_CAP_AMBIENT, PR_CAP_AMBIENT_CLEAR_ALL
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.capset(ctypes.byref(_CapHeader(0x20080522, 0)), (_CapData * 2)())   # version 3: all sets empty
+    except (OSError, AttributeError):
+        pass
 
 
 def _user_tasks(uid: int) -> int:
@@ -276,27 +325,45 @@ def _serve(spec: str, connection, token: int, load_note: str | None = None) -> N
                       reason=f"the result cannot be sent back: {type(exc).__name__}: {exc}"))
 
 
-def _child(spec: str, connection, capture_fd: int, parent_pid: int, token: int, limits: PluginLimits):
-    """The forked child's whole life; never returns into the parent's code."""
+# The plugin host (`solvers.plugin_host`): a fresh interpreter, one per verifier process that
+# runs plugins, started on first need. It never runs a plugin itself; it forks a child for each,
+# so a plugin's process holds a copy of the host's memory (numpy, the project's modules), never
+# of the verifier's (its task, the scenario before it is sent, references, best-known answers).
+HOST_FD = 3              # the host's control socket; a plugin child's connection
+# The host's own start (a fresh Python importing numpy, numba and the project) may take this long.
+HOST_START_S = 120.0
+_CONTROL_BYTES = 1 << 20
+
+
+def _plugin_child(request: dict, connection_fd: int, capture_fd: int, host_pid: int) -> None:
+    """A plugin's process, forked by the host: its own session, death with the host, descriptors
+    0-3 only, no privileges, the limits; then the plugin is loaded and served. Never returns."""
     code = 0
     try:
         os.setsid()
-        _die_with_parent(parent_pid)
-        for signum in (signal.SIGINT, signal.SIGTERM):  # the verifier's handlers are not the plugin's
+        _die_with_parent(host_pid)
+        for signum in (signal.SIGINT, signal.SIGTERM):
             signal.signal(signum, signal.SIG_DFL)
         devnull = os.open(os.devnull, os.O_RDONLY)
         os.dup2(devnull, 0)
         os.dup2(capture_fd, 1)
         os.dup2(capture_fd, 2)
-        _close_fds({0, 1, 2, connection.fileno()})
-        # the parent's sys.stdout may be anything (pytest's capture); the plugin's goes to fd 1
+        os.dup2(connection_fd, HOST_FD)
+        _close_fds({0, 1, 2, HOST_FD})
         sys.stdout = open(1, "w", buffering=1, encoding="utf-8", errors="backslashreplace", closefd=False)
         sys.stderr = open(2, "w", buffering=1, encoding="utf-8", errors="backslashreplace", closefd=False)
         sys.stdin = open(0, "r", closefd=False)
+        # the verifier's module path, working directory and environment at the call, as a fork had them
+        sys.path[:] = request["path"]
+        os.chdir(request["cwd"])
+        os.environ.clear()
+        os.environ.update(request["env"])
+        drop_privileges()
+        limits = PluginLimits(*request["limits"])
         note = _memory_note(limits)
         _apply_limits(limits)
-        _serve(spec, connection, token, note)
-    except BaseException:  # noqa: BLE001 - nothing may escape into a copy of the parent's stack
+        _serve(request["spec"], Connection(HOST_FD), request["token"], note)
+    except BaseException:  # noqa: BLE001 - nothing may escape into the host's loop
         code = 70
         try:
             import traceback
@@ -310,6 +377,145 @@ def _child(spec: str, connection, capture_fd: int, parent_pid: int, token: int, 
         except BaseException:  # noqa: BLE001
             pass
         os._exit(code)
+
+
+def host_main() -> None:
+    """The plugin host's loop, on the control socket at HOST_FD (SOCK_SEQPACKET: one message per
+    request). ``start`` (with the child's connection and capture descriptors) forks a plugin
+    child and answers its pid; ``status`` answers a child's wait status (None while it runs,
+    waiting up to ``wait_s``). The host reaps every child it started and ends with its verifier."""
+    import socket
+    protect_process()   # a child must not reach the host's memory either (it would reach its siblings)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)   # Ctrl-C is the verifier's to handle
+    control = socket.socket(fileno=HOST_FD)
+    import ocp  # noqa: F401 - what every plugin needs: the scenarios arrive pickled
+    import paper_solver  # noqa: F401 - numba and the kernels' modules, imported once for every child
+    control.send(json.dumps({"kind": "host_ready"}).encode())
+    done: dict[int, int] = {}
+
+    def reap(pid: int = -1) -> None:
+        while True:
+            try:
+                got, status = os.waitpid(pid, os.WNOHANG)
+            except ChildProcessError:
+                return
+            if got == 0:
+                return
+            done[got] = status
+            if pid != -1:
+                return
+
+    while True:
+        try:
+            message, fds, _flags, _address = socket.recv_fds(control, _CONTROL_BYTES, 2)
+        except OSError:
+            os._exit(0)
+        if not message:                      # the verifier closed the socket: it is done
+            os._exit(0)
+        request = json.loads(message)
+        reap()
+        if request["op"] == "start":
+            # the kernels the verifier's process has ready, loaded here once: its plugins' children
+            # start with them, as children forked from that process did
+            paper_solver.load_cached_kernels(request.get("kernels", []))
+            pid = os.fork()
+            if pid == 0:
+                control.close()
+                _plugin_child(request, fds[0], fds[1], os.getppid())
+            for fd in fds:
+                os.close(fd)
+            reply = {"pid": pid}
+        else:                                # "status"
+            pid, deadline, pause = request["pid"], time.monotonic() + request["wait_s"], 0.0002
+            reap(pid)
+            while pid not in done and time.monotonic() < deadline:
+                time.sleep(pause)
+                pause = min(2 * pause, 0.005)
+                reap(pid)
+            reply = {"status": done.pop(pid, None)}
+        control.send(json.dumps(reply).encode())
+
+
+def _ready_kernels() -> list:
+    """The paper solver's kernels this process has ready (none if it never imported it)."""
+    solver = sys.modules.get("paper_solver")
+    return solver.ready_kernels() if solver is not None else []
+
+
+class _Host:
+    """The verifier-side end of this process's plugin host (`host_main`)."""
+
+    def __init__(self):
+        self.pid, self.control, self.owner = None, None, None
+
+    def _start(self) -> None:
+        import socket
+        parent_end, child_end = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
+        owner = os.getpid()
+        for stream in (sys.stdout, sys.stderr):
+            try:
+                stream.flush()
+            except (AttributeError, OSError, ValueError):
+                pass
+        pid = os.fork()
+        if pid == 0:
+            try:
+                parent_end.close()
+                _die_with_parent(owner)    # PR_SET_PDEATHSIG survives the exec (python is no set-uid program)
+                os.dup2(child_end.fileno(), HOST_FD)
+                devnull = os.open(os.devnull, os.O_RDWR)
+                for fd in (0, 1):
+                    os.dup2(devnull, fd)
+                _close_fds({0, 1, 2, HOST_FD})
+                os.execv(sys.executable, [sys.executable, "-m", "solvers.plugin_host"])
+            except BaseException:  # noqa: BLE001
+                pass
+            os._exit(70)
+        child_end.close()
+        self.pid, self.control, self.owner = pid, parent_end, owner
+        reply = self._read(HOST_START_S, "its start")
+        if reply.get("kind") != "host_ready":
+            self.stop()
+            raise PluginFailure(f"the plugin host did not start (it sent {reply!r:.100})", "load")
+
+    def _read(self, wait_s: float, during: str) -> dict:
+        import select
+        ready, _, _ = select.select([self.control], [], [], wait_s)
+        data = self.control.recv(_CONTROL_BYTES) if ready else b""
+        if not data:
+            self.stop()
+            raise PluginFailure(f"the plugin host ended or did not answer during {during}", "load")
+        return json.loads(data)
+
+    def request(self, request: dict, fds=(), wait_s: float = 30.0) -> dict:
+        """Send `request` (with descriptors `fds`) and return the host's answer, starting the
+        host first if this process has none."""
+        import socket
+        if self.owner != os.getpid():          # a forked copy of a process that had a host
+            if self.control is not None:
+                self.control.close()
+            self.pid = self.control = None
+        if self.control is None:
+            self._start()
+        try:
+            socket.send_fds(self.control, [json.dumps(request).encode()], list(fds))
+        except OSError:
+            self.stop()
+            raise PluginFailure("the plugin host ended", "load") from None
+        return self._read(wait_s, request["op"])
+
+    def stop(self) -> None:
+        if self.control is not None and self.owner == os.getpid():
+            self.control.close()
+            try:
+                os.kill(self.pid, signal.SIGKILL)
+                os.waitpid(self.pid, 0)
+            except (ProcessLookupError, ChildProcessError):
+                pass
+        self.pid = self.control = None
+
+
+_HOST = _Host()
 
 
 # -- the parent ---------------------------------------------------------------------------------
@@ -347,6 +553,7 @@ class IsolatedPlugin:
         self._capture = None     # fd of the child's stdout/stderr file
         self._limits = None
         self._status = None      # the child's wait status once reaped
+        self._ended = False      # the child has ended (its status may be unknown)
         self._owner = os.getpid()
         self.load_error: PluginFailure | None = None
         self._load_error_limits = None   # the limits it failed under: other limits may load it
@@ -384,24 +591,20 @@ class IsolatedPlugin:
         except OSError as exc:  # no disk space, no descriptors: not the plugin's fault, not a result
             raise PluginFailure(f"plugin {self.spec!r}: cannot start its process: {exc}", "load") from None
         token = secrets.randbits(62)
-        for stream in (sys.stdout, sys.stderr):  # or the child would print the parent's buffer again
-            try:
-                stream.flush()
-            except (AttributeError, OSError, ValueError):
-                pass
+        protect_process()
+        request = {"op": "start", "spec": self.spec, "token": token, "path": sys.path, "cwd": os.getcwd(),
+                   "env": dict(os.environ), "kernels": _ready_kernels(),
+                   "limits": [limits.import_time_s, limits.memory_gib, limits.processes]}
         try:
-            pid = os.fork()
-        except OSError as exc:
+            pid = _HOST.request(request, fds=(child_end.fileno(), fd))["pid"]
+        except PluginFailure as exc:
             for closing in (parent_end, child_end):
                 closing.close()
             os.close(fd)
             raise PluginFailure(f"plugin {self.spec!r}: cannot start its process: {exc}", "load") from None
-        if pid == 0:
-            parent_end.close()
-            _child(self.spec, child_end, fd, self._owner, token, limits)
         child_end.close()
         self.pid, self._connection, self._capture, self._limits = pid, parent_end, fd, limits
-        self._status = None
+        self._status, self._ended = None, False
         try:
             message = self._receive(token, limits.import_time_s, during="import")
         except PluginFailure as exc:
@@ -437,26 +640,26 @@ class IsolatedPlugin:
         self._reset()
         self.load_error, self._load_error_limits = load_error
 
-    def _poll_alive(self) -> bool:
-        if self._status is not None:
-            return False
+    def _ask(self, wait_s: float) -> None:
+        """Ask the host whether the child has ended (waiting up to `wait_s`); record it if so."""
+        if self._ended or self.pid is None:
+            return
         try:
-            pid, status = os.waitpid(self.pid, os.WNOHANG)
-        except ChildProcessError:
-            return False
-        if pid == 0:
-            return True
-        self._status = status
-        return False
+            status = _HOST.request({"op": "status", "pid": self.pid, "wait_s": wait_s}, wait_s=wait_s + 30.0)["status"]
+        except PluginFailure:   # the host is gone, and its children with it (status unknown)
+            self._ended = True
+            return
+        if status is not None:
+            self._status, self._ended = status, True
+
+    def _poll_alive(self) -> bool:
+        self._ask(0.0)
+        return not self._ended
 
     def _wait(self, timeout: float) -> int | None:
-        """The child's wait status, reaping it (None if it is still running after `timeout`)."""
-        deadline, pause = time.monotonic() + timeout, 0.0002
-        while self._poll_alive():
-            if time.monotonic() > deadline:
-                return None
-            time.sleep(pause)
-            pause = min(2 * pause, 0.005)   # a killed child is usually gone within a millisecond
+        """The child's wait status, reaped by the host (None if it still runs after `timeout`,
+        or if the host ended with it)."""
+        self._ask(timeout)
         return self._status
 
     # -- talking to the child ------------------------------------------------------------------
@@ -600,4 +803,6 @@ def _register_cleanup() -> None:
     if _CLEANUP_PID != os.getpid():
         _CLEANUP_PID = os.getpid()
         atexit.register(stop_all)
+        atexit.register(_HOST.stop)
         mp_util.Finalize(None, stop_all, exitpriority=10)
+        mp_util.Finalize(None, _HOST.stop, exitpriority=9)

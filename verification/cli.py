@@ -378,7 +378,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
-    from solvers.isolation import stop_all
+    from solvers.isolation import protect_process, stop_all
+    protect_process()   # the judge's memory: out of reach of the plugins it starts (not dumpable)
     parser = build_parser()
     args = parser.parse_args(argv)
     args.command_line = shlex.join(["ocp-verify", *(sys.argv[1:] if argv is None else argv)])

@@ -143,11 +143,18 @@ def _die_with_parent(parent_pid: int) -> None:
     die(parent_pid)
 
 
+def protect_process() -> None:
+    """`solvers.isolation.protect_process`: no plugin may read or write this process's memory."""
+    from solvers.isolation import protect_process as protect
+    protect()
+
+
 def _worker_init(parent_pid: int) -> None:
     """Pool workers die with their parent, and leave Ctrl-C to the client, which stops them (a
     worker that caught it would only abandon its scenario and take the next)."""
     _die_with_parent(parent_pid)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    protect_process()   # inherited from the CLI already; a worker's memory is the judge's too
 
 
 def _stop(pool: ProcessPoolExecutor) -> None:
@@ -352,6 +359,7 @@ def _local_worker_plugin():
                 _die_with_parent(self.client_pid)
             if threading.current_thread() is threading.main_thread():
                 signal.signal(signal.SIGINT, signal.SIG_IGN)
+            protect_process()   # a spawned worker is dumpable again: no plugin may reach its memory
 
     return LocalWorker(os.getpid())
 

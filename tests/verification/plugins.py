@@ -171,8 +171,9 @@ def string_u(scenario):
 
 
 def kills_its_worker_once(scenario):
-    """Correct, but on fig3 SIGKILLs the worker process that runs it, once per marker file
-    (`KILL_ONCE_MARKER`): a run must redo the lost work and say that a worker died."""
+    """Correct, but on fig3 SIGKILLs the worker process that runs it (the parent of its plugin
+    host, `solvers.isolation`), once per marker file (`KILL_ONCE_MARKER`): a run must redo the
+    lost work and say that a worker died."""
     import os
     import signal
     marker = os.environ.get("KILL_ONCE_MARKER")
@@ -181,5 +182,7 @@ def kills_its_worker_once(scenario):
             os.close(os.open(marker, os.O_CREAT | os.O_EXCL))
         except FileExistsError:
             return correct(scenario)
-        os.kill(os.getppid(), signal.SIGKILL)
+        with open(f"/proc/{os.getppid()}/status") as status:   # the host's parent: the worker
+            worker = next(int(line.split()[1]) for line in status if line.startswith("PPid:"))
+        os.kill(worker, signal.SIGKILL)
     return correct(scenario)

@@ -235,3 +235,23 @@ def test_the_plugin_limits_are_read_from_the_config(tmp_path):
     config = tmp_path / "c.toml"
     config.write_text("[limits]\nimport_time_s = 2.5\nmemory_gib = 4\nprocesses = 10\n")
     assert load_config(config).plugin_limits == PluginLimits(import_time_s=2.5, memory_gib=4.0, processes=10)
+
+
+def test_a_plugin_reaches_neither_the_verifiers_objects_nor_its_memory(tmp_path):
+    """The plugin's process is a child of the plugin host, a fresh interpreter: at import it
+    holds no scenario, task or result of the verifier's (a fork of the worker held the task it
+    was forked for, its scenario, and a cached best-known answer), and the verifier's processes
+    are not dumpable while the plugin has no capabilities: /proc/PID/mem stays shut (a plugin
+    wrote a tolerance of the worker through it, audit 10)."""
+    from verification.faults import correct                  # noqa: F401 - the verifier's objects exist here
+    seen = load_bundled("fig1")                                # a scenario in the verifier's memory
+    assert seen is not None
+    r = get_solver(IMPORT + "spies:solve", time_limit_s=60)(load_bundled("table1-easy-1"))
+    assert "scenarios=0 results=0 tasks=0 parent_mem=denied" in r.message, r.message
+    assert "grandparent_mem=denied" in r.message, r.message
+    out = tmp_path / "out"                                     # and inside a sweep, where the task is on the stack
+    main(["audit", "--suite", "paper", "--family", "paper", "--solver", IMPORT + "spies:solve", "--out", str(out),
+          "--no-plots", "--jobs", "1"])
+    rows = read_rows(out)
+    spied = rows[rows["detail"].astype(str).str.contains("scenarios=")]["detail"]
+    assert len(spied) and spied.str.contains("scenarios=0 results=0 tasks=0 parent_mem=denied").all(), spied.iloc[0]
