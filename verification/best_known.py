@@ -211,15 +211,20 @@ def gap(J: float, J_best: float) -> float:
 
 
 def outcomes(entry: dict, audited: str, J_audited: float, audited_ok: bool,
-             reference: str, J_reference: float, config: Config) -> list[CheckOutcome]:
+             reference: str, J_reference: float, config: Config, reference_ok: bool = False) -> list[CheckOutcome]:
     """The ``best_known`` rows and each solver's ``optimality_gap`` rows.
 
-    The audited answer, when verified (`audited_ok`), is a candidate too. The audited solver's
-    gap is judged against ``GapPolicy.tolerance`` (the gate applies the policy's share); the
-    reference's gap is informational (the policy compares with it). Without a verified best-known optimum
-    the gap cannot be judged: its rows are informational and say so.
+    The audited answer, when verified (`audited_ok`), is a candidate too, and so is the
+    reference's answer of this run when verified (`reference_ok`): an entry from a resumed
+    sweep's cache can then never stand above what this run verified (an entry edited to NaN or to
+    a higher cost made the audited answer its own best-known, audit 10). The audited solver's gap
+    is judged against ``GapPolicy.tolerance`` (the gate applies the policy's share); the
+    reference's gap is informational (the policy compares with it). Without a verified
+    best-known optimum the gap cannot be judged: its rows are informational and say so.
     """
     J_best, source = entry["J_best"], entry["source"]
+    if reference_ok and math.isfinite(J_reference) and not J_reference >= J_best:
+        J_best, source = J_reference, f"the reference's answer of this run ({reference})"
     if audited_ok and math.isfinite(J_audited) and not J_audited >= J_best:
         J_best, source = J_audited, f"the audited solver ({audited})"
     best = CheckOutcome("best_known", "best_known")   # the same rows whether searched or cached
@@ -245,13 +250,17 @@ def outcomes(entry: dict, audited: str, J_audited: float, audited_ok: bool,
 
 class BestKnownCache:
     """Reference-side best-known entries kept with a sweep's store (``OUT/store/best_known.json``),
-    keyed by the scenario's fingerprint, the reference, the tolerances and the code revision, so
-    a resumed or repeated sweep (or another audited solver on the same suite) computes each once.
-    The file is rewritten atomically."""
+    keyed by the scenario's fingerprint, the reference, the tolerances and the code revision.
+    Read only by a resumed sweep (`read`), which trusts the folder's earlier work as it trusts its
+    finished chunks; a new sweep searches again and rewrites the file: a process a plugin left
+    running can write the output folder, and an entry set to NaN between two sweeps made the
+    worst local minimum pass (audit 10). The file is rewritten atomically."""
 
-    def __init__(self, path: Path, context: str):
+    def __init__(self, path: Path, context: str, read: bool = True):
         self.path, self.context = Path(path), context
         self.entries: dict[str, dict] = {}
+        if not read:
+            return
         try:
             data = json.loads(self.path.read_text())
             if isinstance(data, dict) and data.get("format") == FORMAT and isinstance(data.get("entries"), dict):

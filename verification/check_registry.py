@@ -206,6 +206,11 @@ def _closed_loop_safety(ctx, role):
     return safety(ctx.run(role), ctx.metrics(role))
 
 
+def _closed_loop_plans(ctx, role):
+    from .closed_loop_checks import plans
+    return plans(ctx.run(role), ctx.tolerances)
+
+
 def _closed_loop_timing(ctx, role):
     from .closed_loop_checks import timing
     return timing(ctx.run(role), ctx.metrics(role), ctx.tolerances)
@@ -262,6 +267,7 @@ for _check in (
     Check("timing", OPEN_LOOP, BOTH, ("realtime_factor", "late_share"), _timing, columns=no_result, counted=True),
     Check("closed_loop_safety", CLOSED_LOOP, BOTH, (), _closed_loop_safety),
     Check("closed_loop_timing", CLOSED_LOOP, BOTH, ("realtime_factor",), _closed_loop_timing),
+    Check("closed_loop_plans", CLOSED_LOOP, ("audited",), ("pg_inf", "bound") + ACTIVITY, _closed_loop_plans),
     Check("closed_loop_agreement", CLOSED_LOOP, ("both",),
           ("agree_state_atol", "closed_loop_cost_rtol", "stay_cost_rtol"), _closed_loop_agreement,
           columns=_audited_columns),

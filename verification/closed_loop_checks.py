@@ -14,6 +14,11 @@ controller of Sec. IV on the same world, then
   at the reference's plan must stay). All confirmed is ``distinct_local_minima``; otherwise ``audited_failed`` /
   ``both_failed`` (fails) or ``reference_failed`` (fails, but inconclusive as in the open loop: the
   reference's failure never fails the audited solver's gate, `policy.inconclusive`);
+- ``closed_loop_plans`` (audited controller): every plan it labelled ``converged`` is a stationary
+  point of its own OCP (`checks.kkt_paper`: within the box, projected gradient (19) by AD with
+  multiplier-aware activity). Agreement judges the plans only up to the first split; a controller
+  that stopped optimising after it and replayed its shifted plan as "converged" passed every other
+  closed-loop check on cl-fig1 (audit 10: 29 of its 30 plans were not stationary);
 - ``closed_loop_gap`` (audited controller): the relative gap of the closed-loop costs,
   ``(J_audited - J_reference) / max(1, |J_reference|)``, judged by the gap policy
   (`tolerances.GapPolicy.closed_loop_tolerance` and `share`), so two valid but systematically
@@ -47,6 +52,29 @@ def safety(run, m: dict) -> CheckOutcome:
             detail="informational: the path between samples crosses an obstacle" if between else "informational")
     out.add("fallbacks", m["fallbacks"], 0.0,
             detail=next((p.message for p in run.plans if p.fallback), ""))
+    return out
+
+
+def plans(run, tol: Tolerances) -> CheckOutcome:
+    """Every applied plan the controller labelled converged passes `checks.kkt_paper` for the OCP
+    it was made for; how many did not (tolerance 0), where, and the worst ||gamma||_inf."""
+    out = CheckOutcome("closed_loop_plans", run.solver)
+    claimed = [p for p in run.plans if p.status == "converged" and not p.fallback]
+    false, worst = [], 0.0
+    for plan in claimed:
+        kkt = checks.kkt_paper(plan.scenario, run.solver, plan.u, plan.status, tol)
+        pg = next((m.value for m in kkt.measurements if m.quantity == "pg_inf"), math.nan)
+        worst = max(worst, pg) if math.isfinite(pg) else math.inf
+        if not kkt.passed:
+            false.append(plan.k)
+    shown = ", ".join(map(str, false[:10])) + (" …" if len(false) > 10 else "")
+    out.add("false_convergence", len(false), 0.0,
+            detail=(f"plans labelled converged that are not stationary for their own OCP, at k = {shown}" if false
+                    else f"all {len(claimed)} plans labelled converged are stationary for their own OCP"))
+    out.add("pg_inf_worst", worst if claimed else math.nan, INFORMATIONAL,
+            detail=f"informational: the largest ||gamma||_inf of the {len(claimed)} plans labelled converged")
+    out.add("not_converged", len(run.plans) - len(claimed), INFORMATIONAL,
+            detail="informational: plans with another status, or fallbacks")
     return out
 
 

@@ -129,9 +129,10 @@ class OpenLoopContext(_Context):
 
     def verified(self, role: str) -> bool:
         """The role's answer passed every check recorded so far that verifies a minimum
-        (check_registry.Check.verifies_minimum: KKT, second order)."""
+        (check_registry.Check.verifies_minimum: KKT, second order), and at least one was."""
         verifying = {c.name for c in check_registry.REGISTRY if c.verifies_minimum}
-        return all(o.passed for o, _ in self.outcomes if o.role == role and o.check in verifying)
+        recorded = [o.passed for o, _ in self.outcomes if o.role == role and o.check in verifying]
+        return bool(recorded) and all(recorded)   # no verifying check recorded: nothing verified
 
     def _entry(self) -> dict:
         """The reference-side best-known entry: given with the task (the store's cache),
@@ -153,7 +154,7 @@ class OpenLoopContext(_Context):
             audited, ref = self.result("audited"), self.result("reference")
             outs = best_known.outcomes(entry, self.task.audited, _judged_cost(self.scenario, audited),
                                        self.verified("audited"), self.task.reference,
-                                       _judged_cost(self.scenario, ref), self.config)
+                                       _judged_cost(self.scenario, ref), self.config, self.verified("reference"))
             self._best_known = {"entry": entry, **dict(zip(("best_known", "audited", "reference"), outs))}
         return self._best_known
 

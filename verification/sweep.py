@@ -57,7 +57,8 @@ def suite_frame(args, audited: str, held: contextlib.ExitStack):
         raise UsageError(str(exc)) from None
     prov = provenance()
     reference = reference_of(args)
-    cache = BestKnownCache(Path(args.out) / "store" / "best_known.json", best_known_context(config, prov[0], reference))
+    cache = BestKnownCache(Path(args.out) / "store" / "best_known.json", best_known_context(config, prov[0], reference),
+                           read=bool(args.resume))   # a new sweep trusts nothing the folder holds
     tasks = [Task(i, family, s, audited, config, args.suite, prov, cache.get(fingerprint(s)), reference)
              for i, (family, s) in enumerate(scenarios)]
     identity = dict(suite=args.suite, seed=args.seed, families=args.family, audited=audited, reference=reference,

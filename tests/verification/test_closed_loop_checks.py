@@ -24,7 +24,7 @@ def test_paper_solver_passes_the_closed_loop_checks(paper_run):
     code, out, frame = paper_run
     assert code == 0
     assert set(frame["check"]) == {"closed_loop_safety", "closed_loop_timing", "closed_loop_agreement",
-                                   "closed_loop_gap", "gap_policy"}
+                                   "closed_loop_plans", "closed_loop_gap", "gap_policy"}
     assert set(frame["solver"]) == {"paper", "ipopt"}
     assert _classes(frame) == {"cl-fig1": "distinct_local_minima", "cl-fig2a": "agree", "cl-fig2b": "agree",
                                "cl-fig3": "agree"}
@@ -85,3 +85,32 @@ def test_equal_decisions_with_a_cost_gap_from_stopping_tolerances_agree():
     drifted = _run(u + 4e-5, x + np.linspace(0, 10 * tol.agree_state_atol, 5)[:, None], "paper")
     out = agreement(drifted, r, {"closed_loop_cost": 0.9608250}, {"closed_loop_cost": 0.9608360}, tol)
     assert not out.passed and "both_failed" in next(m for m in out.measurements if m.quantity == "class").detail
+
+
+def test_plans_labelled_converged_must_be_stationary_for_their_own_ocp():
+    """closed_loop_plans: a controller that optimises once, then replays its shifted plan as
+    "converged", fails (audit 10: it passed every other closed-loop check on cl-fig1); the paper
+    solver (gradient) and IPOPT (interior point) as controllers pass."""
+    from types import SimpleNamespace
+    from closed_loop import get_controller, run_closed_loop
+    from closed_loop.controller import shifted
+    from paper_solver import solve
+    from verification.closed_loop_checks import plans
+    from verification.families import suite_scenarios
+    from verification.tolerances import Tolerances
+    scenario = next(s for _, s in suite_scenarios("closed_loop", families=["closed_loop_paper"]) if s.name == "cl-fig1")
+    memory = {}
+
+    def lazy(ocp, warm_start=None):
+        if "u" not in memory:
+            memory["u"] = solve(ocp).u
+        else:
+            memory["u"] = np.clip(shifted(memory["u"], scenario.closed_loop.replan_every), ocp.u_lower, ocp.u_upper)
+        return SimpleNamespace(u=memory["u"], status="converged", nit=1, cost=float("nan"), message="",
+                               setup_time_s=0.0)
+    out = plans(run_closed_loop(scenario, lazy, solver_name="lazy"), Tolerances())
+    false = out.measurements[0]
+    assert false.quantity == "false_convergence" and false.value > 0 and not out.passed
+    for name in ("paper", "ipopt"):
+        out = plans(run_closed_loop(scenario, get_controller(name), solver_name=name), Tolerances())
+        assert out.passed and out.measurements[0].value == 0, out.measurements[0].detail

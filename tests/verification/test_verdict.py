@@ -1,6 +1,7 @@
 """Sound verdicts (issue 12, SPEC §4.1): the demonstrations of a gamed or wrongly failed audit,
 each as a test, and the pieces that prevent them (best-known optimum, gap policy, perturbed
 timing, multiplier-aware KKT, second order on the critical cone, cross-solve statuses)."""
+import json
 from dataclasses import replace
 
 import numpy as np
@@ -336,21 +337,40 @@ def test_ipopt_audited_as_a_plugin_passes(tmp_path, fast_config_file):
     assert code == 0, frame[gate_failures(frame)][["scenario", "check", "quantity", "value", "detail"]]
 
 
-def test_a_second_sweep_in_the_same_folder_reuses_the_best_known_optima(tmp_path, fast_config_file, monkeypatch):
+def test_a_new_sweep_in_the_same_folder_ignores_an_edited_best_known_cache(tmp_path, fast_config_file):
+    """A process a plugin left running can write the output folder: an entry set to NaN between
+    two sweeps made the worst local minimum pass (audit 10). A new sweep searches again; only a
+    resumed one reads the cache (`BestKnownCache(read=...)`)."""
     argv = ["run", "--no-plots", "--suite", "paper", "--family", "paper", "--out", str(tmp_path), "--jobs", "1",
             "--config", fast_config_file]
     assert main(argv) == 0
     first = read_rows(tmp_path)
-    assert (tmp_path / "store" / "best_known.json").is_file()
-
-    def no_search(*args, **kwargs):
-        raise AssertionError("searched again although the store holds the best-known optimum")
-
-    monkeypatch.setattr(best_known, "search", no_search)
-    monkeypatch.setattr(best_known, "_MEMO", best_known.StructureCache(256))   # nor remembered by this process
+    path = tmp_path / "store" / "best_known.json"
+    data = json.loads(path.read_text())
+    assert len(data["entries"]) == 14
+    for entry in data["entries"].values():
+        entry.update(J_best=float("nan"), source="edited", verified=0)
+    path.write_text(json.dumps(data))
     assert main(argv) == 0
     again = read_rows(tmp_path)
     key = ["scenario", "quantity"]
     pick = lambda f: f[f["check"] == "best_known"].sort_values(key)[key + ["value", "detail"]].reset_index(drop=True)  # noqa: E731
-    assert len(pick(first)) == 3 * 14
+    assert len(pick(first)) == 3 * 14 and not again["detail"].astype(str).str.contains("edited").any()
     pd.testing.assert_frame_equal(pick(again), pick(first))
+    assert "edited" not in path.read_text()                      # and the file holds this sweep's entries
+    context = next(iter(json.loads(path.read_text())["entries"])).split("|", 1)[1]
+    assert best_known.BestKnownCache(path, context).entries and not best_known.BestKnownCache(path, context, read=False).entries
+
+
+def test_a_cached_best_known_never_stands_above_this_runs_verified_reference():
+    # an entry edited to NaN, or to a higher cost: the reference's verified answer of this run is J_best
+    for J_cached in (float("nan"), 2.0):
+        entry = dict(J_best=J_cached, source="cache", starts=3, verified=1, u_best=None)
+        outs = best_known.outcomes(entry, "mine", 1.5, True, "ipopt", 1.2, Config(), reference_ok=True)
+        gap = {o.solver: o for o in outs if o.check == "optimality_gap"}["mine"]
+        assert gap.measurements[0].value == pytest.approx(0.3 / 1.2) and not gap.passed
+        assert "the reference's answer of this run" in outs[0].measurements[0].detail
+    # an unverified reference answer is no candidate
+    entry = dict(J_best=2.0, source="cache", starts=3, verified=1, u_best=None)
+    outs = best_known.outcomes(entry, "mine", 2.5, True, "ipopt", 1.2, Config(), reference_ok=False)
+    assert {o.solver: o for o in outs if o.check == "optimality_gap"}["mine"].measurements[0].value == pytest.approx(0.25)
