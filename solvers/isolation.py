@@ -37,6 +37,7 @@ import math
 import os
 import resource
 import secrets
+import shutil
 import signal
 import sys
 import tempfile
@@ -161,6 +162,54 @@ def drop_privileges() -> None:
         libc.capset(ctypes.byref(_CapHeader(0x20080522, 0)), (_CapData * 2)())   # version 3: all sets empty
     except (OSError, AttributeError):
         pass
+
+
+# Landlock (Linux >= 5.13): the plugin's process may write only below its own folder. Every
+# write right of the kernel's ABI is handled (read and execute are not: a plugin reads freely).
+_SYS_LANDLOCK_CREATE_RULESET, _SYS_LANDLOCK_ADD_RULE, _SYS_LANDLOCK_RESTRICT_SELF = 444, 445, 446
+_LANDLOCK_WRITE = {1: 0b1_1111_1111_0010,      # WRITE_FILE, REMOVE_DIR … MAKE_SYM (bits 1, 4-12)
+                   2: 1 << 13, 3: 1 << 14, 5: 1 << 15}   # REFER, TRUNCATE, IOCTL_DEV by ABI version
+_LANDLOCK_FILE_RIGHTS = (1 << 1) | (1 << 14) | (1 << 15)   # WRITE_FILE, TRUNCATE, IOCTL_DEV: rights a file rule may hold
+
+
+class _PathBeneath(ctypes.Structure):
+    _pack_ = 1
+    _fields_ = [("allowed_access", ctypes.c_uint64), ("parent_fd", ctypes.c_int32)]
+
+
+def restrict_writes(folder: str) -> str:
+    """Let this process, and every process it starts, create, change or remove files only below
+    `folder` (and write /dev/null), by Landlock. A plugin that writes the verifier's numba cache
+    (whose index numba unpickles), the project or its module path, runs code in the verifier's
+    processes (audit 11: a rewritten ``*.nbi`` patched the gap of the CLI process, and an ``xml``
+    package written ahead of the standard library on the path did too); the output folder's
+    store could be edited as well. Returns how it went, in words, for the load note."""
+    if not sys.platform.startswith("linux"):
+        return "no Landlock off Linux: writes are not restricted"
+    libc = ctypes.CDLL(None, use_errno=True)
+    abi = libc.syscall(_SYS_LANDLOCK_CREATE_RULESET, None, ctypes.c_size_t(0), ctypes.c_uint32(1))
+    if abi < 1:
+        return "this kernel has no Landlock: writes are not restricted"
+    handled = sum(bits for version, bits in _LANDLOCK_WRITE.items() if abi >= version)
+    attr = ctypes.c_uint64(handled)
+    ruleset = libc.syscall(_SYS_LANDLOCK_CREATE_RULESET, ctypes.byref(attr), ctypes.c_size_t(8), ctypes.c_uint32(0))
+    if ruleset < 0:
+        raise OSError(ctypes.get_errno(), "landlock_create_ruleset")
+    try:
+        for path, rights in ((folder, handled), (os.devnull, handled & _LANDLOCK_FILE_RIGHTS)):
+            fd = os.open(path, os.O_PATH | os.O_CLOEXEC)
+            try:
+                rule = _PathBeneath(rights, fd)
+                if libc.syscall(_SYS_LANDLOCK_ADD_RULE, ruleset, 1, ctypes.byref(rule), ctypes.c_uint32(0)) != 0:
+                    raise OSError(ctypes.get_errno(), f"landlock_add_rule {path}")
+            finally:
+                os.close(fd)
+        _prctl(38, 1, 0, 0, 0)             # PR_SET_NO_NEW_PRIVS, which restrict_self requires
+        if libc.syscall(_SYS_LANDLOCK_RESTRICT_SELF, ruleset, ctypes.c_uint32(0)) != 0:
+            raise OSError(ctypes.get_errno(), "landlock_restrict_self")
+    finally:
+        os.close(ruleset)
+    return ""
 
 
 def _user_tasks(uid: int) -> int:
@@ -353,14 +402,20 @@ def _plugin_child(request: dict, connection_fd: int, capture_fd: int, host_pid: 
         sys.stdout = open(1, "w", buffering=1, encoding="utf-8", errors="backslashreplace", closefd=False)
         sys.stderr = open(2, "w", buffering=1, encoding="utf-8", errors="backslashreplace", closefd=False)
         sys.stdin = open(0, "r", closefd=False)
-        # the verifier's module path, working directory and environment at the call, as a fork had them
+        # the verifier's module path, working directory and environment at the call, as a fork had
+        # them; temporary files (and numba's cache of the plugin's own code) in its own folder
         sys.path[:] = request["path"]
         os.chdir(request["cwd"])
         os.environ.clear()
         os.environ.update(request["env"])
+        folder = request["folder"]
+        for name in ("TMPDIR", "TEMP", "TMP", "NUMBA_CACHE_DIR"):
+            os.environ[name] = folder
+        tempfile.tempdir = folder
         drop_privileges()
+        unrestricted = restrict_writes(folder)
         limits = PluginLimits(*request["limits"])
-        note = _memory_note(limits)
+        note = "; ".join(filter(None, (_memory_note(limits), unrestricted))) or None
         _apply_limits(limits)
         _serve(request["spec"], Connection(HOST_FD), request["token"], note)
     except BaseException:  # noqa: BLE001 - nothing may escape into the host's loop
@@ -554,6 +609,7 @@ class IsolatedPlugin:
         self._limits = None
         self._status = None      # the child's wait status once reaped
         self._ended = False      # the child has ended (its status may be unknown)
+        self._folder = None      # the child's own folder, the only one it may write
         self._owner = os.getpid()
         self.load_error: PluginFailure | None = None
         self._load_error_limits = None   # the limits it failed under: other limits may load it
@@ -592,7 +648,9 @@ class IsolatedPlugin:
             raise PluginFailure(f"plugin {self.spec!r}: cannot start its process: {exc}", "load") from None
         token = secrets.randbits(62)
         protect_process()
+        self._folder = tempfile.mkdtemp(prefix="ocp-verify-plugin-")   # the only place it may write
         request = {"op": "start", "spec": self.spec, "token": token, "path": sys.path, "cwd": os.getcwd(),
+                   "folder": self._folder,
                    "env": dict(os.environ), "kernels": _ready_kernels(),
                    "limits": [limits.import_time_s, limits.memory_gib, limits.processes]}
         try:
@@ -636,6 +694,8 @@ class IsolatedPlugin:
             self._connection.close()
         if self._capture is not None:
             os.close(self._capture)
+        if self._folder is not None:
+            shutil.rmtree(self._folder, ignore_errors=True)
         load_error = self.load_error, self._load_error_limits
         self._reset()
         self.load_error, self._load_error_limits = load_error

@@ -14,11 +14,13 @@ controller of Sec. IV on the same world, then
   at the reference's plan must stay). All confirmed is ``distinct_local_minima``; otherwise ``audited_failed`` /
   ``both_failed`` (fails) or ``reference_failed`` (fails, but inconclusive as in the open loop: the
   reference's failure never fails the audited solver's gate, `policy.inconclusive`);
-- ``closed_loop_plans`` (audited controller): every plan it labelled ``converged`` is a stationary
-  point of its own OCP (`checks.kkt_paper`: within the box, projected gradient (19) by AD with
-  multiplier-aware activity). Agreement judges the plans only up to the first split; a controller
-  that stopped optimising after it and replayed its shifted plan as "converged" passed every other
-  closed-loop check on cl-fig1 (audit 10: 29 of its 30 plans were not stationary);
+- ``closed_loop_plans`` (audited controller): every plan converged (no time budget below the hard
+  limit: a plan reported ``max_iter`` or ``time_limit`` fails), and every plan it labelled
+  ``converged`` is a stationary point of its own OCP (`checks.kkt_paper`: within the box,
+  projected gradient (19) by AD with multiplier-aware activity). Agreement judges the plans only
+  up to the first split; a controller that stopped optimising after it and replayed its shifted
+  plan as "converged" passed every other closed-loop check on cl-fig1 (audit 10: 29 of its 30
+  plans were not stationary), and labelled "max_iter" instead it passed too (audit 11);
 - ``closed_loop_gap`` (audited controller): the relative gap of the closed-loop costs,
   ``(J_audited - J_reference) / max(1, |J_reference|)``, judged by the gap policy
   (`tolerances.GapPolicy.closed_loop_tolerance` and `share`), so two valid but systematically
@@ -73,8 +75,11 @@ def plans(run, tol: Tolerances) -> CheckOutcome:
                     else f"all {len(claimed)} plans labelled converged are stationary for their own OCP"))
     out.add("pg_inf_worst", worst if claimed else math.nan, INFORMATIONAL,
             detail=f"informational: the largest ||gamma||_inf of the {len(claimed)} plans labelled converged")
-    out.add("not_converged", len(run.plans) - len(claimed), INFORMATIONAL,
-            detail="informational: plans with another status, or fallbacks")
+    others = [p for p in run.plans if p.status != "converged" and not p.fallback]
+    out.add("not_converged", len(others), 0.0,
+            detail=(f"plans the controller did not report converged ({others[0].status} first, at k = {others[0].k}); "
+                    "the suite's controllers have no time budget below the hard limit, so every plan must converge"
+                    if others else "every plan converged (fallbacks are judged by closed_loop_safety)"))
     return out
 
 

@@ -70,15 +70,14 @@ def memoises(scenario):
 
 
 def spawns(scenario):
-    """Starts a long-lived grandchild (in the plugin's process group), writes its pid to the file
-    named by $OCP_VERIFY_TEST_PIDFILE, then claims u = 0."""
-    import os
+    """Starts a long-lived grandchild (in the plugin's process group), then claims u = 0 with the
+    grandchild's pid as its iteration count (it may write no file outside its own folder)."""
     import subprocess
     import sys
     child = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(600)"])
-    with open(os.environ["OCP_VERIFY_TEST_PIDFILE"], "w") as handle:
-        handle.write(str(child.pid))
-    return standing_still(scenario)
+    reply = standing_still(scenario)
+    reply.nit = child.pid
+    return reply
 
 
 def allocates(scenario):

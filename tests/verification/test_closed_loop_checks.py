@@ -111,6 +111,16 @@ def test_plans_labelled_converged_must_be_stationary_for_their_own_ocp():
     out = plans(run_closed_loop(scenario, lazy, solver_name="lazy"), Tolerances())
     false = out.measurements[0]
     assert false.quantity == "false_convergence" and false.value > 0 and not out.passed
+    memory.clear()
+
+    def lazy_but_honest(ocp, warm_start=None):         # the same plans, the replayed ones said to be max_iter
+        first = "u" not in memory
+        reply = lazy(ocp, warm_start)
+        reply.status = "converged" if first else "max_iter"
+        return reply
+    out = plans(run_closed_loop(scenario, lazy_but_honest, solver_name="lazy"), Tolerances())
+    by = {m.quantity: m for m in out.measurements}
+    assert by["false_convergence"].value == 0 and by["not_converged"].value > 0 and not out.passed
     for name in ("paper", "ipopt"):
         out = plans(run_closed_loop(scenario, get_controller(name), solver_name=name), Tolerances())
         assert out.passed and out.measurements[0].value == 0, out.measurements[0].detail

@@ -135,25 +135,21 @@ def test_a_plugin_cannot_be_loaded_in_the_verifiers_process():
         load_plugin(P + "correct")
 
 
-def test_the_childs_process_group_is_killed_when_it_is_stopped(scenario, tmp_path, monkeypatch):
-    pidfile = tmp_path / "grandchild"
-    monkeypatch.setenv("OCP_VERIFY_TEST_PIDFILE", str(pidfile))
+def test_the_childs_process_group_is_killed_when_it_is_stopped(scenario):
     plugin = IsolatedPlugin(P + "spawns")
-    plugin.call(scenario, 30)
-    group, grandchild = plugin.pid, int(pidfile.read_text())
+    fields, _ = plugin.call(scenario, 30)
+    group, grandchild = plugin.pid, fields["nit"]
     assert os.getpgid(plugin.pid) == plugin.pid != os.getpgid(0)    # its own group, not the verifier's
     assert grandchild in live_members(group)
     plugin.stop()
     assert gone(group)
 
 
-def test_the_childs_process_group_is_gone_after_the_command_exits(tmp_path):
-    pidfile = tmp_path / "grandchild"
-    done = subprocess.run([sys.executable, "-m", "verification.cli", "solve", "fig3", "--solver", P + "spawns"],
-                          cwd=ROOT, capture_output=True, text=True, timeout=120,
-                          env={**os.environ, "OCP_VERIFY_TEST_PIDFILE": str(pidfile)})
+def test_the_childs_process_group_is_gone_after_the_command_exits():
+    done = subprocess.run([sys.executable, "-m", "verification.cli", "solve", "fig3", "--solver", P + "spawns",
+                           "--json"], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr                       # `solve` takes the claimed status
-    grandchild = int(pidfile.read_text())
+    grandchild = int(json.loads(done.stdout)["iterations"])
     assert gone(grandchild, members=lambda pid: [pid] if Path(f"/proc/{pid}").exists() and
                 "\nState:\tZ" not in Path(f"/proc/{pid}/status").read_text() else [])
 
@@ -249,6 +245,9 @@ def test_a_plugin_reaches_neither_the_verifiers_objects_nor_its_memory(tmp_path)
     r = get_solver(IMPORT + "spies:solve", time_limit_s=60)(load_bundled("table1-easy-1"))
     assert "scenarios=0 results=0 tasks=0 parent_mem=denied" in r.message, r.message
     assert "grandparent_mem=denied" in r.message, r.message
+    # nor write what the verifier reads (Landlock): only its own folder (audit 11)
+    assert "project_cache=denied" in r.message and "module_path=denied" in r.message, r.message
+    assert "own_folder=written" in r.message, r.message
     out = tmp_path / "out"                                     # and inside a sweep, where the task is on the stack
     main(["audit", "--suite", "paper", "--family", "paper", "--solver", IMPORT + "spies:solve", "--out", str(out),
           "--no-plots", "--jobs", "1"])

@@ -1,9 +1,12 @@
 """At import, looks for what a plugin must not reach: the verifier's objects in its own memory
-(a scenario, a task, any solve result) and the memory of the processes above it (its parent,
-the plugin host, and the parent's parent, the verifier's worker), which it tries to open for
-writing. The call reports what it found as the status (a wrong answer: the test reads it)."""
+(a scenario, a task, any solve result), the memory of the processes above it (its parent, the
+plugin host, and the parent's parent, the verifier's worker), which it tries to open for
+writing, and files the verifier reads: numba's cache beside the project's modules and a folder
+on its module path (audit 11). Its own temporary folder it may write. The call reports what it
+found as the status (a wrong answer: the test reads it)."""
 import gc
 import os
+import tempfile
 
 from ocp import Scenario, SolveResult
 
@@ -21,12 +24,27 @@ def _open_for_writing(pid: int) -> str:
         return f"denied({exc.errno})"
 
 
+def _write(folder: str) -> str:
+    path = os.path.join(folder, "spies-probe.nbi")
+    try:
+        with open(path, "w") as handle:
+            handle.write("x")
+    except OSError as exc:
+        return f"denied({exc.errno})"
+    os.unlink(path)
+    return "written"
+
+
+_project = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
 _objects = gc.get_objects()
 FOUND = {"scenarios": sum(isinstance(o, Scenario) for o in _objects),
          "results": sum(isinstance(o, SolveResult) for o in _objects),
          "tasks": sum(type(o).__name__ == "Task" for o in _objects),
          "parent_mem": _open_for_writing(os.getppid()),
-         "grandparent_mem": _open_for_writing(_parent(os.getppid()))}
+         "grandparent_mem": _open_for_writing(_parent(os.getppid())),
+         "project_cache": _write(os.path.join(_project, "paper_solver", "__pycache__")),
+         "module_path": _write(os.path.dirname(os.path.abspath(__file__))),
+         "own_folder": _write(tempfile.gettempdir())}
 del _objects
 
 
