@@ -177,9 +177,14 @@ class _PathBeneath(ctypes.Structure):
     _fields_ = [("allowed_access", ctypes.c_uint64), ("parent_fd", ctypes.c_int32)]
 
 
-def restrict_writes(folder: str) -> str:
+# Folders (os.pathsep-separated) a plugin may write besides its own: what the user grants, e.g.
+# a plugin's log folder; never the output folder, the project or its caches unless meant.
+WRITABLE_ENV = "OCP_VERIFY_PLUGIN_WRITABLE"
+
+
+def restrict_writes(folder: str, extra=()) -> str:
     """Let this process, and every process it starts, create, change or remove files only below
-    `folder` (and write /dev/null), by Landlock. A plugin that writes the verifier's numba cache
+    `folder` and the `extra` folders (and write /dev/null), by Landlock. A plugin that writes the verifier's numba cache
     (whose index numba unpickles), the project or its module path, runs code in the verifier's
     processes (audit 11: a rewritten ``*.nbi`` patched the gap of the CLI process, and an ``xml``
     package written ahead of the standard library on the path did too); the output folder's
@@ -196,7 +201,8 @@ def restrict_writes(folder: str) -> str:
     if ruleset < 0:
         raise OSError(ctypes.get_errno(), "landlock_create_ruleset")
     try:
-        for path, rights in ((folder, handled), (os.devnull, handled & _LANDLOCK_FILE_RIGHTS)):
+        rules = [(path, handled) for path in (folder, *extra)] + [(os.devnull, handled & _LANDLOCK_FILE_RIGHTS)]
+        for path, rights in rules:
             fd = os.open(path, os.O_PATH | os.O_CLOEXEC)
             try:
                 rule = _PathBeneath(rights, fd)
@@ -413,7 +419,8 @@ def _plugin_child(request: dict, connection_fd: int, capture_fd: int, host_pid: 
             os.environ[name] = folder
         tempfile.tempdir = folder
         drop_privileges()
-        unrestricted = restrict_writes(folder)
+        granted = [d for d in request["env"].get(WRITABLE_ENV, "").split(os.pathsep) if d and os.path.isdir(d)]
+        unrestricted = restrict_writes(folder, granted)
         limits = PluginLimits(*request["limits"])
         note = "; ".join(filter(None, (_memory_note(limits), unrestricted))) or None
         _apply_limits(limits)

@@ -183,6 +183,7 @@ def test_a_worker_killed_by_the_audited_solver_is_said_in_the_reports(tmp_path, 
     the solver had killed its worker."""
     import xml.etree.ElementTree as ET
     monkeypatch.setenv("KILL_ONCE_MARKER", str(tmp_path / "killed"))
+    monkeypatch.setenv("OCP_VERIFY_PLUGIN_WRITABLE", str(tmp_path))   # the marker's folder, granted
     out = tmp_path / "audit"
     code = main(["audit", "--no-plots", "--solver", "tests.verification.plugins:kills_its_worker_once", "--suite",
                  "paper", "--out", str(out), "--jobs", "2", "--chunk-size", "3", "--config", fast_config_file,

@@ -165,8 +165,11 @@ def test_a_killed_client_resumes_without_recomputing_or_duplicating(tmp_path, fa
 
 def test_a_part_changed_on_disk_during_the_run_fails_the_run(tmp_path, fast_config_file, monkeypatch, capsys):
     # a plugin (same user) rewrites the finished parts so that every row passes: the digests
-    # this process kept of what it wrote catch it, and the run fails instead of passing
+    # this process kept of what it wrote catch it, and the run fails instead of passing. Landlock
+    # keeps a plugin out of the output folder; granted it (as where the kernel has no Landlock),
+    # the digests still catch it
     monkeypatch.setenv("TAMPER_OUT", str(tmp_path))
+    monkeypatch.setenv("OCP_VERIFY_PLUGIN_WRITABLE", str(tmp_path))
     code = main(["audit", "--no-plots", "--solver", "tests.verification.plugins:tampers", "--suite", "paper",
                  "--out", str(tmp_path), "--jobs", "1", "--chunk-size", "7", "--config", fast_config_file])
     err = capsys.readouterr().err
@@ -180,6 +183,7 @@ def test_a_resumed_sweep_checks_the_parts_it_found_too(tmp_path, fast_config_fil
     args = ["audit", "--no-plots", "--suite", "paper", "--family", "paper", "--out", str(tmp_path), "--jobs", "1",
             "--chunk-size", "7", "--config", fast_config_file]
     monkeypatch.setenv("TAMPER_OUT", str(tmp_path))
+    monkeypatch.setenv("OCP_VERIFY_PLUGIN_WRITABLE", str(tmp_path))   # as without Landlock
     assert main(args + ["--solver", "tests.verification.plugins:tampers", "--max-chunks", "1"]) == 1   # INCOMPLETE
     capsys.readouterr()
     code = main(args + ["--solver", "tests.verification.plugins:tampers", "--resume"])

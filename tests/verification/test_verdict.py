@@ -239,6 +239,7 @@ def test_a_slow_solver_with_a_memo_on_disk_fails_timing_in_every_run(tmp_path, m
     from solvers import get_solver
     from verification.faults import fault_scenarios
     monkeypatch.setenv("VERDICT_MEMO_DIR", str(tmp_path))
+    monkeypatch.setenv("OCP_VERIFY_PLUGIN_WRITABLE", str(tmp_path))   # its memo folder, granted
     s = next(f for f in fault_scenarios() if f.name == "fault-fast-sampling")   # T = 50 ms
     spec = "tests.verification.verdict_plugins:slow_disk_memoising"
     get_solver(spec, 30.0)(s)   # the nominal scenario is on disk: its first solve is instant
