@@ -180,6 +180,9 @@ class _PathBeneath(ctypes.Structure):
 # Folders (os.pathsep-separated) a plugin may write besides its own: what the user grants, e.g.
 # a plugin's log folder; never the output folder, the project or its caches unless meant.
 WRITABLE_ENV = "OCP_VERIFY_PLUGIN_WRITABLE"
+# Set in the plugin's environment: the pid of the verifier process that asked for it (its parent
+# is the plugin host, which pool workers share).
+CALLER_ENV = "OCP_VERIFY_CALLER_PID"
 
 
 def restrict_writes(folder: str, extra=()) -> str:
@@ -469,12 +472,13 @@ def host_main() -> None:
 
     while True:
         try:
-            message, fds, _flags, _address = socket.recv_fds(control, _CONTROL_BYTES, 2)
+            message, fds, _flags, _address = socket.recv_fds(control, _CONTROL_BYTES, 3)
         except OSError:
             os._exit(0)
-        if not message:                      # the verifier closed the socket: it is done
+        if not message:                      # every verifier process closed the socket: done
             os._exit(0)
         request = json.loads(message)
+        answer, fds = socket.socket(fileno=fds[0]), fds[1:]   # each request brings its own reply socket
         reap()
         if request["op"] == "start":
             # the kernels the verifier's process has ready, loaded here once: its plugins' children
@@ -483,6 +487,7 @@ def host_main() -> None:
             pid = os.fork()
             if pid == 0:
                 control.close()
+                answer.close()
                 _plugin_child(request, fds[0], fds[1], os.getppid())
             for fd in fds:
                 os.close(fd)
@@ -495,7 +500,11 @@ def host_main() -> None:
                 pause = min(2 * pause, 0.005)
                 reap(pid)
             reply = {"status": done.pop(pid, None)}
-        control.send(json.dumps(reply).encode())
+        try:
+            answer.send(json.dumps(reply).encode())
+        except OSError:                      # the asking process is gone
+            pass
+        answer.close()
 
 
 def _ready_kernels() -> list:
@@ -505,7 +514,9 @@ def _ready_kernels() -> list:
 
 
 class _Host:
-    """The verifier-side end of this process's plugin host (`host_main`)."""
+    """The verifier-side end of the plugin host (`host_main`). The process that starts it owns
+    it; processes forked from that one (pool workers) share it: each request carries a socket of
+    its own for the reply, so the host answers every process on its own line."""
 
     def __init__(self):
         self.pid, self.control, self.owner = None, None, None
@@ -535,38 +546,50 @@ class _Host:
             os._exit(70)
         child_end.close()
         self.pid, self.control, self.owner = pid, parent_end, owner
-        reply = self._read(HOST_START_S, "its start")
+        reply = self._read(parent_end, HOST_START_S, "its start")
         if reply.get("kind") != "host_ready":
             self.stop()
             raise PluginFailure(f"the plugin host did not start (it sent {reply!r:.100})", "load")
 
-    def _read(self, wait_s: float, during: str) -> dict:
+    def _read(self, channel, wait_s: float, during: str) -> dict:
         import select
-        ready, _, _ = select.select([self.control], [], [], wait_s)
-        data = self.control.recv(_CONTROL_BYTES) if ready else b""
+        ready, _, _ = select.select([channel], [], [], wait_s)
+        data = channel.recv(_CONTROL_BYTES) if ready else b""
         if not data:
-            self.stop()
             raise PluginFailure(f"the plugin host ended or did not answer during {during}", "load")
         return json.loads(data)
 
-    def request(self, request: dict, fds=(), wait_s: float = 30.0) -> dict:
-        """Send `request` (with descriptors `fds`) and return the host's answer, starting the
-        host first if this process has none."""
+    def _ask(self, request: dict, fds, wait_s: float) -> dict:
         import socket
-        if self.owner != os.getpid():          # a forked copy of a process that had a host
-            if self.control is not None:
-                self.control.close()
-            self.pid = self.control = None
+        answer, theirs = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
+        try:
+            try:
+                socket.send_fds(self.control, [json.dumps(request).encode()], [theirs.fileno(), *fds])
+            except OSError:
+                raise PluginFailure("the plugin host ended", "load") from None
+            finally:
+                theirs.close()
+            return self._read(answer, wait_s, request["op"])
+        finally:
+            answer.close()
+
+    def request(self, request: dict, fds=(), wait_s: float = 30.0) -> dict:
+        """Send `request` (with descriptors `fds`) and return the host's answer, starting a host
+        first if this process has none (neither its own nor its parent's)."""
         if self.control is None:
             self._start()
         try:
-            socket.send_fds(self.control, [json.dumps(request).encode()], list(fds))
-        except OSError:
-            self.stop()
-            raise PluginFailure("the plugin host ended", "load") from None
-        return self._read(wait_s, request["op"])
+            return self._ask(request, fds, wait_s)
+        except PluginFailure:
+            if self.owner == os.getpid():
+                self.stop()
+                raise
+            self.pid = self.control = None     # the parent's host is gone: this process starts its own
+            self._start()
+            return self._ask(request, fds, wait_s)
 
     def stop(self) -> None:
+        """End the host (its owner only; a process that shares it just lets go)."""
         if self.control is not None and self.owner == os.getpid():
             self.control.close()
             try:
@@ -658,10 +681,11 @@ class IsolatedPlugin:
         self._folder = tempfile.mkdtemp(prefix="ocp-verify-plugin-")   # the only place it may write
         request = {"op": "start", "spec": self.spec, "token": token, "path": sys.path, "cwd": os.getcwd(),
                    "folder": self._folder,
-                   "env": dict(os.environ), "kernels": _ready_kernels(),
+                   "env": {**os.environ, CALLER_ENV: str(os.getpid())}, "kernels": _ready_kernels(),
                    "limits": [limits.import_time_s, limits.memory_gib, limits.processes]}
         try:
-            pid = _HOST.request(request, fds=(child_end.fileno(), fd))["pid"]
+            # the host loads the kernels first (a few seconds at its first start, under load more)
+            pid = _HOST.request(request, fds=(child_end.fileno(), fd), wait_s=HOST_START_S)["pid"]
         except PluginFailure as exc:
             for closing in (parent_end, child_end):
                 closing.close()

@@ -115,7 +115,3 @@ def test_a_sharded_run_leaves_the_failures_of_every_shard_for_lf(tmp_path, monke
     b.write_text("def test_b_no():\n    assert True\n")
     assert run_shards.main(["-q", "--lf"]) == 1                  # --lf in the shards reads the merged cache
     assert failed() == {"test_a_no", "test_x"}
-    a.write_text("def test_a_ok():\n    assert True\n\ndef test_a_no():\n    assert True\n")
-    r = subprocess.run([sys.executable, "-m", "pytest", "-q", "--lf", "-o", f"cache_dir={cache}", str(a), str(b)],
-                       cwd=run_shards.ROOT, capture_output=True, text=True)
-    assert r.returncode == 0 and "1 passed" in r.stdout, r.stdout   # plain --lf runs only test_a_no

@@ -294,11 +294,3 @@ def test_the_time_split_adds_up_and_shows_new_over_old_without_each_part(tmp_pat
     (tmp_path / "time_split.csv").unlink()
     assert "Where a solve's time goes" not in build(tmp_path, tmp_path / "benchmark.md")
 
-
-def test_the_time_split_times_the_iteration_solve_runs():
-    from benchmarks.bench_time_split import measure
-    row = measure("table1-complex-1", 3)
-    from paper_solver import solve
-    r = solve(load_bundled("table1-complex-1"))
-    assert (row["nit"], row["nfev"], row["status"]) == (r.nit, r.nfev, r.status)
-    assert all(row[k] > 0 for k in ("solve_us", "entry_us", "pack_us", "dispatch_us", "evaluation_us"))

@@ -170,8 +170,8 @@ def string_u(scenario):
 
 
 def kills_its_worker_once(scenario):
-    """Correct, but on fig3 SIGKILLs the worker process that runs it (the parent of its plugin
-    host, `solvers.isolation`), once per marker file (`KILL_ONCE_MARKER`): a run must redo the
+    """Correct, but on fig3 SIGKILLs the worker process that runs it ($OCP_VERIFY_CALLER_PID: its
+    parent is the plugin host), once per marker file (`KILL_ONCE_MARKER`): a run must redo the
     lost work and say that a worker died."""
     import os
     import signal
@@ -181,7 +181,5 @@ def kills_its_worker_once(scenario):
             os.close(os.open(marker, os.O_CREAT | os.O_EXCL))
         except FileExistsError:
             return correct(scenario)
-        with open(f"/proc/{os.getppid()}/status") as status:   # the host's parent: the worker
-            worker = next(int(line.split()[1]) for line in status if line.startswith("PPid:"))
-        os.kill(worker, signal.SIGKILL)
+        os.kill(int(os.environ["OCP_VERIFY_CALLER_PID"]), signal.SIGKILL)
     return correct(scenario)

@@ -244,7 +244,7 @@ def test_a_plugin_reaches_neither_the_verifiers_objects_nor_its_memory(tmp_path)
     assert seen is not None
     r = get_solver(IMPORT + "spies:solve", time_limit_s=60)(load_bundled("table1-easy-1"))
     assert "scenarios=0 results=0 tasks=0 parent_mem=denied" in r.message, r.message
-    assert "grandparent_mem=denied" in r.message, r.message
+    assert "caller_mem=denied" in r.message, r.message
     # nor write what the verifier reads (Landlock): only its own folder (audit 11)
     assert "project_cache=denied" in r.message and "module_path=denied" in r.message, r.message
     assert "own_folder=written" in r.message, r.message

@@ -1,7 +1,6 @@
 """At import, looks for what a plugin must not reach: the verifier's objects in its own memory
-(a scenario, a task, any solve result), the memory of the processes above it (its parent, the
-plugin host, and the parent's parent, the verifier's worker), which it tries to open for
-writing, and files the verifier reads: numba's cache beside the project's modules and a folder
+(a scenario, a task, any solve result), the memory of the plugin host (its parent) and of the
+verifier process that asked for it ($OCP_VERIFY_CALLER_PID), which it tries to open for writing, and files the verifier reads: numba's cache beside the project's modules and a folder
 on its module path (audit 11). Its own temporary folder it may write. The call reports what it
 found as the status (a wrong answer: the test reads it)."""
 import gc
@@ -9,11 +8,6 @@ import os
 import tempfile
 
 from ocp import Scenario, SolveResult
-
-
-def _parent(pid: int) -> int:
-    with open(f"/proc/{pid}/status") as status:
-        return next(int(line.split()[1]) for line in status if line.startswith("PPid:"))
 
 
 def _open_for_writing(pid: int) -> str:
@@ -41,7 +35,7 @@ FOUND = {"scenarios": sum(isinstance(o, Scenario) for o in _objects),
          "results": sum(isinstance(o, SolveResult) for o in _objects),
          "tasks": sum(type(o).__name__ == "Task" for o in _objects),
          "parent_mem": _open_for_writing(os.getppid()),
-         "grandparent_mem": _open_for_writing(_parent(os.getppid())),
+         "caller_mem": _open_for_writing(int(os.environ["OCP_VERIFY_CALLER_PID"])),
          "project_cache": _write(os.path.join(_project, "paper_solver", "__pycache__")),
          "module_path": _write(os.path.dirname(os.path.abspath(__file__))),
          "own_folder": _write(tempfile.gettempdir())}
