@@ -112,6 +112,25 @@ def test_a_sharded_run_leaves_the_failures_of_every_shard_for_lf(tmp_path, monke
     def failed():
         return {k.split("::")[-1] for k in json.loads((cache / "v" / "cache" / "lastfailed").read_text())}
     assert failed() == {"test_a_no", "test_b_no", "test_x"}    # both shards' failures, not the last one's
-    b.write_text("def test_b_no():\n    assert True\n")
-    assert run_shards.main(["-q", "--lf"]) == 1                  # --lf in the shards reads the merged cache
-    assert failed() == {"test_a_no", "test_x"}
+
+
+def test_merging_keeps_what_no_shard_ran_and_drops_what_a_shard_fixed(tmp_path, monkeypatch):
+    cache = tmp_path / "project_cache"
+    monkeypatch.setattr(run_shards, "CACHE", cache)
+    (cache / "v" / "cache").mkdir(parents=True)
+    (cache / "v" / "cache" / "lastfailed").write_text(json.dumps({"f.py::fixed": True, "g.py::elsewhere": True,
+                                                                  "h.py": True}))
+    shards = []
+    for number, (failed, ids) in enumerate([({"f.py::new": True}, ["f.py::fixed", "f.py::new"]),
+                                            ({"g.py::elsewhere": True}, ["k.py::ok"])]):
+        shard = tmp_path / f"shard{number}"
+        run_shards.seed_cache(shard)                                   # each starts with the project's
+        assert json.loads((shard / "v" / "cache" / "lastfailed").read_text())["f.py::fixed"]
+        seeded = json.loads((shard / "v" / "cache" / "lastfailed").read_text())
+        seeded.pop("f.py::fixed") if "f.py::fixed" in ids else None   # pytest drops what passed
+        if number == 0:
+            seeded.pop("h.py")                                         # a collection error fixed
+        (shard / "v" / "cache" / "lastfailed").write_text(json.dumps({**seeded, **failed}))
+        (shard / "v" / "cache" / "nodeids").write_text(json.dumps(ids))
+        shards.append(shard)
+    assert set(run_shards.merge_caches(shards)) == {"f.py::new", "g.py::elsewhere"}

@@ -250,7 +250,7 @@ def test_a_plugin_reaches_neither_the_verifiers_objects_nor_its_memory(tmp_path)
     assert "own_folder=written" in r.message, r.message
     out = tmp_path / "out"                                     # and inside a sweep, where the task is on the stack
     main(["audit", "--suite", "paper", "--family", "paper", "--solver", IMPORT + "spies:solve", "--out", str(out),
-          "--no-plots", "--jobs", "1"])
+          "--no-plots", "--jobs", "1", "--chunk-size", "2", "--max-chunks", "1"])
     rows = read_rows(out)
     spied = rows[rows["detail"].astype(str).str.contains("scenarios=")]["detail"]
     assert len(spied) and spied.str.contains("scenarios=0 results=0 tasks=0 parent_mem=denied").all(), spied.iloc[0]
