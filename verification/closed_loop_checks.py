@@ -58,8 +58,9 @@ def safety(run, m: dict) -> CheckOutcome:
 
 
 def plans(run, tol: Tolerances) -> CheckOutcome:
-    """Every applied plan the controller labelled converged passes `checks.kkt_paper` for the OCP
-    it was made for; how many did not (tolerance 0), where, and the worst ||gamma||_inf."""
+    """Every applied plan converged (`not_converged`, tolerance 0: fallbacks are safety's) and
+    every one labelled converged passes `checks.kkt_paper` for the OCP it was made for
+    (`false_convergence`, tolerance 0, with where); the worst ||gamma||_inf informational."""
     out = CheckOutcome("closed_loop_plans", run.solver)
     claimed = [p for p in run.plans if p.status == "converged" and not p.fallback]
     false, worst = [], 0.0
