@@ -101,7 +101,7 @@ def main(argv=None) -> int:
               f"({plan['line_search_repeats']} alternating repeats)")
         bench_line_search.run(out_dir, plan["line_search_repeats"])
     if "time_split" not in args.skip:
-        print(f"issue 15: where a solve's time goes ({plan['split_repeats']} alternating rounds of five timers)")
+        print(f"issue 15: where a solve's time goes ({plan['split_repeats']} rounds of solve and its entry point)")
         bench_time_split.run(out_dir, plan["split_repeats"])
     if "directions" not in args.skip:
         print(f"issue 15: the directions of Sec. III-C over suite 'default' ({plan['direction_copies']} perturbed "

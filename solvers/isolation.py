@@ -2,8 +2,8 @@
 
 A plugin (``MODULE:ATTR``) is user code: it may hang, crash the interpreter, leak, print, exit or
 patch the verifier. Its module is imported and called only in a process of its own, which the
-plugin host (`host_main`, ``python -m solvers.plugin_host``: a fresh interpreter, one per verifier
-process that runs plugins) forks for it: so it holds a copy of the host's memory, never the
+plugin host (`host_main`, ``python -m solvers.plugin_host``: a fresh interpreter, one per process
+tree that runs plugins, shared by the pool workers forked after it) forks for it: so it holds a copy of the host's memory, never the
 verifier's (the task, the scenario before it is sent, references, best-known answers; audit 10: a
 fork of the worker read them). The verifier's processes never import a plugin, and read only
 plain JSON back from it (never a pickle, which could run the plugin's code on unpickling); they
@@ -31,6 +31,7 @@ from __future__ import annotations
 import atexit
 import ctypes
 import fcntl
+import functools
 import importlib
 import json
 import math
@@ -109,14 +110,16 @@ def current_limits() -> PluginLimits:
 # -- the child ----------------------------------------------------------------------------------
 
 
+@functools.lru_cache(maxsize=1)
+def _libc():
+    """This process's C library (loaded once: a plugin's start makes some seventy calls to it)."""
+    return ctypes.CDLL(None, use_errno=True)
+
+
 def _die_with_parent(parent_pid: int) -> None:
     """SIGKILL this process when the thread that forked it ends (Linux only; elsewhere a no-op)."""
     if sys.platform.startswith("linux"):
-        try:
-            libc = ctypes.CDLL(None, use_errno=True)
-            libc.prctl(1, signal.SIGKILL, 0, 0, 0)  # 1 = PR_SET_PDEATHSIG
-        except (OSError, AttributeError):
-            pass
+        _prctl(1, signal.SIGKILL, 0, 0, 0)  # 1 = PR_SET_PDEATHSIG
     if os.getppid() != parent_pid:  # the parent died before prctl took effect
         os._exit(1)
 
@@ -124,7 +127,7 @@ def _die_with_parent(parent_pid: int) -> None:
 def _prctl(*args: int) -> int:
     """libc's prctl (Linux); -1 where it is not there."""
     try:
-        return ctypes.CDLL(None, use_errno=True).prctl(*args)
+        return _libc().prctl(*args)
     except (OSError, AttributeError):
         return -1
 
@@ -158,8 +161,7 @@ def drop_privileges() -> None:
         _prctl(24, cap, 0, 0, 0)            # PR_CAPBSET_DROP (needs CAP_SETPCAP: first)
     _prctl(47, 4, 0, 0, 0)                  # PR_CAP_AMBIENT, PR_CAP_AMBIENT_CLEAR_ALL
     try:
-        libc = ctypes.CDLL(None, use_errno=True)
-        libc.capset(ctypes.byref(_CapHeader(0x20080522, 0)), (_CapData * 2)())   # version 3: all sets empty
+        _libc().capset(ctypes.byref(_CapHeader(0x20080522, 0)), (_CapData * 2)())   # version 3: all sets empty
     except (OSError, AttributeError):
         pass
 
@@ -194,7 +196,7 @@ def restrict_writes(folder: str, extra=()) -> str:
     store could be edited as well. Returns how it went, in words, for the load note."""
     if not sys.platform.startswith("linux"):
         return "no Landlock off Linux: writes are not restricted"
-    libc = ctypes.CDLL(None, use_errno=True)
+    libc = _libc()
     abi = libc.syscall(_SYS_LANDLOCK_CREATE_RULESET, None, ctypes.c_size_t(0), ctypes.c_uint32(1))
     if abi < 1:
         return "this kernel has no Landlock: writes are not restricted"
@@ -383,8 +385,8 @@ def _serve(spec: str, connection, token: int, load_note: str | None = None) -> N
                       reason=f"the result cannot be sent back: {type(exc).__name__}: {exc}"))
 
 
-# The plugin host (`solvers.plugin_host`): a fresh interpreter, one per verifier process that
-# runs plugins, started on first need. It never runs a plugin itself; it forks a child for each,
+# The plugin host (`solvers.plugin_host`): a fresh interpreter, started on first need by a
+# verifier process that runs plugins and shared by the processes forked from it afterwards. It never runs a plugin itself; it forks a child for each,
 # so a plugin's process holds a copy of the host's memory (numpy, the project's modules), never
 # of the verifier's (its task, the scenario before it is sent, references, best-known answers).
 HOST_FD = 3              # the host's control socket; a plugin child's connection
