@@ -182,6 +182,11 @@ class _PathBeneath(ctypes.Structure):
 # Folders (os.pathsep-separated) a plugin may write besides its own: what the user grants, e.g.
 # a plugin's log folder; never the output folder, the project or its caches unless meant.
 WRITABLE_ENV = "OCP_VERIFY_PLUGIN_WRITABLE"
+# Folders (os.pathsep-separated) searched for plugin modules before the verifier's module path, in
+# the plugin's process only (`ocp-verify --plugin-path`): a plugin's folder put on PYTHONPATH is
+# searched by the verifier's own interpreter too, so a module beside the plugin (an `xml/`, a
+# `json.py`) would run in the verifier before any check.
+PLUGIN_PATH_ENV = "OCP_VERIFY_PLUGIN_PATH"
 # Set in the plugin's environment: the pid of the verifier process that asked for it (its parent
 # is the plugin host, which pool workers share).
 CALLER_ENV = "OCP_VERIFY_CALLER_PID"
@@ -330,6 +335,13 @@ def load_plugin(spec: str) -> Callable:
     module_name, attr = parse_plugin_spec(spec)
     try:
         module = importlib.import_module(module_name)
+    except ModuleNotFoundError as exc:   # where it was looked for, and how to add a folder
+        if exc.name != module_name.split(".")[0]:
+            raise SolverSpecError(f"cannot import module {module_name!r}: {type(exc).__name__}: {exc}") from None
+        where = os.environ.get(PLUGIN_PATH_ENV, "").split(os.pathsep)
+        raise SolverSpecError(f"cannot import module {module_name!r}: no module named {exc.name!r} on the plugin "
+                              f"path {[d for d in where if d]} nor the verifier's module path; give its folder "
+                              "with --plugin-path DIR") from None
     except Exception as exc:  # any import failure of user code is a usage error here
         raise SolverSpecError(f"cannot import module {module_name!r}: {type(exc).__name__}: {exc}") from None
     try:
@@ -413,9 +425,10 @@ def _plugin_child(request: dict, connection_fd: int, capture_fd: int, host_pid: 
         sys.stdout = open(1, "w", buffering=1, encoding="utf-8", errors="backslashreplace", closefd=False)
         sys.stderr = open(2, "w", buffering=1, encoding="utf-8", errors="backslashreplace", closefd=False)
         sys.stdin = open(0, "r", closefd=False)
-        # the verifier's module path, working directory and environment at the call, as a fork had
-        # them; temporary files (and numba's cache of the plugin's own code) in its own folder
-        sys.path[:] = request["path"]
+        # the verifier's module path (after the plugin path), working directory and environment at
+        # the call, as a fork had them; temporary files (and numba's cache of the plugin's own code) in its own folder
+        plugin_path = [d for d in request["env"].get(PLUGIN_PATH_ENV, "").split(os.pathsep) if d]
+        sys.path[:] = plugin_path + request["path"]
         os.chdir(request["cwd"])
         os.environ.clear()
         os.environ.update(request["env"])

@@ -324,6 +324,9 @@ def build_parser() -> argparse.ArgumentParser:
         release = "unknown"
     parser = OneLineParser(prog="ocp-verify", description=__doc__)
     parser.add_argument("--version", action="version", version=f"ocp-verify {release}")
+    parser.add_argument("--plugin-path", action="append", metavar="DIR",
+                        help="a folder of plugin modules (MODULE:ATTR solvers), searched in the plugin's own "
+                             "process only, never by the verifier (unlike PYTHONPATH); repeatable")
     sub = parser.add_subparsers(dest="command", required=True)
     sub.add_parser("scenarios", help="list the bundled scenarios").set_defaults(func=cmd_scenarios)
     p = sub.add_parser("solve", help="solve one scenario file (or bundled scenario name)")
@@ -377,6 +380,16 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _share_plugin_path(folders) -> None:
+    """The ``--plugin-path`` folders, absolute, ahead of any already in the environment: the
+    plugin processes of this command (and of the workers it starts) read them from there."""
+    if folders:
+        from solvers.isolation import PLUGIN_PATH_ENV
+        given = [os.path.abspath(folder) for folder in folders]
+        os.environ[PLUGIN_PATH_ENV] = os.pathsep.join(given + [d for d in os.environ.get(PLUGIN_PATH_ENV, "").split(
+            os.pathsep) if d])
+
+
 def main(argv=None) -> int:
     from solvers.isolation import protect_process, stop_all
     protect_process()   # the judge's memory: out of reach of the plugins it starts (not dumpable)
@@ -385,6 +398,7 @@ def main(argv=None) -> int:
     args.command_line = shlex.join(["ocp-verify", *(sys.argv[1:] if argv is None else argv)])
     try:
         check_arguments(args)  # numbers and --out, before any work (verification.validate)
+        _share_plugin_path(args.plugin_path)
         return args.func(args)
     except (ScenarioError, UsageError, BadArgument) as exc:
         print(f"ocp-verify: error: {exc}", file=sys.stderr)

@@ -2,7 +2,7 @@
 
 `check_arguments` looks at every option a command has (``--out``, ``--seed``, ``--jobs``,
 ``--chunk-size``, ``--max-chunks``, ``--connect-timeout``, ``--steps``, ``--replan-every``,
-``--budget-ms``, ``--random-motion``) and raises `BadArgument` with a one-line message for a value
+``--budget-ms``, ``--random-motion``, ``--plugin-path``) and raises `BadArgument` with a one-line message for a value
 that would otherwise fail later with a traceback, or silently mean something else.
 `OneLineParser` makes argparse's own errors (a missing argument, an unknown choice, ``--jobs x``)
 one line as well.
@@ -88,6 +88,15 @@ def check_out(value: str, flag: str = "--out") -> None:
         raise BadArgument(f"{flag} {value}: {existing} is not writable")
 
 
+def check_plugin_folder(folder: str) -> None:
+    """A ``--plugin-path`` value: an existing folder, and no separator inside (the folders travel
+    joined by os.pathsep in the plugin's environment)."""
+    if not folder or os.pathsep in folder:
+        raise BadArgument(f"--plugin-path {folder!r}: one folder per option, without {os.pathsep!r}")
+    if not os.path.isdir(folder):
+        raise BadArgument(f"--plugin-path {folder!r}: not a folder")
+
+
 def _integer(flag: str, value, low: int, high: int) -> None:
     if value is not None and value < low:
         raise BadArgument(f"{flag} must be >= {low}, got {value}")
@@ -113,5 +122,7 @@ def check_arguments(args: argparse.Namespace) -> None:
     _integer("--replan-every", get("replan_every"), 1, MAX_CLOSED_LOOP_STEPS)
     _number("--connect-timeout", get("connect_timeout"), MAX_CONNECT_TIMEOUT_S)
     _number("--budget-ms", get("budget_ms"), 1e9)
+    for folder in get("plugin_path") or ():
+        check_plugin_folder(folder)
     if get("out") is not None:
         check_out(args.out)

@@ -254,3 +254,33 @@ def test_a_plugin_reaches_neither_the_verifiers_objects_nor_its_memory(tmp_path)
     rows = read_rows(out)
     spied = rows[rows["detail"].astype(str).str.contains("scenarios=")]["detail"]
     assert len(spied) and spied.str.contains("scenarios=0 results=0 tasks=0 parent_mem=denied").all(), spied.iloc[0]
+
+
+def test_plugin_path_folders_are_searched_by_the_plugin_only(tmp_path):
+    """A module beside the plugin (here a `json.py` that raises) is imported by the verifier when
+    the folder is on PYTHONPATH, and never with --plugin-path, where the plugin still loads."""
+    (tmp_path / "beside_json.py").write_text("from paper_solver import solve\n")
+    (tmp_path / "json.py").write_text("raise ImportError('the verifier imported a module beside the plugin')\n")
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    solve = ["solve", "table1-easy-1", "--solver", "beside_json:solve", "--json"]
+    on_path = subprocess.run([sys.executable, "-m", "verification.cli", *solve], cwd=ROOT, capture_output=True,
+                             text=True, timeout=120, env={**env, "PYTHONPATH": str(tmp_path)})
+    assert on_path.returncode != 0 and "the verifier imported a module beside the plugin" in on_path.stderr
+    given = subprocess.run([sys.executable, "-m", "verification.cli", "--plugin-path", str(tmp_path), *solve],
+                           cwd=ROOT, capture_output=True, text=True, timeout=120, env=env)
+    assert given.returncode == 0, given.stderr
+    assert json.loads(given.stdout)["status"] == "converged"
+
+
+def test_a_plugin_path_that_is_not_a_folder_is_a_usage_error(tmp_path, capsys):
+    missing = tmp_path / "nowhere"
+    assert main(["--plugin-path", str(missing), "solve", "fig3", "--solver", "beside:solve"]) == 2
+    assert capsys.readouterr().err.strip() == f"ocp-verify: error: --plugin-path {str(missing)!r}: not a folder"
+
+
+def test_a_plugin_module_found_nowhere_names_the_plugin_path_it_searched(tmp_path, capsys, monkeypatch):
+    monkeypatch.setenv(isolation.PLUGIN_PATH_ENV, "")   # main() sets it; restored after the test
+    assert main(["--plugin-path", str(tmp_path), "solve", "fig3", "--solver", "no_such_plugin_module:solve"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert f"no module named 'no_such_plugin_module' on the plugin path [{str(tmp_path)!r}]" in err
+    assert err.endswith("give its folder with --plugin-path DIR") and "\n" not in err
