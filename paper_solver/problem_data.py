@@ -26,6 +26,7 @@ from numba.extending import intrinsic
 
 from ocp import Scenario
 from ocp.models import MODELS, get_model
+from ocp.models.base import position_state
 
 from .model_dispatch import model_tag
 
@@ -33,6 +34,7 @@ MISSION_CODES = {"move_along_axis": 0, "follow_trajectory": 1, "reach_point": 2}
 POLYLINE = 3   # Mission 2 along waypoints (SPEC §1.4 extension): its own code, the axis-1 code 1 untouched
 ELLIPSOID, WALL = 0, 1
 _ELLIPSOID_CODE, _WALL_CODE = float(ELLIPSOID), float(WALL)  # as `numbers` holds them: one type, a faster np.array
+_INF = float("inf")
 
 
 def variants() -> tuple[tuple[str, int], ...]:
@@ -103,19 +105,21 @@ def pack(scenario: Scenario) -> tuple:
     (N each), then the Mission 2 waypoint times (n_waypoints) and points (n_waypoints·p).
     """
     v, m = scenario.vehicle, scenario.mission
-    p, K, dt = len(v.x0), scenario.horizon, scenario.dt
-    spec = v.spec
+    x0 = v.x0
+    p = len(x0)
+    spec = get_model(v.model)
     n, n_controls, speed_in_control, slots, effort = _model(v.model, p, id(spec))
     prm = spec.params(v)
     weights = m.weights
     if m.type == "move_along_axis" and len(weights) != p:  # [a1, a2]: a2 for every transverse axis
         weights = weights[:1] + weights[1:2] * (p - 1)
-    inf = float("inf")
     n_speed = len(slots)
-    numbers = [*spec.initial_state(v).tolist(), *v.u_min, *v.u_max, *weights,
-               *(m.target if m.target is not None else (0.0,) * p), *prm, *effort, *slots,
-               *(v.v_min if v.v_min is not None else (-inf,) * n_speed),
-               *(v.v_max if v.v_max is not None else (inf,) * n_speed)]
+    # x(0) is the position itself for most models: no array made and unmade for it
+    numbers = list(x0) if spec.initial_state is position_state else spec.initial_state(v).tolist()
+    for part in (v.u_min, v.u_max, weights, m.target if m.target is not None else (0.0,) * p, prm, effort, slots,
+                 v.v_min if v.v_min is not None else (-_INF,) * n_speed,
+                 v.v_max if v.v_max is not None else (_INF,) * n_speed):
+        numbers += part
     centers, velocities, inv_radii, normals, offsets, inv_scales, kinds = [], [], [], [], [], [], []
     zeros = (0.0,) * p
     for o in scenario.obstacles:
@@ -130,20 +134,22 @@ def pack(scenario: Scenario) -> tuple:
         else:
             centers += o.center
             velocities += o.velocity
-            inv_radii += [1.0 / r for r in o.radii]
+            for r in o.radii:
+                inv_radii.append(1.0 / r)
             normals += zeros
             offsets.append(0.0)
             inv_scales.append(1.0)
             kinds.append(_ELLIPSOID_CODE)
-    numbers += centers + velocities + inv_radii + normals + offsets + inv_scales + kinds
-    start = m.trajectory_start if m.trajectory_start is not None else v.x0[0]
+    for part in (centers, velocities, inv_radii, normals, offsets, inv_scales, kinds):
+        numbers += part
+    start = m.trajectory_start if m.trajectory_start is not None else x0[0]
     code, n_wp = MISSION_CODES[m.type], 0
     if m.waypoints is not None:
         code, n_wp = POLYLINE, len(m.waypoints)
         numbers += [row[0] for row in m.waypoints]
         for row in m.waypoints:
             numbers += row[1:]
-    return (K, float(dt), (0,) * p, (0,) * n, (0,) * n_controls, speed_in_control, code,
+    return (scenario.horizon, float(scenario.dt), (0,) * p, (0,) * n, (0,) * n_controls, speed_in_control, code,
             float(m.desired_speed or 0.0), float(start), float(m.smoothing or 1.0), float(m.control_weight),
             float(v.speed_penalty) if v.speed_limited else 0.0, len(weights), len(kinds), len(prm), n_speed,
             n_wp, np.array(numbers, dtype=np.float64))
