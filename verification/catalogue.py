@@ -4,23 +4,35 @@ from __future__ import annotations
 
 import pandas as pd
 
+from ocp import Scenario
+
 from . import check_registry
-from .faults import CORRECT, FAULTS, fault_scenarios
+from .faults import CLOSED_LOOP, CORRECT, FAULTS, OPEN_LOOP, closed_loop_fault_scenarios, fault_scenarios
+from .families import CLOSED_LOOP_FAULTS
 from .report import render_markdown
 from .runner import Task, provenance
 from .tables import normalize
 
 PLUGIN = "verification.faults:{}"
 POLICY = "gap_policy"   # judged on the audited solver's whole run, not per scenario
+NOT_RUN = "-"           # a cell of a check that did not run for the solver (the other loop's)
+
+
+def catalogue_scenarios() -> list[Scenario]:
+    """Every scenario of the catalogue: the open-loop ones, then the closed-loop ones."""
+    return fault_scenarios() + closed_loop_fault_scenarios()
 
 
 def catalogue_tasks(config) -> list[Task]:
-    """One task per (solver, scenario): the correct solver first, then every fault."""
+    """One task per (solver, scenario): the correct solver first, on every scenario, then every
+    fault on the scenarios of its loop (open or closed)."""
     prov = provenance()
-    names = [CORRECT] + [f.name for f in FAULTS]
-    scenarios = fault_scenarios()
-    return [Task(i * len(scenarios) + j, "faults", s, PLUGIN.format(name), config, "faults", prov)
-            for i, name in enumerate(names) for j, s in enumerate(scenarios)]
+    by_loop = {OPEN_LOOP: [(s, "faults") for s in fault_scenarios()],
+               CLOSED_LOOP: [(s, CLOSED_LOOP_FAULTS) for s in closed_loop_fault_scenarios()]}
+    audits = [(CORRECT, by_loop[OPEN_LOOP] + by_loop[CLOSED_LOOP])] + [(f.name, by_loop[f.loop]) for f in FAULTS]
+    pairs = [(name, s, family) for name, scenarios in audits for s, family in scenarios]
+    return [Task(i, family, s, PLUGIN.format(name), config, "faults", prov)
+            for i, (name, s, family) in enumerate(pairs)]
 
 
 def catch_table(frame: pd.DataFrame) -> pd.DataFrame:
@@ -43,13 +55,19 @@ def catch_table(frame: pd.DataFrame) -> pd.DataFrame:
         if mine.empty:
             continue
         per_check = mine.groupby(["check", "scenario"])["passed"].all()
-        n = mine["scenario"].nunique()
+        ran = set(per_check.index.get_level_values(0))
         row = {"solver": name, "fault": description, "must_catch": check or "nothing"}
-        for c in counted:
-            failed = int((~per_check.loc[c]).sum()) if c in per_check.index.get_level_values(0) else 0
-            row[c] = f"{failed}/{n}"
+        flagged = set()
+        for c in counted:   # failed on / run on: an open-loop check never runs in closed loop, nor the converse
+            if c not in ran:
+                row[c] = NOT_RUN
+                continue
+            failed = int((~per_check.loc[c]).sum())
+            row[c] = f"{failed}/{len(per_check.loc[c])}"
+            if failed:
+                flagged.add(c)
         row[POLICY] = "pass" if policy.get(PLUGIN.format(name), True) else "FAIL"
-        flagged = {c for c in counted if not row[c].startswith("0/")} | ({POLICY} if row[POLICY] == "FAIL" else set())
+        flagged |= {POLICY} if row[POLICY] == "FAIL" else set()
         if name == CORRECT:
             row["verdict"] = "clean" if not flagged else "FALSE ALARM: " + ", ".join(sorted(flagged))
         else:
@@ -71,6 +89,7 @@ def catalogue_markdown(table: pd.DataFrame, scenarios: list[str]) -> str:
         ("h1", "Fault catalogue: planted faults against the checks"),
         ("p", f"Each row is a solver audited as a plugin (verification.faults:NAME) on the fault scenarios "
               f"{', '.join(scenarios)}. A cell is the number of scenarios on which that check failed "
-              f"for it; gap_policy is the verdict of the gap policy over its whole run (SPEC §4.1). "
+              f"for it over those on which it ran ({NOT_RUN}: none; the closed-loop faults run as rolling "
+              f"horizon controllers on the closed-loop scenarios only); gap_policy is the verdict of the gap policy over its whole run (SPEC §4.1). "
               f"Result: {verdict}."),
         ("table", table)])

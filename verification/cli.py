@@ -194,8 +194,7 @@ def cmd_compare(args) -> int:
 
 
 def cmd_faults(args) -> int:
-    from .catalogue import all_caught, catalogue_markdown, catalogue_tasks, catch_table
-    from .faults import fault_scenarios
+    from .catalogue import all_caught, catalogue_markdown, catalogue_scenarios, catalogue_tasks, catch_table
     from .policy import with_policy
     from .rows import to_frame
     from .executors import run_tasks
@@ -209,7 +208,7 @@ def cmd_faults(args) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     table.to_csv(out / "fault_catalogue.csv", index=False)
-    (out / "fault_catalogue.md").write_text(catalogue_markdown(table, [s.name for s in fault_scenarios()]))
+    (out / "fault_catalogue.md").write_text(catalogue_markdown(table, [s.name for s in catalogue_scenarios()]))
     for row in table.itertuples(index=False):
         print(f"{row.solver:20s} must be caught by {row.must_catch:13s} {row.verdict}")
     print(f"catch table in {out}/fault_catalogue.md")

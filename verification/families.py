@@ -180,6 +180,8 @@ FAMILIES: dict[str, Callable[[int, int], list[Scenario]]] = {
     "closed_loop_unicycle": _closed_loop_unicycle,
 }
 CLOSED_LOOP_FAMILIES = ("closed_loop_paper", "closed_loop_random", "closed_loop_unicycle")
+CLOSED_LOOP_FAULTS = "closed_loop_faults"   # the fault catalogue's closed-loop tasks (verification.catalogue)
+CLOSED_LOOP_TASKS = CLOSED_LOOP_FAMILIES + (CLOSED_LOOP_FAULTS,)   # tasks run as rolling horizon controllers
 
 SUITES: dict[str, dict[str, int]] = {
     # the CI gate: every family, >= 150 scenarios, within 60 s on 2 cores

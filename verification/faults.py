@@ -3,7 +3,8 @@
 Each fault is named ``verification.faults:NAME`` and listed in `FAULTS` with the check that must
 catch it. `ocp-verify faults` audits every one of them (and `correct`, the paper solver behind the
 plugin interface, which must be flagged by nothing) on `fault_scenarios()`, where each fault can
-show, and writes the catch table. The faults are realistic implementation mistakes; each returns
+show (the closed-loop faults, as rolling horizon controllers, on `closed_loop_fault_scenarios()`;
+the correct solver on both), and writes the catch table. The faults are realistic implementation mistakes; each returns
 what such a buggy solver would report about itself.
 """
 from __future__ import annotations
@@ -15,6 +16,10 @@ from types import SimpleNamespace
 import numpy as np
 
 from ocp import Mission, Obstacle, Scenario, Vehicle, evaluate_cost, load_bundled, simulate
+from ocp.scenario import ClosedLoop, MotionChange
+
+
+OPEN_LOOP, CLOSED_LOOP = "open_loop", "closed_loop"
 
 
 @dataclass(frozen=True)
@@ -22,6 +27,7 @@ class Fault:
     name: str
     expected_check: str
     description: str
+    loop: str = OPEN_LOOP   # audited on `fault_scenarios()` (open loop) or `closed_loop_fault_scenarios()`
 
 
 FAULTS = [
@@ -44,6 +50,8 @@ FAULTS = [
                                               "the Jacobian not transposed (invisible where f_x is symmetric)"),
     Fault("heading_dropped", "kkt_paper", "model fault: the costates drop every ∂/∂θ term (∂f/∂θ of the position "
                                           "and ∂φ/∂θ of the speed terms), as if the heading did not move the vehicle"),
+    Fault("replays_plan", "closed_loop_plans", "closed loop: optimises the first plan of a run only, then replays it "
+                                               "shifted by the steps since, labelled converged", CLOSED_LOOP),
 ]
 CORRECT = "correct"
 SLOW_SECONDS = 0.1   # twice the budget of fault-fast-sampling; 20x the correct solver's first solve there
@@ -247,6 +255,28 @@ def late_sometimes(scenario):
     return correct(scenario)
 
 
+_PLANS: dict[str, tuple[int, np.ndarray]] = {}
+
+
+def replays_plan(scenario):
+    """A rolling horizon controller that stopped optimising: the plan of sample k (the closed
+    loop names it ``NAME@k=k``) is the last plan it optimised, shifted by the steps since and
+    clipped to the box (the tail repeats its last control), said to be converged. Its motion
+    stays plausible (safe and on time on a mild world); only the plans' own optimality shows it."""
+    base, _, step = scenario.name.partition("@k=")
+    k = int(step) if step.isdigit() else 0
+    last = _PLANS.get(base)
+    if last is None or last[0] >= k or last[1].shape != (scenario.horizon, scenario.control_dim):
+        reply = correct(scenario)      # a new run (or a new scenario): its first plan, optimised
+        _PLANS[base] = (k, reply.u)
+        return reply
+    k0, u0 = last
+    moved = np.vstack([u0[k - k0:], np.repeat(u0[-1:], k - k0, axis=0)])[:scenario.horizon]
+    u = np.clip(moved, scenario.u_lower, scenario.u_upper)
+    _PLANS[base] = (k, u)
+    return _reply(u, "converged", nit=1)
+
+
 # -- where the faults show ----------------------------------------------------------------------
 
 def fault_scenarios() -> list[Scenario]:
@@ -269,3 +299,14 @@ def fault_scenarios() -> list[Scenario]:
                         (Obstacle("disc", center=(12.0, 2.5), velocity=(0.0, -0.4), radii=(1.5, 1.5)),))
     return [load_bundled("table1-complex-2"), load_bundled("fig2a"), load_bundled("fig3"),
             at_bounds, nearly_ahead, fast, unicycle]
+
+
+def closed_loop_fault_scenarios() -> list[Scenario]:
+    """Where the closed-loop faults show: Mission 1 in closed loop past two moving discs, one of
+    which turns at step 4 (the plans must follow what is measured), K = 12, 12 steps."""
+    vehicle = Vehicle("single_integrator", (0.0, 0.0), (-2.5, -2.5), (2.5, 2.5))
+    discs = (Obstacle("disc", center=(8.0, 0.6), velocity=(-0.3, 0.0), radii=(1.2, 1.2),
+                      motion=(MotionChange(4, (-0.3, -0.25)),)),
+             Obstacle("disc", center=(16.0, -1.5), velocity=(0.0, 0.2), radii=(1.0, 1.0)))
+    return [Scenario("fault-closed-loop", 12, 1.0, vehicle, Mission("move_along_axis", 2.0, (0.02, 0.02)), discs,
+                     closed_loop=ClosedLoop(steps=12))]

@@ -24,7 +24,7 @@ from ocp import results as st
 from solvers import get_solver
 
 from . import best_known, check_registry, checks
-from .families import CLOSED_LOOP_FAMILIES
+from .families import CLOSED_LOOP_TASKS
 from .task import Task, failed_rows, task_rows
 from .tolerances import Config
 
@@ -213,7 +213,7 @@ def evaluate(task: Task) -> tuple[list[dict], dict | None]:
     families the solvers' trajectories (``{solver: {"x": …, "u": …}}``, for the figures).
     Never raises."""
     solve = functools.partial(_safe_solve, limit_s=task.config.solve_time_limit_s)
-    closed = task.family in CLOSED_LOOP_FAMILIES
+    closed = task.family in CLOSED_LOOP_TASKS
     try:
         context = (ClosedLoopContext if closed else OpenLoopContext)(task, solve)
         for check in check_registry.checks_where(check_registry.CLOSED_LOOP if closed else check_registry.OPEN_LOOP):

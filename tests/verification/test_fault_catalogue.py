@@ -22,6 +22,10 @@ def test_every_planted_fault_is_caught_by_its_check(tmp_path, fast_config_file):
         assert row["verdict"] == "caught" and row["must_catch"] == fault.expected_check
         assert not row[fault.expected_check].startswith("0/")
     assert "every fault caught" in (tmp_path / "fault_catalogue.md").read_text()
+    # the closed-loop fault runs as a controller on the closed-loop scenario only, the correct
+    # solver on every scenario: each check's cell counts the scenarios it ran on
+    assert table.loc["replays_plan", "kkt_paper"] == "-" and table.loc["replays_plan", "closed_loop_safety"] == "0/1"
+    assert table.loc["correct", "closed_loop_plans"] == "0/1" and table.loc["correct", "kkt_paper"].endswith("/7")
 
 
 @pytest.mark.parametrize("fault", MODEL_FAULTS, ids=["jacobian_transposed", "heading_dropped"])
