@@ -144,6 +144,11 @@ def prescan(text: str, path="<text>") -> None:
             expect_key, parts = True, 0
 
 
+def _a(what: str) -> str:
+    """`what` with its indefinite article."""
+    return f"{'an' if what[:1] in 'aeiou' else 'a'} {what}"
+
+
 def read_text(path, *, limit: int = MAX_FILE_BYTES, what: str = "scenario file") -> str:
     """The text of a regular file of at most `limit` bytes (module docstring), BOM stripped."""
     path = Path(path)
@@ -156,16 +161,16 @@ def read_text(path, *, limit: int = MAX_FILE_BYTES, what: str = "scenario file")
                 else "a device" if stat.S_ISCHR(info.st_mode) or stat.S_ISBLK(info.st_mode)
                 else "a socket" if stat.S_ISSOCK(info.st_mode) else "not a regular file")
         link = " (through a symlink)" if path.is_symlink() else ""
-        raise _refuse(path, "<file>", f"is {kind}{link}; a {what} must be a regular file")
+        raise _refuse(path, "<file>", f"is {kind}{link}; {_a(what)} must be a regular file")
     if info.st_size > limit:
-        raise _refuse(path, "<file>", f"is {info.st_size} bytes; a {what} is at most {limit}")
+        raise _refuse(path, "<file>", f"is {info.st_size} bytes; {_a(what)} is at most {limit}")
     try:
         fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0))
     except OSError as exc:
         raise _refuse(path, "<file>", f"cannot read: {exc.strerror or exc}") from None
     try:
         if not stat.S_ISREG(os.fstat(fd).st_mode):  # swapped for something else since the stat
-            raise _refuse(path, "<file>", f"is not a regular file; a {what} must be one")
+            raise _refuse(path, "<file>", f"is not a regular file; {_a(what)} must be one")
         chunks, size = [], 0
         while size <= limit:
             chunk = os.read(fd, limit + 1 - size)
@@ -178,7 +183,7 @@ def read_text(path, *, limit: int = MAX_FILE_BYTES, what: str = "scenario file")
     finally:
         os.close(fd)
     if size > limit:
-        raise _refuse(path, "<file>", f"is more than {limit} bytes; a {what} is at most {limit}")
+        raise _refuse(path, "<file>", f"is more than {limit} bytes; {_a(what)} is at most {limit}")
     data = b"".join(chunks)
     if data.startswith(b"\xef\xbb\xbf"):
         data = data[3:]

@@ -17,11 +17,13 @@ gate, so that a fixed failure is taken off the list. The files for the bundled s
 """
 from __future__ import annotations
 
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
+
+from ocp import ScenarioError
+from ocp.safe_read import read_toml
 
 from .check_registry import names as check_names
 
@@ -74,12 +76,10 @@ def load_expected(path) -> tuple[ExpectedFailure, ...]:
         an unknown check or role.
     """
     path = Path(path)
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ExpectedFailuresError(f"{path}: cannot read the expected failures ({type(exc).__name__}: {exc})") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise ExpectedFailuresError(f"{path}: not valid TOML ({exc})") from None
+    try:   # a regular file of at most 1 MB, its nesting bounded: never a hang or a deep recursion
+        data = read_toml(path, what="expected-failures file")
+    except ScenarioError as exc:
+        raise ExpectedFailuresError(str(exc)) from None
     unknown = set(data) - {"expected"}
     if unknown:
         raise ExpectedFailuresError(f"{path}: unknown top-level key {sorted(unknown)[0]!r}; expected [[expected]] tables")

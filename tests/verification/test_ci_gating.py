@@ -1,5 +1,6 @@
 """CI gating (issue 16): baseline mode, expected failures, honest exit codes and JUnit kinds."""
 import math
+import os
 import xml.etree.ElementTree as ET
 
 import numpy as np
@@ -238,6 +239,25 @@ def test_a_malformed_expected_failures_file_names_the_entry_and_key(tmp_path, te
     with pytest.raises(ExpectedFailuresError, match=match):
         load_expected(path)
     assert main(["gate", "--no-plots", "--suite", "paper", "--out", str(tmp_path / "o"), "--expected-failures", str(path)]) == 2
+
+
+@pytest.mark.parametrize("make, match", [
+    (lambda p: os.mkfifo(p), "is a FIFO; an expected-failures file must be a regular file"),   # audit 12: hung
+    (lambda p: p.write_text("x = " + "[" * 100_000 + "]" * 100_000 + "\n"), "nested more than 32 deep"),  # was exit 3
+    (lambda p: p.write_bytes(b"\xef\xbb\xbf[[expected]]\nscenario = 'fig1'\ncheck = 'kkt_paper'\nreason = 'r'\n"), None),
+])
+def test_an_expected_failures_file_is_read_within_the_scenario_files_limits(tmp_path, make, match):
+    """A FIFO, a device or a deeply nested file is refused at once, in one line (exit 2); a
+    byte-order mark is accepted, as in scenario and config files."""
+    path = tmp_path / "x.toml"
+    make(path)
+    if match is None:
+        assert load_expected(path)[0].scenario == "fig1"
+        return
+    with pytest.raises(ExpectedFailuresError, match=match):
+        load_expected(path)
+    with pytest.raises(ExpectedFailuresError, match="is a device"):
+        load_expected("/dev/zero")
 
 
 @pytest.mark.parametrize("suite", ["hard", "full"])
