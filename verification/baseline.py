@@ -24,6 +24,9 @@ The same changes for the better are improvements, reported too.
 from __future__ import annotations
 
 import math
+import os
+import stat
+import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -348,7 +351,30 @@ def write_markdown(text: str, out: Path, environ) -> list[Path]:
     written[0].write_text(text, encoding="utf-8")
     summary = environ.get("GITHUB_STEP_SUMMARY")
     if summary:
-        with open(summary, "a", encoding="utf-8") as f:
-            f.write(text + "\n")
-        written.append(Path(summary))
+        problem = append_to_step_summary(summary, text + "\n")
+        if problem:   # the CI's page of notes, not the verdict: a warning, never exit 3 nor a hang
+            print(f"ocp-verify: warning: GITHUB_STEP_SUMMARY {summary}: {problem}; not written", file=sys.stderr)
+        else:
+            written.append(Path(summary))
     return written
+
+
+def append_to_step_summary(path: str, text: str) -> str:
+    """Append `text` to the regular file `path` (created if absent); '' when done, else why not.
+    Opened without blocking and checked to be a regular file after the open: a FIFO or a device
+    named there is refused, never waited on."""
+    try:
+        fd = os.open(path, os.O_WRONLY | os.O_APPEND | os.O_CREAT | os.O_NONBLOCK | getattr(os, "O_NOCTTY", 0), 0o644)
+    except OSError as exc:
+        return f"cannot open: {exc.strerror or exc}"
+    try:
+        if not stat.S_ISREG(os.fstat(fd).st_mode):
+            return "not a regular file"
+        data = text.encode("utf-8")
+        while data:
+            data = data[os.write(fd, data):]
+        return ""
+    except OSError as exc:
+        return f"cannot write: {exc.strerror or exc}"
+    finally:
+        os.close(fd)

@@ -2,7 +2,7 @@
 
 `check_arguments` looks at every option a command has (``--out``, ``--seed``, ``--jobs``,
 ``--chunk-size``, ``--max-chunks``, ``--connect-timeout``, ``--steps``, ``--replan-every``,
-``--budget-ms``, ``--random-motion``, ``--plugin-path``) and raises `BadArgument` with a one-line message for a value
+``--budget-ms``, ``--random-motion``, ``--plugin-path``, ``--junit``) and raises `BadArgument` with a one-line message for a value
 that would otherwise fail later with a traceback, or silently mean something else.
 `OneLineParser` makes argparse's own errors (a missing argument, an unknown choice, ``--jobs x``)
 one line as well.
@@ -88,6 +88,17 @@ def check_out(value: str, flag: str = "--out") -> None:
         raise BadArgument(f"{flag} {value}: {existing} is not writable")
 
 
+def check_out_file(value: str, flag: str) -> None:
+    """`value` can be an output file (``--junit``): a regular file or nothing yet, in a folder
+    that `check_out` accepts; checked before any work, as the file is written after the sweep."""
+    path = Path(value)
+    if path.exists() and not path.is_file():
+        raise BadArgument(f"{flag} {value}: exists and is not a regular file")
+    if path.name in ("", ".", ".."):
+        raise BadArgument(f"{flag} {value}: names a folder, not a file")
+    check_out(str(path.parent), flag=f"{flag} {value}: its folder")
+
+
 def check_plugin_folder(folder: str) -> None:
     """A ``--plugin-path`` value: an existing folder, and no separator inside (the folders travel
     joined by os.pathsep in the plugin's environment)."""
@@ -126,3 +137,5 @@ def check_arguments(args: argparse.Namespace) -> None:
         check_plugin_folder(folder)
     if get("out") is not None:
         check_out(args.out)
+    if get("junit") is not None:
+        check_out_file(args.junit, "--junit")

@@ -392,3 +392,32 @@ def test_a_listed_gap_over_its_tolerance_is_an_expected_failure_not_an_unexpecte
     assert [e.scenario for e in v.expected] == [within] and v.unexpected_passes == [] and v.exit_code == 0
     v = verdict(rows, listed, strict=True)             # within its tolerance: an unexpected pass
     assert [e.scenario for e in v.unexpected_passes] == [within] and v.exit_code == 1
+
+
+@pytest.mark.parametrize("junit, match", [("dir", "exists and is not a regular file"),
+                                          ("/dev/full", "exists and is not a regular file"),
+                                          ("/proc/version", "on the virtual file system")])
+def test_an_unusable_junit_file_is_refused_before_the_sweep(tmp_path, capsys, junit, match):
+    """audit 12, F7: --junit was opened after the sweep (minutes), then exit 3 or a hang on a FIFO."""
+    if junit == "dir":
+        junit = str(tmp_path)
+    out = tmp_path / "never"
+    assert main(["gate", "--suite", "paper", "--no-plots", "--out", str(out), "--junit", junit]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith(f"ocp-verify: error: --junit {junit}") and match in err and "\n" not in err
+    assert not out.exists()   # nothing was run
+
+
+def test_an_unusable_step_summary_is_a_warning_never_a_hang(tmp_path, capsys):
+    from verification.baseline import append_to_step_summary, write_markdown
+    fifo = tmp_path / "fifo"
+    os.mkfifo(fifo)
+    assert append_to_step_summary(str(fifo), "x") != ""          # no reader: refused at once, not waited on
+    assert append_to_step_summary(str(tmp_path), "x").startswith("cannot open")
+    assert append_to_step_summary("/dev/full", "x") == "not a regular file"
+    page = tmp_path / "summary.md"
+    assert append_to_step_summary(str(page), "a\n") == "" and append_to_step_summary(str(page), "b\n") == ""
+    assert page.read_text() == "a\nb\n"
+    written = write_markdown("# r", tmp_path / "out", {"GITHUB_STEP_SUMMARY": str(fifo)})
+    assert written == [tmp_path / "out" / "regressions.md"]
+    assert "warning: GITHUB_STEP_SUMMARY" in capsys.readouterr().err
