@@ -305,9 +305,14 @@ class Obstacle:
             MotionChange(int(m.step), _finite_vector(f"{key}.motion[{i}].velocity", m.velocity, p))
             for i, m in enumerate(self.motion)
         )
+        first = {}
         for i, m in enumerate(motion):
             if m.step < 0:
                 raise ScenarioError(f"{key}.motion[{i}].step", f"is {m.step}; must be >= 0")
+            if m.step in first:   # two velocities from one step: which holds would be an accident of order
+                raise ScenarioError(f"{key}.motion[{i}].step",
+                                    f"is {m.step}, the step of motion[{first[m.step]}] too; one change per step")
+            first[m.step] = i
         if isinstance(self.appear, bool) or int(self.appear) != self.appear or self.appear < 0:
             raise ScenarioError(f"{key}.appear", f"is {self.appear!r}; must be an integer step >= 0")
         if self.is_wall:

@@ -41,3 +41,11 @@ def test_random_motion_is_seeded_and_changes_the_paths():
 def test_bad_random_motion_names_the_value():
     with pytest.raises(ValueError, match="probability = 2"):
         RandomMotion(0, probability=2)
+
+
+def test_two_motion_changes_at_one_step_are_refused_naming_the_second():
+    """audit 12, F9: the last of two changes at step 5 won silently."""
+    from ocp import ScenarioError
+    twice = (MotionChange(5, (0.0, -1.0)), MotionChange(2, (0.5, 0.0)), MotionChange(5, (0.0, 1.0)))
+    with pytest.raises(ScenarioError, match=r"obstacles\[0\]\.motion\[2\]\.step.*the step of motion\[0\] too"):
+        _with_obstacles(Obstacle("disc", center=(5.0, 1.0), velocity=(-1.0, 0.0), radii=(1.0, 1.0), motion=twice))
