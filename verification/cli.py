@@ -54,15 +54,32 @@ def cmd_solve(args) -> int:
         raise UsageError(f"{args.file}: scenario {scenario.name!r} is not a convex QP (obstacles or reach_point); "
                          "the clarabel reference takes only obstacle-free Missions 1-2")
     result = solver(scenario)
+    unverified = _unverified_plugin_answer(args.solver, scenario, result, config) if result.success else ""
     if args.json:
-        print(json.dumps(result.to_json_dict()))
+        print(json.dumps({**result.to_json_dict(), **({"unverified": unverified} if unverified else {})}))
     else:
         print(f"scenario   {scenario.name}\nsolver     {result.solver}\nstatus     {result.status}\n"
               f"cost       {result.cost:.12g}\niterations {result.nit}\n"
               f"||gamma||  {result.projected_gradient_inf:.3e}\nsolve time {result.solve_time_s * 1e3:.3f} ms")
         if not result.success and result.message:   # why, in one line
             print(f"message    {' '.join(result.message.split())[:300]}")
-    return EXIT_OK if result.success else EXIT_FAILED
+        if unverified:
+            print(f"unverified {unverified}")
+    return EXIT_OK if result.success and not unverified else EXIT_FAILED
+
+
+def _unverified_plugin_answer(spec: str, scenario, result, config) -> str:
+    """Why a plugin's converged answer is not a first-order point of the scenario (the audit's
+    `kkt_paper`: the box, and its projected gradient by the verifier's AD), or '' when it is. A
+    plugin's own status is its word, never the verdict (SPEC §7): audit 12 had `solve` exit 0
+    on u = 0 labelled converged, ||gamma|| 3.8. The built-in solvers' answers are the suite's to
+    judge (this command answers in about a second, without the AD for them)."""
+    if spec in BUILTIN:
+        return ""
+    from . import checks
+    outcome = checks.kkt_paper(scenario, spec, result.u, result.status, config.tolerances)
+    failed = [m for m in outcome.measurements if not m.passed]
+    return "; ".join(f"{m.quantity} {m.value:.3g} > {m.tolerance:g}" for m in failed)
 
 
 def _min_gamma(value: float) -> str:

@@ -284,3 +284,16 @@ def test_a_plugin_module_found_nowhere_names_the_plugin_path_it_searched(tmp_pat
     err = capsys.readouterr().err.strip()
     assert f"no module named 'no_such_plugin_module' on the plugin path [{str(tmp_path)!r}]" in err
     assert err.endswith("give its folder with --plugin-path DIR") and "\n" not in err
+
+
+@pytest.mark.parametrize("plugin, code", [(P + "standing_still", 1), (P + "correct", 0),
+                                          ("tests.verification.verdict_plugins:ipopt", 0)])
+def test_solve_exits_0_for_a_plugin_only_on_a_verified_first_order_point(capsys, plugin, code):
+    """audit 12, F3: `solve` exited 0 on a plugin's word (u = 0 labelled converged, ||gamma|| 3.8);
+    the gradient answer (paper solver) and the interior-point one (IPOPT) as plugins pass."""
+    assert main(["solve", "fig3", "--solver", plugin, "--json"]) == code
+    reply = json.loads(capsys.readouterr().out)
+    assert reply["status"] == "converged"
+    assert ("unverified" in reply) == (code == 1)
+    if code:
+        assert reply["unverified"].startswith("pg_inf ") and "> 1e-05" in reply["unverified"]
