@@ -196,6 +196,21 @@ def _audited_side(frame: pd.DataFrame) -> pd.DataFrame:
     return frame[frame["role"].fillna("") != "reference"]
 
 
+def judged_by_this_run(baseline: pd.DataFrame, run: pd.DataFrame) -> pd.DataFrame:
+    """The baseline's rows with this run's tolerance wherever this run has the same row
+    (scenario, role, check, quantity), their ``passed`` recomputed: a failure in the baseline is
+    then one by today's rules, so a tightened tolerance makes no regression of its own, and a
+    baseline whose tolerances were edited (audit 12: all -1, every check "failed before", so no
+    failure of the new run counted) is judged as the run is."""
+    from .rows import recompute_passed
+    key = ["scenario", "role", "check", "quantity"]
+    today = run.drop_duplicates(key).set_index(key)["tolerance"].astype(float)
+    now = today.reindex(pd.MultiIndex.from_frame(baseline[key])).to_numpy()
+    out = baseline.copy()
+    out["tolerance"] = np.where(np.isnan(now), baseline["tolerance"].astype(float), now)
+    return recompute_passed(out)
+
+
 def _failing_checks(frame: pd.DataFrame, expected) -> set:
     from .expected import expected_mask
     from .policy import gate_failures
@@ -244,6 +259,7 @@ def _fmt(value: float) -> str:
 def compare_runs(baseline: pd.DataFrame, run: pd.DataFrame, tolerances: BaselineTolerances = BaselineTolerances(),
                  expected=()) -> Comparison:
     """What got worse and what got better from `baseline` to `run` (module docstring)."""
+    baseline = judged_by_this_run(baseline, run)
     base, now = _audited_side(baseline), _audited_side(run)
     shared = set(base["scenario"]) & set(now["scenario"])
     regressions, improvements, uncompared = [], [], []

@@ -236,7 +236,7 @@ def cmd_report(args) -> int:
     from .baseline import run_store, with_stored_policy
     from .report import build_reports
     from .expected import ExpectedFailuresError, load_expected
-    from .rows import read_rows, structure_problems
+    from .rows import read_rows, rows_differing, structure_problems
     try:   # read first: a bad file is exit 2 before anything is written
         expected = load_expected(args.expected_failures) if args.expected_failures else ()
     except ExpectedFailuresError as exc:
@@ -254,8 +254,13 @@ def cmd_report(args) -> int:
         source = folder / "results.csv" if folder.is_dir() else folder
         raise UsageError(f"{source}: not a run's rows: {'; '.join(problems)}")
     store = run_store(run, frame)   # None when the store is another sweep's (or absent)
-    if store is not None:           # the policy rows made again by the run's own policy, else kept
-        frame = with_stored_policy(frame, store.manifest)
+    if store is not None:           # the run's own rows, and its policy rows made again by its policy
+        stored = with_stored_policy(store.frame(), store.manifest)
+        edited = rows_differing(frame, stored)
+        if edited:   # audit 12, F8: an edited results.csv beside the store said PASS
+            print(f"ocp-verify: warning: {run / 'results.csv'} differs from the run's store on {edited}; "
+                  "the reports are rebuilt from the store", file=sys.stderr)
+        frame = stored
     traj_file = run / "trajectories.json"
     trajectories = json.loads(traj_file.read_text()) if traj_file.is_file() else None
     out = Path(args.out) if args.out else run

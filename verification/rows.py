@@ -174,7 +174,7 @@ def structure_problems(frame: pd.DataFrame) -> list[str]:
 
     - every role one of `ROLES`;
     - no negative value of a quantity that cannot be negative (`UNSIGNED`; -inf or -1e308
-      would pass any tolerance);
+      would pass any tolerance), and no negative tolerance (every value would fail it);
     - one row per (scenario, solver, role, check, quantity), identical copies aside;
     - each registered check only in the roles it runs for (`check_registry`): kkt_paper is the
       audited solver's, kkt_ipopt the reference's, and so on;
@@ -197,6 +197,11 @@ def structure_problems(frame: pd.DataFrame) -> list[str]:
         problems.append(f"a negative value on {len(low)} rows of quantities that cannot be negative (e.g. "
                         f"{low['check'].iloc[0]}/{low['quantity'].iloc[0]} = {low['value'].iloc[0]:.3g} on "
                         f"{low['scenario'].iloc[0]}; a norm, error, time, count or share is >= 0)")
+    negative = frame[frame["tolerance"].astype(float) < 0]
+    if len(negative):   # no run writes one; every value would fail it (a baseline of failures hides them all)
+        problems.append(f"a negative tolerance on {len(negative)} rows (e.g. {negative['check'].iloc[0]}/"
+                        f"{negative['quantity'].iloc[0]} = {negative['tolerance'].iloc[0]:.3g} on "
+                        f"{negative['scenario'].iloc[0]}; a run's tolerances are >= 0)")
     key = ["scenario", "solver", "role", "check", "quantity"]
     distinct = frame.drop_duplicates(subset=key + ["value", "tolerance"])
     twice = distinct[distinct.duplicated(subset=key, keep=False)]
@@ -228,3 +233,25 @@ def structure_problems(frame: pd.DataFrame) -> list[str]:
                         f"(e.g. {orphans[0][2]} on {orphans[0][0]})")
     return problems
 
+
+
+def rows_differing(frame: pd.DataFrame, other: pd.DataFrame) -> str:
+    """'' when `frame` and `other` hold the same rows (scenario, solver, role, check, quantity,
+    and value and tolerance to the last digits a CSV keeps), else how they differ, in a few words."""
+    key = ["scenario", "solver", "role", "check", "quantity"]
+    a, b = frame.drop_duplicates(key).set_index(key), other.drop_duplicates(key).set_index(key)
+    only = a.index.symmetric_difference(b.index)
+    if len(only):
+        first = only[0]
+        return f"{len(only)} rows that only one of them has (e.g. {first[3]}/{first[4]} of {first[1]} on {first[0]})"
+    b = b.reindex(a.index)
+    close = np.ones(len(a), dtype=bool)
+    for column in ("value", "tolerance"):
+        x, y = a[column].astype(float).to_numpy(), b[column].astype(float).to_numpy()
+        close &= np.isclose(x, y, rtol=1e-12, atol=0.0, equal_nan=True) | (x == y)
+    if close.all():
+        return ""
+    first = a.index[~close][0]
+    return (f"{int((~close).sum())} rows of other values or tolerances (e.g. {first[3]}/{first[4]} of {first[1]} "
+            f"on {first[0]}: {float(a.loc[first, 'value']):.6g} tolerance {float(a.loc[first, 'tolerance']):.6g} "
+            f"against {float(b.loc[first, 'value']):.6g} tolerance {float(b.loc[first, 'tolerance']):.6g})")

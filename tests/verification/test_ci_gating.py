@@ -4,6 +4,7 @@ import os
 import xml.etree.ElementTree as ET
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from ocp import SolveResult
@@ -133,6 +134,30 @@ def test_a_failure_already_in_the_baseline_is_no_regression(paper_reference):
     assert comparison.regressions == [] and comparison.known_failures == [("fig1", "kkt_paper")]
     assert [(c.kind, c.scenario, c.check) for c in compare_runs(rows, failing).regressions] == \
         [("new_failure", "fig1", "kkt_paper")]
+
+
+def test_a_baseline_is_judged_by_this_runs_tolerances_so_edited_ones_hide_nothing(paper_reference, tmp_path):
+    """audit 12, F1: a baseline whose audited tolerances were all set to -1 (or 0) "failed" every
+    check, so no failure of the new run was a regression (a plugin returning u = 0 passed)."""
+    _, rows = paper_reference
+    failing = _worse(rows, "fig1", "kkt_paper", quantity="pg_inf")
+    for tolerance in (0.0, -1.0):
+        edited = rows.copy()
+        judged = np.isfinite(edited["tolerance"]) & (edited["role"] == "audited")
+        edited.loc[judged, "tolerance"] = tolerance
+        edited = recompute_passed(edited)
+        assert [(c.kind, c.scenario, c.check) for c in compare_runs(edited, failing).regressions] == \
+            [("new_failure", "fig1", "kkt_paper")]
+    edited.to_csv(tmp_path / "results.csv", index=False)      # the negative ones: refused outright
+    with pytest.raises(BaselineError, match=r"not a run's rows: a negative tolerance on \d+ rows"):
+        load_baseline(tmp_path)
+    # a tolerance tightened since the baseline makes no regression of its own: the baseline is
+    # judged by it too, so a check failing it failed before as well
+    tight = rows.copy()
+    tight.loc[(tight["check"] == "kkt_paper") & (tight["quantity"] == "pg_inf"), "tolerance"] = 0.0
+    tight = recompute_passed(tight)
+    comparison = compare_runs(rows, tight)
+    assert comparison.regressions == [] and ("fig1", "kkt_paper") in comparison.known_failures
 
 
 def test_a_folder_without_a_run_is_a_usage_error(tmp_path):
@@ -421,3 +446,23 @@ def test_an_unusable_step_summary_is_a_warning_never_a_hang(tmp_path, capsys):
     written = write_markdown("# r", tmp_path / "out", {"GITHUB_STEP_SUMMARY": str(fifo)})
     assert written == [tmp_path / "out" / "regressions.md"]
     assert "warning: GITHUB_STEP_SUMMARY" in capsys.readouterr().err
+
+
+def test_report_rebuilds_from_the_runs_store_when_its_results_file_was_edited(failing_run, tmp_path, capsys):
+    """audit 12, F8: tolerances raised to 1e300 in results.csv made `report` write PASS beside the
+    store that holds the run's failing rows."""
+    import shutil
+    run = tmp_path / "run"
+    shutil.copytree(failing_run, run)
+    for name in ("results.parquet",):
+        (run / name).unlink(missing_ok=True)
+    rows = pd.read_csv(run / "results.csv", keep_default_na=False)
+    judged = (rows["check"] != "gap_policy") & np.isfinite(rows["tolerance"].astype(float))
+    rows.loc[judged, "tolerance"] = 1e300
+    rows.to_csv(run / "results.csv", index=False)
+    assert main(["report", str(run)]) == 0
+    err = capsys.readouterr().err
+    assert "results.csv differs from the run's store on" in err and "the reports are rebuilt from the store" in err
+    assert (run / "summary.md").read_text().splitlines()[2].startswith("**FAIL**")
+    shutil.rmtree(run / "store")          # without the store the file is all there is: rebuilt from it
+    assert main(["report", str(run)]) == 0 and "differs" not in capsys.readouterr().err
