@@ -17,7 +17,7 @@ from solvers import BUILTIN, SolverSpecError, get_solver
 
 from .executors import DEFAULT_CHUNK_SIZE, EXECUTORS
 from .errors import StoreTampered
-from .sweep import print_missing, run_config, suite_frame, write_outputs
+from .sweep import judging_settings, print_missing, run_config, suite_frame, write_outputs
 from .validate import BadArgument, OneLineParser, UsageError, check_arguments
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERNAL = 0, 1, 2, 3
@@ -142,7 +142,8 @@ def _print_summary(frame, seconds: float) -> None:
 def cmd_run(args) -> int:
     with contextlib.ExitStack() as held:
         frame, trajectories, seconds, missing, deaths = suite_frame(args, "paper", held)
-        write_outputs(frame, trajectories, Path(args.out), plots=not args.no_plots, missing=missing, deaths=deaths)
+        write_outputs(frame, trajectories, Path(args.out), plots=not args.no_plots, missing=missing, deaths=deaths,
+                      settings=judging_settings(args))
     _print_summary(frame, seconds)
     print_missing(missing, args.out)
     print(f"reports in {args.out}/")
@@ -237,6 +238,7 @@ def cmd_report(args) -> int:
     from .report import build_reports
     from .expected import ExpectedFailuresError, load_expected
     from .rows import read_rows, rows_differing, structure_problems
+    from .tolerances import non_defaults
     try:   # read first: a bad file is exit 2 before anything is written
         expected = load_expected(args.expected_failures) if args.expected_failures else ()
     except ExpectedFailuresError as exc:
@@ -254,6 +256,7 @@ def cmd_report(args) -> int:
         source = folder / "results.csv" if folder.is_dir() else folder
         raise UsageError(f"{source}: not a run's rows: {'; '.join(problems)}")
     store = run_store(run, frame)   # None when the store is another sweep's (or absent)
+    settings = non_defaults(store.manifest.get("config")) if store is not None else []
     if store is not None:           # the run's own rows, and its policy rows made again by its policy
         stored = with_stored_policy(store.frame(), store.manifest)
         edited = rows_differing(frame, stored)
@@ -277,7 +280,7 @@ def cmd_report(args) -> int:
         print(f"ocp-verify: {run / 'regressions.md'} is there: that gate was judged against a baseline; these "
               "reports judge the checks on their own (give --baseline DIR to judge them as it did)", file=sys.stderr)
     written = build_reports(frame, out, trajectories, missing=missing, expected=expected, strict=args.strict_expected,
-                            comparison=comparison)
+                            comparison=comparison, settings=settings)
     print(f"rebuilt {len(written)} report files in {out}/")
     return EXIT_OK
 

@@ -109,7 +109,7 @@ def gate(args, audited: str) -> int:
     given), the summary, regressions.md; returns the exit code."""
     from .baseline import (BaselineError, BaselineTolerances, compare_runs, load_baseline, markdown, other_problems,
                            run_store, write_markdown)
-    from .sweep import print_missing, sweep
+    from .sweep import judging_settings, print_missing, sweep
     from .validate import UsageError
     from .expected import ExpectedFailuresError, load_expected
     tolerances = BaselineTolerances(gap=args.gap_tolerance, cost_rtol=args.cost_tolerance,
@@ -163,7 +163,9 @@ def gate(args, audited: str) -> int:
     if v.errors:
         print(f"ocp-verify: internal error: evaluating {len(v.errors)} scenarios raised (the <error> cases "
               f"of {junit}); the verdict cannot be trusted", file=sys.stderr)
-    print(f"gate: {v.word} (JUnit XML in {junit})")
+    settings = judging_settings(args)
+    under = f" under --config {args.config}, not the defaults: {', '.join(settings)}" if settings else ""
+    print(f"gate: {v.word} (JUnit XML in {junit}){under}")
     return v.exit_code
 
 

@@ -102,7 +102,7 @@ def _pass_display(counts: pd.DataFrame) -> pd.DataFrame:
 
 
 def _blocks(frame: pd.DataFrame, plot_files: list[str], missing: int = 0, expected=(), strict: bool = False,
-            comparison=None, deaths: int = 0) -> list[tuple]:
+            comparison=None, deaths: int = 0, settings=()) -> list[tuple]:
     """The summary as blocks: ("h1"|"h2"|"p", text), ("table", DataFrame), ("img", alt, src)."""
     info = provenance(frame)
     prov = pd.DataFrame({"item": list(info), "value": [str(v) for v in info.values()]})
@@ -113,6 +113,9 @@ def _blocks(frame: pd.DataFrame, plot_files: list[str], missing: int = 0, expect
         verdict.append(f"A worker process died {deaths} times during this sweep (a solver may have killed it): the "
                        "chunks it lost were run again, alone where a death was to be told apart, and their rows "
                        "are those of the reruns; a scenario whose worker kept dying has evaluation_error rows.")
+    if settings:   # what a PASS means depends on them (audit 12: every tolerance at 1e300 passed u = 0)
+        verdict.append("Judged with settings of the run's --config that are not the defaults: "
+                       + ", ".join(settings) + ". Its verdict is the verdict under them.")
     blocks = [("h1", "Verification report")] + [("p", line) for line in verdict] + [
               ("h2", "Pass counts per family and check"),
               ("p", "Cells are passed/total (scenario, solver) pairs; a pair passes a check when all "
@@ -252,7 +255,7 @@ def table1_markdown(frame: pd.DataFrame) -> str:
 
 def build_reports(frame: pd.DataFrame, out_dir: Path, trajectories: dict | None = None,
                   plots: bool = True, missing: int = 0, expected=(), strict: bool = False,
-                  comparison=None, deaths: int = 0) -> list[Path]:
+                  comparison=None, deaths: int = 0, settings=()) -> list[Path]:
     """Write summary.md, summary.html, table1.md and (unless `plots` is false) the PNG plots of a
     run into `out_dir`.
 
@@ -269,6 +272,9 @@ def build_reports(frame: pd.DataFrame, out_dir: Path, trajectories: dict | None 
         line is the gate's exit code's.
     deaths : int, optional
         Worker processes that died during the sweep (`executors.LocalExecutor`): said below it.
+    settings : list of str, optional
+        The judging settings of the run's config that are not the defaults
+        (`tolerances.non_defaults`): said below the verdict.
 
     Returns
     -------
@@ -282,7 +288,7 @@ def build_reports(frame: pd.DataFrame, out_dir: Path, trajectories: dict | None 
         from .plots import write_plots  # imported here: matplotlib only when plots are drawn
         pngs = write_plots(frame, out_dir / "plots", trajectories)
     relative = [png.relative_to(out_dir).as_posix() for png in pngs]
-    blocks = _blocks(frame, relative, missing, expected, strict, comparison, deaths)
+    blocks = _blocks(frame, relative, missing, expected, strict, comparison, deaths, settings)
     written = [out_dir / "summary.md", out_dir / "summary.html", out_dir / "table1.md"]
     written[0].write_text(render_markdown(blocks), encoding="utf-8")
     written[1].write_text(render_html(blocks), encoding="utf-8")

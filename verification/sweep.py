@@ -41,6 +41,7 @@ def suite_frame(args, audited: str, held: contextlib.ExitStack):
     from .policy import with_policy
     from .runner import Task, best_known_context, provenance
     from .store import StoreError, fingerprint, locked, open_store
+    from .tolerances import non_defaults
     config = run_config(args)
     try:
         scenarios = suite_scenarios(args.suite, seed=args.seed, families=args.family)
@@ -55,6 +56,10 @@ def suite_frame(args, audited: str, held: contextlib.ExitStack):
         executor = make_executor(args.executor, args.jobs, args.scheduler, args.connect_timeout)
     except ValueError as exc:
         raise UsageError(str(exc)) from None
+    settings = non_defaults(asdict(config))
+    if settings:   # before the sweep, and again in summary.md and beside the gate's word
+        print(f"ocp-verify: --config {args.config} judges with settings that are not the defaults: "
+              f"{', '.join(settings)}", file=sys.stderr, flush=True)
     prov = provenance()
     reference = reference_of(args)
     cache = BestKnownCache(Path(args.out) / "store" / "best_known.json", best_known_context(config, prov[0], reference),
@@ -136,14 +141,22 @@ def _remember_best_known(cache, frame, tasks) -> None:
         cache.save()
 
 
+def judging_settings(args) -> list[str]:
+    """The settings of the run's --config that judge and are not the defaults (`tolerances.non_defaults`)."""
+    from dataclasses import asdict
+    from .tolerances import load_config, non_defaults
+    path = getattr(args, "config", None)
+    return non_defaults(asdict(load_config(path))) if path else []
+
+
 def write_outputs(frame, trajectories, out: Path, plots: bool = True, missing: int = 0, expected=(),
-                  strict: bool = False, comparison=None, deaths: int = 0) -> None:
+                  strict: bool = False, comparison=None, deaths: int = 0, settings=()) -> None:
     from .report import build_reports
     from .rows import write_rows
     write_rows(frame, out)
     (out / "trajectories.json").write_text(json.dumps(trajectories))
     build_reports(frame, out, trajectories, plots=plots, missing=missing, expected=expected, strict=strict,
-                  comparison=comparison, deaths=deaths)
+                  comparison=comparison, deaths=deaths, settings=settings)
 
 
 def print_missing(missing: int, out) -> None:
@@ -166,7 +179,8 @@ def sweep(args: argparse.Namespace, audited: str, expected=(), strict: bool = Fa
         frame, trajectories, seconds, missing, deaths = suite_frame(args, audited, held)
         comparison = judge(frame) if judge is not None else None
         write_outputs(frame, trajectories, Path(args.out), plots=not args.no_plots, missing=missing,
-                      expected=expected, strict=strict, comparison=comparison, deaths=deaths)
+                      expected=expected, strict=strict, comparison=comparison, deaths=deaths,
+                      settings=judging_settings(args))
         try:
             not_reached = read_store(Path(args.out) / "store").not_reached() if missing else []
         except StoreError:
@@ -182,11 +196,12 @@ def run_properties(args: argparse.Namespace, audited: str, frame: pd.DataFrame) 
     seed, families, audited solver, reference and config (file and fingerprint of its values)."""
     from dataclasses import asdict
     from .store import fingerprint
-    from .tolerances import Config, load_config
+    from .tolerances import Config, load_config, non_defaults
     first = lambda column: str(frame[column].iloc[0]) if len(frame) else ""  # noqa: E731
     config_file = getattr(args, "config", None)
     config = load_config(config_file) if config_file else Config()
     return dict(revision=first("git_rev"), versions=first("versions"), machine=first("machine"),
                 suite=args.suite, seed=args.seed, families=",".join(args.family or []) or "(all)",
                 audited=audited, reference=getattr(args, "reference", None) or "ipopt",
-                config=config_file or "(defaults)", config_fingerprint=fingerprint(asdict(config)))
+                config=config_file or "(defaults)", config_fingerprint=fingerprint(asdict(config)),
+                non_default_settings=", ".join(non_defaults(asdict(config))) or "(none)")

@@ -158,7 +158,31 @@ class Config:
 # value is a typo, a hang (a billion repeats) or an overflow deep in the standard library.
 MAXIMA = {"timing.repeats": 1000, "timing.perturbation": 1.0, "limits.solve_time_s": 1e6,
           "limits.import_time_s": 1e6, "limits.memory_gib": 65536.0, "limits.processes": 1_000_000,
-          "gap_policy.max_starts": 1024, "gap_policy.search_time_s": 1e6}
+          "gap_policy.max_starts": 1024, "gap_policy.search_time_s": 1e6,
+          # shares of scenarios or repeats: above 1 they allow more than all (audit 12)
+          "tolerances.late_share": 1.0, "gap_policy.share": 1.0, "gap_policy.share_margin": 1.0}
+# The settings that judge (as `non_defaults` names them): a config that changes them changes what a PASS means.
+JUDGING = ("tolerances", "gap_policy", "timing_repeats", "timing_perturbation")
+
+
+def non_defaults(config: dict | None) -> list[str]:
+    """``name value (default d)`` for every judging setting of `config` (a `Config` as
+    ``dataclasses.asdict``, e.g. a store's manifest) that is not the default, in field order: a
+    gate that passes under them passed those checks, not the defaults' (audit 12: every tolerance
+    at 1e300 passed u = 0, and nothing said so)."""
+    if not config:
+        return []
+    from dataclasses import asdict
+    default, out = asdict(Config()), []
+    for key in JUDGING:
+        mine, theirs = config.get(key, default[key]), default[key]
+        pairs = mine.items() if isinstance(theirs, dict) else [(key, mine)]
+        for name, value in pairs:
+            base = theirs.get(name) if isinstance(theirs, dict) else theirs
+            if value != base:
+                out.append(f"{name} {value:g} (default {base:g})" if isinstance(value, (int, float))
+                           else f"{name} {value!r} (default {base!r})")
+    return out
 
 
 def _positive(path: Path, key: str, value, integer: bool = False):
@@ -206,8 +230,6 @@ def load_config(path) -> Config:
     policy = {}
     for key, value in _table(path, data, "gap_policy", [f.name for f in fields(GapPolicy)]).items():
         policy[key] = _positive(path, f"gap_policy.{key}", value, integer=key == "max_starts")
-    if policy.get("share", 0.0) > 1:
-        raise ScenarioError("gap_policy.share", f"is {policy['share']!r}; a share is at most 1", str(path))
     return Config(tolerances=replace(Tolerances(), **tol), timing_repeats=repeats,
                   timing_perturbation=perturbation, solve_time_limit_s=limit,
                   gap_policy=replace(GapPolicy(), **policy), plugin_limits=plugin)

@@ -375,3 +375,31 @@ def test_a_cached_best_known_never_stands_above_this_runs_verified_reference():
     entry = dict(J_best=2.0, source="cache", starts=3, verified=1, u_best=None)
     outs = best_known.outcomes(entry, "mine", 2.5, True, "ipopt", 1.2, Config(), reference_ok=False)
     assert {o.solver: o for o in outs if o.check == "optimality_gap"}["mine"].measurements[0].value == pytest.approx(0.25)
+
+
+def test_a_config_that_changes_judging_settings_is_said_on_the_console_in_the_summary_and_junit(
+        tmp_path, capsys):
+    """audit 12, F2: every tolerance at 1e300 passed u = 0 and nothing said the tolerances were
+    not the defaults; a share above 1 is refused."""
+    import xml.etree.ElementTree as ET
+    from verification.tolerances import Config, non_defaults
+    from dataclasses import asdict
+    assert non_defaults(asdict(Config())) == []
+    loose = tmp_path / "loose.toml"
+    loose.write_text("[tolerances]\npg_inf = 1e300\n[timing]\nrepeats = 1\n")
+    out = tmp_path / "o"
+    assert main(["audit", "--solver", "tests.verification.plugins:standing_still", "--suite", "paper", "--family",
+                 "paper", "--no-plots", "--jobs", "1", "--out", str(out), "--config", str(loose)]) in (0, 1)
+    said = "pg_inf 1e+300 (default 1e-05), timing_repeats 1 (default 5)"
+    captured = capsys.readouterr()
+    assert said in captured.err and said in captured.out.splitlines()[-1]     # before the sweep, beside the word
+    assert said in (out / "summary.md").read_text()
+    props = {p.get("name"): p.get("value") for p in ET.parse(out / "junit.xml").getroot().iter("property")}
+    assert props["non_default_settings"] == said
+    for key in ("late_share", "share_margin"):
+        table = "tolerances" if key == "late_share" else "gap_policy"
+        bad = tmp_path / f"{key}.toml"
+        bad.write_text(f"[{table}]\n{key} = 1.5\n")
+        assert main(["audit", "--solver", "paper", "--suite", "paper", "--out", str(tmp_path / key), "--config",
+                     str(bad)]) == 2
+        assert f"'{table}.{key}': is 1.5; must be at most 1" in capsys.readouterr().err
