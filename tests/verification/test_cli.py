@@ -107,7 +107,11 @@ def test_report_of_a_folder_holding_only_results_parquet(paper_reference, tmp_pa
     (tmp_path / "results.parquet").write_bytes((paper_reference[0] / "results.parquet").read_bytes())
     assert main(["report", str(tmp_path)]) == 0
     tables = lambda folder: (folder / "summary.md").read_text().split("Plots")[0]   # noqa: E731 (no trajectories.json)
-    assert tables(tmp_path) == tables(paper_reference[0])
+    # the run's config is in its store's manifest, which this folder lacks: its settings line goes
+    settings = "Judged with settings of the run's --config that are not the defaults: timing_repeats 1 (default 5)."
+    assert settings in tables(paper_reference[0]) and settings not in tables(tmp_path)
+    drop = lambda text: [line for line in text.splitlines() if line.strip() and not line.startswith(settings)]  # noqa: E731
+    assert drop(tables(tmp_path)) == drop(tables(paper_reference[0]))
 
 
 def test_report_of_a_runs_store_folder_rebuilds_the_runs_reports(paper_reference, tmp_path):
