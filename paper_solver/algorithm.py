@@ -291,6 +291,10 @@ def _symmetry_probe(d, u, g, J, u_t, x_t, g_t, lam):
     some stage has both exactly-zero and non-zero components (the symmetric signature: the axial
     component works, the lateral one is held at zero); stages where every component is exactly
     zero (the desired motion, beyond every obstacle's reach) are the ordinary case and cost nothing.
+    It runs too when every component of every stage is exactly zero but J is not: the desired
+    motion costs nothing beyond the obstacles' reach, so J > 0 there means a term that holds u
+    by symmetry alone (audit 12: a path crossing a thin ellipse exactly on its axis, a local
+    maximum inside it, every other term underflowing to zero, was reported converged).
 
     Returns (sign, evaluations): sign +1 or -1 of the probe that lowered J most (u_t then holds
     it), 0 when neither lowered J or no component is exactly zero (no evaluation then).
@@ -298,6 +302,7 @@ def _symmetry_probe(d, u, g, J, u_t, x_t, g_t, lam):
     K, m = d.K, len(d.controls)
     lower, upper = d.lower, d.upper
     mixed = False                      # a stage with both exactly-zero and non-zero components
+    all_zero = True                    # every component exactly zero
     for k in range(K):
         zeros = 0
         for i in range(m):
@@ -305,7 +310,9 @@ def _symmetry_probe(d, u, g, J, u_t, x_t, g_t, lam):
                 zeros += 1
         if 0 < zeros < m:
             mixed = True
-    if not mixed:
+        if zeros < m:
+            all_zero = False
+    if not (mixed or (all_zero and J != 0.0)):
         return 0.0, 0
     best_J, best_sign = J, 0.0
     for sign in (1.0, -1.0):

@@ -29,8 +29,18 @@ def symmetric_saddle() -> Scenario:
                     obstacles=(Obstacle(shape="disc", center=(12.0, 0.0), velocity=(0.0, 0.0), radii=(2.0, 2.0)),))
 
 
+def thin_ellipse_on_the_path() -> Scenario:
+    # audit 12: an ellipse 2e-6 wide across the path; the desired motion's sample k = 5 sits on
+    # its axis, psi = e there (a local maximum along x1), every other term underflows: the
+    # gradient is exactly zero everywhere and J is not
+    return Scenario(name="thin-ellipse", horizon=25, dt=1.0,
+                    vehicle=Vehicle(model="single_integrator", x0=(-10.0, 0.0), u_min=(-2.1, -2.1), u_max=(2.1, 2.1)),
+                    mission=Mission(type="move_along_axis", desired_speed=2.0, weights=(0.02, 0.02)),
+                    obstacles=(Obstacle(shape="ellipse", center=(0.0, 0.0), velocity=(0.0, 0.0), radii=(1e-6, 1e6)),))
+
+
 @pytest.mark.parametrize("line_search", ["fast", "faithful"])
-@pytest.mark.parametrize("make", [weak_saddle, symmetric_saddle])
+@pytest.mark.parametrize("make", [weak_saddle, symmetric_saddle, thin_ellipse_on_the_path])
 def test_a_symmetric_start_is_not_reported_converged_at_the_saddle(make, line_search):
     s = make()
     tol = Tolerances()
