@@ -195,19 +195,24 @@ def cmd_compare(args) -> int:
             raise UsageError(str(exc)) from None
     stop_all()
     out = Path(args.out)
-    frames, passed, not_run = {}, True, {}
+    frames, passed, not_run, errors = {}, True, {}, 0
+    from .policy import evaluation_errors, gate_failures
     for spec in solvers:
         run = argparse.Namespace(**vars(args))
         run.out, run.junit = str(out / slug(spec)), None
         print(f"ocp-verify: compare: {spec}", file=sys.stderr, flush=True)
         frame, seconds, missing = sweep(run, spec)
-        from .policy import gate_failures
         ok = not gate_failures(frame).any() and not missing
+        errors += int(evaluation_errors(frame).sum())
         passed &= ok
         print(f"{spec:28s} {'PASS' if ok else 'INCOMPLETE' if missing else 'FAIL'}  ({seconds:.1f} s of sweep)")
         frames[spec], not_run[spec] = frame, int(missing)
     written = write_comparison(frames, out, not_run)
     print(f"comparison in {written[0]}")
+    if errors:   # as the gate's: a scenario the verifier could not evaluate makes no verdict (3 wins over 1)
+        print(f"ocp-verify: internal error: evaluating {errors} scenarios raised (evaluation_error rows); the "
+              "comparison cannot be trusted", file=sys.stderr)
+        return EXIT_INTERNAL
     return EXIT_OK if passed else EXIT_FAILED
 
 
@@ -289,7 +294,8 @@ def _suite_arguments(p) -> None:
     from .families import FAMILIES, SUITES
     p.add_argument("--suite", default="default", help=f"{' | '.join(SUITES)} (default: default)")
     p.add_argument("--family", action="append", metavar="FAMILY",
-                   help=f"restrict to these families (repeatable): {', '.join(FAMILIES)}")
+                   help=f"run these families only (repeatable), at the suite's size, or at the default suite's "
+                        f"(else the full's) for a family the suite does not hold: {', '.join(FAMILIES)}")
     p.add_argument("--out", default="reports", help="output folder (default reports/)")
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="worker processes (default: all cores)")
     p.add_argument("--config", help="TOML file overriding tolerances ([tolerances]) and [timing] repeats")

@@ -466,3 +466,19 @@ def test_report_rebuilds_from_the_runs_store_when_its_results_file_was_edited(fa
     assert (run / "summary.md").read_text().splitlines()[2].startswith("**FAIL**")
     shutil.rmtree(run / "store")          # without the store the file is all there is: rebuilt from it
     assert main(["report", str(run)]) == 0 and "differs" not in capsys.readouterr().err
+
+
+def test_compare_exits_3_when_a_scenario_could_not_be_evaluated(paper_reference, tmp_path, monkeypatch, capsys):
+    """audit 12: `compare` made an evaluation error a FAIL (exit 1) where `gate` says 3."""
+    import verification.sweep
+    _, rows = paper_reference
+    broken = rows.copy()
+    first = broken.index[(broken["scenario"] == "fig1") & (broken["check"] == "consistency")][0]
+    broken.loc[first, ["quantity", "passed", "value"]] = ["evaluation_error", False, math.nan]
+    monkeypatch.setattr(verification.sweep, "sweep", lambda run, spec: (rows if spec == "paper" else broken, 1.0, 0))
+    assert main(["compare", "--solver", "paper", "--solver", "ipopt", "--suite", "paper", "--no-plots",
+                 "--out", str(tmp_path)]) == 3
+    assert "evaluating 1 scenarios raised" in capsys.readouterr().err
+    monkeypatch.setattr(verification.sweep, "sweep", lambda run, spec: (rows, 1.0, 0))
+    assert main(["compare", "--solver", "paper", "--solver", "ipopt", "--suite", "paper", "--no-plots",
+                 "--out", str(tmp_path / "ok")]) == 0
