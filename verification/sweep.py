@@ -56,10 +56,6 @@ def suite_frame(args, audited: str, held: contextlib.ExitStack):
         executor = make_executor(args.executor, args.jobs, args.scheduler, args.connect_timeout)
     except ValueError as exc:
         raise UsageError(str(exc)) from None
-    settings = non_defaults(asdict(config))
-    if settings:   # before the sweep, and again in summary.md and beside the gate's word
-        print(f"ocp-verify: --config {args.config} judges with settings that are not the defaults: "
-              f"{', '.join(settings)}", file=sys.stderr, flush=True)
     prov = provenance()
     reference = reference_of(args)
     cache = BestKnownCache(Path(args.out) / "store" / "best_known.json", best_known_context(config, prov[0], reference),
@@ -87,6 +83,10 @@ def suite_frame(args, audited: str, held: contextlib.ExitStack):
         print(f"ocp-verify: {len(tasks)} scenarios of suite {args.suite!r} in {len(store.chunks)} chunks "
               f"({len(finished)} stored, {len(pending)} to run), audited solver {audited!r}, "
               f"{executor.describe()}", file=sys.stderr, flush=True)
+        settings = non_defaults(asdict(config))
+        if settings:   # as the sweep starts, and again in summary.md and beside the gate's word
+            print(f"ocp-verify: --config {args.config} judges with settings that are not the defaults: "
+                  f"{', '.join(settings)}", file=sys.stderr, flush=True)
         t0 = time.perf_counter()
         try:
             for chunk, result in executor.run(pending):

@@ -148,7 +148,8 @@ def test_the_childs_process_group_is_killed_when_it_is_stopped(scenario):
 def test_the_childs_process_group_is_gone_after_the_command_exits():
     done = subprocess.run([sys.executable, "-m", "verification.cli", "solve", "fig3", "--solver", P + "spawns",
                            "--json"], cwd=ROOT, capture_output=True, text=True, timeout=120)
-    assert done.returncode == 0, done.stderr                       # `solve` takes the claimed status
+    assert done.returncode == 1, done.stderr      # u = 0 claimed converged: not a first-order point
+    assert json.loads(done.stdout)["unverified"].startswith("pg_inf")
     grandchild = int(json.loads(done.stdout)["iterations"])
     assert gone(grandchild, members=lambda pid: [pid] if Path(f"/proc/{pid}").exists() and
                 "\nState:\tZ" not in Path(f"/proc/{pid}/status").read_text() else [])
