@@ -196,26 +196,40 @@ def _audited_side(frame: pd.DataFrame) -> pd.DataFrame:
     return frame[frame["role"].fillna("") != "reference"]
 
 
-def judged_by_this_run(baseline: pd.DataFrame, run: pd.DataFrame) -> pd.DataFrame:
+def judged_by_this_run(baseline: pd.DataFrame, run: pd.DataFrame, policy=None, reference: str = "ipopt") -> pd.DataFrame:
     """The baseline's rows with this run's tolerance wherever this run has the same row
-    (scenario, role, check, quantity), their ``passed`` recomputed: a failure in the baseline is
-    then one by today's rules, so a tightened tolerance makes no regression of its own, and a
-    baseline whose tolerances were edited (audit 12: all -1, every check "failed before", so no
-    failure of the new run counted) is judged as the run is."""
+    (scenario, role, check, quantity), their ``passed`` recomputed, and, given this run's
+    `policy`, their gap-policy rows made again from the re-judged gap rows: a failure in the
+    baseline is then one by today's rules. So a tightened tolerance makes no regression of its
+    own, and a baseline whose tolerances were edited (audit 12: all -1, every check "failed
+    before", so no failure of the new run counted) or were stricter (audit 13: a gap tolerance of
+    1e-12 kept its gap policy failing, and this run's failure was "failing in both") is judged as
+    the run is."""
+    from .policy import with_policy
     from .rows import recompute_passed
     key = ["scenario", "role", "check", "quantity"]
     today = run.drop_duplicates(key).set_index(key)["tolerance"].astype(float)
     now = today.reindex(pd.MultiIndex.from_frame(baseline[key])).to_numpy()
     out = baseline.copy()
     out["tolerance"] = np.where(np.isnan(now), baseline["tolerance"].astype(float), now)
-    return recompute_passed(out)
+    out = recompute_passed(out)
+    return with_policy(out, policy, reference) if policy is not None else out
+
+
+def _labels(frame: pd.DataFrame) -> pd.Series:
+    """What a failure is known by: its check, and for the suite's gap policy the share it judges
+    (``gap_policy[closed_loop_gap_share]``): a baseline failing one share must not make another's
+    failure "failing in both"."""
+    from .policy import POLICY_CHECK
+    policy = frame["check"] == POLICY_CHECK
+    return frame["check"].where(~policy, frame["check"] + "[" + frame["quantity"].astype(str) + "]")
 
 
 def _failing_checks(frame: pd.DataFrame, expected) -> set:
     from .expected import expected_mask
     from .policy import gate_failures
     bad = frame[gate_failures(frame) & ~expected_mask(frame, expected)]
-    return set(zip(bad["scenario"], bad["check"]))
+    return set(zip(bad["scenario"], _labels(bad)))
 
 
 def _classes(frame: pd.DataFrame) -> dict:
@@ -257,19 +271,20 @@ def _fmt(value: float) -> str:
 
 
 def compare_runs(baseline: pd.DataFrame, run: pd.DataFrame, tolerances: BaselineTolerances = BaselineTolerances(),
-                 expected=()) -> Comparison:
-    """What got worse and what got better from `baseline` to `run` (module docstring)."""
-    baseline = judged_by_this_run(baseline, run)
+                 expected=(), policy=None, reference: str = "ipopt") -> Comparison:
+    """What got worse and what got better from `baseline` to `run` (module docstring); `policy`
+    (this run's `GapPolicy`, with its `reference`) makes the baseline's gap-policy rows again."""
+    baseline = judged_by_this_run(baseline, run, policy, reference)
     base, now = _audited_side(baseline), _audited_side(run)
     shared = set(base["scenario"]) & set(now["scenario"])
     regressions, improvements, uncompared = [], [], []
     failing_before, failing_now = _failing_checks(baseline, expected), _failing_checks(run, expected)
-    present_before = set(zip(base["scenario"], base["check"]))
+    present_before = set(zip(base["scenario"], _labels(base)))
     for scenario, check in sorted(failing_now - failing_before):
         before = "passed" if (scenario, check) in present_before else "not in the baseline"
         detail = "; ".join(_failure_lines(run, scenario, check))
         regressions.append(Change("new_failure", scenario, check, before, "failed", detail))
-    for scenario, check in sorted((failing_before - failing_now) & set(zip(now["scenario"], now["check"]))):
+    for scenario, check in sorted((failing_before - failing_now) & set(zip(now["scenario"], _labels(now)))):
         improvements.append(Change("fixed", scenario, check, "failed", "passed"))
     classes_before, classes_now = _classes(base), _classes(now)
     for scenario in sorted(shared & set(classes_before) & set(classes_now)):
@@ -308,7 +323,7 @@ def compare_runs(baseline: pd.DataFrame, run: pd.DataFrame, tolerances: Baseline
 
 def _failure_lines(frame: pd.DataFrame, scenario: str, check: str) -> list[str]:
     from .policy import gate_failures
-    rows = frame[gate_failures(frame) & (frame["scenario"] == scenario) & (frame["check"] == check)]
+    rows = frame[gate_failures(frame) & (frame["scenario"] == scenario) & (_labels(frame) == check)]
     return [f"{r.quantity}={r.value:.3g} (tolerance {r.tolerance:.3g}){' ' + r.detail if r.detail else ''}"[:300]
             for r in rows.itertuples()]
 

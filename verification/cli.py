@@ -277,7 +277,14 @@ def cmd_report(args) -> int:
     if args.baseline:   # the gate's comparison made again, so that the word is the --baseline gate's
         from .baseline import BaselineError, compare_runs, load_baseline
         try:
-            comparison = compare_runs(load_baseline(args.baseline), frame, expected=expected)
+            policy = None   # this run's, made again on the baseline's rows: known from its store only
+            if store is not None:
+                from .tolerances import GapPolicy
+                stored = (store.manifest.get("config") or {}).get("gap_policy") or {}
+                policy = GapPolicy(**{k: v for k, v in stored.items() if k in GapPolicy.__dataclass_fields__})
+            comparison = compare_runs(load_baseline(args.baseline), frame, expected=expected, policy=policy,
+                                      reference=(store.manifest.get("reference") if store is not None else None)
+                                      or "ipopt")
         except BaselineError as exc:
             raise UsageError(str(exc)) from None
         comparison.baseline_info["folder"] = args.baseline

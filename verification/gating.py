@@ -109,7 +109,8 @@ def gate(args, audited: str) -> int:
     given), the summary, regressions.md; returns the exit code."""
     from .baseline import (BaselineError, BaselineTolerances, compare_runs, load_baseline, markdown, other_problems,
                            run_store, write_markdown)
-    from .sweep import judging_settings, print_missing, sweep
+    from .sweep import judging_settings, print_missing, reference_of, sweep
+    from .tolerances import Config, load_config
     from .validate import UsageError
     from .expected import ExpectedFailuresError, load_expected
     tolerances = BaselineTolerances(gap=args.gap_tolerance, cost_rtol=args.cost_tolerance,
@@ -132,8 +133,11 @@ def gate(args, audited: str) -> int:
                          f"in this run (its suite {manifest.get('suite')} seed {manifest.get('seed')}, this run's suite "
                          f"{args.suite} seed {args.seed}; e.g. {', '.join(others[:3])}): compare runs of the same seed")
     junit = Path(args.junit) if args.junit else Path(args.out) / "junit.xml"
+    config = load_config(args.config) if getattr(args, "config", None) else Config()   # this run's gap policy
+
     def judged(frame):   # the comparison the reports and the exit code both rest on
-        comparison = compare_runs(baseline, frame, tolerances, expected)
+        comparison = compare_runs(baseline, frame, tolerances, expected, policy=config.gap_policy,
+                                  reference=reference_of(args))
         comparison.baseline_info.update(seed=manifest.get("seed", "?") if manifest else "?", folder=str(args.baseline))
         comparison.run_info["seed"] = args.seed
         return comparison

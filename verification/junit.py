@@ -40,6 +40,13 @@ def _by_case(frame: pd.DataFrame, mask: pd.Series) -> dict[tuple, list]:
     return out
 
 
+def _label(row) -> str:
+    """What the baseline comparison knows a failing row by (`baseline._labels`): its check, and
+    for the gap policy the share it judges."""
+    from .policy import POLICY_CHECK
+    return f"{row.check}[{row.quantity}]" if row.check == POLICY_CHECK else row.check
+
+
 def _case_properties(case, check: str, role: str) -> None:
     """A test case's ``<properties>``: its solver's role and, for a registered check, the named
     tolerances that judge it (`check_registry`), so a CI reader knows which config keys apply."""
@@ -104,7 +111,7 @@ def write_junit(frame: pd.DataFrame, path: Path, suite_name: str = "ocp-verify",
             outcome(case, "error", "evaluation_error", _message(erroring[k]))
         elif bad and reason is not None:
             outcome(case, "skipped", "expected_failure", f"expected failure: {reason} | {_message(bad)}")
-        elif k in failing and (scenario, check) in known and roles[k] != "reference":
+        elif k in failing and all((scenario, _label(r)) in known for r in failing[k]) and roles[k] != "reference":
             outcome(case, "skipped", "baseline_failure", f"failing in the baseline too: {_message(failing[k])}")
         elif k in failing:
             outcome(case, "failure", "check_failed", _message(failing[k]))

@@ -482,3 +482,26 @@ def test_compare_exits_3_when_a_scenario_could_not_be_evaluated(paper_reference,
     monkeypatch.setattr(verification.sweep, "sweep", lambda run, spec: (rows, 1.0, 0))
     assert main(["compare", "--solver", "paper", "--solver", "ipopt", "--suite", "paper", "--no-plots",
                  "--out", str(tmp_path / "ok")]) == 0
+
+
+def test_the_baselines_gap_policy_is_made_again_by_this_runs_policy(paper_reference):
+    """audit 13, A1: a baseline run with a stricter gap tolerance (1e-12) kept its gap policy
+    failing after its rows were re-judged one by one, so this run's gap-policy failure was
+    "failing in both" and a --baseline gate passed; and one share's failure hid another's."""
+    from verification.policy import POLICY_CHECK, with_policy
+    from verification.tolerances import GapPolicy
+    _, rows = paper_reference
+    gap = (rows["check"] == "optimality_gap") & (rows["quantity"] == "gap") & (rows["role"] == "audited")
+    strict = rows.copy()
+    strict.loc[gap, "tolerance"] = 1e-12
+    strict = with_policy(recompute_passed(strict), GapPolicy(tolerance=1e-12))
+    assert not strict[strict["check"] == POLICY_CHECK]["passed"].all()        # the strict baseline's policy fails
+    worse = rows.copy()
+    worse.loc[gap, "value"] = 1.0                                              # every gap over the tolerance
+    worse = with_policy(recompute_passed(worse), GapPolicy())
+    label = ("(suite)", "gap_policy[optimality_gap_share]")
+    judged = compare_runs(strict, worse, policy=GapPolicy())
+    assert ("new_failure", *label) in {(c.kind, c.scenario, c.check) for c in judged.regressions}
+    assert label not in judged.known_failures
+    # without this run's policy the baseline's own verdict stands: the hole the policy closes
+    assert label in compare_runs(strict, worse).known_failures
