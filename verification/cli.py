@@ -55,6 +55,7 @@ def cmd_solve(args) -> int:
                          "the clarabel reference takes only obstacle-free Missions 1-2")
     result = solver(scenario)
     unverified = _unverified_plugin_answer(args.solver, scenario, result, config) if result.success else ""
+    _say_settings(args, config)
     if args.json:
         print(json.dumps({**result.to_json_dict(), **({"unverified": unverified} if unverified else {})}))
     else:
@@ -66,6 +67,18 @@ def cmd_solve(args) -> int:
         if unverified:
             print(f"unverified {unverified}")
     return EXIT_OK if result.success and not unverified else EXIT_FAILED
+
+
+def _say_settings(args, config) -> None:
+    """One line on stderr naming the judging settings of --config that are not the defaults
+    (`tolerances.non_defaults`): a verdict under them is theirs (audit 13: `solve --config` with
+    pg_inf 1e300 passed a plugin's u = 0 and said nothing)."""
+    from dataclasses import asdict
+    from .tolerances import non_defaults
+    settings = non_defaults(asdict(config))
+    if settings:
+        print(f"ocp-verify: --config {args.config} judges with settings that are not the defaults: "
+              f"{', '.join(settings)}", file=sys.stderr)
 
 
 def _unverified_plugin_answer(spec: str, scenario, result, config) -> str:
@@ -207,8 +220,11 @@ def cmd_compare(args) -> int:
         passed &= ok
         print(f"{spec:28s} {'PASS' if ok else 'INCOMPLETE' if missing else 'FAIL'}  ({seconds:.1f} s of sweep)")
         frames[spec], not_run[spec] = frame, int(missing)
-    written = write_comparison(frames, out, not_run)
+    settings = judging_settings(args)
+    written = write_comparison(frames, out, not_run, settings)
     print(f"comparison in {written[0]}")
+    if settings:   # each PASS above is one under them (audit 13)
+        print(f"compare: judged under --config {args.config}, not the defaults: {', '.join(settings)}")
     if errors:   # as the gate's: a scenario the verifier could not evaluate makes no verdict (3 wins over 1)
         print(f"ocp-verify: internal error: evaluating {errors} scenarios raised (evaluation_error rows); the "
               "comparison cannot be trusted", file=sys.stderr)

@@ -101,10 +101,12 @@ def _verdict(frame: pd.DataFrame, missing: int) -> str:
     return f"{'FAIL' if failing else 'PASS'} ({failing} failing rows)"
 
 
-def write_comparison(frames: dict[str, pd.DataFrame], out: Path, missing: dict[str, int] | None = None) -> list[Path]:
+def write_comparison(frames: dict[str, pd.DataFrame], out: Path, missing: dict[str, int] | None = None,
+                     settings=()) -> list[Path]:
     """``compare.md``, ``compare.html``, ``compare.csv`` (the family table) and the profile plot
     ``compare_plots/performance_profile.png`` in `out`; `missing`: per solver, the chunks of its
-    sweep that were not run (its verdict is then INCOMPLETE, not PASS)."""
+    sweep that were not run (its verdict is then INCOMPLETE, not PASS); `settings`: the judging
+    settings of the config that are not the defaults, said below the verdicts."""
     from .plots import plot_performance_profile
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -113,6 +115,9 @@ def write_comparison(frames: dict[str, pd.DataFrame], out: Path, missing: dict[s
     profile = plot_performance_profile(everything, out / "compare_plots" / "performance_profile.png",
                                        solvers=tuple(frames))
     verdicts = [f"{solver}: {_verdict(f, (missing or {}).get(solver, 0))}" for solver, f in frames.items()]
+    if settings:
+        verdicts.append("Judged with settings of the run's --config that are not the defaults: "
+                        + ", ".join(settings) + ". These verdicts are the verdicts under them.")
     reference = roles(next(iter(frames.values())))[1]
     blocks = [("h1", "Comparison of " + ", ".join(frames))] + [("p", v) for v in verdicts] + [
         ("p", f"Each solver audited on the same suite against the same reference ({reference}); "

@@ -176,12 +176,11 @@ def non_defaults(config: dict | None) -> list[str]:
     default, out = asdict(Config()), []
     for key in JUDGING:
         mine, theirs = config.get(key, default[key]), default[key]
-        pairs = mine.items() if isinstance(theirs, dict) else [(key, mine)]
-        for name, value in pairs:
-            base = theirs.get(name) if isinstance(theirs, dict) else theirs
+        pairs = ((f"{key}.{name}", value, theirs.get(name)) for name, value in mine.items()) \
+            if isinstance(theirs, dict) else [(key, mine, theirs)]
+        for name, value, base in pairs:   # repr: every digit, so a change in the 7th is seen
             if value != base:
-                out.append(f"{name} {value:g} (default {base:g})" if isinstance(value, (int, float))
-                           else f"{name} {value!r} (default {base!r})")
+                out.append(f"{name} {value!r} (default {base!r})")
     return out
 
 

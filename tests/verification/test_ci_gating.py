@@ -505,3 +505,24 @@ def test_the_baselines_gap_policy_is_made_again_by_this_runs_policy(paper_refere
     assert label not in judged.known_failures
     # without this run's policy the baseline's own verdict stands: the hole the policy closes
     assert label in compare_runs(strict, worse).known_failures
+
+
+def test_solve_and_compare_name_the_non_default_settings_they_judge_by(paper_reference, tmp_path, monkeypatch,
+                                                                        capsys):
+    """audit 13, A2/A3: `solve --config` and `compare --config` with pg_inf 1e300 passed u = 0 and
+    said nothing about the settings."""
+    import json as _json
+    import verification.sweep
+    loose = tmp_path / "loose.toml"
+    loose.write_text("[tolerances]\npg_inf = 1e300\n")
+    said = "not the defaults: tolerances.pg_inf 1e+300 (default 1e-05)"
+    assert main(["solve", "fig3", "--solver", "tests.verification.plugins:standing_still", "--json",
+                 "--config", str(loose)]) == 0
+    captured = capsys.readouterr()
+    assert said in captured.err and "unverified" not in _json.loads(captured.out)
+    _, rows = paper_reference
+    monkeypatch.setattr(verification.sweep, "sweep", lambda run, spec: (rows, 1.0, 0))
+    assert main(["compare", "--solver", "paper", "--solver", "ipopt", "--suite", "paper", "--no-plots",
+                 "--out", str(tmp_path / "c"), "--config", str(loose)]) == 0
+    assert said in capsys.readouterr().out.splitlines()[-1]
+    assert said in (tmp_path / "c" / "compare.md").read_text()

@@ -390,7 +390,7 @@ def test_a_config_that_changes_judging_settings_is_said_on_the_console_in_the_su
     out = tmp_path / "o"
     assert main(["audit", "--solver", "tests.verification.plugins:standing_still", "--suite", "paper", "--family",
                  "paper", "--no-plots", "--jobs", "1", "--out", str(out), "--config", str(loose)]) in (0, 1)
-    said = "pg_inf 1e+300 (default 1e-05), timing_repeats 1 (default 5)"
+    said = "tolerances.pg_inf 1e+300 (default 1e-05), timing_repeats 1 (default 5)"
     captured = capsys.readouterr()
     assert said in captured.err and said in captured.out.splitlines()[-1]     # before the sweep, beside the word
     assert said in (out / "summary.md").read_text()
