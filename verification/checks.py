@@ -189,7 +189,10 @@ def second_order(scenario: Scenario, solver: str, u, tol: Tolerances) -> CheckOu
     g = shooting.gradient(u)
     at_upper, at_lower = active_set(scenario, u, g, tol)
     weak = np.abs(g) <= tol.weak_multiplier
-    keep = (~(at_upper | at_lower) | weak).reshape(-1)
+    # a control whose box has no width (u_min = u_max) cannot move either way: never in the cone
+    # (audit 13: kept as weakly active, its curvature failed the correct answer of paper and IPOPT)
+    pinned = np.broadcast_to(scenario.u_upper - scenario.u_lower <= 0.0, u.shape)
+    keep = ((~(at_upper | at_lower) | weak) & ~pinned).reshape(-1)
     near_upper = (at_upper | (scenario.u_upper - u <= tol.active))
     near_lower = (at_lower | (u - scenario.u_lower <= tol.active))
     weak_sign = np.where(near_lower & weak, 1.0, np.where(near_upper & weak, -1.0, 0.0)).reshape(-1)

@@ -187,3 +187,22 @@ def test_global_convex_holds_each_solver_to_what_its_gradient_test_implies():
     fake = type(p)(solver="paper", status="converged", u=wrong, x=p.x, cost=p.cost)
     out = global_convex(s, fake, c, TOL)
     assert not measurement(out, "u_error").passed or not measurement(out, "cost_error").passed
+
+
+def test_a_control_pinned_by_its_box_is_outside_the_second_order_cone():
+    """audit 13, B1: u_min = u_max on the lateral control (a vehicle on a rail): the control
+    cannot move, yet it was kept as weakly active and its negative curvature (a disc ahead on the
+    axis) failed the correct answer of both the paper solver and IPOPT."""
+    from nlp_reference import solve_ipopt
+    from ocp import Mission, Obstacle, Scenario, Vehicle
+    from paper_solver import solve as paper_solve
+    rail = Scenario("rail", 20, 1.0, Vehicle("single_integrator", (0.0, 0.0), (0.0, 0.0), (2.1, 0.0)),
+                    Mission("move_along_axis", 2.0, (0.02, 0.02)),
+                    (Obstacle("disc", center=(12.0, 0.0), velocity=(0.0, 0.0), radii=(2.0, 2.0)),))
+    tol = Tolerances()
+    for result in (paper_solve(rail), solve_ipopt(rail)):
+        assert result.status == "converged"
+        assert checks.second_order(rail, result.solver, result.u, tol).passed
+    free = rail.replace(vehicle=Vehicle("single_integrator", (0.0, 0.0), (0.0, -2.1), (2.1, 2.1)))
+    on_axis = paper_solve(rail).u           # with the lateral control free, the same u is a saddle
+    assert not checks.second_order(free, "paper", on_axis, tol).passed
