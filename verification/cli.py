@@ -23,6 +23,7 @@ from .validate import BadArgument, OneLineParser, UsageError, check_arguments
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERNAL = 0, 1, 2, 3
 ERROR_LOG = "ocp-verify-error.log"   # in OUT: the traceback of an internal error
 EXIT_INTERRUPTED = 130  # Ctrl-C: the shell's convention (128 + SIGINT)
+EXIT_BROKEN_PIPE = 141  # the reader of stdout left (`| head`): 128 + SIGPIPE, as a shell reports a writer it stopped
 
 
 def resolve_scenario(arg: str):
@@ -458,6 +459,12 @@ def main(argv=None) -> int:
         return EXIT_USAGE
     except KeyboardInterrupt:
         return EXIT_INTERRUPTED
+    except BrokenPipeError:   # the reader of stdout left (`| head`): no verdict was lost, none was made
+        try:
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())   # no second error at exit
+        except OSError:
+            pass
+        return EXIT_BROKEN_PIPE
     except StoreTampered as exc:   # evidence altered during the run: no verdict of it may pass
         print(f"ocp-verify: FAIL: {exc}", file=sys.stderr)
         return EXIT_FAILED

@@ -99,6 +99,22 @@ def check_out_file(value: str, flag: str) -> None:
     check_out(str(path.parent), flag=f"{flag} {value}: its folder")
 
 
+# What a sweep writes into its --out folder (and the store below it): no other output may take their place.
+RUN_FILES = ("results.csv", "results.parquet", "trajectories.json", "summary.md", "summary.html", "table1.md",
+             "regressions.md")
+
+
+def check_not_the_runs_own(value: str, out: str, flag: str) -> None:
+    """`value` is not a file the run writes in `out` nor anything in its store (audit 13: a
+    --junit of OUT/store/manifest.json overwrote the run's evidence and the gate still passed)."""
+    try:
+        target, folder = Path(value).resolve(), Path(out).resolve()
+    except (OSError, RuntimeError):
+        return   # unresolvable: check_out and check_out_file have said so
+    if target in {folder / name for name in RUN_FILES} or folder / "store" in target.parents:
+        raise BadArgument(f"{flag} {value}: is one of the run's own files in --out {out}; choose another path")
+
+
 def check_plugin_folder(folder: str) -> None:
     """A ``--plugin-path`` value: an existing folder, and no separator inside (the folders travel
     joined by os.pathsep in the plugin's environment)."""
@@ -139,3 +155,5 @@ def check_arguments(args: argparse.Namespace) -> None:
         check_out(args.out)
     if get("junit") is not None:
         check_out_file(args.junit, "--junit")
+        if get("out") is not None:
+            check_not_the_runs_own(args.junit, args.out, "--junit")

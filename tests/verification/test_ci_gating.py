@@ -526,3 +526,11 @@ def test_solve_and_compare_name_the_non_default_settings_they_judge_by(paper_ref
                  "--out", str(tmp_path / "c"), "--config", str(loose)]) == 0
     assert said in capsys.readouterr().out.splitlines()[-1]
     assert said in (tmp_path / "c" / "compare.md").read_text()
+
+
+@pytest.mark.parametrize("name", ["results.csv", "store/manifest.json", "summary.md"])
+def test_a_junit_file_among_the_runs_own_files_is_refused(tmp_path, capsys, name):
+    """audit 13, C1: --junit OUT/store/manifest.json overwrote the run's evidence and the gate passed."""
+    out = tmp_path / "o"
+    assert main(["gate", "--suite", "paper", "--no-plots", "--out", str(out), "--junit", str(out / name)]) == 2
+    assert "is one of the run's own files in --out" in capsys.readouterr().err and not out.exists()

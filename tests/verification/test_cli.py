@@ -273,3 +273,15 @@ def test_a_failed_solve_says_why_in_one_line(capsys):
     assert main(["solve", "fig3", "--solver", "tests.verification.plugins:returns_nan"]) == 1
     lines = capsys.readouterr().out.splitlines()
     assert "status     error" in lines and lines[-1].startswith("message    ") and "contains NaN" in lines[-1]
+
+
+def test_a_reader_that_leaves_stdout_is_exit_141_not_an_internal_error():
+    """audit 13, C2: `solve ... | head` could end in "internal error: BrokenPipeError", exit 3."""
+    import subprocess
+    import sys
+    root = Path(__file__).resolve().parents[2]
+    child = subprocess.Popen([sys.executable, "-m", "verification.cli", "solve", "fig1"], cwd=root,
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    child.stdout.close()               # the reader is gone before the first line is written
+    err = child.stderr.read()
+    assert child.wait(timeout=120) == 141 and "internal error" not in err and "Traceback" not in err, err
