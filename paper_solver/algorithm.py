@@ -326,6 +326,9 @@ def _symmetry_probe(d, u, g, J, u_t, x_t, g_t, lam):
         Jt = evaluate(d, u_t, x_t, g_t, lam, True)  # J at the probe (g_t, lam: work arrays)
         if Jt < best_J:
             best_J, best_sign = Jt, sign
+    if best_sign == 0.0:   # no descent along e: along the most negative curvature of the zero block?
+        found, nev = _curvature_probe(d, u, g, J, u_t, x_t, g_t, lam)
+        return (1.0 if found else 0.0), 2 + nev
     if best_sign == -1.0:
         return best_sign, 2
     if best_sign == 1.0:                                      # u_t holds the -h probe: redo +h
@@ -337,6 +340,120 @@ def _symmetry_probe(d, u, g, J, u_t, x_t, g_t, lam):
                     v += _PROBE_STEP * (width if np.isfinite(width) else 1.0)
                 u_t[k, i] = min(max(v, lower[i]), upper[i])
     return best_sign, 2
+
+
+# The curvature probe's Lanczos steps (each one gradient evaluation) and the finite-difference step
+# of its Hessian-vector products (as a fraction of the box width; the FD error stays ~1e-6 relative).
+_LANCZOS_STEPS = 8
+_FD_STEP = 1e-6
+
+
+@njit(**KERNEL)
+def _curvature_probe(d, u, g, J, u_t, x_t, g_t, lam):
+    """The uniform probe of `_symmetry_probe` found no descent: the saddle's negative curvature
+    may lie along a direction that is not uniform over the stages (audit 13: Mission 2, or a
+    corridor, with a disc on the axis; moving every lateral control alike raises the tracking
+    and wall terms more than the obstacle term falls). Lanczos (at most _LANCZOS_STEPS steps,
+    fully reorthogonalised) on the Hessian of J restricted to the exactly-zero components inside
+    the box, its products by forward differences of the gradient (16); if the smallest Ritz
+    value is negative, J is evaluated at sat(u ± h z), z the Ritz vector scaled to
+    max|z_i| = the box width, h = _PROBE_STEP (the first-order change is zero there).
+
+    Returns (found, evaluations): found when a probe lowered J (u_t then holds it)."""
+    K, m = d.K, len(d.controls)
+    lower, upper = d.lower, d.upper
+    n = K * m
+    inside = np.zeros(n)                # 1 on the exactly-zero components strictly inside the box
+    width = np.ones(n)
+    count = 0
+    for k in range(K):
+        for i in range(m):
+            w = upper[i] - lower[i]
+            width[k * m + i] = w if np.isfinite(w) else 1.0
+            if g[k, i] == 0.0 and lower[i] < u[k, i] < upper[i]:
+                inside[k * m + i] = 1.0
+                count += 1
+    if count < 1:
+        return False, 0
+    steps = min(_LANCZOS_STEPS, count)
+    Q = np.zeros((steps + 1, n))
+    alpha, beta = np.zeros(steps), np.zeros(steps)
+    for j in range(n):                  # the uniform direction on the block starts the Krylov space
+        Q[0, j] = inside[j] / np.sqrt(count)
+    nev, used = 0, 0
+    for s in range(steps):
+        for k in range(K):              # H q by forward differences: (g(u + e q) - g(u)) / e
+            for i in range(m):
+                j = k * m + i
+                u_t[k, i] = u[k, i] + _FD_STEP * width[j] * Q[s, j]
+        evaluate(d, u_t, x_t, g_t, lam, True)
+        nev += 1
+        w = np.zeros(n)
+        for k in range(K):
+            for i in range(m):
+                j = k * m + i
+                if inside[j] != 0.0:
+                    w[j] = (g_t[k, i] - g[k, i]) / (_FD_STEP * width[j])
+        a = 0.0
+        for j in range(n):
+            a += Q[s, j] * w[j]
+        alpha[s] = a
+        used = s + 1
+        for r in range(s + 1):          # full reorthogonalisation against the block's basis so far
+            c = 0.0
+            for j in range(n):
+                c += Q[r, j] * w[j]
+            for j in range(n):
+                w[j] -= c * Q[r, j]
+        b = 0.0
+        for j in range(n):
+            b += w[j] * w[j]
+        b = np.sqrt(b)
+        if s + 1 < steps:
+            beta[s] = b
+            if b <= 1e-9 * max(1.0, abs(a)):   # an invariant subspace: the Ritz values are exact
+                break
+            for j in range(n):
+                Q[s + 1, j] = w[j] / b
+    T = np.zeros((used, used))
+    for r in range(used):
+        T[r, r] = alpha[r]
+        if r + 1 < used:
+            T[r, r + 1] = T[r + 1, r] = beta[r]
+    values, vectors = np.linalg.eigh(T)
+    scale = 1.0
+    for r in range(used):
+        scale = max(scale, abs(values[r]))
+    if values[0] >= -1e-6 * scale:      # no negative curvature on the block: a minimum there
+        return False, nev
+    z = np.zeros(n)
+    zmax = 0.0
+    for j in range(n):
+        for r in range(used):
+            z[j] += Q[r, j] * vectors[r, 0]
+        zmax = max(zmax, abs(z[j]))
+    if zmax == 0.0:
+        return False, nev
+    best_J, best_sign = J, 0.0
+    for sign in (1.0, -1.0):
+        for k in range(K):
+            for i in range(m):
+                j = k * m + i
+                v = u[k, i] + sign * _PROBE_STEP * width[j] * z[j] / zmax
+                u_t[k, i] = min(max(v, lower[i]), upper[i])
+        Jt = evaluate(d, u_t, x_t, g_t, lam, True)
+        nev += 1
+        if Jt < best_J:
+            best_J, best_sign = Jt, sign
+    if best_sign == 0.0:
+        return False, nev
+    if best_sign == 1.0:                # u_t holds the - probe: the + one again
+        for k in range(K):
+            for i in range(m):
+                j = k * m + i
+                v = u[k, i] + _PROBE_STEP * width[j] * z[j] / zmax
+                u_t[k, i] = min(max(v, lower[i]), upper[i])
+    return True, nev
 
 
 # `_at_stationary_point`'s code when it left a saddle: iterate on.

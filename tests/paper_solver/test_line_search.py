@@ -9,6 +9,7 @@ import pytest
 
 from ocp import Mission, Scenario, Vehicle, evaluate_cost
 from paper_solver import PaperSolverOptions, solve
+from paper_solver import algorithm as alg
 
 from paper_solver import FAITHFUL   # Fletcher-Reeves (22)-(24) and the Sec. III-D search
 
@@ -51,14 +52,20 @@ def test_fast_search_on_a_quadratic_fuses_every_evaluation(interpolation):
     # njev), the accepted one is the next iterate (no evaluation repeated); on a quadratic the
     # interpolation from phi(0), phi'(0), phi(t) (and phi'(t)) is the exact line minimum, so a
     # rejected first trial is followed by an accepted one (more in the first search, which extrapolates
-    # from initial_step by at most eight times per trial; the probe adds two cost-only evaluations).
+    # from initial_step by at most eight times per trial; a probe adds two cost-only evaluations, and the
+    # curvature probe after it at most PROBE_MAX).
     s = quadratic((0.03, 0.05))
     options = PaperSolverOptions(ls_interpolation=interpolation, eps=1e-20)
     r = solve(s, options=options, warm_start=np.tile([0.5, 1.0], (s.horizon, 1)))
     assert r.status in ("converged", "line_search_failed")
-    assert r.nfev - 2 * r.extra["symmetry_probes"] == r.njev <= 4 * r.nit + 1
+    assert 0 <= r.nfev - r.njev - 2 * r.extra["symmetry_probes"] <= PROBE_MAX * r.extra["symmetry_probes"]
+    assert r.njev <= 4 * r.nit + 1
     np.testing.assert_allclose(r.u, np.tile([2.0, 0.0], (s.horizon, 1)), atol=1e-9)
 
+
+# The evaluations the curvature probe may add to a symmetry probe that found no descent: its
+# Lanczos steps and the two evaluations along the Ritz vector.
+PROBE_MAX = alg._LANCZOS_STEPS + 2
 
 # Known-good evaluation counts of the default, the fast search with the variable metric (measured
 # 70, 17, 25, 22; with Fletcher-Reeves 314, 30, 62, 45; faithful 489, 108, 155, 195): must not grow.
@@ -75,8 +82,9 @@ def test_fast_and_faithful_searches_reach_the_same_optimum(name):
     np.testing.assert_allclose(fast.cost, faithful.cost, rtol=1e-6)
     np.testing.assert_allclose(fast.cost, evaluate_cost(s, fast.u), rtol=1e-12)
     assert fast.projected_gradient_inf <= 1e-5
-    probe_evaluations = 2 * fast.extra["symmetry_probes"]     # the cost-only ones
-    assert fast.nfev - probe_evaluations == fast.njev <= FAST_NFEV[name] < faithful.nfev
+    probes = fast.extra["symmetry_probes"]      # each: two cost-only evaluations, then at most the curvature probe's
+    assert 2 * probes <= fast.nfev - fast.njev <= (2 + PROBE_MAX) * probes
+    assert fast.njev <= FAST_NFEV[name] < faithful.nfev
 
 
 @pytest.mark.parametrize("guess", ["curvature", "previous", "first_order"])

@@ -39,8 +39,29 @@ def thin_ellipse_on_the_path() -> Scenario:
                     obstacles=(Obstacle(shape="ellipse", center=(0.0, 0.0), velocity=(0.0, 0.0), radii=(1e-6, 1e6)),))
 
 
+def disc_on_the_trajectory() -> Scenario:
+    # audit 13: Mission 2 with a disc on the axis; moving every lateral control alike (the uniform
+    # probe) raises the tracking term more than the obstacle term falls: a direction of negative
+    # curvature localised near the disc is needed
+    return Scenario(name="disc-on-trajectory", horizon=20, dt=1.0,
+                    vehicle=Vehicle(model="single_integrator", x0=(0.0, 0.0), u_min=(-2.1, -2.1), u_max=(2.1, 2.1)),
+                    mission=Mission(type="follow_trajectory", desired_speed=2.0, weights=(0.02, 0.02)),
+                    obstacles=(Obstacle(shape="disc", center=(12.0, 0.0), velocity=(0.0, 0.0), radii=(2.0, 2.0)),))
+
+
+def disc_in_a_corridor() -> Scenario:
+    # audit 13: Mission 1 between walls at +-3, a disc approaching on the axis
+    return Scenario(name="disc-in-corridor", horizon=20, dt=1.0,
+                    vehicle=Vehicle(model="single_integrator", x0=(0.0, 0.0), u_min=(-2.1, -2.1), u_max=(2.1, 2.1)),
+                    mission=Mission(type="move_along_axis", desired_speed=2.0, weights=(0.02, 0.02)),
+                    obstacles=(Obstacle(shape="wall", normal=(0.0, -1.0), offset=-3.0),
+                               Obstacle(shape="wall", normal=(0.0, 1.0), offset=-3.0),
+                               Obstacle(shape="disc", center=(14.0, 0.0), velocity=(-0.5, 0.0), radii=(1.5, 1.5))))
+
+
 @pytest.mark.parametrize("line_search", ["fast", "faithful"])
-@pytest.mark.parametrize("make", [weak_saddle, symmetric_saddle, thin_ellipse_on_the_path])
+@pytest.mark.parametrize("make", [weak_saddle, symmetric_saddle, thin_ellipse_on_the_path, disc_on_the_trajectory,
+                                  disc_in_a_corridor])
 def test_a_symmetric_start_is_not_reported_converged_at_the_saddle(make, line_search):
     s = make()
     tol = Tolerances()
@@ -68,7 +89,9 @@ def test_zero_gradient_components_at_a_minimum_leave_the_answer_unchanged(v_d, p
     assert r.status == "converged" and r.nit == 0
     np.testing.assert_allclose(r.u, np.tile([min(v_d, 2.1), 0.0], (10, 1)), atol=0)
     assert r.extra["symmetry_probes"] == probes
-    assert r.nfev == 1 + 2 * probes
+    # the uniform probe's two evaluations; then the curvature probe's one Lanczos step (the lateral
+    # block's Hessian is a multiple of the identity: an invariant subspace at once, no descent)
+    assert r.nfev == 1 + 3 * probes
 
 
 # fig1: beyond the obstacles' reach the axial gradient is exactly zero while the walls act on
