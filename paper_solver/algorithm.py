@@ -349,6 +349,85 @@ _FD_STEP = 1e-6
 
 
 @njit(**KERNEL)
+def lowest_eigenpair(alpha, beta, used):
+    """The smallest eigenvalue of the symmetric tridiagonal Lanczos matrix T (diagonal
+    alpha[:used], off-diagonal beta[:used - 1]), a unit eigenvector of it, and a scale:
+    max(1, the Gershgorin bound of |eigenvalue|). Written here, not np.linalg.eigh: numba's eigh calls
+    LAPACK through scipy.linalg, imported at the compiled code's first call (0.13-0.2 s charged
+    to a first timed solve; the full suite's timing failed on it). Sturm-sequence bisection for
+    the eigenvalue (the negative pivots of T - sI count the eigenvalues below s), inverse
+    iteration with partial pivoting for the vector (used <= _LANCZOS_STEPS: dense is cheap)."""
+    lo, hi = np.inf, -np.inf            # Gershgorin bounds of the spectrum
+    for r in range(used):
+        radius = (abs(beta[r - 1]) if r > 0 else 0.0) + (abs(beta[r]) if r + 1 < used else 0.0)
+        lo = min(lo, alpha[r] - radius)
+        hi = max(hi, alpha[r] + radius)
+    scale = max(1.0, abs(lo), abs(hi))
+    if used == 1:
+        return alpha[0], np.ones(1), scale
+    tiny = 1e-300
+    for _ in range(200):                # bisection: the interval halves until it cannot
+        mid = 0.5 * (lo + hi)
+        if mid <= lo or mid >= hi:
+            break
+        below, q = 0, 1.0
+        for r in range(used):
+            q = alpha[r] - mid - ((beta[r - 1] * beta[r - 1]) / q if r > 0 else 0.0)
+            if q == 0.0:
+                q = -tiny
+            if q < 0.0:
+                below += 1
+        if below >= 1:
+            hi = mid
+        else:
+            lo = mid
+    lowest = 0.5 * (lo + hi)
+    shift = lowest - 1e-10 * scale      # just below: T - shift I is regular, its inverse ~ the vector
+    vector = np.zeros(used)             # a start with no symmetry (the uniform one can be exactly
+    for r in range(used):               # another eigenvector: T's q_0 is the uniform direction)
+        vector[r] = 0.5 + (0.6180339887498949 * (r + 1)) % 1.0
+    A = np.zeros((used, used))
+    y = np.zeros(used)
+    for _ in range(4):
+        A[:, :] = 0.0
+        for r in range(used):
+            A[r, r] = alpha[r] - shift
+            if r + 1 < used:
+                A[r, r + 1] = A[r + 1, r] = beta[r]
+            y[r] = vector[r]
+        for c in range(used):           # Gaussian elimination with partial pivoting
+            pivot = c
+            for r in range(c + 1, used):
+                if abs(A[r, c]) > abs(A[pivot, c]):
+                    pivot = r
+            if pivot != c:
+                for k in range(used):
+                    A[c, k], A[pivot, k] = A[pivot, k], A[c, k]
+                y[c], y[pivot] = y[pivot], y[c]
+            if abs(A[c, c]) < 1e-300:
+                A[c, c] = 1e-300 * scale
+            for r in range(c + 1, used):
+                f = A[r, c] / A[c, c]
+                for k in range(c, used):
+                    A[r, k] -= f * A[c, k]
+                y[r] -= f * y[c]
+        for r in range(used - 1, -1, -1):
+            total = y[r]
+            for k in range(r + 1, used):
+                total -= A[r, k] * vector[k]
+            vector[r] = total / A[r, r]
+        norm = 0.0
+        for r in range(used):
+            norm += vector[r] * vector[r]
+        norm = np.sqrt(norm)
+        if not np.isfinite(norm) or norm == 0.0:
+            break
+        for r in range(used):
+            vector[r] /= norm
+    return lowest, vector, scale
+
+
+@njit(**KERNEL)
 def _curvature_probe(d, u, g, J, u_t, x_t, g_t, lam):
     """The uniform probe of `_symmetry_probe` found no descent: the saddle's negative curvature
     may lie along a direction that is not uniform over the stages (audit 13: Mission 2, or a
@@ -415,22 +494,14 @@ def _curvature_probe(d, u, g, J, u_t, x_t, g_t, lam):
                 break
             for j in range(n):
                 Q[s + 1, j] = w[j] / b
-    T = np.zeros((used, used))
-    for r in range(used):
-        T[r, r] = alpha[r]
-        if r + 1 < used:
-            T[r, r + 1] = T[r + 1, r] = beta[r]
-    values, vectors = np.linalg.eigh(T)
-    scale = 1.0
-    for r in range(used):
-        scale = max(scale, abs(values[r]))
-    if values[0] >= -1e-6 * scale:      # no negative curvature on the block: a minimum there
+    lowest, vector, scale = lowest_eigenpair(alpha, beta, used)
+    if lowest >= -1e-6 * scale:         # no negative curvature on the block: a minimum there
         return False, nev
     z = np.zeros(n)
     zmax = 0.0
     for j in range(n):
         for r in range(used):
-            z[j] += Q[r, j] * vectors[r, 0]
+            z[j] += Q[r, j] * vector[r]
         zmax = max(zmax, abs(z[j]))
     if zmax == 0.0:
         return False, nev

@@ -72,7 +72,7 @@ def test_a_symmetric_start_is_not_reported_converged_at_the_saddle(make, line_se
         assert second_order(s, "paper", r.u, tol).passed
         assert np.max(np.abs(projected_gradient(s, r.u, tol)[0])) <= 1e-5   # by CasADi AD
     assert r.cost < start.cost
-    assert r.extra["symmetry_probes"] >= 1
+    assert r.extra['symmetry_probes'] >= 1
     np.testing.assert_allclose(r.cost, evaluate_cost(s, r.u), rtol=1e-12)
     assert np.all(r.u >= s.u_lower) and np.all(r.u <= s.u_upper)
 
@@ -88,7 +88,7 @@ def test_zero_gradient_components_at_a_minimum_leave_the_answer_unchanged(v_d, p
     r = solve(s)
     assert r.status == "converged" and r.nit == 0
     np.testing.assert_allclose(r.u, np.tile([min(v_d, 2.1), 0.0], (10, 1)), atol=0)
-    assert r.extra["symmetry_probes"] == probes
+    assert r.extra['symmetry_probes'] == probes
     # the uniform probe's two evaluations; then the curvature probe's one Lanczos step (the lateral
     # block's Hessian is a multiple of the identity: an invariant subspace at once, no descent)
     assert r.nfev == 1 + 3 * probes
@@ -100,4 +100,52 @@ def test_zero_gradient_components_at_a_minimum_leave_the_answer_unchanged(v_d, p
 def test_an_ordinary_solve_runs_at_most_one_probe(name, probes):
     from ocp import load_bundled
     r = solve(load_bundled(name))
-    assert r.status == "converged" and r.extra["symmetry_probes"] == probes
+    assert r.status == "converged" and r.extra['symmetry_probes'] == probes
+
+
+def test_the_lowest_eigenpair_of_a_lanczos_matrix_matches_lapack():
+    # the curvature probe's own eigen-solver (no LAPACK in the kernel) against numpy's eigh, on
+    # random tridiagonals of every size it meets, with clusters, tiny couplings and the case where
+    # the uniform vector is exactly another eigenvector (equal diagonal, two stages)
+    from paper_solver.algorithm import _LANCZOS_STEPS, lowest_eigenpair
+    rng = np.random.default_rng(7)
+    cases = [(np.array([-219.24, -219.24]), np.array([0.0167]))]
+    for t in range(600):
+        n = int(rng.integers(1, _LANCZOS_STEPS + 1))
+        a, b = rng.normal(size=n) * 10 ** rng.uniform(-3, 3), rng.normal(size=max(n - 1, 0)) * 10 ** rng.uniform(-3, 3)
+        if t % 5 == 0:
+            b *= 1e-6
+        if t % 7 == 0:
+            a[:] = a[0]
+        cases.append((a, b))
+    for a, b in cases:
+        n = len(a)
+        T = np.diag(a) + np.diag(b, 1) + np.diag(b, -1)
+        values = np.linalg.eigvalsh(T)
+        lowest, vector, scale = lowest_eigenpair.py_func(a, np.append(b, 0.0), n)
+        size = max(1.0, np.abs(values).max())
+        assert abs(lowest - values[0]) <= 1e-12 * size
+        assert abs(np.linalg.norm(vector) - 1.0) <= 1e-12
+        assert np.linalg.norm(T @ vector - lowest * vector) <= 1e-8 * size
+        assert scale >= size * (1 - 1e-12)
+
+
+def test_a_first_solve_imports_nothing(tmp_path):
+    # the kernels loaded ahead (as a pool's parent does), the first solve, whose curvature probe
+    # runs, must not import a module: an import there (numba's eigh imported scipy.linalg at the
+    # compiled code's first call) is charged to the first timed solve of a worker
+    import subprocess
+    import sys
+    code = ("import sys\n"
+            "from paper_solver import compile_kernels, solve\n"
+            "from tests.paper_solver.test_saddle import disc_on_the_trajectory\n"
+            "s = disc_on_the_trajectory()\n"
+            "compile_kernels(parts=('fast',), pairs=[(s.vehicle.model, s.p)])\n"
+            "before = set(sys.modules)\n"
+            "r = solve(s)\n"
+            "print(r.status, r.extra['symmetry_probes'], sorted(set(sys.modules) - before))\n")
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stderr
+    status, probes, new = run.stdout.strip().split(" ", 2)
+    assert status == "converged" and int(probes) >= 1, run.stdout
+    assert new == "[]", f"the first solve imported {new}"
