@@ -175,8 +175,9 @@ def _cone_curvature(H: np.ndarray, keep: np.ndarray, weak_sign: np.ndarray, tol:
 def second_order(scenario: Scenario, solver: str, u, tol: Tolerances) -> CheckOutcome:
     """Second order on the critical cone (SPEC §4.1): J(u) has no direction of negative curvature
     that stays feasible and keeps the first-order change zero — a minimum, not a saddle:
-    curvature >= -tol * max(1, ||H||_2). Strongly active controls (at a bound, multiplier above
-    `tol.weak_multiplier`) are fixed; weakly active ones stay in (only moving into the box)."""
+    curvature >= -tol * max(1, ||H_cone||_2), H_cone the Hessian's block of the controls in the
+    cone. Strongly active controls (at a bound, multiplier above `tol.weak_multiplier`) are
+    fixed; weakly active ones stay in (only moving into the box)."""
     out = CheckOutcome("second_order", solver)
     if not finite_controls(u, scenario):
         return out.add("neg_min_eig_rel", math.nan, tol.hessian, detail="u is missing or not finite")
@@ -196,9 +197,11 @@ def second_order(scenario: Scenario, solver: str, u, tol: Tolerances) -> CheckOu
     near_upper = (at_upper | (scenario.u_upper - u <= tol.active))
     near_lower = (at_lower | (u - scenario.u_lower <= tol.active))
     weak_sign = np.where(near_lower & weak, 1.0, np.where(near_upper & weak, -1.0, 0.0)).reshape(-1)
-    scale = max(1.0, float(np.max(np.abs(np.linalg.eigvalsh(H)))))
     if not keep.any():
         return out.add("neg_min_eig_rel", 0.0, tol.hessian, detail="every control strongly active")
+    # the scale of the cone's own block: a steep curvature along controls that cannot move (a wall
+    # acting on a pinned or strongly active control) must not make a saddle's look small (audit 14)
+    scale = max(1.0, float(np.max(np.abs(np.linalg.eigvalsh(H[np.ix_(keep, keep)])))))
     curvature, how = _cone_curvature(H, keep, weak_sign, tol)
     n_weak = int(np.count_nonzero(weak_sign))
     # value is -curvature / scale, so that "value <= tolerance" is the pass rule

@@ -45,7 +45,8 @@ class Tolerances:
         kkt_ipopt: ||grad J + J_g^T lam_g + lam_x||_inf, dynamics residual, max |lam_x_i| times the
         distance to its bound, and max |lam_x_i| of the wrong sign for the bound's activity.
     hessian : float
-        second_order: smallest eigenvalue of the reduced Hessian >= -hessian * max(1, ||H||_2).
+        second_order: smallest eigenvalue of the reduced Hessian >= -hessian * max(1, ||H_cone||_2)
+        (the norm of the Hessian's block on the controls in the cone).
     agree_cost_rtol, agree_state_atol : float
         agreement: |dJ| <= agree_cost_rtol * max(1, |J|) and max |dx| <= agree_state_atol.
     stay_cost_rtol : float
@@ -162,7 +163,9 @@ MAXIMA = {"timing.repeats": 1000, "timing.perturbation": 1.0, "limits.solve_time
           # shares of scenarios or repeats: above 1 they allow more than all (audit 12)
           "tolerances.late_share": 1.0, "gap_policy.share": 1.0, "gap_policy.share_margin": 1.0}
 # The settings that judge (as `non_defaults` names them): a config that changes them changes what a PASS means.
-JUDGING = ("tolerances", "gap_policy", "timing_repeats", "timing_perturbation")
+# The solve time limit too: a limit that stops the reference makes its rows inconclusive and its
+# answers no candidates of the best known, so the audited solver's own answer sets J_best (audit 14, F5).
+JUDGING = ("tolerances", "gap_policy", "timing_repeats", "timing_perturbation", "solve_time_limit_s")
 
 
 def non_defaults(config: dict | None) -> list[str]:

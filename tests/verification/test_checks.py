@@ -206,3 +206,28 @@ def test_a_control_pinned_by_its_box_is_outside_the_second_order_cone():
     free = rail.replace(vehicle=Vehicle("single_integrator", (0.0, 0.0), (0.0, -2.1), (2.1, 2.1)))
     on_axis = paper_solve(rail).u           # with the lateral control free, the same u is a saddle
     assert not checks.second_order(free, "paper", on_axis, tol).passed
+
+
+def test_a_steep_curvature_along_a_control_that_cannot_move_does_not_hide_a_saddle():
+    """audit 14, F1: the scale of the curvature test was the norm of the whole Hessian. A wall
+    acting on the pinned axial control (u_min = u_max) made it ~1e8, so the saddle of the straight
+    path through a disc (curvature -15 along the free lateral controls) passed at 5.6e-8 < 1e-7.
+    The scale is the cone's own block now: the saddle fails, with the wall or without it, and the
+    correct answers (paper: gradient; IPOPT: interior point, started from the paper's minimum)
+    pass."""
+    vehicle = Vehicle("single_integrator", (-20.0, 0.0), (2.0, -2.1), (2.0, 2.1))
+    disc = Obstacle("disc", center=(0.0, 0.0), velocity=(0.0, 0.0), radii=(3.0, 3.0))
+    wall = Obstacle("wall", normal=(-1.0, 0.0), offset=-20.0002, scale=1e-4)
+    base = Scenario("pinned-saddle", 20, 1.0, vehicle, Mission("move_along_axis", 2.0, (0.02, 0.02)), (disc,))
+    steep = base.replace(obstacles=(disc, wall))
+    straight = np.tile([2.0, 0.0], (20, 1))          # through the disc's centre: stationary by symmetry
+    for s in (base, steep):
+        assert checks.kkt_paper(s, "plugin", straight, "converged", TOL).passed   # first order holds
+        out = checks.second_order(s, "plugin", straight, TOL)
+        assert not out.passed, out.measurements
+        paper = solve(s)
+        ipopt = solve_ipopt(s, warm_start=paper.u)
+        for result in (paper, ipopt):
+            assert result.status == "converged"
+            assert checks.kkt_paper(s, result.solver, result.u, result.status, TOL).passed
+            assert checks.second_order(s, result.solver, result.u, TOL).passed, result.solver

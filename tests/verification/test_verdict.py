@@ -403,3 +403,13 @@ def test_a_config_that_changes_judging_settings_is_said_on_the_console_in_the_su
         assert main(["audit", "--solver", "paper", "--suite", "paper", "--out", str(tmp_path / key), "--config",
                      str(bad)]) == 2
         assert f"'{table}.{key}': is 1.5; must be at most 1" in capsys.readouterr().err
+
+
+def test_a_solve_time_limit_that_is_not_the_default_is_named(tmp_path):
+    """audit 14, F5: a limit under the reference's solve time makes its rows inconclusive and
+    leaves the audited solver's own answer as the best known; the limit is a judging setting."""
+    from dataclasses import asdict
+    from verification.tolerances import load_config, non_defaults
+    short = tmp_path / "short.toml"
+    short.write_text("[limits]\nsolve_time_s = 0.008\nmemory_gib = 4\n")
+    assert non_defaults(asdict(load_config(short))) == ["solve_time_limit_s 0.008 (default 60.0)"]
