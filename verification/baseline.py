@@ -93,16 +93,25 @@ def load_baseline(folder) -> pd.DataFrame:
     BaselineError
         No rows file and no store there (the message says what was looked for).
     """
-    from .rows import read_rows
+    from .rows import read_rows, rows_differing
     from .store import StoreError, read_store
     folder = Path(folder)
     for candidate in (folder / "results.parquet", folder / "results.csv"):
         if candidate.is_file():
             try:
-                frame = read_rows(candidate)
+                frame = _checked(read_rows(candidate), candidate)
             except (ValueError, OSError, ImportError) as exc:
                 raise BaselineError(f"--baseline {folder}: {exc}") from None
-            return with_run_policy(_checked(frame, candidate), folder)
+            store = run_store(folder, frame)
+            if store is None:
+                return frame
+            stored = with_stored_policy(store.frame(), store.manifest)
+            edited = rows_differing(frame, stored)
+            if edited:   # audit 14, F2: a baseline's rows edited beside its store hid u = 0's failures
+                print(f"ocp-verify: warning: --baseline {candidate} differs from its run's store on {edited}; "
+                      "the baseline is taken from the store", file=sys.stderr)
+                return _checked(stored, store.folder)
+            return with_stored_policy(frame, store.manifest)
     for store in (folder / "store", folder):
         if (store / "manifest.json").is_file():
             try:
@@ -172,14 +181,6 @@ def run_store(folder, frame: pd.DataFrame):
             return None
         return store if names == set(frame["scenario"]) - {SUITE} else None
     return None
-
-
-def with_run_policy(frame: pd.DataFrame, folder) -> pd.DataFrame:
-    """A run's rows with their gap-policy rows made again from the gap rows, with the policy of
-    the run's own store (`run_store`); as they are when there is no such store to say which
-    policy the run had (a default policy would judge another run than the one made)."""
-    store = run_store(folder, frame)
-    return with_stored_policy(frame, store.manifest) if store is not None else frame
 
 
 def with_stored_policy(frame: pd.DataFrame, manifest: dict) -> pd.DataFrame:

@@ -160,6 +160,27 @@ def test_a_baseline_is_judged_by_this_runs_tolerances_so_edited_ones_hide_nothin
     assert comparison.regressions == [] and ("fig1", "kkt_paper") in comparison.known_failures
 
 
+def test_a_baselines_rows_edited_beside_its_store_are_taken_from_the_store(paper_reference, tmp_path, capsys):
+    """audit 14, F2: the failing rows of this run copied into the baseline's results file (its
+    store left alone) made every failure "failing in both", and u = 0 passed a --baseline gate.
+    The store's rows are the baseline now, with a warning naming the difference."""
+    import shutil
+    out, rows = paper_reference
+    copy = tmp_path / "baseline"
+    shutil.copytree(out / "store", copy / "store")
+    write_rows(rows, copy)                                   # the run as it was: read silently
+    assert compare_runs(load_baseline(copy), rows).regressions == []
+    assert "differs" not in capsys.readouterr().err
+    failing = _worse(rows, "fig1", "kkt_paper", quantity="pg_inf")
+    write_rows(failing, copy)                                # the forgery: the failure "was there before"
+    assert compare_runs(read_rows(copy / "results.parquet"), failing).regressions == []   # what it hid
+    baseline = load_baseline(copy)
+    err = capsys.readouterr().err
+    assert "differs from its run's store on 1 rows of other values" in err and "taken from the store" in err
+    assert [(c.kind, c.scenario, c.check) for c in compare_runs(baseline, failing).regressions] == \
+        [("new_failure", "fig1", "kkt_paper")]
+
+
 def test_a_folder_without_a_run_is_a_usage_error(tmp_path):
     with pytest.raises(BaselineError, match="no results.csv"):
         load_baseline(tmp_path)
