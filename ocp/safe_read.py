@@ -17,11 +17,17 @@ Both the scenario loader (`ocp.loading.load_scenario`) and the config loader
   (a 4 KB file of ``[[[[…`` exhausts the interpreter's stack) and spends time and memory
   quadratic in the parts of a dotted key (a 339 KB key took 57 s and 3.9 GB).
 
-Every refusal is a `ScenarioError` naming the file and a pseudo-key (``<file>``, ``<toml>``),
-one line, raised in well under a second.
+`read_json` reads the verifier's own JSON files that a user or another process can replace (a
+store's manifest, its best-known cache, a run's trajectories) with the same file checks, a limit
+of its own and a nesting depth of at most ``MAX_DEPTH``, checked by a linear scan of the brackets
+outside strings (``json`` recurses once per level: 200,000 ``[`` exhausted the stack, exit 3).
+
+Every refusal is a `ScenarioError` naming the file and a pseudo-key (``<file>``, ``<toml>``,
+``<json>``), one line, raised in well under a second.
 """
 from __future__ import annotations
 
+import json
 import os
 import re
 import stat
@@ -210,3 +216,24 @@ def read_toml(path, *, limit: int = MAX_FILE_BYTES, what: str = "scenario file")
         raise _refuse(path, "<toml>", f"not valid TOML: {exc}") from None
     except (RecursionError, MemoryError):  # the pre-scan should make these unreachable
         raise _refuse(path, "<toml>", "too deeply nested or too large to parse") from None
+
+
+_JSON_STRING = re.compile(r'"(?:[^"\\\n]|\\.)*"')
+_JSON_BRACKET = re.compile(r"[\[\]{}]")
+
+
+def read_json(path, *, limit: int, what: str):
+    """Parse a JSON file read by `read_text` (at most `limit` bytes), its nesting depth at most
+    `MAX_DEPTH` (module docstring); ScenarioError naming the file otherwise."""
+    text = read_text(path, limit=limit, what=what)
+    level = 0
+    for bracket in _JSON_BRACKET.finditer(_JSON_STRING.sub('""', text)):
+        level += 1 if bracket.group() in "[{" else -1
+        if level > MAX_DEPTH:
+            raise _refuse(path, "<json>", f"nested deeper than {MAX_DEPTH} levels")
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise _refuse(path, "<json>", f"not valid JSON: {exc}") from None
+    except (RecursionError, MemoryError):  # the scan should make these unreachable
+        raise _refuse(path, "<json>", "too deeply nested or too large to parse") from None

@@ -30,7 +30,8 @@ from pathlib import Path
 import numpy as np
 
 from nlp_reference.cache import StructureCache
-from ocp import Scenario, SolveResult, evaluate_cost
+from ocp import Scenario, ScenarioError, SolveResult, evaluate_cost
+from ocp.safe_read import read_json
 
 from . import checks
 from .checks import INFORMATIONAL, CheckOutcome
@@ -39,6 +40,7 @@ from .tolerances import Config
 MEET_GAMMA = 1.0      # the desired path "meets" an obstacle when gamma <= this somewhere on it
 DETOUR_MARGIN = 1.5   # the bent path passes at this many times the obstacle's extent
 FORMAT = "ocp-verify-best-known/1"
+MAX_CACHE_BYTES = 256 << 20   # about 190 bytes per scenario and context: 1.1 MB for suite full
 
 
 def _desired_path(scenario: Scenario) -> np.ndarray:
@@ -261,11 +263,11 @@ class BestKnownCache:
         self.entries: dict[str, dict] = {}
         if not read:
             return
-        try:
-            data = json.loads(self.path.read_text())
+        try:   # bounded in size and depth (ocp.safe_read)
+            data = read_json(self.path, limit=MAX_CACHE_BYTES, what="best-known cache")
             if isinstance(data, dict) and data.get("format") == FORMAT and isinstance(data.get("entries"), dict):
                 self.entries = data["entries"]
-        except (OSError, ValueError):
+        except ScenarioError:
             pass   # no cache yet, or an unreadable one: computed anew
 
     def key(self, scenario_fingerprint: str) -> str:

@@ -13,6 +13,7 @@ import sys
 from pathlib import Path
 
 from ocp import ScenarioError, bundled_path, bundled_scenarios, load_scenario
+from ocp.safe_read import read_json
 from solvers import BUILTIN, SolverSpecError, get_solver
 
 from .executors import DEFAULT_CHUNK_SIZE, EXECUTORS
@@ -255,6 +256,9 @@ def cmd_faults(args) -> int:
     return EXIT_OK if all_caught(table) else EXIT_FAILED
 
 
+MAX_TRAJECTORIES_BYTES = 1 << 30   # a run's trajectories.json: 0.07 MB for suite full
+
+
 def cmd_report(args) -> int:
     from .baseline import run_store, with_stored_policy
     from .report import build_reports
@@ -287,7 +291,11 @@ def cmd_report(args) -> int:
                   "the reports are rebuilt from the store", file=sys.stderr)
         frame = stored
     traj_file = run / "trajectories.json"
-    trajectories = json.loads(traj_file.read_text()) if traj_file.is_file() else None
+    try:   # bounded in size and depth (ocp.safe_read)
+        trajectories = read_json(traj_file, limit=MAX_TRAJECTORIES_BYTES, what="trajectories file") \
+            if traj_file.is_file() else None
+    except ScenarioError as exc:
+        raise UsageError(str(exc)) from None
     out = Path(args.out) if args.out else run
     missing = len(store.chunks) - len(store.finished()) if store is not None else 0
     comparison = None

@@ -130,6 +130,8 @@ def read_rows(path: Path, data: bytes | None = None) -> pd.DataFrame:
         if not path.is_file():
             raise FileNotFoundError(f"no saved rows at {path}")
     source = path if data is None else io.BytesIO(data)
+    if data is None and path.suffix != ".parquet":
+        _check_header(path)
     try:
         if path.suffix == ".parquet":
             frame = pd.read_parquet(source)
@@ -154,6 +156,25 @@ def read_rows(path: Path, data: bytes | None = None) -> pd.DataFrame:
     frame["status"] = frame["status"].fillna("").astype(str)
     frame["role"] = frame["role"].fillna("").astype(str)
     return recompute_passed(frame[COLUMNS])  # the verdict is the numbers', never the file's word
+
+
+def _check_header(path: Path, limit: int = 1 << 16) -> None:
+    """The first line of a CSV file names the columns of a results file: checked before the whole
+    file is parsed (audit 14, F4: 400 MB of junk as a baseline's results.csv took 13 s and 3 GB
+    before its one-line error)."""
+    import csv
+    with open(path, "rb") as handle:
+        head = handle.read(limit)
+    line = head.split(b"\n", 1)[0]
+    if len(line) == len(head) == limit:
+        raise ValueError(f"{path}: not a results file: no line break in its first {limit} bytes")
+    try:
+        names = next(csv.reader([line.decode("utf-8-sig").rstrip("\r")]), [])
+    except (UnicodeDecodeError, csv.Error):
+        names = []
+    missing = [c for c in COLUMNS if c != "role" and c not in names]
+    if missing:
+        raise ValueError(f"{path}: not a results file, columns missing: {missing}")
 
 
 # Quantities that are >= 0 by what they measure (norms, errors, residuals, times, counts, shares):

@@ -41,10 +41,15 @@ from pathlib import Path
 
 import pandas as pd
 
+from ocp import ScenarioError
+from ocp.safe_read import read_json
+
 from .errors import StoreTampered
 from .rows import COLUMNS, read_rows, to_frame
 
 FORMAT = "ocp-verify-store/1"
+# The manifest lists every chunk's scenarios: 0.35 MB for the 5,660 of suite full.
+MAX_MANIFEST_BYTES = 64 << 20
 # What a resumed sweep must share with the store; anything else would mix two sweeps' rows.
 IDENTITY_KEYS = ("suite", "seed", "families", "audited", "reference", "config")
 _FLAGS = {"suite": "--suite", "seed": "--seed", "families": "--family", "audited": "--solver", "reference": "--reference",
@@ -280,11 +285,10 @@ def _move_away(folder: Path) -> None:
 
 def _read_manifest(folder: Path) -> dict:
     path = folder / "manifest.json"
-    try:
-        manifest = json.loads(path.read_text())
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise StoreError(f"{path}: cannot read the store's manifest ({type(exc).__name__}: {exc}); "
-                         f"move {folder} away to start a new sweep") from None
+    try:   # bounded: a manifest of 200,000 nested brackets was exit 3 (audit 14, F3)
+        manifest = read_json(path, limit=MAX_MANIFEST_BYTES, what="store manifest")
+    except ScenarioError as exc:
+        raise StoreError(f"cannot read the store's manifest: {exc}; move {folder} away to start a new sweep") from None
     if not isinstance(manifest, dict) or manifest.get("format") != FORMAT:
         raise StoreError(f"{path}: not an ocp-verify store manifest (format {FORMAT!r})")
     return manifest

@@ -336,3 +336,25 @@ def test_solve_and_simulate_honour_the_config_time_limit(tmp_path, capsys, comma
         assert code == 1 and '"status": "time_limit"' in out.out
     else:
         assert code == 0 and "budget hits 1" in out.out
+
+
+@pytest.mark.parametrize("text", ["[" * 200_000 + "]" * 200_000, '{"a":' * 100_000 + "1" + "}" * 100_000])
+def test_a_deeply_nested_store_manifest_is_exit_2_naming_it(tmp_path, capsys, text):
+    """audit 14, F3: a store's manifest of 200,000 nested brackets was exit 3 (RecursionError) for
+    --baseline, --resume and report; JSON files the verifier reads back are bounded in size and
+    depth like its TOML inputs (ocp.safe_read.read_json)."""
+    import json
+    from ocp.safe_read import read_json
+    store = tmp_path / "run" / "store"
+    store.mkdir(parents=True)
+    (store / "manifest.json").write_text(text)
+    with pytest.raises(ScenarioError, match=rf"nested deeper than {MAX_DEPTH} levels"):
+        read_json(store / "manifest.json", limit=1 << 20, what="store manifest")
+    assert main(["gate", "--suite", "paper", "--no-plots", "--out", str(tmp_path / "o"),
+                 "--baseline", str(tmp_path / "run")]) == 2
+    assert main(["gate", "--suite", "paper", "--no-plots", "--out", str(tmp_path / "run"), "--resume"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("manifest.json: key '<json>': nested deeper than") == 2 and "Traceback" not in err
+    nested = {"a": [{"b": ["x]]]}" * 3]}] * 2}      # brackets inside strings do not count
+    (store / "ok.json").write_text(json.dumps([[[nested]]] * 3))
+    assert read_json(store / "ok.json", limit=1 << 20, what="test file") == [[[nested]]] * 3

@@ -181,6 +181,22 @@ def test_a_baselines_rows_edited_beside_its_store_are_taken_from_the_store(paper
         [("new_failure", "fig1", "kkt_paper")]
 
 
+def test_a_baseline_results_file_of_junk_is_refused_from_its_first_line(tmp_path):
+    """audit 14, F4: 400 MB of zeros as results.csv was parsed whole (13 s, 3 GB) before its
+    one-line error; its first line is checked first now."""
+    junk = tmp_path / "zeros"
+    junk.mkdir()
+    with open(junk / "results.csv", "wb") as handle:
+        handle.truncate(400 << 20)                   # sparse: no disk, no time
+    with pytest.raises(BaselineError, match="no line break in its first 65536 bytes"):
+        load_baseline(junk)
+    other = tmp_path / "other"
+    other.mkdir()
+    (other / "results.csv").write_text("a,b,c\n" + "1,2,3\n" * 1000)
+    with pytest.raises(BaselineError, match=r"not a results file, columns missing: \['suite'"):
+        load_baseline(other)
+
+
 def test_a_folder_without_a_run_is_a_usage_error(tmp_path):
     with pytest.raises(BaselineError, match="no results.csv"):
         load_baseline(tmp_path)
