@@ -316,7 +316,7 @@ def cmd_report(args) -> int:
     elif (run / "regressions.md").is_file():
         print(f"ocp-verify: {run / 'regressions.md'} is there: that gate was judged against a baseline; these "
               "reports judge the checks on their own (give --baseline DIR to judge them as it did)", file=sys.stderr)
-    written = build_reports(frame, out, trajectories, missing=missing, expected=expected, strict=args.strict_expected,
+    written = build_reports(frame, out, trajectories, plots=not args.no_plots, missing=missing, expected=expected, strict=args.strict_expected,
                             comparison=comparison, settings=settings)
     print(f"rebuilt {len(written)} report files in {out}/")
     return EXIT_OK
@@ -438,6 +438,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--strict-expected", action="store_true", help="as the gate's: an expected failure that passes fails")
     p.add_argument("--baseline", metavar="DIR", help="the gate's baseline, so that the rebuilt verdict is its "
                                                     "(default tolerances)")
+    p.add_argument("--no-plots", action="store_true", help="skip the PNG plots (the tables and the verdict only)")
     p.set_defaults(func=cmd_report)
     return parser
 

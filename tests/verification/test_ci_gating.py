@@ -87,9 +87,9 @@ def test_a_baseline_gate_that_passes_on_known_failures_says_pass_in_every_report
     assert suite.get("failures") == "0" and int(suite.get("skipped")) > 0
     assert {c.find("skipped").get("type") for c in cases.values() if c.find("skipped") is not None} == {"baseline_failure"}
     first_line = lambda: (out / "summary.md").read_text().split("\n")[2]  # noqa: E731
-    assert main(["report", str(out)]) == 0 and first_line().startswith("**FAIL**")      # the checks on their own, said so
+    assert main(["report", "--no-plots", str(out)]) == 0 and first_line().startswith("**FAIL**")      # the checks on their own, said so
     assert "regressions.md is there: that gate was judged against a baseline" in capsys.readouterr().err
-    assert main(["report", str(out), "--baseline", str(base)]) == 0
+    assert main(["report", "--no-plots", str(out), "--baseline", str(base)]) == 0
     assert first_line().startswith("**PASS**: 0 regressions against the baseline")   # the gate's verdict again
 
 
@@ -424,8 +424,8 @@ def test_summary_and_rebuilt_report_say_pass_where_the_gate_passes_on_expected_f
     write_rows(frame, run)
     listed = _expected_file(tmp_path / "expected.toml", verdict(frame).failed)
     first_line = lambda folder: (folder / "summary.md").read_text().split("\n")[2]  # noqa: E731
-    assert main(["report", str(run)]) == 0 and first_line(run).startswith("**FAIL**: 1 failing checks")
-    assert main(["report", str(run), "--expected-failures", listed]) == 0
+    assert main(["report", "--no-plots", str(run)]) == 0 and first_line(run).startswith("**FAIL**: 1 failing checks")
+    assert main(["report", "--no-plots", str(run), "--expected-failures", listed]) == 0
     assert first_line(run).startswith("**PASS**: 0 failing checks")
     assert "kkt_paper on fig1 (known kkt_paper)" in (run / "summary.md").read_text()
     assert main(["report", str(run), "--expected-failures", str(tmp_path / "absent.toml")]) == 2
@@ -497,12 +497,13 @@ def test_report_rebuilds_from_the_runs_store_when_its_results_file_was_edited(fa
     judged = (rows["check"] != "gap_policy") & np.isfinite(rows["tolerance"].astype(float))
     rows.loc[judged, "tolerance"] = 1e300
     rows.to_csv(run / "results.csv", index=False)
-    assert main(["report", str(run)]) == 0
+    assert main(["report", "--no-plots", str(run)]) == 0
     err = capsys.readouterr().err
     assert "results.csv differs from the run's store on" in err and "the reports are rebuilt from the store" in err
     assert (run / "summary.md").read_text().splitlines()[2].startswith("**FAIL**")
+    assert not (run / "plots").exists()   # report --no-plots: the tables and the verdict only
     shutil.rmtree(run / "store")          # without the store the file is all there is: rebuilt from it
-    assert main(["report", str(run)]) == 0 and "differs" not in capsys.readouterr().err
+    assert main(["report", "--no-plots", str(run)]) == 0 and "differs" not in capsys.readouterr().err
 
 
 def test_compare_exits_3_when_a_scenario_could_not_be_evaluated(paper_reference, tmp_path, monkeypatch, capsys):

@@ -99,13 +99,13 @@ def test_the_summary_of_an_incomplete_run_says_incomplete(tmp_path, fast_config)
                  "--chunk-size", "7", "--max-chunks", "1", "--config", fast_config]) == 1
     first = lambda folder: (folder / "summary.md").read_text().split("\n\n")[1]   # noqa: E731
     assert first(out).startswith("**INCOMPLETE (1 chunks not run)**")
-    assert main(["report", str(out), "--out", str(tmp_path / "again")]) == 0
+    assert main(["report", "--no-plots", str(out), "--out", str(tmp_path / "again")]) == 0
     assert first(tmp_path / "again").startswith("**INCOMPLETE (1 chunks not run)**")
 
 
 def test_report_of_a_folder_holding_only_results_parquet(paper_reference, tmp_path):
     (tmp_path / "results.parquet").write_bytes((paper_reference[0] / "results.parquet").read_bytes())
-    assert main(["report", str(tmp_path)]) == 0
+    assert main(["report", "--no-plots", str(tmp_path)]) == 0
     tables = lambda folder: (folder / "summary.md").read_text().split("Plots")[0]   # noqa: E731 (no trajectories.json)
     # the run's config is in its store's manifest, which this folder lacks: its settings line goes
     settings = "Judged with settings of the run's --config that are not the defaults: timing_repeats 1 (default 5)."
@@ -145,11 +145,11 @@ def test_report_judges_the_gap_policy_by_the_runs_own_policy(tmp_path, fast_conf
     alone = tmp_path / "alone"            # the results file without its store (a CI artifact)
     alone.mkdir()
     (alone / "results.csv").write_bytes((out / "results.csv").read_bytes())
-    assert main(["report", str(alone)]) == 0 and verdict(alone).startswith("**FAIL**")
+    assert main(["report", "--no-plots", str(alone)]) == 0 and verdict(alone).startswith("**FAIL**")
     frame = read_rows(out)
     frame.loc[frame["check"] == POLICY_CHECK, "tolerance"] = 1.0                     # "allowed: everything"
     frame.to_csv(out / "results.csv", index=False)
-    assert main(["report", str(out), "--out", str(tmp_path / "again")]) == 0
+    assert main(["report", "--no-plots", str(out), "--out", str(tmp_path / "again")]) == 0
     assert verdict(tmp_path / "again").startswith("**FAIL**")
 
 
