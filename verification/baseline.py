@@ -93,19 +93,24 @@ def load_baseline(folder) -> pd.DataFrame:
     BaselineError
         No rows file and no store there (the message says what was looked for).
     """
+    from .errors import StoreTampered
     from .rows import read_rows, rows_differing
     from .store import StoreError, read_store
     folder = Path(folder)
     for candidate in (folder / "results.parquet", folder / "results.csv"):
         if candidate.is_file():
             try:
-                frame = _checked(read_rows(candidate), candidate)
+                frame = read_rows(candidate)
             except (ValueError, OSError, ImportError) as exc:
                 raise BaselineError(f"--baseline {folder}: {exc}") from None
+            frame = _checked(frame, candidate)
             store = run_store(folder, frame)
             if store is None:
                 return frame
-            stored = with_stored_policy(store.frame(), store.manifest)
+            try:
+                stored = with_stored_policy(store.frame(), store.manifest)
+            except (StoreError, StoreTampered, ValueError) as exc:   # its parts unreadable or changed
+                raise BaselineError(f"--baseline {folder}: its run's store cannot be read back: {exc}") from None
             edited = rows_differing(frame, stored)
             if edited:   # audit 14, F2: a baseline's rows edited beside its store hid u = 0's failures
                 print(f"ocp-verify: warning: --baseline {candidate} differs from its run's store on {edited}; "
