@@ -282,6 +282,9 @@ def cmd_report(args) -> int:
         source = folder / "results.csv" if folder.is_dir() else folder
         raise UsageError(f"{source}: not a run's rows: {'; '.join(problems)}")
     store = run_store(run, frame)   # None when the store is another sweep's (or absent)
+    if store is None and (run / "store" / "manifest.json").exists():   # audit 14: said, not silent
+        print(f"ocp-verify: warning: {run / 'store'} cannot be read or is another sweep's; the reports are rebuilt "
+              "from the rows file alone, which nothing vouches for", file=sys.stderr)
     settings = non_defaults(store.manifest.get("config")) if store is not None else []
     if store is not None:           # the run's own rows, and its policy rows made again by its policy
         stored = with_stored_policy(store.frame(), store.manifest)

@@ -504,6 +504,10 @@ def test_report_rebuilds_from_the_runs_store_when_its_results_file_was_edited(fa
     assert not (run / "plots").exists()   # report --no-plots: the tables and the verdict only
     shutil.rmtree(run / "store")          # without the store the file is all there is: rebuilt from it
     assert main(["report", "--no-plots", str(run)]) == 0 and "differs" not in capsys.readouterr().err
+    (run / "store").mkdir()                # a store that cannot be read (audit 14): said, not silent
+    (run / "store" / "manifest.json").write_text("[" * 100_000 + "]" * 100_000)
+    assert main(["report", "--no-plots", str(run)]) == 0
+    assert "store cannot be read or is another sweep's" in capsys.readouterr().err
 
 
 def test_compare_exits_3_when_a_scenario_could_not_be_evaluated(paper_reference, tmp_path, monkeypatch, capsys):
