@@ -32,7 +32,7 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-# Seconds per file (`python -m tests.run_shards --durations=0`, two shards side by side, 2026-12-21 11:45,
+# Seconds per file (`python -m tests.run_shards --durations=0`, two shards side by side, 2026-12-21 11:30,
 # summed over each file's tests: calls, setups, teardowns); only the relative sizes matter.
 WEIGHTS = {
     "tests/verification/test_store.py": 41.8,
