@@ -188,14 +188,20 @@ def run_store(folder, frame: pd.DataFrame):
     return None
 
 
+def stored_policy(manifest: dict):
+    """(GapPolicy, reference) of the run whose store's manifest this is (the defaults for what
+    it does not name)."""
+    from .tolerances import GapPolicy
+    stored = (manifest.get("config") or {}).get("gap_policy") or {}
+    policy = GapPolicy(**{k: v for k, v in stored.items() if k in GapPolicy.__dataclass_fields__})
+    return policy, manifest.get("reference") or "ipopt"
+
+
 def with_stored_policy(frame: pd.DataFrame, manifest: dict) -> pd.DataFrame:
     """A run's rows with their gap-policy rows computed again, with the policy and reference its
     store's manifest names (the defaults without one)."""
     from .policy import with_policy
-    from .tolerances import GapPolicy
-    stored = (manifest.get("config") or {}).get("gap_policy") or {}
-    policy = GapPolicy(**{k: v for k, v in stored.items() if k in GapPolicy.__dataclass_fields__})
-    return with_policy(frame, policy, manifest.get("reference") or "ipopt")
+    return with_policy(frame, *stored_policy(manifest))
 
 
 def _audited_side(frame: pd.DataFrame) -> pd.DataFrame:

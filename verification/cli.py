@@ -18,7 +18,7 @@ from solvers import BUILTIN, SolverSpecError, get_solver
 
 from .executors import DEFAULT_CHUNK_SIZE, EXECUTORS
 from .errors import StoreTampered
-from .sweep import judging_settings, print_missing, run_config, suite_frame, write_outputs
+from .sweep import judging_settings, print_missing, run_config, say_settings, suite_frame, write_outputs
 from .validate import BadArgument, OneLineParser, UsageError, check_arguments
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERNAL = 0, 1, 2, 3
@@ -57,7 +57,7 @@ def cmd_solve(args) -> int:
                          "the clarabel reference takes only obstacle-free Missions 1-2")
     result = solver(scenario)
     unverified = _unverified_plugin_answer(args.solver, scenario, result, config) if result.success else ""
-    _say_settings(args, config)
+    say_settings(args, config)   # audit 13: `solve --config` with pg_inf 1e300 said nothing
     if args.json:
         print(json.dumps({**result.to_json_dict(), **({"unverified": unverified} if unverified else {})}))
     else:
@@ -69,18 +69,6 @@ def cmd_solve(args) -> int:
         if unverified:
             print(f"unverified {unverified}")
     return EXIT_OK if result.success and not unverified else EXIT_FAILED
-
-
-def _say_settings(args, config) -> None:
-    """One line on stderr naming the judging settings of --config that are not the defaults
-    (`tolerances.non_defaults`): a verdict under them is theirs (audit 13: `solve --config` with
-    pg_inf 1e300 passed a plugin's u = 0 and said nothing)."""
-    from dataclasses import asdict
-    from .tolerances import non_defaults
-    settings = non_defaults(asdict(config))
-    if settings:
-        print(f"ocp-verify: --config {args.config} judges with settings that are not the defaults: "
-              f"{', '.join(settings)}", file=sys.stderr)
 
 
 def _unverified_plugin_answer(spec: str, scenario, result, config) -> str:
@@ -303,16 +291,12 @@ def cmd_report(args) -> int:
     missing = len(store.chunks) - len(store.finished()) if store is not None else 0
     comparison = None
     if args.baseline:   # the gate's comparison made again, so that the word is the --baseline gate's
-        from .baseline import BaselineError, compare_runs, load_baseline
+        from .baseline import BaselineError, compare_runs, load_baseline, stored_policy
         try:
-            policy = None   # this run's, made again on the baseline's rows: known from its store only
-            if store is not None:
-                from .tolerances import GapPolicy
-                stored = (store.manifest.get("config") or {}).get("gap_policy") or {}
-                policy = GapPolicy(**{k: v for k, v in stored.items() if k in GapPolicy.__dataclass_fields__})
+            # this run's policy, made again on the baseline's rows: known from its store only
+            policy, reference = stored_policy(store.manifest) if store is not None else (None, "ipopt")
             comparison = compare_runs(load_baseline(args.baseline), frame, expected=expected, policy=policy,
-                                      reference=(store.manifest.get("reference") if store is not None else None)
-                                      or "ipopt")
+                                      reference=reference)
         except BaselineError as exc:
             raise UsageError(str(exc)) from None
         comparison.baseline_info["folder"] = args.baseline

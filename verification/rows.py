@@ -255,7 +255,6 @@ def structure_problems(frame: pd.DataFrame) -> list[str]:
     return problems
 
 
-
 def rows_differing(frame: pd.DataFrame, other: pd.DataFrame) -> str:
     """'' when `frame` and `other` hold the same rows (scenario, solver, role, check, quantity,
     and value and tolerance to the last digits a CSV keeps), else how they differ, in a few words."""

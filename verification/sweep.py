@@ -41,7 +41,6 @@ def suite_frame(args, audited: str, held: contextlib.ExitStack):
     from .policy import with_policy
     from .runner import Task, best_known_context, provenance
     from .store import StoreError, fingerprint, locked, open_store
-    from .tolerances import non_defaults
     config = run_config(args)
     try:
         scenarios = suite_scenarios(args.suite, seed=args.seed, families=args.family)
@@ -83,10 +82,7 @@ def suite_frame(args, audited: str, held: contextlib.ExitStack):
         print(f"ocp-verify: {len(tasks)} scenarios of suite {args.suite!r} in {len(store.chunks)} chunks "
               f"({len(finished)} stored, {len(pending)} to run), audited solver {audited!r}, "
               f"{executor.describe()}", file=sys.stderr, flush=True)
-        settings = non_defaults(asdict(config))
-        if settings:   # as the sweep starts, and again in summary.md and beside the gate's word
-            print(f"ocp-verify: --config {args.config} judges with settings that are not the defaults: "
-                  f"{', '.join(settings)}", file=sys.stderr, flush=True)
+        say_settings(args, config)   # as the sweep starts, and again in summary.md and beside the gate's word
         t0 = time.perf_counter()
         try:
             for chunk, result in executor.run(pending):
@@ -139,6 +135,17 @@ def _remember_best_known(cache, frame, tasks) -> None:
         added += 1
     if added:
         cache.save()
+
+
+def say_settings(args, config) -> None:
+    """One line on stderr naming the judging settings of --config that are not the defaults
+    (`tolerances.non_defaults`): a verdict under them is theirs."""
+    from dataclasses import asdict
+    from .tolerances import non_defaults
+    settings = non_defaults(asdict(config))
+    if settings:
+        print(f"ocp-verify: --config {args.config} judges with settings that are not the defaults: "
+              f"{', '.join(settings)}", file=sys.stderr, flush=True)
 
 
 def judging_settings(args) -> list[str]:
