@@ -19,10 +19,16 @@ if TYPE_CHECKING:
 
 
 def run_config(args):
-    """The run's Config (--config, else the defaults); its plugin limits apply from here on."""
+    """The run's Config (--config, else the defaults); its plugin limits apply from here on.
+
+    The file is read once per command and kept on `args` (`loaded_config`): what the sweep
+    judged with is what its reports and JUnit name, even if the file changes during the sweep."""
     from solvers.isolation import configure
     from .tolerances import Config, load_config
-    config = load_config(args.config) if getattr(args, "config", None) else Config()
+    config = getattr(args, "loaded_config", None)
+    if config is None:
+        config = load_config(args.config) if getattr(args, "config", None) else Config()
+        args.loaded_config = config
     configure(config.plugin_limits)
     return config
 
@@ -149,11 +155,11 @@ def say_settings(args, config) -> None:
 
 
 def judging_settings(args) -> list[str]:
-    """The settings of the run's --config that judge and are not the defaults (`tolerances.non_defaults`)."""
+    """The settings of the run's --config (as `run_config` read it) that judge and are not the
+    defaults (`tolerances.non_defaults`)."""
     from dataclasses import asdict
-    from .tolerances import load_config, non_defaults
-    path = getattr(args, "config", None)
-    return non_defaults(asdict(load_config(path))) if path else []
+    from .tolerances import non_defaults
+    return non_defaults(asdict(run_config(args))) if getattr(args, "config", None) else []
 
 
 def write_outputs(frame, trajectories, out: Path, plots: bool = True, missing: int = 0, expected=(),
@@ -203,10 +209,10 @@ def run_properties(args: argparse.Namespace, audited: str, frame: pd.DataFrame) 
     seed, families, audited solver, reference and config (file and fingerprint of its values)."""
     from dataclasses import asdict
     from .store import fingerprint
-    from .tolerances import Config, load_config, non_defaults
+    from .tolerances import non_defaults
     first = lambda column: str(frame[column].iloc[0]) if len(frame) else ""  # noqa: E731
     config_file = getattr(args, "config", None)
-    config = load_config(config_file) if config_file else Config()
+    config = run_config(args)
     return dict(revision=first("git_rev"), versions=first("versions"), machine=first("machine"),
                 suite=args.suite, seed=args.seed, families=",".join(args.family or []) or "(all)",
                 audited=audited, reference=getattr(args, "reference", None) or "ipopt",

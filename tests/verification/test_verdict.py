@@ -405,6 +405,33 @@ def test_a_config_that_changes_judging_settings_is_said_on_the_console_in_the_su
         assert f"'{table}.{key}': is 1.5; must be at most 1" in capsys.readouterr().err
 
 
+def test_the_settings_named_after_the_sweep_are_those_it_judged_with(tmp_path, capsys, monkeypatch):
+    """The --config file emptied while the sweep runs (by the user, another job; a plugin cannot
+    write outside its folder): the summary, the JUnit and the gate's last line still name the
+    loose settings the sweep judged with. They read the file again after the sweep, and so named
+    none."""
+    import xml.etree.ElementTree as ET
+    from verification import sweep
+    loose = tmp_path / "loose.toml"
+    loose.write_text("[tolerances]\npg_inf = 1e300\n[timing]\nrepeats = 1\n")
+    swept = sweep.suite_frame
+
+    def suite_frame_then_edit(*args, **kwargs):
+        result = swept(*args, **kwargs)
+        loose.write_text("")
+        return result
+    monkeypatch.setattr(sweep, "suite_frame", suite_frame_then_edit)
+    out = tmp_path / "o"
+    main(["audit", "--solver", "tests.verification.plugins:standing_still", "--suite", "paper", "--family",
+          "paper", "--no-plots", "--jobs", "1", "--out", str(out), "--config", str(loose)])
+    assert loose.read_text() == ""
+    said = "tolerances.pg_inf 1e+300 (default 1e-05), timing_repeats 1 (default 5)"
+    assert said in capsys.readouterr().out.splitlines()[-1]
+    assert said in (out / "summary.md").read_text()
+    props = {p.get("name"): p.get("value") for p in ET.parse(out / "junit.xml").getroot().iter("property")}
+    assert props["non_default_settings"] == said
+
+
 def test_a_solve_time_limit_that_is_not_the_default_is_named(tmp_path):
     """audit 14, F5: a limit under the reference's solve time makes its rows inconclusive and
     leaves the audited solver's own answer as the best known; the limit is a judging setting."""
