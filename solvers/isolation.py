@@ -168,10 +168,20 @@ def drop_privileges() -> None:
 
 # Landlock (Linux >= 5.13): the plugin's process may write only below its own folder. Every
 # write right of the kernel's ABI is handled (read and execute are not: a plugin reads freely).
+# From ABI 6 (Linux 6.12) it may also signal only processes of its own domain (itself, what it
+# starts): a plugin of the verifier's user could SIGSTOP the verifier, whose time limits then
+# never fire (audit 15), or stop the reference's solves until they hit their time limit.
 _SYS_LANDLOCK_CREATE_RULESET, _SYS_LANDLOCK_ADD_RULE, _SYS_LANDLOCK_RESTRICT_SELF = 444, 445, 446
+_LANDLOCK_SCOPE_SIGNAL, _LANDLOCK_SCOPE_ABI = 1 << 1, 6
 _LANDLOCK_WRITE = {1: 0b1_1111_1111_0010,      # WRITE_FILE, REMOVE_DIR … MAKE_SYM (bits 1, 4-12)
                    2: 1 << 13, 3: 1 << 14, 5: 1 << 15}   # REFER, TRUNCATE, IOCTL_DEV by ABI version
 _LANDLOCK_FILE_RIGHTS = (1 << 1) | (1 << 14) | (1 << 15)   # WRITE_FILE, TRUNCATE, IOCTL_DEV: rights a file rule may hold
+
+
+class _RulesetAttr(ctypes.Structure):
+    """struct landlock_ruleset_attr of ABI 6: what the ruleset handles (file system, network) and scopes."""
+    _fields_ = [("handled_access_fs", ctypes.c_uint64), ("handled_access_net", ctypes.c_uint64),
+                ("scoped", ctypes.c_uint64)]
 
 
 class _PathBeneath(ctypes.Structure):
@@ -192,22 +202,34 @@ PLUGIN_PATH_ENV = "OCP_VERIFY_PLUGIN_PATH"
 CALLER_ENV = "OCP_VERIFY_CALLER_PID"
 
 
-def restrict_writes(folder: str, extra=()) -> str:
+def landlock_abi() -> int:
+    """The Landlock ABI version of this kernel (0: none, or not Linux)."""
+    if not sys.platform.startswith("linux"):
+        return 0
+    return max(0, _libc().syscall(_SYS_LANDLOCK_CREATE_RULESET, None, ctypes.c_size_t(0), ctypes.c_uint32(1)))
+
+
+def confine(folder: str, extra=()) -> str:
     """Let this process, and every process it starts, create, change or remove files only below
-    `folder` and the `extra` folders (and write /dev/null), by Landlock. A plugin that writes the verifier's numba cache
+    `folder` and the `extra` folders (and write /dev/null), and send signals only to one another,
+    by Landlock. A plugin that writes the verifier's numba cache
     (whose index numba unpickles), the project or its module path, runs code in the verifier's
     processes (audit 11: a rewritten ``*.nbi`` patched the gap of the CLI process, and an ``xml``
     package written ahead of the standard library on the path did too); the output folder's
-    store could be edited as well. Returns how it went, in words, for the load note."""
+    store could be edited as well. A plugin that signals the verifier's processes stops them for
+    good (SIGSTOP: no time limit fires, audit 15) or kills them. Returns what is not restricted,
+    in words, for the load note ("" when both are)."""
     if not sys.platform.startswith("linux"):
-        return "no Landlock off Linux: writes are not restricted"
-    libc = _libc()
-    abi = libc.syscall(_SYS_LANDLOCK_CREATE_RULESET, None, ctypes.c_size_t(0), ctypes.c_uint32(1))
+        return "no Landlock off Linux: writes and signals are not restricted"
+    abi = landlock_abi()
     if abi < 1:
-        return "this kernel has no Landlock: writes are not restricted"
+        return "this kernel has no Landlock: writes and signals are not restricted"
+    libc = _libc()
     handled = sum(bits for version, bits in _LANDLOCK_WRITE.items() if abi >= version)
-    attr = ctypes.c_uint64(handled)
-    ruleset = libc.syscall(_SYS_LANDLOCK_CREATE_RULESET, ctypes.byref(attr), ctypes.c_size_t(8), ctypes.c_uint32(0))
+    scoped = abi >= _LANDLOCK_SCOPE_ABI
+    attr = _RulesetAttr(handled, 0, _LANDLOCK_SCOPE_SIGNAL if scoped else 0)
+    size = ctypes.sizeof(attr) if scoped else 8     # an older kernel knows the first field only
+    ruleset = libc.syscall(_SYS_LANDLOCK_CREATE_RULESET, ctypes.byref(attr), ctypes.c_size_t(size), ctypes.c_uint32(0))
     if ruleset < 0:
         raise OSError(ctypes.get_errno(), "landlock_create_ruleset")
     try:
@@ -225,7 +247,7 @@ def restrict_writes(folder: str, extra=()) -> str:
             raise OSError(ctypes.get_errno(), "landlock_restrict_self")
     finally:
         os.close(ruleset)
-    return ""
+    return "" if scoped else f"Landlock ABI {abi} (Linux < 6.12): signals are not restricted"
 
 
 def _user_tasks(uid: int) -> int:
@@ -438,7 +460,7 @@ def _plugin_child(request: dict, connection_fd: int, capture_fd: int, host_pid: 
         tempfile.tempdir = folder
         drop_privileges()
         granted = [d for d in request["env"].get(WRITABLE_ENV, "").split(os.pathsep) if d and os.path.isdir(d)]
-        unrestricted = restrict_writes(folder, granted)
+        unrestricted = confine(folder, granted)
         limits = PluginLimits(*request["limits"])
         note = "; ".join(filter(None, (_memory_note(limits), unrestricted))) or None
         _apply_limits(limits)

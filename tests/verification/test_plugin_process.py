@@ -14,7 +14,7 @@ import pytest
 
 from ocp import load_bundled
 from solvers import get_solver, isolation, load_plugin
-from solvers.isolation import IsolatedPlugin, PluginFailure, PluginLimits
+from solvers.isolation import IsolatedPlugin, PluginFailure, PluginLimits, landlock_abi
 from verification import checks
 from verification.cli import main
 from verification.rows import read_rows
@@ -249,12 +249,29 @@ def test_a_plugin_reaches_neither_the_verifiers_objects_nor_its_memory(tmp_path)
     # nor write what the verifier reads (Landlock): only its own folder (audit 11)
     assert "project_cache=denied" in r.message and "module_path=denied" in r.message, r.message
     assert "own_folder=written" in r.message, r.message
+    # nor signal them (Landlock ABI 6: a SIGSTOP froze the verifier for good, audit 15); itself it may
+    assert "own_signal=allowed" in r.message, r.message
+    if landlock_abi() >= 6:
+        assert "parent_signal=denied" in r.message and "caller_signal=denied" in r.message, r.message
     out = tmp_path / "out"                                     # and inside a sweep, where the task is on the stack
     main(["audit", "--suite", "paper", "--family", "paper", "--solver", IMPORT + "spies:solve", "--out", str(out),
           "--no-plots", "--jobs", "1", "--chunk-size", "2", "--max-chunks", "1"])
     rows = read_rows(out)
     spied = rows[rows["detail"].astype(str).str.contains("scenarios=")]["detail"]
     assert len(spied) and spied.str.contains("scenarios=0 results=0 tasks=0 parent_mem=denied").all(), spied.iloc[0]
+
+
+@pytest.mark.skipif(landlock_abi() < 6, reason="signals are confined by Landlock ABI 6 (Linux 6.12) or later")
+def test_a_plugin_that_stops_the_verifier_at_import_is_refused_not_a_hang():
+    """audit 15, F1: a plugin sent SIGSTOP to the verifier; `solve` and `audit` stayed stopped
+    for good (their import limit is the stopped process's own). In a subprocess, so that a
+    regression stops that process, not the test run."""
+    folder = Path(__file__).parent / "import_time"
+    done = subprocess.run([sys.executable, "-m", "verification.cli", "--plugin-path", str(folder), "solve",
+                           "table1-easy-1", "--solver", "freezes:solve"], cwd=ROOT, capture_output=True, text=True,
+                          timeout=120)
+    assert done.returncode == 2, done.stderr
+    assert "plugin 'freezes:solve'" in done.stderr and "Operation not permitted" in done.stderr, done.stderr
 
 
 def test_plugin_path_folders_are_searched_by_the_plugin_only(tmp_path):
