@@ -14,7 +14,6 @@ from ocp.evaluator import gamma_at
 from .controller import ClosedLoopRun
 
 REACH_TOLERANCE = 0.5     # Mission 3: "reached" once within this distance of the target
-SUBSTEPS = 10             # points per sample interval for the between-samples clearance
 
 
 def ellipsoid_distance(r: np.ndarray, radii: np.ndarray) -> float:
@@ -60,14 +59,44 @@ def _distance(obstacle, position, center) -> float:
     return ellipsoid_distance(position - center, np.asarray(obstacle.radii))
 
 
+def segment_min_gamma(obstacle, x0, x1, c0=None, c1=None) -> float:
+    """The smallest gamma (SPEC §1.3) on straight-line motion from x0 to x1 while the obstacle's
+    centre moves linearly from c0 to c1 (ignored for walls), exactly: for an ellipsoid gamma is a
+    convex quadratic in the interval's fraction a, r(a) = r0 + a (r1 - r0); for a wall it is
+    affine, smallest at an end."""
+    if obstacle.is_wall:
+        return min(gamma_at(obstacle, x0), gamma_at(obstacle, x1))
+    inv = 1.0 / np.asarray(obstacle.radii, dtype=float)
+    r0 = (np.asarray(x0, float) - c0) * inv
+    d = (np.asarray(x1, float) - c1) * inv - r0
+    dd = float(d @ d)
+    a = min(max(-float(r0 @ d) / dd, 0.0), 1.0) if dd > 0.0 else 0.0
+    r = r0 + a * d
+    return float(r @ r) - 1.0
+
+
+def _intervals(run: ClosedLoopRun):
+    """(k, j, obstacle, gamma at k-1, gamma at k, smallest gamma on the way) for every sample
+    interval (k-1, k), k = 1…S, over which obstacle j is present."""
+    p, world = run.scenario.p, run.world
+    for j, o in enumerate(run.scenario.obstacles):
+        for k in range(max(1, o.appear + 1), run.steps + 1):
+            c0, c1 = (None, None) if o.is_wall else (world.positions[k - 1, j], world.positions[k, j])
+            x0, x1 = run.x[k - 1, :p], run.x[k, :p]
+            yield k, j, o, gamma_at(o, x0, c0), gamma_at(o, x1, c1), segment_min_gamma(o, x0, x1, c0, c1)
+
+
 def clearance(run: ClosedLoopRun) -> list[dict]:
     """Per obstacle: min gamma and min signed distance over the sample times k = 1…S, and the
     smallest gamma on straight-line motion between samples (both vehicle and obstacle move
-    linearly over each interval)."""
+    linearly over each interval; `segment_min_gamma`)."""
     s, world, p = run.scenario, run.world, run.scenario.p
+    between = {}
+    for k, j, _o, _g0, _g1, g in _intervals(run):
+        between[j] = min(between.get(j, math.inf), g)
     out = []
     for j, o in enumerate(s.obstacles):
-        gammas, distances, between = [], [], math.inf
+        gammas, distances = [], []
         for k in range(1, run.steps + 1):
             if o.appear > k:
                 continue
@@ -75,19 +104,22 @@ def clearance(run: ClosedLoopRun) -> list[dict]:
             pos = run.x[k, :p]
             gammas.append((gamma_at(o, pos, c), k))
             distances.append(_distance(o, pos, c))
-            if o.appear <= k - 1:
-                c0 = None if o.is_wall else world.positions[k - 1, j]
-                for a in np.linspace(0.0, 1.0, SUBSTEPS + 1)[1:-1]:
-                    ca = None if o.is_wall else (1 - a) * c0 + a * c
-                    between = min(between, gamma_at(o, (1 - a) * run.x[k - 1, :p] + a * pos, ca))
         if not gammas:
             out.append({"obstacle": j, "shape": o.shape, "min_gamma": math.nan, "min_gamma_step": -1,
                         "min_distance": math.nan, "min_gamma_between_samples": math.nan})
             continue
         g, k_min = min(gammas)
         out.append({"obstacle": j, "shape": o.shape, "min_gamma": g, "min_gamma_step": k_min,
-                    "min_distance": min(distances), "min_gamma_between_samples": min(between, g)})
+                    "min_distance": min(distances), "min_gamma_between_samples": min(between.get(j, math.inf), g)})
     return out
+
+
+def crossings(run: ClosedLoopRun) -> list[dict]:
+    """The sample intervals (k-1, k) whose straight-line motion passes through obstacle j while
+    the vehicle is outside it at both samples: a collision that the samples (`collisions`) do
+    not see, as when a step jumps over a thin obstacle (audit 15)."""
+    return [{"from_k": k - 1, "to_k": k, "obstacle": j, "min_gamma": g}
+            for k, j, _o, g0, g1, g in _intervals(run) if g <= 0 and g0 > 0 and g1 > 0]
 
 
 def collisions(run: ClosedLoopRun) -> list[tuple[int, int]]:
@@ -183,6 +215,7 @@ def metrics(run: ClosedLoopRun) -> dict:
         "budget_s": run.budget_s if math.isfinite(run.budget_s) else None,
         "collision": bool(hits), "collision_steps": sorted({k for k, _ in hits}),
         "collision_between_samples": bool(between) and min(between) <= 0,
+        "crossings": crossings(run),
         "min_gamma": min((c["min_gamma"] for c in clear if not math.isnan(c["min_gamma"])), default=math.nan),
         "clearance": clear,
         **accumulated_cost(run), **deviation(run), **timing(run),

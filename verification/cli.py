@@ -117,8 +117,12 @@ def cmd_simulate(args) -> int:
                               replan_every=args.replan_every, budget_s=budget,
                               random_motion=random_motion, progress=True)
         m = metrics(run)
-        collided |= m["collision"]
-        print(f"{spec:10s} steps {m['steps']}  collision {'YES at k=' + str(m['collision_steps']) if m['collision'] else 'no'}"
+        collided |= m["collision"] or bool(m["crossings"])
+        crossed = [f"{c['from_k']}..{c['to_k']}" for c in m["crossings"]]
+        said = "no" if not (m["collision"] or crossed) else " ".join(
+            (["YES at k=" + str(m["collision_steps"])] if m["collision"] else [])
+            + (["YES between samples k=" + ", ".join(crossed)] if crossed else []))
+        print(f"{spec:10s} steps {m['steps']}  collision {said}"
               f"  min gamma {_min_gamma(m['min_gamma'])}  closed-loop J {m['closed_loop_cost']:.6g}"
               f"  solve median {m['solve_time_median_s'] * 1e3:.3f} ms p95 {m['solve_time_p95_s'] * 1e3:.3f} ms"
               f" max {m['solve_time_max_s'] * 1e3:.3f} ms  budget hits {m['budget_hits']}  fallbacks {m['fallbacks']}")
@@ -384,7 +388,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print the result as one JSON object")
     p.add_argument("--config", help="TOML file whose [limits] apply (solve_time_s, import_time_s, memory_gib, processes)")
     p.set_defaults(func=cmd_solve)
-    p = sub.add_parser("simulate", help="run the rolling horizon controller in closed loop (Sec. IV); exit 1 on a collision")
+    p = sub.add_parser("simulate", help="run the rolling horizon controller in closed loop (Sec. IV); exit 1 on a collision "
+                                            "(at a sample, or between two)")
     p.add_argument("file", help="scenario file (or bundled scenario name)")
     p.add_argument("--solver", action="append", help="controller: paper (default), ipopt or MODULE:ATTR; repeat to compare")
     p.add_argument("--steps", type=int, help="sample steps to simulate (default: the file's [closed_loop] steps, else K)")

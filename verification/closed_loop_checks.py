@@ -1,8 +1,10 @@
 """Closed-loop checks (issue 5): the audited solver and IPOPT each as the rolling horizon
 controller of Sec. IV on the same world, then
 
-- ``closed_loop_safety`` (per controller): no collision (true gamma > 0 at every sample time), no
-  fallback (every plan was usable); clearance as gamma and as distance, and gamma between samples;
+- ``closed_loop_safety`` (per controller): no collision (true gamma > 0 at every sample time, and
+  no straight-line motion between two samples passing through an obstacle: a step that jumps
+  over a thin obstacle collides too, audit 15), no fallback (every plan was usable); clearance
+  as gamma and as distance, and gamma between samples;
 - ``closed_loop_timing`` (per controller): the slowest re-planning within realtime_factor * kappa T;
 - ``closed_loop_agreement``: ``agree`` when both closed-loop paths and costs match, or when
   every applied control and state matches within ``agree_state_atol`` (the cost gap left is the
@@ -52,6 +54,12 @@ def safety(run, m: dict) -> CheckOutcome:
             min((c["min_gamma_between_samples"] for c in m["clearance"]
                  if not math.isnan(c["min_gamma_between_samples"])), default=math.nan), INFORMATIONAL,
             detail="informational: the path between samples crosses an obstacle" if between else "informational")
+    crossed = m["crossings"]
+    shown = ", ".join(f"k = {c['from_k']}..{c['to_k']} through obstacle {c['obstacle']} (gamma {c['min_gamma']:.3g})"
+                      for c in crossed[:5]) + (" …" if len(crossed) > 5 else "")
+    out.add("crossings_between_samples", len(crossed), 0.0,
+            detail=(f"straight-line motion between two samples outside an obstacle passes through it: {shown}"
+                    if crossed else "no straight-line path between samples passes through an obstacle"))
     out.add("fallbacks", m["fallbacks"], 0.0,
             detail=next((p.message for p in run.plans if p.fallback), ""))
     return out

@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 
 from closed_loop import World, get_controller, metrics, plan_scenario, run_closed_loop, shifted
-from closed_loop.metrics import ellipsoid_distance
-from ocp import Mission, MotionChange, Scenario, Vehicle, evaluate_cost, load_bundled
+from closed_loop.metrics import ellipsoid_distance, segment_min_gamma
+from ocp import Mission, MotionChange, Obstacle, Scenario, Vehicle, evaluate_cost, load_bundled
+from ocp.evaluator import gamma_at
 
 CONTROLLERS = ("paper", "ipopt")
 STILL = 0.3        # "practically stands still" (issue 5)
@@ -164,3 +165,44 @@ def test_ellipse_distance_matches_a_dense_boundary(radii, r):
     nearest = np.min(np.linalg.norm(boundary - np.array(r), axis=1))
     inside = (r[0] / radii[0]) ** 2 + (r[1] / radii[1]) ** 2 < 1
     assert ellipsoid_distance(np.array(r), np.array(radii)) == pytest.approx(-nearest if inside else nearest, abs=1e-6)
+
+
+THIN = ((-5.0, 0.0), (0.3, 3.0))     # on the axis, 0.3 thick: the undeviated path's samples fall at x = -6, -4
+ROUND = ((-5.0, 0.5), (1.5, 1.5))    # a disc the samples see, off the axis (no symmetric saddle)
+
+
+def obstacle_on_the_way(obstacle) -> Scenario:
+    """Mission 1 at 2 m/s from x = -10 with one immobile ellipse (centre, radii) ahead, 8 steps
+    in closed loop (audit 15)."""
+    vehicle = Vehicle("single_integrator", (-10.0, 0.0), (-2.1, -2.1), (2.1, 2.1))
+    s = Scenario("thin", 10, 1.0, vehicle, Mission("move_along_axis", 2.0, (0.02, 0.02)),
+                 (Obstacle("ellipse", obstacle[0], (0.0, 0.0), obstacle[1]),))
+    return replace(s, closed_loop=replace(s.closed_loop, steps=8))
+
+
+@pytest.mark.parametrize("solver", CONTROLLERS)
+def test_a_step_over_a_thin_obstacle_is_a_crossing_though_no_sample_collides(solver):
+    """Both controllers drive through the thin ellipse between k = 2 and 3 (the OCP penalises
+    samples only): the metrics name the interval; around a disc the samples see they do not."""
+    m = metrics(run_closed_loop(obstacle_on_the_way(THIN), get_controller(solver), solver_name=solver))
+    assert not m["collision"] and m["collision_between_samples"]
+    assert [(c["from_k"], c["to_k"], c["obstacle"]) for c in m["crossings"]] == [(2, 3, 0)]
+    assert m["crossings"][0]["min_gamma"] < -0.9
+    m = metrics(run_closed_loop(obstacle_on_the_way(ROUND), get_controller(solver), solver_name=solver))
+    assert not m["collision"] and m["crossings"] == [] and not m["collision_between_samples"]
+
+
+def test_the_smallest_gamma_between_samples_is_exact():
+    """Against 20,001 points of each segment, for moving ellipses, ellipsoids and a wall."""
+    rng = np.random.default_rng(3)
+    a = np.linspace(0.0, 1.0, 20001)[:, None]
+    for p in (2, 3) * 20:
+        o = Obstacle("ellipsoid" if p == 3 else "ellipse", (0.0,) * p, (0.0,) * p, tuple(rng.uniform(0.1, 3.0, p)))
+        x0, x1, c0, c1 = (rng.uniform(-4, 4, p) for _ in range(4))
+        r = ((1 - a) * x0 + a * x1 - ((1 - a) * c0 + a * c1)) / np.asarray(o.radii)
+        dense = float(np.min(np.sum(r * r, axis=1)) - 1.0)
+        exact = segment_min_gamma(o, x0, x1, c0, c1)
+        assert exact <= dense + 1e-12 and exact == pytest.approx(dense, abs=1e-6)
+    wall = Obstacle("wall", normal=(0.0, 1.0), offset=-3.0)
+    x0, x1 = np.array([0.0, 1.0]), np.array([2.0, -5.0])
+    assert segment_min_gamma(wall, x0, x1) == min(gamma_at(wall, x0), gamma_at(wall, x1)) == -2.0

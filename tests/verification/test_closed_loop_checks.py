@@ -33,6 +33,23 @@ def test_paper_solver_passes_the_closed_loop_checks(paper_run):
     assert "Closed loop: the rolling horizon" in (out / "summary.md").read_text()
 
 
+def test_safety_fails_a_path_through_an_obstacle_between_samples_and_passes_one_around():
+    """audit 15, F3: a step over a thin obstacle passed `closed_loop_safety` (judged at the
+    samples only); the interval is now a failure, for the gradient and the interior-point
+    controller alike, while their paths around a disc the samples see pass."""
+    from closed_loop import get_controller, metrics, run_closed_loop
+    from tests.closed_loop.test_rolling_horizon import ROUND, THIN, obstacle_on_the_way
+    from verification.closed_loop_checks import safety
+    for solver in ("paper", "ipopt"):
+        for obstacle, passes in ((THIN, False), (ROUND, True)):
+            run = run_closed_loop(obstacle_on_the_way(obstacle), get_controller(solver), solver_name=solver)
+            out = {m.quantity: m for m in safety(run, metrics(run)).measurements}
+            assert out["collisions"].value == 0
+            assert (out["crossings_between_samples"].value == 0) == passes, (solver, obstacle)
+            if not passes:
+                assert "k = 2..3 through obstacle 0" in out["crossings_between_samples"].detail
+
+
 def test_closed_loop_table_has_one_row_per_run(paper_run):
     table = closed_loop_table(paper_run[2])
     assert len(table) == 8 and list(table["controller"][:2]) == ["paper", "ipopt"]
