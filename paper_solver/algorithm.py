@@ -745,7 +745,7 @@ def iterate_fast(d, u, x, work, method, eps, max_iter, restart_b, restart_every,
         nfev += nev
         njev += nev
         it += 1
-        # an accepted trial may leave J the same to its rounding (approximate Wolfe, fast_search)
+        # an accepted trial may leave J as it was, to its rounding (approximate Wolfe, fast_search)
         if not (accepted or J_new < J) or slope >= 0.0:
             if restart:                                       # no descent even along -gamma
                 code = EXIT_LINE_SEARCH_FAILED

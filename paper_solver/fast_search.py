@@ -18,11 +18,12 @@ exceeded. What differs, each lever an option measured in `benchmarks/bench_line_
   phi'(lo), phi(t) (lo the last point known to lie before the line minimum, initially 0), i.e.
   the quadratic interpolation of Sec. III-D, safeguarded into the bracket; while phi still
   decreases with a steep slope the step at least doubles (the doubling of Sec. III-D);
-* where J's change is within what its rounding can hide (`_NOISE`, relative), the sufficient
-  decrease is not tested, the slope alone decides (|phi'(t)| <= eta |phi'(0)|: the approximate
-  Wolfe conditions of Hager and Zhang, 2005): near a minimum of a large J (137 on a perturbed
-  copy of 3d-215) the decreases left were a few ulps, the Armijo test failed on rounding, and
-  the solve ended `line_search_failed` at ||gamma||_inf 5e-6, short of the stop test;
+* where J decreases by less than its rounding can hide (`_NOISE`, relative), the sufficient
+  decrease is not asked for, the slope alone decides (|phi'(t)| <= eta |phi'(0)|), J still not
+  rising: the approximate Wolfe conditions of Hager and Zhang (2005), without their tolerance
+  for a rise. Near a minimum of a large J (137 on a perturbed copy of 3d-215) the decreases
+  left were a few ulps, the Armijo test failed on rounding, and the solve ended
+  `line_search_failed` at ||gamma||_inf 5e-6, short of the stop test;
 * a trial that leaves J unchanged to its rounding while phi'(t) < 0 is too short to resolve,
   not past the line minimum: the step grows a hundredfold (before any bracket). Without it, a
   first estimate from a curvature fitted on a tiny step (1e-15, say) only shrank, and the search
@@ -101,8 +102,8 @@ def fast_search(d, u, J0, direction, slope, t, max_evals, c1, eta, cubic, u_t, x
     gradient g_t by (16)-(18) (lam the costates). cubic: interpolate with the cubic through the
     values and slopes at both ends instead of the parabola through phi(lo), phi'(lo), phi(t). Accepted: the first trial with
     phi(t) <= J0 + c1 t phi'(0) and |phi'(t)| <= eta |phi'(0)|; u_t, x_t, g_t then hold the
-    accepted point; where |phi(t) - J0| <= _NOISE max(1, |J0|) (rounding), the slope test alone
-    (eta finite). At most max_evals evaluations.
+    accepted point; where 0 <= J0 - phi(t) <= _NOISE max(1, |J0|) (a decrease J's rounding can
+    hide), the slope test alone (eta finite). At most max_evals evaluations.
 
     Returns (alpha, phi(alpha), evaluations, curvature, accepted). accepted False: no trial passed
     the test, alpha is the best trial seen below J0 (0 if none) and u_t, x_t, g_t hold the last
@@ -124,7 +125,7 @@ def fast_search(d, u, J0, direction, slope, t, max_evals, c1, eta, cubic, u_t, x
         if Jt < best_J:
             best_a, best_J = t, Jt
         decreases = Jt <= J0 + c1 * t * slope
-        if (decreases or abs(Jt - J0) <= noise) and abs(st) <= eta * abs(slope):
+        if (decreases or J0 - noise <= Jt <= J0) and abs(st) <= eta * abs(slope):
             return t, Jt, nev, 2.0 * (Jt - J0 - slope * t) / (t * t), True
         flat = abs(Jt - J_lo) <= _FLAT * max(1.0, abs(J_lo))
         if flat and st < 0.0 and not np.isfinite(hi):

@@ -122,6 +122,24 @@ def test_the_perturbed_copy_where_the_fast_search_failed_converges():
     np.testing.assert_allclose(r.cost, solve(copy, options=FAITHFUL).cost, rtol=1e-6)
 
 
+@pytest.mark.parametrize("seed", [3021995987649489208, 6872335372650933461])
+def test_near_the_minimum_of_a_large_cost_the_slope_decides_where_J_cannot(seed):
+    """Perturbed copies of 3d-215 (J = 137; the seeds of a full-suite timing row): the decreases
+    left near the minimum were a few ulps of J, the sufficient-decrease test failed on rounding
+    and the solve ended line_search_failed at ||gamma||_inf 5e-6; the faithful search (values
+    only, another stop test) converges there. With the slope test alone where J cannot tell
+    (approximate Wolfe), the fast search converges to the same minimum, J never rising."""
+    from verification.families import suite_scenarios
+    from verification.timing import perturbed_copy
+    from verification.tolerances import Config
+    s = dict((s.name, s) for _, s in suite_scenarios("full", families=["3d"]))["3d-215"]
+    copy = perturbed_copy(s, np.random.default_rng(seed), Config().timing_perturbation)
+    r = solve(copy, options=PaperSolverOptions(record_history=True))
+    assert r.status == "converged" and r.projected_gradient_inf <= 1e-5
+    assert np.all(np.diff(r.extra["history"]["cost"]) <= 0.0)
+    np.testing.assert_allclose(r.cost, solve(copy, options=FAITHFUL).cost, rtol=1e-12)
+
+
 @pytest.mark.parametrize("bad,match", [({"line_search": "exact"}, "line_search"), ({"ls_guess": "x"}, "ls_guess"),
                                        ({"ls_interpolation": "linear"}, "ls_interpolation"),
                                        ({"ls_c1": 0.7}, "ls_c1"), ({"ls_eta": 1e-5}, "ls_eta")])
