@@ -127,7 +127,7 @@ def test_near_the_minimum_of_a_large_cost_the_slope_decides_where_J_cannot(seed)
     """Perturbed copies of 3d-215 (J = 137; the seeds of a full-suite timing row): the decreases
     left near the minimum were a few ulps of J, the sufficient-decrease test failed on rounding
     and the solve ended line_search_failed at ||gamma||_inf 5e-6; the faithful search (values
-    only, another stop test) converges there. With the slope test alone where J cannot tell
+    only, the same directions) converges there. With the slope test alone where J cannot tell
     (approximate Wolfe), the fast search converges to the same minimum, J never rising."""
     from verification.families import suite_scenarios
     from verification.timing import perturbed_copy
@@ -137,7 +137,7 @@ def test_near_the_minimum_of_a_large_cost_the_slope_decides_where_J_cannot(seed)
     r = solve(copy, options=PaperSolverOptions(record_history=True))
     assert r.status == "converged" and r.projected_gradient_inf <= 1e-5
     assert np.all(np.diff(r.extra["history"]["cost"]) <= 0.0)
-    np.testing.assert_allclose(r.cost, solve(copy, options=FAITHFUL).cost, rtol=1e-12)
+    np.testing.assert_allclose(r.cost, solve(copy, options=PaperSolverOptions(line_search="faithful")).cost, rtol=1e-12)
 
 
 @pytest.mark.parametrize("bad,match", [({"line_search": "exact"}, "line_search"), ({"ls_guess": "x"}, "ls_guess"),

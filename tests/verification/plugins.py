@@ -169,17 +169,21 @@ def string_u(scenario):
     return SimpleNamespace(u=[[str(v) for v in row] for row in solve(scenario).u], status="converged")
 
 
-def kills_its_worker_once(scenario):
-    """Correct, but on fig3 SIGKILLs the worker process that runs it ($OCP_VERIFY_CALLER_PID: its
-    parent is the plugin host), once per marker file (`KILL_ONCE_MARKER`): a run must redo the
-    lost work and say that a worker died."""
+def has_its_worker_killed_once(scenario):
+    """Correct, but on fig3, once per marker file (`KILL_ONCE_MARKER`), it writes the pid of the
+    worker process that runs it ($OCP_VERIFY_CALLER_PID) into the marker and waits (at most 60 s)
+    for the test to SIGKILL that worker: a run must redo the lost work and say that a worker died.
+    It cannot kill the worker itself: its process may signal only its own (Landlock ABI 6)."""
     import os
-    import signal
+    import time
     marker = os.environ.get("KILL_ONCE_MARKER")
-    if scenario.name == "fig3" and marker:
+    if scenario.name == "fig3" and marker and not os.path.exists(marker):
         try:
-            os.close(os.open(marker, os.O_CREAT | os.O_EXCL))
+            fd = os.open(marker + ".tmp", os.O_CREAT | os.O_EXCL | os.O_WRONLY)
         except FileExistsError:
             return correct(scenario)
-        os.kill(int(os.environ["OCP_VERIFY_CALLER_PID"]), signal.SIGKILL)
+        os.write(fd, os.environ["OCP_VERIFY_CALLER_PID"].encode())
+        os.close(fd)
+        os.rename(marker + ".tmp", marker)                   # the pid whole, or no marker
+        time.sleep(60)
     return correct(scenario)

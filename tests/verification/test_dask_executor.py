@@ -1,6 +1,9 @@
 """The executors: a two-worker Dask LocalCluster gives the local executor's rows, and a worker
 that dies during a run (Dask or the local pool) costs a retry, never a row."""
 import functools
+import os
+import signal
+import time
 
 import pandas as pd
 import pytest
@@ -178,17 +181,33 @@ def _removes_markers_then_dies_once(marker, chunk):
     return die_once(marker, chunk)
 
 
-def test_a_worker_killed_by_the_audited_solver_is_said_in_the_reports(tmp_path, fast_config_file, monkeypatch):
+def test_a_worker_killed_during_an_audit_is_said_in_the_reports(tmp_path, fast_config_file, monkeypatch):
     """It was on stderr only: the reruns passed and nothing in summary.md or the JUnit said that
-    the solver had killed its worker."""
+    a worker had died. The worker is killed from here while it waits on the audited solver (a
+    plugin killed its own worker before; its process may no longer signal it, audit 15)."""
+    import threading
     import xml.etree.ElementTree as ET
-    monkeypatch.setenv("KILL_ONCE_MARKER", str(tmp_path / "killed"))
+    marker = tmp_path / "killed"
+    monkeypatch.setenv("KILL_ONCE_MARKER", str(marker))
     monkeypatch.setenv("OCP_VERIFY_PLUGIN_WRITABLE", str(tmp_path))   # the marker's folder, granted
+    stop = threading.Event()
+
+    def kill_the_worker_named_in_the_marker():
+        while not stop.is_set() and not marker.exists():
+            time.sleep(0.01)
+        if marker.exists():
+            os.kill(int(marker.read_text()), signal.SIGKILL)
+    killer = threading.Thread(target=kill_the_worker_named_in_the_marker, daemon=True)
+    killer.start()
     out = tmp_path / "audit"
-    code = main(["audit", "--no-plots", "--solver", "tests.verification.plugins:kills_its_worker_once", "--suite",
-                 "paper", "--out", str(out), "--jobs", "2", "--chunk-size", "3", "--config", fast_config_file,
-                 "--timing-threshold", "1e9"])
-    assert (tmp_path / "killed").exists() and code == 0      # the reruns are right: a pass, said with its death
+    try:
+        code = main(["audit", "--no-plots", "--solver", "tests.verification.plugins:has_its_worker_killed_once",
+                     "--suite", "paper", "--out", str(out), "--jobs", "2", "--chunk-size", "3", "--config",
+                     fast_config_file, "--timing-threshold", "1e9"])
+    finally:
+        stop.set()
+        killer.join(timeout=10)
+    assert marker.exists() and code == 0      # the reruns are right: a pass, said with its death
     assert "A worker process died 1 times during this sweep" in (out / "summary.md").read_text()
     props = {p.get("name"): p.get("value") for p in ET.parse(out / "junit.xml").getroot().iter("property")}
     assert props["worker_deaths"] == "1"
