@@ -85,7 +85,8 @@ class PaperSolverOptions:
         steps, interpolation on the bracket until it gains less than ls_ftol. ``"fast"``
         (`fast_search`, issue 15): the same kind of search (a quadratic first estimate, doubling,
         quadratic interpolation), but each trial is one fused evaluation of J and its gradient
-        and the first trial that decreases enough (ls_c1, ls_eta) is the new iterate; it reaches
+        and the first trial that decreases enough (ls_c1, ls_eta; by the slope alone where the
+        decrease is below J's rounding, 1e-12 relative) is the new iterate; it reaches
         the same optimum with about a fifth of the evaluations (benchmarks/bench_line_search.py).
     ls_max_evals : int
         Cost evaluations allowed per line search (default 40).
