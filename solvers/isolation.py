@@ -656,6 +656,42 @@ def _exit_words(status: int | None) -> str:
     return f"exit code {os.WEXITSTATUS(status)}"
 
 
+class _Late(Exception):
+    """The deadline passed before a whole frame arrived."""
+
+
+def _read_frame(fd: int, deadline: float, max_bytes: int) -> bytes:
+    """One message of `multiprocessing.connection`'s framing (a 4-byte big-endian length, -1 and
+    an 8-byte one for long messages, then the bytes) from `fd`, whole by `deadline`
+    (time.monotonic; inf: none); raises `_Late` when it passes, EOFError at the end of the
+    stream, OSError for a length above `max_bytes` (as ``recv_bytes(max_bytes)`` does)."""
+    import select
+    import struct
+    poller = select.poll()
+    poller.register(fd, select.POLLIN | select.POLLHUP | select.POLLERR)
+
+    def exactly(n: int) -> bytes:
+        parts, got = [], 0
+        while got < n:
+            left = deadline - time.monotonic()
+            if left <= 0 or not poller.poll(None if math.isinf(left) else max(1, math.ceil(left * 1e3))):
+                if time.monotonic() >= deadline:
+                    raise _Late
+                continue
+            chunk = os.read(fd, min(n - got, 1 << 20))
+            if not chunk:
+                raise EOFError
+            parts.append(chunk)
+            got += len(chunk)
+        return b"".join(parts)
+    size = struct.unpack("!i", exactly(4))[0]
+    if size == -1:
+        size = struct.unpack("!Q", exactly(8))[0]
+    if size < 0 or size > max_bytes:
+        raise OSError("bad message length")
+    return exactly(size)
+
+
 class IsolatedPlugin:
     """Call a plugin in a child process: ``call(scenario, limit_s, fresh=False) -> (fields, seconds)``.
 
@@ -807,16 +843,18 @@ class IsolatedPlugin:
         return f"; its output ends: {text}"
 
     def _receive(self, expected_id: int, wait_s: float, during: str) -> dict:
-        """The child's next message, which must answer `expected_id` within `wait_s` seconds."""
+        """The child's next message, which must answer `expected_id` within `wait_s` seconds:
+        all of it, not only its first byte (a child that sent part of a frame and slept kept the
+        verifier in a read with no deadline, audit 16)."""
         t0 = time.perf_counter()
-        if not self._connection.poll(None if math.isinf(wait_s) else wait_s):
+        try:
+            data = _read_frame(self._connection.fileno(), time.monotonic() + wait_s, MAX_REPLY_BYTES)
+        except _Late:
             tail = self._tail()
             self.stop()
             what = (f"its import exceeded the import time limit of {wait_s:g} s ([limits] import_time_s)"
                     if during == "import" else f"exceeded its time limit of {wait_s:g} s")
-            raise PluginFailure(f"{what} and was stopped{tail}", "time_limit")
-        try:
-            data = self._connection.recv_bytes(MAX_REPLY_BYTES)
+            raise PluginFailure(f"{what} and was stopped{tail}", "time_limit") from None
         except (EOFError, OSError) as exc:
             status = self._wait(1.0)
             tail = self._tail()

@@ -274,6 +274,20 @@ def test_a_plugin_that_stops_the_verifier_at_import_is_refused_not_a_hang():
     assert "plugin 'freezes:solve'" in done.stderr and "Operation not permitted" in done.stderr, done.stderr
 
 
+@pytest.mark.parametrize("at,exit_code,said", [("import", 2, "exceeded the import time limit of 3 s"),
+                                                 ("call", 1, "exceeded its time limit of 3 s")])
+def test_half_a_reply_is_a_time_limit_not_a_hang(at, exit_code, said, tmp_path):
+    """audit 16, F1: a frame header and 5 of its 1000 bytes, then sleep: `solve` waited for the
+    rest with no deadline. In a subprocess, so that a regression hangs that process only."""
+    limits = tmp_path / "limits.toml"
+    limits.write_text("[limits]\nsolve_time_s = 3\nimport_time_s = 3\n")
+    done = subprocess.run([sys.executable, "-m", "verification.cli", "--plugin-path", str(Path(__file__).parent / "import_time"),
+                           "solve", "table1-easy-1", "--solver", "half_reply:solve", "--config", str(limits)],
+                          cwd=ROOT, capture_output=True, text=True, timeout=120, env={**os.environ, "HALF_REPLY_AT": at})
+    assert done.returncode == exit_code, (done.stdout, done.stderr)
+    assert said in done.stdout + done.stderr
+
+
 def test_plugin_path_folders_are_searched_by_the_plugin_only(tmp_path):
     """A module beside the plugin (here a `json.py` that raises) is imported by the verifier when
     the folder is on PYTHONPATH, and never with --plugin-path, where the plugin still loads."""
