@@ -250,6 +250,53 @@ def confine(folder: str, extra=()) -> str:
     return "" if scoped else f"Landlock ABI {abi} (Linux < 6.12): signals are not restricted"
 
 
+# seccomp (Linux >= 3.5): prlimit64 on another process is refused (EPERM). Landlock does not cover
+# it, and a process may change the resource limits of any process of its user without a
+# capability: a plugin set the verifier's CPU-time limit to 1 s (the kernel killed it, no verdict)
+# or its memory limit to its size (MemoryError, exit 3) (audit 16). Its own limits (pid 0) and
+# reading another's (no new limit) stay allowed.
+_SECCOMP_ARCH = {"x86_64": (0xC000003E, 302), "aarch64": (0xC00000B7, 261)}   # AUDIT_ARCH_*, __NR_prlimit64
+
+
+class _SockFilter(ctypes.Structure):
+    _fields_ = [("code", ctypes.c_uint16), ("jt", ctypes.c_uint8), ("jf", ctypes.c_uint8), ("k", ctypes.c_uint32)]
+
+
+class _SockFprog(ctypes.Structure):
+    _fields_ = [("len", ctypes.c_uint16), ("filter", ctypes.POINTER(_SockFilter))]
+
+
+def deny_prlimit_of_others() -> str:
+    """Install the seccomp filter above in this process (and what it starts; after
+    PR_SET_NO_NEW_PRIVS). Returns what is not restricted, in words ("" when it is)."""
+    import platform
+    if not sys.platform.startswith("linux") or platform.machine() not in _SECCOMP_ARCH:
+        return "no seccomp filter here: other processes' resource limits are not protected"
+    arch, prlimit64 = _SECCOMP_ARCH[platform.machine()]
+    LD, AND, JEQ, RET = 0x20, 0x54, 0x15, 0x06             # BPF_LD|W|ABS, BPF_ALU|AND|K, BPF_JMP|JEQ|K, BPF_RET|K
+    allow, deny = 0x7FFF0000, 0x00050000 | 1                # SECCOMP_RET_ALLOW, SECCOMP_RET_ERRNO | EPERM
+    program = [(LD, 0, 0, 4),                 # 0 arch
+               (JEQ, 0, 10, arch),            # 1 another ABI: allow (12)
+               (LD, 0, 0, 0),                 # 2 syscall number
+               (AND, 0, 0, 0xBFFFFFFF),       # 3 without the x32 bit
+               (JEQ, 0, 7, prlimit64),        # 4 not prlimit64: allow
+               (LD, 0, 0, 16),                # 5 pid (args[0], low word)
+               (JEQ, 5, 0, 0),                # 6 pid 0, this process: allow
+               (LD, 0, 0, 32),                # 7 new_limit (args[2]), low word
+               (JEQ, 0, 2, 0),                # 8 a new limit: deny (11)
+               (LD, 0, 0, 36),                # 9 high word
+               (JEQ, 1, 0, 0),                # 10 no new limit, a read: allow
+               (RET, 0, 0, deny),             # 11
+               (RET, 0, 0, allow)]            # 12
+    filters = (_SockFilter * len(program))(*[_SockFilter(*row) for row in program])
+    prog = _SockFprog(len(program), filters)
+    _prctl(38, 1, 0, 0, 0)                    # PR_SET_NO_NEW_PRIVS, which a filter without CAP_SYS_ADMIN requires
+    if _libc().prctl(ctypes.c_int(22), ctypes.c_ulong(2), ctypes.byref(prog), ctypes.c_ulong(0),
+                     ctypes.c_ulong(0)) != 0:                 # PR_SET_SECCOMP, SECCOMP_MODE_FILTER
+        return f"the seccomp filter was refused (errno {ctypes.get_errno()}): other processes' resource limits are not protected"
+    return ""
+
+
 def _user_tasks(uid: int) -> int:
     """Processes and threads of user `uid` now (what RLIMIT_NPROC counts), from /proc."""
     count = 0
@@ -460,7 +507,7 @@ def _plugin_child(request: dict, connection_fd: int, capture_fd: int, host_pid: 
         tempfile.tempdir = folder
         drop_privileges()
         granted = [d for d in request["env"].get(WRITABLE_ENV, "").split(os.pathsep) if d and os.path.isdir(d)]
-        unrestricted = confine(folder, granted)
+        unrestricted = "; ".join(filter(None, (confine(folder, granted), deny_prlimit_of_others())))
         limits = PluginLimits(*request["limits"])
         note = "; ".join(filter(None, (_memory_note(limits), unrestricted))) or None
         _apply_limits(limits)

@@ -288,6 +288,14 @@ def test_half_a_reply_is_a_time_limit_not_a_hang(at, exit_code, said, tmp_path):
     assert said in done.stdout + done.stderr
 
 
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the seccomp filter is Linux's")
+def test_a_plugin_cannot_set_the_resource_limits_of_the_verifier():
+    """audit 16, F2: prlimit on the verifier needs no capability for a process of its user; a
+    plugin set its CPU-time limit to 1 s and the kernel killed it. Its own limits it may set."""
+    r = get_solver(IMPORT + "sets_limits:solve", time_limit_s=60)(load_bundled("table1-easy-1"))
+    assert "caller_limit=denied own_limit=allowed" in r.message, r.message
+
+
 def test_plugin_path_folders_are_searched_by_the_plugin_only(tmp_path):
     """A module beside the plugin (here a `json.py` that raises) is imported by the verifier when
     the folder is on PYTHONPATH, and never with --plugin-path, where the plugin still loads."""
