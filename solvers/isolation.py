@@ -170,9 +170,14 @@ def drop_privileges() -> None:
 # write right of the kernel's ABI is handled (read and execute are not: a plugin reads freely).
 # From ABI 6 (Linux 6.12) it may also signal only processes of its own domain (itself, what it
 # starts): a plugin of the verifier's user could SIGSTOP the verifier, whose time limits then
-# never fire (audit 15), or stop the reference's solves until they hit their time limit.
+# never fire (audit 15), or stop the reference's solves until they hit their time limit; and it
+# may connect to abstract UNIX sockets of its domain only. From ABI 4 (Linux 6.7) it may not
+# connect or bind TCP but on the ports granted ($OCP_VERIFY_PLUGIN_PORTS): under `--executor dask`
+# the cluster's scheduler listens on the loopback, and a client of it runs code in the workers,
+# outside the sandbox (audit 16, not shown to work).
 _SYS_LANDLOCK_CREATE_RULESET, _SYS_LANDLOCK_ADD_RULE, _SYS_LANDLOCK_RESTRICT_SELF = 444, 445, 446
-_LANDLOCK_SCOPE_SIGNAL, _LANDLOCK_SCOPE_ABI = 1 << 1, 6
+_LANDLOCK_SCOPE, _LANDLOCK_SCOPE_ABI = (1 << 0) | (1 << 1), 6    # ABSTRACT_UNIX_SOCKET, SIGNAL
+_LANDLOCK_TCP, _LANDLOCK_NET_ABI = (1 << 0) | (1 << 1), 4        # BIND_TCP, CONNECT_TCP
 _LANDLOCK_WRITE = {1: 0b1_1111_1111_0010,      # WRITE_FILE, REMOVE_DIR … MAKE_SYM (bits 1, 4-12)
                    2: 1 << 13, 3: 1 << 14, 5: 1 << 15}   # REFER, TRUNCATE, IOCTL_DEV by ABI version
 _LANDLOCK_FILE_RIGHTS = (1 << 1) | (1 << 14) | (1 << 15)   # WRITE_FILE, TRUNCATE, IOCTL_DEV: rights a file rule may hold
@@ -189,6 +194,11 @@ class _PathBeneath(ctypes.Structure):
     _fields_ = [("allowed_access", ctypes.c_uint64), ("parent_fd", ctypes.c_int32)]
 
 
+class _NetPort(ctypes.Structure):
+    """struct landlock_net_port_attr (rule type 2)."""
+    _fields_ = [("allowed_access", ctypes.c_uint64), ("port", ctypes.c_uint64)]
+
+
 # Folders (os.pathsep-separated) a plugin may write besides its own: what the user grants, e.g.
 # a plugin's log folder; never the output folder, the project or its caches unless meant.
 WRITABLE_ENV = "OCP_VERIFY_PLUGIN_WRITABLE"
@@ -197,6 +207,8 @@ WRITABLE_ENV = "OCP_VERIFY_PLUGIN_WRITABLE"
 # searched by the verifier's own interpreter too, so a module beside the plugin (an `xml/`, a
 # `json.py`) would run in the verifier before any check.
 PLUGIN_PATH_ENV = "OCP_VERIFY_PLUGIN_PATH"
+# TCP ports (comma-separated) a plugin may connect to and bind, e.g. a solver server's; none else.
+PORTS_ENV = "OCP_VERIFY_PLUGIN_PORTS"
 # Set in the plugin's environment: the pid of the verifier process that asked for it (its parent
 # is the plugin host, which pool workers share).
 CALLER_ENV = "OCP_VERIFY_CALLER_PID"
@@ -209,10 +221,21 @@ def landlock_abi() -> int:
     return max(0, _libc().syscall(_SYS_LANDLOCK_CREATE_RULESET, None, ctypes.c_size_t(0), ctypes.c_uint32(1)))
 
 
-def confine(folder: str, extra=()) -> str:
+def granted_ports(text: str) -> tuple[int, ...]:
+    """The TCP ports of $OCP_VERIFY_PLUGIN_PORTS ("" none); a bad one is a ValueError naming it."""
+    ports = []
+    for item in filter(None, (part.strip() for part in text.split(","))):
+        if not (item.isdigit() and 0 < int(item) < 65536):
+            raise ValueError(f"{PORTS_ENV}: {item!r} is not a TCP port (1-65535)")
+        ports.append(int(item))
+    return tuple(ports)
+
+
+def confine(folder: str, extra=(), ports=()) -> str:
     """Let this process, and every process it starts, create, change or remove files only below
-    `folder` and the `extra` folders (and write /dev/null), and send signals only to one another,
-    by Landlock. A plugin that writes the verifier's numba cache
+    `folder` and the `extra` folders (and write /dev/null), send signals and connect to abstract
+    UNIX sockets only within themselves, and connect or bind TCP only on `ports`, by Landlock,
+    as far as the kernel's ABI has each. A plugin that writes the verifier's numba cache
     (whose index numba unpickles), the project or its module path, runs code in the verifier's
     processes (audit 11: a rewritten ``*.nbi`` patched the gap of the CLI process, and an ``xml``
     package written ahead of the standard library on the path did too); the output folder's
@@ -226,9 +249,9 @@ def confine(folder: str, extra=()) -> str:
         return "this kernel has no Landlock: writes and signals are not restricted"
     libc = _libc()
     handled = sum(bits for version, bits in _LANDLOCK_WRITE.items() if abi >= version)
-    scoped = abi >= _LANDLOCK_SCOPE_ABI
-    attr = _RulesetAttr(handled, 0, _LANDLOCK_SCOPE_SIGNAL if scoped else 0)
-    size = ctypes.sizeof(attr) if scoped else 8     # an older kernel knows the first field only
+    scoped, networked = abi >= _LANDLOCK_SCOPE_ABI, abi >= _LANDLOCK_NET_ABI
+    attr = _RulesetAttr(handled, _LANDLOCK_TCP if networked else 0, _LANDLOCK_SCOPE if scoped else 0)
+    size = 24 if scoped else 16 if networked else 8     # an older kernel knows the first fields only
     ruleset = libc.syscall(_SYS_LANDLOCK_CREATE_RULESET, ctypes.byref(attr), ctypes.c_size_t(size), ctypes.c_uint32(0))
     if ruleset < 0:
         raise OSError(ctypes.get_errno(), "landlock_create_ruleset")
@@ -242,12 +265,19 @@ def confine(folder: str, extra=()) -> str:
                     raise OSError(ctypes.get_errno(), f"landlock_add_rule {path}")
             finally:
                 os.close(fd)
+        for port in ports if networked else ():
+            rule = _NetPort(_LANDLOCK_TCP, port)
+            if libc.syscall(_SYS_LANDLOCK_ADD_RULE, ruleset, 2, ctypes.byref(rule), ctypes.c_uint32(0)) != 0:
+                raise OSError(ctypes.get_errno(), f"landlock_add_rule TCP port {port}")
         _prctl(38, 1, 0, 0, 0)             # PR_SET_NO_NEW_PRIVS, which restrict_self requires
         if libc.syscall(_SYS_LANDLOCK_RESTRICT_SELF, ruleset, ctypes.c_uint32(0)) != 0:
             raise OSError(ctypes.get_errno(), "landlock_restrict_self")
     finally:
         os.close(ruleset)
-    return "" if scoped else f"Landlock ABI {abi} (Linux < 6.12): signals are not restricted"
+    if scoped:
+        return ""
+    return (f"Landlock ABI {abi} (Linux < 6.12): signals are not restricted"
+            + ("" if networked else ", nor is TCP"))
 
 
 # seccomp (Linux >= 3.5): prlimit64 on another process is refused (EPERM). Landlock does not cover
@@ -507,7 +537,8 @@ def _plugin_child(request: dict, connection_fd: int, capture_fd: int, host_pid: 
         tempfile.tempdir = folder
         drop_privileges()
         granted = [d for d in request["env"].get(WRITABLE_ENV, "").split(os.pathsep) if d and os.path.isdir(d)]
-        unrestricted = "; ".join(filter(None, (confine(folder, granted), deny_prlimit_of_others())))
+        ports = granted_ports(request["env"].get(PORTS_ENV, ""))
+        unrestricted = "; ".join(filter(None, (confine(folder, granted, ports), deny_prlimit_of_others())))
         limits = PluginLimits(*request["limits"])
         note = "; ".join(filter(None, (_memory_note(limits), unrestricted))) or None
         _apply_limits(limits)
@@ -788,6 +819,10 @@ class IsolatedPlugin:
             return
         self.stop()
         limits = current_limits()
+        try:
+            granted_ports(os.environ.get(PORTS_ENV, ""))   # the child confines itself by them
+        except ValueError as exc:
+            raise PluginFailure(f"plugin {self.spec!r}: {exc}", "load") from None
         _register_cleanup()
         try:
             fd, path = tempfile.mkstemp(prefix="ocp-verify-plugin-", suffix=".out")

@@ -14,6 +14,7 @@ import pytest
 
 from ocp import load_bundled
 from solvers import get_solver, isolation, load_plugin
+from solvers.plugins import SolverSpecError
 from solvers.isolation import IsolatedPlugin, PluginFailure, PluginLimits, landlock_abi
 from verification import checks
 from verification.cli import main
@@ -294,6 +295,28 @@ def test_a_plugin_cannot_set_the_resource_limits_of_the_verifier():
     plugin set its CPU-time limit to 1 s and the kernel killed it. Its own limits it may set."""
     r = get_solver(IMPORT + "sets_limits:solve", time_limit_s=60)(load_bundled("table1-easy-1"))
     assert "caller_limit=denied own_limit=allowed" in r.message, r.message
+
+
+@pytest.mark.skipif(landlock_abi() < 4, reason="TCP is confined by Landlock ABI 4 (Linux 6.7) or later")
+def test_a_plugin_connects_to_the_tcp_ports_granted_only(monkeypatch):
+    """Under --executor dask the scheduler listens on the loopback, and its clients run code in
+    its workers: a plugin may connect only to the ports of $OCP_VERIFY_PLUGIN_PORTS."""
+    import socket
+    with socket.create_server(("127.0.0.1", 0)) as listener:
+        port = listener.getsockname()[1]
+        monkeypatch.setenv("CONNECT_PORT", str(port))
+        scenario = load_bundled("table1-easy-1")
+        r = get_solver(IMPORT + "connects:solve", time_limit_s=60)(scenario)
+        assert "tcp=denied" in r.message, r.message
+        monkeypatch.setenv(isolation.PORTS_ENV, f"{port + 1}, {port}")
+        isolation.stop_all()                                   # a host with the new environment
+        r = get_solver(IMPORT + "connects:solve", time_limit_s=60)(scenario)
+        assert "tcp=connected" in r.message, r.message
+    monkeypatch.setenv(isolation.PORTS_ENV, "80,http")
+    isolation.stop_all()
+    with pytest.raises(SolverSpecError, match="OCP_VERIFY_PLUGIN_PORTS: 'http' is not a TCP port") as caught:
+        get_solver(IMPORT + "connects:solve", time_limit_s=60)(scenario)
+    assert "Traceback" not in str(caught.value) and "died" not in str(caught.value)
 
 
 def test_plugin_path_folders_are_searched_by_the_plugin_only(tmp_path):
