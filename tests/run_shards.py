@@ -36,6 +36,7 @@ ROOT = Path(__file__).resolve().parent.parent
 # runs it, two shards side by side, 2026-12-21 12:05), summed over each file's tests: calls, setups,
 # teardowns; only the relative sizes matter. A fresh clone compiles what a used checkout has cached:
 # tests/paper_solver/test_models.py registers a model at run time and compiles its kernels (37 s, 1 s cached).
+# One file raised since, from its time alone scaled as the others' (session 13).
 WEIGHTS = {
     "tests/verification/test_store.py": 37.8,
     "tests/verification/test_cli.py": 37.7,
@@ -46,7 +47,7 @@ WEIGHTS = {
     "tests/paper_solver/test_compile_fixes.py": 20.0,
     "tests/verification/test_verdict.py": 16.9,
     "tests/verification/test_check_registry.py": 14.2,
-    "tests/verification/test_plugin_process.py": 14.2,
+    "tests/verification/test_plugin_process.py": 35.0,   # 14.2 before the sandbox tests of audits 15-16 (26.8 s alone)
     "tests/test_run_shards.py": 13.4,
     "tests/verification/test_determinism.py": 10.9,
     "tests/verification/test_roles.py": 10.7,
