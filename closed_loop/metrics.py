@@ -76,14 +76,14 @@ def segment_min_gamma(obstacle, x0, x1, c0=None, c1=None) -> float:
 
 
 def _intervals(run: ClosedLoopRun):
-    """(k, j, obstacle, gamma at k-1, gamma at k, smallest gamma on the way) for every sample
-    interval (k-1, k), k = 1…S, over which obstacle j is present."""
+    """(k, j, gamma at k-1, gamma at k, smallest gamma on the way) for every sample interval
+    (k-1, k), k = 1…S, over which obstacle j is present."""
     p, world = run.scenario.p, run.world
     for j, o in enumerate(run.scenario.obstacles):
         for k in range(max(1, o.appear + 1), run.steps + 1):
             c0, c1 = (None, None) if o.is_wall else (world.positions[k - 1, j], world.positions[k, j])
             x0, x1 = run.x[k - 1, :p], run.x[k, :p]
-            yield k, j, o, gamma_at(o, x0, c0), gamma_at(o, x1, c1), segment_min_gamma(o, x0, x1, c0, c1)
+            yield k, j, gamma_at(o, x0, c0), gamma_at(o, x1, c1), segment_min_gamma(o, x0, x1, c0, c1)
 
 
 def clearance(run: ClosedLoopRun) -> list[dict]:
@@ -92,7 +92,7 @@ def clearance(run: ClosedLoopRun) -> list[dict]:
     linearly over each interval; `segment_min_gamma`)."""
     s, world, p = run.scenario, run.world, run.scenario.p
     between = {}
-    for k, j, _o, _g0, _g1, g in _intervals(run):
+    for _k, j, _g0, _g1, g in _intervals(run):
         between[j] = min(between.get(j, math.inf), g)
     out = []
     for j, o in enumerate(s.obstacles):
@@ -119,7 +119,7 @@ def crossings(run: ClosedLoopRun) -> list[dict]:
     the vehicle is outside it at both samples: a collision that the samples (`collisions`) do
     not see, as when a step jumps over a thin obstacle (audit 15)."""
     return [{"from_k": k - 1, "to_k": k, "obstacle": j, "min_gamma": g}
-            for k, j, _o, g0, g1, g in _intervals(run) if g <= 0 and g0 > 0 and g1 > 0]
+            for k, j, g0, g1, g in _intervals(run) if g <= 0 and g0 > 0 and g1 > 0]
 
 
 def collisions(run: ClosedLoopRun) -> list[tuple[int, int]]:

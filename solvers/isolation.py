@@ -38,8 +38,10 @@ import math
 import os
 import resource
 import secrets
+import select
 import shutil
 import signal
+import struct
 import sys
 import tempfile
 import time
@@ -743,8 +745,6 @@ def _read_frame(fd: int, deadline: float, max_bytes: int) -> bytes:
     an 8-byte one for long messages, then the bytes) from `fd`, whole by `deadline`
     (time.monotonic; inf: none); raises `_Late` when it passes, EOFError at the end of the
     stream, OSError for a length above `max_bytes` (as ``recv_bytes(max_bytes)`` does)."""
-    import select
-    import struct
     poller = select.poll()
     poller.register(fd, select.POLLIN | select.POLLHUP | select.POLLERR)
 

@@ -119,9 +119,8 @@ def cmd_simulate(args) -> int:
         m = metrics(run)
         collided |= m["collision"] or bool(m["crossings"])
         crossed = [f"{c['from_k']}..{c['to_k']}" for c in m["crossings"]]
-        said = "no" if not (m["collision"] or crossed) else " ".join(
-            (["YES at k=" + str(m["collision_steps"])] if m["collision"] else [])
-            + (["YES between samples k=" + ", ".join(crossed)] if crossed else []))
+        said = " ".join((["YES at k=" + str(m["collision_steps"])] if m["collision"] else [])
+                        + (["YES between samples k=" + ", ".join(crossed)] if crossed else [])) or "no"
         print(f"{spec:10s} steps {m['steps']}  collision {said}"
               f"  min gamma {_min_gamma(m['min_gamma'])}  closed-loop J {m['closed_loop_cost']:.6g}"
               f"  solve median {m['solve_time_median_s'] * 1e3:.3f} ms p95 {m['solve_time_p95_s'] * 1e3:.3f} ms"

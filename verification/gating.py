@@ -109,7 +109,7 @@ def gate(args, audited: str) -> int:
     given), the summary, regressions.md; returns the exit code."""
     from .baseline import (BaselineError, BaselineTolerances, compare_runs, load_baseline, markdown, other_problems,
                            run_store, write_markdown)
-    from .sweep import judging_settings, print_missing, reference_of, run_config, sweep
+    from .sweep import judging_settings, loaded_config, print_missing, reference_of, sweep
     from .validate import UsageError
     from .expected import ExpectedFailuresError, load_expected
     tolerances = BaselineTolerances(gap=args.gap_tolerance, cost_rtol=args.cost_tolerance,
@@ -132,7 +132,7 @@ def gate(args, audited: str) -> int:
                          f"in this run (its suite {manifest.get('suite')} seed {manifest.get('seed')}, this run's suite "
                          f"{args.suite} seed {args.seed}; e.g. {', '.join(others[:3])}): compare runs of the same seed")
     junit = Path(args.junit) if args.junit else Path(args.out) / "junit.xml"
-    config = run_config(args)   # this run's gap policy, the Config its sweep judges with
+    config = loaded_config(args)   # this run's gap policy, the Config its sweep judges with
 
     def judged(frame):   # the comparison the reports and the exit code both rest on
         comparison = compare_runs(baseline, frame, tolerances, expected, policy=config.gap_policy,

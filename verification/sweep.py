@@ -18,17 +18,22 @@ if TYPE_CHECKING:
     import pandas as pd
 
 
-def run_config(args):
-    """The run's Config (--config, else the defaults); its plugin limits apply from here on.
-
-    The file is read once per command and kept on `args` (`loaded_config`): what the sweep
-    judged with is what its reports and JUnit name, even if the file changes during the sweep."""
-    from solvers.isolation import configure
+def loaded_config(args):
+    """The run's Config (--config, else the defaults), read once per command and kept on `args`
+    (`loaded_config`): what the sweep judged with is what its reports and JUnit name, even if
+    the file changes during the sweep."""
     from .tolerances import Config, load_config
     config = getattr(args, "loaded_config", None)
     if config is None:
         config = load_config(args.config) if getattr(args, "config", None) else Config()
         args.loaded_config = config
+    return config
+
+
+def run_config(args):
+    """`loaded_config`; its plugin limits apply from here on."""
+    from solvers.isolation import configure
+    config = loaded_config(args)
     configure(config.plugin_limits)
     return config
 
@@ -155,11 +160,11 @@ def say_settings(args, config) -> None:
 
 
 def judging_settings(args) -> list[str]:
-    """The settings of the run's --config (as `run_config` read it) that judge and are not the
+    """The settings of the run's --config (as `loaded_config` read it) that judge and are not the
     defaults (`tolerances.non_defaults`)."""
     from dataclasses import asdict
     from .tolerances import non_defaults
-    return non_defaults(asdict(run_config(args))) if getattr(args, "config", None) else []
+    return non_defaults(asdict(loaded_config(args))) if getattr(args, "config", None) else []
 
 
 def write_outputs(frame, trajectories, out: Path, plots: bool = True, missing: int = 0, expected=(),
@@ -212,7 +217,7 @@ def run_properties(args: argparse.Namespace, audited: str, frame: pd.DataFrame) 
     from .tolerances import non_defaults
     first = lambda column: str(frame[column].iloc[0]) if len(frame) else ""  # noqa: E731
     config_file = getattr(args, "config", None)
-    config = run_config(args)
+    config = loaded_config(args)
     return dict(revision=first("git_rev"), versions=first("versions"), machine=first("machine"),
                 suite=args.suite, seed=args.seed, families=",".join(args.family or []) or "(all)",
                 audited=audited, reference=getattr(args, "reference", None) or "ipopt",
