@@ -275,5 +275,6 @@ for _check in (
     Check("closed_loop_gap", CLOSED_LOOP, ("audited",), ("closed_loop_tolerance",), _closed_loop_gap,
           columns=_audited_columns),
     Check("gap_policy", SUITE, ("suite",), ("share", "share_margin"), None),
+    Check("reference_coverage", SUITE, ("suite",), ("inconclusive_share",), None),
 ):
     register(_check)

@@ -21,6 +21,8 @@ from .tolerances import GapPolicy
 # (check, quantity) of the rows the gate judges through the policy instead of one by one
 POLICY_JUDGED = (("optimality_gap", "gap"), ("closed_loop_gap", "gap"))
 POLICY_CHECK = "gap_policy"
+COVERAGE_CHECK = "reference_coverage"
+SUITE_CHECKS = (POLICY_CHECK, COVERAGE_CHECK)   # the rows about a whole suite, made from the others
 SUITE = "(suite)"   # the scenario and family of a row about the whole suite
 
 
@@ -89,10 +91,51 @@ def policy_rows(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipopt"
     return out
 
 
+# Agreement classes in which the audited answer was not compared with a verified reference answer.
+UNCOMPARED_CLASSES = ("reference_failed", "both_failed")
+
+
+def coverage_rows(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipopt") -> list[dict]:
+    """One ``reference_coverage`` row per audited solver: the share of its evaluated scenarios on
+    which the comparison with the reference is inconclusive (the reference's answer failed one of
+    `VERIFYING_CHECKS`, or the agreement's class is one of `UNCOMPARED_CLASSES`), against
+    ``GapPolicy.inconclusive_share``. One such scenario never fails the gate (`inconclusive`); a
+    suite where the reference fails throughout must, because there the best-known optimum is the
+    audited solver's own answer and its gaps are 0 by construction. Rows without roles (results
+    from before roles were recorded) get none."""
+    audited = frame[frame["role"] == "audited"]
+    if audited.empty:
+        return []
+    tasks = audited.drop_duplicates("index").set_index("index")["solver"]   # a task audits one solver
+    tasks = tasks[~tasks.index.isin(set(frame[evaluation_errors(frame)]["index"]))]
+    classes = frame[frame["check"].isin(AGREEMENT_CHECKS) & (frame["quantity"] == "class")]
+    uncompared = set(classes["index"][classes["detail"].astype(str).str.split(":").str[0].isin(UNCOMPARED_CLASSES)])
+    failed = frame[_of_reference(frame, reference) & frame["check"].isin(VERIFYING_CHECKS) & ~frame["passed"].astype(bool)]
+    uncompared |= set(failed["index"])
+    first = audited.iloc[0]
+    info = dict(suite=first["suite"], family=SUITE, scenario=SUITE, index=-1, model="", mission="", p=0, K=0,
+                n_obstacles=0, git_rev=first["git_rev"], versions=first["versions"], machine=first["machine"])
+    names = frame.drop_duplicates("index").set_index("index")["scenario"]
+    out = []
+    for solver, indices in tasks.groupby(tasks, sort=True):
+        bad = [i for i in indices.index if i in uncompared]
+        share = len(bad) / len(indices)
+        allowed = policy.inconclusive_share
+        listed = ", ".join(str(names[i]) for i in bad[:12]) + (" …" if len(bad) > 12 else "")
+        out.append(make_row(info, solver=solver, role="suite", check=COVERAGE_CHECK, quantity="inconclusive_share",
+                            value=share, tolerance=allowed, passed=share <= allowed,
+                            detail=f"{len(bad)} of {len(indices)} scenarios compared with no verified answer of the "
+                                   f"reference ({reference}; allowed: share {allowed:g})"
+                                   + (f": {listed}" if bad else "")
+                                   + ("" if share <= allowed else "; on them the best-known optimum may be the audited "
+                                      "solver's own answer, so its gaps there say nothing")))
+    return out
+
+
 def with_policy(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipopt") -> pd.DataFrame:
-    """`frame` with its ``gap_policy`` rows (re)computed from its gap rows."""
-    base = frame[frame["check"] != POLICY_CHECK]
-    extra = policy_rows(base, policy, reference)
+    """`frame` with its suite rows (``gap_policy``, ``reference_coverage``) (re)computed from the others."""
+    base = frame[~frame["check"].isin(SUITE_CHECKS)]
+    extra = policy_rows(base, policy, reference) + coverage_rows(base, policy, reference)
     if not extra:
         return base.reset_index(drop=True)
     return pd.concat([base, to_frame(extra)], ignore_index=True)

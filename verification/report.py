@@ -28,7 +28,7 @@ def verdict_lines(frame: pd.DataFrame, missing: int = 0, expected=(), strict: bo
     baseline too apart."""
     from .expected import expected_mask
     from .gating import verdict
-    from .policy import POLICY_CHECK, inconclusive
+    from .policy import COVERAGE_CHECK, POLICY_CHECK, inconclusive
     f = normalize(frame)
     v = verdict(f, expected, strict, missing)
     if comparison is not None:
@@ -71,6 +71,11 @@ def verdict_lines(frame: pd.DataFrame, missing: int = 0, expected=(), strict: bo
         judged = "pass" if row.passed else "FAIL, an expected failure" if is_listed else "FAIL"
         lines.append(f"Gap policy, {row.solver}, {row.quantity}: {row.value:.3g} of the scenarios over the gap "
                      f"tolerance, allowed {row.tolerance:.3g} ({judged}); {row.detail}")
+    coverage = f[f["check"] == COVERAGE_CHECK]
+    for row, is_listed in zip(coverage.itertuples(), shown[coverage.index]):
+        judged = "pass" if row.passed else "FAIL, an expected failure" if is_listed else "FAIL"
+        lines.append(f"Reference coverage, {row.solver}: {row.value:.3g} of the scenarios inconclusive, allowed "
+                     f"{row.tolerance:.3g} ({judged}); {row.detail}")
     return lines
 
 

@@ -123,6 +123,14 @@ class GapPolicy:
         Wall-time budget of one scenario's best-known search; the starts not reached within it
         are skipped and the rows say how many were tried (default 30 s; the default suite's
         longest search takes about 4 s).
+    inconclusive_share : float
+        Allowed share of an audited solver's scenarios on which the comparison with the reference
+        is inconclusive: the reference's answer failed a verifying check (status, KKT, second
+        order) or the agreement's class is ``reference_failed`` (default 0.05). Each such scenario
+        alone never fails the gate, but where the reference fails on most of a suite the best-known
+        optimum is the audited solver's own answer and a PASS would claim what no one checked
+        (check ``reference_coverage``). Measured: 0 of 190 scenarios in the default suite, 1 of
+        5,660 in ``full``.
     """
 
     tolerance: float = 1e-3
@@ -131,6 +139,7 @@ class GapPolicy:
     closed_loop_tolerance: float = 0.05
     max_starts: int = 32
     search_time_s: float = 30.0
+    inconclusive_share: float = 0.05
 
 
 @dataclass(frozen=True)
@@ -161,7 +170,8 @@ MAXIMA = {"timing.repeats": 1000, "timing.perturbation": 1.0, "limits.solve_time
           "limits.import_time_s": 1e6, "limits.memory_gib": 65536.0, "limits.processes": 1_000_000,
           "gap_policy.max_starts": 1024, "gap_policy.search_time_s": 1e6,
           # shares of scenarios or repeats: above 1 they allow more than all (audit 12)
-          "tolerances.late_share": 1.0, "gap_policy.share": 1.0, "gap_policy.share_margin": 1.0}
+          "tolerances.late_share": 1.0, "gap_policy.share": 1.0, "gap_policy.share_margin": 1.0,
+          "gap_policy.inconclusive_share": 1.0}
 # The settings that judge (as `non_defaults` names them): a config that changes them changes what a PASS means.
 # The solve time limit too: a limit that stops the reference makes its rows inconclusive and its
 # answers no candidates of the best known, so the audited solver's own answer sets J_best (audit 14, F5).

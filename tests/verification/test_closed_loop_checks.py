@@ -24,7 +24,7 @@ def test_paper_solver_passes_the_closed_loop_checks(paper_run):
     code, out, frame = paper_run
     assert code == 0
     assert set(frame["check"]) == {"closed_loop_safety", "closed_loop_timing", "closed_loop_agreement",
-                                   "closed_loop_plans", "closed_loop_gap", "gap_policy"}
+                                   "closed_loop_plans", "closed_loop_gap", "gap_policy", "reference_coverage"}
     assert set(frame["solver"]) == {"paper", "ipopt"}
     assert _classes(frame) == {"cl-fig1": "distinct_local_minima", "cl-fig2a": "agree", "cl-fig2b": "agree",
                                "cl-fig3": "agree"}

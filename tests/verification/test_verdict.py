@@ -15,7 +15,7 @@ from verification import best_known, checks
 from verification.agreement import agreement
 from verification.cli import main
 from verification.families import suite_scenarios
-from verification.policy import POLICY_CHECK, gate_failures, with_policy
+from verification.policy import COVERAGE_CHECK, POLICY_CHECK, gate_failures, inconclusive, with_policy
 from verification.rows import make_row, read_rows, to_frame
 from verification.runner import Task, evaluate, provenance
 from verification.timing import perturbed_copy
@@ -329,6 +329,52 @@ def test_the_gap_policy_says_when_scenarios_could_not_be_evaluated(paper_referen
     assert "of 13 scenarios" in detail and "1 scenarios not evaluated (evaluation errors) are in no share" in detail
     clean = with_policy(rest, GapPolicy())
     assert "not evaluated" not in clean[clean["check"] == POLICY_CHECK]["detail"].iloc[0]
+
+
+def _coverage(frame):
+    return frame[frame["check"] == COVERAGE_CHECK]
+
+
+def test_a_reference_that_fails_everywhere_fails_the_gate_by_its_coverage(paper_reference):
+    # planted: the reference's answers all fail kkt_ipopt (as when a --config's time limit stops
+    # IPOPT on every scenario). One by one these rows are inconclusive; together the audited
+    # answers were compared with nothing, and the gate must not PASS on their gaps of 0.
+    _, frame = paper_reference
+    clean = with_policy(frame, GapPolicy())
+    row = _coverage(clean)
+    assert len(row) == 1 and row["solver"].iloc[0] == "paper" and row["passed"].all()
+    assert row["value"].iloc[0] == 0 and "0 of 14 scenarios" in row["detail"].iloc[0]
+    planted = frame.copy()
+    kkt = (planted["role"] == "reference") & (planted["check"] == "kkt_ipopt")
+    planted.loc[kkt, "passed"] = False
+    judged = with_policy(planted, GapPolicy())
+    assert inconclusive(judged)[kkt].all()                                # each one alone: inconclusive
+    failing = judged[gate_failures(judged)]
+    assert list(failing["check"]) == [COVERAGE_CHECK]                     # together: the gate's one failure
+    assert failing["value"].iloc[0] == 1.0 and "14 of 14 scenarios" in failing["detail"].iloc[0]
+
+
+def test_the_coverage_allows_its_share_and_counts_reference_failed_agreements(paper_reference):
+    _, frame = paper_reference
+    planted = frame.copy()
+    classes = (planted["check"] == "agreement") & (planted["quantity"] == "class")
+    first = planted[classes]["index"].iloc[0]
+    planted.loc[classes & (planted["index"] == first), "detail"] = "reference_failed: planted"
+    one = _coverage(with_policy(planted, GapPolicy()))                   # 1 of 14: 7 %
+    assert one["value"].iloc[0] == pytest.approx(1 / 14) and not one["passed"].iloc[0]
+    assert _coverage(with_policy(planted, GapPolicy(inconclusive_share=0.1)))["passed"].all()
+
+
+def test_inconclusive_share_is_read_from_the_config_and_bounded(tmp_path):
+    from ocp import ScenarioError
+    from verification.tolerances import load_config
+    good = tmp_path / "good.toml"
+    good.write_text("[gap_policy]\ninconclusive_share = 0.2\n")
+    assert load_config(good).gap_policy.inconclusive_share == 0.2
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[gap_policy]\ninconclusive_share = 2.0\n")
+    with pytest.raises(ScenarioError, match="gap_policy.inconclusive_share"):
+        load_config(bad)
 
 
 def test_ipopt_audited_as_a_plugin_passes(tmp_path, fast_config_file):
