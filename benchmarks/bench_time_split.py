@@ -11,8 +11,12 @@ Per scenario (default: fig1, table1-complex-1…5, those of the new/old target):
 - then, each in a block of its own (caches warm, so lower estimates): ``pack``
   (`problem_data.pack`, the largest part of the Python side), ``dispatch`` (a compiled function
   that does nothing, called with the entry point's arguments: numba's dispatch alone) and
-  ``evaluation`` (one fused evaluation of J, costates and gradient, `kernels.evaluate`, at the
-  solution: the median over a compiled loop of `EVALUATIONS_PER_CALL`).
+  ``evaluation`` (one fused evaluation of J, costates and gradient at the solution, the median
+  over a compiled loop of `EVALUATIONS_PER_CALL`). The loop inlines `kernels.fused_evaluation`
+  as the fast search's trials do; a call of `kernels.evaluate` instead (the problem data's 31
+  fields passed by value) cost twice as much (fig1 2.0 against 1.15 us, table1-complex-1 1.27
+  against 0.52 us) and made the evaluations look like the larger part of a solve, which they
+  are not.
 
 From them: the Python side (``solve - entry + dispatch``: packing, dispatch, the arrays, the
 `SolveResult`), the evaluations (``nfev x evaluation``) and the rest of the compiled iteration
@@ -38,7 +42,7 @@ from numba import njit
 from ocp import load_bundled
 from paper_solver import algorithm as alg
 from paper_solver import solve
-from paper_solver.kernels import evaluate
+from paper_solver.kernels import fused_evaluation
 from paper_solver.problem_data import borrow, pack, tag_of, unpack
 from paper_solver.solver import _DEFAULT_OPTIONS, _NO_HISTORIES
 
@@ -66,7 +70,7 @@ def _evaluations(tag, packed, u, x, g, lam, count):
     g, lam = borrow(g, 0, g.shape), borrow(lam, 0, lam.shape)
     total = 0.0
     for _ in range(count):
-        total += evaluate(d, u, x, g, lam, True)
+        total += fused_evaluation(d, u, x, g, lam, True)   # inlined, as in the fast search's trials
     return total
 
 
