@@ -145,6 +145,29 @@ def other_problems(manifest: dict | None, suite: str, seed: int, families) -> li
     return sorted(name for name in theirs.keys() & ours.keys() if theirs[name] != ours[name])
 
 
+def judged_otherwise(manifest: dict | None, config: dict, reference: str) -> list[str]:
+    """How the baseline's run (its store's `manifest`) was judged otherwise than this one, with
+    `config` (``dataclasses.asdict`` of this run's `Config`) and `reference`: every judging setting
+    (`tolerances.JUDGING`) that differs, and the reference. A baseline judged under a time limit
+    that failed nearly every check made a solver returning u = 0 "no regression" (audit 17, F5)."""
+    from .tolerances import JUDGING
+    if not manifest:
+        return []
+    out = []
+    if manifest.get("reference", "ipopt") != reference:
+        out.append(f"reference {manifest.get('reference')!r} (this run {reference!r})")
+    theirs = manifest.get("config") or {}
+    for key in JUDGING:
+        mine, stored = config.get(key), theirs.get(key, config.get(key))
+        if isinstance(mine, dict):
+            stored = stored if isinstance(stored, dict) else {}
+            out += [f"{key}.{name} {stored.get(name, value)!r} (this run {value!r})"
+                    for name, value in mine.items() if stored.get(name, value) != value]
+        elif stored != mine:
+            out.append(f"{key} {stored!r} (this run {mine!r})")
+    return out
+
+
 def _checked(frame: pd.DataFrame, source: Path) -> pd.DataFrame:
     """`frame`, if its rows are shaped like a run's (`rows.structure_problems`): the comparisons
     pick the audited solver's rows (gaps, costs, timing ratios) by role, so a row without one, or

@@ -252,6 +252,7 @@ MAX_TRAJECTORIES_BYTES = 1 << 30   # a run's trajectories.json: 0.07 MB for suit
 
 def cmd_report(args) -> int:
     from .baseline import run_store, with_stored_policy
+    from .policy import COVERAGE_CHECK
     from .report import build_reports
     from .expected import ExpectedFailuresError, load_expected
     from .rows import read_rows, rows_differing, structure_problems
@@ -276,6 +277,13 @@ def cmd_report(args) -> int:
     if store is None and (run / "store" / "manifest.json").exists():   # audit 14: said, not silent
         print(f"ocp-verify: warning: {run / 'store'} cannot be read or is another sweep's; the reports are rebuilt "
               "from the rows file alone, which nothing vouches for", file=sys.stderr)
+    elif store is None:
+        print(f"ocp-verify: warning: {run} has no store: the reports are rebuilt from the rows file alone, which "
+              "nothing vouches for (its values, tolerances and suite rows as written)", file=sys.stderr)
+    if store is None and (frame["role"] == "audited").any() and not (frame["check"] == COVERAGE_CHECK).any():
+        raise UsageError(f"{folder}: the audited solver's rows come without their {COVERAGE_CHECK} row (a results file "
+                         "of an earlier version, or an edited one); without a store it cannot be made again: "
+                         "rebuild the reports from the run's store, or run the gate again")
     settings = non_defaults(store.manifest.get("config")) if store is not None else []
     if store is not None:           # the run's own rows, and its policy rows made again by its policy
         stored = with_stored_policy(store.frame(), store.manifest)
@@ -292,14 +300,29 @@ def cmd_report(args) -> int:
         raise UsageError(str(exc)) from None
     out = Path(args.out) if args.out else run
     missing = len(store.chunks) - len(store.finished()) if store is not None else 0
+    absent = store.absent_scenarios() if store is not None else []
+    if absent is None:
+        print(f"ocp-verify: warning: {store.folder}: its suite {store.manifest.get('suite')!r} is not one this version "
+              "makes, so whether every scenario of it was run cannot be checked", file=sys.stderr)
+    elif absent:   # chunks deleted from the manifest and the parts alike: not a finished run
+        print(f"ocp-verify: warning: {store.folder}: {len(absent)} scenarios of suite {store.manifest.get('suite')!r} "
+              f"are in no chunk of the store ({', '.join(absent[:5])}{' …' if len(absent) > 5 else ''}): the run "
+              "is judged INCOMPLETE", file=sys.stderr)
+        missing += len(absent)
     comparison = None
     if args.baseline:   # the gate's comparison made again, so that the word is the --baseline gate's
-        from .baseline import BaselineError, compare_runs, load_baseline, stored_policy
+        from .baseline import BaselineError, compare_runs, judged_otherwise, load_baseline, stored_policy
         try:
             # this run's policy, made again on the baseline's rows: known from its store only
             policy, reference = stored_policy(store.manifest) if store is not None else (None, "ipopt")
-            comparison = compare_runs(load_baseline(args.baseline), frame, expected=expected, policy=policy,
-                                      reference=reference)
+            baseline = load_baseline(args.baseline)
+            theirs = run_store(Path(args.baseline), baseline)
+            otherwise = judged_otherwise(theirs.manifest if theirs is not None else None,
+                                         store.manifest.get("config") or {}, reference) if store is not None else []
+            if otherwise:   # as the gate refuses it (audit 17, F5)
+                raise BaselineError(f"--baseline {args.baseline}: its run was judged otherwise than this one: "
+                                    f"{'; '.join(otherwise)}")
+            comparison = compare_runs(baseline, frame, expected=expected, policy=policy, reference=reference)
         except BaselineError as exc:
             raise UsageError(str(exc)) from None
         comparison.baseline_info["folder"] = args.baseline

@@ -14,9 +14,17 @@ A failing check named there does not fail the gate (JUnit: skipped, with the rea
 failure that passes is reported as an unexpected pass; with ``--strict-expected`` it fails the
 gate, so that a fixed failure is taken off the list. The files for the bundled suites are in
 ``verification/expected_failures/`` (`bundled`).
+
+A check on the whole suite (scenario ``"(suite)"``: ``gap_policy``, ``reference_coverage``) is one
+share that may grow without bound, so its entry must say how far it excuses it: ``at_most``, the
+largest value (the share measured), and optionally ``quantity`` (``optimality_gap_share`` or
+``closed_loop_gap_share`` of the gap policy). A row over ``at_most``, or of another quantity,
+is not excused: an entry measured on one suite (3 of 11 scenarios without a verified reference
+answer) must not hide 14 of 14 on another (audit 17).
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -27,7 +35,8 @@ from ocp.safe_read import read_toml
 
 from .check_registry import names as check_names
 
-KEYS = {"scenario", "check", "reason", "role"}
+KEYS = {"scenario", "check", "reason", "role", "quantity", "at_most"}
+SUITE_SCENARIO = "(suite)"   # the scenario of the rows about a whole suite (`policy.SUITE`)
 SIDES = ("audited", "reference")
 
 
@@ -43,11 +52,29 @@ class ExpectedFailure:
     check: str
     reason: str
     role: str = "audited"
+    quantity: str | None = None     # only the rows of this quantity (None: every row of the check)
+    at_most: float | None = None    # only rows whose value is at most this (a suite check's share)
 
     @property
     def label(self) -> str:
-        """``check on scenario``, the check tagged ``[reference]`` when it is the reference's."""
-        return f"{self.check}{'[reference]' if self.role == 'reference' else ''} on {self.scenario}"
+        """``check on scenario``, the check tagged ``[reference]`` when it is the reference's
+        (and ``[quantity]``, ``<= at_most`` where the entry has them)."""
+        tags = (f"[{self.quantity}]" if self.quantity else "") + ("[reference]" if self.role == "reference" else "")
+        bound = f" (<= {self.at_most:g})" if self.at_most is not None else ""
+        return f"{self.check}{tags} on {self.scenario}{bound}"
+
+    def names(self, frame: pd.DataFrame, sides: pd.Series) -> pd.Series:
+        """The rows of `frame` (with their `row_sides`) of this entry's scenario, check, side and,
+        where it has one, quantity: what it speaks of, within its bound or not."""
+        mask = (frame["scenario"] == self.scenario) & (frame["check"] == self.check) & (sides == self.role)
+        return mask & (frame["quantity"] == self.quantity) if self.quantity is not None else mask
+
+    def covers(self, frame: pd.DataFrame, sides: pd.Series) -> pd.Series:
+        """The rows of `names` within its bound: the rows it excuses."""
+        mask = self.names(frame, sides)
+        if self.at_most is not None:
+            mask &= frame["value"].astype(float) <= self.at_most   # NaN is over any bound
+        return mask
 
 
 def side(role: str) -> str:
@@ -102,12 +129,39 @@ def load_expected(path) -> tuple[ExpectedFailure, ...]:
         role = entry.get("role", "audited")
         if role not in SIDES:
             raise ExpectedFailuresError(f"{where}: role {role!r} is not one of {list(SIDES)}")
-        out.append(ExpectedFailure(entry["scenario"], entry["check"], entry["reason"], role))
+        quantity, at_most = entry.get("quantity"), entry.get("at_most")
+        if quantity is not None and (not isinstance(quantity, str) or not quantity.strip()):
+            raise ExpectedFailuresError(f"{where}: key 'quantity' must be a non-empty string, got {quantity!r}")
+        if at_most is not None and (isinstance(at_most, bool) or not isinstance(at_most, (int, float))
+                                    or not math.isfinite(at_most) or at_most < 0):
+            raise ExpectedFailuresError(f"{where}: key 'at_most' must be a finite number >= 0, got {at_most!r}")
+        on_suite = entry["check"] in suite_checks()
+        if not on_suite and (quantity is not None or at_most is not None):
+            raise ExpectedFailuresError(f"{where}: keys 'quantity' and 'at_most' bound an entry for a check on the "
+                                        f"whole suite ({', '.join(sorted(suite_checks()))}), not {entry['check']!r}")
+        if on_suite != (entry["scenario"] == SUITE_SCENARIO):
+            raise ExpectedFailuresError(
+                f"{where}: check {entry['check']!r} is judged on "
+                + ("the whole suite: scenario must be '(suite)'" if on_suite else
+                   f"each scenario, never on {SUITE_SCENARIO!r}") + f", got {entry['scenario']!r}")
+        if on_suite and at_most is None:
+            raise ExpectedFailuresError(
+                f"{where}: an entry for {entry['check']!r} on the whole suite needs 'at_most', the largest value "
+                "(the share measured) it excuses: without it, it would hide that share at any value")
+        out.append(ExpectedFailure(entry["scenario"], entry["check"], entry["reason"], role, quantity,
+                                   None if at_most is None else float(at_most)))
     return tuple(out)
 
 
+def suite_checks() -> set[str]:
+    """The registered checks judged on a whole suite (one row per solver, scenario "(suite)")."""
+    from .check_registry import REGISTRY, SUITE
+    return {c.name for c in REGISTRY if c.where == SUITE}
+
+
 def reason_for(expected, scenario: str, check: str, role: str = "audited") -> str | None:
-    """The reason of the expected failure naming this case, None if none does."""
+    """The reason of the first expected failure naming this case (its bound and quantity aside:
+    `expected_mask` says which rows it covers), None if none does."""
     for e in expected:
         if e.scenario == scenario and e.check == check and e.role == side(role):
             return e.reason
@@ -115,28 +169,46 @@ def reason_for(expected, scenario: str, check: str, role: str = "audited") -> st
 
 
 def expected_mask(frame: pd.DataFrame, expected) -> pd.Series:
-    """The rows of `frame` that belong to a check named by an expected failure."""
-    keys = {(e.scenario, e.check, e.role) for e in expected}
-    if not keys or frame.empty:
+    """The rows of `frame` that an expected failure covers: every row of a named check on a
+    scenario; on the whole suite, the rows of `ExpectedFailure.covers` (its quantity, its bound)."""
+    if not expected or frame.empty:
         return pd.Series(False, index=frame.index)
     sides = row_sides(frame)
-    return pd.Series([k in keys for k in zip(frame["scenario"], frame["check"], sides)], index=frame.index, dtype=bool)
+    keys = {(e.scenario, e.check, e.role) for e in expected if e.scenario != SUITE_SCENARIO}
+    mask = pd.Series([k in keys for k in zip(frame["scenario"], frame["check"], sides)], index=frame.index, dtype=bool)
+    on_suite = frame["scenario"] == SUITE_SCENARIO   # a few rows: one per solver and suite check
+    if on_suite.any():
+        rows, row_side = frame[on_suite], sides[on_suite]
+        for e in expected:
+            if e.scenario == SUITE_SCENARIO:
+                mask[rows.index[e.covers(rows, row_side)]] = True
+    return mask
 
 
 def classify(frame: pd.DataFrame, expected) -> dict[str, list[ExpectedFailure]]:
-    """Each entry as ``failed`` (it failed, as expected), ``passed`` (an unexpected pass) or
-    ``not_run`` (its scenario and check have no rows here: another suite, not reached, or an
-    evaluation error). An
-    entry failed when any row of its check failed: a policy-judged gap row over its tolerance
-    too (which fails no gate by itself; listing it is no unexpected pass)."""
+    """Each entry as ``failed`` (it failed, as expected), ``passed`` (an unexpected pass),
+    ``exceeded`` (a whole-suite check failed beyond the entry's ``at_most``: not excused, its row
+    fails the gate) or ``not_run`` (its scenario and check have no rows here: another suite, not
+    reached, or an evaluation error). An entry failed when any row of its check failed: a
+    policy-judged gap row over its tolerance too (which fails no gate by itself; listing it is no
+    unexpected pass)."""
     from .policy import evaluation_errors
     evaluated = ~evaluation_errors(frame)   # a scenario that could not be evaluated tells nothing
     bad = ~frame["passed"].astype(bool) & evaluated
     sides = row_sides(frame)
     present = set(zip(frame[evaluated]["scenario"], frame[evaluated]["check"], sides[evaluated]))
     failing = set(zip(frame[bad]["scenario"], frame[bad]["check"], sides[bad]))
-    out = {"failed": [], "passed": [], "not_run": []}
+    out = {"failed": [], "passed": [], "exceeded": [], "not_run": []}
+    on_suite = frame["scenario"] == SUITE_SCENARIO
     for e in expected:
         key = (e.scenario, e.check, e.role)
-        out["failed" if key in failing else "passed" if key in present else "not_run"].append(e)
+        if e.scenario == SUITE_SCENARIO:   # judged by the rows it names: its quantity, its bound
+            rows, row_side = frame[on_suite & evaluated], sides[on_suite & evaluated]
+            named, covered = e.names(rows, row_side), e.covers(rows, row_side)
+            failed = ~rows["passed"].astype(bool)
+            kind = ("exceeded" if (named & failed & ~covered).any() else "failed" if (covered & failed).any()
+                    else "passed" if named.any() else "not_run")
+        else:
+            kind = "failed" if key in failing else "passed" if key in present else "not_run"
+        out[kind].append(e)
     return out

@@ -16,7 +16,7 @@ import sys
 
 import pandas as pd
 
-from .expected import ExpectedFailure, row_sides
+from .expected import SUITE_SCENARIO, ExpectedFailure, row_sides
 from .policy import gate_failures, inconclusive
 from .rows import read_rows
 
@@ -37,16 +37,33 @@ def _reason(rows: pd.DataFrame) -> str:
     return "measured: " + "; ".join(parts)
 
 
+def _bound(value: float) -> float:
+    """`value` rounded up to 4 significant digits: an ``at_most`` that excuses the share measured, no more."""
+    if value <= 0 or not math.isfinite(value):
+        return max(value, 0.0) if math.isfinite(value) else 1.0
+    scale = 10.0 ** (math.floor(math.log10(value)) - 3)
+    return float(f"{math.ceil(value / scale) * scale:.4g}")   # the repr a TOML file shows
+
+
 def measured(frame: pd.DataFrame) -> list[ExpectedFailure]:
-    """One entry per (scenario, check, side) that fails the gate or is inconclusive in `frame`."""
+    """One entry per (scenario, check, side) that fails the gate or is inconclusive in `frame`;
+    for a check on the whole suite, one per quantity, bounded by the value measured (``at_most``)."""
     bad = gate_failures(frame) | inconclusive(frame)
     if not bad.any():
         return []
     framed = frame.assign(side=row_sides(frame))
     keys = framed[bad][["scenario", "check", "side"]].drop_duplicates()
     groups = framed.groupby(["scenario", "check", "side"], sort=False)
-    return [ExpectedFailure(scenario, check, _reason(groups.get_group((scenario, check, role))), role)
-            for scenario, check, role in keys.itertuples(index=False)]
+    out = []
+    for scenario, check, role in keys.itertuples(index=False):
+        rows = groups.get_group((scenario, check, role))
+        if scenario != SUITE_SCENARIO:
+            out.append(ExpectedFailure(scenario, check, _reason(rows), role))
+            continue
+        for _, row in rows[bad[rows.index]].iterrows():   # a suite row: its share, bounded
+            out.append(ExpectedFailure(scenario, check, _reason(rows.loc[[row.name]]), role, str(row["quantity"]),
+                                       _bound(float(row["value"]))))
+    return out
 
 
 def to_toml(entries: list[ExpectedFailure], header: list[str]) -> str:
@@ -58,6 +75,10 @@ def to_toml(entries: list[ExpectedFailure], header: list[str]) -> str:
         lines.append(f"check = {json.dumps(e.check, ensure_ascii=False)}")
         if e.role != "audited":
             lines.append(f"role = {json.dumps(e.role)}")
+        if e.quantity is not None:
+            lines.append(f"quantity = {json.dumps(e.quantity)}")
+        if e.at_most is not None:
+            lines.append(f"at_most = {e.at_most!r}")
         lines.append(f"reason = {json.dumps(e.reason, ensure_ascii=False)}")
         lines.append("")
     return "\n".join(lines)

@@ -5,6 +5,9 @@ A run's checks fall into kinds that are counted apart (`Verdict`):
 - failed: a check of the audited solver (or the agreement, or the suite's gap policy) fails;
 - expected: such a failure is listed in ``--expected-failures`` (its reason is shown);
 - unexpected passes: a listed failure that passes (``--strict-expected`` makes it fail the gate);
+- exceeded: a listed whole-suite check that failed beyond the entry's ``at_most`` (its row is a
+  failure, above); not run: listed checks with no rows in this run (another suite, say), named so
+  that a file meant for another suite is not taken for a cover;
 - inconclusive: only the reference failed (`policy.inconclusive`); never a failure of the audited
   solver, never exit 1 on its own;
 - errors: evaluating a scenario raised (a defect of the verifier): exit 3, as its verdict cannot
@@ -21,7 +24,7 @@ from __future__ import annotations
 
 import os
 import sys
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -39,6 +42,8 @@ class Verdict:
     failed: list = field(default_factory=list)        # (scenario, solver, check)
     expected: list = field(default_factory=list)      # ExpectedFailure that failed
     unexpected_passes: list = field(default_factory=list)
+    exceeded: list = field(default_factory=list)      # ExpectedFailure of a suite check over its at_most
+    not_run: list = field(default_factory=list)       # ExpectedFailure with no rows in this run
     inconclusive: list = field(default_factory=list)  # (scenario, solver, check) of the reference
     errors: list = field(default_factory=list)        # (scenario, detail)
     missing_chunks: int = 0
@@ -75,7 +80,8 @@ def verdict(frame: pd.DataFrame, expected=(), strict: bool = False, missing_chun
     errors = evaluation_errors(frame)
     kinds = classify(frame, expected)
     return Verdict(failed=_cases(frame, gate_failures(frame) & ~listed & ~errors), expected=kinds["failed"],
-                   unexpected_passes=kinds["passed"], inconclusive=_cases(frame, inconclusive(frame) & ~listed),
+                   unexpected_passes=kinds["passed"], exceeded=kinds["exceeded"], not_run=kinds["not_run"],
+                   inconclusive=_cases(frame, inconclusive(frame) & ~listed),
                    errors=list(zip(frame[errors]["scenario"], frame[errors]["detail"])),
                    missing_chunks=missing_chunks, strict=strict)
 
@@ -98,6 +104,12 @@ def print_verdict(v: Verdict, frame: pd.DataFrame, seconds: float, out=None) -> 
         print(f"  expected failure {e.label}: {e.reason}", file=out)
     for e in v.unexpected_passes:
         print(f"  UNEXPECTED PASS {e.check} on {e.scenario} (listed as expected to fail: {e.reason})", file=out)
+    for e in v.exceeded:
+        print(f"  EXCEEDED expected failure {e.label}: its value is over the entry's at_most, so it is not "
+              "excused (FAILED above)", file=out)
+    if v.not_run:
+        print(f"  {len(v.not_run)} listed expected failures have no rows in this run (not excused, not checked): "
+              + ", ".join(e.label for e in v.not_run[:8]) + (" …" if len(v.not_run) > 8 else ""), file=out)
     for scenario, solver, check in v.inconclusive:
         print(f"  inconclusive {check}[{solver}] on {scenario}: the reference failed", file=out)
     for scenario, detail in v.errors:
@@ -107,8 +119,8 @@ def print_verdict(v: Verdict, frame: pd.DataFrame, seconds: float, out=None) -> 
 def gate(args, audited: str) -> int:
     """``gate``/``audit``: the sweep, the verdict (with expected failures, against a baseline when
     given), the summary, regressions.md; returns the exit code."""
-    from .baseline import (BaselineError, BaselineTolerances, compare_runs, load_baseline, markdown, other_problems,
-                           run_store, write_markdown)
+    from .baseline import (BaselineError, BaselineTolerances, compare_runs, judged_otherwise, load_baseline, markdown,
+                           other_problems, run_store, write_markdown)
     from .sweep import judging_settings, loaded_config, print_missing, reference_of, sweep
     from .validate import UsageError
     from .expected import ExpectedFailuresError, load_expected
@@ -133,6 +145,16 @@ def gate(args, audited: str) -> int:
                          f"{args.suite} seed {args.seed}; e.g. {', '.join(others[:3])}): compare runs of the same seed")
     junit = Path(args.junit) if args.junit else Path(args.out) / "junit.xml"
     config = loaded_config(args)   # this run's gap policy, the Config its sweep judges with
+    if baseline is not None:
+        otherwise = judged_otherwise(manifest, asdict(config), reference_of(args))
+        if otherwise:   # a regression is a change between two runs judged alike
+            raise UsageError(f"--baseline {args.baseline}: its run was judged otherwise than this one: "
+                             f"{'; '.join(otherwise)}. Compare runs of the same reference and judging settings "
+                             "(make the baseline again with this --config and --reference)")
+        if manifest is None:
+            print(f"ocp-verify: warning: --baseline {args.baseline} has no store (manifest.json): how it was judged "
+                  "(its --config, its reference) is unknown, and it is compared as if judged like this run",
+                  file=sys.stderr)
 
     def judged(frame):   # the comparison the reports and the exit code both rest on
         comparison = compare_runs(baseline, frame, tolerances, expected, policy=config.gap_policy,

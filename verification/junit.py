@@ -77,7 +77,7 @@ def write_junit(frame: pd.DataFrame, path: Path, suite_name: str = "ocp-verify",
     comparison : `baseline.Comparison`, optional
         A ``--baseline`` gate's: its known failures skipped, its other regressions as cases.
     """
-    from .expected import reason_for
+    from .expected import expected_mask, reason_for
     from .policy import evaluation_errors, gate_failures, inconclusive
     key = ["family", "scenario", "solver", "check"]
     seconds = frame.groupby(key, sort=False)["solve_time_s"].max()      # one entry per test case
@@ -86,6 +86,7 @@ def write_junit(frame: pd.DataFrame, path: Path, suite_name: str = "ocp-verify",
     failing = _by_case(frame, gate_failures(frame) & ~errors)   # a policy-judged gap row fails via gap_policy
     erroring, reference = _by_case(frame, errors), _by_case(frame, inconc)
     listed_failing = _by_case(frame, ~frame["passed"].astype(bool) & ~errors)   # as `expected.classify` counts
+    uncovered = _by_case(frame, ~frame["passed"].astype(bool) & ~errors & ~expected_mask(frame, expected))
     known = set(comparison.known_failures) if comparison is not None else set()
     root = ET.Element("testsuites")
     suite = ET.SubElement(root, "testsuite", name=suite_name)
@@ -109,7 +110,7 @@ def write_junit(frame: pd.DataFrame, path: Path, suite_name: str = "ocp-verify",
         bad = listed_failing.get(k)
         if k in erroring:
             outcome(case, "error", "evaluation_error", _message(erroring[k]))
-        elif bad and reason is not None:
+        elif bad and reason is not None and not (k in failing and k in uncovered):   # none over an entry's bound
             outcome(case, "skipped", "expected_failure", f"expected failure: {reason} | {_message(bad)}")
         elif k in failing and all((scenario, _label(r)) in known for r in failing[k]) and roles[k] != "reference":
             outcome(case, "skipped", "baseline_failure", f"failing in the baseline too: {_message(failing[k])}")

@@ -54,6 +54,13 @@ def verdict_lines(frame: pd.DataFrame, missing: int = 0, expected=(), strict: bo
     if v.expected:
         lines.append(f"Expected failures (listed in --expected-failures, not failing the gate): {len(v.expected)}: "
                      + "; ".join(f"{e.label} ({e.reason})" for e in v.expected))
+    if v.exceeded:
+        lines.append(f"Listed, but over the entry's bound (not excused, failing above): {len(v.exceeded)}: "
+                     + "; ".join(e.label for e in v.exceeded))
+    if v.not_run:
+        lines.append(f"Listed expected failures with no rows in this run (another suite or family, or not reached): "
+                     f"{len(v.not_run)}: " + "; ".join(e.label for e in v.not_run[:12])
+                     + (" …" if len(v.not_run) > 12 else ""))
     if v.unexpected_passes:
         lines.append(f"Unexpected passes (listed as expected to fail{', failing the gate: --strict-expected' if strict else ''}): "
                      + "; ".join(e.label for e in v.unexpected_passes))

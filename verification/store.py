@@ -110,6 +110,19 @@ class Store:
         """Chunk id -> task indices, as planned when the sweep started."""
         return {c["id"]: [s[0] for s in c["scenarios"]] for c in self.manifest["chunks"]}
 
+    def absent_scenarios(self) -> list[str] | None:
+        """The scenarios of the manifest's suite, seed and families that no chunk plans (a store
+        with chunks deleted, manifest and parts alike, audit 17 F3), in suite order; None when
+        this version cannot make that suite (an unknown suite or family)."""
+        from .families import suite_scenarios
+        m = self.manifest
+        try:
+            expected = [s.name for _, s in suite_scenarios(m.get("suite"), m.get("seed"), m.get("families"))]
+        except (KeyError, ValueError, TypeError):
+            return None
+        planned = {str(s[2]) for c in m.get("chunks", []) for s in c.get("scenarios", [])}
+        return [name for name in expected if name not in planned]
+
     def _write_manifest(self) -> None:
         write_atomic(self.folder / "manifest.json", json.dumps(self.manifest, indent=1).encode())
 

@@ -410,8 +410,9 @@ def test_junit_of_an_incomplete_run_skips_what_it_did_not_reach(fast_config_file
 
 
 def _expected_file(path, failed) -> str:
-    path.write_text("".join(f"[[expected]]\nscenario = '{s}'\ncheck = '{c}'\nreason = 'known {c}'\n\n"
-                            for s, _, c in failed))
+    """Every failed check listed; one on the whole suite with the bound its entry needs (any share here)."""
+    path.write_text("".join(f"[[expected]]\nscenario = '{s}'\ncheck = '{c}'\nreason = 'known {c}'\n"
+                            + ("at_most = 1.0\n" if s == "(suite)" else "") + "\n" for s, _, c in failed))
     return str(path)
 
 
@@ -576,3 +577,118 @@ def test_a_junit_file_among_the_runs_own_files_is_refused(tmp_path, capsys, name
     out = tmp_path / "o"
     assert main(["gate", "--suite", "paper", "--no-plots", "--out", str(out), "--junit", str(out / name)]) == 2
     assert "is one of the run's own files in --out" in capsys.readouterr().err and not out.exists()
+
+
+# -- audit 17: bounds of whole-suite entries, baselines judged otherwise, stores with chunks deleted ----
+
+def _no_reference_anywhere(rows):
+    """The paper suite's rows with every reference answer failing kkt_ipopt: reference_coverage 14 of 14."""
+    from verification.policy import with_policy
+    from verification.tolerances import GapPolicy
+    frame = rows.copy()
+    frame.loc[(frame["role"] == "reference") & (frame["check"] == "kkt_ipopt"), "passed"] = False
+    return with_policy(frame, GapPolicy())
+
+
+def test_a_suite_entry_excuses_its_share_and_no_more(paper_reference):
+    frame = _no_reference_anywhere(paper_reference[1])
+    hard = [e for e in load_expected(bundled("hard")) if e.scenario == "(suite)"]
+    assert [(e.check, e.at_most) for e in hard] == [("reference_coverage", 0.2728)]
+    v = verdict(frame, hard)        # hard.toml's 3 of 11 must not hide 14 of 14 (before: exit 0)
+    assert ("(suite)", "paper", "reference_coverage") in v.failed and v.exit_code == 1
+    assert [e.check for e in v.exceeded] == ["reference_coverage"] and v.expected == []
+    wide = (ExpectedFailure("(suite)", "reference_coverage", "all of them", at_most=1.0),)
+    assert verdict(frame, wide).exit_code == 0
+    # an entry for one share of the gap policy does not excuse the other
+    gaps = paper_reference[1].copy()
+    row = (gaps["check"] == "gap_policy") & (gaps["quantity"] == "optimality_gap_share")
+    gaps.loc[row, ["value", "passed"]] = [0.6, False]
+    closed = (ExpectedFailure("(suite)", "gap_policy", "closed loop", quantity="closed_loop_gap_share", at_most=1.0),)
+    assert verdict(gaps, closed).exit_code == 1
+    opened = (ExpectedFailure("(suite)", "gap_policy", "open loop", quantity="optimality_gap_share", at_most=0.6),)
+    assert verdict(gaps, opened).exit_code == 0
+
+
+def test_the_junit_skips_a_suite_case_only_within_its_entrys_bound(paper_reference, tmp_path):
+    frame = _no_reference_anywhere(paper_reference[1])
+    narrow = (ExpectedFailure("(suite)", "reference_coverage", "3 of 11", at_most=0.2728),)
+    _, cases = _cases(write_junit(frame, tmp_path / "narrow.xml", expected=narrow))
+    case = cases[("(suite).(suite)", "reference_coverage[paper]")]
+    assert case.find("failure") is not None and case.find("skipped") is None
+    wide = (ExpectedFailure("(suite)", "reference_coverage", "all", at_most=1.0),)
+    _, cases = _cases(write_junit(frame, tmp_path / "wide.xml", expected=wide))
+    assert cases[("(suite).(suite)", "reference_coverage[paper]")].find("skipped") is not None
+
+
+@pytest.mark.parametrize("entry, words", [
+    ("scenario = '(suite)'\ncheck = 'reference_coverage'", "needs 'at_most'"),
+    ("scenario = '(suite)'\ncheck = 'gap_policy'\nat_most = -1", "'at_most' must be a finite number >= 0"),
+    ("scenario = '(suite)'\ncheck = 'gap_policy'\nat_most = true", "'at_most' must be a finite number >= 0"),
+    ("scenario = 'fig1'\ncheck = 'reference_coverage'\nat_most = 0.1", "scenario must be '(suite)'"),
+    ("scenario = '(suite)'\ncheck = 'kkt_paper'", "never on '(suite)'"),
+    ("scenario = 'fig1'\ncheck = 'kkt_paper'\nat_most = 0.1", "bound an entry for a check on the whole suite"),
+    ("scenario = '(suite)'\ncheck = 'gap_policy'\nat_most = 0.1\nquantity = ''", "'quantity' must be a non-empty"),
+])
+def test_a_bad_suite_entry_is_an_error_naming_the_key(tmp_path, entry, words):
+    path = tmp_path / "bad.toml"
+    path.write_text(f"[[expected]]\n{entry}\nreason = 'r'\n")
+    with pytest.raises(ExpectedFailuresError, match="entry 1") as caught:
+        load_expected(path)
+    assert words in str(caught.value) and str(path) in str(caught.value)
+
+
+def test_listed_failures_with_no_rows_here_are_named(paper_reference, capsys):
+    from verification.gating import print_verdict
+    _, rows = paper_reference
+    v = verdict(rows, load_expected(bundled("hard")))    # another suite's file: its scenarios are not here
+    assert v.exit_code == 0 and len(v.not_run) == 14 and v.expected == []
+    assert [e.check for e in v.unexpected_passes] == ["reference_coverage"]   # the one row both suites have
+    print_verdict(v, rows, 1.0)
+    assert "14 listed expected failures have no rows in this run" in capsys.readouterr().out
+
+
+def test_a_baseline_judged_under_other_settings_is_refused(paper_reference, tmp_path, capsys):
+    base, _ = paper_reference            # judged with [timing] repeats = 1
+    code = main(["gate", "--no-plots", "--suite", "paper", "--out", str(tmp_path / "run"), "--baseline", str(base)])
+    err = capsys.readouterr().err
+    assert code == 2 and "judged otherwise than this one: timing_repeats 1 (this run 5)" in err
+    assert not (tmp_path / "run" / "results.csv").exists()   # refused before the sweep
+    short = tmp_path / "short.toml"
+    short.write_text("[timing]\nrepeats = 1\n[limits]\nsolve_time_s = 0.5\n")
+    assert main(["gate", "--no-plots", "--suite", "paper", "--out", str(tmp_path / "run"), "--baseline", str(base),
+                 "--config", str(short)]) == 2
+    assert "solve_time_limit_s 60.0 (this run 0.5)" in capsys.readouterr().err
+
+
+def test_report_refuses_rows_without_their_coverage_row_and_warns_without_a_store(paper_reference, tmp_path, capsys):
+    _, rows = paper_reference
+    run = tmp_path / "bare"
+    write_rows(rows[rows["check"] != "reference_coverage"], run)
+    assert main(["report", "--no-plots", str(run)]) == 2
+    assert "without their reference_coverage row" in capsys.readouterr().err
+    write_rows(rows, run)
+    assert main(["report", "--no-plots", str(run)]) == 0
+    assert "has no store: the reports are rebuilt from the rows file alone" in capsys.readouterr().err
+
+
+def test_report_on_a_store_with_chunks_deleted_is_incomplete(paper_reference, tmp_path, capsys):
+    import json
+    import shutil
+    from verification.baseline import with_stored_policy
+    from verification.store import read_store
+    base, _ = paper_reference
+    run = tmp_path / "cut"
+    shutil.copytree(base, run)
+    manifest_file = run / "store" / "manifest.json"
+    manifest = json.loads(manifest_file.read_text())
+    gone = manifest["chunks"].pop()                     # the last chunk, from the plan and the parts alike
+    for part in (run / "store" / "parts").glob(f"chunk-{gone['id']:05d}*"):
+        part.unlink()
+    manifest_file.write_text(json.dumps(manifest))
+    store = read_store(run / "store")
+    write_rows(with_stored_policy(store.frame(), store.manifest), run)   # the rows made to agree with what is left
+    assert main(["report", "--no-plots", str(run)]) == 0
+    err = capsys.readouterr().err
+    names = [s[2] for s in gone["scenarios"]]
+    assert f"{len(names)} scenarios of suite 'paper' are in no chunk of the store ({names[0]}" in err
+    assert (run / "summary.md").read_text().split("\n")[2].startswith("**INCOMPLETE")

@@ -26,7 +26,8 @@ def test_the_planted_failure_is_the_one_entry_and_reads_back(paper_reference, tm
     path = tmp_path / "expected.toml"
     path.write_text(to_toml(entries, ["a header", 'with "quotes" and \\ backslashes']))
     assert load_expected(path) == tuple(entries)
-    assert {k: len(v) for k, v in classify(frame, load_expected(path)).items()} == {"failed": 1, "passed": 0, "not_run": 0}
+    assert {k: len(v) for k, v in classify(frame, load_expected(path)).items()} == {"failed": 1, "passed": 0, "exceeded": 0,
+                                                                                "not_run": 0}
 
 
 def test_the_command_writes_toml_and_refuses_a_folder_without_rows(paper_reference, tmp_path, capsys):
@@ -34,3 +35,18 @@ def test_the_command_writes_toml_and_refuses_a_folder_without_rows(paper_referen
     assert capsys.readouterr().out.startswith("# Expected failures measured on a stored run")
     assert main([str(tmp_path)]) == 2
     assert str(tmp_path) in capsys.readouterr().err
+
+
+def test_a_suite_row_is_written_with_its_quantity_and_a_bound_of_the_share_measured(paper_reference, tmp_path):
+    frame = paper_reference[1].copy()
+    row = frame["check"] == "reference_coverage"
+    frame.loc[row, ["value", "passed"]] = [3 / 14, False]
+    entries = measured(frame)
+    assert [(e.scenario, e.check, e.quantity, e.at_most) for e in entries] == [
+        ("(suite)", "reference_coverage", "inconclusive_share", 0.2143)]
+    path = tmp_path / "expected.toml"
+    path.write_text(to_toml(entries, ["suite"]))
+    assert load_expected(path) == tuple(entries)
+    assert [e.check for e in classify(frame, entries)["failed"]] == ["reference_coverage"]
+    frame.loc[row, "value"] = 5 / 14                   # more than measured: not excused
+    assert [e.check for e in classify(frame, entries)["exceeded"]] == ["reference_coverage"]
