@@ -105,8 +105,16 @@ def load_baseline(folder) -> pd.DataFrame:
                 raise BaselineError(f"--baseline {folder}: {exc}") from None
             frame = _checked(frame, candidate)
             store = run_store(folder, frame)
-            if store is None:
-                return frame
+            if store is None:   # how it was judged would be unknown (audit 18, D1-D2)
+                other = any((where / "manifest.json").is_file() for where in (folder / "store", folder))
+                raise BaselineError(
+                    f"--baseline {folder}: " + (
+                        f"its store is not the run of {candidate.name} (their scenarios differ: an edited rows file, "
+                        "or a later sweep's store)" if other else f"{candidate.name} comes without its run's store "
+                        "(store/manifest.json)")
+                    + ": how the baseline was judged (its --config, its reference) cannot be checked, and a baseline "
+                    "judged under settings that fail every check would excuse every failure. Give the OUT folder of "
+                    "a gate with its store/")
             try:
                 stored = with_stored_policy(store.frame(), store.manifest)
             except (StoreError, StoreTampered, ValueError) as exc:   # its parts unreadable or changed
@@ -150,19 +158,23 @@ def judged_otherwise(manifest: dict | None, config: dict, reference: str) -> lis
     `config` (``dataclasses.asdict`` of this run's `Config`) and `reference`: every judging setting
     (`tolerances.JUDGING`) that differs, and the reference. A baseline judged under a time limit
     that failed nearly every check made a solver returning u = 0 "no regression" (audit 17, F5)."""
-    from .tolerances import JUDGING
-    if not manifest:
-        return []
+    from dataclasses import asdict
+    from .tolerances import JUDGING, Config
+    if manifest is None:
+        return ["no store, so its settings are unknown"]
     out = []
     if manifest.get("reference", "ipopt") != reference:
         out.append(f"reference {manifest.get('reference')!r} (this run {reference!r})")
-    theirs = manifest.get("config") or {}
+    theirs = manifest.get("config")
+    if not isinstance(theirs, dict):
+        return out + ["its manifest records no --config settings"]
+    default = asdict(Config())   # a setting an older version did not record had its default then
     for key in JUDGING:
-        mine, stored = config.get(key), theirs.get(key, config.get(key))
+        mine, stored = config.get(key), theirs.get(key, default[key])
         if isinstance(mine, dict):
             stored = stored if isinstance(stored, dict) else {}
-            out += [f"{key}.{name} {stored.get(name, value)!r} (this run {value!r})"
-                    for name, value in mine.items() if stored.get(name, value) != value]
+            out += [f"{key}.{name} {stored.get(name, default[key].get(name))!r} (this run {value!r})"
+                    for name, value in mine.items() if stored.get(name, default[key].get(name)) != value]
         elif stored != mine:
             out.append(f"{key} {stored!r} (this run {mine!r})")
     return out

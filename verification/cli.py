@@ -300,10 +300,15 @@ def cmd_report(args) -> int:
         raise UsageError(str(exc)) from None
     out = Path(args.out) if args.out else run
     missing = len(store.chunks) - len(store.finished()) if store is not None else 0
+    if store is not None and set(frame["suite"].astype(str)) != {str(store.manifest.get("suite"))}:
+        raise UsageError(f"{store.folder}: its manifest names suite {store.manifest.get('suite')!r}, its rows "
+                         f"{', '.join(sorted(set(frame['suite'].astype(str))))}: an edited store")
     absent = store.absent_scenarios() if store is not None else []
-    if absent is None:
+    if absent is None:   # not checked, so not judged complete (audit 18, D3)
         print(f"ocp-verify: warning: {store.folder}: its suite {store.manifest.get('suite')!r} is not one this version "
-              "makes, so whether every scenario of it was run cannot be checked", file=sys.stderr)
+              "makes, so whether every scenario of it was run cannot be checked: the run is judged INCOMPLETE",
+              file=sys.stderr)
+        missing += 1
     elif absent:   # chunks deleted from the manifest and the parts alike: not a finished run
         print(f"ocp-verify: warning: {store.folder}: {len(absent)} scenarios of suite {store.manifest.get('suite')!r} "
               f"are in no chunk of the store ({', '.join(absent[:5])}{' …' if len(absent) > 5 else ''}): the run "
@@ -315,10 +320,13 @@ def cmd_report(args) -> int:
         try:
             # this run's policy, made again on the baseline's rows: known from its store only
             policy, reference = stored_policy(store.manifest) if store is not None else (None, "ipopt")
+            if store is None:   # how this run was judged is unknown: nothing to hold the baseline to
+                raise BaselineError(f"--baseline {args.baseline}: {run} has no store, so how its run was judged "
+                                    "cannot be compared with the baseline's; rebuild from the run's OUT folder")
             baseline = load_baseline(args.baseline)
             theirs = run_store(Path(args.baseline), baseline)
             otherwise = judged_otherwise(theirs.manifest if theirs is not None else None,
-                                         store.manifest.get("config") or {}, reference) if store is not None else []
+                                         store.manifest.get("config") or {}, reference)
             if otherwise:   # as the gate refuses it (audit 17, F5)
                 raise BaselineError(f"--baseline {args.baseline}: its run was judged otherwise than this one: "
                                     f"{'; '.join(otherwise)}")

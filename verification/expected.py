@@ -17,9 +17,9 @@ gate, so that a fixed failure is taken off the list. The files for the bundled s
 
 A check on the whole suite (scenario ``"(suite)"``: ``gap_policy``, ``reference_coverage``) is one
 share that may grow without bound, so its entry must say how far it excuses it: ``at_most``, the
-largest value (the share measured), and optionally ``quantity`` (``optimality_gap_share`` or
-``closed_loop_gap_share`` of the gap policy). A row over ``at_most``, or of another quantity,
-is not excused: an entry measured on one suite (3 of 11 scenarios without a verified reference
+largest value (the share measured, below 1), and ``quantity``, the share it names
+(`_suite_quantities`); each at most once. A row over ``at_most``, or of another quantity, is not
+excused: an entry measured on one suite (3 of 11 scenarios without a verified reference
 answer) must not hide 14 of 14 on another (audit 17).
 """
 from __future__ import annotations
@@ -113,7 +113,7 @@ def load_expected(path) -> tuple[ExpectedFailure, ...]:
     entries = data.get("expected", [])
     if not isinstance(entries, list):
         raise ExpectedFailuresError(f"{path}: 'expected' must be an array of tables ([[expected]])")
-    out = []
+    out, seen = [], {}
     for i, entry in enumerate(entries):
         where = f"{path}: [[expected]] entry {i + 1}"
         if not isinstance(entry, dict):
@@ -132,9 +132,9 @@ def load_expected(path) -> tuple[ExpectedFailure, ...]:
         quantity, at_most = entry.get("quantity"), entry.get("at_most")
         if quantity is not None and (not isinstance(quantity, str) or not quantity.strip()):
             raise ExpectedFailuresError(f"{where}: key 'quantity' must be a non-empty string, got {quantity!r}")
-        if at_most is not None and (isinstance(at_most, bool) or not isinstance(at_most, (int, float))
-                                    or not math.isfinite(at_most) or at_most < 0):
-            raise ExpectedFailuresError(f"{where}: key 'at_most' must be a finite number >= 0, got {at_most!r}")
+        if at_most is not None and not 0 <= _share(at_most) < 1:
+            raise ExpectedFailuresError(f"{where}: key 'at_most' must be a share, a number >= 0 and below 1 (1 "
+                                        f"would excuse every scenario), got {str(at_most)[:40]!r}")
         on_suite = entry["check"] in suite_checks()
         if not on_suite and (quantity is not None or at_most is not None):
             raise ExpectedFailuresError(f"{where}: keys 'quantity' and 'at_most' bound an entry for a check on the "
@@ -148,9 +148,37 @@ def load_expected(path) -> tuple[ExpectedFailure, ...]:
             raise ExpectedFailuresError(
                 f"{where}: an entry for {entry['check']!r} on the whole suite needs 'at_most', the largest value "
                 "(the share measured) it excuses: without it, it would hide that share at any value")
+        shares = _suite_quantities().get(entry["check"], ())
+        if on_suite and quantity not in shares:   # one entry, one share (audit 18, D6)
+            raise ExpectedFailuresError(
+                f"{where}: an entry for {entry['check']!r} on the whole suite needs 'quantity', the share it excuses: "
+                f"one of {list(shares)}, got {quantity!r}")
+        key = (entry["scenario"], entry["check"], role, quantity)
+        if key in seen:   # two bounds for one row would contradict each other (audit 18, D4)
+            raise ExpectedFailuresError(f"{where}: the same check as entry {seen[key]} ({entry['check']} on "
+                                        f"{entry['scenario']}{', ' + quantity if quantity else ''}, role {role}); "
+                                        "list each failure once")
+        seen[key] = i + 1
         out.append(ExpectedFailure(entry["scenario"], entry["check"], entry["reason"], role, quantity,
-                                   None if at_most is None else float(at_most)))
+                                   None if at_most is None else _share(at_most)))
     return tuple(out)
+
+
+def _suite_quantities() -> dict[str, tuple[str, ...]]:
+    """The quantities of the rows of each check on a whole suite (`policy.policy_rows`, `policy.coverage_rows`)."""
+    from .policy import COVERAGE_CHECK, COVERAGE_QUANTITY, POLICY_CHECK, POLICY_JUDGED
+    return {POLICY_CHECK: tuple(f"{check}_share" for check, _ in POLICY_JUDGED), COVERAGE_CHECK: (COVERAGE_QUANTITY,)}
+
+
+def _share(value) -> float:
+    """`value` as a float, NaN when it is not a real number (a bool, a string, an integer too
+    large for a float: audit 18 D5 made one of 400 digits an OverflowError, exit 3)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return math.nan
+    try:
+        return float(value)
+    except OverflowError:
+        return math.nan
 
 
 def suite_checks() -> set[str]:

@@ -151,10 +151,6 @@ def gate(args, audited: str) -> int:
             raise UsageError(f"--baseline {args.baseline}: its run was judged otherwise than this one: "
                              f"{'; '.join(otherwise)}. Compare runs of the same reference and judging settings "
                              "(make the baseline again with this --config and --reference)")
-        if manifest is None:
-            print(f"ocp-verify: warning: --baseline {args.baseline} has no store (manifest.json): how it was judged "
-                  "(its --config, its reference) is unknown, and it is compared as if judged like this run",
-                  file=sys.stderr)
 
     def judged(frame):   # the comparison the reports and the exit code both rest on
         comparison = compare_runs(baseline, frame, tolerances, expected, policy=config.gap_policy,

@@ -22,6 +22,7 @@ from .tolerances import GapPolicy
 POLICY_JUDGED = (("optimality_gap", "gap"), ("closed_loop_gap", "gap"))
 POLICY_CHECK = "gap_policy"
 COVERAGE_CHECK = "reference_coverage"
+COVERAGE_QUANTITY = "inconclusive_share"
 SUITE_CHECKS = (POLICY_CHECK, COVERAGE_CHECK)   # the rows about a whole suite, made from the others
 SUITE = "(suite)"   # the scenario and family of a row about the whole suite
 
@@ -122,7 +123,7 @@ def coverage_rows(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipop
         share = len(bad) / len(indices)
         allowed = policy.inconclusive_share
         listed = ", ".join(str(names[i]) for i in bad[:12]) + (" …" if len(bad) > 12 else "")
-        out.append(make_row(info, solver=solver, role="suite", check=COVERAGE_CHECK, quantity="inconclusive_share",
+        out.append(make_row(info, solver=solver, role="suite", check=COVERAGE_CHECK, quantity=COVERAGE_QUANTITY,
                             value=share, tolerance=allowed, passed=share <= allowed,
                             detail=f"{len(bad)} of {len(indices)} scenarios compared with no verified answer of the "
                                    f"reference ({reference}; allowed: share {allowed:g})"

@@ -226,6 +226,10 @@ MAGNITUDES = {
     # its square underflows to 0 and J is 0/0 where the path reaches the target
     "smoothing = 1e-200": ({"weights_eq_[0.02]": "weights = [0.02]\nsmoothing = 1e-200"}, "mission.smoothing",
                            "a size must be within"),
+    # integers too large for a float: math.isfinite raised OverflowError, exit 3 (audit 18)
+    "dt = 10^400": ({"dt_eq_1.0": "dt = 1" + "0" * 400}, "dt", "must be finite"),
+    "x0 = 10^400": ({"x0_eq_[0.0, 0.0]": "x0 = [1" + "0" * 400 + ", 0.0]"}, "vehicle.x0", "must be finite"),
+    "K = 10^400": ({"horizon_eq_6": "horizon = 1" + "0" * 400}, "horizon", "at most 10000"),
 }
 
 

@@ -410,9 +410,16 @@ def test_junit_of_an_incomplete_run_skips_what_it_did_not_reach(fast_config_file
 
 
 def _expected_file(path, failed) -> str:
-    """Every failed check listed; one on the whole suite with the bound its entry needs (any share here)."""
-    path.write_text("".join(f"[[expected]]\nscenario = '{s}'\ncheck = '{c}'\nreason = 'known {c}'\n"
-                            + ("at_most = 1.0\n" if s == "(suite)" else "") + "\n" for s, _, c in failed))
+    path.write_text("".join(f"[[expected]]\nscenario = '{s}'\ncheck = '{c}'\nreason = 'known {c}'\n\n"
+                            for s, _, c in failed))
+    return str(path)
+
+
+def _measured_file(path, frame) -> str:
+    """Every failing check of `frame` listed as `expected_measured` writes it (a suite check with
+    its quantity and the share measured as its bound)."""
+    from verification.expected_measured import measured, to_toml
+    path.write_text(to_toml(measured(frame), ["measured"]))
     return str(path)
 
 
@@ -437,7 +444,7 @@ def test_summary_and_rebuilt_report_say_pass_where_the_gate_passes_on_expected_f
     assert main(args) == 1
     failing = verdict(read_rows(out)).failed
     assert failing and first_line(out).startswith(f"**FAIL**: {len(failing)} failing checks")
-    assert main(args + ["--expected-failures", _expected_file(tmp_path / "plugin.toml", failing)]) == 0
+    assert main(args + ["--expected-failures", _measured_file(tmp_path / "plugin.toml", read_rows(out))]) == 0
     assert first_line(out).startswith("**PASS**: 0 failing checks")
 
 
@@ -622,8 +629,12 @@ def test_the_junit_skips_a_suite_case_only_within_its_entrys_bound(paper_referen
 
 @pytest.mark.parametrize("entry, words", [
     ("scenario = '(suite)'\ncheck = 'reference_coverage'", "needs 'at_most'"),
-    ("scenario = '(suite)'\ncheck = 'gap_policy'\nat_most = -1", "'at_most' must be a finite number >= 0"),
-    ("scenario = '(suite)'\ncheck = 'gap_policy'\nat_most = true", "'at_most' must be a finite number >= 0"),
+    ("scenario = '(suite)'\ncheck = 'gap_policy'\nat_most = -1", "'at_most' must be a share"),
+    ("scenario = '(suite)'\ncheck = 'gap_policy'\nat_most = true", "'at_most' must be a share"),
+    ("scenario = '(suite)'\ncheck = 'reference_coverage'\nat_most = 1.0", "below 1 (1 would excuse every"),
+    ("scenario = '(suite)'\ncheck = 'reference_coverage'\nat_most = 1" + "0" * 400, "'at_most' must be a share"),
+    ("scenario = '(suite)'\ncheck = 'gap_policy'\nat_most = 0.6", "needs 'quantity'"),
+    ("scenario = '(suite)'\ncheck = 'gap_policy'\nat_most = 0.6\nquantity = 'share'", "needs 'quantity'"),
     ("scenario = 'fig1'\ncheck = 'reference_coverage'\nat_most = 0.1", "scenario must be '(suite)'"),
     ("scenario = '(suite)'\ncheck = 'kkt_paper'", "never on '(suite)'"),
     ("scenario = 'fig1'\ncheck = 'kkt_paper'\nat_most = 0.1", "bound an entry for a check on the whole suite"),
@@ -692,3 +703,85 @@ def test_report_on_a_store_with_chunks_deleted_is_incomplete(paper_reference, tm
     names = [s[2] for s in gone["scenarios"]]
     assert f"{len(names)} scenarios of suite 'paper' are in no chunk of the store ({names[0]}" in err
     assert (run / "summary.md").read_text().split("\n")[2].startswith("**INCOMPLETE")
+
+
+# -- audit 18: baselines without their store, edited manifests, duplicate bounds ---------------------
+
+def _copy_run(base, to):
+    import shutil
+    shutil.copytree(base, to)
+    return to
+
+
+def test_a_baseline_without_its_store_or_with_another_runs_store_is_refused(paper_reference, tmp_path, capsys):
+    import shutil
+    base, rows = paper_reference
+    bare = tmp_path / "bare"
+    bare.mkdir()
+    shutil.copy(base / "results.csv", bare / "results.csv")     # the rows alone: how they were judged is unknown
+    with pytest.raises(BaselineError, match="comes without its run's store"):
+        load_baseline(bare)
+    other = _copy_run(base, tmp_path / "other")                 # the store's run and the rows' differ
+    write_rows(rows[rows["scenario"] != "fig1"], other)
+    with pytest.raises(BaselineError, match="its store is not the run of results"):
+        load_baseline(other)
+    assert len(load_baseline(base)) == len(rows)                # the run with its store: accepted
+    code = main(["gate", "--no-plots", "--suite", "paper", "--out", str(tmp_path / "run"), "--baseline", str(bare)])
+    assert code == 2 and "comes without its run's store" in capsys.readouterr().err
+
+
+def test_a_baseline_manifest_without_its_settings_is_refused(paper_reference, tmp_path, fast_config_file, capsys):
+    import json
+    base = _copy_run(paper_reference[0], tmp_path / "base")
+    manifest_file = base / "store" / "manifest.json"
+    manifest = json.loads(manifest_file.read_text())
+    del manifest["config"]
+    manifest_file.write_text(json.dumps(manifest))
+    code = main(["gate", "--no-plots", "--suite", "paper", "--out", str(tmp_path / "run"), "--baseline", str(base),
+                 "--config", fast_config_file])
+    assert code == 2 and "its manifest records no --config settings" in capsys.readouterr().err
+
+
+def test_report_refuses_a_store_whose_manifest_names_another_suite_and_a_suite_unknown_is_incomplete(
+        paper_reference, tmp_path, capsys):
+    import json
+    run = _copy_run(paper_reference[0], tmp_path / "run")
+    manifest_file = run / "store" / "manifest.json"
+    manifest = json.loads(manifest_file.read_text())
+    manifest_file.write_text(json.dumps(dict(manifest, suite="hard2")))    # its rows say paper
+    assert main(["report", "--no-plots", str(run)]) == 2
+    assert "its manifest names suite 'hard2', its rows paper" in capsys.readouterr().err
+    manifest_file.write_text(json.dumps(manifest))
+    frame = read_rows(run).assign(suite="mine")                  # a suite this version cannot make, consistently
+    write_rows(frame, run)
+    for part in (run / "store" / "parts").glob("*.parquet"):
+        pd.read_parquet(part).assign(suite="mine").to_parquet(part)
+    manifest_file.write_text(json.dumps(dict(manifest, suite="mine")))
+    assert main(["report", "--no-plots", str(run)]) == 0
+    assert "is not one this version makes" in capsys.readouterr().err
+    assert (run / "summary.md").read_text().split("\n")[2].startswith("**INCOMPLETE")
+
+
+def test_report_with_a_baseline_needs_both_stores(paper_reference, tmp_path, capsys):
+    import shutil
+    base, _ = paper_reference
+    bare = tmp_path / "bare"
+    bare.mkdir()
+    shutil.copy(base / "results.csv", bare / "results.csv")
+    run = _copy_run(base, tmp_path / "run")
+    assert main(["report", "--no-plots", str(run), "--baseline", str(bare)]) == 2
+    assert "comes without its run's store" in capsys.readouterr().err
+    assert main(["report", "--no-plots", str(bare), "--out", str(tmp_path / "r"), "--baseline", str(base)]) == 2
+    assert "has no store, so how its run was judged cannot be compared" in capsys.readouterr().err
+    assert main(["report", "--no-plots", str(run), "--baseline", str(base)]) == 0    # both stores, judged alike
+
+
+def test_two_entries_for_one_check_are_an_error(tmp_path):
+    path = tmp_path / "dup.toml"
+    entry = "[[expected]]\nscenario = '(suite)'\ncheck = 'reference_coverage'\nquantity = 'inconclusive_share'\n"
+    path.write_text(f"{entry}at_most = 0.1\nreason = 'a'\n\n{entry}at_most = 0.9\nreason = 'b'\n")
+    with pytest.raises(ExpectedFailuresError, match="entry 2: the same check as entry 1"):
+        load_expected(path)
+    path.write_text("[[expected]]\nscenario = 'fig1'\ncheck = 'kkt_paper'\nreason = 'a'\n\n" * 2)
+    with pytest.raises(ExpectedFailuresError, match="entry 2: the same check as entry 1"):
+        load_expected(path)

@@ -74,9 +74,9 @@ def test_the_gitlab_job_fetches_mains_artifacts_and_gates_against_them(workspace
     shutil.copytree(reference, ws / "ci-out")   # a finished sweep: --resume runs no chunk
     env["OCP_GATE_ARGS"] += " --resume"
     artifacts = tmp_path / "artifacts.zip"   # main's job artifacts, as the API serves them
-    with zipfile.ZipFile(artifacts, "w") as z:
+    with zipfile.ZipFile(artifacts, "w") as z:   # `paths: [ci-out/]`: the rows and the store beside them
         for path in reference.rglob("*"):
-            if path.is_file() and "store" not in path.relative_to(reference).parts:
+            if path.is_file():
                 z.write(path, Path("ci-out") / path.relative_to(reference))
     bin_dir = tmp_path / "bin"
     bin_dir.mkdir()
