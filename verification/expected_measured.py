@@ -61,9 +61,18 @@ def measured(frame: pd.DataFrame) -> list[ExpectedFailure]:
             out.append(ExpectedFailure(scenario, check, _reason(rows), role))
             continue
         for _, row in rows[bad[rows.index]].iterrows():   # a suite row: its share, bounded
-            out.append(ExpectedFailure(scenario, check, _reason(rows.loc[[row.name]]), role, str(row["quantity"]),
-                                       _bound(float(row["value"]))))
+            bound = _bound(float(row["value"]))
+            if bound < 1:   # a share of (nearly) every scenario cannot be excused (`load_expected`)
+                out.append(ExpectedFailure(scenario, check, _reason(rows.loc[[row.name]]), role, str(row["quantity"]),
+                                           bound))
     return out
+
+
+def unexcusable(frame: pd.DataFrame) -> list[str]:
+    """The failing whole-suite rows `measured` writes no entry for: a share whose bound would be 1."""
+    rows = frame[(frame["scenario"] == SUITE_SCENARIO) & gate_failures(frame)]
+    return [f"{r['check']}[{r['quantity']}] of {r['solver']} = {_number(r['value'])}" for _, r in rows.iterrows()
+            if _bound(float(r["value"])) >= 1]
 
 
 def to_toml(entries: list[ExpectedFailure], header: list[str]) -> str:
@@ -94,6 +103,9 @@ def main(argv=None) -> int:
         print(f"expected_measured: {args.run}: {exc}", file=sys.stderr)
         return 2
     entries = measured(frame)
+    for what in unexcusable(frame):
+        print(f"expected_measured: not listed: {what}, a share of every scenario, which no entry may excuse",
+              file=sys.stderr)
     first = frame.iloc[0] if len(frame) else {}
     header = [f"Expected failures measured on a stored run ({args.run}): {len(entries)} checks.",
               f"suite {first.get('suite', '?')}, revision {first.get('git_rev', '?')}, "

@@ -50,3 +50,12 @@ def test_a_suite_row_is_written_with_its_quantity_and_a_bound_of_the_share_measu
     assert [e.check for e in classify(frame, entries)["failed"]] == ["reference_coverage"]
     frame.loc[row, "value"] = 5 / 14                   # more than measured: not excused
     assert [e.check for e in classify(frame, entries)["exceeded"]] == ["reference_coverage"]
+
+
+def test_a_share_of_every_scenario_is_not_written_and_said(paper_reference, tmp_path):
+    from verification.expected_measured import unexcusable
+    frame = paper_reference[1].copy()
+    row = frame["check"] == "reference_coverage"
+    frame.loc[row, ["value", "passed"]] = [1.0, False]
+    assert measured(frame) == []
+    assert unexcusable(frame) == ["reference_coverage[inconclusive_share] of paper = 1"]
