@@ -8,7 +8,8 @@ Per scenario (default: fig1, table1-complex-1…5, those of the new/old target):
   arrays made beforehand (the compiled solve and numba's dispatch of its arguments). Only these
   two alternate: every further timer in the rotation changed both (more code between two calls
   of one, colder caches: on table1-complex-1 solve 28 -> 38 us with an evaluation loop added).
-- then, each in a block of its own (caches warm, so lower estimates): ``pack``
+- then, each in a block of its own (caches warm; estimates, as one process's code runs faster or
+  slower than another's: the same evaluation took 1.09 to 2.07 us on fig1 in five processes): ``pack``
   (`problem_data.pack`, the largest part of the Python side), ``dispatch`` (a compiled function
   that does nothing, called with the entry point's arguments: numba's dispatch alone) and
   ``evaluation`` (one fused evaluation of J, costates and gradient at the solution, the median

@@ -476,7 +476,10 @@ def _time_split_section(rows: list[dict] | None, line_search: list[dict] | None)
              "dispatch, the arrays and the result), the evaluations (nfev times one fused evaluation, inlined as in "
              "the fast search's trials) and the rest "
              "of the compiled iteration (directions, projections, the search's logic). Packing, dispatch and one "
-             "evaluation are timed in blocks, caches warm: lower estimates. The last columns: the line-search "
+             "evaluation are timed in blocks, apart from the solves: estimates, not parts of the solves measured (the "
+             "same inlined evaluation took 1.09 to 2.07 µs on fig1 in five processes started minutes apart on "
+             "this machine, so a split can put nearly all of a solve in its evaluations or too little there; "
+             "the ratios of the line-search section, measured in pairs, are the ones to read). The last columns: the line-search "
              "section's new/old, and what it would be if the Python side, or every evaluation, cost nothing "
              f"(target {LINE_SEARCH_RATIO_TARGET:.3g}).", ""]
     body = []
