@@ -7,13 +7,12 @@ and key-path pre-scan before `tomllib`).
 """
 from __future__ import annotations
 
-import math
 import re
 from pathlib import Path
 
 from .errors import ScenarioError
 from .magnitudes import MAX_HORIZON, check_magnitudes
-from .safe_read import MAX_FILE_BYTES, read_toml
+from .safe_read import MAX_FILE_BYTES, is_finite, read_toml, shown
 from .scenario import ClosedLoop, Mission, MotionChange, Obstacle, Scenario, Vehicle
 
 # Allowed keys per table and the kind of value each takes.
@@ -45,21 +44,6 @@ def _is_number(v) -> bool:
     return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
-def _finite(v) -> bool:
-    """Whether the number `v` is a finite float: an integer too large for one is not (its
-    math.isfinite raised OverflowError, an internal error, audit 18)."""
-    try:
-        return math.isfinite(v)
-    except OverflowError:
-        return False
-
-
-def _shown(v) -> str:
-    """`v` for an error message: its repr, cut to 60 characters."""
-    text = repr(v)
-    return text if len(text) <= 60 else text[:57] + "..."
-
-
 def _check_value(key: str, kind: str, value) -> None:
     if kind == "str" and not isinstance(value, str):
         raise ScenarioError(key, f"must be a string, got {type(value).__name__} {value!r}")
@@ -68,16 +52,16 @@ def _check_value(key: str, kind: str, value) -> None:
     if kind == "num":
         if not _is_number(value):
             raise ScenarioError(key, f"must be a number, got {type(value).__name__} {value!r}")
-        if not _finite(value):
-            raise ScenarioError(key, f"is {_shown(value)}; must be finite")
+        if not is_finite(value):
+            raise ScenarioError(key, f"is {shown(value)}; must be finite")
     if kind == "vec":
         if not isinstance(value, list) or not all(_is_number(v) for v in value):
-            raise ScenarioError(key, f"must be a list of numbers, got {_shown(value)}")
+            raise ScenarioError(key, f"must be a list of numbers, got {shown(value)}")
         if not 1 <= len(value) <= _MAX_VECTOR:
             raise ScenarioError(key, f"must hold 1 to {_MAX_VECTOR} numbers, got {len(value)}")
         for i, v in enumerate(value):
-            if not _finite(v):
-                raise ScenarioError(key, f"element {i} is {_shown(v)}; every number must be finite")
+            if not is_finite(v):
+                raise ScenarioError(key, f"element {i} is {shown(v)}; every number must be finite")
     if kind == "points":   # mission.waypoints: rows [t, x1, …, xp]
         if not isinstance(value, list) or len(value) > _MAX_WAYPOINTS:
             raise ScenarioError(key, f"must be a list of at most {_MAX_WAYPOINTS} points [t, x1, …, xp]")
@@ -86,8 +70,8 @@ def _check_value(key: str, kind: str, value) -> None:
                 raise ScenarioError(f"{key}[{i}]", f"must be a point [t, x1, …, xp] of 2 to {_MAX_VECTOR + 1} numbers, "
                                                    f"got {row!r}")
             for j, v in enumerate(row):
-                if not _finite(v):
-                    raise ScenarioError(f"{key}[{i}]", f"element {j} is {_shown(v)}; every number must be finite")
+                if not is_finite(v):
+                    raise ScenarioError(f"{key}[{i}]", f"element {j} is {shown(v)}; every number must be finite")
     if kind == "table" and not isinstance(value, dict):
         raise ScenarioError(key, f"must be a table, got {type(value).__name__}")
     if kind == "tables" and (not isinstance(value, list) or not all(isinstance(t, dict) for t in value)):
@@ -141,7 +125,7 @@ def scenario_from_dict(data: dict, *, default_name: str = "scenario") -> Scenari
         raise ScenarioError("name", f"{data['name'][:40]!r}{'…' if len(data['name']) > 40 else ''} is not a valid "
                                     "name: 1-100 letters, digits, '.', '_', '+', '-', starting with a letter or digit")
     if data["horizon"] > _MAX_HORIZON:
-        raise ScenarioError("horizon", f"is {_shown(data['horizon'])}; at most {_MAX_HORIZON} is supported")
+        raise ScenarioError("horizon", f"is {shown(data['horizon'])}; at most {_MAX_HORIZON} is supported")
     obstacles_raw = data.get("obstacles", [])
     if len(obstacles_raw) > _MAX_OBSTACLES:
         raise ScenarioError("obstacles", f"{len(obstacles_raw)} obstacles; at most {_MAX_OBSTACLES} are supported")

@@ -28,6 +28,7 @@ Every refusal is a `ScenarioError` naming the file and a pseudo-key (``<file>``,
 from __future__ import annotations
 
 import json
+import math
 import os
 import re
 import stat
@@ -237,3 +238,19 @@ def read_json(path, *, limit: int, what: str):
         raise _refuse(path, "<json>", f"not valid JSON: {exc}") from None
     except (RecursionError, MemoryError):  # the scan should make these unreachable
         raise _refuse(path, "<json>", "too deeply nested or too large to parse") from None
+
+
+def is_finite(value) -> bool:
+    """Whether the number `value` (int or float) is a finite float. An integer too large for a
+    float is not: its math.isfinite raised OverflowError, an internal error (audit 18)."""
+    try:
+        return math.isfinite(value)
+    except OverflowError:
+        return False
+
+
+def shown(value, width: int = 60) -> str:
+    """`value` for an error message: its repr, cut to `width` characters (an integer read from a
+    file may have thousands of digits)."""
+    text = repr(value)
+    return text if len(text) <= width else text[:width - 3] + "..."

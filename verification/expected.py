@@ -31,7 +31,7 @@ from pathlib import Path
 import pandas as pd
 
 from ocp import ScenarioError
-from ocp.safe_read import read_toml
+from ocp.safe_read import is_finite, read_toml, shown
 
 from .check_registry import names as check_names
 
@@ -134,7 +134,7 @@ def load_expected(path) -> tuple[ExpectedFailure, ...]:
             raise ExpectedFailuresError(f"{where}: key 'quantity' must be a non-empty string, got {quantity!r}")
         if at_most is not None and not 0 <= _share(at_most) < 1:
             raise ExpectedFailuresError(f"{where}: key 'at_most' must be a share, a number >= 0 and below 1 (1 "
-                                        f"would excuse every scenario), got {str(at_most)[:40]!r}")
+                                        f"would excuse every scenario), got {shown(at_most, 40)}")
         on_suite = entry["check"] in suite_checks()
         if not on_suite and (quantity is not None or at_most is not None):
             raise ExpectedFailuresError(f"{where}: keys 'quantity' and 'at_most' bound an entry for a check on the "
@@ -171,14 +171,11 @@ def _suite_quantities() -> dict[str, tuple[str, ...]]:
 
 
 def _share(value) -> float:
-    """`value` as a float, NaN when it is not a real number (a bool, a string, an integer too
-    large for a float: audit 18 D5 made one of 400 digits an OverflowError, exit 3)."""
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
+    """`value` as a float, NaN when it is not a finite real number (a bool, a string, an integer
+    too large for a float: audit 18 D5 made one of 400 digits an OverflowError, exit 3)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not is_finite(value):
         return math.nan
-    try:
-        return float(value)
-    except OverflowError:
-        return math.nan
+    return float(value)
 
 
 def suite_checks() -> set[str]:

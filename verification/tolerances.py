@@ -9,12 +9,11 @@ default 8) and ``processes`` (default 256) — and a ``[gap_policy]`` table (the
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, fields, replace
 from pathlib import Path
 
 from ocp import ScenarioError
-from ocp.safe_read import read_toml
+from ocp.safe_read import is_finite, read_toml, shown
 
 from solvers.isolation import PluginLimits
 
@@ -197,29 +196,14 @@ def non_defaults(config: dict | None) -> list[str]:
     return out
 
 
-def _finite(value) -> bool:
-    """Whether the int or float `value` is a finite float (an integer of 400 digits is not: it
-    made math.isfinite raise OverflowError, exit 3, audit 18 D5)."""
-    try:
-        return math.isfinite(value)
-    except OverflowError:
-        return False
-
-
-def _shown(value) -> str:
-    """`value` for an error message: its repr, cut to 40 characters (an integer may have 400 digits)."""
-    text = repr(value)
-    return text if len(text) <= 40 else text[:37] + "..."
-
-
 def _positive(path: Path, key: str, value, integer: bool = False):
     if integer:
         if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-            raise ScenarioError(key, f"is {_shown(value)}; must be an integer >= 1", str(path))
-    elif isinstance(value, bool) or not isinstance(value, (int, float)) or not _finite(value) or value <= 0:
-        raise ScenarioError(key, f"is {_shown(value)}; must be a finite number > 0", str(path))
+            raise ScenarioError(key, f"is {shown(value)}; must be an integer >= 1", str(path))
+    elif isinstance(value, bool) or not isinstance(value, (int, float)) or not is_finite(value) or value <= 0:
+        raise ScenarioError(key, f"is {shown(value)}; must be a finite number > 0", str(path))
     if key in MAXIMA and value > MAXIMA[key]:
-        raise ScenarioError(key, f"is {_shown(value)}; must be at most {MAXIMA[key]:g}", str(path))
+        raise ScenarioError(key, f"is {shown(value)}; must be at most {MAXIMA[key]:g}", str(path))
     return value if integer else float(value)
 
 
