@@ -215,6 +215,8 @@ def read_toml(path, *, limit: int = MAX_FILE_BYTES, what: str = "scenario file")
         return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise _refuse(path, "<toml>", f"not valid TOML: {exc}") from None
+    except ValueError as exc:   # an integer of more than 4300 digits (sys.get_int_max_str_digits): audit 19
+        raise _refuse(path, "<toml>", f"a number too long to read: {str(exc)[:120]}") from None
     except (RecursionError, MemoryError):  # the pre-scan should make these unreachable
         raise _refuse(path, "<toml>", "too deeply nested or too large to parse") from None
 
@@ -236,6 +238,8 @@ def read_json(path, *, limit: int, what: str):
         return json.loads(text)
     except json.JSONDecodeError as exc:
         raise _refuse(path, "<json>", f"not valid JSON: {exc}") from None
+    except ValueError as exc:   # an integer of more than 4300 digits (sys.get_int_max_str_digits): audit 19
+        raise _refuse(path, "<json>", f"a number too long to read: {str(exc)[:120]}") from None
     except (RecursionError, MemoryError):  # the scan should make these unreachable
         raise _refuse(path, "<json>", "too deeply nested or too large to parse") from None
 

@@ -138,7 +138,13 @@ def load_baseline(folder) -> pd.DataFrame:
 
 def other_problems(manifest: dict | None, suite: str, seed: int, families) -> list[str]:
     """The scenario names the baseline's sweep and this one share that name other problems (a
-    random family drawn with another seed, say): they cannot be compared by name."""
+    random family drawn with another seed, say): they cannot be compared by name.
+
+    Raises
+    ------
+    BaselineError
+        The manifest names a suite, seed or families this version cannot make (an edited one,
+        or another version's): the names cannot be checked."""
     from .families import suite_scenarios
     if not manifest:
         return []
@@ -147,9 +153,11 @@ def other_problems(manifest: dict | None, suite: str, seed: int, families) -> li
         return []
     try:
         theirs = {s.name: s for _, s in suite_scenarios(*theirs_key)}
-    except (KeyError, ValueError, TypeError):   # a suite or family this version does not know
-        return []
-    ours = {s.name: s for _, s in suite_scenarios(suite, seed, families)}
+        ours = {s.name: s for _, s in suite_scenarios(suite, seed, families)}
+    except (KeyError, ValueError, TypeError):   # a suite or family this version does not make: unchecked (audit 19)
+        raise BaselineError(f"the suite {theirs_key[0]!r}, seed {theirs_key[1]!r}, families {theirs_key[2]!r} of its "
+                            f"manifest, or this run's ({suite!r}, {seed!r}, {families!r}), are not ones this version "
+                            "makes, so whether its scenarios of a name are this run's cannot be checked") from None
     return sorted(name for name in theirs.keys() & ours.keys() if theirs[name] != ours[name])
 
 

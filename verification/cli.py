@@ -316,7 +316,7 @@ def cmd_report(args) -> int:
         missing += len(absent)
     comparison = None
     if args.baseline:   # the gate's comparison made again, so that the word is the --baseline gate's
-        from .baseline import BaselineError, compare_runs, judged_otherwise, load_baseline, stored_policy
+        from .baseline import BaselineError, compare_runs, judged_otherwise, load_baseline, other_problems, stored_policy
         try:
             # this run's policy, made again on the baseline's rows: known from its store only
             policy, reference = stored_policy(store.manifest) if store is not None else (None, "ipopt")
@@ -330,6 +330,12 @@ def cmd_report(args) -> int:
             if otherwise:   # as the gate refuses it (audit 17, F5)
                 raise BaselineError(f"--baseline {args.baseline}: its run was judged otherwise than this one: "
                                     f"{'; '.join(otherwise)}")
+            m = store.manifest   # and its scenarios of a name must be this run's problems (audit 19, D1)
+            others = other_problems(theirs.manifest, m.get("suite"), m.get("seed"), m.get("families"))
+            if others:
+                raise BaselineError(f"--baseline {args.baseline}: {len(others)} of its scenarios have the names of "
+                                    f"other problems in this run (e.g. {', '.join(others[:3])}): compare runs of the "
+                                    "same seed")
             comparison = compare_runs(baseline, frame, expected=expected, policy=policy, reference=reference)
         except BaselineError as exc:
             raise UsageError(str(exc)) from None

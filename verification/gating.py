@@ -138,7 +138,10 @@ def gate(args, audited: str) -> int:
         raise UsageError(str(exc)) from None
     store = run_store(args.baseline, baseline) if args.baseline else None   # the baseline's own store only
     manifest = store.manifest if store is not None else None
-    others = other_problems(manifest, args.suite, args.seed, args.family)
+    try:
+        others = other_problems(manifest, args.suite, args.seed, args.family)
+    except BaselineError as exc:
+        raise UsageError(f"--baseline {args.baseline}: {exc}") from None
     if others:   # compared by name, they would be regressions or hidden failures of another problem
         raise UsageError(f"--baseline {args.baseline}: {len(others)} of its scenarios have the names of other problems "
                          f"in this run (its suite {manifest.get('suite')} seed {manifest.get('seed')}, this run's suite "

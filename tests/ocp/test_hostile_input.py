@@ -230,6 +230,8 @@ MAGNITUDES = {
     "dt = 10^400": ({"dt_eq_1.0": "dt = 1" + "0" * 400}, "dt", "must be finite"),
     "x0 = 10^400": ({"x0_eq_[0.0, 0.0]": "x0 = [1" + "0" * 400 + ", 0.0]"}, "vehicle.x0", "must be finite"),
     "K = 10^400": ({"horizon_eq_6": "horizon = 1" + "0" * 400}, "horizon", "at most 10000"),
+    # past Python's 4300 digits for reading an integer, tomllib itself raised ValueError, exit 3 (audit 19)
+    "K = 10^5000": ({"horizon_eq_6": "horizon = 1" + "0" * 5000}, "<toml>", "a number too long to read"),
 }
 
 
@@ -362,3 +364,14 @@ def test_a_deeply_nested_store_manifest_is_exit_2_naming_it(tmp_path, capsys, te
     nested = {"a": [{"b": ["x]]]}" * 3]}] * 2}      # brackets inside strings do not count
     (store / "ok.json").write_text(json.dumps([[[nested]]] * 3))
     assert read_json(store / "ok.json", limit=1 << 20, what="test file") == [[[nested]]] * 3
+
+
+def test_an_integer_too_long_to_read_in_a_config_or_a_json_file_is_exit_2(tmp_path, capsys):
+    from ocp.safe_read import read_json
+    config = _write(tmp_path, "long.toml", "[limits]\nsolve_time_s = 1" + "0" * 5000 + "\n")
+    with bounded(), pytest.raises(ScenarioError, match="a number too long to read") as info:
+        load_config(config)
+    assert info.value.key == "<toml>" and str(config) in str(info.value)
+    manifest = _write(tmp_path, "manifest.json", '{"seed": 1' + "0" * 5000 + "}")
+    with bounded(), pytest.raises(ScenarioError, match="a number too long to read"):
+        read_json(manifest, limit=1 << 20, what="store manifest")

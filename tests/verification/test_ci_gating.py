@@ -785,3 +785,25 @@ def test_two_entries_for_one_check_are_an_error(tmp_path):
     path.write_text("[[expected]]\nscenario = 'fig1'\ncheck = 'kkt_paper'\nreason = 'a'\n\n" * 2)
     with pytest.raises(ExpectedFailuresError, match="entry 2: the same check as entry 1"):
         load_expected(path)
+
+
+# -- audit 19: the baseline's scenarios of a name are this run's problems, in report too ------------
+
+def test_other_seeds_problems_are_named_and_a_manifest_this_version_cannot_make_is_refused():
+    from verification.baseline import other_problems
+    seed1 = {"suite": "paper", "seed": 1, "families": ["random_m1"]}
+    names = other_problems(seed1, "paper", 0, ["random_m1"])
+    assert len(names) > 0 and all(n.startswith("m1-") for n in names)
+    assert other_problems(dict(seed1, seed=0), "paper", 0, ["random_m1"]) == []
+    with pytest.raises(BaselineError, match="not ones this version makes"):
+        other_problems(dict(seed1, families=["random_m1", "bogus"]), "paper", 0, ["random_m1"])
+
+
+def test_report_with_a_baseline_checks_its_scenarios_are_this_runs(paper_reference, tmp_path, capsys):
+    import json
+    base = _copy_run(paper_reference[0], tmp_path / "base")
+    manifest_file = base / "store" / "manifest.json"
+    manifest_file.write_text(json.dumps(dict(json.loads(manifest_file.read_text()), families=["paper", "bogus"])))
+    run = _copy_run(paper_reference[0], tmp_path / "run")
+    assert main(["report", "--no-plots", str(run), "--baseline", str(base)]) == 2   # before: compared by name
+    assert "not ones this version makes" in capsys.readouterr().err
