@@ -144,6 +144,9 @@ def load_expected(path) -> tuple[ExpectedFailure, ...]:
                 f"{where}: check {entry['check']!r} is judged on "
                 + ("the whole suite: scenario must be '(suite)'" if on_suite else
                    f"each scenario, never on {SUITE_SCENARIO!r}") + f", got {entry['scenario']!r}")
+        if on_suite and role != "audited":   # the suite's rows are the audited solver's side (`side`)
+            raise ExpectedFailuresError(f"{where}: {entry['check']!r} on the whole suite judges the audited solver; "
+                                        f"role {role!r} would name rows that do not exist")
         if on_suite and at_most is None:
             raise ExpectedFailuresError(
                 f"{where}: an entry for {entry['check']!r} on the whole suite needs 'at_most', the largest value "

@@ -634,6 +634,8 @@ def test_the_junit_skips_a_suite_case_only_within_its_entrys_bound(paper_referen
     ("scenario = '(suite)'\ncheck = 'reference_coverage'\nat_most = 1.0", "below 1 (1 would excuse every"),
     ("scenario = '(suite)'\ncheck = 'reference_coverage'\nat_most = 1" + "0" * 400, "'at_most' must be a share"),
     ("scenario = '(suite)'\ncheck = 'gap_policy'\nat_most = 0.6", "needs 'quantity'"),
+    ("scenario = '(suite)'\ncheck = 'reference_coverage'\nquantity = 'inconclusive_share'\nat_most = 0.1\n"
+     "role = 'reference'", "role 'reference' would name rows that do not exist"),
     ("scenario = '(suite)'\ncheck = 'gap_policy'\nat_most = 0.6\nquantity = 'share'", "needs 'quantity'"),
     ("scenario = 'fig1'\ncheck = 'reference_coverage'\nat_most = 0.1", "scenario must be '(suite)'"),
     ("scenario = '(suite)'\ncheck = 'kkt_paper'", "never on '(suite)'"),
