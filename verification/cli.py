@@ -318,11 +318,10 @@ def cmd_report(args) -> int:
     if args.baseline:   # the gate's comparison made again, so that the word is the --baseline gate's
         from .baseline import BaselineError, compare_runs, judged_otherwise, load_baseline, other_problems, stored_policy
         try:
-            # this run's policy, made again on the baseline's rows: known from its store only
-            policy, reference = stored_policy(store.manifest) if store is not None else (None, "ipopt")
             if store is None:   # how this run was judged is unknown: nothing to hold the baseline to
                 raise BaselineError(f"--baseline {args.baseline}: {run} has no store, so how its run was judged "
                                     "cannot be compared with the baseline's; rebuild from the run's OUT folder")
+            policy, reference = stored_policy(store.manifest)   # this run's, made again on the baseline's rows
             baseline = load_baseline(args.baseline)
             theirs = run_store(Path(args.baseline), baseline)
             otherwise = judged_otherwise(theirs.manifest if theirs is not None else None,

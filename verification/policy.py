@@ -50,11 +50,21 @@ def _of_reference(frame: pd.DataFrame, reference: str) -> pd.Series:
     return frame["role"] == "reference" if (frame["role"] != "").any() else frame["solver"] == reference
 
 
+def _unverified_rows(frame: pd.DataFrame, reference: str) -> pd.DataFrame:
+    """The reference's failing rows of `VERIFYING_CHECKS`: where its answer is not verified."""
+    return frame[_of_reference(frame, reference) & frame["check"].isin(VERIFYING_CHECKS)
+                 & ~frame["passed"].astype(bool)]
+
+
 def _unverified_reference(frame: pd.DataFrame, reference: str) -> set:
     """The scenarios on which the reference's answer failed one of `VERIFYING_CHECKS`."""
-    failed = frame[_of_reference(frame, reference) & frame["check"].isin(VERIFYING_CHECKS)
-                   & ~frame["passed"].astype(bool)]
-    return set(failed["scenario"])
+    return set(_unverified_rows(frame, reference)["scenario"])
+
+
+def _suite_info(first: pd.Series) -> dict:
+    """The scenario and provenance columns of a row about the whole suite, from one of its rows."""
+    return dict(suite=first["suite"], family=SUITE, scenario=SUITE, index=-1, model="", mission="", p=0, K=0,
+                n_obstacles=0, git_rev=first["git_rev"], versions=first["versions"], machine=first["machine"])
 
 
 def policy_rows(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipopt") -> list[dict]:
@@ -67,9 +77,7 @@ def policy_rows(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipopt"
     if judged.empty:
         return out
     unevaluated = set(frame[evaluation_errors(frame)]["scenario"])   # no gap: left out of every share
-    first = judged.iloc[0]
-    info = dict(suite=first["suite"], family=SUITE, scenario=SUITE, index=-1, model="", mission="", p=0, K=0,
-                n_obstacles=0, git_rev=first["git_rev"], versions=first["versions"], machine=first["machine"])
+    info = _suite_info(judged.iloc[0])
     for (solver, check), rows in judged.groupby(["solver", "check"], sort=True):
         over = rows[~rows["passed"].astype(bool)]
         share = len(over) / len(rows)
@@ -111,11 +119,8 @@ def coverage_rows(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipop
     tasks = tasks[~tasks.index.isin(set(frame[evaluation_errors(frame)]["index"]))]
     classes = frame[frame["check"].isin(AGREEMENT_CHECKS) & (frame["quantity"] == "class")]
     uncompared = set(classes["index"][classes["detail"].astype(str).str.split(":").str[0].isin(UNCOMPARED_CLASSES)])
-    failed = frame[_of_reference(frame, reference) & frame["check"].isin(VERIFYING_CHECKS) & ~frame["passed"].astype(bool)]
-    uncompared |= set(failed["index"])
-    first = audited.iloc[0]
-    info = dict(suite=first["suite"], family=SUITE, scenario=SUITE, index=-1, model="", mission="", p=0, K=0,
-                n_obstacles=0, git_rev=first["git_rev"], versions=first["versions"], machine=first["machine"])
+    uncompared |= set(_unverified_rows(frame, reference)["index"])
+    info = _suite_info(audited.iloc[0])
     names = frame.drop_duplicates("index").set_index("index")["scenario"]
     out = []
     for solver, indices in tasks.groupby(tasks, sort=True):
