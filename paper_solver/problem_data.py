@@ -16,7 +16,6 @@ type, so the kernels' loops over them unroll, with one compiled specialisation p
 """
 from __future__ import annotations
 
-from functools import lru_cache
 from typing import NamedTuple
 
 import numpy as np
@@ -82,14 +81,19 @@ class ProblemData(NamedTuple):
     wp_points: np.ndarray    # (n_wp, p) the waypoints P_i; n_wp = 0 without a polyline
 
 
-@lru_cache(maxsize=256)
-def _model(name: str, p: int, model_id: int) -> tuple:
-    """(n, m, speed_in_control, speed slots, effort mask) of a model, as Python numbers; cached."""
-    spec = get_model(name)
-    m = spec.control_dim(p)
+_LAYOUTS: dict[tuple[int, int], tuple] = {}   # (id of a registered model, p) -> `_layout`
+
+
+def _layout(spec, p: int) -> tuple:
+    """What `pack` needs of a model in p dimensions beside the scenario's numbers, as Python
+    values: the dimension tuples (axes, states, controls), speed_in_control, the speed slots and
+    the effort mask, whether x(0) is the position, and the padding (zeros, no speed limits, ones)."""
+    n, m = spec.state_dim(p), spec.control_dim(p)
     effort = set(spec.effort_controls(p))
-    return (spec.state_dim(p), m, spec.speed_in_control, tuple(float(i) for i in spec.speed_states(p)),
-            tuple(1.0 if i in effort else 0.0 for i in range(m)))
+    slots = tuple(float(i) for i in spec.speed_states(p))
+    return ((0,) * p, (0,) * n, (0,) * m, bool(spec.speed_in_control), slots,
+            tuple(1.0 if i in effort else 0.0 for i in range(m)), spec.initial_state is position_state,
+            (0.0,) * p, (-_INF,) * len(slots), (_INF,) * len(slots), (1.0,) * p, spec)
 
 
 def pack(scenario: Scenario) -> tuple:
@@ -103,30 +107,37 @@ def pack(scenario: Scenario) -> tuple:
     limits (slots, lower, upper; n_speed each, ±inf where none), then per field for all
     obstacles: centres, velocities, 1/radii, normals (N·p each), offsets, 1/scales, kinds
     (N each), then the Mission 2 waypoint times (n_waypoints) and points (n_waypoints·p).
+    The types of the tuple's items depend on (model, p) alone (K an int, the flag a bool), so
+    that `solver` can call the compiled entry point without numba typing the arguments again.
+
+    It runs once per solve, in Python, where every operation counts (about 100 machine
+    instructions each here): the model's part is looked up by the model's id (hashing the frozen
+    model spec hashed all its fields: 5,500 instructions), and the list becomes the array by
+    np.fromiter, which skips np.array's type discovery.
     """
-    v, m = scenario.vehicle, scenario.mission
+    v, mission = scenario.vehicle, scenario.mission
     x0 = v.x0
     p = len(x0)
     spec = get_model(v.model)
-    n, n_controls, speed_in_control, slots, effort = _model(v.model, p, id(spec))
+    layout = _LAYOUTS.get((id(spec), p))     # the spec is kept in the layout: its id stays its own
+    if layout is None:
+        layout = _LAYOUTS[id(spec), p] = _layout(spec, p)
+    axes, states, controls, speed_in_control, slots, effort, x0_is_position, zeros, no_lower, no_upper, ones, _ = layout
     prm = spec.params(v)
-    weights = m.weights
-    if m.type == "move_along_axis" and len(weights) != p:  # [a1, a2]: a2 for every transverse axis
+    weights = mission.weights
+    if mission.type == "move_along_axis" and len(weights) != p:  # [a1, a2]: a2 for every transverse axis
         weights = weights[:1] + weights[1:2] * (p - 1)
-    n_speed = len(slots)
+    target, v_min, v_max = mission.target, v.v_min, v.v_max
     # x(0) is the position itself for most models: no array made and unmade for it
-    numbers = list(x0) if spec.initial_state is position_state else spec.initial_state(v).tolist()
-    for part in (v.u_min, v.u_max, weights, m.target if m.target is not None else (0.0,) * p, prm, effort, slots,
-                 v.v_min if v.v_min is not None else (-_INF,) * n_speed,
-                 v.v_max if v.v_max is not None else (_INF,) * n_speed):
-        numbers += part
+    numbers = [*(x0 if x0_is_position else spec.initial_state(v).tolist()), *v.u_min, *v.u_max, *weights,
+               *(zeros if target is None else target), *prm, *effort, *slots,
+               *(no_lower if v_min is None else v_min), *(no_upper if v_max is None else v_max)]
     centers, velocities, inv_radii, normals, offsets, inv_scales, kinds = [], [], [], [], [], [], []
-    zeros = (0.0,) * p
     for o in scenario.obstacles:
         if o.shape == "wall":
             centers += zeros
             velocities += zeros
-            inv_radii += (1.0,) * p
+            inv_radii += ones
             normals += o.normal
             offsets.append(o.offset)
             inv_scales.append(1.0 / o.scale)
@@ -134,25 +145,31 @@ def pack(scenario: Scenario) -> tuple:
         else:
             centers += o.center
             velocities += o.velocity
-            for r in o.radii:
-                inv_radii.append(1.0 / r)
+            inv_radii += [1.0 / r for r in o.radii]
             normals += zeros
             offsets.append(0.0)
             inv_scales.append(1.0)
             kinds.append(_ELLIPSOID_CODE)
-    for part in (centers, velocities, inv_radii, normals, offsets, inv_scales, kinds):
-        numbers += part
-    start = m.trajectory_start if m.trajectory_start is not None else x0[0]
-    code, n_wp = MISSION_CODES[m.type], 0
-    if m.waypoints is not None:
-        code, n_wp = POLYLINE, len(m.waypoints)
-        numbers += [row[0] for row in m.waypoints]
-        for row in m.waypoints:
+    numbers += centers
+    numbers += velocities
+    numbers += inv_radii
+    numbers += normals
+    numbers += offsets
+    numbers += inv_scales
+    numbers += kinds
+    start = mission.trajectory_start
+    code, n_wp = MISSION_CODES[mission.type], 0
+    waypoints = mission.waypoints
+    if waypoints is not None:
+        code, n_wp = POLYLINE, len(waypoints)
+        numbers += [row[0] for row in waypoints]
+        for row in waypoints:
             numbers += row[1:]
-    return (scenario.horizon, float(scenario.dt), (0,) * p, (0,) * n, (0,) * n_controls, speed_in_control, code,
-            float(m.desired_speed or 0.0), float(start), float(m.smoothing or 1.0), float(m.control_weight),
-            float(v.speed_penalty) if v.speed_limited else 0.0, len(weights), len(kinds), len(prm), n_speed,
-            n_wp, np.array(numbers, dtype=np.float64))
+    return (int(scenario.horizon), float(scenario.dt), axes, states, controls, speed_in_control, code,
+            float(mission.desired_speed or 0.0), float(x0[0] if start is None else start),
+            float(mission.smoothing or 1.0), float(mission.control_weight),
+            float(v.speed_penalty) if (v_min is not None or v_max is not None) else 0.0, len(weights),
+            len(kinds), len(prm), len(slots), n_wp, np.fromiter(numbers, np.float64, len(numbers)))
 
 
 def tag_of(scenario: Scenario):

@@ -166,13 +166,16 @@ class PaperSolverOptions:
     def _kernel_options(self) -> tuple:
         """(head, tail): the entry point's arguments from the options, in its order, around the
         two that depend on the call (the restart period, `restart_period`, and the deadline).
-        Cached on the (frozen) object, not a field, so that a solve does not rebuild them."""
-        head = (_DIRECTIONS[self.direction], self.eps, self.max_iter, self.negativity_b)
+        Each of the types the entry point was compiled for (an int eps or initial_step made numba
+        compile a new entry point, 16 s, inside the solve's time limit), so that `_run` may call
+        the compiled entry point directly. Cached on the (frozen) object, not a field, so that a
+        solve does not rebuild them."""
+        head = (_DIRECTIONS[self.direction], float(self.eps), int(self.max_iter), float(self.negativity_b))
         if self.line_search == "fast":
-            tail = (self._pairs, self.ls_max_evals, self.ls_c1, self.wolfe_eta, _GUESSES[self.ls_guess],
-                    self.ls_interpolation == "cubic", self.initial_step)
+            tail = (self._pairs, int(self.ls_max_evals), float(self.ls_c1), float(self.wolfe_eta),
+                    _GUESSES[self.ls_guess], self.ls_interpolation == "cubic", float(self.initial_step))
         else:
-            tail = (self._pairs, self.ls_max_evals, self.ls_ftol, self.initial_step)
+            tail = (self._pairs, int(self.ls_max_evals), float(self.ls_ftol), float(self.initial_step))
         return head, tail
 
     @property
@@ -200,7 +203,7 @@ class PaperSolverOptions:
     def restart_period(self, controls_per_horizon: int) -> int:
         """restart_every, or its default: m·K for the conjugate directions, never for the variable metric."""
         if self.restart_every is not None:
-            return self.restart_every
+            return int(self.restart_every)
         return _NEVER if self.direction == "variable_metric" else controls_per_horizon
 
 
@@ -340,11 +343,34 @@ def _warm_start(scenario: Scenario, warm_start) -> np.ndarray:
     return np.ascontiguousarray(np.clip(w, v.u_min, v.u_max))
 
 
+# (entry point, tag, p, n, m) -> the compiled entry point's own wrapper: what numba's dispatcher
+# would choose for those arguments, called without typing them again (`_entry`)
+_ENTRIES: dict[tuple, object] = {}
+
+
+def _entry(dispatcher, key: tuple, args: tuple):
+    """The compiled function `dispatcher` runs for `args`, found once per `key`.
+
+    numba's dispatcher types every argument of every call to pick the compiled version; for the
+    22 arguments of the entry points (the model tag and the packed tuple among them) that is
+    about 9,000 machine instructions, a third of the Python side of a Table I solve. The key
+    (entry point, tag, p, n, m) fixes every argument's type: `pack` and `_kernel_options` make
+    each one the same Python type whatever the scenario and options, and the arrays are made
+    here, float64 and C-ordered. Where numba does not expose the compiled version (another
+    numba), the dispatcher itself is used."""
+    try:
+        compiled = dispatcher.overloads[tuple(dispatcher.typeof_pyval(a) for a in args)].entry_point
+    except (AttributeError, KeyError):
+        compiled = dispatcher
+    _ENTRIES[key] = compiled
+    return compiled
+
+
 def _run(scenario: Scenario, options: PaperSolverOptions, warm_start, tag) -> SolveResult:
     t0 = time.perf_counter()
     deadline = time.monotonic() + options.time_limit_s  # the clock the compiled loop reads
     packed = pack(scenario)
-    K, m, n = scenario.horizon, len(packed[4]), len(packed[3])
+    K, p, n, m = packed[0], len(packed[2]), len(packed[3]), len(packed[4])
     cold = warm_start is None
     u = np.empty((K, m)) if cold else _warm_start(scenario, warm_start)  # cold: Step 1, compiled
     x = np.empty((K + 1, n))
@@ -355,10 +381,16 @@ def _run(scenario: Scenario, options: PaperSolverOptions, warm_start, tag) -> So
     else:
         history = _NO_HISTORIES
     head, tail = options._kernel_options
-    work = np.empty(alg.workspace_size(K, m, n, options._pairs))  # the iteration's arrays, held here for the call
-    entry = alg.solve_fast_packed if options.line_search == "fast" else alg.solve_faithful_packed
-    code, nit, nfev, njev, restarts, J, gg, ginf, probes = entry(
-        tag, packed, u, x, work, cold, *head, options.restart_period(m * K), *tail, deadline, *history)
+    work = np.empty(alg.workspace_size(K, m, n, tail[0]))  # the iteration's arrays, held here for the call
+    dispatcher = alg.solve_fast_packed if options.line_search == "fast" else alg.solve_faithful_packed
+    args = (tag, packed, u, x, work, cold, *head, options.restart_period(m * K), *tail, deadline, *history)
+    key = (dispatcher, tag, p, n, m)
+    entry = _ENTRIES.get(key)
+    if entry is None:
+        code, nit, nfev, njev, restarts, J, gg, ginf, probes = dispatcher(*args)  # typed (and compiled) here
+        _entry(dispatcher, key, args)
+    else:
+        code, nit, nfev, njev, restarts, J, gg, ginf, probes = entry(*args)
     elapsed = time.perf_counter() - t0
     extra = {"pg_inner": gg, "restarts": restarts, "symmetry_probes": probes}
     if record:

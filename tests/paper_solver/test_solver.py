@@ -329,3 +329,46 @@ def test_packed_numbers_shorter_than_their_layout_are_refused():
     with pytest.raises(ValueError, match="shorter than their layout"):
         alg.gradient_packed(tag_of(s), short, u, x, lam, g, gamma)
     assert np.isfinite(alg.gradient_packed(tag_of(s), packed, u, x, lam, g, gamma))
+
+
+def test_options_of_other_number_types_compile_nothing_and_solve_alike():
+    # an int where a float is expected (initial_step=1, time_limit_s=10) or a NumPy integer made
+    # numba compile another entry point, 16 s inside the solve's own time limit: it returned
+    # "time_limit" after 0 iterations. The options reach the kernels as the types compiled for.
+    from paper_solver import algorithm as alg
+    s = load_bundled("table1-complex-2")
+    floats = solve(s, options=PaperSolverOptions(initial_step=1.0, time_limit_s=10.0, max_iter=500))
+    compiled = len(alg.solve_fast_packed.signatures)
+    others = PaperSolverOptions(initial_step=1, time_limit_s=10, max_iter=np.int64(500), ls_max_evals=np.int64(40),
+                                ls_c1=np.float32(1e-4), vm_memory=np.int64(20))
+    r = solve(s, options=others)
+    faithful = PaperSolverOptions(direction="fletcher_reeves", line_search="faithful", restart_every=5.0,
+                                  ls_max_evals=np.int64(40))
+    solve(s, options=PaperSolverOptions(direction="fletcher_reeves", line_search="faithful", restart_every=5))
+    faithful_signatures = len(alg.solve_faithful_packed.signatures)
+    solve(s, options=faithful)
+    assert len(alg.solve_fast_packed.signatures) == compiled
+    assert len(alg.solve_faithful_packed.signatures) == faithful_signatures
+    assert r.status == floats.status == "converged"
+    assert np.array_equal(r.u, floats.u) and r.nit == floats.nit
+
+
+@pytest.mark.parametrize("model", ["single_integrator", "double_integrator", "unicycle", "bicycle"])
+def test_the_compiled_entry_called_directly_gives_the_dispatchers_answer(model):
+    # `_run` calls the compiled entry point numba's dispatcher chose on the first call, without
+    # typing the arguments again: the same answer as the dispatcher's, cold and warm started
+    from paper_solver import algorithm as alg
+    from paper_solver import solver
+    s = random_scenario(31, model=model, n_obstacles=2, horizon=12)
+    first = solve(s)                                   # through the dispatcher, or the entry found before
+    packed = solver.pack(s)
+    key = (alg.solve_fast_packed, solver.tag_of(s), len(packed[2]), len(packed[3]), len(packed[4]))
+    assert type(solver._ENTRIES[key]).__name__ == "builtin_function_or_method"   # the compiled wrapper itself
+    del solver._ENTRIES[key]
+    by_dispatcher = solve(s)
+    direct = solve(s)
+    assert key in solver._ENTRIES
+    for r in (first, direct):
+        assert np.array_equal(r.u, by_dispatcher.u) and r.cost == by_dispatcher.cost and r.nit == by_dispatcher.nit
+    warm = by_dispatcher.u * 0.5
+    assert np.array_equal(solve(s, warm_start=warm).u, solve(s, warm_start=warm).u)
