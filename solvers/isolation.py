@@ -282,11 +282,21 @@ def confine(folder: str, extra=(), ports=()) -> str:
             + ("" if networked else ", nor is TCP"))
 
 
-# seccomp (Linux >= 3.5): prlimit64 on another process is refused (EPERM). Landlock does not cover
-# it, and a process may change the resource limits of any process of its user without a
-# capability: a plugin set the verifier's CPU-time limit to 1 s (the kernel killed it, no verdict)
-# or its memory limit to its size (MemoryError, exit 3) (audit 16). Its own limits (pid 0) and
-# reading another's (no new limit) stay allowed.
+# seccomp (Linux >= 3.5), what Landlock does not cover, refused with EPERM:
+# - prlimit64 on another process: a process may change the resource limits of any process of its
+#   user without a capability; a plugin set the verifier's CPU-time limit to 1 s (the kernel
+#   killed it, no verdict) or its memory limit to its size (MemoryError, exit 3) (audit 16). Its
+#   own limits (pid 0) and reading another's (no new limit) stay allowed.
+# - state that outlives the process: System V shared memory, semaphores and message queues,
+#   POSIX message queues and the kernel's key rings. A plugin kept its answers in a System V
+#   segment, which stayed after its process and the run, and answered the next run's timed first
+#   solves from it: a solver 1.5 T slow on every problem it had not seen passed `timing` from the
+#   second CI run on (audit 20). Files it may write only in its own folder, which goes with it.
+# - every call of another ABI (the i386 int 0x80 calls of an x86-64 process), which would go
+#   round the numbers above.
+_SHARED_STATE = {   # System V IPC, POSIX message queues, key rings
+    "x86_64": (29, 30, 31, 64, 65, 66, 67, 68, 69, 70, 71, 220, 240, 241, 242, 243, 244, 245, 248, 249, 250),
+    "aarch64": tuple(range(180, 198)) + (217, 218, 219)}
 _SECCOMP_ARCH = {"x86_64": (0xC000003E, 302), "aarch64": (0xC00000B7, 261)}   # AUDIT_ARCH_*, __NR_prlimit64
 
 
@@ -298,34 +308,41 @@ class _SockFprog(ctypes.Structure):
     _fields_ = [("len", ctypes.c_uint16), ("filter", ctypes.POINTER(_SockFilter))]
 
 
-def deny_prlimit_of_others() -> str:
+def syscall_filter(machine: str) -> list[tuple[int, int, int, int]]:
+    """The seccomp program above for `machine` (platform.machine()): (code, jt, jf, k) rows, the
+    last two the verdicts (deny, allow); jumps count the rows skipped."""
+    arch, prlimit64 = _SECCOMP_ARCH[machine]
+    shared = _SHARED_STATE[machine]
+    LD, AND, JEQ, RET = 0x20, 0x54, 0x15, 0x06             # BPF_LD|W|ABS, BPF_ALU|AND|K, BPF_JMP|JEQ|K, BPF_RET|K
+    allow, deny = 0x7FFF0000, 0x00050000 | 1                # SECCOMP_RET_ALLOW, SECCOMP_RET_ERRNO | EPERM
+    rows: list[tuple] = [(LD, 0, 0, 4), (JEQ, 0, "deny", arch),    # another ABI: deny
+                         (LD, 0, 0, 0), (AND, 0, 0, 0xBFFFFFFF)]   # the call's number, without the x32 bit
+    rows += [(JEQ, "deny", 0, number) for number in shared]
+    rows += [(JEQ, 0, "allow", prlimit64),
+             (LD, 0, 0, 16), (JEQ, "allow", 0, 0),                 # pid (args[0], low word) 0: this process
+             (LD, 0, 0, 32), (JEQ, 0, "deny", 0),                  # new_limit (args[2]), low word: a new limit
+             (LD, 0, 0, 36), (JEQ, "allow", "deny", 0),            # high word: 0, no new limit, a read
+             (RET, 0, 0, deny), (RET, 0, 0, allow)]
+    target = {"deny": len(rows) - 2, "allow": len(rows) - 1}
+    return [(code, target[jt] - i - 1 if isinstance(jt, str) else jt,
+             target[jf] - i - 1 if isinstance(jf, str) else jf, k) for i, (code, jt, jf, k) in enumerate(rows)]
+
+
+def filter_syscalls() -> str:
     """Install the seccomp filter above in this process (and what it starts; after
     PR_SET_NO_NEW_PRIVS). Returns what is not restricted, in words ("" when it is)."""
     import platform
     if not sys.platform.startswith("linux") or platform.machine() not in _SECCOMP_ARCH:
-        return "no seccomp filter here: other processes' resource limits are not protected"
-    arch, prlimit64 = _SECCOMP_ARCH[platform.machine()]
-    LD, AND, JEQ, RET = 0x20, 0x54, 0x15, 0x06             # BPF_LD|W|ABS, BPF_ALU|AND|K, BPF_JMP|JEQ|K, BPF_RET|K
-    allow, deny = 0x7FFF0000, 0x00050000 | 1                # SECCOMP_RET_ALLOW, SECCOMP_RET_ERRNO | EPERM
-    program = [(LD, 0, 0, 4),                 # 0 arch
-               (JEQ, 0, 10, arch),            # 1 another ABI: allow (12)
-               (LD, 0, 0, 0),                 # 2 syscall number
-               (AND, 0, 0, 0xBFFFFFFF),       # 3 without the x32 bit
-               (JEQ, 0, 7, prlimit64),        # 4 not prlimit64: allow
-               (LD, 0, 0, 16),                # 5 pid (args[0], low word)
-               (JEQ, 5, 0, 0),                # 6 pid 0, this process: allow
-               (LD, 0, 0, 32),                # 7 new_limit (args[2]), low word
-               (JEQ, 0, 2, 0),                # 8 a new limit: deny (11)
-               (LD, 0, 0, 36),                # 9 high word
-               (JEQ, 1, 0, 0),                # 10 no new limit, a read: allow
-               (RET, 0, 0, deny),             # 11
-               (RET, 0, 0, allow)]            # 12
+        return ("no seccomp filter here: other processes' resource limits are not protected, and state kept "
+                "in System V IPC may outlive the process")
+    program = syscall_filter(platform.machine())
     filters = (_SockFilter * len(program))(*[_SockFilter(*row) for row in program])
     prog = _SockFprog(len(program), filters)
     _prctl(38, 1, 0, 0, 0)                    # PR_SET_NO_NEW_PRIVS, which a filter without CAP_SYS_ADMIN requires
     if _libc().prctl(ctypes.c_int(22), ctypes.c_ulong(2), ctypes.byref(prog), ctypes.c_ulong(0),
                      ctypes.c_ulong(0)) != 0:                 # PR_SET_SECCOMP, SECCOMP_MODE_FILTER
-        return f"the seccomp filter was refused (errno {ctypes.get_errno()}): other processes' resource limits are not protected"
+        return (f"the seccomp filter was refused (errno {ctypes.get_errno()}): other processes' resource limits "
+                "are not protected, and state kept in System V IPC may outlive the process")
     return ""
 
 
@@ -540,7 +557,7 @@ def _plugin_child(request: dict, connection_fd: int, capture_fd: int, host_pid: 
         drop_privileges()
         granted = [d for d in request["env"].get(WRITABLE_ENV, "").split(os.pathsep) if d and os.path.isdir(d)]
         ports = granted_ports(request["env"].get(PORTS_ENV, ""))
-        unrestricted = "; ".join(filter(None, (confine(folder, granted, ports), deny_prlimit_of_others())))
+        unrestricted = "; ".join(filter(None, (confine(folder, granted, ports), filter_syscalls())))
         limits = PluginLimits(*request["limits"])
         note = "; ".join(filter(None, (_memory_note(limits), unrestricted))) or None
         _apply_limits(limits)

@@ -297,6 +297,54 @@ def test_a_plugin_cannot_set_the_resource_limits_of_the_verifier():
     assert "caller_limit=denied own_limit=allowed" in r.message, r.message
 
 
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the seccomp filter is Linux's")
+def test_a_plugin_cannot_keep_state_that_outlives_its_process():
+    """audit 20, D1: a plugin kept its answers in a System V shared-memory segment, which stayed
+    after its process and the run; the next run's timed first solves were answered from it (a
+    solver 1.5 T slow on every problem it had not seen passed `timing`). None of these can be made."""
+    r = get_solver(IMPORT + "keeps_state:solve", time_limit_s=60)(load_bundled("table1-easy-1"))
+    assert "shm=denied sem=denied msg=denied mq=denied key=denied" in r.message, r.message
+
+
+def _run_filter(program, arch: int, number: int, args=(0, 0, 0)) -> str:
+    """The verdict of a seccomp program (rows of `syscall_filter`) on one call: a small BPF
+    interpreter over struct seccomp_data (nr at 0, arch at 4, args[i] at 16 + 8 i, little-endian)."""
+    words = {0: number, 4: arch}
+    for i, a in enumerate(args):
+        words[16 + 8 * i], words[20 + 8 * i] = a & 0xFFFFFFFF, a >> 32
+    acc, pc = 0, 0
+    while True:
+        code, jt, jf, k = program[pc]
+        if code == 0x20:
+            acc = words.get(k, 0)
+        elif code == 0x54:
+            acc &= k
+        elif code == 0x15:
+            pc += jt if acc == k else jf
+        elif code == 0x06:
+            return {0x7FFF0000: "allow", 0x00050001: "deny"}[k]
+        pc += 1
+
+
+@pytest.mark.parametrize("machine", ["x86_64", "aarch64"])
+def test_the_syscall_filter_refuses_what_it_says_and_nothing_else(machine):
+    program = isolation.syscall_filter(machine)
+    arch, prlimit64 = isolation._SECCOMP_ARCH[machine]
+    assert all(0 <= jt < 256 and 0 <= jf < 256 and pc + 1 + max(jt, jf) < len(program)
+               for pc, (code, jt, jf, _) in enumerate(program) if code != 0x06)   # jumps land in the program
+    for number in isolation._SHARED_STATE[machine]:
+        assert _run_filter(program, arch, number) == "deny"
+        assert _run_filter(program, arch, number | 0x40000000) == "deny"       # the x32 ABI's number
+    read, write, getpid = {"x86_64": (0, 1, 39), "aarch64": (63, 64, 172)}[machine]
+    for number in (read, write, getpid):
+        assert _run_filter(program, arch, number) == "allow"
+        assert _run_filter(program, 0x40000003, number) == "deny"               # another ABI (i386)
+    assert _run_filter(program, arch, prlimit64, (0, 1, 0x7FFF0000)) == "allow"            # its own limits
+    assert _run_filter(program, arch, prlimit64, (4242, 1, 0)) == "allow"                  # reading another's
+    assert _run_filter(program, arch, prlimit64, (4242, 1, 0x7FFF0000)) == "deny"          # setting another's
+    assert _run_filter(program, arch, prlimit64, (4242, 1, 0x7FFF_0000_0000_0000)) == "deny"
+
+
 @pytest.mark.skipif(landlock_abi() < 4, reason="TCP is confined by Landlock ABI 4 (Linux 6.7) or later")
 def test_a_plugin_connects_to_the_tcp_ports_granted_only(monkeypatch):
     """Under --executor dask the scheduler listens on the loopback, and its clients run code in
