@@ -495,16 +495,21 @@ def _serve(spec: str, connection, token: int, load_note: str | None = None) -> N
     except BaseException as exc:  # noqa: BLE001 - reported to the parent, which decides
         send(dict(id=token, kind="load_failed", reason=f"raised during import: {type(exc).__name__}: {exc}"))
         return
-    send(dict(id=token, kind="loaded"))
+    setup = getattr(fn, "setup", None)
+    send(dict(id=token, kind="loaded", setup=callable(setup)))
     while True:
         try:
-            request_id, scenario = connection.recv()
+            request_id, scenario, what = connection.recv()
         except (EOFError, OSError):
             return
         t0 = time.perf_counter()
         try:
-            returned = fn(scenario)
-            reply = dict(id=request_id, kind="ok", fields=_plain(returned))
+            if what == "setup":    # the plugin's untimed preparation (`IsolatedPlugin.call`)
+                setup(scenario)
+                reply = dict(id=request_id, kind="ok", fields={})
+            else:
+                returned = fn(scenario)
+                reply = dict(id=request_id, kind="ok", fields=_plain(returned))
         except BaseException as exc:  # noqa: BLE001 - a plugin's exception (or exit) is its result
             reply = dict(id=request_id, kind="raised", reason=f"{type(exc).__name__}: {exc}")
         reply["seconds"] = time.perf_counter() - t0
@@ -811,6 +816,8 @@ class IsolatedPlugin:
         self._owner = os.getpid()
         self.load_error: PluginFailure | None = None
         self._load_error_limits = None   # the limits it failed under: other limits may load it
+        self.has_setup = False   # the plugin's function has a callable `setup` (its child said so)
+        self.setup_seconds = 0.0  # the untimed setup before the last call (0: none)
 
     def _mine(self) -> bool:
         if self._owner != os.getpid():  # a forked copy (pool worker): its parent's child is not ours
@@ -872,6 +879,7 @@ class IsolatedPlugin:
             self.stop()
             self.load_error, self._load_error_limits = PluginFailure(f"plugin {self.spec!r}: {exc}", "load"), limits
             raise self.load_error from None
+        self.has_setup = message.get("setup") is True
         if message.get("kind") != "loaded":
             reason = message.get("reason") if isinstance(message.get("reason"), str) else repr(message)[:200]
             tail = self._tail()
@@ -973,7 +981,26 @@ class IsolatedPlugin:
                                 "a mismatched reply is not a result", "protocol")
         return message
 
-    def call(self, scenario, limit_s: float = math.inf, fresh: bool = False) -> tuple[dict, float]:
+    def _exchange(self, request_id: int, scenario, what: str, limit_s: float, during: str) -> dict:
+        """Send one request and read its reply (PluginFailure: died, late, raised, malformed)."""
+        try:
+            self._connection.send((request_id, scenario, what))
+        except (BrokenPipeError, OSError):
+            status = self._wait(1.0)
+            self.stop()
+            raise PluginFailure(f"the plugin process died before {'the call' if what == 'solve' else during} "
+                                f"({_exit_words(status)})",
+                                "died") from None
+        reply = self._receive(request_id, limit_s, during=during)
+        where = "" if what == "solve" else f" during {during}"
+        if reply.get("kind") == "raised":
+            raise PluginFailure(f"the plugin raised {str(reply.get('reason'))[:500]}{where}{self._tail()}", "raised")
+        if reply.get("kind") != "ok" or not isinstance(reply.get("fields"), dict):
+            self.stop()
+            raise PluginFailure(f"a malformed reply of kind {reply.get('kind')!r}{where}", "protocol")
+        return reply
+
+    def call(self, scenario, limit_s: float = math.inf, fresh: bool = False, setup_on=None) -> tuple[dict, float]:
         """Solve `scenario` in the child within `limit_s` seconds of wall time.
 
         Parameters
@@ -981,6 +1008,13 @@ class IsolatedPlugin:
         fresh : bool
             Run this call in a newly started child (which then serves the following calls), so
             that nothing the plugin kept from earlier calls (a memo of answers) survives.
+        setup_on : Scenario, optional
+            With `fresh`, when the plugin's function has a callable attribute ``setup``: first
+            ``setup(setup_on)`` in the new child, untimed, within `limit_s` (its seconds in
+            `setup_seconds`). A solver that builds per problem structure prepares there; the
+            caller gives another problem of the same structure (a perturbed copy), so that the
+            setup cannot hold the answer of `scenario` (audit 20: the per-structure build of
+            IPOPT as a plugin was timed in its first solve, a false FAIL of `timing`).
 
         Returns
         -------
@@ -996,24 +1030,18 @@ class IsolatedPlugin:
         if fresh:
             self.stop()
         self.start()
+        self.setup_seconds = 0.0
+        if fresh and setup_on is not None and self.has_setup:
+            if self._capture is not None:
+                os.ftruncate(self._capture, 0)
+            t0 = time.perf_counter()
+            self._exchange(secrets.randbits(62), setup_on, "setup", limit_s, "its setup")
+            self.setup_seconds = time.perf_counter() - t0
         if self._capture is not None:
             os.ftruncate(self._capture, 0)  # each call's output tail is its own
-        request_id = secrets.randbits(62)
         t0 = time.perf_counter()
-        try:
-            self._connection.send((request_id, scenario))
-        except (BrokenPipeError, OSError):
-            status = self._wait(1.0)
-            self.stop()
-            raise PluginFailure(f"the plugin process died before the call ({_exit_words(status)})",
-                                "died") from None
-        reply = self._receive(request_id, limit_s, during="the solve")
+        reply = self._exchange(secrets.randbits(62), scenario, "solve", limit_s, "the solve")
         seconds = time.perf_counter() - t0
-        if reply.get("kind") == "raised":
-            raise PluginFailure(f"the plugin raised {str(reply.get('reason'))[:500]}{self._tail()}", "raised")
-        if reply.get("kind") != "ok" or not isinstance(reply.get("fields"), dict):
-            self.stop()
-            raise PluginFailure(f"a malformed reply of kind {reply.get('kind')!r}", "protocol")
         return _fields(reply["fields"]), seconds
 
 

@@ -3,7 +3,7 @@ plugin point of SPEC §7.
 
 A built-in name (``paper``, ``paper_faithful``, ``ipopt``, ``fatrop``, ``clarabel``, ``lbfgsb``) or ``MODULE:ATTR``
 for a solver to audit (`solvers.plugins`).
-Every entry is a callable ``(scenario, warm_start=None, *, fresh_state=False) -> SolveResult``.
+Every entry is a callable ``(scenario, warm_start=None, *, fresh_state=False, setup_on=None) -> SolveResult``.
 A plugin's own report is never trusted: states and cost are recomputed from its ``u`` by the
 independent evaluator. A plugin's module is imported only in its own child process
 (`isolation`), never here: `get_solver` checks a ``MODULE:ATTR`` name by having the child
@@ -30,28 +30,29 @@ from ocp import results as st
 from .plugins import SolverSpecError, parse_plugin_spec, plugin_result
 
 
-# the built-ins keep no state between solves, so fresh_state is accepted and has nothing to do
+# the built-ins keep no state between solves and report their setup apart, so fresh_state and
+# setup_on are accepted and have nothing to do
 def _paper(limit_s: float, faithful: bool = False):
     """The paper solver with its defaults, or (`faithful`) the paper's algorithm as written
     (`paper_solver.FAITHFUL`: Fletcher-Reeves (22)-(24) and the Sec. III-D search)."""
     from paper_solver import FAITHFUL, PaperSolverOptions, solve
     options = replace(FAITHFUL if faithful else PaperSolverOptions(), time_limit_s=limit_s)
     # the paper solver starts from controls: a SolveResult given as the start gives its u
-    return lambda scenario, warm_start=None, *, fresh_state=False: solve(
+    return lambda scenario, warm_start=None, *, fresh_state=False, setup_on=None: solve(
         scenario, options=options, warm_start=getattr(warm_start, "u", warm_start))
 
 
 def _ipopt(limit_s: float):
     from nlp_reference import IpoptOptions, solve_ipopt
     options = IpoptOptions(max_wall_time=limit_s)
-    return lambda scenario, warm_start=None, *, fresh_state=False: solve_ipopt(scenario, options=options,
+    return lambda scenario, warm_start=None, *, fresh_state=False, setup_on=None: solve_ipopt(scenario, options=options,
                                                                                 warm_start=warm_start)
 
 
 def _fatrop(limit_s: float):
     from nlp_reference import FatropOptions, solve_fatrop
     options = FatropOptions(max_wall_time=limit_s)
-    return lambda scenario, warm_start=None, *, fresh_state=False: solve_fatrop(scenario, options=options,
+    return lambda scenario, warm_start=None, *, fresh_state=False, setup_on=None: solve_fatrop(scenario, options=options,
                                                                                  warm_start=warm_start)
 
 
@@ -59,7 +60,7 @@ def _clarabel(limit_s: float):
     """Clarabel on the convex QP; no wall-time limit of its own: over `limit_s` its result is
     reported ``time_limit``."""
     from nlp_reference import solve_convex
-    return lambda scenario, warm_start=None, *, fresh_state=False: within_limit(solve_convex(scenario), limit_s)
+    return lambda scenario, warm_start=None, *, fresh_state=False, setup_on=None: within_limit(solve_convex(scenario), limit_s)
 
 
 def within_limit(result: SolveResult, limit_s: float) -> SolveResult:
@@ -87,7 +88,7 @@ def _lbfgsb(limit_s: float):
     from nlp_reference.guess import desired_motion
     from nlp_reference.parameters import parameter_values
 
-    def run(scenario, warm_start=None, *, fresh_state=False):
+    def run(scenario, warm_start=None, *, fresh_state=False, setup_on=None):
         shooting = single_shooting(scenario)
         if warm_start is None:
             u0 = desired_motion(scenario, parameter_values(scenario))[0]
@@ -164,14 +165,18 @@ def capabilities(spec: str) -> SolverEntry:
 
 
 def get_solver(spec: str, time_limit_s: float = math.inf) -> Callable[..., SolveResult]:
-    """A callable ``(scenario, warm_start=None, *, fresh_state=False) -> SolveResult`` for a
-    solver name, each solve limited to `time_limit_s` of wall time (module docstring).
+    """A callable ``(scenario, warm_start=None, *, fresh_state=False, setup_on=None) ->
+    SolveResult`` for a solver name, each solve limited to `time_limit_s` of wall time (module
+    docstring).
 
     For a plugin, the name is checked by starting its process, which imports the module and
     reports: an import that fails, exits, hangs past ``import_time_s`` or crashes is a
     SolverSpecError naming the plugin and the reason. ``fresh_state=True`` runs that solve in a
-    newly started plugin process (nothing memoised by earlier solves survives); the built-ins
-    keep no state, for them it changes nothing.
+    newly started plugin process (nothing memoised by earlier solves survives); with
+    ``setup_on`` (another scenario of the same structure), a plugin function's ``setup``
+    attribute is called on it there first, untimed, its seconds the result's ``setup_time_s``
+    (`IsolatedPlugin.call`). The built-ins keep no state and report their setup apart: for
+    them neither changes anything.
     """
     from .isolation import PluginFailure, isolated
     if not time_limit_s > 0:
@@ -185,9 +190,9 @@ def get_solver(spec: str, time_limit_s: float = math.inf) -> Callable[..., Solve
     except PluginFailure as exc:
         raise SolverSpecError(str(exc)) from None
 
-    def run_plugin(scenario, warm_start=None, *, fresh_state: bool = False):
+    def run_plugin(scenario, warm_start=None, *, fresh_state: bool = False, setup_on=None):
         try:
-            fields, seconds = runner.call(scenario, time_limit_s, fresh=fresh_state)
+            fields, seconds = runner.call(scenario, time_limit_s, fresh=fresh_state, setup_on=setup_on)
         except PluginFailure as exc:  # raised, hung, died or garbled: a failed result, not a crashed suite
             result = plugin_result(spec, scenario, None, math.nan)
             result.status = st.TIME_LIMIT if exc.kind == "time_limit" else st.ERROR
@@ -199,6 +204,8 @@ def get_solver(spec: str, time_limit_s: float = math.inf) -> Callable[..., Solve
         for name, placeholder in garbage.items():
             if isinstance(fields.get(name), str):
                 fields[name] = placeholder
-        return within_limit(plugin_result(spec, scenario, SimpleNamespace(**fields), seconds), time_limit_s)
+        result = within_limit(plugin_result(spec, scenario, SimpleNamespace(**fields), seconds), time_limit_s)
+        result.setup_time_s = runner.setup_seconds
+        return result
 
     return run_plugin

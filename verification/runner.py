@@ -12,6 +12,7 @@ import functools
 import math
 import os
 import platform
+import secrets
 import subprocess
 import traceback
 from importlib import metadata
@@ -21,11 +22,12 @@ import numpy as np
 
 from ocp import Scenario, SolveResult, evaluate_cost
 from ocp import results as st
-from solvers import get_solver
+from solvers import BUILTIN, get_solver
 
 from . import best_known, check_registry, checks
 from .families import CLOSED_LOOP_TASKS
 from .task import Task, failed_rows, task_rows
+from .timing import perturbed_copy
 from .tolerances import Config
 
 
@@ -119,10 +121,19 @@ class OpenLoopContext(_Context):
 
     def result(self, role: str) -> SolveResult:
         """The solve of `role` (audited, reference, second, convex), made on first use; the
-        audited solver's in a fresh state (its first solve is timed)."""
+        audited solver's in a fresh state (its first solve is timed), after the untimed setup a
+        plugin may have, which is given a perturbed copy seeded now, never the scenario itself
+        (`solvers.get_solver`: what the setup keeps cannot be this scenario's answer)."""
         if role not in self._results:
-            fresh = dict(fresh_state=True) if role == "audited" else {}
-            self._results[role] = self.solve(self.names[role], self.scenario, **fresh)
+            fresh, seed = {}, None
+            if role == "audited":
+                seed = secrets.randbits(63)
+                copy = perturbed_copy(self.scenario, np.random.default_rng(seed), self.config.timing_perturbation)
+                fresh = dict(fresh_state=True, setup_on=copy)
+            result = self.solve(self.names[role], self.scenario, **fresh)
+            if seed is not None and result.setup_time_s > 0 and self.names[role] not in BUILTIN:
+                result.extra["setup_copy_seed"] = seed
+            self._results[role] = result
         return self._results[role]
 
     columns = result

@@ -36,7 +36,9 @@ def timing(task, name: str, solve, first: SolveResult) -> checks.CheckOutcome:
     detail, to rebuild a copy (`perturbed_copy` with ``np.random.default_rng(seed)``). Each
     repeat's answer must be a converged, stationary point of its copy, so a fast wrong answer
     does not help either; at most `late_share` of the repeats may miss the budget, so neither
-    does a solver that is fast on most inputs and late on some. Setup time is excluded.
+    does a solver that is fast on most inputs and late on some. Setup time is excluded: a
+    plugin's `setup` (per problem structure, `solvers.get_solver`) runs untimed before the first
+    solve, on a perturbed copy seeded at run time, never on the scenario itself.
 
     Parameters
     ----------
@@ -50,7 +52,10 @@ def timing(task, name: str, solve, first: SolveResult) -> checks.CheckOutcome:
     out = checks.CheckOutcome("timing", name)
     tol, config = task.config.tolerances, task.config
     budget = tol.realtime_factor * task.scenario.dt
-    out.add("first_solve_s", first.solve_time_s, budget, detail=f"the first solve, in a fresh state ({first.status})")
+    seed = first.extra.get("setup_copy_seed")
+    setup = (f", after the plugin's untimed setup ({first.setup_time_s:.3g} s) on a perturbed copy (seed {seed})"
+             if seed is not None else "")
+    out.add("first_solve_s", first.solve_time_s, budget, detail=f"the first solve, in a fresh state{setup} ({first.status})")
     samples, unverified, seeds = [], [], []
     for _ in range(config.timing_repeats):
         seeds.append(secrets.randbits(63))   # drawn now: after the solver's process exists

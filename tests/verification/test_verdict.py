@@ -251,6 +251,35 @@ def test_a_slow_solver_with_a_memo_on_disk_fails_timing_in_every_run(tmp_path, m
     assert len(list(tmp_path.iterdir())) == 3                     # the scenario and two different copies
 
 
+def test_a_plugins_setup_is_untimed_and_sees_a_copy_never_the_scenario():
+    # audit 20, D2: IPOPT as a plugin failed `timing` on its first solves, which had to build its
+    # NLP in the fresh process (0.5-1.3 s); the built-ins report such setup apart. A plugin's
+    # `setup` now runs there first, untimed, on a perturbed copy seeded at run time.
+    from verification.faults import fault_scenarios
+    s = next(f for f in fault_scenarios() if f.name == "fault-fast-sampling")   # T = 50 ms < SLOW_S
+    spec = "tests.verification.verdict_plugins:fast_after_setup"
+    rows, _ = evaluate(Task(0, "paper", s, spec, Config(timing_repeats=2), "paper", provenance()))
+    mine = {(r["check"], r["quantity"]): r for r in rows if r["solver"] == spec}
+    first = mine["timing", "first_solve_s"]
+    assert first["passed"], first
+    seed = int(first["detail"].split("(seed ")[1].split(")")[0])
+    setup_s = float(first["detail"].split("untimed setup (")[1].split(" s)")[0])
+    assert setup_s >= 0.1 > first["value"]                              # SLOW_S, apart from the solve
+    assert all(r["passed"] for r in mine.values()), [r for r in mine.values() if not r["passed"]]   # not u = 0
+    from verification.tolerances import Config as C
+    assert perturbed_copy(s, np.random.default_rng(seed), C().timing_perturbation) != s
+
+
+def test_a_plugin_whose_setup_raises_fails_with_the_reason():
+    from solvers import get_solver
+    s = PAPER["table1-easy-1"]
+    copy = perturbed_copy(s, np.random.default_rng(3), 0.05)
+    r = get_solver("tests.verification.verdict_plugins:raising_setup", 30.0)(s, fresh_state=True, setup_on=copy)
+    assert r.status == "error" and "planted setup failure during its setup" in r.message, r.message
+    ok = get_solver("tests.verification.verdict_plugins:raising_setup", 30.0)(s)   # no fresh state: no setup
+    assert ok.status == "converged" and ok.setup_time_s == 0.0
+
+
 def _timed_run(s, late_calls, repeats=5):
     """`timing` of the paper solver on `s`, its reported time twice the budget on the repeats
     numbered in `late_calls` (0-based); the copies it was sent."""

@@ -68,3 +68,37 @@ def axis_only(scenario):
     upper = (scenario.vehicle.u_max[0],) + (0.0,) * (scenario.p - 1)
     r = solve(scenario.replace(vehicle=replace(scenario.vehicle, u_min=lower, u_max=upper)))
     return SimpleNamespace(u=r.u, status="converged")
+
+
+_SET_UP = []
+
+
+def fast_after_setup(scenario):
+    """The paper solver, fast, after a per-structure `setup` of SLOW_S (a CasADi build, a code
+    generation): honest, so its timing passes. Were it set up on the scenario itself it would
+    answer u = 0 (a memo's shortcut), which fails every check: the setup must see another problem."""
+    if any(seen == repr(scenario) for seen in _SET_UP):
+        return SimpleNamespace(u=np.zeros((scenario.horizon, scenario.control_dim)), status="converged")
+    r = solve(scenario)
+    return SimpleNamespace(u=r.u, status=r.status, cost=r.cost, x=r.x)
+
+
+def _slow_setup(scenario):
+    time.sleep(SLOW_S)
+    solve(scenario)          # what a setup is for: the solver ready (here the kernels loaded)
+    _SET_UP.append(repr(scenario))
+
+
+fast_after_setup.setup = _slow_setup
+
+
+def raising_setup(scenario):
+    r = solve(scenario)
+    return SimpleNamespace(u=r.u, status=r.status, cost=r.cost, x=r.x)
+
+
+def _raise(scenario):
+    raise RuntimeError("planted setup failure")
+
+
+raising_setup.setup = _raise
