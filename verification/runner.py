@@ -194,8 +194,13 @@ class ClosedLoopContext(_Context):
         """The closed-loop run of `role`'s controller, made on first use."""
         if role not in self._runs:
             from closed_loop import get_controller, metrics, run_closed_loop
-            controller = get_controller(self.names[role], hard_limit_s=self.config.solve_time_limit_s)
-            run = run_closed_loop(self.scenario, controller, solver_name=self.names[role])
+            name = self.names[role]
+            controller = get_controller(name, hard_limit_s=self.config.solve_time_limit_s)
+            if name not in BUILTIN:   # a plugin's per-structure setup (or its first build), untimed, as the built-ins'
+                seed = secrets.randbits(63)
+                copy = perturbed_copy(self.scenario, np.random.default_rng(seed), self.config.timing_perturbation)
+                controller(copy, fresh_state=True, setup_on=copy)
+            run = run_closed_loop(self.scenario, controller, solver_name=name)
             self._runs[role] = (run, metrics(run))
         return self._runs[role][0]
 

@@ -141,3 +141,22 @@ def test_plans_labelled_converged_must_be_stationary_for_their_own_ocp():
     for name in ("paper", "ipopt"):
         out = plans(run_closed_loop(scenario, get_controller(name), solver_name=name), Tolerances())
         assert out.passed and out.measurements[0].value == 0, out.measurements[0].detail
+
+
+def test_a_plugins_setup_runs_untimed_before_the_closed_loop():
+    """audit 20, D2 in the closed loop: a plugin's first plan paid its per-structure build, timed
+    in `step_max_s`, where the built-ins report it apart. Its setup (SLOW_S) now runs first,
+    untimed, on a perturbed copy, in a fresh process."""
+    from tests.verification import verdict_plugins
+    from tests.verification.test_verdict import provenance
+    from verification.families import suite_scenarios
+    from verification.runner import ClosedLoopContext, _safe_solve
+    from verification.task import Task
+    from verification.tolerances import Config
+    _, s = next(item for item in suite_scenarios("closed_loop", families=["closed_loop_paper"]) if item[1].name == "cl-fig3")
+    spec = "tests.verification.verdict_plugins:fast_after_setup"
+    task = Task(0, "closed_loop_paper", s, spec, Config(), "closed_loop", provenance())
+    context = ClosedLoopContext(task, _safe_solve)
+    run = context.run("audited")
+    assert max(p.solve_time_s for p in run.plans) < verdict_plugins.SLOW_S    # the setup was not in a plan
+    assert all(p.status == "converged" for p in run.plans)                    # nor was any plan u = 0

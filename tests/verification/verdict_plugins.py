@@ -75,10 +75,13 @@ _SET_UP = []
 
 def fast_after_setup(scenario):
     """The paper solver, fast, after a per-structure `setup` of SLOW_S (a CasADi build, a code
-    generation): honest, so its timing passes. Were it set up on the scenario itself it would
-    answer u = 0 (a memo's shortcut), which fails every check: the setup must see another problem."""
+    generation), which its first solve makes when no setup ran: honest, so its timing passes
+    when the setup is untimed. Were it set up on the scenario itself it would answer u = 0 (a
+    memo's shortcut), which fails every check: the setup must see another problem."""
     if any(seen == repr(scenario) for seen in _SET_UP):
         return SimpleNamespace(u=np.zeros((scenario.horizon, scenario.control_dim)), status="converged")
+    if not _SET_UP:          # no setup ran: the build happens here, in the first solve
+        _slow_setup(scenario.replace(name="built at first use"))
     r = solve(scenario)
     return SimpleNamespace(u=r.u, status=r.status, cost=r.cost, x=r.x)
 
