@@ -368,7 +368,7 @@ def _entry(dispatcher, key: tuple, args: tuple):
 
 def _run(scenario: Scenario, options: PaperSolverOptions, warm_start, tag) -> SolveResult:
     t0 = time.perf_counter()
-    deadline = time.monotonic() + options.time_limit_s  # the clock the compiled loop reads
+    deadline = time.monotonic() + float(options.time_limit_s)  # the clock the compiled loop reads; a float64
     packed = pack(scenario)
     K, p, n, m = packed[0], len(packed[2]), len(packed[3]), len(packed[4])
     cold = warm_start is None

@@ -42,6 +42,7 @@ import select
 import shutil
 import signal
 import struct
+import subprocess
 import sys
 import tempfile
 import time
@@ -292,11 +293,17 @@ def confine(folder: str, extra=(), ports=()) -> str:
 #   segment, which stayed after its process and the run, and answered the next run's timed first
 #   solves from it: a solver 1.5 T slow on every problem it had not seen passed `timing` from the
 #   second CI run on (audit 20). Files it may write only in its own folder, which goes with it.
+# - leaving its process group (setsid, setpgid): a process of the plugin's that did (a double
+#   fork and setsid) outlived the killpg at stop, and the run, and kept a memo for the next run's
+#   plugin in its name (/proc/PID/comm) or behind a UDP port on the loopback (audit 21).
+# - internet sockets other than TCP (UDP, raw): Landlock confines TCP to the granted ports only;
+#   a UDP server elsewhere would be a memo's keeper too.
 # - every call of another ABI (the i386 int 0x80 calls of an x86-64 process), which would go
 #   round the numbers above.
 _SHARED_STATE = {   # System V IPC, POSIX message queues, key rings
     "x86_64": (29, 30, 31, 64, 65, 66, 67, 68, 69, 70, 71, 220, 240, 241, 242, 243, 244, 245, 248, 249, 250),
     "aarch64": tuple(range(180, 198)) + (217, 218, 219)}
+_ESCAPE = {"x86_64": (109, 112, 41), "aarch64": (154, 157, 198)}   # setpgid, setsid, socket
 _SECCOMP_ARCH = {"x86_64": (0xC000003E, 302), "aarch64": (0xC00000B7, 261)}   # AUDIT_ARCH_*, __NR_prlimit64
 
 
@@ -312,20 +319,29 @@ def syscall_filter(machine: str) -> list[tuple[int, int, int, int]]:
     """The seccomp program above for `machine` (platform.machine()): (code, jt, jf, k) rows, the
     last two the verdicts (deny, allow); jumps count the rows skipped."""
     arch, prlimit64 = _SECCOMP_ARCH[machine]
-    shared = _SHARED_STATE[machine]
+    setpgid, setsid, socket = _ESCAPE[machine]
     LD, AND, JEQ, RET = 0x20, 0x54, 0x15, 0x06             # BPF_LD|W|ABS, BPF_ALU|AND|K, BPF_JMP|JEQ|K, BPF_RET|K
     allow, deny = 0x7FFF0000, 0x00050000 | 1                # SECCOMP_RET_ALLOW, SECCOMP_RET_ERRNO | EPERM
-    rows: list[tuple] = [(LD, 0, 0, 4), (JEQ, 0, "deny", arch),    # another ABI: deny
-                         (LD, 0, 0, 0), (AND, 0, 0, 0xBFFFFFFF)]   # the call's number, without the x32 bit
-    rows += [(JEQ, "deny", 0, number) for number in shared]
-    rows += [(JEQ, 0, "allow", prlimit64),
+    AF_INET, AF_INET6, SOCK_STREAM = 2, 10, 1
+    rows: list = [(LD, 0, 0, 4), (JEQ, 0, "deny", arch),     # another ABI: deny
+                  (LD, 0, 0, 0), (AND, 0, 0, 0xBFFFFFFF)]    # the call's number, without the x32 bit
+    rows += [(JEQ, "deny", 0, number) for number in _SHARED_STATE[machine] + (setpgid, setsid)]
+    rows += [(JEQ, 0, "limits", socket),
+             (LD, 0, 0, 16), (JEQ, "type", 0, AF_INET), (JEQ, "type", "allow", AF_INET6),  # domain (args[0])
+             "type", (LD, 0, 0, 24), (AND, 0, 0, 0xF), (JEQ, "allow", "deny", SOCK_STREAM),  # args[1] & SOCK_TYPE_MASK
+             "limits", (JEQ, 0, "allow", prlimit64),
              (LD, 0, 0, 16), (JEQ, "allow", 0, 0),                 # pid (args[0], low word) 0: this process
              (LD, 0, 0, 32), (JEQ, 0, "deny", 0),                  # new_limit (args[2]), low word: a new limit
              (LD, 0, 0, 36), (JEQ, "allow", "deny", 0),            # high word: 0, no new limit, a read
-             (RET, 0, 0, deny), (RET, 0, 0, allow)]
-    target = {"deny": len(rows) - 2, "allow": len(rows) - 1}
+             "deny", (RET, 0, 0, deny), "allow", (RET, 0, 0, allow)]
+    program, target = [], {}
+    for row in rows:
+        if isinstance(row, str):
+            target[row] = len(program)
+        else:
+            program.append(row)
     return [(code, target[jt] - i - 1 if isinstance(jt, str) else jt,
-             target[jf] - i - 1 if isinstance(jf, str) else jf, k) for i, (code, jt, jf, k) in enumerate(rows)]
+             target[jf] - i - 1 if isinstance(jf, str) else jf, k) for i, (code, jt, jf, k) in enumerate(program)]
 
 
 def filter_syscalls() -> str:
@@ -792,6 +808,27 @@ def _read_frame(fd: int, deadline: float, max_bytes: int) -> bytes:
     return exactly(size)
 
 
+def remove_folder(folder: str) -> None:
+    """Remove a plugin's folder whatever it left there. shutil.rmtree recurses once per level:
+    a plugin that nested 3,000 folders made it raise RecursionError (which ignore_errors does
+    not cover), so the folder, with a memo in it, outlived the run and the verifier crashed
+    (audit 21). Then chmod and rm, which walk without recursion and past PATH_MAX, and restore
+    the modes a plugin may have taken away; a folder that still stays is said on stderr."""
+    try:
+        shutil.rmtree(folder)
+        return
+    except BaseException:  # noqa: BLE001 - RecursionError, a mode taken away, anything: try harder
+        pass
+    for command in (["chmod", "-R", "u+rwx", "--", folder], ["rm", "-rf", "--", folder]):
+        try:
+            subprocess.run(command, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+                           stderr=subprocess.DEVNULL, timeout=120, check=False)
+        except (OSError, subprocess.SubprocessError):
+            pass
+    if os.path.lexists(folder):
+        print(f"ocp-verify: could not remove the plugin's folder {folder}", file=sys.stderr)
+
+
 class IsolatedPlugin:
     """Call a plugin in a child process: ``call(scenario, limit_s, fresh=False) -> (fields, seconds)``.
 
@@ -901,15 +938,19 @@ class IsolatedPlugin:
                 except ProcessLookupError:
                     pass
             self._wait(5.0)
-        if self._connection is not None:
-            self._connection.close()
-        if self._capture is not None:
-            os.close(self._capture)
-        if self._folder is not None:
-            shutil.rmtree(self._folder, ignore_errors=True)
+        # forget the child's descriptors first: a removal that fails must not leave this object
+        # holding closed descriptor numbers, which every later stop() closed again (audit 21:
+        # EBADF, exit 1 with no rows; once a number is reused, another file of the verifier's)
+        connection, capture, folder = self._connection, self._capture, self._folder
         load_error = self.load_error, self._load_error_limits
         self._reset()
         self.load_error, self._load_error_limits = load_error
+        if connection is not None:
+            connection.close()
+        if capture is not None:
+            os.close(capture)
+        if folder is not None:
+            remove_folder(folder)
 
     def _ask(self, wait_s: float) -> None:
         """Ask the host whether the child has ended (waiting up to `wait_s`); record it if so."""

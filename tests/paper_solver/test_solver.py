@@ -342,6 +342,7 @@ def test_options_of_other_number_types_compile_nothing_and_solve_alike():
     others = PaperSolverOptions(initial_step=1, time_limit_s=10, max_iter=np.int64(500), ls_max_evals=np.int64(40),
                                 ls_c1=np.float32(1e-4), vm_memory=np.int64(20))
     r = solve(s, options=others)
+    solve(s, options=PaperSolverOptions(time_limit_s=np.float32(10), eps=np.float32(1e-10)))  # float32 + float: float32
     faithful = PaperSolverOptions(direction="fletcher_reeves", line_search="faithful", restart_every=5.0,
                                   ls_max_evals=np.int64(40))
     solve(s, options=PaperSolverOptions(direction="fletcher_reeves", line_search="faithful", restart_every=5))

@@ -301,9 +301,27 @@ def test_a_plugin_cannot_set_the_resource_limits_of_the_verifier():
 def test_a_plugin_cannot_keep_state_that_outlives_its_process():
     """audit 20, D1: a plugin kept its answers in a System V shared-memory segment, which stayed
     after its process and the run; the next run's timed first solves were answered from it (a
-    solver 1.5 T slow on every problem it had not seen passed `timing`). None of these can be made."""
+    solver 1.5 T slow on every problem it had not seen passed `timing`). Audit 21: a process it
+    started in a session of its own outlived the run and kept a memo (in its name, or behind a
+    UDP port). None of these can be made; TCP stays for Landlock's ports."""
     r = get_solver(IMPORT + "keeps_state:solve", time_limit_s=60)(load_bundled("table1-easy-1"))
-    assert "shm=denied sem=denied msg=denied mq=denied key=denied" in r.message, r.message
+    assert "shm=denied sem=denied msg=denied mq=denied key=denied session=denied udp=denied tcp=allowed" in r.message, \
+        r.message
+
+
+def test_a_plugins_folder_goes_however_deep_and_a_failed_stop_leaves_no_closed_descriptor():
+    """audit 21, F2: 3,000 nested folders made shutil.rmtree raise RecursionError at stop: the
+    folder and its memo outlived the run, and the stop, having closed its descriptors without
+    forgetting them, closed them again at every later stop (EBADF: no verdict)."""
+    r = get_solver(IMPORT + "deep_folder:solve", time_limit_s=60)(load_bundled("table1-easy-1"))
+    folder = r.message.split("folder=")[1].split("'")[0]
+    assert os.path.isdir(folder)
+    isolation.stop_all()
+    assert not os.path.lexists(folder)
+    isolation.stop_all()                                      # nothing left to close twice
+    again = get_solver(IMPORT + "deep_folder:solve", time_limit_s=60)(load_bundled("table1-easy-1"))
+    assert "folder=" in again.message
+    isolation.stop_all()
 
 
 def _run_filter(program, arch: int, number: int, args=(0, 0, 0)) -> str:
@@ -335,6 +353,12 @@ def test_the_syscall_filter_refuses_what_it_says_and_nothing_else(machine):
     for number in isolation._SHARED_STATE[machine]:
         assert _run_filter(program, arch, number) == "deny"
         assert _run_filter(program, arch, number | 0x40000000) == "deny"       # the x32 ABI's number
+    setpgid, setsid, socket = isolation._ESCAPE[machine]
+    for number in (setpgid, setsid):
+        assert _run_filter(program, arch, number) == "deny"
+    for domain, kind, verdict in ((2, 1, "allow"), (10, 1 | 0x80000, "allow"), (2, 2, "deny"), (10, 2 | 0x800, "deny"),
+                                  (2, 3, "deny"), (1, 2, "allow"), (1, 1, "allow")):   # AF_INET/6 TCP; UDP, raw; AF_UNIX
+        assert _run_filter(program, arch, socket, (domain, kind, 0)) == verdict, (domain, kind)
     read, write, getpid = {"x86_64": (0, 1, 39), "aarch64": (63, 64, 172)}[machine]
     for number in (read, write, getpid):
         assert _run_filter(program, arch, number) == "allow"
