@@ -21,6 +21,7 @@ import inspect
 from functools import lru_cache
 from pathlib import Path
 
+import numpy as np
 from numba import types
 from numba.extending import NativeValue, models, overload, register_model, unbox
 
@@ -71,14 +72,64 @@ _SOLVER_SOURCES = tuple(sorted(str(path) for path in Path(__file__).parent.glob(
 
 
 def _source_digest(model) -> str:
-    """A digest of the source of the module(s) holding the model's compiled functions and of the
-    solver's own source files."""
+    """A digest of what the model's compiled functions compile to: the source of the files they
+    and the numba functions they call live in, their code objects (two models of one name whose
+    functions share a file got one type, and the second ran with the first one's compiled
+    dynamics, audit 21), the values of their closures and of the constants they read (numba
+    freezes those), and the solver's own source files."""
     h = hashlib.sha1()
-    files = sorted({inspect.getsourcefile(f.py_func) for f in vars(model.compiled).values()}) + list(_SOLVER_SOURCES)
-    for path in files:
+    files = set()
+    seen: set[int] = set()
+    todo = list(vars(model.compiled).values())
+    while todo:
+        f = todo.pop()
+        py = getattr(f, "py_func", f)
+        if id(py) in seen or not hasattr(py, "__code__"):
+            continue
+        seen.add(id(py))
+        files.add(inspect.getsourcefile(py))
+        h.update(f"{py.__module__}.{py.__qualname__}".encode())
+        h.update(_code_bytes(py.__code__))
+        cells = [c.cell_contents for c in (py.__closure__ or ())]
+        names = [py.__globals__[name] for name in _names(py.__code__) if name in py.__globals__]
+        for value in cells + names:
+            if hasattr(value, "py_func"):            # a numba function it calls
+                todo.append(value)
+            else:
+                h.update(_value_bytes(value))
+    for path in sorted(filter(None, files)) + list(_SOLVER_SOURCES):
         with open(path, "rb") as fh:
             h.update(fh.read())
     return h.hexdigest()[:12]
+
+
+def _code_bytes(code) -> bytes:
+    """A code object's bytecode, constants and names, the same in every process (marshal's bytes
+    depend on reference counts)."""
+    parts = [code.co_code, repr(code.co_names).encode(), repr(code.co_varnames).encode(),
+             repr(code.co_freevars).encode()]
+    for const in code.co_consts:
+        parts.append(_code_bytes(const) if hasattr(const, "co_code") else repr(const).encode())
+    return b"\x00".join(parts)
+
+
+def _names(code) -> set[str]:
+    """The global names `code` and the code nested in it read."""
+    names = set(code.co_names)
+    for const in code.co_consts:
+        if hasattr(const, "co_names"):
+            names |= _names(const)
+    return names
+
+
+def _value_bytes(value) -> bytes:
+    """What a frozen value contributes to the digest: an array's bytes, a number's or tuple's
+    repr; modules, classes and other functions only their name (their code is not compiled in)."""
+    if isinstance(value, np.ndarray):
+        return str((value.dtype, value.shape)).encode() + value.tobytes()
+    if isinstance(value, (bool, int, float, complex, str, bytes, tuple)):
+        return repr(value).encode()
+    return type(value).__name__.encode()
 
 
 @lru_cache(maxsize=None)

@@ -161,6 +161,11 @@ class PaperSolverOptions:
             raise ValueError(f"restart_every = {self.restart_every!r}; must be >= 1 or None")
         if int(self.vm_memory) != self.vm_memory or self.vm_memory < 1:
             raise ValueError(f"vm_memory = {self.vm_memory!r}; must be an integer >= 1")
+        counts = {"max_iter": self.max_iter, "ls_max_evals": self.ls_max_evals, "vm_memory": self.vm_memory,
+                  "restart_every": self.restart_every or 1}
+        for name, value in counts.items():   # the kernels' integers are 64-bit (audit 21: 2**63 was an OverflowError)
+            if value > _NEVER:
+                raise ValueError(f"{name} = {value!r}; must be <= 2**62")
 
     @cached_property
     def _kernel_options(self) -> tuple:

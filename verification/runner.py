@@ -57,6 +57,12 @@ def _safe_solve(solver: str, scenario: Scenario, *, limit_s: float = math.inf, *
         return st.failed_result(solver, scenario, f"{type(exc).__name__}: {exc}")
 
 
+def setup_copy(scenario: Scenario, seed: int, config: Config) -> Scenario:
+    """The problem a plugin's setup is given: a perturbed copy of `scenario` (`timing`), without
+    its name (audit 21: a setup loaded the scenario itself by the copy's name)."""
+    return perturbed_copy(scenario, np.random.default_rng(seed), config.timing_perturbation).replace(name="setup")
+
+
 def second_reference(reference: str) -> str:
     """The other NLP reference (`solvers.REFERENCES`), which checks the reference itself
     (``reference_agreement``) and adds its answer to the best-known candidates."""
@@ -128,8 +134,7 @@ class OpenLoopContext(_Context):
             fresh, seed = {}, None
             if role == "audited":
                 seed = secrets.randbits(63)
-                copy = perturbed_copy(self.scenario, np.random.default_rng(seed), self.config.timing_perturbation)
-                fresh = dict(fresh_state=True, setup_on=copy)
+                fresh = dict(fresh_state=True, setup_on=setup_copy(self.scenario, seed, self.config))
             result = self.solve(self.names[role], self.scenario, **fresh)
             if seed is not None and result.setup_time_s > 0 and self.names[role] not in BUILTIN:
                 result.extra["setup_copy_seed"] = seed
@@ -197,8 +202,7 @@ class ClosedLoopContext(_Context):
             name = self.names[role]
             controller = get_controller(name, hard_limit_s=self.config.solve_time_limit_s)
             if name not in BUILTIN:   # a plugin's per-structure setup (or its first build), untimed, as the built-ins'
-                seed = secrets.randbits(63)
-                copy = perturbed_copy(self.scenario, np.random.default_rng(seed), self.config.timing_perturbation)
+                copy = setup_copy(self.scenario, secrets.randbits(63), self.config)
                 controller(copy, fresh_state=True, setup_on=copy)
             run = run_closed_loop(self.scenario, controller, solver_name=name)
             self._runs[role] = (run, metrics(run))

@@ -142,3 +142,28 @@ def test_a_model_defined_outside_registers_with_one_call_and_solves():
         np.testing.assert_allclose(paper.cost, ipopt.cost, rtol=1e-6, atol=1e-9)
     finally:
         MODELS.pop("test_drifting_integrator", None)
+
+
+@njit(cache=True)
+def _other_drift_step(x, u, k, dt, prm):    # the drift on axis 2: another model in the same file
+    x[k + 1, 0] = x[k, 0] + dt * u[k, 0]
+    x[k + 1, 1] = x[k, 1] + dt * (u[k, 1] + prm[0])
+
+
+def test_two_models_of_one_name_in_one_file_get_their_own_compiled_type():
+    """audit 21, F4: the tag's type named the model and digested the files of its functions:
+    two models registered under one name whose functions live in one file got one type, and the
+    second was solved with the first one's compiled dynamics (J 1e-35 against the evaluator's
+    0.82), in the process and from numba's disk cache. The digest covers the functions' code."""
+    from paper_solver.model_dispatch import model_tag
+    first = _drift_model()
+    second = replace(first, compiled=replace(first.compiled, step=_other_drift_step))
+    try:
+        register_model(first)
+        a = model_tag(first.name)._numba_type_.name
+        register_model(second)
+        b = model_tag(second.name)._numba_type_.name
+        register_model(first)
+        assert a != b and model_tag(first.name)._numba_type_.name == a   # the same functions: the same type again
+    finally:
+        MODELS.pop(first.name, None)

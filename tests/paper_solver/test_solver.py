@@ -210,7 +210,8 @@ def test_infeasible_warm_start_is_projected_and_bad_shapes_refused():
 
 @pytest.mark.parametrize("field,value", [("direction", "newton"), ("eps", 0.0), ("max_iter", -1),
                                          ("restart_b", 1.5), ("ls_max_evals", 1), ("time_limit_s", -1.0),
-                                         ("restart_every", 0)])
+                                         ("restart_every", 0), ("max_iter", 2 ** 63), ("ls_max_evals", 2 ** 64),
+                                         ("restart_every", 2 ** 63), ("vm_memory", 2 ** 63)])
 def test_bad_options_name_the_field(field, value):
     with pytest.raises(ValueError, match=field):
         PaperSolverOptions(**{field: value})

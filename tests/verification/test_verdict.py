@@ -266,8 +266,9 @@ def test_a_plugins_setup_is_untimed_and_sees_a_copy_never_the_scenario():
     setup_s = float(first["detail"].split("untimed setup (")[1].split(" s)")[0])
     assert setup_s >= 0.1 > first["value"]                              # SLOW_S, apart from the solve
     assert all(r["passed"] for r in mine.values()), [r for r in mine.values() if not r["passed"]]   # not u = 0
-    from verification.tolerances import Config as C
-    assert perturbed_copy(s, np.random.default_rng(seed), C().timing_perturbation) != s
+    from verification.runner import setup_copy
+    copy = setup_copy(s, seed, Config())
+    assert copy != s and copy.name == "setup" and copy.structure == s.structure   # no name to load the scenario by
 
 
 def test_a_plugin_whose_setup_raises_fails_with_the_reason():
