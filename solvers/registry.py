@@ -45,22 +45,23 @@ def _paper(limit_s: float, faithful: bool = False):
 def _ipopt(limit_s: float):
     from nlp_reference import IpoptOptions, solve_ipopt
     options = IpoptOptions(max_wall_time=limit_s)
-    return lambda scenario, warm_start=None, *, fresh_state=False, setup_on=None: solve_ipopt(scenario, options=options,
-                                                                                warm_start=warm_start)
+    return lambda scenario, warm_start=None, *, fresh_state=False, setup_on=None: solve_ipopt(
+        scenario, options=options, warm_start=warm_start)
 
 
 def _fatrop(limit_s: float):
     from nlp_reference import FatropOptions, solve_fatrop
     options = FatropOptions(max_wall_time=limit_s)
-    return lambda scenario, warm_start=None, *, fresh_state=False, setup_on=None: solve_fatrop(scenario, options=options,
-                                                                                 warm_start=warm_start)
+    return lambda scenario, warm_start=None, *, fresh_state=False, setup_on=None: solve_fatrop(
+        scenario, options=options, warm_start=warm_start)
 
 
 def _clarabel(limit_s: float):
     """Clarabel on the convex QP; no wall-time limit of its own: over `limit_s` its result is
     reported ``time_limit``."""
     from nlp_reference import solve_convex
-    return lambda scenario, warm_start=None, *, fresh_state=False, setup_on=None: within_limit(solve_convex(scenario), limit_s)
+    return lambda scenario, warm_start=None, *, fresh_state=False, setup_on=None: within_limit(
+        solve_convex(scenario), limit_s)
 
 
 def within_limit(result: SolveResult, limit_s: float) -> SolveResult:
