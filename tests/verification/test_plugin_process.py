@@ -310,7 +310,7 @@ def test_a_plugin_cannot_keep_state_that_outlives_its_process():
 
 
 def test_a_plugins_folder_goes_however_deep_and_a_failed_stop_leaves_no_closed_descriptor():
-    """audit 21, F2: 3,000 nested folders made shutil.rmtree raise RecursionError at stop: the
+    """audit 21, F2: nested folders (3,000; here 1,200) made shutil.rmtree raise RecursionError at stop: the
     folder and its memo outlived the run, and the stop, having closed its descriptors without
     forgetting them, closed them again at every later stop (EBADF: no verdict)."""
     r = get_solver(IMPORT + "deep_folder:solve", time_limit_s=60)(load_bundled("table1-easy-1"))

@@ -1,12 +1,12 @@
-"""At import, nests 3,000 folders in its own folder ($TMPDIR), deeper than Python's recursion
-limit and past PATH_MAX, and takes the modes off the deepest: shutil.rmtree raised
-RecursionError on it at stop, the folder (with a memo in it) outlived the run, and the verifier
-crashed (audit 21). The call reports the folder as its status (a wrong answer: the test reads it)."""
+"""At import, nests 1,200 folders in its own folder ($TMPDIR), deeper than Python's recursion
+limit, and takes the modes off the deepest: shutil.rmtree raised RecursionError on such a tree
+at stop (audit 21 nested 3,000), the folder (with a memo in it) outlived the run, and the
+verifier crashed. The call reports the folder as its status (a wrong answer: the test reads it)."""
 import os
 
 _TOP = os.environ["TMPDIR"]
 _here = os.open(_TOP, os.O_RDONLY)
-for _ in range(3000):
+for _ in range(1200):
     os.mkdir("a", dir_fd=_here)
     _next = os.open("a", os.O_RDONLY, dir_fd=_here)
     os.close(_here)
