@@ -304,6 +304,8 @@ _SHARED_STATE = {   # System V IPC, POSIX message queues, key rings
     "x86_64": (29, 30, 31, 64, 65, 66, 67, 68, 69, 70, 71, 220, 240, 241, 242, 243, 244, 245, 248, 249, 250),
     "aarch64": tuple(range(180, 198)) + (217, 218, 219)}
 _ESCAPE = {"x86_64": (109, 112, 41), "aarch64": (154, 157, 198)}   # setpgid, setsid, socket
+_UNFILTERED = ("other processes' resource limits are not protected, and a plugin's state may outlive its process "
+               "(System V IPC, its processes leaving its group, UDP)")
 _SECCOMP_ARCH = {"x86_64": (0xC000003E, 302), "aarch64": (0xC00000B7, 261)}   # AUDIT_ARCH_*, __NR_prlimit64
 
 
@@ -349,16 +351,14 @@ def filter_syscalls() -> str:
     PR_SET_NO_NEW_PRIVS). Returns what is not restricted, in words ("" when it is)."""
     import platform
     if not sys.platform.startswith("linux") or platform.machine() not in _SECCOMP_ARCH:
-        return ("no seccomp filter here: other processes' resource limits are not protected, and state kept "
-                "in System V IPC may outlive the process")
+        return f"no seccomp filter here: {_UNFILTERED}"
     program = syscall_filter(platform.machine())
     filters = (_SockFilter * len(program))(*[_SockFilter(*row) for row in program])
     prog = _SockFprog(len(program), filters)
     _prctl(38, 1, 0, 0, 0)                    # PR_SET_NO_NEW_PRIVS, which a filter without CAP_SYS_ADMIN requires
     if _libc().prctl(ctypes.c_int(22), ctypes.c_ulong(2), ctypes.byref(prog), ctypes.c_ulong(0),
                      ctypes.c_ulong(0)) != 0:                 # PR_SET_SECCOMP, SECCOMP_MODE_FILTER
-        return (f"the seccomp filter was refused (errno {ctypes.get_errno()}): other processes' resource limits "
-                "are not protected, and state kept in System V IPC may outlive the process")
+        return f"the seccomp filter was refused (errno {ctypes.get_errno()}): {_UNFILTERED}"
     return ""
 
 
