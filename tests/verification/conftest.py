@@ -15,10 +15,11 @@ def fast_config_file(tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def paper_reference(tmp_path_factory, fast_config_file):
-    """`gate --suite paper` (with plots) by the local executor in this process, shared by the
-    session: (output folder, rows)."""
+    """`gate --suite paper --no-plots` by the local executor in this process, shared by the
+    session: (output folder, rows). Without plots: drawing them took 7 of its 11 s, in each
+    shard; `test_cli.test_audit_of_a_correct_plugin_passes` draws them from its rows."""
     out = tmp_path_factory.mktemp("reference")
-    assert main(["gate", "--suite", "paper", "--out", str(out), "--jobs", "1", "--chunk-size", "3",
+    assert main(["gate", "--no-plots", "--suite", "paper", "--out", str(out), "--jobs", "1", "--chunk-size", "3",
                  "--config", fast_config_file]) == 0
     return out, read_rows(out)
 

@@ -37,7 +37,7 @@ def test_gate_passes_on_the_paper_suite_and_writes_junit(paper_reference):
 
 def test_report_rebuilds_the_same_tables_from_saved_rows(paper_reference, tmp_path):
     out = paper_reference[0]
-    assert main(["report", str(out), "--out", str(tmp_path)]) == 0
+    assert main(["report", "--no-plots", str(out), "--out", str(tmp_path)]) == 0
     assert (tmp_path / "summary.md").read_text() == (out / "summary.md").read_text()
     assert (tmp_path / "table1.md").read_text() == (out / "table1.md").read_text()
 
@@ -89,7 +89,7 @@ def test_report_of_the_results_file_itself_writes_beside_it(paper_reference, tmp
     import shutil
     run = tmp_path / "run"
     shutil.copytree(paper_reference[0], run)
-    assert main(["report", str(run / "results.csv")]) == 0     # was exit 3: the file taken for the output folder
+    assert main(["report", "--no-plots", str(run / "results.csv")]) == 0     # was exit 3: the file taken for the output folder
     assert (run / "summary.md").read_text() == (paper_reference[0] / "summary.md").read_text()
 
 
@@ -119,7 +119,7 @@ def test_report_of_a_runs_store_folder_rebuilds_the_runs_reports(paper_reference
     run = tmp_path / "run"
     shutil.copytree(paper_reference[0], run)
     (run / "summary.md").unlink()
-    assert main(["report", str(run / "store")]) == 0   # was: "no saved rows at run/store/results.csv"
+    assert main(["report", "--no-plots", str(run / "store")]) == 0   # was: "no saved rows at run/store/results.csv"
     assert (run / "summary.md").read_text() == (paper_reference[0] / "summary.md").read_text()
 
 
@@ -165,10 +165,13 @@ def test_audit_of_a_correct_plugin_passes(tmp_path, fast_config, paper_reference
     code = main(["audit", "--no-plots", "--solver", "tests.verification.plugins:correct", "--suite", "paper", "--family", "paper",
                  "--out", str(tmp_path), "--jobs", "1", "--config", fast_config])
     assert code == 0
-    # --no-plots: the tables, no PNG; the session's run without it has them
+    # --no-plots: the tables, no PNG; `report` without it draws them from the saved rows
     assert (tmp_path / "summary.md").is_file() and (tmp_path / "summary.html").is_file()
     assert not list(tmp_path.rglob("*.png")) and ".png" not in (tmp_path / "summary.md").read_text()
-    drawn = paper_reference[0]
+    import shutil
+    drawn = tmp_path / "drawn"
+    shutil.copytree(paper_reference[0], drawn)
+    assert main(["report", str(drawn)]) == 0
     assert (drawn / "plots" / "trajectories_fig1.png").is_file() and ".png" in (drawn / "summary.md").read_text()
 
 
