@@ -35,10 +35,10 @@ ROOT = Path(__file__).resolve().parent.parent
 # Seconds per file (`python -m tests.run_shards --durations=0`, two shards side by side, in the clone of
 # a CI run just after it, 2026-12-21 19:07, session 15), summed over each file's tests: calls, setups,
 # teardowns; only the relative sizes matter. A fresh clone compiles what a used checkout has cached:
-# tests/paper_solver/test_models.py registers a model at run time and compiles its kernels (37 s, 0.5 s cached),
-# so its weight is the fresh clone's of session 13.
+# tests/paper_solver/test_models.py registers a model at run time and compiles its kernels (0.5 s cached); its
+# weight, 10, is what the fresh-clone CI run ci46 gave: the shard holding it at the old 37.4 ran 134 s, the other 180.
 WEIGHTS = {
-    "tests/paper_solver/test_models.py": 37.4,
+    "tests/paper_solver/test_models.py": 10.0,
     "tests/verification/test_store.py": 32.3,
     "tests/verification/test_dask_executor.py": 31.2,
     "tests/verification/test_ci_gating.py": 29.8,
