@@ -1022,8 +1022,14 @@ class IsolatedPlugin:
                                 "a mismatched reply is not a result", "protocol")
         return message
 
-    def _exchange(self, request_id: int, scenario, what: str, limit_s: float, during: str) -> dict:
-        """Send one request and read its reply (PluginFailure: died, late, raised, malformed)."""
+    def _exchange(self, scenario, what: str, limit_s: float, during: str) -> tuple[dict, float]:
+        """Send one request and read its reply (PluginFailure: died, late, raised, malformed):
+        (the reply, its wall seconds here from sending to the whole reply). Each exchange's
+        output tail is its own."""
+        if self._capture is not None:
+            os.ftruncate(self._capture, 0)
+        request_id = secrets.randbits(62)
+        t0 = time.perf_counter()
         try:
             self._connection.send((request_id, scenario, what))
         except (BrokenPipeError, OSError):
@@ -1033,13 +1039,14 @@ class IsolatedPlugin:
                                 f"({_exit_words(status)})",
                                 "died") from None
         reply = self._receive(request_id, limit_s, during=during)
+        seconds = time.perf_counter() - t0
         where = "" if what == "solve" else f" during {during}"
         if reply.get("kind") == "raised":
             raise PluginFailure(f"the plugin raised {str(reply.get('reason'))[:500]}{where}{self._tail()}", "raised")
         if reply.get("kind") != "ok" or not isinstance(reply.get("fields"), dict):
             self.stop()
             raise PluginFailure(f"a malformed reply of kind {reply.get('kind')!r}{where}", "protocol")
-        return reply
+        return reply, seconds
 
     def call(self, scenario, limit_s: float = math.inf, fresh: bool = False, setup_on=None) -> tuple[dict, float]:
         """Solve `scenario` in the child within `limit_s` seconds of wall time.
@@ -1073,16 +1080,8 @@ class IsolatedPlugin:
         self.start()
         self.setup_seconds = 0.0
         if fresh and setup_on is not None and self.has_setup:
-            if self._capture is not None:
-                os.ftruncate(self._capture, 0)
-            t0 = time.perf_counter()
-            self._exchange(secrets.randbits(62), setup_on, "setup", limit_s, "its setup")
-            self.setup_seconds = time.perf_counter() - t0
-        if self._capture is not None:
-            os.ftruncate(self._capture, 0)  # each call's output tail is its own
-        t0 = time.perf_counter()
-        reply = self._exchange(secrets.randbits(62), scenario, "solve", limit_s, "the solve")
-        seconds = time.perf_counter() - t0
+            self.setup_seconds = self._exchange(setup_on, "setup", limit_s, "its setup")[1]
+        reply, seconds = self._exchange(scenario, "solve", limit_s, "the solve")
         return _fields(reply["fields"]), seconds
 
 

@@ -131,12 +131,14 @@ class OpenLoopContext(_Context):
         plugin may have, which is given a perturbed copy seeded now, never the scenario itself
         (`solvers.get_solver`: what the setup keeps cannot be this scenario's answer)."""
         if role not in self._results:
-            fresh, seed = {}, None
+            name, fresh, seed = self.names[role], {}, None
             if role == "audited":
-                seed = secrets.randbits(63)
-                fresh = dict(fresh_state=True, setup_on=setup_copy(self.scenario, seed, self.config))
-            result = self.solve(self.names[role], self.scenario, **fresh)
-            if seed is not None and result.setup_time_s > 0 and self.names[role] not in BUILTIN:
+                fresh = dict(fresh_state=True)
+                if name not in BUILTIN:   # the built-ins have no setup: no copy made for them
+                    seed = secrets.randbits(63)
+                    fresh["setup_on"] = setup_copy(self.scenario, seed, self.config)
+            result = self.solve(name, self.scenario, **fresh)
+            if seed is not None and result.setup_time_s > 0:
                 result.extra["setup_copy_seed"] = seed
             self._results[role] = result
         return self._results[role]
