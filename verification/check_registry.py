@@ -213,7 +213,7 @@ def _closed_loop_plans(ctx, role):
 
 def _closed_loop_timing(ctx, role):
     from .closed_loop_checks import timing
-    return timing(ctx.run(role), ctx.metrics(role), ctx.tolerances)
+    return timing(ctx.run(role), ctx.metrics(role), ctx.tolerances, ctx.setup_failures.get(role))
 
 
 def _closed_loop_agreement(ctx, role):

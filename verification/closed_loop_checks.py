@@ -5,7 +5,8 @@ controller of Sec. IV on the same world, then
   no straight-line motion between two samples passing through an obstacle: a step that jumps
   over a thin obstacle collides too, audit 15), no fallback (every plan was usable); clearance
   as gamma and as distance, and gamma between samples;
-- ``closed_loop_timing`` (per controller): the slowest re-planning within realtime_factor * kappa T;
+- ``closed_loop_timing`` (per controller): the slowest re-planning within realtime_factor * kappa T,
+  and for a plugin, its untimed set-up run before the loop not failed (error or time limit);
 - ``closed_loop_agreement``: ``agree`` when both closed-loop paths and costs match, or when
   every applied control and state matches within ``agree_state_atol`` (the cost gap left is the
   solvers' stopping tolerances, judged by ``closed_loop_gap``); otherwise the runs split at the
@@ -92,8 +93,14 @@ def plans(run, tol: Tolerances) -> CheckOutcome:
     return out
 
 
-def timing(run, m: dict, tol: Tolerances) -> CheckOutcome:
+def timing(run, m: dict, tol: Tolerances, setup_failure=None) -> CheckOutcome:
+    """The slowest re-planning within realtime_factor * kappa T; with `setup_failure` (the
+    failed result of a plugin's untimed set-up run before the loop) `setup_failed` fails too:
+    its plans were then timed with the build the set-up was for."""
     out = CheckOutcome("closed_loop_timing", run.solver)
+    if setup_failure is not None:
+        out.add("setup_failed", 1, 0.0, detail=f"the untimed set-up run before the loop ended "
+                f"{setup_failure.status}: {setup_failure.message}"[:500])
     period = run.replan_every * run.scenario.dt
     out.add("step_median_s", m["solve_time_median_s"], INFORMATIONAL, detail="informational")
     out.add("step_p95_s", m["solve_time_p95_s"], INFORMATIONAL, detail="informational")

@@ -196,6 +196,7 @@ class ClosedLoopContext(_Context):
         super().__init__(task, solve)
         self.names = {"audited": task.audited, "reference": task.reference}   # keyed by role: may share a name
         self._runs: dict = {}
+        self.setup_failures: dict = {}   # role -> the failed result of its plugin's untimed pre-run
 
     def run(self, role: str):
         """The closed-loop run of `role`'s controller, made on first use."""
@@ -205,7 +206,9 @@ class ClosedLoopContext(_Context):
             controller = get_controller(name, hard_limit_s=self.config.solve_time_limit_s)
             if name not in BUILTIN:   # a plugin's per-structure setup (or its first build), untimed, as the built-ins'
                 copy = setup_copy(self.scenario, secrets.randbits(63), self.config)
-                controller(copy, fresh_state=True, setup_on=copy)
+                first = controller(copy, fresh_state=True, setup_on=copy)
+                if first.status in (st.ERROR, st.TIME_LIMIT):   # kept for closed_loop_timing, not dropped
+                    self.setup_failures[role] = first
             run = run_closed_loop(self.scenario, controller, solver_name=name)
             self._runs[role] = (run, metrics(run))
         return self._runs[role][0]

@@ -160,3 +160,23 @@ def test_a_plugins_setup_runs_untimed_before_the_closed_loop():
     run = context.run("audited")
     assert max(p.solve_time_s for p in run.plans) < verdict_plugins.SLOW_S    # the setup was not in a plan
     assert all(p.status == "converged" for p in run.plans)                    # nor was any plan u = 0
+
+
+def test_a_plugins_failed_setup_before_the_closed_loop_fails_its_timing_with_the_reason():
+    """audit 21, left open in session 15: the failed pre-run was dropped, and the loop's plans
+    were judged as if the set-up had run."""
+    from tests.verification.test_verdict import provenance
+    from verification.check_registry import _closed_loop_timing
+    from verification.families import suite_scenarios
+    from verification.runner import ClosedLoopContext, _safe_solve
+    from verification.task import Task
+    from verification.tolerances import Config
+    _, s = next(item for item in suite_scenarios("closed_loop", families=["closed_loop_paper"]) if item[1].name == "cl-fig3")
+    outcomes = {}
+    for spec in ("tests.verification.verdict_plugins:raising_setup", "tests.verification.verdict_plugins:fast_after_setup"):
+        context = ClosedLoopContext(Task(0, "closed_loop_paper", s, spec, Config(), "closed_loop", provenance()), _safe_solve)
+        outcomes[spec.rsplit(":")[1]] = _closed_loop_timing(context, "audited")
+    failed = {m.quantity: m for m in outcomes["raising_setup"].measurements}["setup_failed"]
+    assert not failed.passed and "planted setup failure" in failed.detail and not outcomes["raising_setup"].passed
+    assert "setup_failed" not in {m.quantity for m in outcomes["fast_after_setup"].measurements}
+    assert outcomes["fast_after_setup"].passed
