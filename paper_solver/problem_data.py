@@ -16,6 +16,7 @@ type, so the kernels' loops over them unroll, with one compiled specialisation p
 """
 from __future__ import annotations
 
+import struct
 from typing import NamedTuple
 
 import numpy as np
@@ -82,6 +83,20 @@ class ProblemData(NamedTuple):
 
 
 _LAYOUTS: dict[tuple[int, int], tuple] = {}   # (id of a registered model, p) -> `_layout`
+_PACKERS: dict[int, struct.Struct] = {}        # length -> the Struct writing that many float64 (`_numbers`)
+
+
+def _numbers(values: list) -> np.ndarray:
+    """The floats `values` as a new float64 array, written by `struct` into np.empty: 7,300
+    machine instructions for table1-complex-1's 29 values, np.fromiter 8,400 and np.array more
+    (both convert value by value through Python's number protocol)."""
+    size = len(values)
+    packer = _PACKERS.get(size)
+    if packer is None:
+        packer = _PACKERS[size] = struct.Struct(f"={size}d")
+    out = np.empty(size)
+    packer.pack_into(out, 0, *values)
+    return out
 
 
 def _layout(spec, p: int) -> tuple:
@@ -113,7 +128,7 @@ def pack(scenario: Scenario) -> tuple:
     It runs once per solve, in Python, where every operation counts (about 100 machine
     instructions each here): the model's part is looked up by the model's id (hashing the frozen
     model spec hashed all its fields: 5,500 instructions), and the list becomes the array by
-    np.fromiter, which skips np.array's type discovery.
+    `_numbers`.
     """
     v, mission = scenario.vehicle, scenario.mission
     x0 = v.x0
@@ -169,7 +184,7 @@ def pack(scenario: Scenario) -> tuple:
             float(mission.desired_speed or 0.0), float(x0[0] if start is None else start),
             float(mission.smoothing or 1.0), float(mission.control_weight),
             float(v.speed_penalty) if (v_min is not None or v_max is not None) else 0.0, len(weights),
-            len(kinds), len(prm), len(slots), n_wp, np.fromiter(numbers, np.float64, len(numbers)))
+            len(kinds), len(prm), len(slots), n_wp, _numbers(numbers))
 
 
 def tag_of(scenario: Scenario):

@@ -351,6 +351,7 @@ def _warm_start(scenario: Scenario, warm_start) -> np.ndarray:
 # (entry point, tag, p, n, m) -> the compiled entry point's own wrapper: what numba's dispatcher
 # would choose for those arguments, called without typing them again (`_entry`)
 _ENTRIES: dict[tuple, object] = {}
+_WORKSPACE_SIZES: dict[tuple, int] = {}   # (K, m, n, pairs) -> alg.workspace_size
 
 
 def _entry(dispatcher, key: tuple, args: tuple):
@@ -386,7 +387,10 @@ def _run(scenario: Scenario, options: PaperSolverOptions, warm_start, tag) -> So
     else:
         history = _NO_HISTORIES
     head, tail = options._kernel_options
-    work = np.empty(alg.workspace_size(K, m, n, tail[0]))  # the iteration's arrays, held here for the call
+    size = _WORKSPACE_SIZES.get((K, m, n, tail[0]))
+    if size is None:
+        size = _WORKSPACE_SIZES[K, m, n, tail[0]] = alg.workspace_size(K, m, n, tail[0])
+    work = np.empty(size)  # the iteration's arrays, held here for the call
     dispatcher = alg.solve_fast_packed if options.line_search == "fast" else alg.solve_faithful_packed
     args = (tag, packed, u, x, work, cold, *head, options.restart_period(m * K), *tail, deadline, *history)
     key = (dispatcher, tag, p, n, m)
@@ -402,9 +406,11 @@ def _run(scenario: Scenario, options: PaperSolverOptions, warm_start, tag) -> So
         hist_J, hist_pg, hist_u = history
         extra["history"] = {"cost": hist_J[: nit + 1].copy(), "projected_gradient_inf": hist_pg[: nit + 1].copy(),
                             "u": hist_u[: nit + 1].copy()}
-    return SolveResult(solver="paper", status=_EXIT_STATUS[code], u=u, x=x, cost=J, nit=nit, nfev=nfev,
-                       njev=njev, solve_time_s=elapsed, message=f"exit after {nit} iterations",
-                       projected_gradient_inf=ginf, extra=extra)
+    # positional, in the field order (solver, status, u, x, cost, nit, nfev, njev, solve_time_s,
+    # setup_time_s, message, projected_gradient_inf, lam_dyn, lam_u, extra): half the
+    # instructions of the keywords (6,700 against 12,600), which every solve pays
+    return SolveResult("paper", _EXIT_STATUS[code], u, x, J, nit, nfev, njev, elapsed, 0.0,
+                       f"exit after {nit} iterations", ginf, None, None, extra)
 
 
 def solve(scenario: Scenario, *, options: PaperSolverOptions | None = None, warm_start=None) -> SolveResult:

@@ -234,6 +234,22 @@ def test_result_has_every_field():
     assert np.asarray(d["x"]).shape == (s.horizon + 1, 2)
 
 
+def test_the_result_is_built_with_each_value_in_its_own_field():
+    """`_run` builds its SolveResult positionally (half the instructions of keywords): a field
+    added or moved in ocp.results must not shift the values into other fields."""
+    from dataclasses import fields
+    s = load_bundled("table1-complex-1")
+    r = solve(s)
+    assert [f.name for f in fields(r)] == ["solver", "status", "u", "x", "cost", "nit", "nfev", "njev",
+                                           "solve_time_s", "setup_time_s", "message",
+                                           "projected_gradient_inf", "lam_dyn", "lam_u", "extra"]
+    assert (r.solver, r.status, r.u.shape, r.x.shape) == ("paper", "converged", (20, 2), (21, 2))
+    assert r.nfev >= r.nit > 0 and r.njev > 0 and r.message == f"exit after {r.nit} iterations"
+    assert 0 < r.solve_time_s < 1 and 0 < r.projected_gradient_inf < 1e-4
+    assert r.lam_dyn is None and r.lam_u is None and set(r.extra) == {"pg_inner", "restarts", "symmetry_probes"}
+    assert r.cost == pytest.approx(evaluate_cost(s, r.u), rel=1e-12)
+
+
 def test_a_pair_without_curvature_leaves_a_full_memory_as_it_was():
     # the ring holds M pairs; a step with s^T y <= 0 is not stored, and must not overwrite the
     # oldest pair either (its slot is the next one to write); a step with curvature replaces it
