@@ -183,7 +183,7 @@ UNSIGNED = ("pg_inf", "bound_violation", "converged_status", "cost_error", "stat
             "stationarity", "complementarity", "multiplier_sign", "dynamics_residual", "state_gap",
             "first_solve_s", "median_s", "p95_s", "late_repeats", "unverified_repeats", "step_max_s",
             "step_median_s", "step_p95_s", "collisions", "fallbacks", "optimality_gap_share",
-            "closed_loop_gap_share", "inconclusive_share")
+            "closed_loop_gap_share", "inconclusive_share", "setup_failed")
 
 # The quantities of the rows of a task that could not be evaluated (`task.failed_rows`).
 UNEVALUATED = ("evaluation_error", "plugin_load")
