@@ -274,7 +274,7 @@ for _check in (
           columns=_audited_columns),
     Check("closed_loop_gap", CLOSED_LOOP, ("audited",), ("closed_loop_tolerance",), _closed_loop_gap,
           columns=_audited_columns),
-    Check("gap_policy", SUITE, ("suite",), ("share", "share_margin"), None),
+    Check("gap_policy", SUITE, ("suite",), ("share", "share_margin", "discordance_level"), None),
     Check("reference_coverage", SUITE, ("suite",), ("inconclusive_share",), None),
 ):
     register(_check)

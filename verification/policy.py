@@ -5,7 +5,8 @@ may settle for a worse homotopy class now and then. So a scenario's ``gap`` row 
 ``optimality_gap`` and ``closed_loop_gap``) records whether it is within the policy's tolerance,
 but the gate judges those rows together: one ``gap_policy`` row per solver and gap check, on the
 suite, fails when the share of the solver's judged scenarios over the tolerance exceeds
-the allowed share of `GapPolicy`. Every other row a gate reads follows the plain pass rule,
+the allowed share of `GapPolicy` (the named share, the reference's own share and margin, or the
+misses a sign test against the reference's allows). Every other row a gate reads follows the plain pass rule,
 except the reference's failures: they make a comparison inconclusive (`inconclusive`), are counted
 apart and never fail the audited solver's gate.
 """
@@ -61,6 +62,23 @@ def _unverified_reference(frame: pd.DataFrame, reference: str) -> set:
     return set(_unverified_rows(frame, reference)["scenario"])
 
 
+def sign_test_p(extra: int, fewer: int) -> float:
+    """P(X >= extra) for X ~ Binomial(extra + fewer, 1/2): the one-sided sign test of the
+    scenarios where exactly one of two solvers missed (`extra` the audited solver alone, `fewer`
+    the reference alone), under "both are equally good" (each such miss equally likely either's)."""
+    n = extra + fewer
+    return sum(math.comb(n, k) for k in range(extra, n + 1)) / 2 ** n
+
+
+def chance_extra_misses(fewer: int, level: float, at_most: int) -> int:
+    """The most scenarios (up to `at_most`) the audited solver alone may miss, against `fewer`
+    the reference alone missed, with the sign test's p-value (`sign_test_p`) still at least `level`."""
+    extra = 0
+    while extra < at_most and sign_test_p(extra + 1, fewer) >= level:
+        extra += 1
+    return extra
+
+
 def _suite_info(first: pd.Series) -> dict:
     """The scenario and provenance columns of a row about the whole suite, from one of its rows."""
     return dict(suite=first["suite"], family=SUITE, scenario=SUITE, index=-1, model="", mission="", p=0, K=0,
@@ -90,6 +108,24 @@ def policy_rows(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipopt"
             if math.isfinite(ref_share) and ref_share + policy.share_margin > allowed:
                 allowed = ref_share + policy.share_margin
                 why = f"the reference's own share {ref_share:.3g} + margin {policy.share_margin:g}"
+            # Where the reference too lands in worse minima, how often either does is a count with
+            # the noise of a count (audit 22: on 36 nonlinear scenarios the margin was 1.8 of them,
+            # and the correct paper solver failed on 3 seeds of 12, two scenarios more than IPOPT).
+            # The two are paired on the same scenarios: the audited solver's misses beyond the
+            # shared ones are allowed while a one-sided sign test does not find them more than
+            # the reference's own at `discordance_level`.
+            ref_over = set(ref["scenario"][~(ref["value"] <= tolerance)])
+            if ref_over:
+                mine = set(over["scenario"])
+                extra = len(mine - ref_over)                        # also where the reference is unverified
+                fewer = len((ref_over & set(rows["scenario"])) - mine)
+                allowance = chance_extra_misses(fewer, policy.discordance_level, len(rows))
+                by_chance = (len(mine & ref_over) + allowance) / len(rows)
+                if by_chance > allowed:
+                    allowed = by_chance
+                    why = (f"the {len(mine & ref_over)} scenarios the reference misses too, and {allowance} more: "
+                           f"the sign test at level {policy.discordance_level:g} allows {allowance} misses of this "
+                           f"solver alone against the reference's {fewer}; here {extra}")
         names = ", ".join(f"{s} ({v:+.3g})" for s, v in zip(over["scenario"], over["value"]))
         out.append(make_row(info, solver=solver, role="suite", check=POLICY_CHECK, quantity=f"{check}_share", value=share,
                             tolerance=allowed, passed=share <= allowed,

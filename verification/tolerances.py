@@ -96,7 +96,10 @@ class GapPolicy:
     `tolerance` on more than the allowed share of the scenarios that have a best-known optimum:
     ``max(share, reference_share + share_margin)``, where reference_share is how often the
     reference itself, from its single desired-motion start, exceeds `tolerance` on the same
-    scenarios (a suite of hard cases allows what a good local method needs there, no more). The
+    scenarios (a suite of hard cases allows what a good local method needs there, no more).
+    Where the reference misses on at least one scenario, the audited solver also passes while
+    its misses are those the reference has too plus no more than a one-sided sign test at
+    `discordance_level` allows on the scenarios where exactly one of the two missed. The
     closed loop is judged the same way by the relative gap of the closed-loop costs (audited
     controller against the reference's) with `closed_loop_tolerance` and `share`.
 
@@ -112,6 +115,12 @@ class GapPolicy:
         what the gate rejects.
     share_margin : float
         How much more often than the reference the audited solver may miss (default 0.05).
+    discordance_level : float
+        The level of the sign test (default 0.1): against 0 misses of the reference alone, 3 of
+        the audited solver alone pass (p = 0.125) and 4 fail (p = 0.0625); against 1, 5 pass;
+        against 2, 6; 1 allows none. A fixed margin alone made the gate of a correct solver a coin toss on
+        suites of a few dozen scenarios (audit 22: on 36 nonlinear ones 0.05 is 1.8 scenarios,
+        and the paper solver failed on 3 seeds of 12 by two scenarios more than IPOPT).
     closed_loop_tolerance : float
         Closed loop: a relative closed-loop cost gap above this counts against `share`
         (default 0.05).
@@ -135,6 +144,7 @@ class GapPolicy:
     tolerance: float = 1e-3
     share: float = 0.15
     share_margin: float = 0.05
+    discordance_level: float = 0.1
     closed_loop_tolerance: float = 0.05
     max_starts: int = 32
     search_time_s: float = 30.0
@@ -169,7 +179,7 @@ MAXIMA = {"timing.repeats": 1000, "timing.perturbation": 1.0, "limits.solve_time
           "limits.import_time_s": 1e6, "limits.memory_gib": 65536.0, "limits.processes": 1_000_000,
           "gap_policy.max_starts": 1024, "gap_policy.search_time_s": 1e6,
           # shares of scenarios or repeats: above 1 they allow more than all (audit 12)
-          "tolerances.late_share": 1.0, "gap_policy.share": 1.0, "gap_policy.share_margin": 1.0,
+          "tolerances.late_share": 1.0, "gap_policy.share": 1.0, "gap_policy.share_margin": 1.0, "gap_policy.discordance_level": 1.0,
           "gap_policy.inconclusive_share": 1.0}
 # The settings that judge (as `non_defaults` names them): a config that changes them changes what a PASS means.
 # The solve time limit too: a limit that stops the reference makes its rows inconclusive and its

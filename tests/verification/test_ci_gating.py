@@ -544,7 +544,9 @@ def test_the_baselines_gap_policy_is_made_again_by_this_runs_policy(paper_refere
     gap = (rows["check"] == "optimality_gap") & (rows["quantity"] == "gap") & (rows["role"] == "audited")
     strict = rows.copy()
     strict.loc[gap, "tolerance"] = 1e-12
-    strict = with_policy(recompute_passed(strict), GapPolicy(tolerance=1e-12))
+    # (level 1: no misses beyond the reference's allowed by the sign test, which at 1e-12
+    # finds both solvers over the tolerance everywhere, as often as each other)
+    strict = with_policy(recompute_passed(strict), GapPolicy(tolerance=1e-12, discordance_level=1.0))
     assert not strict[strict["check"] == POLICY_CHECK]["passed"].all()        # the strict baseline's policy fails
     worse = rows.copy()
     worse.loc[gap, "value"] = 1.0                                              # every gap over the tolerance

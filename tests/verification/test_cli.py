@@ -136,7 +136,7 @@ def test_report_judges_the_gap_policy_by_the_runs_own_policy(tmp_path, fast_conf
     # by the store's policy, without one it keeps the file's
     from verification.policy import POLICY_CHECK
     strict = tmp_path / "strict.toml"
-    strict.write_text(Path(fast_config_file).read_text() + "\n[gap_policy]\nshare = 0.01\nshare_margin = 0.01\n")
+    strict.write_text(Path(fast_config_file).read_text() + "\n[gap_policy]\nshare = 0.01\nshare_margin = 0.01\ndiscordance_level = 1.0\n")
     out = tmp_path / "run"
     assert main(["gate", "--no-plots", "--suite", "paper", "--family", "paper", "--out", str(out), "--jobs", "1",
                  "--config", str(strict)]) == 1

@@ -193,6 +193,40 @@ def test_the_gap_policy_allows_a_share_and_the_references_own_misses():
     assert with_policy(hard, policy)["check"].eq(POLICY_CHECK).sum() == 1   # recomputed, not appended twice
 
 
+def test_the_sign_test_counts_the_scenarios_where_exactly_one_solver_missed():
+    from math import comb
+    from verification.policy import chance_extra_misses, sign_test_p
+    assert sign_test_p(0, 5) == 1.0 and sign_test_p(3, 0) == 0.125 and sign_test_p(4, 0) == 0.0625
+    assert sign_test_p(5, 1) == (comb(6, 5) + 1) / 64
+    assert [chance_extra_misses(c, 0.1, 100) for c in range(4)] == [3, 5, 6, 8]
+    assert chance_extra_misses(0, 0.1, 2) == 2 and chance_extra_misses(0, 0.5, 100) == 1
+
+
+def test_a_few_misses_beyond_the_references_own_pass_and_more_fail():
+    """audit 22, F1: on 36 scenarios where IPOPT misses 6, the correct paper solver missed 8 (two of
+    them alone) on three seeds in twelve, and failed: the margin 0.05 was 1.8 scenarios. Two
+    scenarios alone now pass (sign test p = 0.25); four alone against none fail (p = 0.0625 < 0.1),
+    and so does the worst-minimum fault's 15 of 36."""
+    policy = GapPolicy(tolerance=1e-3, share=0.15, share_margin=0.05)
+    ref = [0.1] * 6 + [0.0] * 30
+
+    def verdict(audited):
+        judged = with_policy(_gap_frame(audited, ref), policy)
+        return judged[judged["check"] == POLICY_CHECK].iloc[0]
+    two_alone = verdict([0.1] * 6 + [0.1] * 2 + [0.0] * 28)
+    assert two_alone["passed"] and two_alone["tolerance"] == 9 / 36 and "here 2" in two_alone["detail"]
+    four_alone = verdict([0.1] * 6 + [0.1] * 4 + [0.0] * 26)
+    assert not four_alone["passed"] and "here 4" in four_alone["detail"]
+    # two alone, but the reference alone missed one the audited found: 5 allowed, so 4 alone pass
+    assert verdict([0.1] * 5 + [0.0] + [0.1] * 4 + [0.0] * 26)["passed"]
+    assert not verdict([0.1] * 6 + [0.1] * 9 + [0.0] * 21)["passed"]        # the worst minimum's 15
+    # where the reference never misses, the named share alone: 6 of 36 fail, and on a suite of
+    # one scenario, one miss fails
+    assert not with_policy(_gap_frame([0.1] * 6 + [0.0] * 30, [0.0] * 36), policy)[
+        lambda f: f["check"] == POLICY_CHECK]["passed"].any()
+    assert not with_policy(_gap_frame([0.1], [0.0]), policy)[lambda f: f["check"] == POLICY_CHECK]["passed"].any()
+
+
 def test_the_references_unverified_answers_do_not_widen_the_allowed_share():
     # the reference "misses" on half the scenarios, but there its own answer failed kkt_ipopt (IPOPT
     # stopped at max_iter on a saddle): no evidence that a good local method misses there
