@@ -10,9 +10,9 @@ controller of Sec. IV on the same world, then
 - ``closed_loop_agreement``: ``agree`` when both closed-loop paths and costs match, or when
   every applied control and state matches within ``agree_state_atol`` (the cost gap left is the
   solvers' stopping tolerances, judged by ``closed_loop_gap``); otherwise the runs split at the
-  first re-planning whose applied controls differ, where both controllers faced the same OCP.
-  Both plans are judged there as open-loop answers are: projected gradient (19) with
-  multiplier-aware activity, second order on the critical cone, and cross starts (the reference
+  first re-planning whose applied controls differ, where both controllers faced the same OCP
+  up to agree_state_atol. Both plans are judged there, each on its own OCP, as open-loop
+  answers are: projected gradient (19) with multiplier-aware activity, second order on the critical cone, and cross starts (the reference
   started at the audited plan must stay; the audited solver, when it takes a warm start, started
   at the reference's plan must stay). All confirmed is ``distinct_local_minima``; otherwise ``audited_failed`` /
   ``both_failed`` (fails) or ``reference_failed`` (fails, but inconclusive as in the open loop: the
@@ -164,17 +164,23 @@ def agreement(audited, ref, m_audited: dict, m_ref: dict, tol: Tolerances, solve
                                           "is within agree_state_atol")
         return out
     pa, pb = audited.plans[i], ref.plans[i]
-    ocp = pa.scenario   # the OCP both faced (their states agree up to here)
-    ok_a, why_a = _plan_verdict(ocp, pa, tol)
-    ok_r, why_r = _plan_verdict(ocp, pb, tol)
-    J_a, J_r = evaluate_cost(ocp, pa.u), evaluate_cost(ocp, pb.u)
+    # Each plan is judged on the OCP it was made for, from its own controller's measured state:
+    # the states agree only to agree_state_atol up to here, and a plan stationary to 1e-10 on its
+    # own OCP measured 1.7e-5 on the other's (audit 22, cl-unicycle-002: states 3.2e-5 apart, a
+    # false reference_failed, and with it a failing reference_coverage). Each cross start too.
+    ocp_a, ocp_r = pa.scenario, pb.scenario
+    ok_a, why_a = _plan_verdict(ocp_a, pa, tol)
+    ok_r, why_r = _plan_verdict(ocp_r, pb, tol)
+    J_a, J_r = evaluate_cost(ocp_a, pa.u), evaluate_cost(ocp_r, pb.u)
     if ok_a and ok_r and solve is not None:   # cross starts, as in the open-loop agreement
+        ocp = ocp_a
         stays, change, why = _stays(ocp, J_a, solve(reference, ocp, warm_start=primal_dual_start(ocp, pa.u)), tol)
         out.add("cross_reference_from_audited", change if stays else abs(change), tol.stay_cost_rtol,
                 detail=why or f"relative cost change {change:+.3e} of the reference ({reference}) started at the audited plan")
         if not stays:
             ok_a, ok_r = (False, ok_r) if change < 0 else (ok_a, False)
         if audited_restart is not None and ok_a and ok_r:
+            ocp = ocp_r
             stays, change, why = _stays(ocp, J_r, solve(audited_restart, ocp, warm_start=pb.u), tol)
             out.add("cross_audited_from_reference", change if stays else abs(change), tol.stay_cost_rtol,
                     detail=why or f"relative cost change {change:+.3e} of the audited controller ({audited_restart}) "
@@ -184,7 +190,7 @@ def agreement(audited, ref, m_audited: dict, m_ref: dict, tol: Tolerances, solve
     cls = ("distinct_local_minima" if ok_a and ok_r else "audited_failed" if ok_r else
            "reference_failed" if ok_a else "both_failed")
     out.add("class", 0.0 if cls == "distinct_local_minima" else 1.0, 0.0,
-            detail=f"{cls}: split at k = {pa.k}; plan J gap there {J_a - J_r:+.4g} (audited {why_a}; "
+            detail=f"{cls}: split at k = {pa.k}; plan J gap there {J_a - J_r:+.4g}, each on its own OCP (audited {why_a}; "
                    f"ipopt {why_r}); closed-loop J gap {gap:+.4g}")
     out.add("cost_gap", gap, INFORMATIONAL, detail="closed-loop J_audited - J_reference")
     out.add("split_step", pa.k, INFORMATIONAL, detail="informational")

@@ -104,6 +104,43 @@ def test_equal_decisions_with_a_cost_gap_from_stopping_tolerances_agree():
     assert not out.passed and "both_failed" in next(m for m in out.measurements if m.quantity == "class").detail
 
 
+def test_at_the_split_each_plan_is_judged_on_its_own_ocp():
+    """audit 22, F2 (cl-unicycle-002): at the split the two controllers' states differed by
+    3.2e-5, and IPOPT's plan, stationary to 1e-10 on its own OCP, was judged on the paper
+    controller's: 1.7e-5 > pg_inf, a false reference_failed (and a failing reference_coverage)."""
+    import dataclasses
+    from types import SimpleNamespace
+    from nlp_reference import solve_ipopt
+    from ocp import load_bundled
+    from paper_solver import solve
+    from verification.closed_loop_checks import agreement
+    from verification.tolerances import Tolerances
+    s = load_bundled("fig3")
+    shifted = s.replace(vehicle=dataclasses.replace(s.vehicle, x0=(s.vehicle.x0[0] + 2e-3, s.vehicle.x0[1])))
+    mine, theirs = solve(s), solve_ipopt(shifted)
+    assert mine.status == theirs.status == "converged"
+    runs = []
+    for ocp, r, name, offset in ((s, mine, "paper", 0.0), (shifted, theirs, "ipopt", 0.01)):
+        plan = SimpleNamespace(k=0, scenario=ocp, u=r.u, fallback=False)
+        # the applied controls 0.01 apart: the split at k = 0 (how the runs came to split is not under test)
+        runs.append(SimpleNamespace(u=r.u + offset, x=r.x, plans=[plan], solver=name, replan_every=1))
+    audited, ref = runs
+    out = agreement(audited, ref, {"closed_loop_cost": mine.cost}, {"closed_loop_cost": theirs.cost}, Tolerances())
+    cls = next(m for m in out.measurements if m.quantity == "class")
+    assert cls.detail.startswith("distinct_local_minima"), cls.detail
+    # IPOPT's plan on the other controller's OCP is not stationary: what the check judged before
+    from verification import checks
+    on_other = checks.kkt_paper(s, "plan", theirs.u, "converged", Tolerances())
+    assert not on_other.passed
+    # a plan that is wrong for its own OCP still fails there
+    wrong = SimpleNamespace(k=0, scenario=shifted, u=np.clip(theirs.u + 0.05, *np.array([shifted.vehicle.u_min,
+                                                                                      shifted.vehicle.u_max])),
+                            fallback=False)
+    bad_ref = SimpleNamespace(u=ref.u, x=ref.x, plans=[wrong], solver="ipopt", replan_every=1)
+    out = agreement(audited, bad_ref, {"closed_loop_cost": mine.cost}, {"closed_loop_cost": theirs.cost}, Tolerances())
+    assert next(m for m in out.measurements if m.quantity == "class").detail.startswith("reference_failed")
+
+
 def test_plans_labelled_converged_must_be_stationary_for_their_own_ocp():
     """closed_loop_plans: a controller that optimises once, then replays its shifted plan as
     "converged", fails (audit 10: it passed every other closed-loop check on cl-fig1); the paper
