@@ -70,13 +70,25 @@ def sign_test_p(extra: int, fewer: int) -> float:
     return sum(math.comb(n, k) for k in range(extra, n + 1)) / 2 ** n
 
 
-def chance_extra_misses(fewer: int, level: float, at_most: int) -> int:
-    """The most scenarios (up to `at_most`) the audited solver alone may miss, against `fewer`
-    the reference alone missed, with the sign test's p-value (`sign_test_p`) still at least `level`."""
-    extra = 0
-    while extra < at_most and sign_test_p(extra + 1, fewer) >= level:
-        extra += 1
-    return extra
+def _discordant(frame: pd.DataFrame, rows: pd.DataFrame, over: pd.DataFrame, ref: pd.DataFrame,
+                tolerance: float) -> tuple[int, int]:
+    """(extra, fewer): the audited solver's scenarios over `tolerance` where the reference's
+    verified answer is not (or there is none), and the reference's over it where the audited
+    solver's is not. A reference miss counts only where the best-known optimum is no lower than
+    the reference's own best over its starts: where it is lower, the audited answer set it, and a
+    solver's own better minima must not buy it misses elsewhere (review of audit 22). A NaN gap
+    of the reference is no miss."""
+    mine = set(over["scenario"])
+    ref_over = ref[ref["value"] > tolerance]
+    best = frame[(frame["check"] == "best_known") & frame["index"].isin(ref_over["index"])]
+    by_index = best.pivot_table(index="index", columns="quantity", values="value", aggfunc="first")
+    evidence = set()
+    if {"J_best", "J_reference_best"} <= set(by_index.columns):
+        own = by_index["J_best"] < by_index["J_reference_best"]
+        evidence = set(ref_over["scenario"][ref_over["index"].map(~own).fillna(False).astype(bool)])
+    extra = len(mine - set(ref_over["scenario"]))
+    fewer = len((evidence & set(rows["scenario"])) - mine)
+    return extra, fewer
 
 
 def _suite_info(first: pd.Series) -> dict:
@@ -103,29 +115,28 @@ def policy_rows(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipopt"
         allowed, why = policy.share, f"share {policy.share:g}"
         if check == "optimality_gap":   # the reference from its one start, on the same scenarios
             verified = rows["scenario"][~rows["scenario"].isin(_unverified_reference(frame, reference))]
-            ref = gaps[(gaps["check"] == check) & _of_reference(gaps, reference) & gaps["scenario"].isin(verified)]
+            ref = gaps[(gaps["check"] == check) & _of_reference(gaps, reference) & gaps["scenario"].isin(verified)
+                       & gaps["index"].isin(rows["index"])]   # this solver's tasks only (review of audit 22)
             ref_share = _share_over(ref["value"], tolerance)
             if math.isfinite(ref_share) and ref_share + policy.share_margin > allowed:
                 allowed = ref_share + policy.share_margin
                 why = f"the reference's own share {ref_share:.3g} + margin {policy.share_margin:g}"
-            # Where the reference too lands in worse minima, how often either does is a count with
-            # the noise of a count (audit 22: on 36 nonlinear scenarios the margin was 1.8 of them,
-            # and the correct paper solver failed on 3 seeds of 12, two scenarios more than IPOPT).
-            # The two are paired on the same scenarios: the audited solver's misses beyond the
-            # shared ones are allowed while a one-sided sign test does not find them more than
-            # the reference's own at `discordance_level`.
-            ref_over = set(ref["scenario"][~(ref["value"] <= tolerance)])
-            if ref_over:
-                mine = set(over["scenario"])
-                extra = len(mine - ref_over)                        # also where the reference is unverified
-                fewer = len((ref_over & set(rows["scenario"])) - mine)
-                allowance = chance_extra_misses(fewer, policy.discordance_level, len(rows))
-                by_chance = (len(mine & ref_over) + allowance) / len(rows)
-                if by_chance > allowed:
-                    allowed = by_chance
-                    why = (f"the {len(mine & ref_over)} scenarios the reference misses too, and {allowance} more: "
-                           f"the sign test at level {policy.discordance_level:g} allows {allowance} misses of this "
-                           f"solver alone against the reference's {fewer}; here {extra}")
+            # The margin is a share, and on a suite of a few dozen scenarios the misses are counts
+            # with a count's noise (audit 22: on 36 nonlinear scenarios 0.05 was 1.8 of them, and
+            # the correct paper solver failed on 3 seeds of 12 with two more than IPOPT). Paired
+            # on the same scenarios, a one-sided sign test asks whether the audited solver misses
+            # more often than the reference; where it finds no evidence at `discordance_level`
+            # the margin doubles, never more.
+            extra, fewer = _discordant(frame, rows, over, ref, tolerance)
+            p = sign_test_p(extra, fewer)
+            if math.isfinite(ref_share) and p >= policy.discordance_level \
+                    and ref_share + 2 * policy.share_margin > allowed:
+                allowed = ref_share + 2 * policy.share_margin
+                why = (f"the reference's own share {ref_share:.3g} + twice the margin {policy.share_margin:g}: "
+                       f"{extra} misses of this solver alone against {fewer} of the reference alone, sign test "
+                       f"p = {p:.3g} >= {policy.discordance_level:g}")
+            elif math.isfinite(ref_share):
+                why += f" ({extra} misses of this solver alone against {fewer} of the reference alone, p = {p:.3g})"
         names = ", ".join(f"{s} ({v:+.3g})" for s, v in zip(over["scenario"], over["value"]))
         out.append(make_row(info, solver=solver, role="suite", check=POLICY_CHECK, quantity=f"{check}_share", value=share,
                             tolerance=allowed, passed=share <= allowed,

@@ -97,9 +97,10 @@ class GapPolicy:
     ``max(share, reference_share + share_margin)``, where reference_share is how often the
     reference itself, from its single desired-motion start, exceeds `tolerance` on the same
     scenarios (a suite of hard cases allows what a good local method needs there, no more).
-    Where the reference misses on at least one scenario, the audited solver also passes while
-    its misses are those the reference has too plus no more than a one-sided sign test at
-    `discordance_level` allows on the scenarios where exactly one of the two missed. The
+    The margin doubles where a one-sided sign test on the scenarios where exactly one of the
+    two missed finds no evidence, at `discordance_level`, that the audited solver misses more
+    often (a reference miss counts there only where the best known is the reference's own, not
+    the audited answer). The
     closed loop is judged the same way by the relative gap of the closed-loop costs (audited
     controller against the reference's) with `closed_loop_tolerance` and `share`.
 
@@ -116,11 +117,13 @@ class GapPolicy:
     share_margin : float
         How much more often than the reference the audited solver may miss (default 0.05).
     discordance_level : float
-        The level of the sign test (default 0.1): against 0 misses of the reference alone, 3 of
-        the audited solver alone pass (p = 0.125) and 4 fail (p = 0.0625); against 1, 5 pass;
-        against 2, 6; 1 allows none. A fixed margin alone made the gate of a correct solver a coin toss on
-        suites of a few dozen scenarios (audit 22: on 36 nonlinear ones 0.05 is 1.8 scenarios,
-        and the paper solver failed on 3 seeds of 12 by two scenarios more than IPOPT).
+        The level of that sign test (default 0.1): 2 misses of the audited solver alone against
+        none of the reference alone pass it (p = 0.25), 4 do not (p = 0.0625); 1 turns the
+        doubling off but where neither misses alone. A fixed margin made the gate of a correct
+        solver a coin toss on suites of a few dozen scenarios (audit 22: on 36 nonlinear ones
+        0.05 is 1.8 scenarios, and the paper solver failed on 3 seeds of 12 by two scenarios
+        more than IPOPT); bounded at twice the margin, small suites and a solver's own better
+        minima gain no more (the review of that change).
     closed_loop_tolerance : float
         Closed loop: a relative closed-loop cost gap above this counts against `share`
         (default 0.05).

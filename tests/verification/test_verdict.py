@@ -195,36 +195,70 @@ def test_the_gap_policy_allows_a_share_and_the_references_own_misses():
 
 def test_the_sign_test_counts_the_scenarios_where_exactly_one_solver_missed():
     from math import comb
-    from verification.policy import chance_extra_misses, sign_test_p
+    from verification.policy import sign_test_p
     assert sign_test_p(0, 5) == 1.0 and sign_test_p(3, 0) == 0.125 and sign_test_p(4, 0) == 0.0625
-    assert sign_test_p(5, 1) == (comb(6, 5) + 1) / 64
-    assert [chance_extra_misses(c, 0.1, 100) for c in range(4)] == [3, 5, 6, 8]
-    assert chance_extra_misses(0, 0.1, 2) == 2 and chance_extra_misses(0, 0.5, 100) == 1
+    assert sign_test_p(5, 1) == (comb(6, 5) + 1) / 64 and sign_test_p(0, 0) == 1.0
+    assert 0 < sign_test_p(3000, 2000) < 1e-40        # big counts: exact integers, no overflow
 
 
-def test_a_few_misses_beyond_the_references_own_pass_and_more_fail():
-    """audit 22, F1: on 36 scenarios where IPOPT misses 6, the correct paper solver missed 8 (two of
-    them alone) on three seeds in twelve, and failed: the margin 0.05 was 1.8 scenarios. Two
-    scenarios alone now pass (sign test p = 0.25); four alone against none fail (p = 0.0625 < 0.1),
-    and so does the worst-minimum fault's 15 of 36."""
+def _with_best_known(frame, own_wins=()):
+    """`frame` with the best_known rows of its scenarios: J_best 1.0, and J_reference_best (the
+    reference's best over its own starts) 1.0 too, or 1.5 on `own_wins` (the audited answer set
+    the best known there)."""
+    extra = []
+    for _, row in frame.drop_duplicates("index").iterrows():
+        info = {k: row[k] for k in ("suite", "family", "scenario", "index", "model", "mission", "p", "K",
+                                    "n_obstacles", "git_rev", "versions", "machine")}
+        for quantity, value in (("J_best", 1.0), ("J_reference_best", 1.5 if row["scenario"] in own_wins else 1.0)):
+            extra.append(make_row(info, solver="best_known", check="best_known", quantity=quantity, value=value,
+                                  tolerance=float("inf"), passed=True))
+    return pd.concat([frame, to_frame(extra)], ignore_index=True)
+
+
+def test_the_margin_doubles_where_a_sign_test_finds_the_extra_misses_chance():
+    """audit 22, F1: on 36 scenarios where IPOPT misses 6, the correct paper solver missed 8 (two
+    alone) on three seeds in twelve, and failed: the margin 0.05 was 1.8 scenarios. Two alone
+    against none (p = 0.25) now allow twice the margin; four alone (p = 0.0625 < 0.1) do not, and
+    the worst-minimum fault's 15 of 36 fails. Bounded: never more than twice the margin, so tiny
+    suites and a solver's own better minima gain no more (the review of the change)."""
     policy = GapPolicy(tolerance=1e-3, share=0.15, share_margin=0.05)
-    ref = [0.1] * 6 + [0.0] * 30
 
-    def verdict(audited):
-        judged = with_policy(_gap_frame(audited, ref), policy)
+    def verdict(audited, ref, own_wins=(), frame=None):
+        judged = with_policy(_with_best_known(_gap_frame(audited, ref)) if frame is None else frame, policy)
         return judged[judged["check"] == POLICY_CHECK].iloc[0]
-    two_alone = verdict([0.1] * 6 + [0.1] * 2 + [0.0] * 28)
-    assert two_alone["passed"] and two_alone["tolerance"] == 9 / 36 and "here 2" in two_alone["detail"]
-    four_alone = verdict([0.1] * 6 + [0.1] * 4 + [0.0] * 26)
-    assert not four_alone["passed"] and "here 4" in four_alone["detail"]
-    # two alone, but the reference alone missed one the audited found: 5 allowed, so 4 alone pass
-    assert verdict([0.1] * 5 + [0.0] + [0.1] * 4 + [0.0] * 26)["passed"]
-    assert not verdict([0.1] * 6 + [0.1] * 9 + [0.0] * 21)["passed"]        # the worst minimum's 15
-    # where the reference never misses, the named share alone: 6 of 36 fail, and on a suite of
-    # one scenario, one miss fails
-    assert not with_policy(_gap_frame([0.1] * 6 + [0.0] * 30, [0.0] * 36), policy)[
-        lambda f: f["check"] == POLICY_CHECK]["passed"].any()
-    assert not with_policy(_gap_frame([0.1], [0.0]), policy)[lambda f: f["check"] == POLICY_CHECK]["passed"].any()
+    ref = [0.1] * 6 + [0.0] * 30
+    two_alone = verdict([0.1] * 8 + [0.0] * 28, ref)
+    assert two_alone["passed"] and two_alone["tolerance"] == pytest.approx(6 / 36 + 0.1)
+    assert "2 misses of this solver alone against 0" in two_alone["detail"], two_alone["detail"]
+    four_alone = verdict([0.1] * 10 + [0.0] * 26, ref)
+    assert not four_alone["passed"] and four_alone["tolerance"] == pytest.approx(6 / 36 + 0.05)
+    # the reference alone missed one the audited solver found: four alone against one pass (p 0.19) ...
+    one_each = [0.1] * 5 + [0.0] + [0.1] * 4 + [0.0] * 26
+    assert verdict(one_each, ref)["passed"]
+    # ... but not where the audited answer itself set the best known there (its own win)
+    framed = _with_best_known(_gap_frame(one_each, ref), own_wins={"s5"})
+    assert not verdict(None, None, frame=framed)["passed"]
+    assert not verdict([0.1] * 15 + [0.0] * 21, ref)["passed"]              # the worst minimum's 15
+    # tiny suites: the reference misses one of three, the audited solver all three
+    assert not verdict([0.1] * 3, [0.1, 0.0, 0.0])["passed"]
+    assert not verdict([0.1] * 4 + [0.0] * 6, [0.1] + [0.0] * 9)["passed"]
+    # where the reference never misses, the named share alone: one miss fails a one-scenario audit
+    assert not verdict([0.1], [0.0])["passed"]
+    # a NaN gap of the reference is no miss of its own
+    nan_ref = [float("nan")] * 3 + [0.0] * 17
+    assert not verdict([0.0] * 3 + [0.1] * 8 + [0.0] * 9, nan_ref)["passed"]
+
+
+def test_the_reference_of_another_solvers_tasks_does_not_widen_the_allowed_share():
+    """Review of audit 22, F4: in one frame with two audited solvers, the reference's misses in
+    B's tasks (where B found better minima) widened A's allowance."""
+    policy = GapPolicy(tolerance=1e-3, share=0.15, share_margin=0.05)
+    a = _gap_frame([0.0] * 10 + [0.1] * 10, [0.0] * 20).replace({"solver": {"mine": "A"}})
+    b = _gap_frame([0.0] * 20, [0.1] * 10 + [0.0] * 10).replace({"solver": {"mine": "B"}})
+    b["index"] += 100
+    judged = with_policy(pd.concat([a, b], ignore_index=True), policy)
+    rows = judged[judged["check"] == POLICY_CHECK].set_index("solver")
+    assert not rows.loc["A", "passed"] and rows.loc["A", "tolerance"] == 0.15 and rows.loc["B", "passed"]
 
 
 def test_the_references_unverified_answers_do_not_widen_the_allowed_share():
