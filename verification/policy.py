@@ -5,8 +5,9 @@ may settle for a worse homotopy class now and then. So a scenario's ``gap`` row 
 ``optimality_gap`` and ``closed_loop_gap``) records whether it is within the policy's tolerance,
 but the gate judges those rows together: one ``gap_policy`` row per solver and gap check, on the
 suite, fails when the share of the solver's judged scenarios over the tolerance exceeds
-the allowed share of `GapPolicy` (the named share, the reference's own share and margin, or the
-misses a sign test against the reference's allows). Every other row a gate reads follows the plain pass rule,
+the allowed share of `GapPolicy` (the named share, or the reference's own share and the margin,
+doubled where a sign test finds the audited solver's extra misses chance). Every other row a
+gate reads follows the plain pass rule,
 except the reference's failures: they make a comparison inconclusive (`inconclusive`), are counted
 apart and never fail the audited solver's gate.
 """
@@ -84,8 +85,8 @@ def _discordant(frame: pd.DataFrame, rows: pd.DataFrame, over: pd.DataFrame, ref
     by_index = best.pivot_table(index="index", columns="quantity", values="value", aggfunc="first")
     evidence = set()
     if {"J_best", "J_reference_best"} <= set(by_index.columns):
-        own = by_index["J_best"] < by_index["J_reference_best"]
-        evidence = set(ref_over["scenario"][ref_over["index"].map(~own).fillna(False).astype(bool)])
+        its_own = by_index["J_best"] >= by_index["J_reference_best"]   # NaN (nothing of its own verified): no
+        evidence = set(ref_over["scenario"][ref_over["index"].map(its_own).fillna(False).astype(bool)])
     extra = len(mine - set(ref_over["scenario"]))
     fewer = len((evidence & set(rows["scenario"])) - mine)
     return extra, fewer

@@ -118,8 +118,8 @@ class GapPolicy:
         How much more often than the reference the audited solver may miss (default 0.05).
     discordance_level : float
         The level of that sign test (default 0.1): 2 misses of the audited solver alone against
-        none of the reference alone pass it (p = 0.25), 4 do not (p = 0.0625); 1 turns the
-        doubling off but where neither misses alone. A fixed margin made the gate of a correct
+        none of the reference alone pass it (p = 0.25), 4 do not (p = 0.0625); at 1 only a
+        suite where neither solver misses alone doubles it. A fixed margin made the gate of a correct
         solver a coin toss on suites of a few dozen scenarios (audit 22: on 36 nonlinear ones
         0.05 is 1.8 scenarios, and the paper solver failed on 3 seeds of 12 by two scenarios
         more than IPOPT); bounded at twice the margin, small suites and a solver's own better
@@ -182,8 +182,8 @@ MAXIMA = {"timing.repeats": 1000, "timing.perturbation": 1.0, "limits.solve_time
           "limits.import_time_s": 1e6, "limits.memory_gib": 65536.0, "limits.processes": 1_000_000,
           "gap_policy.max_starts": 1024, "gap_policy.search_time_s": 1e6,
           # shares of scenarios or repeats: above 1 they allow more than all (audit 12)
-          "tolerances.late_share": 1.0, "gap_policy.share": 1.0, "gap_policy.share_margin": 1.0, "gap_policy.discordance_level": 1.0,
-          "gap_policy.inconclusive_share": 1.0}
+          "tolerances.late_share": 1.0, "gap_policy.share": 1.0, "gap_policy.share_margin": 1.0,
+          "gap_policy.inconclusive_share": 1.0, "gap_policy.discordance_level": 1.0}
 # The settings that judge (as `non_defaults` names them): a config that changes them changes what a PASS means.
 # The solve time limit too: a limit that stops the reference makes its rows inconclusive and its
 # answers no candidates of the best known, so the audited solver's own answer sets J_best (audit 14, F5).

@@ -244,6 +244,10 @@ def test_the_margin_doubles_where_a_sign_test_finds_the_extra_misses_chance():
     assert not verdict([0.1] * 4 + [0.0] * 6, [0.1] + [0.0] * 9)["passed"]
     # where the reference never misses, the named share alone: one miss fails a one-scenario audit
     assert not verdict([0.1], [0.0])["passed"]
+    # nor where the reference's own search verified nothing (J_reference_best NaN)
+    framed = _with_best_known(_gap_frame(one_each, ref))
+    framed.loc[(framed["quantity"] == "J_reference_best") & (framed["scenario"] == "s5"), "value"] = float("nan")
+    assert not verdict(None, None, frame=framed)["passed"]
     # a NaN gap of the reference is no miss of its own
     nan_ref = [float("nan")] * 3 + [0.0] * 17
     assert not verdict([0.0] * 3 + [0.1] * 8 + [0.0] * 9, nan_ref)["passed"]
