@@ -8,6 +8,8 @@ when it lowers J: the cost never increases and the current iterate is always the
 """
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 from numba import njit
 
@@ -160,6 +162,7 @@ def flat_views(u, u_prev, gamma, gamma_prev, direction):
             borrow(direction, 0, (n,)))
 
 
+@functools.cache   # every solve asks; the arithmetic in Python costs ~3,000 instructions, the lookup ~500
 def workspace_size(K: int, m: int, n: int, pairs: int) -> int:
     """float64 count of the work buffer both iterations carve their arrays from (`_workspace`):
     lam and the trial states (K+1, n) each, seven (K, m) arrays, and the variable-metric memory

@@ -351,7 +351,6 @@ def _warm_start(scenario: Scenario, warm_start) -> np.ndarray:
 # (entry point, tag, p, n, m) -> the compiled entry point's own wrapper: what numba's dispatcher
 # would choose for those arguments, called without typing them again (`_entry`)
 _ENTRIES: dict[tuple, object] = {}
-_WORKSPACE_SIZES: dict[tuple, int] = {}   # (K, m, n, pairs) -> alg.workspace_size
 
 
 def _entry(dispatcher, key: tuple, args: tuple):
@@ -387,10 +386,7 @@ def _run(scenario: Scenario, options: PaperSolverOptions, warm_start, tag) -> So
     else:
         history = _NO_HISTORIES
     head, tail = options._kernel_options
-    size = _WORKSPACE_SIZES.get((K, m, n, tail[0]))
-    if size is None:
-        size = _WORKSPACE_SIZES[K, m, n, tail[0]] = alg.workspace_size(K, m, n, tail[0])
-    work = np.empty(size)  # the iteration's arrays, held here for the call
+    work = np.empty(alg.workspace_size(K, m, n, tail[0]))  # the iteration's arrays, held here for the call
     dispatcher = alg.solve_fast_packed if options.line_search == "fast" else alg.solve_faithful_packed
     args = (tag, packed, u, x, work, cold, *head, options.restart_period(m * K), *tail, deadline, *history)
     key = (dispatcher, tag, p, n, m)
