@@ -173,15 +173,14 @@ def agreement(audited, ref, m_audited: dict, m_ref: dict, tol: Tolerances, solve
     ok_r, why_r = _plan_verdict(ocp_r, pb, tol)
     J_a, J_r = evaluate_cost(ocp_a, pa.u), evaluate_cost(ocp_r, pb.u)
     if ok_a and ok_r and solve is not None:   # cross starts, as in the open-loop agreement
-        ocp = ocp_a
-        stays, change, why = _stays(ocp, J_a, solve(reference, ocp, warm_start=primal_dual_start(ocp, pa.u)), tol)
+        stays, change, why = _stays(ocp_a, J_a, solve(reference, ocp_a, warm_start=primal_dual_start(ocp_a, pa.u)),
+                                    tol)
         out.add("cross_reference_from_audited", change if stays else abs(change), tol.stay_cost_rtol,
                 detail=why or f"relative cost change {change:+.3e} of the reference ({reference}) started at the audited plan")
         if not stays:
             ok_a, ok_r = (False, ok_r) if change < 0 else (ok_a, False)
         if audited_restart is not None and ok_a and ok_r:
-            ocp = ocp_r
-            stays, change, why = _stays(ocp, J_r, solve(audited_restart, ocp, warm_start=pb.u), tol)
+            stays, change, why = _stays(ocp_r, J_r, solve(audited_restart, ocp_r, warm_start=pb.u), tol)
             out.add("cross_audited_from_reference", change if stays else abs(change), tol.stay_cost_rtol,
                     detail=why or f"relative cost change {change:+.3e} of the audited controller ({audited_restart}) "
                                   "started at the reference's plan")

@@ -119,9 +119,6 @@ def policy_rows(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipopt"
             ref = gaps[(gaps["check"] == check) & _of_reference(gaps, reference) & gaps["scenario"].isin(verified)
                        & gaps["index"].isin(rows["index"])]   # this solver's tasks only (review of audit 22)
             ref_share = _share_over(ref["value"], tolerance)
-            if math.isfinite(ref_share) and ref_share + policy.share_margin > allowed:
-                allowed = ref_share + policy.share_margin
-                why = f"the reference's own share {ref_share:.3g} + margin {policy.share_margin:g}"
             # The margin is a share, and on a suite of a few dozen scenarios the misses are counts
             # with a count's noise (audit 22: on 36 nonlinear scenarios 0.05 was 1.8 of them, and
             # the correct paper solver failed on 3 seeds of 12 with two more than IPOPT). Paired
@@ -130,14 +127,17 @@ def policy_rows(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipopt"
             # the margin doubles, never more.
             extra, fewer = _discordant(frame, rows, over, ref, tolerance)
             p = sign_test_p(extra, fewer)
-            if math.isfinite(ref_share) and p >= policy.discordance_level \
-                    and ref_share + 2 * policy.share_margin > allowed:
-                allowed = ref_share + 2 * policy.share_margin
+            chance = p >= policy.discordance_level
+            margin = 2 * policy.share_margin if chance else policy.share_margin
+            paired = f"{extra} misses of this solver alone against {fewer} of the reference alone"
+            if math.isfinite(ref_share) and ref_share + margin > allowed:
+                allowed = ref_share + margin
                 why = (f"the reference's own share {ref_share:.3g} + twice the margin {policy.share_margin:g}: "
-                       f"{extra} misses of this solver alone against {fewer} of the reference alone, sign test "
-                       f"p = {p:.3g} >= {policy.discordance_level:g}")
+                       f"{paired}, sign test p = {p:.3g} >= {policy.discordance_level:g}" if chance else
+                       f"the reference's own share {ref_share:.3g} + margin {policy.share_margin:g} ({paired}, "
+                       f"p = {p:.3g})")
             elif math.isfinite(ref_share):
-                why += f" ({extra} misses of this solver alone against {fewer} of the reference alone, p = {p:.3g})"
+                why += f" ({paired}, p = {p:.3g})"
         names = ", ".join(f"{s} ({v:+.3g})" for s, v in zip(over["scenario"], over["value"]))
         out.append(make_row(info, solver=solver, role="suite", check=POLICY_CHECK, quantity=f"{check}_share", value=share,
                             tolerance=allowed, passed=share <= allowed,
