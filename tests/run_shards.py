@@ -37,17 +37,18 @@ ROOT = Path(__file__).resolve().parent.parent
 # calls, setups, teardowns; only the relative sizes matter. A fresh clone compiles what a used checkout has
 # cached: tests/paper_solver/test_models.py registers a model at run time and compiles its kernels there (53 s;
 # 0.5 s cached). The previous weights, measured in a cached checkout (session 15), dealt 265 s against
-# 221 s in this run's units; these deal 243 against 244.
+# 221 s in this run's units; these deal 243 against 244. Session 17 cut two Dask tests and two store tests
+# to the chunks they need (test_dask_executor 61 -> 30, test_store 37.5 -> 21, scaled from a loaded run).
 WEIGHTS = {
-    "tests/verification/test_dask_executor.py": 61.4,
     "tests/paper_solver/test_models.py": 53.3,
     "tests/verification/test_ci_gating.py": 38.4,
-    "tests/verification/test_store.py": 37.5,
     "tests/verification/test_fault_catalogue.py": 31.0,
+    "tests/verification/test_dask_executor.py": 30.0,
     "tests/verification/test_cli.py": 30.0,
     "tests/verification/test_plugin_process.py": 30.0,
     "tests/paper_solver/test_compile_fixes.py": 25.6,
     "tests/verification/test_verdict.py": 21.2,
+    "tests/verification/test_store.py": 21.0,
     "tests/test_run_shards.py": 14.7,
     "tests/verification/test_ci_recipes.py": 14.0,
     "tests/verification/test_closed_loop_checks.py": 12.8,

@@ -1,6 +1,7 @@
 """The executors: a two-worker Dask LocalCluster gives the local executor's rows, and a worker
 that dies during a run (Dask or the local pool) costs a retry, never a row."""
 import functools
+import json
 import os
 import signal
 import time
@@ -29,14 +30,30 @@ def _paper_tasks(n: int) -> list:
             for i, (family, s) in enumerate(suite_scenarios("paper")[:n])]
 
 
+CHUNKS_RUN = 2   # of the paper suite's five chunks of 3: both workers busy, a third of the suite's time
+
+
+def _rows_of_the_reference(frame, paper_reference):
+    """Whether `frame`, the rows of `CHUNKS_RUN` chunks of 3, holds exactly the local executor's
+    rows of its scenarios: none lost, none twice, the same values (the times aside)."""
+    ran = frame[frame["scenario"] != SUITE]
+    assert not frame.duplicated(KEY).any() and ran["index"].nunique() == 3 * CHUNKS_RUN
+    reference = paper_reference[1]
+    reference = reference[reference["index"].isin(ran["index"]) & (reference["scenario"] != SUITE)]
+    pd.testing.assert_frame_equal(comparable(ran.sort_values(KEY)), comparable(reference.sort_values(KEY)))
+    return True
+
+
 def test_a_local_dask_cluster_gives_the_rows_of_the_local_executor(tmp_path, fast_config_file, paper_reference):
     out = tmp_path / "dask"
     assert main(["run", "--no-plots", "--suite", "paper", "--out", str(out), "--executor", "dask", "--jobs", "2",
-                 "--chunk-size", "3", "--config", fast_config_file]) == 0
+                 "--chunk-size", "3", "--max-chunks", str(CHUNKS_RUN), "--config", fast_config_file]) == 0  # `run`: no gate
     frame = read_rows(out)
-    assert not frame.duplicated(KEY).any()
-    pd.testing.assert_frame_equal(comparable(frame), comparable(paper_reference[1]))
-    assert (out / "trajectories.json").read_text() == (paper_reference[0] / "trajectories.json").read_text()
+    assert _rows_of_the_reference(frame, paper_reference)
+    trajectories = json.loads((out / "trajectories.json").read_text())
+    reference = json.loads((paper_reference[0] / "trajectories.json").read_text())
+    assert set(trajectories) == set(frame.loc[frame["scenario"] != SUITE, "scenario"])
+    assert trajectories == {name: reference[name] for name in trajectories}
 
 
 @pytest.fixture(scope="module")
@@ -54,13 +71,12 @@ def test_a_killed_dask_worker_costs_a_retry_not_a_row(tmp_path, cluster, fast_co
     out = tmp_path / "sweep"
     try:
         assert main(["gate", "--no-plots", "--suite", "paper", "--out", str(out), "--executor", "dask",
-                     "--scheduler", local.scheduler_address, "--chunk-size", "3", "--config", fast_config_file]) == 0
+                     "--scheduler", local.scheduler_address, "--chunk-size", "3", "--max-chunks", str(CHUNKS_RUN),
+                     "--config", fast_config_file]) == 1   # INCOMPLETE: the chunks it was not asked to run
     finally:
         client.unregister_worker_plugin("kill-first-chunk")
     assert marker.exists()                      # a worker did die, during the run
-    frame = read_rows(out)
-    assert not frame.duplicated(KEY).any()
-    pd.testing.assert_frame_equal(comparable(frame), comparable(paper_reference[1]))
+    assert _rows_of_the_reference(read_rows(out), paper_reference)   # its chunk ran again, whole
 
 
 def test_a_dead_local_worker_is_replaced_and_its_chunk_run_again(tmp_path, fast_config_file, paper_reference):

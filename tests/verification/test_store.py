@@ -170,21 +170,23 @@ def test_a_part_changed_on_disk_during_the_run_fails_the_run(tmp_path, fast_conf
     # the digests still catch it
     monkeypatch.setenv("TAMPER_OUT", str(tmp_path))
     monkeypatch.setenv("OCP_VERIFY_PLUGIN_WRITABLE", str(tmp_path))
+    # two chunks of one scenario: the plugin rewrites the first chunk's part during the second
     code = main(["audit", "--no-plots", "--solver", "tests.verification.plugins:tampers", "--suite", "paper",
-                 "--out", str(tmp_path), "--jobs", "1", "--chunk-size", "7", "--config", fast_config_file])
+                 "--out", str(tmp_path), "--jobs", "1", "--chunk-size", "1", "--max-chunks", "2",
+                 "--config", fast_config_file])
     err = capsys.readouterr().err
     assert code == 1 and "changed on disk after this run wrote it (not by the verifier)" in err
-    assert "chunk-00000" in err
+    assert "chunk-00000" in err and "INCOMPLETE" not in err   # the tampering is the verdict, not the stop
 
 
 def test_a_resumed_sweep_checks_the_parts_it_found_too(tmp_path, fast_config_file, monkeypatch, capsys):
     # the first run stops after one chunk; the resumed one audits a plugin that rewrites that
     # chunk's part during the sweep: the digest taken when the sweep reopened catches it
     args = ["audit", "--no-plots", "--suite", "paper", "--family", "paper", "--out", str(tmp_path), "--jobs", "1",
-            "--chunk-size", "7", "--config", fast_config_file]
+            "--chunk-size", "1", "--max-chunks", "1", "--config", fast_config_file]   # one scenario per run
     monkeypatch.setenv("TAMPER_OUT", str(tmp_path))
     monkeypatch.setenv("OCP_VERIFY_PLUGIN_WRITABLE", str(tmp_path))   # as without Landlock
-    assert main(args + ["--solver", "tests.verification.plugins:tampers", "--max-chunks", "1"]) == 1   # INCOMPLETE
+    assert main(args + ["--solver", "tests.verification.plugins:tampers"]) == 1   # INCOMPLETE
     capsys.readouterr()
     code = main(args + ["--solver", "tests.verification.plugins:tampers", "--resume"])
     err = capsys.readouterr().err
