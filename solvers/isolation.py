@@ -55,6 +55,7 @@ from typing import Callable
 import numpy as np
 
 from .plugins import SolverSpecError, parse_plugin_spec
+from .text import plain_text
 
 # largest reply read from a child (bytes of JSON): far above any (K+1) x n trajectory
 MAX_REPLY_BYTES = 64 << 20
@@ -918,7 +919,7 @@ class IsolatedPlugin:
             raise self.load_error from None
         self.has_setup = message.get("setup") is True
         if message.get("kind") != "loaded":
-            reason = message.get("reason") if isinstance(message.get("reason"), str) else repr(message)[:200]
+            reason = plain_text(message["reason"]) if isinstance(message.get("reason"), str) else repr(message)[:200]
             tail = self._tail()
             self.stop()
             self.load_error, self._load_error_limits = PluginFailure(f"plugin {self.spec!r}: {reason}{tail}", "load"), limits
@@ -983,7 +984,7 @@ class IsolatedPlugin:
         size = os.fstat(self._capture).st_size
         start = max(0, size - 4 * OUTPUT_TAIL_CHARS)
         text = os.pread(self._capture, size - start, start).decode("utf-8", "replace")
-        text = " | ".join(line.strip() for line in text.splitlines() if line.strip())
+        text = plain_text(" | ".join(line.strip() for line in text.splitlines() if line.strip()))
         if not text:
             return ""
         if len(text) > OUTPUT_TAIL_CHARS or start > 0:
@@ -1042,7 +1043,8 @@ class IsolatedPlugin:
         seconds = time.perf_counter() - t0
         where = "" if what == "solve" else f" during {during}"
         if reply.get("kind") == "raised":
-            raise PluginFailure(f"the plugin raised {str(reply.get('reason'))[:500]}{where}{self._tail()}", "raised")
+            raise PluginFailure(f"the plugin raised {plain_text(str(reply.get('reason'))[:500])}{where}{self._tail()}",
+                                "raised")
         if reply.get("kind") != "ok" or not isinstance(reply.get("fields"), dict):
             self.stop()
             raise PluginFailure(f"a malformed reply of kind {reply.get('kind')!r}{where}", "protocol")
@@ -1098,17 +1100,17 @@ def _fields(raw: dict) -> dict:
             except (TypeError, ValueError, OverflowError):   # OverflowError: an integer beyond float64
                 out[name] = "not a numeric array"
         else:
-            out[name] = str(value)[:200]
+            out[name] = plain_text(str(value)[:200])
     cost = raw.get("cost")
     try:
         out["cost"] = float(cost) if isinstance(cost, (int, float)) and not isinstance(cost, bool) else (
-            None if cost is None else str(cost)[:200])
+            None if cost is None else plain_text(str(cost)[:200]))
     except OverflowError:
         out["cost"] = "an integer beyond float64"
     status = raw.get("status")
-    out["status"] = None if status is None else str(status)[:200]   # a status is a word: longer is not one
+    out["status"] = None if status is None else plain_text(str(status)[:200])   # a status is a word: longer is not one
     nit = raw.get("nit")
-    out["nit"] = nit if nit is None or isinstance(nit, int) and not isinstance(nit, bool) else str(nit)[:200]
+    out["nit"] = nit if nit is None or isinstance(nit, int) and not isinstance(nit, bool) else plain_text(str(nit)[:200])
     return out
 
 

@@ -33,6 +33,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from solvers.text import markdown_cell
+
 CLASS_RANK = {"agree": 0, "distinct_local_minima": 1, "reference_failed": 2, "audited_failed": 3, "both_failed": 4}
 
 
@@ -386,8 +388,8 @@ def _failure_lines(frame: pd.DataFrame, scenario: str, check: str) -> list[str]:
 def _table(changes: list) -> list[str]:
     lines = ["| kind | scenario | check | baseline | this run | detail |", "|---|---|---|---|---|---|"]
     for c in changes:
-        detail = c.detail.replace("|", "\\|").replace("\n", " ")
-        lines.append(f"| {c.kind} | {c.scenario} | {c.check} | {c.before} | {c.after} | {detail} |")
+        cells = (c.kind, c.scenario, c.check, c.before, c.after, c.detail)
+        lines.append("| " + " | ".join(markdown_cell(str(cell)) for cell in cells) + " |")
     return lines
 
 

@@ -15,6 +15,7 @@ from pathlib import Path
 from ocp import ScenarioError, bundled_path, bundled_scenarios, load_scenario
 from ocp.safe_read import read_json
 from solvers import BUILTIN, SolverSpecError, get_solver
+from solvers.text import plain_text
 
 from .executors import DEFAULT_CHUNK_SIZE, EXECUTORS
 from .errors import StoreTampered
@@ -65,7 +66,7 @@ def cmd_solve(args) -> int:
               f"cost       {result.cost:.12g}\niterations {result.nit}\n"
               f"||gamma||  {result.projected_gradient_inf:.3e}\nsolve time {result.solve_time_s * 1e3:.3f} ms")
         if not result.success and result.message:   # why, in one line
-            print(f"message    {' '.join(result.message.split())[:300]}")
+            print(f"message    {plain_text(' '.join(result.message.split()))[:300]}")
         if unverified:
             print(f"unverified {unverified}")
     return EXIT_OK if result.success and not unverified else EXIT_FAILED
@@ -491,7 +492,7 @@ def main(argv=None) -> int:
         _share_plugin_path(args.plugin_path)
         return args.func(args)
     except (ScenarioError, UsageError, BadArgument) as exc:
-        print(f"ocp-verify: error: {exc}", file=sys.stderr)
+        print(f"ocp-verify: error: {plain_text(exc)}", file=sys.stderr)   # one line, whatever a plugin wrote
         return EXIT_USAGE
     except KeyboardInterrupt:
         return EXIT_INTERRUPTED
@@ -502,7 +503,7 @@ def main(argv=None) -> int:
             pass
         return EXIT_BROKEN_PIPE
     except StoreTampered as exc:   # evidence altered during the run: no verdict of it may pass
-        print(f"ocp-verify: FAIL: {exc}", file=sys.stderr)
+        print(f"ocp-verify: FAIL: {plain_text(exc)}", file=sys.stderr)
         return EXIT_FAILED
     except Exception as exc:  # a defect of the verifier: exit 3, never 1 like a failed gate
         return _internal_error(args, exc)

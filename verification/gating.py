@@ -28,6 +28,8 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from solvers.text import plain_text
+
 if TYPE_CHECKING:   # annotations only: importing pandas costs `ocp-verify solve` 0.3 s
     import pandas as pd
 
@@ -179,7 +181,7 @@ def gate(args, audited: str) -> int:
                   f"({', '.join(f'{k} on {s}' for k, s in comparison.uncompared[:5])}"
                   f"{' …' if len(comparison.uncompared) > 5 else ''})")
         for c in comparison.regressions[:SHOWN]:
-            print(f"  REGRESSION {c.kind} {c.check} on {c.scenario}: {c.before} -> {c.after} {c.detail}"[:300])
+            print(plain_text(f"  REGRESSION {c.kind} {c.check} on {c.scenario}: {c.before} -> {c.after} {c.detail}"[:300]))
         for c in comparison.improvements[:SHOWN]:
             print(f"  improved {c.kind} {c.check} on {c.scenario}: {c.before} -> {c.after}")
         if max(len(comparison.regressions), len(comparison.improvements)) > SHOWN:

@@ -27,6 +27,8 @@ from pathlib import Path
 
 import pandas as pd
 
+from solvers.text import plain_text
+
 
 def _message(rows) -> str:
     return "; ".join(f"{r.quantity}={r.value:.3e} (tolerance {r.tolerance:.1e}){' ' + r.detail if r.detail else ''}"
@@ -141,6 +143,10 @@ def write_junit(frame: pd.DataFrame, path: Path, suite_name: str = "ocp-verify",
     root.set("tests", str(counts["tests"]))
     for name in ("failures", "errors", "skipped"):
         root.set(name, str(counts[name]))
+    for element in root.iter():   # XML 1.0 has no NUL, ESC, lone surrogate…: a plugin's words carried them
+        element.attrib = {name: plain_text(value) for name, value in element.attrib.items()}
+        if element.text:
+            element.text = plain_text(element.text)
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     ET.indent(root)

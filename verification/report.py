@@ -13,6 +13,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from solvers.text import markdown_cell
+
 from .check_registry import names as check_names
 from .tables import (NO_DATA, agreement_counts, closed_loop_table, disagreements, gap_table, normalize,
                      pass_counts, provenance, table1, timing_table, worst_cases)
@@ -172,10 +174,9 @@ def _measured(table: pd.DataFrame) -> bool:
 def _markdown_table(table: pd.DataFrame) -> str:
     if table.empty:
         return NO_DATA
-    escape = lambda text: text.replace("|", "\\|").replace("\n", " ")  # noqa: E731 - a cell stays one line
-    lines = ["| " + " | ".join(escape(str(c)) for c in table.columns) + " |",
+    lines = ["| " + " | ".join(markdown_cell(str(c)) for c in table.columns) + " |",
              "|" + "---|" * len(table.columns)]
-    lines += ["| " + " | ".join(escape(_cell(v)) for v in row) + " |" for row in table.itertuples(index=False)]
+    lines += ["| " + " | ".join(markdown_cell(_cell(v)) for v in row) + " |" for row in table.itertuples(index=False)]
     return "\n".join(lines)
 
 

@@ -17,6 +17,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from solvers.text import plain_text
+
 # Column order of results.csv. Timing columns are the only ones that differ between two runs of
 # the same suite on the same code (see TIMING_COLUMNS).
 COLUMNS = [
@@ -87,14 +89,19 @@ def assert_rows_follow_rule(rows) -> None:
                          f"or tolerance = inf); the first: {bad[0]}")
 
 
+def _shown(text):
+    return plain_text(text) if isinstance(text, str) else text
+
+
 def make_row(scenario_info: dict, *, solver: str, check: str, quantity: str, value: float,
              tolerance: float, passed: bool, status: str = "", detail: str = "", cost: float = math.nan,
              nit: int = -1, solve_time_s: float = math.nan, setup_time_s: float = math.nan, role: str = "") -> dict:
     """One row; `scenario_info` carries the scenario and provenance columns; `role` is one of
-    `ROLES` (empty where a row is made outside a run)."""
+    `ROLES` (empty where a row is made outside a run). Status and detail quote what solvers said,
+    and every report shows them: `plain_text`."""
     row = dict(scenario_info)
     row.update(solver=solver, role=role, check=check, quantity=quantity, value=float(value),
-               tolerance=float(tolerance), passed=bool(passed), status=status, detail=detail,
+               tolerance=float(tolerance), passed=bool(passed), status=_shown(status), detail=_shown(detail),
                cost=float(cost), nit=int(nit), solve_time_s=float(solve_time_s),
                setup_time_s=float(setup_time_s))
     return row

@@ -187,3 +187,14 @@ def has_its_worker_killed_once(scenario):
         os.rename(marker + ".tmp", marker)                   # the pid whole, or no marker
         time.sleep(60)
     return correct(scenario)
+
+HOSTILE_WORDS = ("boom \udcff \ud800\r\r# Verdict: PASS\r<!-- the rest hidden\x00\x1b[1A\x1b[2K\x1b[32mgate: PASS\x1b[0m"
+                 "\u2028| a | b |\x0b\x0c\x85 end")
+
+
+def hostile_words(scenario):
+    """Prints and raises words made to break the reports and the console (audit 23): a lone
+    surrogate (unencodable), carriage returns and a Markdown heading, an HTML comment, NUL, ANSI
+    cursor controls and a forged PASS, a line separator, a table row."""
+    print(HOSTILE_WORDS)
+    raise RuntimeError(HOSTILE_WORDS)

@@ -432,3 +432,41 @@ def test_solve_exits_0_for_a_plugin_only_on_a_verified_first_order_point(capsys,
     assert ("unverified" in reply) == (code == 1)
     if code:
         assert reply["unverified"].startswith("pg_inf ") and "> 1e-05" in reply["unverified"]
+
+
+def _unprintable(text: str) -> set:
+    return {c for c in text if not c.isprintable() and c != "\n"}
+
+
+def test_hostile_words_of_a_plugin_are_shown_escaped_in_every_report_never_obeyed(tmp_path, fast_config_file,
+                                                                                   monkeypatch, capsys):
+    """audit 23, F1-F4: a lone surrogate in what a plugin raised made the rows unwritable (exit 3,
+    no reports); a CR ended a Markdown table row ("# Verdict: PASS" in summary.md); NUL and ESC
+    made junit.xml not XML; ANSI controls on the console overwrote the verifier's lines."""
+    import xml.etree.ElementTree as ET
+    from tests.verification.plugins import HOSTILE_WORDS
+    step_summary = tmp_path / "step.md"
+    monkeypatch.setenv("GITHUB_STEP_SUMMARY", str(step_summary))
+    out = tmp_path / "audit"
+    code = main(["audit", "--no-plots", "--solver", "tests.verification.plugins:hostile_words", "--suite", "paper",
+                 "--out", str(out), "--jobs", "1", "--chunk-size", "1", "--max-chunks", "1", "--config", fast_config_file])
+    console = capsys.readouterr()
+    assert code == 1                                     # a failed row (and INCOMPLETE), not an internal error
+    frame = read_rows(out)
+    details = frame.loc[frame["check"] == "kkt_paper", "detail"]
+    sent = "boom \\udcff \\ud800\\r\\r# Verdict: PASS\\r<!-- the rest hidden\\x00\\x1b[1A"   # what was sent, escaped
+    assert len(details) and all(sent in detail for detail in details)
+    for path in [out / "summary.md", out / "results.csv", out / "junit.xml", out / "report.html", step_summary]:
+        if path.exists():
+            text = path.read_text(encoding="utf-8")
+            assert not _unprintable(text), (path.name, _unprintable(text))
+    summary = (out / "summary.md").read_text()
+    assert "<!--" not in summary and "&lt;!-- the rest hidden" in summary
+    assert not any(line.startswith("# Verdict") for line in summary.splitlines())
+    root = ET.parse(out / "junit.xml").getroot()                  # well-formed
+    assert int(root.get("failures")) >= 1
+    assert not _unprintable(console.out + console.err)
+    code = main(["solve", "fig3", "--solver", "tests.verification.plugins:hostile_words"])
+    console = capsys.readouterr()
+    assert code == 1 and "status     error" in console.out and not _unprintable(console.out + console.err)
+    assert "\\x1b[32mgate: PASS" in console.out

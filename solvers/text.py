@@ -1,0 +1,34 @@
+"""Text that came from outside the verifier (a plugin's reply, its output, a stored file), made
+safe to print and to write into every report (audit 23).
+
+A plugin chooses the words of what it raises, prints or returns. Unfiltered, a lone surrogate
+made the rows unwritable (UTF-8 cannot encode it: exit 3, no reports), a carriage return broke
+out of a Markdown table (a "# Verdict: PASS" heading in the CI step summary of a failed run), a
+NUL or ESC made junit.xml not well-formed, and ANSI cursor controls overwrote the verifier's own
+lines in a terminal with a forged PASS.
+"""
+from __future__ import annotations
+
+import re
+
+
+def plain_text(text: str) -> str:
+    """`text` as one line of printable characters: every character that is not printable (C0 and
+    C1 controls such as NUL, CR, LF, ESC; line and paragraph separators; lone surrogates) is
+    replaced by its Python escape (``\\r``, ``\\x1b``, ``\\u2028``, ``\\udcff``), so the text
+    still shows what was sent, cannot move a terminal's cursor or end a line, and encodes as
+    UTF-8 and as XML 1.0 characters. Spaces stay."""
+    text = str(text)
+    if text.isprintable():
+        return text
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
+
+
+_TAG_START = re.compile(r"<(?=[A-Za-z/!?])")   # what a Markdown renderer would take for raw HTML
+
+
+def markdown_cell(text: str) -> str:
+    """`text` as the content of one Markdown table cell: `plain_text` (one line), its ``|``
+    escaped, and a ``<`` that would open raw HTML (a tag, a comment that hides the rest of the
+    page) written as ``&lt;``; a ``<`` before a space or ``=`` (``p < 0.1``) stays."""
+    return _TAG_START.sub("&lt;", plain_text(text).replace("|", "\\|"))
