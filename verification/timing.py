@@ -9,22 +9,48 @@ from dataclasses import replace
 import numpy as np
 
 from ocp import Scenario, SolveResult
+from ocp.models import get_model
 
 from . import checks
 
 
+# Parameters move relative to their size by up to this times `size` (0.2 x 0.05: 1 %), angles by up
+# to this many radians times `size`: changes far below what alters a problem's structure or difficulty.
+_RELATIVE, _ANGLE = 0.2, 0.2
+
+
 def perturbed_copy(scenario: Scenario, rng: np.random.Generator, size: float) -> Scenario:
-    """A copy of `scenario` with x(0) moved by up to `size` times one step at full control and
-    every obstacle centre by up to `size` times its smallest radius (uniform, per coordinate):
-    a new OCP of the same structure, whose answer a memo of the original cannot give."""
-    v = scenario.vehicle
+    """A copy of `scenario` that is a new OCP of the same structure, whose answer a memo of the
+    original cannot give: x(0) moved by up to `size` times one step at full control, every
+    obstacle centre by up to `size` times its smallest radius (uniform, per coordinate), and the
+    numbers the answer depends on where x(0) does not matter (audit 23: on an obstacle-free
+    Mission 1 the optimum ignores the position, and a memo keyed on the rest answered every copy):
+    the initial speeds by up to `size` times one step at full control (v(0), speed(0)), the heading
+    θ(0) by up to `_ANGLE` `size` rad, the desired speed by up to `_RELATIVE` `size` of itself, and
+    the control box shrunk on each side by up to `_RELATIVE` `size` / 2 of its width (inside every
+    valid box, and the answer moves wherever a bound is active)."""
+    v, mission = scenario.vehicle, scenario.mission
     reach = size * scenario.dt * max(1e-9, float(np.max(np.abs(np.concatenate([v.u_min, v.u_max])))))
-    x0 = tuple(float(c) for c in np.asarray(v.x0) + rng.uniform(-reach, reach, scenario.p))
+    moved = lambda values: tuple(float(c) for c in np.asarray(values, float) + rng.uniform(-reach, reach, len(values)))  # noqa: E731
+    x0 = moved(v.x0)
     obstacles = tuple(o if o.is_wall else replace(
         o, center=tuple(float(c) for c in np.asarray(o.center)
                         + rng.uniform(-1, 1, scenario.p) * size * min(o.radii)))
         for o in scenario.obstacles)
-    return scenario.replace(vehicle=replace(v, x0=x0), obstacles=obstacles)
+    changes, takes = dict(x0=x0), get_model(v.model).vehicle_keys   # the initial state the model has
+    if "v0" in takes:
+        changes["v0"] = moved(v.v0 if v.v0 is not None else (0.0,) * scenario.p)   # default: at rest
+    if "speed0" in takes:
+        changes["speed0"] = moved((v.speed0 or 0.0,))[0]
+    if "heading0" in takes:
+        changes["heading0"] = float((v.heading0 or 0.0) + rng.uniform(-1, 1) * _ANGLE * size)
+    lower, upper = np.asarray(v.u_min, float), np.asarray(v.u_max, float)
+    width = upper - lower
+    changes["u_min"] = tuple(float(c) for c in lower + rng.uniform(0, 0.5, len(lower)) * _RELATIVE * size * width)
+    changes["u_max"] = tuple(float(c) for c in upper - rng.uniform(0, 0.5, len(upper)) * _RELATIVE * size * width)
+    if mission.desired_speed:
+        mission = replace(mission, desired_speed=float(mission.desired_speed * (1 + rng.uniform(-1, 1) * _RELATIVE * size)))
+    return scenario.replace(vehicle=replace(v, **changes), mission=mission, obstacles=obstacles)
 
 
 def timing(task, name: str, solve, first: SolveResult) -> checks.CheckOutcome:

@@ -165,7 +165,9 @@ class Config:
         run time (`timing.timing`).
     timing_perturbation : float
         Size of those perturbations: x(0) moves by up to this times the distance of one step at
-        full control, each obstacle centre by up to this times its smallest radius (default 0.05).
+        full control, each obstacle centre by up to this times its smallest radius, and the
+        initial speeds, heading, desired speed and control box by amounts in proportion
+        (`timing.perturbed_copy`; default 0.05).
     """
 
     tolerances: Tolerances = Tolerances()

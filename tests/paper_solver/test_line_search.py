@@ -112,11 +112,23 @@ def test_a_first_trial_too_short_for_J_to_resolve_grows_instead_of_failing(name,
     np.testing.assert_allclose(r.cost, solve(s).cost, rtol=1e-6)
 
 
+def _copy_of_session_14(scenario, rng, size):
+    """The perturbed copy `verification.timing.perturbed_copy` made until audit 23 (x(0) and the
+    obstacle centres only), which these seeds were found with: the problems stay those that failed."""
+    from dataclasses import replace
+    v = scenario.vehicle
+    reach = size * scenario.dt * max(1e-9, float(np.max(np.abs(np.concatenate([v.u_min, v.u_max])))))
+    x0 = tuple(float(c) for c in np.asarray(v.x0) + rng.uniform(-reach, reach, scenario.p))
+    obstacles = tuple(o if o.is_wall else replace(
+        o, center=tuple(float(c) for c in np.asarray(o.center) + rng.uniform(-1, 1, scenario.p) * size * min(o.radii)))
+        for o in scenario.obstacles)
+    return scenario.replace(vehicle=replace(v, x0=x0), obstacles=obstacles)
+
+
 def test_the_perturbed_copy_where_the_fast_search_failed_converges():
     from verification.families import suite_scenarios
-    from verification.timing import perturbed_copy
     s = dict((s.name, s) for _, s in suite_scenarios("default", families=["nonlinear"]))["nl-bicycle-011"]
-    copy = perturbed_copy(s, np.random.default_rng(4579844762937604264), 0.05)   # its seed in the timing row
+    copy = _copy_of_session_14(s, np.random.default_rng(4579844762937604264), 0.05)   # its seed in the timing row
     r = solve(copy)
     assert r.status == "converged" and r.projected_gradient_inf <= 1e-5
     np.testing.assert_allclose(r.cost, solve(copy, options=FAITHFUL).cost, rtol=1e-6)
@@ -130,10 +142,9 @@ def test_near_the_minimum_of_a_large_cost_the_slope_decides_where_J_cannot(seed)
     only, the same directions) converges there. With the slope test alone where J cannot tell
     (approximate Wolfe), the fast search converges to the same minimum, J never rising."""
     from verification.families import suite_scenarios
-    from verification.timing import perturbed_copy
     from verification.tolerances import Config
     s = dict((s.name, s) for _, s in suite_scenarios("full", families=["3d"]))["3d-215"]
-    copy = perturbed_copy(s, np.random.default_rng(seed), Config().timing_perturbation)
+    copy = _copy_of_session_14(s, np.random.default_rng(seed), Config().timing_perturbation)
     r = solve(copy, options=PaperSolverOptions(record_history=True))
     assert r.status == "converged" and r.projected_gradient_inf <= 1e-5
     assert np.all(np.diff(r.extra["history"]["cost"]) <= 0.0)

@@ -290,6 +290,13 @@ def test_perturbed_copies_move_x0_and_the_obstacles_within_the_size():
     for o, p in zip(s.obstacles, a.obstacles):
         shift = np.max(np.abs(np.subtract(p.center, o.center)))
         assert 0 < shift <= 0.05 * min(o.radii) + 1e-12
+    assert 0 < abs(a.mission.desired_speed / s.mission.desired_speed - 1) <= 0.2 * 0.05   # 1 % at most
+    for lo, hi, new_lo, new_hi in zip(s.vehicle.u_min, s.vehicle.u_max, a.vehicle.u_min, a.vehicle.u_max):
+        assert lo < new_lo < new_hi < hi and max(new_lo - lo, hi - new_hi) <= 0.1 * 0.05 * (hi - lo)   # inside
+    turned = perturbed_copy(PAPER["fig3"].replace(vehicle=replace(s.vehicle, model="unicycle", heading0=0.3,
+                                                                  u_min=(0.0, -1.0), u_max=(2.0, 1.0))),
+                            np.random.default_rng(2), 0.05)
+    assert 0 < abs(turned.vehicle.heading0 - 0.3) <= 0.2 * 0.05
 
 
 def test_a_slow_solver_that_memoises_fails_timing():
@@ -588,3 +595,27 @@ def test_a_solve_time_limit_that_is_not_the_default_is_named(tmp_path):
     short = tmp_path / "short.toml"
     short.write_text("[limits]\nsolve_time_s = 0.008\nmemory_gib = 4\n")
     assert non_defaults(asdict(load_config(short))) == ["solve_time_limit_s 0.008 (default 60.0)"]
+
+
+@pytest.mark.parametrize("model,vehicle", [
+    ("single_integrator", {}), ("double_integrator", {}), ("unicycle", {"heading0": 0.0}),
+])
+def test_a_memo_that_ignores_x0_is_slow_on_every_copy_of_an_obstacle_free_mission_1(model, vehicle):
+    """audit 23, F5: the copies moved only x(0) and the obstacles, and on an obstacle-free
+    Mission 1 (and for the double integrator v(0) unmoved) they all had the optimum of the setup's
+    copy: a solver 1.5 T slow on every new problem passed `timing` from a memo. The copies now move
+    the numbers the answer depends on too (initial speeds and heading, v_d, the control box)."""
+    from ocp import Mission, Scenario, Vehicle
+    from solvers import get_solver
+    from verification.runner import setup_copy
+    from verification.timing import timing
+    box = 1.0 if model != "unicycle" else 2.5
+    s = Scenario(f"m1-{model}", 8, 0.05, Vehicle(model, (0.0, 0.0), (-box, -box) if model != "unicycle" else (0.0, -1.0),
+                                                (box, box) if model != "unicycle" else (box, 1.0), **vehicle),
+                 Mission("move_along_axis", 2.0, (0.02, 0.02), control_weight=0.01 if model == "double_integrator" else 0.0))
+    name, config = "tests.verification.verdict_plugins:memo_without_x0", Config(timing_repeats=3)
+    first = get_solver(name, 30.0)(s, fresh_state=True, setup_on=setup_copy(s, 7, config))
+    task = Task(0, "convex", s, name, config, "default", provenance())
+    out = {m.quantity: m for m in timing(task, name, lambda n, scenario: get_solver(n, 30.0)(scenario), first).measurements}
+    assert not out["first_solve_s"].passed and out["late_repeats"].value == 3, out
+    assert out["unverified_repeats"].passed        # every answer right: only the time fails

@@ -105,3 +105,23 @@ def _raise(scenario):
 
 
 raising_setup.setup = _raise
+
+
+_MEMO_WITHOUT_X0 = {}
+
+
+def memo_without_x0(scenario):
+    """Slow (1.5 T) on a problem it has not seen, instant on one it has, where a problem is known
+    by everything but x(0) (audit 23, F5): on an obstacle-free Mission 1 the optimum ignores the
+    position, and copies that moved only x(0) and the obstacles were all answered from the memo
+    its untimed setup filled."""
+    from dataclasses import replace
+    key = repr(scenario.replace(name="any", vehicle=replace(scenario.vehicle, x0=(0.0,) * scenario.p)))
+    if key not in _MEMO_WITHOUT_X0:
+        time.sleep(1.5 * scenario.dt)
+        r = solve(scenario)
+        _MEMO_WITHOUT_X0[key] = SimpleNamespace(u=r.u, status=r.status, cost=r.cost, x=r.x)
+    return _MEMO_WITHOUT_X0[key]
+
+
+memo_without_x0.setup = memo_without_x0
