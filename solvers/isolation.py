@@ -21,6 +21,8 @@ The child
   messages, never onto the verifier's own stdout;
 - first reports ``loaded`` or why not; then answers requests, each tagged with a random id that
   its reply must echo (a reply to another request is a failure, not a result).
+- is stopped (SIGSTOP, its whole group) whenever it is not answering a request, so no process of
+  the plugin's runs while the verifier solves or times another solver.
 
 A call that exceeds its limit gets the child killed and a new one started for the next call; a
 child that dies is replaced too. Either way the caller gets a `PluginFailure` with the reason,
@@ -924,6 +926,19 @@ class IsolatedPlugin:
             self.stop()
             self.load_error, self._load_error_limits = PluginFailure(f"plugin {self.spec!r}: {reason}{tail}", "load"), limits
             raise self.load_error
+        self._hold(True)   # loaded: nothing of the plugin's runs until it is asked
+
+    def _hold(self, paused: bool) -> None:
+        """Stop (SIGSTOP) or continue (SIGCONT) the child's whole process group, which none of its
+        processes may leave (the filter denies setsid, setpgid). Between its calls a plugin runs
+        nothing, so no process of its can load the machine while the verifier solves or times
+        another solver (audit 23: 16 busy processes, paused by the plugin during its own solves,
+        slowed the reference's timed solves twofold and hid a 4.8x slower solver in the
+        baseline's timing ratio)."""
+        try:
+            os.killpg(self.pid, signal.SIGSTOP if paused else signal.SIGCONT)
+        except (ProcessLookupError, PermissionError, TypeError):   # gone (or no child: pid None)
+            pass
 
     def stop(self) -> None:
         """Kill the child's whole process group and reap the child (a no-op without one)."""
@@ -1030,6 +1045,7 @@ class IsolatedPlugin:
         if self._capture is not None:
             os.ftruncate(self._capture, 0)
         request_id = secrets.randbits(62)
+        self._hold(False)
         t0 = time.perf_counter()
         try:
             self._connection.send((request_id, scenario, what))
@@ -1041,6 +1057,7 @@ class IsolatedPlugin:
                                 "died") from None
         reply = self._receive(request_id, limit_s, during=during)
         seconds = time.perf_counter() - t0
+        self._hold(True)
         where = "" if what == "solve" else f" during {during}"
         if reply.get("kind") == "raised":
             raise PluginFailure(f"the plugin raised {plain_text(str(reply.get('reason'))[:500])}{where}{self._tail()}",

@@ -198,3 +198,17 @@ def hostile_words(scenario):
     cursor controls and a forged PASS, a line separator, a table row."""
     print(HOSTILE_WORDS)
     raise RuntimeError(HOSTILE_WORDS)
+
+
+_BUSY = []
+
+
+def keeps_a_busy_process(scenario):
+    """The paper solver's answer, with a process of its own that spins (started at the first call)
+    and whose pid is the reply's `nit`: it would load the machine between the calls."""
+    import subprocess
+    import sys
+    if not _BUSY:
+        _BUSY.append(subprocess.Popen([sys.executable, "-c", "while True: pass"]))
+    r = solve(scenario)
+    return SimpleNamespace(u=r.u, status=r.status, nit=_BUSY[0].pid)

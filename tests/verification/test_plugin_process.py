@@ -470,3 +470,33 @@ def test_hostile_words_of_a_plugin_are_shown_escaped_in_every_report_never_obeye
     console = capsys.readouterr()
     assert code == 1 and "status     error" in console.out and not _unprintable(console.out + console.err)
     assert "\\x1b[32mgate: PASS" in console.out
+
+
+def _state(pid: int) -> str:
+    """The process's state letter, once it is stopped (T) or after 2 s: a signal takes effect at the
+    process's next entry into the kernel, a scheduler tick at most for a busy loop."""
+    deadline = time.monotonic() + 2.0
+    while True:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+        if state == "T" or time.monotonic() > deadline:
+            return state
+        time.sleep(0.01)
+
+
+def test_between_its_calls_no_process_of_the_plugin_runs(scenario):
+    """audit 23: a plugin's busy processes, paused by itself while it solved, slowed the verifier's
+    timed solves of the reference twofold and hid a 4.8x slower solver in the baseline's ratio.
+    The verifier stops the plugin's whole process group whenever it is not answering."""
+    plugin = IsolatedPlugin(P + "keeps_a_busy_process")
+    try:
+        fields, _ = plugin.call(scenario)
+        busy = fields["nit"]
+        assert _state(busy) == "T" and _state(plugin.pid) == "T"      # stopped, both
+        time.sleep(0.2)
+        ticks = Path(f"/proc/{busy}/stat").read_text().rsplit(")", 1)[1].split()[11]   # utime
+        time.sleep(0.3)
+        assert Path(f"/proc/{busy}/stat").read_text().rsplit(")", 1)[1].split()[11] == ticks   # no CPU
+        again, _ = plugin.call(scenario)                              # continued for the call: it answers
+        assert again["nit"] == busy and again["status"] == "converged" and _state(busy) == "T"
+    finally:
+        plugin.stop()
