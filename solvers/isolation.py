@@ -1091,7 +1091,8 @@ class IsolatedPlugin:
         seconds : float
             The call's wall time measured here, in the verifier, from sending the request to
             receiving the reply: the plugin runs in the child's process and could alter any clock
-            read there. It includes the pipe's round trip (well under a millisecond for K <= 100).
+            read there. It includes the round trip to the child (pickling, the pipe, JSON:
+            0.7-1 ms per call on the 2-core machine, audit 23).
         """
         self._mine()
         if fresh:

@@ -3,8 +3,8 @@ against the same reference, side by side.
 
 Every table is a function of the runs' rows (one frame per audited solver):
 - `family_table`: per family and solver, the share of checks passed, the median and largest
-  optimality gap to the best-known optimum, the median solve time and its ratio to the fastest
-  solver of the family;
+  optimality gap to the best-known optimum (inf for a scenario without a verified answer), the
+  median solve time and its ratio to the fastest solver of the family;
 - `agreement_matrix`: for every pair of solvers, on how many scenarios both answers are verified
   (``kkt_paper`` and ``second_order`` pass) and reach the same optimum (costs within
   ``agree_cost_rtol``), out of the scenarios both verified;
@@ -36,19 +36,31 @@ def _audited_rows(frames: dict[str, pd.DataFrame]) -> pd.DataFrame:
     return pd.concat(parts, ignore_index=True) if parts else pd.DataFrame()
 
 
+def _gaps(mine: pd.DataFrame) -> pd.Series:
+    """Per scenario of the solver's rows, its optimality gap to the best-known optimum, +inf where
+    it has none (no verified answer: it raised, timed out, or is not stationary). Left out, such
+    scenarios made a solver that failed 12 of 14 show the best gaps of a comparison (audit 23)."""
+    gap = mine[(mine["check"] == "optimality_gap") & (mine["quantity"] == "gap")].groupby("scenario")["value"].first()
+    return gap.reindex(mine["scenario"].unique()).astype(float).fillna(np.inf)
+
+
 def family_table(frames: dict[str, pd.DataFrame]) -> pd.DataFrame:
-    """Columns ``family, solver, checks_passed, median_gap, max_gap, median_ms, ratio_to_fastest``."""
+    """Columns ``family, solver, checks_passed, scenarios, with_gap, median_gap, max_gap, median_ms,
+    ratio_to_fastest``; a scenario without a gap counts as an infinite one (`_gaps`), so the
+    median and the largest gap are over every scenario, as the performance profile counts them."""
     rows = _audited_rows(frames)
     records = []
     for (family, solver), mine in rows.groupby(["family", "solver"], sort=False):
         units = mine.groupby(["scenario", "check"])["passed"].all()
-        gaps = mine[(mine["check"] == "optimality_gap") & (mine["quantity"] == "gap")]["value"].dropna()
+        gaps = _gaps(mine)
         times = mine[(mine["check"] == "timing") & (mine["quantity"] == "median_s")]["value"]
         records.append({"family": family, "solver": solver, "checks_passed": float(units.mean()),
+                        "scenarios": len(gaps), "with_gap": int(np.isfinite(gaps).sum()),
                         "median_gap": float(gaps.median()) if len(gaps) else np.nan,
                         "max_gap": float(gaps.max()) if len(gaps) else np.nan,
                         "median_ms": float(times.median() * 1e3) if len(times) else np.nan})
-    table = pd.DataFrame(records, columns=["family", "solver", "checks_passed", "median_gap", "max_gap", "median_ms"])
+    table = pd.DataFrame(records, columns=["family", "solver", "checks_passed", "scenarios", "with_gap", "median_gap",
+                                           "max_gap", "median_ms"])
     fastest = table.groupby("family")["median_ms"].transform("min")
     table["ratio_to_fastest"] = table["median_ms"] / fastest
     return _sorted(table, family=FAMILY_ORDER)
@@ -81,14 +93,16 @@ def agreement_matrix(frames: dict[str, pd.DataFrame], rtol: float = Tolerances()
 
 
 def worst_cases(frames: dict[str, pd.DataFrame], n: int = 3) -> pd.DataFrame:
-    """Per solver, the `n` scenarios with the largest optimality gap, and their failing checks."""
+    """Per solver, the `n` scenarios with the largest optimality gap (those without a verified
+    answer first, gap inf), and their failing checks."""
     rows = _audited_rows(frames)
     records = []
     for solver, mine in rows.groupby("solver", sort=False):
-        gaps = mine[(mine["check"] == "optimality_gap") & (mine["quantity"] == "gap")].nlargest(n, "value")
-        for g in gaps.itertuples():
-            failing = mine[(mine["scenario"] == g.scenario) & ~mine["passed"].astype(bool)]["check"].unique()
-            records.append({"solver": solver, "family": g.family, "scenario": g.scenario, "gap": g.value,
+        family = mine.groupby("scenario")["family"].first()
+        gaps = _gaps(mine).sort_values(ascending=False, kind="stable")[:n]   # no answer (inf) first
+        for scenario, gap in gaps.items():
+            failing = mine[(mine["scenario"] == scenario) & ~mine["passed"].astype(bool)]["check"].unique()
+            records.append({"solver": solver, "family": family[scenario], "scenario": scenario, "gap": gap,
                             "failing_checks": ", ".join(sorted(failing))})
     return pd.DataFrame(records, columns=["solver", "family", "scenario", "gap", "failing_checks"])
 
@@ -124,7 +138,9 @@ def write_comparison(frames: dict[str, pd.DataFrame], out: Path, missing: dict[s
               "every run's own report is in its folder."),
         ("h2", "Per family"),
         ("p", "checks_passed: share of (scenario, check) pairs of the solver that pass; gap to the best-known "
-              "optimum; median_ms: median of the per-scenario median solve times; ratio_to_fastest within the family."),
+              "optimum over every scenario, inf where the solver has no verified answer (with_gap of scenarios "
+              "have one); median_ms: median of the per-scenario median solve times, a plugin's including the round "
+              "trip to its own process; ratio_to_fastest within the family."),
         ("table", families),
         ("h2", "Agreement matrix"),
         ("p", "Pairs of solvers: scenarios where both answers are verified (kkt_paper and second_order pass) and "

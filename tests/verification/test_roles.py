@@ -93,3 +93,40 @@ def test_the_cross_starts_follow_the_registry_capabilities():
     # FATROP takes no primal-dual start: the cross start at the audited answer falls to a reference that does
     assert cross_starts({"audited": "lbfgsb", "reference": "fatrop"}) == dict(reference="ipopt", audited_restart="lbfgsb")
     assert cross_starts({"audited": "my.module:solve", "reference": "ipopt"})["audited_restart"] is None
+
+
+def _compare_frame(solver, gaps):
+    """Rows of an audited `solver` on the scenarios of `gaps` (NaN: no verified answer, its
+    kkt_paper failed) with the reference's beside them."""
+    from verification.rows import make_row, to_frame
+    rows = []
+    for i, (scenario, gap) in enumerate(gaps.items()):
+        info = dict(suite="paper", family="paper", scenario=scenario, index=i, model="single_integrator",
+                    mission="move_along_axis", p=2, K=20, n_obstacles=1, git_rev="r", versions="v", machine="m")
+        ok = not np.isnan(gap)
+        rows += [make_row(info, solver=solver, check="kkt_paper", quantity="pg_inf", value=0.0 if ok else np.nan,
+                          tolerance=1e-5, passed=ok, role="audited"),
+                 make_row(info, solver=solver, check="optimality_gap", quantity="gap", value=gap, tolerance=1e-3,
+                          passed=ok and gap <= 1e-3, role="audited"),
+                 make_row(info, solver=solver, check="timing", quantity="median_s", value=1e-3, tolerance=1.0,
+                          passed=True, role="audited"),
+                 make_row(info, solver="ipopt", check="kkt_ipopt", quantity="pg_inf", value=0.0, tolerance=1e-5,
+                          passed=True, role="reference")]
+    return to_frame(rows)
+
+
+def test_compare_counts_a_scenario_without_an_answer_as_an_infinite_gap():
+    """audit 23, F7: the gap columns dropped the scenarios a solver failed, so one that raised on 12
+    of 14 showed a largest gap of 5e-10, ahead of a solver that answered all of them."""
+    from verification.compare import family_table, worst_cases
+    names = [f"s{i}" for i in range(4)]
+    frames = {"good": _compare_frame("good", dict(zip(names, [0.0, 1e-4, 2e-4, 0.06]))),
+              "fails": _compare_frame("fails", dict(zip(names, [5e-10, np.nan, np.nan, np.nan])))}
+    table = family_table(frames).set_index("solver")
+    assert table.loc["good", "max_gap"] == 0.06 and table.loc["good", "with_gap"] == 4
+    assert table.loc["fails", "max_gap"] == np.inf and table.loc["fails", "median_gap"] == np.inf
+    assert (table.loc["fails", "with_gap"], table.loc["fails", "scenarios"]) == (1, 4)
+    worst = worst_cases(frames, n=3)
+    mine = worst[worst["solver"] == "fails"]
+    assert list(mine["gap"]) == [np.inf] * 3 and all("kkt_paper" in c for c in mine["failing_checks"])
+    assert list(worst[worst["solver"] == "good"]["scenario"]) == ["s3", "s2", "s1"]
