@@ -49,9 +49,19 @@ class SuiteResult:
         return "\n".join(verdict_lines(self.rows))
 
 
+NAME_MAX = 255   # bytes of one file or folder name (Linux, macOS)
+
+
 def slug(solver: str) -> str:
-    """A folder name for a solver name (``pkg.mod:fn`` -> ``pkg.mod_fn``)."""
-    return re.sub(r"[^A-Za-z0-9_.-]+", "_", solver)
+    """A folder name for a solver name (``pkg.mod:fn`` -> ``pkg.mod_fn``); UsageError when it is
+    longer than a file system allows (audit 23: found after the first solver's whole sweep, it
+    was an internal error)."""
+    name = re.sub(r"[^A-Za-z0-9_.-]+", "_", solver)
+    if len(name) > NAME_MAX:
+        from .validate import UsageError
+        raise UsageError(f"--solver {solver[:60]}…: its folder name would be {len(name)} bytes, more than a file "
+                         f"system allows ({NAME_MAX}); name the solver shorter (MODULE:ATTR)")
+    return name
 
 
 def namespace(suite: str = "default", out=None, jobs: int = 1, reference: str = "ipopt", families=None,
@@ -95,8 +105,8 @@ def run_suite(suite: str = "default", solvers=("paper",), reference: str = "ipop
         base = Path(out) if out is not None else Path(stack.enter_context(tempfile.TemporaryDirectory()))
         frames, folders, missing = [], {}, 0
         options.setdefault("plots", out is not None)
-        for solver in solvers:
-            folder = base if len(solvers) == 1 else base / slug(solver)
+        named = {solver: base if len(solvers) == 1 else base / slug(solver) for solver in solvers}   # before any sweep
+        for solver, folder in named.items():
             _, _, gone = sweep(namespace(suite, folder, jobs, reference, **options), solver)
             frames.append(read_rows(folder))   # the rows as saved: what the CLI's results.csv holds
             missing += gone

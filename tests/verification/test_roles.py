@@ -130,3 +130,14 @@ def test_compare_counts_a_scenario_without_an_answer_as_an_infinite_gap():
     mine = worst[worst["solver"] == "fails"]
     assert list(mine["gap"]) == [np.inf] * 3 and all("kkt_paper" in c for c in mine["failing_checks"])
     assert list(worst[worst["solver"] == "good"]["scenario"]) == ["s3", "s2", "s1"]
+
+
+def test_a_solver_name_too_long_for_a_folder_is_a_usage_error_before_any_work(tmp_path, capsys):
+    """audit 23, F9: a valid MODULE:ATTR of 373 characters made compare exit 3 (File name too
+    long) after the first solver's whole sweep."""
+    long = "m" * 300 + ":solve"
+    assert main(["compare", "--no-plots", "--solver", "paper", "--solver", long, "--suite", "paper",
+                 "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "more than a file system allows (255)" in err[0]
+    assert not list(tmp_path.iterdir())                       # nothing ran
