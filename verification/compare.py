@@ -37,17 +37,22 @@ def _audited_rows(frames: dict[str, pd.DataFrame]) -> pd.DataFrame:
 
 
 def _gaps(mine: pd.DataFrame) -> pd.Series:
-    """Per scenario of the solver's rows, its optimality gap to the best-known optimum, +inf where
-    it has none (no verified answer: it raised, timed out, or is not stationary). Left out, such
-    scenarios made a solver that failed 12 of 14 show the best gaps of a comparison (audit 23)."""
+    """Per scenario of the solver's rows that has an optimality gap (the open-loop ones), the gap
+    to the best-known optimum; +inf where the solver has no verified answer (its ``kkt_paper``
+    failed: it raised, timed out or is not stationary), as the performance profile counts an
+    unsolved scenario. Left out, such scenarios made a solver that failed 12 of 14 show the best
+    gaps of a comparison (audit 23). NaN stays where a verified answer has no best known to
+    compare with (the reference failed too): the statistics leave it out."""
     gap = mine[(mine["check"] == "optimality_gap") & (mine["quantity"] == "gap")].groupby("scenario")["value"].first()
-    return gap.reindex(mine["scenario"].unique()).astype(float).fillna(np.inf)
+    verified = mine[mine["check"] == "kkt_paper"].groupby("scenario")["passed"].all().reindex(gap.index)
+    return gap.astype(float).mask(~verified.fillna(False).astype(bool), np.inf)
 
 
 def family_table(frames: dict[str, pd.DataFrame]) -> pd.DataFrame:
     """Columns ``family, solver, checks_passed, scenarios, with_gap, median_gap, max_gap, median_ms,
-    ratio_to_fastest``; a scenario without a gap counts as an infinite one (`_gaps`), so the
-    median and the largest gap are over every scenario, as the performance profile counts them."""
+    ratio_to_fastest``; `scenarios` counts those with a gap row (open loop), `with_gap` those of
+    them with a finite gap; a scenario without a verified answer counts as an infinite gap
+    (`_gaps`), as the performance profile counts it. Closed-loop families have no gap (NaN)."""
     rows = _audited_rows(frames)
     records = []
     for (family, solver), mine in rows.groupby(["family", "solver"], sort=False):
@@ -56,8 +61,8 @@ def family_table(frames: dict[str, pd.DataFrame]) -> pd.DataFrame:
         times = mine[(mine["check"] == "timing") & (mine["quantity"] == "median_s")]["value"]
         records.append({"family": family, "solver": solver, "checks_passed": float(units.mean()),
                         "scenarios": len(gaps), "with_gap": int(np.isfinite(gaps).sum()),
-                        "median_gap": float(gaps.median()) if len(gaps) else np.nan,
-                        "max_gap": float(gaps.max()) if len(gaps) else np.nan,
+                        "median_gap": float(gaps.dropna().median()) if gaps.notna().any() else np.nan,
+                        "max_gap": float(gaps.max()) if gaps.notna().any() else np.nan,
                         "median_ms": float(times.median() * 1e3) if len(times) else np.nan})
     table = pd.DataFrame(records, columns=["family", "solver", "checks_passed", "scenarios", "with_gap", "median_gap",
                                            "max_gap", "median_ms"])
@@ -99,7 +104,7 @@ def worst_cases(frames: dict[str, pd.DataFrame], n: int = 3) -> pd.DataFrame:
     records = []
     for solver, mine in rows.groupby("solver", sort=False):
         family = mine.groupby("scenario")["family"].first()
-        gaps = _gaps(mine).sort_values(ascending=False, kind="stable")[:n]   # no answer (inf) first
+        gaps = _gaps(mine).dropna().sort_values(ascending=False, kind="stable")[:n]   # no answer (inf) first
         for scenario, gap in gaps.items():
             failing = mine[(mine["scenario"] == scenario) & ~mine["passed"].astype(bool)]["check"].unique()
             records.append({"solver": solver, "family": family[scenario], "scenario": scenario, "gap": gap,
@@ -138,8 +143,8 @@ def write_comparison(frames: dict[str, pd.DataFrame], out: Path, missing: dict[s
               "every run's own report is in its folder."),
         ("h2", "Per family"),
         ("p", "checks_passed: share of (scenario, check) pairs of the solver that pass; gap to the best-known "
-              "optimum over every scenario, inf where the solver has no verified answer (with_gap of scenarios "
-              "have one); median_ms: median of the per-scenario median solve times, a plugin's including the round "
+              "optimum over every open-loop scenario, inf where the solver has no verified answer (with_gap of "
+              "the scenarios have a finite one); median_ms: median of the per-scenario median solve times, a plugin's including the round "
               "trip to its own process; ratio_to_fastest within the family."),
         ("table", families),
         ("h2", "Agreement matrix"),

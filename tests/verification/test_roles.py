@@ -95,15 +95,16 @@ def test_the_cross_starts_follow_the_registry_capabilities():
     assert cross_starts({"audited": "my.module:solve", "reference": "ipopt"})["audited_restart"] is None
 
 
-def _compare_frame(solver, gaps):
+def _compare_frame(solver, gaps, unknown=()):
     """Rows of an audited `solver` on the scenarios of `gaps` (NaN: no verified answer, its
-    kkt_paper failed) with the reference's beside them."""
+    kkt_paper failed; a scenario in `unknown`: a verified answer without a best known, the gap
+    NaN) with the reference's beside them, and a closed-loop scenario (no gap row)."""
     from verification.rows import make_row, to_frame
     rows = []
     for i, (scenario, gap) in enumerate(gaps.items()):
         info = dict(suite="paper", family="paper", scenario=scenario, index=i, model="single_integrator",
                     mission="move_along_axis", p=2, K=20, n_obstacles=1, git_rev="r", versions="v", machine="m")
-        ok = not np.isnan(gap)
+        ok = not np.isnan(gap) or scenario in unknown
         rows += [make_row(info, solver=solver, check="kkt_paper", quantity="pg_inf", value=0.0 if ok else np.nan,
                           tolerance=1e-5, passed=ok, role="audited"),
                  make_row(info, solver=solver, check="optimality_gap", quantity="gap", value=gap, tolerance=1e-3,
@@ -112,6 +113,10 @@ def _compare_frame(solver, gaps):
                           passed=True, role="audited"),
                  make_row(info, solver="ipopt", check="kkt_ipopt", quantity="pg_inf", value=0.0, tolerance=1e-5,
                           passed=True, role="reference")]
+    loop = dict(suite="paper", family="closed_loop_paper", scenario="cl-1", index=99, model="single_integrator",
+                mission="move_along_axis", p=2, K=20, n_obstacles=1, git_rev="r", versions="v", machine="m")
+    rows += [make_row(loop, solver=solver, check="closed_loop_safety", quantity="min_gamma", value=2.0, tolerance=1.0,
+                      passed=True, role="audited")]
     return to_frame(rows)
 
 
@@ -120,16 +125,20 @@ def test_compare_counts_a_scenario_without_an_answer_as_an_infinite_gap():
     of 14 showed a largest gap of 5e-10, ahead of a solver that answered all of them."""
     from verification.compare import family_table, worst_cases
     names = [f"s{i}" for i in range(4)]
-    frames = {"good": _compare_frame("good", dict(zip(names, [0.0, 1e-4, 2e-4, 0.06]))),
+    frames = {"good": _compare_frame("good", dict(zip(names + ["s4"], [0.0, 1e-4, 2e-4, 0.06, np.nan])), unknown={"s4"}),
               "fails": _compare_frame("fails", dict(zip(names, [5e-10, np.nan, np.nan, np.nan])))}
-    table = family_table(frames).set_index("solver")
-    assert table.loc["good", "max_gap"] == 0.06 and table.loc["good", "with_gap"] == 4
+    everything = family_table(frames)
+    loop = everything[everything["family"] == "closed_loop_paper"]
+    assert len(loop) == 2 and loop["scenarios"].eq(0).all() and loop["max_gap"].isna().all()   # no gap, none charged
+    table = everything[everything["family"] == "paper"].set_index("solver")
+    assert table.loc["good", "max_gap"] == 0.06 and table.loc["good", "with_gap"] == 4    # s4: no best known, left out
+    assert table.loc["good", "median_gap"] == pytest.approx(1.5e-4) and table.loc["good", "scenarios"] == 5
     assert table.loc["fails", "max_gap"] == np.inf and table.loc["fails", "median_gap"] == np.inf
     assert (table.loc["fails", "with_gap"], table.loc["fails", "scenarios"]) == (1, 4)
     worst = worst_cases(frames, n=3)
     mine = worst[worst["solver"] == "fails"]
     assert list(mine["gap"]) == [np.inf] * 3 and all("kkt_paper" in c for c in mine["failing_checks"])
-    assert list(worst[worst["solver"] == "good"]["scenario"]) == ["s3", "s2", "s1"]
+    assert list(worst[worst["solver"] == "good"]["scenario"]) == ["s3", "s2", "s1"]   # not cl-1, not s4
 
 
 def test_a_solver_name_too_long_for_a_folder_is_a_usage_error_before_any_work(tmp_path, capsys):
