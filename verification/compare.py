@@ -144,8 +144,8 @@ def write_comparison(frames: dict[str, pd.DataFrame], out: Path, missing: dict[s
         ("h2", "Per family"),
         ("p", "checks_passed: share of (scenario, check) pairs of the solver that pass; gap to the best-known "
               "optimum over every open-loop scenario, inf where the solver has no verified answer (with_gap of "
-              "the scenarios have a finite one); median_ms: median of the per-scenario median solve times, a plugin's including the round "
-              "trip to its own process; ratio_to_fastest within the family."),
+              "the scenarios have a finite one); median_ms: median of the per-scenario median solve times, a "
+              "plugin's including the round trip to its own process; ratio_to_fastest within the family."),
         ("table", families),
         ("h2", "Agreement matrix"),
         ("p", "Pairs of solvers: scenarios where both answers are verified (kkt_paper and second_order pass) and "
