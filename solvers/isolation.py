@@ -31,6 +31,7 @@ never a hang or a crash.
 from __future__ import annotations
 
 import atexit
+import contextlib
 import ctypes
 import fcntl
 import functools
@@ -301,14 +302,22 @@ def confine(folder: str, extra=(), ports=()) -> str:
 #   plugin in its name (/proc/PID/comm) or behind a UDP port on the loopback (audit 21).
 # - internet sockets other than TCP (UDP, raw): Landlock confines TCP to the granted ports only;
 #   a UDP server elsewhere would be a memo's keeper too.
+# - SIGCONT to any process: the verifier stops the plugin's whole group between its calls
+#   (`IsolatedPlugin._hold`), and two of its processes sending each other SIGCONT in a loop would
+#   undo that stop (review of audit 23); every other signal stays allowed.
 # - every call of another ABI (the i386 int 0x80 calls of an x86-64 process), which would go
 #   round the numbers above.
 _SHARED_STATE = {   # System V IPC, POSIX message queues, key rings
     "x86_64": (29, 30, 31, 64, 65, 66, 67, 68, 69, 70, 71, 220, 240, 241, 242, 243, 244, 245, 248, 249, 250),
     "aarch64": tuple(range(180, 198)) + (217, 218, 219)}
 _ESCAPE = {"x86_64": (109, 112, 41), "aarch64": (154, 157, 198)}   # setpgid, setsid, socket
+# (call, the offset of its signal argument in seccomp_data): kill, tkill, rt_sigqueueinfo, pidfd_send_signal
+# (args[1] at 24), tgkill, rt_tgsigqueueinfo (args[2] at 32)
+_SIGNALLING = {"x86_64": ((62, 24), (200, 24), (129, 24), (424, 24), (234, 32), (297, 32)),
+               "aarch64": ((129, 24), (130, 24), (138, 24), (424, 24), (131, 32), (240, 32))}
+SIGCONT = 18   # the same number on both machines
 _UNFILTERED = ("other processes' resource limits are not protected, and a plugin's state may outlive its process "
-               "(System V IPC, its processes leaving its group, UDP)")
+               "(System V IPC, its processes leaving its group, UDP), and its processes may continue each other")
 _SECCOMP_ARCH = {"x86_64": (0xC000003E, 302), "aarch64": (0xC00000B7, 261)}   # AUDIT_ARCH_*, __NR_prlimit64
 
 
@@ -330,6 +339,8 @@ def syscall_filter(machine: str) -> list[tuple[int, int, int, int]]:
     AF_INET, AF_INET6, SOCK_STREAM = 2, 10, 1
     rows: list = [(LD, 0, 0, 4), (JEQ, 0, "deny", arch),     # another ABI: deny
                   (LD, 0, 0, 0), (AND, 0, 0, 0xBFFFFFFF)]    # the call's number, without the x32 bit
+    for i, (number, offset) in enumerate(_SIGNALLING[machine]):   # the signal argument: SIGCONT denied
+        rows += [(JEQ, 0, f"signal{i}", number), (LD, 0, 0, offset), (JEQ, "deny", "allow", SIGCONT), f"signal{i}"]
     rows += [(JEQ, "deny", 0, number) for number in _SHARED_STATE[machine] + (setpgid, setsid)]
     rows += [(JEQ, 0, "limits", socket),
              (LD, 0, 0, 16), (JEQ, "type", 0, AF_INET), (JEQ, "type", "allow", AF_INET6),  # domain (args[0])
@@ -615,6 +626,21 @@ def host_main() -> None:
     import paper_solver  # noqa: F401 - numba and the kernels' modules, imported once for every child
     control.send(json.dumps({"kind": "host_ready"}).encode())
     done: dict[int, int] = {}
+    callers: dict[int, int] = {}   # child -> the verifier process it answers
+
+    def orphans() -> None:
+        """Kill the process group of every child whose verifier process is gone (a pool worker
+        that died): between calls a child is stopped (`IsolatedPlugin._hold`) and would never
+        read the end of its connection, and its processes would stay for the rest of the run."""
+        for child, caller in list(callers.items()):
+            try:
+                os.kill(caller, 0)
+            except ProcessLookupError:
+                with contextlib.suppress(ProcessLookupError):
+                    os.killpg(child, signal.SIGKILL)
+                del callers[child]
+            except PermissionError:   # alive, another user's (not ours to judge)
+                pass
 
     def reap(pid: int = -1) -> None:
         while True:
@@ -625,6 +651,7 @@ def host_main() -> None:
             if got == 0:
                 return
             done[got] = status
+            callers.pop(got, None)
             if pid != -1:
                 return
 
@@ -638,6 +665,7 @@ def host_main() -> None:
         request = json.loads(message)
         answer, fds = socket.socket(fileno=fds[0]), fds[1:]   # each request brings its own reply socket
         reap()
+        orphans()
         if request["op"] == "start":
             # the kernels the verifier's process has ready, loaded here once: its plugins' children
             # start with them, as children forked from that process did
@@ -649,6 +677,8 @@ def host_main() -> None:
                 _plugin_child(request, fds[0], fds[1], os.getppid())
             for fd in fds:
                 os.close(fd)
+            with contextlib.suppress(KeyError, ValueError):
+                callers[pid] = int(request["env"][CALLER_ENV])
             reply = {"pid": pid}
         else:                                # "status"
             pid, deadline, pause = request["pid"], time.monotonic() + request["wait_s"], 0.0002
@@ -1046,18 +1076,20 @@ class IsolatedPlugin:
             os.ftruncate(self._capture, 0)
         request_id = secrets.randbits(62)
         self._hold(False)
-        t0 = time.perf_counter()
         try:
-            self._connection.send((request_id, scenario, what))
-        except (BrokenPipeError, OSError):
-            status = self._wait(1.0)
-            self.stop()
-            raise PluginFailure(f"the plugin process died before {'the call' if what == 'solve' else during} "
-                                f"({_exit_words(status)})",
-                                "died") from None
-        reply = self._receive(request_id, limit_s, during=during)
-        seconds = time.perf_counter() - t0
-        self._hold(True)
+            t0 = time.perf_counter()
+            try:
+                self._connection.send((request_id, scenario, what))
+            except (BrokenPipeError, OSError):
+                status = self._wait(1.0)
+                self.stop()
+                raise PluginFailure(f"the plugin process died before {'the call' if what == 'solve' else during} "
+                                    f"({_exit_words(status)})",
+                                    "died") from None
+            reply = self._receive(request_id, limit_s, during=during)
+            seconds = time.perf_counter() - t0
+        finally:   # whatever ended the exchange (a reply, an unpicklable request, Ctrl-C)
+            self._hold(True)
         where = "" if what == "solve" else f" during {during}"
         if reply.get("kind") == "raised":
             raise PluginFailure(f"the plugin raised {plain_text(str(reply.get('reason'))[:500])}{where}{self._tail()}",

@@ -212,3 +212,16 @@ def keeps_a_busy_process(scenario):
         _BUSY.append(subprocess.Popen([sys.executable, "-c", "while True: pass"]))
     r = solve(scenario)
     return SimpleNamespace(u=r.u, status=r.status, nit=_BUSY[0].pid)
+
+
+def sends_sigcont(scenario):
+    """The paper solver's answer; `nit` 1 when its SIGCONT to itself was refused, 0 when sent."""
+    import os
+    import signal
+    r = solve(scenario)
+    try:
+        os.kill(os.getpid(), signal.SIGCONT)
+        refused = 0
+    except PermissionError:
+        refused = 1
+    return SimpleNamespace(u=r.u, status=r.status, nit=refused)

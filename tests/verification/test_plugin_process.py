@@ -367,6 +367,12 @@ def test_the_syscall_filter_refuses_what_it_says_and_nothing_else(machine):
     assert _run_filter(program, arch, prlimit64, (4242, 1, 0)) == "allow"                  # reading another's
     assert _run_filter(program, arch, prlimit64, (4242, 1, 0x7FFF0000)) == "deny"          # setting another's
     assert _run_filter(program, arch, prlimit64, (4242, 1, 0x7FFF_0000_0000_0000)) == "deny"
+    for number, offset in isolation._SIGNALLING[machine]:       # SIGCONT (which undoes the verifier's stop)
+        where = (offset - 16) // 8
+        for sig, verdict in ((18, "deny"), (9, "allow"), (15, "allow"), (0, "allow")):
+            args = [4242, 0, 0]
+            args[where] = sig
+            assert _run_filter(program, arch, number, tuple(args)) == verdict, (number, sig)
 
 
 @pytest.mark.skipif(landlock_abi() < 4, reason="TCP is confined by Landlock ABI 4 (Linux 6.7) or later")
@@ -500,3 +506,50 @@ def test_between_its_calls_no_process_of_the_plugin_runs(scenario):
         assert again["nit"] == busy and again["status"] == "converged" and _state(busy) == "T"
     finally:
         plugin.stop()
+    refuser = IsolatedPlugin(P + "sends_sigcont")   # the stop cannot be undone from inside: SIGCONT is refused
+    try:
+        import platform
+        filtered = sys.platform.startswith("linux") and platform.machine() in isolation._SECCOMP_ARCH
+        assert refuser.call(scenario)[0]["nit"] == (1 if filtered else 0)
+    finally:
+        refuser.stop()
+
+
+def _gone(pid: int, within_s: float = 5.0) -> bool:
+    deadline = time.monotonic() + within_s
+    while time.monotonic() < deadline:
+        try:
+            if Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] in "ZX":
+                return True
+        except (FileNotFoundError, ProcessLookupError):
+            return True
+        time.sleep(0.02)
+    return False
+
+
+def _worker_that_dies(spec, scenario, answer):
+    plugin = IsolatedPlugin(spec)
+    fields, _ = plugin.call(scenario)
+    answer.send((plugin.pid, fields["nit"]))
+    os._exit(0)                                    # as a pool worker that dies: no stop, no cleanup
+
+
+def test_the_stopped_child_of_a_worker_that_died_is_killed_with_its_processes(scenario):
+    """Review of audit 23's hold: a stopped child never reads the end of its connection, so the
+    child of a pool worker that died (and the processes it started) stayed for the rest of the
+    run. The shared host kills the group of every child whose verifier process is gone."""
+    import multiprocessing
+    mine = IsolatedPlugin(P + "correct")
+    try:
+        mine.call(scenario)                         # the host, started here, is shared by the fork
+        here, there = multiprocessing.get_context("fork").Pipe()
+        worker = multiprocessing.get_context("fork").Process(
+            target=_worker_that_dies, args=(P + "keeps_a_busy_process", scenario, there))
+        worker.start()
+        child, busy = here.recv()
+        worker.join(30)
+        assert _state(busy) == "T" and not _gone(child, 0.2)   # stopped, and still there
+        mine.call(scenario)                         # any request to the host
+        assert _gone(child) and _gone(busy)
+    finally:
+        mine.stop()
