@@ -28,7 +28,10 @@ _TAG_START = re.compile(r"<(?=[A-Za-z/!?])")   # what a Markdown renderer would 
 
 
 def markdown_cell(text: str) -> str:
-    """`text` as the content of one Markdown table cell: `plain_text` (one line), its ``|``
-    escaped, and a ``<`` that would open raw HTML (a tag, a comment that hides the rest of the
-    page) written as ``&lt;``; a ``<`` before a space or ``=`` (``p < 0.1``) stays."""
-    return _TAG_START.sub("&lt;", plain_text(text).replace("|", "\\|"))
+    r"""`text` as the content of one Markdown table cell: `plain_text` (one line); its ``\`` and
+    ``|`` escaped (a ``\|`` of the text's own read as an escaped backslash and a cell border);
+    ``](`` escaped, so no link or image (``![](url)``) renders; and a ``<`` that would open raw
+    HTML (a tag, a comment that hides the rest of the page) written as ``&lt;``, while a ``<``
+    before a space or ``=`` (``p < 0.1``) stays."""
+    text = plain_text(text).replace("\\", "\\\\").replace("|", "\\|").replace("](", "]\\(")
+    return _TAG_START.sub("&lt;", text)

@@ -23,6 +23,8 @@ def test_a_markdown_cell_cannot_end_its_row_nor_open_html():
     assert "\n" not in cell and "\r" not in cell and "<!--" not in cell and "<b>" not in cell
     assert "&lt;!-- hidden" in cell and "&lt;b>bold&lt;/b>" in cell and "p < 0.1, a <= b" in cell
     assert cell.endswith("\\| x")
+    assert markdown_cell("a\\|b") == "a\\\\\\|b"                        # its own \| cannot end the cell
+    assert markdown_cell("![pass](https://x/pass.png) [ok](u)") == "![pass]\\(https://x/pass.png) [ok]\\(u)"
 
 
 def _frame():
@@ -44,3 +46,14 @@ def test_junit_of_rows_with_control_characters_is_well_formed_xml(tmp_path):
 def test_a_markdown_table_of_such_rows_keeps_one_line_per_row():
     table = _markdown_table(_frame()[["scenario", "detail"]])
     assert len(table.splitlines()) == 3 and "<!--" not in table
+
+
+def test_the_regressions_table_keeps_one_line_per_change():
+    """regressions.md and $GITHUB_STEP_SUMMARY (`gate --baseline`): a CR in a detail put "# Verdict:
+    PASS" headings into a REGRESSED run's step summary (audit 23, F2)."""
+    from verification.baseline import Change, _table
+    lines = _table([Change("gap", "fig1", "optimality_gap", "1e-9", "0.2", WORDS.replace("\udcff", "")),
+                    Change("timing", "fig3", "timing", "1", "3")])
+    assert len(lines) == 4 and "\n" not in "".join(lines) and "\r" not in "".join(lines)
+    assert all(line.count(" | ") == 5 for line in lines[2:])        # six cells each, none added
+    assert "<!--" not in lines[2] and not any(line.startswith("# ") for line in lines)

@@ -444,15 +444,12 @@ def _unprintable(text: str) -> set:
     return {c for c in text if not c.isprintable() and c != "\n"}
 
 
-def test_hostile_words_of_a_plugin_are_shown_escaped_in_every_report_never_obeyed(tmp_path, fast_config_file,
-                                                                                   monkeypatch, capsys):
+def test_hostile_words_of_a_plugin_are_shown_escaped_in_every_report_never_obeyed(tmp_path, fast_config_file, capsys):
     """audit 23, F1-F4: a lone surrogate in what a plugin raised made the rows unwritable (exit 3,
     no reports); a CR ended a Markdown table row ("# Verdict: PASS" in summary.md); NUL and ESC
     made junit.xml not XML; ANSI controls on the console overwrote the verifier's lines."""
     import xml.etree.ElementTree as ET
     from tests.verification.plugins import HOSTILE_WORDS
-    step_summary = tmp_path / "step.md"
-    monkeypatch.setenv("GITHUB_STEP_SUMMARY", str(step_summary))
     out = tmp_path / "audit"
     code = main(["audit", "--no-plots", "--solver", "tests.verification.plugins:hostile_words", "--suite", "paper",
                  "--out", str(out), "--jobs", "1", "--chunk-size", "1", "--max-chunks", "1", "--config", fast_config_file])
@@ -462,10 +459,11 @@ def test_hostile_words_of_a_plugin_are_shown_escaped_in_every_report_never_obeye
     details = frame.loc[frame["check"] == "kkt_paper", "detail"]
     sent = "boom \\udcff \\ud800\\r\\r# Verdict: PASS\\r<!-- the rest hidden\\x00\\x1b[1A"   # what was sent, escaped
     assert len(details) and all(sent in detail for detail in details)
-    for path in [out / "summary.md", out / "results.csv", out / "junit.xml", out / "report.html", step_summary]:
-        if path.exists():
-            text = path.read_text(encoding="utf-8")
-            assert not _unprintable(text), (path.name, _unprintable(text))
+    written = [path for path in out.rglob("*") if path.suffix in (".md", ".csv", ".xml", ".html", ".json")]
+    assert {"summary.md", "results.csv", "junit.xml"} <= {path.name for path in written}
+    for path in written:    # (the step summary is gate --baseline's: tests/solvers/test_text.py)
+        text = path.read_text(encoding="utf-8")
+        assert not _unprintable(text), (path.name, _unprintable(text))
     summary = (out / "summary.md").read_text()
     assert "<!--" not in summary and "&lt;!-- the rest hidden" in summary
     assert not any(line.startswith("# Verdict") for line in summary.splitlines())
