@@ -35,3 +35,11 @@ def markdown_cell(text: str) -> str:
     before a space or ``=`` (``p < 0.1``) stays."""
     text = plain_text(text).replace("\\", "\\\\").replace("|", "\\|").replace("](", "]\\(")
     return _TAG_START.sub("&lt;", text)
+
+
+def markdown_paragraph(text: str) -> str:
+    """`text` as one Markdown paragraph of the verifier's, which may quote what a solver said or a
+    file held: `plain_text` (one line: a quoted line break followed by ``# Verdict`` would start a
+    heading), no link or image (``](`` escaped), and no raw HTML (a ``<`` that would open a tag or
+    a comment written as ``&lt;``); the verifier's own emphasis (``**PASS**``) stays."""
+    return _TAG_START.sub("&lt;", plain_text(text).replace("](", "]\\("))

@@ -396,11 +396,11 @@ def _internal_error(args, exc: BaseException) -> int:
         try:
             Path(folder).mkdir(parents=True, exist_ok=True)
             log = Path(folder) / ERROR_LOG
-            log.write_text(f"{getattr(args, 'command_line', '')}\n{text}", encoding="utf-8")
+            log.write_text(f"{getattr(args, 'command_line', '')}\n{text}", encoding="utf-8", errors="backslashreplace")
             break
         except OSError:
             log = None
-    print(f"ocp-verify: internal error: {type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''} "
+    print(f"ocp-verify: internal error: {type(exc).__name__}: {plain_text(str(exc).splitlines()[0] if str(exc) else '')} "
           f"(traceback in {log or 'no log file: none could be written'})", file=sys.stderr)
     return EXIT_INTERNAL
 

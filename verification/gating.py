@@ -103,9 +103,9 @@ def print_verdict(v: Verdict, frame: pd.DataFrame, seconds: float, out=None) -> 
     for scenario, solver, check in v.failed:
         print(f"  FAILED {check}[{solver}] on {scenario}", file=out)
     for e in v.expected:
-        print(f"  expected failure {e.label}: {e.reason}", file=out)
+        print(plain_text(f"  expected failure {e.label}: {e.reason}"), file=out)
     for e in v.unexpected_passes:
-        print(f"  UNEXPECTED PASS {e.check} on {e.scenario} (listed as expected to fail: {e.reason})", file=out)
+        print(plain_text(f"  UNEXPECTED PASS {e.check} on {e.scenario} (listed as expected to fail: {e.reason})"), file=out)
     for e in v.exceeded:
         print(f"  EXCEEDED expected failure {e.label}: its value is over the entry's at_most, so it is not "
               "excused (FAILED above)", file=out)
@@ -115,7 +115,7 @@ def print_verdict(v: Verdict, frame: pd.DataFrame, seconds: float, out=None) -> 
     for scenario, solver, check in v.inconclusive:
         print(f"  inconclusive {check}[{solver}] on {scenario}: the reference failed", file=out)
     for scenario, detail in v.errors:
-        print(f"  ERROR evaluating {scenario}: {detail.split(' | ')[0]}", file=out)
+        print(plain_text(f"  ERROR evaluating {scenario}: {detail.split(' | ')[0]}"), file=out)
 
 
 def gate(args, audited: str) -> int:

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from solvers.text import markdown_cell
+from solvers.text import markdown_cell, markdown_paragraph
 
 from .check_registry import names as check_names
 from .tables import (NO_DATA, agreement_counts, closed_loop_table, disagreements, gap_table, normalize,
@@ -182,7 +182,7 @@ def _markdown_table(table: pd.DataFrame) -> str:
 
 def render_markdown(blocks: list[tuple]) -> str:
     """Markdown text of `blocks` (see `_blocks`)."""
-    render = {"h1": lambda b: "# " + b[1], "h2": lambda b: "## " + b[1], "p": lambda b: b[1],
+    render = {"h1": lambda b: "# " + b[1], "h2": lambda b: "## " + b[1], "p": lambda b: markdown_paragraph(b[1]),
               "table": lambda b: _markdown_table(b[1]), "img": lambda b: f"![{b[1]}]({b[2]})"}
     return "\n\n".join(render[block[0]](block) for block in blocks) + "\n"
 

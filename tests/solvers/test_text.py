@@ -57,3 +57,12 @@ def test_the_regressions_table_keeps_one_line_per_change():
     assert len(lines) == 4 and "\n" not in "".join(lines) and "\r" not in "".join(lines)
     assert all(line.count(" | ") == 5 for line in lines[2:])        # six cells each, none added
     assert "<!--" not in lines[2] and not any(line.startswith("# ") for line in lines)
+
+
+def test_a_paragraph_keeps_its_emphasis_but_no_line_break_html_link_or_control():
+    from solvers.text import markdown_paragraph
+    from verification.report import render_markdown
+    text = markdown_paragraph("**FAIL**: 1 failing; ERROR evaluating fig1: " + WORDS.replace("\udcff", "") + " ![x](u)")
+    assert text.startswith("**FAIL**: 1 failing; ERROR evaluating fig1: ok \\r\\n# Verdict") and "\n" not in text
+    assert "<!--" not in text and "<b>" not in text and "![x]\\(u)" in text and "\\x1b[2K" in text
+    assert render_markdown([("p", "a <!-- b")]) == "a &lt;!-- b\n"
