@@ -100,12 +100,17 @@ def run_suite(suite: str = "default", solvers=("paper",), reference: str = "ipop
     """
     from .rows import read_rows
     from .sweep import sweep
+    from .validate import UsageError
     solvers = [solvers] if isinstance(solvers, str) else list(solvers)
     with contextlib.ExitStack() as stack:
         base = Path(out) if out is not None else Path(stack.enter_context(tempfile.TemporaryDirectory()))
         frames, folders, missing = [], {}, 0
         options.setdefault("plots", out is not None)
         named = {solver: base if len(solvers) == 1 else base / slug(solver) for solver in solvers}   # before any sweep
+        folders_of = list(named.values())
+        if len(set(folders_of)) < len(solvers):   # a repeated name, or two names of one folder: one run overwritten
+            raise UsageError(f"solvers {solvers} would share a folder in {base} ({[f.name for f in folders_of]}); "
+                             "name each solver once, and otherwise")
         for solver, folder in named.items():
             _, _, gone = sweep(namespace(suite, folder, jobs, reference, **options), solver)
             frames.append(read_rows(folder))   # the rows as saved: what the CLI's results.csv holds

@@ -150,3 +150,14 @@ def test_a_solver_name_too_long_for_a_folder_is_a_usage_error_before_any_work(tm
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "more than a file system allows (255)" in err[0]
     assert not list(tmp_path.iterdir())                       # nothing ran
+
+
+@pytest.mark.parametrize("solvers", [["paper", "paper"], ["pk.b_c:d", "pk.b:c_d"]])
+def test_run_suite_refuses_solvers_that_would_share_a_folder(solvers, tmp_path):
+    """Review of audit 23: the CLI refused two solvers of one folder, run_suite ran both into it
+    (and a repeated name once, silently)."""
+    from verification import run_suite
+    from verification.validate import UsageError
+    with pytest.raises(UsageError, match="would share a folder"):
+        run_suite("paper", solvers=solvers, out=tmp_path)
+    assert not list(tmp_path.iterdir())

@@ -297,6 +297,13 @@ def test_perturbed_copies_move_x0_and_the_obstacles_within_the_size():
                                                                   u_min=(0.0, -1.0), u_max=(2.0, 1.0))),
                             np.random.default_rng(2), 0.05)
     assert 0 < abs(turned.vehicle.heading0 - 0.3) <= 0.2 * 0.05
+    rolling = PAPER["fig3"].replace(vehicle=replace(s.vehicle, model="unicycle_acc", heading0=0.0, speed0=1.0,
+                                                     u_min=(-1.0, -1.0), u_max=(1.0, 1.0)))
+    assert 0 < abs(perturbed_copy(rolling, np.random.default_rng(2), 0.05).vehicle.speed0 - 1.0) <= 0.05 * s.dt * 1.0
+    pushed = PAPER["fig3"].replace(vehicle=replace(s.vehicle, model="double_integrator", v0=(0.5, 0.0),
+                                                   u_min=(-1.0, -1.0), u_max=(1.0, 1.0)))
+    shift = np.abs(np.subtract(perturbed_copy(pushed, np.random.default_rng(2), 0.05).vehicle.v0, (0.5, 0.0)))
+    assert 0 < shift.max() <= 0.05 * s.dt * 1.0
 
 
 def test_a_slow_solver_that_memoises_fails_timing():
