@@ -1123,8 +1123,9 @@ class IsolatedPlugin:
         seconds : float
             The call's wall time measured here, in the verifier, from sending the request to
             receiving the reply: the plugin runs in the child's process and could alter any clock
-            read there. It includes the round trip to the child (pickling, the pipe, JSON:
-            0.7-1 ms per call on the 2-core machine, audit 23).
+            read there. It includes the round trip to the child (pickling, the pipe, JSON: for a
+            plugin that returns at once 0.34-0.50 ms median on the 2-core machine, 0.7 ms in a
+            sweep's timing rows, audit 23).
         """
         self._mine()
         if fresh:
