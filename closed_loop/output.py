@@ -54,6 +54,20 @@ def _json_ready(value):
     return value
 
 
+NAME_MAX = 255   # bytes of one file name (Linux, macOS)
+
+
+def run_stem(scenario_name: str, solver: str) -> str:
+    """``<scenario>-<solver>``, the stem of a run's files; ValueError when its longest file name
+    (``…-trajectory.csv``) would exceed `NAME_MAX` bytes (a long MODULE:ATTR failed after the
+    whole closed-loop run, review of audit 23)."""
+    stem = f"{scenario_name}-{solver.replace(':', '_')}"
+    if len(f"{stem}-trajectory.csv".encode()) > NAME_MAX:
+        raise ValueError(f"--solver {solver[:60]}…: the file names of its run would exceed {NAME_MAX} bytes; "
+                         "name the solver shorter")
+    return stem
+
+
 def write_run(runs: list[ClosedLoopRun], out_dir, *, plot: bool = True) -> list[Path]:
     """Write ``<scenario>-<solver>-trajectory.csv`` and ``-metrics.json`` per run, and one figure
     ``<scenario>-closed-loop.png`` with every run's path; return the paths written."""
@@ -61,7 +75,7 @@ def write_run(runs: list[ClosedLoopRun], out_dir, *, plot: bool = True) -> list[
     out.mkdir(parents=True, exist_ok=True)
     written = []
     for run in runs:
-        stem = f"{run.scenario.name}-{run.solver.replace(':', '_')}"
+        stem = run_stem(run.scenario.name, run.solver)
         csv = out / f"{stem}-trajectory.csv"
         trajectory_frame(run).to_csv(csv, index=False)
         js = out / f"{stem}-metrics.json"

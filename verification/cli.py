@@ -94,9 +94,14 @@ def _min_gamma(value: float) -> str:
 def cmd_simulate(args) -> int:
     import math
     from closed_loop import RandomMotion, get_controller, run_closed_loop
-    from closed_loop.output import write_run
+    from closed_loop.output import run_stem, write_run
     from closed_loop.metrics import metrics
     scenario = resolve_scenario(args.file)
+    for spec in args.solver or ["paper"]:
+        try:
+            run_stem(scenario.name, spec)   # before any run
+        except ValueError as exc:
+            raise UsageError(str(exc)) from None
     limit_s = run_config(args).solve_time_limit_s  # [limits] solve_time_s of --config caps every solve
     for name, value in (("--steps", args.steps), ("--replan-every", args.replan_every)):
         if value is not None and value < 1:

@@ -57,3 +57,10 @@ def test_simulate_bad_scenario_file(tmp_path, capsys):
 def test_the_closest_approach_says_none_when_no_obstacle_was_in_range():
     from verification.cli import _min_gamma
     assert _min_gamma(float("nan")) == "none (no obstacle)" and _min_gamma(0.25) == "0.250"
+
+
+def test_a_solver_name_too_long_for_the_run_files_is_a_usage_error_before_the_run(tmp_path, capsys):
+    from verification.cli import main
+    assert main(["simulate", "fig3", "--solver", "m" * 260 + ":solve", "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "would exceed 255 bytes" in err[0] and not (tmp_path / "o").exists()
