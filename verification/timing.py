@@ -31,7 +31,9 @@ def perturbed_copy(scenario: Scenario, rng: np.random.Generator, size: float) ->
     valid box, and the answer moves wherever a bound is active)."""
     v, mission = scenario.vehicle, scenario.mission
     reach = size * scenario.dt * max(1e-9, float(np.max(np.abs(np.concatenate([v.u_min, v.u_max])))))
-    moved = lambda values: tuple(float(c) for c in np.asarray(values, float) + rng.uniform(-reach, reach, len(values)))  # noqa: E731
+
+    def moved(values) -> tuple:   # each coordinate by up to `reach`
+        return tuple(float(c) for c in np.asarray(values, float) + rng.uniform(-reach, reach, len(values)))
     x0 = moved(v.x0)
     obstacles = tuple(o if o.is_wall else replace(
         o, center=tuple(float(c) for c in np.asarray(o.center)
@@ -49,7 +51,8 @@ def perturbed_copy(scenario: Scenario, rng: np.random.Generator, size: float) ->
     changes["u_min"] = tuple(float(c) for c in lower + rng.uniform(0, 0.5, len(lower)) * _RELATIVE * size * width)
     changes["u_max"] = tuple(float(c) for c in upper - rng.uniform(0, 0.5, len(upper)) * _RELATIVE * size * width)
     if mission.desired_speed:
-        mission = replace(mission, desired_speed=float(mission.desired_speed * (1 + rng.uniform(-1, 1) * _RELATIVE * size)))
+        factor = 1 + rng.uniform(-1, 1) * _RELATIVE * size
+        mission = replace(mission, desired_speed=float(mission.desired_speed * factor))
     return scenario.replace(vehicle=replace(v, **changes), mission=mission, obstacles=obstacles)
 
 
