@@ -110,7 +110,7 @@ def run_suite(suite: str = "default", solvers=("paper",), reference: str = "ipop
         folders_of = list(named.values())
         if len(set(folders_of)) < len(solvers):   # a repeated name, or two names of one folder: one run overwritten
             raise UsageError(f"solvers {solvers} would share a folder in {base} ({[f.name for f in folders_of]}); "
-                             "name each solver once, and otherwise")
+                             "name each solver once, and so that their folders differ")
         for solver, folder in named.items():
             _, _, gone = sweep(namespace(suite, folder, jobs, reference, **options), solver)
             frames.append(read_rows(folder))   # the rows as saved: what the CLI's results.csv holds
