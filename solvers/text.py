@@ -27,19 +27,17 @@ def plain_text(text: str) -> str:
 _TAG_START = re.compile(r"<(?=[A-Za-z/!?])")   # what a Markdown renderer would take for raw HTML
 
 
-def markdown_cell(text: str) -> str:
-    r"""`text` as the content of one Markdown table cell: `plain_text` (one line); its ``\`` and
-    ``|`` escaped (a ``\|`` of the text's own read as an escaped backslash and a cell border);
-    ``](`` escaped, so no link or image (``![](url)``) renders; and a ``<`` that would open raw
-    HTML (a tag, a comment that hides the rest of the page) written as ``&lt;``, while a ``<``
-    before a space or ``=`` (``p < 0.1``) stays."""
-    text = plain_text(text).replace("\\", "\\\\").replace("|", "\\|").replace("](", "]\\(")
-    return _TAG_START.sub("&lt;", text)
-
-
 def markdown_paragraph(text: str) -> str:
     """`text` as one Markdown paragraph of the verifier's, which may quote what a solver said or a
     file held: `plain_text` (one line: a quoted line break followed by ``# Verdict`` would start a
     heading), no link or image (``](`` escaped), and no raw HTML (a ``<`` that would open a tag or
-    a comment written as ``&lt;``); the verifier's own emphasis (``**PASS**``) stays."""
+    a comment written as ``&lt;``, while a ``<`` before a space or ``=``, ``p < 0.1``, stays); the
+    verifier's own emphasis (``**PASS**``) stays."""
     return _TAG_START.sub("&lt;", plain_text(text).replace("](", "]\\("))
+
+
+def markdown_cell(text: str) -> str:
+    r"""`text` as the content of one Markdown table cell: a `markdown_paragraph` whose ``\`` and
+    ``|`` are escaped first (a ``\|`` of the text's own would read as an escaped backslash and a
+    cell border)."""
+    return markdown_paragraph(plain_text(text).replace("\\", "\\\\").replace("|", "\\|"))
