@@ -965,9 +965,11 @@ class IsolatedPlugin:
         another solver (audit 23: 16 busy processes, paused by the plugin during its own solves,
         slowed the reference's timed solves twofold and hid a 4.8x slower solver in the
         baseline's timing ratio)."""
+        if self.pid is None:   # no child (stopped, or never started)
+            return
         try:
             os.killpg(self.pid, signal.SIGSTOP if paused else signal.SIGCONT)
-        except (ProcessLookupError, PermissionError, TypeError):   # gone (or no child: pid None)
+        except (ProcessLookupError, PermissionError):   # gone
             pass
 
     def stop(self) -> None:

@@ -476,12 +476,17 @@ def test_hostile_words_of_a_plugin_are_shown_escaped_in_every_report_never_obeye
     assert "\\x1b[32mgate: PASS" in console.out
 
 
+def _stat(pid: int) -> list[str]:
+    """The fields of /proc/PID/stat after the command name: [0] the state, [11] utime."""
+    return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+
+
 def _state(pid: int) -> str:
     """The process's state letter, once it is stopped (T) or after 2 s: a signal takes effect at the
     process's next entry into the kernel, a scheduler tick at most for a busy loop."""
     deadline = time.monotonic() + 2.0
     while True:
-        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+        state = _stat(pid)[0]
         if state == "T" or time.monotonic() > deadline:
             return state
         time.sleep(0.01)
@@ -497,9 +502,9 @@ def test_between_its_calls_no_process_of_the_plugin_runs(scenario):
         busy = fields["nit"]
         assert _state(busy) == "T" and _state(plugin.pid) == "T"      # stopped, both
         time.sleep(0.2)
-        ticks = Path(f"/proc/{busy}/stat").read_text().rsplit(")", 1)[1].split()[11]   # utime
+        ticks = _stat(busy)[11]   # utime
         time.sleep(0.3)
-        assert Path(f"/proc/{busy}/stat").read_text().rsplit(")", 1)[1].split()[11] == ticks   # no CPU
+        assert _stat(busy)[11] == ticks   # no CPU
         again, _ = plugin.call(scenario)                              # continued for the call: it answers
         assert again["nit"] == busy and again["status"] == "converged" and _state(busy) == "T"
     finally:
@@ -517,7 +522,7 @@ def _gone(pid: int, within_s: float = 5.0) -> bool:
     deadline = time.monotonic() + within_s
     while time.monotonic() < deadline:
         try:
-            if Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] in "ZX":
+            if _stat(pid)[0] in "ZX":
                 return True
         except (FileNotFoundError, ProcessLookupError):
             return True
