@@ -10,6 +10,10 @@ $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e ".[test]"
+	@# the project's bytecode, written once here as pip writes an installed wheel's: an editable
+	@# install leaves it to the first import, which skips it under PYTHONDONTWRITEBYTECODE and then
+	@# compiles every module again at every start (0.17 s of a 1.05 s cached `ocp-verify solve`)
+	$(PY) -m compileall -q ocp paper_solver nlp_reference solvers closed_loop verification > /dev/null
 	@echo "compiling the paper solver's kernels for every model (numba, cached in __pycache__ or NUMBA_CACHE_DIR; 1-4 min in 2 processes on 2 cores, once; without it a first solve compiles its own kernels, 12-40 s)"
 	$(PY) -c "from paper_solver import compile_kernels; print(f'kernels compiled in {compile_kernels(jobs=2):.0f} s')"
 	touch $(STAMP)
