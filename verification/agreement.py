@@ -109,8 +109,9 @@ def agreement(scenario: Scenario, audited: SolveResult, ref: SolveResult, audite
                                                                warm_start=primal_dual_start(scenario, audited.u)), tol)
         out.add("cross_reference_from_audited", change_r if ref_stays else abs(change_r), tol.stay_cost_rtol,
                 detail=why or f"relative cost change {change_r:+.3e} of the reference ({reference}) started at the audited u")
-        if not ref_stays:   # the reference left for a lower cost: the audited u was no minimum
-            cls = "audited_failed" if change_r < 0 else "reference_failed"
+        if not ref_stays:   # the reference left for a lower cost: the audited u was no minimum; a cross
+            # solve that did not converge (change NaN) leaves the audited minimum unconfirmed (audit 24 F3)
+            cls = "reference_failed" if change_r > 0 else "audited_failed"
         if audited_restart is not None:
             audited_stays, change_a, why = _stays(scenario, J_r, solve(audited_restart, scenario, warm_start=ref.u), tol)
             out.add("cross_audited_from_reference", change_a if audited_stays else abs(change_a), tol.stay_cost_rtol,

@@ -177,8 +177,8 @@ def agreement(audited, ref, m_audited: dict, m_ref: dict, tol: Tolerances, solve
                                     tol)
         out.add("cross_reference_from_audited", change if stays else abs(change), tol.stay_cost_rtol,
                 detail=why or f"relative cost change {change:+.3e} of the reference ({reference}) started at the audited plan")
-        if not stays:
-            ok_a, ok_r = (False, ok_r) if change < 0 else (ok_a, False)
+        if not stays:   # a lower cost, or no converged cross solve (NaN): the audited plan is unconfirmed
+            ok_a, ok_r = (ok_a, False) if change > 0 else (False, ok_r)
         if audited_restart is not None and ok_a and ok_r:
             stays, change, why = _stays(ocp_r, J_r, solve(audited_restart, ocp_r, warm_start=pb.u), tol)
             out.add("cross_audited_from_reference", change if stays else abs(change), tol.stay_cost_rtol,

@@ -15,12 +15,24 @@ failure that passes is reported as an unexpected pass; with ``--strict-expected`
 gate, so that a fixed failure is taken off the list. The files for the bundled suites are in
 ``verification/expected_failures/`` (`bundled`).
 
+An entry excuses what was measured, nothing else. On a scenario it names (audit 24):
+
+- ``quantity``: the failing row it excuses (one entry per failing quantity of a check);
+- ``status``: the status the side's solver reported on that scenario when it failed (the
+  ``status`` of its rows): the same failure for the same cause. A solver that reports
+  ``converged`` and leaves the box is not excused by an entry measured on ``numerical_error``;
+- ``fingerprint``: the scenario's (`store.fingerprint`): a run whose scenario of that name is
+  another problem (another ``--seed`` of a random family, an edited scenario file) refuses the
+  file before it sweeps (`other_problems`), as ``--baseline`` does;
+- ``at_most`` (optional): the largest value it excuses, e.g. 1 collision, not 5.
+
 A check on the whole suite (scenario ``"(suite)"``: ``gap_policy``, ``reference_coverage``) is one
 share that may grow without bound, so its entry must say how far it excuses it: ``at_most``, the
 largest value (the share measured, below 1), and ``quantity``, the share it names
-(`_suite_quantities`); each at most once. A row over ``at_most``, or of another quantity, is not
-excused: an entry measured on one suite (3 of 11 scenarios without a verified reference
-answer) must not hide 14 of 14 on another (audit 17).
+(`_suite_quantities`); each at most once. A row over ``at_most``, of another quantity or of
+another status is not excused: an entry measured on one suite (3 of 11 scenarios without a
+verified reference answer) must not hide 14 of 14 on another (audit 17).
+`verification.expected_measured` writes such a file from a run.
 """
 from __future__ import annotations
 
@@ -35,7 +47,8 @@ from ocp.safe_read import is_finite, read_toml, shown
 
 from .check_registry import names as check_names
 
-KEYS = {"scenario", "check", "reason", "role", "quantity", "at_most"}
+KEYS = {"scenario", "check", "reason", "role", "quantity", "at_most", "status", "fingerprint"}
+SCENARIO_KEYS = ("quantity", "status", "fingerprint")   # what an entry on one scenario must name (audit 24)
 SUITE_SCENARIO = "(suite)"   # the scenario of the rows about a whole suite (`policy.SUITE`)
 SIDES = ("audited", "reference")
 
@@ -54,14 +67,17 @@ class ExpectedFailure:
     role: str = "audited"
     quantity: str | None = None     # only the rows of this quantity (None: every row of the check)
     at_most: float | None = None    # only rows whose value is at most this (a suite check's share)
+    status: str | None = None       # only where the side's solver reported this status (None: any)
+    fingerprint: str | None = None  # the scenario measured (`store.fingerprint`; None: not checked)
 
     @property
     def label(self) -> str:
         """``check on scenario``, the check tagged ``[reference]`` when it is the reference's
         (and ``[quantity]``, ``<= at_most`` where the entry has them)."""
         tags = (f"[{self.quantity}]" if self.quantity else "") + ("[reference]" if self.role == "reference" else "")
-        bound = f" (<= {self.at_most:g})" if self.at_most is not None else ""
-        return f"{self.check}{tags} on {self.scenario}{bound}"
+        bound = [f"<= {self.at_most:g}"] if self.at_most is not None else []
+        bound += [f"status {self.status}"] if self.status is not None else []
+        return f"{self.check}{tags} on {self.scenario}" + (f" ({', '.join(bound)})" if bound else "")
 
     def names(self, frame: pd.DataFrame, sides: pd.Series) -> pd.Series:
         """The rows of `frame` (with their `row_sides`) of this entry's scenario, check, side and,
@@ -69,11 +85,15 @@ class ExpectedFailure:
         mask = (frame["scenario"] == self.scenario) & (frame["check"] == self.check) & (sides == self.role)
         return mask & (frame["quantity"] == self.quantity) if self.quantity is not None else mask
 
-    def covers(self, frame: pd.DataFrame, sides: pd.Series) -> pd.Series:
-        """The rows of `names` within its bound: the rows it excuses."""
+    def covers(self, frame: pd.DataFrame, sides: pd.Series, statuses: pd.Series | None = None) -> pd.Series:
+        """The rows of `names` within its bound and, where it names one, of its status (the
+        `side_statuses` of the rows): the rows it excuses."""
         mask = self.names(frame, sides)
         if self.at_most is not None:
             mask &= frame["value"].astype(float) <= self.at_most   # NaN is over any bound
+        if self.status is not None:
+            statuses = side_statuses(frame, sides) if statuses is None else statuses
+            mask &= statuses == self.status
         return mask
 
 
@@ -86,6 +106,27 @@ def side(role: str) -> str:
 def row_sides(frame: pd.DataFrame) -> pd.Series:
     """`side` of every row of `frame` (an empty frame gives an empty Series)."""
     return frame["role"].fillna("").map(side) if not frame.empty else pd.Series(dtype=str)
+
+
+def side_statuses(frame: pd.DataFrame, sides: pd.Series) -> pd.Series:
+    """For every row, the status its side's solvers reported on its scenario: the non-empty
+    ``status`` of the rows of that scenario and side, several joined by ", " in sorted order
+    (the reference's two NLP solvers may differ), "" when none has one."""
+    if frame.empty:
+        return pd.Series(dtype=str)
+    status = frame["status"].fillna("").astype(str)
+    keyed = pd.DataFrame({"scenario": frame["scenario"], "side": sides, "status": status})
+    given = keyed[keyed["status"] != ""].drop_duplicates()
+    known = given.groupby(["scenario", "side"])["status"].agg(lambda s: ", ".join(sorted(s))).to_dict()
+    return pd.Series([known.get(k, "") for k in zip(keyed["scenario"], keyed["side"])], index=frame.index, dtype=str)
+
+
+def other_problems(expected, scenarios) -> list[str]:
+    """The entries (as text) whose scenario is, in this run, another problem than the one they
+    were measured on: `scenarios` maps this run's scenario names to their fingerprints."""
+    return [f"{e.label}: measured on fingerprint {e.fingerprint}, this run's {e.scenario} is {scenarios[e.scenario]}"
+            for e in expected if e.fingerprint is not None and e.scenario in scenarios
+            and scenarios[e.scenario] != e.fingerprint]
 
 
 def bundled(suite: str) -> Path:
@@ -130,20 +171,32 @@ def load_expected(path) -> tuple[ExpectedFailure, ...]:
         if role not in SIDES:
             raise ExpectedFailuresError(f"{where}: role {role!r} is not one of {list(SIDES)}")
         quantity, at_most = entry.get("quantity"), entry.get("at_most")
-        if quantity is not None and (not isinstance(quantity, str) or not quantity.strip()):
-            raise ExpectedFailuresError(f"{where}: key 'quantity' must be a non-empty string, got {quantity!r}")
-        if at_most is not None and not 0 <= _share(at_most) < 1:
+        for key in ("quantity", "status", "fingerprint"):
+            if entry.get(key) is not None and (not isinstance(entry[key], str) or not entry[key].strip()):
+                raise ExpectedFailuresError(f"{where}: key {key!r} must be a non-empty string, got "
+                                            f"{shown(entry[key], 40)}")
+        on_suite = entry["check"] in suite_checks()
+        if on_suite and at_most is not None and not 0 <= _share(at_most) < 1:
             raise ExpectedFailuresError(f"{where}: key 'at_most' must be a share, a number >= 0 and below 1 (1 "
                                         f"would excuse every scenario), got {shown(at_most, 40)}")
-        on_suite = entry["check"] in suite_checks()
-        if not on_suite and (quantity is not None or at_most is not None):
-            raise ExpectedFailuresError(f"{where}: keys 'quantity' and 'at_most' bound an entry for a check on the "
-                                        f"whole suite ({', '.join(sorted(suite_checks()))}), not {entry['check']!r}")
+        if not on_suite and at_most is not None and math.isnan(_share(at_most)):
+            raise ExpectedFailuresError(f"{where}: key 'at_most' must be a finite number, got {shown(at_most, 40)}")
         if on_suite != (entry["scenario"] == SUITE_SCENARIO):
             raise ExpectedFailuresError(
                 f"{where}: check {entry['check']!r} is judged on "
                 + ("the whole suite: scenario must be '(suite)'" if on_suite else
                    f"each scenario, never on {SUITE_SCENARIO!r}") + f", got {entry['scenario']!r}")
+        if not on_suite:   # what it excuses, and where it was measured (audit 24)
+            lacking = [key for key in SCENARIO_KEYS if entry.get(key) is None]
+            if lacking:
+                raise ExpectedFailuresError(
+                    f"{where}: an entry on one scenario needs {', '.join(repr(k) for k in lacking)}: the failing "
+                    "row's quantity, the status its solver reported and the scenario's fingerprint, so that it "
+                    "excuses that failure of that problem and no other (python -m verification.expected_measured "
+                    "RUN_DIR writes them)")
+        elif entry.get("status") is not None or entry.get("fingerprint") is not None:
+            raise ExpectedFailuresError(f"{where}: keys 'status' and 'fingerprint' name one scenario's solve; "
+                                        f"{entry['check']!r} is judged on the whole suite")
         if on_suite and role != "audited":   # the suite's rows are the audited solver's side (`side`)
             raise ExpectedFailuresError(f"{where}: {entry['check']!r} on the whole suite judges the audited solver; "
                                         f"role {role!r} would name rows that do not exist")
@@ -163,7 +216,8 @@ def load_expected(path) -> tuple[ExpectedFailure, ...]:
                                         "list each failure once")
         seen[key] = i + 1
         out.append(ExpectedFailure(entry["scenario"], entry["check"], entry["reason"], role, quantity,
-                                   None if at_most is None else _share(at_most)))
+                                   None if at_most is None else _share(at_most), entry.get("status"),
+                                   entry.get("fingerprint")))
     return tuple(out)
 
 
@@ -197,46 +251,43 @@ def reason_for(expected, scenario: str, check: str, role: str = "audited") -> st
 
 
 def expected_mask(frame: pd.DataFrame, expected) -> pd.Series:
-    """The rows of `frame` that an expected failure covers: every row of a named check on a
-    scenario; on the whole suite, the rows of `ExpectedFailure.covers` (its quantity, its bound)."""
+    """The rows of `frame` that an expected failure covers (`ExpectedFailure.covers`: its
+    scenario, check, side, quantity, status and bound)."""
+    mask = pd.Series(False, index=frame.index)
     if not expected or frame.empty:
-        return pd.Series(False, index=frame.index)
+        return mask
     sides = row_sides(frame)
-    keys = {(e.scenario, e.check, e.role) for e in expected if e.scenario != SUITE_SCENARIO}
-    mask = pd.Series([k in keys for k in zip(frame["scenario"], frame["check"], sides)], index=frame.index, dtype=bool)
-    on_suite = frame["scenario"] == SUITE_SCENARIO   # a few rows: one per solver and suite check
-    if on_suite.any():
-        rows, row_side = frame[on_suite], sides[on_suite]
-        for e in expected:
-            if e.scenario == SUITE_SCENARIO:
-                mask[rows.index[e.covers(rows, row_side)]] = True
+    statuses = side_statuses(frame, sides)
+    by_scenario = frame.groupby("scenario", sort=False).indices   # an entry looks at its scenario's rows only
+    for e in expected:
+        at = by_scenario.get(e.scenario)
+        if at is None:
+            continue
+        index = frame.index[at]
+        rows = frame.loc[index]
+        mask[index[e.covers(rows, sides[index], statuses[index]).to_numpy()]] = True
     return mask
 
 
 def classify(frame: pd.DataFrame, expected) -> dict[str, list[ExpectedFailure]]:
     """Each entry as ``failed`` (it failed, as expected), ``passed`` (an unexpected pass),
-    ``exceeded`` (a whole-suite check failed beyond the entry's ``at_most``: not excused, its row
-    fails the gate) or ``not_run`` (its scenario and check have no rows here: another suite, not
-    reached, or an evaluation error). An entry failed when any row of its check failed: a
-    policy-judged gap row over its tolerance too (which fails no gate by itself; listing it is no
-    unexpected pass)."""
+    ``exceeded`` (a row it names failed outside what it excuses: over its ``at_most``, or with
+    another status of the solver: not excused, the row fails the gate) or ``not_run`` (its
+    scenario and check have no rows here: another suite, not reached, or an evaluation error). An
+    entry failed when a row it excuses failed: a policy-judged gap row over its tolerance too
+    (which fails no gate by itself; listing it is no unexpected pass)."""
     from .policy import evaluation_errors
     evaluated = ~evaluation_errors(frame)   # a scenario that could not be evaluated tells nothing
     bad = ~frame["passed"].astype(bool) & evaluated
     sides = row_sides(frame)
-    present = set(zip(frame[evaluated]["scenario"], frame[evaluated]["check"], sides[evaluated]))
-    failing = set(zip(frame[bad]["scenario"], frame[bad]["check"], sides[bad]))
+    statuses = side_statuses(frame, sides)
     out = {"failed": [], "passed": [], "exceeded": [], "not_run": []}
-    on_suite = frame["scenario"] == SUITE_SCENARIO
-    for e in expected:
-        key = (e.scenario, e.check, e.role)
-        if e.scenario == SUITE_SCENARIO:   # judged by the rows it names: its quantity, its bound
-            rows, row_side = frame[on_suite & evaluated], sides[on_suite & evaluated]
-            named, covered = e.names(rows, row_side), e.covers(rows, row_side)
-            failed = ~rows["passed"].astype(bool)
-            kind = ("exceeded" if (named & failed & ~covered).any() else "failed" if (covered & failed).any()
-                    else "passed" if named.any() else "not_run")
-        else:
-            kind = "failed" if key in failing else "passed" if key in present else "not_run"
+    for e in expected:   # judged by the rows it names: its quantity, status and bound
+        rows = evaluated & (frame["scenario"] == e.scenario)
+        named = e.names(frame[rows], sides[rows])
+        covered = e.covers(frame[rows], sides[rows], statuses[rows])
+        failed = bad[rows]
+        kind = ("exceeded" if (named & failed & ~covered).any() else "failed" if (covered & failed).any()
+                else "passed" if named.any() else "not_run")
         out[kind].append(e)
     return out

@@ -1,5 +1,7 @@
-"""An expected-failures file written from a stored run: every check that failed there (and every
-inconclusive check of the reference), each with the reason its rows give.
+"""An expected-failures file written from a stored run: every failing row of a check there (and
+of every inconclusive check of the reference), each entry bound to what was measured (its
+quantity, the solver's status, the scenario's fingerprint, the value: `expected`), with the reason
+its rows give.
 
     python -m verification.expected_measured RUN_DIR > verification/expected_failures/SUITE.toml
 
@@ -16,7 +18,7 @@ import sys
 
 import pandas as pd
 
-from .expected import SUITE_SCENARIO, ExpectedFailure, row_sides
+from .expected import SUITE_SCENARIO, ExpectedFailure, row_sides, side_statuses
 from .policy import gate_failures, inconclusive
 from .rows import read_rows
 
@@ -45,34 +47,72 @@ def _bound(value: float) -> float:
     return float(f"{math.ceil(value / scale) * scale:.4g}")   # the repr a TOML file shows
 
 
-def measured(frame: pd.DataFrame) -> list[ExpectedFailure]:
-    """One entry per (scenario, check, side) that fails the gate or is inconclusive in `frame`;
-    for a check on the whole suite, one per quantity, bounded by the value measured (``at_most``)."""
-    bad = gate_failures(frame) | inconclusive(frame)
+def _moves_with_load(quantity: str) -> bool:
+    """A time (``first_solve_s``, ``median_s``) or a count of late solves (``late_repeats``): it
+    moves with the machine's load."""
+    return quantity.endswith("_s") or quantity == "late_repeats"
+
+
+def measured(frame: pd.DataFrame, fingerprints: dict[str, str]) -> list[ExpectedFailure]:
+    """One entry per (scenario, check, side, quantity) that fails the gate or is inconclusive in
+    `frame`. On a scenario: the status its side's solver reported, the scenario's fingerprint
+    (`fingerprints`: name -> `store.fingerprint`) and ``at_most`` the value measured, where it is
+    finite and does not move with the load (`_moves_with_load`: a bound on a time would fail the
+    next run at random). The reference's inconclusive rows that move with the load are left out:
+    they never fail the gate, and listed they would be unexpected passes of a quieter run. On the
+    whole suite: the share, bounded by the value measured."""
+    loaded = frame["quantity"].astype(str).map(_moves_with_load) if len(frame) else frame["quantity"]
+    bad = gate_failures(frame) | (inconclusive(frame) & ~loaded)
     if not bad.any():
         return []
-    framed = frame.assign(side=row_sides(frame))
-    keys = framed[bad][["scenario", "check", "side"]].drop_duplicates()
-    groups = framed.groupby(["scenario", "check", "side"], sort=False)
+    sides = row_sides(frame)
+    framed = frame.assign(side=sides, side_status=side_statuses(frame, sides))
+    keys = framed[bad][["scenario", "check", "side", "quantity"]].drop_duplicates()
+    groups = framed[bad].groupby(["scenario", "check", "side", "quantity"], sort=False)
     out = []
-    for scenario, check, role in keys.itertuples(index=False):
-        rows = groups.get_group((scenario, check, role))
-        if scenario != SUITE_SCENARIO:
-            out.append(ExpectedFailure(scenario, check, _reason(rows), role))
-            continue
-        for _, row in rows[bad[rows.index]].iterrows():   # a suite row: its share, bounded
-            bound = _bound(float(row["value"]))
+    for scenario, check, role, quantity in keys.itertuples(index=False):
+        rows = groups.get_group((scenario, check, role, quantity))
+        value = float(rows["value"].astype(float).max())
+        if scenario == SUITE_SCENARIO:   # a suite row: its share, bounded
+            bound = _bound(value)
             if bound < 1:   # a share of (nearly) every scenario cannot be excused (`load_expected`)
-                out.append(ExpectedFailure(scenario, check, _reason(rows.loc[[row.name]]), role, str(row["quantity"]),
-                                           bound))
+                out.append(ExpectedFailure(scenario, check, _reason(rows), role, str(quantity), bound))
+            continue
+        status, digest = str(rows["side_status"].iloc[0]), fingerprints.get(scenario)
+        if not status or digest is None:   # nothing to bind it to: `unexcusable` names it
+            continue
+        bound = _bound(value) if math.isfinite(value) and not _moves_with_load(str(quantity)) else None
+        out.append(ExpectedFailure(scenario, check, _reason(rows), role, str(quantity), bound, status, digest))
     return out
 
 
-def unexcusable(frame: pd.DataFrame) -> list[str]:
-    """The failing whole-suite rows `measured` writes no entry for: a share whose bound would be 1."""
-    rows = frame[(frame["scenario"] == SUITE_SCENARIO) & gate_failures(frame)]
-    return [f"{r['check']}[{r['quantity']}] of {r['solver']} = {_number(r['value'])}" for _, r in rows.iterrows()
-            if _bound(float(r["value"])) >= 1]
+def unexcusable(frame: pd.DataFrame, fingerprints: dict[str, str]) -> list[str]:
+    """The failing rows `measured` writes no entry for: a whole-suite share whose bound would be
+    1, a scenario's row whose solver reported no status, or a scenario without a fingerprint."""
+    rows = frame[gate_failures(frame)]
+    statuses = side_statuses(frame, row_sides(frame))[rows.index]
+    out = []
+    for (_, r), status in zip(rows.iterrows(), statuses):
+        what = f"{r['check']}[{r['quantity']}] of {r['solver']} on {r['scenario']} = {_number(r['value'])}"
+        if r["scenario"] == SUITE_SCENARIO:
+            if _bound(float(r["value"])) >= 1:
+                out.append(f"{what}, a share of every scenario, which no entry may excuse")
+        elif not status:
+            out.append(f"{what}: its solver reported no status to bind an entry to")
+        elif r["scenario"] not in fingerprints:
+            out.append(f"{what}: the scenario is not in the run's suite, no fingerprint")
+    return out
+
+
+def suite_fingerprints(run) -> dict[str, str]:
+    """The fingerprints of the scenarios of the run in folder `run`: its store's suite, seed and
+    families, built again (`families.suite_scenarios`)."""
+    from pathlib import Path
+    from .families import suite_scenarios
+    from .store import fingerprint, read_store
+    manifest = read_store(Path(run) / "store").manifest
+    scenarios = suite_scenarios(manifest["suite"], seed=manifest["seed"], families=manifest.get("families"))
+    return {s.name: fingerprint(s) for _, s in scenarios}
 
 
 def to_toml(entries: list[ExpectedFailure], header: list[str]) -> str:
@@ -88,6 +128,10 @@ def to_toml(entries: list[ExpectedFailure], header: list[str]) -> str:
             lines.append(f"quantity = {json.dumps(e.quantity)}")
         if e.at_most is not None:
             lines.append(f"at_most = {e.at_most!r}")
+        if e.status is not None:
+            lines.append(f"status = {json.dumps(e.status, ensure_ascii=False)}")
+        if e.fingerprint is not None:
+            lines.append(f"fingerprint = {json.dumps(e.fingerprint)}")
         lines.append(f"reason = {json.dumps(e.reason, ensure_ascii=False)}")
         lines.append("")
     return "\n".join(lines)
@@ -97,17 +141,19 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description="write an expected-failures TOML from a stored run")
     parser.add_argument("run", help="an OUT folder of ocp-verify run/gate/audit (its results.csv or .parquet)")
     args = parser.parse_args(argv)
+    from .store import StoreError
     try:
         frame = read_rows(args.run)
-    except (OSError, ValueError) as exc:
-        print(f"expected_measured: {args.run}: {exc}", file=sys.stderr)
-        return 2
-    entries = measured(frame)
-    for what in unexcusable(frame):
-        print(f"expected_measured: not listed: {what}, a share of every scenario, which no entry may excuse",
+        fingerprints = suite_fingerprints(args.run)
+    except (OSError, ValueError, KeyError, StoreError) as exc:
+        print(f"expected_measured: {args.run}: {exc} (a run folder of ocp-verify run/gate/audit, with its store)",
               file=sys.stderr)
+        return 2
+    entries = measured(frame, fingerprints)
+    for what in unexcusable(frame, fingerprints):
+        print(f"expected_measured: not listed: {what}", file=sys.stderr)
     first = frame.iloc[0] if len(frame) else {}
-    header = [f"Expected failures measured on a stored run ({args.run}): {len(entries)} checks.",
+    header = [f"Expected failures measured on a stored run ({args.run}): {len(entries)} failing rows.",
               f"suite {first.get('suite', '?')}, revision {first.get('git_rev', '?')}, "
               f"{frame['scenario'].nunique()} scenarios; written by python -m verification.expected_measured."]
     sys.stdout.write(to_toml(entries, header))

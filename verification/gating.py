@@ -107,8 +107,9 @@ def print_verdict(v: Verdict, frame: pd.DataFrame, seconds: float, out=None) -> 
     for e in v.unexpected_passes:
         print(plain_text(f"  UNEXPECTED PASS {e.check} on {e.scenario} (listed as expected to fail: {e.reason})"), file=out)
     for e in v.exceeded:
-        print(f"  EXCEEDED expected failure {e.label}: its value is over the entry's at_most, so it is not "
-              "excused (FAILED above)", file=out)
+        print(plain_text(f"  EXCEEDED expected failure {e.label}: it failed outside what the entry excuses (a value "
+                         "over its at_most, or another status of the solver), so it is not excused (FAILED above)"),
+              file=out)
     if v.not_run:
         print(f"  {len(v.not_run)} listed expected failures have no rows in this run (not excused, not checked): "
               + ", ".join(e.label for e in v.not_run[:8]) + (" …" if len(v.not_run) > 8 else ""), file=out)

@@ -57,7 +57,7 @@ def verdict_lines(frame: pd.DataFrame, missing: int = 0, expected=(), strict: bo
         lines.append(f"Expected failures (listed in --expected-failures, not failing the gate): {len(v.expected)}: "
                      + "; ".join(f"{e.label} ({e.reason})" for e in v.expected))
     if v.exceeded:
-        lines.append(f"Listed, but over the entry's bound (not excused, failing above): {len(v.exceeded)}: "
+        lines.append(f"Listed, but failing outside the entry's bound or status (not excused, failing above): {len(v.exceeded)}: "
                      + "; ".join(e.label for e in v.exceeded))
     if v.not_run:
         lines.append(f"Listed expected failures with no rows in this run (another suite or family, or not reached): "

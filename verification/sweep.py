@@ -38,10 +38,11 @@ def run_config(args):
     return config
 
 
-def suite_frame(args, audited: str, held: contextlib.ExitStack):
+def suite_frame(args, audited: str, held: contextlib.ExitStack, expected=()):
     """Run the suite the arguments name, chunk by chunk into the store in OUT/store; returns
     (rows frame, trajectories, seconds, chunks still missing, worker deaths of this sweep), the
-    first two read back from the store.
+    first two read back from the store. An `expected` failure measured on another problem than
+    this run's scenario of its name is a usage error, before anything runs.
 
     The store's lock is entered on `held`, so that the caller keeps it while it writes the
     reports: one sweep per output folder, from its first chunk to its last report file."""
@@ -49,6 +50,7 @@ def suite_frame(args, audited: str, held: contextlib.ExitStack):
     from .executors import Chunk, ExecutorError, make_executor, plan_chunks, progress_line
     from .families import suite_scenarios
     from .best_known import BestKnownCache
+    from .expected import other_problems
     from .policy import with_policy
     from .runner import Task, best_known_context, provenance
     from .store import StoreError, fingerprint, locked, open_store
@@ -75,6 +77,12 @@ def suite_frame(args, audited: str, held: contextlib.ExitStack):
     identity = dict(suite=args.suite, seed=args.seed, families=args.family, audited=audited, reference=reference,
                     config=asdict(config))
     ids = [(t.index, t.family, t.scenario.name, fingerprint(t.scenario)) for t in tasks]
+    elsewhere = other_problems(expected, {name: digest for _, _, name, digest in ids})
+    if elsewhere:   # by name they would excuse failures of a problem nobody measured (audit 24)
+        raise UsageError(f"--expected-failures {getattr(args, 'expected_failures', None)}: {len(elsewhere)} entries "
+                         f"were measured on other problems than this run's scenarios of their names (suite {args.suite}, seed "
+                         f"{args.seed}): {'; '.join(elsewhere[:3])}. Measure the file on this suite and seed "
+                         "(python -m verification.expected_measured RUN_DIR)")
     with contextlib.ExitStack() as stack:
         try:
             stack.enter_context(executor)  # connect first: an unreachable cluster leaves no store behind
@@ -194,7 +202,7 @@ def sweep(args: argparse.Namespace, audited: str, expected=(), strict: bool = Fa
     from .junit import write_junit
     from .store import StoreError, read_store
     with contextlib.ExitStack() as held:
-        frame, trajectories, seconds, missing, deaths = suite_frame(args, audited, held)
+        frame, trajectories, seconds, missing, deaths = suite_frame(args, audited, held, expected)
         comparison = judge(frame) if judge is not None else None
         write_outputs(frame, trajectories, Path(args.out), plots=not args.no_plots, missing=missing,
                       expected=expected, strict=strict, comparison=comparison, deaths=deaths,

@@ -175,6 +175,28 @@ def test_two_genuine_distinct_local_minima_left_and_right():
     assert measurement(out, "cross_audited_from_reference").passed
 
 
+def test_a_distinct_minimum_whose_cross_solve_fails_is_unconfirmed_not_the_references_failure():
+    """Audit 24 F3: the reference started at the audited u ends max_iter. The distinct minimum is
+    then not confirmed (README: a cross solve that fails does not confirm): audited_failed, which
+    fails the gate, not reference_failed (inconclusive, never a FAIL), as NaN < 0 made it."""
+    from ocp import results as st
+    s = symmetric_obstacle(offset=0.3)
+    p = solve(s, warm_start=np.tile([2.0, -0.4], (15, 1)))
+    r = solve_ipopt(s, warm_start=np.tile([2.0, 0.4], (15, 1)))
+    ok_a = checks.kkt_paper(s, "paper", p.u, p.status, TOL).passed and checks.second_order(s, "paper", p.u, TOL).passed
+    ok_r = (checks.kkt_ipopt(s, "ipopt", r.u, r.x, r.lam_dyn, r.lam_u, r.status, TOL).passed
+            and checks.second_order(s, "ipopt", r.u, TOL).passed)
+    assert ok_a and ok_r
+
+    def cross_fails(name, scenario, warm_start=None):
+        if name == "ipopt":
+            return st.failed_result(name, scenario, "planted: no convergence from the audited u", status=st.MAX_ITER)
+        return _safe_solve(name, scenario, warm_start=warm_start)
+    out = agreement(s, p, r, ok_a, ok_r, TOL, reference="ipopt", audited_restart="paper", solve=cross_fails)
+    assert cls(out) == "audited_failed" and not out.passed
+    assert not measurement(out, "cross_reference_from_audited").passed
+
+
 def test_global_convex_holds_each_solver_to_what_its_gradient_test_implies():
     from nlp_reference import solve_convex
     s = Scenario("qp", 12, 1.0, Vehicle("double_integrator", (0.0, 0.0), (-1.0, -1.0), (1.0, 1.0), v0=(0.5, 0.2)),

@@ -306,7 +306,8 @@ def test_a_malformed_expected_failures_file_names_the_entry_and_key(tmp_path, te
 @pytest.mark.parametrize("make, match", [
     (lambda p: os.mkfifo(p), "is a FIFO; an expected-failures file must be a regular file"),   # audit 12: hung
     (lambda p: p.write_text("x = " + "[" * 100_000 + "]" * 100_000 + "\n"), "nested more than 32 deep"),  # was exit 3
-    (lambda p: p.write_bytes(b"\xef\xbb\xbf[[expected]]\nscenario = 'fig1'\ncheck = 'kkt_paper'\nreason = 'r'\n"), None),
+    (lambda p: p.write_bytes(b"\xef\xbb\xbf[[expected]]\nscenario = 'fig1'\ncheck = 'kkt_paper'\nreason = 'r'\n"
+                             b"quantity = 'pg_inf'\nstatus = 'converged'\nfingerprint = 'f'\n"), None),
 ])
 def test_an_expected_failures_file_is_read_within_the_scenario_files_limits(tmp_path, make, match):
     """A FIFO, a device or a deeply nested file is refused at once, in one line (exit 2); a
@@ -409,17 +410,11 @@ def test_junit_of_an_incomplete_run_skips_what_it_did_not_reach(fast_config_file
     assert props["revision"] and "numpy=" in props["versions"] and props["config_fingerprint"]
 
 
-def _expected_file(path, failed) -> str:
-    path.write_text("".join(f"[[expected]]\nscenario = '{s}'\ncheck = '{c}'\nreason = 'known {c}'\n\n"
-                            for s, _, c in failed))
-    return str(path)
-
-
-def _measured_file(path, frame) -> str:
-    """Every failing check of `frame` listed as `expected_measured` writes it (a suite check with
-    its quantity and the share measured as its bound)."""
-    from verification.expected_measured import measured, to_toml
-    path.write_text(to_toml(measured(frame), ["measured"]))
+def _measured_file(path, frame, run) -> str:
+    """Every failing row of `frame` listed as `expected_measured` writes it (its quantity, status,
+    fingerprint from the store of `run`, and bound)."""
+    from verification.expected_measured import measured, suite_fingerprints, to_toml
+    path.write_text(to_toml(measured(frame, suite_fingerprints(run)), ["measured"]))
     return str(path)
 
 
@@ -430,12 +425,12 @@ def test_summary_and_rebuilt_report_say_pass_where_the_gate_passes_on_expected_f
     frame = _worse(rows, "fig1", "kkt_paper", quantity="pg_inf")
     run = tmp_path / "edited"
     write_rows(frame, run)
-    listed = _expected_file(tmp_path / "expected.toml", verdict(frame).failed)
+    listed = _measured_file(tmp_path / "expected.toml", frame, base)
     first_line = lambda folder: (folder / "summary.md").read_text().split("\n")[2]  # noqa: E731
     assert main(["report", "--no-plots", str(run)]) == 0 and first_line(run).startswith("**FAIL**: 1 failing checks")
     assert main(["report", "--no-plots", str(run), "--expected-failures", listed]) == 0
     assert first_line(run).startswith("**PASS**: 0 failing checks")
-    assert "kkt_paper on fig1 (known kkt_paper)" in (run / "summary.md").read_text()
+    assert "kkt_paper[pg_inf] on fig1 (<= " in (run / "summary.md").read_text()
     assert main(["report", str(run), "--expected-failures", str(tmp_path / "absent.toml")]) == 2
     # the gate itself: a plugin's failures listed, exit 0, and its summary.md says so
     out = tmp_path / "gate"
@@ -444,7 +439,7 @@ def test_summary_and_rebuilt_report_say_pass_where_the_gate_passes_on_expected_f
     assert main(args) == 1
     failing = verdict(read_rows(out)).failed
     assert failing and first_line(out).startswith(f"**FAIL**: {len(failing)} failing checks")
-    assert main(args + ["--expected-failures", _measured_file(tmp_path / "plugin.toml", read_rows(out))]) == 0
+    assert main(args + ["--expected-failures", _measured_file(tmp_path / "plugin.toml", read_rows(out), out)]) == 0
     assert first_line(out).startswith("**PASS**: 0 failing checks")
 
 
@@ -641,7 +636,15 @@ def test_the_junit_skips_a_suite_case_only_within_its_entrys_bound(paper_referen
     ("scenario = '(suite)'\ncheck = 'gap_policy'\nat_most = 0.6\nquantity = 'share'", "needs 'quantity'"),
     ("scenario = 'fig1'\ncheck = 'reference_coverage'\nat_most = 0.1", "scenario must be '(suite)'"),
     ("scenario = '(suite)'\ncheck = 'kkt_paper'", "never on '(suite)'"),
-    ("scenario = 'fig1'\ncheck = 'kkt_paper'\nat_most = 0.1", "bound an entry for a check on the whole suite"),
+    ("scenario = 'fig1'\ncheck = 'kkt_paper'\nat_most = 0.1", "on one scenario needs 'quantity', 'status', 'fingerprint'"),
+    ("scenario = 'fig1'\ncheck = 'kkt_paper'\nquantity = 'pg_inf'\nstatus = 'converged'",
+     "on one scenario needs 'fingerprint'"),
+    ("scenario = 'fig1'\ncheck = 'kkt_paper'\nquantity = 'pg_inf'\nstatus = 1\nfingerprint = 'f'",
+     "'status' must be a non-empty string"),
+    ("scenario = 'fig1'\ncheck = 'kkt_paper'\nquantity = 'pg_inf'\nstatus = 'converged'\nfingerprint = 'f'\n"
+     "at_most = nan", "'at_most' must be a finite number"),
+    ("scenario = '(suite)'\ncheck = 'reference_coverage'\nquantity = 'inconclusive_share'\nat_most = 0.1\n"
+     "status = 'converged'", "'status' and 'fingerprint' name one scenario's solve"),
     ("scenario = '(suite)'\ncheck = 'gap_policy'\nat_most = 0.1\nquantity = ''", "'quantity' must be a non-empty"),
 ])
 def test_a_bad_suite_entry_is_an_error_naming_the_key(tmp_path, entry, words):
@@ -656,10 +659,10 @@ def test_listed_failures_with_no_rows_here_are_named(paper_reference, capsys):
     from verification.gating import print_verdict
     _, rows = paper_reference
     v = verdict(rows, load_expected(bundled("hard")))    # another suite's file: its scenarios are not here
-    assert v.exit_code == 0 and len(v.not_run) == 14 and v.expected == []
+    assert v.exit_code == 0 and len(v.not_run) == 19 and v.expected == []
     assert [e.check for e in v.unexpected_passes] == ["reference_coverage"]   # the one row both suites have
     print_verdict(v, rows, 1.0)
-    assert "14 listed expected failures have no rows in this run" in capsys.readouterr().out
+    assert "19 listed expected failures have no rows in this run" in capsys.readouterr().out
 
 
 def test_a_baseline_judged_under_other_settings_is_refused(paper_reference, tmp_path, capsys):
@@ -786,9 +789,36 @@ def test_two_entries_for_one_check_are_an_error(tmp_path):
     path.write_text(f"{entry}at_most = 0.1\nreason = 'a'\n\n{entry}at_most = 0.9\nreason = 'b'\n")
     with pytest.raises(ExpectedFailuresError, match="entry 2: the same check as entry 1"):
         load_expected(path)
-    path.write_text("[[expected]]\nscenario = 'fig1'\ncheck = 'kkt_paper'\nreason = 'a'\n\n" * 2)
+    path.write_text("[[expected]]\nscenario = 'fig1'\ncheck = 'kkt_paper'\nquantity = 'pg_inf'\nstatus = 'converged'\n"
+                    "fingerprint = 'f'\nreason = 'a'\n\n" * 2)
     with pytest.raises(ExpectedFailuresError, match="entry 2: the same check as entry 1"):
         load_expected(path)
+
+
+def test_an_entry_measured_on_another_problem_is_refused_before_the_sweep(tmp_path, capsys):
+    """Audit 24 F2: entries matched by name alone excused failures of another seed's random world.
+    An entry carries the fingerprint of the scenario it was measured on; a run whose scenario of
+    that name is another problem refuses the file (exit 2) before it sweeps."""
+    from verification.expected import other_problems
+    from verification.store import fingerprint
+    seed0 = {s.name: fingerprint(s) for _, s in suite_scenarios("paper", seed=0, families=["random_m1"])}
+    seed1 = {s.name: fingerprint(s) for _, s in suite_scenarios("paper", seed=1, families=["random_m1"])}
+    name = sorted(seed0)[0]
+    assert name in seed1 and seed1[name] != seed0[name]          # one name, two problems
+    path = tmp_path / "seed0.toml"
+    path.write_text(f"[[expected]]\nscenario = '{name}'\ncheck = 'kkt_paper'\nquantity = 'pg_inf'\n"
+                    f"status = 'converged'\nfingerprint = '{seed0[name]}'\nreason = 'measured on seed 0'\n")
+    entries = load_expected(path)
+    assert other_problems(entries, seed0) == []
+    assert other_problems(entries, seed1) == [
+        f"kkt_paper[pg_inf] on {name} (status converged): measured on fingerprint {seed0[name]}, this run's {name} is "
+        f"{seed1[name]}"]
+    out = tmp_path / "o"
+    assert main(["gate", "--no-plots", "--suite", "paper", "--family", "random_m1", "--seed", "1", "--out", str(out),
+                 "--expected-failures", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert "1 entries were measured on other problems" in err and seed0[name] in err and "seed 1" in err
+    assert not (out / "store").exists()                          # refused before anything ran
 
 
 # -- audit 19: the baseline's scenarios of a name are this run's problems, in report too ------------
