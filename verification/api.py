@@ -31,11 +31,15 @@ class SuiteResult:
         Chunks not run (``max_chunks``): an incomplete run passes nothing.
     folders : dict
         Audited solver -> its output folder (rows, reports, store), when `out` was given.
+    settings : list of str
+        The judging settings of the run's ``config`` that are not the defaults (empty without
+        one): `passed` is the verdict under them, and `summary` says so (audit 24).
     """
 
     rows: pd.DataFrame
     missing_chunks: int = 0
     folders: dict = field(default_factory=dict)
+    settings: list = field(default_factory=list)
 
     @property
     def passed(self) -> bool:
@@ -44,9 +48,9 @@ class SuiteResult:
         return not gate_failures(self.rows).any() and not self.missing_chunks
 
     def summary(self) -> str:
-        """The verdict lines the reports start with."""
-        from .report import verdict_lines
-        return "\n".join(verdict_lines(self.rows))
+        """The verdict lines the reports start with (with the line on non-default settings)."""
+        from .report import settings_line, verdict_lines
+        return "\n".join(verdict_lines(self.rows) + ([settings_line(self.settings)] if self.settings else []))
 
 
 NAME_MAX = 255   # bytes of one file or folder name (Linux, macOS)
@@ -99,7 +103,7 @@ def run_suite(suite: str = "default", solvers=("paper",), reference: str = "ipop
         A bad argument (unknown suite, family or reference, bad config), with the CLI's message.
     """
     from .rows import read_rows
-    from .sweep import sweep
+    from .sweep import judging_settings, sweep
     from .validate import UsageError
     solvers = [solvers] if isinstance(solvers, str) else list(solvers)
     with contextlib.ExitStack() as stack:
@@ -111,6 +115,7 @@ def run_suite(suite: str = "default", solvers=("paper",), reference: str = "ipop
         if len(set(folders_of)) < len(solvers):   # a repeated name, or two names of one folder: one run overwritten
             raise UsageError(f"solvers {solvers} would share a folder in {base} ({[f.name for f in folders_of]}); "
                              "name each solver once, and so that their folders differ")
+        settings = judging_settings(namespace(suite, base, jobs, reference, **options))   # a bad config: raised here
         for solver, folder in named.items():
             _, _, gone = sweep(namespace(suite, folder, jobs, reference, **options), solver)
             frames.append(read_rows(folder))   # the rows as saved: what the CLI's results.csv holds
@@ -118,4 +123,4 @@ def run_suite(suite: str = "default", solvers=("paper",), reference: str = "ipop
             if out is not None:
                 folders[solver] = folder
         rows = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
-    return SuiteResult(rows=rows, missing_chunks=missing, folders=folders)
+    return SuiteResult(rows=rows, missing_chunks=missing, folders=folders, settings=settings)

@@ -90,9 +90,14 @@ def consistency(scenario: Scenario, solver: str, u, reported_cost, reported_x, t
     J = evaluate_cost(scenario, u)
     if reported_cost is not None and np.ndim(reported_cost) == 0:
         err = abs(float(reported_cost) - J) / max(1.0, abs(J))
-        out.add("cost_error", err if math.isfinite(err) else math.inf, tol.cost_rtol,
-                detail="" if math.isfinite(err) else f"the reported cost {float(reported_cost)!r} is not a finite "
-                                                     "number (a plugin's cost that was not a real number arrives as nan)")
+        if math.isfinite(err):
+            why = ""
+        elif math.isfinite(float(reported_cost)):   # audit 24 F7: then it is the recomputed J that is not
+            why = f"J recomputed from u is {J!r} (the reported cost {float(reported_cost)!r} is finite)"
+        else:
+            why = (f"the reported cost {float(reported_cost)!r} is not a finite number (a plugin's cost that was "
+                   f"not a real number arrives as nan); J recomputed from u is {J!r}")
+        out.add("cost_error", err if math.isfinite(err) else math.inf, tol.cost_rtol, detail=why)
     if reported_x is not None:
         x = np.asarray(reported_x, dtype=float)
         expected = simulate(scenario, u)
@@ -146,30 +151,93 @@ def kkt_paper(scenario: Scenario, solver: str, u, status: str, tol: Tolerances) 
     return out
 
 
+# At most this many weakly active controls: every face of the cone is tried (2^count eigenproblems).
+_EXACT_FACES = 6
+_REFINE_STEPS = 300
+
+
+def _in_cone(d: np.ndarray, sign: np.ndarray) -> np.ndarray:
+    """d with the components that would leave the box (against `sign`) set to zero."""
+    return np.where(sign * d < 0, 0.0, d)
+
+
+def _refined(Hk: np.ndarray, sign: np.ndarray, d: np.ndarray, step: float) -> np.ndarray:
+    """Projected gradient descent of the Rayleigh quotient d'Hd/d'd on the cone, from d: each step
+    d - step H d, its components that would leave the box set to zero, normalised. It moves to a
+    local minimum of the curvature on the cone; every iterate is a direction of the cone."""
+    for _ in range(_REFINE_STEPS):
+        nxt = _in_cone(d - step * (Hk @ d), sign)
+        norm = np.linalg.norm(nxt)
+        if norm == 0:
+            break
+        nxt /= norm
+        if np.linalg.norm(nxt - d) <= 1e-12:
+            return nxt
+        d = nxt
+    return d
+
+
+def _faces(Hk: np.ndarray, sign: np.ndarray):
+    """The smallest eigenvector of H on every face of the cone (the free controls with each subset
+    of the weakly active ones), where it or its negative lies in the cone. The minimum of the
+    curvature over the cone is the smallest eigenvalue of the face its minimiser lies in (a local
+    minimum of d'Hd on that face's sphere is its smallest eigenvector), so the minimum over these
+    is exact."""
+    weak = np.flatnonzero(sign)
+    free = sign == 0
+    for mask in range(1 << len(weak)):
+        on = free.copy()
+        on[weak[[bool(mask >> b & 1) for b in range(len(weak))]]] = True
+        if not on.any():
+            continue
+        _, v = np.linalg.eigh(Hk[np.ix_(on, on)])
+        d = np.zeros(len(sign))
+        d[on] = v[:, 0]
+        for candidate in (d, -d):
+            if np.all(sign * candidate >= 0):
+                yield candidate
+
+
 def _cone_curvature(H: np.ndarray, keep: np.ndarray, weak_sign: np.ndarray, tol: Tolerances) -> tuple[float, str]:
     """Smallest curvature d'Hd/d'd found on the critical cone of the bound constraints.
 
     The cone: d_i = 0 on strongly active controls, d_i of the sign that enters the box on weakly
     active ones (`weak_sign` +1 at a lower, -1 at an upper bound, 0 for free controls), free
     otherwise. On the subspace of the free and weakly active controls the smallest eigenvalue is
-    exact when at most one control is weakly active (v or -v lies in the cone); with more, a
-    negative eigenvector is tried with both signs, its components that would leave the box set to
-    zero, so a failure always names a feasible direction of negative curvature.
+    exact when at most one control is weakly active (v or -v lies in the cone). With more, the
+    minimum over the cone is a copositivity problem: with at most `_EXACT_FACES` weakly active
+    controls every face is tried (exact, `_faces`); beyond, the candidates are the free controls'
+    smallest eigenvector, each weakly active control moved alone into the box, and the negative
+    eigenvectors with their components that would leave the box set to zero, each refined by
+    projected gradient descent on the cone (`_refined`; audit 24: the clipped eigenvectors alone
+    missed a control whose own curvature was -0.625). A failure always names a direction of the
+    cone.
     """
     Hk = H[np.ix_(keep, keep)]
     sign = weak_sign[keep]
     smallest = float(np.linalg.eigvalsh(Hk)[0])   # the eigenvectors only when they are needed
-    if smallest >= 0 or np.count_nonzero(sign) <= 1:
+    weak = np.count_nonzero(sign)
+    if smallest >= 0 or weak <= 1:
         return smallest, "eigenvalue on the free and weakly active controls"
+    curvature = lambda d: float(d @ Hk @ d / (d @ d)) if d @ d > 0 else math.inf   # noqa: E731
+    if weak <= _EXACT_FACES:
+        worst = min((curvature(d) for d in _faces(Hk, sign)), default=math.inf)
+        return worst, f"smallest curvature over the faces of the critical cone ({weak} weakly active controls)"
     eig, vec = np.linalg.eigh(Hk)
+    starts = [_in_cone(s * vec[:, j], sign) for j in np.flatnonzero(eig < 0)[:8] for s in (1.0, -1.0)]
+    starts += [np.where(np.arange(len(sign)) == i, sign[i], 0.0) for i in np.flatnonzero(sign)]
+    free = sign == 0
+    if free.any():
+        _, v = np.linalg.eigh(Hk[np.ix_(free, free)])
+        d = np.zeros(len(sign))
+        d[free] = v[:, 0]
+        starts.append(d)
+    step = 1.0 / max(float(np.max(np.abs(eig))), 1e-300)
     worst = math.inf
-    for j in np.flatnonzero(eig < 0)[:8]:
-        for s in (1.0, -1.0):
-            d = s * vec[:, j]
-            d = np.where(sign * d < 0, 0.0, d)   # a weakly active control moves into the box only
-            if d @ d > 0:
-                worst = min(worst, float(d @ Hk @ d / (d @ d)))
-    return worst, "curvature along a direction of the critical cone (several weakly active controls)"
+    for d in starts:
+        if d @ d > 0:
+            worst = min(worst, curvature(d), curvature(_refined(Hk, sign, d / np.linalg.norm(d), step)))
+    return worst, f"curvature along a direction of the critical cone ({weak} weakly active controls)"
 
 
 def second_order(scenario: Scenario, solver: str, u, tol: Tolerances) -> CheckOutcome:

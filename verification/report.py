@@ -115,6 +115,12 @@ def _pass_display(counts: pd.DataFrame) -> pd.DataFrame:
     return grid.reset_index()
 
 
+def settings_line(settings) -> str:
+    """The verdict's line on the judging settings of a --config that are not the defaults."""
+    return ("Judged with settings of the run's --config that are not the defaults: " + ", ".join(settings)
+            + ". Its verdict is the verdict under them.")
+
+
 def _blocks(frame: pd.DataFrame, plot_files: list[str], missing: int = 0, expected=(), strict: bool = False,
             comparison=None, deaths: int = 0, settings=()) -> list[tuple]:
     """The summary as blocks: ("h1"|"h2"|"p", text), ("table", DataFrame), ("img", alt, src)."""
@@ -128,8 +134,7 @@ def _blocks(frame: pd.DataFrame, plot_files: list[str], missing: int = 0, expect
                        "chunks it lost were run again, alone where a death was to be told apart, and their rows "
                        "are those of the reruns; a scenario whose worker kept dying has evaluation_error rows.")
     if settings:   # what a PASS means depends on them (audit 12: every tolerance at 1e300 passed u = 0)
-        verdict.append("Judged with settings of the run's --config that are not the defaults: "
-                       + ", ".join(settings) + ". Its verdict is the verdict under them.")
+        verdict.append(settings_line(settings))
     blocks = [("h1", "Verification report")] + [("p", line) for line in verdict] + [
               ("h2", "Pass counts per family and check"),
               ("p", "Cells are passed/total (scenario, solver) pairs; a pair passes a check when all "

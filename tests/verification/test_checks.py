@@ -253,3 +253,15 @@ def test_a_steep_curvature_along_a_control_that_cannot_move_does_not_hide_a_sadd
             assert result.status == "converged"
             assert checks.kkt_paper(s, result.solver, result.u, result.status, TOL).passed
             assert checks.second_order(s, result.solver, result.u, TOL).passed, result.solver
+
+
+def test_consistency_says_which_cost_is_not_finite():
+    """Audit 24 F7: a finite reported cost against a J that overflows blamed the reported cost."""
+    from verification.families import suite_scenarios
+    s = dict((sc.name, sc) for _, sc in suite_scenarios("hard"))["hard-wall-overflow"]
+    u = np.zeros((s.horizon, s.control_dim))
+    out = checks.consistency(s, "x", u, 0.0, None, TOL)
+    row = measurement(out, "cost_error")
+    assert not row.passed and "J recomputed from u is inf" in row.detail and "0.0 is finite" in row.detail
+    row = measurement(checks.consistency(s, "x", u, float("nan"), None, TOL), "cost_error")
+    assert "the reported cost nan is not a finite number" in row.detail

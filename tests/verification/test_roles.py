@@ -85,6 +85,9 @@ def test_run_suite_returns_the_rows_of_the_cli(paper_reference, fast_config_file
     result = run_suite("paper", solvers=["paper"], reference="ipopt", jobs=1, config=fast_config_file, chunk_size=3)
     assert result.passed and result.summary().startswith("**PASS**")
     pd.testing.assert_frame_equal(comparable(result.rows), comparable(paper_reference[1]))
+    # audit 24 F4: the API's verdict says it was judged under the config's settings, as summary.md does
+    assert result.settings == ["timing_repeats 1 (default 5)"]
+    assert result.summary().endswith("not the defaults: timing_repeats 1 (default 5). Its verdict is the verdict under them.")
 
 
 def test_the_cross_starts_follow_the_registry_capabilities():

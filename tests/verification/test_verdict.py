@@ -93,6 +93,44 @@ def test_a_saddle_along_a_weakly_active_bound_fails_second_order():
     assert np.linalg.eigvalsh(H[np.ix_(inside, inside)])[0] > 0
 
 
+def test_the_cone_search_finds_a_weakly_active_control_whose_own_curvature_is_negative():
+    """Audit 24 F8, at the matrix: three controls weakly active at their lower bounds (d >= 0); the
+    clipped negative eigenvectors gave +0.091 (a pass), moving control 2 alone into the box has
+    curvature -0.625. Beyond the exact faces, the refined search finds it too."""
+    H = np.array([[1.171, 0.382, 1.56], [0.382, -0.625, 0.485], [1.56, 0.485, 0.489]])
+    found, how = checks._cone_curvature(H, np.ones(3, bool), np.ones(3), TOL)
+    assert found == pytest.approx(-0.625) and "faces" in how
+    rng = np.random.default_rng(0)   # beyond _EXACT_FACES weakly active controls: the refined search
+    Q = np.linalg.qr(rng.normal(size=(9, 9)))[0]
+    big = Q @ np.diag(np.linspace(0.5, 2.0, 9)) @ Q.T
+    big[4, :] *= 0.1
+    big[:, 4] *= 0.1
+    big[4, 4] = -0.3                          # control 4 alone into the box: negative curvature
+    found, how = checks._cone_curvature(big, np.ones(9, bool), np.ones(9), TOL)
+    assert found <= -0.3 and "critical cone (9 weakly active" in how
+    assert checks._cone_curvature(np.eye(9), np.ones(9, bool), np.ones(9), TOL)[0] == pytest.approx(1.0)
+
+
+def test_a_saddle_along_nineteen_weakly_active_bounds_fails_second_order():
+    """Audit 24 F8, a scenario: lateral speed in [0, 2.1], three discs on the axis, u the best path
+    along the axis (every lateral control at its lower bound, its gradient exactly 0). kkt_paper
+    passes; moving a lateral control into the box lowers J (a saddle), so second order fails."""
+    from ocp import evaluate_cost
+    disc = lambda c, r: Obstacle("disc", center=c, velocity=(0.0, 0.0), radii=(r, r))   # noqa: E731
+    mission = Mission("follow_trajectory", 2.0, (0.11511750756077277, 0.1011026728345638))
+    obstacles = (disc((14.10472440968505, 0.0), 1.3041690538755317), disc((3.032192618880302, 0.0), 1.3403690693862609),
+                 disc((25.100263714630152, 0.0), 2.369922188373301))
+    box = lambda hi: Vehicle("single_integrator", (0.0, 0.0), (-2.1, 0.0), (2.1, hi))   # noqa: E731
+    u = solve(Scenario("pinned", 19, 1.0, box(0.0), mission, obstacles)).u
+    s = Scenario("lateral-lower-bound-0", 19, 1.0, box(2.1), mission, obstacles)
+    assert checks.kkt_paper(s, "axis", u, "converged", TOL).passed
+    out = checks.second_order(s, "axis", u, TOL)
+    assert not out.passed and "19 weakly active" in out.measurements[0].detail
+    moved = u.copy()
+    moved[0, 1] += 0.1                         # into the box: feasible, and J decreases
+    assert evaluate_cost(s, moved) < evaluate_cost(s, u) - 1e-3
+
+
 def test_the_interior_point_minimum_of_the_saddle_scenario_is_lower_and_passes():
     s = _saddle_scenario()
     from ocp import evaluate_cost
