@@ -7,7 +7,8 @@ import pandas as pd
 from ocp import Scenario
 
 from . import check_registry
-from .faults import CLOSED_LOOP, CORRECT, FAULTS, OPEN_LOOP, closed_loop_fault_scenarios, fault_scenarios
+from .faults import (CLOSED_LOOP, CONTROLS, CORRECT, DESCENT, FAULTS, OPEN_LOOP, UNJUDGED,
+                     closed_loop_fault_scenarios, fault_scenarios)
 from .families import CLOSED_LOOP_FAULTS
 from .report import render_markdown
 from .runner import Task, provenance
@@ -29,7 +30,8 @@ def catalogue_tasks(config) -> list[Task]:
     prov = provenance()
     by_loop = {OPEN_LOOP: [(s, "faults") for s in fault_scenarios()],
                CLOSED_LOOP: [(s, CLOSED_LOOP_FAULTS) for s in closed_loop_fault_scenarios()]}
-    audits = [(CORRECT, by_loop[OPEN_LOOP] + by_loop[CLOSED_LOOP])] + [(f.name, by_loop[f.loop]) for f in FAULTS]
+    audits = ([(CORRECT, by_loop[OPEN_LOOP] + by_loop[CLOSED_LOOP]), (DESCENT, by_loop[OPEN_LOOP])]
+              + [(f.name, by_loop[f.loop]) for f in FAULTS])
     pairs = [(name, s, family) for name, scenarios in audits for s, family in scenarios]
     return [Task(i, family, s, PLUGIN.format(name), config, "faults", prov)
             for i, (name, s, family) in enumerate(pairs)]
@@ -37,7 +39,10 @@ def catalogue_tasks(config) -> list[Task]:
 
 def catch_table(frame: pd.DataFrame) -> pd.DataFrame:
     """One row per audited solver: on how many fault scenarios each check flagged it, the check
-    that must catch it, and the verdict (``caught`` / ``MISSED`` / ``clean`` / ``FALSE ALARM``)."""
+    that must catch it, and the verdict (``caught`` / ``MISSED`` / ``clean`` / ``FALSE ALARM``).
+    A fault's failure of a check counts only on the scenarios where its control (`Fault.base`,
+    the same algorithm without the fault) passes that check: a fault planted in a solver that
+    fails there anyway shows nothing (audit 24 F6)."""
     from .policy import POLICY_CHECK
     f = normalize(frame)
     policy = f[f["check"] == POLICY_CHECK].groupby("solver")["passed"].all()
@@ -47,10 +52,12 @@ def catch_table(frame: pd.DataFrame) -> pd.DataFrame:
     f = f[f["index"].isin(audited_of.index)].copy()
     f["audited"] = f["index"].map(audited_of)
     f = f[plugin.loc[f.index] | (f["solver"] == "both")]   # the audited solver's rows and the joint ones
-    expected = {f_.name: (f_.expected_check, f_.description) for f_ in FAULTS}
-    expected[CORRECT] = ("", "the paper solver behind the plugin interface")
+    expected = {name: ("", description, None) for name, description in CONTROLS.items()}
+    expected.update({f_.name: (f_.expected_check, f_.description, f_.base) for f_ in FAULTS})
+    passes = {name: f[f["audited"] == PLUGIN.format(name)].groupby(["check", "scenario"])["passed"].all()
+              for name in CONTROLS}
     rows, counted = [], check_registry.counted()   # the checks that are columns of the table
-    for name, (check, description) in expected.items():
+    for name, (check, description, base) in expected.items():
         mine = f[f["audited"] == PLUGIN.format(name)]
         if mine.empty:
             continue
@@ -62,18 +69,23 @@ def catch_table(frame: pd.DataFrame) -> pd.DataFrame:
             if c not in ran:
                 row[c] = NOT_RUN
                 continue
-            failed = int((~per_check.loc[c]).sum())
+            failing = ~per_check.loc[c]
+            if base is not None:   # only where the fault-free control passes the check
+                control = passes[base]
+                clean = [bool(control.get((c, scenario), False)) for scenario in failing.index]
+                failing = failing & pd.Series(clean, index=failing.index)
+            failed = int(failing.sum())
             row[c] = f"{failed}/{len(per_check.loc[c])}"
-            if failed:
+            if failed and c not in UNJUDGED.get(name, ()):
                 flagged.add(c)
         row[POLICY] = "pass" if policy.get(PLUGIN.format(name), True) else "FAIL"
         flagged |= {POLICY} if row[POLICY] == "FAIL" else set()
-        if name == CORRECT:
+        if name in CONTROLS:
             row["verdict"] = "clean" if not flagged else "FALSE ALARM: " + ", ".join(sorted(flagged))
         else:
             row["verdict"] = "caught" if check in flagged else "MISSED"
         rows.append(row)
-    order = [CORRECT] + [f_.name for f_ in FAULTS]
+    order = list(CONTROLS) + [f_.name for f_ in FAULTS]
     table = pd.DataFrame(rows)
     return table.set_index("solver").reindex([o for o in order if o in set(table["solver"])]).reset_index()
 
@@ -83,7 +95,7 @@ def all_caught(table: pd.DataFrame) -> bool:
 
 
 def catalogue_markdown(table: pd.DataFrame, scenarios: list[str]) -> str:
-    verdict = "every fault caught by the check that must catch it, the correct solver by none" \
+    verdict = "every fault caught by the check that must catch it, the fault-free controls by none" \
         if all_caught(table) else "NOT every fault is caught (see the verdict column)"
     return render_markdown([
         ("h1", "Fault catalogue: planted faults against the checks"),
@@ -91,5 +103,7 @@ def catalogue_markdown(table: pd.DataFrame, scenarios: list[str]) -> str:
               f"{', '.join(scenarios)}. A cell is the number of scenarios on which that check failed "
               f"for it over those on which it ran ({NOT_RUN}: none; the closed-loop faults run as rolling "
               f"horizon controllers on the closed-loop scenarios only); gap_policy is the verdict of the gap policy over its whole run (SPEC §4.1). "
+              f"A fault's cell counts only the scenarios where its control ({' or '.join(CONTROLS)}: the same "
+              f"algorithm without the fault) passes that check. "
               f"Result: {verdict}."),
         ("table", table)])

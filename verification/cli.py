@@ -242,10 +242,12 @@ def cmd_faults(args) -> int:
     tasks = catalogue_tasks(config)
     print(f"ocp-verify: fault catalogue, {len(tasks)} audits, {args.jobs} jobs", file=sys.stderr, flush=True)
     rows, _ = run_tasks(tasks, jobs=args.jobs)
-    table = catch_table(with_policy(to_frame(rows), config.gap_policy))
+    frame = with_policy(to_frame(rows), config.gap_policy)
+    table = catch_table(frame)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     table.to_csv(out / "fault_catalogue.csv", index=False)
+    frame.to_csv(out / "fault_catalogue_rows.csv", index=False)   # the rows the table counts
     (out / "fault_catalogue.md").write_text(catalogue_markdown(table, [s.name for s in catalogue_scenarios()]))
     for row in table.itertuples(index=False):
         print(f"{row.solver:20s} must be caught by {row.must_catch:13s} {row.verdict}")

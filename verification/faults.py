@@ -22,18 +22,33 @@ from ocp.scenario import ClosedLoop, MotionChange
 OPEN_LOOP, CLOSED_LOOP = "open_loop", "closed_loop"
 
 
+CORRECT = "correct"
+DESCENT = "descent_correct"   # the descent faults' algorithm with the correct gradient (audit 24 F6)
+# The fault-free controls: each must be flagged by nothing. A fault counts as caught by a check only
+# on the scenarios where its own control (`Fault.base`) passes that check.
+CONTROLS = {CORRECT: "the paper solver behind the plugin interface",
+            DESCENT: "the descent the gradient faults are planted in (`_descend`), with the correct gradient; "
+                     "its timing not judged (Python, not real time)"}
+# Checks a control is not judged by: the descent is plain Python, late on fault-fast-sampling; the
+# timing faults are planted in the paper solver, whose control is judged by every check.
+UNJUDGED = {DESCENT: {"timing"}}
+
+
 @dataclass(frozen=True)
 class Fault:
     name: str
     expected_check: str
     description: str
     loop: str = OPEN_LOOP   # audited on `fault_scenarios()` (open loop) or `closed_loop_fault_scenarios()`
+    base: str = CORRECT     # the control the fault is planted in (`CONTROLS`)
 
 
 FAULTS = [
-    Fault("costate_sign", "kkt_paper", "sign error in the costate recursion (17)-(18): λ(k) = ∂φ/∂x − Aᵀλ(k+1)"),
+    Fault("costate_sign", "kkt_paper", "sign error in the costate recursion (17)-(18): λ(k) = ∂φ/∂x − Aᵀλ(k+1)",
+          base=DESCENT),
     Fault("obstacle_off_by_one", "kkt_paper", "obstacle positions one time step ahead: c_j(k+1) used for c_j(k)"),
-    Fault("projection_missing", "kkt_paper", "projection (19) missing: direction and stop test on the raw gradient"),
+    Fault("projection_missing", "kkt_paper", "projection (19) missing: direction and stop test on the raw gradient",
+          base=DESCENT),
     Fault("dt_twice", "consistency", "T applied twice: the solver's model moves 2T per step"),
     Fault("obstacle_ignored", "kkt_paper", "the last moving obstacle is left out of the cost"),
     Fault("early_converged", "kkt_paper", "stops after 2 iterations and labels the iterate converged"),
@@ -47,13 +62,14 @@ FAULTS = [
     Fault("late_sometimes", "timing", "the correct solution, 100 ms late on 2 of every 5 new inputs: on time "
                                       "in the median of the repeats"),
     Fault("jacobian_transposed", "kkt_paper", "model fault: the costate recursion (17) uses f_x(k) λ(k+1), "
-                                              "the Jacobian not transposed (invisible where f_x is symmetric)"),
+                                              "the Jacobian not transposed (invisible where f_x is symmetric)",
+          base=DESCENT),
     Fault("heading_dropped", "kkt_paper", "model fault: the costates drop every ∂/∂θ term (∂f/∂θ of the position "
-                                          "and ∂φ/∂θ of the speed terms), as if the heading did not move the vehicle"),
+                                          "and ∂φ/∂θ of the speed terms), as if the heading did not move the vehicle",
+          base=DESCENT),
     Fault("replays_plan", "closed_loop_plans", "closed loop: optimises the first plan of a run only, then replays it "
                                                "shifted by the steps since, labelled converged", CLOSED_LOOP),
 ]
-CORRECT = "correct"
 SLOW_SECONDS = 0.1   # twice the budget of fault-fast-sampling; 20x the correct solver's first solve there
 
 
@@ -80,20 +96,25 @@ def _project(g, u, lower, upper, tol=1e-8):
     return np.where(blocked, 0.0, g)
 
 
-def _descend(scenario, gradient, project=True, max_iter=300, eps=1e-10):
-    """Projected steepest descent with backtracking on J(sat(u - a d)); the planted faults sit in
-    `gradient` or in `project`. Returns (u, status, iterations)."""
+def _descend(scenario, gradient, project=True, max_iter=2000, eps=1e-10):
+    """Projected gradient descent on J(sat(u - a d)) with the Barzilai-Borwein step s's / s'y
+    (backtracking until J decreases); the planted faults sit in `gradient` or in `project`.
+    Returns (u, status, iterations). With the correct gradient (`descent_correct`) it converges
+    on every fault scenario (at most 525 iterations, on fig2a); the steepest descent it replaced
+    ended max_iter on three of them, so a fault planted in it was "caught" there by kkt_paper
+    whatever it changed (audit 24 F6)."""
     from paper_solver import gradient as true_cost_gradient
     lower, upper = scenario.u_lower, scenario.u_upper
     u = _paper(scenario, max_iter=0).u          # the paper's initial guess (desired motion)
     J = true_cost_gradient(scenario, u)[0]
+    g, step = gradient(u), None
     for it in range(max_iter):
-        g = gradient(u)
         d = _project(g, u, lower, upper) if project else g
         if float(np.sum(d * d)) < eps:
             return u, "converged", it
-        step = 1.0 / max(1e-12, float(np.max(np.abs(d))))
-        for _ in range(40):
+        if step is None:
+            step = 1.0 / max(1e-12, float(np.max(np.abs(d))))
+        for _ in range(60):
             trial = np.clip(u - step * d, lower, upper)
             J_trial = true_cost_gradient(scenario, trial)[0]
             if J_trial < J:
@@ -101,7 +122,11 @@ def _descend(scenario, gradient, project=True, max_iter=300, eps=1e-10):
             step *= 0.5
         else:
             return u, "line_search_failed", it
-        u, J = trial, J_trial
+        g_trial = gradient(trial)
+        s, y = (trial - u).ravel(), (g_trial - g).ravel()
+        sy = float(s @ y)
+        step = float(s @ s) / sy if sy > 0 and np.isfinite(sy) else None   # Barzilai-Borwein; else start over
+        u, J, g = trial, J_trial, g_trial
     return u, "max_iter", max_iter
 
 
@@ -122,6 +147,12 @@ def _costate_gradient(scenario, u, sign: float, transpose_fx: bool = False, drop
         dJdx[:, h] = 0.0
     lam = costates(dJdx, sign * fx)             # sign = -1: λ(k) = ∂φ/∂x − f_xᵀλ(k+1)
     return gradient(dJdu, fu, lam)
+
+
+def descent_correct(scenario):
+    """The control of the gradient faults: `_descend` with the correct costate gradient (16)-(18)."""
+    u, status, nit = _descend(scenario, lambda v: _costate_gradient(scenario, v, 1.0))
+    return _reply(u, status, nit=nit)
 
 
 def costate_sign(scenario):
