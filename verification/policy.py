@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pandas as pd
 
 from .rows import make_row, to_frame
@@ -92,6 +93,29 @@ def _discordant(frame: pd.DataFrame, rows: pd.DataFrame, over: pd.DataFrame, ref
     return extra, fewer
 
 
+def _own_gaps(frame: pd.DataFrame, ref: pd.DataFrame) -> pd.DataFrame:
+    """The reference's gap rows `ref` with each gap measured against the reference's own best
+    (`J_reference_best`, or its answer of the run where that is lower) wherever the audited
+    answer set the best-known optimum below it: the audited solver's own better minima must not
+    raise the reference's share of misses, which sets the share the audited solver is allowed
+    (audit 24 F5; `_discordant` already keeps them out of the sign test). J of the reference is
+    J_best + gap max(1, |J_best|)."""
+    best = frame[(frame["check"] == "best_known") & frame["index"].isin(ref["index"])]
+    by_index = best.pivot_table(index="index", columns="quantity", values="value", aggfunc="first")
+    if ref.empty or not {"J_best", "J_reference_best"} <= set(by_index.columns):
+        return ref
+    J_best = ref["index"].map(by_index["J_best"]).astype(float)
+    J_own = ref["index"].map(by_index["J_reference_best"]).astype(float)
+    set_by_audited = (J_best < J_own).to_numpy()          # NaN compares False: left as it is
+    if not set_by_audited.any():
+        return ref
+    J_ref = J_best + ref["value"].astype(float) * np.maximum(1.0, J_best.abs())
+    own = np.minimum(J_own, J_ref)
+    ref = ref.copy()
+    ref.loc[set_by_audited, "value"] = ((J_ref - own) / np.maximum(1.0, own.abs()))[set_by_audited]
+    return ref
+
+
 def _suite_info(first: pd.Series) -> dict:
     """The scenario and provenance columns of a row about the whole suite, from one of its rows."""
     return dict(suite=first["suite"], family=SUITE, scenario=SUITE, index=-1, model="", mission="", p=0, K=0,
@@ -118,6 +142,7 @@ def policy_rows(frame: pd.DataFrame, policy: GapPolicy, reference: str = "ipopt"
             verified = rows["scenario"][~rows["scenario"].isin(_unverified_reference(frame, reference))]
             ref = gaps[(gaps["check"] == check) & _of_reference(gaps, reference) & gaps["scenario"].isin(verified)
                        & gaps["index"].isin(rows["index"])]   # this solver's tasks only (review of audit 22)
+            ref = _own_gaps(frame, ref)
             ref_share = _share_over(ref["value"], tolerance)
             # The margin is a share, and on a suite of a few dozen scenarios the misses are counts
             # with a count's noise (audit 22: on 36 nonlinear scenarios 0.05 was 1.8 of them, and

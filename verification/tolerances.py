@@ -96,7 +96,9 @@ class GapPolicy:
     `tolerance` on more than the allowed share of the scenarios that have a best-known optimum:
     ``max(share, reference_share + share_margin)``, where reference_share is how often the
     reference itself, from its single desired-motion start, exceeds `tolerance` on the same
-    scenarios (a suite of hard cases allows what a good local method needs there, no more).
+    scenarios (a suite of hard cases allows what a good local method needs there, no more),
+    measured against the reference's own best where the audited answer set the best known
+    lower (audit 24: the audited solver's better minima must not buy it misses elsewhere).
     The margin doubles where a one-sided sign test on the scenarios where exactly one of the
     two missed finds no evidence, at `discordance_level`, that the audited solver misses more
     often (a reference miss counts there only where the best known is the reference's own, not

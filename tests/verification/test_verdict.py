@@ -291,6 +291,23 @@ def test_the_margin_doubles_where_a_sign_test_finds_the_extra_misses_chance():
     assert not verdict([0.0] * 3 + [0.1] * 8 + [0.0] * 9, nan_ref)["passed"]
 
 
+def test_the_audited_solvers_own_better_minima_do_not_raise_the_references_share():
+    """Audit 24 F5: where the audited answer set the best known below the reference's own best,
+    the reference's "miss" there raised the share the audited solver is allowed, so its own
+    better minima bought it misses elsewhere. The reference's gap there is measured against its
+    own best: no miss."""
+    policy = GapPolicy(tolerance=1e-3, share=0.15, share_margin=0.05)
+    audited = [0.0] * 4 + [0.1] * 5 + [0.0] * 11       # 5 of 20 over
+    ref = [0.1] * 4 + [0.0] * 16                         # over on the 4 where the audited solver is best
+    wins = with_policy(_with_best_known(_gap_frame(audited, ref), own_wins={"s0", "s1", "s2", "s3"}), policy)
+    row = wins[wins["check"] == POLICY_CHECK].iloc[0]
+    assert not row["passed"] and row["tolerance"] == 0.15, row["detail"]
+    # the same misses where the best known is the reference's own widen the share, as before
+    own = with_policy(_with_best_known(_gap_frame(audited, ref)), policy)
+    row = own[own["check"] == POLICY_CHECK].iloc[0]
+    assert row["passed"] and row["tolerance"] == pytest.approx(4 / 20 + 0.1)
+
+
 def test_the_reference_of_another_solvers_tasks_does_not_widen_the_allowed_share():
     """Review of audit 22, F4: in one frame with two audited solvers, the reference's misses in
     B's tasks (where B found better minima) widened A's allowance."""
