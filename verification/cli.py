@@ -258,6 +258,33 @@ def cmd_faults(args) -> int:
 MAX_TRAJECTORIES_BYTES = 1 << 30   # a run's trajectories.json: 0.07 MB for suite full
 
 
+def _check_expected_problems(expected, store, path) -> None:
+    """`report`'s twin of the gate's check (`sweep.suite_frame`): an expected failure measured on
+    another problem than the run's scenario of its name is a usage error; without the run's store
+    the scenarios cannot be built again, and a warning says the fingerprints went unchecked."""
+    if not any(e.fingerprint for e in expected):
+        return
+    if store is None:
+        print(f"ocp-verify: warning: without the run's store, whether the entries of {path} were measured on this "
+              "run's problems (their fingerprints) cannot be checked", file=sys.stderr)
+        return
+    from .expected import other_problems
+    from .families import suite_scenarios
+    from .store import fingerprint
+    m = store.manifest
+    try:
+        scenarios = suite_scenarios(m.get("suite"), seed=m.get("seed"), families=m.get("families"))
+    except (KeyError, TypeError, ValueError):
+        print(f"ocp-verify: warning: the run's suite {m.get('suite')!r} cannot be built again: the fingerprints of "
+              f"{path} are not checked", file=sys.stderr)
+        return
+    elsewhere = other_problems(expected, {s.name: fingerprint(s) for _, s in scenarios})
+    if elsewhere:
+        raise UsageError(f"--expected-failures {path}: {len(elsewhere)} entries were measured on other problems than "
+                         f"this run's scenarios of their names (suite {m.get('suite')}, seed {m.get('seed')}): "
+                         f"{'; '.join(elsewhere[:3])}")
+
+
 def cmd_report(args) -> int:
     from .baseline import run_store, with_stored_policy
     from .policy import COVERAGE_CHECK
@@ -300,6 +327,7 @@ def cmd_report(args) -> int:
             print(f"ocp-verify: warning: {run / 'results.csv'} differs from the run's store on {edited}; "
                   "the reports are rebuilt from the store", file=sys.stderr)
         frame = stored
+    _check_expected_problems(expected, store, args.expected_failures)
     traj_file = run / "trajectories.json"
     try:   # bounded in size and depth (ocp.safe_read)
         trajectories = read_json(traj_file, limit=MAX_TRAJECTORIES_BYTES, what="trajectories file") \

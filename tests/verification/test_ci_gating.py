@@ -795,7 +795,7 @@ def test_two_entries_for_one_check_are_an_error(tmp_path):
         load_expected(path)
 
 
-def test_an_entry_measured_on_another_problem_is_refused_before_the_sweep(tmp_path, capsys):
+def test_an_entry_measured_on_another_problem_is_refused_before_the_sweep(paper_reference, tmp_path, capsys):
     """Audit 24 F2: entries matched by name alone excused failures of another seed's random world.
     An entry carries the fingerprint of the scenario it was measured on; a run whose scenario of
     that name is another problem refuses the file (exit 2) before it sweeps."""
@@ -819,6 +819,13 @@ def test_an_entry_measured_on_another_problem_is_refused_before_the_sweep(tmp_pa
     err = capsys.readouterr().err
     assert "1 entries were measured on other problems" in err and seed0[name] in err and "seed 1" in err
     assert not (out / "store").exists()                          # refused before anything ran
+    # report rebuilds a run's verdict: the same check against the run's store
+    other = tmp_path / "fig1.toml"
+    other.write_text("[[expected]]\nscenario = 'fig1'\ncheck = 'kkt_paper'\nquantity = 'pg_inf'\n"
+                     "status = 'converged'\nfingerprint = '0123456789abcdef'\nreason = 'another fig1'\n")
+    assert main(["report", "--no-plots", str(paper_reference[0]), "--out", str(tmp_path / "r"),
+                 "--expected-failures", str(other)]) == 2
+    assert "0123456789abcdef" in capsys.readouterr().err
 
 
 # -- audit 19: the baseline's scenarios of a name are this run's problems, in report too ------------
