@@ -50,7 +50,8 @@ class SuiteResult:
     def summary(self) -> str:
         """The verdict lines the reports start with (with the line on non-default settings)."""
         from .report import settings_line, verdict_lines
-        return "\n".join(verdict_lines(self.rows) + ([settings_line(self.settings)] if self.settings else []))
+        return "\n".join(verdict_lines(self.rows, self.missing_chunks)
+                         + ([settings_line(self.settings)] if self.settings else []))
 
 
 NAME_MAX = 255   # bytes of one file or folder name (Linux, macOS)

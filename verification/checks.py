@@ -154,6 +154,7 @@ def kkt_paper(scenario: Scenario, solver: str, u, status: str, tol: Tolerances) 
 # At most this many weakly active controls: every face of the cone is tried (2^count eigenproblems).
 _EXACT_FACES = 6
 _REFINE_STEPS = 300
+_COORDINATE_STARTS = 32   # beyond, the weakly active controls of the most negative H_ii (cost: audit 24 review)
 
 
 def _in_cone(d: np.ndarray, sign: np.ndarray) -> np.ndarray:
@@ -225,7 +226,9 @@ def _cone_curvature(H: np.ndarray, keep: np.ndarray, weak_sign: np.ndarray, tol:
         return worst, f"smallest curvature over the faces of the critical cone ({weak} weakly active controls)"
     eig, vec = np.linalg.eigh(Hk)
     starts = [_in_cone(s * vec[:, j], sign) for j in np.flatnonzero(eig < 0)[:8] for s in (1.0, -1.0)]
-    starts += [np.where(np.arange(len(sign)) == i, sign[i], 0.0) for i in np.flatnonzero(sign)]
+    weak_at = np.flatnonzero(sign)
+    weak_at = weak_at[np.argsort(np.diag(Hk)[weak_at], kind="stable")[:_COORDINATE_STARTS]]   # most negative first
+    starts += [np.where(np.arange(len(sign)) == i, sign[i], 0.0) for i in weak_at]
     free = sign == 0
     if free.any():
         _, v = np.linalg.eigh(Hk[np.ix_(free, free)])
@@ -233,10 +236,13 @@ def _cone_curvature(H: np.ndarray, keep: np.ndarray, weak_sign: np.ndarray, tol:
         d[free] = v[:, 0]
         starts.append(d)
     step = 1.0 / max(float(np.max(np.abs(eig))), 1e-300)
+    failing = -tol.hessian * max(1.0, float(np.max(np.abs(eig))))   # below it, second_order fails
     worst = math.inf
     for d in starts:
         if d @ d > 0:
             worst = min(worst, curvature(d), curvature(_refined(Hk, sign, d / np.linalg.norm(d), step)))
+        if worst < failing:   # a direction of negative curvature is found: the verdict cannot change
+            break
     return worst, f"curvature along a direction of the critical cone ({weak} weakly active controls)"
 
 

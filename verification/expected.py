@@ -24,7 +24,10 @@ An entry excuses what was measured, nothing else. On a scenario it names (audit 
 - ``fingerprint``: the scenario's (`store.fingerprint`): a run whose scenario of that name is
   another problem (another ``--seed`` of a random family, an edited scenario file) refuses the
   file before it sweeps (`other_problems`), as ``--baseline`` does;
-- ``at_most`` (optional): the largest value it excuses, e.g. 1 collision, not 5.
+- ``at_most`` (optional): the largest value it excuses, e.g. 1 collision, not 5;
+- ``agreement_class``, on the ``class`` row of ``agreement`` and ``closed_loop_agreement`` (whose
+  value is 1 for every failing class): the class it excuses, e.g. ``reference_failed`` and not
+  ``audited_failed``.
 
 A check on the whole suite (scenario ``"(suite)"``: ``gap_policy``, ``reference_coverage``) is one
 share that may grow without bound, so its entry must say how far it excuses it: ``at_most``, the
@@ -47,7 +50,8 @@ from ocp.safe_read import is_finite, read_toml, shown
 
 from .check_registry import names as check_names
 
-KEYS = {"scenario", "check", "reason", "role", "quantity", "at_most", "status", "fingerprint"}
+KEYS = {"scenario", "check", "reason", "role", "quantity", "at_most", "status", "fingerprint", "agreement_class"}
+CLASS_CHECKS = ("agreement", "closed_loop_agreement")   # their `class` row: value 1 for every failing class
 SCENARIO_KEYS = ("quantity", "status", "fingerprint")   # what an entry on one scenario must name (audit 24)
 SUITE_SCENARIO = "(suite)"   # the scenario of the rows about a whole suite (`policy.SUITE`)
 SIDES = ("audited", "reference")
@@ -69,6 +73,7 @@ class ExpectedFailure:
     at_most: float | None = None    # only rows whose value is at most this (a suite check's share)
     status: str | None = None       # only where the side's solver reported this status (None: any)
     fingerprint: str | None = None  # the scenario measured (`store.fingerprint`; None: not checked)
+    agreement_class: str | None = None  # the class of an agreement's `class` row (None: any)
 
     @property
     def label(self) -> str:
@@ -77,6 +82,7 @@ class ExpectedFailure:
         tags = (f"[{self.quantity}]" if self.quantity else "") + ("[reference]" if self.role == "reference" else "")
         bound = [f"<= {self.at_most:g}"] if self.at_most is not None else []
         bound += [f"status {self.status}"] if self.status is not None else []
+        bound += [f"class {self.agreement_class}"] if self.agreement_class is not None else []
         return f"{self.check}{tags} on {self.scenario}" + (f" ({', '.join(bound)})" if bound else "")
 
     def names(self, frame: pd.DataFrame, sides: pd.Series) -> pd.Series:
@@ -94,6 +100,8 @@ class ExpectedFailure:
         if self.status is not None:
             statuses = side_statuses(frame, sides) if statuses is None else statuses
             mask &= statuses == self.status
+        if self.agreement_class is not None:   # the class is the detail's first word (`agreement`)
+            mask &= frame["detail"].fillna("").astype(str).str.split(":").str[0].str.strip() == self.agreement_class
         return mask
 
 
@@ -171,7 +179,7 @@ def load_expected(path) -> tuple[ExpectedFailure, ...]:
         if role not in SIDES:
             raise ExpectedFailuresError(f"{where}: role {role!r} is not one of {list(SIDES)}")
         quantity, at_most = entry.get("quantity"), entry.get("at_most")
-        for key in ("quantity", "status", "fingerprint"):
+        for key in ("quantity", "status", "fingerprint", "agreement_class"):
             if entry.get(key) is not None and (not isinstance(entry[key], str) or not entry[key].strip()):
                 raise ExpectedFailuresError(f"{where}: key {key!r} must be a non-empty string, got "
                                             f"{shown(entry[key], 40)}")
@@ -194,6 +202,12 @@ def load_expected(path) -> tuple[ExpectedFailure, ...]:
                     "row's quantity, the status its solver reported and the scenario's fingerprint, so that it "
                     "excuses that failure of that problem and no other (python -m verification.expected_measured "
                     "RUN_DIR writes them)")
+            names_class = entry["check"] in CLASS_CHECKS and entry["quantity"] == "class"
+            if names_class != (entry.get("agreement_class") is not None):
+                raise ExpectedFailuresError(
+                    f"{where}: " + ("the class row of an agreement is 1 for every failing class: the entry needs "
+                                    "'agreement_class', the class it excuses (e.g. 'reference_failed')" if names_class
+                                    else "key 'agreement_class' names the class of an agreement's 'class' row only"))
         elif entry.get("status") is not None or entry.get("fingerprint") is not None:
             raise ExpectedFailuresError(f"{where}: keys 'status' and 'fingerprint' name one scenario's solve; "
                                         f"{entry['check']!r} is judged on the whole suite")
@@ -217,7 +231,7 @@ def load_expected(path) -> tuple[ExpectedFailure, ...]:
         seen[key] = i + 1
         out.append(ExpectedFailure(entry["scenario"], entry["check"], entry["reason"], role, quantity,
                                    None if at_most is None else _share(at_most), entry.get("status"),
-                                   entry.get("fingerprint")))
+                                   entry.get("fingerprint"), entry.get("agreement_class")))
     return tuple(out)
 
 

@@ -18,7 +18,7 @@ import sys
 
 import pandas as pd
 
-from .expected import SUITE_SCENARIO, ExpectedFailure, row_sides, side_statuses
+from .expected import CLASS_CHECKS, SUITE_SCENARIO, ExpectedFailure, row_sides, side_statuses
 from .policy import gate_failures, inconclusive
 from .rows import read_rows
 
@@ -53,12 +53,25 @@ def _moves_with_load(quantity: str) -> bool:
     return quantity.endswith("_s") or quantity == "late_repeats"
 
 
+def _load_bound(quantity: str, value: float, tolerance: float) -> float | None:
+    """The ``at_most`` of a scenario's row measured at `value`: the value itself, and for a time the
+    value with room for the load, max(2 value, value + its budget), so that a quieter or busier run
+    of the same solver is excused and a solver late by more is not (a bound of none excused a 59 s
+    solve by an entry measured at 3 s: the review of audit 24). None where nothing bounds it: a NaN or
+    infinite value, a count of late repeats (the times beside it are bounded)."""
+    if not math.isfinite(value) or quantity == "late_repeats":
+        return None
+    if quantity.endswith("_s"):
+        return max(2.0 * value, value + tolerance) if math.isfinite(tolerance) else 2.0 * value
+    return value
+
+
 def measured(frame: pd.DataFrame, fingerprints: dict[str, str]) -> list[ExpectedFailure]:
     """One entry per (scenario, check, side, quantity) that fails the gate or is inconclusive in
     `frame`. On a scenario: the status its side's solver reported, the scenario's fingerprint
-    (`fingerprints`: name -> `store.fingerprint`) and ``at_most`` the value measured, where it is
-    finite and does not move with the load (`_moves_with_load`: a bound on a time would fail the
-    next run at random). The reference's inconclusive rows that move with the load are left out:
+    (`fingerprints`: name -> `store.fingerprint`), ``at_most`` the value measured (`_load_bound`:
+    a time with room for the load) and, on an agreement's class row, the class. The reference's
+    inconclusive rows that move with the load are left out:
     they never fail the gate, and listed they would be unexpected passes of a quieter run. On the
     whole suite: the share, bounded by the value measured."""
     loaded = frame["quantity"].astype(str).map(_moves_with_load) if len(frame) else frame["quantity"]
@@ -81,8 +94,11 @@ def measured(frame: pd.DataFrame, fingerprints: dict[str, str]) -> list[Expected
         status, digest = str(rows["side_status"].iloc[0]), fingerprints.get(scenario)
         if not status or digest is None:   # nothing to bind it to: `unexcusable` names it
             continue
-        bound = _bound(value) if math.isfinite(value) and not _moves_with_load(str(quantity)) else None
-        out.append(ExpectedFailure(scenario, check, _reason(rows), role, str(quantity), bound, status, digest))
+        limit = _load_bound(str(quantity), value, float(rows["tolerance"].astype(float).max()))
+        bound = None if limit is None else _bound(limit)
+        cls = (str(rows["detail"].iloc[0]).split(":")[0].strip()
+               if check in CLASS_CHECKS and quantity == "class" else None)
+        out.append(ExpectedFailure(scenario, check, _reason(rows), role, str(quantity), bound, status, digest, cls))
     return out
 
 
@@ -132,6 +148,8 @@ def to_toml(entries: list[ExpectedFailure], header: list[str]) -> str:
             lines.append(f"status = {json.dumps(e.status, ensure_ascii=False)}")
         if e.fingerprint is not None:
             lines.append(f"fingerprint = {json.dumps(e.fingerprint)}")
+        if e.agreement_class is not None:
+            lines.append(f"agreement_class = {json.dumps(e.agreement_class)}")
         lines.append(f"reason = {json.dumps(e.reason, ensure_ascii=False)}")
         lines.append("")
     return "\n".join(lines)

@@ -105,7 +105,7 @@ def print_verdict(v: Verdict, frame: pd.DataFrame, seconds: float, out=None) -> 
     for e in v.expected:
         print(plain_text(f"  expected failure {e.label}: {e.reason}"), file=out)
     for e in v.unexpected_passes:
-        print(plain_text(f"  UNEXPECTED PASS {e.check} on {e.scenario} (listed as expected to fail: {e.reason})"), file=out)
+        print(plain_text(f"  UNEXPECTED PASS {e.label} (listed as expected to fail: {e.reason})"), file=out)
     for e in v.exceeded:
         print(plain_text(f"  EXCEEDED expected failure {e.label}: it failed outside what the entry excuses (a value "
                          "over its at_most, or another status of the solver), so it is not excused (FAILED above)"),

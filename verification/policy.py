@@ -106,11 +106,11 @@ def _own_gaps(frame: pd.DataFrame, ref: pd.DataFrame) -> pd.DataFrame:
         return ref
     J_best = ref["index"].map(by_index["J_best"]).astype(float)
     J_own = ref["index"].map(by_index["J_reference_best"]).astype(float)
-    set_by_audited = (J_best < J_own).to_numpy()          # NaN compares False: left as it is
+    J_ref = J_best + ref["value"].astype(float) * np.maximum(1.0, J_best.abs())
+    own = np.fmin(J_own, J_ref)          # its own search verified nothing (NaN): its answer of the run
+    set_by_audited = (J_best < own).to_numpy()             # NaN compares False: left as it is
     if not set_by_audited.any():
         return ref
-    J_ref = J_best + ref["value"].astype(float) * np.maximum(1.0, J_best.abs())
-    own = np.minimum(J_own, J_ref)
     ref = ref.copy()
     ref.loc[set_by_audited, "value"] = ((J_ref - own) / np.maximum(1.0, own.abs()))[set_by_audited]
     return ref

@@ -96,3 +96,39 @@ def test_a_share_of_every_scenario_is_not_written_and_said(paper_reference, fing
     assert measured(frame, fingerprints) == []
     assert unexcusable(frame, fingerprints) == [
         "reference_coverage[inconclusive_share] of paper on (suite) = 1, a share of every scenario, which no entry may excuse"]
+
+
+def test_a_late_solve_is_excused_within_room_for_the_load_and_no_more(paper_reference, fingerprints):
+    """Review of audit 24, R2: a timing entry without a bound excused a 59 s solve by an entry
+    measured at 3 s. A time's at_most is max(2 value, value + budget)."""
+    frame = paper_reference[1].copy()
+    row = (frame["scenario"] == "fig3") & (frame["check"] == "timing") & (frame["role"] == "audited") \
+        & (frame["quantity"] == "first_solve_s")
+    assert row.sum() == 1
+    budget = float(frame.loc[row, "tolerance"].iloc[0])
+    frame.loc[row, ["value", "passed"]] = [3 * budget, False]
+    entries = measured(frame, fingerprints)
+    assert [(e.quantity, e.at_most) for e in entries] == [("first_solve_s", 6 * budget)]
+    assert [e.check for e in classify(frame, entries)["failed"]] == ["timing"]
+    frame.loc[row, "value"] = 59.0 * budget
+    assert [e.check for e in classify(frame, entries)["exceeded"]] == ["timing"]
+
+
+def test_an_agreement_entry_excuses_its_class_only(paper_reference, fingerprints, tmp_path):
+    """Review of audit 24, R3: the class row is 1 for every failing class, so an entry measured on
+    reference_failed excused audited_failed too. It names its class."""
+    frame = paper_reference[1].copy()
+    row = (frame["scenario"] == "fig3") & (frame["check"] == "agreement") & (frame["quantity"] == "class")
+    assert row.sum() == 1
+    frame.loc[row, ["value", "passed", "detail"]] = [1.0, False, "reference_failed"]
+    entries = measured(frame, fingerprints)
+    assert [(e.check, e.agreement_class) for e in entries] == [("agreement", "reference_failed")]
+    path = tmp_path / "class.toml"
+    path.write_text(to_toml(entries, ["class"]))
+    assert load_expected(path) == tuple(entries)
+    assert [e.check for e in classify(frame, entries)["failed"]] == ["agreement"]
+    frame.loc[row, "detail"] = "audited_failed"
+    assert [e.check for e in classify(frame, entries)["exceeded"]] == ["agreement"]
+    path.write_text(to_toml(entries, ["class"]).replace('agreement_class = "reference_failed"\n', ""))
+    with pytest.raises(ValueError, match="needs 'agreement_class'"):
+        load_expected(path)

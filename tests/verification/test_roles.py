@@ -88,6 +88,10 @@ def test_run_suite_returns_the_rows_of_the_cli(paper_reference, fast_config_file
     # audit 24 F4: the API's verdict says it was judged under the config's settings, as summary.md does
     assert result.settings == ["timing_repeats 1 (default 5)"]
     assert result.summary().endswith("not the defaults: timing_repeats 1 (default 5). Its verdict is the verdict under them.")
+    # review of audit 24, R5: an incomplete run's summary says so, as `passed` does
+    from verification.api import SuiteResult
+    incomplete = SuiteResult(rows=result.rows, missing_chunks=2)
+    assert not incomplete.passed and incomplete.summary().startswith("**INCOMPLETE (2 chunks not run)**")
 
 
 def test_the_cross_starts_follow_the_registry_capabilities():

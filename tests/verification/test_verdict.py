@@ -111,6 +111,35 @@ def test_the_cone_search_finds_a_weakly_active_control_whose_own_curvature_is_ne
     assert checks._cone_curvature(np.eye(9), np.ones(9, bool), np.ones(9), TOL)[0] == pytest.approx(1.0)
 
 
+def test_beyond_the_exact_faces_the_refined_search_finds_what_its_starts_miss(monkeypatch):
+    """Review of audit 24, R8: perturbed Horn matrices (copositive, not PSD, plus noise) on 7-9
+    weakly active controls: the exact minimum over the cone (`_faces`) is negative where no start
+    alone shows it; the projected-gradient refinement finds it, and without it the check passes."""
+    horn = np.array([[1, -1, 1, 1, -1], [-1, 1, -1, 1, 1], [1, -1, 1, -1, 1], [1, 1, -1, 1, -1], [-1, 1, 1, -1, 1]], float)
+    rng = np.random.default_rng(3)
+    found_by_refinement = 0
+    for _ in range(400):
+        n = int(rng.integers(7, 10))
+        H = np.eye(n) * rng.uniform(0.5, 2)
+        H[:5, :5] = horn
+        E = rng.normal(size=(n, n)) * 0.03
+        H += E + E.T
+        sign = np.ones(n)
+        scale = max(1.0, np.abs(np.linalg.eigvalsh(H)).max())
+        exact = min(float(d @ H @ d / (d @ d)) for d in checks._faces(H, sign))
+        if exact >= -1e-3 * scale:
+            continue
+        found, _ = checks._cone_curvature(H, np.ones(n, bool), sign, TOL)
+        assert found < -TOL.hessian * scale            # every negative cone is found
+        with monkeypatch.context() as m:
+            m.setattr(checks, "_refined", lambda Hk, s, d, step: d)
+            unrefined, _ = checks._cone_curvature(H, np.ones(n, bool), sign, TOL)
+        found_by_refinement += unrefined >= -TOL.hessian * scale
+        if found_by_refinement >= 3:
+            break
+    assert found_by_refinement >= 3
+
+
 def test_a_saddle_along_nineteen_weakly_active_bounds_fails_second_order():
     """Audit 24 F8, a scenario: lateral speed in [0, 2.1], three discs on the axis, u the best path
     along the axis (every lateral control at its lower bound, its gradient exactly 0). kkt_paper
