@@ -108,8 +108,8 @@ def print_verdict(v: Verdict, frame: pd.DataFrame, seconds: float, out=None) -> 
         print(plain_text(f"  UNEXPECTED PASS {e.label} (listed as expected to fail: {e.reason})"), file=out)
     for e in v.exceeded:
         print(plain_text(f"  EXCEEDED expected failure {e.label}: it failed outside what the entry excuses (a value "
-                         "over its at_most, or another status of the solver), so it is not excused (FAILED above)"),
-              file=out)
+                         "over its at_most, another status of the solver or another agreement class), so it is not "
+                         "excused (FAILED above)"), file=out)
     if v.not_run:
         print(f"  {len(v.not_run)} listed expected failures have no rows in this run (not excused, not checked): "
               + ", ".join(e.label for e in v.not_run[:8]) + (" …" if len(v.not_run) > 8 else ""), file=out)
