@@ -217,3 +217,25 @@ def test_a_plugins_failed_setup_before_the_closed_loop_fails_its_timing_with_the
     assert not failed.passed and "planted setup failure" in failed.detail and not outcomes["raising_setup"].passed
     assert "setup_failed" not in {m.quantity for m in outcomes["fast_after_setup"].measurements}
     assert outcomes["fast_after_setup"].passed
+
+
+def test_a_split_whose_cross_solve_fails_is_unconfirmed_not_the_references_failure():
+    """Review of audit 24, R9: the closed-loop twin of F3. On cl-fig1 the two controllers part
+    (distinct_local_minima, `paper_run`); with the reference's cross solve from the audited plan
+    ending max_iter, the audited plan is unconfirmed: audited_failed, not reference_failed."""
+    from closed_loop import get_controller, metrics, run_closed_loop
+    from ocp import results as st
+    from verification.closed_loop_checks import agreement
+    from verification.families import suite_scenarios
+    from verification.tolerances import Tolerances
+    scenario = dict((s.name, s) for _, s in suite_scenarios("closed_loop", families=["closed_loop_paper"]))["cl-fig1"]
+    runs = {name: run_closed_loop(scenario, get_controller(name), solver_name=name) for name in ("paper", "ipopt")}
+    calls = []
+
+    def cross_fails(name, ocp, warm_start=None):
+        calls.append(name)
+        return st.failed_result(name, ocp, "planted: no convergence from the audited plan", status=st.MAX_ITER)
+    out = agreement(runs["paper"], runs["ipopt"], metrics(runs["paper"]), metrics(runs["ipopt"]), Tolerances(),
+                    cross_fails, reference="ipopt", audited_restart="paper")
+    cls = next(m for m in out.measurements if m.quantity == "class")
+    assert calls == ["ipopt"] and cls.detail.startswith("audited_failed") and not out.passed
