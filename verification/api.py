@@ -116,9 +116,11 @@ def run_suite(suite: str = "default", solvers=("paper",), reference: str = "ipop
         if len(set(folders_of)) < len(solvers):   # a repeated name, or two names of one folder: one run overwritten
             raise UsageError(f"solvers {solvers} would share a folder in {base} ({[f.name for f in folders_of]}); "
                              "name each solver once, and so that their folders differ")
-        settings = judging_settings(namespace(suite, base, jobs, reference, **options))   # a bad config: raised here
+        settings = []
         for solver, folder in named.items():
-            _, _, gone = sweep(namespace(suite, folder, jobs, reference, **options), solver)
+            args = namespace(suite, folder, jobs, reference, **options)
+            _, _, gone = sweep(args, solver)
+            settings = judging_settings(args)   # the config the sweep judged with (`loaded_config`)
             frames.append(read_rows(folder))   # the rows as saved: what the CLI's results.csv holds
             missing += gone
             if out is not None:

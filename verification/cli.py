@@ -264,25 +264,16 @@ def _check_expected_problems(expected, store, path) -> None:
     the scenarios cannot be built again, and a warning says the fingerprints went unchecked."""
     if not any(e.fingerprint for e in expected):
         return
-    if store is None:
-        print(f"ocp-verify: warning: without the run's store, whether the entries of {path} were measured on this "
-              "run's problems (their fingerprints) cannot be checked", file=sys.stderr)
+    from .expected import measured_elsewhere
+    scenarios = store.fingerprints() if store is not None else None
+    if scenarios is None:
+        print(f"ocp-verify: warning: without the run's store, or with a suite this version cannot make, whether the "
+              f"entries of {path} were measured on this run's problems (their fingerprints) cannot be checked",
+              file=sys.stderr)
         return
-    from .expected import other_problems
-    from .families import suite_scenarios
-    from .store import fingerprint
-    m = store.manifest
-    try:
-        scenarios = suite_scenarios(m.get("suite"), seed=m.get("seed"), families=m.get("families"))
-    except (KeyError, TypeError, ValueError):
-        print(f"ocp-verify: warning: the run's suite {m.get('suite')!r} cannot be built again: the fingerprints of "
-              f"{path} are not checked", file=sys.stderr)
-        return
-    elsewhere = other_problems(expected, {s.name: fingerprint(s) for _, s in scenarios})
-    if elsewhere:
-        raise UsageError(f"--expected-failures {path}: {len(elsewhere)} entries were measured on other problems than "
-                         f"this run's scenarios of their names (suite {m.get('suite')}, seed {m.get('seed')}): "
-                         f"{'; '.join(elsewhere[:3])}")
+    refused = measured_elsewhere(expected, scenarios, path, store.manifest.get("suite"), store.manifest.get("seed"))
+    if refused:
+        raise UsageError(refused)
 
 
 def cmd_report(args) -> int:

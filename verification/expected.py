@@ -137,6 +137,19 @@ def other_problems(expected, scenarios) -> list[str]:
             and scenarios[e.scenario] != e.fingerprint]
 
 
+def measured_elsewhere(expected, scenarios, path, suite, seed) -> str | None:
+    """The usage error of `gate` and `report` when entries of the file `path` were measured on
+    other problems than this run's scenarios of their names (`other_problems`; `scenarios`:
+    name -> fingerprint of the run of `suite` and `seed`), None when none was: by name they would
+    excuse failures of a problem nobody measured (audit 24)."""
+    elsewhere = other_problems(expected, scenarios)
+    if not elsewhere:
+        return None
+    return (f"--expected-failures {path}: {len(elsewhere)} entries were measured on other problems than this run's "
+            f"scenarios of their names (suite {suite}, seed {seed}): {'; '.join(elsewhere[:3])}. Measure the file "
+            "on this suite and seed (python -m verification.expected_measured RUN_DIR)")
+
+
 def bundled(suite: str) -> Path:
     """The expected-failures file shipped for `suite` (it may not exist)."""
     return Path(__file__).resolve().parent / "expected_failures" / f"{suite}.toml"

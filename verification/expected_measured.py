@@ -122,13 +122,14 @@ def unexcusable(frame: pd.DataFrame, fingerprints: dict[str, str]) -> list[str]:
 
 def suite_fingerprints(run) -> dict[str, str]:
     """The fingerprints of the scenarios of the run in folder `run`: its store's suite, seed and
-    families, built again (`families.suite_scenarios`)."""
+    families, built again (`store.Store.fingerprints`)."""
     from pathlib import Path
-    from .families import suite_scenarios
-    from .store import fingerprint, read_store
-    manifest = read_store(Path(run) / "store").manifest
-    scenarios = suite_scenarios(manifest["suite"], seed=manifest["seed"], families=manifest.get("families"))
-    return {s.name: fingerprint(s) for _, s in scenarios}
+    from .store import StoreError, read_store
+    store = read_store(Path(run) / "store")
+    fingerprints = store.fingerprints()
+    if fingerprints is None:
+        raise StoreError(f"{store.folder}: its suite {store.manifest.get('suite')!r} is not one this version makes")
+    return fingerprints
 
 
 def to_toml(entries: list[ExpectedFailure], header: list[str]) -> str:

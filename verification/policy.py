@@ -72,6 +72,13 @@ def sign_test_p(extra: int, fewer: int) -> float:
     return sum(math.comb(n, k) for k in range(extra, n + 1)) / 2 ** n
 
 
+def _best_known(frame: pd.DataFrame, indices) -> pd.DataFrame:
+    """The best-known rows of the tasks `indices`: one row per task, a column per quantity
+    (``J_best``, ``J_reference_best``, ``starts``)."""
+    best = frame[(frame["check"] == "best_known") & frame["index"].isin(indices)]
+    return best.pivot_table(index="index", columns="quantity", values="value", aggfunc="first")
+
+
 def _discordant(frame: pd.DataFrame, rows: pd.DataFrame, over: pd.DataFrame, ref: pd.DataFrame,
                 tolerance: float) -> tuple[int, int]:
     """(extra, fewer): the audited solver's scenarios over `tolerance` where the reference's
@@ -82,8 +89,7 @@ def _discordant(frame: pd.DataFrame, rows: pd.DataFrame, over: pd.DataFrame, ref
     of the reference is no miss."""
     mine = set(over["scenario"])
     ref_over = ref[ref["value"] > tolerance]
-    best = frame[(frame["check"] == "best_known") & frame["index"].isin(ref_over["index"])]
-    by_index = best.pivot_table(index="index", columns="quantity", values="value", aggfunc="first")
+    by_index = _best_known(frame, ref_over["index"])
     evidence = set()
     if {"J_best", "J_reference_best"} <= set(by_index.columns):
         its_own = by_index["J_best"] >= by_index["J_reference_best"]   # NaN (nothing of its own verified): no
@@ -100,8 +106,7 @@ def _own_gaps(frame: pd.DataFrame, ref: pd.DataFrame) -> pd.DataFrame:
     raise the reference's share of misses, which sets the share the audited solver is allowed
     (audit 24 F5; `_discordant` already keeps them out of the sign test). J of the reference is
     J_best + gap max(1, |J_best|)."""
-    best = frame[(frame["check"] == "best_known") & frame["index"].isin(ref["index"])]
-    by_index = best.pivot_table(index="index", columns="quantity", values="value", aggfunc="first")
+    by_index = _best_known(frame, ref["index"])
     if ref.empty or not {"J_best", "J_reference_best"} <= set(by_index.columns):
         return ref
     J_best = ref["index"].map(by_index["J_best"]).astype(float)

@@ -110,6 +110,17 @@ class Store:
         """Chunk id -> task indices, as planned when the sweep started."""
         return {c["id"]: [s[0] for s in c["scenarios"]] for c in self.manifest["chunks"]}
 
+    def fingerprints(self) -> dict[str, str] | None:
+        """Name -> `fingerprint` of every scenario of the manifest's suite, seed and families, built
+        again; None when this version cannot make that suite (an unknown suite or family)."""
+        from .families import suite_scenarios
+        m = self.manifest
+        try:
+            scenarios = suite_scenarios(m.get("suite"), m.get("seed"), m.get("families"))
+        except (KeyError, ValueError, TypeError):
+            return None
+        return {s.name: fingerprint(s) for _, s in scenarios}
+
     def absent_scenarios(self) -> list[str] | None:
         """The scenarios of the manifest's suite, seed and families that no chunk plans (a store
         with chunks deleted, manifest and parts alike, audit 17 F3), in suite order; None when

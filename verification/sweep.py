@@ -50,7 +50,7 @@ def suite_frame(args, audited: str, held: contextlib.ExitStack, expected=()):
     from .executors import Chunk, ExecutorError, make_executor, plan_chunks, progress_line
     from .families import suite_scenarios
     from .best_known import BestKnownCache
-    from .expected import other_problems
+    from .expected import measured_elsewhere
     from .policy import with_policy
     from .runner import Task, best_known_context, provenance
     from .store import StoreError, fingerprint, locked, open_store
@@ -77,12 +77,10 @@ def suite_frame(args, audited: str, held: contextlib.ExitStack, expected=()):
     identity = dict(suite=args.suite, seed=args.seed, families=args.family, audited=audited, reference=reference,
                     config=asdict(config))
     ids = [(t.index, t.family, t.scenario.name, fingerprint(t.scenario)) for t in tasks]
-    elsewhere = other_problems(expected, {name: digest for _, _, name, digest in ids})
-    if elsewhere:   # by name they would excuse failures of a problem nobody measured (audit 24)
-        raise UsageError(f"--expected-failures {getattr(args, 'expected_failures', None)}: {len(elsewhere)} entries "
-                         f"were measured on other problems than this run's scenarios of their names (suite {args.suite}, seed "
-                         f"{args.seed}): {'; '.join(elsewhere[:3])}. Measure the file on this suite and seed "
-                         "(python -m verification.expected_measured RUN_DIR)")
+    refused = measured_elsewhere(expected, {name: digest for _, _, name, digest in ids},
+                                 getattr(args, "expected_failures", None), args.suite, args.seed)
+    if refused:   # before anything runs
+        raise UsageError(refused)
     with contextlib.ExitStack() as stack:
         try:
             stack.enter_context(executor)  # connect first: an unreachable cluster leaves no store behind
